@@ -1,0 +1,113 @@
+"""Validators shared by all solvers.
+
+Every check raises ``ValueError`` with a message of the form::
+
+    parameter 'Ro' = 0.03 m is out of range: must be > Ri (0.03 m)
+
+so that a user (or a sweep job's log) always learns which parameter, which value
+and what is allowed.  Arrays are checked element-wise; the message quotes the
+first offending element and its index.
+"""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Iterable
+
+import numpy as np
+
+
+def _fmt(value, unit: str) -> str:
+    text = f"{float(value):.6g}"
+    return f"{text} {unit}".rstrip()
+
+
+def check_range(
+    name: str,
+    value,
+    *,
+    lower=None,
+    upper=None,
+    lower_inclusive: bool = True,
+    upper_inclusive: bool = True,
+    unit: str = "",
+    lower_name: str | None = None,
+    upper_name: str | None = None,
+) -> np.ndarray:
+    """Check that ``value`` lies in the interval given by ``lower`` and ``upper``.
+
+    Parameters
+    ----------
+    name : str
+        Parameter name as the user spells it (``"Ro"``, ``"sigma0"``).
+    value : array_like
+        Value(s) to check; NaN is always rejected.
+    lower, upper : array_like, optional
+        Bounds, broadcast against ``value``; ``None`` means unbounded.
+    lower_inclusive, upper_inclusive : bool
+        Whether the bound itself is allowed.
+    unit : str
+        Unit for the message (``"m"``, ``"1/m"``).
+    lower_name, upper_name : str, optional
+        Name of another parameter a bound comes from (``"Ri"``), for the message.
+
+    Returns
+    -------
+    numpy.ndarray
+        ``value`` as a float array.
+
+    Raises
+    ------
+    ValueError
+        If any element is NaN or out of range.
+    """
+    arr = np.asarray(value, dtype=float)
+    bad = np.isnan(arr)
+    parts = []
+    if lower is not None:
+        lo = np.broadcast_to(np.asarray(lower, dtype=float), np.broadcast_shapes(arr.shape, np.shape(lower)))
+        bad = bad | ~((arr >= lo) if lower_inclusive else (arr > lo))
+        parts.append((">=" if lower_inclusive else ">", lo, lower_name))
+    if upper is not None:
+        hi = np.broadcast_to(np.asarray(upper, dtype=float), np.broadcast_shapes(arr.shape, np.shape(upper)))
+        bad = bad | ~((arr <= hi) if upper_inclusive else (arr < hi))
+        parts.append(("<=" if upper_inclusive else "<", hi, upper_name))
+    if np.any(bad):
+        bad = np.broadcast_to(bad, np.broadcast_shapes(bad.shape, arr.shape))
+        idx = tuple(int(i) for i in np.argwhere(bad)[0])
+        v = np.broadcast_to(arr, bad.shape)[idx]
+        where = f" (at index {idx})" if bad.ndim else ""
+        allowed = []
+        for op, bound, bname in parts:
+            b = np.broadcast_to(bound, bad.shape)[idx] if np.ndim(bound) else bound
+            label = f"{bname} ({_fmt(b, unit)})" if bname else _fmt(b, unit)
+            allowed.append(f"{op} {label}")
+        rule = " and ".join(allowed) if allowed else "a number"
+        raise ValueError(
+            f"parameter {name!r} = {_fmt(v, unit) if not np.isnan(v) else 'nan'}{where} is out of range: "
+            f"must be {rule}"
+        )
+    return arr
+
+
+def suggest(word: str, choices: Iterable[str]) -> str:
+    """Return ``" (did you mean 'x'?)"`` for the closest choice, or ``""``."""
+    close = difflib.get_close_matches(str(word), [str(c) for c in choices], n=1, cutoff=0.6)
+    return f" (did you mean {close[0]!r}?)" if close else ""
+
+
+def check_choice(name: str, value, choices: Iterable[str]) -> str:
+    """Check that ``value`` is one of ``choices``.
+
+    Raises
+    ------
+    ValueError
+        Naming the parameter, the value, the allowed values and the closest match.
+    """
+    choices = list(choices)
+    if value not in choices:
+        raise ValueError(
+            f"{name} {value!r} is not allowed{suggest(value, choices)}; "
+            f"allowed values: {', '.join(repr(c) for c in choices)}"
+        )
+    return value
