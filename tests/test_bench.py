@@ -31,14 +31,14 @@ def test_work_precision_keeps_failures_as_nan_with_status():
         "raises": lambda tol: (_ for _ in ()).throw(RuntimeError("boom")),
     }
     tols = [1e-2, 1e-4, 1e-6]
-    # `method` is also a keyword of Dataset.sel, so select it with a dict
+    # `method` and `tolerance` are also keywords of .sel(), so select them with a dict
     ds = bench.work_precision("pi", methods, tols, np.pi, repeats=2, warmup=0)
     assert ds.sizes == {"problem": 1, "method": 3, "tolerance": 3}
     assert ds["time"].attrs["units"] == "s"
     np.testing.assert_allclose(ds["error"].sel({"problem": "pi", "method": "exact_tol"}), tols, rtol=1e-9)
     nc = ds.sel({"problem": "pi", "method": "nonconverged"})
-    assert int(nc["status"].sel(tolerance=1e-2)) == 3 and np.isnan(float(nc["error"].sel(tolerance=1e-2)))
-    assert float(nc["error"].sel(tolerance=1e-4)) == 0.0
+    assert int(nc["status"].sel({"tolerance": 1e-2})) == 3 and np.isnan(float(nc["error"].sel({"tolerance": 1e-2})))
+    assert float(nc["error"].sel({"tolerance": 1e-4})) == 0.0
     r = ds.sel({"problem": "pi", "method": "raises"})
     assert np.all(r["status"] == bench.STATUS_EXCEPTION) and np.all(np.isnan(r["error"]))
     assert "boom" in str(r["message"].values[0])
