@@ -9,7 +9,9 @@ stop the study: an exception, a non-zero status or a non-finite value gives
 
 The result is a labelled :class:`xarray.Dataset` with dimensions ``problem``,
 ``method`` and ``tolerance`` and data variables ``error`` (relative, 1),
-``time`` (s) and ``status``.
+``time`` (s) and ``status``.  ``method`` and ``tolerance`` are also keyword
+arguments of ``.sel()``, so select them with a dict:
+``ds.sel({"method": "tanhsinh", "tolerance": 1e-8})``.
 """
 
 from __future__ import annotations
