@@ -1,0 +1,12 @@
+# Local runs: `snakemake` (this workflow profile is picked up automatically) or `make run`.
+cores: 2
+keep-going: true
+show-failed-logs: true
+rerun-incomplete: true
+printshellcmds: false
+# Rerun a job when its output is missing or older than its inputs, when its params (what it
+# computes) change or its set of inputs changes -- but not merely because a script or the
+# package's code was edited (the default `code` and `software-env` triggers). Solver jobs are
+# named by a hash of their parameters, so editing one study never reruns another's jobs.
+# After changing the physics, force a rerun: `snakemake --forcerun inflation_batch origami_cycle`.
+rerun-triggers: [mtime, params, input]

@@ -1,0 +1,252 @@
+"""Figures from the combined stores: functions that take a Dataset and return a Figure.
+
+No physics here: every number drawn is read from a store written by the pipeline
+(results/<study>.h5).  General and simple (or any models/scenes) share the axes —
+general solid, simple dashed — as do original and irradiated structures.
+:func:`draw` dispatches a figure spec of :func:`lasmp.sweep.figure_specs`.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import xarray as xr  # noqa: E402
+from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
+
+#: axis symbols (matplotlib mathtext) for names in the stores
+SYMBOLS = {
+    "Ri": r"$R_i$",
+    "Ro": r"$R_o$",
+    "Rbar_i": r"$\bar R_i$",
+    "mu1": r"$\mu_1$",
+    "mu2": r"$\mu_2$",
+    "sigma0": r"$\sigma_0$",
+    "A": r"$A$",
+    "B": r"$B$",
+    "power": r"$p$ or $P$",
+    "T": r"$T$",
+    "depth": r"$d$",
+    "ri": r"$r_i$",
+    "Kstar": r"$K^*$",
+    "alpha": r"$\alpha$",
+}
+LINESTYLES = {"general": "-", "simple": "--"}
+
+
+def axis_label(da: xr.DataArray, name: str | None = None) -> str:
+    """``long_name, symbol (units)`` from a variable's CF attrs."""
+    name = name or da.name
+    units = da.attrs.get("units", "")
+    units = {"1": "–", "m-1": "1/m", "m2 W-1 s-1": "m²/(W s)"}.get(units, units)
+    symbol = SYMBOLS.get(name, "")
+    text = da.attrs.get("long_name", name)
+    return f"{text}, {symbol} ({units})" if symbol else f"{text} ({units})"
+
+
+def _is_log(ds: xr.Dataset, dim: str) -> bool:
+    """Whether the study's config swept ``dim`` with log spacing."""
+    config = json.loads(ds.attrs.get("config", "{}"))
+    spec = config.get("sweep", {}).get(dim)
+    return isinstance(spec, dict) and spec.get("spacing") == "log"
+
+
+def _scene_dim(ds: xr.Dataset) -> str:
+    return "model" if "model" in ds.dims else "scene"
+
+
+def _style(name: str, i: int) -> str:
+    return LINESTYLES.get(name, ["-", "--", ":", "-."][i % 4])
+
+
+def _used(ds: xr.Dataset, name: str) -> xr.DataArray:
+    """A parameter's value at each point: the swept coordinate or the stored ``<name>_used``."""
+    return ds[name] if name in ds.dims else ds[f"{name}_used"]
+
+
+def _mark_failures(ax, x, y, status) -> None:
+    bad = np.asarray(status) != 0
+    if bad.any():
+        ax.plot(np.asarray(x)[bad], np.asarray(y)[bad], "rx", label="not converged")
+
+
+def alpha_profile(ds: xr.Dataset, x: str = "depth") -> plt.Figure:
+    """Extent of the second network against normalised depth (Figs 2.2, 2.7); one geometry."""
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    dim = _scene_dim(ds)
+    for i, name in enumerate(ds[dim].values):
+        ax.plot(ds[x], ds["alpha"].sel({dim: name}), _style(name, i), label=f"{name}")
+    ax.set_xlabel(axis_label(ds[x], x))
+    ax.set_ylabel(axis_label(ds["alpha"]))
+    ax.set_ylim(-0.02, 1.05)
+    ax.set_title(f"{ds['geometry'].item()}: light-activated network after irradiation")
+    ax.legend(title=dim)
+    fig.tight_layout()
+    return fig
+
+
+def pressure_path(ds: xr.Dataset, x: str = "ri") -> plt.Figure:
+    """The Delta P - ri path a) -> b) -> c)/d) (Figs 2.3, 2.8); one geometry.
+
+    The original network's curve (dash-dotted) from a) (ri = Ri) to b) (ri = R̄i),
+    then the irradiated body's curve back to its stress-free temporary shape: c) for
+    the general model, d) for the simple one.
+    """
+    dim = _scene_dim(ds)
+    Ri, Rbar_i, mu1 = (float(_used(ds, p)) for p in ("Ri", "Rbar_i", "mu1"))
+    ri = ds[x].values
+    inside = ri <= Rbar_i * (1 + 1e-12)
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    first = ds.isel({dim: 0})
+    ax.plot(ri[inside] / Ri, first["dP_original"].values[inside] / mu1, "k-.", label="original network")
+    for i, name in enumerate(ds[dim].values):
+        ax.plot(ri[inside] / Ri, ds["dP_total"].sel({dim: name}).values[inside] / mu1, _style(name, i),
+                label=f"irradiated body, {name}")
+    b = np.interp(Rbar_i, ri, first["dP_original"].values) / mu1
+    points = [("a)", 1.0, 0.0), ("b)", Rbar_i / Ri, b)]
+    for label_, name in zip(("c)", "d)", "e)", "f)"), ds[dim].values):
+        points.append((label_, float(ds["ri_temp"].sel({dim: name})) / Ri, 0.0))
+    for text, px, py in points:
+        ax.plot(px, py, "ko", ms=4)
+        ax.annotate(text, (px, py), textcoords="offset points", xytext=(4, 6))
+    ax.axhline(0.0, color="0.7", lw=0.6)
+    ax.set_xlabel(r"current inner radius / stress-free inner radius, $r_i/R_i$ (–)")
+    ax.set_ylabel(r"pressure difference / shear modulus, $\Delta P/\mu_1$ (–)")
+    ax.set_title(f"{ds['geometry'].item()}: path of the shape-memory cycle")
+    ax.legend(fontsize="small")
+    fig.tight_layout()
+    return fig
+
+
+def temporary_radius_curve(ds: xr.Dataset, x: str) -> plt.Figure:
+    """Temporary inner radius against one swept parameter (Figs 2.4-2.6, 2.9-2.11)."""
+    dim = _scene_dim(ds)
+    fig, ax = plt.subplots(figsize=(5.5, 4))
+    for i, name in enumerate(ds[dim].values):
+        one = ds.sel({dim: name})
+        Ri = _used(one, "Ri")
+        y = (one["ri_temp"] / Ri).values
+        ax.plot(one[x], y, _style(name, i), label=str(name))
+        _mark_failures(ax, one[x].values, y, one["status"].values)
+    if _is_log(ds, x):
+        ax.set_xscale("log")
+    ax.set_xlabel(axis_label(ds[x], x))
+    ax.set_ylabel(r"temporary inner radius / stress-free inner radius, $r_i/R_i$ (–)")
+    ax.set_title(f"{ds['geometry'].item()}: temporary shape")
+    ax.legend(title=dim)
+    fig.tight_layout()
+    return fig
+
+
+def temporary_radius_map(ds: xr.Dataset, x: str) -> plt.Figure:
+    """Temporary inner radius over two swept parameters as a colour map."""
+    dims = [d for d in ds["ri_temp"].dims]
+    y = [d for d in dims if d != x][0]
+    field = (ds["ri_temp"] / _used(ds, "Ri")).transpose(y, x)
+    fig, ax = plt.subplots(figsize=(6, 4.5))
+    mesh = ax.pcolormesh(ds[x], ds[y], field, shading="nearest", cmap="viridis")
+    ax.contour(ds[x], ds[y], field, colors="w", linewidths=0.6)
+    bad = (ds["status"].transpose(y, x) != 0).values
+    if bad.any():
+        xx, yy = np.meshgrid(ds[x], ds[y])
+        ax.plot(xx[bad], yy[bad], "rx", ms=4, label="not converged")
+        ax.legend()
+    fig.colorbar(mesh, ax=ax, label=r"temporary inner radius / stress-free inner radius, $r_i/R_i$ (–)")
+    for d, setter in ((x, ax.set_xscale), (y, ax.set_yscale)):
+        if _is_log(ds, d):
+            setter("log")
+    ax.set_xlabel(axis_label(ds[x], x))
+    ax.set_ylabel(axis_label(ds[y], y))
+    dim = _scene_dim(ds)
+    ax.set_title(f"{ds['geometry'].item()}, {ds[dim].item()}: temporary shape")
+    fig.tight_layout()
+    return fig
+
+
+def _draw_shape(ax, nodes: np.ndarray, panels: np.ndarray, colour: str, title: str) -> None:
+    keep = ~np.isnan(nodes).any(axis=1)
+    polys = [nodes[[c for c in panel if c >= 0]] for panel in panels if (panel >= 0).any()]
+    ax.add_collection3d(Poly3DCollection(polys, facecolor=colour, edgecolor="k", linewidths=0.3, alpha=0.6))
+    pts = nodes[keep]
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    centre, half = (lo + hi) / 2, max(float((hi - lo).max()) / 2, 1e-9)
+    for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre):
+        setter(c - half, c + half)
+    ax.set_xlabel("x (m)", fontsize="x-small")
+    ax.set_ylabel("y (m)", fontsize="x-small")
+    ax.set_zlabel("z (m)", fontsize="x-small")
+    ax.tick_params(labelsize="xx-small")
+    ax.set_title(title, fontsize="small")
+
+
+def origami_cycle(ds: xr.Dataset, x: str | None = None) -> plt.Figure:
+    """Original, irradiated and temporary shapes in 3D beside the load paths (Figs 4.2-4.8).
+
+    ``ds`` is one pattern of an origami store: ``nodes_original``, ``nodes_loaded``
+    (the irradiated shape) and ``nodes_temporary`` over (node, xyz), ``panels``
+    over (panel, corner) (-1 pads), and the history over ``step``: ``load_factor``,
+    ``structure`` (original/irradiated) and the pattern's ``response``.
+    """
+    fig = plt.figure(figsize=(10, 7.5))
+    panels = ds["panels"].values.astype(int)
+    shapes = (("nodes_original", "original", "tab:blue"), ("nodes_loaded", "irradiated", "tab:orange"),
+              ("nodes_temporary", "temporary", "tab:green"))
+    for k, (name, title, colour) in enumerate(shapes):
+        ax = fig.add_subplot(2, 2, k + 1, projection="3d")
+        _draw_shape(ax, ds[name].values, panels, colour, f"{title} shape")
+    ax = fig.add_subplot(2, 2, 4)
+    history = ds[["load_factor", "response", "structure"]]
+    for structure, style in (("original", "-"), ("irradiated", "--")):
+        on = (history["structure"] == structure).values
+        ax.plot(history["response"].values[on], history["load_factor"].values[on], style, label=f"{structure} structure")
+    ax.set_xlabel(axis_label(ds["response"], "response"))
+    ax.set_ylabel(axis_label(ds["load_factor"], "load_factor"))
+    ax.legend(fontsize="small")
+    ax.set_title("equilibrium paths", fontsize="small")
+    kstar = f", K* = {float(ds['Kstar_used']):g} N" if "Kstar_used" in ds else ""
+    fig.suptitle(f"{ds['pattern'].item()}: shape-memory cycle{kstar}")
+    fig.tight_layout()
+    return fig
+
+
+def kstar_sweep(ds: xr.Dataset, x: str = "Kstar") -> plt.Figure:
+    """The temporary shape's response measure against K*, one panel per pattern."""
+    patterns = ds["pattern"].values
+    fig, axes = plt.subplots(1, len(patterns), figsize=(3.6 * len(patterns), 3.6), squeeze=False)
+    for ax, pattern in zip(axes[0], patterns):
+        one = ds.sel(pattern=pattern)
+        ax.plot(one[x], one["response_temporary"], "o-", label="temporary shape")
+        ax.plot(one[x], one["response_loaded"], "k--", label="irradiated (loaded) shape")
+        _mark_failures(ax, one[x].values, one["response_temporary"].values, one["status"].values)
+        if _is_log(ds, x):
+            ax.set_xscale("log")
+        ax.set_xlabel(axis_label(ds[x], x))
+        ax.set_ylabel(axis_label(one["response_temporary"], "response_temporary"), fontsize="small")
+        ax.set_title(str(pattern))
+    axes[0][0].legend(fontsize="small")
+    fig.tight_layout()
+    return fig
+
+
+def draw(ds: xr.Dataset, spec) -> plt.Figure:
+    """The figure of a spec ``{plot, sel, x}`` (see :func:`lasmp.sweep.figure_specs`)."""
+    return globals()[spec["plot"]](ds.sel(spec["sel"]), x=spec["x"])
+
+
+def save(fig: plt.Figure, *paths: str | os.PathLike) -> None:
+    """Save ``fig`` to each path (format from the suffix) atomically, then close it."""
+    for path in map(Path, paths):
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_name(path.name + ".tmp")
+        try:
+            fig.savefig(tmp, format=path.suffix.lstrip("."), dpi=150)
+            os.replace(tmp, path)
+        finally:
+            tmp.unlink(missing_ok=True)
+    plt.close(fig)

@@ -1,0 +1,211 @@
+"""Labelled results on disk: per-job files, combined study stores, provenance.
+
+Conventions (DESIGN.md §3):
+
+* every swept parameter is a dimension coordinate named as in the config, with CF
+  ``units`` and ``long_name`` attrs (:data:`VARIABLES`); its values come from the
+  config (the job writes them, the combiner checks them against the plan);
+* solver outcome is data: per point ``status`` (0 = converged), an error estimate
+  and the evaluation count;
+* provenance attrs are JSON strings (:func:`provenance`);
+* files are HDF5 written with ``engine="h5netcdf"`` to ``<name>.tmp`` and renamed
+  (:func:`write_atomic`), so a failed or killed job leaves no partial file;
+* ragged histories are padded along their dimension with NaN (:func:`pad_concat`).
+
+No physics lives here.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+
+import numpy as np
+import xarray as xr
+
+import lasmp
+
+ENGINE = "h5netcdf"
+
+#: name -> (units, long_name) for coordinates and data variables (CF style).
+VARIABLES = {
+    "Ri": ("m", "inner radius in the stress-free reference configuration"),
+    "Ro": ("m", "outer radius in the stress-free reference configuration"),
+    "Rbar_i": ("m", "inner radius during irradiation"),
+    "mu1": ("Pa", "shear modulus of the original network"),
+    "mu2": ("Pa", "shear modulus of the light-activated (second) network"),
+    "sigma0": ("m-1", "extinction coefficient"),
+    "A": ("m2 W-1 s-1", "network formation constant"),
+    "power": ("W m-1 (cylinder), W (ball)", "power of the line (cylinder) or point (ball) light source"),
+    "T": ("s", "irradiation time"),
+    "depth": ("1", "normalised depth d = (Rbar - Rbar_i)/(Rbar_o - Rbar_i) in the irradiation configuration"),
+    "ri": ("m", "current inner radius"),
+    "Kstar": ("N", "rotational modulus per length added by irradiation K*"),
+    "geometry": ("", "inflated body"),
+    "model": ("", "model (named scene) of the light-activated network"),
+    "scene": ("", "scene: the effects the computation includes"),
+    "pattern": ("", "origami pattern"),
+    "ri_temp": ("m", "inner radius in the temporary (stress-free) shape"),
+    "alpha": ("1", "extent of the light-activated network alpha"),
+    "dP_original": ("Pa", "pressure difference Pi - Po carried by the original network"),
+    "dP_second": ("Pa", "pressure difference Pi - Po carried by the second network"),
+    "dP_total": ("Pa", "pressure difference Pi - Po of the irradiated body"),
+    "status": ("", "solver status (0 = converged)"),
+    "error": ("m", "error estimate of ri_temp"),
+    "nfev": ("", "number of function evaluations"),
+}
+
+
+def attrs_for(name: str) -> dict:
+    """CF ``units`` and ``long_name`` of a known name (empty units are omitted)."""
+    units, long_name = VARIABLES.get(name, ("", name))
+    return {"long_name": long_name, **({"units": units} if units else {})}
+
+
+def label(ds: xr.Dataset) -> xr.Dataset:
+    """Attach :func:`attrs_for` to every coordinate and variable that has none."""
+    for name in list(ds.variables):
+        if "long_name" not in ds[name].attrs and name in VARIABLES:
+            ds[name].attrs.update(attrs_for(name))
+    return ds
+
+
+def git_commit() -> str:
+    """The commit of the lasmp checkout (``+dirty`` if it has local changes), or ``"unknown"``."""
+    here = Path(lasmp.__file__).resolve().parent
+    try:
+        head = subprocess.run(
+            ["git", "-C", str(here), "rev-parse", "HEAD"], capture_output=True, text=True, check=True
+        ).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "-C", str(here), "status", "--porcelain", "--untracked-files=no"],
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+    return head + ("+dirty" if dirty else "")
+
+
+def provenance(config: Mapping, *, scenes: Mapping | None = None) -> dict[str, str]:
+    """Provenance attrs as JSON strings: package version, git commit, study config, scenes."""
+    return {
+        "lasmp_version": json.dumps(lasmp.__version__),
+        "git_commit": json.dumps(git_commit()),
+        "config": json.dumps(config, sort_keys=True, default=str),
+        "scene": json.dumps(scenes or {}, sort_keys=True, default=str),
+    }
+
+
+def write_atomic(ds: xr.Dataset, path: str | os.PathLike) -> Path:
+    """Write ``ds`` to ``path`` as HDF5 via ``<path>.tmp`` and an atomic rename.
+
+    A failure (or a kill) before the rename leaves at most the ``.tmp`` file, which
+    is removed on failure and never mistaken for a result.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    try:
+        ds.to_netcdf(tmp, engine=ENGINE)
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
+    return path
+
+
+def open_store(path: str | os.PathLike) -> xr.Dataset:
+    """Open a store fully into memory (the file is closed on return)."""
+    with xr.open_dataset(path, engine=ENGINE) as ds:
+        return ds.load()
+
+
+def combine_points(parts: Sequence[xr.Dataset], dims: Mapping[str, Sequence]) -> xr.Dataset:
+    """Assemble per-job files along ``point`` into one Dataset over ``dims``.
+
+    Each part holds one (category, ..., chunk of points) batch: scalar coordinates
+    for the category dims (``geometry``, ``model``/``scene``), and along ``point``
+    the flat index into the grid of the swept dims plus those dims' values.
+
+    Parameters
+    ----------
+    parts : sequence of xarray.Dataset
+        The per-job Datasets.
+    dims : mapping
+        Dimension name -> coordinate values, categories first, from the plan.
+
+    Raises
+    ------
+    ValueError
+        If a part's coordinates disagree with the plan, or a point is missing.
+    """
+    categories = [d for d in dims if d in ("geometry", "model", "scene", "pattern")]
+    swept = [d for d in dims if d not in categories]
+    cat_shape = tuple(len(dims[d]) for d in categories)
+    grid_shape = tuple(len(dims[d]) for d in swept)
+    grid = dict(zip(swept, (g.ravel() for g in np.meshgrid(*[np.asarray(dims[d], float) for d in swept], indexing="ij"))))
+    first = parts[0]
+    names = [v for v in first.variables if first[v].dims == ("point",) and v not in swept and v != "point"]
+    out = {v: None for v in names}
+    filled = np.zeros(cat_shape + (int(np.prod(grid_shape)),), dtype=bool)
+    for part in parts:
+        cat = tuple(list(dims[d]).index(part[d].item()) for d in categories)
+        flat = part["point"].values
+        for d in swept:
+            if not np.array_equal(part[d].values, grid[d][flat]):
+                raise ValueError(f"a job's {d!r} values disagree with the study's plan; rerun that job")
+        for v in names:
+            if out[v] is None:
+                out[v] = np.zeros(filled.shape, dtype=part[v].dtype)
+            out[v][cat + (flat,)] = part[v].values
+        filled[cat + (flat,)] = True
+    if not filled.all():
+        missing = np.argwhere(~filled)[0]
+        raise ValueError(f"the jobs do not cover the study: point {tuple(int(i) for i in missing)} is missing")
+    coords = {d: (d, np.asarray(dims[d], dtype=None if d in categories else float)) for d in dims}
+    full = {v: (tuple(dims), out[v].reshape(cat_shape + grid_shape), dict(first[v].attrs)) for v in names}
+    ds = xr.Dataset({v: full[v] for v in names if v in first.data_vars}, coords=coords)
+    ds = ds.assign_coords({v: full[v] for v in names if v not in first.data_vars})
+    return label(ds)
+
+
+def _constant_along(da: xr.DataArray, dim: str) -> bool:
+    first = da.isel({dim: 0}, drop=True)
+    return bool(((da == first) | (da.isnull() & first.isnull())).all())
+
+
+def drop_constant_dim(ds: xr.Dataset, variables: Sequence[str], dim: str) -> xr.Dataset:
+    """Drop ``dim`` from ``variables``, which must not vary along it (checked, NaN-aware)."""
+    for v in variables:
+        if not _constant_along(ds[v], dim):
+            raise ValueError(f"variable {v!r} varies along {dim!r}; it cannot be stored without that dimension")
+        ds[v] = ds[v].isel({dim: 0}, drop=True)
+    return ds
+
+
+def squeeze_constant(ds: xr.Dataset, variables: Sequence[str]) -> xr.Dataset:
+    """Keep each of ``variables`` only along the dimensions it varies along."""
+    for v in variables:
+        for dim in ds[v].dims:
+            if _constant_along(ds[v], dim):
+                ds[v] = ds[v].isel({dim: 0}, drop=True)
+    return ds
+
+
+def pad_concat(parts: Sequence[xr.Dataset], dim: str | Sequence[str], *, fill_value: Mapping | None = None) -> xr.Dataset:
+    """Concatenate ragged Datasets along new dimension(s), padding with NaN.
+
+    The parts' own dimensions (``step``, ``node`` …) must carry integer index
+    coordinates; shorter parts are padded (floats with NaN, others with
+    ``fill_value[name]``).  Each part needs the new dimensions as scalar coords.
+    """
+    dims = [dim] if isinstance(dim, str) else list(dim)
+    expanded = [p.expand_dims(dims) for p in parts]
+    fill = {v: np.nan for p in parts for v in p.data_vars if p[v].dtype.kind == "f"}
+    fill.update(fill_value or {})
+    merged = xr.combine_by_coords(expanded, join="outer", fill_value=fill, combine_attrs="drop_conflicts")
+    return merged

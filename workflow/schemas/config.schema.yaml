@@ -1,0 +1,26 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+title: the pipeline's config (config/config.yaml, merged with any --configfile)
+type: object
+additionalProperties: false
+properties:
+  chunk_size:
+    description: parameter points per inflation job (one job solves them vectorised)
+    type: integer
+    minimum: 1
+    default: 100
+  threads:
+    description: threads per solver job (OMP/OPENBLAS/MKL_NUM_THREADS are set from it)
+    type: integer
+    minimum: 1
+    default: 1
+  sweeps:
+    description: glob of extra study files, one study per file, named by the file's stem
+    type: string
+    default: config/sweeps/*.yaml
+  studies:
+    description: study name -> study
+    type: object
+    propertyNames:
+      pattern: '^[A-Za-z0-9][A-Za-z0-9_.-]*$'
+    additionalProperties: {$ref: "study.schema.yaml"}
+    default: {}

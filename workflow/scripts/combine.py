@@ -1,0 +1,8 @@
+"""Combine a study's per-job files into results/<study>.h5 (see lasmp.sweep.combine_study)."""
+import sys
+
+from lasmp.store import write_atomic
+from lasmp.sweep import combine_study
+
+with open(snakemake.log[0], "w") as sys.stderr:
+    write_atomic(combine_study(snakemake.params.plan, snakemake.input), snakemake.output[0])
