@@ -1,0 +1,56 @@
+"""Kinematics of the inflated hollow cylinder (k = 2) and ball (k = 3).
+
+Incompressibility fixes the deformation by the inner radius alone
+(2.18, 2.24, 2.42, 2.48): a shell of radius r now was at R in the stress-free
+configuration and at R̄ during irradiation, with
+
+    r^k − ri^k = R^k − Ri^k = R̄^k − R̄i^k.
+
+So every configuration has the same "wall measure" W = Ro^k − Ri^k.  Radii
+close to each other are handled through the displacement ratio
+u = ri/Ri − 1 and ``log1p``/``expm1`` so that tiny displacements keep their
+relative accuracy.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def power_difference(k: int, a, b):
+    """b^k − a^k for 0 < a ≤ b without cancellation: a^k expm1(k log1p((b − a)/a))."""
+    a = np.asarray(a, dtype=float)
+    return a**k * np.expm1(k * np.log1p((np.asarray(b, dtype=float) - a) / a))
+
+
+def wall_measure(k: int, Ri, Ro):
+    """W = Ro^k − Ri^k [m^k], the same in every configuration."""
+    return power_difference(k, Ri, Ro)
+
+
+def outer_radius(k: int, inner, W):
+    """Outer radius (inner^k + W)^(1/k) of a configuration with inner radius ``inner`` [m] (2.18, 2.42)."""
+    return (np.asarray(inner, dtype=float) ** k + W) ** (1.0 / k)
+
+
+def stretch_measure(k: int, Ri, u):
+    """ri^k − Ri^k for ri = Ri (1 + u), accurate for tiny u."""
+    return np.asarray(Ri, dtype=float) ** k * np.expm1(k * np.log1p(u))
+
+
+def normalised_depth(Rbar, Rbar_i, Rbar_o):
+    """d = (R̄ − R̄i)/(R̄o − R̄i) ∈ [0, 1] (2.29, 2.53)."""
+    return (np.asarray(Rbar, dtype=float) - Rbar_i) / (Rbar_o - Rbar_i)
+
+
+def singularity_distance(k: int, Ri, Rbar_i):
+    """Distance from R̄i to the nearest branch point of the second network's integrand in R̄.
+
+    Written in R̄ the integrand of ΔP2 contains (R̄^k − c)^(−3+2/k) with
+    c = R̄i^k − ri^k ≤ R̄i^k − Ri^k, so its real branch point lies at least
+    δ = R̄i − (R̄i^k − Ri^k)^(1/k) before the inner surface; panels are graded from δ.
+    """
+    Rbar_i = np.asarray(Rbar_i, dtype=float)
+    q = (np.asarray(Ri, dtype=float) / Rbar_i) ** k
+    with np.errstate(divide="ignore"):
+        return -Rbar_i * np.expm1(np.log1p(-q) / k)

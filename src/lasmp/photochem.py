@@ -1,0 +1,273 @@
+"""Extent α of the light-made (second) network.
+
+Three members of one protocol (DESIGN.md §4), selected by the scene's
+``photochemistry`` option:
+
+``ClosedForm``  formation at constant intensity for a time T:
+                α = A I T / (1 + A I T)  (2.5, 2.23, 2.47).
+``Kinetics``    the rate law (1.22) dα/dt = A I (1 − α)² − B I α, α(0) = 0 (1.20),
+                integrated over an irradiation history (a list of :class:`Phase`).
+                A later phase in the cleavage regime (1.18b) undoes the network.
+``Saturated``   the null member: α = 1 everywhere (the thesis's "simple" solution).
+
+Every member answers ``extent(I, params)`` and ``exposures(params)`` — the
+products "rate constant × time" [m²/W] (A·T, B·T …): α changes where
+exposure · I ≈ 1, which tells the quadrature where the boundary layer sits.
+``uniform`` is the constant value of α when it does not depend on the light
+(``1.0`` for saturated, ``None`` otherwise); the solver then uses the closed form.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import ClassVar, Protocol
+
+import numpy as np
+from scipy import constants
+
+from lasmp.params.checks import check_choice, check_range
+
+REGIMES = ("formation", "cleavage", "both")
+
+
+# --------------------------------------------------------------------------- formulas
+
+
+def closed_form_extent(A, intensity, t) -> np.ndarray:
+    """α after formation at constant intensity for time t (2.5).
+
+    Parameters
+    ----------
+    A : array_like
+        Formation rate constant [m²/(W s)].
+    intensity : array_like
+        Intensity I [W/m²].
+    t : array_like
+        Irradiation time [s].
+
+    Returns
+    -------
+    numpy.ndarray
+        α = A I t / (1 + A I t) ∈ [0, 1).
+    """
+    dose = np.asarray(A, dtype=float) * np.asarray(intensity, dtype=float) * np.asarray(t, dtype=float)
+    return dose / (1.0 + dose)
+
+
+def _phi(D, t):
+    """(1 − exp(−D t)) / D, continuous at D = 0 (value t)."""
+    D = np.asarray(D, dtype=float)
+    t = np.asarray(t, dtype=float)
+    Dt = D * t
+    with np.errstate(divide="ignore", invalid="ignore"):
+        out = np.where(Dt > 0, -np.expm1(-Dt) / np.where(D > 0, D, 1.0), t)
+    return out
+
+
+def kinetics_step(alpha0, a, b, t) -> np.ndarray:
+    """Exact solution of dα/dt = a (1 − α)² − b α over time t from α(0) = alpha0.
+
+    With constant a = A I ≥ 0 and b = B I ≥ 0 (1.22 at constant intensity) the
+    right-hand side is a(α − α₋)(α − α₊) with roots α₋ α₊ = 1.  The deviation
+    y = α − α₋ obeys the Bernoulli equation y' = a y² − D y, D = √(b(4a + b)), so
+
+        y(t) = y0 e^{−D t} / (1 − a y0 (1 − e^{−D t})/D).
+
+    Hand-written because no library integrates a Riccati equation in closed
+    form; it is checked against ``scipy.integrate.solve_ivp`` in the tests.
+    The special cases b = 0 (formation, (2.5) when alpha0 = 0) and a = 0
+    (pure cleavage, α = alpha0 e^{−b t}) are the limits of the same formula.
+
+    Parameters
+    ----------
+    alpha0 : array_like
+        α at the start of the phase (dimensionless, in [0, 1]).
+    a, b : array_like
+        Formation and cleavage rates A·I and B·I [1/s].
+    t : array_like
+        Duration [s].
+    """
+    alpha0, a, b, t = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (alpha0, a, b, t)))
+    D = np.sqrt(b * (4.0 * a + b))
+    # α₋ = 2a / (2a + b + D): the stable equilibrium, written without cancellation.
+    denom = 2.0 * a + b + D
+    with np.errstate(divide="ignore", invalid="ignore"):
+        alpha_minus = np.where(denom > 0, 2.0 * a / np.where(denom > 0, denom, 1.0), 1.0)
+    y0 = alpha0 - alpha_minus
+    y = y0 * np.exp(-D * t) / (1.0 - a * y0 * _phi(D, t))
+    return alpha_minus + y
+
+
+@dataclass(frozen=True)
+class Phase:
+    """One phase of an irradiation history.
+
+    Parameters
+    ----------
+    duration : float
+        Length of the phase [s].
+    scale : float
+        Intensity relative to the source at its nominal ``power`` (0 = dark).
+    regime : {"formation", "cleavage", "both"}
+        (1.18): ``formation`` (light below the critical frequency, Φ_UB = 1,
+        Φ_B = 0: only A acts), ``cleavage`` (above it, Φ_UB = 0, Φ_B = 1: only B
+        acts), ``both`` (A and B as given, the general law (1.22)).
+    """
+
+    duration: float
+    scale: float = 1.0
+    regime: str = "formation"
+
+    def __post_init__(self):
+        check_range("phase duration", self.duration, lower=0.0, unit="s")
+        check_range("phase scale", self.scale, lower=0.0)
+        check_choice("phase regime", self.regime, REGIMES)
+
+    def rates(self, A, B):
+        """(A, B) active in this phase's regime (1.18)."""
+        on_A = self.regime in ("formation", "both")
+        on_B = self.regime in ("cleavage", "both")
+        return (A if on_A else 0.0 * A), (B if on_B else 0.0 * B)
+
+    @classmethod
+    def coerce(cls, value) -> Phase:
+        """A Phase from a Phase, a mapping (as in a YAML file) or a (duration, scale, regime) tuple."""
+        if isinstance(value, Phase):
+            return value
+        if isinstance(value, Mapping):
+            return cls(**value)
+        return cls(*value)
+
+    def to_dict(self) -> dict:
+        return {"duration": float(self.duration), "scale": float(self.scale), "regime": self.regime}
+
+
+def kinetics_extent(intensity, schedule: Sequence[Phase], A, B=0.0) -> np.ndarray:
+    """α after an irradiation history, from the kinetics (1.22) with α(0) = 0 (1.20).
+
+    Parameters
+    ----------
+    intensity : array_like
+        Intensity [W/m²] at the nominal source power.
+    schedule : sequence of Phase
+        Phases in order; phase j has intensity ``scale_j · intensity``.
+    A, B : array_like
+        Formation [m²/(W s)] and cleavage [m²/(W s)] rate constants (1.23).
+    """
+    intensity = np.asarray(intensity, dtype=float)
+    alpha = np.zeros(np.broadcast_shapes(intensity.shape, np.shape(A), np.shape(B)))
+    for phase in map(Phase.coerce, schedule):
+        A_on, B_on = phase.rates(np.asarray(A, dtype=float), np.asarray(B, dtype=float))
+        I = phase.scale * intensity
+        alpha = kinetics_step(alpha, A_on * I, B_on * I, phase.duration)
+    return alpha
+
+
+def rate_constants(wavelength, critical_wavelength, *, zeta_UB, epsilon_B, C0):
+    """Rate constants A and B from molecular constants (1.18, 1.23).
+
+    A = Φ_UB ζ_UB C0 / (N_A h ν),  B = Φ_B ε_B / (N_A h ν),  ν = c/λ, with
+    Φ_UB = 1, Φ_B = 0 for ν below the critical frequency (λ > λ̄, formation) and
+    the reverse above it (λ < λ̄, cleavage).
+
+    Parameters
+    ----------
+    wavelength, critical_wavelength : array_like
+        Vacuum wavelengths λ and λ̄ [m] (ν = c/λ is the same in the material).
+    zeta_UB : array_like
+        Absorptivity of unbonded chromophores [m⁵/mol²] (so that A is in m²/J).
+    epsilon_B : array_like
+        Molar absorptivity of bonded chromophore pairs [m²/mol].
+    C0 : array_like
+        Concentration of unbonded chromophores before irradiation [mol/m³].
+
+    Returns
+    -------
+    (A, B) : tuple of numpy.ndarray
+        Rate constants [m²/(W s)].
+    """
+    lam = check_range("wavelength", wavelength, lower=0.0, lower_inclusive=False, unit="m")
+    lam_c = check_range("critical_wavelength", critical_wavelength, lower=0.0, lower_inclusive=False, unit="m")
+    photon_energy = constants.N_A * constants.h * constants.c / lam  # N_A h ν [J/mol]
+    formation = lam > lam_c  # ν < ν̄  (1.18a)
+    phi_UB = np.where(formation, 1.0, 0.0)
+    phi_B = 1.0 - phi_UB
+    A = phi_UB * np.asarray(zeta_UB, dtype=float) * np.asarray(C0, dtype=float) / photon_energy  # (1.23a)
+    B = phi_B * np.asarray(epsilon_B, dtype=float) / photon_energy  # (1.23b)
+    return A, B
+
+
+# --------------------------------------------------------------------------- effects
+
+
+class Photochemistry(Protocol):
+    name: str
+    parameters: tuple[str, ...]
+    uniform: float | None
+
+    def extent(self, intensity, params) -> np.ndarray: ...
+
+    def exposures(self, params) -> list[np.ndarray]: ...
+
+
+@dataclass(frozen=True)
+class ClosedForm:
+    """Formation at constant intensity for the irradiation time T (2.5)."""
+
+    name: ClassVar[str] = "closed_form"
+    parameters: ClassVar[tuple[str, ...]] = ("A", "T")
+    uniform: ClassVar[float | None] = None
+
+    def extent(self, intensity, params):
+        return closed_form_extent(params["A"], intensity, params["T"])
+
+    def exposures(self, params):
+        return [np.asarray(params["A"] * params["T"], dtype=float)]
+
+
+def default_schedule(T) -> list[Phase]:
+    """One formation phase of length T at full power: the kinetics then equal (2.5)."""
+    return [Phase(duration=T)]
+
+
+@dataclass(frozen=True)
+class Kinetics:
+    """The kinetics (1.22) with formation and cleavage over an irradiation ``schedule``.
+
+    Parameters read: ``A``, ``B`` (default 0) and ``schedule`` (default: one
+    formation phase of length ``T``).
+    """
+
+    name: ClassVar[str] = "kinetics"
+    parameters: ClassVar[tuple[str, ...]] = ("A", "B", "schedule", "T")
+    uniform: ClassVar[float | None] = None
+
+    @staticmethod
+    def schedule(params) -> list[Phase]:
+        given = params.get("schedule")
+        return [Phase.coerce(p) for p in given] if given is not None else default_schedule(params["T"])
+
+    def extent(self, intensity, params):
+        return kinetics_extent(intensity, self.schedule(params), params["A"], params["B"])
+
+    def exposures(self, params):
+        schedule = self.schedule(params)
+        formation = sum(p.scale * p.duration for p in schedule if p.regime != "cleavage")
+        cleavage = sum(p.scale * p.duration for p in schedule if p.regime != "formation")
+        return [np.asarray(params["A"] * formation, dtype=float), np.asarray(params["B"] * cleavage, dtype=float)]
+
+
+@dataclass(frozen=True)
+class Saturated:
+    """Null member: the second network fully formed, α = 1 (the "simple" solution)."""
+
+    name: ClassVar[str] = "saturated"
+    parameters: ClassVar[tuple[str, ...]] = ()
+    uniform: ClassVar[float | None] = 1.0
+
+    def extent(self, intensity, params):
+        return np.ones_like(np.asarray(intensity, dtype=float))
+
+    def exposures(self, params):
+        return []

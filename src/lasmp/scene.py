@@ -1,0 +1,182 @@
+"""Scenes: which effects a computation includes (DESIGN.md §4).
+
+A scene is a validated mapping of effect options, modelled on PyBaMM's model
+options.  Unknown option names get a "did you mean …" error, invalid values the
+list of allowed ones.  The solvers are assembled from exactly the effects a
+scene names (for inflation: :func:`lasmp.inflation.assemble.effects`), and the
+parameters of inactive effects are never asked for.
+
+Options (first value = default):
+
+``light_source``   ``central`` — the geometry's own source: a line source on the
+                   cylinder's axis, a point source at the ball's centre;
+                   ``line`` (cylinder only), ``point`` (ball only), ``none`` (dark).
+``attenuation``    ``beer_lambert`` (1.15, homogeneous σ0), ``none`` (transparent).
+``photochemistry`` ``closed_form`` (2.5), ``kinetics`` (1.22, with cleavage and an
+                   irradiation schedule), ``saturated`` (α = 1, the "simple" model).
+``light_reactive`` origami: which element families react to light. ``folds``;
+                   ``bars`` and ``bending`` are recognised but not supported yet.
+
+Named scenes: ``general`` (all defaults, the thesis's general solution) and
+``simple`` (``photochemistry: saturated``, the thesis's simple solution).
+
+Scenes are immutable, hashable and comparable (equal options ⇔ equal scenes),
+and serialise to a plain dict / JSON for provenance::
+
+    >>> s = Scene({"attenuation": "none"})
+    >>> Scene.from_json(s.to_json()) == s
+    True
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping
+
+from lasmp.params.checks import suggest
+
+#: option name → allowed values; the first value is the default.
+OPTIONS: dict[str, tuple[str, ...]] = {
+    "light_source": ("central", "line", "point", "none"),
+    "attenuation": ("beer_lambert", "none"),
+    "photochemistry": ("closed_form", "kinetics", "saturated"),
+    "light_reactive": ("folds", "bars", "bending"),
+}
+
+#: values that are part of the vocabulary but have no implementation yet.
+NOT_SUPPORTED: dict[str, tuple[str, ...]] = {
+    "light_reactive": ("bars", "bending"),
+}
+
+DEFAULTS: dict[str, str] = {name: values[0] for name, values in OPTIONS.items()}
+
+#: the thesis's two solutions, as named scenes.
+NAMED: dict[str, dict[str, str]] = {
+    "general": {},
+    "simple": {"photochemistry": "saturated"},
+}
+
+
+class Scene(Mapping):
+    """A validated, immutable set of effect options.
+
+    Parameters
+    ----------
+    options : mapping of str to str, optional
+        Option name → value; missing options take their defaults (see module docstring).
+
+    Raises
+    ------
+    ValueError
+        For an unknown option name (with a "did you mean" suggestion), a value
+        that is not allowed (listing the allowed ones) or a value that is not
+        supported yet.
+    """
+
+    __slots__ = ("_options",)
+
+    def __init__(self, options: Mapping[str, str] | None = None):
+        options = dict(options or {})
+        for name, value in options.items():
+            if name not in OPTIONS:
+                raise ValueError(
+                    f"unknown scene option {name!r}{suggest(name, OPTIONS)}; "
+                    f"known options: {', '.join(repr(o) for o in OPTIONS)}"
+                )
+            allowed = OPTIONS[name]
+            if value not in allowed:
+                raise ValueError(
+                    f"scene option {name!r} = {value!r} is not allowed{suggest(value, allowed)}; "
+                    f"allowed values: {', '.join(repr(v) for v in allowed)}"
+                )
+            if value in NOT_SUPPORTED.get(name, ()):
+                supported = [v for v in allowed if v not in NOT_SUPPORTED[name]]
+                raise ValueError(
+                    f"scene option {name!r} = {value!r} is not supported yet; "
+                    f"supported values: {', '.join(repr(v) for v in supported)}"
+                )
+        self._options = {**DEFAULTS, **options}
+
+    # --- Mapping protocol
+    def __getitem__(self, name: str) -> str:
+        return self._options[name]
+
+    def __iter__(self):
+        return iter(self._options)
+
+    def __len__(self) -> int:
+        return len(self._options)
+
+    def __getattr__(self, name: str) -> str:
+        if name.startswith("_"):
+            raise AttributeError(name)
+        try:
+            return self._options[name]
+        except KeyError:
+            raise AttributeError(name) from None
+
+    # --- identity
+    def __eq__(self, other) -> bool:
+        return isinstance(other, Scene) and self._options == other._options
+
+    def __hash__(self) -> int:
+        return hash(tuple(sorted(self._options.items())))
+
+    def __repr__(self) -> str:
+        changed = {k: v for k, v in self._options.items() if v != DEFAULTS[k]}
+        return f"Scene({changed!r})"
+
+    @property
+    def name(self) -> str:
+        """The named scene this equals (``"general"``, ``"simple"``), else a compact label."""
+        for name, opts in NAMED.items():
+            if self == Scene(opts):
+                return name
+        return ",".join(f"{k}={v}" for k, v in self._options.items() if v != DEFAULTS[k])
+
+    # --- construction and serialisation
+    @classmethod
+    def named(cls, name: str) -> Scene:
+        """One of the named scenes (``"general"``, ``"simple"``)."""
+        if name not in NAMED:
+            raise ValueError(
+                f"unknown scene {name!r}{suggest(name, NAMED)}; named scenes: {', '.join(repr(n) for n in NAMED)}"
+            )
+        return cls(NAMED[name])
+
+    @classmethod
+    def coerce(cls, scene) -> Scene:
+        """A Scene from a Scene, a mapping of options, a scene name or a JSON object string."""
+        if isinstance(scene, Scene):
+            return scene
+        if isinstance(scene, str):
+            return cls.from_json(scene) if scene.lstrip().startswith("{") else cls.named(scene)
+        if isinstance(scene, Mapping):
+            return cls(scene)
+        raise ValueError(f"scene {scene!r} is not a Scene, a mapping of options or a scene name")
+
+    def to_dict(self) -> dict[str, str]:
+        """All options (defaults included) as a plain dict."""
+        return dict(self._options)
+
+    def to_json(self) -> str:
+        """JSON object with sorted keys: stable text for provenance attrs and hashing."""
+        return json.dumps(self._options, sort_keys=True)
+
+    @classmethod
+    def from_json(cls, text: str) -> Scene:
+        return cls(json.loads(text))
+
+    def replace(self, **options: str) -> Scene:
+        """A copy with some options changed."""
+        return Scene({**self._options, **options})
+
+
+def scene_for_model(model: str) -> Scene:
+    """The named scene that an inflation function's ``model=`` stands for."""
+    if model not in NAMED:
+        raise ValueError(
+            f"model {model!r} is not allowed{suggest(model, NAMED)}; allowed values: "
+            f"{', '.join(repr(n) for n in NAMED)}"
+        )
+    return Scene.named(model)

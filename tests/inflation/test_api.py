@@ -1,0 +1,101 @@
+"""Public contract of lasmp.inflation: names, shapes, defaults, bad input."""
+
+import numpy as np
+import pytest
+
+from lasmp.inflation import alpha_profile, pressure_difference, temporary_radius, temporary_radius_result
+from lasmp.params.inflation import defaults
+
+GEOMETRIES = ["cylinder", "ball"]
+
+
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+@pytest.mark.parametrize("model", ["general", "simple"])
+def test_defaults_solve_within_bounds(geometry, model):
+    d = defaults(geometry)
+    res = temporary_radius_result(geometry, model=model)
+    assert res.status == 0 and res.success
+    assert d["Ri"] < res.x < d["Rbar_i"]
+    # ΔP vanishes at the returned radius, relative to the size of either network's pressure
+    dp = pressure_difference(geometry, res.x, model=model)
+    dp1 = pressure_difference(geometry, res.x, network="original", model=model)
+    assert abs(dp) < 1e-9 * abs(dp1)
+    assert res.nfev > 0 and res.error < 1e-9 * res.x
+
+
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+def test_temporary_radius_equals_result_x(geometry):
+    assert temporary_radius(geometry) == temporary_radius_result(geometry).x
+
+
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+def test_sweep_equals_pointwise(geometry):
+    T = np.array([1e-3, 60.0, 600.0, 1e5])
+    sigma0 = np.array([[0.0], [5000.0], [1e6]])
+    sweep = temporary_radius(geometry, T=T, sigma0=sigma0)
+    assert sweep.shape == (3, 4)
+    for i in range(3):
+        for j in range(4):
+            single = temporary_radius(geometry, T=T[j], sigma0=sigma0[i, 0])
+            assert sweep[i, j] == pytest.approx(float(single), rel=1e-12)
+
+
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+def test_pressure_and_alpha_broadcast(geometry):
+    d = defaults(geometry)
+    ri = np.linspace(d["Ri"], d["Rbar_i"], 5)
+    mu2 = np.array([[1e6], [5e6]])
+    dp = pressure_difference(geometry, ri, mu2=mu2)
+    assert dp.shape == (2, 5) and np.all(np.isfinite(dp))
+    depth = np.linspace(0, 1, 7)
+    a = alpha_profile(geometry, depth, T=np.array([[1.0], [600.0]]))
+    assert a.shape == (2, 7) and np.all((a >= 0) & (a <= 1))
+
+
+@pytest.mark.parametrize(
+    "kwargs, words",
+    [
+        ({"Ri": -0.01}, ["'Ri'", "-0.01", "> 0"]),
+        ({"Ri": 0.0}, ["'Ri'", "> 0"]),
+        ({"Ro": 0.03}, ["'Ro'", "0.03", "> Ri"]),
+        ({"Rbar_i": 0.02}, ["'Rbar_i'", "0.02", ">= Ri"]),
+        ({"sigma0": -1.0}, ["'sigma0'", "-1", ">= 0"]),
+        ({"T": -5.0}, ["'T'", "-5", ">= 0"]),
+        ({"mu1": -1.0}, ["'mu1'", "> 0"]),
+        ({"mu2": -1.0}, ["'mu2'", ">= 0"]),
+        ({"A": -1e-5}, ["'A'", ">= 0"]),
+        ({"power": -3.0}, ["'power'", ">= 0"]),
+        ({"T": np.array([1.0, np.nan])}, ["'T'", "nan"]),
+        ({"sigma": 5.0}, ["'sigma'", "did you mean 'sigma0'"]),
+        ({"Rbari": 0.05}, ["did you mean 'Rbar_i'"]),
+    ],
+)
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+def test_bad_parameters(geometry, kwargs, words):
+    with pytest.raises(ValueError) as err:
+        temporary_radius(geometry, **kwargs)
+    for w in words:
+        assert w in str(err.value)
+
+
+def test_bad_choices():
+    with pytest.raises(ValueError, match="geometry 'sphere'.*allowed values: 'cylinder', 'ball'"):
+        temporary_radius("sphere")
+    with pytest.raises(ValueError, match="model 'simpel'.*did you mean 'simple'"):
+        temporary_radius("ball", model="simpel")
+    with pytest.raises(ValueError, match="network 'first'.*allowed values"):
+        pressure_difference("ball", 0.04, network="first")
+    with pytest.raises(ValueError, match="quadrature 'simpson'"):
+        temporary_radius_result("ball", quadrature="simpson")
+    with pytest.raises(ValueError, match="'depth' = 1.5"):
+        alpha_profile("ball", 1.5)
+    with pytest.raises(ValueError, match="'ri' = -1"):
+        pressure_difference("ball", -1.0)
+
+
+def test_rbar_i_follows_given_ri():
+    """Ri given without Rbar_i: Rbar_i = 3 Ri (cylinder) or 2 Ri (ball)."""
+    for geometry, ratio in (("cylinder", 3.0), ("ball", 2.0)):
+        a = temporary_radius(geometry, Ri=0.02)
+        b = temporary_radius(geometry, Ri=0.02, Rbar_i=ratio * 0.02)
+        assert a == b

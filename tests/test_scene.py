@@ -1,0 +1,120 @@
+"""Scenes: validation, naming, serialisation and one inflation run per option value."""
+
+import json
+
+import numpy as np
+import pytest
+
+from lasmp.inflation import alpha_profile, temporary_radius, temporary_radius_result
+from lasmp.params.inflation import defaults
+from lasmp.scene import OPTIONS, Scene
+
+
+def test_misspelt_option_suggests_name():
+    with pytest.raises(ValueError, match="did you mean 'attenuation'"):
+        Scene({"attenuaton": "none"})
+
+
+def test_bad_value_lists_allowed():
+    with pytest.raises(ValueError) as err:
+        Scene({"attenuation": "fog"})
+    assert "'beer_lambert'" in str(err.value) and "'none'" in str(err.value)
+
+
+@pytest.mark.parametrize("value", ["bars", "bending"])
+def test_not_supported_yet(value):
+    with pytest.raises(ValueError, match="not supported yet"):
+        Scene({"light_reactive": value})
+
+
+def test_named_scenes_and_identity():
+    assert Scene.named("general") == Scene({}) == Scene()
+    assert Scene.named("simple") == Scene({"photochemistry": "saturated"})
+    assert Scene.named("simple").name == "simple"
+    assert len({Scene(), Scene.named("general"), Scene.named("simple")}) == 2
+    s = Scene({"attenuation": "none", "photochemistry": "kinetics"})
+    assert Scene.from_json(s.to_json()) == s and hash(Scene(s.to_dict())) == hash(s)
+    assert json.loads(s.to_json())["attenuation"] == "none"
+    with pytest.raises(ValueError, match="did you mean 'simple'"):
+        Scene.named("simpl")
+
+
+def test_model_and_scene_agree():
+    for model in ("general", "simple"):
+        assert temporary_radius("cylinder", model=model) == temporary_radius("cylinder", scene=model)
+
+
+@pytest.mark.parametrize("geometry, source", [("cylinder", "point"), ("ball", "line")])
+def test_source_must_fit_geometry(geometry, source):
+    with pytest.raises(ValueError, match="does not fit geometry"):
+        temporary_radius(geometry, scene={"light_source": source})
+
+
+# --- one test per option value (as PyBaMM's integration tests per option) -----------------
+
+
+@pytest.mark.parametrize(
+    "geometry, value",
+    [(g, v) for g in ("cylinder", "ball") for v in ("central", "none")] + [("cylinder", "line"), ("ball", "point")],
+)
+def test_light_source(geometry, value):
+    res = temporary_radius_result(geometry, scene={"light_source": value})
+    assert res.status == 0
+    Ri = defaults(geometry)["Ri"]
+    if value == "none":  # no light, no second network: the body springs back exactly
+        assert res.x == Ri and res.displacement == 0.0
+    else:  # the explicit source equals the geometry's central one
+        assert res.x == temporary_radius_result(geometry).x
+
+
+@pytest.mark.parametrize("value", ["beer_lambert", "none"])
+def test_attenuation(value):
+    res = temporary_radius_result("cylinder", scene={"attenuation": value})
+    assert res.status == 0
+    if value == "none":
+        # transparent = Beer–Lambert with σ0 = 0, and sigma0 is never required
+        assert res.x == pytest.approx(float(temporary_radius("cylinder", sigma0=0.0)), rel=1e-12)
+        a = alpha_profile("cylinder", np.array([0.0, 1.0]), scene={"attenuation": "none"})
+        assert a[1] < a[0] and a[1] > 0.5  # only the 1/R̄ spreading of the line source
+    else:
+        assert res.x == temporary_radius("cylinder")
+
+
+@pytest.mark.parametrize("value", ["closed_form", "kinetics", "saturated"])
+def test_photochemistry(value):
+    res = temporary_radius_result("ball", scene={"photochemistry": value})
+    assert res.status == 0
+    if value == "kinetics":  # default schedule (one formation phase of T) = closed form
+        assert res.x == pytest.approx(float(temporary_radius("ball")), rel=1e-11)
+    elif value == "saturated":
+        assert res.x == temporary_radius("ball", model="simple")
+    else:
+        assert res.x == temporary_radius("ball")
+
+
+@pytest.mark.parametrize("value", ["folds"])
+def test_light_reactive(value):
+    """The origami family is accepted by the scene and ignored by inflation."""
+    s = Scene({"light_reactive": value})
+    assert s["light_reactive"] == value
+    assert temporary_radius("cylinder", scene=s) == temporary_radius("cylinder")
+
+
+def test_inactive_parameters_never_required():
+    # simple: no light at all, so even nonsense-free absence of sigma0/A/T/power is fine,
+    # and given values are validated but have no effect.
+    a = temporary_radius("ball", model="simple")
+    b = temporary_radius("ball", model="simple", sigma0=1e6, T=1.0, A=0.0, power=0.0)
+    assert a == b
+    with pytest.raises(ValueError, match="'sigma0'"):
+        temporary_radius("ball", model="simple", sigma0=-1.0)
+
+
+def test_every_option_has_a_test():
+    tested = {
+        "light_source": {"central", "line", "point", "none"},
+        "attenuation": {"beer_lambert", "none"},
+        "photochemistry": {"closed_form", "kinetics", "saturated"},
+        "light_reactive": {"folds", "bars", "bending"},
+    }
+    assert {k: set(v) for k, v in OPTIONS.items()} == tested
