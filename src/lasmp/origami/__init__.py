@@ -1,0 +1,28 @@
+"""Bar-and-hinge origami made of light-activated shape-memory polymers (thesis ch. 3–4).
+
+Layers, from the top:
+
+* :mod:`~lasmp.origami.patterns` — ``bird()``, ``beelze()``, ``beelze_n()``,
+  ``kresling()``: the thesis's patterns with Table 4.1 defaults;
+* :func:`shape_memory_cycle` — load, irradiate, unload (§3.5);
+* :func:`follow_path` — one equilibrium path, MGDCM / load / displacement control;
+* :class:`Model` — energy, internal force and tangent stiffness, sparse assembly;
+* :func:`build_structure` — nodes, panels, supports → bars and hinges (N4B5/N5B8);
+* element laws: :mod:`~lasmp.origami.bars`, :mod:`~lasmp.origami.hinges`,
+  :mod:`~lasmp.origami.dihedral`; loads: :mod:`~lasmp.origami.loads`.
+"""
+
+from lasmp.origami import patterns
+from lasmp.origami.assembly import Model
+from lasmp.origami.cycle import CycleResult, shape_memory_cycle
+from lasmp.origami.loads import ArmFollowerLoad, NodalLoad, PanelFollowerLoad
+from lasmp.origami.mgdcm import PathResult, STATUS_MESSAGES, check_tangent, equilibrate, follow_path
+from lasmp.origami.problem import ArmAngleOffset, FoldAngleOffset, OrigamiProblem, RelativeHeight
+from lasmp.origami.structure import Structure, build_structure, check_supports
+
+__all__ = [
+    "ArmAngleOffset", "ArmFollowerLoad", "CycleResult", "FoldAngleOffset", "Model", "NodalLoad",
+    "OrigamiProblem", "PanelFollowerLoad", "PathResult", "RelativeHeight", "STATUS_MESSAGES", "Structure",
+    "build_structure", "check_supports", "check_tangent", "equilibrate", "follow_path", "patterns",
+    "shape_memory_cycle",
+]

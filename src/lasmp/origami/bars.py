@@ -1,0 +1,90 @@
+"""Bar elements with the one-dimensional Ogden law (thesis §3.1.2–3.1.3, 4.1).
+
+A bar of reference length L0 and area A has the strain energy U = A L0 W(E)
+(3.5), E = (L² − L0²)/(2 L0²) the Green–Lagrange strain and λ = √(2E + 1) = L/L0
+(3.9).  With only λ1 non-trivial, the Ogden density (3.8) is
+
+    W(λ) = Σ_p μp/αp (λ^αp − 1)     (W(1) = 0),
+
+whose second Piola–Kirchhoff stress is S = dW/dE = Σ μp λ^(αp − 2) (3.10).  The
+thesis's choice N = 2, α = (5, 1), μp = (μ/2, −μ/2) (4.2) satisfies Σ μp = 0 (3.11)
+and has the small-strain modulus dS/dE = 2μ at λ = 1.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+#: Ogden exponents αp of (4.2)
+OGDEN_ALPHA = (5.0, 1.0)
+
+
+def ogden_coefficients(mu):
+    """μp = (μ/2, −μ/2) of (4.2) for shear modulus ``mu`` (Pa)."""
+    return (0.5 * mu, -0.5 * mu)
+
+
+def ogden_law(stretch, mu):
+    """Energy density W, stress S and tangent C = dS/dE of the 1D Ogden bar.
+
+    Parameters
+    ----------
+    stretch : array_like
+        λ = L/L0 (-).
+    mu : array_like
+        Shear modulus μ (Pa), broadcast against ``stretch``.
+
+    Returns
+    -------
+    W, S, C : ndarray
+        Energy density (J/m³), second Piola–Kirchhoff stress (Pa, 3.10) and its
+        derivative with respect to the Green–Lagrange strain (Pa).
+    """
+    lam = np.asarray(stretch, dtype=float)
+    W = np.zeros_like(lam)
+    S = np.zeros_like(lam)
+    C = np.zeros_like(lam)
+    for mu_p, alpha_p in zip(ogden_coefficients(mu), OGDEN_ALPHA):
+        W = W + mu_p / alpha_p * (lam**alpha_p - 1.0)  # (3.8), λ2 = λ3 = 1
+        S = S + mu_p * lam ** (alpha_p - 2.0)
+        # dS/dE = dS/dλ · dλ/dE = dS/dλ / λ
+        C = C + mu_p * (alpha_p - 2.0) * lam ** (alpha_p - 4.0)
+    return W, S, C
+
+
+def bar_elements(x, rest_length, area, mu):
+    """Energy, internal force and tangent of bars, vectorised over bars.
+
+    Parameters
+    ----------
+    x : ndarray, shape (n, 2, 3)
+        End-node coordinates (m).
+    rest_length : ndarray, shape (n,)
+        L0 (m).
+    area : ndarray, shape (n,)
+        A (m²).
+    mu : ndarray, shape (n,)
+        Ogden shear modulus μ (Pa).
+
+    Returns
+    -------
+    energy : ndarray, shape (n,)
+        A L0 W (J), (3.5).
+    force : ndarray, shape (n, 6)
+        A L0 S ∂E/∂x (N), (3.7).
+    stiffness : ndarray, shape (n, 6, 6)
+        A L0 (C ∂E/∂x ⊗ ∂E/∂x + S ∂²E/∂x²) (N/m).
+    """
+    d = x[:, 1, :] - x[:, 0, :]
+    L0 = rest_length
+    lam = np.sqrt(np.einsum("na,na->n", d, d)) / L0
+    W, S, C = ogden_law(lam, mu)
+    vol = area * L0
+    dE = np.concatenate([-d, d], axis=1) / L0[:, None] ** 2  # ∂E/∂x
+    ddE = np.kron(np.array([[1.0, -1.0], [-1.0, 1.0]]), np.eye(3))  # L0² ∂²E/∂x²
+    energy = vol * W
+    force = (vol * S)[:, None] * dE
+    stiffness = (vol * C)[:, None, None] * dE[:, :, None] * dE[:, None, :] + (
+        vol * S / L0**2
+    )[:, None, None] * ddE
+    return energy, force, stiffness

@@ -1,0 +1,182 @@
+"""Loads: constant nodal forces and follower forces (the thesis's AdaptiveLoad).
+
+Every load family is vectorised over its members and offers
+
+* ``nodes`` — the loaded nodes, shape (k,);
+* ``depends_on`` — the nodes each force depends on, shape (k, c);
+* ``force(x)`` — forces at the current coordinates, shape (k, 3) (N);
+* ``stiffness(x)`` — ∂force/∂x of the ``depends_on`` nodes, shape (k, 3, 3c)
+  (N/m), or ``None`` for a constant load.
+
+The path follower re-evaluates follower forces at every iteration and puts the
+load stiffness −ε ∂f/∂u into the tangent (consistent linearisation, hence the
+quadratic convergence of Newton's method also with follower loads).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from lasmp.params.checks import check_range
+
+
+def _skew(a):
+    z = np.zeros(a.shape[:-1])
+    return np.stack(
+        [
+            np.stack([z, -a[..., 2], a[..., 1]], axis=-1),
+            np.stack([a[..., 2], z, -a[..., 0]], axis=-1),
+            np.stack([-a[..., 1], a[..., 0], z], axis=-1),
+        ],
+        axis=-2,
+    )
+
+
+def _unit_derivative(w):
+    """ŵ and ∂ŵ/∂w = (I − ŵŵᵀ)/|w| for vectors w, shape (k, 3)."""
+    norm = np.linalg.norm(w, axis=-1)[:, None]
+    hat = w / norm
+    return hat, (np.eye(3) - hat[:, :, None] * hat[:, None, :]) / norm[:, :, None]
+
+
+class NodalLoad:
+    """Constant forces on nodes.
+
+    Parameters
+    ----------
+    nodes : array_like of int, shape (k,)
+    forces : array_like, shape (k, 3) or (3,)
+        Force on each node (N), broadcast to every node if one vector is given.
+    """
+
+    def __init__(self, nodes, forces):
+        self.nodes = np.atleast_1d(np.asarray(nodes, dtype=np.int64))
+        self.forces = np.broadcast_to(np.asarray(forces, dtype=float), (self.nodes.size, 3)).copy()
+        self.depends_on = self.nodes[:, None]
+
+    def force(self, x):
+        return self.forces
+
+    def stiffness(self, x):
+        return None
+
+
+class PanelFollowerLoad:
+    """Forces of fixed magnitude kept perpendicular to a triangle (Bird's load).
+
+    The force on ``nodes[q]`` is F σ n̂, n̂ the unit normal of triangle
+    ``panels[q] = (a, b, c)``, n ∝ (x_b − x_a) × (x_c − x_a); the sign σ = ±1 is
+    fixed at construction so that the force initially points along
+    ``initial_direction``.
+
+    Parameters
+    ----------
+    nodes : array_like of int, shape (k,)
+    panels : array_like of int, shape (k, 3)
+    magnitude : array_like, shape (k,)
+        F (N).
+    reference_nodes : ndarray, shape (n_nodes, 3)
+        Coordinates where the initial direction is evaluated (m).
+    initial_direction : array_like, shape (k, 3) or (3,)
+        Direction the force should have in ``reference_nodes`` (need not be unit).
+    """
+
+    def __init__(self, nodes, panels, magnitude, reference_nodes, initial_direction):
+        self.nodes = np.atleast_1d(np.asarray(nodes, dtype=np.int64))
+        self.depends_on = np.asarray(panels, dtype=np.int64).reshape(self.nodes.size, 3)
+        self.magnitude = np.broadcast_to(check_range("magnitude", magnitude, lower=0.0, unit="N"), self.nodes.shape)
+        self.sign = 1.0
+        n0 = self._normal(np.asarray(reference_nodes, dtype=float))[0]
+        d0 = np.broadcast_to(np.asarray(initial_direction, dtype=float), n0.shape)
+        self.sign = np.where(np.einsum("ka,ka->k", n0, d0) >= 0, 1.0, -1.0)
+
+    def _normal(self, x):
+        xa, xb, xc = (x[self.depends_on[:, s]] for s in range(3))
+        e1, e2 = xb - xa, xc - xa
+        w = np.cross(e1, e2)
+        hat, dhat = _unit_derivative(w)
+        return hat, dhat, e1, e2
+
+    def force(self, x):
+        hat = self._normal(x)[0]
+        return (self.sign * self.magnitude)[:, None] * hat
+
+    def stiffness(self, x):
+        hat, dhat, e1, e2 = self._normal(x)
+        # dw = −[e2]× de1 + [e1]× de2, e1 = x_b − x_a, e2 = x_c − x_a
+        dw_db = -_skew(e2)
+        dw_dc = _skew(e1)
+        dw_da = -(dw_db + dw_dc)
+        dw = np.concatenate([dw_da, dw_db, dw_dc], axis=-1)
+        return (self.sign * self.magnitude)[:, None, None] * (dhat @ dw)
+
+
+class ArmFollowerLoad:
+    """Forces of fixed magnitude perpendicular to an arm, in a given plane.
+
+    The force on the arm's ``head`` node is F σ ŵ with w = p × (x_head − x_tail):
+    perpendicular to the arm and lying in the plane with normal p.  The plane is
+    either fixed (``plane_normals``; the plane of arms R1, R2 of a BeelzeN cell)
+    or follows two nodes, p = x_b − x_a (``plane_nodes``; Beelze's mirror plane,
+    whose normal is the line between the two R3 tips).  σ = ±1 is fixed at
+    construction so that the force initially points along ``initial_direction``.
+
+    Parameters
+    ----------
+    tails, heads : array_like of int, shape (k,)
+        Arm end nodes; the force acts on ``heads``.
+    plane_normals : array_like, shape (k, 3) or (3,), optional
+        Fixed p (need not be unit).
+    magnitude : array_like, shape (k,)
+        F (N).
+    reference_nodes : ndarray, shape (n_nodes, 3)
+        Coordinates where the initial direction is evaluated (m).
+    initial_direction : array_like, shape (k, 3) or (3,)
+    plane_nodes : array_like of int, shape (k, 2), optional
+        Nodes (a, b) with p = x_b − x_a, instead of ``plane_normals``.
+    """
+
+    def __init__(self, tails, heads, plane_normals, magnitude, reference_nodes, initial_direction,
+                 plane_nodes=None):
+        heads = np.atleast_1d(np.asarray(heads, dtype=np.int64))
+        tails = np.broadcast_to(np.asarray(tails, dtype=np.int64), heads.shape)
+        self.nodes = heads
+        if (plane_normals is None) == (plane_nodes is None):
+            raise ValueError("ArmFollowerLoad: give exactly one of plane_normals and plane_nodes")
+        if plane_nodes is None:
+            p = np.broadcast_to(np.asarray(plane_normals, dtype=float), (heads.size, 3))
+            self.plane_normal = p / np.linalg.norm(p, axis=1)[:, None]
+            self.plane_nodes = None
+            self.depends_on = np.stack([tails, heads], axis=1)
+        else:
+            self.plane_nodes = np.asarray(plane_nodes, dtype=np.int64).reshape(heads.size, 2)
+            self.depends_on = np.column_stack([tails, heads, self.plane_nodes])
+        self.magnitude = np.broadcast_to(check_range("magnitude", magnitude, lower=0.0, unit="N"), heads.shape)
+        self.sign = 1.0
+        d = self.force(np.asarray(reference_nodes, dtype=float))
+        d0 = np.broadcast_to(np.asarray(initial_direction, dtype=float), d.shape)
+        self.sign = np.where(np.einsum("ka,ka->k", d, d0) >= 0, 1.0, -1.0)
+
+    def _normal(self, x):
+        if self.plane_nodes is None:
+            return self.plane_normal
+        return x[self.plane_nodes[:, 1]] - x[self.plane_nodes[:, 0]]
+
+    def _direction(self, x):
+        arm = x[self.depends_on[:, 1]] - x[self.depends_on[:, 0]]
+        p = self._normal(x)
+        return (*_unit_derivative(np.cross(p, arm)), p, arm)
+
+    def force(self, x):
+        hat = self._direction(x)[0]
+        return (self.sign * self.magnitude)[:, None] * hat
+
+    def stiffness(self, x):
+        hat, dhat, p, arm = self._direction(x)
+        skew_p = _skew(p)  # w = p × arm: ∂w/∂x_head = [p]×, ∂w/∂x_tail = −[p]×
+        blocks = [-skew_p, skew_p]
+        if self.plane_nodes is not None:  # ∂w/∂p = −[arm]×, p = x_b − x_a
+            skew_arm = _skew(arm)
+            blocks += [skew_arm, -skew_arm]
+        dw = np.concatenate(blocks, axis=-1)
+        return (self.sign * self.magnitude)[:, None, None] * (dhat @ dw)

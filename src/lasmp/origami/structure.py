@@ -1,0 +1,370 @@
+"""Bar-and-hinge structure: nodes, panels, supports and their discretisation (§3.2).
+
+:func:`build_structure` turns nodes, panels and supports (the inputs of MERLIN2's
+``PrepareData``, but 0-based) into the arrays the element routines need:
+
+* every panel is cut into triangles — triangles stay as they are; a convex
+  quadrilateral is cut along its shorter diagonal (**N4B5**: 4 nodes, 5 bars) or
+  around an added node at the intersection of its diagonals (**N5B8**: 5 nodes,
+  8 bars); a convex polygon with more vertices is cut around an added node at its
+  vertex centroid (N5B8's generalisation; N4B5 is defined for quadrilaterals only);
+* bars lie along all triangle edges (plus any ``extra_bars``);
+* a rotational spring sits on every edge shared by two triangles: a **folding
+  hinge** where the triangles belong to different panels (a crease), a **bending
+  hinge** where they belong to the same panel (a panel diagonal).
+
+Spring ``(i, j, k, l)`` has its hinge along ``j–k``; ``(i, j, k)`` is the first
+triangle with ``j → k`` in that triangle's vertex order and ``l`` is the far node
+of the second.  θ < π means the two triangles fold towards the side their
+right-hand-rule normal (of ``(i, j, k)``) points away from — the sense only
+matters relative to the panel orientation, the laws use θ − θ0.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from lasmp.origami.dihedral import dihedral_angle
+from lasmp.params.checks import check_choice, check_range
+
+SCHEMES = ("N5B8", "N4B5")
+
+
+@dataclass(frozen=True)
+class Structure:
+    """Discretised bar-and-hinge model (all arrays 0-based, SI units).
+
+    Attributes
+    ----------
+    nodes : ndarray, shape (n_nodes, 3)
+        Reference coordinates (m), including nodes added by N5B8.
+    n_input_nodes : int
+        Number of nodes given by the user (added nodes follow them).
+    panels : tuple of tuple of int
+        The panels as given.
+    triangles : ndarray, shape (n_triangles, 3)
+        The triangulation; ``triangle_panel`` says which panel each came from.
+    bars : ndarray, shape (n_bars, 2)
+    bar_length, bar_area, bar_mu : ndarray, shape (n_bars,)
+        Reference length L0 (m), area A (m²), Ogden shear modulus μ (Pa).
+    hinges : ndarray, shape (n_hinges, 4)
+        Rotational springs ``(i, j, k, l)``; the first ``n_folds`` are folding
+        hinges (creases), the rest bending hinges.
+    hinge_length : ndarray, shape (n_hinges,)
+        Undeformed hinge length L (m).
+    hinge_modulus : ndarray, shape (n_hinges,)
+        K (N): KF for folds, KB for bends.
+    hinge_rest_angle : ndarray, shape (n_hinges,)
+        Neutral angle θ0 (rad, π = flat).
+    theta1, theta2 : ndarray, shape (n_hinges,)
+        Limits of the linear zone of the enhanced-linear law (rad).
+    fixed : ndarray of bool, shape (n_nodes, 3)
+        Supported degrees of freedom.
+    """
+
+    nodes: np.ndarray
+    n_input_nodes: int
+    panels: tuple
+    triangles: np.ndarray
+    triangle_panel: np.ndarray
+    bars: np.ndarray
+    bar_length: np.ndarray
+    bar_area: np.ndarray
+    bar_mu: np.ndarray
+    hinges: np.ndarray
+    n_folds: int
+    hinge_length: np.ndarray
+    hinge_modulus: np.ndarray
+    hinge_rest_angle: np.ndarray
+    theta1: np.ndarray
+    theta2: np.ndarray
+    fixed: np.ndarray
+    scheme: str = "N5B8"
+    info: dict = field(default_factory=dict)
+
+    @property
+    def n_nodes(self) -> int:
+        return self.nodes.shape[0]
+
+    @property
+    def n_dofs(self) -> int:
+        return 3 * self.n_nodes
+
+    @property
+    def folds(self) -> np.ndarray:
+        """Folding hinges ``(i, j, k, l)``, shape (n_folds, 4)."""
+        return self.hinges[: self.n_folds]
+
+    @property
+    def bends(self) -> np.ndarray:
+        """Bending hinges ``(i, j, k, l)``, shape (n_bends, 4)."""
+        return self.hinges[self.n_folds :]
+
+    @property
+    def free_dofs(self) -> np.ndarray:
+        """Indices of unsupported degrees of freedom (node-major: 3·node + axis)."""
+        return np.flatnonzero(~self.fixed.ravel())
+
+    def with_fold_law(self, modulus, rest_angle) -> "Structure":
+        """Copy with new folding-hinge constants K (N) and θ0 (rad), e.g. (3.22)."""
+        K = self.hinge_modulus.copy()
+        theta0 = self.hinge_rest_angle.copy()
+        K[: self.n_folds] = modulus
+        theta0[: self.n_folds] = rest_angle
+        return replace(self, hinge_modulus=K, hinge_rest_angle=theta0)
+
+
+def _check_index(what, index, n_nodes):
+    if not (0 <= index < n_nodes):
+        raise ValueError(
+            f"{what} refers to node {index}, which is out of range: nodes are numbered 0 … {n_nodes - 1}"
+        )
+
+
+def _panel_triangles(p, panel, nodes, scheme, new_nodes, n_nodes):
+    """Triangles of panel ``p`` (appending added nodes to ``new_nodes``)."""
+    x = nodes[list(panel)]
+    size = float(np.max(np.linalg.norm(x - x.mean(axis=0), axis=1)))
+    normal = np.zeros(3)
+    for a in range(len(panel)):  # Newell's normal: twice the vector area
+        normal += np.cross(x[a], x[(a + 1) % len(panel)])
+    area = 0.5 * np.linalg.norm(normal)
+    if size == 0.0 or area <= 1e-12 * size**2:
+        raise ValueError(f"panel {p} {tuple(panel)} is degenerate (area {area:.3g} m²): its nodes are collinear or coincide")
+    unit = normal / (2.0 * area)
+    nv = len(panel)
+    for a in range(nv):  # convex and (nearly) planar polygon: each corner turns the same way
+        turn = np.cross(x[(a + 1) % nv] - x[a], x[(a + 2) % nv] - x[(a + 1) % nv])
+        if nv > 3 and np.dot(turn, unit) <= 1e-12 * size**2:
+            raise ValueError(
+                f"panel {p} {tuple(panel)} is not convex at node {panel[(a + 1) % nv]}: "
+                "only convex panels can be discretised"
+            )
+    if nv == 3:
+        return [tuple(panel)]
+    if nv == 4 and scheme == "N4B5":
+        d02 = np.linalg.norm(x[2] - x[0])
+        d13 = np.linalg.norm(x[3] - x[1])
+        a0 = 0 if d02 <= d13 else 1  # shorter diagonal
+        q = [panel[(a0 + s) % 4] for s in range(4)]
+        return [(q[0], q[1], q[2]), (q[0], q[2], q[3])]
+    if nv > 4 and scheme == "N4B5":
+        raise ValueError(
+            f"panel {p} has {nv} nodes; scheme 'N4B5' discretises triangles and quadrilaterals only, use 'N5B8'"
+        )
+    if nv == 4:  # intersection of the diagonals (least squares if slightly non-planar)
+        d1, d2 = x[2] - x[0], x[3] - x[1]
+        st = np.linalg.lstsq(np.stack([d1, -d2], axis=1), x[1] - x[0], rcond=None)[0]
+        centre = 0.5 * ((x[0] + st[0] * d1) + (x[1] + st[1] * d2))
+    else:
+        centre = x.mean(axis=0)
+    c = n_nodes + len(new_nodes)
+    new_nodes.append(centre)
+    return [(panel[a], panel[(a + 1) % nv], c) for a in range(nv)]
+
+
+def build_structure(
+    nodes,
+    panels,
+    supports,
+    *,
+    scheme: str = "N5B8",
+    mu: float,
+    area: float = 1e-6,
+    KF: float = 1.0,
+    KB: float | None = None,
+    theta1: float = np.deg2rad(15.0),
+    theta2: float = np.deg2rad(345.0),
+    fold_rest_angle=None,
+    extra_bars=(),
+) -> Structure:
+    """Discretise an origami into bars and rotational springs.
+
+    Parameters
+    ----------
+    nodes : array_like, shape (n_nodes, 3)
+        Node coordinates (m) in the stress-free state.
+    panels : sequence of sequence of int
+        Each panel's node indices (0-based), in order around the panel: triangles,
+        convex quadrilaterals or convex polygons.
+    supports : sequence of (node, fix_x, fix_y, fix_z)
+        As MERLIN2's ``Supp`` but 0-based: a 1 (True) fixes that displacement.
+    scheme : {"N5B8", "N4B5"}
+        Discretisation of quadrilateral panels (§3.2).
+    mu : float
+        Ogden shear modulus of the bars μ (Pa), (4.2).
+    area : float
+        Bar cross-section A (m²); the thesis uses 1 mm².
+    KF, KB : float
+        Rotational modulus per length of folding and bending hinges (N);
+        ``KB=None`` uses ``KF``.
+    theta1, theta2 : float
+        Linear zone of the enhanced-linear law (rad), 0 < θ1 < π < θ2 < 2π.
+    fold_rest_angle : array_like, optional
+        Neutral angles θ0 of the folds (rad, π = flat); default: the angles of
+        ``nodes`` (the given state is stress-free).  Bends are always stress-free
+        in the given state.
+    extra_bars : sequence of (node, node)
+        Bars not on any panel edge (e.g. a truss).
+
+    Returns
+    -------
+    Structure
+
+    Raises
+    ------
+    ValueError
+        Naming the node, panel, support row or option at fault.
+    """
+    check_choice("scheme", scheme, SCHEMES)
+    nodes = np.array(nodes, dtype=float)
+    if nodes.ndim != 2 or nodes.shape[1] != 3 or nodes.shape[0] == 0:
+        raise ValueError(f"nodes must have shape (n_nodes, 3); got {nodes.shape}")
+    if not np.all(np.isfinite(nodes)):
+        bad = int(np.argwhere(~np.isfinite(nodes))[0, 0])
+        raise ValueError(f"node {bad} has non-finite coordinates {nodes[bad].tolist()}")
+    check_range("mu", mu, lower=0.0, lower_inclusive=False, unit="Pa")
+    check_range("area", area, lower=0.0, lower_inclusive=False, unit="m^2")
+    check_range("KF", KF, lower=0.0, unit="N")
+    KB = KF if KB is None else KB
+    check_range("KB", KB, lower=0.0, unit="N")
+    check_range("theta1", theta1, lower=0.0, upper=np.pi, lower_inclusive=False, upper_inclusive=False, unit="rad")
+    check_range("theta2", theta2, lower=np.pi, upper=2 * np.pi, lower_inclusive=False, upper_inclusive=False, unit="rad")
+    n_nodes = nodes.shape[0]
+
+    panels = tuple(tuple(int(v) for v in panel) for panel in panels)
+    triangles, triangle_panel, new_nodes = [], [], []
+    for p, panel in enumerate(panels):
+        if len(panel) < 3:
+            raise ValueError(f"panel {p} {panel} has fewer than 3 nodes")
+        for v in panel:
+            _check_index(f"panel {p} {panel}", v, n_nodes)
+        if len(set(panel)) != len(panel):
+            raise ValueError(f"panel {p} {panel} repeats a node")
+        tris = _panel_triangles(p, panel, nodes, scheme, new_nodes, n_nodes)
+        triangles += tris
+        triangle_panel += [p] * len(tris)
+    if new_nodes:
+        nodes = np.vstack([nodes, np.array(new_nodes)])
+    triangles = np.array(triangles, dtype=np.int64).reshape(-1, 3)
+    triangle_panel = np.array(triangle_panel, dtype=np.int64)
+
+    # edges → the triangles that use them (with the far node and the orientation)
+    edge_use: dict[tuple[int, int], list[tuple[int, int, int, int]]] = {}
+    for t, tri in enumerate(triangles):
+        for a in range(3):
+            j, k, i = int(tri[a]), int(tri[(a + 1) % 3]), int(tri[(a + 2) % 3])
+            edge_use.setdefault((min(j, k), max(j, k)), []).append((t, i, j, k))
+    bars = list(edge_use)
+    for b, (u, v) in enumerate(extra_bars):
+        _check_index(f"extra bar {b} ({u}, {v})", int(u), n_nodes)
+        _check_index(f"extra bar {b} ({u}, {v})", int(v), n_nodes)
+        if u == v:
+            raise ValueError(f"extra bar {b} ({u}, {v}) joins a node to itself")
+        key = (min(int(u), int(v)), max(int(u), int(v)))
+        if key not in edge_use:
+            bars.append(key)
+    bars = np.array(bars, dtype=np.int64).reshape(-1, 2)
+    bar_length = np.linalg.norm(nodes[bars[:, 1]] - nodes[bars[:, 0]], axis=1)
+    if bars.size and np.any(bar_length <= 0):
+        b = int(np.argmin(bar_length))
+        raise ValueError(f"bar {b} {tuple(bars[b])} has zero length: its nodes coincide")
+
+    folds, bends = [], []
+    for (u, v), uses in edge_use.items():
+        if len(uses) > 2:
+            raise ValueError(
+                f"edge ({u}, {v}) is shared by {len(uses)} triangles (panels "
+                f"{sorted({int(triangle_panel[t]) for t, *_ in uses})}); at most two may meet at an edge"
+            )
+        if len(uses) == 2:
+            (t1, i, j, k), (t2, l, _, _) = uses
+            hinge = (i, j, k, l)
+            (folds if triangle_panel[t1] != triangle_panel[t2] else bends).append(hinge)
+    hinges = np.array(folds + bends, dtype=np.int64).reshape(-1, 4)
+    n_folds = len(folds)
+    hinge_length = np.linalg.norm(nodes[hinges[:, 2]] - nodes[hinges[:, 1]], axis=1)
+    rest = dihedral_angle(nodes[hinges]) if len(hinges) else np.zeros(0)
+    if fold_rest_angle is not None:
+        given = np.broadcast_to(np.asarray(fold_rest_angle, dtype=float), (n_folds,))
+        check_range("fold_rest_angle", given, lower=0.0, upper=2 * np.pi, unit="rad")
+        rest[:n_folds] = given
+    modulus = np.concatenate([np.full(n_folds, float(KF)), np.full(len(bends), float(KB))])
+
+    fixed = np.zeros((nodes.shape[0], 3), dtype=bool)
+    for r, row in enumerate(supports):
+        row = tuple(row)
+        if len(row) != 4:
+            raise ValueError(f"support row {r} {row} must be (node, fix_x, fix_y, fix_z)")
+        _check_index(f"support row {r} {row}", int(row[0]), n_nodes)
+        fixed[int(row[0])] |= np.array(row[1:], dtype=bool)
+
+    n_h = len(hinges)
+    return Structure(
+        nodes=nodes,
+        n_input_nodes=n_nodes,
+        panels=panels,
+        triangles=triangles,
+        triangle_panel=triangle_panel,
+        bars=bars,
+        bar_length=bar_length,
+        bar_area=np.full(len(bars), float(area)),
+        bar_mu=np.full(len(bars), float(mu)),
+        hinges=hinges,
+        n_folds=n_folds,
+        hinge_length=hinge_length,
+        hinge_modulus=modulus,
+        hinge_rest_angle=rest,
+        theta1=np.full(n_h, float(theta1)),
+        theta2=np.full(n_h, float(theta2)),
+        fixed=fixed,
+        scheme=scheme,
+    )
+
+
+_MOTIONS = ("translation along x", "translation along y", "translation along z",
+            "rotation about x", "rotation about y", "rotation about z")
+
+
+def check_supports(structure: Structure) -> None:
+    """Raise if the supports leave a rigid-body motion of the whole structure.
+
+    The six infinitesimal rigid motions (three translations, three rotations about
+    the centroid) span the rigid-body modes; the supports remove them all exactly
+    when no combination of them leaves every fixed degree of freedom at rest.
+
+    Raises
+    ------
+    ValueError
+        Naming the free rigid-body motion.
+    """
+    x = structure.nodes - structure.nodes.mean(axis=0)
+    modes = np.zeros((structure.n_nodes, 3, 6))
+    for a in range(3):
+        modes[:, a, a] = 1.0
+        e = np.zeros(3)
+        e[a] = 1.0
+        modes[:, :, 3 + a] = np.cross(e, x)
+    modes = modes.reshape(-1, 6)
+    # orthonormal basis of the rigid-body space actually spanned (collinear nodes: < 6)
+    u, s, vt = np.linalg.svd(modes, full_matrices=False)
+    rank = int(np.sum(s > 1e-10 * s[0]))
+    basis = u[:, :rank]
+    restrained = basis[structure.fixed.ravel()]
+    if restrained.shape[0] == 0:
+        raise ValueError("supports: no degree of freedom is fixed; the structure can move as a rigid body")
+    s2 = np.linalg.svd(restrained, compute_uv=False)
+    s2 = np.concatenate([s2, np.zeros(rank - s2.size)])
+    if np.min(s2) <= 1e-8:
+        _, _, vt2 = np.linalg.svd(restrained)
+        free = basis @ vt2[-1]
+        coeff = np.linalg.lstsq(modes, free, rcond=None)[0]
+        names = [_MOTIONS[c] for c in np.argsort(-np.abs(coeff))[:2] if abs(coeff[c]) > 0.1 * np.abs(coeff).max()]
+        moving = np.unique(np.flatnonzero(np.abs(free) > 1e-8 * np.abs(free).max()) // 3)
+        raise ValueError(
+            "supports leave a rigid-body mode (the stiffness is singular): the structure can move by "
+            f"{' combined with '.join(names)} without moving any fixed degree of freedom "
+            f"(nodes that move: {moving[:10].tolist()}{' …' if moving.size > 10 else ''}); fix more degrees of freedom"
+        )
