@@ -58,7 +58,8 @@ def _is_log(ds: xr.Dataset, dim: str) -> bool:
 
 
 def _scene_dim(ds: xr.Dataset) -> str:
-    return "model" if "model" in ds.dims else "scene"
+    """``model`` or ``scene``: the store's model/scene coordinate (a dimension or selected)."""
+    return "model" if "model" in ds.coords else "scene"
 
 
 def _style(name: str, i: int) -> str:
@@ -116,8 +117,10 @@ def pressure_path(ds: xr.Dataset, x: str = "ri") -> plt.Figure:
         ax.plot(px, py, "ko", ms=4)
         ax.annotate(text, (px, py), textcoords="offset points", xytext=(4, 6))
     ax.axhline(0.0, color="0.7", lw=0.6)
-    ax.set_xlabel(r"current inner radius / stress-free inner radius, $r_i/R_i$ (–)")
-    ax.set_ylabel(r"pressure difference / shear modulus, $\Delta P/\mu_1$ (–)")
+    top = float(np.nanmax(first["dP_original"].values[inside])) / mu1
+    ax.set_ylim(-1.2 * top, 1.4 * top)  # the cycle's scale; the irradiated curves dive below
+    ax.set_xlabel(r"current inner radius, $r_i/R_i$ (–)")
+    ax.set_ylabel(r"pressure difference, $\Delta P/\mu_1$ (–)")
     ax.set_title(f"{ds['geometry'].item()}: path of the shape-memory cycle")
     ax.legend(fontsize="small")
     fig.tight_layout()
@@ -137,7 +140,7 @@ def temporary_radius_curve(ds: xr.Dataset, x: str) -> plt.Figure:
     if _is_log(ds, x):
         ax.set_xscale("log")
     ax.set_xlabel(axis_label(ds[x], x))
-    ax.set_ylabel(r"temporary inner radius / stress-free inner radius, $r_i/R_i$ (–)")
+    ax.set_ylabel(r"temporary inner radius, $r_i/R_i$ (–)")
     ax.set_title(f"{ds['geometry'].item()}: temporary shape")
     ax.legend(title=dim)
     fig.tight_layout()
@@ -157,7 +160,7 @@ def temporary_radius_map(ds: xr.Dataset, x: str) -> plt.Figure:
         xx, yy = np.meshgrid(ds[x], ds[y])
         ax.plot(xx[bad], yy[bad], "rx", ms=4, label="not converged")
         ax.legend()
-    fig.colorbar(mesh, ax=ax, label=r"temporary inner radius / stress-free inner radius, $r_i/R_i$ (–)")
+    fig.colorbar(mesh, ax=ax, label=r"temporary inner radius, $r_i/R_i$ (–)")
     for d, setter in ((x, ax.set_xscale), (y, ax.set_yscale)):
         if _is_log(ds, d):
             setter("log")

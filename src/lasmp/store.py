@@ -114,7 +114,8 @@ def write_atomic(ds: xr.Dataset, path: str | os.PathLike) -> Path:
         ds.to_netcdf(tmp, engine=ENGINE)
         os.replace(tmp, path)
     finally:
-        tmp.unlink(missing_ok=True)
+        if tmp.is_file():
+            tmp.unlink()
     return path
 
 
@@ -197,15 +198,31 @@ def squeeze_constant(ds: xr.Dataset, variables: Sequence[str]) -> xr.Dataset:
 
 
 def pad_concat(parts: Sequence[xr.Dataset], dim: str | Sequence[str], *, fill_value: Mapping | None = None) -> xr.Dataset:
-    """Concatenate ragged Datasets along new dimension(s), padding with NaN.
+    """Stack ragged Datasets along new dimension(s), padding their own dimensions.
 
     The parts' own dimensions (``step``, ``node`` …) must carry integer index
     coordinates; shorter parts are padded (floats with NaN, others with
-    ``fill_value[name]``).  Each part needs the new dimensions as scalar coords.
+    ``fill_value[name]``).  Each part holds the new dimensions as scalar coords,
+    and the parts must cover the product of their values.
     """
     dims = [dim] if isinstance(dim, str) else list(dim)
-    expanded = [p.expand_dims(dims) for p in parts]
     fill = {v: np.nan for p in parts for v in p.data_vars if p[v].dtype.kind == "f"}
     fill.update(fill_value or {})
-    merged = xr.combine_by_coords(expanded, join="outer", fill_value=fill, combine_attrs="drop_conflicts")
-    return merged
+    aligned = xr.align(*parts, join="outer", fill_value=fill)
+
+    def stack(group, rest):
+        if not rest:
+            (only,) = group
+            return only
+        values = list(dict.fromkeys(p[rest[0]].item() for p in group))
+        return xr.concat(
+            [stack([p for p in group if p[rest[0]].item() == v], rest[1:]) for v in values],
+            dim=rest[0],
+            data_vars="all",
+            coords="different",
+            compat="equals",
+            join="exact",
+            combine_attrs="drop_conflicts",
+        )
+
+    return stack(list(aligned), dims)

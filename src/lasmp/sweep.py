@@ -227,7 +227,7 @@ def plan_study(name: str, cfg: Mapping, *, chunk_size: int = 100) -> Study:
         ["geometry", "model", "scene", "scenes", "fixed", "rtol"] if family == "inflation" else ["patterns"]
     )
     _check_keys(f"study {name!r}", cfg, allowed)
-    cfg = {**DEFAULTS, **dict(cfg)}
+    raw, cfg = dict(cfg), {**DEFAULTS, **dict(cfg)}
     chunk_size = cfg.get("chunk_size", chunk_size)
     if isinstance(chunk_size, bool) or not isinstance(chunk_size, int) or chunk_size < 1:
         raise ValueError(f"chunk_size = {chunk_size!r} is not allowed: must be an integer >= 1")
@@ -238,7 +238,7 @@ def plan_study(name: str, cfg: Mapping, *, chunk_size: int = 100) -> Study:
         raise ValueError(f"study {name!r}: kind {kind!r} needs sweep.{axis}")
     values = {p: sweep_values(p, spec) for p, spec in sweep.items()}
     if family == "origami":
-        return _plan_origami(name, kind, cfg, values)
+        return _plan_origami(name, kind, raw, values)
 
     _check_keys(f"study {name!r}: fixed", cfg["fixed"], INFLATION_PARAMETERS)
     fixed = {p: real(f"fixed.{p}", v) for p, v in cfg["fixed"].items()}
@@ -247,15 +247,24 @@ def plan_study(name: str, cfg: Mapping, *, chunk_size: int = 100) -> Study:
         raise ValueError(f"study {name!r}: {sorted(both)[0]!r} is both swept and fixed; keep one")
     if "depth" in values:
         check_range("sweep.depth", values["depth"], lower=0.0, upper=1.0)
+    if "ri" in values:
+        check_range("sweep.ri", values["ri"], lower=0.0, lower_inclusive=False, unit="m")
     rtol = real("rtol", cfg["rtol"])
     check_range("rtol", rtol, lower=0.0, upper=1.0, lower_inclusive=False, upper_inclusive=False)
     geometries = _names("geometry", cfg.get("geometry", list(GEOMETRIES)), GEOMETRIES)
     scene_dim, scene_names, scenes = _scene_dim(name, cfg)
     dims = {"geometry": geometries, scene_dim: scene_names, **{p: v.tolist() for p, v in values.items()}}
-    study = Study(name, kind, dict(cfg), dims, fixed, scenes)
+    study = Study(name, kind, raw, dims, fixed, scenes)
 
     shape = tuple(len(v) for v in values.values())
     grid = [g.ravel() for g in np.meshgrid(*values.values(), indexing="ij")] if values else []
+    # Physical ranges (Ro > Ri, Rbar_i >= Ri, ...) checked now, for the whole grid, not in a job.
+    params = {**fixed, **{p: g for p, g in zip(values, grid) if p != KINDS[kind]["axis"]}}
+    for geometry in geometries:
+        try:
+            _effective_parameters(geometry, params)
+        except ValueError as error:
+            raise ValueError(f"study {name!r}, {geometry}: {error}") from None
     npoints = int(np.prod(shape)) if shape else 1
     for geometry, scene in itertools.product(geometries, scene_names):
         for start in range(0, npoints, chunk_size):

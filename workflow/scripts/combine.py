@@ -4,5 +4,5 @@ import sys
 from lasmp.store import write_atomic
 from lasmp.sweep import combine_study
 
-with open(snakemake.log[0], "w") as sys.stderr:
-    write_atomic(combine_study(snakemake.params.plan, snakemake.input), snakemake.output[0])
+sys.stderr = open(snakemake.log[0], "w", buffering=1)  # tracebacks go to the log
+write_atomic(combine_study(snakemake.params.plan, snakemake.input), snakemake.output[0])

@@ -4,6 +4,6 @@ import sys
 from lasmp import plots
 from lasmp.store import open_store
 
-with open(snakemake.log[0], "w") as sys.stderr:
-    figure = plots.draw(open_store(snakemake.input[0]), snakemake.params.spec)
-    plots.save(figure, snakemake.output.png, snakemake.output.svg)
+sys.stderr = open(snakemake.log[0], "w", buffering=1)  # tracebacks go to the log
+figure = plots.draw(open_store(snakemake.input[0]), snakemake.params.spec)
+plots.save(figure, snakemake.output.png, snakemake.output.svg)

@@ -4,5 +4,5 @@ import sys
 from lasmp.store import write_atomic
 from lasmp.sweep import run_job
 
-with open(snakemake.log[0], "w") as sys.stderr:
-    write_atomic(run_job(snakemake.params.spec), snakemake.output[0])
+sys.stderr = open(snakemake.log[0], "w", buffering=1)  # tracebacks go to the log
+write_atomic(run_job(snakemake.params.spec), snakemake.output[0])

@@ -1,0 +1,136 @@
+"""lasmp.store: atomic writes, combining per-job files, ragged padding, provenance, labels."""
+
+import json
+import re
+
+import numpy as np
+import pytest
+import xarray as xr
+
+import lasmp
+from lasmp import store
+
+
+def _part(geometry, model, flat, dims):
+    """A per-job Dataset as a solver job writes it: values = a known function of the point."""
+    swept = [d for d in dims if d not in ("geometry", "model")]
+    grid = np.meshgrid(*[np.asarray(dims[d], float) for d in swept], indexing="ij")
+    vals = {d: g.ravel()[flat] for d, g in zip(swept, grid)}
+    offset = 10.0 * dims["geometry"].index(geometry) + 100.0 * dims["model"].index(model)
+    y = offset + vals["T"] * 1e-3 + vals["sigma0"]
+    coords = {"point": flat, "geometry": geometry, "model": model, **{d: ("point", v) for d, v in vals.items()}}
+    return xr.Dataset(
+        {"ri_temp": ("point", y), "status": ("point", (flat % 3 == 0).astype(int))},
+        coords={**coords, "Ri_used": ("point", np.full(flat.size, 0.03))},
+    )
+
+
+DIMS = {"geometry": ["cylinder", "ball"], "model": ["general", "simple"], "T": [60.0, 600.0, 6000.0],
+        "sigma0": [0.0, 5000.0]}
+
+
+def _parts(chunk=4):
+    parts = []
+    for g in DIMS["geometry"]:
+        for m in DIMS["model"]:
+            for start in range(0, 6, chunk):
+                parts.append(_part(g, m, np.arange(start, min(start + chunk, 6)), DIMS))
+    return parts[::-1]  # order must not matter
+
+
+def test_combine_points_places_every_value_on_its_grid_point():
+    ds = store.combine_points(_parts(), DIMS)
+    assert ds["ri_temp"].dims == ("geometry", "model", "T", "sigma0")
+    for gi, g in enumerate(DIMS["geometry"]):
+        for mi, m in enumerate(DIMS["model"]):
+            for T in DIMS["T"]:
+                for s in DIMS["sigma0"]:
+                    expected = 10.0 * gi + 100.0 * mi + T * 1e-3 + s
+                    assert ds["ri_temp"].sel(geometry=g, model=m, T=T, sigma0=s).item() == expected
+    assert ds["T"].attrs["units"] == "s" and ds["sigma0"].attrs["units"] == "m-1"
+    assert ds["ri_temp"].attrs["units"] == "m"
+    assert ds["status"].dtype.kind == "i"
+    assert "Ri_used" in ds.coords and "Ri_used" not in ds.data_vars
+
+
+def test_combine_points_rejects_missing_points_and_disagreeing_coordinates():
+    parts = _parts()
+    with pytest.raises(ValueError, match="missing"):
+        store.combine_points(parts[1:], DIMS)
+    bad = parts[0].assign_coords(T=("point", parts[0]["T"].values * 1.5))
+    with pytest.raises(ValueError, match="'T' values disagree"):
+        store.combine_points([bad] + parts[1:], DIMS)
+
+
+def test_squeeze_and_drop_constant_dims():
+    ds = store.combine_points(_parts(), DIMS)
+    ds = store.squeeze_constant(ds, ["Ri_used"])
+    assert ds["Ri_used"].dims == () and ds["Ri_used"].item() == 0.03
+    one = ds.isel(sigma0=[0, 0])  # two copies of the same column
+    assert store.drop_constant_dim(one.drop_vars("sigma0"), ["ri_temp"], "sigma0")["ri_temp"].dims == (
+        "geometry", "model", "T")
+    with pytest.raises(ValueError, match="varies along 'T'"):
+        store.drop_constant_dim(ds, ["ri_temp"], "T")
+
+
+def test_write_atomic_round_trip_keeps_units(tmp_path):
+    ds = store.combine_points(_parts(), DIMS)
+    ds.attrs = store.provenance({"kind": "temporary_radius"})
+    path = store.write_atomic(ds, tmp_path / "sub" / "s.h5")
+    assert sorted(p.name for p in path.parent.iterdir()) == ["s.h5"]
+    back = xr.open_dataset(path, engine="h5netcdf")
+    xr.testing.assert_identical(back.load(), ds)
+    assert back["T"].attrs == {"long_name": "irradiation time", "units": "s"}
+    back.close()
+
+
+def test_write_atomic_failure_leaves_no_file_and_keeps_the_old_one(tmp_path, monkeypatch):
+    path = tmp_path / "s.h5"
+    old = xr.Dataset({"x": ("a", [1.0, 2.0])})
+    store.write_atomic(old, path)
+
+    def broken(self, target, **kwargs):
+        with open(target, "wb") as handle:  # half a file, then the job dies
+            handle.write(b"\x89HDF\r\n")
+        raise RuntimeError("killed")
+
+    monkeypatch.setattr(xr.Dataset, "to_netcdf", broken)
+    with pytest.raises(RuntimeError, match="killed"):
+        store.write_atomic(xr.Dataset({"x": ("a", [3.0])}), path)
+    with pytest.raises(RuntimeError, match="killed"):
+        store.write_atomic(xr.Dataset({"x": ("a", [3.0])}), tmp_path / "new.h5")
+    monkeypatch.undo()
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["s.h5"]
+    xr.testing.assert_identical(store.open_store(path), old)
+
+
+def test_pad_concat_pads_ragged_histories_with_nan():
+    def run(pattern, nstep, nnode):
+        return xr.Dataset(
+            {"load_factor": ("step", np.linspace(0, 1, nstep)),
+             "panels": (("panel", "corner"), np.arange(nnode * 3).reshape(nnode, 3))},
+            coords={"step": np.arange(nstep), "panel": np.arange(nnode), "corner": np.arange(3), "pattern": pattern},
+        )
+
+    ds = store.pad_concat([run("bird", 3, 2), run("kresling", 5, 4)], "pattern", fill_value={"panels": -1})
+    ds = ds.sel(pattern=["bird", "kresling"])
+    assert ds.sizes["step"] == 5
+    np.testing.assert_array_equal(ds["load_factor"].sel(pattern="bird").values[3:], [np.nan, np.nan])
+    np.testing.assert_allclose(ds["load_factor"].sel(pattern="kresling").values, np.linspace(0, 1, 5))
+    assert ds["panels"].dtype.kind == "i"
+    assert (ds["panels"].sel(pattern="bird").values[2:] == -1).all()
+
+
+def test_provenance_is_json():
+    attrs = store.provenance({"kind": "alpha_profile", "sweep": {"depth": [0, 1]}}, scenes={"general": {"a": "b"}})
+    assert json.loads(attrs["lasmp_version"]) == lasmp.__version__
+    commit = json.loads(attrs["git_commit"])
+    assert commit == "unknown" or re.fullmatch(r"[0-9a-f]{40}(\+dirty)?", commit)
+    assert json.loads(attrs["config"])["sweep"] == {"depth": [0, 1]}
+    assert json.loads(attrs["scene"]) == {"general": {"a": "b"}}
+
+
+def test_attrs_for_gives_cf_units():
+    assert store.attrs_for("sigma0") == {"long_name": "extinction coefficient", "units": "m-1"}
+    assert store.attrs_for("Kstar")["units"] == "N"
+    assert "units" not in store.attrs_for("status")

@@ -1,0 +1,135 @@
+"""lasmp.sweep: config -> grid -> jobs, and the checks that run before any job."""
+
+import numpy as np
+import pytest
+
+from lasmp import sweep
+
+
+def test_sweep_values_lists_and_ranges():
+    np.testing.assert_array_equal(sweep.sweep_values("T", [60, "6e2", 6000.0]), [60.0, 600.0, 6000.0])
+    np.testing.assert_allclose(sweep.sweep_values("T", {"start": 0, "stop": 1, "num": 5}), [0, 0.25, 0.5, 0.75, 1])
+    np.testing.assert_allclose(
+        sweep.sweep_values("T", {"start": 1, "stop": "1e4", "num": 5, "spacing": "log"}), [1, 10, 100, 1e3, 1e4]
+    )
+
+
+@pytest.mark.parametrize(
+    "spec, message",
+    [
+        ({"start": 0, "stop": 1, "num": 3, "spacing": "logarithmic"}, r"sweep.T.spacing 'logarithmic'.*'log'"),
+        ({"start": 0, "stop": 1e3, "num": 3, "spacing": "log"}, r"'sweep.T.start' = 0 .*must be > 0"),
+        ({"start": 0, "stop": 1, "nmu": 3}, r"unknown key 'nmu' \(did you mean 'num'\?\)"),
+        ({"start": 0, "stop": 1}, r"missing 'num'"),
+        ([1, 1], r"repeated values"),
+        ([], r"non-empty list"),
+        (["ten"], r"sweep.T\[0\] = 'ten' is not a number"),
+    ],
+)
+def test_sweep_values_bad_input_names_the_key(spec, message):
+    with pytest.raises(ValueError, match=message):
+        sweep.sweep_values("T", spec)
+
+
+STUDY = {
+    "kind": "temporary_radius",
+    "geometry": ["cylinder", "ball"],
+    "model": ["general", "simple"],
+    "sweep": {"T": [60.0, 600.0, 6000.0], "sigma0": {"start": 1000.0, "stop": 9000.0, "num": 3}},
+}
+
+
+def test_plan_cuts_the_grid_into_batches_per_category():
+    study = sweep.plan_study("s", STUDY, chunk_size=4)
+    assert list(study.dims) == ["geometry", "model", "T", "sigma0"]
+    assert len(study.jobs) == 2 * 2 * 3  # 9 points in chunks of 4 -> 3 jobs per (geometry, model)
+    T, s = np.meshgrid(study.dims["T"], study.dims["sigma0"], indexing="ij")
+    for g in ("cylinder", "ball"):
+        for m in ("general", "simple"):
+            jobs = [j.spec for j in study.jobs if j.spec["geometry"] == g and j.spec["model"] == m]
+            flat = np.concatenate([np.arange(j["start"], j["stop"]) for j in jobs])
+            np.testing.assert_array_equal(flat, np.arange(9))
+            np.testing.assert_array_equal(np.concatenate([j["points"]["T"] for j in jobs]), T.ravel())
+            np.testing.assert_array_equal(np.concatenate([j["points"]["sigma0"] for j in jobs]), s.ravel())
+    assert len({j.path for j in study.jobs}) == len(study.jobs)
+
+
+def test_job_names_depend_only_on_what_they_compute():
+    a = sweep.plan_study("s", STUDY, chunk_size=4)
+    b = sweep.plan_study("s", {**STUDY, "description": "same work, other words"}, chunk_size=4)
+    assert [j.path for j in a.jobs] == [j.path for j in b.jobs]
+    c = sweep.plan_study("s", {**STUDY, "fixed": {"mu2": 4e6}}, chunk_size=4)
+    assert not {j.name for j in a.jobs} & {j.name for j in c.jobs}
+
+
+def test_plan_of_a_config_keeps_old_jobs_when_a_study_is_added():
+    config = {"chunk_size": 4, "studies": {"s": STUDY}}
+    before = sweep.plan(config)
+    after = sweep.plan(config, {"extra": {"kind": "alpha_profile", "sweep": {"depth": [0.0, 0.5, 1.0]}}})
+    assert [j.path for j in after["s"].jobs] == [j.path for j in before["s"].jobs]
+    assert after["extra"].dims["geometry"] == ["cylinder", "ball"] and after["extra"].dims["model"] == ["general"]
+
+
+@pytest.mark.parametrize(
+    "change, message",
+    [
+        ({"kind": "temporary_radii"}, r"kind 'temporary_radii' is not allowed \(did you mean 'temporary_radius'\?\)"),
+        ({"sweeep": {}}, r"unknown key 'sweeep' \(did you mean 'sweep'\?\)"),
+        ({"sweep": {"sigma_0": [1.0]}}, r"sweep: unknown key 'sigma_0' \(did you mean 'sigma0'\?\).*'Rbar_i'"),
+        ({"sweep": {"depth": [0.5]}}, r"unknown key 'depth'"),
+        ({"geometry": ["cylinder", "sphere"]}, r"geometry 'sphere' is not allowed.*'cylinder', 'ball'"),
+        ({"model": "genral"}, r"model 'genral' is not allowed \(did you mean 'general'\?\)"),
+        ({"scene": ["general"]}, r"either 'model' or 'scene'"),
+        ({"fixed": {"Ro": 0.02}}, r"'Ro' = 0.02 m is out of range: must be > Ri"),
+        ({"fixed": {"T": 60.0}}, r"'T' is both swept and fixed"),
+        ({"rtol": 0.0}, r"'rtol' = 0 is out of range"),
+        ({"patterns": ["bird"]}, r"unknown key 'patterns'"),
+        ({"chunk_size": 0}, r"chunk_size = 0 is not allowed"),
+    ],
+)
+def test_bad_study_fails_at_plan_time_naming_the_key(change, message):
+    with pytest.raises(ValueError, match=message):
+        sweep.plan_study("s", {**STUDY, **change})
+
+
+def test_pressure_path_needs_its_axis_and_origami_takes_patterns():
+    with pytest.raises(ValueError, match=r"kind 'pressure_path' needs sweep.ri"):
+        sweep.plan_study("p", {"kind": "pressure_path", "sweep": {"T": [1.0]}})
+    study = sweep.plan_study("o", {"kind": "origami_cycle", "patterns": ["bird", "kresling"],
+                                   "sweep": {"Kstar": [1.0, 2.0]}})
+    assert study.dims == {"pattern": ["bird", "kresling"], "Kstar": [1.0, 2.0]}
+    assert [j.spec["Kstar"] for j in study.jobs] == [1.0, 2.0, 1.0, 2.0]
+    with pytest.raises(ValueError, match=r"patterns 'brid' is not allowed \(did you mean 'bird'\?\)"):
+        sweep.plan_study("o", {"kind": "origami_cycle", "patterns": "brid"})
+    with pytest.raises(ValueError, match=r"unknown key 'geometry'"):
+        sweep.plan_study("o", {"kind": "origami_cycle", "geometry": "ball"})
+
+
+def test_scenes_are_a_dimension_with_their_options():
+    study = sweep.plan_study("sc", {"kind": "temporary_radius", "scene": ["general", "clear"],
+                                    "scenes": {"clear": {"attenuation": "none"}}, "sweep": {"T": [600.0]}})
+    assert study.dims["scene"] == ["general", "clear"]
+    assert {j.spec["scene"]: j.spec["scene_options"] for j in study.jobs} == {
+        "general": {"named": "general"}, "clear": {"attenuation": "none"}}
+    with pytest.raises(ValueError, match=r"scene 'murky' is not allowed.*'general', 'simple', 'clear'"):
+        sweep.plan_study("sc", {"kind": "temporary_radius", "scene": ["murky"],
+                                "scenes": {"clear": {"attenuation": "none"}}})
+
+
+def test_figure_names():
+    studies = sweep.plan({"studies": {
+        "curve": STUDY | {"sweep": {"T": [1.0, 2.0]}},
+        "map": STUDY | {"model": "general"},
+        "path": {"kind": "pressure_path", "geometry": "ball", "sweep": {"ri": [0.03, 0.04]}},
+        "cycles": {"kind": "origami_cycle", "patterns": ["bird", "beelze"]},
+        "kstar": {"kind": "origami_cycle", "sweep": {"Kstar": [1.0, 2.0]}},
+    }})
+    figures = sweep.figure_specs(studies)
+    assert sorted(figures) == sorted([
+        "curve_cylinder", "curve_ball", "map_cylinder", "map_ball", "path", "cycles_bird", "cycles_beelze", "kstar"])
+    assert figures["map_ball"] == {"study": "map", "plot": "temporary_radius_map",
+                                   "sel": {"geometry": "ball", "model": "general"}, "x": "T"}
+    clash = sweep.plan({"studies": {"a_ball": STUDY | {"sweep": {"T": [1.0]}, "geometry": "cylinder"},
+                                    "a": STUDY | {"sweep": {"T": [1.0]}}}})
+    with pytest.raises(ValueError, match="'a_ball' of study 'a' is also a figure of study 'a_ball'"):
+        sweep.figure_specs(clash)
