@@ -172,48 +172,60 @@ def temporary_radius_map(ds: xr.Dataset, x: str) -> plt.Figure:
     return fig
 
 
-def _draw_shape(ax, nodes: np.ndarray, panels: np.ndarray, colour: str, title: str) -> None:
+def _draw_shape(ax, nodes: np.ndarray, triangles: np.ndarray, colour: str, title: str) -> None:
+    """One shape as shaded triangles, on equal axes (NaN-padded nodes and -1 rows skipped)."""
+    triangles = triangles[(triangles >= 0).all(axis=1)]
     keep = ~np.isnan(nodes).any(axis=1)
-    polys = [nodes[[c for c in panel if c >= 0]] for panel in panels if (panel >= 0).any()]
-    ax.add_collection3d(Poly3DCollection(polys, facecolor=colour, edgecolor="k", linewidths=0.3, alpha=0.6))
+    ax.add_collection3d(Poly3DCollection(nodes[triangles], facecolor=colour, edgecolor="k", linewidths=0.3,
+                                         alpha=0.7))
     pts = nodes[keep]
     lo, hi = pts.min(axis=0), pts.max(axis=0)
     centre, half = (lo + hi) / 2, max(float((hi - lo).max()) / 2, 1e-9)
     for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre):
         setter(c - half, c + half)
-    ax.set_xlabel("x (m)", fontsize="x-small")
-    ax.set_ylabel("y (m)", fontsize="x-small")
-    ax.set_zlabel("z (m)", fontsize="x-small")
-    ax.tick_params(labelsize="xx-small")
+    for setter, name in zip((ax.set_xlabel, ax.set_ylabel, ax.set_zlabel), "xyz"):
+        setter(f"{name} (m)", fontsize="x-small", labelpad=-2)
+    ax.tick_params(labelsize="xx-small", pad=0)
     ax.set_title(title, fontsize="small")
+
+
+def _response_label(ds: xr.Dataset) -> str:
+    units = {"1": "–", "degree": "°"}.get(ds["response_units"].item(), ds["response_units"].item())
+    return f"{ds['response_long_name'].item()} ({units})"
+
+
+#: phases of an origami history: 0 = loading the original structure, 1 = unloading the irradiated one
+PHASE_LABELS = ((0, "original structure (loading)", "-"), (1, "irradiated structure (unloading)", "--"))
 
 
 def origami_cycle(ds: xr.Dataset, x: str | None = None) -> plt.Figure:
     """Original, irradiated and temporary shapes in 3D beside the load paths (Figs 4.2-4.8).
 
-    ``ds`` is one pattern of an origami store: ``nodes_original``, ``nodes_loaded``
-    (the irradiated shape) and ``nodes_temporary`` over (node, xyz), ``panels``
-    over (panel, corner) (-1 pads), and the history over ``step``: ``load_factor``,
-    ``structure`` (original/irradiated) and the pattern's ``response``.
+    ``ds`` is one pattern (and K*) of an origami store: ``nodes_original``,
+    ``nodes_loaded`` (the irradiated shape) and ``nodes_temporary`` over
+    (node, xyz), ``triangles``, and the history over ``step``: ``load_factor``,
+    ``phase`` and the pattern's ``response``.
     """
     fig = plt.figure(figsize=(10, 7.5))
-    panels = ds["panels"].values.astype(int)
-    shapes = (("nodes_original", "original", "tab:blue"), ("nodes_loaded", "irradiated", "tab:orange"),
-              ("nodes_temporary", "temporary", "tab:green"))
+    triangles = ds["triangles"].transpose("triangle", "corner").values.astype(int)
+    shapes = (("nodes_original", "original shape", "tab:blue"), ("nodes_loaded", "irradiated shape", "tab:orange"),
+              ("nodes_temporary", "temporary shape", "tab:green"))
     for k, (name, title, colour) in enumerate(shapes):
         ax = fig.add_subplot(2, 2, k + 1, projection="3d")
-        _draw_shape(ax, ds[name].values, panels, colour, f"{title} shape")
+        nodes = ds[name].transpose("node", "xyz").values
+        if np.isnan(nodes).all():
+            ax.set_title(f"{title}: not reached (status {int(ds['status'])})", fontsize="small")
+            continue
+        _draw_shape(ax, nodes, triangles, colour, title)
     ax = fig.add_subplot(2, 2, 4)
-    history = ds[["load_factor", "response", "structure"]]
-    for structure, style in (("original", "-"), ("irradiated", "--")):
-        on = (history["structure"] == structure).values
-        ax.plot(history["response"].values[on], history["load_factor"].values[on], style, label=f"{structure} structure")
-    ax.set_xlabel(axis_label(ds["response"], "response"))
-    ax.set_ylabel(axis_label(ds["load_factor"], "load_factor"))
+    for phase, text, style in PHASE_LABELS:
+        on = (ds["phase"] == phase).values
+        ax.plot(ds["response"].values[on], ds["load_factor"].values[on], style, label=text)
+    ax.set_xlabel(_response_label(ds))
+    ax.set_ylabel(r"load factor, $\varepsilon$ (–)")
     ax.legend(fontsize="small")
     ax.set_title("equilibrium paths", fontsize="small")
-    kstar = f", K* = {float(ds['Kstar_used']):g} N" if "Kstar_used" in ds else ""
-    fig.suptitle(f"{ds['pattern'].item()}: shape-memory cycle{kstar}")
+    fig.suptitle(f"{ds['pattern'].item()}: shape-memory cycle, K* = {float(ds['Kstar_used']):g} N")
     fig.tight_layout()
     return fig
 
@@ -221,7 +233,7 @@ def origami_cycle(ds: xr.Dataset, x: str | None = None) -> plt.Figure:
 def kstar_sweep(ds: xr.Dataset, x: str = "Kstar") -> plt.Figure:
     """The temporary shape's response measure against K*, one panel per pattern."""
     patterns = ds["pattern"].values
-    fig, axes = plt.subplots(1, len(patterns), figsize=(3.6 * len(patterns), 3.6), squeeze=False)
+    fig, axes = plt.subplots(1, len(patterns), figsize=(3.8 * len(patterns), 3.8), squeeze=False)
     for ax, pattern in zip(axes[0], patterns):
         one = ds.sel(pattern=pattern)
         ax.plot(one[x], one["response_temporary"], "o-", label="temporary shape")
@@ -230,9 +242,9 @@ def kstar_sweep(ds: xr.Dataset, x: str = "Kstar") -> plt.Figure:
         if _is_log(ds, x):
             ax.set_xscale("log")
         ax.set_xlabel(axis_label(ds[x], x))
-        ax.set_ylabel(axis_label(one["response_temporary"], "response_temporary"), fontsize="small")
+        ax.set_ylabel(_response_label(one.isel({x: 0})), fontsize="small")
         ax.set_title(str(pattern))
-    axes[0][0].legend(fontsize="small")
+        ax.legend(fontsize="x-small")
     fig.tight_layout()
     return fig
 

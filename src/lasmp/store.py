@@ -214,10 +214,11 @@ def pad_concat(parts: Sequence[xr.Dataset], dim: str | Sequence[str], *, fill_va
         if not rest:
             (only,) = group
             return only
-        values = list(dict.fromkeys(p[rest[0]].item() for p in group))
+        name = rest[0]
+        values = list(dict.fromkeys(p[name].item() for p in group))
         return xr.concat(
-            [stack([p for p in group if p[rest[0]].item() == v], rest[1:]) for v in values],
-            dim=rest[0],
+            [stack([p for p in group if p[name].item() == v], rest[1:]).drop_vars(name) for v in values],
+            dim=xr.DataArray(np.array(values), dims=name, name=name, attrs=group[0][name].attrs),
             data_vars="all",
             coords="different",
             compat="equals",

@@ -434,6 +434,54 @@ def run_inflation_batch(spec: Mapping):
     return xr.Dataset(variables, coords=coords, attrs={"job": json.dumps(dict(spec), sort_keys=True)})
 
 
+def run_origami_cycle(spec: Mapping):
+    """Run one shape-memory cycle of one (pattern, K*); return it as a Dataset.
+
+    The Dataset holds the cycle's history over ``step`` (``load_factor``, ``phase``
+    0 = loading the original structure, 1 = unloading the irradiated one,
+    ``displacement``, ``fold_angle``, ``response``), the original, irradiated
+    (loaded) and temporary node coordinates over (node, xyz), the triangulated
+    panels, and the cycle's ``status``, ``message`` and response at the loaded and
+    temporary states.
+    """
+    import xarray as xr
+
+    from lasmp.origami import patterns, shape_memory_cycle
+    from lasmp.store import attrs_for
+
+    problem = getattr(patterns, spec["pattern"])()
+    result = shape_memory_cycle(problem, Kstar=spec["Kstar"])
+    history = result.history
+    response = history["response"]
+    loaded = history["phase"].values == 0
+    ds = history.drop_attrs(deep=False)
+    ds["response"].attrs = {k: response.attrs[k] for k in ("units", "long_name") if k in response.attrs}
+    xyz = ("node", "xyz")
+    ds["nodes_original"] = (xyz, problem.nodes, {"units": "m", "long_name": "original (stress-free) shape"})
+    ds["nodes_loaded"] = (xyz, result.nodes_loaded, {"units": "m", "long_name": "irradiated shape (loaded, eps = 1)"})
+    ds["nodes_temporary"] = (xyz, result.nodes_temporary, {"units": "m", "long_name": "temporary shape"})
+    ds["triangles"] = (("triangle", "corner"), np.asarray(problem.triangles, dtype=np.int64),
+                       {"long_name": "node indices of the panels' triangles (-1 pads)"})
+    ok = result.status == 0
+    ds["response_loaded"] = ((), response.values[loaded][-1] if loaded.any() else np.nan, ds["response"].attrs)
+    ds["response_temporary"] = ((), response.values[-1] if ok else np.nan, ds["response"].attrs)
+    ds["response_name"] = ((), response.attrs.get("response_name", "response"))
+    ds["response_units"] = ((), response.attrs.get("units", ""))
+    ds["response_long_name"] = ((), response.attrs.get("long_name", "response"))
+    ds["status"] = ((), result.status, attrs_for("status"))
+    ds["message"] = ((), result.message)
+    ds["n_increments"] = ((), result.n_increments, {"long_name": "converged increments of both phases"})
+    ds["n_iterations"] = ((), result.n_iterations, {"long_name": "Newton iterations of both phases"})
+    ds["irradiation_residual"] = ((), result.irradiation_residual,
+                                  {"units": "N", "long_name": "out-of-balance force removed after irradiation"})
+    coords = {"pattern": spec["pattern"], "triangle": np.arange(ds.sizes["triangle"]), "corner": np.arange(3),
+              "Kstar_used": ((), float(history.attrs["Kstar"]), attrs_for("Kstar")),
+              "KF_used": ((), float(problem.KF), {"units": "N", "long_name": "rotational modulus per length KF"})}
+    if spec["Kstar"] is not None:
+        coords["Kstar"] = ((), float(spec["Kstar"]), attrs_for("Kstar"))
+    return ds.assign_coords(coords).assign_attrs(job=json.dumps(dict(spec), sort_keys=True))
+
+
 def run_job(spec: Mapping):
     """Run one planned job (inflation batch or origami cycle); return its Dataset."""
     if KINDS[spec["kind"]]["family"] == "origami":
@@ -472,9 +520,9 @@ def combine_study(study_plan: Mapping, paths) -> "xr.Dataset":
     parts = [store.open_store(p) for p in paths]
     dims = study_plan["dims"]
     if KINDS[study_plan["kind"]]["family"] == "origami":
-        ds = store.pad_concat(parts, list(dims)).sel({d: list(v) for d, v in dims.items() if d != "Kstar"})
-        if "Kstar" in dims:
-            ds = ds.sel(Kstar=np.asarray(dims["Kstar"], dtype=float))
+        ints = {v: -1 for p in parts for v in p.data_vars if p[v].dtype.kind in "iu" and p[v].ndim}
+        ds = store.pad_concat(parts, list(dims), fill_value=ints)
+        ds = store.squeeze_constant(ds, ["KF_used"] + (["Kstar_used"] if "Kstar" in dims else []))
     else:
         ds = store.combine_points(parts, dims)
         ds = store.squeeze_constant(ds, [v for v in ds.coords if v.endswith("_used")])
