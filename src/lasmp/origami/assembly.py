@@ -26,7 +26,7 @@ from lasmp.origami.structure import Structure
 def _element_dofs(node_lists):
     """DOF indices of element nodes, shape (n, 3·nodes_per_element)."""
     node_lists = np.asarray(node_lists, dtype=np.int64)
-    return (3 * node_lists[:, :, None] + np.arange(3)).reshape(node_lists.shape[0], -1)
+    return (3 * node_lists[:, :, None] + np.arange(3)).reshape(node_lists.shape[0], 3 * node_lists.shape[1])
 
 
 @dataclass

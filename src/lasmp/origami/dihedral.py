@@ -6,7 +6,8 @@ triangles are ``(i, j, k)`` and ``(j, k, l)``.  With the distance vectors
     r_ij = x_i − x_j,   r_kj = x_k − x_j,   r_kl = x_k − x_l,
     m = r_ij × r_kj,    n = r_kj × r_kl,
 
-the angle θ ∈ [0, 2π) is π when the two triangles are flat, and
+the angle θ ∈ [0, 2π) is the angle from the half-plane of i to that of l,
+right-handed about the hinge direction r_kj (π when the triangles are flat), and
 
     ∂θ/∂x_i =  |r_kj| m / |m|²,      ∂θ/∂x_l = −|r_kj| n / |n|²,
     ∂θ/∂x_j = (p − 1) ∂θ/∂x_i − q ∂θ/∂x_l,

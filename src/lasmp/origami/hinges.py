@@ -58,7 +58,11 @@ def enhanced_linear_law(theta, theta0, modulus, length, theta1, theta2):
     LK = length * modulus
     tan = np.tan(phase)
     offset = theta_b - theta0
-    psi = LK * (0.5 * offset**2 + offset * (theta - theta_b) - c**2 * np.log(np.cos(phase)))
+    # outside (0, 2π) the law is undefined (cos(phase) < 0): ψ is NaN there and
+    # the path follower rejects such iterates explicitly
+    with np.errstate(invalid="ignore"):
+        log_cos = np.log(np.cos(phase))
+    psi = LK * (0.5 * offset**2 + offset * (theta - theta_b) - c**2 * log_cos)
     M = LK * (offset + c * tan)
     k = LK * (1.0 + tan**2)  # sec² = 1 + tan²
     return psi, M, k

@@ -15,9 +15,9 @@
 
 Spring ``(i, j, k, l)`` has its hinge along ``j–k``; ``(i, j, k)`` is the first
 triangle with ``j → k`` in that triangle's vertex order and ``l`` is the far node
-of the second.  θ < π means the two triangles fold towards the side their
-right-hand-rule normal (of ``(i, j, k)``) points away from — the sense only
-matters relative to the panel orientation, the laws use θ − θ0.
+of the second.  θ is the angle from the half-plane of ``i`` to that of ``l``,
+right-handed about the hinge direction ``k − j`` (flat = π); see
+:mod:`lasmp.origami.dihedral`.
 """
 
 from __future__ import annotations

@@ -1,0 +1,106 @@
+"""Discretisation counts and bad input."""
+
+import numpy as np
+import pytest
+
+from lasmp.origami import build_structure, check_supports, patterns, shape_memory_cycle
+from lasmp.origami.assembly import Model
+from lasmp.origami.mgdcm import check_tangent
+
+QUAD = np.array([[0.0, 0.0, 0.0], [0.1, 0.0, 0.0], [0.12, 0.07, 0.0], [0.0, 0.05, 0.0]])
+FIX_ALL = [(0, 1, 1, 1), (1, 1, 1, 1), (3, 1, 1, 1)]
+
+
+def test_n4b5_on_a_quad():
+    s = build_structure(QUAD, [(0, 1, 2, 3)], FIX_ALL, scheme="N4B5", mu=1e9)
+    assert s.n_nodes == 4 and len(s.bars) == 5 and len(s.triangles) == 2
+    assert s.n_folds == 0 and len(s.bends) == 1
+    # the bending hinge lies on the shorter diagonal (1–3 here: 0.112 m < 0.139 m)
+    assert set(s.bends[0][1:3].tolist()) == {1, 3}
+
+
+def test_n5b8_on_a_quad():
+    s = build_structure(QUAD, [(0, 1, 2, 3)], FIX_ALL, scheme="N5B8", mu=1e9)
+    assert s.n_nodes == 5 and len(s.bars) == 8 and len(s.triangles) == 4
+    assert s.n_folds == 0 and len(s.bends) == 4
+    # the added node is the intersection of the diagonals 0–2 and 1–3
+    c = s.nodes[4]
+    for a, b in ((0, 2), (1, 3)):
+        d = QUAD[b] - QUAD[a]
+        assert np.linalg.norm(np.cross(c - QUAD[a], d)) <= 1e-15
+    # bends are stress-free in the given state, folds default to it too
+    assert np.allclose(s.hinge_rest_angle, np.pi)
+
+
+def test_two_quads_share_one_fold_and_the_moduli_differ():
+    nodes = np.vstack([QUAD, [[0.12, -0.05, 0.0], [0.2, 0.03, 0.0]]])
+    s = build_structure(nodes, [(0, 1, 2, 3), (1, 4, 5, 2)], FIX_ALL, scheme="N4B5", mu=1e9, KF=1.0, KB=7.0)
+    assert s.n_folds == 1 and len(s.bends) == 2
+    assert set(s.folds[0][1:3].tolist()) == {1, 2}
+    assert s.hinge_modulus[0] == 1.0 and np.all(s.hinge_modulus[1:] == 7.0)
+    assert np.allclose(s.hinge_length[0], np.linalg.norm(QUAD[2] - QUAD[1]))
+
+
+@pytest.mark.parametrize(
+    "panels, supports, kwargs, match",
+    [
+        ([(0, 1, 7)], FIX_ALL, {}, r"panel 0 \(0, 1, 7\) refers to node 7, which is out of range"),
+        ([(0, 1, 2)], [(9, 1, 1, 1)], {}, r"support row 0 .* node 9, which is out of range"),
+        ([(0, 1, 1)], FIX_ALL, {}, r"panel 0 .* repeats a node"),
+        ([(0, 1, 2, 3)], FIX_ALL, {"scheme": "N4B6"}, r"scheme 'N4B6' is not allowed \(did you mean 'N4B5'\?\)"),
+        ([(0, 2, 1, 3)], FIX_ALL, {}, r"panel 0 \(0, 2, 1, 3\) is not convex"),
+        ([(0, 1)], FIX_ALL, {}, r"panel 0 \(0, 1\) has fewer than 3 nodes"),
+        ([(0, 1, 2, 3)], FIX_ALL, {"mu": -1.0}, r"parameter 'mu' = -1 Pa is out of range"),
+    ],
+)
+def test_bad_input_names_the_culprit(panels, supports, kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        build_structure(QUAD, panels, supports, **{"mu": 1e9, **kwargs})
+
+
+def test_degenerate_panel():
+    nodes = np.array([[0.0, 0, 0], [1.0, 0, 0], [2.0, 0, 0], [0, 1.0, 0]])
+    with pytest.raises(ValueError, match=r"panel 1 \(0, 1, 2\) is degenerate"):
+        build_structure(nodes, [(0, 1, 3), (0, 1, 2)], [(0, 1, 1, 1)], mu=1e9)
+
+
+def test_edge_shared_by_three_panels():
+    nodes = np.array([[0.0, 0, 0], [1.0, 0, 0], [0.5, 1, 0], [0.5, -1, 0], [0.5, 0, 1]])
+    with pytest.raises(ValueError, match=r"edge \(0, 1\) is shared by 3 triangles"):
+        build_structure(nodes, [(0, 1, 2), (1, 0, 3), (0, 1, 4)], [(0, 1, 1, 1)], mu=1e9)
+
+
+def test_supports_leaving_a_rigid_body_mode():
+    # bird with only nodes 1 and 3 (the hinge) fixed: rotation about the hinge is free
+    p = patterns.bird()
+    s = build_structure(p.nodes, p.panels, [(1, 1, 1, 1), (3, 1, 1, 1)], mu=1e9)
+    with pytest.raises(ValueError, match=r"rigid-body mode .*rotation about y.*nodes that move: \[0, 2\]"):
+        check_supports(s)
+    with pytest.raises(ValueError, match=r"no degree of freedom is fixed"):
+        check_supports(build_structure(p.nodes, p.panels, [], mu=1e9))
+
+
+def test_singular_tangent_names_the_free_dofs():
+    # supports remove the rigid-body modes, but a dangling node with a single bar
+    # has no stiffness normal to the bar: a mechanism the rank test must catch
+    nodes = np.array([[0.0, 0, 0], [1.0, 0, 0], [0, 1.0, 0], [0, 0, 1.0], [2.0, 0, 0]])
+    s = build_structure(nodes, [(0, 1, 2)], [(0, 1, 1, 1), (1, 1, 1, 1), (2, 1, 1, 1), (3, 1, 1, 1)],
+                        mu=1e9, extra_bars=[(1, 4)])
+    with pytest.raises(ValueError, match=r"tangent stiffness is singular; the zero-stiffness mode moves node 4"):
+        check_tangent(Model(s))
+
+
+def test_cycle_options_are_checked():
+    p = patterns.bird()
+    with pytest.raises(ValueError, match=r"unknown option 'initial_stp' \(did you mean 'initial_step'\?\)"):
+        shape_memory_cycle(p, initial_stp=0.1)
+    with pytest.raises(ValueError, match=r"light_reactive 'bars' is not supported yet"):
+        shape_memory_cycle(p, scene={"light_reactive": "bars"})
+    with pytest.raises(ValueError, match=r"parameter 'Kstar' = -1 N is out of range"):
+        shape_memory_cycle(p, Kstar=-1.0)
+    with pytest.raises(ValueError, match=r"control 'arc' is not allowed"):
+        shape_memory_cycle(p, control="arc")
+    with pytest.raises(ValueError, match=r"parameter 'R' = 0 m is out of range"):
+        patterns.bird(R=0.0)
+    with pytest.raises(ValueError, match=r"parameter 'N' = 2 is out of range"):
+        patterns.beelze_n(N=2)
