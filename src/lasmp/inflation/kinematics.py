@@ -33,6 +33,13 @@ def outer_radius(k: int, inner, W):
     return (np.asarray(inner, dtype=float) ** k + W) ** (1.0 / k)
 
 
+def wall_thickness(k: int, inner, outer, W):
+    """outer − inner = W / Σ_j outer^(k−1−j) inner^j, without cancelling the radii [m]."""
+    inner = np.asarray(inner, dtype=float)
+    outer = np.asarray(outer, dtype=float)
+    return W / sum(outer ** (k - 1 - j) * inner**j for j in range(k))
+
+
 def stretch_measure(k: int, Ri, u):
     """ri^k − Ri^k for ri = Ri (1 + u), accurate for tiny u."""
     return np.asarray(Ri, dtype=float) ** k * np.expm1(k * np.log1p(u))

@@ -55,12 +55,43 @@ def network_pressure(k: int, mu, ak, c, W):
     return (k - 1) * np.asarray(mu, dtype=float) * total
 
 
-def second_network_kernel(k: int, y, c):
-    """(2y − c) / (y − c)^{3−2/k} with y = R̄^k: the part of the ΔP2 integrand that depends on ri.
+def second_network_kernel(k: int, z, a, b):
+    """(2y − c) / (y − c)^{3−2/k}, the part of the ΔP2 integrand that depends on ri.
 
-    The full integrand is α(R̄) R̄^{k−3} times this kernel (module docstring).
-    Written with r = (y − c)^{1/k} (a square or cube root, cheaper than a power).
+    With y = R̄^k and c = R̄i^k − ri^k, written through z = R̄^k − R̄i^k ≥ 0,
+    a = R̄i^k and b = ri^k so that nothing cancels: y − c = z + b = r^k and
+    2y − c = z + (z + b) + a.  The full integrand is α(R̄) R̄^{k−3} times this
+    kernel (module docstring).  For k = 2 the power is t², for k = 3 it is t² ∛t
+    (roots and products are cheaper than a general power).
     """
-    t = y - c
-    r = np.sqrt(t) if k == 2 else np.cbrt(t) if k == 3 else t ** (1.0 / k)
-    return (2.0 * y - c) * r * r / (t * t * t)
+    t = z + b
+    out = (z + t + a) / (t * t)
+    if k == 2:
+        return out
+    return out / (np.cbrt(t) if k == 3 else t ** (1.0 - 2.0 / k))
+
+
+def second_network_sum(k: int, z, wa, a, b, rows, chunk: int = 256):
+    """Σ_j wa_ij K(z_ij; a_i, b_i) for the rows ``rows``: the quadrature sum of ΔP2 on fixed nodes.
+
+    Parameters
+    ----------
+    z : ndarray, shape (N, n)
+        R̄^k − R̄i^k at the nodes [m^k].
+    wa : ndarray, shape (N, n)
+        Weight × α × R̄^{k−3} at the nodes.
+    a, b : ndarray, shape (m,)
+        R̄i^k and ri^k [m^k] of the selected rows.
+    rows : ndarray of int, shape (m,)
+        Rows of ``z`` and ``wa`` to sum (the points still active in the root search).
+
+    Rows are processed in chunks that fit in the CPU cache (about 2× faster
+    than one pass over the whole array, which is memory-bound).
+    """
+    out = np.empty(len(rows))
+    for start in range(0, len(rows), chunk):
+        part = slice(start, start + chunk)
+        sel = rows[part]
+        K = second_network_kernel(k, z[sel], a[part, None], b[part, None])
+        out[part] = np.einsum("ij,ij->i", wa[sel], K)
+    return out

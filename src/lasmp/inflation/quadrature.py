@@ -12,8 +12,8 @@ construction rather than found adaptively:
   contribution is negligible whatever its width;
 * the geometric kernel's branch point at distance ≥ δ before R̄i
   (:func:`lasmp.inflation.kinematics.singularity_distance`), which matters for
-  thick walls: panels at depths δ(2^j − 1) keep every panel as wide as its
-  distance to the branch point.
+  thick walls: panels at depths δ(q^j − 1), q = 1.5, keep every panel half as
+  wide as its distance to the branch point.
 
 All panels are independent of ri, so α is evaluated once per point and reused
 by every step of the root search.
@@ -30,9 +30,13 @@ from lasmp.inflation.kinematics import singularity_distance
 #: breakpoints about the boundary-layer centre, in units of 1/σ0.
 LAYER_OFFSETS = np.array([-27.0, -9.0, -3.0, -1.0, 0.0, 1.0, 3.0, 7.0, 14.0, 24.0, 36.0, 50.0, 70.0])
 
+#: growth of the panels away from the kernel's branch point: each panel is half as wide as its
+#: distance to it (the branch point is a pole of order up to 3k, so 1.5 rather than 2).
+GEOMETRIC_RATIO = 1.5
+
 #: Gauss–Legendre nodes per panel against the requested relative tolerance
 #: (calibrated against the mpmath reference, see tests/inflation/test_accuracy.py).
-NODES_FOR_RTOL = ((1e-4, 6), (1e-6, 8), (1e-8, 10), (1e-10, 12), (1e-12, 14), (0.0, 16))
+NODES_FOR_RTOL = ((1e-5, 5), (1e-7, 6), (1e-9, 7), (1e-10, 8), (1e-11, 10), (1e-12, 12), (0.0, 16))
 
 
 def nodes_for_rtol(rtol: float) -> int:
@@ -66,10 +70,21 @@ def depth_breakpoints(k: int, Ri, Rbar_i, wall, decay, centres) -> np.ndarray:
         cols.append(np.where(decay[:, None] > 0, np.clip(x, 0.0, None) / safe, wall[:, None]))
     delta = singularity_distance(k, Ri, Rbar_i)
     ratio = float(np.max(wall / delta)) if wall.size else 0.0
-    J = int(np.clip(np.ceil(np.log2(ratio + 1.0)), 1, 40))
-    cols.append(delta[:, None] * (2.0 ** np.arange(1, J + 1) - 1.0))
-    s = np.concatenate(cols, axis=1)
-    return np.sort(np.clip(s, 0.0, wall[:, None]), axis=1)
+    J = int(np.clip(np.ceil(np.log(ratio + 1.0) / np.log(GEOMETRIC_RATIO)), 1, 80))
+    cols.append(delta[:, None] * (GEOMETRIC_RATIO ** np.arange(1, J + 1) - 1.0))
+    s = np.sort(np.clip(np.concatenate(cols, axis=1), 0.0, wall[:, None]), axis=1)
+    return _drop_repeats(s, wall)
+
+
+def _drop_repeats(s, wall):
+    """Remove repeated breakpoints row by row (padding with ``wall``), so no node is spent on empty panels."""
+    keep = np.ones(s.shape, dtype=bool)
+    keep[:, 1:] = np.diff(s, axis=1) > 0
+    rank = np.cumsum(keep, axis=1) - 1
+    out = np.broadcast_to(wall[:, None], (s.shape[0], int(rank[:, -1].max()) + 1)).copy()
+    rows = np.broadcast_to(np.arange(s.shape[0])[:, None], s.shape)
+    out[rows[keep], rank[keep]] = s[keep]
+    return out
 
 
 @lru_cache(maxsize=32)

@@ -19,7 +19,7 @@ from scipy.optimize.elementwise import find_root
 
 from lasmp import light
 from lasmp.inflation import assemble, kinematics, naive, quadrature
-from lasmp.inflation.pressure import network_pressure, second_network_kernel
+from lasmp.inflation.pressure import network_pressure, second_network_kernel, second_network_sum
 from lasmp.params.checks import check_choice, check_range
 from lasmp.params.inflation import inflation_parameters
 from lasmp.scene import Scene, scene_for_model
@@ -128,6 +128,7 @@ def _problem(geometry, model, scene, params, shape=()) -> _Problem:
     k = fx.k
     flat["W"] = kinematics.wall_measure(k, flat["Ri"], flat["Ro"])
     flat["Rbar_o"] = kinematics.outer_radius(k, flat["Rbar_i"], flat["W"])
+    flat["wall"] = kinematics.wall_thickness(k, flat["Rbar_i"], flat["Rbar_o"], flat["W"])  # R̄o − R̄i
     flat["ubar"] = (flat["Rbar_i"] - flat["Ri"]) / flat["Ri"]  # irradiation displacement ratio
     flat["Ebar"] = np.expm1(k * np.log1p(flat["ubar"]))  # (R̄i^k − Ri^k)/Ri^k
     return _Problem(fx, flat, shape), sc
@@ -147,91 +148,106 @@ def _centres(prob: _Problem):
 class _UniformSecond:
     """α uniform (saturated): closed form, no quadrature."""
 
+    nodes = 0
+
     def __init__(self, prob: _Problem):
         self.prob = prob
         self.alpha = prob.fx.photochemistry.uniform
-        self.nodes = 0
 
-    def pressure(self, cbar, idx):
-        p = self.prob.p
-        Rk = p["Rbar_i"][idx] ** self.prob.k
-        return network_pressure(self.prob.k, self.alpha * p["mu2"][idx], Rk, -cbar, p["W"][idx])
+    def pressure(self, u, idx):
+        p, k = self.prob.p, self.prob.k
+        return network_pressure(k, self.alpha * p["mu2"][idx], p["Rbar_i"][idx] ** k, -_c_second(self.prob, u, idx),
+                                p["W"][idx])
 
-    def error(self, cbar, idx):
-        return np.zeros_like(cbar)
+    def error(self, u, idx):
+        return np.zeros_like(u)
 
 
-class _GaussSecond:
+class _PanelSecond:
+    """Shared set-up of the quadratures: panels in depth placed at the boundary layer."""
+
+    def __init__(self, prob: _Problem):
+        self.prob = prob
+        p, k = prob.p, prob.k
+        self.breaks = quadrature.depth_breakpoints(
+            k, p["Ri"], p["Rbar_i"], p["wall"], prob.fx.attenuation.decay_rate(p), _centres(prob)
+        )
+
+    def _prefactor(self, u, idx):
+        """−(k − 1) μ2 c̄, and the per-point a = R̄i^k, b = ri^k of the kernel."""
+        p, k = self.prob.p, self.prob.k
+        a = p["Rbar_i"][idx] ** k
+        b = p["Ri"][idx] ** k * (1.0 + np.expm1(k * np.log1p(u)))
+        return -(k - 1) * p["mu2"][idx] * _c_second(self.prob, u, idx), a, b
+
+    def _z(self, s, Rbar_i):
+        """R̄^k − R̄i^k at depth s, without cancellation."""
+        return Rbar_i**self.prob.k * np.expm1(self.prob.k * np.log1p(s / Rbar_i))
+
+
+class _GaussSecond(_PanelSecond):
     """Composite Gauss–Legendre rule on fixed panels; α precomputed at the nodes."""
 
     def __init__(self, prob: _Problem, n: int):
-        self.prob, self.n = prob, n
-        p, k = prob.p, prob.k
-        self.breaks = quadrature.depth_breakpoints(
-            k, p["Ri"], p["Rbar_i"], p["Rbar_o"] - p["Rbar_i"], prob.fx.attenuation.decay_rate(p), _centres(prob)
-        )
-        self.y, self.wa = self._rule(n)
-        self.nodes = self.y.shape[1]
+        super().__init__(prob)
+        self.n = n
+        self.z, self.wa = self._rule(n)
+        self.nodes = self.z.shape[1]
 
     def _rule(self, n):
         p, k = self.prob.p, self.prob.k
         s, w = quadrature.gauss_legendre(self.breaks, n)
-        Rbar = p["Rbar_i"][:, None] + s
+        Rbar_i = p["Rbar_i"][:, None]
+        Rbar = Rbar_i + s
         idx = np.arange(Rbar.shape[0])[:, None]
         wa = w * self.prob.alpha(Rbar, idx) * Rbar ** (k - 3)
-        return Rbar**k, wa
+        return self._z(s, Rbar_i), wa
 
-    def _sum(self, y, wa, cbar, idx):
-        k, p = self.prob.k, self.prob.p
-        c = cbar[:, None]
-        integral = np.einsum("ij,ij->i", wa[idx], second_network_kernel(k, y[idx], c))
-        return -(k - 1) * p["mu2"][idx] * cbar * integral
+    def _sum(self, z, wa, u, idx):
+        pre, a, b = self._prefactor(u, idx)
+        return pre * second_network_sum(self.prob.k, z, wa, a, b, idx)
 
-    def pressure(self, cbar, idx):
-        return self._sum(self.y, self.wa, cbar, idx)
+    def pressure(self, u, idx):
+        return self._sum(self.z, self.wa, u, idx)
 
-    def error(self, cbar, idx):
-        y2, wa2 = self._rule(2 * self.n)
-        return np.abs(self._sum(y2, wa2, cbar, idx) - self.pressure(cbar, idx))
+    def error(self, u, idx):
+        z2, wa2 = self._rule(2 * self.n)
+        return np.abs(self._sum(z2, wa2, u, idx) - self.pressure(u, idx))
 
 
-class _TanhSinhSecond:
+class _TanhSinhSecond(_PanelSecond):
     """scipy.integrate.tanhsinh on the same panels (adaptive within each panel)."""
 
-    def __init__(self, prob: _Problem, rtol: float):
-        self.prob, self.rtol = prob, rtol
-        p, k = prob.p, prob.k
-        self.breaks = quadrature.depth_breakpoints(
-            k, p["Ri"], p["Rbar_i"], p["Rbar_o"] - p["Rbar_i"], prob.fx.attenuation.decay_rate(p), _centres(prob)
-        )
-        self.nodes = 0
-        self.neval = np.zeros(self.breaks.shape[0], dtype=int)
-        self._last_error = None
+    nodes = 0
 
-    def _integrand(self, s, c, idx):
+    def __init__(self, prob: _Problem, rtol: float):
+        super().__init__(prob)
+        self.rtol = rtol
+        self.neval = np.zeros(self.breaks.shape[0], dtype=int)
+
+    def _integrand(self, s, a, b, idx):
         k = self.prob.k
         idx = idx.astype(int)
-        Rbar = self.prob.p["Rbar_i"][idx] + s
-        return self.prob.alpha(Rbar, idx) * Rbar ** (k - 3) * second_network_kernel(k, Rbar**k, c)
+        Rbar_i = self.prob.p["Rbar_i"][idx]
+        Rbar = Rbar_i + s
+        K = second_network_kernel(k, self._z(s, Rbar_i), a, b)
+        return self.prob.alpha(Rbar, idx) * Rbar ** (k - 3) * K
 
-    def _integrate(self, cbar, idx):
-        a, b = self.breaks[idx, :-1], self.breaks[idx, 1:]
-        c = np.broadcast_to(cbar[:, None], a.shape)
-        ii = np.broadcast_to(idx[:, None], a.shape).astype(float)
-        res = tanhsinh(self._integrand, a, b, args=(c, ii), rtol=self.rtol, atol=0.0)
-        val = np.where(b > a, res.integral, 0.0)
+    def _integrate(self, u, idx):
+        pre, a, b = self._prefactor(u, idx)
+        lo, hi = self.breaks[idx, :-1], self.breaks[idx, 1:]
+        args = [np.broadcast_to(v[:, None], lo.shape) for v in (a, b, idx.astype(float))]
+        res = tanhsinh(self._integrand, lo, hi, args=tuple(args), rtol=self.rtol, atol=0.0)
         np.add.at(self.neval, idx, res.nfev.sum(axis=1))
-        return val.sum(axis=1), np.where(b > a, res.error, 0.0).sum(axis=1)
+        val = np.where(hi > lo, res.integral, 0.0).sum(axis=1)
+        err = np.where(hi > lo, res.error, 0.0).sum(axis=1)
+        return pre * val, np.abs(pre) * err
 
-    def pressure(self, cbar, idx):
-        k, p = self.prob.k, self.prob.p
-        integral, _ = self._integrate(cbar, idx)
-        return -(k - 1) * p["mu2"][idx] * cbar * integral
+    def pressure(self, u, idx):
+        return self._integrate(u, idx)[0]
 
-    def error(self, cbar, idx):
-        k, p = self.prob.k, self.prob.p
-        _, err = self._integrate(cbar, idx)
-        return (k - 1) * p["mu2"][idx] * np.abs(cbar) * err
+    def error(self, u, idx):
+        return self._integrate(u, idx)[1]
 
 
 def _second_network(prob: _Problem, quadrature_name: str, rtol: float):
@@ -317,7 +333,7 @@ def temporary_radius_result(
 
     def f(u, idx):
         idx = idx.astype(int)
-        total = _original_pressure(prob, u, idx) + second.pressure(_c_second(prob, u, idx), idx)
+        total = _original_pressure(prob, u, idx) + second.pressure(u, idx)
         return total / p["mu1"][idx]
 
     u = np.zeros(N)
@@ -338,10 +354,16 @@ def temporary_radius_result(
         u[idx], status[idx], nfev[idx], nit[idx] = res.x, res.status, nfev[idx] + res.nfev, res.nit
         xl, xr = res.bracket
         fl, fr = res.f_bracket
+        # Error in u: the root's distance from where f vanishes (|f(x)| plus the rounding
+        # noise of f, over the slope, capped by the final bracket) plus the quadrature error.
         with np.errstate(divide="ignore", invalid="ignore"):
-            slope = np.where(xr > xl, (fr - fl) / (xr - xl), np.inf)
-            dq = second.error(_c_second(prob, res.x, idx), idx) / p["mu1"][idx]
-            error_u[idx] = np.abs(xr - xl) + np.where(np.isfinite(slope) & (slope > 0), dq / slope, 0.0)
+            slope = (fr - fl) / (xr - xl)
+            ok = np.isfinite(slope) & (slope > 0)
+            slope = np.where(ok, slope, np.inf)
+            noise = 8 * np.finfo(float).eps * np.abs(_original_pressure(prob, res.x, idx)) / p["mu1"][idx]
+            dq = second.error(res.x, idx) / p["mu1"][idx]
+            root_err = np.minimum(np.abs(xr - xl), (np.abs(res.f_x) + noise) / slope)
+            error_u[idx] = root_err + dq / slope
     status[~np.isfinite(f0)] = -3
     ri = p["Ri"] * (1.0 + u)
     error = p["Ri"] * error_u
@@ -408,7 +430,7 @@ def pressure_difference(geometry: str, ri, *, network: str = "total", model: str
     if network in ("total", "original"):
         out += _original_pressure(prob, u, idx)
     if network in ("total", "second"):
-        out += _second_network(prob, quadrature, rtol).pressure(_c_second(prob, u, idx), idx)
+        out += _second_network(prob, quadrature, rtol).pressure(u, idx)
     return out.reshape(shape)
 
 
@@ -431,5 +453,5 @@ def alpha_profile(geometry: str, depth, *, model: str = "general", scene=None, *
     d = check_range("depth", depth, lower=0.0, upper=1.0)
     prob, _ = _problem(geometry, model, scene, params, shape=d.shape)
     p = prob.p
-    Rbar = p["Rbar_i"] + np.broadcast_to(d, prob.shape).reshape(-1) * (p["Rbar_o"] - p["Rbar_i"])
+    Rbar = p["Rbar_i"] + np.broadcast_to(d, prob.shape).reshape(-1) * p["wall"]
     return prob.alpha(Rbar, np.arange(Rbar.size)).reshape(prob.shape)

@@ -1,0 +1,106 @@
+"""Photochemistry: closed form (2.5), the kinetics (1.22) with cleavage, molecular constants (1.23)."""
+
+import numpy as np
+import pytest
+from scipy import constants
+from scipy.integrate import solve_ivp
+
+from lasmp.photochem import (
+    ClosedForm,
+    Kinetics,
+    Phase,
+    Saturated,
+    closed_form_extent,
+    kinetics_extent,
+    kinetics_step,
+    rate_constants,
+)
+
+
+def ivp(alpha0, a, b, t):
+    sol = solve_ivp(lambda _, y: a * (1 - y) ** 2 - b * y, (0, t), [alpha0], rtol=1e-12, atol=1e-14, method="DOP853")
+    return sol.y[0, -1]
+
+
+@pytest.mark.parametrize(
+    "alpha0, a, b, t",
+    [
+        (0.0, 1.0, 0.0, 3.0),  # formation only: (2.5)
+        (0.0, 2.0, 0.5, 1.7),  # formation and cleavage
+        (0.6, 0.0, 1.3, 2.0),  # cleavage only: exponential decay
+        (0.9, 0.3, 4.0, 0.8),  # cleavage-dominated, starting above equilibrium
+        (0.1, 1e-3, 1e-4, 50.0),  # slow rates
+        (0.0, 5.0, 1e-9, 4.0),  # nearly no cleavage (D → 0 limit)
+    ],
+)
+def test_kinetics_step_matches_solve_ivp(alpha0, a, b, t):
+    assert kinetics_step(alpha0, a, b, t) == pytest.approx(ivp(alpha0, a, b, t), rel=1e-9, abs=1e-12)
+
+
+def test_formation_only_is_closed_form():
+    A, I, t = 2e-5, np.array([0.0, 10.0, 1e3, 1e6]), 600.0
+    assert np.allclose(kinetics_step(0.0, A * I, 0.0, t), closed_form_extent(A, I, t), rtol=1e-14, atol=0)
+    assert np.allclose(closed_form_extent(A, I, t), A * I * t / (1 + A * I * t), rtol=1e-15)
+
+
+def test_long_irradiation_reaches_equilibrium():
+    a, b = 2.0, 0.5
+    # root of a(1−α)² = bα in (0, 1)
+    alpha_eq = ((2 * a + b) - np.sqrt(b * (4 * a + b))) / (2 * a)
+    assert kinetics_step(0.0, a, b, 1e3) == pytest.approx(alpha_eq, rel=1e-13)
+
+
+def test_cleavage_undoes_the_network():
+    """Formation, then light above the critical frequency: α decays back towards 0 (1.18b)."""
+    I = np.array([100.0])
+    schedule = [Phase(600.0), Phase(2000.0, regime="cleavage")]
+    formed = kinetics_extent(I, schedule[:1], A=2e-5, B=1e-5)
+    undone = kinetics_extent(I, schedule, A=2e-5, B=1e-5)
+    assert formed[0] == pytest.approx(closed_form_extent(2e-5, 100.0, 600.0), rel=1e-14)
+    assert undone[0] == pytest.approx(formed[0] * np.exp(-1e-5 * 100.0 * 2000.0), rel=1e-12)
+    # piecewise history against one ODE integration with a time-dependent right-hand side
+    def rhs(t, y):
+        a, b = (2e-5 * 100.0, 0.0) if t < 600.0 else (0.0, 1e-5 * 100.0)
+        return a * (1 - y) ** 2 - b * y
+    sol = solve_ivp(rhs, (0, 2600.0), [0.0], rtol=1e-12, atol=1e-14, method="DOP853", t_eval=[2600.0],
+                    first_step=1e-3, max_step=10.0)
+    assert undone[0] == pytest.approx(sol.y[0, -1], rel=1e-8)
+
+
+def test_dark_phase_changes_nothing_and_scale_scales_intensity():
+    I = np.array([50.0, 500.0])
+    a = kinetics_extent(I, [Phase(100.0), Phase(1e4, scale=0.0)], A=1e-4)
+    b = kinetics_extent(I, [Phase(100.0)], A=1e-4)
+    c = kinetics_extent(2 * I, [Phase(50.0)], A=1e-4)
+    d = kinetics_extent(I, [Phase(50.0, scale=2.0)], A=1e-4)
+    assert np.array_equal(a, b) and np.allclose(c, b, rtol=1e-15) and np.array_equal(c, d)
+
+
+def test_rate_constants_from_molecular_constants():
+    zeta, eps_B, C0 = 3.0, 7.0, 11.0
+    E = constants.N_A * constants.h * constants.c / 500e-9  # photon energy per mole at 500 nm
+    A, B = rate_constants(500e-9, 400e-9, zeta_UB=zeta, epsilon_B=eps_B, C0=C0)  # λ > λ̄: formation
+    assert A == pytest.approx(zeta * C0 / E, rel=1e-15) and B == 0.0
+    E = constants.N_A * constants.h * constants.c / 300e-9
+    A, B = rate_constants(300e-9, 400e-9, zeta_UB=zeta, epsilon_B=eps_B, C0=C0)  # λ < λ̄: cleavage
+    assert A == 0.0 and B == pytest.approx(eps_B / E, rel=1e-15)
+    with pytest.raises(ValueError, match="'wavelength'"):
+        rate_constants(-1.0, 400e-9, zeta_UB=1, epsilon_B=1, C0=1)
+
+
+def test_phase_validation_and_coercion():
+    assert Phase.coerce({"duration": 5.0, "regime": "cleavage"}) == Phase(5.0, 1.0, "cleavage")
+    assert Phase.coerce((5.0, 0.5)) == Phase(5.0, 0.5)
+    with pytest.raises(ValueError, match="did you mean 'cleavage'"):
+        Phase(1.0, regime="cleavge")
+    with pytest.raises(ValueError, match="'phase duration'"):
+        Phase(-1.0)
+
+
+def test_effect_members_share_one_protocol():
+    I = np.array([0.0, 1.0, 1e3])
+    p = {"A": 2e-5, "T": 600.0, "B": 0.0, "schedule": None}
+    assert np.array_equal(Saturated().extent(I, p), np.ones(3))
+    assert np.allclose(Kinetics().extent(I, p), ClosedForm().extent(I, p), rtol=1e-14, atol=0)
+    assert ClosedForm().exposures(p)[0] == pytest.approx(2e-5 * 600.0)
+    assert Saturated().exposures(p) == [] and Saturated().uniform == 1.0 and ClosedForm().uniform is None
