@@ -88,12 +88,17 @@ class Model:
         keep = (rr >= 0) & (cc >= 0)
         key = np.where(keep, cc * n_free + rr, -1)  # column-major → CSC order
         unique, slot = np.unique(key[keep], return_inverse=True)
-        self._slot = slot  # CSC position of every kept element-matrix entry
-        self._keep = keep
         self._nnz = unique.size
+        # CSC position of every element-matrix entry; entries on fixed DOFs go to
+        # an extra bin (index nnz) that is dropped after the bincount
+        self._slot = np.full(key.size, self._nnz, dtype=np.int64)
+        self._slot[keep] = slot
         self._indices = (unique % n_free).astype(np.int32)
         self._indptr = np.searchsorted(unique // n_free, np.arange(n_free + 1)).astype(np.int32)
         self._shape = (n_free, n_free)
+        self._force_dofs = np.concatenate([self._bar_dofs.ravel(), self._hinge_dofs.ravel()])
+        self._n_bar_entries = 36 * len(s.bars)
+        self._n_hinge_entries = 144 * len(s.hinges)
 
     # -- coordinates ---------------------------------------------------------
     def coordinates(self, u):
@@ -138,9 +143,8 @@ class Model:
         return self._assemble_vector(fb, fh)
 
     def _assemble_vector(self, fb, fh):
-        dofs = np.concatenate([self._bar_dofs.ravel(), self._hinge_dofs.ravel()])
         vals = np.concatenate([fb.ravel(), fh.ravel()])
-        return np.bincount(dofs, weights=vals, minlength=self.n_dofs)
+        return np.bincount(self._force_dofs, weights=vals, minlength=self.n_dofs)
 
     def load_vector(self, u):
         """Load pattern f(u) on all DOFs (N) at load factor 1."""
@@ -155,17 +159,47 @@ class Model:
         return self.state(u, load_factor, reference).tangent
 
     def state(self, u, load_factor, reference=None) -> State:
-        """Angles, internal force, load and tangent at (u, ε) in one pass."""
-        x, theta, (_, fb, kb), (_, fh, kh) = self._elements(u, reference)
-        T = self._assemble_vector(fb, fh)
+        """Angles, internal force, load and tangent at (u, ε) in one pass.
+
+        Elements are evaluated in blocks of ``CHUNK`` that stay in cache, written
+        straight into the value buffer of the precomputed pattern.
+        """
+        s = self.structure
+        x = self.coordinates(u)
+        reference = s.hinge_rest_angle if reference is None else reference
+        values = np.empty(self._slot.size)
+        element_forces = np.empty(self._force_dofs.size)
+        nb, nh = len(s.bars), len(s.hinges)
+        for a, b in _chunks(nb):
+            _, fb, kb = bar_elements(x[s.bars[a:b]], s.bar_length[a:b], s.bar_area[a:b], s.bar_mu[a:b])
+            values[36 * a : 36 * b] = kb.reshape(-1)
+            element_forces[6 * a : 6 * b] = fb.reshape(-1)
+        theta = np.empty(nh)
+        off_k, off_f = self._n_bar_entries, 6 * nb
+        for a, b in _chunks(nh):
+            theta[a:b], _, fh, kh = hinge_elements(
+                x[s.hinges[a:b]], reference[a:b], s.hinge_rest_angle[a:b], s.hinge_modulus[a:b],
+                s.hinge_length[a:b], s.theta1[a:b], s.theta2[a:b],
+            )
+            values[off_k + 144 * a : off_k + 144 * b] = kh.reshape(-1)
+            element_forces[off_f + 12 * a : off_f + 12 * b] = fh.reshape(-1)
+        T = np.bincount(self._force_dofs, weights=element_forces, minlength=self.n_dofs)
         f = np.zeros(self.n_dofs)
-        values = [kb.ravel(), kh.ravel()]
+        offset = self._n_bar_entries + self._n_hinge_entries
         for load, (rows, _) in zip(self.loads, self._load_dofs):
             np.add.at(f, rows.ravel(), load.force(x).ravel())
             k_load = load.stiffness(x)
             if k_load is not None:
-                values.append((-load_factor * k_load).ravel())
-        vals = np.concatenate(values)
-        data = np.bincount(self._slot, weights=vals[self._keep], minlength=self._nnz)
+                values[offset : offset + k_load.size] = -load_factor * k_load.reshape(-1)
+                offset += k_load.size
+        data = np.bincount(self._slot, weights=values, minlength=self._nnz + 1)[: self._nnz]
         K = sp.csc_matrix((data, self._indices, self._indptr), shape=self._shape)
         return State(theta, T[self.free], f[self.free], K)
+
+
+#: elements evaluated per block in :meth:`Model.state`
+CHUNK = 512
+
+
+def _chunks(n):
+    return [(a, min(a + CHUNK, n)) for a in range(0, n, CHUNK)]

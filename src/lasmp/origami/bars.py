@@ -15,6 +15,8 @@ from __future__ import annotations
 
 import numpy as np
 
+_DDE = np.kron(np.array([[1.0, -1.0], [-1.0, 1.0]]), np.eye(3))
+
 #: Ogden exponents αp of (4.2)
 OGDEN_ALPHA = (5.0, 1.0)
 
@@ -81,7 +83,7 @@ def bar_elements(x, rest_length, area, mu):
     W, S, C = ogden_law(lam, mu)
     vol = area * L0
     dE = np.concatenate([-d, d], axis=1) / L0[:, None] ** 2  # ∂E/∂x
-    ddE = np.kron(np.array([[1.0, -1.0], [-1.0, 1.0]]), np.eye(3))  # L0² ∂²E/∂x²
+    ddE = _DDE  # L0² ∂²E/∂x²
     energy = vol * W
     force = (vol * S)[:, None] * dE
     stiffness = (vol * C)[:, None, None] * dE[:, :, None] * dE[:, None, :] + (

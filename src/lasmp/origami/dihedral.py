@@ -31,9 +31,6 @@ from __future__ import annotations
 
 import numpy as np
 
-# rows: r_ij, r_kj, r_kl; columns: nodes i, j, k, l
-_D = np.array([[1.0, -1.0, 0.0, 0.0], [0.0, -1.0, 1.0, 0.0], [0.0, 0.0, 1.0, -1.0]])
-_T = np.kron(_D, np.eye(3))  # (9, 12): stacked distance vectors = _T @ node coordinates
 
 
 def _cross(a, b):
@@ -103,6 +100,14 @@ def _skew(a):
     return out
 
 
+def _to_nodes(g, axis):
+    """Map an axis over the distance vectors (r_ij, r_kj, r_kl) to the nodes
+    (i, j, k, l): ∂/∂x_i = ∂/∂r_ij, ∂/∂x_j = −∂/∂r_ij − ∂/∂r_kj,
+    ∂/∂x_k = ∂/∂r_kj + ∂/∂r_kl, ∂/∂x_l = −∂/∂r_kl."""
+    g_ij, g_kj, g_kl = (np.take(g, q, axis=axis) for q in range(3))
+    return np.stack([g_ij, -g_ij - g_kj, g_kj + g_kl, -g_kl], axis=axis)
+
+
 def _outer(a, b):
     return a[..., :, None] * b[..., None, :]
 
@@ -140,7 +145,26 @@ def dihedral_angle_derivatives(x, reference=None):
         ∂²θ/∂x² (rad/m²), symmetric.
     """
     x = np.asarray(x, dtype=float)
-    theta = dihedral_angle(x, reference)
+    n_springs = x.shape[0]
+    if n_springs <= _CHUNK:
+        return _derivatives(x, reference)
+    # in blocks that stay in cache (and below malloc's mmap threshold): the work
+    # per spring stays constant, so the cost grows linearly with the model
+    theta = np.empty(n_springs)
+    gradient = np.empty((n_springs, 12))
+    hessian = np.empty((n_springs, 12, 12))
+    for a in range(0, n_springs, _CHUNK):
+        b = min(a + _CHUNK, n_springs)
+        ref = None if reference is None else np.asarray(reference, dtype=float)[a:b]
+        theta[a:b], gradient[a:b], hessian[a:b] = _derivatives(x[a:b], ref)
+    return theta, gradient, hessian
+
+
+_CHUNK = 512
+
+
+def _derivatives(x, reference):
+    x = np.asarray(x, dtype=float)
     r_ij, r_kj, r_kl = _distance_vectors(x)
     m = _cross(r_ij, r_kj)
     n = _cross(r_kj, r_kl)
@@ -148,6 +172,10 @@ def dihedral_angle_derivatives(x, reference=None):
     nn = _dot(n, n)[..., None]
     s2 = _dot(r_kj, r_kj)[..., None]
     s = np.sqrt(s2)
+    # the angle, as in dihedral_angle (shares m, n)
+    theta = np.remainder(np.arctan2(_dot(_cross(m, n), r_kj) / s[..., 0], _dot(m, n)), 2.0 * np.pi)
+    if reference is not None:
+        theta = unwrap(theta, np.asarray(reference, dtype=float))
     a = s * m / mm  # ∂θ/∂x_i
     b = -s * n / nn  # ∂θ/∂x_l
     p = _dot(r_ij, r_kj)[..., None] / s2
@@ -187,9 +215,12 @@ def dihedral_angle_derivatives(x, reference=None):
         ],
         axis=-2,
     )  # (..., 9, 9)
-    # chain rule to node coordinates, r = D x: two plain matrix products
+    # chain rule to node coordinates, r = D x, done as block sums (D holds only
+    # 0 and ±1; tiny-matrix products through BLAS are slower and oversubscribe
+    # threads when several processes share the cores)
     shape = x.shape[:-2]
-    gradient = grad_r @ _T
-    hessian = (_T.T @ hess_r @ _T).reshape(shape + (12, 12))
+    gradient = _to_nodes(grad_r.reshape(shape + (3, 3)), -2).reshape(shape + (12,))
+    h = hess_r.reshape(shape + (3, 3, 3, 3))
+    hessian = _to_nodes(_to_nodes(h, -4), -2).reshape(shape + (12, 12))
     hessian = 0.5 * (hessian + np.swapaxes(hessian, -1, -2))
     return theta, gradient, hessian
