@@ -104,3 +104,30 @@ def test_cycle_options_are_checked():
         patterns.bird(R=0.0)
     with pytest.raises(ValueError, match=r"parameter 'N' = 2 is out of range"):
         patterns.beelze_n(N=2)
+
+
+def test_n5b8_on_a_convex_pentagon_and_n4b5_refuses_it():
+    phi = 2 * np.pi * np.arange(5) / 5
+    nodes = np.column_stack([np.cos(phi), np.sin(phi), np.zeros(5)]) * 0.05
+    s = build_structure(nodes, [tuple(range(5))], [(0, 1, 1, 1), (1, 1, 1, 1), (2, 1, 1, 1)], mu=1e9)
+    assert s.n_nodes == 6 and len(s.bars) == 10 and len(s.triangles) == 5 and len(s.bends) == 5
+    assert np.allclose(s.nodes[5], 0.0, atol=1e-17)
+    with pytest.raises(ValueError, match=r"panel 0 has 5 nodes; scheme 'N4B5' discretises triangles and quadrilaterals"):
+        build_structure(nodes, [tuple(range(5))], [(0, 1, 1, 1)], mu=1e9, scheme="N4B5")
+
+
+@pytest.mark.parametrize("N", [5, 23])
+def test_beelze_n_counts_as_in_the_thesis(N):
+    # §4.4: 3N + 1 nodes, 4N panels, 7N bars, 5N folding hinges
+    s = patterns.beelze_n(N=N).structure
+    assert (s.n_nodes, len(s.panels), len(s.bars), s.n_folds, len(s.bends)) == (3 * N + 1, 4 * N, 7 * N, 5 * N, 0)
+
+
+def test_kresling_and_beelze_counts():
+    s = patterns.kresling().structure  # 4 rings of 12
+    assert (s.n_nodes, len(s.triangles)) == (48, 3 * 24)
+    assert len(s.bars) == 4 * 12 + 3 * 24  # ring edges + two diagonals per node and gap
+    assert s.n_folds == 3 * 24 + 2 * 12  # diagonals of each gap + the inner rings
+    b = patterns.beelze().structure
+    assert (b.n_nodes, len(b.bars), b.n_folds) == (5, 8, 4)
+    assert sorted(tuple(sorted(f[1:3])) for f in b.folds.tolist()) == [(0, 1), (0, 2), (0, 3), (0, 4)]

@@ -14,6 +14,7 @@
 from __future__ import annotations
 
 import copy
+import json
 from dataclasses import dataclass
 
 import numpy as np
@@ -43,7 +44,13 @@ class CycleResult:
         Coordinates after unloading — the temporary shape (m); NaN if the cycle
         failed before.
     history : xarray.Dataset
-        Converged increments of both phases over dimension ``step``.
+        Converged increments of both phases over dimension ``step``:
+        ``load_factor``, ``phase`` (0 loading, 1 unloading; the unloading phase
+        starts with the irradiated, re-equilibrated state at ε = 1),
+        ``displacement`` (step, node, xyz), ``fold_angle`` (step, fold),
+        ``response`` (the pattern's measure), ``iterations``; over ``fold``:
+        ``fold_angle_irradiated`` and ``fold_outside_linear_zone``.  Attrs:
+        pattern, status, message, KF, Kstar, the removed residual, parameters.
     status : int
         0 = ok; otherwise the failing phase's :data:`lasmp.origami.mgdcm`
         status code (1 no convergence, 2 singular tangent, 3 max increments,
@@ -183,7 +190,7 @@ def shape_memory_cycle(problem: OrigamiProblem, *, Kstar=None, scene=None, **pat
         message += (f"; {len(folds_outside)} fold(s) outside [θ1, θ2] when irradiated (first: "
                     f"{folds_outside[:5].tolist()}), equilibrium restored removing ‖R‖ = {residual:.3e} N")
 
-    history = _history(problem, model, paths, Kstar, status, message)
+    history = _history(problem, paths, Kstar, status, message, theta_star, folds_outside, residual)
     return CycleResult(
         nodes_loaded=nodes_loaded,
         nodes_temporary=nodes_temporary,
@@ -200,7 +207,7 @@ def shape_memory_cycle(problem: OrigamiProblem, *, Kstar=None, scene=None, **pat
     )
 
 
-def _history(problem, model, paths, Kstar, status, message) -> xr.Dataset:
+def _history(problem, paths, Kstar, status, message, theta_star, folds_outside, residual) -> xr.Dataset:
     s = problem.structure
     u = np.concatenate([p.u for p in paths]).reshape(-1, s.n_nodes, 3)
     lam = np.concatenate([p.load_factor for p in paths])
@@ -220,10 +227,17 @@ def _history(problem, model, paths, Kstar, status, message) -> xr.Dataset:
             "response": ("step", response, {"units": resp.units, "long_name": resp.long_name,
                                             "response_name": resp.name}),
             "iterations": ("step", its, {"units": "1", "long_name": "Newton iterations of the increment"}),
+            "fold_angle_irradiated": ("fold", theta_star,
+                                      {"units": "rad", "long_name": "fold angle theta* when irradiated"}),
+            "fold_outside_linear_zone": ("fold", np.isin(np.arange(s.n_folds), folds_outside).astype(np.int8),
+                                         {"long_name": "fold outside [theta1, theta2] when irradiated",
+                                          "flag_values": [0, 1], "flag_meanings": "inside outside"}),
         },
         coords={"step": np.arange(lam.size), "node": np.arange(s.n_nodes), "xyz": ["x", "y", "z"],
                 "fold": np.arange(s.n_folds)},
         attrs={"pattern": problem.name, "status": int(status), "message": message, "KF": problem.KF,
-               "Kstar": Kstar},
+               "Kstar": Kstar, "irradiation_residual_N": float(residual),
+               "parameters": json.dumps({k: float(v) if np.ndim(v) == 0 else np.asarray(v).tolist()
+                                         for k, v in problem.parameters.items()}, sort_keys=True)},
     )
     return ds
