@@ -1,0 +1,283 @@
+"""The work-precision study: what each digit of accuracy costs, for both solvers.
+
+Built on :func:`lasmp.bench.work_precision`.  Each *problem* fixes one physical
+case and one knob; its *methods* are run for every value of the knob (the
+``tolerance`` coordinate) and compared with a reference that does not come from
+the method under test:
+
+* inflation — the temporary inner radius ri of (2.28, 2.52) for rtol = 1e-3 …
+  1e-13, once per quadrature the solver offers (``gauss_legendre``: fixed
+  composite rule; ``tanhsinh``: scipy's adaptive routine on the same panels;
+  ``quad``: the naive per-point scipy quad + brentq loop), against the 34-digit
+  mpmath reference (:mod:`lasmp.reference`, an independent code path), for the
+  cylinder and the ball at the thesis defaults and at the thin boundary layer
+  σ0 = 1e6 1/m;
+* origami — the temporary shape (node displacements after the full
+  shape-memory cycle, §3.5) of the Bird and Kresling patterns, over the initial
+  load step Δε0 and over the Newton tolerance (``rtol_force`` =
+  ``rtol_displacement``), once per path control (``mgdcm``, ``load``), against a
+  tight-tolerance MGDCM run (:data:`ORIGAMI_REFERENCE_OPTIONS`).
+
+The combined Dataset (:func:`combine`) has dimensions ``problem``, ``method`` and
+``tolerance``; a (problem, method, tolerance) that a problem does not measure has
+status :data:`STATUS_NOT_MEASURED`, while a measured point that failed keeps its
+solver status with ``error = NaN`` (and its time).  The variable ``knob`` (along
+``problem``) says what ``tolerance`` means there.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass, field
+
+import mpmath as mp
+import numpy as np
+import xarray as xr
+
+from lasmp import bench, reference
+from lasmp.inflation import QUADRATURES, temporary_radius_result
+from lasmp.origami import patterns, shape_memory_cycle
+from lasmp.params.checks import check_choice, check_range
+from lasmp.params.inflation import defaults
+
+#: what the ``tolerance`` coordinate means for each knob
+KNOBS = {
+    "rtol": "relative tolerance rtol of the temporary radius (root search and quadrature)",
+    "initial_step": "initial load-factor increment Δε0 of the path follower",
+    "newton_rtol": "Newton tolerance rtol_force = rtol_displacement of every increment",
+}
+
+#: knob values (written as literals so equal values of two knobs are equal floats)
+TOLERANCES = {
+    "rtol": (1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12, 1e-13),
+    "initial_step": (0.5, 0.2, 0.1, 0.05, 0.02),
+    "newton_rtol": (1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10),
+}
+
+#: the tight run the origami methods are compared with (default Δε0 of the pattern)
+ORIGAMI_REFERENCE_OPTIONS = {"control": "mgdcm", "rtol_force": 1e-12, "rtol_displacement": 1e-11}
+
+#: path controls compared in the origami problems
+PATH_CONTROLS = ("mgdcm", "load")
+
+#: the hard case of the inflation study (thin boundary layer), 1/m
+HARD_SIGMA0 = 1e6
+
+#: status of a (problem, method, tolerance) the problem does not measure
+STATUS_NOT_MEASURED = -200
+
+#: inflation parameters the reference needs (all explicit)
+_INFLATION_NAMES = ("Ri", "Ro", "Rbar_i", "mu1", "mu2", "sigma0", "A", "power", "T")
+
+
+@dataclass(frozen=True)
+class AccuracyProblem:
+    """One problem of the study.
+
+    Attributes
+    ----------
+    name : str
+        Label (the ``problem`` coordinate and the figure's file name).
+    solver : {"inflation", "origami"}
+    case : str
+        Geometry ("cylinder", "ball") or pattern ("bird", "kresling").
+    knob : str
+        Key of :data:`KNOBS`: what the tolerance coordinate means.
+    parameters : dict
+        Overrides of the physical defaults (inflation: thesis Tables 2.1–2.3;
+        origami: Table 4.1 and the pattern's own defaults).
+    repeats, warmup : int
+        Timed and untimed runs per point (origami runs cost ~0.1–5 s, so fewer).
+    """
+
+    name: str
+    solver: str
+    case: str
+    knob: str
+    parameters: dict = field(default_factory=dict)
+    repeats: int = 3
+    warmup: int = 1
+
+    @property
+    def tolerances(self) -> tuple:
+        return TOLERANCES[self.knob]
+
+    @property
+    def methods(self) -> tuple:
+        return QUADRATURES if self.solver == "inflation" else PATH_CONTROLS
+
+    @property
+    def description(self) -> str:
+        what = "temporary inner radius ri" if self.solver == "inflation" else "temporary shape (node displacements)"
+        extra = ", ".join(f"{k} = {v:g}" for k, v in self.parameters.items()) or "defaults"
+        return f"{self.case}, {extra}: {what} against {KNOBS[self.knob]}"
+
+
+def _problems() -> dict[str, AccuracyProblem]:
+    out = []
+    for geometry in ("cylinder", "ball"):
+        out.append(AccuracyProblem(f"inflation_{geometry}_defaults", "inflation", geometry, "rtol"))
+        out.append(AccuracyProblem(f"inflation_{geometry}_sigma0_1e6", "inflation", geometry, "rtol",
+                                   {"sigma0": HARD_SIGMA0}))
+    for pattern in ("bird", "kresling"):
+        for knob in ("initial_step", "newton_rtol"):
+            out.append(AccuracyProblem(f"origami_{pattern}_{knob}", "origami", pattern, knob, repeats=2))
+    return {p.name: p for p in out}
+
+
+#: every problem of the study, by name
+PROBLEMS = _problems()
+
+
+# --------------------------------------------------------------------------- inflation
+
+
+def inflation_point(geometry: str, **overrides) -> dict:
+    """All parameters of one inflation point (SI): thesis defaults with ``overrides``."""
+    d = defaults(geometry)
+    return {n: float(overrides.get(n, d[n])) for n in _INFLATION_NAMES}
+
+
+def inflation_reference(geometry: str, point: dict):
+    """ri [m] as an mpmath number (34 digits) from :mod:`lasmp.reference`.
+
+    The fast solver's displacement is handed over as a *guess* only; the
+    reference checks it brackets a sign change of its own ΔP, so the answer does
+    not depend on it.
+    """
+    guess = temporary_radius_result(geometry, rtol=1e-12, **point).displacement
+    ri, _ = reference.temporary_radius(geometry, guess=float(guess), **point)
+    return ri
+
+
+def mp_relative_error(value, ref) -> float:
+    """|value − ref| / |ref| evaluated in mpmath, so errors below double rounding stay visible."""
+    with mp.workdps(reference.DEFAULT_DPS):
+        ref = mp.mpf(ref)
+        return float(abs(mp.mpf(float(np.asarray(value))) - ref) / abs(ref))
+
+
+def inflation_methods(geometry: str, point: dict) -> dict:
+    """``run(rtol) -> (ri, status)`` for each quadrature of :func:`lasmp.inflation.temporary_radius_result`."""
+
+    def method(quadrature):
+        def run(rtol):
+            res = temporary_radius_result(geometry, quadrature=quadrature, rtol=rtol, **point)
+            return float(res.x), int(res.status)
+
+        return run
+
+    return {q: method(q) for q in QUADRATURES}
+
+
+# --------------------------------------------------------------------------- origami
+
+
+def origami_reference(pattern: str, parameters: dict | None = None) -> np.ndarray:
+    """Temporary-shape displacements [m] of a tight-tolerance MGDCM cycle (shape (n_nodes, 3))."""
+    problem = getattr(patterns, pattern)(**(parameters or {}))
+    r = shape_memory_cycle(problem, **ORIGAMI_REFERENCE_OPTIONS)
+    if not r.ok:
+        raise RuntimeError(f"the reference cycle of {pattern!r} failed: {r.message}")
+    return r.nodes_temporary - problem.nodes
+
+
+def origami_methods(pattern: str, knob: str, parameters: dict | None = None) -> dict:
+    """``run(value) -> (displacements, status)`` per path control, ``value`` setting ``knob``."""
+    check_choice("knob", knob, ("initial_step", "newton_rtol"))
+    problem = getattr(patterns, pattern)(**(parameters or {}))
+
+    def method(control):
+        def run(value):
+            if knob == "initial_step":
+                options = {"initial_step": value}
+            else:
+                options = {"rtol_force": value, "rtol_displacement": value}
+            r = shape_memory_cycle(problem, control=control, **options)
+            return r.nodes_temporary - problem.nodes, r.status
+
+        return run
+
+    return {c: method(c) for c in PATH_CONTROLS}
+
+
+# --------------------------------------------------------------------------- the study
+
+
+def measure(name: str, *, repeats: int | None = None, warmup: int | None = None,
+            tolerances=None, methods=None) -> xr.Dataset:
+    """Work-precision Dataset of one problem of :data:`PROBLEMS`.
+
+    Parameters
+    ----------
+    name : str
+        Problem name.
+    repeats, warmup : int, optional
+        Override the problem's timed and untimed runs per point.
+    tolerances : sequence of float, optional
+        A subset of knob values (default: all of :data:`TOLERANCES` for the knob).
+    methods : sequence of str, optional
+        A subset of the problem's methods.
+
+    Returns
+    -------
+    xarray.Dataset
+        As :func:`lasmp.bench.work_precision` (dims ``problem`` (1), ``method``,
+        ``tolerance``; ``error`` (1), ``time`` (s), ``status``, ``message``), plus
+        ``knob`` and ``description`` along ``problem``.
+    """
+    check_choice("problem", name, PROBLEMS)
+    prob = PROBLEMS[name]
+    repeats = prob.repeats if repeats is None else repeats
+    warmup = prob.warmup if warmup is None else warmup
+    tols = prob.tolerances if tolerances is None else tuple(tolerances)
+    for t in tols:
+        check_range("tolerances", t, lower=0.0, lower_inclusive=False)
+    if prob.solver == "inflation":
+        point = inflation_point(prob.case, **prob.parameters)
+        runs = inflation_methods(prob.case, point)
+        ref, error = inflation_reference(prob.case, point), mp_relative_error
+        ref_text = f"mpmath reference (lasmp.reference, {reference.DEFAULT_DPS} digits): ri = {mp.nstr(ref, 20)} m"
+    else:
+        runs = origami_methods(prob.case, prob.knob, prob.parameters)
+        ref, error = origami_reference(prob.case, prob.parameters), bench.relative_error
+        ref_text = f"tight-tolerance cycle {json.dumps(ORIGAMI_REFERENCE_OPTIONS)}"
+    if methods is not None:
+        for m in methods:
+            check_choice("methods", m, prob.methods)
+        runs = {m: runs[m] for m in methods}
+    ds = bench.work_precision(name, runs, tols, ref, repeats=repeats, warmup=warmup, error=error)
+    ds = ds.assign(
+        knob=("problem", [prob.knob], {"long_name": "what the tolerance coordinate means", "flag_meanings":
+                                       json.dumps(KNOBS)}),
+        description=("problem", [prob.description], {"long_name": "problem"}),
+        reference=("problem", [ref_text], {"long_name": "what the error is measured against"}),
+    )
+    ds["tolerance"].attrs["long_name"] = "requested tolerance or step (see knob)"
+    return ds
+
+
+def combine(parts) -> xr.Dataset:
+    """One Dataset over the union of the problems' methods and tolerances.
+
+    Points a problem does not measure get ``error = time = NaN`` and status
+    :data:`STATUS_NOT_MEASURED` (message "not measured"), so they are never
+    mistaken for failures.
+    """
+    parts = list(parts)
+    if not parts:
+        raise ValueError("parameter 'parts' is empty: give at least one measured problem")
+    fill = {"error": np.nan, "time": np.nan, "status": STATUS_NOT_MEASURED, "message": "not measured"}
+    ds = xr.concat(parts, dim="problem", join="outer", fill_value=fill, data_vars="all", coords="minimal",
+                   combine_attrs="override")
+    ds["status"] = ds["status"].astype(np.int64)
+    order = list(dict.fromkeys(str(m) for p in parts for m in p["method"].values))  # as measured, not sorted
+    ds = ds.sel({"method": order}).sortby("tolerance", ascending=False)
+    ds.attrs = {"repeats": json.dumps({str(p.problem.item()): int(p.attrs["repeats"]) for p in parts}),
+                "warmup": json.dumps({str(p.problem.item()): int(p.attrs["warmup"]) for p in parts})}
+    return ds
+
+
+def measured(ds: xr.Dataset) -> xr.DataArray:
+    """Boolean mask: the points a problem measured (whether or not they converged)."""
+    return ds["status"] != STATUS_NOT_MEASURED

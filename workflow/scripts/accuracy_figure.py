@@ -1,0 +1,10 @@
+"""Draw one problem's work-precision figure (lasmp.plots_accuracy) as PNG and SVG."""
+import sys
+
+from lasmp.plots import save
+from lasmp.plots_accuracy import work_precision_figure
+from lasmp.store import open_store
+
+sys.stderr = open(snakemake.log[0], "w", buffering=1)  # tracebacks go to the log
+figure = work_precision_figure(open_store(snakemake.input[0]), snakemake.wildcards.problem)
+save(figure, snakemake.output.png, snakemake.output.svg)
