@@ -187,3 +187,18 @@ def test_scene_selects_light_reactive_folds():
     p = patterns.bird()
     r = shape_memory_cycle(p, scene=Scene({"light_reactive": "folds"}))
     assert r.ok and abs(r.history.response.values[-1] - 90.0) <= 0.01
+
+
+@pytest.mark.parametrize("length, force", [(1e3, 1.0), (1.0, 1e-3), (1e-2, 1e4)])
+def test_convergence_criteria_do_not_depend_on_units(length, force):
+    # the same Beelze in other units (lengths × c, forces × k): every increment and
+    # iteration must repeat, because the criteria are relative
+    base = patterns.beelze()
+    scaled = patterns.beelze(R1=0.04 * length, R2=0.05 * length, R3=0.045 * length, force=25.0 * force,
+                             mu=25e9 * force / length**2, area=1e-6 * length**2, KF=1.0 * force,
+                             Kstar=1.0 * force)
+    r0, r1 = shape_memory_cycle(base), shape_memory_cycle(scaled)
+    assert r0.ok and r1.ok
+    assert (r1.n_increments, r1.n_iterations) == (r0.n_increments, r0.n_iterations)
+    assert np.allclose(r1.history.response, r0.history.response, atol=1e-8)
+    assert np.allclose(r1.nodes_temporary / length, r0.nodes_temporary, atol=1e-11)
