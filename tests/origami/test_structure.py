@@ -96,6 +96,8 @@ def test_cycle_options_are_checked():
         shape_memory_cycle(p, initial_stp=0.1)
     with pytest.raises(ValueError, match=r"light_reactive 'bars' is not supported yet"):
         shape_memory_cycle(p, scene={"light_reactive": "bars"})
+    with pytest.raises(ValueError, match=r"light_reactive 'fold' is not allowed \(did you mean 'folds'\?\)"):
+        shape_memory_cycle(p, scene={"light_reactive": "fold"})
     with pytest.raises(ValueError, match=r"parameter 'Kstar' = -1 N is out of range"):
         shape_memory_cycle(p, Kstar=-1.0)
     with pytest.raises(ValueError, match=r"control 'arc' is not allowed"):

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import copy
 import json
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -23,7 +24,7 @@ import xarray as xr
 from lasmp.origami.mgdcm import OK, STATUS_MESSAGES, check_tangent, equilibrate, follow_path
 from lasmp.origami.problem import OrigamiProblem
 from lasmp.origami.structure import check_supports
-from lasmp.params.checks import check_range
+from lasmp.params.checks import check_choice, check_range
 
 #: phase codes of the history's ``phase`` variable
 PHASES = ("loading", "unloading")
@@ -90,10 +91,18 @@ class CycleResult:
         return self.status == OK
 
 
+LIGHT_REACTIVE = ("folds", "bars", "bending")  # the scene vocabulary; only folds are implemented
+
+
 def _light_reactive(scene):
-    """Which element family reacts to light; only folds are supported."""
-    value = "folds" if scene is None else (scene["light_reactive"] if hasattr(scene, "__getitem__")
-                                           else getattr(scene, "light_reactive"))
+    """Which element family reacts to light (a Scene / mapping option or attribute)."""
+    if scene is None:
+        return "folds"
+    if isinstance(scene, Mapping):
+        value = scene.get("light_reactive", "folds")
+    else:
+        value = getattr(scene, "light_reactive", "folds")
+    check_choice("light_reactive", value, LIGHT_REACTIVE)
     if value != "folds":
         raise ValueError(f"light_reactive {value!r} is not supported yet; supported: 'folds'")
     return value
