@@ -208,7 +208,11 @@ def follow_path(
     direction = 1.0 if target >= position(u, lam) else -1.0
     step_size = abs(float(initial_step))
 
+    evaluations = 0  # Newton iterations (state evaluations), failed attempts included
+
     def residual_state(uu, ll, reference):
+        nonlocal evaluations
+        evaluations += 1
         st = model.state(model.expand(uu), ll, reference)
         if np.any(st.angles <= 0.0) or np.any(st.angles >= 2.0 * np.pi):
             raise _Failure(NOT_CONVERGED, "a hinge angle left (0, 2π), beyond the spring law's poles")
@@ -222,8 +226,8 @@ def follow_path(
 
     def newton(u_n, lam_n, reference, first_dlam, corrector, predictor_du=None, start=None):
         """One increment from a converged state (whose state/residual may be given
-        as ``start`` to save an evaluation); returns (u, ε, iterations, δu_p¹,
-        angles, final state and residual)."""
+        as ``start`` to save an evaluation); returns (u, ε, δu_p¹, angles, final
+        state and residual)."""
         st, R = residual_state(u_n, lam_n, reference) if start is None else start
         lu = _factorize(st.tangent)
         dup, dur = lu.solve(np.column_stack([st.load, R])).T
@@ -236,7 +240,7 @@ def follow_path(
             st, R = residual_state(u_n + Du, lam_n + Dlam, reference)
             f_norm = np.linalg.norm(st.load) or f_norm
             if converged(R, f_norm, du, Du):
-                return u_n + Du, lam_n + Dlam, it, dup1, st.angles, (st, R)
+                return u_n + Du, lam_n + Dlam, dup1, st.angles, (st, R)
             if it == max_iterations:
                 break
             lu = _factorize(st.tangent)
@@ -259,11 +263,22 @@ def follow_path(
     else:
         corrector = lambda dup1, dup, dur: -dur[c] / dup[c]  # noqa: E731
 
+    def predictor_load_step(dup, dur, h, distance):
+        """δε of an increment's first iteration (h: current step size)."""
+        if control == "mgdcm":
+            if gsp_first is None:
+                return direction * h
+            cross = np.dot(dup_prev, dup)  # GSP = gsp_first / cross
+            sign = np.sign(cross) if cross != 0 else 1.0
+            return sign * direction * h * np.sqrt(gsp_first / abs(cross))
+        if control == "load":
+            return direction * min(h, abs(distance))
+        return (direction * min(h, abs(distance)) - dur[c]) / dup[c]
+
     gsp_first = None  # δu_p¹·δu_p¹ of the first increment
     dup_prev = None
     scale = 1.0
     status, message, failed = MAX_INCREMENTS, STATUS_MESSAGES[MAX_INCREMENTS], None
-    total_its = 0
     start = None  # state and residual of the last converged point
     if position(u, lam) == target:
         status, message = OK, STATUS_MESSAGES[OK]
@@ -271,29 +286,16 @@ def follow_path(
         lam_n, u_n = lam, u
         distance = target - position(u_n, lam_n)
         cutbacks = 0
-        attempt_its = 0
+        evaluations = 0
         while True:
             h = step_size * scale
-
-            def first_dlam(dup, dur):
-                nonlocal direction
-                if control == "mgdcm":
-                    if gsp_first is None:
-                        return direction * h
-                    cross = np.dot(dup_prev, dup)
-                    sign = np.sign(cross) if cross != 0 else 1.0
-                    return sign * direction * h * np.sqrt(gsp_first / abs(cross))
-                if control == "load":
-                    return direction * min(h, abs(distance))
-                return (direction * min(h, abs(distance)) - dur[c]) / dup[c]
-
             try:
-                u_new, lam_new, its, dup1, angles, end = newton(u_n, lam_n, ref, first_dlam, corrector,
-                                                                start=start)
-                attempt_its += its
+                u_new, lam_new, dup1, angles, end = newton(
+                    u_n, lam_n, ref, lambda dup, dur: predictor_load_step(dup, dur, h, distance), corrector,
+                    start=start,
+                )
                 break
             except _Failure as fail:
-                attempt_its += max_iterations
                 cutbacks += 1
                 if cutbacks > max_cutbacks:
                     status, failed = fail.status, increment
@@ -303,14 +305,13 @@ def follow_path(
                 scale *= 0.5
         if failed is not None:
             break
-        total_its += attempt_its
         if control == "mgdcm":
             if gsp_first is None:
                 gsp_first = float(np.dot(dup1, dup1))
             elif np.dot(dup_prev, dup1) < 0:
                 direction = -direction  # a limit point was passed
             dup_prev = dup1
-        if cutbacks == 0 and attempt_its <= 6:
+        if cutbacks == 0 and evaluations <= 6:
             scale = min(1.0, 2.0 * scale)
         # stop exactly on the target: recompute the step that crosses it
         p_n, p_new = position(u_n, lam_n), position(u_new, lam_new)
@@ -319,13 +320,13 @@ def follow_path(
             frac = (target - lam_n) / (lam_new - lam_n)
             u_guess = u_n + frac * (u_new - u_n)
             try:
-                u_new, lam_new, its, _, angles, end = newton(
+                u_new, lam_new, _, angles, end = newton(
                     u_n, lam_n, ref, lambda dup, dur: target - lam_n, fixed_load, predictor_du=u_guess - u_n,
                     start=start,
                 )
             except _Failure:
                 try:  # from the far side of the target instead
-                    u_new, lam_new, its, _, angles, end = newton(
+                    u_new, lam_new, _, angles, end = newton(
                         u_new, lam_new, angles, lambda dup, dur: target - lam_new, fixed_load, start=end
                     )
                 except _Failure as fail:
@@ -333,15 +334,13 @@ def follow_path(
                     message = (f"increment {increment}: stepping onto the target ε = {target:g} failed: {fail.what}; "
                                "history kept up to the last converged increment")
                     break
-            total_its += its
-            attempt_its += its
         ref = angles
         u, lam = u_new, lam_new
         start = end
         hist_u.append(model.expand(u))
         hist_lam.append(lam)
         hist_th.append(angles.copy())
-        hist_it.append(attempt_its)
+        hist_it.append(evaluations)
         if crossed or abs(position(u, lam) - target) <= 1e-14 * max(1.0, abs(target)):
             status, message = OK, STATUS_MESSAGES[OK]
             break
