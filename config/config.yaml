@@ -4,7 +4,7 @@
 # Each entry of `studies` becomes results/<name>.h5; config/sweeps/*.yaml add more.
 # Schema: workflow/schemas/config.schema.yaml and study.schema.yaml.
 
-chunk_size: 400      # inflation points per job, solved vectorised in one call
+chunk_size: 800      # inflation points per job, solved vectorised in one call
 threads: 1           # threads per solver job (OMP/OPENBLAS/MKL_NUM_THREADS follow it)
 sweeps: config/sweeps/*.yaml
 

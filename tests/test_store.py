@@ -11,42 +11,40 @@ import lasmp
 from lasmp import store
 
 
-def _part(geometry, model, flat, dims):
-    """A per-job Dataset as a solver job writes it: values = a known function of the point."""
-    swept = [d for d in dims if d not in ("geometry", "model")]
-    grid = np.meshgrid(*[np.asarray(dims[d], float) for d in swept], indexing="ij")
-    vals = {d: g.ravel()[flat] for d, g in zip(swept, grid)}
-    offset = 10.0 * dims["geometry"].index(geometry) + 100.0 * dims["model"].index(model)
-    y = offset + vals["T"] * 1e-3 + vals["sigma0"]
-    coords = {"point": flat, "geometry": geometry, "model": model, **{d: ("point", v) for d, v in vals.items()}}
-    return xr.Dataset(
-        {"ri_temp": ("point", y), "status": ("point", (flat % 3 == 0).astype(int))},
-        coords={**coords, "Ri_used": ("point", np.full(flat.size, 0.03))},
-    )
-
-
 DIMS = {"geometry": ["cylinder", "ball"], "model": ["general", "simple"], "T": [60.0, 600.0, 6000.0],
         "sigma0": [0.0, 5000.0]}
 
 
-def _parts(chunk=4):
+def _value(geometry, model, T, sigma0):
+    return 10.0 * DIMS["geometry"].index(geometry) + 100.0 * DIMS["model"].index(model) + T * 1e-3 + sigma0
+
+
+def _parts(chunk=5):
+    """Per-job Datasets as solver jobs write them (values: a known function of the point)."""
+    grid = np.meshgrid(*[np.asarray(v) for v in DIMS.values()], indexing="ij")
+    flat = {d: g.ravel() for d, g in zip(DIMS, grid)}
     parts = []
-    for g in DIMS["geometry"]:
-        for m in DIMS["model"]:
-            for start in range(0, 6, chunk):
-                parts.append(_part(g, m, np.arange(start, min(start + chunk, 6)), DIMS))
+    for start in range(0, flat["T"].size, chunk):
+        idx = np.arange(start, min(start + chunk, flat["T"].size))
+        vals = {d: v[idx] for d, v in flat.items()}
+        y = np.array([_value(*row) for row in zip(*vals.values())])
+        parts.append(xr.Dataset(
+            {"ri_temp": ("point", y), "status": ("point", (idx % 3 == 0).astype(int))},
+            coords={"point": idx, **{d: ("point", v) for d, v in vals.items()},
+                    "Ri_used": ("point", np.full(idx.size, 0.03))},
+        ))
     return parts[::-1]  # order must not matter
 
 
 def test_combine_points_places_every_value_on_its_grid_point():
     ds = store.combine_points(_parts(), DIMS)
     assert ds["ri_temp"].dims == ("geometry", "model", "T", "sigma0")
-    for gi, g in enumerate(DIMS["geometry"]):
-        for mi, m in enumerate(DIMS["model"]):
+    for g in DIMS["geometry"]:
+        for m in DIMS["model"]:
             for T in DIMS["T"]:
                 for s in DIMS["sigma0"]:
-                    expected = 10.0 * gi + 100.0 * mi + T * 1e-3 + s
-                    assert ds["ri_temp"].sel(geometry=g, model=m, T=T, sigma0=s).item() == expected
+                    assert ds["ri_temp"].sel(geometry=g, model=m, T=T, sigma0=s).item() == _value(g, m, T, s)
+    assert ds["geometry"].values.tolist() == DIMS["geometry"]
     assert ds["T"].attrs["units"] == "s" and ds["sigma0"].attrs["units"] == "m-1"
     assert ds["ri_temp"].attrs["units"] == "m"
     assert ds["status"].dtype.kind == "i"
@@ -55,11 +53,15 @@ def test_combine_points_places_every_value_on_its_grid_point():
 
 def test_combine_points_rejects_missing_points_and_disagreeing_coordinates():
     parts = _parts()
-    with pytest.raises(ValueError, match="missing"):
+    with pytest.raises(ValueError, match=r"the point geometry=.* is missing"):
         store.combine_points(parts[1:], DIMS)
     bad = parts[0].assign_coords(T=("point", parts[0]["T"].values * 1.5))
     with pytest.raises(ValueError, match="'T' values disagree"):
         store.combine_points([bad] + parts[1:], DIMS)
+    assert set(parts[0]["model"].values) == {"simple"}
+    swapped = parts[0].assign_coords(model=("point", np.full(parts[0].sizes["point"], "general")))
+    with pytest.raises(ValueError, match="'model' values disagree"):
+        store.combine_points([swapped] + parts[1:], DIMS)
 
 
 def test_squeeze_and_drop_constant_dims():

@@ -128,47 +128,43 @@ def open_store(path: str | os.PathLike) -> xr.Dataset:
 def combine_points(parts: Sequence[xr.Dataset], dims: Mapping[str, Sequence]) -> xr.Dataset:
     """Assemble per-job files along ``point`` into one Dataset over ``dims``.
 
-    Each part holds one (category, ..., chunk of points) batch: scalar coordinates
-    for the category dims (``geometry``, ``model``/``scene``), and along ``point``
-    the flat index into the grid of the swept dims plus those dims' values.
+    Each part holds a chunk of the study's grid: along ``point`` the flat (C-order)
+    index into the grid of ``dims`` and every dimension's value at that point.
 
     Parameters
     ----------
     parts : sequence of xarray.Dataset
         The per-job Datasets.
     dims : mapping
-        Dimension name -> coordinate values, categories first, from the plan.
+        Dimension name -> coordinate values, from the plan.
 
     Raises
     ------
     ValueError
         If a part's coordinates disagree with the plan, or a point is missing.
     """
-    categories = [d for d in dims if d in ("geometry", "model", "scene", "pattern")]
-    swept = [d for d in dims if d not in categories]
-    cat_shape = tuple(len(dims[d]) for d in categories)
-    grid_shape = tuple(len(dims[d]) for d in swept)
-    grid = dict(zip(swept, (g.ravel() for g in np.meshgrid(*[np.asarray(dims[d], float) for d in swept], indexing="ij"))))
+    shape = tuple(len(v) for v in dims.values())
+    grid = dict(zip(dims, (g.ravel() for g in np.meshgrid(*[np.asarray(v) for v in dims.values()], indexing="ij"))))
     first = parts[0]
-    names = [v for v in first.variables if first[v].dims == ("point",) and v not in swept and v != "point"]
+    names = [v for v in first.variables if first[v].dims == ("point",) and v not in dims and v != "point"]
     out = {v: None for v in names}
-    filled = np.zeros(cat_shape + (int(np.prod(grid_shape)),), dtype=bool)
+    filled = np.zeros(int(np.prod(shape)), dtype=bool)
     for part in parts:
-        cat = tuple(list(dims[d]).index(part[d].item()) for d in categories)
         flat = part["point"].values
-        for d in swept:
+        for d in dims:
             if not np.array_equal(part[d].values, grid[d][flat]):
                 raise ValueError(f"a job's {d!r} values disagree with the study's plan; rerun that job")
         for v in names:
             if out[v] is None:
                 out[v] = np.zeros(filled.shape, dtype=part[v].dtype)
-            out[v][cat + (flat,)] = part[v].values
-        filled[cat + (flat,)] = True
+            out[v][flat] = part[v].values
+        filled[flat] = True
     if not filled.all():
-        missing = np.argwhere(~filled)[0]
-        raise ValueError(f"the jobs do not cover the study: point {tuple(int(i) for i in missing)} is missing")
-    coords = {d: (d, np.asarray(dims[d], dtype=None if d in categories else float)) for d in dims}
-    full = {v: (tuple(dims), out[v].reshape(cat_shape + grid_shape), dict(first[v].attrs)) for v in names}
+        missing = np.unravel_index(int(np.argmin(filled)), shape)
+        where = ", ".join(f"{d}={dims[d][i]!r}" for d, i in zip(dims, missing))
+        raise ValueError(f"the jobs do not cover the study: the point {where} is missing")
+    coords = {d: (d, np.asarray(dims[d]), dict(first[d].attrs)) for d in dims}
+    full = {v: (tuple(dims), out[v].reshape(shape), dict(first[v].attrs)) for v in names}
     ds = xr.Dataset({v: full[v] for v in names if v in first.data_vars}, coords=coords)
     ds = ds.assign_coords({v: full[v] for v in names if v not in first.data_vars})
     return label(ds)

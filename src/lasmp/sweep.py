@@ -256,7 +256,6 @@ def plan_study(name: str, cfg: Mapping, *, chunk_size: int = 100) -> Study:
     dims = {"geometry": geometries, scene_dim: scene_names, **{p: v.tolist() for p, v in values.items()}}
     study = Study(name, kind, raw, dims, fixed, scenes)
 
-    shape = tuple(len(v) for v in values.values())
     grid = [g.ravel() for g in np.meshgrid(*values.values(), indexing="ij")] if values else []
     # Physical ranges (Ro > Ri, Rbar_i >= Ri, ...) checked now, for the whole grid, not in a job.
     params = {**fixed, **{p: g for p, g in zip(values, grid) if p != KINDS[kind]["axis"]}}
@@ -265,23 +264,22 @@ def plan_study(name: str, cfg: Mapping, *, chunk_size: int = 100) -> Study:
             _effective_parameters(geometry, params)
         except ValueError as error:
             raise ValueError(f"study {name!r}, {geometry}: {error}") from None
-    npoints = int(np.prod(shape)) if shape else 1
-    for geometry, scene in itertools.product(geometries, scene_names):
-        for start in range(0, npoints, chunk_size):
-            stop = min(start + chunk_size, npoints)
-            spec = {
-                "kind": kind,
-                "geometry": geometry,
-                scene_dim: scene,
-                "scene_options": scenes.get(scene),
-                "points": {p: g[start:stop].tolist() for p, g in zip(values, grid)},
-                "fixed": fixed,
-                "rtol": rtol,
-                "start": start,
-                "stop": stop,
-            }
-            label = f"{geometry}-{scene}-{start // chunk_size:04d}-{job_hash(spec)}"
-            study.jobs.append(Job(name, label, spec))
+    # The whole grid (categories included) in C order, cut into chunks of chunk_size points;
+    # a job solves each (geometry, model/scene) of its chunk in one vectorised call.
+    full = [list(col) for col in zip(*itertools.product(*dims.values()))]
+    for number, start in enumerate(range(0, len(full[0]), chunk_size)):
+        stop = min(start + chunk_size, len(full[0]))
+        spec = {
+            "kind": kind,
+            "scene_dim": scene_dim,
+            "scene_options": scenes,
+            "points": {d: col[start:stop] for d, col in zip(dims, full)},
+            "fixed": fixed,
+            "rtol": rtol,
+            "start": start,
+            "stop": stop,
+        }
+        study.jobs.append(Job(name, f"{number:04d}-{job_hash(spec)}", spec))
     return study
 
 
@@ -368,14 +366,14 @@ def plan(config: Mapping, sweeps: Mapping[str, Mapping] = ()) -> dict[str, Study
 # --- running one job ------------------------------------------------------------------
 
 
-def _scene_kwargs(spec: Mapping) -> dict:
+def _scene_kwargs(scene_dim: str, name: str, options: Mapping) -> dict:
     """``model=`` for a model dimension, ``scene=`` (a lasmp.scene.Scene) for a scene one."""
-    if "model" in spec:
-        return {"model": spec["model"]}
+    if scene_dim == "model":
+        return {"model": name}
     from lasmp.scene import Scene
 
-    options = spec["scene_options"]
-    return {"scene": Scene.named(options["named"]) if "named" in options else Scene(options)}
+    opts = options[name]
+    return {"scene": Scene.named(opts["named"]) if "named" in opts else Scene(opts)}
 
 
 def _effective_parameters(geometry: str, params: Mapping) -> dict:
@@ -386,25 +384,10 @@ def _effective_parameters(geometry: str, params: Mapping) -> dict:
     return {p: resolved[p] for p in INFLATION_PARAMETERS}
 
 
-def run_inflation_batch(spec: Mapping):
-    """Solve one batch of inflation points vectorised; return it as a Dataset over ``point``.
-
-    The Dataset holds, along ``point`` (the flat index into the study's grid), the
-    swept parameters' values, the results and, as ``<name>_used``, the value every
-    inflation parameter took (the thesis default where the study gives none).
-    """
-    import xarray as xr
-
+def _solve_group(kind: str, geometry: str, scene: Mapping, x, params: Mapping, rtol: float, n: int) -> dict:
+    """Results for the ``n`` points of one (geometry, model/scene), in one vectorised call each."""
     from lasmp import inflation
-    from lasmp.store import attrs_for
 
-    kind, geometry = spec["kind"], spec["geometry"]
-    scene = _scene_kwargs(spec)
-    n = spec["stop"] - spec["start"]
-    points = {p: np.asarray(v, dtype=float) for p, v in spec["points"].items()}
-    axis = KINDS[kind]["axis"]
-    x = points.pop(axis) if axis else None
-    params = {**spec["fixed"], **points}
     data = {}
     if kind == "alpha_profile":
         data["alpha"] = inflation.alpha_profile(geometry, x, **scene, **params)
@@ -413,24 +396,51 @@ def run_inflation_batch(spec: Mapping):
             data[f"dP_{network}"] = inflation.pressure_difference(geometry, x, network=network, **scene, **params)
     if kind in ("temporary_radius", "pressure_path"):
         # A path's temporary radius depends on the other parameters only: solve each once.
-        rows = np.stack([np.broadcast_to(v, n) for v in params.values()], axis=-1) if params else np.zeros((n, 0))
-        unique, inverse = np.unique(rows, axis=0, return_inverse=True)
-        unique = unique if unique.shape[0] else np.zeros((1, 0))
-        inverse = inverse.reshape(-1) if rows.shape[1] else np.zeros(n, dtype=int)
+        rows = np.stack([params[p] for p in params], axis=-1) if params else np.zeros((n, 0))
+        unique, inverse = np.unique(rows, axis=0, return_inverse=True) if params else (rows[:1], np.zeros(n, int))
         res = inflation.temporary_radius_result(
-            geometry, rtol=spec["rtol"], **scene, **{p: unique[:, i] for i, p in enumerate(params)}
+            geometry, rtol=rtol, **scene, **{p: unique[:, i] for i, p in enumerate(params)}
         )
         for name, value in (("ri_temp", res.x), ("status", res.status), ("error", res.error), ("nfev", res.nfev)):
-            data[name] = np.broadcast_to(np.asarray(value), unique.shape[:1])[inverse]
-    used = _effective_parameters(geometry, params)
-    coords = {"point": np.arange(spec["start"], spec["stop"]), "geometry": geometry}
-    coords[("model" if "model" in spec else "scene")] = spec.get("model", spec.get("scene"))
-    for p, v in spec["points"].items():
-        coords[p] = ("point", np.asarray(v, dtype=float), attrs_for(p))
-    variables = {name: ("point", np.broadcast_to(np.asarray(v), n).copy(), attrs_for(name)) for name, v in data.items()}
-    for p, v in used.items():
-        if p not in spec["points"]:
-            coords[f"{p}_used"] = ("point", np.broadcast_to(v, (n,)).copy(), attrs_for(p))
+            data[name] = np.broadcast_to(np.asarray(value), unique.shape[:1])[inverse.reshape(-1)]
+    return {k: np.broadcast_to(v, (n,)) for k, v in data.items()}
+
+
+def run_inflation_batch(spec: Mapping):
+    """Solve one batch of inflation points; return it as a Dataset over ``point``.
+
+    The Dataset holds, along ``point`` (the flat index into the study's grid), every
+    dimension's value (geometry, model/scene, swept parameters), the results and, as
+    ``<name>_used``, the value each non-swept inflation parameter took (the thesis
+    default where the study gives none).
+    """
+    import xarray as xr
+
+    from lasmp.store import attrs_for
+
+    kind, scene_dim, points = spec["kind"], spec["scene_dim"], spec["points"]
+    n = spec["stop"] - spec["start"]
+    axis = KINDS[kind]["axis"]
+    swept = [p for p in points if p not in ("geometry", scene_dim)]
+    numbers = {p: np.asarray(points[p], dtype=float) for p in swept}
+    geometry, scene = np.asarray(points["geometry"]), np.asarray(points[scene_dim])
+    out: dict = {}
+    used = {p: np.full(n, np.nan) for p in INFLATION_PARAMETERS if p not in swept}
+    for g, sc in dict.fromkeys(zip(geometry.tolist(), scene.tolist())):
+        on = (geometry == g) & (scene == sc)
+        params = {**spec["fixed"], **{p: v[on] for p, v in numbers.items() if p != axis}}
+        params = {p: np.broadcast_to(v, (int(on.sum()),)) for p, v in params.items()}
+        group = _solve_group(kind, g, _scene_kwargs(scene_dim, sc, spec["scene_options"]),
+                             numbers[axis][on] if axis else None, params, spec["rtol"], int(on.sum()))
+        for name, value in group.items():
+            out.setdefault(name, np.zeros(n, dtype=value.dtype))[on] = value
+        for p, value in _effective_parameters(g, params).items():
+            if p in used:
+                used[p][on] = value
+    coords = {"point": np.arange(spec["start"], spec["stop"]), "geometry": ("point", geometry),
+              scene_dim: ("point", scene), **{p: ("point", v, attrs_for(p)) for p, v in numbers.items()},
+              **{f"{p}_used": ("point", v, attrs_for(p)) for p, v in used.items()}}
+    variables = {name: ("point", v, attrs_for(name)) for name, v in out.items()}
     return xr.Dataset(variables, coords=coords, attrs={"job": json.dumps(dict(spec), sort_keys=True)})
 
 
@@ -500,7 +510,7 @@ def scene_provenance(study_plan: Mapping) -> dict:
     if "model" in dims:
         return {m: Scene.named(m).to_dict() for m in dims["model"]}
     if "scene" in dims:
-        return {s: _scene_kwargs({"scene_options": study_plan["scenes"][s]})["scene"].to_dict() for s in dims["scene"]}
+        return {s: _scene_kwargs("scene", s, study_plan["scenes"])["scene"].to_dict() for s in dims["scene"]}
     return {}
 
 

@@ -39,18 +39,16 @@ STUDY = {
 }
 
 
-def test_plan_cuts_the_grid_into_batches_per_category():
-    study = sweep.plan_study("s", STUDY, chunk_size=4)
+def test_plan_cuts_the_whole_grid_into_batches():
+    study = sweep.plan_study("s", STUDY, chunk_size=5)
     assert list(study.dims) == ["geometry", "model", "T", "sigma0"]
-    assert len(study.jobs) == 2 * 2 * 3  # 9 points in chunks of 4 -> 3 jobs per (geometry, model)
-    T, s = np.meshgrid(study.dims["T"], study.dims["sigma0"], indexing="ij")
-    for g in ("cylinder", "ball"):
-        for m in ("general", "simple"):
-            jobs = [j.spec for j in study.jobs if j.spec["geometry"] == g and j.spec["model"] == m]
-            flat = np.concatenate([np.arange(j["start"], j["stop"]) for j in jobs])
-            np.testing.assert_array_equal(flat, np.arange(9))
-            np.testing.assert_array_equal(np.concatenate([j["points"]["T"] for j in jobs]), T.ravel())
-            np.testing.assert_array_equal(np.concatenate([j["points"]["sigma0"] for j in jobs]), s.ravel())
+    assert len(study.jobs) == 8  # 2 * 2 * 3 * 3 = 36 points in chunks of 5
+    g, m, T, s = np.meshgrid(*[np.asarray(v) for v in study.dims.values()], indexing="ij")
+    points = {d: np.concatenate([j.spec["points"][d] for j in study.jobs]) for d in study.dims}
+    np.testing.assert_array_equal(np.concatenate([np.arange(j.spec["start"], j.spec["stop"]) for j in study.jobs]),
+                                  np.arange(36))
+    for d, expected in zip(study.dims, (g, m, T, s)):
+        np.testing.assert_array_equal(points[d], expected.ravel())
     assert len({j.path for j in study.jobs}) == len(study.jobs)
 
 
@@ -109,8 +107,9 @@ def test_scenes_are_a_dimension_with_their_options():
     study = sweep.plan_study("sc", {"kind": "temporary_radius", "scene": ["general", "clear"],
                                     "scenes": {"clear": {"attenuation": "none"}}, "sweep": {"T": [600.0]}})
     assert study.dims["scene"] == ["general", "clear"]
-    assert {j.spec["scene"]: j.spec["scene_options"] for j in study.jobs} == {
-        "general": {"named": "general"}, "clear": {"attenuation": "none"}}
+    (job,) = study.jobs
+    assert job.spec["points"]["scene"] == ["general", "clear", "general", "clear"]
+    assert job.spec["scene_options"] == {"general": {"named": "general"}, "clear": {"attenuation": "none"}}
     with pytest.raises(ValueError, match=r"scene 'murky' is not allowed.*'general', 'simple', 'clear'"):
         sweep.plan_study("sc", {"kind": "temporary_radius", "scene": ["murky"],
                                 "scenes": {"clear": {"attenuation": "none"}}})
