@@ -24,7 +24,7 @@ import xarray as xr
 from lasmp.origami.mgdcm import OK, STATUS_MESSAGES, check_tangent, equilibrate, follow_path
 from lasmp.origami.problem import OrigamiProblem
 from lasmp.origami.structure import check_supports
-from lasmp.params.checks import check_choice, check_range
+from lasmp.params.checks import check_choice, check_range, suggest
 
 #: phase codes of the history's ``phase`` variable
 PHASES = ("loading", "unloading")
@@ -70,7 +70,8 @@ class CycleResult:
     fold_angle_irradiated : ndarray, shape (n_folds,)
         θ* (rad).
     n_increments, n_iterations : int
-        Converged increments and Newton iterations of both phases.
+        Converged increments and Newton iterations of both phases (the
+        re-equilibration's iterations included).
     """
 
     nodes_loaded: np.ndarray
@@ -110,8 +111,10 @@ def _light_reactive(scene):
 
 def irradiated_fold_law(KF, Kstar, theta0, theta_star):
     """K̄ = KF + K* and θ̄ = (KF θ0 + K* θ*)/(KF + K*) (3.22a, 3.22b)."""
-    K_bar = KF + Kstar
-    theta_bar = (KF * theta0 + Kstar * theta_star) / K_bar
+    K_bar = np.asarray(KF + Kstar, dtype=float)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        theta_bar = (KF * theta0 + Kstar * theta_star) / K_bar
+    theta_bar = np.where(K_bar > 0, theta_bar, theta0)  # a fold without stiffness keeps θ0
     return K_bar, theta_bar
 
 
@@ -145,8 +148,6 @@ def shape_memory_cycle(problem: OrigamiProblem, *, Kstar=None, scene=None, **pat
     """
     for key in path_options:
         if key not in _PATH_OPTIONS:
-            from lasmp.params.checks import suggest
-
             raise ValueError(f"unknown option {key!r}{suggest(key, _PATH_OPTIONS)}; allowed: {', '.join(_PATH_OPTIONS)}")
     _light_reactive(scene)
     Kstar = problem.Kstar if Kstar is None else float(check_range("Kstar", Kstar, lower=0.0, unit="N"))
@@ -162,6 +163,7 @@ def shape_memory_cycle(problem: OrigamiProblem, *, Kstar=None, scene=None, **pat
     residual = np.nan
     theta_star = np.full(s.n_folds, np.nan)
     failed_phase = failed_increment = None
+    eq_iterations = 0
     status, message = loading.status, ""
     nan_nodes = np.full_like(s.nodes, np.nan)
     nodes_loaded = nodes_temporary = nan_nodes
@@ -170,12 +172,13 @@ def shape_memory_cycle(problem: OrigamiProblem, *, Kstar=None, scene=None, **pat
         nodes_loaded = model.coordinates(u_star)
         angles_star = loading.angles[-1]
         theta_star = angles_star[: s.n_folds]
-        K_bar, theta_bar = irradiated_fold_law(problem.KF, Kstar, s.hinge_rest_angle[: s.n_folds], theta_star)
+        K_bar, theta_bar = irradiated_fold_law(s.hinge_modulus[: s.n_folds], Kstar, s.hinge_rest_angle[: s.n_folds],
+                                               theta_star)
         outside = (theta_star < s.theta1[: s.n_folds]) | (theta_star > s.theta2[: s.n_folds])
         folds_outside = np.flatnonzero(outside)
         irradiated = copy.copy(model)
         irradiated.structure = s.with_fold_law(K_bar, theta_bar)
-        u_irr, angles_irr, residual, _, eq_status = equilibrate(
+        u_irr, angles_irr, residual, eq_iterations, eq_status = equilibrate(
             irradiated, u_star, 1.0, reference_angles=angles_star,
             rtol_force=options.get("rtol_force", 1e-9), rtol_displacement=options.get("rtol_displacement", 1e-9),
         )
@@ -212,7 +215,7 @@ def shape_memory_cycle(problem: OrigamiProblem, *, Kstar=None, scene=None, **pat
         irradiation_residual=float(residual),
         fold_angle_irradiated=theta_star,
         n_increments=int(sum(len(p.load_factor) - 1 for p in paths)),
-        n_iterations=int(sum(p.iterations.sum() for p in paths)),
+        n_iterations=int(sum(p.iterations.sum() for p in paths) + eq_iterations),
     )
 
 
