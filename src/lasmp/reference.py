@@ -97,10 +97,14 @@ def temporary_radius(geometry, *, model="general", dps=DEFAULT_DPS, guess=None, 
     sigma0, A, power, T``; no defaults (the tests pass them explicitly).
 
     ``guess`` (a displacement ri − Ri, e.g. from the fast solver) only speeds the
-    search up: it is used if this module's own ΔP changes sign on
-    guess·(1 ± 1e-6); otherwise the full bracket [Ri, R̄i] is searched.  The
+    search up (and adds the digits that the integrands' cancellation ~ u costs): it is used if this module's own ΔP changes sign on
+    guess·(1 ± 1e-8); otherwise the full bracket [Ri, R̄i] is searched.  The
     answer therefore never depends on the guess's correctness.
     """
+    digits = dps - 5  # wanted in the root
+    if guess is not None and guess > 0:
+        # the r-form integrands cancel to about u = ri/Ri − 1 relative: carry those digits too
+        dps += max(0, int(-mp.log10(mp.mpf(guess) / mp.mpf(params["Ri"]))) + 2)
     with mp.workdps(dps):
         p = _mpf_params(**params)
         Ri, Rbar_i = p["Ri"], p["Rbar_i"]
@@ -117,7 +121,7 @@ def temporary_radius(geometry, *, model="general", dps=DEFAULT_DPS, guess=None, 
         lo, hi, flo, fhi = mp.mpf(0), ubar, f0, f(ubar)
         if guess is not None and guess > 0:
             g = mp.mpf(guess) / Ri
-            a, b = g * (1 - mp.mpf("1e-6")), min(g * (1 + mp.mpf("1e-6")), ubar)
+            a, b = g * (1 - mp.mpf("1e-8")), min(g * (1 + mp.mpf("1e-8")), ubar)
             fa, fb = f(a), f(b)
             if a > 0 and fa < 0 < fb:
                 lo, hi, flo, fhi = a, b, fa, fb
@@ -131,25 +135,25 @@ def temporary_radius(geometry, *, model="general", dps=DEFAULT_DPS, guess=None, 
                 lo, flo = mid, fm
             else:
                 hi, fhi = mid, fm
-        # ... then the Illinois variant of regula falsi (superlinear, always bracketed).
-        side = 0
-        while hi - lo > hi * mp.mpf(10) ** (5 - dps):
-            x = hi - fhi * (hi - lo) / (fhi - flo)
-            if not lo < x < hi:
+        # ... then the secant method between the latest two iterates (order 1.6), kept
+        # inside the bracket (a step that would leave it is replaced by bisection); it stops
+        # when the correction is below the wanted digits.
+        tol = mp.mpf(10) ** (-digits)
+        x0, f0_, x1, f1 = lo, flo, hi, fhi
+        for _ in range(200):
+            x = x1 - f1 * (x1 - x0) / (f1 - f0_) if f1 != f0_ else (lo + hi) / 2
+            if not lo <= x <= hi:
                 x = (lo + hi) / 2
+            if abs(x - x1) < tol * abs(x) or hi - lo < tol * hi:
+                break
             fx = f(x)
             if fx == 0:
-                lo = hi = x
                 break
             if fx < 0:
                 lo, flo = x, fx
-                if side == -1:
-                    fhi /= 2
-                side = -1
             else:
                 hi, fhi = x, fx
-                if side == 1:
-                    flo /= 2
-                side = 1
+            x0, f0_, x1, f1 = x1, f1, x, fx
+        lo = hi = x
         u = (lo + hi) / 2
         return Ri * (1 + u), Ri * u

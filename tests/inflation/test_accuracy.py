@@ -1,0 +1,102 @@
+"""Accuracy against the independent mpmath reference (lasmp.reference, 34 digits).
+
+Points: the thesis defaults and corners of the box of the issue — σ0 ∈ [0, 1e7] 1/m,
+T ∈ [1e-3, 1e8] s, R̄i/Ri ∈ [1, 10] (cylinder) / [1, 5] (ball), Ro/Ri ∈ [1.001, 5],
+μ2/μ1 ∈ [1e-3, 1e3] — chosen as a fractional factorial so each factor is at both
+ends (the reference costs seconds per point, so there are few but hard points).
+The bottom of R̄i/Ri is taken as 1.0001 (R̄i = Ri itself is exact, see test_limits).
+"""
+
+import functools
+
+import numpy as np
+import pytest
+
+from lasmp import reference
+from lasmp.inflation import temporary_radius_result
+from lasmp.params.inflation import defaults
+
+RI = 0.03
+POWER = {"cylinder": 1000.0, "ball": 20.0}
+RBAR_MAX = {"cylinder": 10.0, "ball": 5.0}
+
+# (sigma0, T, Rbar_i/Ri, Ro/Ri, mu2/mu1): 2^(5−2) design, levels "lo"/"hi"
+DESIGN = [
+    ("lo", "lo", "lo", "lo", "hi"),
+    ("hi", "lo", "lo", "hi", "lo"),
+    ("lo", "hi", "lo", "hi", "hi"),
+    ("hi", "hi", "lo", "lo", "lo"),
+    ("lo", "lo", "hi", "hi", "lo"),
+    ("hi", "lo", "hi", "lo", "hi"),
+    ("lo", "hi", "hi", "lo", "lo"),
+    ("hi", "hi", "hi", "hi", "hi"),
+]
+
+
+def corner(geometry, levels):
+    s0, T, rb, ro, m = levels
+    return dict(
+        Ri=RI, Ro=(1.001 if ro == "lo" else 5.0) * RI, Rbar_i=(1.0001 if rb == "lo" else RBAR_MAX[geometry]) * RI,
+        mu1=1e6, mu2=(1e-3 if m == "lo" else 1e3) * 1e6, sigma0=0.0 if s0 == "lo" else 1e7,
+        A=2e-5, power=POWER[geometry], T=1e-3 if T == "lo" else 1e8,
+    )
+
+
+def default_point(geometry):
+    d = defaults(geometry)
+    return {k: d[k] for k in ("Ri", "Ro", "Rbar_i", "mu1", "mu2", "sigma0", "A", "power", "T")}
+
+
+CASES = [(g, "defaults") for g in ("cylinder", "ball")] + [
+    (g, levels) for g in ("cylinder", "ball") for levels in DESIGN
+]
+
+
+@functools.lru_cache(maxsize=None)
+def solved(geometry, levels):
+    p = default_point(geometry) if levels == "defaults" else corner(geometry, levels)
+    fast = temporary_radius_result(geometry, **p)  # default rtol = 1e-10
+    ri, disp = reference.temporary_radius(geometry, guess=float(fast.displacement), **p)
+    return p, fast, ri, disp
+
+
+@pytest.mark.parametrize("geometry, levels", CASES, ids=lambda v: v if isinstance(v, str) else "-".join(v))
+def test_temporary_radius_matches_reference(geometry, levels):
+    p, fast, ri, disp = solved(geometry, levels)
+    assert fast.status == 0
+    assert abs(float((fast.x - ri) / ri)) <= 1e-10
+    assert abs(float((fast.displacement - disp) / disp)) <= 1e-8
+    # the error estimate is an honest bound on the actual error, within a factor of 100
+    assert abs(float(fast.x - ri)) <= 100 * fast.error + 1e-15 * fast.x
+
+
+@pytest.mark.parametrize("quadrature", ["tanhsinh", "quad"])
+@pytest.mark.parametrize("geometry", ["cylinder", "ball"])
+def test_other_quadratures_at_defaults(geometry, quadrature):
+    """The adaptive library routine meets rtol too; the naive loop is accurate here (thick boundary layer)."""
+    p, fast, ri, disp = solved(geometry, "defaults")
+    res = temporary_radius_result(geometry, quadrature=quadrature, rtol=1e-10, **p)
+    assert res.status == 0
+    assert abs(float((res.x - ri) / ri)) <= 1e-10
+
+
+def test_tanhsinh_at_a_thin_boundary_layer():
+    """σ0 = 1e6: tanhsinh on the constructed panels agrees with the reference."""
+    p = default_point("cylinder") | {"sigma0": 1e6}
+    res = temporary_radius_result("cylinder", quadrature="tanhsinh", **p)
+    fast = temporary_radius_result("cylinder", **p)
+    ri, disp = reference.temporary_radius("cylinder", guess=float(fast.displacement), **p)
+    assert res.status == 0 and fast.status == 0
+    assert abs(float((res.displacement - disp) / disp)) <= 1e-8
+    assert abs(float((fast.displacement - disp) / disp)) <= 1e-8
+
+
+def test_naive_loop_fails_silently_at_a_thin_boundary_layer():
+    """The baseline's known failure (why the panels are placed by construction):
+    at σ0 (Ro − Ri) ≈ 1e5 quad misses the layer and returns ri ≈ Ri with status 0."""
+    p = default_point("cylinder") | {"sigma0": 1e7}
+    naive = temporary_radius_result("cylinder", quadrature="quad", rtol=None, **p)
+    fast = temporary_radius_result("cylinder", **p)
+    ri, disp = reference.temporary_radius("cylinder", guess=float(fast.displacement), **p)
+    assert abs(float((fast.displacement - disp) / disp)) <= 1e-8
+    assert naive.status == 0 and abs(float((naive.displacement - disp) / disp)) > 0.5
