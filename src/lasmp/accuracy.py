@@ -50,7 +50,7 @@ KNOBS = {
 #: knob values (written as literals so equal values of two knobs are equal floats)
 TOLERANCES = {
     "rtol": (1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12, 1e-13),
-    "initial_step": (0.5, 0.2, 0.1, 0.05, 0.02),
+    "initial_step": (0.5, 0.2, 0.1, 0.05),
     "newton_rtol": (1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10),
 }
 
@@ -87,7 +87,9 @@ class AccuracyProblem:
         Overrides of the physical defaults (inflation: thesis Tables 2.1–2.3;
         origami: Table 4.1 and the pattern's own defaults).
     repeats, warmup : int
-        Timed and untimed runs per point (origami runs cost ~0.1–5 s, so fewer).
+        Timed and untimed runs per point: 5 for the inflation (a run costs 2–700 ms,
+        and the machine is shared, so the minimum needs several), 2 for the origami
+        (a cycle costs 0.1–5 s).
     """
 
     name: str
@@ -95,7 +97,7 @@ class AccuracyProblem:
     case: str
     knob: str
     parameters: dict = field(default_factory=dict)
-    repeats: int = 3
+    repeats: int = 5
     warmup: int = 1
 
     @property
@@ -267,6 +269,10 @@ def combine(parts) -> xr.Dataset:
     parts = list(parts)
     if not parts:
         raise ValueError("parameter 'parts' is empty: give at least one measured problem")
+    # strings as objects: concatenating fixed-width strings of different widths truncates them
+    parts = [p.assign_coords(problem=p["problem"].astype(object), method=p["method"].astype(object))
+             for p in parts]
+    parts = [p.assign({v: p[v].astype(object) for v in p.data_vars if p[v].dtype.kind in "UO"}) for p in parts]
     fill = {"error": np.nan, "time": np.nan, "status": STATUS_NOT_MEASURED, "message": "not measured"}
     ds = xr.concat(parts, dim="problem", join="outer", fill_value=fill, data_vars="all", coords="minimal",
                    combine_attrs="override")

@@ -1,29 +1,27 @@
 # The work-precision study (issue 5 item 5): `snakemake --cores 2 accuracy`.
-# One job per problem of lasmp.accuracy.PROBLEMS (the mpmath reference and the
-# timed runs of all its methods and tolerances), one combined store
-# results/accuracy.h5 (dims problem, method, tolerance; error, time in s) and one
-# log-log figure per problem. Not part of `all` (it times things: a few minutes).
+# One job per problem of lasmp.accuracy.PROBLEMS (the reference and the timed runs
+# of all its methods and tolerances), one combined store results/accuracy.h5 (dims
+# problem, method, tolerance; error, time in s) and one log-log figure per problem
+# in results/figures/accuracy/. Not part of `all`: it times things (a few minutes).
+from dataclasses import asdict
+
 from lasmp.accuracy import PROBLEMS as ACCURACY_PROBLEMS
 
 
-# results/accuracy.h5 and results/figures/accuracy_*.png also match the study
-# combiner's and the figure rule's patterns; these rules make them.
+# results/accuracy.h5 also matches the study combiner's results/{study}.h5.
 ruleorder: accuracy_combine > combine
-ruleorder: accuracy_figure > figure
 
 
-def accuracy_spec(problem):
+def accuracy_spec(wildcards):
     """What a problem's job measures (plain data: a change reruns the job)."""
-    from dataclasses import asdict
-
-    p = ACCURACY_PROBLEMS[problem]
+    p = ACCURACY_PROBLEMS[wildcards.problem]
     return {**asdict(p), "tolerances": list(p.tolerances), "methods": list(p.methods)}
 
 
 rule accuracy:
     input:
         "results/accuracy.h5",
-        expand("results/figures/accuracy_{problem}.{ext}", problem=ACCURACY_PROBLEMS, ext=("png", "svg")),
+        expand("results/figures/accuracy/{problem}.{ext}", problem=ACCURACY_PROBLEMS, ext=("png", "svg")),
 
 
 rule accuracy_problem:
@@ -32,8 +30,8 @@ rule accuracy_problem:
     wildcard_constraints:
         problem="|".join(ACCURACY_PROBLEMS),
     params:
-        spec=lambda wildcards: accuracy_spec(wildcards.problem),
-    threads: 1  # timings: one core per job, never shared by the job's own threads
+        spec=accuracy_spec,
+    threads: 1  # timings: one core per job
     log:
         "logs/accuracy/{problem}.log",
     conda:
@@ -55,17 +53,17 @@ rule accuracy_combine:
         "../scripts/accuracy_combine.py"
 
 
-rule accuracy_figure:
+rule accuracy_figures:
     input:
         "results/accuracy.h5",
     output:
-        png="results/figures/accuracy_{problem}.png",
-        svg="results/figures/accuracy_{problem}.svg",
-    wildcard_constraints:
-        problem="|".join(ACCURACY_PROBLEMS),
+        png=expand("results/figures/accuracy/{problem}.png", problem=ACCURACY_PROBLEMS),
+        svg=expand("results/figures/accuracy/{problem}.svg", problem=ACCURACY_PROBLEMS),
+    params:
+        problems=list(ACCURACY_PROBLEMS),
     log:
-        "logs/accuracy/figure_{problem}.log",
+        "logs/accuracy/figures.log",
     conda:
         "../envs/lasmp.yaml"
     script:
-        "../scripts/accuracy_figure.py"
+        "../scripts/accuracy_figures.py"
