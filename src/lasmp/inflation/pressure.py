@@ -65,10 +65,15 @@ def second_network_kernel(k: int, z, a, b):
     (roots and products are cheaper than a general power).
     """
     t = z + b
-    out = (z + t + a) / (t * t)
-    if k == 2:
-        return out
-    return out / (np.cbrt(t) if k == 3 else t ** (1.0 - 2.0 / k))
+    num = t + z
+    num += a
+    den = t * t
+    if k == 3:
+        den *= np.cbrt(t)
+    elif k != 2:
+        den *= t ** (1.0 - 2.0 / k)
+    num /= den
+    return num
 
 
 def second_network_sum(k: int, z, wa, a, b, rows, chunk: int = 256):

@@ -54,8 +54,8 @@ class TemporaryRadiusResult:
         ``status == 0``.
     error : ndarray
         Estimated absolute error of ri [m]: final bracket width plus the
-        quadrature error (difference to a rule with twice the nodes, or the
-        integrator's own estimate) propagated through the slope of ΔP.
+        quadrature error (difference to the rule with 4 more nodes per panel,
+        or tanhsinh's own estimate) propagated through the slope of ΔP.
     nfev : ndarray of int
         Evaluations of ΔP(ri) by the root search.
     neval : ndarray of int
@@ -211,7 +211,10 @@ class _GaussSecond(_PanelSecond):
         return self._sum(self.z, self.wa, u, idx)
 
     def error(self, u, idx):
-        z2, wa2 = self._rule(2 * self.n)
+        # Gauss–Legendre converges geometrically here (panels keep singularities at a fixed
+        # relative distance), so the rule with 4 more nodes is orders more accurate and
+        # |Q_{n+4} − Q_n| estimates the n-point error.
+        z2, wa2 = self._rule(self.n + 4)
         return np.abs(self._sum(z2, wa2, u, idx) - self.pressure(u, idx))
 
 
