@@ -102,10 +102,14 @@ def test_cycle_options_are_checked():
         shape_memory_cycle(p, Kstar=-1.0)
     with pytest.raises(ValueError, match=r"control 'arc' is not allowed"):
         shape_memory_cycle(p, control="arc")
+    with pytest.raises(ValueError, match=r"control 'displacement' is not allowed"):
+        shape_memory_cycle(p, control="displacement")
     with pytest.raises(ValueError, match=r"parameter 'R' = 0 m is out of range"):
         patterns.bird(R=0.0)
     with pytest.raises(ValueError, match=r"parameter 'N' = 2 is out of range"):
         patterns.beelze_n(N=2)
+    with pytest.raises(ValueError, match=r"unknown option 'rtol_forces' \(did you mean 'rtol_force'\?\)"):
+        patterns.kresling(rtol_forces=1e-8)
 
 
 def test_n5b8_on_a_convex_pentagon_and_n4b5_refuses_it():

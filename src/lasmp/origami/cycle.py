@@ -21,7 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
-from lasmp.origami.mgdcm import OK, STATUS_MESSAGES, check_tangent, equilibrate, follow_path
+from lasmp.origami.mgdcm import OK, PATH_OPTIONS, STATUS_MESSAGES, check_tangent, equilibrate, follow_path
 from lasmp.origami.problem import OrigamiProblem
 from lasmp.origami.structure import check_supports
 from lasmp.params.checks import check_choice, check_range, suggest
@@ -29,8 +29,6 @@ from lasmp.params.checks import check_choice, check_range, suggest
 #: phase codes of the history's ``phase`` variable
 PHASES = ("loading", "unloading")
 
-_PATH_OPTIONS = ("initial_step", "control", "max_increments", "max_iterations", "max_cutbacks",
-                 "rtol_force", "rtol_displacement")
 
 
 @dataclass
@@ -147,11 +145,13 @@ def shape_memory_cycle(problem: OrigamiProblem, *, Kstar=None, scene=None, **pat
         initial stiffness (naming the free DOFs).
     """
     for key in path_options:
-        if key not in _PATH_OPTIONS:
-            raise ValueError(f"unknown option {key!r}{suggest(key, _PATH_OPTIONS)}; allowed: {', '.join(_PATH_OPTIONS)}")
+        if key not in PATH_OPTIONS:
+            raise ValueError(f"unknown option {key!r}{suggest(key, PATH_OPTIONS)}; allowed: {', '.join(PATH_OPTIONS)}")
     _light_reactive(scene)
     Kstar = problem.Kstar if Kstar is None else float(check_range("Kstar", Kstar, lower=0.0, unit="N"))
     options = {**problem.solver_options, **path_options}
+    # the cycle's phases end on load factors, so only the load-driven controls apply
+    check_choice("control", options.get("control", "mgdcm"), ("mgdcm", "load"))
     s = problem.structure
     check_supports(s)
     model = problem.model()

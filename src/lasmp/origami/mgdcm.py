@@ -40,6 +40,9 @@ from lasmp.origami.assembly import Model
 from lasmp.params.checks import check_choice, check_range
 
 CONTROLS = ("mgdcm", "load", "displacement")
+#: keywords of :func:`follow_path` that a problem or a cycle may set for its paths
+PATH_OPTIONS = ("initial_step", "control", "max_increments", "max_iterations", "max_cutbacks",
+                "rtol_force", "rtol_displacement")
 
 #: status codes of :class:`PathResult`
 OK, NOT_CONVERGED, SINGULAR, MAX_INCREMENTS, NON_FINITE = 0, 1, 2, 3, 4

@@ -13,7 +13,8 @@ import numpy as np
 from lasmp.origami.loads import ArmFollowerLoad, NodalLoad, PanelFollowerLoad
 from lasmp.origami.problem import ArmAngleOffset, FoldAngleOffset, OrigamiProblem, RelativeHeight
 from lasmp.origami.structure import build_structure
-from lasmp.params.checks import check_range
+from lasmp.origami.mgdcm import PATH_OPTIONS
+from lasmp.params.checks import check_range, suggest
 from lasmp.params.origami import table_4_1
 
 
@@ -33,6 +34,10 @@ def _materials(pattern, mu, KF, Kstar, area, theta1, theta2):
 
 def _solver_options(initial_step, **extra):
     check_range("initial_step", initial_step, lower=0.0, upper=1.0, lower_inclusive=False)
+    for key in extra:
+        if key not in PATH_OPTIONS:
+            raise ValueError(f"unknown option {key!r}{suggest(key, PATH_OPTIONS)}; allowed: geometry and material "
+                             f"keywords of the pattern and {', '.join(PATH_OPTIONS)}")
     return {"initial_step": float(initial_step), **{k: v for k, v in extra.items() if v is not None}}
 
 
