@@ -202,3 +202,13 @@ def test_convergence_criteria_do_not_depend_on_units(length, force):
     assert (r1.n_increments, r1.n_iterations) == (r0.n_increments, r0.n_iterations)
     assert np.allclose(r1.history.response, r0.history.response, atol=1e-8)
     assert np.allclose(r1.nodes_temporary / length, r0.nodes_temporary, atol=1e-11)
+
+
+def test_load_control_and_mgdcm_reach_the_same_shapes():
+    # the Kresling path has no limit point: plain load control must land on the
+    # same loaded and temporary shapes as MGDCM
+    p = patterns.kresling()
+    a, b = shape_memory_cycle(p), shape_memory_cycle(p, control="load")
+    assert a.ok and b.ok
+    assert np.abs(a.nodes_loaded - b.nodes_loaded).max() <= 1e-10
+    assert np.abs(a.nodes_temporary - b.nodes_temporary).max() <= 1e-10
