@@ -118,3 +118,10 @@ def test_every_option_has_a_test():
         "light_reactive": {"folds", "bars", "bending"},
     }
     assert {k: set(v) for k, v in OPTIONS.items()} == tested
+
+
+def test_kinetics_default_schedule_follows_array_T():
+    T = np.array([1.0, 60.0, 600.0, 1e5])
+    a = temporary_radius("ball", scene={"photochemistry": "kinetics"}, T=T)
+    b = temporary_radius("ball", T=T)
+    assert a.shape == (4,) and np.allclose(a, b, rtol=1e-11, atol=0)

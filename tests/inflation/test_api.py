@@ -99,3 +99,16 @@ def test_rbar_i_follows_given_ri():
         a = temporary_radius(geometry, Ri=0.02)
         b = temporary_radius(geometry, Ri=0.02, Rbar_i=ratio * 0.02)
         assert a == b
+
+
+def test_non_converged_points_warn_and_are_nan(monkeypatch):
+    """A point that fails keeps its status in the result; temporary_radius makes it NaN, loudly."""
+    from lasmp.inflation import solve
+
+    res = temporary_radius_result("cylinder", T=np.array([1.0, 600.0]), maxiter=1)
+    assert np.all(res.status == -2) and not np.any(res.success)
+    original = solve.temporary_radius_result
+    monkeypatch.setattr(solve, "temporary_radius_result", lambda *a, **k: original(*a, maxiter=1, **k))
+    with pytest.warns(RuntimeWarning, match="2 point.*did not converge.*status -2"):
+        x = solve.temporary_radius("cylinder", T=np.array([1.0, 600.0]))
+    assert np.all(np.isnan(x))

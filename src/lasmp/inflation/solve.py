@@ -11,6 +11,7 @@ relative accuracy and every point gets its own status.
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -138,8 +139,9 @@ def _centres(prob: _Problem):
     """Boundary-layer centres x0 = ln(exposure · I(R̄i)) in units of 1/σ0, one per exposure."""
     p = prob.p
     I0 = prob.fx.source.intensity(p["Rbar_i"], p)
+    exposures = [e for e in prob.fx.photochemistry.exposures(p) if np.any(e > 0)]  # B = 0: no cleavage layer
     with np.errstate(divide="ignore"):
-        return [np.log(np.broadcast_to(e, I0.shape) * I0) for e in prob.fx.photochemistry.exposures(p)]
+        return [np.log(np.broadcast_to(e, I0.shape) * I0) for e in exposures]
 
 
 # --------------------------------------------------------------------------- second network
@@ -391,11 +393,20 @@ def temporary_radius(geometry: str, *, model: str = "general", rtol: float = 1e-
 
     Same arguments as :func:`temporary_radius_result`; returns only ``x``
     (an array of the broadcast parameter shape; 0-d for scalars).  Points that
-    did not converge are NaN here — use ``temporary_radius_result`` for their
-    status.
+    did not converge are NaN here, with a RuntimeWarning saying how many and
+    why — use ``temporary_radius_result`` for their status.
     """
     res = temporary_radius_result(geometry, model=model, rtol=rtol, scene=scene, **params)
-    return np.where(res.success | (res.status == -5), res.x, np.nan)
+    ok = res.success | (res.status == -5)
+    if not np.all(ok):
+        bad = np.argwhere(~ok)[0] if res.x.ndim else ()
+        warnings.warn(
+            f"temporary_radius: {int(np.sum(~ok))} point(s) did not converge and are NaN "
+            f"(first at index {tuple(int(i) for i in bad)}, status {int(res.status[tuple(bad)])}: "
+            f"{STATUS.get(int(res.status[tuple(bad)]), '?')}); use temporary_radius_result for details",
+            RuntimeWarning, stacklevel=2,
+        )
+    return np.where(ok, res.x, np.nan)
 
 
 def pressure_difference(geometry: str, ri, *, network: str = "total", model: str = "general", scene=None,
