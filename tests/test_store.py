@@ -136,3 +136,16 @@ def test_attrs_for_gives_cf_units():
     assert store.attrs_for("sigma0") == {"long_name": "extinction coefficient", "units": "m-1"}
     assert store.attrs_for("Kstar")["units"] == "N"
     assert "units" not in store.attrs_for("status")
+
+
+def test_combining_files_keeps_every_string_whole(tmp_path):
+    """Encodings read from one file (e.g. a string width) must not leak into the combined store."""
+    paths = []
+    for pattern, text in (("bird", "fold angle"), ("kresling", "relative height H/H0, a longer text")):
+        ds = xr.Dataset({"response_long_name": ((), text), "x": ("step", [1.0, 2.0])},
+                        coords={"pattern": pattern, "step": [0, 1]})
+        paths.append(store.write_atomic(ds, tmp_path / f"{pattern}.h5"))
+    combined = store.pad_concat([store.open_store(p) for p in paths], "pattern")
+    back = store.open_store(store.write_atomic(combined, tmp_path / "all.h5"))
+    assert back["response_long_name"].values.tolist() == ["fold angle", "relative height H/H0, a longer text"]
+    assert back["pattern"].values.tolist() == ["bird", "kresling"]

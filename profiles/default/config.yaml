@@ -10,3 +10,6 @@ printshellcmds: false
 # named by a hash of their parameters, so editing one study never reruns another's jobs.
 # After changing the physics, force a rerun: `snakemake --forcerun inflation_batch origami_cycle`.
 rerun-triggers: [mtime, params, input]
+# Many small jobs: the greedy scheduler decides at once where the ILP solver would spend
+# a noticeable fraction of a second per scheduling round.
+scheduler: greedy

@@ -186,6 +186,7 @@ def _draw_shape(ax, nodes: np.ndarray, triangles: np.ndarray, colour: str, title
     for setter, name in zip((ax.set_xlabel, ax.set_ylabel, ax.set_zlabel), "xyz"):
         setter(f"{name} (m)", fontsize="x-small", labelpad=-2)
     ax.tick_params(labelsize="xx-small", pad=0)
+    ax.locator_params(nbins=4)
     ax.set_title(title, fontsize="small")
 
 
@@ -226,7 +227,7 @@ def origami_cycle(ds: xr.Dataset, x: str | None = None) -> plt.Figure:
     ax.legend(fontsize="small")
     ax.set_title("equilibrium paths", fontsize="small")
     fig.suptitle(f"{ds['pattern'].item()}: shape-memory cycle, K* = {float(ds['Kstar_used']):g} N")
-    fig.tight_layout()
+    fig.subplots_adjust(left=0.04, right=0.97, bottom=0.08, top=0.92, wspace=0.15, hspace=0.2)
     return fig
 
 

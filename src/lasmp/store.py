@@ -120,9 +120,13 @@ def write_atomic(ds: xr.Dataset, path: str | os.PathLike) -> Path:
 
 
 def open_store(path: str | os.PathLike) -> xr.Dataset:
-    """Open a store fully into memory (the file is closed on return)."""
+    """Open a store fully into memory (the file is closed on return).
+
+    The on-disk encoding is dropped, so that combining files never writes one file's
+    string widths or fill values into another's data.
+    """
     with xr.open_dataset(path, engine=ENGINE) as ds:
-        return ds.load()
+        return ds.load().drop_encoding()
 
 
 def combine_points(parts: Sequence[xr.Dataset], dims: Mapping[str, Sequence]) -> xr.Dataset:

@@ -56,6 +56,9 @@ SPACINGS = ("linear", "log")
 #: Study keys and their defaults (after schema validation).
 DEFAULTS = {"rtol": 1e-10, "fixed": {}, "sweep": {}, "scenes": {}, "description": ""}
 
+#: names that results/<name> already means (figures; the accuracy target's store)
+RESERVED = ("figures", "accuracy", "logs")
+
 _FLOAT = re.compile(r"^[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?$")
 
 
@@ -218,8 +221,8 @@ def plan_study(name: str, cfg: Mapping, *, chunk_size: int = 100) -> Study:
     ValueError
         Naming the key, its value and what is allowed.
     """
-    if name == "figures" or not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9_.-]*", name):
-        raise ValueError(f"study name {name!r} is not allowed: use letters, digits, '_', '-' and '.' (and not 'figures')")
+    if name in RESERVED or not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9_.-]*", name):
+        raise ValueError(f"study name {name!r} is not allowed: use letters, digits, '_', '-' and '.', and none of {', '.join(RESERVED)}")
     kind = check_choice(f"study {name!r}: kind", cfg.get("kind"), KINDS)
     family = KINDS[kind]["family"]
     allowed = ["kind", "description", "sweep", "chunk_size"]

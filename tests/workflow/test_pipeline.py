@@ -1,0 +1,223 @@
+"""The Snakemake pipeline end to end on a tiny config in a temporary directory.
+
+Each snakemake invocation costs seconds, so the local run happens once per module
+(``workdir`` fixture) and later tests build on its results in order: the stores
+are checked against direct library calls, then a rerun must be a no-op, an added
+study must compute only its own jobs, and a failed job must leave no partial file
+and be completed by the next run.  The cluster-generic executor runs a second tiny
+workflow through a stand-in submit/status script pair.
+"""
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+import yaml
+
+from lasmp import inflation
+from lasmp.origami import patterns, shape_memory_cycle
+
+REPO = Path(__file__).resolve().parents[2]
+CLUSTER = Path(__file__).resolve().parent / "cluster"
+
+GRID = {
+    "kind": "temporary_radius",
+    "geometry": ["cylinder", "ball"],
+    "model": ["general", "simple"],
+    "sweep": {"T": [60.0, 6000.0], "sigma0": {"start": 1000.0, "stop": 9000.0, "num": 3}, "mu2": [5.0e6]},
+}
+PATH = {"kind": "pressure_path", "geometry": "ball", "model": ["general", "simple"],
+        "sweep": {"ri": {"start": 0.03, "stop": 0.06, "num": 7}}}
+CYCLE = {"kind": "origami_cycle", "patterns": "bird"}
+TINY = {"chunk_size": 5, "threads": 1, "studies": {"grid": GRID, "path": PATH, "cycle": CYCLE}}
+
+
+def snakemake(workdir: Path, *args: str, check: bool = True) -> subprocess.CompletedProcess:
+    """Run the repository's workflow in ``workdir`` (its workflow profile applies)."""
+    cmd = [sys.executable, "-m", "snakemake", "--snakefile", str(REPO / "Snakefile"), "--directory", str(workdir),
+           *args]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+    if check and proc.returncode != 0:
+        raise AssertionError(f"snakemake {' '.join(args)} failed:\n{proc.stdout[-4000:]}\n{proc.stderr[-4000:]}")
+    return proc
+
+
+def write_config(workdir: Path, config: dict, sweeps: dict | None = None) -> None:
+    (workdir / "config" / "sweeps").mkdir(parents=True, exist_ok=True)
+    (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
+    for name, study in (sweeps or {}).items():
+        (workdir / "config" / "sweeps" / f"{name}.yaml").write_text(yaml.safe_dump(study, sort_keys=False))
+
+
+def open_h5(path: Path) -> xr.Dataset:
+    with xr.open_dataset(path, engine="h5netcdf") as ds:
+        return ds.load()
+
+
+@pytest.fixture(scope="module")
+def workdir(tmp_path_factory):
+    work = tmp_path_factory.mktemp("pipeline")
+    write_config(work, TINY)
+    snakemake(work, "--cores", "2")
+    return work
+
+
+def test_grid_store_matches_direct_library_calls(workdir):
+    ds = open_h5(workdir / "results" / "grid.h5")
+    assert ds["ri_temp"].dims == ("geometry", "model", "T", "sigma0", "mu2")
+    assert ds["geometry"].values.tolist() == ["cylinder", "ball"]
+    assert ds["model"].values.tolist() == ["general", "simple"]
+    np.testing.assert_array_equal(ds["T"], [60.0, 6000.0])
+    np.testing.assert_array_equal(ds["sigma0"], [1000.0, 5000.0, 9000.0])
+    assert ds["T"].dtype == np.float64
+    assert {v: ds[v].attrs["units"] for v in ("T", "sigma0", "mu2", "ri_temp", "error")} == {
+        "T": "s", "sigma0": "m-1", "mu2": "Pa", "ri_temp": "m", "error": "m"}
+    assert ds["T"].attrs["long_name"] == "irradiation time"
+    # the thesis defaults the study did not set, as the library resolved them
+    assert ds["Rbar_i_used"].sel(geometry="cylinder").item() == pytest.approx(0.09)
+    assert ds["Rbar_i_used"].sel(geometry="ball").item() == pytest.approx(0.06)
+    assert ds["mu1_used"].item() == 1e6
+    T, s = np.meshgrid(ds["T"].values, ds["sigma0"].values, indexing="ij")
+    for g in ("cylinder", "ball"):
+        for m in ("general", "simple"):
+            direct = inflation.temporary_radius_result(g, model=m, T=T, sigma0=s, mu2=5e6)
+            stored = ds.sel(geometry=g, model=m, mu2=5e6)
+            np.testing.assert_allclose(stored["ri_temp"].values, direct.x, rtol=1e-12)
+            np.testing.assert_array_equal(stored["status"].values, direct.status)
+            np.testing.assert_array_equal(stored["nfev"].values, direct.nfev)
+            np.testing.assert_allclose(stored["error"].values, direct.error, rtol=1e-6, atol=1e-18)
+    # the README's query
+    ball = ds["ri_temp"].sel(geometry="ball", model="general")
+    assert ball.dims == ("T", "sigma0", "mu2")
+    assert json.loads(ds.attrs["config"]) == GRID
+    assert json.loads(ds.attrs["lasmp_version"])
+    assert json.loads(ds.attrs["git_commit"])
+    assert json.loads(ds.attrs["scene"])["simple"]["photochemistry"] == "saturated"
+
+
+def test_path_and_cycle_stores_match_direct_library_calls(workdir):
+    ds = open_h5(workdir / "results" / "path.h5")
+    ri = np.linspace(0.03, 0.06, 7)
+    np.testing.assert_array_equal(ds["ri"], ri)
+    for m in ("general", "simple"):
+        for network in ("original", "second", "total"):
+            np.testing.assert_allclose(
+                ds[f"dP_{network}"].sel(geometry="ball", model=m).values,
+                inflation.pressure_difference("ball", ri, network=network, model=m), rtol=1e-12, atol=1e-6)
+        assert ds["ri_temp"].sel(geometry="ball", model=m).item() == pytest.approx(
+            float(inflation.temporary_radius("ball", model=m)), rel=1e-12)
+    assert ds["ri_temp"].dims == ("geometry", "model")
+    assert ds["dP_total"].attrs["units"] == "Pa"
+
+    cycle = open_h5(workdir / "results" / "cycle.h5").sel(pattern="bird")
+    direct = shape_memory_cycle(patterns.bird())
+    assert cycle["status"].item() == direct.status == 0
+    np.testing.assert_allclose(cycle["nodes_temporary"].values, direct.nodes_temporary, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(cycle["nodes_loaded"].values, direct.nodes_loaded, rtol=1e-12, atol=1e-15)
+    steps = direct.history.sizes["step"]
+    np.testing.assert_allclose(cycle["load_factor"].values[:steps], direct.history["load_factor"].values)
+    assert cycle["Kstar_used"].item() == 2.0  # Table 4.1
+    assert cycle["response_temporary"].item() == pytest.approx(direct.history["response"].values[-1])
+
+
+def test_figures_are_drawn(workdir):
+    figures = workdir / "results" / "figures"
+    assert sorted(p.name for p in figures.iterdir()) == ["cycle.png", "cycle.svg", "path.png", "path.svg"]
+    assert (figures / "path.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    svg = (figures / "path.svg").read_text()
+    assert "<svg" in svg and "original network" in svg
+
+
+def test_rerun_is_a_no_op(workdir):
+    assert "Nothing to be done" in snakemake(workdir, "-n").stdout
+
+
+def test_added_study_runs_only_its_jobs_and_a_failed_job_is_completed_later(workdir):
+    before = {p: p.stat().st_mtime_ns for p in (workdir / "results").rglob("*.h5")}
+    extra = {"kind": "temporary_radius", "geometry": "cylinder", "model": "general",
+             "sweep": {"Rbar_i": {"start": 0.035, "stop": 0.09, "num": 8}}}
+    write_config(workdir, TINY, {"extra": extra})
+    dry = snakemake(workdir, "-n").stdout
+    assert "inflation_batch        2" in dry and "origami_cycle" not in dry
+    assert "results/grid.h5" not in dry.split("Job stats")[0].split("rule all")[0]
+
+    # one of the two new jobs dies while writing: the other completes, nothing is half-written
+    from lasmp.sweep import plan
+
+    jobs = plan(yaml.safe_load((workdir / "config" / "config.yaml").read_text()), {"extra": extra})["extra"].jobs
+    blocked = workdir / jobs[0].path
+    blocker = blocked.with_name(blocked.name + ".tmp")
+    blocker.mkdir(parents=True)  # the job's temporary file cannot be created
+    failed = snakemake(workdir, check=False)
+    assert failed.returncode != 0
+    assert not blocked.exists() and (workdir / jobs[1].path).exists()
+    assert not (workdir / "results" / "extra.h5").exists()
+    assert list(blocked.parent.glob("*.tmp")) == [blocker]
+    blocker.rmdir()
+
+    dry = snakemake(workdir, "-n").stdout
+    assert "inflation_batch        1" in dry
+    snakemake(workdir)
+    assert {p: p.stat().st_mtime_ns for p in before} == before  # nothing old recomputed
+    ds = open_h5(workdir / "results" / "extra.h5")
+    np.testing.assert_allclose(ds["ri_temp"].sel(geometry="cylinder", model="general").values,
+                               inflation.temporary_radius("cylinder", Rbar_i=np.linspace(0.035, 0.09, 8)), rtol=1e-12)
+    assert (workdir / "results" / "figures" / "extra.png").exists()
+    assert "Nothing to be done" in snakemake(workdir, "-n").stdout
+
+
+@pytest.mark.parametrize(
+    "config, sweeps, expected",
+    [
+        ({**TINY, "chunksize": 5}, {}, ["chunksize", "was unexpected"]),
+        (TINY, {"bad": {**GRID, "sweep": {"sigma_0": [1.0]}}}, ["config/sweeps/bad.yaml", "sigma_0", "sigma0"]),
+        (TINY, {"bad": {**GRID, "sweep": {"T": {"start": 1, "stop": 2, "num": 3, "spacing": "logarithmic"}}}},
+         ["config/sweeps/bad.yaml", "logarithmic", "'linear', 'log'"]),
+        (TINY, {"bad": {**GRID, "fixed": {"Ro": 0.02}}}, ["study 'bad'", "'Ro' = 0.02 m is out of range: must be > Ri"]),
+        (TINY, {"bad": {**GRID, "model": ["general", "simpel"]}}, ["simpel", "'general', 'simple'"]),
+    ],
+)
+def test_bad_config_fails_before_any_job_naming_the_key(tmp_path, config, sweeps, expected):
+    write_config(tmp_path, config, sweeps)
+    proc = snakemake(tmp_path, "--cores", "1", check=False)
+    assert proc.returncode != 0
+    for text in expected:
+        assert text in proc.stderr + proc.stdout
+    assert not (tmp_path / "results").exists()
+
+
+def test_lint_is_clean():
+    proc = subprocess.run([sys.executable, "-m", "snakemake", "--lint"], cwd=REPO, capture_output=True, text=True,
+                          timeout=300)
+    assert proc.returncode == 0, proc.stdout + proc.stderr
+    assert "Congratulations" in proc.stdout + proc.stderr
+
+
+def test_cluster_generic_executor_runs_the_workflow_end_to_end(tmp_path):
+    config = {"chunk_size": 12, "studies": {"grid": GRID}}  # 24 points: two batches, one group
+    write_config(tmp_path, config)
+    env_spool = tmp_path / "spool"
+    args = ["--executor", "cluster-generic", "--jobs", "4",
+            "--cluster-generic-submit-cmd", str(CLUSTER / "submit.sh"),
+            "--cluster-generic-status-cmd", str(CLUSTER / "status.sh"),
+            "--groups", "inflation_batch=solve", "--group-components", "solve=2",
+            "--max-status-checks-per-second", "5", "--seconds-between-status-checks", "1", "--latency-wait", "5"]
+    os.environ["CLUSTER_STANDIN_SPOOL"] = str(env_spool)
+    try:
+        proc = snakemake(tmp_path, *args)
+    finally:
+        del os.environ["CLUSTER_STANDIN_SPOOL"]
+    submitted = sorted(env_spool.glob("*.exit"))
+    assert len(submitted) == 2  # the group of both batches, then the combine job
+    assert all(p.read_text().strip() == "0" for p in submitted)
+    assert "group job" in proc.stdout + proc.stderr
+    ds = open_h5(tmp_path / "results" / "grid.h5")
+    T, s = np.meshgrid(ds["T"].values, ds["sigma0"].values, indexing="ij")
+    direct = inflation.temporary_radius_result("ball", model="simple", T=T, sigma0=s, mu2=5e6)
+    np.testing.assert_allclose(ds["ri_temp"].sel(geometry="ball", model="simple", mu2=5e6).values, direct.x,
+                               rtol=1e-12)
