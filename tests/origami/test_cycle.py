@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 from scipy.optimize import brentq
 
-from lasmp.origami import patterns, shape_memory_cycle
+from lasmp.origami import ArmFollowerLoad, OrigamiProblem, build_structure, check_supports, patterns, shape_memory_cycle
 from lasmp.origami.cycle import irradiated_fold_law
 from lasmp.origami.hinges import enhanced_linear_law
 from lasmp.scene import Scene
@@ -212,3 +212,23 @@ def test_load_control_and_mgdcm_reach_the_same_shapes():
     assert a.ok and b.ok
     assert np.abs(a.nodes_loaded - b.nodes_loaded).max() <= 1e-10
     assert np.abs(a.nodes_temporary - b.nodes_temporary).max() <= 1e-10
+
+
+def test_beelze_supports_reconstruction():
+    # the thesis's supports (common node and R2 tip fixed) leave the rotation
+    # about arm R2 (the y axis) free ...
+    p = patterns.beelze()
+    m = p.parameters
+    thesis = build_structure(p.nodes, p.panels, [(0, 1, 1, 1), (2, 1, 1, 1)], mu=m["mu"])
+    with pytest.raises(ValueError, match=r"rotation about y"):
+        check_supports(thesis)
+    # ... and supports that only fix a mirror-symmetric frame let the load drive the
+    # book fold about the straight spine: the spine folds, the R1–R2 angle stays flat
+    frame = build_structure(p.nodes, p.panels, [(0, 1, 1, 1), (3, 0, 0, 1), (4, 0, 0, 1), (1, 1, 0, 0), (2, 1, 0, 0)],
+                            mu=m["mu"], KF=m["KF"])
+    load = ArmFollowerLoad([0], [1], [1.0, 0.0, 0.0], [25.0], p.nodes, [0.0, 0.0, -1.0])
+    book = OrigamiProblem("beelze_frame", frame, (load,), m["KF"], m["Kstar"], p.response, p.solver_options)
+    r = shape_memory_cycle(book)
+    assert r.ok
+    spine = r.fold_angle_irradiated[[0, 2]]
+    assert np.all(np.abs(spine - np.pi) > np.radians(60)) and r.history.response.values.max() < 1.0
