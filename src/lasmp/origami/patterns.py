@@ -135,8 +135,10 @@ def beelze(
     common node at the origin; arms R1 and R2 lie on the mirror axis, opposite,
     node 1 = (0, −R1, 0) and node 2 = (0, R2, 0); the two arms R3 make the angle
     α with arm R1, node 3 = (R3 sin α, −R3 cos α, 0), node 4 its mirror image.
-    Panels (0, 1, 3), (0, 3, 2), (0, 2, 4), (0, 4, 1): 8 bars (4 spokes, 4 rim
-    edges) and 4 folds (the spokes).  The mirror plane is x = 0.
+    The text does not say from which arm α is measured; from R1 it puts the
+    kite's cross-bar on the short arm's side, as in a kite.  Panels (0, 1, 3),
+    (0, 3, 2), (0, 2, 4), (0, 4, 1): 8 bars (4 spokes, 4 rim edges) and 4 folds
+    (the spokes).  The mirror plane is x = 0.
 
     Supports.  The thesis fixes nodes "2, 3" in x, y, z — read as the common node
     and the R2 tip, so that arm R2 is held and arm R1 is driven.  That alone
