@@ -3,7 +3,9 @@
 Written independently of the fast path in :mod:`lasmp.inflation`: it integrates
 the thesis's original r-form integrands (2.20, 2.26 for the cylinder, 2.44, 2.50
 for the ball; one formula with k) with ``mpmath.quad`` and finds the root of
-ΔP(ri) = 0 (2.28, 2.52) with ``mpmath.findroot``.  It shares no code with the
+ΔP(ri) = 0 (2.28, 2.52) by a bracketed secant iteration at high precision
+(hand-written: mpmath.findroot's bracketing solvers stall once the bracket's
+far end stops moving, so it is not used).  It shares no code with the
 fast path (no closed form, no change of variables, its own light and α), so the
 two can disagree.
 

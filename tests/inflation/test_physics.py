@@ -183,8 +183,13 @@ def test_properties_over_the_box(geometry, sigma0, T, rb, ro, m):
     assert np.all(res.status == 0)
     assert np.all((res.x >= Ri) & (res.x <= Rbar_i))
     assert res.x[0] <= res.x[1]  # monotone in T
-    # the pressure vanishes at the root, relative to either network's pressure there
-    dp = pressure_difference(geometry, res.x, T=np.array([T, 2 * T]), **p)
-    dp1 = pressure_difference(geometry, res.x, network="original", T=np.array([T, 2 * T]), **p)
-    assert np.all(np.abs(dp) <= 1e-8 * np.abs(dp1) + 1e-300)
+    # ΔP changes sign within the error estimate of the root (checked where the float ri
+    # resolves the displacement; tiny displacements are checked against mpmath elsewhere)
+    e = np.maximum(10 * res.error, 8 * np.spacing(res.x))
+    lo = np.maximum(res.x - e, Ri)
+    hi = np.minimum(res.x + e, Rbar_i)
+    resolved = res.displacement > 1e-6 * Ri
+    Ts = np.array([T, 2 * T])
+    assert np.all(pressure_difference(geometry, lo, T=Ts, **p)[resolved] <= 0)
+    assert np.all(pressure_difference(geometry, hi, T=Ts, **p)[resolved] >= 0)
     assert np.all(res.error <= 1e-9 * res.x)
