@@ -34,9 +34,11 @@ LAYER_OFFSETS = np.array([-27.0, -9.0, -3.0, -1.0, 0.0, 1.0, 3.0, 7.0, 14.0, 24.
 #: distance to it (the branch point is a pole of order up to 3k, so 1.5 rather than 2).
 GEOMETRIC_RATIO = 1.5
 
-#: Gauss–Legendre nodes per panel against the requested relative tolerance
-#: (calibrated against the mpmath reference, see tests/inflation/test_accuracy.py).
-NODES_FOR_RTOL = ((1e-5, 5), (1e-7, 6), (1e-9, 7), (1e-10, 8), (1e-11, 10), (1e-12, 12), (0.0, 16))
+#: Gauss–Legendre nodes per panel against the requested relative tolerance, calibrated against
+#: the mpmath reference at all 64 corners of the issue's box (both geometries): with 7 nodes at
+#: rtol = 1e-10 the largest errors were 1.1e-11 on ri and 8.4e-11 on ri − Ri (the corners are
+#: re-checked in tests/inflation/test_accuracy.py).
+NODES_FOR_RTOL = ((1e-5, 5), (1e-7, 6), (1e-10, 7), (1e-11, 10), (1e-12, 12), (0.0, 16))
 
 
 def nodes_for_rtol(rtol: float) -> int:

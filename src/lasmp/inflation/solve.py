@@ -388,7 +388,8 @@ def temporary_radius_result(
     )
 
 
-def temporary_radius(geometry: str, *, model: str = "general", rtol: float = 1e-10, scene=None, **params):
+def temporary_radius(geometry: str, *, model: str = "general", rtol: float = 1e-10, scene=None,
+                     quadrature: str = "gauss_legendre", **params):
     """Inner radius [m] of the unloaded irradiated body: the root of ΔP(ri) = 0 (2.28, 2.52).
 
     Same arguments as :func:`temporary_radius_result`; returns only ``x``
@@ -396,7 +397,7 @@ def temporary_radius(geometry: str, *, model: str = "general", rtol: float = 1e-
     did not converge are NaN here, with a RuntimeWarning saying how many and
     why — use ``temporary_radius_result`` for their status.
     """
-    res = temporary_radius_result(geometry, model=model, rtol=rtol, scene=scene, **params)
+    res = temporary_radius_result(geometry, model=model, rtol=rtol, scene=scene, quadrature=quadrature, **params)
     ok = res.success | (res.status == -5)
     if not np.all(ok):
         bad = np.argwhere(~ok)[0] if res.x.ndim else ()
