@@ -43,7 +43,7 @@ VARIABLES = {
     "T": ("s", "irradiation time"),
     "depth": ("1", "normalised depth d = (Rbar - Rbar_i)/(Rbar_o - Rbar_i) in the irradiation configuration"),
     "ri": ("m", "current inner radius"),
-    "Kstar": ("N", "rotational modulus per length added by irradiation K*"),
+    "Kstar": ("N", "fold modulus added by irradiation"),
     "geometry": ("", "inflated body"),
     "model": ("", "model (named scene) of the light-activated network"),
     "scene": ("", "scene: the effects the computation includes"),

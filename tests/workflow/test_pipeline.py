@@ -221,3 +221,14 @@ def test_cluster_generic_executor_runs_the_workflow_end_to_end(tmp_path):
     direct = inflation.temporary_radius_result("ball", model="simple", T=T, sigma0=s, mu2=5e6)
     np.testing.assert_allclose(ds["ri_temp"].sel(geometry="ball", model="simple", mu2=5e6).values, direct.x,
                                rtol=1e-12)
+
+
+def test_readme_query_example_runs(workdir):
+    """The README's querying example, on this module's store with a T dimension."""
+    readme = (REPO / "README.md").read_text()
+    block = readme.split("## Querying results", 1)[1].split("```python", 1)[1].split("```", 1)[0]
+    assert 'xr.open_dataset("results/ri_vs_T.h5", engine="h5netcdf")' in block
+    proc = subprocess.run([sys.executable, "-c", block.replace("results/ri_vs_T.h5", "results/grid.h5")],
+                          cwd=workdir, capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 0, proc.stderr
+    assert "m s 0.03" in proc.stdout
