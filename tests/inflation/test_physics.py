@@ -94,12 +94,13 @@ def test_long_irradiation_without_attenuation_is_the_simple_model(geometry):
     assert all(a > b for a, b in zip(gaps, gaps[1:]))  # approached monotonically
 
 
+@pytest.mark.parametrize("quadrature", ["gauss_legendre", "tanhsinh", "quad"])
 @pytest.mark.parametrize("geometry", ["cylinder", "ball"])
 @pytest.mark.parametrize(
     "change", [{"T": 0.0}, {"A": 0.0}, {"power": 0.0}, {"mu2": 0.0}, {"Rbar_i": 0.03}, {"T": 0.0, "sigma0": 0.0}]
 )
-def test_no_second_network_gives_back_the_reference_radius(geometry, change):
-    res = temporary_radius_result(geometry, Ri=0.03, **change)
+def test_no_second_network_gives_back_the_reference_radius(geometry, change, quadrature):
+    res = temporary_radius_result(geometry, Ri=0.03, quadrature=quadrature, **change)
     assert res.status == 0 and res.x == 0.03 and res.displacement == 0.0
 
 
