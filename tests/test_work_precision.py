@@ -71,6 +71,7 @@ def test_origami_measurement_loose_newton_tolerance_costs_accuracy():
         assert loose > 10 * tight
         assert loose <= 1e-1
     assert str(ds["knob"].values[0]) == "newton_rtol"
+    assert ds["error_displacement"].isnull().all()  # an inflation-only variable
 
 
 def test_inflation_errors_meet_the_requested_tolerance():
@@ -81,6 +82,10 @@ def test_inflation_errors_meet_the_requested_tolerance():
         for rtol in (1e-4, 1e-10):
             e = float(err.sel({"method": method, "tolerance": rtol}))
             assert 0.0 <= e <= 10 * rtol
+            # rtol is a tolerance on the displacement ri − Ri itself
+            e_d = float(ds["error_displacement"].sel({"problem": "inflation_cylinder_defaults", "method": method,
+                                                      "tolerance": rtol}))
+            assert 0.0 <= e_d <= 10 * rtol
     assert "mpmath reference" in str(ds["reference"].values[0])
 
 
@@ -164,6 +169,17 @@ def test_figure_draws_one_line_per_method_and_marks_failures():
         work_precision_figure(ds)
     with pytest.raises(ValueError, match="'c'"):
         work_precision_figure(ds, "c")
+    with pytest.raises(ValueError, match="'error_d'"):
+        work_precision_figure(ds, "a", "error_d")
+
+
+def test_figure_of_another_error_variable():
+    ds = fake_part("a", ["m1"], [1e-2, 1e-4])
+    ds["error_displacement"] = 2 * ds["error"]
+    ds["error_displacement"].attrs["long_name"] = "relative error of the displacement"
+    ax = work_precision_figure(accuracy.combine([ds]), "a", "error_displacement").axes[0]
+    np.testing.assert_allclose(ax.get_lines()[0].get_ydata(), [2e-2, 2e-4], rtol=1e-9)
+    assert ax.get_ylabel().startswith("relative error of the displacement")
 
 
 def test_figure_puts_exact_results_on_the_floor():

@@ -11,7 +11,9 @@ the method under test:
   ``quad``: the naive per-point scipy quad + brentq loop), against the 34-digit
   mpmath reference (:mod:`lasmp.reference`, an independent code path), for the
   cylinder and the ball at the thesis defaults and at the thin boundary layer
-  σ0 = 1e6 1/m;
+  σ0 = 1e6 1/m.  The error of ri is ``error``; that of the displacement ri − Ri
+  (what a thin boundary layer makes hard, as ri is then Ri to many digits) is
+  ``error_displacement``;
 * origami — the temporary shape (node displacements after the full
   shape-memory cycle, §3.5) of the Bird and Kresling patterns, over the initial
   load step Δε0 and over the Newton tolerance (``rtol_force`` =
@@ -141,15 +143,14 @@ def inflation_point(geometry: str, **overrides) -> dict:
 
 
 def inflation_reference(geometry: str, point: dict):
-    """ri [m] as an mpmath number (34 digits) from :mod:`lasmp.reference`.
+    """(ri, ri − Ri) [m] as mpmath numbers (34 digits) from :mod:`lasmp.reference`.
 
     The fast solver's displacement is handed over as a *guess* only; the
     reference checks it brackets a sign change of its own ΔP, so the answer does
     not depend on it.
     """
     guess = temporary_radius_result(geometry, rtol=1e-12, **point).displacement
-    ri, _ = reference.temporary_radius(geometry, guess=float(guess), **point)
-    return ri
+    return reference.temporary_radius(geometry, guess=float(guess), **point)
 
 
 def mp_relative_error(value, ref) -> float:
@@ -159,12 +160,19 @@ def mp_relative_error(value, ref) -> float:
         return float(abs(mp.mpf(float(np.asarray(value))) - ref) / abs(ref))
 
 
-def inflation_methods(geometry: str, point: dict) -> dict:
-    """``run(rtol) -> (ri, status)`` for each quadrature of :func:`lasmp.inflation.temporary_radius_result`."""
+def inflation_methods(geometry: str, point: dict, displacements: dict | None = None) -> dict:
+    """``run(rtol) -> (ri, status)`` for each quadrature of :func:`lasmp.inflation.temporary_radius_result`.
+
+    If ``displacements`` is given, each run also stores its ri − Ri [m] there
+    under ``(quadrature, rtol)`` (the displacement is what a thin boundary
+    layer makes hard: ri itself is then Ri to many digits).
+    """
 
     def method(quadrature):
         def run(rtol):
             res = temporary_radius_result(geometry, quadrature=quadrature, rtol=rtol, **point)
+            if displacements is not None:
+                displacements[quadrature, rtol] = float(res.displacement)
             return float(res.x), int(res.status)
 
         return run
@@ -225,8 +233,10 @@ def measure(name: str, *, repeats: int | None = None, warmup: int | None = None,
     -------
     xarray.Dataset
         As :func:`lasmp.bench.work_precision` (dims ``problem`` (1), ``method``,
-        ``tolerance``; ``error`` (1), ``time`` (s), ``status``, ``message``), plus
-        ``knob`` and ``description`` along ``problem``.
+        ``tolerance``; ``error`` (1, of ri for the inflation, of the node
+        displacements for the origami), ``time`` (s), ``status``, ``message``),
+        plus ``error_displacement`` (1, inflation: of ri − Ri; NaN for origami)
+        and ``knob``, ``description``, ``reference`` along ``problem``.
     """
     check_choice("problem", name, PROBLEMS)
     prob = PROBLEMS[name]
@@ -235,11 +245,13 @@ def measure(name: str, *, repeats: int | None = None, warmup: int | None = None,
     tols = prob.tolerances if tolerances is None else tuple(tolerances)
     for t in tols:
         check_range("tolerances", t, lower=0.0, lower_inclusive=False)
+    displacements = {}
     if prob.solver == "inflation":
         point = inflation_point(prob.case, **prob.parameters)
-        runs = inflation_methods(prob.case, point)
-        ref, error = inflation_reference(prob.case, point), mp_relative_error
-        ref_text = f"mpmath reference (lasmp.reference, {reference.DEFAULT_DPS} digits): ri = {mp.nstr(ref, 20)} m"
+        runs = inflation_methods(prob.case, point, displacements)
+        (ref, ref_displacement), error = inflation_reference(prob.case, point), mp_relative_error
+        ref_text = (f"mpmath reference (lasmp.reference, {reference.DEFAULT_DPS} digits): ri = {mp.nstr(ref, 20)} m, "
+                    f"ri - Ri = {mp.nstr(ref_displacement, 20)} m")
     else:
         runs = origami_methods(prob.case, prob.knob, prob.parameters)
         ref, error = origami_reference(prob.case, prob.parameters), bench.relative_error
@@ -249,7 +261,15 @@ def measure(name: str, *, repeats: int | None = None, warmup: int | None = None,
             check_choice("methods", m, prob.methods)
         runs = {m: runs[m] for m in methods}
     ds = bench.work_precision(name, runs, tols, ref, repeats=repeats, warmup=warmup, error=error)
+    err_d = np.full(ds["error"].shape, np.nan)  # (problem, method, tolerance)
+    if displacements:
+        for i, m in enumerate(ds["method"].values):
+            for j, t in enumerate(ds["tolerance"].values):
+                if np.isfinite(ds["error"].values[0, i, j]):  # converged points only, like error
+                    err_d[0, i, j] = mp_relative_error(displacements[str(m), float(t)], ref_displacement)
     ds = ds.assign(
+        error_displacement=(("problem", "method", "tolerance"), err_d, {
+            "units": "1", "long_name": "relative error of the displacement ri - Ri (inflation only)"}),
         knob=("problem", [prob.knob], {"long_name": "what the tolerance coordinate means", "flag_meanings":
                                        json.dumps(KNOBS)}),
         description=("problem", [prob.description], {"long_name": "problem"}),
@@ -273,7 +293,7 @@ def combine(parts) -> xr.Dataset:
     parts = [p.assign_coords(problem=p["problem"].astype(object), method=p["method"].astype(object))
              for p in parts]
     parts = [p.assign({v: p[v].astype(object) for v in p.data_vars if p[v].dtype.kind in "UO"}) for p in parts]
-    fill = {"error": np.nan, "time": np.nan, "status": STATUS_NOT_MEASURED, "message": "not measured"}
+    fill = {"error": np.nan, "error_displacement": np.nan, "time": np.nan, "status": STATUS_NOT_MEASURED, "message": "not measured"}
     ds = xr.concat(parts, dim="problem", join="outer", fill_value=fill, data_vars="all", coords="minimal",
                    combine_attrs="override")
     ds["status"] = ds["status"].astype(np.int64)

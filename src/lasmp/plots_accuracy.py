@@ -24,7 +24,7 @@ ERROR_FLOOR = 1e-17
 _MARKERS = ("o", "s", "^", "D", "v", "P")
 
 
-def work_precision_figure(ds: xr.Dataset, problem: str | None = None) -> plt.Figure:
+def work_precision_figure(ds: xr.Dataset, problem: str | None = None, error: str = "error") -> plt.Figure:
     """Log–log error against minimum wall time for one problem.
 
     Parameters
@@ -35,6 +35,8 @@ def work_precision_figure(ds: xr.Dataset, problem: str | None = None) -> plt.Fig
         ``problem``.
     problem : str, optional
         Which problem to draw; may be omitted if ``ds`` holds one.
+    error : str
+        The error variable on the vertical axis (e.g. ``"error_displacement"``).
 
     Returns
     -------
@@ -48,6 +50,8 @@ def work_precision_figure(ds: xr.Dataset, problem: str | None = None) -> plt.Fig
     if problem not in ds["problem"].values:
         raise ValueError(f"parameter 'problem' = {problem!r} is not in the Dataset; it holds "
                          f"{', '.join(map(str, ds['problem'].values))}")
+    if error not in ds:
+        raise ValueError(f"parameter 'error' = {error!r} is not a variable of the Dataset")
     one = ds.sel(problem=problem)
     knob = str(one["knob"].values) if "knob" in one else "tolerance"
     fig, ax = plt.subplots(figsize=(6.4, 4.6), layout="constrained")
@@ -57,7 +61,7 @@ def work_precision_figure(ds: xr.Dataset, problem: str | None = None) -> plt.Fig
         keep = m["status"].values != STATUS_NOT_MEASURED
         if not keep.any():
             continue
-        tol, t, err, st = (m[v].values[keep] for v in ("tolerance", "time", "error", "status"))
+        tol, t, err, st = (m[v].values[keep] for v in ("tolerance", "time", error, "status"))
         order = np.argsort(tol)[::-1]  # loose → tight
         tol, t, err, st = tol[order], t[order], err[order], st[order]
         ok = (st == 0) & np.isfinite(err)
@@ -73,7 +77,7 @@ def work_precision_figure(ds: xr.Dataset, problem: str | None = None) -> plt.Fig
             failed_label = None
     ax.axhline(ERROR_FLOOR, color="0.7", lw=0.8, ls=":")
     ax.set_xlabel("minimum wall time over repeats (s)")
-    ax.set_ylabel("relative error against the reference (–)")
+    ax.set_ylabel(f"{one[error].attrs.get('long_name', error)} (–)")
     title = str(one["description"].values) if "description" in one else problem
     ax.set_title(title, fontsize=8, wrap=True)
     ax.legend(title=f"method (points: {knob})", fontsize=8, title_fontsize=8)

@@ -1,8 +1,8 @@
 # The work-precision study (issue 5 item 5): `snakemake --cores 2 accuracy`.
 # One job per problem of lasmp.accuracy.PROBLEMS (the reference and the timed runs
 # of all its methods and tolerances), one combined store results/accuracy.h5 (dims
-# problem, method, tolerance; error, time in s) and one log-log figure per problem
-# in results/figures/accuracy/. Not part of `all`: it times things (a few minutes).
+# problem, method, tolerance; error, time in s) and log-log figures of error against
+# time in results/figures/accuracy/. Not part of `all`: it times things (a few minutes).
 from dataclasses import asdict
 
 from lasmp.accuracy import PROBLEMS as ACCURACY_PROBLEMS
@@ -18,10 +18,19 @@ def accuracy_spec(wildcards):
     return {**asdict(p), "tolerances": list(p.tolerances), "methods": list(p.methods)}
 
 
+#: figure name -> (problem, error variable): every problem's error; for the inflation also
+#: the error of the displacement ri - Ri
+ACCURACY_FIGURES = {name: (name, "error") for name in ACCURACY_PROBLEMS} | {
+    f"{name}_displacement": (name, "error_displacement")
+    for name, p in ACCURACY_PROBLEMS.items()
+    if p.solver == "inflation"
+}
+
+
 rule accuracy:
     input:
         "results/accuracy.h5",
-        expand("results/figures/accuracy/{problem}.{ext}", problem=ACCURACY_PROBLEMS, ext=("png", "svg")),
+        expand("results/figures/accuracy/{figure}.{ext}", figure=ACCURACY_FIGURES, ext=("png", "svg")),
 
 
 rule accuracy_problem:
@@ -57,10 +66,10 @@ rule accuracy_figures:
     input:
         "results/accuracy.h5",
     output:
-        png=expand("results/figures/accuracy/{problem}.png", problem=ACCURACY_PROBLEMS),
-        svg=expand("results/figures/accuracy/{problem}.svg", problem=ACCURACY_PROBLEMS),
+        png=expand("results/figures/accuracy/{figure}.png", figure=ACCURACY_FIGURES),
+        svg=expand("results/figures/accuracy/{figure}.svg", figure=ACCURACY_FIGURES),
     params:
-        problems=list(ACCURACY_PROBLEMS),
+        figures=list(ACCURACY_FIGURES.values()),
     log:
         "logs/accuracy/figures.log",
     conda:

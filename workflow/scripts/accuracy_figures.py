@@ -1,4 +1,4 @@
-"""Draw every problem's work-precision figure (lasmp.plots_accuracy) as PNG and SVG."""
+"""Draw the work-precision figures (lasmp.plots_accuracy) as PNG and SVG."""
 import sys
 
 from lasmp.plots import save
@@ -7,5 +7,5 @@ from lasmp.store import open_store
 
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # tracebacks go to the log
 ds = open_store(snakemake.input[0])
-for problem, png, svg in zip(snakemake.params.problems, snakemake.output.png, snakemake.output.svg):
-    save(work_precision_figure(ds, problem), png, svg)
+for (problem, error), png, svg in zip(snakemake.params.figures, snakemake.output.png, snakemake.output.svg):
+    save(work_precision_figure(ds, problem, error), png, svg)
