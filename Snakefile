@@ -15,8 +15,11 @@ configfile: "config/config.yaml"
 include: "workflow/rules/common.smk"
 
 
-# Every other rule file, accuracy.smk and any added later included.
-for _rules in sorted(Path(workflow.basedir, "workflow", "rules").glob("*.smk")):
+# Every other rule file (accuracy.smk, and any added later), helpers first: a file named
+# *common.smk holds functions (Snakemake's lint wants them apart from rules) that the
+# other files' rules use.
+_RULES = sorted(Path(workflow.basedir, "workflow", "rules").glob("*.smk"))
+for _rules in sorted(_RULES, key=lambda path: (not path.name.endswith("common.smk"), path.name)):
     if _rules.name != "common.smk":
 
         include: str(_rules)

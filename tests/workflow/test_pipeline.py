@@ -125,6 +125,13 @@ def test_path_and_cycle_stores_match_direct_library_calls(workdir):
     assert cycle["response_temporary"].item() == pytest.approx(direct.history["response"].values[-1])
 
 
+def test_solver_jobs_threads_are_bounded_by_the_rule(workdir):
+    logs = sorted((workdir / "logs" / "grid" / "batch").glob("*.log"))
+    assert logs
+    for log in logs:
+        assert "threads=1 OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1" in log.read_text()
+
+
 def test_figures_are_drawn(workdir):
     figures = workdir / "results" / "figures"
     assert sorted(p.name for p in figures.iterdir()) == ["cycle.png", "cycle.svg", "path.png", "path.svg"]
