@@ -135,6 +135,32 @@ def check_tangent(model: Model, u=None, load_factor=0.0) -> None:
     )
 
 
+def _force_scale(state):
+    """‖f‖, or ‖T‖ without a load: the reference of the relative force criterion."""
+    return float(np.linalg.norm(state.load) or np.linalg.norm(state.internal_force))
+
+
+def _converged(R, f_norm, du, Du, corrected, coordinate_scale, rtol_force, rtol_displacement):
+    """Convergence of a Newton iterate.
+
+    Either both relative criteria hold, ‖R‖ ≤ rtol_force·‖f‖ and
+    ‖δu‖ ≤ rtol_displacement·‖Δu‖, or — after a corrector step — the correction
+    has fallen below what the coordinates can represent (|δu| ≤ 4 eps·max|x|):
+    then the residual is at its round-off floor (e.g. a fold within 1e-8 rad of
+    flat, whose angle is known to ~eps·π only) and further iterations cannot
+    change u.
+    """
+    balanced = np.linalg.norm(R) <= rtol_force * f_norm and np.linalg.norm(du) <= rtol_displacement * np.linalg.norm(Du)
+    at_roundoff = corrected and np.abs(du).max(initial=0.0) <= 4.0 * np.finfo(float).eps * coordinate_scale
+    return bool(balanced or at_roundoff)
+
+
+def _mgdcm_corrector(dup1, dup, dur):
+    """δε of an MGDCM corrector: δu orthogonal to the increment's first predictor."""
+    denominator = np.dot(dup1, dup)
+    return -np.dot(dup1, dur) / denominator if denominator != 0 else 0.0
+
+
 def follow_path(
     model: Model,
     u0=None,
@@ -224,8 +250,11 @@ def follow_path(
             raise _Failure(NON_FINITE, "non-finite internal force or tangent")
         return st, R
 
-    def converged(R, f_norm, du, Du):
-        return np.linalg.norm(R) <= rtol_force * f_norm and np.linalg.norm(du) <= rtol_displacement * np.linalg.norm(Du)
+    coordinate_scale = float(np.abs(model.structure.nodes).max())
+
+    def converged(R, f_norm, du, Du, u_total, corrected):
+        return _converged(R, f_norm, du, Du, corrected, coordinate_scale + np.abs(u_total).max(initial=0.0),
+                          rtol_force, rtol_displacement)
 
     def newton(u_n, lam_n, reference, first_dlam, corrector, predictor_du=None, start=None):
         """One increment from a converged state (whose state/residual may be given
@@ -238,11 +267,10 @@ def follow_path(
         dlam = first_dlam(dup, dur)
         du = dlam * dup + dur if predictor_du is None else predictor_du
         Du, Dlam = du.copy(), dlam
-        f_norm = np.linalg.norm(st.load) or np.linalg.norm(st.internal_force) or 1.0
         for it in range(1, max_iterations + 1):
             st, R = residual_state(u_n + Du, lam_n + Dlam, reference)
-            f_norm = np.linalg.norm(st.load) or f_norm
-            if converged(R, f_norm, du, Du):
+            f_norm = _force_scale(st)
+            if converged(R, f_norm, du, Du, u_n + Du, it > 1):
                 return u_n + Du, lam_n + Dlam, dup1, st.angles, (st, R)
             if it == max_iterations:
                 break
@@ -255,12 +283,12 @@ def follow_path(
             Du += du
             Dlam += dlam
         raise _Failure(NOT_CONVERGED, f"no convergence in {max_iterations} iterations (‖R‖/‖f‖ = "
-                       f"{np.linalg.norm(R) / f_norm:.2e}, ‖δu‖/‖Δu‖ = "
+                       f"{np.linalg.norm(R) / max(f_norm, 1e-300):.2e}, ‖δu‖/‖Δu‖ = "
                        f"{np.linalg.norm(du) / max(np.linalg.norm(Du), 1e-300):.2e})")
 
     fixed_load = lambda dup1, dup, dur: 0.0  # noqa: E731
     if control == "mgdcm":
-        corrector = lambda dup1, dup, dur: -np.dot(dup1, dur) / np.dot(dup1, dup)  # noqa: E731
+        corrector = _mgdcm_corrector
     elif control == "load":
         corrector = fixed_load
     else:
@@ -269,11 +297,10 @@ def follow_path(
     def predictor_load_step(dup, dur, h, distance):
         """δε of an increment's first iteration (h: current step size)."""
         if control == "mgdcm":
-            if gsp_first is None:
+            cross = None if gsp_first is None else np.dot(dup_prev, dup)  # GSP = gsp_first / cross
+            if not cross or not gsp_first:  # first increment, or no load (δu_p = 0): plain step
                 return direction * h
-            cross = np.dot(dup_prev, dup)  # GSP = gsp_first / cross
-            sign = np.sign(cross) if cross != 0 else 1.0
-            return sign * direction * h * np.sqrt(gsp_first / abs(cross))
+            return np.sign(cross) * direction * h * np.sqrt(gsp_first / abs(cross))
         if control == "load":
             return direction * min(h, abs(distance))
         return (direction * min(h, abs(distance)) - dur[c]) / dup[c]
@@ -382,11 +409,12 @@ def equilibrate(model: Model, u0, load_factor, *, reference_angles=None, max_ite
     st = model.state(model.expand(u), load_factor, ref)
     R = load_factor * st.load - st.internal_force
     r0 = float(np.linalg.norm(R))
-    f_norm = np.linalg.norm(st.load) or np.linalg.norm(st.internal_force) or 1.0
+    coordinate_scale = float(np.abs(model.structure.nodes).max())
     Du = np.zeros_like(u)
     du = np.zeros_like(u)
     for it in range(max_iterations + 1):
-        if np.linalg.norm(R) <= rtol_force * f_norm and np.linalg.norm(du) <= rtol_displacement * np.linalg.norm(Du):
+        if _converged(R, _force_scale(st), du, Du, it > 0, coordinate_scale + np.abs(u).max(initial=0.0),
+                      rtol_force, rtol_displacement):
             return model.expand(u), st.angles, r0, it, OK
         try:
             du = splu(st.tangent).solve(R)
@@ -396,6 +424,6 @@ def equilibrate(model: Model, u0, load_factor, *, reference_angles=None, max_ite
         Du += du
         st = model.state(model.expand(u), load_factor, ref)
         R = load_factor * st.load - st.internal_force
-        if not np.all(np.isfinite(R)):
+        if not np.all(np.isfinite(R)) or np.any(st.angles <= 0.0) or np.any(st.angles >= 2.0 * np.pi):
             return model.expand(u - du), ref, r0, it, NON_FINITE
     return model.expand(u), st.angles, r0, max_iterations, NOT_CONVERGED
