@@ -4,9 +4,9 @@ Run by hand:  .venv/bin/python benchmarks/bench_inflation.py [--quick]
 
 For each geometry:
 1. a 10,000-point sweep (T × R̄i/Ri, the thesis's Figs 2.4–2.5 / 2.9–2.10, other
-   parameters at the defaults) solved in one call at rtol = 1e-10 (best of 3 runs);
+   parameters at the defaults) solved in one call at rtol = 1e-10 (best of 5 runs);
 2. the naive loop (scipy.integrate.quad + scipy.optimize.brentq at their default
-   tolerances, one point at a time) timed on a subsample, per point;
+   tolerances, one point at a time) timed on a subsample (best of 3), per point;
 3. both methods' relative error against the mpmath reference on a few points of
    the sweep;
 4. the naive loop's silent failure once σ0 (Ro − Ri) ≳ 1e4: its ri − Ri against
@@ -66,14 +66,14 @@ def main():
         T, Rbar_i = sweep(geometry)
         _, warm = timed(lambda: temporary_radius_result(geometry, T=T[:5], Rbar_i=Rbar_i[:, :5], **{k: v for k, v in p.items() if k != "T"}))
         fast, t_fast = timed(lambda: temporary_radius_result(geometry, rtol=1e-10, T=T, Rbar_i=Rbar_i,
-                                                              **{k: v for k, v in p.items() if k != "T"}), repeats=3)
+                                                              **{k: v for k, v in p.items() if k != "T"}), repeats=5)
         Tf, Rf = np.broadcast_arrays(T, Rbar_i)
         Tf, Rf = Tf.ravel(), Rf.ravel()
         rng = np.random.default_rng(1)
         sub = rng.choice(Tf.size, N_NAIVE, replace=False)
         pp = {k: v for k, v in p.items() if k != "T"}
         naive, t_naive = timed(lambda: temporary_radius_result(geometry, quadrature="quad", rtol=None, T=Tf[sub],
-                                                               Rbar_i=Rf[sub], **pp))
+                                                               Rbar_i=Rf[sub], **pp), repeats=3)
         err_fast, err_naive = [], []
         for i in sub[:N_REF]:
             q = pp | {"T": Tf[i], "Rbar_i": Rf[i]}

@@ -164,6 +164,10 @@ class _UniformSecond:
     def error(self, u, idx):
         return np.zeros_like(u)
 
+    def pulls(self):
+        """Points where the second network exerts a pull at ri = Ri (else ri = Ri exactly)."""
+        return self.alpha * self.prob.p["mu2"] > 0
+
 
 class _PanelSecond:
     """Shared set-up of the quadratures: panels in depth placed at the boundary layer."""
@@ -212,6 +216,9 @@ class _GaussSecond(_PanelSecond):
     def pressure(self, u, idx):
         return self._sum(self.z, self.wa, u, idx)
 
+    def pulls(self):
+        return (self.prob.p["mu2"] > 0) & np.any(self.wa > 0, axis=1)
+
     def error(self, u, idx):
         # Gauss–Legendre converges geometrically here (panels keep singularities at a fixed
         # relative distance), so the rule with 4 more nodes is orders more accurate and
@@ -250,6 +257,10 @@ class _TanhSinhSecond(_PanelSecond):
 
     def pressure(self, u, idx):
         return self._integrate(u, idx)[0]
+
+    def pulls(self):
+        every = np.arange(self.breaks.shape[0])
+        return self.pressure(np.zeros(every.size), every) < 0
 
     def error(self, u, idx):
         return self._integrate(u, idx)[1]
@@ -346,10 +357,9 @@ def temporary_radius_result(
     nfev = np.zeros(N, dtype=int)
     nit = np.zeros(N, dtype=int)
     error_u = np.zeros(N)
-    # Degenerate points: no room to move (R̄i = Ri) or no second-network pull at ri = Ri.
-    f0 = f(np.zeros(N), every.astype(float))
-    nfev += 1
-    live = (p["ubar"] > 0) & (f0 < 0)
+    # Degenerate points: no room to move (R̄i = Ri) or no second network (α ≡ 0, μ2 = 0):
+    # ri = Ri exactly; everywhere else ΔP < 0 at Ri and ΔP > 0 at R̄i bracket the root.
+    live = (p["ubar"] > 0) & second.pulls()
     if np.any(live):
         idx = every[live]
         tol = dict(xatol=np.finfo(float).tiny, xrtol=max(rtol, 4 * np.finfo(float).eps), fatol=0.0, frtol=0.0)
@@ -369,7 +379,6 @@ def temporary_radius_result(
             dq = second.error(res.x, idx) / p["mu1"][idx]
             root_err = np.minimum(np.abs(xr - xl), (np.abs(res.f_x) + noise) / slope)
             error_u[idx] = root_err + dq / slope
-    status[~np.isfinite(f0)] = -3
     ri = p["Ri"] * (1.0 + u)
     error = p["Ri"] * error_u
     status[(status == 0) & (error > 10 * rtol * ri)] = -5
