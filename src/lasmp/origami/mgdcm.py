@@ -20,8 +20,14 @@ out-of-balance force R = ε f − T.  The correction is δu = δε δu_p + δu_r
 
 An increment has converged when both ‖R‖ ≤ rtol_force·‖f‖ and
 ‖δu‖ ≤ rtol_displacement·‖Δu‖ (Δu the increment so far): relative, so
-independent of the unit system.  A failed increment is retried from the last
-converged state with half the step (up to ``max_cutbacks`` times).  The path
+independent of the unit system; or when a correction falls below what the
+coordinates can represent (the residual's round-off floor).  A failed increment
+is retried from the last converged state with half the step (up to
+``max_cutbacks`` times).  Under MGDCM a load step never exceeds Δε0, and the step
+size grows again (doubling) while Newton converges within four iterations and
+the load steps are below Δε0/2 — otherwise the GSP, which keeps the first
+increment's arc length, lets the steps in ε vanish once the structure softens by
+orders of magnitude.  The path
 stops exactly on the target: once an increment steps over it, the last step is
 recomputed under load (or displacement) control from the last converged state
 onto the target.  Hinge angles are unwrapped against the last converged state, so
@@ -300,7 +306,8 @@ def follow_path(
             cross = None if gsp_first is None else np.dot(dup_prev, dup)  # GSP = gsp_first / cross
             if not cross or not gsp_first:  # first increment, or no load (δu_p = 0): plain step
                 return direction * h
-            return np.sign(cross) * direction * h * np.sqrt(gsp_first / abs(cross))
+            dlam = np.sign(cross) * direction * h * np.sqrt(gsp_first / abs(cross))
+            return float(np.clip(dlam, -step_size, step_size))  # never coarser than Δε0
         if control == "load":
             return direction * min(h, abs(distance))
         return (direction * min(h, abs(distance)) - dur[c]) / dup[c]
@@ -342,7 +349,13 @@ def follow_path(
                 direction = -direction  # a limit point was passed
             dup_prev = dup1
         if cutbacks == 0 and evaluations <= 6:
-            scale = min(1.0, 2.0 * scale)
+            # recover from cut-backs; under MGDCM also grow past the initial size
+            # while Newton converges fast and the load step is below Δε0: the GSP
+            # keeps the arc length of the first increment, which would make the
+            # steps in ε vanish once the structure softens by orders of magnitude
+            # (unloading from a fold next to the law's pole)
+            grow = control == "mgdcm" and evaluations <= 4 and abs(lam_new - lam_n) < 0.5 * step_size
+            scale = 2.0 * scale if grow else min(1.0, 2.0 * scale)
         # stop exactly on the target: recompute the step that crosses it
         p_n, p_new = position(u_n, lam_n), position(u_new, lam_new)
         crossed = (p_new - target) * (p_n - target) <= 0 and p_new != p_n
