@@ -232,3 +232,19 @@ def test_beelze_supports_reconstruction():
     assert r.ok
     spine = r.fold_angle_irradiated[[0, 2]]
     assert np.all(np.abs(spine - np.pi) > np.radians(60)) and r.history.response.values.max() < 1.0
+
+
+def test_mgdcm_unloads_a_fold_pressed_against_the_pole():
+    # ten times the force that folds a linear spring by 100°: θ* ends within a
+    # fraction of a degree of the pole at 0; the unloading path starts ~1e5 times
+    # stiffer than it ends, and must still reach ε = 0 on θ̄ of (3.22)
+    p = patterns.bird(offset=1000.0)
+    R, L, KF, Kstar, f = (p.parameters[k] for k in ("R", "L", "KF", "Kstar", "force"))
+    theta_star = brentq(lambda th: -enhanced_linear_law(th, np.pi, KF, L, T1, T2)[1] - R * f, 1e-12, np.pi,
+                        xtol=1e-15)
+    r = shape_memory_cycle(p)
+    assert r.ok, r.message
+    assert theta_star < np.radians(0.2)
+    assert r.fold_angle_irradiated[0] == pytest.approx(theta_star, abs=1e-9)
+    theta_bar = irradiated_fold_law(KF, Kstar, np.pi, theta_star)[1]
+    assert r.history.fold_angle.values[-1, 0] == pytest.approx(theta_bar, abs=1e-9)
