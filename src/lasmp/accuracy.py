@@ -269,7 +269,8 @@ def measure(name: str, *, repeats: int | None = None, warmup: int | None = None,
                     err_d[0, i, j] = mp_relative_error(displacements[str(m), float(t)], ref_displacement)
     ds = ds.assign(
         error_displacement=(("problem", "method", "tolerance"), err_d, {
-            "units": "1", "long_name": "relative error of the displacement ri - Ri (inflation only)"}),
+            "units": "1", "long_name": "relative error of the displacement ri - Ri",
+            "comment": "inflation problems only (NaN for the origami)"}),
         knob=("problem", [prob.knob], {"long_name": "what the tolerance coordinate means", "flag_meanings":
                                        json.dumps(KNOBS)}),
         description=("problem", [prob.description], {"long_name": "problem"}),

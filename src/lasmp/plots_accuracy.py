@@ -16,7 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 
-from lasmp.accuracy import STATUS_NOT_MEASURED  # noqa: E402
+from lasmp.accuracy import KNOBS, STATUS_NOT_MEASURED  # noqa: E402
 
 #: smallest relative error drawn (a result equal to the reference in double precision)
 ERROR_FLOOR = 1e-17
@@ -79,6 +79,8 @@ def work_precision_figure(ds: xr.Dataset, problem: str | None = None, error: str
     ax.set_xlabel("minimum wall time over repeats (s)")
     ax.set_ylabel(f"{one[error].attrs.get('long_name', error)} (–)")
     title = str(one["description"].values) if "description" in one else problem
+    if error != "error":  # the description names the quantity of `error`; say which error this is
+        title = f"{title.split(':')[0]}: {one[error].attrs.get('long_name', error)} against {KNOBS.get(knob, knob)}"
     ax.set_title(title, fontsize=8, wrap=True)
     ax.legend(title=f"method (points: {knob})", fontsize=8, title_fontsize=8)
     ax.grid(True, which="major", alpha=0.3)
