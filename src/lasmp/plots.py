@@ -131,15 +131,17 @@ def temporary_radius_curve(ds: xr.Dataset, x: str) -> plt.Figure:
     """Temporary inner radius against one swept parameter (Figs 2.4-2.6, 2.9-2.11)."""
     dim = _scene_dim(ds)
     fig, ax = plt.subplots(figsize=(5.5, 4))
+    # the irradiation radius relative to the stress-free one, as in Figs 2.4, 2.9
+    relative = x == "Rbar_i" and "Ri_used" in ds.coords and ds["Ri_used"].ndim == 0
+    scale = float(ds["Ri_used"]) if relative else 1.0
     for i, name in enumerate(ds[dim].values):
         one = ds.sel({dim: name})
-        Ri = _used(one, "Ri")
-        y = (one["ri_temp"] / Ri).values
-        ax.plot(one[x], y, _style(name, i), label=str(name))
-        _mark_failures(ax, one[x].values, y, one["status"].values)
+        y = (one["ri_temp"] / _used(one, "Ri")).values
+        ax.plot(one[x] / scale, y, _style(name, i), label=str(name))
+        _mark_failures(ax, one[x].values / scale, y, one["status"].values)
     if _is_log(ds, x):
         ax.set_xscale("log")
-    ax.set_xlabel(axis_label(ds[x], x))
+    ax.set_xlabel(r"inner radius during irradiation, $\bar R_i/R_i$ (–)" if relative else axis_label(ds[x], x))
     ax.set_ylabel(r"temporary inner radius, $r_i/R_i$ (–)")
     ax.set_title(f"{ds['geometry'].item()}: temporary shape")
     ax.legend(title=dim)

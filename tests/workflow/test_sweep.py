@@ -132,3 +132,25 @@ def test_figure_names():
                                     "a": STUDY | {"sweep": {"T": [1.0]}}}})
     with pytest.raises(ValueError, match="'a_ball' of study 'a' is also a figure of study 'a_ball'"):
         sweep.figure_specs(clash)
+
+
+def test_a_point_that_does_not_converge_is_stored_with_its_status(monkeypatch):
+    """The solver's per-point status reaches the store; the batch does not fail."""
+    from lasmp import inflation, store
+
+    real = inflation.temporary_radius_result
+
+    def one_fails(geometry, **kwargs):
+        res = real(geometry, **kwargs)
+        res.status = res.status.copy()
+        res.status[1] = -2  # as find_root reports "maximum number of iterations reached"
+        return res
+
+    monkeypatch.setattr(inflation, "temporary_radius_result", one_fails)
+    study = sweep.plan_study("s", {"kind": "temporary_radius", "geometry": "ball", "model": "general",
+                                   "sweep": {"T": [60.0, 600.0, 6000.0]}})
+    (job,) = study.jobs
+    ds = store.combine_points([sweep.run_job(job.spec)], study.dims)
+    np.testing.assert_array_equal(ds["status"].sel(geometry="ball", model="general"), [0, -2, 0])
+    np.testing.assert_allclose(ds["ri_temp"].sel(geometry="ball", model="general").values,
+                               real("ball", T=np.array([60.0, 600.0, 6000.0])).x)
