@@ -4,7 +4,7 @@ Run by hand:  .venv/bin/python benchmarks/bench_inflation.py [--quick]
 
 For each geometry:
 1. a 10,000-point sweep (T × R̄i/Ri, the thesis's Figs 2.4–2.5 / 2.9–2.10, other
-   parameters at the defaults) solved in one call at rtol = 1e-10 (best of 5 runs);
+   parameters at the defaults; and the same at σ0 = 1e6 1/m, a thin boundary layer) solved in one call at rtol = 1e-10 (best of 5 runs);
 2. the naive loop (scipy.integrate.quad + scipy.optimize.brentq at their default
    tolerances, one point at a time) timed on a subsample (best of 3), per point;
 3. both methods' relative error against the mpmath reference on a few points of
@@ -61,8 +61,8 @@ def main():
     print(__doc__.split("\n\n")[0])
     print(f"machine load (1 min): {np.round(__import__('os').getloadavg()[0], 2)}\n")
     rows = []
-    for geometry in ("cylinder", "ball"):
-        p = base(geometry)
+    for geometry, sigma0 in (("cylinder", 5000.0), ("ball", 5000.0), ("cylinder", 1e6), ("ball", 1e6)):
+        p = base(geometry) | {"sigma0": sigma0}
         T, Rbar_i = sweep(geometry)
         _, warm = timed(lambda: temporary_radius_result(geometry, T=T[:5], Rbar_i=Rbar_i[:, :5], **{k: v for k, v in p.items() if k != "T"}))
         fast, t_fast = timed(lambda: temporary_radius_result(geometry, rtol=1e-10, T=T, Rbar_i=Rbar_i,
@@ -83,14 +83,14 @@ def main():
             err_naive.append(rel(naive.x[j], ri))
         us_fast = 1e6 * t_fast / Tf.size
         us_naive = 1e6 * t_naive / N_NAIVE
-        rows.append((geometry, Tf.size, t_fast, us_fast, us_naive, us_naive / us_fast, max(err_fast), max(err_naive),
+        rows.append((f"{geometry} σ0={sigma0:g}", Tf.size, t_fast, us_fast, us_naive, us_naive / us_fast, max(err_fast), max(err_naive),
                      int(np.sum(fast.status != 0)), fast.nfev.mean(), fast.neval.mean()))
     print("Temporary radius, 10,000-point sweep T ∈ [1, 1e4] s × R̄i/Ri, rtol = 1e-10 (solver) vs "
           "naive quad+brentq at default tolerances")
-    print(f"{'geometry':9} {'points':>6} {'sweep s':>8} {'µs/pt':>7} {'naive µs/pt':>12} {'speed-up':>9} "
+    print(f"{'case':18} {'points':>6} {'sweep s':>8} {'µs/pt':>7} {'naive µs/pt':>12} {'speed-up':>9} "
           f"{'max rel err':>12} {'naive err':>10} {'bad':>4} {'nfev':>5} {'neval':>6}")
     for r in rows:
-        print(f"{r[0]:9} {r[1]:6d} {r[2]:8.3f} {r[3]:7.1f} {r[4]:12.0f} {r[5]:8.0f}× {r[6]:12.1e} {r[7]:10.1e} "
+        print(f"{r[0]:18} {r[1]:6d} {r[2]:8.3f} {r[3]:7.1f} {r[4]:12.0f} {r[5]:8.0f}× {r[6]:12.1e} {r[7]:10.1e} "
               f"{r[8]:4d} {r[9]:5.1f} {r[10]:6.0f}")
     print(f"(naive timed on {N_NAIVE} points of the sweep, errors against mpmath on {N_REF} of them)\n")
 
