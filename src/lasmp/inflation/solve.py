@@ -150,7 +150,7 @@ def _centres(prob: _Problem):
 class _UniformSecond:
     """α uniform (saturated): closed form, no quadrature."""
 
-    nodes = 0
+    nodes = error_nodes = 0
 
     def __init__(self, prob: _Problem):
         self.prob = prob
@@ -199,6 +199,7 @@ class _GaussSecond(_PanelSecond):
         self.n = n
         self.z, self.wa = self._rule(n)
         self.nodes = self.z.shape[1]
+        self.error_nodes = self.nodes * (n + 4) // n
 
     def _rule(self, n):
         p, k = self.prob.p, self.prob.k
@@ -230,7 +231,7 @@ class _GaussSecond(_PanelSecond):
 class _TanhSinhSecond(_PanelSecond):
     """scipy.integrate.tanhsinh on the same panels (adaptive within each panel)."""
 
-    nodes = 0
+    nodes = error_nodes = 0
 
     def __init__(self, prob: _Problem, rtol: float):
         super().__init__(prob)
@@ -348,9 +349,12 @@ def temporary_radius_result(
     every = np.arange(N)
 
     def f(u, idx):
-        idx = idx.astype(int)
-        total = _original_pressure(prob, u, idx) + second.pressure(u, idx)
-        return total / p["mu1"][idx]
+        u, idx = np.broadcast_arrays(u, idx.astype(int))
+        shape, u, idx = u.shape, u.reshape(-1), idx.reshape(-1)
+        total = _original_pressure(prob, u, idx)
+        pulled = u < p["ubar"][idx]  # at ri = R̄i the second network is stress-free: no quadrature
+        total[pulled] += second.pressure(u[pulled], idx[pulled])
+        return (total / p["mu1"][idx]).reshape(shape)
 
     u = np.zeros(N)
     status = np.zeros(N, dtype=int)
@@ -382,7 +386,10 @@ def temporary_radius_result(
     ri = p["Ri"] * (1.0 + u)
     error = p["Ri"] * error_u
     status[(status == 0) & (error > 10 * rtol * ri)] = -5
-    neval = nfev * second.nodes + (second.neval if isinstance(second, _TanhSinhSecond) else 0)
+    # kernel evaluations: every ΔP evaluation but the one at ri = R̄i, plus the error estimate's rule
+    neval = np.where(nfev > 0, (nfev - 1) * second.nodes + second.error_nodes, 0)
+    if isinstance(second, _TanhSinhSecond):
+        neval = second.neval
     sh = prob.shape
     return TemporaryRadiusResult(
         x=ri.reshape(sh),
