@@ -8,6 +8,7 @@ rule combine:
         "results/{study}.h5",
     params:
         plan=study_plan,
+    threads: 1
     log:
         "logs/{study}/combine.log",
     conda:

@@ -9,6 +9,7 @@ rule figure:
         svg="results/figures/{figure}.svg",
     params:
         spec=figure_spec,
+    threads: 1
     log:
         "logs/figures/{figure}.log",
     conda:
