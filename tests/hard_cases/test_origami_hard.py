@@ -14,8 +14,8 @@ The independent values:
   load and displacement control) that must reach the one stable equilibrium at
   ε = 1, plus the equilibrium residual evaluated afresh.
 
-Where the solver cannot do what the physics allows, the test is marked xfail
-(strict, so a fix shows up) with the bug it documents.
+Three cases here first failed and were fixed in lasmp.origami (zero load, tiny folds
+about flat, MGDCM unloading from next to the pole); each test names the commit.
 """
 
 import dataclasses
@@ -122,14 +122,12 @@ def test_a_fold_pushed_at_the_seam_stops_short_of_it(initial_step):
 def test_a_fold_at_the_seam_under_mgdcm_reaches_the_analytic_temporary_shape():
     p, r = bird_cycle(1000.0, "theta2")
     theta_star, _, theta_temp = bird_analytic(p, "theta2")
-    # MGDCM scales its load step with the stiffness (GSP): starting the unloading next to the
-    # pole, where the hinge is ~1e5 times stiffer than in the linear zone, the steps in ε
-    # become tiny; what must hold is a clear status, and the analytic answer when it succeeds
-    if r.ok:
-        assert r.history.fold_angle.values[-1, 0] == pytest.approx(theta_temp, abs=1e-9)
-    else:
-        assert r.failed_phase == "unloading" and "increments" in r.message
+    # MGDCM scales its load step with the stiffness (GSP): the unloading starts next to the
+    # pole, where the hinge is ~1e5 times stiffer than in the linear zone, so the steps in ε
+    # start tiny and must grow again (before 09d079f it ran out of increments at ε ≈ 0.14)
+    assert r.ok, r.message
     assert r.fold_angle_irradiated[0] == pytest.approx(theta_star, abs=1e-9)
+    assert r.history.fold_angle.values[-1, 0] == pytest.approx(theta_temp, abs=1e-9)
 
 
 # --------------------------------------------------------------------------- flat states
@@ -145,23 +143,18 @@ def test_the_exactly_flat_start_is_a_clean_equilibrium():
     check_tangent(model)  # non-singular: raises otherwise
 
 
-@pytest.mark.xfail(strict=True, reason="bug in lasmp.origami.mgdcm: with zero load δu_p = 0, so MGDCM's GSP "
-                   "is 0/0 (RuntimeWarning at follow_path's first_dlam) and the cycle fails with status 4 "
-                   "'non-finite internal force or tangent' instead of staying flat")
 def test_zero_load_keeps_the_bird_exactly_flat():
+    # no load: δu_p = 0, so MGDCM's stiffness parameter would be 0/0 (fixed in e135ca7)
     r = shape_memory_cycle(patterns.bird(force=0.0))
     assert r.ok, r.message
     np.testing.assert_array_equal(r.nodes_temporary, patterns.bird().nodes)
 
 
-@pytest.mark.xfail(strict=True, reason="bug in lasmp.origami (cause not pinned down): a Bird loaded to a small "
-                   "fold (offset 1e-6° or 1e-2°; 1e-4° works) makes Newton stall — load control: 25 iterations "
-                   "with ‖R‖/‖f‖ ≈ 3e-8 (1e-6°) or 1e-7 (1e-2°) above rtol_force = 1e-9; MGDCM: fails stepping "
-                   "onto ε = 1 or hits max_increments.  Not the 25 GPa bars (μ = 1 MPa stalls the same way); "
-                   "rtol_force = 1e-6 with rtol_displacement = 1e-3 lets load control finish")
 @pytest.mark.parametrize("control", ["load", "mgdcm"])
 @pytest.mark.parametrize("offset", [1e-6, 1e-2])
 def test_a_small_load_gives_the_linear_response_about_flat(offset, control):
+    # tiny folds about flat: Newton's corrections reach the round-off of the coordinates
+    # before the relative criteria (stalled before e135ca7)
     p = patterns.bird(offset=offset)
     r = follow_path(p.model(), target=1.0, control=control, initial_step=0.25, max_increments=40)
     assert r.ok, r.message
