@@ -154,3 +154,19 @@ def test_a_point_that_does_not_converge_is_stored_with_its_status(monkeypatch):
     np.testing.assert_array_equal(ds["status"].sel(geometry="ball", model="general"), [0, -2, 0])
     np.testing.assert_allclose(ds["ri_temp"].sel(geometry="ball", model="general").values,
                                real("ball", T=np.array([60.0, 600.0, 6000.0])).x)
+
+
+def test_readme_and_example_studies_are_valid():
+    from pathlib import Path
+
+    import yaml
+
+    repo = Path(__file__).resolve().parents[2]
+    readme = (repo / "README.md").read_text()
+    block = readme.split("## Adding a study", 1)[1].split("```yaml", 1)[1].split("```", 1)[0]
+    study = sweep.plan_study("readme", yaml.safe_load(block))
+    assert list(study.dims) == ["geometry", "model", "T", "Rbar_i"] and len(study.dims["T"]) == 50
+    example = sweep.plan_study("example_mu2", yaml.safe_load((repo / "config/sweeps/example_mu2.yaml").read_text()))
+    assert example.dims["scene"] == ["general", "transparent"]
+    default = sweep.plan(yaml.safe_load((repo / "config/config.yaml").read_text()))
+    assert len(sweep.figure_specs(default)) == 17
