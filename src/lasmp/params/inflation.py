@@ -80,14 +80,10 @@ def check_names(params: Iterable[str]) -> None:
 
 def _validate(p: Mapping) -> None:
     """Range checks (each names the parameter, its value and the allowed range)."""
-    if "Ri" in p:
-        check_range("Ri", p["Ri"], lower=0.0, lower_inclusive=False, unit="m")
-    if "Ro" in p:
-        check_range("Ro", p["Ro"], lower=p.get("Ri", 0.0), lower_inclusive=False, unit="m",
-                    lower_name="Ri" if "Ri" in p else None)
-    if "Rbar_i" in p:
-        check_range("Rbar_i", p["Rbar_i"], lower=p.get("Ri", 0.0), lower_inclusive="Ri" in p, unit="m",
-                    lower_name="Ri" if "Ri" in p else None)
+    # the mechanics' radii are always present (filled from the defaults)
+    check_range("Ri", p["Ri"], lower=0.0, lower_inclusive=False, unit="m")
+    check_range("Ro", p["Ro"], lower=p["Ri"], lower_inclusive=False, unit="m", lower_name="Ri")
+    check_range("Rbar_i", p["Rbar_i"], lower=p["Ri"], unit="m", lower_name="Ri")
     if "mu1" in p:
         check_range("mu1", p["mu1"], lower=0.0, lower_inclusive=False, unit="Pa")
     for name in ("mu2", "sigma0", "A", "B", "power", "T"):
@@ -131,7 +127,11 @@ def inflation_parameters(geometry: str, needed: Iterable[str], params: Mapping) 
                 p[name] = RBAR_RATIO[geometry] * np.asarray(params["Ri"], dtype=float)
             else:
                 p[name] = base[name]
-    p = {k: np.asarray(v, dtype=float) for k, v in p.items()}
+    for name, value in p.items():
+        try:
+            p[name] = np.asarray(value, dtype=float)
+        except (TypeError, ValueError):
+            raise ValueError(f"parameter {name!r} = {value!r} is not a number or an array of numbers") from None
     _validate(p)
     try:
         shape = np.broadcast_shapes(*(v.shape for v in p.values()))
