@@ -42,6 +42,8 @@ def test_problems_cover_the_issue():
     assert max(rtols) == 1e-3 and min(rtols) == 1e-13 and len(rtols) == 11
     assert accuracy.PROBLEMS["inflation_ball_sigma0_1e6"].parameters == {"sigma0": 1e6}
     assert set(accuracy.PROBLEMS["inflation_cylinder_defaults"].methods) == {"gauss_legendre", "tanhsinh", "quad"}
+    # the solvers' default effects, stored as provenance
+    assert accuracy.PROBLEMS["inflation_ball_defaults"].scene["attenuation"] == "beer_lambert"
 
 
 def test_bird_reference_is_the_analytic_temporary_shape():

@@ -41,6 +41,7 @@ from lasmp.inflation import QUADRATURES, temporary_radius_result
 from lasmp.origami import patterns, shape_memory_cycle
 from lasmp.params.checks import check_choice, check_range
 from lasmp.params.inflation import defaults
+from lasmp.scene import scene_for_model
 
 #: what the ``tolerance`` coordinate means for each knob
 KNOBS = {
@@ -109,6 +110,11 @@ class AccuracyProblem:
     @property
     def methods(self) -> tuple:
         return QUADRATURES if self.solver == "inflation" else PATH_CONTROLS
+
+    @property
+    def scene(self) -> dict:
+        """The effects every run includes: the thesis's general scene (the solvers' default)."""
+        return scene_for_model("general").to_dict()
 
     @property
     def description(self) -> str:
