@@ -187,8 +187,9 @@ class _PanelSecond:
         return -(k - 1) * p["mu2"][idx] * _c_second(self.prob, u, idx), a, b
 
     def _z(self, s, Rbar_i):
-        """R̄^k − R̄i^k at depth s, without cancellation."""
-        return Rbar_i**self.prob.k * np.expm1(self.prob.k * np.log1p(s / Rbar_i))
+        """R̄^k − R̄i^k at depth s = R̄ − R̄i, without cancellation: s Σ_j R̄^{k−1−j} R̄i^j."""
+        Rbar = Rbar_i + s
+        return s * sum(Rbar ** (self.prob.k - 1 - j) * Rbar_i**j for j in range(self.prob.k))
 
 
 class _GaussSecond(_PanelSecond):
@@ -207,7 +208,9 @@ class _GaussSecond(_PanelSecond):
         Rbar_i = p["Rbar_i"][:, None]
         Rbar = Rbar_i + s
         idx = np.arange(Rbar.shape[0])[:, None]
-        wa = w * self.prob.alpha(Rbar, idx) * Rbar ** (k - 3)
+        wa = w * self.prob.alpha(Rbar, idx)
+        if k != 3:
+            wa *= Rbar ** (k - 3)
         return self._z(s, Rbar_i), wa
 
     def _sum(self, z, wa, u, idx):
