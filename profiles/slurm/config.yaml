@@ -15,13 +15,13 @@ default-resources:
   runtime: 15               # minutes per SLURM job
   mem_mb: 2000
   cpus_per_task: 1
-# Small jobs ride together: one SLURM job runs up to 20 solver jobs (a group is
-# submitted as one job and runs its members with the group's resources).
+# Small jobs ride together: one SLURM job runs up to 20 solver jobs, or up to 10 of the
+# studies' combine jobs (a group is submitted as one job and runs its members with the
+# group's resources). Each study's figures are one job already.
 groups:
   inflation_batch: solve
   origami_cycle: solve
-  combine: finish
-  figure: finish
+  combine: combine
 group-components:
   solve: 20
-  finish: 30
+  combine: 10

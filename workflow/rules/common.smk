@@ -35,12 +35,14 @@ except ValueError as error:
     raise WorkflowError(f"bad study config: {error}") from None
 
 JOBS = {(job.study, job.name): job for study in STUDIES.values() for job in study.jobs}
+FIGURES_BY_STUDY = {}
+for _stem, _figure in FIGURES.items():
+    FIGURES_BY_STUDY.setdefault(_figure["study"], []).append(_stem)
 
 
 wildcard_constraints:
     study=r"[A-Za-z0-9][A-Za-z0-9_.-]*",
     job=r"[A-Za-z0-9][A-Za-z0-9_.+-]*",
-    figure=r"[A-Za-z0-9][A-Za-z0-9_.+-]*",
 
 
 def job_spec(wildcards):
@@ -64,13 +66,3 @@ def study_plan(wildcards):
         "config": study.config,
         "scenes": study.scenes,
     }
-
-
-def figure_store(wildcards):
-    """The combined store a figure reads."""
-    return STUDIES[FIGURES[wildcards.figure]["study"]].path
-
-
-def figure_spec(wildcards):
-    """Which plot function draws the figure and which slice of the store it shows."""
-    return FIGURES[wildcards.figure]
