@@ -41,7 +41,7 @@ VARIABLES = {
     "A": ("m2 W-1 s-1", "network formation constant"),
     "power": ("W m-1 (cylinder), W (ball)", "power of the line (cylinder) or point (ball) light source"),
     "T": ("s", "irradiation time"),
-    "depth": ("1", "normalised depth d = (Rbar - Rbar_i)/(Rbar_o - Rbar_i) in the irradiation configuration"),
+    "depth": ("1", "normalised depth in the irradiation configuration"),  # d of (2.29)
     "ri": ("m", "current inner radius"),
     "Kstar": ("N", "fold modulus added by irradiation"),
     "geometry": ("", "inflated body"),
@@ -49,7 +49,7 @@ VARIABLES = {
     "scene": ("", "scene: the effects the computation includes"),
     "pattern": ("", "origami pattern"),
     "ri_temp": ("m", "inner radius in the temporary (stress-free) shape"),
-    "alpha": ("1", "extent of the light-activated network alpha"),
+    "alpha": ("1", "extent of the second network"),
     "dP_original": ("Pa", "pressure difference Pi - Po carried by the original network"),
     "dP_second": ("Pa", "pressure difference Pi - Po carried by the second network"),
     "dP_total": ("Pa", "pressure difference Pi - Po of the irradiated body"),
