@@ -13,12 +13,13 @@ parameters to sweep (lists, or ranges with linear or log spacing)::
     fixed:
       sigma0: 2000.0
 
-The swept parameters span an outer-product grid.  :func:`plan_study` cuts it into
-jobs: one inflation job solves a batch of ``chunk_size`` points of one (geometry,
-model/scene) vectorised; one origami job runs one shape-memory cycle of one
-(pattern, K*).  Everything here is plain data (JSON-serialisable dicts and lists of
-floats), so the job files are keyed by a hash of exactly what they compute: adding
-points to a study leaves the existing jobs' names, and so their files, untouched.
+The categories and swept parameters span an outer-product grid.  :func:`plan_study`
+cuts it into jobs: one inflation job takes ``chunk_size`` consecutive grid points and
+solves those of each (geometry, model/scene) in one vectorised call; one origami job
+runs one shape-memory cycle of one (pattern, K*).  A job's spec is plain data
+(JSON-serialisable dicts and lists of floats) and its file is named by a hash of it,
+so a job is recomputed only when what it computes changes: adding or editing one
+study never touches another's files.
 
 The JSON schemas in workflow/schemas/ check the shape of a study; this module
 checks what a schema cannot say well (value ranges, which names a kind accepts)
@@ -37,6 +38,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from lasmp.params.checks import check_choice, check_range, suggest
+from lasmp.params.inflation import GEOMETRIES
+from lasmp.scene import NAMED as NAMED_SCENES
 
 #: Inflation parameters (SI) a study may sweep or fix; thesis Tables 2.1-2.3.
 INFLATION_PARAMETERS = ("Ri", "Ro", "Rbar_i", "mu1", "mu2", "sigma0", "A", "B", "power", "T")
@@ -48,9 +51,8 @@ KINDS = {
     "pressure_path": {"axis": "ri", "family": "inflation"},  # Delta P against ri (2.27, 2.51)
     "origami_cycle": {"axis": None, "family": "origami"},  # shape-memory cycle (ch. 4)
 }
-GEOMETRIES = ("cylinder", "ball")
-MODELS = ("general", "simple")
-PATTERNS = ("bird", "beelze", "beelze_n", "kresling")
+MODELS = tuple(NAMED_SCENES)  # the thesis's general and simple solutions
+PATTERNS = ("bird", "beelze", "beelze_n", "kresling")  # functions of lasmp.origami.patterns
 SPACINGS = ("linear", "log")
 
 #: Study keys and their defaults (after schema validation).

@@ -170,3 +170,10 @@ def test_readme_and_example_studies_are_valid():
     assert example.dims["scene"] == ["general", "transparent"]
     default = sweep.plan(yaml.safe_load((repo / "config/config.yaml").read_text()))
     assert len(sweep.figure_specs(default)) == 17
+
+
+def test_pattern_names_are_the_pattern_functions():
+    from lasmp.origami import patterns
+
+    for name in sweep.PATTERNS:
+        assert callable(getattr(patterns, name))
