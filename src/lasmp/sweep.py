@@ -203,6 +203,11 @@ def _scene_dim(name: str, cfg: Mapping) -> tuple[str, list[str], dict]:
     allowed = list(MODELS) + [s for s in defined if s not in MODELS]
     names = _names("scene", cfg["scene"], allowed)
     options = {s: dict(defined[s]) if s in defined else {"named": s} for s in names}
+    for s in names:  # a scene's options are checked now, not in a job
+        try:
+            _scene_kwargs("scene", s, options)
+        except ValueError as error:
+            raise ValueError(f"study {name!r}: scenes.{s}: {error}") from None
     return "scene", names, options
 
 
@@ -224,7 +229,10 @@ def plan_study(name: str, cfg: Mapping, *, chunk_size: int = 100) -> Study:
         Naming the key, its value and what is allowed.
     """
     if name in RESERVED or not re.fullmatch(r"[A-Za-z0-9][A-Za-z0-9_.-]*", name):
-        raise ValueError(f"study name {name!r} is not allowed: use letters, digits, '_', '-' and '.', and none of {', '.join(RESERVED)}")
+        raise ValueError(
+            f"study name {name!r} is not allowed: use letters, digits, '_', '-' and '.', "
+            f"and none of {', '.join(RESERVED)}"
+        )
     kind = check_choice(f"study {name!r}: kind", cfg.get("kind"), KINDS)
     family = KINDS[kind]["family"]
     allowed = ["kind", "description", "sweep", "chunk_size"]

@@ -110,6 +110,8 @@ def test_scenes_are_a_dimension_with_their_options():
     (job,) = study.jobs
     assert job.spec["points"]["scene"] == ["general", "clear", "general", "clear"]
     assert job.spec["scene_options"] == {"general": {"named": "general"}, "clear": {"attenuation": "none"}}
+    with pytest.raises(ValueError, match=r"scenes.fog: unknown scene option 'attenuaton' \(did you mean 'attenuation'\?\)"):
+        sweep.plan_study("sc", {"kind": "temporary_radius", "scene": ["fog"], "scenes": {"fog": {"attenuaton": "none"}}})
     with pytest.raises(ValueError, match=r"scene 'murky' is not allowed.*'general', 'simple', 'clear'"):
         sweep.plan_study("sc", {"kind": "temporary_radius", "scene": ["murky"],
                                 "scenes": {"clear": {"attenuation": "none"}}})
