@@ -545,6 +545,9 @@ def combine_study(study_plan: Mapping, paths) -> "xr.Dataset":
     if KINDS[study_plan["kind"]]["family"] == "origami":
         ints = {v: -1 for p in parts for v in p.data_vars if p[v].dtype.kind in "iu" and p[v].ndim}
         ds = store.pad_concat(parts, list(dims), fill_value=ints)
+        for d, values in dims.items():
+            if ds[d].values.tolist() != list(values):
+                raise ValueError(f"the cycles' {d!r} values {ds[d].values.tolist()} are not the plan's {list(values)}")
         ds = store.squeeze_constant(ds, ["KF_used"] + (["Kstar_used"] if "Kstar" in dims else []))
     else:
         ds = store.combine_points(parts, dims)
