@@ -67,4 +67,4 @@ studies:
     kind: origami_cycle
     patterns: [bird, beelze, beelze_n, kresling]
     sweep:
-      Kstar: {start: 0.5, stop: 16.0, num: 6, spacing: log}
+      Kstar: {start: 0.25, stop: 16.0, num: 7, spacing: log}   # 0.25, 0.5, ..., 16 N
