@@ -3,6 +3,7 @@
 # message that names it (Snakemake's `validate` against workflow/schemas, then
 # lasmp.sweep's checks of what a schema cannot say).
 import glob
+import re
 
 import yaml
 from snakemake.exceptions import WorkflowError
@@ -40,8 +41,9 @@ for _stem, _figure in FIGURES.items():
     FIGURES_BY_STUDY.setdefault(_figure["study"], []).append(_stem)
 
 
+# Only planned studies match {study}: results/accuracy.h5 and the like stay other rules'.
 wildcard_constraints:
-    study=r"[A-Za-z0-9][A-Za-z0-9_.-]*",
+    study="|".join(re.escape(name) for name in STUDIES) or "(?!)",
     job=r"[A-Za-z0-9][A-Za-z0-9_.+-]*",
 
 
