@@ -55,48 +55,102 @@ def network_pressure(k: int, mu, ak, c, W):
     return (k - 1) * np.asarray(mu, dtype=float) * total
 
 
+def network_pressure_slope(k: int, mu, ak, c, W):
+    """d/dc of :func:`network_pressure` [Pa/m^k], closed form.
+
+    With λi^k = (a^k + c)/a^k = ri^k/a^k and λo^k = ro^k/(a^k + W), dλ/dc = λ/(k r^k), so
+
+        dΔP/dc = (k − 1) μ/k [G(λi)/ri^k − G(λo)/ro^k],   G(λ) = λ F'(λ) = λ^{2−2k} + λ^{2−k}.
+
+    Same arguments as :func:`network_pressure`.  (Only Newton's step and the error
+    estimate use it, so the difference of the two terms needs no special care.)
+    """
+    ak = np.asarray(ak, dtype=float)
+    c = np.asarray(c, dtype=float)
+    rik = ak + c
+    rok = rik + W
+    terms = []
+    for log_l, rk in ((np.log1p(c / ak) / k, rik), (np.log1p(c / (ak + W)) / k, rok)):
+        terms.append((np.exp((2 - 2 * k) * log_l) + np.exp((2 - k) * log_l)) / rk)
+    return (k - 1) / k * np.asarray(mu, dtype=float) * (terms[0] - terms[1])
+
+
+def root_k(k: int, t):
+    """t^(1/k) by the dedicated routine where there is one (sqrt, cbrt: cheaper than a power)."""
+    return np.sqrt(t) if k == 2 else np.cbrt(t) if k == 3 else np.asarray(t) ** (1.0 / k)
+
+
+def kernel_exponent(k: int) -> float:
+    """p = 3 − 2/k, the power of r^k in the kernel's denominator."""
+    return 3.0 - 2.0 / k
+
+
+def _kernel_power(k: int, t):
+    """t^p = t² (t^{1/k})^{k−2}, p = 3 − 2/k (k = 2: t², k = 3: t² ∛t), without a general power."""
+    out = t * t
+    if k > 2:
+        r = root_k(k, t)
+        for _ in range(k - 2):
+            out *= r
+    return out
+
+
 def second_network_kernel(k: int, z, a, b):
     """(2y − c) / (y − c)^{3−2/k}, the part of the ΔP2 integrand that depends on ri.
 
     With y = R̄^k and c = R̄i^k − ri^k, written through z = R̄^k − R̄i^k ≥ 0,
     a = R̄i^k and b = ri^k so that nothing cancels: y − c = z + b = r^k and
     2y − c = z + (z + b) + a.  The full integrand is α(R̄) R̄^{k−3} times this
-    kernel (module docstring).  For k = 2 the power is t², for k = 3 it is t² ∛t
-    (roots and products are cheaper than a general power).
+    kernel (module docstring).
     """
     t = z + b
     num = t + z
     num += a
-    den = t * t
-    if k == 3:
-        den *= np.cbrt(t)
-    elif k != 2:
-        den *= t ** (1.0 - 2.0 / k)
-    num /= den
+    num /= _kernel_power(k, t)
     return num
 
 
-def second_network_sum(k: int, z, wa, a, b, rows, chunk: int = 256):
-    """Σ_j wa_ij K(z_ij; a_i, b_i) for the rows ``rows``: the quadrature sum of ΔP2 on fixed nodes.
+def second_network_sums(k: int, z, y, wa, b, rows, slope: bool = False, chunk: int = 256):
+    """Quadrature sums of ΔP2 on fixed nodes for the rows ``rows``, and their ri-derivative.
+
+    S_i = Σ_j wa_ij K_ij with K = (r^k + R̄^k)/(r^k)^p, r^k = z + b, p = 3 − 2/k
+    (:func:`second_network_kernel`), and, if ``slope``,
+    S'_i = Σ_j wa_ij ∂K_ij/∂b = Σ_j wa_ij (1/(r^k)^p − p K_ij/r^k) — the derivative
+    at the same nodes (they do not depend on ri), so it costs a few products more.
 
     Parameters
     ----------
-    z : ndarray, shape (N, n)
-        R̄^k − R̄i^k at the nodes [m^k].
+    z, y : ndarray, shape (N, n)
+        R̄^k − R̄i^k and R̄^k at the nodes [m^k].
     wa : ndarray, shape (N, n)
         Weight × α × R̄^{k−3} at the nodes.
-    a, b : ndarray, shape (m,)
-        R̄i^k and ri^k [m^k] of the selected rows.
+    b : ndarray, shape (m,)
+        ri^k [m^k] of the selected rows.
     rows : ndarray of int, shape (m,)
-        Rows of ``z`` and ``wa`` to sum (the points still active in the root search).
+        Rows of ``z``, ``y`` and ``wa`` to sum (the points still active in the root search).
+
+    Returns
+    -------
+    S : ndarray, shape (m,)
+    S' : ndarray, shape (m,) (only if ``slope``) [1/m^k]
 
     Rows are processed in chunks that fit in the CPU cache (about 2× faster
     than one pass over the whole array, which is memory-bound).
     """
-    out = np.empty(len(rows))
+    p = kernel_exponent(k)
+    S = np.empty(len(rows))
+    dS = np.empty(len(rows)) if slope else None
     for start in range(0, len(rows), chunk):
         part = slice(start, start + chunk)
         sel = rows[part]
-        K = second_network_kernel(k, z[sel], a[part, None], b[part, None])
-        out[part] = np.einsum("ij,ij->i", wa[sel], K)
-    return out
+        w = wa[sel]
+        t = z[sel] + b[part, None]  # r^k
+        inv = _kernel_power(k, t)
+        np.reciprocal(inv, out=inv)  # 1/(r^k)^p
+        K = t + y[sel]
+        K *= inv
+        S[part] = np.einsum("ij,ij->i", w, K)
+        if slope:
+            K /= t
+            dS[part] = np.einsum("ij,ij->i", w, inv) - p * np.einsum("ij,ij->i", w, K)
+    return (S, dS) if slope else S

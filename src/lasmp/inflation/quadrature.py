@@ -8,8 +8,9 @@ construction rather than found adaptively:
   exposure · I(R̄i) · e^{−σ0 (R̄ − R̄i)} ≈ 1, i.e. at x0 = ln(exposure · I(R̄i))
   in the scaled depth x = σ0 (R̄ − R̄i); α is then a logistic function of x with
   poles at x0 ± iπ.  Panels are graded geometrically about x0 in x
-  (``LAYER_OFFSETS``); beyond x0 + 70 α < e^{−70} and the last panel's
-  contribution is negligible whatever its width;
+  (``LAYER_OFFSETS``); the integral stops at x0 + ln(100/rtol) (:func:`layer_cutoff`);
+  a layer breakpoint closer than ``MIN_LAYER_PANEL`` to the surface or to the end
+  is moved onto it (no slivers: each panel costs the same nodes);
 * the geometric kernel's branch point at distance ≥ δ before R̄i
   (:func:`lasmp.inflation.kinematics.singularity_distance`), which matters for
   thick walls: panels at depths δ(q^j − 1), q = 1.5, keep every panel half as
@@ -27,8 +28,11 @@ import numpy as np
 
 from lasmp.inflation.kinematics import singularity_distance
 
-#: breakpoints about the boundary-layer centre, in units of 1/σ0.
-LAYER_OFFSETS = np.array([-27.0, -9.0, -3.0, -1.0, 0.0, 1.0, 3.0, 7.0, 14.0, 24.0, 36.0, 50.0, 70.0])
+#: breakpoints about the boundary-layer centre, in units of 1/σ0 (the cut-off comes on top).
+LAYER_OFFSETS = np.array([-27.0, -9.0, -3.0, -1.0, 0.0, 1.0, 3.0, 7.0, 14.0, 24.0])
+
+#: narrowest layer panel next to the surface or the cut-off, in units of 1/σ0.
+MIN_LAYER_PANEL = 0.5
 
 #: growth of the panels away from the kernel's branch point: each panel is half as wide as its
 #: distance to it (the branch point is a pole of order up to 3k, so 1.5 rather than 2).
@@ -49,8 +53,23 @@ def nodes_for_rtol(rtol: float) -> int:
     return NODES_FOR_RTOL[-1][1]
 
 
-def depth_breakpoints(k: int, Ri, Rbar_i, wall, decay, centres) -> np.ndarray:
-    """Sorted panel ends in depth s = R̄ − R̄i ∈ [0, wall] [m], one row per point.
+def layer_cutoff(rtol: float) -> float:
+    """Depth beyond the last boundary-layer centre, in units of 1/σ0, where the integral stops.
+
+    Beyond x = x0 + L (x0 ≥ 0 the largest centre) α ≤ exposure · I ≤ e^{x0 − x}
+    (α ≤ the dose for (2.5) and for (1.22), whose formation rate is at most A I),
+    and the rest of the integrand decreases with depth, so the neglected tail is at
+    most e^{−L}/(1 − e^{−1}) … < 1.5 e^{−L} of the integral over [0, x0 + L]: L = ln(100/rtol)
+    keeps it below rtol/60.
+    """
+    return float(np.log(100.0 / rtol))
+
+
+def depth_breakpoints(k: int, Ri, Rbar_i, wall, decay, centres, rtol: float = 1e-10) -> np.ndarray:
+    """Sorted panel ends in depth s = R̄ − R̄i ∈ [0, end] [m], one row per point.
+
+    ``end`` is the wall thickness, or the boundary layer's cut-off (:func:`layer_cutoff`)
+    where that comes first.
 
     Parameters
     ----------
@@ -62,20 +81,29 @@ def depth_breakpoints(k: int, Ri, Rbar_i, wall, decay, centres) -> np.ndarray:
         Attenuation rate σ0 [1/m]; 0 means no boundary layer.
     centres : list of ndarray, shape (N,)
         Boundary-layer centres x0 in units of 1/decay (may be −inf: no layer).
+    rtol : float
+        Relative tolerance the cut-off is set for.
     """
     wall = np.asarray(wall, dtype=float)
     decay = np.broadcast_to(np.asarray(decay, dtype=float), wall.shape)
-    cols = [np.zeros_like(wall)[:, None], wall[:, None]]
-    safe = np.where(decay > 0, decay, 1.0)[:, None]
-    for x0 in centres:
-        x = np.clip(np.nan_to_num(x0, nan=0.0, neginf=0.0), 0.0, None)[:, None] + LAYER_OFFSETS
-        cols.append(np.where(decay[:, None] > 0, np.clip(x, 0.0, None) / safe, wall[:, None]))
+    safe = np.where(decay > 0, decay, 1.0)
+    x0s = [np.clip(np.nan_to_num(x0, nan=0.0, neginf=0.0), 0.0, None) for x0 in centres]
+    end = wall.copy()
+    if x0s:  # the last layer's cut-off, in x = decay · s
+        x_end = np.max(x0s, axis=0) + layer_cutoff(rtol)
+        end = np.where(decay > 0, np.minimum(wall, x_end / safe), wall)
+    x_stop = (end * decay)[:, None]
+    cols = [np.zeros_like(wall)[:, None], end[:, None]]
+    for x0 in x0s:
+        x = x0[:, None] + LAYER_OFFSETS
+        at_end = (decay[:, None] <= 0) | (x > x_stop - MIN_LAYER_PANEL)
+        cols.append(np.where(at_end, end[:, None], np.where(x < MIN_LAYER_PANEL, 0.0, x / safe[:, None])))
     delta = singularity_distance(k, Ri, Rbar_i)
-    ratio = float(np.max(wall / delta)) if wall.size else 0.0
+    ratio = float(np.max(end / delta)) if end.size else 0.0
     J = int(np.clip(np.ceil(np.log(ratio + 1.0) / np.log(GEOMETRIC_RATIO)), 1, 80))
     cols.append(delta[:, None] * (GEOMETRIC_RATIO ** np.arange(1, J + 1) - 1.0))
-    s = np.sort(np.clip(np.concatenate(cols, axis=1), 0.0, wall[:, None]), axis=1)
-    return _drop_repeats(s, wall)
+    s = np.sort(np.clip(np.concatenate(cols, axis=1), 0.0, end[:, None]), axis=1)
+    return _drop_repeats(s, end)
 
 
 def _drop_repeats(s, wall):

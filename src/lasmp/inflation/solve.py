@@ -17,10 +17,16 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.integrate import tanhsinh
 from scipy.optimize.elementwise import find_root
+from scipy.special import expit
 
 from lasmp import light
 from lasmp.inflation import assemble, kinematics, naive, quadrature
-from lasmp.inflation.pressure import network_pressure, second_network_kernel, second_network_sum
+from lasmp.inflation.pressure import (
+    network_pressure,
+    network_pressure_slope,
+    second_network_kernel,
+    second_network_sums,
+)
 from lasmp.params.checks import check_choice, check_range
 from lasmp.params.inflation import inflation_parameters
 from lasmp.scene import Scene, scene_for_model
@@ -150,18 +156,26 @@ def _centres(prob: _Problem):
 class _UniformSecond:
     """α uniform (saturated): closed form, no quadrature."""
 
-    nodes = error_nodes = 0
+    slope_free = False  # has pressure_slope
 
     def __init__(self, prob: _Problem):
         self.prob = prob
         self.alpha = prob.fx.photochemistry.uniform
+        self.neval = np.zeros(prob.p["Ri"].size, dtype=int)  # no integrand evaluations
+
+    def _args(self, u, idx):
+        p, k = self.prob.p, self.prob.k
+        return k, self.alpha * p["mu2"][idx], p["Rbar_i"][idx] ** k, -_c_second(self.prob, u, idx), p["W"][idx]
 
     def pressure(self, u, idx):
-        p, k = self.prob.p, self.prob.k
-        return network_pressure(k, self.alpha * p["mu2"][idx], p["Rbar_i"][idx] ** k, -_c_second(self.prob, u, idx),
-                                p["W"][idx])
+        return network_pressure(*self._args(u, idx))
 
-    def error(self, u, idx):
+    def pressure_slope(self, u, idx):
+        """ΔP2 and dΔP2/du [Pa], closed form (d(ri^k − R̄i^k)/du = d(ri^k)/du)."""
+        args = self._args(u, idx)
+        return network_pressure(*args), network_pressure_slope(*args) * _dbdu(self.prob, u, idx)
+
+    def error(self, u, idx, value=None):
         return np.zeros_like(u)
 
     def pulls(self):
@@ -169,14 +183,18 @@ class _UniformSecond:
         return self.alpha * self.prob.p["mu2"] > 0
 
 
+#: points per pass when building a rule: its temporaries then stay in the CPU cache.
+CHUNK = 256
+
+
 class _PanelSecond:
     """Shared set-up of the quadratures: panels in depth placed at the boundary layer."""
 
-    def __init__(self, prob: _Problem):
+    def __init__(self, prob: _Problem, rtol: float):
         self.prob = prob
         p, k = prob.p, prob.k
         self.breaks = quadrature.depth_breakpoints(
-            k, p["Ri"], p["Rbar_i"], p["wall"], prob.fx.attenuation.decay_rate(p), _centres(prob)
+            k, p["Ri"], p["Rbar_i"], p["wall"], prob.fx.attenuation.decay_rate(p), _centres(prob), rtol
         )
 
     def _prefactor(self, u, idx):
@@ -186,58 +204,97 @@ class _PanelSecond:
         b = p["Ri"][idx] ** k * (1.0 + np.expm1(k * np.log1p(u)))
         return -(k - 1) * p["mu2"][idx] * _c_second(self.prob, u, idx), a, b
 
-    def _z(self, s, Rbar_i):
+    def _z(self, s, Rbar_i, Rbar=None):
         """R̄^k − R̄i^k at depth s = R̄ − R̄i, without cancellation: s Σ_j R̄^{k−1−j} R̄i^j."""
-        Rbar = Rbar_i + s
+        Rbar = Rbar_i + s if Rbar is None else Rbar
         return s * sum(Rbar ** (self.prob.k - 1 - j) * Rbar_i**j for j in range(self.prob.k))
 
 
 class _GaussSecond(_PanelSecond):
     """Composite Gauss–Legendre rule on fixed panels; α precomputed at the nodes."""
 
-    def __init__(self, prob: _Problem, n: int):
-        super().__init__(prob)
-        self.n = n
-        self.z, self.wa = self._rule(n)
-        self.nodes = self.z.shape[1]
-        self.error_nodes = self.nodes * (n + 4) // n
+    slope_free = False
 
-    def _rule(self, n):
+    def __init__(self, prob: _Problem, n: int, rtol: float):
+        super().__init__(prob, rtol)
+        self.n = n
+        self.z, self.y, self.wa = self._rule(n)
+        self.neval = np.zeros(self.z.shape[0], dtype=int)  # kernel evaluations per point
+
+    def _rule_rows(self, n, rows):
+        """z = R̄^k − R̄i^k, y = R̄^k and weight × α × R̄^{k−3} at the n-point rule's nodes, points ``rows``."""
         p, k = self.prob.p, self.prob.k
-        s, w = quadrature.gauss_legendre(self.breaks, n)
-        Rbar_i = p["Rbar_i"][:, None]
+        s, w = quadrature.gauss_legendre(self.breaks[rows], n)
+        Rbar_i = p["Rbar_i"][rows, None]
         Rbar = Rbar_i + s
-        idx = np.arange(Rbar.shape[0])[:, None]
-        wa = w * self.prob.alpha(Rbar, idx)
+        wa = w * self.prob.alpha(Rbar, rows[:, None])
         if k != 3:
             wa *= Rbar ** (k - 3)
-        return self._z(s, Rbar_i), wa
+        z = self._z(s, Rbar_i, Rbar)
+        return z, z + Rbar_i**k, wa
 
-    def _sum(self, z, wa, u, idx):
-        pre, a, b = self._prefactor(u, idx)
-        return pre * second_network_sum(self.prob.k, z, wa, a, b, idx)
+    def _rule(self, n):
+        """The n-point rule for every point, built CHUNK points at a time (cache-sized temporaries)."""
+        N, M = self.breaks.shape[0], (self.breaks.shape[1] - 1) * n
+        z, y, wa = (np.empty((N, M)) for _ in range(3))
+        for start in range(0, N, CHUNK):
+            part = slice(start, min(N, start + CHUNK))
+            z[part], y[part], wa[part] = self._rule_rows(n, np.arange(part.start, part.stop))
+        return z, y, wa
+
+    def _pre(self, u, idx):
+        """−(k − 1) μ2, c̄ = R̄i^k − ri^k and b = ri^k of the points idx."""
+        p, k = self.prob.p, self.prob.k
+        b = p["Ri"][idx] ** k * (1.0 + np.expm1(k * np.log1p(u)))
+        return -(k - 1) * p["mu2"][idx], _c_second(self.prob, u, idx), b
+
+    def _sum(self, rule, u, idx, slope=False, rows=None):
+        """ΔP2 (and dΔP2/du) of the points idx from the rule's arrays, rows ``rows`` of them (default idx)."""
+        z, y, wa = rule
+        m, cbar, b = self._pre(u, idx)
+        self.neval[idx] += z.shape[1]
+        rows = idx if rows is None else rows
+        if not slope:
+            return m * cbar * second_network_sums(self.prob.k, z, y, wa, b, rows)
+        S, dS = second_network_sums(self.prob.k, z, y, wa, b, rows, slope=True)
+        # ΔP2 = m c̄ S(b), dc̄/db = −1  →  dΔP2/db = m (c̄ S' − S)
+        return m * cbar * S, m * (cbar * dS - S) * _dbdu(self.prob, u, idx)
 
     def pressure(self, u, idx):
-        return self._sum(self.z, self.wa, u, idx)
+        return self._sum((self.z, self.y, self.wa), u, idx)
+
+    def pressure_slope(self, u, idx):
+        """ΔP2 and dΔP2/du [Pa] on the same nodes."""
+        return self._sum((self.z, self.y, self.wa), u, idx, slope=True)
 
     def pulls(self):
         return (self.prob.p["mu2"] > 0) & np.any(self.wa > 0, axis=1)
 
-    def error(self, u, idx):
-        # Gauss–Legendre converges geometrically here (panels keep singularities at a fixed
-        # relative distance), so the rule with 4 more nodes is orders more accurate and
-        # |Q_{n+4} − Q_n| estimates the n-point error.
-        z2, wa2 = self._rule(self.n + 4)
-        return np.abs(self._sum(z2, wa2, u, idx) - self.pressure(u, idx))
+    def error(self, u, idx, value=None):
+        """|Q_{n+4} − Q_n| at u (``value``: Q_n there if known).
+
+        Gauss–Legendre converges geometrically here (panels keep singularities at a fixed
+        relative distance), so the rule with 4 more nodes is orders more accurate and
+        |Q_{n+4} − Q_n| estimates the n-point error.  The finer rule is built and summed
+        CHUNK points at a time, never stored.
+        """
+        if value is None:
+            value = self.pressure(u, idx)
+        fine = np.empty(idx.size)
+        for start in range(0, idx.size, CHUNK):
+            part = slice(start, start + CHUNK)
+            rows = idx[part]
+            fine[part] = self._sum(self._rule_rows(self.n + 4, rows), u[part], rows, rows=np.arange(rows.size))
+        return np.abs(fine - value)
 
 
 class _TanhSinhSecond(_PanelSecond):
     """scipy.integrate.tanhsinh on the same panels (adaptive within each panel)."""
 
-    nodes = error_nodes = 0
+    slope_free = True  # no pressure_slope: the root search is find_root's alone
 
     def __init__(self, prob: _Problem, rtol: float):
-        super().__init__(prob)
+        super().__init__(prob, rtol)
         self.rtol = rtol
         self.neval = np.zeros(self.breaks.shape[0], dtype=int)
 
@@ -266,7 +323,7 @@ class _TanhSinhSecond(_PanelSecond):
         every = np.arange(self.breaks.shape[0])
         return self.pressure(np.zeros(every.size), every) < 0
 
-    def error(self, u, idx):
+    def error(self, u, idx, value=None):
         return self._integrate(u, idx)[1]
 
 
@@ -275,7 +332,7 @@ def _second_network(prob: _Problem, quadrature_name: str, rtol: float):
         return _UniformSecond(prob)
     if quadrature_name == "tanhsinh":
         return _TanhSinhSecond(prob, rtol)
-    return _GaussSecond(prob, quadrature.nodes_for_rtol(rtol))
+    return _GaussSecond(prob, quadrature.nodes_for_rtol(rtol), rtol)
 
 
 # --------------------------------------------------------------------------- pressures in u
@@ -286,15 +343,145 @@ def _c_original(prob, u, idx):
     return prob.p["Ri"][idx] ** prob.k * np.expm1(prob.k * np.log1p(u))
 
 
+def _dbdu(prob, u, idx):
+    """d(ri^k)/du = k Ri^k (1 + u)^{k−1} [m^k]."""
+    return prob.k * prob.p["Ri"][idx] ** prob.k * (1.0 + u) ** (prob.k - 1)
+
+
 def _c_second(prob, u, idx):
     """c̄ = R̄i^k − ri^k ≥ 0, from the displacement ratios without cancelling Ri^k."""
     E = np.expm1(prob.k * np.log1p(u))
     return prob.p["Ri"][idx] ** prob.k * (prob.p["Ebar"][idx] - E)
 
 
-def _original_pressure(prob, u, idx):
+def _original_args(prob, u, idx):
     p = prob.p
-    return network_pressure(prob.k, p["mu1"][idx], p["Ri"][idx] ** prob.k, _c_original(prob, u, idx), p["W"][idx])
+    return prob.k, p["mu1"][idx], p["Ri"][idx] ** prob.k, _c_original(prob, u, idx), p["W"][idx]
+
+
+def _original_pressure(prob, u, idx):
+    return network_pressure(*_original_args(prob, u, idx))
+
+
+def _original_pressure_slope(prob, u, idx):
+    """ΔP1 and dΔP1/du [Pa], closed form."""
+    args = _original_args(prob, u, idx)
+    return network_pressure(*args), network_pressure_slope(*args) * _dbdu(prob, u, idx)
+
+
+# --------------------------------------------------------------------------- root search
+
+#: Newton iterations before a point is handed to the bracketing find_root (3–5 suffice over the
+#: issue's box; the limit only catches the unexpected).
+NEWTON_MAXITER = 12
+
+
+@dataclass
+class _Roots:
+    """Per-point outcome of one root-search stage (arrays over the points searched)."""
+
+    u: np.ndarray
+    status: np.ndarray
+    nfev: np.ndarray
+    error_u: np.ndarray
+    lo: np.ndarray = None  # bracket in u left for the next stage
+    hi: np.ndarray = None
+
+
+def _newton(prob, second, idx, rtol, maxiter) -> _Roots:
+    """Safeguarded Newton on H(v) = ln ΔP1 − ln(−ΔP2) = 0 in v = logit(u/ū) (2.28, 2.52).
+
+    ΔP1 ∝ u near u = 0 and −ΔP2 ∝ ū − u near u = ū (the second network is stress-free at
+    R̄i), so H = v + (a slowly varying part): nearly linear in v over the whole bracket, and
+    Newton from v = 0 (u = ū/2) takes 3–5 steps, tiny displacements included
+    (u = ū expit(v) keeps their relative accuracy).  sign H = sign ΔP, so each evaluation
+    also narrows a bracket in v; a step that would leave it, or is not finite, is replaced by
+    bisection.  Stop when the predicted error after the step, C Δv² with C ≈ |Δv|/|Δv_prev|²
+    once the steps shrink quadratically (else |Δv|), is below rtol/10 in u/u.
+
+    Hand-written: scipy.optimize.newton's array form has one absolute tolerance for all
+    elements, no bracket and no per-element counts, and scipy.optimize.elementwise has no
+    derivative-based root finder.  Points left unconverged go to :func:`_bracketed`.
+    """
+    m = idx.size
+    ubar = prob.p["ubar"][idx]
+    v = np.zeros(m)
+    lo, hi = np.full(m, -np.inf), np.full(m, np.inf)
+    prev = np.full(m, np.nan)  # previous Newton step |Δv| (nan: none yet, or a bisection)
+    out = _Roots(u=np.zeros(m), status=np.full(m, -2), nfev=np.zeros(m, dtype=int), error_u=np.zeros(m))
+    last_u, last_P2, last_slope = np.zeros(m), np.zeros(m), np.ones(m)
+    eps = np.finfo(float).eps
+    act = np.arange(m)
+    for _ in range(maxiter):
+        i = idx[act]
+        q = expit(-v[act])  # 1 − u/ū
+        ua = ubar[act] * expit(v[act])
+        P1, dP1 = _original_pressure_slope(prob, ua, i)
+        P2, dP2 = second.pressure_slope(ua, i)
+        out.nfev[act] += 1
+        with np.errstate(all="ignore"):
+            H = np.log(P1) - np.log(-P2)
+            dH = (dP1 / P1 - dP2 / P2) * ua * q  # dH/dv, with du/dv = u q
+            step = H / dH
+            va = v[act]
+            lo[act] = np.where(H < 0, va, lo[act])
+            hi[act] = np.where(H > 0, va, hi[act])
+            la, ha = lo[act], hi[act]
+            new = va - step
+            ok = np.isfinite(new) & (dH > 0) & (new > la) & (new < ha)
+            a = np.abs(step)
+            pred = np.where(a < 0.5 * prev[act], a**3 / prev[act] ** 2, a)  # |error in v| after the step
+            qn = expit(-new)
+            done = (ok & (pred * qn <= 0.1 * rtol)) | (H == 0)
+            new = np.where(H == 0, va, new)
+            # bisection in v; a side still open moves out by 8 (a factor e^8 in u)
+            bis = np.where(np.isfinite(la) & np.isfinite(ha), 0.5 * (la + ha), np.where(np.isfinite(la), la + 8, ha - 8))
+            v[act] = np.where(ok | done, new, bis)
+            prev[act] = np.where(ok, a, np.nan)
+        d = act[done]
+        out.u[d] = ubar[d] * expit(v[d])
+        out.status[d] = 0
+        # root error: Newton's prediction plus the rounding noise of H, carried to u (du = u q dv)
+        out.error_u[d] = out.u[d] * qn[done] * (np.where(H[done] == 0, 0.0, pred[done]) + 8 * eps / dH[done])
+        last_u[d], last_P2[d], last_slope[d] = ua[done], P2[done], dP1[done] + dP2[done]
+        act = act[~done]
+        if not act.size:
+            break
+    # quadrature error of ΔP2 at each point's last iterate (one pass), through the slope dΔP/du
+    d = np.flatnonzero(out.status == 0)
+    out.error_u[d] += second.error(last_u[d], idx[d], value=last_P2[d]) / last_slope[d]
+    out.lo, out.hi = ubar * expit(lo), ubar * expit(hi)
+    out.u[act] = ubar[act] * expit(v[act])
+    return out
+
+
+def _bracketed(prob, second, idx, lo, hi, rtol, maxiter) -> _Roots:
+    """scipy.optimize.elementwise.find_root on ΔP(u)/μ1 in the bracket [lo, hi] of u."""
+    p = prob.p
+
+    def f(u, idx):
+        u, idx = np.broadcast_arrays(u, idx.astype(int))
+        shape, u, idx = u.shape, u.reshape(-1), idx.reshape(-1)
+        total = _original_pressure(prob, u, idx)
+        pulled = u < p["ubar"][idx]  # at ri = R̄i the second network is stress-free: no quadrature
+        total[pulled] += second.pressure(u[pulled], idx[pulled])
+        return (total / p["mu1"][idx]).reshape(shape)
+
+    tol = dict(xatol=np.finfo(float).tiny, xrtol=max(rtol, 4 * np.finfo(float).eps), fatol=0.0, frtol=0.0)
+    res = find_root(f, (lo, hi), args=(idx.astype(float),), tolerances=tol, maxiter=maxiter)
+    xl, xr = res.bracket
+    fl, fr = res.f_bracket
+    # Error in u: the root's distance from where f vanishes (|f(x)| plus the rounding
+    # noise of f, over the slope, capped by the final bracket) plus the quadrature error.
+    with np.errstate(divide="ignore", invalid="ignore"):
+        slope = (fr - fl) / (xr - xl)
+        ok = np.isfinite(slope) & (slope > 0)
+        slope = np.where(ok, slope, np.inf)
+        noise = 8 * np.finfo(float).eps * np.abs(_original_pressure(prob, res.x, idx)) / p["mu1"][idx]
+        dq = second.error(res.x, idx) / p["mu1"][idx]
+        root_err = np.minimum(np.abs(xr - xl), (np.abs(res.f_x) + noise) / slope)
+    res.error_u = root_err + dq / slope
+    return res
 
 
 # --------------------------------------------------------------------------- public API
@@ -350,15 +537,6 @@ def temporary_radius_result(
     p, N = prob.p, prob.p["Ri"].size
     second = _second_network(prob, quadrature, rtol)
     every = np.arange(N)
-
-    def f(u, idx):
-        u, idx = np.broadcast_arrays(u, idx.astype(int))
-        shape, u, idx = u.shape, u.reshape(-1), idx.reshape(-1)
-        total = _original_pressure(prob, u, idx)
-        pulled = u < p["ubar"][idx]  # at ri = R̄i the second network is stress-free: no quadrature
-        total[pulled] += second.pressure(u[pulled], idx[pulled])
-        return (total / p["mu1"][idx]).reshape(shape)
-
     u = np.zeros(N)
     status = np.zeros(N, dtype=int)
     nfev = np.zeros(N, dtype=int)
@@ -366,33 +544,26 @@ def temporary_radius_result(
     error_u = np.zeros(N)
     # Degenerate points: no room to move (R̄i = Ri) or no second network (α ≡ 0, μ2 = 0):
     # ri = Ri exactly; everywhere else ΔP < 0 at Ri and ΔP > 0 at R̄i bracket the root.
-    live = (p["ubar"] > 0) & second.pulls()
-    if np.any(live):
-        idx = every[live]
-        tol = dict(xatol=np.finfo(float).tiny, xrtol=max(rtol, 4 * np.finfo(float).eps), fatol=0.0, frtol=0.0)
-        res = find_root(
-            f, (np.zeros(idx.size), p["ubar"][idx]), args=(idx.astype(float),), tolerances=tol, maxiter=maxiter
-        )
-        u[idx], status[idx], nfev[idx], nit[idx] = res.x, res.status, nfev[idx] + res.nfev, res.nit
-        xl, xr = res.bracket
-        fl, fr = res.f_bracket
-        # Error in u: the root's distance from where f vanishes (|f(x)| plus the rounding
-        # noise of f, over the slope, capped by the final bracket) plus the quadrature error.
-        with np.errstate(divide="ignore", invalid="ignore"):
-            slope = (fr - fl) / (xr - xl)
-            ok = np.isfinite(slope) & (slope > 0)
-            slope = np.where(ok, slope, np.inf)
-            noise = 8 * np.finfo(float).eps * np.abs(_original_pressure(prob, res.x, idx)) / p["mu1"][idx]
-            dq = second.error(res.x, idx) / p["mu1"][idx]
-            root_err = np.minimum(np.abs(xr - xl), (np.abs(res.f_x) + noise) / slope)
-            error_u[idx] = root_err + dq / slope
+    idx = every[(p["ubar"] > 0) & second.pulls()]
+    # Newton where the second network has a slope (closed form, Gauss–Legendre); tanhsinh and
+    # any point Newton leaves unconverged go to the bracketing find_root with what is left of maxiter.
+    n_newton = 0 if second.slope_free else min(NEWTON_MAXITER, NEWTON_MAXITER if maxiter is None else maxiter)
+    lo, hi = np.zeros(idx.size), p["ubar"][idx]
+    if idx.size and n_newton:
+        nw = _newton(prob, second, idx, rtol, n_newton)
+        u[idx], status[idx], nfev[idx], nit[idx], error_u[idx] = nw.u, nw.status, nw.nfev, nw.nfev, nw.error_u
+        lo, hi = nw.lo, nw.hi
+        keep = nw.status != 0
+        idx, lo, hi = idx[keep], lo[keep], hi[keep]
+    left = None if maxiter is None else maxiter - n_newton
+    if idx.size and (left is None or left > 0):
+        res = _bracketed(prob, second, idx, lo, hi, rtol, left)
+        u[idx], status[idx], nfev[idx], nit[idx], error_u[idx] = (
+            res.x, res.status, nfev[idx] + res.nfev, nit[idx] + res.nit, res.error_u)
     ri = p["Ri"] * (1.0 + u)
     error = p["Ri"] * error_u
     status[(status == 0) & (error > 10 * rtol * ri)] = -5
-    # kernel evaluations: every ΔP evaluation but the one at ri = R̄i, plus the error estimate's rule
-    neval = np.where(nfev > 0, (nfev - 1) * second.nodes + second.error_nodes, 0)
-    if isinstance(second, _TanhSinhSecond):
-        neval = second.neval
+    neval = second.neval
     sh = prob.shape
     return TemporaryRadiusResult(
         x=ri.reshape(sh),
