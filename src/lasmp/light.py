@@ -70,7 +70,9 @@ class CentralSource:
 
     def intensity(self, Rbar, params) -> np.ndarray:
         Rbar = np.asarray(Rbar, dtype=float)
-        return params["power"] / (sphere_area(self.k) * Rbar ** (self.k - 1))
+        # power/|S| first: it has the parameters' (small) shape, Rbar may have one more axis of nodes
+        scale = np.asarray(params["power"], dtype=float) / sphere_area(self.k)
+        return scale / Rbar if self.k == 2 else scale / Rbar ** (self.k - 1)
 
 
 @dataclass(frozen=True)
@@ -92,7 +94,7 @@ class BeerLambert:
     parameters: ClassVar[tuple[str, ...]] = ("sigma0",)
 
     def factor(self, depth, params) -> np.ndarray:
-        return np.exp(-params["sigma0"] * np.asarray(depth, dtype=float))  # (1.15)
+        return np.exp(-np.asarray(params["sigma0"], dtype=float) * np.asarray(depth, dtype=float))  # (1.15)
 
     def decay_rate(self, params) -> np.ndarray:
         return np.asarray(params["sigma0"], dtype=float)
@@ -112,7 +114,12 @@ class NoAttenuation:
         return np.asarray(0.0)
 
 
-def intensity(source: LightSource, attenuation: Attenuation, Rbar, Rbar_i, params) -> np.ndarray:
-    """Intensity [W/m²] at radius ``Rbar`` of a body whose irradiated inner surface is ``Rbar_i``."""
+def intensity(source: LightSource, attenuation: Attenuation, Rbar, Rbar_i, params, depth=None) -> np.ndarray:
+    """Intensity [W/m²] at radius ``Rbar`` of a body whose irradiated inner surface is ``Rbar_i``.
+
+    ``depth`` = Rbar − Rbar_i [m] may be given where the caller has it already (the
+    quadrature's nodes are placed in depth): one subtraction fewer per node.
+    """
     Rbar = np.asarray(Rbar, dtype=float)
-    return source.intensity(Rbar, params) * attenuation.factor(Rbar - Rbar_i, params)
+    depth = Rbar - Rbar_i if depth is None else depth
+    return source.intensity(Rbar, params) * attenuation.factor(depth, params)

@@ -51,7 +51,8 @@ def closed_form_extent(A, intensity, t) -> np.ndarray:
     numpy.ndarray
         α = A I t / (1 + A I t) ∈ [0, 1).
     """
-    dose = np.asarray(A, dtype=float) * np.asarray(intensity, dtype=float) * np.asarray(t, dtype=float)
+    # A t first: it has the parameters' shape, the intensity may have an extra axis of nodes
+    dose = (np.asarray(A, dtype=float) * np.asarray(t, dtype=float)) * np.asarray(intensity, dtype=float)
     return dose / (1.0 + dose)
 
 

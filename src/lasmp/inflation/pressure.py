@@ -110,7 +110,7 @@ def second_network_kernel(k: int, z, a, b):
     return num
 
 
-def second_network_sums(k: int, z, y, wa, b, rows, slope: bool = False, chunk: int = 256):
+def second_network_sums(k: int, z, y, wa, b, rows, slope: bool = False, width=None, chunk: int = 256):
     """Quadrature sums of ΔP2 on fixed nodes for the rows ``rows``, and their ri-derivative.
 
     S_i = Σ_j wa_ij K_ij with K = (r^k + R̄^k)/(r^k)^p, r^k = z + b, p = 3 − 2/k
@@ -128,6 +128,9 @@ def second_network_sums(k: int, z, y, wa, b, rows, slope: bool = False, chunk: i
         ri^k [m^k] of the selected rows.
     rows : ndarray of int, shape (m,)
         Rows of ``z``, ``y`` and ``wa`` to sum (the points still active in the root search).
+    width : ndarray of int, shape (m,), optional
+        Nodes of weight > 0 in each row, all first in their row; a pass over a chunk of rows
+        then reads only the columns its widest row needs (rows sorted by width waste least).
 
     Returns
     -------
@@ -143,11 +146,12 @@ def second_network_sums(k: int, z, y, wa, b, rows, slope: bool = False, chunk: i
     for start in range(0, len(rows), chunk):
         part = slice(start, start + chunk)
         sel = rows[part]
-        w = wa[sel]
-        t = z[sel] + b[part, None]  # r^k
+        cols = slice(None) if width is None else slice(0, int(width[part].max()))
+        w = wa[sel, cols]
+        t = z[sel, cols] + b[part, None]  # r^k
         inv = _kernel_power(k, t)
         np.reciprocal(inv, out=inv)  # 1/(r^k)^p
-        K = t + y[sel]
+        K = t + y[sel, cols]
         K *= inv
         S[part] = np.einsum("ij,ij->i", w, K)
         if slope:

@@ -117,10 +117,23 @@ def _drop_repeats(s, wall):
     return out
 
 
-@lru_cache(maxsize=32)
-def _legendre(n: int):
+@lru_cache(maxsize=64)
+def _panel_maps(n: int, M: int):
+    """Matrices that take M sorted panel ends to the nodes and weights of the n-point rule.
+
+    The node at x_i ∈ (0, 1) of panel j is a_j (1 − x_i) + a_{j+1} x_i and its weight
+    (a_{j+1} − a_j) w_i: both linear in the ends, so one matrix product each (BLAS) builds
+    the whole rule — much faster than broadcasting over a short axis of n nodes.
+    """
     x, w = np.polynomial.legendre.leggauss(n)
-    return (x + 1.0) / 2.0, w / 2.0
+    x, w = (x + 1.0) / 2.0, w / 2.0
+    nodes = np.zeros((M, (M - 1) * n))
+    weights = np.zeros((M, (M - 1) * n))
+    for j in range(M - 1):
+        cols = slice(j * n, (j + 1) * n)
+        nodes[j, cols], nodes[j + 1, cols] = 1.0 - x, x
+        weights[j, cols], weights[j + 1, cols] = -w, w
+    return nodes, weights
 
 
 def gauss_legendre(breaks: np.ndarray, n: int):
@@ -135,8 +148,5 @@ def gauss_legendre(breaks: np.ndarray, n: int):
     -------
     nodes, weights : ndarray, shape (N, (M − 1) n)
     """
-    x, w = _legendre(n)
-    a = breaks[:, :-1, None]
-    h = np.diff(breaks, axis=1)[:, :, None]
-    N = breaks.shape[0]
-    return (a + h * x).reshape(N, -1), (h * w).reshape(N, -1)
+    to_nodes, to_weights = _panel_maps(n, breaks.shape[1])
+    return breaks @ to_nodes, breaks @ to_weights

@@ -109,10 +109,10 @@ class _Problem:
         q["schedule"] = self.p.get("schedule")
         return q
 
-    def alpha(self, Rbar, idx):
-        """α at irradiation radius Rbar for points idx (broadcastable with Rbar)."""
+    def alpha(self, Rbar, idx, depth=None):
+        """α at irradiation radius Rbar (depth Rbar − R̄i, if known) for points idx (broadcastable with Rbar)."""
         q = self.gather(idx)
-        I = light.intensity(self.fx.source, self.fx.attenuation, Rbar, q["Rbar_i"], q)
+        I = light.intensity(self.fx.source, self.fx.attenuation, Rbar, q["Rbar_i"], q, depth)
         return self.fx.photochemistry.extent(I, q)
 
 
@@ -207,39 +207,63 @@ class _PanelSecond:
     def _z(self, s, Rbar_i, Rbar=None):
         """R̄^k − R̄i^k at depth s = R̄ − R̄i, without cancellation: s Σ_j R̄^{k−1−j} R̄i^j."""
         Rbar = Rbar_i + s if Rbar is None else Rbar
-        return s * sum(Rbar ** (self.prob.k - 1 - j) * Rbar_i**j for j in range(self.prob.k))
+        horner = Rbar + Rbar_i  # Σ_j R̄^{k−1−j} R̄i^j by Horner's scheme in R̄ (k ≥ 2)
+        for j in range(2, self.prob.k):
+            horner *= Rbar
+            horner += Rbar_i**j
+        horner *= s
+        return horner
 
 
 class _GaussSecond(_PanelSecond):
-    """Composite Gauss–Legendre rule on fixed panels; α precomputed at the nodes."""
+    """Composite Gauss–Legendre rule on fixed panels; α precomputed at the nodes.
+
+    Points have different numbers of panels (the breakpoints of a point's layer and of its
+    kernel grading coincide or not), the rows of a rectangular array the most of all of them.
+    So the rule is stored with the points sorted by their panel count (``order``: storage row
+    → point, ``slot``: point → storage row), and every pass over CHUNK sorted rows reads only
+    the columns its widest row needs: in a sweep that skips most of the padding (about a
+    quarter of the nodes).
+    """
 
     slope_free = False
 
     def __init__(self, prob: _Problem, n: int, rtol: float):
         super().__init__(prob, rtol)
         self.n = n
-        self.z, self.y, self.wa = self._rule(n)
-        self.neval = np.zeros(self.z.shape[0], dtype=int)  # kernel evaluations per point
+        self.panels = np.count_nonzero(np.diff(self.breaks, axis=1) > 0, axis=1)  # zero-width ones are last
+        self.order = np.argsort(self.panels, kind="stable")
+        self.slot = np.empty_like(self.order)
+        self.slot[self.order] = np.arange(self.order.size)
+        self.rule = self._rule(n)
+        self.neval = np.zeros(self.order.size, dtype=int)  # kernel evaluations (nodes of weight > 0) per point
 
-    def _rule_rows(self, n, rows):
-        """z = R̄^k − R̄i^k, y = R̄^k and weight × α × R̄^{k−3} at the n-point rule's nodes, points ``rows``."""
+    def _rule_rows(self, n, points):
+        """z = R̄^k − R̄i^k, y = R̄^k and weight × α × R̄^{k−3} at the n-point rule's nodes.
+
+        For the points ``points``, on their first max(panels) panels.
+        """
         p, k = self.prob.p, self.prob.k
-        s, w = quadrature.gauss_legendre(self.breaks[rows], n)
-        Rbar_i = p["Rbar_i"][rows, None]
+        s, w = quadrature.gauss_legendre(self.breaks[points, : self.panels[points].max() + 1], n)
+        Rbar_i = p["Rbar_i"][points, None]
         Rbar = Rbar_i + s
-        wa = w * self.prob.alpha(Rbar, rows[:, None])
-        if k != 3:
-            wa *= Rbar ** (k - 3)
+        wa = self.prob.alpha(Rbar, points[:, None], depth=s)
+        wa *= w if k == 3 else w / Rbar if k == 2 else w * Rbar ** (k - 3)
         z = self._z(s, Rbar_i, Rbar)
         return z, z + Rbar_i**k, wa
 
     def _rule(self, n):
-        """The n-point rule for every point, built CHUNK points at a time (cache-sized temporaries)."""
+        """The n-point rule in storage order, built CHUNK rows at a time (cache-sized temporaries).
+
+        Columns a chunk does not need hold z = y = 1, weight 0 (another pass may read them).
+        """
         N, M = self.breaks.shape[0], (self.breaks.shape[1] - 1) * n
-        z, y, wa = (np.empty((N, M)) for _ in range(3))
+        z, y, wa = np.ones((N, M)), np.ones((N, M)), np.zeros((N, M))
         for start in range(0, N, CHUNK):
             part = slice(start, min(N, start + CHUNK))
-            z[part], y[part], wa[part] = self._rule_rows(n, np.arange(part.start, part.stop))
+            zc, yc, wc = self._rule_rows(n, self.order[part])
+            m = zc.shape[1]
+            z[part, :m], y[part, :m], wa[part, :m] = zc, yc, wc
         return z, y, wa
 
     def _pre(self, u, idx):
@@ -248,27 +272,35 @@ class _GaussSecond(_PanelSecond):
         b = p["Ri"][idx] ** k * (1.0 + np.expm1(k * np.log1p(u)))
         return -(k - 1) * p["mu2"][idx], _c_second(self.prob, u, idx), b
 
-    def _sum(self, rule, u, idx, slope=False, rows=None):
-        """ΔP2 (and dΔP2/du) of the points idx from the rule's arrays, rows ``rows`` of them (default idx)."""
+    def _sum(self, rule, u, idx, n, slope=False, rows=None):
+        """ΔP2 (and dΔP2/du) of the points idx from an n-point rule's arrays.
+
+        ``rows``: the rows of ``rule`` that hold idx (default: the stored rule's storage rows).
+        """
         z, y, wa = rule
         m, cbar, b = self._pre(u, idx)
-        self.neval[idx] += z.shape[1]
-        rows = idx if rows is None else rows
+        self.neval[idx] += self.panels[idx] * n
+        rows = self.slot[idx] if rows is None else rows
+        sort = np.argsort(rows, kind="stable")  # passes over rows of similar width
+        width = self.panels[idx[sort]] * n
+        sums = second_network_sums(self.prob.k, z, y, wa, b[sort], rows[sort], slope=slope, width=width)
+        S, dS = (sums, None) if not slope else sums
+        S = S[np.argsort(sort)]
         if not slope:
-            return m * cbar * second_network_sums(self.prob.k, z, y, wa, b, rows)
-        S, dS = second_network_sums(self.prob.k, z, y, wa, b, rows, slope=True)
+            return m * cbar * S
+        dS = dS[np.argsort(sort)]
         # ΔP2 = m c̄ S(b), dc̄/db = −1  →  dΔP2/db = m (c̄ S' − S)
         return m * cbar * S, m * (cbar * dS - S) * _dbdu(self.prob, u, idx)
 
     def pressure(self, u, idx):
-        return self._sum((self.z, self.y, self.wa), u, idx)
+        return self._sum(self.rule, u, idx, self.n)
 
     def pressure_slope(self, u, idx):
         """ΔP2 and dΔP2/du [Pa] on the same nodes."""
-        return self._sum((self.z, self.y, self.wa), u, idx, slope=True)
+        return self._sum(self.rule, u, idx, self.n, slope=True)
 
     def pulls(self):
-        return (self.prob.p["mu2"] > 0) & np.any(self.wa > 0, axis=1)
+        return (self.prob.p["mu2"] > 0) & np.any(self.rule[2] > 0, axis=1)[self.slot]
 
     def error(self, u, idx, value=None):
         """|Q_{n+4} − Q_n| at u (``value``: Q_n there if known).
@@ -276,15 +308,17 @@ class _GaussSecond(_PanelSecond):
         Gauss–Legendre converges geometrically here (panels keep singularities at a fixed
         relative distance), so the rule with 4 more nodes is orders more accurate and
         |Q_{n+4} − Q_n| estimates the n-point error.  The finer rule is built and summed
-        CHUNK points at a time, never stored.
+        CHUNK points at a time (in storage order), never stored.
         """
         if value is None:
             value = self.pressure(u, idx)
         fine = np.empty(idx.size)
+        by_slot = np.argsort(self.slot[idx], kind="stable")
         for start in range(0, idx.size, CHUNK):
-            part = slice(start, start + CHUNK)
-            rows = idx[part]
-            fine[part] = self._sum(self._rule_rows(self.n + 4, rows), u[part], rows, rows=np.arange(rows.size))
+            part = by_slot[start : start + CHUNK]
+            points = idx[part]
+            rule = self._rule_rows(self.n + 4, points)
+            fine[part] = self._sum(rule, u[part], points, self.n + 4, rows=np.arange(points.size))
         return np.abs(fine - value)
 
 
