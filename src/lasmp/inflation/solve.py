@@ -186,6 +186,9 @@ class _UniformSecond:
 #: points per pass when building a rule: its temporaries then stay in the CPU cache.
 CHUNK = 256
 
+#: nodes per panel added for the rule that estimates the quadrature error.
+ERROR_EXTRA_NODES = 2
+
 
 class _PanelSecond:
     """Shared set-up of the quadratures: panels in depth placed at the boundary layer."""
@@ -303,12 +306,14 @@ class _GaussSecond(_PanelSecond):
         return (self.prob.p["mu2"] > 0) & np.any(self.rule[2] > 0, axis=1)[self.slot]
 
     def error(self, u, idx, value=None):
-        """|Q_{n+4} − Q_n| at u (``value``: Q_n there if known).
+        """|Q_{n+2} − Q_n| at u (``value``: Q_n there if known).
 
         Gauss–Legendre converges geometrically here (panels keep singularities at a fixed
-        relative distance), so the rule with 4 more nodes is orders more accurate and
-        |Q_{n+4} − Q_n| estimates the n-point error.  The finer rule is built and summed
-        CHUNK points at a time (in storage order), never stored.
+        relative distance, ρ ≳ 2.4 in the Bernstein-ellipse bound ρ^{−2n}), so the rule with
+        ERROR_EXTRA_NODES = 2 more nodes is ρ^4 ≳ 30 times more accurate and |Q_{n+2} − Q_n|
+        estimates the n-point error (measured against a 30-node rule over the issue's box:
+        the true error is at most 5× the estimate, median 1×; tests/inflation/test_quadrature.py).
+        The finer rule is built and summed CHUNK points at a time (in storage order), never stored.
         """
         if value is None:
             value = self.pressure(u, idx)
@@ -317,8 +322,8 @@ class _GaussSecond(_PanelSecond):
         for start in range(0, idx.size, CHUNK):
             part = by_slot[start : start + CHUNK]
             points = idx[part]
-            rule = self._rule_rows(self.n + 4, points)
-            fine[part] = self._sum(rule, u[part], points, self.n + 4, rows=np.arange(points.size))
+            n = self.n + ERROR_EXTRA_NODES
+            fine[part] = self._sum(self._rule_rows(n, points), u[part], points, n, rows=np.arange(points.size))
         return np.abs(fine - value)
 
 
