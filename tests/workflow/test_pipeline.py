@@ -90,7 +90,8 @@ def test_grid_store_matches_direct_library_calls(workdir):
             np.testing.assert_allclose(stored["ri_temp"].values, direct.x, rtol=1e-12)
             np.testing.assert_array_equal(stored["status"].values, direct.status)
             np.testing.assert_array_equal(stored["nfev"].values, direct.nfev)
-            np.testing.assert_allclose(stored["error"].values, direct.error, rtol=1e-6, atol=1e-18)
+            # an estimate (~1e-13 m here) whose last digits depend on the batch's quadrature rule
+            np.testing.assert_allclose(stored["error"].values, direct.error, rtol=1e-3, atol=1e-16)
     # the README's query
     ball = ds["ri_temp"].sel(geometry="ball", model="general")
     assert ball.dims == ("T", "sigma0", "mu2")
