@@ -4,9 +4,13 @@ The model is assembled from a scene (:mod:`lasmp.inflation.assemble`); the
 original network's pressure is closed form, the second network's is closed form
 when α is uniform and otherwise a quadrature over R̄ whose α values are computed
 once per point.  The root is sought in the displacement ratio u = ri/Ri − 1 ∈
-[0, R̄i/Ri − 1] (the bracket the physics gives) with
-``scipy.optimize.elementwise.find_root``, so tiny displacements keep their
-relative accuracy and every point gets its own status.
+[0, ū = R̄i/Ri − 1] (the bracket the physics gives), so tiny displacements keep
+their relative accuracy and every point gets its own status: by a safeguarded
+Newton iteration on ln ΔP1 − ln(−ΔP2) in logit(u/ū) with the analytic slopes of
+both networks (the quadrature's nodes do not depend on ri, so the slope of ΔP2
+is a second sum at the same nodes; 3–4 evaluations per point), and, for any
+point it leaves unconverged and for tanhsinh (no slope), with
+``scipy.optimize.elementwise.find_root``.
 """
 
 from __future__ import annotations
@@ -60,15 +64,19 @@ class TemporaryRadiusResult:
     success : ndarray of bool
         ``status == 0``.
     error : ndarray
-        Estimated absolute error of ri [m]: final bracket width plus the
-        quadrature error (difference to the rule with 4 more nodes per panel,
-        or tanhsinh's own estimate) propagated through the slope of ΔP.
+        Estimated absolute error of ri [m]: the root's (Newton's predicted error
+        after the last step, or find_root's final bracket) plus the quadrature
+        error (difference to the rule with 2 more nodes per panel, or tanhsinh's
+        own estimate) propagated through the slope of ΔP.
     nfev : ndarray of int
-        Evaluations of ΔP(ri) by the root search.
+        Evaluations of ΔP(ri) by the root search (a Newton evaluation gives ΔP
+        and its slope at once).
     neval : ndarray of int
-        Evaluations of the second network's integrand (α and kernel).
+        Evaluations of the second network's integrand: nodes of weight > 0 summed
+        (kernel, with its ri-derivative in a Newton step), including the error
+        estimate's finer rule.
     nit : ndarray of int
-        Root-search iterations.
+        Root-search iterations (Newton's plus find_root's).
     """
 
     x: np.ndarray
@@ -545,8 +553,9 @@ def temporary_radius_result(
         The thesis's two solutions (named scenes); ignored if ``scene`` is given.
     rtol : float
         Relative tolerance on the displacement ri − Ri (hence also on ri).
-        ``gauss_legendre``: sets the nodes per panel (``quadrature.NODES_FOR_RTOL``)
-        and find_root's ``xrtol``.  ``tanhsinh``: tanhsinh's ``rtol`` on every
+        ``gauss_legendre``: sets the nodes per panel (``quadrature.NODES_FOR_RTOL``),
+        the boundary layer's cut-off (``quadrature.layer_cutoff``), Newton's stopping
+        test (predicted relative error of u below rtol/10) and find_root's ``xrtol``.  ``tanhsinh``: tanhsinh's ``rtol`` on every
         panel and find_root's ``xrtol``.  ``quad``: quad's ``epsrel`` and brentq's
         ``rtol`` (``rtol=None`` there means the library defaults — the naive baseline).
     scene : Scene, mapping or str, optional
@@ -556,7 +565,8 @@ def temporary_radius_result(
         per-point loop of scipy.integrate.quad + scipy.optimize.brentq on the
         thesis's r-form integrands (the baseline; closed_form scenes only).
     maxiter : int, optional
-        Root-search iteration limit (default: find_root's).
+        Root-search iteration limit: Newton's (at most ``NEWTON_MAXITER``), and
+        what is left of it for find_root (default: find_root's own).
     **params
         ``Ri, Ro, Rbar_i, mu1, mu2, sigma0, A, power, T`` (SI, scalars or
         broadcastable arrays; defaults: thesis Tables 2.1–2.3), and for the

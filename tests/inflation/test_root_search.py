@@ -1,0 +1,69 @@
+"""The root search: analytic slopes, Newton's efficiency and honesty, the find_root fallback.
+
+Slopes are checked against scipy.differentiate.derivative (finite differences of the same
+discrete functions, which are smooth in u because the nodes do not depend on ri); the
+Newton result against the bracketing find_root alone, which shares only ΔP with it.
+"""
+
+import numpy as np
+import pytest
+from scipy.differentiate import derivative
+
+from lasmp.inflation import solve, temporary_radius_result
+from lasmp.params.inflation import defaults
+
+
+def flat(fn, prob):
+    """(u, points) → fn(prob, u, points) for scipy.differentiate (which passes the points by args=)."""
+
+    def f(u, points):
+        u, points = np.broadcast_arrays(u, points)
+        return fn(prob, u.reshape(-1), points.reshape(-1).astype(int)).reshape(u.shape)
+
+    return f
+
+
+@pytest.mark.parametrize("geometry", ["cylinder", "ball"])
+@pytest.mark.parametrize("model", ["general", "simple"])
+def test_analytic_slopes_match_finite_differences(geometry, model):
+    d = defaults(geometry)
+    T = np.array([1e-2, 600.0, 1e6])
+    sigma0 = np.array([[0.0], [5000.0], [1e6]])
+    prob, _ = solve._problem(geometry, model, None, dict(T=T, sigma0=sigma0, Ro=np.array([[[1.001 * d["Ri"]]], [[0.04]]])))
+    points = np.arange(prob.p["Ri"].size)
+    second = solve._second_network(prob, "gauss_legendre", 1e-10)
+    for frac in (1e-6, 0.3, 0.9):
+        u = frac * prob.p["ubar"]
+        for net, value_slope, value in (("original", solve._original_pressure_slope, solve._original_pressure),
+                                        ("second", lambda pr, uu, ii: second.pressure_slope(uu, ii),
+                                         lambda pr, uu, ii: second.pressure(uu, ii))):
+            P, dP = value_slope(prob, u, points)
+            np.testing.assert_allclose(P, value(prob, u, points), rtol=1e-13)
+            # steps on the scale of the bracket ū (ΔP2 is nearly constant on the scale of a tiny u)
+            fd = derivative(flat(value, prob), u, args=(points.astype(float),), initial_step=0.01 * prob.p["ubar"])
+            # (status −1 where round-off stops the extrapolation: its estimate is still the best one)
+            assert np.all(np.isin(fd.status, (0, -1)))
+            np.testing.assert_allclose(dP, fd.df, rtol=1e-7)
+            if net == "second" or geometry == "cylinder":  # (the ball's ΔP1 has a maximum, Fig 2.8)
+                assert np.all(dP > 0)  # ΔP rises with ri (ΔP2 towards 0 at R̄i)
+
+
+@pytest.mark.parametrize("geometry", ["cylinder", "ball"])
+def test_newton_needs_few_evaluations_and_agrees_with_find_root(geometry, monkeypatch):
+    d = defaults(geometry)
+    T = np.logspace(-3, 8, 12)[:, None]
+    Rbar_i = d["Ri"] * np.array([1.0001, 1.5, 2.0, 4.0])[None, :]
+    sigma0 = np.array([0.0, 5000.0, 1e6])[:, None, None]
+    newton = temporary_radius_result(geometry, T=T, Rbar_i=Rbar_i, sigma0=sigma0)
+    assert np.all(newton.status == 0)
+    assert newton.nfev.max() <= 6 and newton.nfev.mean() <= 4.5
+    assert np.all(newton.nit == newton.nfev)
+    # with Newton cut to one step every point is finished by find_root from Newton's bracket
+    monkeypatch.setattr(solve, "NEWTON_MAXITER", 1)
+    bracketed = temporary_radius_result(geometry, T=T, Rbar_i=Rbar_i, sigma0=sigma0)
+    assert np.all(bracketed.status == 0)
+    assert np.all(bracketed.nfev > 2)
+    np.testing.assert_allclose(newton.displacement, bracketed.displacement, rtol=1e-9, atol=0)
+    # both error estimates cover the difference between the two roots
+    gap = np.abs(newton.x - bracketed.x)
+    assert np.all(gap <= 10 * (newton.error + bracketed.error) + 4 * np.spacing(newton.x))
