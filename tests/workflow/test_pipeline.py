@@ -87,7 +87,8 @@ def test_grid_store_matches_direct_library_calls(workdir):
         for m in ("general", "simple"):
             direct = inflation.temporary_radius_result(g, model=m, T=T, sigma0=s, mu2=5e6)
             stored = ds.sel(geometry=g, model=m, mu2=5e6)
-            np.testing.assert_allclose(stored["ri_temp"].values, direct.x, rtol=1e-12)
+            # within the solver's rtol: a batch's rule may differ from the direct call's
+            np.testing.assert_allclose(stored["ri_temp"].values, direct.x, rtol=1e-10)
             np.testing.assert_array_equal(stored["status"].values, direct.status)
             np.testing.assert_array_equal(stored["nfev"].values, direct.nfev)
             # an estimate (~1e-13 m here) whose last digits depend on the batch's quadrature rule
@@ -109,17 +110,17 @@ def test_path_and_cycle_stores_match_direct_library_calls(workdir):
         for network in ("original", "second", "total"):
             np.testing.assert_allclose(
                 ds[f"dP_{network}"].sel(geometry="ball", model=m).values,
-                inflation.pressure_difference("ball", ri, network=network, model=m), rtol=1e-12, atol=1e-6)
+                inflation.pressure_difference("ball", ri, network=network, model=m), rtol=1e-10, atol=1e-6)
         assert ds["ri_temp"].sel(geometry="ball", model=m).item() == pytest.approx(
-            float(inflation.temporary_radius("ball", model=m)), rel=1e-12)
+            float(inflation.temporary_radius("ball", model=m)), rel=1e-10)
     assert ds["ri_temp"].dims == ("geometry", "model")
     assert ds["dP_total"].attrs["units"] == "Pa"
 
     cycle = open_h5(workdir / "results" / "cycle.h5").sel(pattern="bird")
     direct = shape_memory_cycle(patterns.bird())
     assert cycle["status"].item() == direct.status == 0
-    np.testing.assert_allclose(cycle["nodes_temporary"].values, direct.nodes_temporary, rtol=1e-12, atol=1e-15)
-    np.testing.assert_allclose(cycle["nodes_loaded"].values, direct.nodes_loaded, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(cycle["nodes_temporary"].values, direct.nodes_temporary, rtol=1e-10, atol=1e-15)
+    np.testing.assert_allclose(cycle["nodes_loaded"].values, direct.nodes_loaded, rtol=1e-10, atol=1e-15)
     steps = direct.history.sizes["step"]
     np.testing.assert_allclose(cycle["load_factor"].values[:steps], direct.history["load_factor"].values)
     assert cycle["Kstar_used"].item() == 2.0  # Table 4.1
@@ -174,7 +175,7 @@ def test_added_study_runs_only_its_jobs_and_a_failed_job_is_completed_later(work
     assert {p: p.stat().st_mtime_ns for p in before} == before  # nothing old recomputed
     ds = open_h5(workdir / "results" / "extra.h5")
     np.testing.assert_allclose(ds["ri_temp"].sel(geometry="cylinder", model="general").values,
-                               inflation.temporary_radius("cylinder", Rbar_i=np.linspace(0.035, 0.09, 8)), rtol=1e-12)
+                               inflation.temporary_radius("cylinder", Rbar_i=np.linspace(0.035, 0.09, 8)), rtol=1e-10)
     assert (workdir / "results" / "figures" / "extra.png").exists()
     assert "Nothing to be done" in snakemake(workdir, "-n").stdout
 
@@ -228,7 +229,7 @@ def test_cluster_generic_executor_runs_the_workflow_end_to_end(tmp_path):
     T, s = np.meshgrid(ds["T"].values, ds["sigma0"].values, indexing="ij")
     direct = inflation.temporary_radius_result("ball", model="simple", T=T, sigma0=s, mu2=5e6)
     np.testing.assert_allclose(ds["ri_temp"].sel(geometry="ball", model="simple", mu2=5e6).values, direct.x,
-                               rtol=1e-12)
+                               rtol=1e-10)
 
 
 def test_readme_query_example_runs(workdir):
