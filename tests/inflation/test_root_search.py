@@ -67,3 +67,16 @@ def test_newton_needs_few_evaluations_and_agrees_with_find_root(geometry, monkey
     # both error estimates cover the difference between the two roots
     gap = np.abs(newton.x - bracketed.x)
     assert np.all(gap <= 10 * (newton.error + bracketed.error) + 4 * np.spacing(newton.x))
+
+
+def test_newton_does_not_stop_on_a_curvature_seen_far_from_the_root(monkeypatch):
+    """Steps 9.8, 0.05, 2e-4 …: predicting the error after the third step from the first two
+    (C ≈ |Δv2|/|Δv1|²) stopped here after two evaluations, 1e-9 off in the displacement; the
+    prediction is used only once the previous step is small (QUADRATIC_REGIME)."""
+    p = dict(Ri=0.03, Ro=0.04691, Rbar_i=0.05366, mu2=5.109e6, sigma0=3.036e4, T=4.525e4)
+    newton = temporary_radius_result("cylinder", **p)
+    monkeypatch.setattr(solve, "NEWTON_MAXITER", 1)
+    tight = temporary_radius_result("cylinder", rtol=1e-13, **p)
+    assert newton.status == 0 and tight.status == 0
+    assert abs(float(newton.displacement / tight.displacement) - 1) <= 1e-10
+    assert abs(float(newton.x - tight.x)) <= 10 * float(newton.error)

@@ -112,8 +112,8 @@ class _Problem:
         return self.fx.k
 
     def gather(self, idx):
-        """Parameters of the points ``idx`` (any integer array), for the effects."""
-        q = {n: v[idx] for n, v in self.p.items() if isinstance(v, np.ndarray)}
+        """Parameters the effects read (and R̄i) of the points ``idx`` (any integer array)."""
+        q = {n: self.p[n][idx] for n in (*self.fx.parameters, "Rbar_i") if isinstance(self.p.get(n), np.ndarray)}
         q["schedule"] = self.p.get("schedule")
         return q
 
@@ -422,6 +422,12 @@ def _original_pressure_slope(prob, u, idx):
 #: issue's box; the limit only catches the unexpected).
 NEWTON_MAXITER = 12
 
+#: largest previous Newton step |Δv| from which the error after the next one is predicted as
+#: C Δv² (C from the two steps); after a larger one the curvature seen is not the root's
+#: (predicting from any shrinking pair stopped some points at 1e-8; from 1e-2 … 3e-1 the
+#: results agree with find_root at rtol = 1e-13 to the quadrature's error over the box).
+QUADRATIC_REGIME = 3e-2
+
 
 @dataclass
 class _Roots:
@@ -475,9 +481,13 @@ def _newton(prob, second, idx, rtol, maxiter) -> _Roots:
             hi[act] = np.where(H > 0, va, hi[act])
             la, ha = lo[act], hi[act]
             new = va - step
-            ok = np.isfinite(new) & (dH > 0) & (new > la) & (new < ha)
+            # (a step below the resolution of v leaves v where it is: that is converged, not outside)
+            ok = np.isfinite(new) & (dH > 0) & (((new > la) & (new < ha)) | (new == va))
             a = np.abs(step)
-            pred = np.where(a < 0.5 * prev[act], a**3 / prev[act] ** 2, a)  # |error in v| after the step
+            # |error in v| after the step: C a² with C ≈ a/prev² once the iteration is quadratic
+            # *locally* (the previous step already small, this one much smaller), else a itself
+            local = (prev[act] <= QUADRATIC_REGIME) & (a <= 0.25 * prev[act])
+            pred = np.where(local, a**3 / prev[act] ** 2, a)
             qn = expit(-new)
             done = (ok & (pred * qn <= 0.1 * rtol)) | (H == 0)
             new = np.where(H == 0, va, new)
@@ -488,8 +498,9 @@ def _newton(prob, second, idx, rtol, maxiter) -> _Roots:
         d = act[done]
         out.u[d] = ubar[d] * expit(v[d])
         out.status[d] = 0
-        # root error: Newton's prediction plus the rounding noise of H, carried to u (du = u q dv)
-        out.error_u[d] = out.u[d] * qn[done] * (np.where(H[done] == 0, 0.0, pred[done]) + 8 * eps / dH[done])
+        # root error: Newton's prediction plus the rounding noise of H (a few ulps of each log's
+        # argument: 32 eps, as seen against a root found at rtol = 1e-13), carried to u (du = u q dv)
+        out.error_u[d] = out.u[d] * qn[done] * (np.where(H[done] == 0, 0.0, pred[done]) + 32 * eps / dH[done])
         last_u[d], last_P2[d], last_slope[d] = ua[done], P2[done], dP1[done] + dP2[done]
         act = act[~done]
         if not act.size:
