@@ -183,7 +183,7 @@ class _UniformSecond:
         args = self._args(u, idx)
         return network_pressure(*args), network_pressure_slope(*args) * _dbdu(self.prob, u, idx)
 
-    def error(self, u, idx, value=None):
+    def error(self, u, idx, value=None, signed=False):
         return np.zeros_like(u)
 
     def pulls(self):
@@ -313,8 +313,8 @@ class _GaussSecond(_PanelSecond):
     def pulls(self):
         return (self.prob.p["mu2"] > 0) & np.any(self.rule[2] > 0, axis=1)[self.slot]
 
-    def error(self, u, idx, value=None):
-        """|Q_{n+2} − Q_n| at u (``value``: Q_n there if known).
+    def error(self, u, idx, value=None, signed=False):
+        """|Q_{n+2} − Q_n| at u (``value``: Q_n there if known; ``signed``: without |·|).
 
         Gauss–Legendre converges geometrically here (panels keep singularities at a fixed
         relative distance, ρ ≳ 2.4 in the Bernstein-ellipse bound ρ^{−2n}), so the rule with
@@ -332,7 +332,7 @@ class _GaussSecond(_PanelSecond):
             points = idx[part]
             n = self.n + ERROR_EXTRA_NODES
             fine[part] = self._sum(self._rule_rows(n, points), u[part], points, n, rows=np.arange(points.size))
-        return np.abs(fine - value)
+        return fine - value if signed else np.abs(fine - value)
 
 
 class _TanhSinhSecond(_PanelSecond):
@@ -370,7 +370,7 @@ class _TanhSinhSecond(_PanelSecond):
         every = np.arange(self.breaks.shape[0])
         return self.pressure(np.zeros(every.size), every) < 0
 
-    def error(self, u, idx, value=None):
+    def error(self, u, idx, value=None, signed=False):
         return self._integrate(u, idx)[1]
 
 
@@ -505,9 +505,15 @@ def _newton(prob, second, idx, rtol, maxiter) -> _Roots:
         act = act[~done]
         if not act.size:
             break
-    # quadrature error of ΔP2 at each point's last iterate (one pass), through the slope dΔP/du
+    # Quadrature error of ΔP2 at each point's last iterate (one pass of the finer rule), through
+    # the slope dΔP/du.  The finer rule's value moves the root by −(Q_fine − Q)/slope: that step
+    # is taken (it costs nothing more), while the error reported stays the coarser rule's.
     d = np.flatnonzero(out.status == 0)
-    out.error_u[d] += second.error(last_u[d], idx[d], value=last_P2[d]) / last_slope[d]
+    diff = second.error(last_u[d], idx[d], value=last_P2[d], signed=True)
+    with np.errstate(all="ignore"):
+        shift = np.where(last_slope[d] > 0, diff / last_slope[d], 0.0)
+    out.u[d] = np.clip(out.u[d] - shift, 0.0, ubar[d])
+    out.error_u[d] += np.abs(shift)
     out.lo, out.hi = ubar * expit(lo), ubar * expit(hi)
     out.u[act] = ubar[act] * expit(v[act])
     return out
