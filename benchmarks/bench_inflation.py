@@ -4,7 +4,9 @@ Run by hand:  .venv/bin/python benchmarks/bench_inflation.py [--quick]
 
 For each geometry:
 1. a 10,000-point sweep (T × R̄i/Ri, the thesis's Figs 2.4–2.5 / 2.9–2.10, other
-   parameters at the defaults; and the same at σ0 = 1e6 1/m, a thin boundary layer) solved in one call at rtol = 1e-10 (best of 5 runs);
+   parameters at the defaults; and the same at σ0 = 1e6 1/m, a thin boundary layer) solved in one call at rtol = 1e-10 (best of 5 runs)
+   by the default solver (Gauss–Legendre on panels placed at the boundary layer, safeguarded
+   Newton with analytic slopes; nfev = ΔP evaluations, neval = integrand nodes per point);
 2. the naive loop (scipy.integrate.quad + scipy.optimize.brentq at their default
    tolerances, one point at a time) timed on a subsample (best of 3), per point;
 3. both methods' relative error against the mpmath reference on a few points of
@@ -92,7 +94,8 @@ def main():
     for r in rows:
         print(f"{r[0]:18} {r[1]:6d} {r[2]:8.3f} {r[3]:7.1f} {r[4]:12.0f} {r[5]:8.0f}× {r[6]:12.1e} {r[7]:10.1e} "
               f"{r[8]:4d} {r[9]:5.1f} {r[10]:6.0f}")
-    print(f"(naive timed on {N_NAIVE} points of the sweep, errors against mpmath on {N_REF} of them)\n")
+    print(f"(naive timed on {N_NAIVE} points of the sweep, errors against mpmath on {N_REF} of them; "
+          f"machine load (1 min) now: {np.round(__import__('os').getloadavg()[0], 2)})\n")
 
     print("Silent failure of the naive loop at a thin boundary layer (cylinder, defaults otherwise)")
     print(f"{'sigma0 1/m':>10} {'σ0(Ro−Ri)':>10} {'ref ri−Ri m':>12} {'solver rel err':>15} {'status':>6} "
