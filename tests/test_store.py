@@ -64,15 +64,12 @@ def test_combine_points_rejects_missing_points_and_disagreeing_coordinates():
         store.combine_points([swapped] + parts[1:], DIMS)
 
 
-def test_squeeze_and_drop_constant_dims():
+def test_squeeze_constant_keeps_only_the_dims_a_value_varies_along():
     ds = store.combine_points(_parts(), DIMS)
     ds = store.squeeze_constant(ds, ["Ri_used"])
     assert ds["Ri_used"].dims == () and ds["Ri_used"].item() == 0.03
-    one = ds.isel(sigma0=[0, 0])  # two copies of the same column
-    assert store.drop_constant_dim(one.drop_vars("sigma0"), ["ri_temp"], "sigma0")["ri_temp"].dims == (
-        "geometry", "model", "T")
-    with pytest.raises(ValueError, match="varies along 'T'"):
-        store.drop_constant_dim(ds, ["ri_temp"], "T")
+    ds = store.squeeze_constant(ds, ["ri_temp"])
+    assert ds["ri_temp"].dims == ("geometry", "model", "T", "sigma0")
 
 
 def test_write_atomic_round_trip_keeps_units(tmp_path):

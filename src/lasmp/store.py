@@ -179,15 +179,6 @@ def _constant_along(da: xr.DataArray, dim: str) -> bool:
     return bool(((da == first) | (da.isnull() & first.isnull())).all())
 
 
-def drop_constant_dim(ds: xr.Dataset, variables: Sequence[str], dim: str) -> xr.Dataset:
-    """Drop ``dim`` from ``variables``, which must not vary along it (checked, NaN-aware)."""
-    for v in variables:
-        if not _constant_along(ds[v], dim):
-            raise ValueError(f"variable {v!r} varies along {dim!r}; it cannot be stored without that dimension")
-        ds[v] = ds[v].isel({dim: 0}, drop=True)
-    return ds
-
-
 def squeeze_constant(ds: xr.Dataset, variables: Sequence[str]) -> xr.Dataset:
     """Keep each of ``variables`` only along the dimensions it varies along."""
     for v in variables:

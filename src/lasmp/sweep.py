@@ -527,6 +527,26 @@ def scene_provenance(study_plan: Mapping) -> dict:
     return {}
 
 
+def _one_temporary_radius_per_path(ds, rtol: float):
+    """Drop ``ri`` from a path study's temporary radius, status, error and nfev.
+
+    The temporary shape does not depend on the path's ri, but each batch holding part
+    of a path solved it again; the batches agree within the solver's tolerance
+    (checked).  The solve kept is the first along ri that did not converge, if any
+    (a failure is never hidden), else the first.
+    """
+    ri_temp = ds["ri_temp"]
+    first = ri_temp.isel(ri=0)
+    ok = (ds["status"] == 0) & (ds["status"].isel(ri=0) == 0)
+    spread = (abs(ri_temp - first) / abs(first)).where(ok)
+    if float(spread.max(skipna=True).fillna(0.0)) > 10 * rtol:
+        raise ValueError(f"the batches' temporary radii of one path differ by more than 10 rtol ({rtol:g})")
+    pick = (ds["status"] != 0).argmax("ri")
+    for name in ("ri_temp", "status", "error", "nfev"):
+        ds[name] = ds[name].isel(ri=pick, drop=True)
+    return ds
+
+
 def combine_study(study_plan: Mapping, paths) -> "xr.Dataset":
     """One labelled Dataset for a study from its per-job files.
 
@@ -553,8 +573,7 @@ def combine_study(study_plan: Mapping, paths) -> "xr.Dataset":
         ds = store.combine_points(parts, dims)
         ds = store.squeeze_constant(ds, [v for v in ds.coords if v.endswith("_used")])
         if study_plan["kind"] == "pressure_path":
-            # the temporary shape does not depend on the path's ri
-            ds = store.drop_constant_dim(ds, ["ri_temp", "status", "error", "nfev"], "ri")
+            ds = _one_temporary_radius_per_path(ds, real("rtol", study_plan["config"].get("rtol", DEFAULTS["rtol"])))
     ds.attrs = store.provenance(study_plan["config"], scenes=scene_provenance(study_plan))
     ds.attrs["study"] = json.dumps(study_plan["name"])
     ds.attrs["kind"] = json.dumps(study_plan["kind"])

@@ -179,3 +179,22 @@ def test_pattern_names_are_the_pattern_functions():
 
     for name in sweep.PATTERNS:
         assert callable(getattr(patterns, name))
+
+
+def test_a_path_keeps_one_temporary_radius_and_never_hides_a_failure():
+    import xarray as xr
+
+    ri = [0.03, 0.04, 0.05]
+    ds = xr.Dataset(
+        {"ri_temp": (("model", "ri"), [[0.045, 0.045 * (1 + 1e-12), 0.045], [0.05, 0.05, 0.051]]),
+         "status": (("model", "ri"), [[0, 0, 0], [0, 0, -2]]),
+         "error": (("model", "ri"), np.full((2, 3), 1e-13)), "nfev": (("model", "ri"), [[4, 5, 4], [4, 4, 9]])},
+        coords={"model": ["general", "simple"], "ri": ri})
+    out = sweep._one_temporary_radius_per_path(ds.copy(), 1e-10)
+    assert out["ri_temp"].dims == ("model",)
+    assert out["ri_temp"].values.tolist() == [0.045, 0.051]
+    assert out["status"].values.tolist() == [0, -2] and out["nfev"].values.tolist() == [4, 9]
+    bad = ds.copy()
+    bad["ri_temp"][0, 1] = 0.046
+    with pytest.raises(ValueError, match="differ by more than 10 rtol"):
+        sweep._one_temporary_radius_per_path(bad, 1e-10)
