@@ -80,3 +80,18 @@ def test_newton_does_not_stop_on_a_curvature_seen_far_from_the_root(monkeypatch)
     assert newton.status == 0 and tight.status == 0
     assert abs(float(newton.displacement / tight.displacement) - 1) <= 1e-10
     assert abs(float(newton.x - tight.x)) <= 10 * float(newton.error)
+
+
+@pytest.mark.parametrize("geometry", ["cylinder", "ball"])
+@pytest.mark.parametrize("sigma0", [0.0, 5000.0, 1e6])
+def test_error_estimate_covers_the_error_at_every_tolerance(geometry, sigma0):
+    """Against the solve at rtol = 1e-13: the displacement meets rtol, and the error estimate
+    (root + quadrature + the cut-off's tail bound, which is what σ0 = 1e6 shows) covers the
+    error (measured within 1×; asserted within 3×)."""
+    T = np.array([1e-3, 1.0, 600.0, 1e8])
+    ref = temporary_radius_result(geometry, rtol=1e-13, sigma0=sigma0, T=T)
+    for rtol in (1e-3, 1e-5, 1e-8, 1e-10, 1e-12):
+        res = temporary_radius_result(geometry, rtol=rtol, sigma0=sigma0, T=T)
+        assert np.all(res.status == 0)
+        assert np.all(np.abs(res.displacement - ref.displacement) <= rtol * ref.displacement)
+        assert np.all(np.abs(res.x - ref.x) <= 3 * res.error + 1e-15 * ref.x)

@@ -65,6 +65,11 @@ def layer_cutoff(rtol: float) -> float:
     return float(np.log(100.0 / rtol))
 
 
+def tail_fraction(rtol: float) -> float:
+    """Bound 1.5 e^{−L} on the neglected tail relative to the integral, L = :func:`layer_cutoff` (= 0.015 rtol)."""
+    return 1.5 * float(np.exp(-layer_cutoff(rtol)))
+
+
 def depth_breakpoints(k: int, Ri, Rbar_i, wall, decay, centres, rtol: float = 1e-10) -> np.ndarray:
     """Sorted panel ends in depth s = R̄ − R̄i ∈ [0, end] [m], one row per point.
 

@@ -186,6 +186,9 @@ class _UniformSecond:
     def error(self, u, idx, value=None, signed=False):
         return np.zeros_like(u)
 
+    def truncation(self, idx, value):
+        return np.zeros_like(value)
+
     def pulls(self):
         """Points where the second network exerts a pull at ri = Ri (else ri = Ri exactly)."""
         return self.alpha * self.prob.p["mu2"] > 0
@@ -248,6 +251,9 @@ class _GaussSecond(_PanelSecond):
         self.slot[self.order] = np.arange(self.order.size)
         self.rule = self._rule(n)
         self.neval = np.zeros(self.order.size, dtype=int)  # kernel evaluations (nodes of weight > 0) per point
+        # points whose integral stops at the layer's cut-off, and the bound on what it leaves out
+        self.cut = self.breaks[:, -1] < prob.p["wall"]
+        self.tail = quadrature.tail_fraction(rtol)
 
     def _rule_rows(self, n, points):
         """z = R̄^k − R̄i^k, y = R̄^k and weight × α × R̄^{k−3} at the n-point rule's nodes.
@@ -332,7 +338,11 @@ class _GaussSecond(_PanelSecond):
             points = idx[part]
             n = self.n + ERROR_EXTRA_NODES
             fine[part] = self._sum(self._rule_rows(n, points), u[part], points, n, rows=np.arange(points.size))
-        return fine - value if signed else np.abs(fine - value)
+        return fine - value if signed else np.abs(fine - value) + self.truncation(idx, value)
+
+    def truncation(self, idx, value):
+        """Bound [Pa] on the part of ΔP2 beyond the layer's cut-off (0 where the wall ends first)."""
+        return np.where(self.cut[idx], self.tail * np.abs(value), 0.0)
 
 
 class _TanhSinhSecond(_PanelSecond):
@@ -513,7 +523,9 @@ def _newton(prob, second, idx, rtol, maxiter) -> _Roots:
     with np.errstate(all="ignore"):
         shift = np.where(last_slope[d] > 0, diff / last_slope[d], 0.0)
     out.u[d] = np.clip(out.u[d] - shift, 0.0, ubar[d])
-    out.error_u[d] += np.abs(shift)
+    with np.errstate(all="ignore"):
+        tail = np.where(last_slope[d] > 0, second.truncation(idx[d], last_P2[d]) / last_slope[d], np.inf)
+    out.error_u[d] += np.abs(shift) + tail
     out.lo, out.hi = ubar * expit(lo), ubar * expit(hi)
     out.u[act] = ubar[act] * expit(v[act])
     return out
