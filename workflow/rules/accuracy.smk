@@ -3,28 +3,9 @@
 # of all its methods and tolerances), one combined store results/accuracy.h5 (dims
 # problem, method, tolerance; error, time in s) and log-log figures of error against
 # time in results/figures/accuracy/. Not part of `all`: it times things (a few minutes).
-from dataclasses import asdict
-
-from lasmp.accuracy import PROBLEMS as ACCURACY_PROBLEMS
-
 
 # results/accuracy.h5 also matches the study combiner's results/{study}.h5.
 ruleorder: accuracy_combine > combine
-
-
-def accuracy_spec(wildcards):
-    """What a problem's job measures (plain data: a change reruns the job)."""
-    p = ACCURACY_PROBLEMS[wildcards.problem]
-    return {**asdict(p), "tolerances": list(p.tolerances), "methods": list(p.methods)}
-
-
-#: figure name -> (problem, error variable): every problem's error; for the inflation also
-#: the error of the displacement ri - Ri
-ACCURACY_FIGURES = {name: (name, "error") for name in ACCURACY_PROBLEMS} | {
-    f"{name}_displacement": (name, "error_displacement")
-    for name, p in ACCURACY_PROBLEMS.items()
-    if p.solver == "inflation"
-}
 
 
 rule accuracy:
