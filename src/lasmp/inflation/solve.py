@@ -66,8 +66,9 @@ class TemporaryRadiusResult:
     error : ndarray
         Estimated absolute error of ri [m]: the root's (Newton's predicted error
         after the last step, or find_root's final bracket) plus the quadrature
-        error (difference to the rule with 2 more nodes per panel, or tanhsinh's
-        own estimate) propagated through the slope of ΔP.
+        error (difference to the rule with 2 more nodes per panel, whose step
+        Newton's result includes, or tanhsinh's own estimate) and the bound on
+        the boundary layer's cut-off tail, propagated through the slope of ΔP.
     nfev : ndarray of int
         Evaluations of ΔP(ri) by the root search (a Newton evaluation gives ΔP
         and its slope at once).
