@@ -16,7 +16,7 @@ import numpy as np
 import pytest
 
 from lasmp import accuracy, bench
-from lasmp.plots_accuracy import ERROR_FLOOR, work_precision_figure
+from lasmp.plots.accuracy import ERROR_FLOOR, work_precision_figure
 
 ROOT = Path(__file__).resolve().parents[1]
 

@@ -1,8 +1,8 @@
-"""Draw the work-precision figures (lasmp.plots_accuracy) as PNG and SVG."""
+"""Draw the work-precision figures (lasmp.plots.accuracy) as PNG and SVG."""
 import sys
 
 from lasmp.plots import save
-from lasmp.plots_accuracy import work_precision_figure
+from lasmp.plots.accuracy import work_precision_figure
 from lasmp.store import open_store
 
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # tracebacks go to the log

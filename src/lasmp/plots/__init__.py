@@ -4,6 +4,7 @@ No physics here: every number drawn is read from a store written by the pipeline
 (results/<study>.h5).  General and simple (or any models/scenes) share the axes —
 general solid, simple dashed — as do original and irradiated structures.
 :func:`draw` dispatches a figure spec of :func:`lasmp.sweep.figure_specs`.
+Work-precision figures of the accuracy study are in :mod:`lasmp.plots.accuracy`.
 """
 
 from __future__ import annotations
