@@ -2,12 +2,13 @@
 
 Points: the thesis defaults and corners of the box of the issue — σ0 ∈ [0, 1e7] 1/m,
 T ∈ [1e-3, 1e8] s, R̄i/Ri ∈ [1, 10] (cylinder) / [1, 5] (ball), Ro/Ri ∈ [1.001, 5],
-μ2/μ1 ∈ [1e-3, 1e3] — chosen as a fractional factorial so each factor is at both
-ends (the reference costs seconds per point, so there are few but hard points).
+μ2/μ1 ∈ [1e-3, 1e3] — all 32 corners per geometry (the reference costs about a
+second per point, so the corners are the points: the hardest ones).
 The bottom of R̄i/Ri is taken as 1.0001 (R̄i = Ri itself is exact, see test_limits).
 """
 
 import functools
+import itertools
 
 import numpy as np
 import pytest
@@ -20,17 +21,8 @@ RI = 0.03
 POWER = {"cylinder": 1000.0, "ball": 20.0}
 RBAR_MAX = {"cylinder": 10.0, "ball": 5.0}
 
-# (sigma0, T, Rbar_i/Ri, Ro/Ri, mu2/mu1): 2^(5−2) design, levels "lo"/"hi"
-DESIGN = [
-    ("lo", "lo", "lo", "lo", "hi"),
-    ("hi", "lo", "lo", "hi", "lo"),
-    ("lo", "hi", "lo", "hi", "hi"),
-    ("hi", "hi", "lo", "lo", "lo"),
-    ("lo", "lo", "hi", "hi", "lo"),
-    ("hi", "lo", "hi", "lo", "hi"),
-    ("lo", "hi", "hi", "lo", "lo"),
-    ("hi", "hi", "hi", "hi", "hi"),
-]
+# (sigma0, T, Rbar_i/Ri, Ro/Ri, mu2/mu1): every corner of the box, levels "lo"/"hi"
+DESIGN = list(itertools.product(("lo", "hi"), repeat=5))
 
 
 def corner(geometry, levels):
