@@ -121,24 +121,5 @@ def test_snap_back_through_a_soft_spring():
     assert z[-1] < -H and lam[-1] == pytest.approx(1.0, abs=1e-12)
 
 
-def test_zero_load_stays_exactly_at_rest():
-    # no load: δu_p = 0 — MGDCM's GSP would be 0/0; the path is the rest state
-    from lasmp.origami import patterns, shape_memory_cycle
-
-    r = shape_memory_cycle(patterns.bird(force=0.0))
-    assert r.ok, r.message
-    assert np.array_equal(r.nodes_temporary, patterns.bird().nodes)
-
-
-@pytest.mark.parametrize("control", ["mgdcm", "load"])
-@pytest.mark.parametrize("offset", [1e-6, 1e-2])
-def test_tiny_folds_converge_at_the_round_off_floor(offset, control):
-    # a fold within 1e-8 rad of flat: its angle is known to ~eps·π only, so
-    # ‖R‖/‖f‖ cannot reach 1e-9; Newton stops once the correction is below the
-    # coordinates' resolution, and the response is still the linear one (4.3)
-    from lasmp.origami import patterns
-
-    p = patterns.bird(offset=offset)
-    r = follow_path(p.model(), target=1.0, control=control, initial_step=0.25, max_increments=40)
-    assert r.ok, r.message
-    assert abs(r.angles[-1][0] - np.pi) == pytest.approx(np.radians(offset), rel=1e-6)
+# The zero-load and tiny-fold cases (MGDCM's 0/0 stiffness parameter, Newton at the
+# round-off floor) are tested once, in tests/hard_cases/test_origami_hard.py.
