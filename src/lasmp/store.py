@@ -20,7 +20,8 @@ from __future__ import annotations
 import json
 import os
 import subprocess
-from collections.abc import Mapping, Sequence
+from collections.abc import Iterator, Mapping, Sequence
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -101,8 +102,9 @@ def provenance(config: Mapping, *, scenes: Mapping | None = None) -> dict[str, s
     }
 
 
-def write_atomic(ds: xr.Dataset, path: str | os.PathLike) -> Path:
-    """Write ``ds`` to ``path`` as HDF5 via ``<path>.tmp`` and an atomic rename.
+@contextmanager
+def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
+    """Yield ``<path>.tmp`` to write to; on success rename it onto ``path`` (atomic).
 
     A failure (or a kill) before the rename leaves at most the ``.tmp`` file, which
     is removed on failure and never mistaken for a result.
@@ -111,12 +113,17 @@ def write_atomic(ds: xr.Dataset, path: str | os.PathLike) -> Path:
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".tmp")
     try:
-        ds.to_netcdf(tmp, engine=ENGINE)
+        yield tmp
         os.replace(tmp, path)
     finally:
-        if tmp.is_file():
-            tmp.unlink()
-    return path
+        tmp.unlink(missing_ok=True)
+
+
+def write_atomic(ds: xr.Dataset, path: str | os.PathLike) -> Path:
+    """Write ``ds`` to ``path`` as HDF5 via ``<path>.tmp`` and an atomic rename (:func:`atomic_path`)."""
+    with atomic_path(path) as tmp:
+        ds.to_netcdf(tmp, engine=ENGINE)
+    return Path(path)
 
 
 def open_store(path: str | os.PathLike) -> xr.Dataset:

@@ -21,6 +21,8 @@ import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
 
+from lasmp.store import atomic_path  # noqa: E402
+
 #: axis symbols (matplotlib mathtext) for names in the stores
 SYMBOLS = {
     "Ri": r"$R_i$",
@@ -261,11 +263,6 @@ def draw(ds: xr.Dataset, spec) -> plt.Figure:
 def save(fig: plt.Figure, *paths: str | os.PathLike) -> None:
     """Save ``fig`` to each path (format from the suffix) atomically, then close it."""
     for path in map(Path, paths):
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(path.name + ".tmp")
-        try:
+        with atomic_path(path) as tmp:
             fig.savefig(tmp, format=path.suffix.lstrip("."), dpi=150)
-            os.replace(tmp, path)
-        finally:
-            tmp.unlink(missing_ok=True)
     plt.close(fig)
