@@ -1,0 +1,76 @@
+"""The default study's stores are what they were before the plug-in redesign.
+
+tests/data/default_study_v0/ holds the combined stores of `make run` at commit 1c70d75 (before
+effects, study kinds and patterns became plug-ins). Each study of the default config is computed
+here in-process — planned, its jobs run and written, combined — and compared with its file:
+same dimensions, coordinates and attributes (apart from provenance: version, commit, scene
+options), and every stored variable to 1e-13 relative (integers exactly). Variables added since
+are allowed; none may be lost.
+"""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+import yaml
+
+REPO = Path(__file__).resolve().parents[2]
+REFERENCE = REPO / "tests" / "data" / "default_study_v0"
+PROVENANCE = {"lasmp_version", "git_commit", "scene"}
+
+
+def _default_studies():
+    from lasmp import sweep
+
+    config = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
+    sweeps = {p.stem: yaml.safe_load(p.read_text()) for p in sorted((REPO / "config" / "sweeps").glob("*.yaml"))}
+    return config, sweeps
+
+
+def _compute(name: str, tmp_path: Path) -> xr.Dataset:
+    """One study of the default config, as the pipeline computes it (plan, jobs, combine)."""
+    from lasmp import store, sweep
+
+    config, sweeps = _default_studies()
+    study = sweep.plan(config, sweeps)[name]
+    paths = []
+    for job in study.jobs:
+        path = tmp_path / job.path
+        store.write_atomic(sweep.run_job(job.spec), path)
+        paths.append(path)
+    plan = {"name": study.name, "kind": study.kind, "dims": study.dims, "fixed": study.fixed,
+            "config": study.config, "scenes": study.scenes}
+    return sweep.combine_study(plan, paths)
+
+
+def _plain(attrs):
+    """Attrs with arrays as lists (a file returns [0, 1] as an array)."""
+    return {k: np.asarray(v).tolist() for k, v in attrs.items()}
+
+
+def _equal_values(name, new, old):
+    a, b = np.asarray(new.values), np.asarray(old.values)
+    assert a.shape == b.shape, name
+    if b.dtype.kind == "f":
+        np.testing.assert_allclose(a, b, rtol=1e-13, atol=0.0, equal_nan=True, err_msg=name)
+    else:
+        np.testing.assert_array_equal(a, b, err_msg=name)
+
+
+@pytest.mark.parametrize("name", sorted(p.stem for p in REFERENCE.glob("*.h5")))
+def test_store_is_unchanged(name, tmp_path):
+    with xr.open_dataset(REFERENCE / f"{name}.h5", engine="h5netcdf") as ref:
+        ref = ref.load()
+    new = _compute(name, tmp_path)
+    assert dict(new.sizes) == dict(ref.sizes)
+    for var in ref.variables:
+        assert var in new.variables, f"{name}: {var!r} is missing"
+        assert new[var].dims == ref[var].dims, f"{name}: dims of {var!r}"
+        _equal_values(f"{name}: {var}", new[var], ref[var])
+        assert _plain(new[var].attrs) == _plain(ref[var].attrs), f"{name}: attrs of {var!r}"
+    assert set(ref.coords) <= set(new.coords)
+    kept = {k: v for k, v in ref.attrs.items() if k not in PROVENANCE}
+    assert {k: new.attrs[k] for k in kept} == kept
+    assert json.loads(new.attrs["config"]) == json.loads(ref.attrs["config"])
