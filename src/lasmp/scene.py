@@ -1,24 +1,29 @@
-"""Scenes: which effects a computation includes (DESIGN.md §4).
+"""Scenes: which effects a computation includes (docs/architecture.md, "Effects").
 
-A scene is a validated mapping of effect options, modelled on PyBaMM's model
-options.  Unknown option names get a "did you mean …" error, invalid values the
-list of allowed ones.  The solvers are assembled from exactly the effects a
-scene names (for inflation: :func:`lasmp.inflation.assemble.effects`), and the
-parameters of inactive effects are never asked for.
+A scene is a validated mapping of effect options, modelled on PyBaMM's model options.
+Unknown option names get a "did you mean …" error, invalid values the list of allowed
+ones.  The solvers are assembled from exactly the effects a scene names (for inflation:
+:func:`lasmp.inflation.assemble.effects`), and the parameters of inactive effects are never
+asked for.
 
-Options (first value = default):
+Each option is one effect family; its allowed values are the members registered in that
+family's registry, so a new member (a module in the family's package) is a new value here
+without an edit:
 
-``light_source``   ``central`` — the geometry's own source: a line source on the
-                   cylinder's axis, a point source at the ball's centre;
-                   ``line`` (cylinder only), ``point`` (ball only), ``none`` (dark).
-``attenuation``    ``beer_lambert`` (1.15, homogeneous σ0), ``none`` (transparent).
-``photochemistry`` ``closed_form`` (2.5), ``kinetics`` (1.22, with cleavage and an
-                   irradiation schedule), ``saturated`` (α = 1, the "simple" model).
+``light_source``   :data:`lasmp.light.SOURCES` — ``central`` (the geometry's own source: a
+                   line source on the cylinder's axis, a point source at the ball's centre),
+                   ``line`` (cylinder only), ``point`` (ball only), ``none`` (dark: α ≡ 0).
+``attenuation``    :data:`lasmp.light.ATTENUATIONS` — ``beer_lambert`` (1.15, homogeneous
+                   σ0), ``none`` (transparent).
+``photochemistry`` :data:`lasmp.photochem.LAWS` — ``closed_form`` (2.5), ``kinetics``
+                   (1.22, with cleavage and an irradiation schedule), ``saturated`` (α = 1,
+                   the "simple" model), and any law added to :mod:`lasmp.photochem`.
 ``light_reactive`` origami: which element families react to light. ``folds``;
                    ``bars`` and ``bending`` are recognised but not supported yet.
 
-Named scenes: ``general`` (all defaults, the thesis's general solution) and
-``simple`` (``photochemistry: saturated``, the thesis's simple solution).
+The first value listed is the default.  Named scenes: ``general`` (all defaults, the
+thesis's general solution) and ``simple`` (``photochemistry: saturated``, the thesis's
+simple solution); the solvers' ``model=`` keyword is an alias of ``scene=`` for these two.
 
 Scenes are immutable, hashable and comparable (equal options ⇔ equal scenes),
 and serialise to a plain dict / JSON for provenance::
@@ -31,24 +36,79 @@ and serialise to a plain dict / JSON for provenance::
 from __future__ import annotations
 
 import json
-from collections.abc import Mapping
+from collections.abc import Iterator, Mapping
+from dataclasses import dataclass
 
 from lasmp.params.checks import suggest
 
+
+@dataclass(frozen=True)
+class Option:
+    """One scene option: an effect family and its allowed values.
+
+    Attributes
+    ----------
+    name : str
+        The option's name in a scene.
+    registry : str
+        ``"module:attribute"`` of the family's :class:`~lasmp.registry.Registry` (loaded on
+        first use), or ``""`` for a fixed tuple of ``values``.
+    values : tuple of str
+        The allowed values when there is no registry.
+    not_supported : tuple of str
+        Values that are part of the vocabulary but have no implementation yet.
+    """
+
+    name: str
+    registry: str = ""
+    values: tuple[str, ...] = ()
+    not_supported: tuple[str, ...] = ()
+
+    def allowed(self) -> tuple[str, ...]:
+        if not self.registry:
+            return self.values
+        import importlib
+
+        module, attribute = self.registry.split(":")
+        return tuple(getattr(importlib.import_module(module), attribute))
+
+
+#: the scene options, in the order they are listed; each value list starts with its default
+_OPTIONS = (
+    Option("light_source", registry="lasmp.light:SOURCES"),
+    Option("attenuation", registry="lasmp.light:ATTENUATIONS"),
+    Option("photochemistry", registry="lasmp.photochem:LAWS"),
+    Option("light_reactive", values=("folds", "bars", "bending"), not_supported=("bars", "bending")),
+)
+
+
+class _Options(Mapping):
+    """option name → allowed values (read from the registries on use)."""
+
+    def __getitem__(self, name: str) -> tuple[str, ...]:
+        for option in _OPTIONS:
+            if option.name == name:
+                return option.allowed()
+        raise KeyError(name)
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(o.name for o in _OPTIONS)
+
+    def __len__(self) -> int:
+        return len(_OPTIONS)
+
+
 #: option name → allowed values; the first value is the default.
-OPTIONS: dict[str, tuple[str, ...]] = {
-    "light_source": ("central", "line", "point", "none"),
-    "attenuation": ("beer_lambert", "none"),
-    "photochemistry": ("closed_form", "kinetics", "saturated"),
-    "light_reactive": ("folds", "bars", "bending"),
-}
+OPTIONS: Mapping[str, tuple[str, ...]] = _Options()
 
 #: values that are part of the vocabulary but have no implementation yet.
-NOT_SUPPORTED: dict[str, tuple[str, ...]] = {
-    "light_reactive": ("bars", "bending"),
-}
+NOT_SUPPORTED: dict[str, tuple[str, ...]] = {o.name: o.not_supported for o in _OPTIONS if o.not_supported}
 
-DEFAULTS: dict[str, str] = {name: values[0] for name, values in OPTIONS.items()}
+
+def defaults() -> dict[str, str]:
+    """Option name → default value."""
+    return {name: values[0] for name, values in OPTIONS.items()}
+
 
 #: the thesis's two solutions, as named scenes.
 NAMED: dict[str, dict[str, str]] = {
@@ -76,6 +136,8 @@ class Scene(Mapping):
     __slots__ = ("_options",)
 
     def __init__(self, options: Mapping[str, str] | None = None):
+        if options is not None and not isinstance(options, Mapping):
+            raise ValueError(f"scene options {options!r} are not a mapping of option names to values")
         options = dict(options or {})
         for name, value in options.items():
             if name not in OPTIONS:
@@ -84,7 +146,7 @@ class Scene(Mapping):
                     f"known options: {', '.join(repr(o) for o in OPTIONS)}"
                 )
             allowed = OPTIONS[name]
-            if value not in allowed:
+            if not isinstance(value, str) or value not in allowed:
                 raise ValueError(
                     f"scene option {name!r} = {value!r} is not allowed{suggest(value, allowed)}; "
                     f"allowed values: {', '.join(repr(v) for v in allowed)}"
@@ -95,7 +157,7 @@ class Scene(Mapping):
                     f"scene option {name!r} = {value!r} is not supported yet; "
                     f"supported values: {', '.join(repr(v) for v in supported)}"
                 )
-        self._options = {**DEFAULTS, **options}
+        self._options = {**defaults(), **options}
 
     # --- Mapping protocol
     def __getitem__(self, name: str) -> str:
@@ -123,7 +185,8 @@ class Scene(Mapping):
         return hash(tuple(sorted(self._options.items())))
 
     def __repr__(self) -> str:
-        changed = {k: v for k, v in self._options.items() if v != DEFAULTS[k]}
+        base = defaults()
+        changed = {k: v for k, v in self._options.items() if v != base[k]}
         return f"Scene({changed!r})"
 
     @property
@@ -132,7 +195,8 @@ class Scene(Mapping):
         for name, opts in NAMED.items():
             if self == Scene(opts):
                 return name
-        return ",".join(f"{k}={v}" for k, v in self._options.items() if v != DEFAULTS[k])
+        base = defaults()
+        return ",".join(f"{k}={v}" for k, v in self._options.items() if v != base[k])
 
     # --- construction and serialisation
     @classmethod
@@ -173,10 +237,19 @@ class Scene(Mapping):
 
 
 def scene_for_model(model: str) -> Scene:
-    """The named scene that an inflation function's ``model=`` stands for."""
+    """The named scene that a solver's ``model=`` stands for (``model`` is an alias of ``scene``)."""
     if model not in NAMED:
         raise ValueError(
             f"model {model!r} is not allowed{suggest(model, NAMED)}; allowed values: "
             f"{', '.join(repr(n) for n in NAMED)}"
         )
     return Scene.named(model)
+
+
+def resolve(model: str = "general", scene=None) -> Scene:
+    """The scene of a solver call from its ``model=`` and ``scene=`` keywords (give one of them)."""
+    if scene is None:
+        return scene_for_model(model)
+    if model != "general":
+        raise ValueError(f"give either model= ({model!r}) or scene=, not both")
+    return Scene.coerce(scene)

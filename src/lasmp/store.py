@@ -1,9 +1,9 @@
 """Labelled results on disk: per-job files, combined study stores, provenance.
 
-Conventions (DESIGN.md §3):
+Conventions (docs/architecture.md, "Data conventions"):
 
 * every swept parameter is a dimension coordinate named as in the config, with CF
-  ``units`` and ``long_name`` attrs (:data:`VARIABLES`); its values come from the
+  ``units`` and ``long_name`` attrs (from the vocabulary); its values come from the
   config (the job writes them, the combiner checks them against the plan);
 * solver outcome is data: per point ``status`` (0 = converged), an error estimate
   and the evaluation count;
@@ -28,48 +28,19 @@ import numpy as np
 import xarray as xr
 
 import lasmp
+from lasmp.params import vocabulary
 
 ENGINE = "h5netcdf"
 
-#: name -> (units, long_name) for coordinates and data variables (CF style).
-VARIABLES = {
-    "Ri": ("m", "inner radius in the stress-free reference configuration"),
-    "Ro": ("m", "outer radius in the stress-free reference configuration"),
-    "Rbar_i": ("m", "inner radius during irradiation"),
-    "mu1": ("Pa", "shear modulus of the original network"),
-    "mu2": ("Pa", "shear modulus of the light-activated (second) network"),
-    "sigma0": ("m-1", "extinction coefficient"),
-    "A": ("m2 W-1 s-1", "network formation constant"),
-    "power": ("W m-1 (cylinder), W (ball)", "power of the line (cylinder) or point (ball) light source"),
-    "T": ("s", "irradiation time"),
-    "depth": ("1", "normalised depth in the irradiation configuration"),  # d of (2.29)
-    "ri": ("m", "current inner radius"),
-    "Kstar": ("N", "fold modulus added by irradiation"),
-    "geometry": ("", "inflated body"),
-    "model": ("", "model (named scene) of the light-activated network"),
-    "scene": ("", "scene: the effects the computation includes"),
-    "pattern": ("", "origami pattern"),
-    "ri_temp": ("m", "inner radius in the temporary (stress-free) shape"),
-    "alpha": ("1", "extent of the second network"),
-    "dP_original": ("Pa", "pressure difference Pi - Po carried by the original network"),
-    "dP_second": ("Pa", "pressure difference Pi - Po carried by the second network"),
-    "dP_total": ("Pa", "pressure difference Pi - Po of the irradiated body"),
-    "status": ("", "solver status (0 = converged)"),
-    "error": ("m", "error estimate of ri_temp"),
-    "nfev": ("", "number of function evaluations"),
-}
-
-
 def attrs_for(name: str) -> dict:
-    """CF ``units`` and ``long_name`` of a known name (empty units are omitted)."""
-    units, long_name = VARIABLES.get(name, ("", name))
-    return {"long_name": long_name, **({"units": units} if units else {})}
+    """CF ``units`` and ``long_name`` of a name from the vocabulary (:mod:`lasmp.params.vocabulary`)."""
+    return vocabulary.attrs_for(name)
 
 
 def label(ds: xr.Dataset) -> xr.Dataset:
     """Attach :func:`attrs_for` to every coordinate and variable that has none."""
     for name in list(ds.variables):
-        if "long_name" not in ds[name].attrs and name in VARIABLES:
+        if "long_name" not in ds[name].attrs and name in vocabulary.QUANTITIES:
             ds[name].attrs.update(attrs_for(name))
     return ds
 

@@ -50,6 +50,15 @@ def _plain(attrs):
     return {k: np.asarray(v).tolist() for k, v in attrs.items()}
 
 
+def _expected_attrs(var, attrs):
+    """The reference's attrs; where v0 had only a placeholder (``long_name`` = the bare name, as
+    ``B_used`` had: B was missing from the old table), the vocabulary's declaration instead."""
+    from lasmp.params.vocabulary import attrs_for
+
+    base = var.removesuffix("_used")
+    return attrs_for(base) if _plain(attrs) == {"long_name": base} else _plain(attrs)
+
+
 def _equal_values(name, new, old):
     a, b = np.asarray(new.values), np.asarray(old.values)
     assert a.shape == b.shape, name
@@ -69,7 +78,7 @@ def test_store_is_unchanged(name, tmp_path):
         assert var in new.variables, f"{name}: {var!r} is missing"
         assert new[var].dims == ref[var].dims, f"{name}: dims of {var!r}"
         _equal_values(f"{name}: {var}", new[var], ref[var])
-        assert _plain(new[var].attrs) == _plain(ref[var].attrs), f"{name}: attrs of {var!r}"
+        assert _plain(new[var].attrs) == _expected_attrs(var, ref[var].attrs), f"{name}: attrs of {var!r}"
     assert set(ref.coords) <= set(new.coords)
     kept = {k: v for k, v in ref.attrs.items() if k not in PROVENANCE}
     assert {k: new.attrs[k] for k in kept} == kept

@@ -1,9 +1,10 @@
 """Assemble the inflation model from a scene: the one place where options become effects.
 
-Each scene option value maps to one effect object (lasmp.light, lasmp.photochem);
-the solver only ever calls the effects' protocol methods.  A photochemistry that
-does not read the light (``saturated``) switches the light effects to their null
-members, so their parameters (power, sigma0, A, T) are never required.
+Each scene option value names one member of its effect family's registry
+(:data:`lasmp.light.SOURCES`, :data:`lasmp.light.ATTENUATIONS`,
+:data:`lasmp.photochem.LAWS`); the solver only ever calls the effects' protocol methods.
+A photochemistry that does not read the light (``saturated``) switches the light effects
+to their null members, so their parameters (power, sigma0, A, T) are never required.
 """
 
 from __future__ import annotations
@@ -11,22 +12,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from lasmp import light, photochem
+from lasmp.geometries import GEOMETRIES
 from lasmp.params.inflation import dimension
 from lasmp.scene import Scene
-
-#: geometry → the light source that ``light_source: central`` stands for.
-CENTRAL_SOURCE = {"cylinder": "line", "ball": "point"}
-
-PHOTOCHEMISTRY = {
-    "closed_form": photochem.ClosedForm,
-    "kinetics": photochem.Kinetics,
-    "saturated": photochem.Saturated,
-}
-
-ATTENUATION = {
-    "beer_lambert": light.BeerLambert,
-    "none": light.NoAttenuation,
-}
 
 
 @dataclass(frozen=True)
@@ -45,8 +33,8 @@ class InflationEffects:
         return tuple(dict.fromkeys(names))
 
 
-def effects(scene: Scene, geometry: str) -> InflationEffects:
-    """The effects ``scene`` calls for on ``geometry``.
+def light_source(scene: Scene, geometry: str) -> light.LightSource:
+    """The source ``scene`` names, built for ``geometry``.
 
     Raises
     ------
@@ -54,23 +42,24 @@ def effects(scene: Scene, geometry: str) -> InflationEffects:
         If the light source does not fit the geometry (a line source needs the
         cylinder's axis, a point source the ball's centre).
     """
-    k = dimension(geometry)
-    source_name = scene["light_source"]
-    if source_name == "central":
-        source_name = CENTRAL_SOURCE[geometry]
-    if source_name == "none":
-        source = light.NoSource()
-    elif source_name == CENTRAL_SOURCE[geometry]:
-        source = light.CentralSource(k)
-    else:
-        fits = [g for g, s in CENTRAL_SOURCE.items() if s == source_name]
+    g = GEOMETRIES[geometry]
+    option = light.SOURCES[scene["light_source"]]
+    if not option.fits(g):
+        fitting = [name for name in light.SOURCES if light.SOURCES[name].fits(g)]
         raise ValueError(
-            f"scene option 'light_source' = {source_name!r} does not fit geometry {geometry!r} "
-            f"(a {source_name} source needs the {fits[0]}); allowed for {geometry!r}: "
-            f"'central', {CENTRAL_SOURCE[geometry]!r}, 'none'"
+            f"scene option 'light_source' = {option.name!r} does not fit geometry {geometry!r} "
+            f"(a {option.name} source needs the {' or the '.join(option.geometries)}); allowed for {geometry!r}: "
+            f"{', '.join(repr(n) for n in fitting)}"
         )
-    attenuation = ATTENUATION[scene["attenuation"]]()
-    chem = PHOTOCHEMISTRY[scene["photochemistry"]]()
+    return option.build(g)
+
+
+def effects(scene: Scene, geometry: str) -> InflationEffects:
+    """The effects ``scene`` calls for on ``geometry`` (see :func:`light_source` for the errors)."""
+    k = dimension(geometry)
+    source = light_source(scene, geometry)
+    attenuation = light.ATTENUATIONS[scene["attenuation"]]()
+    chem = photochem.LAWS[scene["photochemistry"]]()
     if chem.uniform is not None:  # α does not depend on the light: no light effects
         source, attenuation = light.NoSource(), light.NoAttenuation()
     return InflationEffects(k, source, attenuation, chem)

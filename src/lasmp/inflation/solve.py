@@ -33,7 +33,7 @@ from lasmp.inflation.pressure import (
 )
 from lasmp.params.checks import check_choice, check_range
 from lasmp.params.inflation import inflation_parameters
-from lasmp.scene import Scene, scene_for_model
+from lasmp.scene import Scene, resolve
 
 QUADRATURES = ("gauss_legendre", "tanhsinh", "quad")
 NETWORKS = ("total", "original", "second")
@@ -126,11 +126,7 @@ class _Problem:
 
 
 def _scene(model, scene) -> Scene:
-    if scene is None:
-        return scene_for_model(model)
-    if model != "general":
-        raise ValueError(f"give either model= ({model!r}) or scene=, not both")
-    return Scene.coerce(scene)
+    return resolve(model, scene)
 
 
 def _problem(geometry, model, scene, params, shape=()) -> _Problem:

@@ -21,36 +21,15 @@ import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
 
+from lasmp.params import vocabulary  # noqa: E402
 from lasmp.store import atomic_path  # noqa: E402
 
-#: axis symbols (matplotlib mathtext) for names in the stores
-SYMBOLS = {
-    "Ri": r"$R_i$",
-    "Ro": r"$R_o$",
-    "Rbar_i": r"$\bar R_i$",
-    "mu1": r"$\mu_1$",
-    "mu2": r"$\mu_2$",
-    "sigma0": r"$\sigma_0$",
-    "A": r"$A$",
-    "B": r"$B$",
-    "power": r"$p$ or $P$",
-    "T": r"$T$",
-    "depth": r"$d$",
-    "ri": r"$r_i$",
-    "Kstar": r"$K^*$",
-    "alpha": r"$\alpha$",
-}
 LINESTYLES = {"general": "-", "simple": "--"}
 
 
 def axis_label(da: xr.DataArray, name: str | None = None) -> str:
-    """``long_name, symbol (units)`` from a variable's CF attrs."""
-    name = name or da.name
-    units = da.attrs.get("units", "")
-    units = {"1": "–", "m-1": "1/m", "m2 W-1 s-1": "m²/(W s)"}.get(units, units)
-    symbol = SYMBOLS.get(name, "")
-    text = da.attrs.get("long_name", name)
-    return f"{text}, {symbol} ({units})" if symbol else f"{text} ({units})"
+    """``long_name, symbol (units)`` from a variable's CF attrs and the vocabulary's symbol."""
+    return vocabulary.axis_label(name or da.name, da.attrs)
 
 
 def _is_log(ds: xr.Dataset, dim: str) -> bool:

@@ -1,30 +1,15 @@
-"""Extent α of the light-made (second) network.
+"""Formulas the photochemistry laws share: (2.5), the exact kinetics step of (1.22), (1.23).
 
-Three members of one protocol (DESIGN.md §4), selected by the scene's
-``photochemistry`` option:
-
-``ClosedForm``  formation at constant intensity for a time T:
-                α = A I T / (1 + A I T)  (2.5, 2.23, 2.47).
-``Kinetics``    the rate law (1.22) dα/dt = A I (1 − α)² − B I α, α(0) = 0 (1.20),
-                integrated over an irradiation history (a list of :class:`Phase`).
-                A later phase in the cleavage regime (1.18b) undoes the network.
-``Saturated``   the null member: α = 1 everywhere (the thesis's "simple" solution).
-
-Every member answers ``extent(I, params)`` and ``exposures(params)`` — the
-products "rate constant × time" [m²/W] (A·T, B·T …): α changes where
-exposure · I ≈ 1, which tells the quadrature where the boundary layer sits.
-``uniform`` is the constant value of α when it does not depend on the light
-(``1.0`` for saturated, ``None`` otherwise); the solver then uses the closed form.
+Irradiation histories are lists of :class:`Phase`; :func:`kinetics_extent` integrates
+the kinetics over one.
 """
 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
-from typing import ClassVar, Protocol
 
 import numpy as np
-from scipy import constants
 
 from lasmp.params.checks import check_choice, check_range
 
@@ -190,6 +175,8 @@ def rate_constants(wavelength, critical_wavelength, *, zeta_UB, epsilon_B, C0):
     """
     lam = check_range("wavelength", wavelength, lower=0.0, lower_inclusive=False, unit="m")
     lam_c = check_range("critical_wavelength", critical_wavelength, lower=0.0, lower_inclusive=False, unit="m")
+    from scipy import constants  # (imported here: scipy.constants costs 0.3 s at import)
+
     photon_energy = constants.N_A * constants.h * constants.c / lam  # N_A h ν [J/mol]
     formation = lam > lam_c  # ν < ν̄  (1.18a)
     phi_UB = np.where(formation, 1.0, 0.0)
@@ -199,76 +186,6 @@ def rate_constants(wavelength, critical_wavelength, *, zeta_UB, epsilon_B, C0):
     return A, B
 
 
-# --------------------------------------------------------------------------- effects
-
-
-class Photochemistry(Protocol):
-    name: str
-    parameters: tuple[str, ...]
-    uniform: float | None
-
-    def extent(self, intensity, params) -> np.ndarray: ...
-
-    def exposures(self, params) -> list[np.ndarray]: ...
-
-
-@dataclass(frozen=True)
-class ClosedForm:
-    """Formation at constant intensity for the irradiation time T (2.5)."""
-
-    name: ClassVar[str] = "closed_form"
-    parameters: ClassVar[tuple[str, ...]] = ("A", "T")
-    uniform: ClassVar[float | None] = None
-
-    def extent(self, intensity, params):
-        return closed_form_extent(params["A"], intensity, params["T"])
-
-    def exposures(self, params):
-        return [np.asarray(params["A"] * params["T"], dtype=float)]
-
-
 def default_schedule(T) -> list[Phase]:
     """One formation phase of length T at full power: the kinetics then equal (2.5)."""
     return [Phase(duration=T)]
-
-
-@dataclass(frozen=True)
-class Kinetics:
-    """The kinetics (1.22) with formation and cleavage over an irradiation ``schedule``.
-
-    Parameters read: ``A``, ``B`` (default 0) and ``schedule`` (default: one
-    formation phase of length ``T``).
-    """
-
-    name: ClassVar[str] = "kinetics"
-    parameters: ClassVar[tuple[str, ...]] = ("A", "B", "schedule", "T")
-    uniform: ClassVar[float | None] = None
-
-    @staticmethod
-    def schedule(params) -> list[Phase]:
-        given = params.get("schedule")
-        return [Phase.coerce(p) for p in given] if given is not None else default_schedule(params["T"])
-
-    def extent(self, intensity, params):
-        return kinetics_extent(intensity, self.schedule(params), params["A"], params["B"])
-
-    def exposures(self, params):
-        schedule = self.schedule(params)
-        formation = sum(p.scale * p.duration for p in schedule if p.regime != "cleavage")
-        cleavage = sum(p.scale * p.duration for p in schedule if p.regime != "formation")
-        return [np.asarray(params["A"] * formation, dtype=float), np.asarray(params["B"] * cleavage, dtype=float)]
-
-
-@dataclass(frozen=True)
-class Saturated:
-    """Null member: the second network fully formed, α = 1 (the "simple" solution)."""
-
-    name: ClassVar[str] = "saturated"
-    parameters: ClassVar[tuple[str, ...]] = ()
-    uniform: ClassVar[float | None] = 1.0
-
-    def extent(self, intensity, params):
-        return np.ones_like(np.asarray(intensity, dtype=float))
-
-    def exposures(self, params):
-        return []

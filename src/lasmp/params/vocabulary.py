@@ -1,0 +1,270 @@
+"""The vocabulary: every parameter and stored quantity, declared once.
+
+A :class:`Quantity` is anything lasmp stores or draws (name, CF ``units``, ``long_name``, a
+mathtext ``symbol``); a :class:`Parameter` is a quantity a user sets, with its default (per
+geometry or pattern where they differ), its allowed range, what may be swept, and the effect
+family that reads it.  Everything that needs to know about a parameter derives from here:
+
+* the library's checks (:func:`check_value`) — the same messages everywhere::
+
+      parameter 'Ro' = 0.02 m is out of range: must be > Ri (0.03 m)
+
+* store attrs (:func:`attrs_for`, used by :mod:`lasmp.store`), plot labels
+  (:mod:`lasmp.plots`), the sweep validation and the config schema's parameter lists
+  (:mod:`lasmp.config_schema`).
+
+The thesis's parameters are declared below.  A plug-in that reads a new parameter declares it
+in its own module with :func:`declare` (see docs/architecture.md, "Extending lasmp"); the
+registry is :data:`QUANTITIES` (parameters: :func:`parameters`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+
+import numpy as np
+
+from lasmp.params.checks import check_range, suggest
+
+#: CF units → how a message or an axis label writes them
+UNIT_TEXT = {"1": "", "m-1": "1/m", "m2 W-1 s-1": "m^2/(W s)", "W m-1 (cylinder), W (ball)": "W/m or W",
+             "W m-2": "W/m^2", "degree": "deg"}
+#: CF units → axis-label text (matplotlib)
+UNIT_LABEL = {"1": "–", "m-1": "1/m", "m2 W-1 s-1": "m²/(W s)", "W m-2": "W/m²", "degree": "°"}
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """A named quantity with CF metadata.
+
+    Attributes
+    ----------
+    name : str
+        As in the code, the configs and the stores (``"Rbar_i"``).
+    units : str
+        CF/UDUNITS units (``"m"``, ``"m-1"``, ``"1"`` dimensionless, ``""`` none).
+    long_name : str
+        CF ``long_name``: what it is, in words.
+    symbol : str
+        Matplotlib mathtext for axis labels (``r"$\\bar R_i$"``), or ``""``.
+    """
+
+    name: str
+    units: str
+    long_name: str
+    symbol: str = ""
+
+    @property
+    def unit_text(self) -> str:
+        """Units as messages write them (``"1/m"``)."""
+        return UNIT_TEXT.get(self.units, self.units)
+
+    @property
+    def attrs(self) -> dict:
+        """CF attrs ``{"long_name", "units"}`` (empty units omitted)."""
+        return {"long_name": self.long_name, **({"units": self.units} if self.units else {})}
+
+
+@dataclass(frozen=True)
+class Parameter(Quantity):
+    """A quantity the user sets.
+
+    Attributes
+    ----------
+    family : str
+        The effect family that reads it: ``"mechanics"``, ``"light_source"``,
+        ``"attenuation"``, ``"photochemistry"``, ``"origami"``, … (its room in
+        docs/architecture.md).
+    default : float, mapping or callable, optional
+        A number; a mapping case → number (case = geometry or pattern); or a callable
+        ``(case, given) -> value`` for a default that depends on other parameters
+        (R̄i = 3 Ri for the cylinder).  None: no default (the parameter must be given).
+    lower, upper : float or str, optional
+        Bounds: a number or the name of another parameter.
+    lower_inclusive, upper_inclusive : bool
+        Whether the bound itself is allowed.
+    cases : tuple of str
+        Geometries / patterns it applies to; ``()`` = all.
+    sweepable : bool
+        Whether a study may sweep or fix it (numbers only; a schedule is not).
+    """
+
+    family: str = "mechanics"
+    default: float | Mapping | Callable | None = None
+    lower: float | str | None = None
+    upper: float | str | None = None
+    lower_inclusive: bool = True
+    upper_inclusive: bool = True
+    cases: tuple = ()
+    sweepable: bool = True
+
+    def applies_to(self, case: str) -> bool:
+        return not self.cases or case in self.cases
+
+    def default_for(self, case: str, given: Mapping | None = None):
+        """The default value for ``case`` (``given``: values set so far, for dependent defaults)."""
+        d = self.default
+        if callable(d):
+            return d(case, given or {})
+        if isinstance(d, Mapping):
+            return d[case]
+        return d
+
+    def bound_rule(self) -> str:
+        """The allowed range in words (``"> Ri"``, ``">= 0 1/m"``), for schemas and docs."""
+        parts = []
+        for bound, inclusive, op in ((self.lower, self.lower_inclusive, ">"), (self.upper, self.upper_inclusive, "<")):
+            if bound is not None:
+                text = bound if isinstance(bound, str) else f"{bound:g} {self.unit_text}".rstrip()
+                parts.append(f"{op}{'=' if inclusive else ''} {text}")
+        return " and ".join(parts) or "any finite number"
+
+
+#: name → Quantity (parameters included)
+QUANTITIES: dict[str, Quantity] = {}
+
+
+def declare(quantity: Quantity) -> Quantity:
+    """Add a quantity to the vocabulary (once; a second, different declaration is an error)."""
+    old = QUANTITIES.get(quantity.name)
+    if old is not None and old != quantity:
+        raise ValueError(f"quantity {quantity.name!r} is declared twice, differently: {old} and {quantity}")
+    QUANTITIES[quantity.name] = quantity
+    return quantity
+
+
+def quantity(name: str) -> Quantity:
+    """The declared quantity ``name`` (ValueError with a suggestion if unknown)."""
+    try:
+        return QUANTITIES[name]
+    except KeyError:
+        raise ValueError(f"unknown quantity {name!r}{suggest(name, QUANTITIES)}") from None
+
+
+def parameters(case: str | None = None, *, family: str | None = None) -> dict[str, Parameter]:
+    """Declared parameters, optionally only those of ``case`` and/or one effect ``family``."""
+    return {n: q for n, q in QUANTITIES.items() if isinstance(q, Parameter)
+            and (case is None or q.applies_to(case)) and (family is None or q.family == family)}
+
+
+def attrs_for(name: str) -> dict:
+    """CF ``units`` and ``long_name`` of a declared name (``{"long_name": name}`` if undeclared)."""
+    q = QUANTITIES.get(name)
+    return dict(q.attrs) if q is not None else {"long_name": name}
+
+
+def as_float_array(name: str, value) -> np.ndarray:
+    """``value`` as a float array, or a ValueError naming the parameter."""
+    try:
+        return np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"parameter {name!r} = {value!r} is not a number or an array of numbers") from None
+
+
+def check_value(name: str, value, given: Mapping | None = None) -> np.ndarray:
+    """Check a value against the declared range of parameter ``name``; return it as floats.
+
+    ``given`` holds the other parameters' values, for bounds that name one (``Ro > Ri``).
+    Non-finite values are rejected for every parameter.
+
+    Raises
+    ------
+    ValueError
+        Naming the parameter, the (first) offending value and what is allowed.
+    """
+    p = QUANTITIES[name]
+    arr = as_float_array(name, value)
+    kw = {"unit": p.unit_text}
+    for side in ("lower", "upper"):
+        bound = getattr(p, side)
+        if isinstance(bound, str):
+            kw[side], kw[f"{side}_name"] = (given or {})[bound], bound
+        elif bound is not None:
+            kw[side] = bound
+        kw[f"{side}_inclusive"] = getattr(p, f"{side}_inclusive")
+    check_range(name, arr, **kw)
+    if not np.all(np.isfinite(arr)):
+        bad = arr[~np.isfinite(arr)].ravel()[0]
+        raise ValueError(f"parameter {name!r} = {bad} is out of range: must be finite")
+    return arr
+
+
+def axis_label(name: str, attrs: Mapping | None = None) -> str:
+    """``long_name, symbol (units)`` for an axis, from the vocabulary (or the given CF attrs)."""
+    q = QUANTITIES.get(name)
+    attrs = dict(attrs or (q.attrs if q else {}))
+    units = attrs.get("units", "")
+    units = UNIT_LABEL.get(units, units)
+    text = attrs.get("long_name", name)
+    symbol = q.symbol if q else ""
+    return f"{text}, {symbol} ({units})" if symbol else f"{text} ({units})"
+
+
+# --------------------------------------------------------------------------- the thesis's vocabulary
+
+INFLATION = ("cylinder", "ball")
+
+#: R̄i/Ri when R̄i is not given (Tables 2.2, 2.3)
+RBAR_RATIO = {"cylinder": 3.0, "ball": 2.0}
+
+
+def _rbar_i_default(case, given):
+    Ri = given.get("Ri", QUANTITIES["Ri"].default_for(case))
+    return RBAR_RATIO[case] * np.asarray(Ri, dtype=float)
+
+
+for _q in (
+    # mechanics of the inflated bodies (Tables 2.1–2.3)
+    Parameter("Ri", "m", "inner radius in the stress-free reference configuration", r"$R_i$",
+              default=0.03, lower=0.0, lower_inclusive=False, cases=INFLATION),
+    Parameter("Ro", "m", "outer radius in the stress-free reference configuration", r"$R_o$",
+              default=0.04, lower="Ri", lower_inclusive=False, cases=INFLATION),
+    Parameter("Rbar_i", "m", "inner radius during irradiation", r"$\bar R_i$",
+              default=_rbar_i_default, lower="Ri", cases=INFLATION),
+    Parameter("mu1", "Pa", "shear modulus of the original network", r"$\mu_1$",
+              default=1e6, lower=0.0, lower_inclusive=False, cases=INFLATION),
+    Parameter("mu2", "Pa", "shear modulus of the light-activated (second) network", r"$\mu_2$",
+              default=5e6, lower=0.0, cases=INFLATION),
+    # light (2.22, 2.46) and attenuation (1.15, 2.3)
+    Parameter("power", "W m-1 (cylinder), W (ball)", "power of the line (cylinder) or point (ball) light source",
+              r"$p$ or $P$", family="light_source", default={"cylinder": 1000.0, "ball": 20.0}, lower=0.0,
+              cases=INFLATION),
+    Parameter("sigma0", "m-1", "extinction coefficient", r"$\sigma_0$", family="attenuation",
+              default=5000.0, lower=0.0, cases=INFLATION),
+    # photochemistry (1.22, 1.23, 2.5)
+    Parameter("A", "m2 W-1 s-1", "network formation constant", r"$A$", family="photochemistry",
+              default=2e-5, lower=0.0, cases=INFLATION),
+    Parameter("B", "m2 W-1 s-1", "network cleavage constant", r"$B$", family="photochemistry",
+              default=0.0, lower=0.0, cases=INFLATION),
+    Parameter("T", "s", "irradiation time", r"$T$", family="photochemistry",
+              default=600.0, lower=0.0, cases=INFLATION),
+    Parameter("schedule", "", "irradiation history: list of lasmp.photochem.Phase (kinetics only)",
+              family="photochemistry", default=None, cases=INFLATION, sweepable=False),
+    # origami (Table 4.1)
+    Parameter("Kstar", "N", "fold modulus added by irradiation", r"$K^*$", family="origami",
+              default={"bird": 2.0, "beelze": 1.0, "beelze_n": 8.0, "kresling": 8.0}, lower=0.0,
+              cases=("origami",)),
+    Parameter("KF", "N", "rotational modulus per length KF", r"$K_F$", family="origami",
+              default={"bird": 1.0, "beelze": 1.0, "beelze_n": 1.0, "kresling": 1.0}, lower=0.0,
+              cases=("origami",), sweepable=False),
+    # axes of study kinds
+    Quantity("depth", "1", "normalised depth in the irradiation configuration", r"$d$"),  # d of (2.29)
+    Quantity("ri", "m", "current inner radius", r"$r_i$"),
+    # categories
+    Quantity("geometry", "", "inflated body"),
+    Quantity("model", "", "model (named scene) of the light-activated network"),
+    Quantity("scene", "", "scene: the effects the computation includes"),
+    Quantity("pattern", "", "origami pattern"),
+    # results
+    Quantity("ri_temp", "m", "inner radius in the temporary (stress-free) shape"),
+    Quantity("alpha", "1", "extent of the second network", r"$\alpha$"),
+    Quantity("dP_original", "Pa", "pressure difference Pi - Po carried by the original network"),
+    Quantity("dP_second", "Pa", "pressure difference Pi - Po carried by the second network"),
+    Quantity("dP_total", "Pa", "pressure difference Pi - Po of the irradiated body"),
+    Quantity("status", "", "solver status (0 = converged)"),
+    Quantity("error", "m", "error estimate of ri_temp"),
+    Quantity("nfev", "", "number of function evaluations"),
+):
+    declare(_q)
+del _q

@@ -1,0 +1,80 @@
+"""One status vocabulary for every solver outcome that lasmp stores.
+
+Solver outcome is data, not an exception (docs/architecture.md, "Data conventions"): every
+temporary radius, origami cycle and work-precision point carries an integer ``status``, and
+0 always means success.  The codes of the different solvers do not overlap, so one table
+explains any store:
+
+==========  ==========================  ====================================================
+code        solver                      meaning
+==========  ==========================  ====================================================
+0           all                         converged (inflation: also the exact ri = Ri where
+                                        there is no second network, or R̄i = Ri)
+−1 … −5     inflation root search       as scipy.optimize.elementwise.find_root, plus −5
+1 … 4       origami path following      no convergence, singular tangent, max increments,
+                                        non-finite
+−100        work-precision study        the method raised an exception
+−200        work-precision study        this (problem, method, tolerance) is not measured
+==========  ==========================  ====================================================
+
+``describe(code)`` gives the message; ``STATUS`` maps every code to its :class:`Status`.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Status:
+    """One status code: its number, a short name, the solver it comes from and what it means."""
+
+    code: int
+    name: str
+    solver: str
+    message: str
+
+
+_TABLE = (
+    Status(0, "converged", "all",
+           "converged (also: exact ri = Ri when there is no second network, or R̄i = Ri)"),
+    # inflation: the root search (codes < 0 as scipy.optimize.elementwise.find_root's)
+    Status(-1, "invalid_bracket", "inflation", "invalid bracket: ΔP does not change sign on [Ri, R̄i]"),
+    Status(-2, "max_iterations", "inflation", "maximum number of iterations reached"),
+    Status(-3, "non_finite_value", "inflation", "non-finite value encountered"),
+    Status(-5, "quadrature_error", "inflation",
+           "root converged but the quadrature error estimate exceeds rtol·ri"),
+    # origami: path following and the shape-memory cycle
+    Status(1, "not_converged", "origami",
+           "Newton iterations did not converge within max_iterations, even after max_cutbacks step halvings"),
+    Status(2, "singular", "origami", "tangent stiffness singular (factorisation failed)"),
+    Status(3, "max_increments", "origami", "max_increments reached before the target"),
+    Status(4, "non_finite", "origami", "non-finite residual or displacement"),
+    # the work-precision study
+    Status(-100, "exception", "work_precision", "the method raised an exception"),
+    Status(-200, "not_measured", "work_precision", "this (problem, method, tolerance) is not measured"),
+)
+
+#: code → Status
+STATUS: dict[int, Status] = {s.code: s for s in _TABLE}
+
+CONVERGED = 0
+
+
+def describe(code: int) -> str:
+    """The message of a status code (``"unknown status <code>"`` for a code not in the table)."""
+    status = STATUS.get(int(code))
+    return status.message if status else f"unknown status {int(code)}"
+
+
+def messages(solver: str) -> dict[int, str]:
+    """code → message for one solver's codes, success (0) included."""
+    return {s.code: s.message for s in _TABLE if s.solver in (solver, "all")}
+
+
+def code(solver: str, name: str) -> int:
+    """The code of ``name`` among ``solver``'s statuses (e.g. ``code("origami", "singular")`` = 2)."""
+    for s in _TABLE:
+        if s.name == name and s.solver in (solver, "all"):
+            return s.code
+    raise ValueError(f"no status {name!r} for solver {solver!r}")
