@@ -2,7 +2,8 @@
 # the ball and both models, plus a K* sweep per origami pattern and a T x sigma0 map.
 # Parameters not named here take the thesis defaults (Tables 2.1-2.3, 4.1); SI units.
 # Each entry of `studies` becomes results/<name>.h5; config/sweeps/*.yaml add more.
-# Schema: workflow/schemas/config.schema.yaml and study.schema.yaml.
+# Schema: workflow/schemas/config.schema.yaml (this file's keys) and, for each study, the one
+# lasmp generates from its registries (`python -m lasmp.config_schema` prints it).
 
 chunk_size: 800      # inflation points per job, solved vectorised in one call
 threads: 1           # threads per solver job (OMP/OPENBLAS/MKL_NUM_THREADS follow it)
@@ -68,3 +69,6 @@ studies:
     patterns: [bird, beelze, beelze_n, kresling]
     sweep:
       Kstar: {start: 0.25, stop: 16.0, num: 7, spacing: log}   # 0.25, 0.5, ..., 16 N
+
+  accuracy:          # the work-precision study: `snakemake --cores 2 accuracy` (a few minutes;
+    kind: work_precision   # it times things, so the default run leaves it out)

@@ -148,7 +148,7 @@ def test_kstar_sweep_one_panel_per_pattern():
 
 
 def test_draw_and_save_write_png_and_svg(tmp_path):
-    fig = plots.draw(_path().expand_dims("geometry"), {"plot": "pressure_path", "sel": {"geometry": "ball"},
+    fig = plots.draw(_path().expand_dims("geometry"), {"plot": "lasmp.plots:pressure_path", "sel": {"geometry": "ball"},
                                                         "x": "ri"})
     plots.save(fig, tmp_path / "f.png", tmp_path / "f.svg")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["f.png", "f.svg"]

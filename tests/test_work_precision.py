@@ -199,5 +199,5 @@ def snakemake_dry_run(*targets):
 
 def test_snakemake_target_accuracy_and_not_in_the_default_run():
     plan = snakemake_dry_run("accuracy")
-    assert "accuracy_problem" in plan and "accuracy_combine" in plan and "accuracy_figures" in plan
-    assert "accuracy_problem" not in snakemake_dry_run()
+    assert "solve" in plan and "combine" in plan and "figures_accuracy" in plan
+    assert "figures_accuracy" not in snakemake_dry_run()

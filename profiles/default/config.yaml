@@ -8,7 +8,7 @@ printshellcmds: false
 # computes) change or its set of inputs changes -- but not merely because a script or the
 # package's code was edited (the default `code` and `software-env` triggers). Solver jobs are
 # named by a hash of their parameters, so editing one study never reruns another's jobs.
-# After changing the physics, force a rerun: `snakemake --forcerun inflation_batch origami_cycle`.
+# After changing the physics, force a rerun: `snakemake --forcerun solve`.
 rerun-triggers: [mtime, params, input]
 # Many small jobs: the greedy scheduler decides at once where the ILP solver would spend
 # a noticeable fraction of a second per scheduling round.

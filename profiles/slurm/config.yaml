@@ -19,8 +19,7 @@ default-resources:
 # studies' combine jobs (a group is submitted as one job and runs its members with the
 # group's resources). Each study's figures are one job already.
 groups:
-  inflation_batch: solve
-  origami_cycle: solve
+  solve: solve
   combine: combine
 group-components:
   solve: 20

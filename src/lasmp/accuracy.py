@@ -32,16 +32,14 @@ from __future__ import annotations
 import json
 from dataclasses import dataclass, field
 
-import mpmath as mp
 import numpy as np
-import xarray as xr
 
-from lasmp import bench, reference
-from lasmp.inflation import QUADRATURES, temporary_radius_result
-from lasmp.origami import patterns, shape_memory_cycle
 from lasmp.params.checks import check_choice, check_range
 from lasmp.params.inflation import defaults
 from lasmp.scene import scene_for_model
+
+# The problems' declarations below are read when the pipeline plans (the Snakefile), which must
+# not import the solvers, mpmath or xarray: those are imported inside the functions that run.
 
 #: what the ``tolerance`` coordinate means for each knob
 KNOBS = {
@@ -109,7 +107,11 @@ class AccuracyProblem:
 
     @property
     def methods(self) -> tuple:
-        return QUADRATURES if self.solver == "inflation" else PATH_CONTROLS
+        if self.solver == "inflation":
+            from lasmp.inflation import QUADRATURES
+
+            return tuple(QUADRATURES)
+        return PATH_CONTROLS
 
     @property
     def scene(self) -> dict:
@@ -155,12 +157,19 @@ def inflation_reference(geometry: str, point: dict):
     reference checks it brackets a sign change of its own ΔP, so the answer does
     not depend on it.
     """
+    from lasmp import reference
+    from lasmp.inflation import temporary_radius_result
+
     guess = temporary_radius_result(geometry, rtol=1e-12, **point).displacement
     return reference.temporary_radius(geometry, guess=float(guess), **point)
 
 
 def mp_relative_error(value, ref) -> float:
     """|value − ref| / |ref| evaluated in mpmath, so errors below double rounding stay visible."""
+    import mpmath as mp
+
+    from lasmp import reference
+
     with mp.workdps(reference.DEFAULT_DPS):
         ref = mp.mpf(ref)
         return float(abs(mp.mpf(float(np.asarray(value))) - ref) / abs(ref))
@@ -173,6 +182,8 @@ def inflation_methods(geometry: str, point: dict, displacements: dict | None = N
     under ``(quadrature, rtol)`` (the displacement is what a thin boundary
     layer makes hard: ri itself is then Ri to many digits).
     """
+
+    from lasmp.inflation import QUADRATURES, temporary_radius_result
 
     def method(quadrature):
         def run(rtol):
@@ -191,6 +202,8 @@ def inflation_methods(geometry: str, point: dict, displacements: dict | None = N
 
 def origami_reference(pattern: str, parameters: dict | None = None) -> np.ndarray:
     """Temporary-shape displacements [m] of a tight-tolerance MGDCM cycle (shape (n_nodes, 3))."""
+    from lasmp.origami import patterns, shape_memory_cycle
+
     problem = getattr(patterns, pattern)(**(parameters or {}))
     r = shape_memory_cycle(problem, **ORIGAMI_REFERENCE_OPTIONS)
     if not r.ok:
@@ -200,6 +213,8 @@ def origami_reference(pattern: str, parameters: dict | None = None) -> np.ndarra
 
 def origami_methods(pattern: str, knob: str, parameters: dict | None = None) -> dict:
     """``run(value) -> (displacements, status)`` per path control, ``value`` setting ``knob``."""
+    from lasmp.origami import patterns, shape_memory_cycle
+
     check_choice("knob", knob, ("initial_step", "newton_rtol"))
     problem = getattr(patterns, pattern)(**(parameters or {}))
 
@@ -221,7 +236,7 @@ def origami_methods(pattern: str, knob: str, parameters: dict | None = None) -> 
 
 
 def measure(name: str, *, repeats: int | None = None, warmup: int | None = None,
-            tolerances=None, methods=None) -> xr.Dataset:
+            tolerances=None, methods=None) -> "xr.Dataset":
     """Work-precision Dataset of one problem of :data:`PROBLEMS`.
 
     Parameters
@@ -244,6 +259,10 @@ def measure(name: str, *, repeats: int | None = None, warmup: int | None = None,
         plus ``error_displacement`` (1, inflation: of ri − Ri; NaN for origami)
         and ``knob``, ``description``, ``reference`` along ``problem``.
     """
+    import mpmath as mp
+
+    from lasmp import bench, reference
+
     check_choice("problem", name, PROBLEMS)
     prob = PROBLEMS[name]
     repeats = prob.repeats if repeats is None else repeats
@@ -286,13 +305,15 @@ def measure(name: str, *, repeats: int | None = None, warmup: int | None = None,
     return ds
 
 
-def combine(parts) -> xr.Dataset:
+def combine(parts) -> "xr.Dataset":
     """One Dataset over the union of the problems' methods and tolerances.
 
     Points a problem does not measure get ``error = time = NaN`` and status
     :data:`STATUS_NOT_MEASURED` (message "not measured"), so they are never
     mistaken for failures.
     """
+    import xarray as xr
+
     parts = list(parts)
     if not parts:
         raise ValueError("parameter 'parts' is empty: give at least one measured problem")
@@ -311,6 +332,6 @@ def combine(parts) -> xr.Dataset:
     return ds
 
 
-def measured(ds: xr.Dataset) -> xr.DataArray:
+def measured(ds: "xr.Dataset") -> "xr.DataArray":
     """Boolean mask: the points a problem measured (whether or not they converged)."""
     return ds["status"] != STATUS_NOT_MEASURED

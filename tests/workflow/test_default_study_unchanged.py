@@ -22,8 +22,6 @@ PROVENANCE = {"lasmp_version", "git_commit", "scene"}
 
 
 def _default_studies():
-    from lasmp import sweep
-
     config = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
     sweeps = {p.stem: yaml.safe_load(p.read_text()) for p in sorted((REPO / "config" / "sweeps").glob("*.yaml"))}
     return config, sweeps
@@ -31,18 +29,16 @@ def _default_studies():
 
 def _compute(name: str, tmp_path: Path) -> xr.Dataset:
     """One study of the default config, as the pipeline computes it (plan, jobs, combine)."""
-    from lasmp import store, sweep
+    from lasmp import store, studies
 
     config, sweeps = _default_studies()
-    study = sweep.plan(config, sweeps)[name]
+    study = studies.plan(config, sweeps)[name]
     paths = []
     for job in study.jobs:
         path = tmp_path / job.path
-        store.write_atomic(sweep.run_job(job.spec), path)
+        store.write_atomic(studies.run_job(job.spec), path)
         paths.append(path)
-    plan = {"name": study.name, "kind": study.kind, "dims": study.dims, "fixed": study.fixed,
-            "config": study.config, "scenes": study.scenes}
-    return sweep.combine_study(plan, paths)
+    return studies.combine_study(study.plan(), paths)
 
 
 def _plain(attrs):

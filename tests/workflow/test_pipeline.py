@@ -10,6 +10,7 @@ workflow through a stand-in submit/status script pair.
 
 import json
 import os
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -128,7 +129,7 @@ def test_path_and_cycle_stores_match_direct_library_calls(workdir):
 
 
 def test_solver_jobs_threads_are_bounded_by_the_rule(workdir):
-    logs = sorted((workdir / "logs" / "grid" / "batch").glob("*.log"))
+    logs = sorted((workdir / "logs" / "grid" / "jobs").glob("*.log"))
     assert logs
     for log in logs:
         assert "threads=1 OMP_NUM_THREADS=1 OPENBLAS_NUM_THREADS=1" in log.read_text()
@@ -152,11 +153,11 @@ def test_added_study_runs_only_its_jobs_and_a_failed_job_is_completed_later(work
              "sweep": {"Rbar_i": {"start": 0.035, "stop": 0.09, "num": 8}}}
     write_config(workdir, TINY, {"extra": extra})
     dry = snakemake(workdir, "-n").stdout
-    assert "inflation_batch        2" in dry and "origami_cycle" not in dry
+    assert re.search(r"^solve\s+2$", dry, re.M)  # the two new batches, no origami cycle
     assert "results/grid.h5" not in dry.split("Job stats")[0].split("rule all")[0]
 
     # one of the two new jobs dies while writing: the other completes, nothing is half-written
-    from lasmp.sweep import plan
+    from lasmp.studies import plan
 
     jobs = plan(yaml.safe_load((workdir / "config" / "config.yaml").read_text()), {"extra": extra})["extra"].jobs
     blocked = workdir / jobs[0].path
@@ -170,7 +171,7 @@ def test_added_study_runs_only_its_jobs_and_a_failed_job_is_completed_later(work
     blocker.rmdir()
 
     dry = snakemake(workdir, "-n").stdout
-    assert "inflation_batch        1" in dry
+    assert re.search(r"^solve\s+1$", dry, re.M)
     snakemake(workdir)
     assert {p: p.stat().st_mtime_ns for p in before} == before  # nothing old recomputed
     ds = open_h5(workdir / "results" / "extra.h5")
@@ -214,7 +215,7 @@ def test_cluster_generic_executor_runs_the_workflow_end_to_end(tmp_path):
     args = ["--executor", "cluster-generic", "--jobs", "4",
             "--cluster-generic-submit-cmd", str(CLUSTER / "submit.sh"),
             "--cluster-generic-status-cmd", str(CLUSTER / "status.sh"),
-            "--groups", "inflation_batch=solve", "--group-components", "solve=2",
+            "--groups", "solve=solve", "--group-components", "solve=2",
             "--max-status-checks-per-second", "5", "--seconds-between-status-checks", "1", "--latency-wait", "5"]
     os.environ["CLUSTER_STANDIN_SPOOL"] = str(env_spool)
     try:

@@ -1,9 +1,10 @@
-"""lasmp.sweep: config -> grid -> jobs, and the checks that run before any job."""
+"""lasmp.sweep and lasmp.studies: config -> grid -> jobs, and the checks that run before any job."""
 
 import numpy as np
 import pytest
 
-from lasmp import sweep
+from lasmp import studies, sweep
+from lasmp.studies.pressure_path import one_temporary_radius_per_path
 
 
 def test_sweep_values_lists_and_ranges():
@@ -40,7 +41,7 @@ STUDY = {
 
 
 def test_plan_cuts_the_whole_grid_into_batches():
-    study = sweep.plan_study("s", STUDY, chunk_size=5)
+    study = studies.plan_study("s", STUDY, chunk_size=5)
     assert list(study.dims) == ["geometry", "model", "T", "sigma0"]
     assert len(study.jobs) == 8  # 2 * 2 * 3 * 3 = 36 points in chunks of 5
     g, m, T, s = np.meshgrid(*[np.asarray(v) for v in study.dims.values()], indexing="ij")
@@ -53,17 +54,17 @@ def test_plan_cuts_the_whole_grid_into_batches():
 
 
 def test_job_names_depend_only_on_what_they_compute():
-    a = sweep.plan_study("s", STUDY, chunk_size=4)
-    b = sweep.plan_study("s", {**STUDY, "description": "same work, other words"}, chunk_size=4)
+    a = studies.plan_study("s", STUDY, chunk_size=4)
+    b = studies.plan_study("s", {**STUDY, "description": "same work, other words"}, chunk_size=4)
     assert [j.path for j in a.jobs] == [j.path for j in b.jobs]
-    c = sweep.plan_study("s", {**STUDY, "fixed": {"mu2": 4e6}}, chunk_size=4)
+    c = studies.plan_study("s", {**STUDY, "fixed": {"mu2": 4e6}}, chunk_size=4)
     assert not {j.name for j in a.jobs} & {j.name for j in c.jobs}
 
 
 def test_plan_of_a_config_keeps_old_jobs_when_a_study_is_added():
     config = {"chunk_size": 4, "studies": {"s": STUDY}}
-    before = sweep.plan(config)
-    after = sweep.plan(config, {"extra": {"kind": "alpha_profile", "sweep": {"depth": [0.0, 0.5, 1.0]}}})
+    before = studies.plan(config)
+    after = studies.plan(config, {"extra": {"kind": "alpha_profile", "sweep": {"depth": [0.0, 0.5, 1.0]}}})
     assert [j.path for j in after["s"].jobs] == [j.path for j in before["s"].jobs]
     assert after["extra"].dims["geometry"] == ["cylinder", "ball"] and after["extra"].dims["model"] == ["general"]
 
@@ -87,53 +88,53 @@ def test_plan_of_a_config_keeps_old_jobs_when_a_study_is_added():
 )
 def test_bad_study_fails_at_plan_time_naming_the_key(change, message):
     with pytest.raises(ValueError, match=message):
-        sweep.plan_study("s", {**STUDY, **change})
+        studies.plan_study("s", {**STUDY, **change})
 
 
 def test_pressure_path_needs_its_axis_and_origami_takes_patterns():
     with pytest.raises(ValueError, match=r"kind 'pressure_path' needs sweep.ri"):
-        sweep.plan_study("p", {"kind": "pressure_path", "sweep": {"T": [1.0]}})
-    study = sweep.plan_study("o", {"kind": "origami_cycle", "patterns": ["bird", "kresling"],
+        studies.plan_study("p", {"kind": "pressure_path", "sweep": {"T": [1.0]}})
+    study = studies.plan_study("o", {"kind": "origami_cycle", "patterns": ["bird", "kresling"],
                                    "sweep": {"Kstar": [1.0, 2.0]}})
     assert study.dims == {"pattern": ["bird", "kresling"], "Kstar": [1.0, 2.0]}
     assert [j.spec["Kstar"] for j in study.jobs] == [1.0, 2.0, 1.0, 2.0]
     with pytest.raises(ValueError, match=r"patterns 'brid' is not allowed \(did you mean 'bird'\?\)"):
-        sweep.plan_study("o", {"kind": "origami_cycle", "patterns": "brid"})
+        studies.plan_study("o", {"kind": "origami_cycle", "patterns": "brid"})
     with pytest.raises(ValueError, match=r"unknown key 'geometry'"):
-        sweep.plan_study("o", {"kind": "origami_cycle", "geometry": "ball"})
+        studies.plan_study("o", {"kind": "origami_cycle", "geometry": "ball"})
 
 
 def test_scenes_are_a_dimension_with_their_options():
-    study = sweep.plan_study("sc", {"kind": "temporary_radius", "scene": ["general", "clear"],
+    study = studies.plan_study("sc", {"kind": "temporary_radius", "scene": ["general", "clear"],
                                     "scenes": {"clear": {"attenuation": "none"}}, "sweep": {"T": [600.0]}})
     assert study.dims["scene"] == ["general", "clear"]
     (job,) = study.jobs
     assert job.spec["points"]["scene"] == ["general", "clear", "general", "clear"]
     assert job.spec["scene_options"] == {"general": {"named": "general"}, "clear": {"attenuation": "none"}}
     with pytest.raises(ValueError, match=r"scenes.fog: unknown scene option 'attenuaton' \(did you mean 'attenuation'\?\)"):
-        sweep.plan_study("sc", {"kind": "temporary_radius", "scene": ["fog"], "scenes": {"fog": {"attenuaton": "none"}}})
+        studies.plan_study("sc", {"kind": "temporary_radius", "scene": ["fog"], "scenes": {"fog": {"attenuaton": "none"}}})
     with pytest.raises(ValueError, match=r"scene 'murky' is not allowed.*'general', 'simple', 'clear'"):
-        sweep.plan_study("sc", {"kind": "temporary_radius", "scene": ["murky"],
+        studies.plan_study("sc", {"kind": "temporary_radius", "scene": ["murky"],
                                 "scenes": {"clear": {"attenuation": "none"}}})
 
 
 def test_figure_names():
-    studies = sweep.plan({"studies": {
+    planned = studies.plan({"studies": {
         "curve": STUDY | {"sweep": {"T": [1.0, 2.0]}},
         "map": STUDY | {"model": "general"},
         "path": {"kind": "pressure_path", "geometry": "ball", "sweep": {"ri": [0.03, 0.04]}},
         "cycles": {"kind": "origami_cycle", "patterns": ["bird", "beelze"]},
         "kstar": {"kind": "origami_cycle", "sweep": {"Kstar": [1.0, 2.0]}},
     }})
-    figures = sweep.figure_specs(studies)
+    figures = studies.figure_specs(planned)
     assert sorted(figures) == sorted([
         "curve_cylinder", "curve_ball", "map_cylinder", "map_ball", "path", "cycles_bird", "cycles_beelze", "kstar"])
-    assert figures["map_ball"] == {"study": "map", "plot": "temporary_radius_map",
+    assert figures["map_ball"] == {"study": "map", "plot": "lasmp.plots:temporary_radius_map",
                                    "sel": {"geometry": "ball", "model": "general"}, "x": "T"}
-    clash = sweep.plan({"studies": {"a_ball": STUDY | {"sweep": {"T": [1.0]}, "geometry": "cylinder"},
+    clash = studies.plan({"studies": {"a_ball": STUDY | {"sweep": {"T": [1.0]}, "geometry": "cylinder"},
                                     "a": STUDY | {"sweep": {"T": [1.0]}}}})
     with pytest.raises(ValueError, match="'a_ball' of study 'a' is also a figure of study 'a_ball'"):
-        sweep.figure_specs(clash)
+        studies.figure_specs(clash)
 
 
 def test_a_point_that_does_not_converge_is_stored_with_its_status(monkeypatch):
@@ -149,10 +150,10 @@ def test_a_point_that_does_not_converge_is_stored_with_its_status(monkeypatch):
         return res
 
     monkeypatch.setattr(inflation, "temporary_radius_result", one_fails)
-    study = sweep.plan_study("s", {"kind": "temporary_radius", "geometry": "ball", "model": "general",
+    study = studies.plan_study("s", {"kind": "temporary_radius", "geometry": "ball", "model": "general",
                                    "sweep": {"T": [60.0, 600.0, 6000.0]}})
     (job,) = study.jobs
-    ds = store.combine_points([sweep.run_job(job.spec)], study.dims)
+    ds = store.combine_points([studies.run_job(job.spec)], study.dims)
     np.testing.assert_array_equal(ds["status"].sel(geometry="ball", model="general"), [0, -2, 0])
     np.testing.assert_allclose(ds["ri_temp"].sel(geometry="ball", model="general").values,
                                real("ball", T=np.array([60.0, 600.0, 6000.0])).x)
@@ -166,18 +167,21 @@ def test_readme_and_example_studies_are_valid():
     repo = Path(__file__).resolve().parents[2]
     readme = (repo / "README.md").read_text()
     block = readme.split("## Adding a study", 1)[1].split("```yaml", 1)[1].split("```", 1)[0]
-    study = sweep.plan_study("readme", yaml.safe_load(block))
+    study = studies.plan_study("readme", yaml.safe_load(block))
     assert list(study.dims) == ["geometry", "model", "T", "Rbar_i"] and len(study.dims["T"]) == 50
-    example = sweep.plan_study("example_mu2", yaml.safe_load((repo / "config/sweeps/example_mu2.yaml").read_text()))
+    example = studies.plan_study("example_mu2", yaml.safe_load((repo / "config/sweeps/example_mu2.yaml").read_text()))
     assert example.dims["scene"] == ["general", "transparent"]
-    default = sweep.plan(yaml.safe_load((repo / "config/config.yaml").read_text()))
-    assert len(sweep.figure_specs(default)) == 17
+    default = studies.plan(yaml.safe_load((repo / "config/config.yaml").read_text()))
+    figures = studies.figure_specs(default)
+    assert len([f for f in figures.values() if f["study"] != "accuracy"]) == 17  # the default run's
+    assert len([f for f in figures.values() if f["study"] == "accuracy"]) == 12  # work-precision figures
 
 
 def test_pattern_names_are_the_pattern_functions():
     from lasmp.origami import patterns
+    from lasmp.studies.origami_cycle import pattern_names
 
-    for name in sweep.PATTERNS:
+    for name in pattern_names():
         assert callable(getattr(patterns, name))
 
 
@@ -190,11 +194,11 @@ def test_a_path_keeps_one_temporary_radius_and_never_hides_a_failure():
          "status": (("model", "ri"), [[0, 0, 0], [0, 0, -2]]),
          "error": (("model", "ri"), np.full((2, 3), 1e-13)), "nfev": (("model", "ri"), [[4, 5, 4], [4, 4, 9]])},
         coords={"model": ["general", "simple"], "ri": ri})
-    out = sweep._one_temporary_radius_per_path(ds.copy(), 1e-10)
+    out = one_temporary_radius_per_path(ds.copy(), 1e-10)
     assert out["ri_temp"].dims == ("model",)
     assert out["ri_temp"].values.tolist() == [0.045, 0.051]
     assert out["status"].values.tolist() == [0, -2] and out["nfev"].values.tolist() == [4, 9]
     bad = ds.copy()
     bad["ri_temp"][0, 1] = 0.046
     with pytest.raises(ValueError, match="differ by more than 10 rtol"):
-        sweep._one_temporary_radius_per_path(bad, 1e-10)
+        one_temporary_radius_per_path(bad, 1e-10)

@@ -18,9 +18,11 @@ properties:
     type: string
     default: config/sweeps/*.yaml
   studies:
-    description: study name -> study
+    description: >
+      study name -> study; each study is checked against the schema lasmp generates from its
+      registries (`python -m lasmp.config_schema` prints it)
     type: object
     propertyNames:
       pattern: '^[A-Za-z0-9][A-Za-z0-9_.-]*$'
-    additionalProperties: {$ref: "study.schema.yaml"}
+    additionalProperties: {type: object}
     default: {}

@@ -1,4 +1,4 @@
-"""Draw a study's figures from its combined store (see lasmp.plots.draw) as PNG and SVG."""
+"""Draw a study's figures from its combined store (lasmp.plots.draw) as PNG and SVG."""
 import sys
 
 from lasmp import plots

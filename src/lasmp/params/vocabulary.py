@@ -88,6 +88,10 @@ class Parameter(Quantity):
         Geometries / patterns it applies to; ``()`` = all.
     sweepable : bool
         Whether a study may sweep or fix it (numbers only; a schedule is not).
+    record : bool
+        Whether every study of its cases stores the value each point used (``<name>_used``)
+        even where no effect of the study reads it (the thesis's parameters do; a plug-in's
+        parameter is recorded where a study's scene reads it).
     """
 
     family: str = "mechanics"
@@ -98,6 +102,7 @@ class Parameter(Quantity):
     upper_inclusive: bool = True
     cases: tuple = ()
     sweepable: bool = True
+    record: bool = False
 
     def applies_to(self, case: str) -> bool:
         return not self.cases or case in self.cases
@@ -217,28 +222,28 @@ def _rbar_i_default(case, given):
 for _q in (
     # mechanics of the inflated bodies (Tables 2.1–2.3)
     Parameter("Ri", "m", "inner radius in the stress-free reference configuration", r"$R_i$",
-              default=0.03, lower=0.0, lower_inclusive=False, cases=INFLATION),
+              default=0.03, lower=0.0, lower_inclusive=False, cases=INFLATION, record=True),
     Parameter("Ro", "m", "outer radius in the stress-free reference configuration", r"$R_o$",
-              default=0.04, lower="Ri", lower_inclusive=False, cases=INFLATION),
+              default=0.04, lower="Ri", lower_inclusive=False, cases=INFLATION, record=True),
     Parameter("Rbar_i", "m", "inner radius during irradiation", r"$\bar R_i$",
-              default=_rbar_i_default, lower="Ri", cases=INFLATION),
+              default=_rbar_i_default, lower="Ri", cases=INFLATION, record=True),
     Parameter("mu1", "Pa", "shear modulus of the original network", r"$\mu_1$",
-              default=1e6, lower=0.0, lower_inclusive=False, cases=INFLATION),
+              default=1e6, lower=0.0, lower_inclusive=False, cases=INFLATION, record=True),
     Parameter("mu2", "Pa", "shear modulus of the light-activated (second) network", r"$\mu_2$",
-              default=5e6, lower=0.0, cases=INFLATION),
+              default=5e6, lower=0.0, cases=INFLATION, record=True),
     # light (2.22, 2.46) and attenuation (1.15, 2.3)
     Parameter("power", "W m-1 (cylinder), W (ball)", "power of the line (cylinder) or point (ball) light source",
               r"$p$ or $P$", family="light_source", default={"cylinder": 1000.0, "ball": 20.0}, lower=0.0,
-              cases=INFLATION),
+              cases=INFLATION, record=True),
     Parameter("sigma0", "m-1", "extinction coefficient", r"$\sigma_0$", family="attenuation",
-              default=5000.0, lower=0.0, cases=INFLATION),
+              default=5000.0, lower=0.0, cases=INFLATION, record=True),
     # photochemistry (1.22, 1.23, 2.5)
     Parameter("A", "m2 W-1 s-1", "network formation constant", r"$A$", family="photochemistry",
-              default=2e-5, lower=0.0, cases=INFLATION),
+              default=2e-5, lower=0.0, cases=INFLATION, record=True),
     Parameter("B", "m2 W-1 s-1", "network cleavage constant", r"$B$", family="photochemistry",
-              default=0.0, lower=0.0, cases=INFLATION),
+              default=0.0, lower=0.0, cases=INFLATION, record=True),
     Parameter("T", "s", "irradiation time", r"$T$", family="photochemistry",
-              default=600.0, lower=0.0, cases=INFLATION),
+              default=600.0, lower=0.0, cases=INFLATION, record=True),
     Parameter("schedule", "", "irradiation history: list of lasmp.photochem.Phase (kinetics only)",
               family="photochemistry", default=None, cases=INFLATION, sweepable=False),
     # origami (Table 4.1)

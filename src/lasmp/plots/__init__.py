@@ -3,7 +3,7 @@
 No physics here: every number drawn is read from a store written by the pipeline
 (results/<study>.h5).  General and simple (or any models/scenes) share the axes —
 general solid, simple dashed — as do original and irradiated structures.
-:func:`draw` dispatches a figure spec of :func:`lasmp.sweep.figure_specs`.
+:func:`draw` dispatches a figure spec of :func:`lasmp.studies.figure_specs`.
 Work-precision figures of the accuracy study are in :mod:`lasmp.plots.accuracy`.
 """
 
@@ -235,8 +235,17 @@ def kstar_sweep(ds: xr.Dataset, x: str = "Kstar") -> plt.Figure:
 
 
 def draw(ds: xr.Dataset, spec) -> plt.Figure:
-    """The figure of a spec ``{plot, sel, x}`` (see :func:`lasmp.sweep.figure_specs`)."""
-    return globals()[spec["plot"]](ds.sel(spec["sel"]), x=spec["x"])
+    """The figure of a spec ``{plot, sel, x, options}`` (see :func:`lasmp.studies.figure_specs`).
+
+    ``plot`` is ``"module:function"``; the function gets the store with ``sel`` selected,
+    ``x=`` (if the spec has one) and the spec's ``options`` as keywords.
+    """
+    import importlib
+
+    module, function = spec["plot"].split(":")
+    plot = getattr(importlib.import_module(module), function)
+    x = {"x": spec["x"]} if spec.get("x") is not None else {}
+    return plot(ds.sel(spec.get("sel") or {}), **x, **spec.get("options", {}))
 
 
 def save(fig: plt.Figure, *paths: str | os.PathLike) -> None:

@@ -1,9 +1,9 @@
-"""Solve one batch of inflation points vectorised and store it (see lasmp.sweep)."""
+"""Run one job of any study kind and store it (lasmp.studies.run_job; written atomically)."""
 import os
 import sys
 
 from lasmp.store import write_atomic
-from lasmp.sweep import run_job
+from lasmp.studies import run_job
 
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # tracebacks go to the log
 # Snakemake bounds BLAS/OpenMP threads by the rule's threads; the log shows it.

@@ -1,0 +1,109 @@
+"""What the Snakefile needs from lasmp: every study of a run, validated, planned, with figures.
+
+:func:`load_run` reads the config's studies and the sweep files, checks each study against
+the generated schema (:mod:`lasmp.config_schema`) and plans it (:mod:`lasmp.studies`) —
+all before any job runs — and returns a :class:`Run`: the studies, their jobs and figures.
+Every error names the file (or ``config``), the study and the key.
+
+Importing this module (the Snakefile does, at parse time) must stay cheap: no solver,
+matplotlib or mpmath is imported here or by the planning code.
+"""
+
+from __future__ import annotations
+
+import glob
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from lasmp.config_schema import validate_study
+from lasmp.studies import figure_specs, kind, plan_study
+
+
+@dataclass
+class Run:
+    """The studies of one run.
+
+    Attributes
+    ----------
+    studies : dict
+        Study name → :class:`lasmp.sweep.Study`.
+    figures : dict
+        Figure stem → spec (:func:`lasmp.studies.figure_specs`).
+    sources : dict
+        Study name → where it was defined (``config`` or the sweep file's path).
+    """
+
+    studies: dict
+    figures: dict
+    sources: dict = field(default_factory=dict)
+
+    @property
+    def jobs(self) -> dict:
+        """(study, job name) → Job."""
+        return {(job.study, job.name): job for study in self.studies.values() for job in study.jobs}
+
+    def figures_of(self, study: str) -> list[str]:
+        """Figure stems of one study, in order."""
+        return [stem for stem, spec in self.figures.items() if spec["study"] == study]
+
+    def default_studies(self) -> list[str]:
+        """Studies the default target computes (kinds that time things are left out)."""
+        return [name for name, s in self.studies.items() if kind(s.kind).default_target]
+
+
+def read_sweeps(pattern: str) -> dict[str, tuple[str, object]]:
+    """Study name (the file's stem) → (path, contents) for each file matching ``pattern``.
+
+    Raises
+    ------
+    ValueError
+        Naming the file, if it is not valid YAML.
+    """
+    import yaml
+
+    out = {}
+    for path in sorted(glob.glob(pattern)):
+        try:
+            with open(path) as handle:
+                out[Path(path).stem] = (path, yaml.safe_load(handle))
+        except yaml.YAMLError as error:
+            raise ValueError(f"{path}: not valid YAML: {error}") from None
+    return out
+
+
+def load_run(config: Mapping, sweeps: Mapping[str, tuple[str, object]] | None = None) -> Run:
+    """Validate and plan every study of a run.
+
+    Parameters
+    ----------
+    config : mapping
+        The Snakemake config (config/config.yaml merged with any ``--configfile``), already
+        checked against workflow/schemas/config.schema.yaml.
+    sweeps : mapping, optional
+        Study name → (path, contents) of the sweep files (default: :func:`read_sweeps` of
+        ``config["sweeps"]``).
+
+    Raises
+    ------
+    ValueError
+        ``<file>: study '<name>': <key>: <what is allowed>``.
+    """
+    if sweeps is None:
+        sweeps = read_sweeps(config.get("sweeps", "config/sweeps/*.yaml"))
+    chunk_size = int(config.get("chunk_size", 100))
+    entries = {name: ("config", study) for name, study in dict(config.get("studies") or {}).items()}
+    for name, (path, study) in sweeps.items():
+        if name in entries:
+            raise ValueError(f"{path}: study {name!r} is defined twice: in the config and in {path}")
+        entries[name] = (path, study)
+    studies = {}
+    for name, (source, study) in entries.items():
+        validate_study(name, study, source)
+        try:
+            studies[name] = plan_study(name, study, chunk_size=chunk_size)
+        except ValueError as error:
+            text = str(error)
+            prefix = f"study {name!r}"
+            raise ValueError(f"{source}: {text if text.startswith(prefix) else f'{prefix}: {text}'}") from None
+    return Run(studies, figure_specs(studies), {n: s for n, (s, _) in entries.items()})

@@ -1,0 +1,109 @@
+"""Study kinds: what a study computes, as plug-ins (one module each).
+
+A study (an entry of ``studies:`` in config/config.yaml, or a file config/sweeps/<name>.yaml)
+names its ``kind``; the kind — a module of this package, registered in :data:`KINDS` —
+says which parameters it sweeps, how it cuts the study into jobs, how one job runs, how the
+jobs combine into ``results/<study>.h5`` and which figures it draws
+(:class:`~lasmp.studies._base.StudyKind`).  The Snakemake workflow is generic: one job rule
+and one script serve every kind.
+
+=====================  ==================================================================
+kind                   each point
+=====================  ==================================================================
+``temporary_radius``   the temporary inner radius ri (2.28, 2.52)
+``alpha_profile``      α against normalised depth (needs ``sweep.depth``)
+``pressure_path``      ΔP against ri per network (needs ``sweep.ri``)
+``origami_cycle``      the shape-memory cycle of an origami pattern
+``work_precision``     error against time of every solver option (not in the default run)
+=====================  ==================================================================
+
+A new kind is one new module here (docs/architecture.md, "Extending lasmp").
+
+Functions: :func:`plan` (config → validated studies and their jobs, before any job runs),
+:func:`run_job`, :func:`combine_study`, :func:`figure_specs`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+
+from lasmp.registry import Registry
+
+#: kind name → StudyKind subclass (modules register theirs with ``@KINDS.register``)
+KINDS: Registry = Registry("kind", package="lasmp.studies",
+                           order=("temporary_radius", "alpha_profile", "pressure_path", "origami_cycle"))
+
+
+def kind(name, label: str = "kind"):
+    """An instance of the kind registered as ``name`` (ValueError listing the kinds otherwise)."""
+    return KINDS[KINDS.check(name, label)]()
+
+
+def plan_study(name: str, cfg: Mapping, *, chunk_size: int = 100):
+    """Check one study and cut it into jobs (:class:`lasmp.sweep.Study`).
+
+    Parameters
+    ----------
+    name : str
+        Study name; the combined store is ``results/<name>.h5``.
+    cfg : mapping
+        The study as in the config.
+    chunk_size : int
+        Parameter points per inflation job (the study's own ``chunk_size`` wins).
+
+    Raises
+    ------
+    ValueError
+        Naming the key, its value and what is allowed.
+    """
+    if not isinstance(cfg, Mapping):
+        raise ValueError(f"study {name!r} is {type(cfg).__name__} {cfg!r}, not a mapping of keys (kind, sweep, ...)")
+    return kind(cfg.get("kind"), f"study {name!r}: kind").plan(name, cfg, chunk_size=chunk_size)
+
+
+def plan(config: Mapping, sweeps: Mapping[str, Mapping] = ()) -> dict:
+    """All studies of a run: ``config["studies"]`` plus one per sweep file.
+
+    Parameters
+    ----------
+    config : mapping
+        The Snakemake config (config/config.yaml, merged with any ``--configfile``).
+    sweeps : mapping of str to mapping
+        Study name (the file's stem) to its contents, from config/sweeps/*.yaml.
+    """
+    chunk_size = int(config.get("chunk_size", 100))
+    studies = dict(config.get("studies") or {})
+    for sname in sweeps:
+        if sname in studies:
+            raise ValueError(f"study {sname!r} is defined twice: in the config and in config/sweeps/{sname}.yaml")
+    studies.update(sweeps)
+    return {n: plan_study(n, s, chunk_size=chunk_size) for n, s in studies.items()}
+
+
+def run_job(spec: Mapping):
+    """Run one planned job; return its Dataset."""
+    return kind(spec["kind"]).run(spec)
+
+
+def combine_study(study_plan: Mapping, paths):
+    """One labelled Dataset for a study from its per-job files (``study_plan``: ``Study.plan()``)."""
+    return kind(study_plan["kind"]).combine(study_plan, paths)
+
+
+def figure_specs(studies: Mapping) -> dict[str, dict]:
+    """Figure file stem → ``{study, plot, sel, x, options}`` for every figure of the studies.
+
+    Raises
+    ------
+    ValueError
+        If two studies would write a figure of the same name.
+    """
+    figures = {}
+    for study in studies.values():
+        for spec in kind(study.kind).figures(study):
+            stem = spec.pop("stem")
+            if stem in figures:
+                raise ValueError(f"figure name {stem!r} of study {study.name!r} is also a figure of study "
+                                 f"{figures[stem]['study']!r}; rename one of the studies")
+            figures[stem] = {"study": study.name, **spec}
+    return figures

@@ -1,0 +1,115 @@
+"""What every study kind is: the protocol of :mod:`lasmp.studies`' plug-ins.
+
+A kind says which parameters it sweeps, how it cuts a study into jobs, how one job runs, how
+the jobs combine and which figures it draws.  The generic pieces (grid, chunks, hashing)
+are :mod:`lasmp.sweep`'s.  Kind modules import only light modules at their top (numpy,
+the vocabulary, the registries): the Snakefile plans every study at parse time and must not
+pay for the solvers, matplotlib or mpmath; those are imported inside :meth:`StudyKind.run`,
+:meth:`StudyKind.combine` and the drawing functions.
+"""
+
+from __future__ import annotations
+
+import json
+import re
+from collections.abc import Mapping
+
+from lasmp.sweep import Study, check_keys
+
+#: keys every study may have
+COMMON_KEYS = ("kind", "description", "sweep", "chunk_size")
+
+_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]*")
+
+
+class StudyKind:
+    """Base of the study kinds.
+
+    Attributes
+    ----------
+    name : str
+        The ``kind:`` of a study config.
+    family : str
+        ``"inflation"``, ``"origami"`` or ``"benchmark"`` (what the jobs run).
+    description : str
+        One line: what each point computes.
+    keys : tuple of str
+        Config keys of this kind besides :data:`COMMON_KEYS`.
+    categories : tuple of str
+        Category dimensions of its stores (``geometry``, ``model``/``scene``, ``pattern``…).
+    axis : str or None
+        A sweep key the kind needs (``depth``, ``ri``), or None.
+    default_target : bool
+        Whether ``snakemake`` (``make run``) computes its studies by default; a kind that
+        times things (the work-precision study) runs only when asked for by name.
+    """
+
+    name = ""
+    family = ""
+    description = ""
+    keys: tuple = ()
+    categories: tuple = ()
+    axis: str | None = None
+    default_target = True
+
+    # -- planning -------------------------------------------------------------------------
+    def sweepable(self) -> list[str]:
+        """Parameter names a study of this kind may sweep."""
+        return [self.axis] if self.axis else []
+
+    def check_study(self, name: str, cfg: Mapping) -> None:
+        """The checks every kind shares: the study's name and keys."""
+        if not _NAME.fullmatch(name):
+            raise ValueError(f"study name {name!r} is not allowed: use letters, digits, '_', '-' and '.'")
+        check_keys(f"study {name!r}", cfg, COMMON_KEYS + self.keys)
+        chunk = cfg.get("chunk_size")
+        if chunk is not None and (isinstance(chunk, bool) or not isinstance(chunk, int) or chunk < 1):
+            raise ValueError(f"chunk_size = {chunk!r} is not allowed: must be an integer >= 1")
+        check_keys(f"study {name!r}: sweep", dict(cfg.get("sweep") or {}), self.sweepable())
+        if self.axis and self.axis not in (cfg.get("sweep") or {}):
+            raise ValueError(f"study {name!r}: kind {self.name!r} needs sweep.{self.axis}")
+
+    def plan(self, name: str, cfg: Mapping, *, chunk_size: int = 100) -> Study:
+        """Check one study and cut it into jobs (ValueError naming the key at fault)."""
+        raise NotImplementedError
+
+    # -- running, combining, drawing --------------------------------------------------------
+    def run(self, spec: Mapping):
+        """Run one job (its spec from :meth:`plan`); return its Dataset."""
+        raise NotImplementedError
+
+    def combine(self, plan: Mapping, paths):
+        """One labelled Dataset of the study from its job files (``plan``: :meth:`Study.plan`)."""
+        raise NotImplementedError
+
+    def figures(self, study: Study) -> list[dict]:
+        """The study's figures: ``{stem, plot, sel, x, options}`` each (``plot`` = "module:function")."""
+        return []
+
+    # -- the config schema ---------------------------------------------------------------------
+    def schema(self) -> dict:
+        """JSON-schema properties of :attr:`keys` (see :mod:`lasmp.config_schema`)."""
+        return {}
+
+
+def figure_stem(study: Study, selection: Mapping) -> str:
+    """The study's name followed by the selected categories' values (single-valued ones left out)."""
+    return "_".join([study.name] + [str(v) for d, v in selection.items() if len(study.dims[d]) > 1])
+
+
+def figure(stem: str, plot: str, sel: Mapping | None = None, x: str | None = None, **options) -> dict:
+    """One figure spec (plain data: it goes into the Snakefile's params)."""
+    out = {"stem": stem, "plot": plot, "sel": dict(sel or {}), "x": x}
+    if options:
+        out["options"] = options
+    return out
+
+
+def provenance_attrs(plan: Mapping, scenes: Mapping | None = None) -> dict:
+    """A combined store's attrs: provenance (:func:`lasmp.store.provenance`), the study and its kind."""
+    from lasmp import store
+
+    attrs = store.provenance(plan["config"], scenes=scenes)
+    attrs["study"] = json.dumps(plan["name"])
+    attrs["kind"] = json.dumps(plan["kind"])
+    return attrs

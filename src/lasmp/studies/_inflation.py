@@ -1,0 +1,236 @@
+"""What the inflation study kinds share: geometries × scenes × swept parameters, in batches.
+
+A study's grid is the outer product of its geometries, its models or scenes, and its swept
+parameters.  One job takes ``chunk_size`` consecutive grid points (C order) and solves those
+of each (geometry, model/scene) in one vectorised call.  A kind fills in
+:meth:`InflationStudy.solve` (what one group of points computes) and its figures.
+
+``model:`` and ``scene:`` are one concept: ``model`` is an accepted alias whose values are
+the named scenes of the thesis (``general``, ``simple``); the store's dimension keeps the
+name the study used.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping
+
+import numpy as np
+
+from lasmp.params import vocabulary
+from lasmp.params.checks import check_range
+from lasmp.params.inflation import GEOMETRIES
+from lasmp.scene import NAMED as NAMED_SCENES
+from lasmp.studies._base import StudyKind, provenance_attrs
+from lasmp.sweep import Job, Study, category, check_keys, chunks, grid_columns, job_hash, real, sweep_values
+
+#: the thesis's general and simple solutions
+MODELS = tuple(NAMED_SCENES)
+
+#: study keys and their defaults
+DEFAULTS = {"rtol": 1e-10, "fixed": {}, "sweep": {}, "scenes": {}, "description": ""}
+
+
+def inflation_parameters() -> list[str]:
+    """Numeric inflation parameters (vocabulary) a study may sweep or fix."""
+    names = {}
+    for g in GEOMETRIES:
+        names.update({n: p for n, p in vocabulary.parameters(g).items() if p.sweepable})
+    return list(names)
+
+
+def recorded_parameters(scene_parameters=()) -> list[str]:
+    """Parameters stored as ``<name>_used``: the recorded ones and those the scenes read."""
+    params = vocabulary.parameters(GEOMETRIES[0])
+    out = [n for n, p in params.items() if p.sweepable and (p.record or n in scene_parameters)]
+    return out
+
+
+def scene_keywords(scene_dim: str, name: str, options: Mapping) -> dict:
+    """``model=`` for a model dimension, ``scene=`` (a lasmp.scene.Scene) for a scene one."""
+    if scene_dim == "model":
+        return {"model": name}
+    from lasmp.scene import Scene
+
+    opts = options[name]
+    return {"scene": Scene.named(opts["named"]) if "named" in opts else Scene(opts)}
+
+
+def _scene_dim(name: str, cfg: Mapping) -> tuple[str, list[str], dict]:
+    """The model/scene dimension: its name, its values and the scenes' options."""
+    if "model" in cfg and "scene" in cfg:
+        raise ValueError(f"study {name!r}: give either 'model' or 'scene', not both")
+    if "scene" not in cfg:
+        return "model", category("model", cfg.get("model", ["general"]), MODELS), {}
+    defined = dict(cfg.get("scenes", {}))
+    allowed = list(MODELS) + [s for s in defined if s not in MODELS]
+    names = category("scene", cfg["scene"], allowed)
+    options = {s: dict(defined[s]) if s in defined else {"named": s} for s in names}
+    for s in names:  # a scene's options are checked now, not in a job
+        try:
+            scene_keywords("scene", s, options)
+        except ValueError as error:
+            raise ValueError(f"study {name!r}: scenes.{s}: {error}") from None
+    return "scene", names, options
+
+
+def effective_parameters(geometry: str, params: Mapping, names=None) -> dict:
+    """Each parameter's value at each point, as the library resolves defaults (and checks ranges)."""
+    from lasmp.params.inflation import inflation_parameters as resolve
+
+    names = inflation_parameters() if names is None else names
+    resolved = resolve(geometry, names, params)
+    return {p: resolved[p] for p in names}
+
+
+class InflationStudy(StudyKind):
+    """Base of the inflation kinds (see the module docstring)."""
+
+    family = "inflation"
+    keys = ("geometry", "model", "scene", "scenes", "fixed", "rtol")
+    categories = ("geometry", "model", "scene")
+
+    def sweepable(self) -> list[str]:
+        return inflation_parameters() + super().sweepable()
+
+    def check_axis(self, values: np.ndarray) -> None:
+        """Range of the kind's own axis (``depth`` ∈ [0, 1], ``ri`` > 0)."""
+
+    def plan(self, name: str, cfg: Mapping, *, chunk_size: int = 100) -> Study:
+        self.check_study(name, cfg)
+        raw, cfg = dict(cfg), {**DEFAULTS, **dict(cfg)}
+        chunk_size = cfg.get("chunk_size", chunk_size)
+        values = {p: sweep_values(p, spec) for p, spec in dict(cfg["sweep"]).items()}
+        parameters = inflation_parameters()
+
+        check_keys(f"study {name!r}: fixed", cfg["fixed"], parameters)
+        fixed = {p: real(f"fixed.{p}", v) for p, v in cfg["fixed"].items()}
+        both = set(fixed) & set(values)
+        if both:
+            raise ValueError(f"study {name!r}: {sorted(both)[0]!r} is both swept and fixed; keep one")
+        if self.axis:
+            self.check_axis(values[self.axis])
+        rtol = real("rtol", cfg["rtol"])
+        check_range("rtol", rtol, lower=0.0, upper=1.0, lower_inclusive=False, upper_inclusive=False)
+        geometries = category("geometry", cfg.get("geometry", list(GEOMETRIES)), GEOMETRIES)
+        scene_dim, scene_names, scenes = _scene_dim(name, cfg)
+        dims = {"geometry": geometries, scene_dim: scene_names, **{p: v.tolist() for p, v in values.items()}}
+        study = Study(name, self.name, raw, dims, fixed, scenes, categories=("geometry", scene_dim))
+
+        # Physical ranges (Ro > Ri, Rbar_i >= Ri, ...) checked now, for the whole grid, not in a job.
+        swept = [p for p in values if p != self.axis]
+        grid = np.meshgrid(*[values[p] for p in swept], indexing="ij") if swept else []
+        params = {**fixed, **{p: g.ravel() for p, g in zip(swept, grid)}}
+        for geometry in geometries:
+            try:
+                effective_parameters(geometry, params)
+            except ValueError as error:
+                raise ValueError(f"study {name!r}, {geometry}: {error}") from None
+        # The whole grid (categories included) in C order, cut into chunks of chunk_size points;
+        # a job solves each (geometry, model/scene) of its chunk in one vectorised call.
+        for number, start, stop in chunks(study.size, chunk_size):
+            spec = {
+                "kind": self.name,
+                "scene_dim": scene_dim,
+                "scene_options": scenes,
+                "points": grid_columns(dims, start, stop),
+                "fixed": fixed,
+                "rtol": rtol,
+                "start": start,
+                "stop": stop,
+            }
+            study.jobs.append(Job(name, f"{number:04d}-{job_hash(spec)}", spec))
+        return study
+
+    # -- one job ---------------------------------------------------------------------------
+    def solve(self, geometry: str, scene: Mapping, x, params: Mapping, rtol: float, n: int) -> dict:
+        """Results (name → array over the ``n`` points) of one (geometry, model/scene).
+
+        ``x``: the values of the kind's axis at the points (None without an axis).
+        """
+        raise NotImplementedError
+
+    def run(self, spec: Mapping):
+        """Solve one batch of inflation points; return it as a Dataset over ``point``.
+
+        The Dataset holds, along ``point`` (the flat index into the study's grid), every
+        dimension's value (geometry, model/scene, swept parameters), the results and, as
+        ``<name>_used``, the value each non-swept parameter took (the thesis default where
+        the study gives none).
+        """
+        import xarray as xr
+
+        from lasmp.inflation import assemble
+        from lasmp.store import attrs_for
+
+        scene_dim, points = spec["scene_dim"], spec["points"]
+        n = spec["stop"] - spec["start"]
+        swept = [p for p in points if p not in ("geometry", scene_dim)]
+        numbers = {p: np.asarray(points[p], dtype=float) for p in swept}
+        geometry, scene = np.asarray(points["geometry"]), np.asarray(points[scene_dim])
+        out: dict = {}
+        groups = list(dict.fromkeys(zip(geometry.tolist(), scene.tolist())))
+        keywords = {sc: scene_keywords(scene_dim, sc, spec["scene_options"]) for _, sc in groups}
+        read = set()
+        for g, sc in groups:
+            from lasmp.scene import resolve
+
+            read |= set(assemble.effects(resolve(**keywords[sc]), g).parameters)
+        used = {p: np.full(n, np.nan) for p in recorded_parameters(read) if p not in swept}
+        for g, sc in groups:
+            on = (geometry == g) & (scene == sc)
+            params = {**spec["fixed"], **{p: v[on] for p, v in numbers.items() if p != self.axis}}
+            params = {p: np.broadcast_to(v, (int(on.sum()),)) for p, v in params.items()}
+            group = self.solve(g, keywords[sc], numbers[self.axis][on] if self.axis else None, params,
+                               spec["rtol"], int(on.sum()))
+            for name, value in group.items():
+                out.setdefault(name, np.zeros(n, dtype=value.dtype))[on] = value
+            for p, value in effective_parameters(g, params, list(used)).items():
+                used[p][on] = value
+        coords = {"point": np.arange(spec["start"], spec["stop"]), "geometry": ("point", geometry),
+                  scene_dim: ("point", scene), **{p: ("point", v, attrs_for(p)) for p, v in numbers.items()},
+                  **{f"{p}_used": ("point", v, attrs_for(p)) for p, v in used.items()}}
+        variables = {name: ("point", v, attrs_for(name)) for name, v in out.items()}
+        return xr.Dataset(variables, coords=coords, attrs={"job": json.dumps(dict(spec), sort_keys=True)})
+
+    # -- combining ----------------------------------------------------------------------------
+    def finish(self, ds, plan: Mapping):
+        """Kind-specific last step of :meth:`combine` (default: none)."""
+        return ds
+
+    def combine(self, plan: Mapping, paths):
+        from lasmp import store
+
+        parts = [store.open_store(p) for p in paths]
+        ds = store.combine_points(parts, plan["dims"])
+        ds = store.squeeze_constant(ds, [v for v in ds.coords if v.endswith("_used")])
+        ds = self.finish(ds, plan)
+        ds.attrs = provenance_attrs(plan, scenes=scene_provenance(plan))
+        return store.label(ds)
+
+    def schema(self) -> dict:
+        from lasmp.config_schema import names
+
+        return {
+            "geometry": names("bodies (hollow cylinder, ball)", GEOMETRIES),
+            "model": names("named scenes of the thesis (general, simple); a dimension 'model'", MODELS),
+            "scene": names("scene names (general, simple, or names defined under `scenes`); a dimension 'scene'"),
+            "scenes": {"description": "scene name -> options mapping for lasmp.scene.Scene", "type": "object",
+                       "additionalProperties": {"type": "object"}},
+            "fixed": {"description": "parameters held at a value other than the thesis default", "type": "object",
+                      "propertyNames": {"enum": inflation_parameters()},
+                      "additionalProperties": {"$ref": "#/$defs/real"}},
+            "rtol": {"description": "relative tolerance of the inflation solver", "$ref": "#/$defs/real"},
+        }
+
+
+def scene_provenance(plan: Mapping) -> dict:
+    """Scene name -> all its options, for each model/scene of the study."""
+    from lasmp.scene import Scene
+
+    dims = plan["dims"]
+    if "model" in dims:
+        return {m: Scene.named(m).to_dict() for m in dims["model"]}
+    if "scene" in dims:
+        return {s: scene_keywords("scene", s, plan["scenes"])["scene"].to_dict() for s in dims["scene"]}
+    return {}

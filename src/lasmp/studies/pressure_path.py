@@ -1,0 +1,66 @@
+"""Study kind ``pressure_path``: ΔP against the current inner radius ri, per network (2.27, 2.51).
+
+Sweeps ``ri``; stores ``dP_original``, ``dP_second``, ``dP_total`` and the temporary radius
+(one per path: it does not depend on ri).  Figure: the path a) → b) → c)/d) of the
+shape-memory cycle per geometry (Figs 2.3, 2.8).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from lasmp.params.checks import check_range
+from lasmp.studies import KINDS
+from lasmp.studies._base import figure, figure_stem
+from lasmp.studies._inflation import DEFAULTS, InflationStudy
+from lasmp.studies.temporary_radius import temporary_radius_columns
+from lasmp.sweep import real
+
+NETWORKS = ("original", "second", "total")
+
+
+def one_temporary_radius_per_path(ds, rtol: float):
+    """Drop ``ri`` from a path study's temporary radius, status, error and nfev.
+
+    The temporary shape does not depend on the path's ri, but each batch holding part
+    of a path solved it again; the batches agree within the solver's tolerance
+    (checked).  The solve kept is the first along ri that did not converge, if any
+    (a failure is never hidden), else the first.
+    """
+    ri_temp = ds["ri_temp"]
+    first = ri_temp.isel(ri=0)
+    ok = (ds["status"] == 0) & (ds["status"].isel(ri=0) == 0)
+    spread = (abs(ri_temp - first) / abs(first)).where(ok)
+    if float(spread.max(skipna=True).fillna(0.0)) > 10 * rtol:
+        raise ValueError(f"the batches' temporary radii of one path differ by more than 10 rtol ({rtol:g})")
+    pick = (ds["status"] != 0).argmax("ri")
+    for name in ("ri_temp", "status", "error", "nfev"):
+        ds[name] = ds[name].isel(ri=pick, drop=True)
+    return ds
+
+
+@KINDS.register
+class PressurePath(InflationStudy):
+    name = "pressure_path"
+    description = "the pressure difference Delta P against the current inner radius ri (2.27, 2.51)"
+    axis = "ri"
+
+    def check_axis(self, values):
+        check_range("sweep.ri", values, lower=0.0, lower_inclusive=False, unit="m")
+
+    def solve(self, geometry, scene, x, params, rtol, n):
+        from lasmp import inflation
+
+        data = {f"dP_{network}": inflation.pressure_difference(geometry, x, network=network, **scene, **params)
+                for network in NETWORKS}
+        data.update(temporary_radius_columns(geometry, scene, params, rtol, n))
+        return {k: np.broadcast_to(v, (n,)) for k, v in data.items()}
+
+    def finish(self, ds, plan):
+        return one_temporary_radius_per_path(ds, real("rtol", plan["config"].get("rtol", DEFAULTS["rtol"])))
+
+    def figures(self, study):
+        if len(study.sweep_dims) != 1:
+            return []
+        return [figure(figure_stem(study, {"geometry": g}), "lasmp.plots:pressure_path", {"geometry": g},
+                       study.sweep_dims[0]) for g in study.dims["geometry"]]

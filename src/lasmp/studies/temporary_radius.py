@@ -1,0 +1,52 @@
+"""Study kind ``temporary_radius``: the temporary inner radius ri of (2.28, 2.52) at each point.
+
+Stores ``ri_temp`` with its solver ``status``, ``error`` estimate and ``nfev``.  Figures: ri
+against one swept parameter per geometry (Figs 2.4–2.6, 2.9–2.11), or a map over two swept
+parameters per geometry and model/scene.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from lasmp.studies import KINDS
+from lasmp.studies._base import figure, figure_stem
+from lasmp.studies._inflation import InflationStudy
+
+
+def temporary_radius_columns(geometry, scene, params, rtol, n) -> dict:
+    """ri_temp, status, error, nfev of ``n`` points, each distinct parameter set solved once."""
+    from lasmp import inflation
+
+    rows = np.stack([params[p] for p in params], axis=-1) if params else np.zeros((n, 0))
+    unique, inverse = np.unique(rows, axis=0, return_inverse=True) if params else (rows[:1], np.zeros(n, int))
+    res = inflation.temporary_radius_result(geometry, rtol=rtol, **scene,
+                                            **{p: unique[:, i] for i, p in enumerate(params)})
+    out = {}
+    for name, value in (("ri_temp", res.x), ("status", res.status), ("error", res.error), ("nfev", res.nfev)):
+        out[name] = np.broadcast_to(np.asarray(value), unique.shape[:1])[inverse.reshape(-1)]
+    return out
+
+
+@KINDS.register
+class TemporaryRadius(InflationStudy):
+    name = "temporary_radius"
+    description = "the temporary inner radius ri in the unloaded, stress-free shape (2.28, 2.52)"
+
+    def solve(self, geometry, scene, x, params, rtol, n):
+        data = temporary_radius_columns(geometry, scene, params, rtol, n)
+        return {k: np.broadcast_to(v, (n,)) for k, v in data.items()}
+
+    def figures(self, study):
+        scene_dim = study.category_dims[1]
+        swept = study.sweep_dims
+        out = []
+        for g in study.dims["geometry"]:
+            if len(swept) == 1:
+                out.append(figure(figure_stem(study, {"geometry": g}), "lasmp.plots:temporary_radius_curve",
+                                  {"geometry": g}, swept[0]))
+            elif len(swept) == 2:
+                for s in study.dims[scene_dim]:
+                    sel = {"geometry": g, scene_dim: s}
+                    out.append(figure(figure_stem(study, sel), "lasmp.plots:temporary_radius_map", sel, swept[0]))
+        return out

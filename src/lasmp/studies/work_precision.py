@@ -1,0 +1,80 @@
+"""Study kind ``work_precision``: what each digit of accuracy costs, for both solvers.
+
+One job per problem of :data:`lasmp.accuracy.PROBLEMS` measures every method at every
+tolerance against its reference (:func:`lasmp.accuracy.measure`); the store has dimensions
+``problem``, ``method`` and ``tolerance`` (:func:`lasmp.accuracy.combine`).  It times things,
+so it is not part of the default run: ``snakemake --cores 2 accuracy`` computes the study
+named ``accuracy`` in config/config.yaml.  Figures: error against time per problem (and, for
+the inflation problems, the error of the displacement ri − Ri), in results/figures/<study>/.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import asdict
+
+from lasmp.studies import KINDS
+from lasmp.studies._base import StudyKind, figure
+from lasmp.sweep import Job, Study, category, job_hash
+
+
+@KINDS.register
+class WorkPrecision(StudyKind):
+    name = "work_precision"
+    family = "benchmark"
+    description = "error against time of every solver option (the work-precision study)"
+    keys = ("problems",)
+    categories = ("problem",)
+    default_target = False  # it times things: run on its own, by name
+
+    def plan(self, name, cfg, *, chunk_size=100):
+        from lasmp.accuracy import PROBLEMS
+
+        self.check_study(name, cfg)
+        problems = category("problems", cfg.get("problems", list(PROBLEMS)), list(PROBLEMS))
+        study = Study(name, self.name, dict(cfg), {"problem": problems}, categories=self.categories)
+        for problem in problems:
+            p = PROBLEMS[problem]
+            spec = {"kind": self.name, **asdict(p), "tolerances": list(p.tolerances)}
+            study.jobs.append(Job(name, f"{problem}-{job_hash(spec)}", spec))
+        return study
+
+    def run(self, spec: Mapping):
+        from lasmp.accuracy import PROBLEMS, measure
+        from lasmp.store import provenance
+
+        ds = measure(spec["name"], repeats=spec["repeats"], warmup=spec["warmup"], tolerances=spec["tolerances"])
+        ds.attrs.update(provenance({k: v for k, v in spec.items() if k != "kind"},
+                                   scenes={spec["name"]: PROBLEMS[spec["name"]].scene}))
+        return ds
+
+    def combine(self, plan, paths):
+        import json
+
+        from lasmp.accuracy import combine
+        from lasmp.store import open_store, provenance
+
+        parts = [open_store(path) for path in paths]
+        ds = combine(parts)
+        ds.attrs.update(provenance({"study": plan["name"], "problems": [json.loads(p.attrs["config"]) for p in parts]},
+                                   scenes={k: v for p in parts for k, v in json.loads(p.attrs["scene"]).items()}))
+        return ds
+
+    def figures(self, study):
+        from lasmp.accuracy import PROBLEMS
+
+        out = []
+        for name in study.dims["problem"]:
+            out.append(figure(f"{study.name}/{name}", "lasmp.plots.accuracy:work_precision_figure",
+                              problem=name, error="error"))
+        for name in study.dims["problem"]:
+            if PROBLEMS[name].solver == "inflation":
+                out.append(figure(f"{study.name}/{name}_displacement", "lasmp.plots.accuracy:work_precision_figure",
+                                  problem=name, error="error_displacement"))
+        return out
+
+    def schema(self):
+        from lasmp.accuracy import PROBLEMS
+        from lasmp.config_schema import names
+
+        return {"problems": names("problems of the work-precision study (default: all)", PROBLEMS)}
