@@ -50,6 +50,7 @@ def names(description: str, choices=None) -> dict:
 def study_schema() -> dict:
     """The schema of one study (JSON Schema draft 2020-12), from the registries."""
     from lasmp.studies import KINDS, kind
+    from lasmp.studies._base import COMMON_KEYS
 
     kinds = {name: kind(name) for name in KINDS}
     properties = {
@@ -57,6 +58,8 @@ def study_schema() -> dict:
             f"{n}: {k.description}" for n, k in kinds.items()), "enum": list(kinds)},
         "description": {"type": "string"},
         "chunk_size": {"description": "parameter points per job (overrides the config's chunk_size)",
+                       "type": "integer", "minimum": 1},
+        "max_points": {"description": "largest grid this study may have (overrides the config's max_points)",
                        "type": "integer", "minimum": 1},
     }
     sweepable = {}
@@ -69,7 +72,7 @@ def study_schema() -> dict:
                            "additionalProperties": {"$ref": "#/$defs/values"}}
     # each kind admits only its own keys
     branches = [{"if": {"properties": {"kind": {"const": n}}, "required": ["kind"]},
-                 "then": {"propertyNames": {"enum": ["kind", "description", "sweep", "chunk_size", *k.keys]}}}
+                 "then": {"propertyNames": {"enum": [*COMMON_KEYS, *k.keys]}}}
                 for n, k in kinds.items()]
     return {
         "$schema": "https://json-schema.org/draft/2020-12/schema",

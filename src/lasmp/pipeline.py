@@ -91,7 +91,7 @@ def load_run(config: Mapping, sweeps: Mapping[str, tuple[str, object]] | None = 
     """
     if sweeps is None:
         sweeps = read_sweeps(config.get("sweeps", "config/sweeps/*.yaml"))
-    chunk_size = int(config.get("chunk_size", 100))
+    settings = {"chunk_size": int(config.get("chunk_size", 100)), "max_points": config.get("max_points")}
     entries = {name: ("config", study) for name, study in dict(config.get("studies") or {}).items()}
     for name, (path, study) in sweeps.items():
         if name in entries:
@@ -101,7 +101,7 @@ def load_run(config: Mapping, sweeps: Mapping[str, tuple[str, object]] | None = 
     for name, (source, study) in entries.items():
         validate_study(name, study, source)
         try:
-            studies[name] = plan_study(name, study, chunk_size=chunk_size)
+            studies[name] = plan_study(name, study, **settings)
         except ValueError as error:
             text = str(error)
             prefix = f"study {name!r}"

@@ -78,6 +78,39 @@ def sweep_values(name: str, spec) -> np.ndarray:
     )
 
 
+def sweep_size(name: str, spec) -> int:
+    """How many values :func:`sweep_values` would give, without making them (for the size guard)."""
+    if isinstance(spec, Mapping) and isinstance(spec.get("num"), int) and not isinstance(spec.get("num"), bool):
+        return max(int(spec["num"]), 0)
+    if isinstance(spec, (list, tuple)):
+        return len(spec)
+    return len(sweep_values(name, spec))  # (raises the error that names what is wrong)
+
+
+#: largest grid a study may have unless its config says otherwise (``max_points``): about what
+#: this project's 2-core machine solves in a few minutes (inflation ~10 µs a point) and stores
+#: in a few hundred MB; raise it in the config for a bigger study.
+MAX_POINTS = 5_000_000
+
+
+def check_size(study: str, sizes: Mapping[str, int], max_points) -> int:
+    """The grid's number of points; a ValueError with the size and how to raise the limit if too big."""
+    total = 1
+    for n in sizes.values():
+        total *= int(n)
+    limit = MAX_POINTS if max_points is None else max_points
+    if isinstance(limit, bool) or not isinstance(limit, int) or limit < 1:
+        raise ValueError(f"study {study!r}: max_points = {limit!r} is not allowed: must be an integer >= 1")
+    if total > limit:
+        shape = " x ".join(f"{n} {d}" for d, n in sizes.items())
+        raise ValueError(
+            f"study {study!r} has {total:,} points ({shape}), more than max_points = {limit:,}; "
+            "make the sweep coarser, or raise the limit with `max_points: <n>` in the study (or in "
+            "config/config.yaml for every study)"
+        )
+    return total
+
+
 def category(key: str, value, choices) -> list[str]:
     """A category key (``geometry``, ``model``, ``patterns``): one name or a list of distinct names."""
     names = [value] if isinstance(value, str) else list(value)

@@ -45,7 +45,8 @@ def test_plan_cuts_the_whole_grid_into_batches():
     assert list(study.dims) == ["geometry", "model", "T", "sigma0"]
     assert len(study.jobs) == 8  # 2 * 2 * 3 * 3 = 36 points in chunks of 5
     g, m, T, s = np.meshgrid(*[np.asarray(v) for v in study.dims.values()], indexing="ij")
-    points = {d: np.concatenate([j.spec["points"][d] for j in study.jobs]) for d in study.dims}
+    points = {d: np.concatenate([sweep.grid_columns(j.spec["dims"], j.spec["start"], j.spec["stop"])[d]
+                                 for j in study.jobs]) for d in study.dims}
     np.testing.assert_array_equal(np.concatenate([np.arange(j.spec["start"], j.spec["stop"]) for j in study.jobs]),
                                   np.arange(36))
     for d, expected in zip(study.dims, (g, m, T, s)):
@@ -109,7 +110,8 @@ def test_scenes_are_a_dimension_with_their_options():
                                     "scenes": {"clear": {"attenuation": "none"}}, "sweep": {"T": [600.0]}})
     assert study.dims["scene"] == ["general", "clear"]
     (job,) = study.jobs
-    assert job.spec["points"]["scene"] == ["general", "clear", "general", "clear"]
+    assert sweep.grid_columns(job.spec["dims"], job.spec["start"], job.spec["stop"])["scene"] == [
+        "general", "clear", "general", "clear"]
     assert job.spec["scene_options"] == {"general": {"named": "general"}, "clear": {"attenuation": "none"}}
     with pytest.raises(ValueError, match=r"scenes.fog: unknown scene option 'attenuaton' \(did you mean 'attenuation'\?\)"):
         studies.plan_study("sc", {"kind": "temporary_radius", "scene": ["fog"], "scenes": {"fog": {"attenuaton": "none"}}})

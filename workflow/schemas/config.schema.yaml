@@ -8,6 +8,10 @@ properties:
     type: integer
     minimum: 1
     default: 100
+  max_points:
+    description: largest grid a study may have (a study's own max_points wins); default 5,000,000
+    type: integer
+    minimum: 1
   threads:
     description: threads per solver job (OMP/OPENBLAS/MKL_NUM_THREADS are set from it)
     type: integer

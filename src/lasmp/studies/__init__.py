@@ -39,7 +39,7 @@ def kind(name, label: str = "kind"):
     return KINDS[KINDS.check(name, label)]()
 
 
-def plan_study(name: str, cfg: Mapping, *, chunk_size: int = 100):
+def plan_study(name: str, cfg: Mapping, *, chunk_size: int = 100, max_points: int | None = None):
     """Check one study and cut it into jobs (:class:`lasmp.sweep.Study`).
 
     Parameters
@@ -50,6 +50,9 @@ def plan_study(name: str, cfg: Mapping, *, chunk_size: int = 100):
         The study as in the config.
     chunk_size : int
         Parameter points per inflation job (the study's own ``chunk_size`` wins).
+    max_points : int, optional
+        Largest grid allowed (the study's own ``max_points`` wins; default
+        :data:`lasmp.sweep.MAX_POINTS`).
 
     Raises
     ------
@@ -58,7 +61,8 @@ def plan_study(name: str, cfg: Mapping, *, chunk_size: int = 100):
     """
     if not isinstance(cfg, Mapping):
         raise ValueError(f"study {name!r} is {type(cfg).__name__} {cfg!r}, not a mapping of keys (kind, sweep, ...)")
-    return kind(cfg.get("kind"), f"study {name!r}: kind").plan(name, cfg, chunk_size=chunk_size)
+    return kind(cfg.get("kind"), f"study {name!r}: kind").plan(name, cfg, chunk_size=chunk_size,
+                                                                max_points=max_points)
 
 
 def plan(config: Mapping, sweeps: Mapping[str, Mapping] = ()) -> dict:
@@ -71,13 +75,13 @@ def plan(config: Mapping, sweeps: Mapping[str, Mapping] = ()) -> dict:
     sweeps : mapping of str to mapping
         Study name (the file's stem) to its contents, from config/sweeps/*.yaml.
     """
-    chunk_size = int(config.get("chunk_size", 100))
+    settings = {"chunk_size": int(config.get("chunk_size", 100)), "max_points": config.get("max_points")}
     studies = dict(config.get("studies") or {})
     for sname in sweeps:
         if sname in studies:
             raise ValueError(f"study {sname!r} is defined twice: in the config and in config/sweeps/{sname}.yaml")
     studies.update(sweeps)
-    return {n: plan_study(n, s, chunk_size=chunk_size) for n, s in studies.items()}
+    return {n: plan_study(n, s, **settings) for n, s in studies.items()}
 
 
 def run_job(spec: Mapping):

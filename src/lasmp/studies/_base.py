@@ -17,7 +17,7 @@ from collections.abc import Mapping
 from lasmp.sweep import Study, check_keys
 
 #: keys every study may have
-COMMON_KEYS = ("kind", "description", "sweep", "chunk_size")
+COMMON_KEYS = ("kind", "description", "sweep", "chunk_size", "max_points")
 
 _NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]*")
 
@@ -69,7 +69,7 @@ class StudyKind:
         if self.axis and self.axis not in (cfg.get("sweep") or {}):
             raise ValueError(f"study {name!r}: kind {self.name!r} needs sweep.{self.axis}")
 
-    def plan(self, name: str, cfg: Mapping, *, chunk_size: int = 100) -> Study:
+    def plan(self, name: str, cfg: Mapping, *, chunk_size: int = 100, max_points: int | None = None) -> Study:
         """Check one study and cut it into jobs (ValueError naming the key at fault)."""
         raise NotImplementedError
 

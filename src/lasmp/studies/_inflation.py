@@ -22,7 +22,19 @@ from lasmp.params.checks import check_range
 from lasmp.params.inflation import GEOMETRIES
 from lasmp.scene import NAMED as NAMED_SCENES
 from lasmp.studies._base import StudyKind, provenance_attrs
-from lasmp.sweep import Job, Study, category, check_keys, chunks, grid_columns, job_hash, real, sweep_values
+from lasmp.sweep import (
+    Job,
+    Study,
+    category,
+    check_keys,
+    check_size,
+    chunks,
+    grid_columns,
+    job_hash,
+    real,
+    sweep_size,
+    sweep_values,
+)
 
 #: the thesis's general and simple solutions
 MODELS = tuple(NAMED_SCENES)
@@ -74,6 +86,23 @@ def _scene_dim(name: str, cfg: Mapping) -> tuple[str, list[str], dict]:
     return "scene", names, options
 
 
+def check_grid(geometry: str, fixed: Mapping, swept: Mapping) -> None:
+    """Check every point of the outer-product grid of ``swept`` (with ``fixed``) against the ranges.
+
+    Without making the grid: each swept parameter's values are checked on their own (the others
+    at their first values), then the grid's corners — every combination of each parameter's
+    smallest and largest value — for the bounds that couple two parameters (Ro > Ri,
+    R̄i ≥ Ri).  Those bounds and the defaults that depend on another parameter (R̄i = 3 Ri)
+    are monotone, so the corners are the worst cases.
+    """
+    first = {p: v[:1] for p, v in swept.items()}
+    for p, v in swept.items():
+        effective_parameters(geometry, {**fixed, **first, p: v})
+    ends = [np.unique([v.min(), v.max()]) for v in swept.values()]
+    corners = np.meshgrid(*ends, indexing="ij") if ends else []
+    effective_parameters(geometry, {**fixed, **{p: c.ravel() for p, c in zip(swept, corners)}})
+
+
 def effective_parameters(geometry: str, params: Mapping, names=None) -> dict:
     """Each parameter's value at each point, as the library resolves defaults (and checks ranges)."""
     from lasmp.params.inflation import inflation_parameters as resolve
@@ -96,14 +125,17 @@ class InflationStudy(StudyKind):
     def check_axis(self, values: np.ndarray) -> None:
         """Range of the kind's own axis (``depth`` ∈ [0, 1], ``ri`` > 0)."""
 
-    def plan(self, name: str, cfg: Mapping, *, chunk_size: int = 100) -> Study:
+    def plan(self, name: str, cfg: Mapping, *, chunk_size: int = 100, max_points: int | None = None) -> Study:
         self.check_study(name, cfg)
         raw, cfg = dict(cfg), {**DEFAULTS, **dict(cfg)}
         chunk_size = cfg.get("chunk_size", chunk_size)
-        values = {p: sweep_values(p, spec) for p, spec in dict(cfg["sweep"]).items()}
-        parameters = inflation_parameters()
-
-        check_keys(f"study {name!r}: fixed", cfg["fixed"], parameters)
+        geometries = category("geometry", cfg.get("geometry", list(GEOMETRIES)), GEOMETRIES)
+        scene_dim, scene_names, scenes = _scene_dim(name, cfg)
+        sweep = dict(cfg["sweep"])
+        check_size(name, {"geometry": len(geometries), scene_dim: len(scene_names),
+                          **{p: sweep_size(p, spec) for p, spec in sweep.items()}}, cfg.get("max_points", max_points))
+        values = {p: sweep_values(p, spec) for p, spec in sweep.items()}
+        check_keys(f"study {name!r}: fixed", cfg["fixed"], inflation_parameters())
         fixed = {p: real(f"fixed.{p}", v) for p, v in cfg["fixed"].items()}
         both = set(fixed) & set(values)
         if both:
@@ -112,28 +144,23 @@ class InflationStudy(StudyKind):
             self.check_axis(values[self.axis])
         rtol = real("rtol", cfg["rtol"])
         check_range("rtol", rtol, lower=0.0, upper=1.0, lower_inclusive=False, upper_inclusive=False)
-        geometries = category("geometry", cfg.get("geometry", list(GEOMETRIES)), GEOMETRIES)
-        scene_dim, scene_names, scenes = _scene_dim(name, cfg)
         dims = {"geometry": geometries, scene_dim: scene_names, **{p: v.tolist() for p, v in values.items()}}
         study = Study(name, self.name, raw, dims, fixed, scenes, categories=("geometry", scene_dim))
-
-        # Physical ranges (Ro > Ri, Rbar_i >= Ri, ...) checked now, for the whole grid, not in a job.
-        swept = [p for p in values if p != self.axis]
-        grid = np.meshgrid(*[values[p] for p in swept], indexing="ij") if swept else []
-        params = {**fixed, **{p: g.ravel() for p, g in zip(swept, grid)}}
+        swept = {p: v for p, v in values.items() if p != self.axis}
         for geometry in geometries:
             try:
-                effective_parameters(geometry, params)
+                check_grid(geometry, fixed, swept)
             except ValueError as error:
                 raise ValueError(f"study {name!r}, {geometry}: {error}") from None
         # The whole grid (categories included) in C order, cut into chunks of chunk_size points;
-        # a job solves each (geometry, model/scene) of its chunk in one vectorised call.
+        # a job solves each (geometry, model/scene) of its chunk in one vectorised call.  Its spec
+        # names its slice of the grid, not the points (they follow from dims): small specs.
         for number, start, stop in chunks(study.size, chunk_size):
             spec = {
                 "kind": self.name,
                 "scene_dim": scene_dim,
                 "scene_options": scenes,
-                "points": grid_columns(dims, start, stop),
+                "dims": dims,
                 "fixed": fixed,
                 "rtol": rtol,
                 "start": start,
@@ -163,7 +190,7 @@ class InflationStudy(StudyKind):
         from lasmp.inflation import assemble
         from lasmp.store import attrs_for
 
-        scene_dim, points = spec["scene_dim"], spec["points"]
+        scene_dim, points = spec["scene_dim"], grid_columns(spec["dims"], spec["start"], spec["stop"])
         n = spec["stop"] - spec["start"]
         swept = [p for p in points if p not in ("geometry", scene_dim)]
         numbers = {p: np.asarray(points[p], dtype=float) for p in swept}

@@ -39,7 +39,7 @@ class OrigamiCycle(StudyKind):
     def sweepable(self):
         return ["Kstar"]
 
-    def plan(self, name, cfg, *, chunk_size=100):
+    def plan(self, name, cfg, *, chunk_size=100, max_points=None):
         self.check_study(name, cfg)
         values = {p: sweep_values(p, spec) for p, spec in dict(cfg.get("sweep") or {}).items()}
         patterns = category("patterns", cfg.get("patterns", list(pattern_names())), pattern_names())

@@ -24,12 +24,12 @@ class PressureMap(PressurePath):
     name = "pressure_map"
     description = "the pressure difference Delta P over (ri, one swept parameter) (2.27, 2.51)"
 
-    def plan(self, name, cfg, *, chunk_size=100):
+    def plan(self, name, cfg, *, chunk_size=100, max_points=None):
         others = [p for p in (cfg.get("sweep") or {}) if p != "ri"]
         if len(others) != 1 and "ri" in (cfg.get("sweep") or {}):
             raise ValueError(f"study {name!r}: kind 'pressure_map' needs sweep.ri and exactly one other swept "
                              f"parameter; got {others or 'none'}")
-        return super().plan(name, cfg, chunk_size=chunk_size)
+        return super().plan(name, cfg, chunk_size=chunk_size, max_points=max_points)
 
     def figures(self, study):
         (x,) = [d for d in study.sweep_dims if d != "ri"]
