@@ -90,11 +90,55 @@ def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
         tmp.unlink(missing_ok=True)
 
 
-def write_atomic(ds: xr.Dataset, path: str | os.PathLike) -> Path:
-    """Write ``ds`` to ``path`` as HDF5 via ``<path>.tmp`` and an atomic rename (:func:`atomic_path`)."""
+def checksummed(ds: xr.Dataset) -> dict:
+    """An encoding with HDF5's Fletcher-32 checksum on every array variable of ``ds``.
+
+    HDF5 then verifies each chunk when it is read, so a file damaged after it was written
+    (a truncated or flipped block) fails to read instead of giving wrong numbers.
+    """
+    return {v: {"fletcher32": True} for v in ds.variables if ds[v].ndim and ds[v].dtype.kind in "fiub"}
+
+
+def write_atomic(ds: xr.Dataset, path: str | os.PathLike, *, encoding: Mapping | None = None) -> Path:
+    """Write ``ds`` to ``path`` as HDF5 via ``<path>.tmp`` and an atomic rename (:func:`atomic_path`).
+
+    Every array carries a Fletcher-32 checksum (:func:`checksummed`) unless ``encoding`` says
+    otherwise for it.
+    """
+    enc = checksummed(ds)
+    for name, spec in (encoding or {}).items():
+        enc[name] = {**enc.get(name, {}), **spec}
     with atomic_path(path) as tmp:
-        ds.to_netcdf(tmp, engine=ENGINE)
+        ds.to_netcdf(tmp, engine=ENGINE, encoding=enc)
     return Path(path)
+
+
+class CorruptFiles(ValueError):
+    """Files that could not be read back: ``paths`` and, per file, what went wrong."""
+
+    def __init__(self, problems: Mapping[str, str]):
+        self.problems = dict(problems)
+        listing = "; ".join(f"{p}: {why}" for p, why in self.problems.items())
+        super().__init__(f"{len(self.problems)} file(s) cannot be read: {listing}")
+
+
+def verify(paths) -> None:
+    """Open every file and read all of its data (checksums verified on the way).
+
+    Raises
+    ------
+    CorruptFiles
+        Naming each file that fails, and why.
+    """
+    problems = {}
+    for path in paths:
+        try:
+            with xr.open_dataset(path, engine=ENGINE) as ds:
+                ds.load()
+        except Exception as error:  # noqa: BLE001 - any failure to read back is a damaged file
+            problems[str(path)] = f"{type(error).__name__}: {error}"
+    if problems:
+        raise CorruptFiles(problems)
 
 
 def open_store(path: str | os.PathLike) -> xr.Dataset:

@@ -169,6 +169,7 @@ class Study:
     scenes: dict = field(default_factory=dict)
     jobs: list = field(default_factory=list)
     categories: tuple = ()
+    settings: dict = field(default_factory=dict)
 
     @property
     def category_dims(self) -> list[str]:
@@ -190,7 +191,7 @@ class Study:
     def plan(self) -> dict:
         """What a combine job needs, as plain data."""
         return {"name": self.name, "kind": self.kind, "dims": self.dims, "fixed": self.fixed,
-                "config": self.config, "scenes": self.scenes}
+                "config": self.config, "scenes": self.scenes, "settings": self.settings}
 
 
 def grid_columns(dims: Mapping[str, list], start: int = 0, stop: int | None = None) -> dict[str, list]:

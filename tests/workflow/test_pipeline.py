@@ -181,6 +181,49 @@ def test_added_study_runs_only_its_jobs_and_a_failed_job_is_completed_later(work
     assert "Nothing to be done" in snakemake(workdir, "-n").stdout
 
 
+def test_a_truncated_job_file_is_named_and_recomputed_and_the_store_ends_correct(workdir):
+    """A damaged job file is found when the study is combined, named in the output, recomputed,
+    and the study's store comes out as before; nothing else is recomputed."""
+    store_path = workdir / "results" / "grid.h5"
+    good = open_h5(store_path)
+    jobs = sorted((workdir / "results" / "grid" / "jobs").glob("*.h5"))
+    victim = jobs[1]
+    others = {p: p.stat().st_mtime_ns for p in jobs if p != victim}
+    data = victim.read_bytes()
+    victim.write_bytes(data[: len(data) // 2])  # truncated, as by a full disk or a killed copy
+
+    dry = snakemake(workdir, "-n").stdout
+    assert not re.search(r"^solve\s+\d+$", dry, re.M) and re.search(r"^combine\s+1$", dry, re.M)
+    proc = snakemake(workdir)
+    text = proc.stdout + proc.stderr
+    assert f"job file results/grid/jobs/{victim.name} cannot be read" in text and "recomputed" in text
+    assert {p: p.stat().st_mtime_ns for p in others} == others
+    new = open_h5(store_path)
+    for v in ("ri_temp", "status", "nfev"):
+        np.testing.assert_array_equal(new[v].values, good[v].values)
+    assert "Nothing to be done" in snakemake(workdir, "-n").stdout
+
+
+def test_a_failed_combine_keeps_the_previous_store(workdir):
+    """The combine's output is marked `update`: Snakemake neither deletes the old store before the
+    job nor leaves a broken one after a failure."""
+    store_path = workdir / "results" / "grid.h5"
+    good = open_h5(store_path)
+    jobs = sorted((workdir / "results" / "grid" / "jobs").glob("*.h5"))
+    saved = jobs[0].read_bytes()
+    jobs[0].write_bytes(b"not an HDF5 file")
+    (workdir / "results" / "grid" / "jobs" / (jobs[0].name + ".tmp")).mkdir()  # recomputing it fails
+    try:
+        failed = snakemake(workdir, check=False)
+        assert failed.returncode != 0
+        xr.testing.assert_identical(open_h5(store_path), good)
+    finally:
+        (workdir / "results" / "grid" / "jobs" / (jobs[0].name + ".tmp")).rmdir()
+        jobs[0].write_bytes(saved)
+    snakemake(workdir)
+    np.testing.assert_array_equal(open_h5(store_path)["ri_temp"].values, good["ri_temp"].values)
+
+
 @pytest.mark.parametrize(
     "config, sweeps, expected",
     [

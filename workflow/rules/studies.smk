@@ -18,11 +18,13 @@ rule solve:
         "../scripts/job.py"
 
 
+# `update`: Snakemake does not delete the previous store before the job runs (the script writes
+# the new one beside it and renames it; a failed combine leaves the old one as it was).
 rule combine:
     input:
         study_jobs,
     output:
-        "results/{study}.h5",
+        update("results/{study}.h5"),
     params:
         plan=study_plan,
     threads: 1

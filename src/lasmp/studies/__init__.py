@@ -61,8 +61,10 @@ def plan_study(name: str, cfg: Mapping, *, chunk_size: int = 100, max_points: in
     """
     if not isinstance(cfg, Mapping):
         raise ValueError(f"study {name!r} is {type(cfg).__name__} {cfg!r}, not a mapping of keys (kind, sweep, ...)")
-    return kind(cfg.get("kind"), f"study {name!r}: kind").plan(name, cfg, chunk_size=chunk_size,
-                                                                max_points=max_points)
+    study = kind(cfg.get("kind"), f"study {name!r}: kind").plan(name, cfg, chunk_size=chunk_size,
+                                                                 max_points=max_points)
+    study.settings = {"chunk_size": chunk_size, "max_points": max_points}
+    return study
 
 
 def plan(config: Mapping, sweeps: Mapping[str, Mapping] = ()) -> dict:
@@ -92,6 +94,37 @@ def run_job(spec: Mapping):
 def combine_study(study_plan: Mapping, paths):
     """One labelled Dataset for a study from its per-job files (``study_plan``: ``Study.plan()``)."""
     return kind(study_plan["kind"]).combine(study_plan, paths)
+
+
+def heal(study_plan: Mapping, paths, log=None) -> list[str]:
+    """Recompute the study's job files among ``paths`` that cannot be read back.
+
+    Each damaged file (:func:`lasmp.store.verify`) is removed and its job run again from the
+    study's plan (its spec follows from the config); returns the paths recomputed.
+
+    Raises
+    ------
+    lasmp.store.CorruptFiles
+        If a recomputed file still cannot be read.
+    """
+    from pathlib import Path
+
+    from lasmp import store
+
+    try:
+        store.verify(paths)
+        return []
+    except store.CorruptFiles as bad:
+        damaged = bad.problems
+    jobs = {job.name: job for job in
+            plan_study(study_plan["name"], study_plan["config"], **study_plan.get("settings", {})).jobs}
+    for path, why in damaged.items():
+        if log:
+            log(f"job file {path} cannot be read ({why}); removed and recomputed")
+        Path(path).unlink(missing_ok=True)
+        store.write_atomic(run_job(jobs[Path(path).stem].spec), path)
+    store.verify(damaged)
+    return list(damaged)
 
 
 def figure_specs(studies: Mapping) -> dict[str, dict]:
