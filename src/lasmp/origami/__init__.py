@@ -16,12 +16,16 @@ from lasmp.origami import patterns
 from lasmp.origami.assembly import Model
 from lasmp.origami.cycle import CycleResult, shape_memory_cycle
 from lasmp.origami.loads import ArmFollowerLoad, NodalLoad, PanelFollowerLoad
-from lasmp.origami.mgdcm import PathResult, STATUS_MESSAGES, check_tangent, equilibrate, follow_path
+from lasmp.origami.controls import CONTROLS
+from lasmp.origami.equilibrium import STATUS_MESSAGES, EquilibriumResult, check_tangent, equilibrate
+from lasmp.origami.families import BarFamily, HingeFamily, Irradiated, SecondNetwork
+from lasmp.origami.mgdcm import PathResult, follow_path
 from lasmp.origami.problem import ArmAngleOffset, FoldAngleOffset, OrigamiProblem, RelativeHeight
 from lasmp.origami.structure import Structure, build_structure, check_supports
 
 __all__ = [
-    "ArmAngleOffset", "ArmFollowerLoad", "CycleResult", "FoldAngleOffset", "Model", "NodalLoad",
+    "ArmAngleOffset", "ArmFollowerLoad", "BarFamily", "CONTROLS", "CycleResult", "EquilibriumResult",
+    "FoldAngleOffset", "HingeFamily", "Irradiated", "Model", "NodalLoad", "SecondNetwork",
     "OrigamiProblem", "PanelFollowerLoad", "PathResult", "RelativeHeight", "STATUS_MESSAGES", "Structure",
     "build_structure", "check_supports", "check_tangent", "equilibrate", "follow_path", "patterns",
     "shape_memory_cycle",

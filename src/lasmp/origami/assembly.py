@@ -1,6 +1,8 @@
 """Vectorised element loops and sparse assembly with a precomputed pattern.
 
-:class:`Model` joins a :class:`~lasmp.origami.structure.Structure` and its loads.
+:class:`Model` joins the element families of a :class:`~lasmp.origami.structure.Structure`
+(bars, folds, bends: :mod:`lasmp.origami.families`, one protocol) and its loads; it
+loops over the families without knowing their laws.
 On construction it works out, once, where every element-matrix entry goes in the
 reduced (free-DOF) tangent stored as CSC: an index array ``slot`` with one entry
 per element-matrix entry (−1 for entries on fixed DOFs).  Each assembly is then
@@ -12,14 +14,12 @@ Degrees of freedom are node-major: DOF ``3·node + axis``.
 
 from __future__ import annotations
 
+import copy
 from dataclasses import dataclass
 
 import numpy as np
 import scipy.sparse as sp
 
-from lasmp.origami.bars import bar_elements
-from lasmp.origami.dihedral import dihedral_angle
-from lasmp.origami.hinges import hinge_elements
 from lasmp.origami.structure import Structure
 
 
@@ -59,11 +59,16 @@ class Model:
     structure : Structure
     loads : sequence
         Load families from :mod:`lasmp.origami.loads`.
+    families : sequence of ElementFamily, optional
+        The element families (:mod:`lasmp.origami.families`); default
+        ``structure.families()``.  Their hinge families' angles, in this order, make
+        up the model's angle vector.
     """
 
-    def __init__(self, structure: Structure, loads=()):
+    def __init__(self, structure: Structure, loads=(), families=None):
         self.structure = structure
         self.loads = tuple(loads)
+        self.families = tuple(structure.families() if families is None else families)
         s = structure
         self.n_dofs = s.n_dofs
         self.free = s.free_dofs
@@ -71,9 +76,8 @@ class Model:
         reduced = np.full(self.n_dofs, -1, dtype=np.int64)
         reduced[self.free] = np.arange(n_free)
         self._reduced = reduced
-        self._bar_dofs = _element_dofs(s.bars)
-        self._hinge_dofs = _element_dofs(s.hinges)
-        blocks = [(self._bar_dofs, self._bar_dofs), (self._hinge_dofs, self._hinge_dofs)]
+        self._family_dofs = [_element_dofs(f.connectivity) for f in self.families]
+        blocks = [(d, d) for d in self._family_dofs]
         self._load_dofs = []
         for load in self.loads:
             rows = _element_dofs(load.nodes[:, None])
@@ -81,7 +85,6 @@ class Model:
             self._load_dofs.append((rows, cols))
             if load.stiffness(s.nodes) is not None:
                 blocks.append((rows, cols))
-        self._n_stiff_blocks = len(blocks)
         r = np.concatenate([np.broadcast_to(a[:, :, None], (a.shape[0], a.shape[1], b.shape[1])).ravel() for a, b in blocks])
         c = np.concatenate([np.broadcast_to(b[:, None, :], (a.shape[0], a.shape[1], b.shape[1])).ravel() for a, b in blocks])
         rr, cc = reduced[r], reduced[c]
@@ -96,9 +99,52 @@ class Model:
         self._indices = (unique % n_free).astype(np.int32)
         self._indptr = np.searchsorted(unique // n_free, np.arange(n_free + 1)).astype(np.int32)
         self._shape = (n_free, n_free)
-        self._force_dofs = np.concatenate([self._bar_dofs.ravel(), self._hinge_dofs.ravel()])
-        self._n_bar_entries = 36 * len(s.bars)
-        self._n_hinge_entries = 144 * len(s.hinges)
+        self._force_dofs = np.concatenate([d.ravel() for d in self._family_dofs] + [np.zeros(0, np.int64)])
+        # where each family writes: offsets into the tangent values, the element forces
+        # and the angle vector
+        self._layout, k_off, f_off, a_off = [], 0, 0, 0
+        for fam, dofs in zip(self.families, self._family_dofs):
+            n, m = dofs.shape
+            angles = slice(a_off, a_off + n) if fam.has_angles else None
+            self._layout.append((k_off, f_off, angles))
+            k_off, f_off, a_off = k_off + n * m * m, f_off + n * m, a_off + (n if fam.has_angles else 0)
+        self._n_element_entries = k_off
+        self.n_angles = a_off
+
+    def with_families(self, replacements) -> "Model":
+        """A new model with some families replaced (e.g. by irradiated ones).
+
+        ``replacements`` maps a family name to its new family, which must have the same
+        connectivity; loads and the precomputed sparsity pattern are shared.
+        """
+        replacements = dict(replacements)
+        families = []
+        for fam in self.families:
+            new = replacements.pop(fam.name, fam)
+            if new.connectivity.shape != fam.connectivity.shape or not np.array_equal(new.connectivity,
+                                                                                     fam.connectivity):
+                raise ValueError(f"family {fam.name!r}: a replacement must keep the connectivity")
+            families.append(new)
+        if replacements:
+            raise ValueError(f"the model has no families {sorted(replacements)}; it has "
+                             f"{[f.name for f in self.families]}")
+        model = copy.copy(self)
+        model.families = tuple(families)
+        return model
+
+    def family(self, name):
+        """The family called ``name`` ("bars", "folds", "bends")."""
+        for fam in self.families:
+            if fam.name == name:
+                return fam
+        raise ValueError(f"the model has no family {name!r}; it has {[f.name for f in self.families]}")
+
+    def angle_slice(self, name) -> slice:
+        """Where family ``name``'s angles lie in the model's angle vector."""
+        for fam, (_, _, angles) in zip(self.families, self._layout):
+            if fam.name == name and angles is not None:
+                return angles
+        raise ValueError(f"the model has no hinge family {name!r}")
 
     # -- coordinates ---------------------------------------------------------
     def coordinates(self, u):
@@ -112,21 +158,17 @@ class Model:
         return u
 
     def hinge_angles(self, u, reference=None):
-        """Hinge angles θ (rad), unwrapped against ``reference`` if given."""
+        """Hinge angles θ (rad) of the hinge families, unwrapped against ``reference`` if given."""
         x = self.coordinates(u)
-        return dihedral_angle(x[self.structure.hinges], reference)
+        parts = [fam.measure(x[fam.connectivity], None if reference is None else reference[angles])
+                 for fam, (_, _, angles) in zip(self.families, self._layout) if angles is not None]
+        return np.concatenate(parts) if parts else np.zeros(0)
 
     # -- energies and forces ---------------------------------------------------
-    def _elements(self, u, reference):
-        s = self.structure
+    def _evaluations(self, u, reference):
         x = self.coordinates(u)
-        if reference is None:
-            reference = s.hinge_rest_angle
-        eb, fb, kb = bar_elements(x[s.bars], s.bar_length, s.bar_area, s.bar_mu)
-        theta, eh, fh, kh = hinge_elements(
-            x[s.hinges], reference, s.hinge_rest_angle, s.hinge_modulus, s.hinge_length, s.theta1, s.theta2
-        )
-        return x, theta, (eb, fb, kb), (eh, fh, kh)
+        return [fam.evaluate(x[fam.connectivity], None if reference is None or angles is None else reference[angles])
+                for fam, (_, _, angles) in zip(self.families, self._layout)]
 
     def strain_energy(self, u, reference=None):
         """Total strain energy U = U_S + U_B + U_F (J), (3.2) without the load term.
@@ -134,16 +176,11 @@ class Model:
         ``reference``: previous hinge angles (rad) for unwrapping across the seam;
         default the neutral angles.
         """
-        _, _, (eb, _, _), (eh, _, _) = self._elements(u, reference)
-        return float(eb.sum() + eh.sum())
+        return float(sum(ev.energy.sum() for ev in self._evaluations(u, reference)))
 
     def internal_force(self, u, reference=None):
         """Internal force T(u) = ∂U/∂u on all DOFs (N), (3.3–3.4)."""
-        _, _, (_, fb, _), (_, fh, _) = self._elements(u, reference)
-        return self._assemble_vector(fb, fh)
-
-    def _assemble_vector(self, fb, fh):
-        vals = np.concatenate([fb.ravel(), fh.ravel()])
+        vals = np.concatenate([ev.force.ravel() for ev in self._evaluations(u, reference)] + [np.zeros(0)])
         return np.bincount(self._force_dofs, weights=vals, minlength=self.n_dofs)
 
     def load_vector(self, u):
@@ -161,31 +198,27 @@ class Model:
     def state(self, u, load_factor, reference=None) -> State:
         """Angles, internal force, load and tangent at (u, ε) in one pass.
 
-        Elements are evaluated in blocks of ``CHUNK`` that stay in cache, written
-        straight into the value buffer of the precomputed pattern.
+        Elements are evaluated family by family in blocks of ``CHUNK`` that stay in
+        cache, written straight into the value buffer of the precomputed pattern.
+        ``reference``: the last converged angles (rad); default each law's θ0.
         """
-        s = self.structure
         x = self.coordinates(u)
-        reference = s.hinge_rest_angle if reference is None else reference
         values = np.empty(self._slot.size)
         element_forces = np.empty(self._force_dofs.size)
-        nb, nh = len(s.bars), len(s.hinges)
-        for a, b in _chunks(nb):
-            _, fb, kb = bar_elements(x[s.bars[a:b]], s.bar_length[a:b], s.bar_area[a:b], s.bar_mu[a:b])
-            values[36 * a : 36 * b] = kb.reshape(-1)
-            element_forces[6 * a : 6 * b] = fb.reshape(-1)
-        theta = np.empty(nh)
-        off_k, off_f = self._n_bar_entries, 6 * nb
-        for a, b in _chunks(nh):
-            theta[a:b], _, fh, kh = hinge_elements(
-                x[s.hinges[a:b]], reference[a:b], s.hinge_rest_angle[a:b], s.hinge_modulus[a:b],
-                s.hinge_length[a:b], s.theta1[a:b], s.theta2[a:b],
-            )
-            values[off_k + 144 * a : off_k + 144 * b] = kh.reshape(-1)
-            element_forces[off_f + 12 * a : off_f + 12 * b] = fh.reshape(-1)
+        theta = np.empty(self.n_angles)
+        for fam, (k_off, f_off, angles) in zip(self.families, self._layout):
+            conn = fam.connectivity
+            m = 3 * conn.shape[1]
+            for a, b in _chunks(len(conn)):
+                ref = None if reference is None or angles is None else reference[angles.start + a : angles.start + b]
+                ev = fam.evaluate(x[conn[a:b]], ref, slice(a, b))
+                values[k_off + m * m * a : k_off + m * m * b] = ev.stiffness.reshape(-1)
+                element_forces[f_off + m * a : f_off + m * b] = ev.force.reshape(-1)
+                if angles is not None:
+                    theta[angles.start + a : angles.start + b] = ev.angles
         T = np.bincount(self._force_dofs, weights=element_forces, minlength=self.n_dofs)
         f = np.zeros(self.n_dofs)
-        offset = self._n_bar_entries + self._n_hinge_entries
+        offset = self._n_element_entries
         for load, (rows, _) in zip(self.loads, self._load_dofs):
             np.add.at(f, rows.ravel(), load.force(x).ravel())
             k_load = load.stiffness(x)

@@ -9,9 +9,14 @@ A bar of reference length L0 and area A has the strain energy U = A L0 W(E)
 whose second Piola–Kirchhoff stress is S = dW/dE = Σ μp λ^(αp − 2) (3.10).  The
 thesis's choice N = 2, α = (5, 1), μp = (μ/2, −μ/2) (4.2) satisfies Σ μp = 0 (3.11)
 and has the small-strain modulus dS/dE = 2μ at λ = 1.
+
+:class:`OgdenLaw` is the constitutive data of a bar family (μ and A per bar); the
+topology (end nodes, L0) lives in :class:`lasmp.origami.families.BarFamily`.
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -90,3 +95,36 @@ def bar_elements(x, rest_length, area, mu):
         vol * S / L0**2
     )[:, None, None] * ddE
     return energy, force, stiffness
+
+
+@dataclass(frozen=True)
+class OgdenLaw:
+    """Constitutive data of a bar family: the one-dimensional Ogden law (4.2).
+
+    Attributes
+    ----------
+    mu : ndarray, shape (n,)
+        Ogden shear modulus μ of each bar (Pa).
+    area : ndarray, shape (n,)
+        Cross-section A of each bar (m²).
+    """
+
+    mu: np.ndarray
+    area: np.ndarray
+
+    def elements(self, x, rest_length, rows=slice(None)):
+        """Energy, force and tangent of bars ``rows`` with end nodes ``x`` (see :func:`bar_elements`)."""
+        return bar_elements(x, rest_length, self.area[rows], self.mu[rows])
+
+    def with_second_network(self, second):
+        """The law with a light-made second network — not implemented yet.
+
+        It is a small addition: the second network is the same Ogden law in the Green
+        strain from the length L* at irradiation, E2 = (ℓ² − L*²)/(2L*²), with modulus
+        μ2 and energy on the bar's original volume A·L0.  That is exactly
+        :func:`bar_elements` with rest length L* and area A·L0/L* (volume A·L0), so a
+        two-network law's :meth:`elements` returns the sum of ``bar_elements(x, L0, A,
+        μ)`` and ``bar_elements(x, L*, A L0/L*, μ2)`` (``second.memory`` = L*,
+        ``second.modulus`` = μ2).
+        """
+        raise NotImplementedError("a second network of the bars is not implemented yet (light_reactive 'bars')")

@@ -1,7 +1,13 @@
 """The LASMP shape-memory cycle of an origami (thesis §3.5).
 
 1. Load: follow the path ε: 0 → 1 (MGDCM).
-2. Irradiate: every light-reactive fold gets K̄ = KF + K* and
+2. Irradiate: the light-reactive element families — the scene's ``light_reactive``
+   option, read as data (:func:`light_reactive_families`: ``folds`` → the family
+   ``"folds"``) — each get a second network, a new family composed from the old one
+   and its :class:`~lasmp.origami.families.SecondNetwork` (modulus K*, the angles θ*
+   at ε = 1), and the model is rebuilt with them
+   (:meth:`~lasmp.origami.assembly.Model.with_families`).  Every light-reactive fold
+   gets K̄ = KF + K* and
    θ̄ = (KF θ0 + K* θ*)/(KF + K*), θ* its angle at ε = 1 (3.22), in the same
    enhanced-linear law (3.23–3.24).  For a fold inside [θ1, θ2] the moment is
    unchanged, M(θ*) = L KF (θ* − θ0); for a fold outside it is not (the tangent
@@ -13,7 +19,6 @@
 
 from __future__ import annotations
 
-import copy
 import json
 from collections.abc import Mapping
 from dataclasses import dataclass
@@ -21,10 +26,14 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
+from lasmp.origami.controls import CONTROLS
+from lasmp.origami.families import SecondNetwork
+from lasmp.origami.hinges import irradiated_fold_law  # noqa: F401  (its home before the families)
 from lasmp.origami.mgdcm import OK, PATH_OPTIONS, STATUS_MESSAGES, check_tangent, equilibrate, follow_path
 from lasmp.origami.problem import OrigamiProblem
 from lasmp.origami.structure import check_supports
 from lasmp.params.checks import check_choice, check_range, suggest
+from lasmp.scene import NOT_SUPPORTED, OPTIONS, Scene
 
 #: phase codes of the history's ``phase`` variable
 PHASES = ("loading", "unloading")
@@ -70,6 +79,10 @@ class CycleResult:
     n_increments, n_iterations : int
         Converged increments and Newton iterations of both phases (the
         re-equilibration's iterations included).
+    light_reactive : tuple of str
+        The element families that received a second network (``("folds",)``).
+    scene : lasmp.scene.Scene
+        The validated scene of the cycle.
     """
 
     nodes_loaded: np.ndarray
@@ -84,36 +97,36 @@ class CycleResult:
     fold_angle_irradiated: np.ndarray
     n_increments: int
     n_iterations: int
+    light_reactive: tuple = ("folds",)
+    scene: Scene | None = None
 
     @property
     def ok(self) -> bool:
         return self.status == OK
 
 
-LIGHT_REACTIVE = ("folds", "bars", "bending")  # the scene vocabulary; only folds are implemented
+#: scene value of ``light_reactive`` → the element families (names) that get a second network
+LIGHT_REACTIVE = {"folds": ("folds",), "bars": ("bars",), "bending": ("bends",)}
 
 
-def _light_reactive(scene):
-    """Which element family reacts to light (a Scene / mapping option or attribute)."""
-    if scene is None:
-        return "folds"
-    if isinstance(scene, Mapping):
-        value = scene.get("light_reactive", "folds")
-    else:
-        value = getattr(scene, "light_reactive", "folds")
-    check_choice("light_reactive", value, LIGHT_REACTIVE)
-    if value != "folds":
-        raise ValueError(f"light_reactive {value!r} is not supported yet; supported: 'folds'")
-    return value
+def light_reactive_families(scene) -> tuple[Scene, tuple[str, ...]]:
+    """The validated scene and the element families it makes light-reactive.
 
-
-def irradiated_fold_law(KF, Kstar, theta0, theta_star):
-    """K̄ = KF + K* and θ̄ = (KF θ0 + K* θ*)/(KF + K*) (3.22a, 3.22b)."""
-    K_bar = np.asarray(KF + Kstar, dtype=float)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        theta_bar = (KF * theta0 + Kstar * theta_star) / K_bar
-    theta_bar = np.where(K_bar > 0, theta_bar, theta0)  # a fold without stiffness keeps θ0
-    return K_bar, theta_bar
+    ``scene``: a :class:`~lasmp.scene.Scene`, a mapping of options, a scene name or
+    None (the default scene); validated by :meth:`Scene.coerce`, so an unknown or
+    misspelt option is an error.  Values of ``light_reactive`` that the scene
+    vocabulary knows but origami does not implement yet (``bars``, ``bending``) are
+    refused.
+    """
+    if isinstance(scene, Mapping) and not isinstance(scene, Scene) and "light_reactive" in scene:
+        value = scene["light_reactive"]  # the option's own wording, before the scene's
+        check_choice("light_reactive", value, OPTIONS["light_reactive"])
+        if value in NOT_SUPPORTED["light_reactive"]:
+            supported = [v for v in OPTIONS["light_reactive"] if v not in NOT_SUPPORTED["light_reactive"]]
+            raise ValueError(f"light_reactive {value!r} is not supported yet; supported: "
+                             f"{', '.join(repr(v) for v in supported)}")
+    scene = Scene() if scene is None else Scene.coerce(scene)
+    return scene, LIGHT_REACTIVE[scene["light_reactive"]]
 
 
 def shape_memory_cycle(problem: OrigamiProblem, *, Kstar=None, scene=None, **path_options) -> CycleResult:
@@ -125,8 +138,10 @@ def shape_memory_cycle(problem: OrigamiProblem, *, Kstar=None, scene=None, **pat
         From :mod:`lasmp.origami.patterns` or built by hand.
     Kstar : float, optional
         K* of the light-made network (N); None = ``problem.Kstar`` (Table 4.1).
-    scene : lasmp.scene.Scene or mapping, optional
-        Only its ``light_reactive`` option is read; None or "folds" = folds react.
+    scene : lasmp.scene.Scene, mapping or str, optional
+        Validated with :meth:`lasmp.scene.Scene.coerce` (None: the default scene); its
+        ``light_reactive`` option selects the element families that get a second
+        network ("folds", the default; "bars" and "bending" are not supported yet).
     **path_options
         Override ``problem.solver_options`` for both phases: ``initial_step``,
         ``control`` ("mgdcm" or "load"), ``max_increments``, ``max_iterations``,
@@ -141,17 +156,17 @@ def shape_memory_cycle(problem: OrigamiProblem, *, Kstar=None, scene=None, **pat
     Raises
     ------
     ValueError
-        For unknown options, supports that leave a rigid-body mode, or a singular
-        initial stiffness (naming the free DOFs).
+        For unknown options or scene options, supports that leave a rigid-body mode,
+        or a singular initial stiffness (naming the free DOFs).
     """
     for key in path_options:
         if key not in PATH_OPTIONS:
             raise ValueError(f"unknown option {key!r}{suggest(key, PATH_OPTIONS)}; allowed: {', '.join(PATH_OPTIONS)}")
-    _light_reactive(scene)
+    scene, reactive = light_reactive_families(scene)
     Kstar = problem.Kstar if Kstar is None else float(check_range("Kstar", Kstar, lower=0.0, unit="N"))
     options = {**problem.solver_options, **path_options}
     # the cycle's phases end on load factors, so only the load-driven controls apply
-    check_choice("control", options.get("control", "mgdcm"), ("mgdcm", "load"))
+    check_choice("control", options.get("control", "mgdcm"), CONTROLS.select(lambda c: c.ends_on_load_factor))
     s = problem.structure
     check_supports(s)
     model = problem.model()
@@ -172,21 +187,23 @@ def shape_memory_cycle(problem: OrigamiProblem, *, Kstar=None, scene=None, **pat
         nodes_loaded = model.coordinates(u_star)
         angles_star = loading.angles[-1]
         theta_star = angles_star[: s.n_folds]
-        K_bar, theta_bar = irradiated_fold_law(s.hinge_modulus[: s.n_folds], Kstar, s.hinge_rest_angle[: s.n_folds],
-                                               theta_star)
         outside = (theta_star < s.theta1[: s.n_folds]) | (theta_star > s.theta2[: s.n_folds])
         folds_outside = np.flatnonzero(outside)
-        irradiated = copy.copy(model)
-        irradiated.structure = s.with_fold_law(K_bar, theta_bar)
-        u_irr, angles_irr, residual, eq_iterations, eq_status = equilibrate(
+        present = {f.name for f in model.families}  # a pattern without folds has no "folds" family
+        irradiated = model.with_families({
+            name: model.family(name).with_second_network(_second_network(model, name, Kstar, nodes_loaded, angles_star))
+            for name in reactive if name in present
+        })
+        eq = equilibrate(
             irradiated, u_star, 1.0, reference_angles=angles_star,
             rtol_force=options.get("rtol_force", 1e-9), rtol_displacement=options.get("rtol_displacement", 1e-9),
         )
-        if eq_status != OK:
-            status, failed_phase = eq_status, "irradiation"
-            message = f"re-equilibration after irradiation failed: {STATUS_MESSAGES[eq_status]}"
+        residual, eq_iterations = eq.initial_residual, eq.iterations
+        if not eq.ok:
+            status, failed_phase = eq.status, "irradiation"
+            message = f"re-equilibration after irradiation failed: {STATUS_MESSAGES[eq.status]}"
         else:
-            unloading = follow_path(irradiated, u_irr, 1.0, target=0.0, reference_angles=angles_irr, **options)
+            unloading = follow_path(irradiated, eq.u, 1.0, target=0.0, reference_angles=eq.angles, **options)
             paths.append(unloading)
             status = unloading.status
             if unloading.ok:
@@ -216,7 +233,18 @@ def shape_memory_cycle(problem: OrigamiProblem, *, Kstar=None, scene=None, **pat
         fold_angle_irradiated=theta_star,
         n_increments=int(sum(len(p.load_factor) - 1 for p in paths)),
         n_iterations=int(sum(p.iterations.sum() for p in paths) + eq_iterations),
+        light_reactive=reactive,
+        scene=scene,
     )
+
+
+def _second_network(model, name, Kstar, x_star, angles_star) -> SecondNetwork:
+    """The light-made network of family ``name`` at the loaded state: modulus K* and the
+    family's measure there (the converged angles θ* for hinges, lengths for bars)."""
+    family = model.family(name)
+    memory = (angles_star[model.angle_slice(name)] if family.has_angles
+              else family.measure(x_star[family.connectivity]))
+    return SecondNetwork(np.full(len(memory), float(Kstar)), memory)
 
 
 def _history(problem, paths, Kstar, status, message, theta_star, folds_outside, residual) -> xr.Dataset:

@@ -19,10 +19,16 @@ which reduces to the linear law where θ = θb.  Its energy ψ = ∫ M dθ is
 
     ψ = L [K (θb − θ0)²/2 + K (θb − θ0)(θ − θb) − K (2w/π)² ln cos(π(θ − θb)/(2w))].
 
-Irradiated folds use the same law with (K̄, θ̄) of (3.22) (3.23–3.24).
+Irradiated folds use the same law with (K̄, θ̄) of (3.22) (3.23–3.24): the
+second network is folded into the law's constants, not added as a second spring
+(in the tangent zones the two differ).  :class:`EnhancedLinearLaw` is the
+constitutive data of a hinge family; the topology (nodes i, j, k, l and L) lives
+in :class:`lasmp.origami.families.HingeFamily`.
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 import numpy as np
 
@@ -96,3 +102,45 @@ def hinge_elements(x, reference_angle, theta0, modulus, length, theta1, theta2):
     force = M[:, None] * grad
     stiffness = k[:, None, None] * grad[:, :, None] * grad[:, None, :] + M[:, None, None] * hess
     return theta, psi, force, stiffness
+
+
+def irradiated_fold_law(KF, Kstar, theta0, theta_star):
+    """K̄ = KF + K* and θ̄ = (KF θ0 + K* θ*)/(KF + K*) (3.22a, 3.22b)."""
+    K_bar = np.asarray(KF + Kstar, dtype=float)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        theta_bar = (KF * theta0 + Kstar * theta_star) / K_bar
+    theta_bar = np.where(K_bar > 0, theta_bar, theta0)  # a fold without stiffness keeps θ0
+    return K_bar, theta_bar
+
+
+@dataclass(frozen=True)
+class EnhancedLinearLaw:
+    """Constitutive data of a hinge family: the enhanced-linear law (3.15–3.16).
+
+    Attributes
+    ----------
+    modulus : ndarray, shape (n,)
+        Rotational modulus per length K (N): KF for folds, KB for bends.
+    theta0 : ndarray, shape (n,)
+        Neutral angle θ0 (rad, π = flat).
+    theta1, theta2 : ndarray, shape (n,)
+        Limits of the linear zone (rad).
+    """
+
+    modulus: np.ndarray
+    theta0: np.ndarray
+    theta1: np.ndarray
+    theta2: np.ndarray
+
+    def elements(self, x, reference_angle, length, rows=slice(None)):
+        """Angles, energy, force and tangent of hinges ``rows`` (see :func:`hinge_elements`)."""
+        return hinge_elements(x, reference_angle, self.theta0[rows], self.modulus[rows], length,
+                              self.theta1[rows], self.theta2[rows])
+
+    def with_second_network(self, second) -> "EnhancedLinearLaw":
+        """The irradiated law: the same law with K̄ and θ̄ of (3.22) (3.23–3.24).
+
+        ``second.modulus`` is K* (N), ``second.memory`` the angles θ* at irradiation (rad).
+        """
+        K_bar, theta_bar = irradiated_fold_law(self.modulus, second.modulus, self.theta0, second.memory)
+        return EnhancedLinearLaw(K_bar, theta_bar, self.theta1, self.theta2)

@@ -22,7 +22,7 @@ right-handed about the hinge direction ``k − j`` (flat = π); see
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -35,6 +35,12 @@ SCHEMES = ("N5B8", "N4B5")
 @dataclass(frozen=True)
 class Structure:
     """Discretised bar-and-hinge model (all arrays 0-based, SI units).
+
+    The record of a discretisation: topology (``nodes``, ``triangles``, ``bars``,
+    ``bar_length``, ``hinges``, ``n_folds``, ``hinge_length``, ``fixed``) and the
+    constitutive data of every element (``bar_area``, ``bar_mu``, ``hinge_modulus``,
+    ``hinge_rest_angle``, ``theta1``, ``theta2``).  :meth:`families` composes them into
+    the element families the model evaluates.
 
     Attributes
     ----------
@@ -107,13 +113,28 @@ class Structure:
         """Indices of unsupported degrees of freedom (node-major: 3·node + axis)."""
         return np.flatnonzero(~self.fixed.ravel())
 
-    def with_fold_law(self, modulus, rest_angle) -> "Structure":
-        """Copy with new folding-hinge constants K (N) and θ0 (rad), e.g. (3.22)."""
-        K = self.hinge_modulus.copy()
-        theta0 = self.hinge_rest_angle.copy()
-        K[: self.n_folds] = modulus
-        theta0[: self.n_folds] = rest_angle
-        return replace(self, hinge_modulus=K, hinge_rest_angle=theta0)
+    def families(self) -> tuple:
+        """The element families: bars, folding hinges, bending hinges (empty ones left out).
+
+        Topology (connectivity, L0, L) and constitutive data (μ, A; K, θ0, θ1, θ2) are
+        taken apart here: each family is its topology composed with its law, see
+        :mod:`lasmp.origami.families`.  Hinge angles follow the order of ``hinges``
+        (folds first).
+        """
+        from lasmp.origami.bars import OgdenLaw
+        from lasmp.origami.families import BarFamily, HingeFamily
+        from lasmp.origami.hinges import EnhancedLinearLaw
+
+        out = []
+        if len(self.bars):
+            out.append(BarFamily(self.bars, self.bar_length, OgdenLaw(self.bar_mu, self.bar_area)))
+        for name, rows in (("folds", slice(0, self.n_folds)), ("bends", slice(self.n_folds, None))):
+            hinges = self.hinges[rows]
+            if len(hinges):
+                law = EnhancedLinearLaw(self.hinge_modulus[rows], self.hinge_rest_angle[rows], self.theta1[rows],
+                                        self.theta2[rows])
+                out.append(HingeFamily(hinges, self.hinge_length[rows], law, name))
+        return tuple(out)
 
 
 def _check_index(what, index, n_nodes):

@@ -1,0 +1,168 @@
+"""Path controls: how an increment chooses its load step δε (strategy objects).
+
+Every Newton iteration of :func:`lasmp.origami.mgdcm.follow_path` solves the tangent
+for δu_p = K⁻¹ f and δu_r = K⁻¹ R; the correction is δu = δε δu_p + δu_r.  A control
+decides δε:
+
+==================  ==========================================  =========================
+control             predictor (first iteration)                 corrector (later ones)
+==================  ==========================================  =========================
+``mgdcm``           ±Δε0 √|GSP|, GSP = (δu_p¹·δu_p¹) /          −(δu_p^k·δu_r) /
+                    (δu_p^(k−1)·δu_p^k), never above Δε0        (δu_p^k·δu_p)
+``load``            Δε = min(h, distance to the target)         0
+``displacement``    (Δū − δu_r[c]) / δu_p[c]                    −δu_r[c] / δu_p[c]
+==================  ==========================================  =========================
+
+(δu_p^k the first predictor of increment k; h the current step size.)  MGDCM's
+corrections are orthogonal to that predictor, which passes load limits (snap-through)
+and displacement limits (snap-back); the GSP's sign flips the direction of loading after
+a limit point.
+
+The controls are registered in :data:`CONTROLS` by name; ``control=`` of
+``follow_path`` selects one.  A control is built for one path (``control.start``) and
+may keep state between increments (MGDCM's GSP); a new control is a class with a
+``name`` and the methods of :class:`PathControl`, registered with
+``@CONTROLS.register``.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from lasmp.registry import Registry
+
+#: name → path-control class
+CONTROLS: Registry = Registry("control", order=("mgdcm", "load", "displacement"))
+
+
+class PathControl:
+    """Base of the path controls: the interface ``follow_path`` uses.
+
+    Attributes
+    ----------
+    name : str
+    ends_on_load_factor : bool
+        The target is a load factor (so the shape-memory cycle's phases may use it).
+    grows_past_initial_step : bool
+        The step size may double past Δε0 while Newton converges fast and the load steps
+        stay below Δε0/2 (MGDCM, whose GSP otherwise lets the steps vanish once the
+        structure softens by orders of magnitude).
+    lands_on_target : bool
+        An increment that steps over the target is recomputed onto it by load control
+        (controls that cannot stop on the target by themselves).
+    """
+
+    name = ""
+    ends_on_load_factor = True
+    grows_past_initial_step = False
+    lands_on_target = False
+
+    def __init__(self, model, control_dof=None):
+        self.direction = 1.0
+
+    def start(self, u, load_factor, target, initial_step):
+        """Prepare for a path from (u (free DOFs), ε) towards ``target``."""
+        self.direction = 1.0 if target >= self.position(u, load_factor) else -1.0
+        self.step_size = abs(float(initial_step))
+
+    def position(self, u, load_factor) -> float:
+        """The controlled quantity: ε, or the controlled displacement (m)."""
+        return load_factor
+
+    def predictor(self, dup, dur, h, distance) -> float:
+        """δε of an increment's first iteration (h: current step size, distance: to the target)."""
+        raise NotImplementedError
+
+    def corrector(self, dup1, dup, dur) -> float:
+        """δε of a later iteration (dup1: the increment's first δu_p)."""
+        raise NotImplementedError
+
+    def accept(self, dup1) -> None:
+        """Called after each converged increment with its first δu_p."""
+
+
+@CONTROLS.register
+class LoadControl(PathControl):
+    """Load control: fixed steps in ε; cannot pass a load limit point."""
+
+    name = "load"
+
+    def predictor(self, dup, dur, h, distance):
+        return self.direction * min(h, abs(distance))
+
+    def corrector(self, dup1, dup, dur):
+        return 0.0
+
+
+@CONTROLS.register
+class MGDCM(PathControl):
+    """Modified generalised displacement control (Leon, Lopes, Paulino 2014; MERLIN2)."""
+
+    name = "mgdcm"
+    grows_past_initial_step = True
+    lands_on_target = True
+
+    def start(self, u, load_factor, target, initial_step):
+        super().start(u, load_factor, target, initial_step)
+        self.gsp_first = None  # δu_p¹·δu_p¹ of the first increment
+        self.dup_prev = None
+
+    def predictor(self, dup, dur, h, distance):
+        cross = None if self.gsp_first is None else np.dot(self.dup_prev, dup)  # GSP = gsp_first / cross
+        if not cross or not self.gsp_first:  # first increment, or no load (δu_p = 0): plain step
+            return self.direction * h
+        dlam = np.sign(cross) * self.direction * h * np.sqrt(self.gsp_first / abs(cross))
+        return float(np.clip(dlam, -self.step_size, self.step_size))  # never coarser than Δε0
+
+    def corrector(self, dup1, dup, dur):
+        """δu orthogonal to the increment's first predictor."""
+        denominator = np.dot(dup1, dup)
+        return -np.dot(dup1, dur) / denominator if denominator != 0 else 0.0
+
+    def accept(self, dup1):
+        if self.gsp_first is None:
+            self.gsp_first = float(np.dot(dup1, dup1))
+        elif np.dot(self.dup_prev, dup1) < 0:
+            self.direction = -self.direction  # a limit point was passed
+        self.dup_prev = dup1
+
+
+@CONTROLS.register
+class DisplacementControl(PathControl):
+    """Displacement control of one free DOF c (global index ``control_dof`` = 3·node + axis)."""
+
+    name = "displacement"
+    ends_on_load_factor = False
+
+    def __init__(self, model, control_dof=None):
+        super().__init__(model, control_dof)
+        free = model.free
+        if control_dof is None or int(control_dof) not in set(free.tolist()):
+            raise ValueError(
+                f"control_dof {control_dof!r} must be a free DOF index (3·node + axis) for control='displacement'"
+            )
+        self.c = int(np.searchsorted(free, int(control_dof)))
+
+    def position(self, u, load_factor):
+        return u[self.c]
+
+    def predictor(self, dup, dur, h, distance):
+        return (self.direction * min(h, abs(distance)) - dur[self.c]) / dup[self.c]
+
+    def corrector(self, dup1, dup, dur):
+        return -dur[self.c] / dup[self.c]
+
+
+class Landing(PathControl):
+    """One step of load control by exactly ``dlam`` (onto the target)."""
+
+    name = "landing"
+
+    def __init__(self, dlam):
+        self.dlam = dlam
+
+    def predictor(self, dup, dur, h, distance):
+        return self.dlam
+
+    def corrector(self, dup1, dup, dur):
+        return 0.0

@@ -1,0 +1,194 @@
+"""Newton's method on R(u, ε) = ε f(u) − T(u) = 0 (3.17): what every path step shares.
+
+* the status codes, from the project's one table :mod:`lasmp.status` (origami: 1–4);
+* :func:`residual_state` — state and out-of-balance force at (u, ε), rejecting iterates
+  beyond the spring law's poles and non-finite ones;
+* :func:`converged` — the relative convergence test (and the round-off floor);
+* :func:`check_tangent` — a singular initial stiffness named by its free DOFs;
+* :func:`equilibrate` — equilibrium at a fixed load factor, returned as an
+  :class:`EquilibriumResult` (the shape-memory cycle restores equilibrium with it after
+  irradiation).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.sparse.linalg import splu
+
+from lasmp import status as _status
+
+#: status codes of the origami solvers (:mod:`lasmp.status`)
+OK = _status.CONVERGED
+NOT_CONVERGED = _status.code("origami", "not_converged")
+SINGULAR = _status.code("origami", "singular")
+MAX_INCREMENTS = _status.code("origami", "max_increments")
+NON_FINITE = _status.code("origami", "non_finite")
+#: code → message, from :func:`lasmp.status.messages`
+STATUS_MESSAGES = _status.messages("origami")
+
+
+class Failure(Exception):
+    """A failed Newton iteration: its status code and what failed."""
+
+    def __init__(self, status, what):
+        super().__init__(what)
+        self.status = status
+        self.what = what
+
+
+def factorize(K):
+    """``splu(K)``, or :class:`Failure` (SINGULAR) if the factorisation fails."""
+    try:
+        return splu(K)
+    except RuntimeError as err:  # "Factor is exactly singular"
+        raise Failure(SINGULAR, f"tangent stiffness singular ({err})") from None
+
+
+def residual_state(model, u_free, load_factor, reference):
+    """State and out-of-balance force R = ε f − T at (u, ε) (free DOFs).
+
+    Raises
+    ------
+    Failure
+        NOT_CONVERGED if a hinge angle left (0, 2π) (beyond the law's poles),
+        NON_FINITE for a non-finite force or tangent.
+    """
+    st = model.state(model.expand(u_free), load_factor, reference)
+    if np.any(st.angles <= 0.0) or np.any(st.angles >= 2.0 * np.pi):
+        raise Failure(NOT_CONVERGED, "a hinge angle left (0, 2π), beyond the spring law's poles")
+    R = load_factor * st.load - st.internal_force
+    if not (np.all(np.isfinite(R)) and np.all(np.isfinite(st.tangent.data))):
+        raise Failure(NON_FINITE, "non-finite internal force or tangent")
+    return st, R
+
+
+def force_scale(state):
+    """‖f‖, or ‖T‖ without a load: the reference of the relative force criterion."""
+    return float(np.linalg.norm(state.load) or np.linalg.norm(state.internal_force))
+
+
+def converged(R, f_norm, du, Du, corrected, coordinate_scale, rtol_force, rtol_displacement):
+    """Convergence of a Newton iterate.
+
+    Either both relative criteria hold, ‖R‖ ≤ rtol_force·‖f‖ and
+    ‖δu‖ ≤ rtol_displacement·‖Δu‖, or — after a corrector step — the correction
+    has fallen below what the coordinates can represent (|δu| ≤ 4 eps·max|x|):
+    then the residual is at its round-off floor (e.g. a fold within 1e-8 rad of
+    flat, whose angle is known to ~eps·π only) and further iterations cannot
+    change u.
+    """
+    balanced = np.linalg.norm(R) <= rtol_force * f_norm and np.linalg.norm(du) <= rtol_displacement * np.linalg.norm(Du)
+    at_roundoff = corrected and np.abs(du).max(initial=0.0) <= 4.0 * np.finfo(float).eps * coordinate_scale
+    return bool(balanced or at_roundoff)
+
+
+def check_tangent(model, u=None, load_factor=0.0) -> None:
+    """Raise ValueError if the tangent at (u, ε) is singular, naming the free DOFs.
+
+    Used before a path starts: a singular initial stiffness means the supports or
+    the elements leave a mechanism without any stiffness (e.g. a rigid-body mode).
+    The test is the LU factorisation itself (failure, or a pivot below 1e-12 of
+    the largest); the zero-stiffness mode is then named from a dense eigen-
+    decomposition when the model is small enough (≤ 3000 free DOFs).
+    """
+    u = np.zeros(model.n_dofs) if u is None else u
+    K = model.state(u, load_factor).tangent
+    try:
+        pivots = np.abs(splu(K).U.diagonal())
+        if pivots.size == 0 or pivots.min() > 1e-12 * pivots.max():
+            return
+    except RuntimeError:
+        pass
+    where = ""
+    if K.shape[0] <= 3000:
+        dense = K.toarray()
+        eig, vec = np.linalg.eigh(0.5 * (dense + dense.T))
+        mode = vec[:, np.argmin(np.abs(eig))]
+        dofs = model.free[np.abs(mode) > 0.1 * np.abs(mode).max()]
+        names = [f"node {d // 3} {'xyz'[d % 3]}" for d in dofs[:8]]
+        where = f"; the zero-stiffness mode moves {', '.join(names)}{' …' if dofs.size > 8 else ''}"
+    raise ValueError(
+        f"the tangent stiffness is singular{where} — add supports or elements that restrain it"
+    )
+
+
+@dataclass
+class EquilibriumResult:
+    """Outcome of :func:`equilibrate`.
+
+    Attributes
+    ----------
+    u : ndarray, shape (n_dofs,)
+        Equilibrium displacements (m) (the last good iterate on failure).
+    angles : ndarray, shape (n_angles,)
+        Hinge angles (rad, unwrapped against the reference angles).
+    initial_residual : float
+        ‖R(u0)‖ on the free DOFs (N) — the out-of-balance force removed.
+    iterations : int
+        Newton iterations (factorisations).
+    status : int
+        0 = converged, else a :data:`STATUS_MESSAGES` code.
+    """
+
+    u: np.ndarray
+    angles: np.ndarray
+    initial_residual: float
+    iterations: int
+    status: int
+
+    @property
+    def ok(self) -> bool:
+        return self.status == OK
+
+    @property
+    def message(self) -> str:
+        return STATUS_MESSAGES[self.status]
+
+
+def equilibrate(model, u0, load_factor, *, reference_angles=None, max_iterations=50,
+                rtol_force=1e-9, rtol_displacement=1e-9) -> EquilibriumResult:
+    """Restore equilibrium at a fixed load factor by Newton's method.
+
+    Parameters
+    ----------
+    model : Model
+    u0 : array_like, shape (n_dofs,)
+        Start displacements (m).
+    load_factor : float
+        ε, held fixed.
+    reference_angles : array_like, optional
+        Hinge angles (rad) for unwrapping; default from u0.
+    max_iterations : int
+    rtol_force, rtol_displacement : float
+        Relative tolerances, as in :func:`lasmp.origami.mgdcm.follow_path`.
+
+    Returns
+    -------
+    EquilibriumResult
+    """
+    free = model.free
+    u = np.asarray(u0, dtype=float)[free].copy()
+    ref = model.hinge_angles(model.expand(u), reference_angles)
+    st = model.state(model.expand(u), load_factor, ref)
+    R = load_factor * st.load - st.internal_force
+    r0 = float(np.linalg.norm(R))
+    coordinate_scale = float(np.abs(model.structure.nodes).max())
+    Du = np.zeros_like(u)
+    du = np.zeros_like(u)
+    for it in range(max_iterations + 1):
+        if converged(R, force_scale(st), du, Du, it > 0, coordinate_scale + np.abs(u).max(initial=0.0),
+                     rtol_force, rtol_displacement):
+            return EquilibriumResult(model.expand(u), st.angles, r0, it, OK)
+        try:
+            du = splu(st.tangent).solve(R)
+        except RuntimeError:
+            return EquilibriumResult(model.expand(u), st.angles, r0, it, SINGULAR)
+        u = u + du
+        Du += du
+        st = model.state(model.expand(u), load_factor, ref)
+        R = load_factor * st.load - st.internal_force
+        if not np.all(np.isfinite(R)) or np.any(st.angles <= 0.0) or np.any(st.angles >= 2.0 * np.pi):
+            return EquilibriumResult(model.expand(u - du), ref, r0, it, NON_FINITE)
+    return EquilibriumResult(model.expand(u), st.angles, r0, max_iterations, NOT_CONVERGED)
