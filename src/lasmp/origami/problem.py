@@ -1,8 +1,9 @@
 """An origami problem: structure, loads, materials and the response to report.
 
-Patterns (:mod:`lasmp.origami.patterns`) return an :class:`OrigamiProblem`; users
-can build their own from :func:`~lasmp.origami.structure.build_structure` and the
-load families of :mod:`lasmp.origami.loads`.
+Patterns (:mod:`lasmp.origami.patterns`) return an :class:`OrigamiProblem`, built by
+:class:`~lasmp.origami.builder.PatternBuilder`; users build their own the same way (or
+from :func:`~lasmp.origami.structure.build_structure` and the load families of
+:mod:`lasmp.origami.loads` directly).
 """
 
 from __future__ import annotations
@@ -13,6 +14,16 @@ import numpy as np
 
 from lasmp.origami.assembly import Model
 from lasmp.origami.structure import Structure, check_supports
+
+
+def fold_sign(structure: Structure, fold: int, node: int, direction) -> float:
+    """σ = ±1 such that σ θ of ``fold`` grows when ``node`` moves along ``direction``
+    from the structure's reference state (for :class:`FoldAngleOffset`)."""
+    from lasmp.origami.dihedral import dihedral_gradient
+
+    g = dihedral_gradient(structure.nodes[structure.folds[fold]])
+    where = list(structure.folds[fold]).index(node)
+    return 1.0 if np.dot(g[where], direction) >= 0 else -1.0
 
 
 @dataclass(frozen=True)

@@ -243,11 +243,11 @@ for _q in (
               family="photochemistry", default=None, cases=INFLATION, sweepable=False),
     # origami (Table 4.1)
     Parameter("Kstar", "N", "fold modulus added by irradiation", r"$K^*$", family="origami",
-              default={"bird": 2.0, "beelze": 1.0, "beelze_n": 8.0, "kresling": 8.0}, lower=0.0,
-              cases=("origami",)),
+              default=lambda case, given: __import__("lasmp.origami.patterns", fromlist=["PATTERNS"]).PATTERNS[case]
+              .materials.Kstar, lower=0.0, cases=("origami",)),  # the pattern's default, looked up lazily
     Parameter("KF", "N", "rotational modulus per length KF", r"$K_F$", family="origami",
-              default={"bird": 1.0, "beelze": 1.0, "beelze_n": 1.0, "kresling": 1.0}, lower=0.0,
-              cases=("origami",), sweepable=False),
+              default=lambda case, given: __import__("lasmp.origami.patterns", fromlist=["PATTERNS"]).PATTERNS[case]
+              .materials.KF, lower=0.0, cases=("origami",), sweepable=False),
     # axes of study kinds
     Quantity("depth", "1", "normalised depth in the irradiation configuration", r"$d$"),  # d of (2.29)
     Quantity("ri", "m", "current inner radius", r"$r_i$"),

@@ -1,0 +1,147 @@
+"""The pattern builder: materials, discretisation and solver options → :class:`OrigamiProblem`.
+
+Every pattern — the thesis's four in :mod:`lasmp.origami.patterns` and a user's own —
+goes through :class:`PatternBuilder`::
+
+    b = PatternBuilder("my_sheet", Materials(mu=1e9, KF=1.0, Kstar=2.0), **options)
+    s = b.structure(nodes, panels, supports)           # build_structure with b.materials
+    problem = b.problem(s, loads=(NodalLoad(...),), response=FoldAngleOffset(0),
+                        parameters={"width": 0.1})
+
+``options`` are the pattern's keyword arguments that are not geometry: the materials
+``mu``, ``KF``, ``Kstar``, ``area`` (Pa, N, N, m²) and ``theta1``, ``theta2`` (deg),
+each defaulting to the pattern's :class:`Materials`, plus ``initial_step`` and the
+path options of :func:`lasmp.origami.mgdcm.follow_path`.  An unknown keyword is an
+error with a "did you mean" suggestion.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from lasmp.origami.mgdcm import PATH_OPTIONS
+from lasmp.origami.problem import OrigamiProblem
+from lasmp.origami.structure import Structure, build_structure
+from lasmp.params.checks import check_range, suggest
+from lasmp.params.origami import BAR_AREA, THETA1, THETA2, table_4_1
+
+#: material keywords a pattern accepts (theta1, theta2 in degrees there)
+MATERIAL_KEYWORDS = ("mu", "KF", "Kstar", "area", "theta1", "theta2")
+
+
+@dataclass(frozen=True)
+class Materials:
+    """Materials of a pattern (SI units, angles in rad).
+
+    Attributes
+    ----------
+    mu : float
+        Ogden shear modulus of the bars μ (Pa), (4.2).
+    KF : float
+        Rotational modulus per length of the folds from the original network (N).
+    Kstar : float
+        K* of the light-made network (N).
+    area : float
+        Bar cross-section A (m²); §4.1: 1 mm².
+    theta1, theta2 : float
+        Linear zone of the enhanced-linear law (rad); §4.1: 15°, 345°.
+    """
+
+    mu: float
+    KF: float
+    Kstar: float
+    area: float = BAR_AREA
+    theta1: float = THETA1
+    theta2: float = THETA2
+
+    @classmethod
+    def table_4_1(cls, pattern: str) -> "Materials":
+        """The thesis's materials of ``pattern`` (Table 4.1 and §4.1)."""
+        return cls(**table_4_1(pattern))
+
+    def given(self, *, mu=None, KF=None, Kstar=None, area=None, theta1=None, theta2=None) -> "Materials":
+        """These materials with the given ones replacing them (``theta1``, ``theta2`` in degrees)."""
+        m = Materials(
+            mu=self.mu if mu is None else mu,
+            KF=self.KF if KF is None else KF,
+            Kstar=self.Kstar if Kstar is None else Kstar,
+            area=self.area if area is None else area,
+            theta1=self.theta1 if theta1 is None else np.radians(theta1),
+            theta2=self.theta2 if theta2 is None else np.radians(theta2),
+        )
+        check_range("Kstar", m.Kstar, lower=0.0, unit="N")
+        return m
+
+    def as_dict(self) -> dict:
+        return asdict(self)
+
+
+def solver_options(initial_step, **extra) -> dict:
+    """Path-option defaults of a problem: Δε0 and any of ``PATH_OPTIONS`` (None dropped)."""
+    check_range("initial_step", initial_step, lower=0.0, upper=1.0, lower_inclusive=False)
+    for key in extra:
+        if key not in PATH_OPTIONS:
+            raise ValueError(f"unknown option {key!r}{suggest(key, PATH_OPTIONS + MATERIAL_KEYWORDS)}; allowed: "
+                             f"geometry and material keywords of the pattern and {', '.join(PATH_OPTIONS)}")
+    return {"initial_step": float(initial_step), **{k: v for k, v in extra.items() if v is not None}}
+
+
+class PatternBuilder:
+    """Builds an :class:`OrigamiProblem` from a pattern's geometry, loads and response.
+
+    Parameters
+    ----------
+    name : str
+        Pattern name (stored with the problem and in the cycle's history).
+    materials : Materials
+        The pattern's default materials.
+    initial_step : float
+        Initial load-factor increment Δε0 of the path follower, in (0, 1].
+    **options
+        Material keywords (``mu``, ``KF``, ``Kstar``, ``area``; ``theta1``,
+        ``theta2`` in degrees) overriding ``materials``, and path options.
+
+    Attributes
+    ----------
+    materials : Materials
+        The materials in use.
+    solver_options : dict
+        Path-option defaults of the problem.
+    """
+
+    def __init__(self, name: str, materials: Materials, *, initial_step: float = 0.1, **options):
+        self.name = name
+        self.materials = materials.given(**{k: options.pop(k) for k in MATERIAL_KEYWORDS if k in options})
+        self.solver_options = solver_options(initial_step, **options)
+
+    @classmethod
+    def registered(cls, name: str, **options) -> "PatternBuilder":
+        """A builder with the default materials of the registered pattern ``name``."""
+        from lasmp.origami.patterns import PATTERNS
+
+        return cls(name, PATTERNS[name].materials, **options)
+
+    def structure(self, nodes, panels, supports, **kwargs) -> Structure:
+        """:func:`~lasmp.origami.structure.build_structure` with these materials
+        (``kwargs``: ``scheme``, ``KB``, ``fold_rest_angle``, ``extra_bars``)."""
+        m = self.materials
+        return build_structure(nodes, panels, supports, mu=m.mu, area=m.area, KF=m.KF, theta1=m.theta1,
+                               theta2=m.theta2, **kwargs)
+
+    def problem(self, structure: Structure, loads, response, parameters=None) -> OrigamiProblem:
+        """The problem: ``loads`` (load families at ε = 1), ``response`` (see
+        :class:`OrigamiProblem`) and the pattern's own ``parameters`` (the materials are
+        added to them for provenance)."""
+        m = self.materials
+        return OrigamiProblem(
+            name=self.name,
+            structure=structure,
+            loads=tuple(loads),
+            KF=m.KF,
+            Kstar=m.Kstar,
+            response=response,
+            solver_options=self.solver_options,
+            parameters={**dict(parameters or {}), **m.as_dict()},
+        )
