@@ -25,8 +25,6 @@ from scipy.sparse.linalg import splu
 
 from lasmp.origami import patterns, shape_memory_cycle
 from lasmp.origami.assembly import Model
-from lasmp.origami.bars import bar_elements
-from lasmp.origami.hinges import hinge_elements
 
 
 def best_time(fun, repeats, clock=time.perf_counter):
@@ -63,10 +61,9 @@ def bench_cycles(repeats):
     print()
 
 
-def coo_assembly(model: Model, state_values):
-    """Baseline: the same element matrices assembled by COO → CSC every time."""
-    kb, kh = state_values
-    blocks = [(model._bar_dofs, kb), (model._hinge_dofs, kh)]
+def coo_assembly(model: Model, stiffnesses):
+    """Baseline: the same element matrices (one per family) assembled by COO → CSC every time."""
+    blocks = list(zip(model._family_dofs, stiffnesses))
     rows = np.concatenate([np.repeat(d, d.shape[1], axis=1).ravel() for d, _ in blocks])
     cols = np.concatenate([np.tile(d, (1, d.shape[1])).ravel() for d, _ in blocks])
     vals = np.concatenate([k.ravel() for _, k in blocks])
@@ -93,14 +90,12 @@ def bench_iteration(layer_counts, repeats):
         t_assemble = best_time(lambda: model.state(u, 0.5, reference), repeats)
         st = model.state(u, 0.5, reference)
         x = model.coordinates(u)
-        s = model.structure
-        kb = bar_elements(x[s.bars], s.bar_length, s.bar_area, s.bar_mu)[2]
-        kh = hinge_elements(x[s.hinges], reference, s.hinge_rest_angle, s.hinge_modulus, s.hinge_length,
-                            s.theta1, s.theta2)[3]
-        K_coo = coo_assembly(model, (kb, kh))
+        ks = [fam.evaluate(x[fam.connectivity], reference[model.angle_slice(fam.name)] if fam.has_angles else None)
+              .stiffness for fam in model.families]
+        K_coo = coo_assembly(model, ks)
         assert abs(K_coo - st.tangent).max() <= 1e-9 * abs(st.tangent).max()
         # baseline: element evaluation as in state() plus COO → CSC conversion
-        t_coo = t_assemble + best_time(lambda: coo_assembly(model, (kb, kh)), repeats)
+        t_coo = t_assemble + best_time(lambda: coo_assembly(model, ks), repeats)
         t_lu = best_time(lambda: splu(st.tangent), repeats)
         n_free = model.free.size
         dense = st.tangent.toarray()

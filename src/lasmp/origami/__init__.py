@@ -2,31 +2,42 @@
 
 Layers, from the top:
 
-* :mod:`~lasmp.origami.patterns` — ``bird()``, ``beelze()``, ``beelze_n()``,
-  ``kresling()``: the thesis's patterns with Table 4.1 defaults;
-* :func:`shape_memory_cycle` — load, irradiate, unload (§3.5);
-* :func:`follow_path` — one equilibrium path, MGDCM / load / displacement control;
-* :class:`Model` — energy, internal force and tangent stiffness, sparse assembly;
+* :mod:`~lasmp.origami.patterns` — one module per pattern, registered in
+  ``patterns.PATTERNS`` (name, builder function, default materials): ``bird()``,
+  ``beelze()``, ``beelze_n()``, ``kresling()`` (Table 4.1) and ``miura()``;
+* :class:`~lasmp.origami.builder.PatternBuilder` — materials, discretisation and solver
+  options → :class:`OrigamiProblem`, for the patterns and a user's own;
+* :func:`shape_memory_cycle` — load, irradiate (the scene's light-reactive families get
+  a second network), unload (§3.5);
+* :func:`follow_path` — one equilibrium path; the path controls (MGDCM, load,
+  displacement) are strategy objects in :data:`CONTROLS`
+  (:mod:`~lasmp.origami.controls`); Newton's shared pieces and :func:`equilibrate` in
+  :mod:`~lasmp.origami.equilibrium`;
+* :class:`Model` — loops over element families (:mod:`~lasmp.origami.families`: bars,
+  folds, bends — topology composed with a law) and assembles energy, internal force and
+  tangent on a precomputed sparsity pattern;
 * :func:`build_structure` — nodes, panels, supports → bars and hinges (N4B5/N5B8);
-* element laws: :mod:`~lasmp.origami.bars`, :mod:`~lasmp.origami.hinges`,
-  :mod:`~lasmp.origami.dihedral`; loads: :mod:`~lasmp.origami.loads`.
+* element laws: :mod:`~lasmp.origami.bars` (Ogden), :mod:`~lasmp.origami.hinges`
+  (enhanced-linear, (3.22)), :mod:`~lasmp.origami.dihedral`; loads:
+  :mod:`~lasmp.origami.loads`.
 """
 
 from lasmp.origami import patterns
 from lasmp.origami.assembly import Model
-from lasmp.origami.cycle import CycleResult, shape_memory_cycle
-from lasmp.origami.loads import ArmFollowerLoad, NodalLoad, PanelFollowerLoad
+from lasmp.origami.builder import Materials, PatternBuilder
 from lasmp.origami.controls import CONTROLS
+from lasmp.origami.cycle import CycleResult, shape_memory_cycle
 from lasmp.origami.equilibrium import STATUS_MESSAGES, EquilibriumResult, check_tangent, equilibrate
 from lasmp.origami.families import BarFamily, HingeFamily, Irradiated, SecondNetwork
+from lasmp.origami.loads import ArmFollowerLoad, NodalLoad, PanelFollowerLoad
 from lasmp.origami.mgdcm import PathResult, follow_path
 from lasmp.origami.problem import ArmAngleOffset, FoldAngleOffset, OrigamiProblem, RelativeHeight
 from lasmp.origami.structure import Structure, build_structure, check_supports
 
 __all__ = [
     "ArmAngleOffset", "ArmFollowerLoad", "BarFamily", "CONTROLS", "CycleResult", "EquilibriumResult",
-    "FoldAngleOffset", "HingeFamily", "Irradiated", "Model", "NodalLoad", "SecondNetwork",
-    "OrigamiProblem", "PanelFollowerLoad", "PathResult", "RelativeHeight", "STATUS_MESSAGES", "Structure",
+    "FoldAngleOffset", "HingeFamily", "Irradiated", "Materials", "Model", "NodalLoad", "OrigamiProblem",
+    "PanelFollowerLoad", "PathResult", "PatternBuilder", "RelativeHeight", "STATUS_MESSAGES", "SecondNetwork", "Structure",
     "build_structure", "check_supports", "check_tangent", "equilibrate", "follow_path", "patterns",
     "shape_memory_cycle",
 ]

@@ -88,6 +88,24 @@ def solver_options(initial_step, **extra) -> dict:
     return {"initial_step": float(initial_step), **{k: v for k, v in extra.items() if v is not None}}
 
 
+def check_positive(unit: str = "m", **values) -> None:
+    """Each of ``values`` (name → value) must be > 0 (a length, a force, …)."""
+    for name, value in values.items():
+        check_range(name, value, lower=0.0, lower_inclusive=False, unit=unit)
+
+
+def check_count(name: str, value, minimum: int) -> int:
+    """``value`` as an int, which it must be, and ≥ ``minimum`` (cells, rings, …)."""
+    if int(value) != value or value < minimum:
+        raise ValueError(f"parameter {name!r} = {value!r} is out of range: must be an integer >= {minimum}")
+    return int(value)
+
+
+def check_angle(name: str, value, upper: float) -> None:
+    """An angle (deg) strictly between 0 and ``upper``."""
+    check_range(name, value, lower=0.0, upper=upper, lower_inclusive=False, upper_inclusive=False, unit="deg")
+
+
 class PatternBuilder:
     """Builds an :class:`OrigamiProblem` from a pattern's geometry, loads and response.
 

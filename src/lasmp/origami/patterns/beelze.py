@@ -4,11 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from lasmp.origami.builder import Materials, PatternBuilder
+from lasmp.origami.builder import Materials, PatternBuilder, check_angle, check_positive
 from lasmp.origami.loads import ArmFollowerLoad
 from lasmp.origami.patterns import pattern
 from lasmp.origami.problem import ArmAngleOffset, OrigamiProblem
-from lasmp.params.checks import check_range
 
 
 @pattern(Materials.table_4_1("beelze"))
@@ -70,9 +69,8 @@ def beelze(
         :func:`lasmp.origami.mgdcm.follow_path` (see :class:`~lasmp.origami.builder.PatternBuilder`).
     """
     b = PatternBuilder.registered("beelze", initial_step=initial_step, **options)
-    for name, value in (("R1", R1), ("R2", R2), ("R3", R3)):
-        check_range(name, value, lower=0.0, lower_inclusive=False, unit="m")
-    check_range("alpha", alpha, lower=0.0, upper=180.0, lower_inclusive=False, upper_inclusive=False, unit="deg")
+    check_positive(R1=R1, R2=R2, R3=R3)
+    check_angle("alpha", alpha, 180.0)
     a = np.radians(alpha)
     nodes = np.array([
         [0.0, 0.0, 0.0],

@@ -4,11 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from lasmp.origami.builder import Materials, PatternBuilder
+from lasmp.origami.builder import Materials, PatternBuilder, check_count, check_positive
 from lasmp.origami.loads import ArmFollowerLoad
 from lasmp.origami.patterns import pattern
 from lasmp.origami.problem import ArmAngleOffset, OrigamiProblem
-from lasmp.params.checks import check_range
 
 
 @pattern(Materials.table_4_1("beelze_n"))
@@ -55,11 +54,8 @@ def beelze_n(
         :func:`lasmp.origami.mgdcm.follow_path` (see :class:`~lasmp.origami.builder.PatternBuilder`).
     """
     b = PatternBuilder.registered("beelze_n", initial_step=initial_step, **options)
-    if int(N) != N or N < 3:
-        raise ValueError(f"parameter 'N' = {N!r} is out of range: must be an integer >= 3")
-    N = int(N)
-    for name, value in (("R1", R1), ("R2", R2), ("R3", R3)):
-        check_range(name, value, lower=0.0, lower_inclusive=False, unit="m")
+    N = check_count("N", N, 3)
+    check_positive(R1=R1, R2=R2, R3=R3)
     phi = 2 * np.pi * np.arange(N) / N
     psi = 2 * np.pi * (np.arange(N) + 0.5) / N
     nodes = np.zeros((3 * N + 1, 3))

@@ -4,11 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from lasmp.origami.builder import Materials, PatternBuilder
+from lasmp.origami.builder import Materials, PatternBuilder, check_positive
 from lasmp.origami.loads import PanelFollowerLoad
 from lasmp.origami.patterns import pattern
 from lasmp.origami.problem import FoldAngleOffset, OrigamiProblem, fold_sign
-from lasmp.params.checks import check_range
 
 
 @pattern(Materials.table_4_1("bird"))
@@ -48,8 +47,7 @@ def bird(
         :func:`lasmp.origami.mgdcm.follow_path` (see :class:`~lasmp.origami.builder.PatternBuilder`).
     """
     b = PatternBuilder.registered("bird", initial_step=initial_step, **options)
-    check_range("R", R, lower=0.0, lower_inclusive=False, unit="m")
-    check_range("L", L, lower=0.0, lower_inclusive=False, unit="m")
+    check_positive(R=R, L=L)
     nodes = np.array([[R, 0.0, 0.0], [0.0, L / 2, 0.0], [-R, 0.0, 0.0], [0.0, -L / 2, 0.0]])
     panels = [(0, 1, 3), (1, 2, 3)]
     supports = [(1, 1, 1, 1), (2, 1, 1, 1), (3, 1, 1, 1)]

@@ -4,11 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from lasmp.origami.builder import Materials, PatternBuilder
+from lasmp.origami.builder import Materials, PatternBuilder, check_count, check_positive
 from lasmp.origami.loads import NodalLoad
 from lasmp.origami.patterns import pattern
 from lasmp.origami.problem import OrigamiProblem, RelativeHeight
-from lasmp.params.checks import check_range
 
 
 @pattern(Materials.table_4_1("kresling"))
@@ -50,13 +49,8 @@ def kresling(
         :func:`lasmp.origami.mgdcm.follow_path` (see :class:`~lasmp.origami.builder.PatternBuilder`).
     """
     b = PatternBuilder.registered("kresling", initial_step=initial_step, **options)
-    if int(layers) != layers or layers < 2:
-        raise ValueError(f"parameter 'layers' = {layers!r} is out of range: must be an integer >= 2")
-    if int(nodes_per_layer) != nodes_per_layer or nodes_per_layer < 4:
-        raise ValueError(f"parameter 'nodes_per_layer' = {nodes_per_layer!r} is out of range: must be an integer >= 4")
-    check_range("D", D, lower=0.0, lower_inclusive=False, unit="m")
-    check_range("h", h, lower=0.0, lower_inclusive=False, unit="m")
-    n, L = int(nodes_per_layer), int(layers)
+    L, n = check_count("layers", layers, 2), check_count("nodes_per_layer", nodes_per_layer, 4)
+    check_positive(D=D, h=h)
     phi = 2 * np.pi * np.arange(n) / n
     ring = np.column_stack([0.5 * D * np.cos(phi), 0.5 * D * np.sin(phi), np.zeros(n)])
     nodes = np.vstack([ring + [0.0, 0.0, r * h] for r in range(L)])

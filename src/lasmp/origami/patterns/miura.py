@@ -32,11 +32,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lasmp.origami.builder import Materials, PatternBuilder
+from lasmp.origami.builder import Materials, PatternBuilder, check_angle, check_count, check_positive
 from lasmp.origami.loads import NodalLoad
 from lasmp.origami.patterns import pattern
 from lasmp.origami.problem import OrigamiProblem
-from lasmp.params.checks import check_range
 
 
 def miura_cell(a, b, sector_angle, fold_angle):
@@ -108,16 +107,12 @@ def miura(
         of :func:`lasmp.origami.mgdcm.follow_path`.
     """
     b_ = PatternBuilder.registered("miura", initial_step=initial_step, **options)
-    for name, value in (("m", m), ("n", n)):
-        if int(value) != value or value < 1:
-            raise ValueError(f"parameter {name!r} = {value!r} is out of range: must be an integer >= 1")
-    m, n = int(m), int(n)
-    for name, value in (("a", a), ("b", b), ("force", force), ("bending_ratio", bending_ratio)):
-        check_range(name, value, lower=0.0, lower_inclusive=False)
-    check_range("sector_angle", sector_angle, lower=0.0, upper=90.0, lower_inclusive=False,
-                upper_inclusive=False, unit="deg")
-    check_range("fold_angle", fold_angle, lower=0.0, upper=90.0, lower_inclusive=False, upper_inclusive=False,
-                unit="deg")
+    m, n = check_count("m", m, 1), check_count("n", n, 1)
+    check_positive(a=a, b=b)
+    check_positive("N", force=force)
+    check_positive("", bending_ratio=bending_ratio)
+    check_angle("sector_angle", sector_angle, 90.0)
+    check_angle("fold_angle", fold_angle, 90.0)
     alpha, theta = np.radians(sector_angle), np.radians(fold_angle)
     S, L, H, V = miura_cell(a, b, alpha, theta)
     i, j = np.meshgrid(np.arange(2 * m + 1), np.arange(2 * n + 1), indexing="ij")
