@@ -22,17 +22,29 @@ Layers, from the top:
   :mod:`~lasmp.origami.loads`.
 """
 
-from lasmp.origami import patterns
-from lasmp.origami.assembly import Model
-from lasmp.origami.builder import Materials, PatternBuilder
-from lasmp.origami.controls import CONTROLS
-from lasmp.origami.cycle import CycleResult, shape_memory_cycle
-from lasmp.origami.equilibrium import STATUS_MESSAGES, EquilibriumResult, check_tangent, equilibrate
-from lasmp.origami.families import BarFamily, HingeFamily, Irradiated, SecondNetwork
-from lasmp.origami.loads import ArmFollowerLoad, NodalLoad, PanelFollowerLoad
-from lasmp.origami.mgdcm import PathResult, follow_path
-from lasmp.origami.problem import ArmAngleOffset, FoldAngleOffset, OrigamiProblem, RelativeHeight
-from lasmp.origami.structure import Structure, build_structure, check_supports
+# The names below are imported on first use (PEP 562): planning a study lists the patterns
+# (lasmp.origami.patterns) without loading the solver (scipy.sparse, xarray).
+_EXPORTS = {
+    "Model": "assembly", "Materials": "builder", "PatternBuilder": "builder", "CONTROLS": "controls",
+    "CycleResult": "cycle", "shape_memory_cycle": "cycle", "STATUS_MESSAGES": "equilibrium",
+    "EquilibriumResult": "equilibrium", "check_tangent": "equilibrium", "equilibrate": "equilibrium",
+    "BarFamily": "families", "HingeFamily": "families", "Irradiated": "families", "SecondNetwork": "families",
+    "ArmFollowerLoad": "loads", "NodalLoad": "loads", "PanelFollowerLoad": "loads", "PathResult": "mgdcm",
+    "follow_path": "mgdcm", "ArmAngleOffset": "problem", "FoldAngleOffset": "problem",
+    "OrigamiProblem": "problem", "RelativeHeight": "problem", "Structure": "structure",
+    "build_structure": "structure", "check_supports": "structure",
+}
+
+
+def __getattr__(name):
+    import importlib
+
+    if name == "patterns":
+        return importlib.import_module("lasmp.origami.patterns")
+    if name in _EXPORTS:
+        return getattr(importlib.import_module(f"lasmp.origami.{_EXPORTS[name]}"), name)
+    raise AttributeError(f"module 'lasmp.origami' has no attribute {name!r}")
+
 
 __all__ = [
     "ArmAngleOffset", "ArmFollowerLoad", "BarFamily", "CONTROLS", "CycleResult", "EquilibriumResult",

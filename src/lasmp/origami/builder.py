@@ -21,7 +21,7 @@ from dataclasses import asdict, dataclass
 
 import numpy as np
 
-from lasmp.origami.mgdcm import PATH_OPTIONS
+from lasmp.origami.controls import PATH_OPTIONS
 from lasmp.origami.problem import OrigamiProblem
 from lasmp.origami.structure import Structure, build_structure
 from lasmp.params.checks import check_range, suggest

@@ -46,16 +46,12 @@ from dataclasses import dataclass
 import numpy as np
 
 from lasmp.origami.assembly import Model
-from lasmp.origami.controls import CONTROLS, Landing, PathControl
+from lasmp.origami.controls import CONTROLS, PATH_OPTIONS, Landing, PathControl  # noqa: F401 (PATH_OPTIONS re-exported)
 from lasmp.origami.equilibrium import (  # noqa: F401  (re-exported: the path API)
     MAX_INCREMENTS, NON_FINITE, NOT_CONVERGED, OK, SINGULAR, STATUS_MESSAGES, EquilibriumResult, Failure,
     check_tangent, converged, equilibrate, factorize, force_scale, residual_state,
 )
 from lasmp.params.checks import check_range
-
-#: keywords of :func:`follow_path` that a problem or a cycle may set for its paths
-PATH_OPTIONS = ("initial_step", "control", "max_increments", "max_iterations", "max_cutbacks",
-                "rtol_force", "rtol_displacement")
 
 
 @dataclass

@@ -12,7 +12,6 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from lasmp.origami.assembly import Model
 from lasmp.origami.structure import Structure, check_supports
 
 
@@ -131,6 +130,8 @@ class OrigamiProblem:
         """Folding hinges (i, j, k, l), hinge j–k, shape (n_folds, 4)."""
         return self.structure.folds
 
-    def model(self) -> Model:
+    def model(self):
         """The assembled :class:`~lasmp.origami.assembly.Model`."""
+        from lasmp.origami.assembly import Model  # (here: the patterns are listed without the solver)
+
         return Model(self.structure, self.loads)

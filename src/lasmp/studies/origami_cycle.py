@@ -22,10 +22,10 @@ from lasmp.sweep import Job, Study, category, job_hash, sweep_values
 
 
 def pattern_names() -> tuple[str, ...]:
-    """The registered origami patterns (without importing the solver)."""
-    from lasmp.params.origami import TABLE_4_1
+    """The registered origami patterns (:data:`lasmp.origami.patterns.PATTERNS`; no solver is imported)."""
+    from lasmp.origami.patterns import PATTERNS
 
-    return tuple(TABLE_4_1)
+    return tuple(PATTERNS)
 
 
 @KINDS.register
