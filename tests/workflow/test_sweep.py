@@ -131,8 +131,10 @@ def test_figure_names():
     figures = studies.figure_specs(planned)
     assert sorted(figures) == sorted([
         "curve_cylinder", "curve_ball", "map_cylinder", "map_ball", "path", "cycles_bird", "cycles_beelze", "kstar"])
-    assert figures["map_ball"] == {"study": "map", "plot": "lasmp.plots:temporary_radius_map",
-                                   "sel": {"geometry": "ball", "model": "general"}, "x": "T"}
+    assert {k: figures["map_ball"][k] for k in ("study", "plot", "sel", "x")} == {
+        "study": "map", "plot": "lasmp.plots:temporary_radius_map", "sel": {"geometry": "ball", "model": "general"},
+        "x": "T"}
+    assert figures["map_ball"]["category"] == "inflation" and "ball" in figures["map_ball"]["caption"]
     clash = studies.plan({"studies": {"a_ball": STUDY | {"sweep": {"T": [1.0]}, "geometry": "cylinder"},
                                     "a": STUDY | {"sweep": {"T": [1.0]}}}})
     with pytest.raises(ValueError, match="'a_ball' of study 'a' is also a figure of study 'a_ball'"):

@@ -1,12 +1,27 @@
-"""Run one job of any study kind and store it (lasmp.studies.run_job; written atomically)."""
+"""Run one job of any study kind and store it (lasmp.studies.run_job; written atomically).
+
+The log says what the job solves, how long it took and how its solves ended; the same line
+goes to the run's output, so a point or cycle that did not converge is seen as it happens.
+"""
+import logging
 import os
 import sys
+import time
 
 from lasmp.store import write_atomic
-from lasmp.studies import run_job
+from lasmp.studies import describe_job, job_outcome, run_job
 
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # tracebacks go to the log
+logging.basicConfig(stream=sys.stderr, level=logging.INFO, format="%(asctime)s %(name)s: %(message)s")
 # Snakemake bounds BLAS/OpenMP threads by the rule's threads; the log shows it.
 print(f"threads={snakemake.threads} OMP_NUM_THREADS={os.environ.get('OMP_NUM_THREADS')} "
       f"OPENBLAS_NUM_THREADS={os.environ.get('OPENBLAS_NUM_THREADS')}", file=sys.stderr)
-write_atomic(run_job(snakemake.params.spec), snakemake.output[0])
+spec = snakemake.params.spec
+label = f"[{snakemake.wildcards.study} {snakemake.wildcards.job}]"
+print(f"{label} {describe_job(spec)}", file=sys.stderr)
+start = time.perf_counter()
+ds = run_job(spec)
+line = f"{label} {job_outcome(ds)} in {time.perf_counter() - start:.2f} s"
+print(line, file=sys.stderr)
+print(line, file=sys.__stderr__)
+write_atomic(ds, snakemake.output[0])

@@ -91,6 +91,29 @@ def run_job(spec: Mapping):
     return kind(spec["kind"]).run(spec)
 
 
+def describe_job(spec: Mapping) -> str:
+    """One line: what a job computes (its kind's :meth:`~lasmp.studies._base.StudyKind.describe`)."""
+    return kind(spec["kind"]).describe(spec)
+
+
+def job_outcome(ds) -> str:
+    """One line: how a job's solves ended (from its ``status``, with the codes' messages)."""
+    import numpy as np
+
+    from lasmp import status as codes
+    from lasmp.summary import NOT_FAILURES
+
+    if "status" not in ds:
+        return "done (no solver status: closed form or fixed quadrature)"
+    values, counts = np.unique(np.asarray(ds["status"].values), return_counts=True)
+    total = int(counts.sum())
+    bad = [(int(v), int(c)) for v, c in zip(values, counts) if int(v) not in NOT_FAILURES]
+    if not bad:
+        return f"all {total} solve(s) converged"
+    return (f"{sum(c for _, c in bad)} of {total} solve(s) did not converge: "
+            + "; ".join(f"status {v} x {c} ({codes.describe(v)})" for v, c in bad))
+
+
 def combine_study(study_plan: Mapping, paths):
     """One labelled Dataset for a study from its per-job files (``study_plan``: ``Study.plan()``)."""
     return kind(study_plan["kind"]).combine(study_plan, paths)

@@ -82,6 +82,10 @@ class StudyKind:
         """One labelled Dataset of the study from its job files (``plan``: :meth:`Study.plan`)."""
         raise NotImplementedError
 
+    def describe(self, spec: Mapping) -> str:
+        """One line: what a job of this kind computes (for its log)."""
+        return f"{self.name} job"
+
     def figures(self, study: Study) -> list[dict]:
         """The study's figures: ``{stem, plot, sel, x, options}`` each (``plot`` = "module:function")."""
         return []
@@ -97,12 +101,40 @@ def figure_stem(study: Study, selection: Mapping) -> str:
     return "_".join([study.name] + [str(v) for d, v in selection.items() if len(study.dims[d]) > 1])
 
 
-def figure(stem: str, plot: str, sel: Mapping | None = None, x: str | None = None, **options) -> dict:
-    """One figure spec (plain data: it goes into the Snakefile's params)."""
+def figure(stem: str, plot: str, sel: Mapping | None = None, x: str | None = None, *, caption: str = "",
+           category: str = "", **options) -> dict:
+    """One figure spec (plain data: it goes into the Snakefile's params).
+
+    ``caption`` (reStructuredText: what the figure shows, which thesis figure it reproduces)
+    and ``category`` (``inflation``, ``origami``, ``accuracy``) are for the Snakemake report.
+    """
     out = {"stem": stem, "plot": plot, "sel": dict(sel or {}), "x": x}
     if options:
         out["options"] = options
+    if caption:
+        out["caption"] = caption
+    if category:
+        out["category"] = category
     return out
+
+
+def study_line(study: Study) -> str:
+    """The study's description from its config, as a caption's last sentence (or "")."""
+    text = str(study.config.get("description", "")).strip()
+    return f" Study ``{study.name}``" + (f": {text}" if text else "") + "."
+
+
+#: thesis figures drawn by a curve over a swept parameter: parameter → {geometry: figure}
+THESIS_CURVES = {
+    "Rbar_i": {"cylinder": "2.4", "ball": "2.9"},
+    "T": {"cylinder": "2.5", "ball": "2.10"},
+    "sigma0": {"cylinder": "2.6", "ball": "2.11"},
+}
+
+
+def thesis(figure_number: str | None) -> str:
+    """``" Reproduces Fig. N of the thesis."`` or, without a number, that it goes beyond it."""
+    return f" Reproduces Fig. {figure_number} of the thesis." if figure_number else " Beyond the thesis's figures."
 
 
 def provenance_attrs(plan: Mapping, scenes: Mapping | None = None) -> dict:

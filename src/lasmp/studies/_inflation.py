@@ -169,6 +169,13 @@ class InflationStudy(StudyKind):
             study.jobs.append(Job(name, f"{number:04d}-{job_hash(spec)}", spec))
         return study
 
+    def describe(self, spec: Mapping) -> str:
+        dims = spec["dims"]
+        swept = ", ".join(f"{d} ({len(v)})" for d, v in dims.items() if d not in ("geometry", spec["scene_dim"]))
+        return (f"{self.name}: points {spec['start']}..{spec['stop'] - 1} ({spec['stop'] - spec['start']}) of "
+                f"{'/'.join(dims['geometry'])} x {spec['scene_dim']} {'/'.join(dims[spec['scene_dim']])}"
+                + (f" over {swept}" if swept else "") + f", rtol {spec['rtol']:g}")
+
     # -- one job ---------------------------------------------------------------------------
     def solve(self, geometry: str, scene: Mapping, x, params: Mapping, rtol: float, n: int) -> dict:
         """Results (name → array over the ``n`` points) of one (geometry, model/scene).

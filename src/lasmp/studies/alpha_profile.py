@@ -10,7 +10,7 @@ import numpy as np
 
 from lasmp.params.checks import check_range
 from lasmp.studies import KINDS
-from lasmp.studies._base import figure, figure_stem
+from lasmp.studies._base import figure, figure_stem, study_line, thesis
 from lasmp.studies._inflation import InflationStudy
 
 
@@ -31,5 +31,11 @@ class AlphaProfile(InflationStudy):
     def figures(self, study):
         if len(study.sweep_dims) != 1:
             return []
+        default = study.sweep_dims == ["depth"]
         return [figure(figure_stem(study, {"geometry": g}), "lasmp.plots:alpha_profile", {"geometry": g},
-                       study.sweep_dims[0]) for g in study.dims["geometry"]]
+                       study.sweep_dims[0], category="inflation",
+                       caption=(f"Extent alpha of the light-made network through the {g}'s wall against the normalised "
+                                "depth d in the irradiation configuration (2.29); one line per model or scene."
+                                + thesis({"cylinder": "2.2", "ball": "2.7"}.get(g) if default else None)
+                                + study_line(study)))
+                for g in study.dims["geometry"]]

@@ -17,7 +17,7 @@ import numpy as np
 
 from lasmp.params.checks import check_range
 from lasmp.studies import KINDS
-from lasmp.studies._base import StudyKind, figure, figure_stem, provenance_attrs
+from lasmp.studies._base import StudyKind, figure, figure_stem, provenance_attrs, study_line, thesis
 from lasmp.sweep import Job, Study, category, job_hash, sweep_values
 
 
@@ -53,6 +53,10 @@ class OrigamiCycle(StudyKind):
             label = f"{pattern}-{'default' if kstar is None else f'{kstar:.6g}'}-{job_hash(spec)}"
             study.jobs.append(Job(name, label, spec))
         return study
+
+    def describe(self, spec: Mapping) -> str:
+        kstar = "its default K*" if spec["Kstar"] is None else f"K* = {spec['Kstar']:g} N"
+        return f"{self.name}: shape-memory cycle of pattern {spec['pattern']!r} with {kstar}"
 
     def run(self, spec: Mapping):
         """Run one shape-memory cycle of one (pattern, K*); return it as a Dataset.
@@ -115,8 +119,16 @@ class OrigamiCycle(StudyKind):
 
     def figures(self, study: Study):
         if "Kstar" in study.dims:
-            return [figure(study.name, "lasmp.plots:kstar_sweep", {}, "Kstar")]
-        return [figure(figure_stem(study, {"pattern": p}), "lasmp.plots:origami_cycle", {"pattern": p})
+            return [figure(study.name, "lasmp.plots:kstar_sweep", {}, "Kstar", category="origami",
+                           caption=("The temporary shape's response (fold angle, arm angle or relative height) "
+                                    "against the light-made fold modulus K*, one panel per pattern, with the "
+                                    "irradiated (loaded) shape's for reference." + thesis(None) + study_line(study)))]
+        numbers = {"bird": "4.2", "beelze": "4.4", "beelze_n": "4.6", "kresling": "4.8"}
+        return [figure(figure_stem(study, {"pattern": p}), "lasmp.plots:origami_cycle", {"pattern": p},
+                       category="origami",
+                       caption=(f"Shape-memory cycle of the {p} pattern: original, irradiated (loaded) and "
+                                "temporary shapes, and the equilibrium paths of the original (loading) and "
+                                "irradiated (unloading) structure." + thesis(numbers.get(p)) + study_line(study)))
                 for p in study.dims["pattern"]]
 
     def schema(self):

@@ -15,7 +15,7 @@ the zero contour and the solver's temporary radius on top.
 from __future__ import annotations
 
 from lasmp.studies import KINDS
-from lasmp.studies._base import figure, figure_stem
+from lasmp.studies._base import figure, figure_stem, study_line, thesis
 from lasmp.studies.pressure_path import PressurePath
 
 
@@ -34,7 +34,11 @@ class PressureMap(PressurePath):
     def figures(self, study):
         (x,) = [d for d in study.sweep_dims if d != "ri"]
         scene_dim = study.category_dims[1]
-        return [figure(figure_stem(study, sel), "lasmp.studies.pressure_map:draw", sel, x)
+        return [figure(figure_stem(study, sel), "lasmp.studies.pressure_map:draw", sel, x, category="inflation",
+                       caption=(f"Pressure difference dP/mu1 that holds the irradiated {sel['geometry']} "
+                                f"({scene_dim} {sel[scene_dim]}) at inner radius ri, over ``{x}`` and ri; the zero "
+                                "contour is the temporary shape (dashed: the solver's)." + thesis(None)
+                                + study_line(study)))
                 for g in study.dims["geometry"] for s in study.dims[scene_dim]
                 for sel in ({"geometry": g, scene_dim: s},)]
 

@@ -11,7 +11,7 @@ import numpy as np
 
 from lasmp.params.checks import check_range
 from lasmp.studies import KINDS
-from lasmp.studies._base import figure, figure_stem
+from lasmp.studies._base import figure, figure_stem, study_line, thesis
 from lasmp.studies._inflation import DEFAULTS, InflationStudy
 from lasmp.studies.temporary_radius import temporary_radius_columns
 from lasmp.sweep import real
@@ -63,4 +63,9 @@ class PressurePath(InflationStudy):
         if len(study.sweep_dims) != 1:
             return []
         return [figure(figure_stem(study, {"geometry": g}), "lasmp.plots:pressure_path", {"geometry": g},
-                       study.sweep_dims[0]) for g in study.dims["geometry"]]
+                       study.sweep_dims[0], category="inflation",
+                       caption=(f"The {g}'s shape-memory cycle in the pressure difference dP/mu1 against ri/Ri: "
+                                "a) stress-free, b) inflated and irradiated at Rbar_i, then the irradiated body's "
+                                "curve to its temporary shape c) (general) or d) (simple)."
+                                + thesis({"cylinder": "2.3", "ball": "2.8"}.get(g)) + study_line(study)))
+                for g in study.dims["geometry"]]

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from lasmp.studies import KINDS
-from lasmp.studies._base import figure, figure_stem
+from lasmp.studies._base import THESIS_CURVES, figure, figure_stem, study_line, thesis
 from lasmp.studies._inflation import InflationStudy
 
 
@@ -43,10 +43,18 @@ class TemporaryRadius(InflationStudy):
         out = []
         for g in study.dims["geometry"]:
             if len(swept) == 1:
+                caption = (f"Temporary inner radius ri/Ri of the {g} after irradiation and unloading, against "
+                           f"``{swept[0]}``; one line per {scene_dim} (general solid, simple dashed); red crosses "
+                           "mark points whose solver did not converge."
+                           + thesis(THESIS_CURVES.get(swept[0], {}).get(g)) + study_line(study))
                 out.append(figure(figure_stem(study, {"geometry": g}), "lasmp.plots:temporary_radius_curve",
-                                  {"geometry": g}, swept[0]))
+                                  {"geometry": g}, swept[0], caption=caption, category="inflation"))
             elif len(swept) == 2:
                 for s in study.dims[scene_dim]:
                     sel = {"geometry": g, scene_dim: s}
-                    out.append(figure(figure_stem(study, sel), "lasmp.plots:temporary_radius_map", sel, swept[0]))
+                    caption = (f"Temporary inner radius ri/Ri of the {g} ({scene_dim} {s}) over ``{swept[0]}`` x "
+                               f"``{swept[1]}``, colour and contours; red crosses mark points that did not "
+                               "converge." + thesis(None) + study_line(study))
+                    out.append(figure(figure_stem(study, sel), "lasmp.plots:temporary_radius_map", sel, swept[0],
+                                      caption=caption, category="inflation"))
         return out

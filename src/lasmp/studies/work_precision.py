@@ -14,7 +14,7 @@ from collections.abc import Mapping
 from dataclasses import asdict
 
 from lasmp.studies import KINDS
-from lasmp.studies._base import StudyKind, figure
+from lasmp.studies._base import StudyKind, figure, study_line
 from lasmp.sweep import Job, Study, category, job_hash
 
 
@@ -38,6 +38,10 @@ class WorkPrecision(StudyKind):
             spec = {"kind": self.name, **asdict(p), "tolerances": list(p.tolerances)}
             study.jobs.append(Job(name, f"{problem}-{job_hash(spec)}", spec))
         return study
+
+    def describe(self, spec: Mapping) -> str:
+        return (f"{self.name}: problem {spec['name']!r}, {len(spec['tolerances'])} tolerances, "
+                f"{spec['repeats']} timed runs each")
 
     def run(self, spec: Mapping):
         from lasmp.accuracy import PROBLEMS, measure
@@ -66,11 +70,18 @@ class WorkPrecision(StudyKind):
         out = []
         for name in study.dims["problem"]:
             out.append(figure(f"{study.name}/{name}", "lasmp.plots.accuracy:work_precision_figure",
-                              problem=name, error="error"))
+                              problem=name, error="error", category="accuracy",
+                              caption=(f"Work-precision of problem ``{name}`` ({PROBLEMS[name].description}): "
+                                       "relative error against the minimum wall time, one line per method, one "
+                                       "point per tolerance; crosses mark failures." + study_line(study))))
         for name in study.dims["problem"]:
             if PROBLEMS[name].solver == "inflation":
-                out.append(figure(f"{study.name}/{name}_displacement", "lasmp.plots.accuracy:work_precision_figure",
-                                  problem=name, error="error_displacement"))
+                out.append(figure(f"{study.name}/{name}_displacement",
+                                  "lasmp.plots.accuracy:work_precision_figure", problem=name,
+                                  error="error_displacement", category="accuracy",
+                                  caption=(f"Work-precision of problem ``{name}``: the relative error of the "
+                                           "displacement ri - Ri (what a thin boundary layer makes hard) against "
+                                           "the minimum wall time." + study_line(study))))
         return out
 
     def schema(self):

@@ -1,0 +1,103 @@
+"""What a run produced, per study: points, how many converged, which failed and why, where it is.
+
+:func:`study_summary` reads one combined store (lazily: only its ``status``) and counts its
+solver outcomes with the codes of :mod:`lasmp.status`; :func:`run_summary` does it for every
+study of a run whose store exists.  The workflow writes the result as results/summary.json
+(and a table, results/summary.tsv, for the Snakemake report) and prints
+:func:`format_table` when a run ends, so points or cycles that did not converge are never
+silent.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping
+from pathlib import Path
+
+from lasmp import status as codes
+
+#: outcomes that are not failures: converged, and the work-precision study's "not measured"
+NOT_FAILURES = (codes.CONVERGED, codes.code("work_precision", "not_measured"))
+
+
+def study_summary(study, figures=(), results: str | Path = ".") -> dict:
+    """Summary of one study's store (it must exist).
+
+    Parameters
+    ----------
+    study : lasmp.sweep.Study
+    figures : sequence of str
+        The study's figure stems.
+    results : path
+        The directory the ``results/`` paths are relative to.
+
+    Returns
+    -------
+    dict
+        ``study``, ``kind``, ``points`` (grid size), ``store``, ``figures``, and where the
+        store has a ``status``: ``outcomes`` (how many solver outcomes it holds and what
+        they are of), ``converged``, ``failed`` (code → count and message), ``not_measured``.
+    """
+    import numpy as np
+    import xarray as xr
+
+    from lasmp.store import ENGINE
+
+    path = Path(results) / study.path
+    out = {"study": study.name, "kind": study.kind, "points": study.size, "store": study.path,
+           "figures": [f"results/figures/{stem}.png" for stem in figures]}
+    with xr.open_dataset(path, engine=ENGINE, chunks={}) as ds:
+        if "status" not in ds:
+            out["outcomes"] = 0
+            out["note"] = "closed form or fixed quadrature: no solver status"
+            return out
+        values, counts = np.unique(np.asarray(ds["status"].values), return_counts=True)
+        dims = list(ds["status"].dims)
+    tally = {int(v): int(c) for v, c in zip(values, counts)}
+    out["outcomes"] = int(sum(tally.values()))
+    out["outcome_dims"] = dims
+    out["converged"] = tally.get(codes.CONVERGED, 0)
+    out["not_measured"] = tally.get(NOT_FAILURES[1], 0)
+    out["failed"] = {str(c): {"count": n, "message": codes.describe(c)} for c, n in sorted(tally.items())
+                     if c not in NOT_FAILURES}
+    return out
+
+
+def run_summary(run, results: str | Path = ".") -> dict:
+    """Study name → :func:`study_summary` for every study of ``run`` whose store exists."""
+    return {name: study_summary(study, run.figures_of(name), results)
+            for name, study in run.studies.items() if (Path(results) / study.path).exists()}
+
+
+def failures(entry: Mapping) -> int:
+    return sum(f["count"] for f in entry.get("failed", {}).values())
+
+
+def format_table(summary: Mapping) -> str:
+    """The run's summary as a few lines of text, one per study (failures spelled out)."""
+    lines = ["lasmp run summary (results/summary.json):",
+             f"  {'study':<20} {'kind':<18} {'points':>9} {'converged':>10} {'failed':>7}  store"]
+    for name, e in summary.items():
+        converged = e.get("converged", "-") if e.get("outcomes") else "-"
+        lines.append(f"  {name:<20} {e['kind']:<18} {e['points']:>9,} {converged!s:>10} {failures(e):>7}  {e['store']}")
+        for code, f in e.get("failed", {}).items():
+            lines.append(f"      status {code}: {f['count']} x {f['message']}")
+    figures = sum(len(e["figures"]) for e in summary.values())
+    lines.append(f"  figures: {figures} in results/figures/ (PNG and SVG)")
+    return "\n".join(lines)
+
+
+def write(summary: Mapping, json_path, tsv_path=None) -> None:
+    """results/summary.json, and a table (TSV) of the same for the report; both written atomically."""
+    from lasmp.store import atomic_path
+
+    with atomic_path(json_path) as tmp:
+        tmp.write_text(json.dumps(summary, indent=2, sort_keys=False))
+    if tsv_path is not None:
+        rows = ["study\tkind\tpoints\toutcomes\tconverged\tfailed\tfailed by status\tstore"]
+        for name, e in summary.items():
+            by = "; ".join(f"{c}: {f['count']} ({f['message']})" for c, f in e.get("failed", {}).items())
+            rows.append("\t".join(str(v) for v in (name, e["kind"], e["points"], e.get("outcomes", 0),
+                                                    e.get("converged", ""), failures(e), by or "-", e["store"])))
+        with atomic_path(tsv_path) as tmp:
+            tmp.write_text("\n".join(rows) + "\n")
