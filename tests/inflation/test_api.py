@@ -103,7 +103,7 @@ def test_rbar_i_follows_given_ri():
 
 def test_non_converged_points_warn_and_are_nan(monkeypatch):
     """A point that fails keeps its status in the result; temporary_radius makes it NaN, loudly."""
-    from lasmp.inflation import solve
+    from lasmp.inflation import api as solve
 
     res = temporary_radius_result("cylinder", T=np.array([1.0, 600.0]), maxiter=1)
     assert np.all(res.status == -2) and not np.any(res.success)

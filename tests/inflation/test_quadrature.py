@@ -12,7 +12,8 @@ import numpy as np
 import pytest
 
 from lasmp import reference
-from lasmp.inflation import pressure_difference, quadrature, solve
+from lasmp.inflation import pressure_difference, quadrature, second_network
+from lasmp.inflation.problem import set_up
 from lasmp.params.inflation import defaults
 
 NAMES = ("Ri", "Ro", "Rbar_i", "mu1", "mu2", "A", "power", "T")
@@ -40,7 +41,7 @@ def box_sample(geometry, size=300, seed=3):
     sigma0 = np.where(rng.uniform(size=size) < 0.1, 0.0, 10 ** rng.uniform(0, 7, size))
     Rbar_i = d["Ri"] * (1 + rng.uniform(0, 1, size) * (9 if geometry == "cylinder" else 4))
     Ro = d["Ri"] * rng.uniform(1.001, 5, size)
-    prob, _ = solve._problem(geometry, "general", None, dict(T=T, sigma0=sigma0, Rbar_i=Rbar_i, Ro=Ro))
+    prob = set_up(geometry, "general", None, dict(T=T, sigma0=sigma0, Rbar_i=Rbar_i, Ro=Ro))
     u = prob.p["ubar"] * rng.uniform(0, 1, size)
     return prob, u
 
@@ -51,9 +52,9 @@ def test_nodes_for_rtol_meet_rtol_and_the_error_estimate_is_honest(geometry, rto
     prob, u = box_sample(geometry)
     idx = np.arange(u.size)
     n = quadrature.nodes_for_rtol(rtol)
-    rule = solve._GaussSecond(prob, n, rtol)
+    rule = second_network.GaussLegendre(prob, n, rtol)
     value = rule.pressure(u, idx)
-    exact = solve._GaussSecond(prob, 30, rtol).pressure(u, idx)
+    exact = second_network.GaussLegendre(prob, 30, rtol).pressure(u, idx)
     true = np.abs(value - exact)
     assert np.all(true <= rtol * np.abs(exact))
     estimate = rule.error(u, idx, value=value)
@@ -67,10 +68,10 @@ def test_gauss_legendre_converges_geometrically_on_the_constructed_panels(geomet
     nodes per panel (ρ² per node in the Bernstein-ellipse bound), on average by more than 15
     per node (panels' contributions of both signs make single steps uneven)."""
     p = {**defaults(geometry), "sigma0": 1e6, "T": 1e5}
-    prob, _ = solve._problem(geometry, "general", None, {k: p[k] for k in (*NAMES, "sigma0")})
+    prob = set_up(geometry, "general", None, {k: p[k] for k in (*NAMES, "sigma0")})
     u, idx = 0.5 * prob.p["ubar"], np.arange(1)
-    exact = solve._GaussSecond(prob, 30, 1e-10).pressure(u, idx)
-    errors = np.array([abs(float(solve._GaussSecond(prob, n, 1e-10).pressure(u, idx)[0] / exact[0] - 1))
+    exact = second_network.GaussLegendre(prob, 30, 1e-10).pressure(u, idx)
+    errors = np.array([abs(float(second_network.GaussLegendre(prob, n, 1e-10).pressure(u, idx)[0] / exact[0] - 1))
                        for n in range(2, 8)])
     factors = errors[:-1] / errors[1:]
     assert np.all(factors > 3)
@@ -87,6 +88,6 @@ def test_cut_layer_meets_rtol_against_the_full_wall_in_mpmath(geometry):
     fast = pressure_difference(geometry, ri, network="second", sigma0=1e6, rtol=1e-10)
     ref = float(reference.pressure_difference(geometry, ri, network="second", sigma0=1e6, dps=30, **p))
     assert abs(fast / ref - 1) <= 1e-10
-    prob, _ = solve._problem(geometry, "general", None, {**p, "sigma0": 1e6})
-    end = solve._GaussSecond(prob, 7, 1e-10).breaks[0, -1]
+    prob = set_up(geometry, "general", None, {**p, "sigma0": 1e6})
+    end = second_network.GaussLegendre(prob, 7, 1e-10).breaks[0, -1]
     assert end < 0.02 * prob.p["wall"][0]  # the cut-off is active here

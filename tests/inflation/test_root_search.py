@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 from scipy.differentiate import derivative
 
-from lasmp.inflation import solve, temporary_radius_result
+from lasmp.inflation import root_search, temporary_radius_result
+from lasmp.inflation.problem import Problem, set_up
 from lasmp.params.inflation import defaults
 
 
@@ -29,12 +30,12 @@ def test_analytic_slopes_match_finite_differences(geometry, model):
     d = defaults(geometry)
     T = np.array([1e-2, 600.0, 1e6])
     sigma0 = np.array([[0.0], [5000.0], [1e6]])
-    prob, _ = solve._problem(geometry, model, None, dict(T=T, sigma0=sigma0, Ro=np.array([[[1.001 * d["Ri"]]], [[0.04]]])))
+    prob = set_up(geometry, model, None, dict(T=T, sigma0=sigma0, Ro=np.array([[[1.001 * d["Ri"]]], [[0.04]]])))
     points = np.arange(prob.p["Ri"].size)
-    second = solve._second_network(prob, "gauss_legendre", 1e-10)
+    second = prob.second_network(1e-10)
     for frac in (1e-6, 0.3, 0.9):
         u = frac * prob.p["ubar"]
-        for net, value_slope, value in (("original", solve._original_pressure_slope, solve._original_pressure),
+        for net, value_slope, value in (("original", Problem.original_pressure_slope, Problem.original_pressure),
                                         ("second", lambda pr, uu, ii: second.pressure_slope(uu, ii),
                                          lambda pr, uu, ii: second.pressure(uu, ii))):
             P, dP = value_slope(prob, u, points)
@@ -59,7 +60,7 @@ def test_newton_needs_few_evaluations_and_agrees_with_find_root(geometry, monkey
     assert newton.nfev.max() <= 6 and newton.nfev.mean() <= 4.5
     assert np.all(newton.nit == newton.nfev)
     # with Newton cut to one step every point is finished by find_root from Newton's bracket
-    monkeypatch.setattr(solve, "NEWTON_MAXITER", 1)
+    monkeypatch.setattr(root_search, "NEWTON_MAXITER", 1)
     bracketed = temporary_radius_result(geometry, T=T, Rbar_i=Rbar_i, sigma0=sigma0)
     assert np.all(bracketed.status == 0)
     assert np.all(bracketed.nfev > 2)
@@ -75,7 +76,7 @@ def test_newton_does_not_stop_on_a_curvature_seen_far_from_the_root(monkeypatch)
     prediction is used only once the previous step is small (QUADRATIC_REGIME)."""
     p = dict(Ri=0.03, Ro=0.04691, Rbar_i=0.05366, mu2=5.109e6, sigma0=3.036e4, T=4.525e4)
     newton = temporary_radius_result("cylinder", **p)
-    monkeypatch.setattr(solve, "NEWTON_MAXITER", 1)
+    monkeypatch.setattr(root_search, "NEWTON_MAXITER", 1)
     tight = temporary_radius_result("cylinder", rtol=1e-13, **p)
     assert newton.status == 0 and tight.status == 0
     assert abs(float(newton.displacement / tight.displacement) - 1) <= 1e-10

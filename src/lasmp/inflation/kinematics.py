@@ -40,9 +40,54 @@ def wall_thickness(k: int, inner, outer, W):
     return W / sum(outer ** (k - 1 - j) * inner**j for j in range(k))
 
 
+def displacement_ratio(R, r):
+    """u = r/R − 1 = (r − R)/R of a radius r against a reference radius R."""
+    R = np.asarray(R, dtype=float)
+    return (np.asarray(r, dtype=float) - R) / R
+
+
+def stretch_ratio(k: int, u):
+    """E = (1 + u)^k − 1 = (ri^k − Ri^k)/Ri^k for ri = Ri (1 + u), accurate for tiny u."""
+    return np.expm1(k * np.log1p(u))
+
+
 def stretch_measure(k: int, Ri, u):
-    """ri^k − Ri^k for ri = Ri (1 + u), accurate for tiny u."""
-    return np.asarray(Ri, dtype=float) ** k * np.expm1(k * np.log1p(u))
+    """ri^k − Ri^k = Ri^k E(u) for ri = Ri (1 + u), accurate for tiny u."""
+    return np.asarray(Ri, dtype=float) ** k * stretch_ratio(k, u)
+
+
+def inner_power(k: int, Ri, u):
+    """ri^k = Ri^k (1 + E(u)) for ri = Ri (1 + u) [m^k]."""
+    return np.asarray(Ri, dtype=float) ** k * (1.0 + stretch_ratio(k, u))
+
+
+def inner_power_slope(k: int, Ri, u):
+    """d(ri^k)/du = k Ri^k (1 + u)^(k−1) [m^k]."""
+    return k * np.asarray(Ri, dtype=float) ** k * (1.0 + u) ** (k - 1)
+
+
+def irradiation_gap(k: int, Ri, Ebar, u):
+    """c̄ = R̄i^k − ri^k = Ri^k (Ē − E(u)) ≥ 0 for ri ≤ R̄i, without cancelling Ri^k.
+
+    ``Ebar`` = Ē = E(ū) = (R̄i^k − Ri^k)/Ri^k, the irradiation configuration's stretch ratio
+    (:func:`stretch_ratio` of ū = R̄i/Ri − 1).
+    """
+    return np.asarray(Ri, dtype=float) ** k * (Ebar - stretch_ratio(k, u))
+
+
+def depth_measure(k: int, s, Rbar_i, Rbar=None):
+    """z = R̄^k − R̄i^k at depth s = R̄ − R̄i ≥ 0, without cancellation: s Σ_j R̄^{k−1−j} R̄i^j [m^k].
+
+    ``Rbar`` = R̄i + s may be given where the caller has it.  The sum is taken by Horner's
+    scheme in R̄ (k ≥ 2), in place on one temporary (this runs at every quadrature node).
+    """
+    Rbar = Rbar_i + s if Rbar is None else Rbar
+    horner = Rbar + Rbar_i
+    for j in range(2, k):
+        horner *= Rbar
+        horner += Rbar_i**j
+    horner *= s
+    return horner
 
 
 def normalised_depth(Rbar, Rbar_i, Rbar_o):

@@ -22,6 +22,7 @@ import numpy as np
 from scipy.integrate import quad
 from scipy.optimize import brentq
 
+from lasmp.inflation.result import TemporaryRadiusResult
 from lasmp.light import sphere_area
 
 
@@ -66,11 +67,12 @@ def _point_pressure(k, prob, i, quad_kw):
     return dP, counter, Ri, Rbi
 
 
-def solve(prob, scene, rtol):
-    """Per-point quad + brentq; ``rtol=None`` uses both routines' default tolerances."""
-    from lasmp.inflation.solve import TemporaryRadiusResult
+def solve(prob, rtol, maxiter=None):
+    """Per-point quad + brentq; ``rtol=None`` uses both routines' default tolerances.
 
-    k, N = prob.k, prob.p["Ri"].size
+    ``maxiter`` is not used (brentq's own iteration limit applies).
+    """
+    k, N = prob.k, prob.size
     quad_kw = {} if rtol is None else {"epsrel": rtol, "epsabs": 0.0}
     x = np.empty(N)
     status = np.zeros(N, dtype=int)
@@ -93,9 +95,5 @@ def solve(prob, scene, rtol):
             x[i], status[i] = (Ri, 0) if f_left == 0.0 else (np.nan, -1)
         neval[i] = counter[0]
         error[i] = xtol + root_rtol * abs(x[i])
-    sh = prob.shape
-    return TemporaryRadiusResult(
-        x=x.reshape(sh), displacement=(x - prob.p["Ri"]).reshape(sh), status=status.reshape(sh),
-        success=(status == 0).reshape(sh), error=error.reshape(sh), nfev=nfev.reshape(sh),
-        neval=neval.reshape(sh), nit=nfev.reshape(sh), scene=scene,
-    )
+    return TemporaryRadiusResult.from_flat(prob.shape, prob.scene, x=x, displacement=x - prob.p["Ri"], status=status,
+                                           error=error, nfev=nfev, neval=neval, nit=nfev)

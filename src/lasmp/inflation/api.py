@@ -1,0 +1,157 @@
+"""The public inflation API: temporary radius (with and without status), ΔP(ri) and α(depth).
+
+Each function sets the problem up (:func:`lasmp.inflation.problem.set_up`: parameters →
+flat arrays, scene → effects and numerics, :mod:`lasmp.inflation.assemble`) and hands it to
+the submodel the assembly chose; none of them knows which effects or integrator it holds.
+"""
+
+from __future__ import annotations
+
+import warnings
+
+import numpy as np
+
+from lasmp.inflation import kinematics
+from lasmp.inflation.assemble import METHODS
+from lasmp.inflation.problem import set_up
+from lasmp.inflation.result import STATUS, TemporaryRadiusResult
+from lasmp.params.checks import check_choice, check_range
+
+#: values of ``quadrature=`` (the first is the default)
+QUADRATURES = tuple(METHODS)
+#: values of ``network=`` of :func:`pressure_difference`
+NETWORKS = ("total", "original", "second")
+
+
+def temporary_radius_result(
+    geometry: str,
+    *,
+    model: str = "general",
+    rtol: float = 1e-10,
+    scene=None,
+    quadrature: str = "gauss_legendre",
+    maxiter: int | None = None,
+    **params,
+) -> TemporaryRadiusResult:
+    """Solve ΔP(ri) = 0 (2.28, 2.52) for the temporary inner radius, per point, with status.
+
+    Parameters
+    ----------
+    geometry : {"cylinder", "ball"}
+    model : {"general", "simple"}
+        The thesis's two solutions (named scenes); ignored if ``scene`` is given.
+    rtol : float
+        Relative tolerance on the displacement ri − Ri (hence also on ri).
+        ``gauss_legendre``: sets the nodes per panel (``quadrature.NODES_FOR_RTOL``),
+        the boundary layer's cut-off (``quadrature.layer_cutoff``), Newton's stopping
+        test (predicted relative error of u below rtol/10) and find_root's ``xrtol``.  ``tanhsinh``: tanhsinh's ``rtol`` on every
+        panel and find_root's ``xrtol``.  ``quad``: quad's ``epsrel`` and brentq's
+        ``rtol`` (``rtol=None`` there means the library defaults — the naive baseline).
+    scene : Scene, mapping or str, optional
+        Effects to include (:mod:`lasmp.scene`).
+    quadrature : {"gauss_legendre", "tanhsinh", "quad"}
+        Method for the second network's integral (where α is uniform through the wall the
+        first two use the closed form instead).  ``quad`` is the naive per-point loop of
+        scipy.integrate.quad + scipy.optimize.brentq on the thesis's r-form integrands
+        (the baseline).
+    maxiter : int, optional
+        Root-search iteration limit: Newton's (at most ``NEWTON_MAXITER``), and what is
+        left of it for find_root (default: find_root's own).  Not used by ``quad``.
+    **params
+        ``Ri, Ro, Rbar_i, mu1, mu2`` and those the scene's effects read (for the
+        defaults: ``sigma0, A, power, T``; ``B`` and ``schedule`` for the kinetics), SI,
+        scalars or broadcastable arrays; defaults: thesis Tables 2.1–2.3.
+
+    Returns
+    -------
+    TemporaryRadiusResult
+        Arrays of the broadcast parameter shape.
+    """
+    check_choice("quadrature", quadrature, QUADRATURES)
+    if not (quadrature == "quad" and rtol is None):
+        check_range("rtol", rtol, lower=1e-15, lower_inclusive=True, upper=0.1)
+    prob = set_up(geometry, model, scene, params, quadrature=quadrature)
+    return prob.fx.solver(prob, rtol, maxiter)
+
+
+def temporary_radius(geometry: str, *, model: str = "general", rtol: float = 1e-10, scene=None,
+                     quadrature: str = "gauss_legendre", **params):
+    """Inner radius [m] of the unloaded irradiated body: the root of ΔP(ri) = 0 (2.28, 2.52).
+
+    Same arguments as :func:`temporary_radius_result`; returns only ``x``
+    (an array of the broadcast parameter shape; 0-d for scalars).  Points that
+    did not converge are NaN here, with a RuntimeWarning saying how many and
+    why — use ``temporary_radius_result`` for their status.
+    """
+    res = temporary_radius_result(geometry, model=model, rtol=rtol, scene=scene, quadrature=quadrature, **params)
+    ok = res.success | (res.status == -5)
+    if not np.all(ok):
+        bad = np.argwhere(~ok)[0] if res.x.ndim else ()
+        warnings.warn(
+            f"temporary_radius: {int(np.sum(~ok))} point(s) did not converge and are NaN "
+            f"(first at index {tuple(int(i) for i in bad)}, status {int(res.status[tuple(bad)])}: "
+            f"{STATUS.get(int(res.status[tuple(bad)]), '?')}); use temporary_radius_result for details",
+            RuntimeWarning, stacklevel=2,
+        )
+    return np.where(ok, res.x, np.nan)
+
+
+def pressure_difference(geometry: str, ri, *, network: str = "total", model: str = "general", scene=None,
+                        rtol: float = 1e-12, quadrature: str = "gauss_legendre", **params):
+    """Pressure difference ΔP = Pi − Po [Pa] needed to hold the inner radius ``ri`` (2.27, 2.51).
+
+    Parameters
+    ----------
+    geometry : {"cylinder", "ball"}
+    ri : array_like
+        Current inner radius [m], broadcast with the parameters.
+    network : {"total", "original", "second"}
+        ΔP1 + ΔP2, the original network's ΔP1 (2.20, 2.44, closed form) or the
+        second network's ΔP2 (2.26, 2.50).
+    model, scene, **params
+        As for :func:`temporary_radius_result`.
+    rtol : float
+        Tolerance of the second network's quadrature.
+    quadrature : {"gauss_legendre", "tanhsinh"}
+        The methods with an integrator of their own (not the per-point ``quad``).
+
+    Returns
+    -------
+    numpy.ndarray
+        ΔP [Pa], shape of ``ri`` broadcast with the parameters.
+    """
+    check_choice("network", network, NETWORKS)
+    check_choice("quadrature", quadrature, [q for q, m in METHODS.items() if m.integrator is not None])
+    ri = check_range("ri", ri, lower=0.0, lower_inclusive=False, unit="m")
+    prob = set_up(geometry, model, scene, params, quadrature=quadrature, shape=ri.shape)
+    u = kinematics.displacement_ratio(prob.p["Ri"], np.broadcast_to(ri, prob.shape).reshape(-1))
+    idx = np.arange(u.size)
+    out = np.zeros(u.size)
+    if network in ("total", "original"):
+        out += prob.original_pressure(u, idx)
+    if network in ("total", "second"):
+        out += prob.second_network(rtol).pressure(u, idx)
+    return out.reshape(prob.shape)
+
+
+def alpha_profile(geometry: str, depth, *, model: str = "general", scene=None, **params):
+    """Extent α of the second network against normalised depth d (2.29, 2.53).
+
+    Parameters
+    ----------
+    geometry : {"cylinder", "ball"}
+    depth : array_like
+        d = (R̄ − R̄i)/(R̄o − R̄i) ∈ [0, 1] in the irradiation configuration.
+    model, scene, **params
+        As for :func:`temporary_radius_result`.
+
+    Returns
+    -------
+    numpy.ndarray
+        α, shape of ``depth`` broadcast with the parameters.
+    """
+    d = check_range("depth", depth, lower=0.0, upper=1.0)
+    prob = set_up(geometry, model, scene, params, shape=d.shape)
+    p = prob.p
+    Rbar = p["Rbar_i"] + np.broadcast_to(d, prob.shape).reshape(-1) * p["wall"]
+    return prob.alpha(Rbar, np.arange(Rbar.size)).reshape(prob.shape)

@@ -1,0 +1,126 @@
+"""Problem set-up: a call's parameters as flat arrays, with the model assembled from its scene.
+
+:func:`set_up` validates the parameters the assembled effects read (and the mechanics'),
+broadcasts them to one shape and flattens them: every solver stage then works on a 1-d
+batch of points and selects some of them by an integer index array ``idx``.  The unknown is
+the displacement ratio u = ri/Ri − 1 ∈ [0, ū], ū = R̄i/Ri − 1; :class:`Problem` turns u into
+the kinematic quantities (:mod:`lasmp.inflation.kinematics`) and the original network's
+pressure ΔP1 (closed form, 2.20, 2.44) with its slope.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from lasmp import light
+from lasmp.inflation import assemble, kinematics
+from lasmp.inflation.pressure import network_pressure, network_pressure_slope
+from lasmp.params.inflation import inflation_parameters
+from lasmp.scene import Scene, resolve
+
+
+@dataclass
+class Problem:
+    """One flattened batch of points with its assembled model.
+
+    Attributes
+    ----------
+    fx : lasmp.inflation.assemble.InflationEffects
+        The effects, the second network's integrator and the solver.
+    p : dict
+        Flat float arrays (N,) of the parameters, plus the derived ``W`` = Ro^k − Ri^k,
+        ``Rbar_o``, ``wall`` = R̄o − R̄i, ``ubar`` = ū and ``Ebar`` = (R̄i^k − Ri^k)/Ri^k;
+        and ``schedule`` where the photochemistry reads it.
+    shape : tuple
+        The parameters' broadcast shape (results are reshaped to it).
+    scene : Scene
+    """
+
+    fx: assemble.InflationEffects
+    p: dict
+    shape: tuple
+    scene: Scene = None
+
+    @property
+    def k(self) -> int:
+        return self.fx.k
+
+    @property
+    def size(self) -> int:
+        """Number of points N."""
+        return self.p["Ri"].size
+
+    def gather(self, idx):
+        """Parameters the effects read (and R̄i) of the points ``idx`` (any integer array)."""
+        q = {n: self.p[n][idx] for n in (*self.fx.parameters, "Rbar_i") if isinstance(self.p.get(n), np.ndarray)}
+        q["schedule"] = self.p.get("schedule")
+        return q
+
+    def alpha(self, Rbar, idx, depth=None):
+        """α at irradiation radius Rbar (depth Rbar − R̄i, if known) for points idx (broadcastable with Rbar)."""
+        q = self.gather(idx)
+        I = light.intensity(self.fx.source, self.fx.attenuation, Rbar, q["Rbar_i"], q, depth)
+        return self.fx.photochemistry.extent(I, q)
+
+    def second_network(self, rtol: float):
+        """The second network's integrator the model names, built for these points at tolerance ``rtol``."""
+        return self.fx.second_network.build(self, rtol)
+
+    # --- kinematics in the displacement ratio u of the points idx
+    def inner_power(self, u, idx):
+        """ri^k [m^k]."""
+        return kinematics.inner_power(self.k, self.p["Ri"][idx], u)
+
+    def inner_power_slope(self, u, idx):
+        """d(ri^k)/du [m^k]."""
+        return kinematics.inner_power_slope(self.k, self.p["Ri"][idx], u)
+
+    def irradiation_gap(self, u, idx):
+        """c̄ = R̄i^k − ri^k ≥ 0 [m^k]."""
+        return kinematics.irradiation_gap(self.k, self.p["Ri"][idx], self.p["Ebar"][idx], u)
+
+    # --- the original network (2.20, 2.44), closed form
+    def _original_args(self, u, idx):
+        p, k = self.p, self.k
+        return k, p["mu1"][idx], p["Ri"][idx] ** k, kinematics.stretch_measure(k, p["Ri"][idx], u), p["W"][idx]
+
+    def original_pressure(self, u, idx):
+        """ΔP1 [Pa]."""
+        return network_pressure(*self._original_args(u, idx))
+
+    def original_pressure_slope(self, u, idx):
+        """ΔP1 and dΔP1/du [Pa]."""
+        args = self._original_args(u, idx)
+        return network_pressure(*args), network_pressure_slope(*args) * self.inner_power_slope(u, idx)
+
+
+def set_up(geometry, model="general", scene=None, params=None, *, quadrature="gauss_legendre", shape=()) -> Problem:
+    """Validated parameters broadcast to one shape (also with ``shape``), flattened, and the model.
+
+    Parameters
+    ----------
+    geometry : {"cylinder", "ball"}
+    model, scene
+        As for :func:`lasmp.inflation.temporary_radius_result` (:func:`lasmp.scene.resolve`).
+    params : mapping
+        The call's parameters (SI); only those the effects read get defaults.
+    quadrature : str
+        The ``quadrature=`` method (:data:`lasmp.inflation.assemble.METHODS`).
+    shape : tuple
+        A further shape to broadcast with (``ri`` of pressure_difference, ``depth`` of alpha_profile).
+    """
+    sc = resolve(model, scene)
+    fx = assemble.effects(sc, geometry, quadrature)
+    p = inflation_parameters(geometry, fx.parameters, params or {})
+    shape = np.broadcast_shapes(p.pop("shape"), shape)
+    flat = {n: np.ascontiguousarray(np.broadcast_to(v, shape)).reshape(-1) if isinstance(v, np.ndarray) else v
+            for n, v in p.items()}
+    k = fx.k
+    flat["W"] = kinematics.wall_measure(k, flat["Ri"], flat["Ro"])
+    flat["Rbar_o"] = kinematics.outer_radius(k, flat["Rbar_i"], flat["W"])
+    flat["wall"] = kinematics.wall_thickness(k, flat["Rbar_i"], flat["Rbar_o"], flat["W"])  # R̄o − R̄i
+    flat["ubar"] = kinematics.displacement_ratio(flat["Ri"], flat["Rbar_i"])  # irradiation displacement ratio
+    flat["Ebar"] = kinematics.stretch_ratio(k, flat["ubar"])  # (R̄i^k − Ri^k)/Ri^k
+    return Problem(fx, flat, shape, sc)

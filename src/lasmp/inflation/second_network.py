@@ -1,0 +1,293 @@
+"""Integrators of the second network's pressure ΔP2(u) (2.26, 2.50): one submodel, three members.
+
+Which one a computation uses is decided in one place, :func:`lasmp.inflation.assemble.effects`:
+
+:class:`Uniform`        α the same at every depth (saturated, no light, a given α0): closed form,
+                        no quadrature, no α at any node;
+:class:`GaussLegendre`  composite Gauss–Legendre on fixed panels placed at the light's boundary
+                        layer (:mod:`lasmp.inflation.quadrature`), α computed once per node;
+:class:`TanhSinh`       ``scipy.integrate.tanhsinh`` on the same panels (adaptive, no slope).
+
+Every member answers the same questions (:class:`SecondNetwork`), and says what it can do
+(``provides_slope``: whether it has ``pressure_slope``, which Newton's step needs), so the root
+search (:mod:`lasmp.inflation.root_search`) never asks which member it holds.
+"""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING, ClassVar, Protocol
+
+import numpy as np
+from scipy.integrate import tanhsinh
+
+from lasmp.inflation import kinematics, quadrature
+from lasmp.inflation.pressure import (
+    network_pressure,
+    network_pressure_slope,
+    second_network_kernel,
+    second_network_sums,
+)
+
+if TYPE_CHECKING:
+    from lasmp.inflation.problem import Problem
+
+#: points per pass when building a rule: its temporaries then stay in the CPU cache.
+CHUNK = 256
+
+#: nodes per panel added for the rule that estimates the quadrature error.
+ERROR_EXTRA_NODES = 2
+
+
+class SecondNetwork(Protocol):
+    """What the root search asks of the second network's integrator (``u``: displacement ratios of points ``idx``).
+
+    Attributes
+    ----------
+    provides_slope : bool
+        Whether :meth:`pressure_slope` exists (and :meth:`error` takes ``signed=True``).
+    neval : ndarray of int, shape (N,)
+        Integrand evaluations per point so far.
+    """
+
+    provides_slope: ClassVar[bool]
+    neval: np.ndarray
+
+    @classmethod
+    def build(cls, prob: Problem, rtol: float) -> SecondNetwork:
+        """The integrator for the points of ``prob`` at relative tolerance ``rtol``."""
+
+    def pressure(self, u, idx) -> np.ndarray:
+        """ΔP2 [Pa]."""
+
+    def pressure_slope(self, u, idx) -> tuple[np.ndarray, np.ndarray]:
+        """ΔP2 and dΔP2/du [Pa] (only where ``provides_slope``)."""
+
+    def error(self, u, idx, value=None, signed=False) -> np.ndarray:
+        """Estimated quadrature error of ΔP2 [Pa] (``value``: ΔP2 there if known)."""
+
+    def truncation(self, idx, value) -> np.ndarray:
+        """Bound [Pa] on what the integral leaves out beyond its end (0 if nothing)."""
+
+    def pulls(self) -> np.ndarray:
+        """Points where the second network exerts a pull at ri = Ri (elsewhere ri = Ri exactly)."""
+
+
+class Uniform:
+    """α uniform through the wall: ΔP2 in closed form (the original network's formula about R̄i), no quadrature."""
+
+    provides_slope: ClassVar[bool] = True
+
+    def __init__(self, prob: Problem):
+        self.prob = prob
+        every = np.arange(prob.size)
+        # α at the inner surface is α at every depth here (the law does not read the light)
+        self.mu = prob.alpha(prob.p["Rbar_i"], every) * prob.p["mu2"]  # α μ2 [Pa]
+        self.neval = np.zeros(prob.size, dtype=int)  # no integrand evaluations
+
+    @classmethod
+    def build(cls, prob: Problem, rtol: float) -> Uniform:
+        return cls(prob)
+
+    def _args(self, u, idx):
+        p, k = self.prob.p, self.prob.k
+        return k, self.mu[idx], p["Rbar_i"][idx] ** k, -self.prob.irradiation_gap(u, idx), p["W"][idx]
+
+    def pressure(self, u, idx):
+        return network_pressure(*self._args(u, idx))
+
+    def pressure_slope(self, u, idx):
+        """ΔP2 and dΔP2/du [Pa], closed form (d(ri^k − R̄i^k)/du = d(ri^k)/du)."""
+        args = self._args(u, idx)
+        return network_pressure(*args), network_pressure_slope(*args) * self.prob.inner_power_slope(u, idx)
+
+    def error(self, u, idx, value=None, signed=False):
+        return np.zeros_like(u)
+
+    def truncation(self, idx, value):
+        return np.zeros_like(value)
+
+    def pulls(self):
+        return self.mu > 0
+
+
+def layer_centres(prob: Problem):
+    """Boundary-layer centres x0 = ln(exposure · I(R̄i)) in units of 1/σ0, one per exposure."""
+    p = prob.p
+    I0 = prob.fx.source.intensity(p["Rbar_i"], p)
+    exposures = [e for e in prob.fx.photochemistry.exposures(p) if np.any(e > 0)]  # B = 0: no cleavage layer
+    with np.errstate(divide="ignore"):
+        return [np.log(np.broadcast_to(e, I0.shape) * I0) for e in exposures]
+
+
+class _Panels:
+    """Shared set-up of the quadratures: panels in depth placed at the boundary layer."""
+
+    def __init__(self, prob: Problem, rtol: float):
+        self.prob = prob
+        p, k = prob.p, prob.k
+        self.breaks = quadrature.depth_breakpoints(
+            k, p["Ri"], p["Rbar_i"], p["wall"], prob.fx.attenuation.decay_rate(p), layer_centres(prob), rtol
+        )
+
+
+class GaussLegendre(_Panels):
+    """Composite Gauss–Legendre rule on fixed panels; α precomputed at the nodes.
+
+    Points have different numbers of panels (the breakpoints of a point's layer and of its
+    kernel grading coincide or not), the rows of a rectangular array the most of all of them.
+    So the rule is stored with the points sorted by their panel count (``order``: storage row
+    → point, ``slot``: point → storage row), and every pass over CHUNK sorted rows reads only
+    the columns its widest row needs: in a sweep that skips most of the padding (about a
+    quarter of the nodes).
+    """
+
+    provides_slope: ClassVar[bool] = True
+
+    def __init__(self, prob: Problem, n: int, rtol: float):
+        super().__init__(prob, rtol)
+        self.n = n
+        self.panels = np.count_nonzero(np.diff(self.breaks, axis=1) > 0, axis=1)  # zero-width ones are last
+        self.order = np.argsort(self.panels, kind="stable")
+        self.slot = np.empty_like(self.order)
+        self.slot[self.order] = np.arange(self.order.size)
+        self.rule = self._rule(n)
+        self.neval = np.zeros(self.order.size, dtype=int)  # kernel evaluations (nodes of weight > 0) per point
+        # points whose integral stops at the layer's cut-off, and the bound on what it leaves out
+        self.cut = self.breaks[:, -1] < prob.p["wall"]
+        self.tail = quadrature.tail_fraction(rtol)
+
+    @classmethod
+    def build(cls, prob: Problem, rtol: float) -> GaussLegendre:
+        return cls(prob, quadrature.nodes_for_rtol(rtol), rtol)
+
+    def _rule_rows(self, n, points):
+        """z = R̄^k − R̄i^k, y = R̄^k and weight × α × R̄^{k−3} at the n-point rule's nodes.
+
+        For the points ``points``, on their first max(panels) panels.
+        """
+        p, k = self.prob.p, self.prob.k
+        s, w = quadrature.gauss_legendre(self.breaks[points, : self.panels[points].max() + 1], n)
+        Rbar_i = p["Rbar_i"][points, None]
+        Rbar = Rbar_i + s
+        wa = self.prob.alpha(Rbar, points[:, None], depth=s)
+        wa *= w if k == 3 else w / Rbar if k == 2 else w * Rbar ** (k - 3)
+        z = kinematics.depth_measure(k, s, Rbar_i, Rbar)
+        return z, z + Rbar_i**k, wa
+
+    def _rule(self, n):
+        """The n-point rule in storage order, built CHUNK rows at a time (cache-sized temporaries).
+
+        Columns a chunk does not need hold z = y = 1, weight 0 (another pass may read them).
+        """
+        N, M = self.breaks.shape[0], (self.breaks.shape[1] - 1) * n
+        z, y, wa = np.ones((N, M)), np.ones((N, M)), np.zeros((N, M))
+        for start in range(0, N, CHUNK):
+            part = slice(start, min(N, start + CHUNK))
+            zc, yc, wc = self._rule_rows(n, self.order[part])
+            m = zc.shape[1]
+            z[part, :m], y[part, :m], wa[part, :m] = zc, yc, wc
+        return z, y, wa
+
+    def _sum(self, rule, u, idx, n, slope=False, rows=None):
+        """ΔP2 (and dΔP2/du) of the points idx from an n-point rule's arrays.
+
+        ``rows``: the rows of ``rule`` that hold idx (default: the stored rule's storage rows).
+        """
+        z, y, wa = rule
+        m = -(self.prob.k - 1) * self.prob.p["mu2"][idx]
+        cbar, b = self.prob.irradiation_gap(u, idx), self.prob.inner_power(u, idx)
+        self.neval[idx] += self.panels[idx] * n
+        rows = self.slot[idx] if rows is None else rows
+        sort = np.argsort(rows, kind="stable")  # passes over rows of similar width
+        width = self.panels[idx[sort]] * n
+        sums = second_network_sums(self.prob.k, z, y, wa, b[sort], rows[sort], slope=slope, width=width)
+        S, dS = (sums, None) if not slope else sums
+        S = S[np.argsort(sort)]
+        if not slope:
+            return m * cbar * S
+        dS = dS[np.argsort(sort)]
+        # ΔP2 = m c̄ S(b), dc̄/db = −1  →  dΔP2/db = m (c̄ S' − S)
+        return m * cbar * S, m * (cbar * dS - S) * self.prob.inner_power_slope(u, idx)
+
+    def pressure(self, u, idx):
+        return self._sum(self.rule, u, idx, self.n)
+
+    def pressure_slope(self, u, idx):
+        """ΔP2 and dΔP2/du [Pa] on the same nodes."""
+        return self._sum(self.rule, u, idx, self.n, slope=True)
+
+    def pulls(self):
+        return (self.prob.p["mu2"] > 0) & np.any(self.rule[2] > 0, axis=1)[self.slot]
+
+    def error(self, u, idx, value=None, signed=False):
+        """|Q_{n+2} − Q_n| at u (``value``: Q_n there if known; ``signed``: without |·|).
+
+        Gauss–Legendre converges geometrically here (panels keep singularities at a fixed
+        relative distance, ρ ≳ 2.4 in the Bernstein-ellipse bound ρ^{−2n}), so the rule with
+        ERROR_EXTRA_NODES = 2 more nodes is ρ^4 ≳ 30 times more accurate and |Q_{n+2} − Q_n|
+        estimates the n-point error (measured against a 30-node rule over the issue's box:
+        the true error is at most 5× the estimate, median 1×; tests/inflation/test_quadrature.py).
+        The finer rule is built and summed CHUNK points at a time (in storage order), never stored.
+        """
+        if value is None:
+            value = self.pressure(u, idx)
+        fine = np.empty(idx.size)
+        by_slot = np.argsort(self.slot[idx], kind="stable")
+        for start in range(0, idx.size, CHUNK):
+            part = by_slot[start : start + CHUNK]
+            points = idx[part]
+            n = self.n + ERROR_EXTRA_NODES
+            fine[part] = self._sum(self._rule_rows(n, points), u[part], points, n, rows=np.arange(points.size))
+        return fine - value if signed else np.abs(fine - value) + self.truncation(idx, value)
+
+    def truncation(self, idx, value):
+        """Bound [Pa] on the part of ΔP2 beyond the layer's cut-off (0 where the wall ends first)."""
+        return np.where(self.cut[idx], self.tail * np.abs(value), 0.0)
+
+
+class TanhSinh(_Panels):
+    """scipy.integrate.tanhsinh on the same panels (adaptive within each panel; no slope)."""
+
+    provides_slope: ClassVar[bool] = False
+
+    def __init__(self, prob: Problem, rtol: float):
+        super().__init__(prob, rtol)
+        self.rtol = rtol
+        self.neval = np.zeros(self.breaks.shape[0], dtype=int)
+
+    @classmethod
+    def build(cls, prob: Problem, rtol: float) -> TanhSinh:
+        return cls(prob, rtol)
+
+    def _integrand(self, s, a, b, idx):
+        k = self.prob.k
+        idx = idx.astype(int)
+        Rbar_i = self.prob.p["Rbar_i"][idx]
+        Rbar = Rbar_i + s
+        K = second_network_kernel(k, kinematics.depth_measure(k, s, Rbar_i), a, b)
+        return self.prob.alpha(Rbar, idx) * Rbar ** (k - 3) * K
+
+    def _integrate(self, u, idx):
+        p, k = self.prob.p, self.prob.k
+        pre = -(k - 1) * p["mu2"][idx] * self.prob.irradiation_gap(u, idx)  # −(k − 1) μ2 c̄
+        a, b = p["Rbar_i"][idx] ** k, self.prob.inner_power(u, idx)
+        lo, hi = self.breaks[idx, :-1], self.breaks[idx, 1:]
+        args = [np.broadcast_to(v[:, None], lo.shape) for v in (a, b, idx.astype(float))]
+        res = tanhsinh(self._integrand, lo, hi, args=tuple(args), rtol=self.rtol, atol=0.0)
+        np.add.at(self.neval, idx, res.nfev.sum(axis=1))
+        val = np.where(hi > lo, res.integral, 0.0).sum(axis=1)
+        err = np.where(hi > lo, res.error, 0.0).sum(axis=1)
+        return pre * val, np.abs(pre) * err
+
+    def pressure(self, u, idx):
+        return self._integrate(u, idx)[0]
+
+    def pulls(self):
+        every = np.arange(self.breaks.shape[0])
+        return self.pressure(np.zeros(every.size), every) < 0
+
+    def error(self, u, idx, value=None, signed=False):
+        return self._integrate(u, idx)[1]
+
+    def truncation(self, idx, value):
+        return np.zeros_like(value)
