@@ -30,3 +30,7 @@ def test_beer_lambert_and_null_members():
     assert np.array_equal(intensity(CentralSource(2), NoAttenuation(), R, 0.09, p), CentralSource(2).intensity(R, p))
     assert np.array_equal(intensity(NoSource(), BeerLambert(), R, 0.09, p), np.zeros(2))
     assert NoAttenuation().decay_rate(p) == 0.0 and BeerLambert().decay_rate(p) == 5000.0
+
+
+def test_only_the_null_source_is_dark():
+    assert NoSource().dark and not CentralSource(2).dark and not CentralSource(3).dark

@@ -6,8 +6,10 @@ from scipy import constants
 from scipy.integrate import solve_ivp
 
 from lasmp.photochem import (
+    LAWS,
     ClosedForm,
     Kinetics,
+    NoPhotochemistry,
     Phase,
     Saturated,
     closed_form_extent,
@@ -104,3 +106,12 @@ def test_effect_members_share_one_protocol():
     assert np.allclose(Kinetics().extent(I, p), ClosedForm().extent(I, p), rtol=1e-14, atol=0)
     assert ClosedForm().exposures(p)[0] == pytest.approx(2e-5 * 600.0)
     assert Saturated().exposures(p) == [] and Saturated().uniform == 1.0 and ClosedForm().uniform is None
+
+
+def test_null_law_and_which_laws_read_the_light():
+    I = np.array([0.0, 1.0, 1e3])
+    null = NoPhotochemistry()
+    assert np.array_equal(null.extent(I, {}), np.zeros(3)) and null.exposures({}) == []
+    assert null.parameters == () and null.uniform == 0.0 and LAWS["none"] is NoPhotochemistry
+    reads = {name: LAWS[name]().reads_light for name in ("closed_form", "kinetics", "saturated", "none")}
+    assert reads == {"closed_form": True, "kinetics": True, "saturated": False, "none": False}

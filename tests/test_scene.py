@@ -80,11 +80,14 @@ def test_attenuation(value):
         assert res.x == temporary_radius("cylinder")
 
 
-@pytest.mark.parametrize("value", ["closed_form", "kinetics", "saturated"])
+@pytest.mark.parametrize("value", ["closed_form", "kinetics", "saturated", "none"])
 def test_photochemistry(value):
     res = temporary_radius_result("ball", scene={"photochemistry": value})
     assert res.status == 0
-    if value == "kinetics":  # default schedule (one formation phase of T) = closed form
+    if value == "none":  # the null law: no second network, the body springs back exactly, nothing evaluated
+        assert res.x == defaults("ball")["Ri"] and res.displacement == 0.0 and res.neval == 0 and res.nfev == 0
+        assert np.all(alpha_profile("ball", np.linspace(0, 1, 5), scene={"photochemistry": value}) == 0.0)
+    elif value == "kinetics":  # default schedule (one formation phase of T) = closed form
         assert res.x == pytest.approx(float(temporary_radius("ball")), rel=1e-11)
     elif value == "saturated":
         assert res.x == temporary_radius("ball", model="simple")
@@ -114,7 +117,7 @@ def test_every_option_has_a_test():
     tested = {
         "light_source": {"central", "line", "point", "none"},
         "attenuation": {"beer_lambert", "none"},
-        "photochemistry": {"closed_form", "kinetics", "saturated"},
+        "photochemistry": {"closed_form", "kinetics", "saturated", "none"},
         "light_reactive": {"folds", "bars", "bending"},
     }
     assert {k: set(v) for k, v in OPTIONS.items()} == tested

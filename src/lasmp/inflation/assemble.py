@@ -3,8 +3,17 @@
 Each scene option value names one member of its effect family's registry
 (:data:`lasmp.light.SOURCES`, :data:`lasmp.light.ATTENUATIONS`,
 :data:`lasmp.photochem.LAWS`); the solver only ever calls the effects' protocol methods.
-A photochemistry that does not read the light (``saturated``) switches the light effects
-to their null members, so their parameters (power, sigma0, A, T) are never required.
+Two rules make the null members reach all the way down:
+
+* no light (``light_source: none``): a law that reads the light becomes the null
+  photochemistry (:class:`lasmp.photochem.NoPhotochemistry`, α ≡ 0) — the dark scene reads
+  no light or chemistry parameter, builds no quadrature and evaluates no α;
+* a law that does not read the light (``saturated``, ``none``: α uniform through the wall)
+  switches the light effects to their null members, so their parameters (power, sigma0, A,
+  T) are never required, and the second network is integrated in closed form.
+
+(A law that does not read the light keeps its α in the dark: ``saturated`` states α = 1
+whatever the light, as before.)
 
 The numerics are submodels chosen here too: the second network's integrator
 (:mod:`lasmp.inflation.second_network`: closed form where α is uniform, else the quadrature
@@ -106,7 +115,7 @@ def integrator(chem: photochem.Photochemistry, method: Method) -> type | None:
     """The second network's integrator: closed form where α is uniform, else the method's quadrature."""
     if method.integrator is None:  # the method integrates both networks itself
         return None
-    return second_network.Uniform if chem.uniform is not None else method.integrator
+    return method.integrator if chem.reads_light else second_network.Uniform
 
 
 def effects(scene: Scene, geometry: str, quadrature: str = "gauss_legendre") -> InflationEffects:
@@ -118,7 +127,9 @@ def effects(scene: Scene, geometry: str, quadrature: str = "gauss_legendre") -> 
     source = light_source(scene, geometry)
     attenuation = light.ATTENUATIONS[scene["attenuation"]]()
     chem = photochem.LAWS[scene["photochemistry"]]()
-    if chem.uniform is not None:  # α does not depend on the light: no light effects
+    if source.dark and chem.reads_light:  # no light, no light-made network: α ≡ 0
+        chem = photochem.NoPhotochemistry()
+    if not chem.reads_light:  # α uniform through the wall: no light effects
         source, attenuation = light.NoSource(), light.NoAttenuation()
     method = METHODS[check_choice("quadrature", quadrature, METHODS)]
     return InflationEffects(k, source, attenuation, chem, integrator(chem, method), method.solver)

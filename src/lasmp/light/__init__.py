@@ -8,7 +8,9 @@ source term and an attenuation factor (2.22, 2.46)::
 Each effect family is a small protocol with a *null* member that supplies the
 same quantities (docs/architecture.md, "Effects"): ``NoSource`` gives I = 0,
 ``NoAttenuation`` gives a factor of 1 and a decay rate of 0.  Downstream code
-never asks whether an effect is "on".
+never asks whether an effect is "on"; only the assembly of a model
+(:func:`lasmp.inflation.assemble.effects`) reads a source's ``dark`` to put the null
+photochemistry in place of a law that would see no light.
 
 The members are registered by name — the values of the scene options
 ``light_source`` (:data:`SOURCES`) and ``attenuation`` (:data:`ATTENUATIONS`) — in
@@ -34,6 +36,7 @@ class LightSource(Protocol):
 
     name: str
     parameters: tuple[str, ...]  #: parameter names the source reads
+    dark: bool  #: True for the null source (I ≡ 0): no light reaches the material
 
     def intensity(self, Rbar, params) -> np.ndarray:
         """Unattenuated intensity [W/m²] at radius ``Rbar`` [m]."""

@@ -23,6 +23,7 @@ class CentralSource:
 
     k: int
     parameters: ClassVar[tuple[str, ...]] = ("power",)
+    dark: ClassVar[bool] = False
 
     @property
     def name(self) -> str:
@@ -41,6 +42,7 @@ class NoSource:
 
     name: ClassVar[str] = "none"
     parameters: ClassVar[tuple[str, ...]] = ()
+    dark: ClassVar[bool] = True
 
     def intensity(self, Rbar, params) -> np.ndarray:
         return np.zeros_like(np.asarray(Rbar, dtype=float))

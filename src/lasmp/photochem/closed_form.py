@@ -18,6 +18,7 @@ class ClosedForm:
 
     name: ClassVar[str] = "closed_form"
     parameters: ClassVar[tuple[str, ...]] = ("A", "T")
+    reads_light: ClassVar[bool] = True
     uniform: ClassVar[float | None] = None
 
     def extent(self, intensity, params):

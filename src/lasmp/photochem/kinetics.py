@@ -22,6 +22,7 @@ class Kinetics:
 
     name: ClassVar[str] = "kinetics"
     parameters: ClassVar[tuple[str, ...]] = ("A", "B", "schedule", "T")
+    reads_light: ClassVar[bool] = True
     uniform: ClassVar[float | None] = None
 
     @staticmethod

@@ -17,6 +17,7 @@ class Saturated:
 
     name: ClassVar[str] = "saturated"
     parameters: ClassVar[tuple[str, ...]] = ()
+    reads_light: ClassVar[bool] = False
     uniform: ClassVar[float | None] = 1.0
 
     def extent(self, intensity, params):
