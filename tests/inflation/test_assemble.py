@@ -87,3 +87,17 @@ def test_integrator_and_solver_are_chosen_in_assembly(geometry):
     assert not second_network.TanhSinh.provides_slope
     with pytest.raises(ValueError, match="quadrature 'gauss' is not allowed.*'gauss_legendre'"):
         assemble.effects(general, geometry, "gauss")
+
+
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+@pytest.mark.parametrize("law", list(photochem.LAWS))
+def test_naive_baseline_uses_the_scene_effects_for_every_law(geometry, law):
+    """The quad + brentq loop asks the same effect objects for α: every registered law (kinetics
+    with cleavage too) gives the vectorised solver's ri, none silently ri = Ri."""
+    extra = {"B": 1e-5, "schedule": [{"duration": 600.0}, {"duration": 300.0, "regime": "cleavage"}]} \
+        if law == "kinetics" else {}
+    scene = {"photochemistry": law}
+    naive_res = temporary_radius_result(geometry, scene=scene, quadrature="quad", rtol=1e-10, **extra)
+    fast = temporary_radius_result(geometry, scene=scene, **extra)
+    assert naive_res.status == 0 and fast.status == 0
+    assert naive_res.displacement == pytest.approx(float(fast.displacement), rel=1e-8, abs=0)

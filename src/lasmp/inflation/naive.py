@@ -8,45 +8,36 @@ one point at a time.  It is kept as the benchmark baseline
 layer (σ0 × wall thickness ≳ 1e4) ``quad`` no longer sees the light-made
 network and the loop silently returns ri ≈ Ri.
 
-Written with ``math`` on Python floats (not the vectorised effects) so the
-baseline is not slowed by per-call NumPy overhead; it supports the scenes of
-the thesis's two models (closed-form or saturated α, central or no source,
-Beer–Lambert or no attenuation).
+α at each of quad's nodes comes from the scene's own effect objects — the light source,
+the attenuation and the photochemistry law that the vectorised solver uses
+(:meth:`lasmp.inflation.problem.Problem.alpha`) — called on one radius at a time, so every
+registered law works here (kinetics too) and none can be skipped silently.  The NumPy
+overhead of those calls on scalars (about 5 µs per α) is part of the honest cost of a
+point-by-point loop over the library's functions.  The r-form integrands themselves are
+written out on Python floats, as transcribed (``math``-speed, cancellation and all).
 """
 
 from __future__ import annotations
-
-import math
 
 import numpy as np
 from scipy.integrate import quad
 from scipy.optimize import brentq
 
+from lasmp import light
 from lasmp.inflation.result import TemporaryRadiusResult
-from lasmp.light import sphere_area
 
 
-def _point_pressure(k, prob, i, quad_kw):
+def _point_pressure(prob, i, quad_kw):
     """ΔP(ri) for point i as a Python function, with a counter of integrand evaluations."""
-    p = prob.p
+    p, k = prob.p, prob.k
     Ri, Rbi, W = float(p["Ri"][i]), float(p["Rbar_i"][i]), float(p["W"][i])
     mu1, mu2 = float(p["mu1"][i]), float(p["mu2"][i])
-    chem = prob.fx.photochemistry.name
-    if chem == "kinetics":
-        raise ValueError("quadrature 'quad' (the naive baseline) supports photochemistry 'closed_form' and "
-                         "'saturated' only")
-    lit = prob.fx.source.name != "none"
-    power = float(p["power"][i]) if lit else 0.0
-    sigma0 = float(p["sigma0"][i]) if prob.fx.attenuation.name == "beer_lambert" else 0.0
-    AT = float(p["A"][i] * p["T"][i]) if chem == "closed_form" else 0.0
-    omega = sphere_area(k)
+    q = prob.gather(i)  # the parameters this point's effects read
+    source, attenuation, law = prob.fx.source, prob.fx.attenuation, prob.fx.photochemistry
     counter = [0]
 
-    def alpha(Rbar):
-        if chem == "saturated":
-            return 1.0
-        dose = AT * power / (omega * Rbar ** (k - 1)) * math.exp(-sigma0 * (Rbar - Rbi))  # (2.22, 2.46)
-        return dose / (1.0 + dose)  # (2.23, 2.47)
+    def alpha(Rbar):  # the scene's light (2.22, 2.46) and photochemistry (2.23, 2.47; 1.22 …)
+        return float(law.extent(light.intensity(source, attenuation, Rbar, Rbi, q), q))
 
     def dP(ri):
         ro = (ri**k + W) ** (1.0 / k)
@@ -72,7 +63,7 @@ def solve(prob, rtol, maxiter=None):
 
     ``maxiter`` is not used (brentq's own iteration limit applies).
     """
-    k, N = prob.k, prob.size
+    N = prob.size
     quad_kw = {} if rtol is None else {"epsrel": rtol, "epsabs": 0.0}
     x = np.empty(N)
     status = np.zeros(N, dtype=int)
@@ -80,7 +71,7 @@ def solve(prob, rtol, maxiter=None):
     neval = np.zeros(N, dtype=int)
     error = np.zeros(N)
     for i in range(N):
-        dP, counter, Ri, Rbi = _point_pressure(k, prob, i, quad_kw)
+        dP, counter, Ri, Rbi = _point_pressure(prob, i, quad_kw)
         xtol = 2e-12 if rtol is None else rtol * Ri
         root_rtol = 8.881784197001252e-16 if rtol is None else max(rtol, 4 * np.finfo(float).eps)
         if Rbi == Ri:
