@@ -81,19 +81,28 @@ class Problem:
         """c̄ = R̄i^k − ri^k ≥ 0 [m^k]."""
         return kinematics.irradiation_gap(self.k, self.p["Ri"][idx], self.p["Ebar"][idx], u)
 
-    # --- the original network (2.20, 2.44), closed form
-    def _original_args(self, u, idx):
-        p, k = self.p, self.k
-        return k, p["mu1"][idx], p["Ri"][idx] ** k, kinematics.stretch_measure(k, p["Ri"][idx], u), p["W"][idx]
+    # --- networks of uniform modulus, closed form
+    def uniform_network(self, mu, ak, c, u, idx, slope=False):
+        """ΔP [Pa] of a network of uniform modulus ``mu`` [Pa], stress-free at inner radius a, and dΔP/du.
 
-    def original_pressure(self, u, idx):
-        """ΔP1 [Pa]."""
-        return network_pressure(*self._original_args(u, idx))
+        ``ak`` = a^k, ``c`` = ri^k − a^k [m^k] of the points idx at u
+        (:func:`lasmp.inflation.pressure.network_pressure`); with ``slope`` also dΔP/du [Pa]
+        (dc/du = d(ri^k)/du, a is fixed).
+        """
+        args = (self.k, mu, ak, c, self.p["W"][idx])
+        if not slope:
+            return network_pressure(*args)
+        return network_pressure(*args), network_pressure_slope(*args) * self.inner_power_slope(u, idx)
+
+    def original_pressure(self, u, idx, slope=False):
+        """ΔP1 [Pa] of the original network (2.20, 2.44), and dΔP1/du if ``slope``."""
+        Ri = self.p["Ri"][idx]
+        return self.uniform_network(self.p["mu1"][idx], Ri**self.k, kinematics.stretch_measure(self.k, Ri, u),
+                                    u, idx, slope)
 
     def original_pressure_slope(self, u, idx):
         """ΔP1 and dΔP1/du [Pa]."""
-        args = self._original_args(u, idx)
-        return network_pressure(*args), network_pressure_slope(*args) * self.inner_power_slope(u, idx)
+        return self.original_pressure(u, idx, slope=True)
 
 
 def set_up(geometry, model="general", scene=None, params=None, *, quadrature="gauss_legendre", shape=()) -> Problem:

@@ -21,12 +21,7 @@ import numpy as np
 from scipy.integrate import tanhsinh
 
 from lasmp.inflation import kinematics, quadrature
-from lasmp.inflation.pressure import (
-    network_pressure,
-    network_pressure_slope,
-    second_network_kernel,
-    second_network_sums,
-)
+from lasmp.inflation.pressure import second_network_kernel, second_network_sums
 
 if TYPE_CHECKING:
     from lasmp.inflation.problem import Problem
@@ -88,17 +83,15 @@ class Uniform:
     def build(cls, prob: Problem, rtol: float) -> Uniform:
         return cls(prob)
 
-    def _args(self, u, idx):
-        p, k = self.prob.p, self.prob.k
-        return k, self.mu[idx], p["Rbar_i"][idx] ** k, -self.prob.irradiation_gap(u, idx), p["W"][idx]
-
-    def pressure(self, u, idx):
-        return network_pressure(*self._args(u, idx))
+    def pressure(self, u, idx, slope=False):
+        """ΔP2 [Pa]: modulus α μ2, stress-free at R̄i (c = ri^k − R̄i^k = −c̄); and dΔP2/du if ``slope``."""
+        prob = self.prob
+        return prob.uniform_network(self.mu[idx], prob.p["Rbar_i"][idx] ** prob.k, -prob.irradiation_gap(u, idx),
+                                    u, idx, slope)
 
     def pressure_slope(self, u, idx):
-        """ΔP2 and dΔP2/du [Pa], closed form (d(ri^k − R̄i^k)/du = d(ri^k)/du)."""
-        args = self._args(u, idx)
-        return network_pressure(*args), network_pressure_slope(*args) * self.prob.inner_power_slope(u, idx)
+        """ΔP2 and dΔP2/du [Pa], closed form."""
+        return self.pressure(u, idx, slope=True)
 
     def error(self, u, idx, value=None, signed=False):
         return np.zeros_like(u)
