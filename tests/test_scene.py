@@ -1,6 +1,8 @@
 """Scenes: validation, naming, serialisation and one inflation run per option value."""
 
+import ast
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -113,6 +115,28 @@ def test_inactive_parameters_never_required():
         temporary_radius("ball", model="simple", sigma0=-1.0)
 
 
+def option_values_tested_with_their_plugins() -> dict[str, set[str]]:
+    """Option values whose integration test lives with their plug-in's own test module.
+
+    Such a module (anywhere under tests/) declares them at top level as
+    ``SCENE_OPTION_TESTS = {"option": ("value", ...)}`` and defines ``test_scene_option``, the
+    integration test; it is read here as text (ast), not imported.  So a new effect member is
+    its module plus its test module, with nothing to edit here.
+    """
+    out: dict[str, set[str]] = {}
+    for path in sorted(Path(__file__).parent.rglob("test_*.py")):
+        tree = ast.parse(path.read_text(encoding="utf-8"))
+        declared = [node.value for node in tree.body if isinstance(node, ast.Assign)
+                    and any(isinstance(t, ast.Name) and t.id == "SCENE_OPTION_TESTS" for t in node.targets)]
+        if not declared:
+            continue
+        functions = {node.name for node in tree.body if isinstance(node, ast.FunctionDef)}
+        assert "test_scene_option" in functions, f"{path} declares SCENE_OPTION_TESTS but has no test_scene_option"
+        for option, values in ast.literal_eval(declared[0]).items():
+            out.setdefault(option, set()).update(values)
+    return out
+
+
 def test_every_option_has_a_test():
     tested = {
         "light_source": {"central", "line", "point", "none"},
@@ -120,6 +144,8 @@ def test_every_option_has_a_test():
         "photochemistry": {"closed_form", "kinetics", "saturated", "none"},
         "light_reactive": {"folds", "bars", "bending"},
     }
+    for option, values in option_values_tested_with_their_plugins().items():
+        tested.setdefault(option, set()).update(values)
     assert {k: set(v) for k, v in OPTIONS.items()} == tested
 
 
