@@ -26,6 +26,7 @@ VARIANTS = [
     ("photochemistry: kinetics (default schedule)", {"photochemistry": "kinetics"}),
     ("photochemistry: kinetics (formation + cleavage)", {"photochemistry": "kinetics"}),
     ("photochemistry: saturated (simple)", {"photochemistry": "saturated"}),
+    ("photochemistry: uniform (alpha0 = 0.5)", {"photochemistry": "uniform"}),
     ("photochemistry: none", {"photochemistry": "none"}),
 ]
 CLEAVAGE = {"B": 1e-5, "schedule": [{"duration": 600.0}, {"duration": 300.0, "regime": "cleavage"}]}

@@ -10,6 +10,7 @@ Members of one protocol (docs/architecture.md, "Effects"), the values of the sce
                  integrated over an irradiation history (a list of :class:`Phase`).
                  A later phase in the cleavage regime (1.18b) undoes the network.
 ``saturated``    α = 1 everywhere (the thesis's "simple" solution).
+``uniform``      an optically thin sample (§2.2): α = α0 given directly (parameter ``alpha0``).
 ``none``         the null member: α ≡ 0, no second network (also what a law that reads
                  the light becomes in the dark scene, ``light_source: none``).
 
@@ -17,7 +18,7 @@ Every member (:class:`Photochemistry`) answers ``extent(I, params)`` — α at i
 [W/m²] — and ``exposures(params)`` — the products "rate constant × time" [m²/W] (A·T,
 B·T …): α changes where exposure · I ≈ 1, which tells the quadrature where the boundary
 layer sits.  ``reads_light`` says whether α depends on the light at all; a law that does
-not (saturated, none) has the same α at every depth, so the inflation solver uses the
+not (saturated, uniform, none) has the same α at every depth, so the inflation solver uses the
 closed form, switches the light's effects to their null members and never asks for their
 parameters.  ``uniform`` is the number α is everywhere where the law fixes it without
 parameters (saturated 1.0, none 0.0), else None.
