@@ -17,7 +17,9 @@ without an edit:
                    σ0), ``none`` (transparent).
 ``photochemistry`` :data:`lasmp.photochem.LAWS` — ``closed_form`` (2.5), ``kinetics``
                    (1.22, with cleavage and an irradiation schedule), ``saturated`` (α = 1,
-                   the "simple" model), and any law added to :mod:`lasmp.photochem`.
+                   the "simple" model), ``uniform`` (α = α0 given, an optically thin body),
+                   ``none`` (no network: the null member the dark scene maps to), and any
+                   law added to :mod:`lasmp.photochem`.
 ``light_reactive`` origami: which element families react to light. ``folds``;
                    ``bars`` and ``bending`` are recognised but not supported yet.
 

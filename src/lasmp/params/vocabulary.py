@@ -139,8 +139,23 @@ def declare(quantity: Quantity) -> Quantity:
     return quantity
 
 
+#: registries whose plug-in modules may declare quantities ("module:attribute"); loaded before the
+#: vocabulary is listed, so a law's own parameter (``alpha0`` of ``photochemistry: uniform``) is known
+PLUGINS = ("lasmp.photochem:LAWS", "lasmp.light:SOURCES", "lasmp.light:ATTENUATIONS", "lasmp.studies:KINDS")
+
+
+def load_plugins() -> None:
+    """Import the plug-in modules of :data:`PLUGINS` (each registry loads its package once)."""
+    import importlib
+
+    for ref in PLUGINS:
+        module, attribute = ref.split(":")
+        getattr(importlib.import_module(module), attribute).names()
+
+
 def quantity(name: str) -> Quantity:
     """The declared quantity ``name`` (ValueError with a suggestion if unknown)."""
+    load_plugins()
     try:
         return QUANTITIES[name]
     except KeyError:
@@ -149,12 +164,15 @@ def quantity(name: str) -> Quantity:
 
 def parameters(case: str | None = None, *, family: str | None = None) -> dict[str, Parameter]:
     """Declared parameters, optionally only those of ``case`` and/or one effect ``family``."""
+    load_plugins()
     return {n: q for n, q in QUANTITIES.items() if isinstance(q, Parameter)
             and (case is None or q.applies_to(case)) and (family is None or q.family == family)}
 
 
 def attrs_for(name: str) -> dict:
     """CF ``units`` and ``long_name`` of a declared name (``{"long_name": name}`` if undeclared)."""
+    if name not in QUANTITIES:
+        load_plugins()
     q = QUANTITIES.get(name)
     return dict(q.attrs) if q is not None else {"long_name": name}
 
