@@ -15,6 +15,12 @@ include: "workflow/rules/common.smk"
 # One rule per step, the same for every study kind: solve a job, combine a study, draw it.
 include: "workflow/rules/studies.smk"
 include: "workflow/rules/figures.smk"
+include: "workflow/rules/summary.smk"
+
+
+# `snakemake --report results/report.html` (or `make report`): every figure with its caption,
+# in categories, and the run's summary.
+report: "workflow/report/workflow.rst"
 
 
 localrules:
@@ -26,3 +32,4 @@ rule all:
     input:
         [RUN.studies[name].path for name in RUN.default_studies()],
         [figure_files(name) for name in RUN.default_studies()],
+        "results/summary.json",

@@ -107,3 +107,20 @@ def load_run(config: Mapping, sweeps: Mapping[str, tuple[str, object]] | None = 
             prefix = f"study {name!r}"
             raise ValueError(f"{source}: {text if text.startswith(prefix) else f'{prefix}: {text}'}") from None
     return Run(studies, figure_specs(studies), {n: s for n, (s, _) in entries.items()})
+
+
+def write_caption(folder, stem: str, spec: Mapping) -> str:
+    """Write a figure's caption (reST) to ``folder/<stem>.rst`` if its text changed; return the path.
+
+    The caption is the figure spec's ``caption`` (what the figure shows and which thesis figure it
+    reproduces) followed by where the figure and its store are.
+    """
+    text = (spec.get("caption") or f"Figure ``{stem}``.") + (
+        f"\n\nDrawn from ``results/{spec['study']}.h5`` by ``{spec['plot']}``.\n")
+    path = Path(folder) / f"{stem}.rst"
+    if not path.exists() or path.read_text() != text:
+        from lasmp.store import atomic_path
+
+        with atomic_path(path) as tmp:
+            tmp.write_text(text)
+    return str(path.resolve())

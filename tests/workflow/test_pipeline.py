@@ -143,6 +143,31 @@ def test_figures_are_drawn(workdir):
     assert "<svg" in svg and "original network" in svg
 
 
+def test_summary_is_written_and_printed(workdir):
+    summary = json.loads((workdir / "results" / "summary.json").read_text())
+    assert set(summary) == {"grid", "path", "cycle"}
+    grid = summary["grid"]
+    assert grid["points"] == 2 * 2 * 2 * 3 * 1 and grid["converged"] == grid["outcomes"] == 24
+    assert grid["failed"] == {} and grid["store"] == "results/grid.h5"
+    assert summary["cycle"]["kind"] == "origami_cycle" and summary["cycle"]["converged"] == 1
+    assert "results/figures/path.png" in summary["path"]["figures"]
+    assert (workdir / "results" / "summary.tsv").read_text().startswith("study\tkind\tpoints")
+
+
+def test_report_has_every_figure_with_its_caption(workdir):
+    """`snakemake --report`: a self-contained HTML file with each figure, its caption and the summary."""
+    snakemake(workdir, "--report", "report.html")
+    html = (workdir / "report.html").read_text()
+    figures = sorted(p.name for p in (workdir / "results" / "figures").glob("*.png"))
+    assert figures == ["cycle.png", "path.png"]
+    for name in figures:
+        assert name in html
+    assert "Reproduces Fig. 4.2 of the thesis" in html  # the Bird's caption
+    assert "shape-memory cycle in the pressure difference" in html  # the path's caption
+    assert "summary.tsv" in html
+    assert "data:image/png;base64" in html or "image/png" in html  # figures embedded, not linked
+
+
 def test_rerun_is_a_no_op(workdir):
     assert "Nothing to be done" in snakemake(workdir, "-n").stdout
 

@@ -10,7 +10,7 @@ for _study in RUN.studies:
             input:
                 RUN.studies[_study].path,
             output:
-                figure_files(_study),
+                figure_outputs(_study),
             params:
                 specs=[RUN.figures[stem] for stem in RUN.figures_of(_study)],
             threads: 1
