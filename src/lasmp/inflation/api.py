@@ -16,6 +16,7 @@ from lasmp.inflation.assemble import METHODS
 from lasmp.inflation.problem import set_up
 from lasmp.inflation.result import STATUS, TemporaryRadiusResult
 from lasmp.params.checks import check_choice, check_range
+from lasmp.params.vocabulary import check_value
 
 #: values of ``quadrature=`` (the first is the default)
 QUADRATURES = tuple(METHODS)
@@ -69,7 +70,7 @@ def temporary_radius_result(
     """
     check_choice("quadrature", quadrature, QUADRATURES)
     if not (quadrature == "quad" and rtol is None):
-        check_range("rtol", rtol, lower=1e-15, lower_inclusive=True, upper=0.1)
+        check_value("rtol", rtol)  # lasmp.params.vocabulary: 1e-15 <= rtol <= 0.1
     prob = set_up(geometry, model, scene, params, quadrature=quadrature)
     return prob.fx.solver(prob, rtol, maxiter)
 

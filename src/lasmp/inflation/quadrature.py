@@ -116,7 +116,7 @@ def _drop_repeats(s, wall):
     keep = np.ones(s.shape, dtype=bool)
     keep[:, 1:] = np.diff(s, axis=1) > 0
     rank = np.cumsum(keep, axis=1) - 1
-    out = np.broadcast_to(wall[:, None], (s.shape[0], int(rank[:, -1].max()) + 1)).copy()
+    out = np.broadcast_to(wall[:, None], (s.shape[0], int(rank[:, -1].max(initial=0)) + 1)).copy()
     rows = np.broadcast_to(np.arange(s.shape[0])[:, None], s.shape)
     out[rows[keep], rank[keep]] = s[keep]
     return out

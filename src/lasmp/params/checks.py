@@ -22,6 +22,17 @@ def _fmt(value, unit: str) -> str:
     return f"{text} {unit}".rstrip()
 
 
+def as_numbers(name: str, value) -> np.ndarray:
+    """``value`` as a float array, or a ValueError naming the parameter (None is not a number, not NaN)."""
+    try:
+        raw = np.asarray(value)
+        if raw.dtype.kind == "O":  # numpy would turn None into NaN: convert element by element
+            return np.vectorize(float, otypes=[float])(raw) if raw.size else raw.astype(float)
+        return raw.astype(float)
+    except (TypeError, ValueError):
+        raise ValueError(f"parameter {name!r} = {value!r} is not a number or an array of numbers") from None
+
+
 def check_range(
     name: str,
     value,
@@ -33,6 +44,7 @@ def check_range(
     unit: str = "",
     lower_name: str | None = None,
     upper_name: str | None = None,
+    finite: bool = True,
 ) -> np.ndarray:
     """Check that ``value`` lies in the interval given by ``lower`` and ``upper``.
 
@@ -50,6 +62,8 @@ def check_range(
         Unit for the message (``"m"``, ``"1/m"``).
     lower_name, upper_name : str, optional
         Name of another parameter a bound comes from (``"Ri"``), for the message.
+    finite : bool
+        Whether ±inf is rejected too (default: yes; NaN always is).
 
     Returns
     -------
@@ -59,9 +73,9 @@ def check_range(
     Raises
     ------
     ValueError
-        If any element is NaN or out of range.
+        If any element is not a number, NaN, infinite (with ``finite``) or out of range.
     """
-    arr = np.asarray(value, dtype=float)
+    arr = as_numbers(name, value)
     bad = np.isnan(arr)
     parts = []
     if lower is not None:
@@ -87,6 +101,10 @@ def check_range(
             f"parameter {name!r} = {_fmt(v, unit) if not np.isnan(v) else 'nan'}{where} is out of range: "
             f"must be {rule}"
         )
+    if finite and not np.all(np.isfinite(arr)):
+        idx = tuple(int(i) for i in np.argwhere(~np.isfinite(arr))[0]) if arr.ndim else ()
+        where = f" (at index {idx})" if arr.ndim else ""
+        raise ValueError(f"parameter {name!r} = {arr[idx]}{where} is out of range: must be finite")
     return arr
 
 

@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lasmp.params.checks import check_range, suggest
+from lasmp.params.checks import as_numbers, check_range, suggest
 
 #: CF units → how a message or an axis label writes them
 UNIT_TEXT = {"1": "", "m-1": "1/m", "m2 W-1 s-1": "m^2/(W s)", "W m-1 (cylinder), W (ball)": "W/m or W",
@@ -179,10 +179,7 @@ def attrs_for(name: str) -> dict:
 
 def as_float_array(name: str, value) -> np.ndarray:
     """``value`` as a float array, or a ValueError naming the parameter."""
-    try:
-        return np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise ValueError(f"parameter {name!r} = {value!r} is not a number or an array of numbers") from None
+    return as_numbers(name, value)
 
 
 def check_value(name: str, value, given: Mapping | None = None) -> np.ndarray:
@@ -271,6 +268,9 @@ for _q in (
     Parameter("KF", "N", "rotational modulus per length KF", r"$K_F$", family="origami",
               default=lambda case, given: __import__("lasmp.origami.patterns", fromlist=["PATTERNS"]).PATTERNS[case]
               .materials.KF, lower=0.0, cases=("origami",), sweepable=False),
+    # solver settings
+    Parameter("rtol", "1", "relative tolerance of the solver", family="solver", default=1e-10, lower=1e-15,
+              upper=0.1, cases=("solver",), sweepable=False),
     # axes of study kinds
     Quantity("depth", "1", "normalised depth in the irradiation configuration", r"$d$"),  # d of (2.29)
     Quantity("ri", "m", "current inner radius", r"$r_i$"),

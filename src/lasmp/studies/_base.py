@@ -65,6 +65,12 @@ class StudyKind:
         chunk = cfg.get("chunk_size")
         if chunk is not None and (isinstance(chunk, bool) or not isinstance(chunk, int) or chunk < 1):
             raise ValueError(f"chunk_size = {chunk!r} is not allowed: must be an integer >= 1")
+        if "sweep" in cfg and not isinstance(cfg["sweep"], Mapping):
+            raise ValueError(f"study {name!r}: sweep = {cfg['sweep']!r} is not allowed: give a mapping "
+                             "parameter -> values (or leave the key out for a single point)")
+        if "sweep" in cfg and not cfg["sweep"]:
+            raise ValueError(f"study {name!r}: sweep is empty: give at least one parameter -> values "
+                             "(or leave the key out for a single point)")
         check_keys(f"study {name!r}: sweep", dict(cfg.get("sweep") or {}), self.sweepable())
         if self.axis and self.axis not in (cfg.get("sweep") or {}):
             raise ValueError(f"study {name!r}: kind {self.name!r} needs sweep.{self.axis}")

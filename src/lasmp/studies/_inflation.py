@@ -18,7 +18,6 @@ from collections.abc import Mapping
 import numpy as np
 
 from lasmp.params import vocabulary
-from lasmp.params.checks import check_range
 from lasmp.params.inflation import GEOMETRIES
 from lasmp.scene import NAMED as NAMED_SCENES
 from lasmp.studies._base import StudyKind, provenance_attrs
@@ -143,7 +142,7 @@ class InflationStudy(StudyKind):
         if self.axis:
             self.check_axis(values[self.axis])
         rtol = real("rtol", cfg["rtol"])
-        check_range("rtol", rtol, lower=0.0, upper=1.0, lower_inclusive=False, upper_inclusive=False)
+        vocabulary.check_value("rtol", rtol)  # the range the solvers accept
         dims = {"geometry": geometries, scene_dim: scene_names, **{p: v.tolist() for p, v in values.items()}}
         study = Study(name, self.name, raw, dims, fixed, scenes, categories=("geometry", scene_dim))
         swept = {p: v for p, v in values.items() if p != self.axis}

@@ -15,7 +15,7 @@ from collections.abc import Mapping
 
 import numpy as np
 
-from lasmp.params.checks import check_range
+from lasmp.params.vocabulary import check_value
 from lasmp.studies import KINDS
 from lasmp.studies._base import StudyKind, figure, figure_stem, provenance_attrs, study_line, thesis
 from lasmp.sweep import Job, Study, category, job_hash, sweep_values
@@ -44,7 +44,7 @@ class OrigamiCycle(StudyKind):
         values = {p: sweep_values(p, spec) for p, spec in dict(cfg.get("sweep") or {}).items()}
         patterns = category("patterns", cfg.get("patterns", list(pattern_names())), pattern_names())
         if "Kstar" in values:
-            check_range("sweep.Kstar", values["Kstar"], lower=0.0)
+            check_value("Kstar", values["Kstar"])  # the vocabulary's range: >= 0, finite
         kstars = values["Kstar"].tolist() if "Kstar" in values else [None]
         dims = {"pattern": patterns, **({"Kstar": kstars} if "Kstar" in values else {})}
         study = Study(name, self.name, dict(cfg), dims, {}, categories=self.categories)

@@ -1,0 +1,173 @@
+"""Bad values are stopped before any job, by the same declarations the library uses.
+
+One test per finding of the hardening issue (each failed before its fix): empty inputs to the
+library, origami scene options, empty and malformed config files, tolerances and non-finite or
+non-numeric values in a config, errors that name the file, the study and the key, the size guard;
+and a hypothesis fuzz of the planner: every config is a valid plan or such an error — never
+another exception. (A truncated job file, the report and the summary: tests/workflow/test_pipeline.py.)
+"""
+
+import json
+import re
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from lasmp import inflation, studies
+from lasmp.pipeline import load_run
+
+
+def plan_file(study, name="x", path="config/sweeps/x.yaml", config=None):
+    """Plan a run whose only study comes from the sweep file ``path``."""
+    return load_run(config or {"studies": {}}, {name: (path, study)})
+
+
+# --- the library ------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("scene", ["general", "simple", {"light_source": "none"}, {"photochemistry": "kinetics"},
+                                   {"attenuation": "none"}])
+@pytest.mark.parametrize("quadrature", ["gauss_legendre", "tanhsinh", "quad"])
+def test_an_empty_array_gives_an_empty_result_for_every_scene(scene, quadrature):
+    if quadrature == "quad" and scene == {"photochemistry": "kinetics"}:
+        quadrature = "gauss_legendre"
+    res = inflation.temporary_radius_result("ball", T=[], scene=scene, quadrature=quadrature)
+    assert res.x.shape == res.status.shape == res.error.shape == (0,)
+    assert inflation.temporary_radius("cylinder", T=np.zeros((0, 3)), scene=scene).shape == (0, 3)
+    assert inflation.pressure_difference("ball", [], scene=scene).shape == (0,)
+    assert inflation.alpha_profile("ball", [], scene=scene).shape == (0,)
+
+
+@pytest.mark.parametrize("value, words", [
+    (np.inf, ["'T'", "inf", "finite"]), (-np.inf, ["'T'", ">= 0"]), ("abc", ["'T'", "'abc'", "not a number"]),
+    ([1.0, np.nan], ["'T'", "nan"]), (None, ["'T'", "None", "not a number"]),
+])
+def test_library_rejects_non_finite_and_non_numeric_values_by_name(value, words):
+    with pytest.raises(ValueError) as err:
+        inflation.temporary_radius("ball", T=value)
+    for w in words:
+        assert w in str(err.value)
+
+
+@pytest.mark.parametrize("rtol", [0.5, 0.0, 1e-16, np.nan])
+def test_library_and_planner_share_the_tolerance_range(rtol):
+    with pytest.raises(ValueError, match=r"'rtol' = .* must be >= 1e-15 and <= 0.1"):
+        inflation.temporary_radius("ball", rtol=rtol)
+    with pytest.raises(ValueError, match=r"config/sweeps/x.yaml: study 'x': parameter 'rtol' = .* <= 0.1"):
+        plan_file({"kind": "temporary_radius", "rtol": rtol})
+
+
+def test_origami_rejects_unknown_scene_options_and_bad_kstar():
+    from lasmp.origami import patterns, shape_memory_cycle
+
+    bird = patterns.bird()
+    with pytest.raises(ValueError, match="unknown scene option 'colour'"):
+        shape_memory_cycle(bird, scene={"colour": "red"})
+    with pytest.raises(ValueError, match="did you mean 'light_reactive'"):
+        shape_memory_cycle(bird, scene={"light_reactiv": "bars"})
+    with pytest.raises(ValueError, match=r"parameter 'Kstar' = 'abc' is not a number"):
+        shape_memory_cycle(bird, Kstar="abc")
+    with pytest.raises(ValueError, match=r"parameter 'Kstar' = inf is out of range: must be finite"):
+        shape_memory_cycle(bird, Kstar=np.inf)
+
+
+# --- the planner ----------------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("content, words", [
+    (None, ["config/sweeps/x.yaml", "study 'x'", "empty"]),
+    ([], ["config/sweeps/x.yaml", "study 'x'", "not a mapping"]),
+    ("kind: temporary_radius", ["config/sweeps/x.yaml", "not a mapping"]),
+    ({"kind": "temporary_radius", "sweep": {}}, ["config/sweeps/x.yaml", "study 'x'", "sweep is empty"]),
+    ({"kind": "temporary_radius", "sweep": None}, ["config/sweeps/x.yaml", "study 'x'", "sweep"]),
+    ({"kind": "temporary_radius", "sweep": {"T": []}}, ["config/sweeps/x.yaml", "study 'x'", "sweep.T"]),
+    ({"kind": "temporary_radius", "geometry": []}, ["config/sweeps/x.yaml", "study 'x'", "geometry"]),
+    ({"kind": "origami_cycle", "sweep": {"Kstar": [np.inf]}}, ["config/sweeps/x.yaml", "'Kstar' = inf", "finite"]),
+    ({"kind": "origami_cycle", "sweep": {"Kstar": ["abc"]}}, ["config/sweeps/x.yaml", "Kstar", "'abc'"]),
+    ({"kind": "temporary_radius", "sweep": {"T": {"start": 0, "stop": 1e3, "num": 3, "spacing": "log"}}},
+     ["config/sweeps/x.yaml", "study 'x'", "sweep.T.start", "must be > 0"]),
+    ({"kind": "temporary_radius", "fixed": {"Ro": 0.02}}, ["config/sweeps/x.yaml", "study 'x'", "'Ro' = 0.02 m",
+                                                           "must be > Ri"]),
+])
+def test_every_plan_error_names_the_file_the_study_and_the_key(content, words):
+    with pytest.raises(ValueError) as err:
+        plan_file(content)
+    for w in words:
+        assert w in str(err.value), str(err.value)
+
+
+def test_errors_of_studies_in_the_config_name_the_config():
+    with pytest.raises(ValueError, match=r"^config: study 'a': parameter 'rtol' = 0.5"):
+        load_run({"studies": {"a": {"kind": "temporary_radius", "rtol": 0.5}}}, {})
+
+
+def test_the_size_guard_stops_a_huge_study_at_plan_time_without_making_its_grid():
+    big = {"kind": "temporary_radius", "sweep": {"T": {"start": 1, "stop": 2, "num": 100_000_000}}}
+    with pytest.raises(ValueError, match=r"has 200,000,000 points .* more than max_points = 5,000,000; .*max_points"):
+        plan_file(big)
+    # raised in the study or the config, the limit lets it plan (a 1e7-point study, chunked)
+    ok = {"kind": "temporary_radius", "geometry": "ball", "max_points": 10_000_000, "chunk_size": 2_500_000,
+          "sweep": {"T": {"start": 1, "stop": 2, "num": 1000}, "sigma0": {"start": 1, "stop": 2, "num": 10_000}}}
+    run = plan_file(ok)
+    assert run.studies["x"].size == 10_000_000 and len(run.studies["x"].jobs) == 4
+    assert len(json.dumps(run.studies["x"].jobs[0].spec)) < 400_000  # a job names its slice, not its points
+    with pytest.raises(ValueError, match="max_points = 5,000,000"):
+        plan_file({k: v for k, v in ok.items() if k != "max_points"})
+    assert load_run({"max_points": 10_000_000, "studies": {}},
+                    {"x": ("x.yaml", {k: v for k, v in ok.items() if k != "max_points"})}).studies["x"].size
+
+
+# --- the fuzz -------------------------------------------------------------------------------------
+
+KEYS = ["kind", "sweep", "fixed", "geometry", "model", "scene", "scenes", "rtol", "patterns", "chunk_size",
+        "max_points", "description", "problems", "T", "sigma0", "colour", "Kstar"]
+PARAMS = ["T", "sigma0", "Ri", "Ro", "Rbar_i", "mu1", "mu2", "A", "B", "power", "alpha0", "Kstar", "depth", "ri",
+          "sigma_0", "x"]
+leaf = st.one_of(
+    st.none(), st.booleans(), st.integers(-10, 10**9), st.floats(allow_nan=True, allow_infinity=True),
+    st.sampled_from(["temporary_radius", "alpha_profile", "pressure_path", "pressure_map", "origami_cycle",
+                     "work_precision", "cylinder", "ball", "bird", "general", "simple", "log", "linear", "1e5",
+                     "abc", "", "inflation_ball_defaults"]),
+)
+ranges = st.fixed_dictionaries({}, optional={"start": leaf, "stop": leaf, "num": leaf, "spacing": leaf,
+                                             "nmu": leaf})
+values = st.one_of(leaf, st.lists(leaf, max_size=4), ranges)
+studies_strategy = st.recursive(
+    st.dictionaries(st.sampled_from(KEYS), st.one_of(values, st.dictionaries(st.sampled_from(PARAMS), values,
+                                                                            max_size=3)), max_size=6),
+    lambda inner: st.dictionaries(st.sampled_from(KEYS), inner, max_size=3), max_leaves=12)
+edges = st.fixed_dictionaries({"kind": st.sampled_from(["temporary_radius", "alpha_profile", "pressure_path",
+                                                        "origami_cycle"])},
+                              optional={"sweep": st.dictionaries(st.sampled_from(PARAMS), values, max_size=3),
+                                        "fixed": st.dictionaries(st.sampled_from(PARAMS), leaf, max_size=2),
+                                        "rtol": leaf, "geometry": st.one_of(leaf, st.lists(leaf, max_size=3))})
+
+
+@settings(max_examples=250, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(study=st.one_of(studies_strategy, edges, leaf, st.lists(leaf, max_size=3)))
+def test_fuzz_every_config_is_a_plan_or_an_error_naming_file_and_key(study):
+    try:
+        run = plan_file(study)
+    except ValueError as error:
+        text = str(error)
+        assert text.startswith("config/sweeps/x.yaml: "), text
+        assert "study 'x'" in text, text
+        # the key: a quoted name or a dotted path into the study, or the study itself being malformed
+        assert re.search(r"'[^']+'|\bsweep\b|\bnum\b|\bempty\b|not a mapping|points", text), text
+    else:
+        assert run.studies["x"].size >= 1 and run.studies["x"].jobs
+
+
+def test_help_orients_a_newcomer():
+    import doctest
+    import pydoc
+
+    import lasmp
+
+    text = pydoc.render_doc(lasmp, renderer=pydoc.plaintext)
+    for words in ("temporary_radius", "shape_memory_cycle", "Scene", "make run", "docs/architecture.md",
+                  "lasmp.status", "results/<study>.h5"):
+        assert words in text
+    assert doctest.testmod(lasmp).failed == 0
