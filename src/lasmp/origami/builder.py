@@ -143,7 +143,8 @@ class PatternBuilder:
 
     def structure(self, nodes, panels, supports, **kwargs) -> Structure:
         """:func:`~lasmp.origami.structure.build_structure` with these materials
-        (``kwargs``: ``scheme``, ``KB``, ``fold_rest_angle``, ``extra_bars``)."""
+        (``kwargs``: ``scheme``, ``KB``, ``fold_rest_angle``, ``extra_bars``,
+        ``bend_edges``)."""
         m = self.materials
         return build_structure(nodes, panels, supports, mu=m.mu, area=m.area, KF=m.KF, theta1=m.theta1,
                                theta2=m.theta2, **kwargs)

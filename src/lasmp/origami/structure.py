@@ -11,7 +11,8 @@
 * bars lie along all triangle edges (plus any ``extra_bars``);
 * a rotational spring sits on every edge shared by two triangles: a **folding
   hinge** where the triangles belong to different panels (a crease), a **bending
-  hinge** where they belong to the same panel (a panel diagonal).
+  hinge** where they belong to the same panel (a panel diagonal) or the edge is one
+  of ``bend_edges`` (e.g. a FOLD flat or join edge between two panels).
 
 Spring ``(i, j, k, l)`` has its hinge along ``j–k``; ``(i, j, k)`` is the first
 triangle with ``j → k`` in that triangle's vertex order and ``l`` is the far node
@@ -200,6 +201,7 @@ def build_structure(
     theta2: float = np.deg2rad(345.0),
     fold_rest_angle=None,
     extra_bars=(),
+    bend_edges=(),
 ) -> Structure:
     """Discretise an origami into bars and rotational springs.
 
@@ -229,6 +231,9 @@ def build_structure(
         in the given state.
     extra_bars : sequence of (node, node)
         Bars not on any panel edge (e.g. a truss).
+    bend_edges : sequence of (node, node)
+        Edges between two panels whose spring is a bending hinge (modulus KB,
+        stress-free in the given state) instead of a folding hinge.
 
     Returns
     -------
@@ -293,6 +298,12 @@ def build_structure(
         b = int(np.argmin(bar_length))
         raise ValueError(f"bar {b} {tuple(bars[b])} has zero length: its nodes coincide")
 
+    bend_set = set()
+    for b, (u, v) in enumerate(bend_edges):
+        key = (min(int(u), int(v)), max(int(u), int(v)))
+        if len(edge_use.get(key, ())) != 2:
+            raise ValueError(f"bend edge {b} ({u}, {v}) is not an edge shared by two triangles")
+        bend_set.add(key)
     folds, bends = [], []
     for (u, v), uses in edge_use.items():
         if len(uses) > 2:
@@ -303,7 +314,8 @@ def build_structure(
         if len(uses) == 2:
             (t1, i, j, k), (t2, l, _, _) = uses
             hinge = (i, j, k, l)
-            (folds if triangle_panel[t1] != triangle_panel[t2] else bends).append(hinge)
+            crease = triangle_panel[t1] != triangle_panel[t2] and (u, v) not in bend_set
+            (folds if crease else bends).append(hinge)
     hinges = np.array(folds + bends, dtype=np.int64).reshape(-1, 4)
     n_folds = len(folds)
     hinge_length = np.linalg.norm(nodes[hinges[:, 2]] - nodes[hinges[:, 1]], axis=1)

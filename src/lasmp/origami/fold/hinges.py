@@ -1,0 +1,64 @@
+"""Between FOLD edges and lasmp's hinges: which edge each hinge lies on, and the sign that maps
+lasmp's dihedral angle θ to FOLD's fold angle ρ.
+
+lasmp's θ of a hinge ``(i, j, k, l)`` is the angle on the side the normal of its first
+triangle ``(i, j, k)`` points to (:mod:`lasmp.origami.dihedral`; π = flat).  FOLD's ρ is the
+deviation from flat, positive for a valley, which turns the faces' (counter-clockwise) normals
+towards each other: the angle on the normals' side is π − ρ.  So ρ = σ (π − θ), σ = +1 when
+the FOLD face of the first triangle's panel runs j → k as the triangle does, −1 when that face
+is the panel reversed (``faces_lasmp:flip``).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from lasmp.origami.dihedral import dihedral_angle
+
+
+def hinge_edges(structure, edges) -> np.ndarray:
+    """FOLD edge index of every hinge of ``structure`` (−1 for a hinge inside a panel)."""
+    index = {(min(u, v), max(u, v)): e for e, (u, v) in enumerate(np.asarray(edges).tolist())}
+    return np.array([index.get((min(j, k), max(j, k)), -1) for _, j, k, _ in structure.hinges.tolist()],
+                    dtype=np.int64)
+
+
+def hinge_signs(structure, flip) -> np.ndarray:
+    """σ = ±1 of every hinge (see module docstring); ``flip[p]``: FOLD face p is panel p reversed."""
+    first = {}
+    for t, (a, b, c) in enumerate(structure.triangles.tolist()):
+        first.update({(a, b, c): t, (b, c, a): t, (c, a, b): t})
+    panel = structure.triangle_panel
+    return np.array([-1.0 if flip[panel[first[(i, j, k)]]] else 1.0 for i, j, k, _ in structure.hinges.tolist()])
+
+
+def to_fold_angle(theta, sigma) -> np.ndarray:
+    """FOLD fold angle ρ (deg, in [−180, 180]) of lasmp angles θ (rad, any representative)."""
+    rho = np.degrees(sigma * (np.pi - np.asarray(theta, dtype=float)))
+    return np.where(np.abs(rho) > 180.0, (rho + 180.0) % 360.0 - 180.0, rho)
+
+
+def to_theta(rho, sigma) -> np.ndarray:
+    """lasmp angle θ (rad, in [0, 2π]) of FOLD fold angles ρ (deg)."""
+    return np.pi - sigma * np.radians(np.asarray(rho, dtype=float))
+
+
+def edge_fold_angles(x, edges, uses, faces) -> np.ndarray:
+    """FOLD fold angle ρ (deg) of every edge from the geometry ``x`` (NaN on boundary edges):
+    θ of the hinge (i, u, v, l) with the face running u → v first, i and l the vertices of the
+    two faces farthest from the edge's line."""
+    out = np.full(len(edges), np.nan)
+    for e, use in enumerate(uses):
+        if len(use) != 2:
+            continue
+        (f, fwd), (g, _) = use
+        u, v = edges[e] if fwd else edges[e][::-1]
+        d = x[v] - x[u]
+
+        def far(face):
+            w = np.array([p for p in face if p not in (u, v)])
+            return int(w[np.argmax(np.linalg.norm(np.cross(x[w] - x[u], d), axis=1))])
+
+        theta = dihedral_angle(x[[far(faces[f]), u, v, far(faces[g])]])
+        out[e] = to_fold_angle(theta, 1.0)
+    return out

@@ -1,0 +1,395 @@
+"""Reading a FOLD file into a pattern lasmp can solve: :func:`read` → :class:`FoldPattern`,
+whose :meth:`~FoldPattern.problem` adds supports, loads, response and materials.
+
+How the FOLD edges become bars and hinges (every face side is a bar):
+
+=========  =====================================================================
+``B``      boundary: a bar only (the edge must bound one face)
+``M, V``   crease: a folding hinge (the edge must join two faces)
+``U``      unassigned crease: a folding hinge (its direction is left to the
+           mechanics); on a boundary edge it is a boundary
+``F``      flat crease: a bending hinge (``flat_folds="bending"``, modulus KB) or a
+           folding hinge (``flat_folds="fold"``); on a boundary edge a boundary
+``J``      join: a bending hinge — the two faces act as one panel
+``C``      cut: the faces on either side are separated (each vertex of the slit
+           gets a copy per side, :func:`~.topology.split_cuts`), each side a
+           boundary; a cut edge of one face is a boundary
+=========  =====================================================================
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+
+from lasmp.origami.builder import MATERIAL_KEYWORDS, Materials, PatternBuilder
+from lasmp.origami.fold import serial, spec, topology
+from lasmp.origami.fold.hinges import edge_fold_angles, hinge_edges, hinge_signs, to_fold_angle, to_theta
+from lasmp.params.checks import check_choice
+
+FLAT_FOLDS = ("bending", "fold")
+FOLD_ANGLES = ("fold", "rest", "ignore")
+
+
+@dataclasses.dataclass(frozen=True)
+class FoldPattern:
+    """A FOLD pattern ready for lasmp: geometry in metres, panels, and what each edge is.
+
+    Attributes
+    ----------
+    name : str
+        Pattern name (``file_lasmp:pattern``, ``file_title``, the file's stem or "fold").
+    nodes : ndarray, shape (n_nodes, 3)
+        Initial (stress-free) coordinates (m): the file's ``vertices_coords`` × scale, folded
+        rigidly to ``edges_foldAngle`` if the file is flat and ``fold_angles="fold"``; vertices
+        copied by cuts follow the file's.
+    faces : tuple of tuple of int
+        The faces as FOLD orients them (counter-clockwise, consistently).
+    panels : tuple of tuple of int
+        lasmp's panels: the faces, reversed where ``faces_lasmp:flip`` says lasmp had them so.
+    flip : tuple of bool
+        Per face: the panel is the face reversed.
+    edges : ndarray of int, shape (n_edges, 2)
+        Every face side once; ``edge_origin`` gives its edge in the file.
+    assignment : tuple of str
+        FOLD assignment per edge (cut edges are ``"C"`` on both copies).
+    kind : tuple of str
+        Per edge ``"boundary"`` (bar), ``"fold"`` (folding hinge) or ``"bend"`` (bending hinge).
+    fold_angle : ndarray, shape (n_edges,)
+        Fold angle of ``nodes`` per edge (deg, FOLD convention: valley > 0; NaN on boundaries).
+    rest_angle : ndarray, shape (n_edges,)
+        Stress-free fold angle per edge (deg, FOLD convention) where it is not that of
+        ``nodes`` (``fold_angles="rest"``, ``edges_lasmp:restAngle``); NaN elsewhere.
+    vertex_origin, edge_origin : ndarray of int
+        The file's vertex of each node and edge of each edge.
+    flat : bool
+        The file's coordinates are 2D (z = 0).
+    frame : int
+        The frame read (0 = key frame).
+    scale : float
+        Metres per file unit.
+    lasmp : dict
+        lasmp's fields of the file (``file_lasmp:*`` without the prefix, ``fixed`` from
+        ``vertices_lasmp:fixed``), the defaults of :meth:`problem`.
+    """
+
+    name: str
+    nodes: np.ndarray
+    faces: tuple
+    panels: tuple
+    flip: tuple
+    edges: np.ndarray
+    assignment: tuple
+    kind: tuple
+    fold_angle: np.ndarray
+    rest_angle: np.ndarray
+    vertex_origin: np.ndarray
+    edge_origin: np.ndarray
+    flat: bool
+    frame: int
+    scale: float
+    lasmp: dict = dataclasses.field(default_factory=dict)
+
+    @property
+    def n_nodes(self) -> int:
+        return self.nodes.shape[0]
+
+    def edges_of(self, kind: str) -> np.ndarray:
+        """Indices of the edges of ``kind`` ("boundary", "fold", "bend")."""
+        return np.flatnonzero(np.array(self.kind) == kind)
+
+    def select_nodes(self, selector) -> np.ndarray:
+        """Nodes chosen by ``selector`` (see :func:`lasmp.origami.fold.select.select_nodes`)."""
+        from lasmp.origami.fold.select import select_nodes
+
+        return select_nodes(self.nodes, selector)
+
+    def select_edges(self, selector) -> np.ndarray:
+        """Edges chosen by ``selector`` (see :func:`lasmp.origami.fold.select.select_edges`)."""
+        from lasmp.origami.fold.select import select_edges
+
+        return select_edges(self, selector)
+
+    def problem(self, supports=None, loads=None, response=None, materials=None, *, scheme=None, KB=None,
+                name=None, parameters=None, **options):
+        """The :class:`~lasmp.origami.problem.OrigamiProblem` of this pattern.
+
+        Parameters
+        ----------
+        supports : sequence, optional
+            Rows ``(node, fix_x, fix_y, fix_z)`` as :func:`~lasmp.origami.structure.build_structure`,
+            or selector entries ``{"nodes": <selector>, "fix": "xyz" | [1, 1, 1]}``
+            (:func:`~lasmp.origami.fold.select.supports_from`).  Default: the file's
+            ``vertices_lasmp:fixed``.
+        loads : sequence, optional
+            Load families (:mod:`lasmp.origami.loads`), or selector entries
+            (:func:`~lasmp.origami.fold.select.loads_from`).  Default: ``file_lasmp:loads``.
+        response : callable or dict, optional
+            The response measure, or its stored form ``{"type": "module:Class", ...}``.
+            Default: ``file_lasmp:response``, else :class:`~.serial.MeanFoldAngleOffset`.
+        materials : Materials or mapping, optional
+            A :class:`~lasmp.origami.builder.Materials`, or the pattern keywords ``mu``, ``KF``,
+            ``Kstar`` (required) and ``area``, ``theta1``, ``theta2`` (Pa, N, N, m², deg, deg).
+            Default: ``file_lasmp:materials``.
+        scheme : {"N5B8", "N4B5"}, optional
+            Discretisation of quadrilaterals (default ``file_lasmp:structure`` or N5B8).
+        KB : float, optional
+            Bending modulus per length (N); default the file's, else KF.
+        name, parameters : optional
+            Problem name and provenance parameters.
+        **options
+            Material overrides and path options, as :class:`~lasmp.origami.builder.PatternBuilder`.
+
+        Raises
+        ------
+        ValueError
+            Missing supports or materials (for a file without lasmp's fields), bad selectors,
+            supports leaving a rigid-body mode.
+        """
+        from lasmp.origami.fold.select import loads_from, response_from, supports_from
+
+        stored = self.lasmp
+        built = stored.get("structure", {})
+        scheme = scheme or built.get("scheme", "N5B8")
+        KB = KB if KB is not None else built.get("KB")
+        base, overrides = _materials(materials, stored)
+        b = PatternBuilder(name or self.name, base, **{**stored.get("solverOptions", {}), **overrides, **options})
+        if supports is None:
+            if "fixed" not in stored:
+                raise ValueError("supports: none given and the file has no vertices_lasmp:fixed; give rows "
+                                 "(node, fix_x, fix_y, fix_z) or selectors {'nodes': ..., 'fix': 'xyz'}")
+            supports = [(v, *row) for v, row in enumerate(stored["fixed"]) if any(row)]
+        elif any(isinstance(row, Mapping) for row in supports):
+            supports = supports_from(self, supports)
+        bends = [tuple(self.edges[e]) for e in self.edges_of("bend")]
+        s = b.structure(self.nodes, self.panels, supports, scheme=scheme, KB=KB, bend_edges=bends,
+                        extra_bars=built.get("extraBars", ()))
+        s = dataclasses.replace(s, hinge_rest_angle=self._rest_angles(s), info={**s.info, "fold": self._info()})
+        if loads is None:
+            loads = [serial.load_from_json(spec_, s.nodes) for spec_ in stored.get("loads", [])]
+        elif any(isinstance(load, Mapping) for load in loads):
+            loads = loads_from(self, loads, s.nodes)
+        if response is None:
+            response = stored.get("response") or serial.MeanFoldAngleOffset()
+        if isinstance(response, Mapping):
+            response = (serial.response_from_json(response) if "type" in response
+                        else response_from(self, s, response))
+        given = {**stored.get("parameters", {}), **dict(parameters or {})}
+        return b.problem(s, loads=loads, response=response, parameters=given)
+
+    def _rest_angles(self, s) -> np.ndarray:
+        """θ0 of every hinge: the structure's (the geometry's), replaced on the folds whose
+        ``rest_angle`` differs from the geometry's by more than 1e-9° (so a stress-free state
+        stays exactly stress-free)."""
+        rest = s.hinge_rest_angle.copy()
+        sigma, edge = hinge_signs(s, self.flip), hinge_edges(s, self.edges)
+        for h in range(s.n_folds):
+            target = self.rest_angle[edge[h]]
+            if np.isfinite(target) and abs(target - to_fold_angle(rest[h], sigma[h])) > 1e-9:
+                rest[h] = to_theta(target, sigma[h])
+        return rest
+
+    def _info(self) -> dict:
+        """What :func:`lasmp.origami.fold.write` needs to write the pattern as it was read."""
+        return {"edges": self.edges.tolist(), "assignment": list(self.assignment), "flip": list(self.flip),
+                "faces": [list(f) for f in self.faces]}
+
+
+def _materials(materials, stored):
+    """(base Materials, keyword overrides) from the argument or the file."""
+    if materials is None:
+        if "materials" not in stored:
+            raise ValueError("materials: none given and the file has no file_lasmp:materials; give "
+                             "Materials(mu=..., KF=..., Kstar=...) or a mapping of mu, KF, Kstar (area, theta1, theta2)")
+        return serial.materials_from_json(stored["materials"]), {}
+    if isinstance(materials, Materials):
+        return materials, {}
+    if not isinstance(materials, Mapping):
+        raise ValueError(f"materials = {materials!r}: expected Materials or a mapping")
+    unknown = [k for k in materials if k not in MATERIAL_KEYWORDS]
+    missing = [k for k in ("mu", "KF", "Kstar") if k not in materials]
+    if unknown or missing:
+        raise ValueError(f"materials: unknown {unknown} / missing {missing}; keys are {', '.join(MATERIAL_KEYWORDS)}")
+    base = Materials(mu=materials["mu"], KF=materials["KF"], Kstar=materials["Kstar"])
+    return base, {k: materials[k] for k in ("area", "theta1", "theta2") if k in materials}
+
+
+def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, angle_tol=0.05,
+         name=None) -> FoldPattern:
+    """Read a FOLD file (spec 1.1/1.2) or a FOLD dict in memory.
+
+    Parameters
+    ----------
+    source : str, Path or mapping
+        A ``.fold`` file or its dictionary.
+    scale : float, optional
+        Metres per coordinate unit; overrides ``frame_unit``.  Required when the file has no
+        physical ``frame_unit`` (missing or ``"unit"``).
+    flat_folds : {"bending", "fold"}, optional
+        ``"F"`` creases as bending hinges (KB) or folding hinges; default the file's
+        ``file_lasmp:structure`` or "bending".
+    fold_angles : {"fold", "rest", "ignore"}
+        What ``edges_foldAngle`` (deg, FOLD convention) means.  "fold": the initial,
+        stress-free fold state — a flat pattern is folded rigidly to it, a 3D pattern must
+        already have it (within ``angle_tol``); "rest": the folds' stress-free angles, the
+        geometry as given (pre-stressed if they differ; the cycle expects an equilibrium at
+        ε = 0, so equilibrate first); "ignore".
+    frame : int
+        Frame to read (0 = key frame; frame k > 0 is ``file_frames[k-1]`` with what it inherits).
+    angle_tol : float
+        Tolerance of the fold-angle check of a 3D file (deg).
+    name : str, optional
+        Pattern name.
+
+    Returns
+    -------
+    FoldPattern
+
+    Raises
+    ------
+    ValueError
+        Naming field, index (and frame) and what was expected: wrong types, indices out of
+        range, NaN, missing fields, faces that are not simple (or not convex), non-manifold
+        edges, edges in no face, unknown assignments, a missing unit and scale, fold angles
+        that do not match the geometry or do not fold rigidly.
+    """
+    check_choice("fold_angles", fold_angles, FOLD_ANGLES)
+    data = spec.load(source)
+    props = spec.resolve_frame(data, frame)
+    k = int(frame) % spec.frame_count(data)
+    lasmp = {key.split(":", 1)[1]: v for key, v in data.items() if key.startswith("file_lasmp:")}
+    flat_folds = flat_folds or lasmp.get("structure", {}).get("flatFolds", "bending")
+    check_choice("flat_folds", flat_folds, FLAT_FOLDS)
+    metres = spec.unit_scale(props, scale, k)
+    x = spec.check_coords(props, k)
+    n = len(x)
+    flat = bool(np.all(x[:, 2] == 0))
+    x = x * metres
+    edges = spec.check_index_lists(props, "edges_vertices", n, k, size=2, required=False)
+    faces = spec.check_index_lists(props, "faces_vertices", n, k, minimum=3, required=False)
+    if edges is None and faces is None:
+        raise spec.fold_error("faces_vertices", frame=k, message="missing, and so is edges_vertices; expected faces "
+                                                                  "(or, for a 2D file, the edges to rebuild them from)")
+    if edges is not None:
+        seen = {}
+        for e, (u, v) in enumerate(edges):
+            if (min(u, v), max(u, v)) in seen:
+                raise spec.fold_error("edges_vertices", e, k, f"edge {[u, v]} repeats edge {seen[(min(u, v), max(u, v))]}")
+            seen[(min(u, v), max(u, v))] = e
+    if faces is None:
+        if not flat:
+            raise spec.fold_error("faces_vertices", frame=k, message="missing; faces can be rebuilt from the edges "
+                                                                      "only for a 2D (flat) pattern")
+        faces = topology.rebuild_faces(x, edges, k)
+    if edges is None:
+        if "edges_assignment" in props or "edges_foldAngle" in props:
+            raise spec.fold_error("edges_vertices", frame=k, message="missing, but edges_assignment or "
+                                                                      "edges_foldAngle is given; expected edges_vertices")
+        edges = list({tuple(sorted((f[a], f[(a + 1) % len(f)]))): None for f in faces for a in range(len(f))})
+        edges = [list(e) for e in edges]
+    E = len(edges)
+    raw = spec.check_per_edge(props, "edges_assignment", E, k, kind="str")
+    angle_key = "edges_foldAngle" if "edges_foldAngle" in props else "edges_foldAngles"  # the 1.0 name
+    rho = spec.check_per_edge(props, angle_key, E, k, kind="number")
+    for f, face in enumerate(faces):
+        if not topology.check_face(x, face, f, k):
+            raise spec.fold_error("faces_vertices", f, k, f"{face} is not convex; lasmp discretises convex faces "
+                                                          "only: split it into convex faces joined by 'J' edges")
+    uses = topology.edge_faces(faces, edges, k, raw and [a.upper() for a in raw])
+    assignment = spec.check_assignments(raw, k) if raw else ["U" if len(u) == 2 else "B" for u in uses]
+    rho = spec.check_fold_angles(rho, assignment, k) if rho else np.full(E, np.nan)
+    for e, use in enumerate(uses):
+        a = assignment[e]
+        if (len(use) == 2 and a == "B") or (len(use) == 1 and a in "MVJ"):
+            expected = "bounds one face" if a == "B" else "joins two faces"
+            raise spec.fold_error("edges_assignment", e, k, f"{a!r} ({spec.ASSIGNMENTS[a]}) but the edge {edges[e]} "
+                                                            f"is a side of {len(use)} face(s); a {spec.ASSIGNMENTS[a]} edge {expected}")
+    used = np.zeros(n, dtype=bool)
+    used[[v for face in faces for v in face]] = True
+    if not used.all():
+        v = int(np.argmin(used))
+        raise spec.fold_error("vertices_coords", v, k, "the vertex is in no face; expected every vertex on a face")
+    flip = _flags(props, "faces_lasmp:flip", len(faces), k)
+    fixed = props.get("vertices_lasmp:fixed")
+    origin = np.arange(n)
+    edge_origin = np.arange(E)
+    if any(a == "C" and len(u) == 2 for a, u in zip(assignment, uses)):
+        old_faces = faces
+        faces, origin_list = topology.split_cuts(faces, uses, edges, assignment, n)
+        origin = np.array(origin_list)
+        x = x[origin]
+        edges, edge_origin = _cut_edges(old_faces, faces, uses, edges, assignment)
+        uses = topology.edge_faces(faces, edges, k)
+        assignment, rho = [assignment[e] for e in edge_origin], rho[edge_origin]
+    kind = [_kind(a, len(u), flat_folds) for a, u in zip(assignment, uses)]
+    rest = np.full(len(edges), np.nan)
+    if fold_angles == "rest":
+        rest = np.where([kd == "fold" for kd in kind], rho, np.nan)
+    elif fold_angles == "fold" and np.any(np.nan_to_num(rho) != 0):
+        if flat:
+            x = topology.fold_rigidly(x, faces, uses, edges, np.radians(rho), k)
+        else:
+            geometric = edge_fold_angles(x, edges, uses, faces)
+            checked = np.array([kd == "fold" and not (a == "U" and r == 0) for kd, a, r in zip(kind, assignment, rho)])
+            off = np.where(checked, np.abs(np.nan_to_num(geometric) - rho), np.nan)
+            if np.any(off > angle_tol):
+                e = int(np.flatnonzero(off > angle_tol)[0])
+                raise spec.fold_error("edges_foldAngle", e, k, f"{rho[e]:g}° but the geometry folds the edge to "
+                                                               f"{geometric[e]:g}°; give fold_angles='rest' (stress-free "
+                                                               "angles) or 'ignore'")
+    stored_rest = props.get("edges_lasmp:restAngle")
+    if stored_rest is not None:
+        given = spec.check_per_edge(props, "edges_lasmp:restAngle", len(edges), k, kind="number")
+        rest = np.where([kd == "fold" and r is not None for kd, r in zip(kind, given)],
+                        np.array([np.nan if r is None else r for r in given], dtype=float), rest)
+    if fixed is not None:
+        rows = _fixed(fixed, n, k)
+        lasmp["fixed"] = [rows[o] for o in origin]
+    faces = tuple(tuple(f) for f in faces)
+    return FoldPattern(
+        name=name or lasmp.get("pattern") or data.get("file_title") or
+        (Path(source).stem if not isinstance(source, Mapping) else "fold"),
+        nodes=x, faces=faces, panels=tuple(f[:1] + f[:0:-1] if r else f for f, r in zip(faces, flip)),
+        flip=tuple(flip), edges=np.array(edges, dtype=np.int64).reshape(-1, 2), assignment=tuple(assignment),
+        kind=tuple(kind), fold_angle=edge_fold_angles(x, edges, uses, faces), rest_angle=rest,
+        vertex_origin=origin, edge_origin=edge_origin, flat=flat, frame=k, scale=metres, lasmp=lasmp)
+
+
+def _kind(assignment, n_faces, flat_folds) -> str:
+    if n_faces == 1 or assignment in "BC":
+        return "boundary"
+    if assignment == "J" or (assignment == "F" and flat_folds == "bending"):
+        return "bend"
+    return "fold"
+
+
+def _cut_edges(old_faces, faces, uses, edges, assignment):
+    """Edges on the cut faces: a cut edge once per face beside it, every other edge once (its
+    vertices renumbered as the face beside it has them)."""
+    out, origin = [], []
+    for e, use in enumerate(uses):
+        for f, _ in (use if (assignment[e] == "C" and len(use) == 2) else use[:1]):
+            out.append([faces[f][old_faces[f].index(v)] for v in edges[e]])
+            origin.append(e)
+    return out, np.array(origin, dtype=np.int64)
+
+
+def _flags(props, field, count, frame) -> list:
+    value = props.get(field)
+    if value is None:
+        return [False] * count
+    if not isinstance(value, list) or len(value) != count or not all(isinstance(v, bool) for v in value):
+        raise spec.fold_error(field, frame=frame, message=f"expected {count} booleans, one per face")
+    return value
+
+
+def _fixed(rows, n, frame) -> list:
+    if not isinstance(rows, list) or len(rows) != n:
+        raise spec.fold_error("vertices_lasmp:fixed", frame=frame, message=f"expected {n} rows [fix_x, fix_y, fix_z]")
+    for v, row in enumerate(rows):
+        if not isinstance(row, list) or len(row) != 3 or not all(r in (0, 1) for r in row):
+            raise spec.fold_error("vertices_lasmp:fixed", v, frame, f"expected [fix_x, fix_y, fix_z] of 0/1, got {row!r}")
+    return [[int(r) for r in row] for row in rows]

@@ -1,0 +1,228 @@
+"""The FOLD format's fields (spec 1.1/1.2): reading a file, resolving its frames, checking types.
+
+Every rejection is a ``ValueError`` naming the field, the index (and the frame when it is
+not the key frame) and what was expected, e.g.::
+
+    FOLD edges_vertices[3] (frame 2): vertex 17 is out of range; expected indices 0 … 11
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from collections.abc import Mapping
+from pathlib import Path
+
+import numpy as np
+
+#: FOLD versions this reader knows (a file with a later file_spec is read, fields it knows)
+SPEC_VERSION = 1.2
+#: metres per unit of the FOLD ``frame_unit`` values with a physical meaning
+UNITS = {"m": 1.0, "cm": 1e-2, "mm": 1e-3, "um": 1e-6, "nm": 1e-9, "in": 0.0254, "pt": 0.0254 / 72.0}
+#: the FOLD edge assignments (spec 1.2) and their meaning
+ASSIGNMENTS = {"B": "boundary", "M": "mountain", "V": "valley", "F": "flat", "U": "unassigned", "C": "cut",
+               "J": "join"}
+#: frame-level keys that describe the frame tree, never inherited
+FRAME_TREE_KEYS = ("frame_parent", "frame_inherit")
+
+
+def fold_error(field: str, index=None, frame: int = 0, message: str = "") -> ValueError:
+    """A ``ValueError`` naming ``field``, its ``index`` and the ``frame`` (when not the key frame)."""
+    where = field if index is None else f"{field}[{index}]"
+    if frame:
+        where += f" (frame {frame})"
+    return ValueError(f"FOLD {where}: {message}")
+
+
+def load(source) -> dict:
+    """The FOLD dictionary of ``source``: a path (str or Path) to a ``.fold`` JSON file, or a
+    mapping already in memory (copied, not changed)."""
+    if isinstance(source, Mapping):
+        return _plain(dict(source))
+    path = Path(source)
+    try:
+        data = json.loads(path.read_text(encoding="utf-8"))
+    except json.JSONDecodeError as err:
+        raise ValueError(f"FOLD file {path}: not valid JSON ({err})") from None
+    if not isinstance(data, dict):
+        raise ValueError(f"FOLD file {path}: the top level must be a JSON object, got {type(data).__name__}")
+    return data
+
+
+def _plain(value):
+    """``value`` with NumPy arrays and scalars turned into lists and Python numbers (a FOLD
+    dictionary built in memory may hold them)."""
+    if isinstance(value, (np.ndarray, np.generic)):
+        return value.tolist()
+    if isinstance(value, Mapping):
+        return {k: _plain(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_plain(v) for v in value]
+    return value
+
+
+def frame_count(data: Mapping) -> int:
+    """Number of frames: the key frame plus ``file_frames``."""
+    frames = data.get("file_frames", [])
+    if not isinstance(frames, list) or not all(isinstance(f, dict) for f in frames):
+        bad = next((i for i, f in enumerate(frames) if not isinstance(f, dict)), None) if isinstance(frames, list) else None
+        raise fold_error("file_frames", bad, message="expected a list of frame objects")
+    return 1 + len(frames)
+
+
+def resolve_frame(data: Mapping, frame: int = 0) -> dict:
+    """Frame ``frame`` (0 = key frame, k = ``file_frames[k - 1]``; negative counts from the end)
+    with the properties it inherits (``frame_inherit: true`` from ``frame_parent``, recursively).
+
+    A frame without ``frame_inherit`` (or with it false) stands alone; ``frame_inherit`` without
+    ``frame_parent`` inherits nothing (there is no parent), as the spec reads.  ``file_*``
+    properties are not frame properties and are left out.
+    """
+    n = frame_count(data)
+    if isinstance(frame, bool) or not isinstance(frame, (int, np.integer)) or not -n <= frame < n:
+        raise ValueError(f"frame = {frame!r} is out of range: the file has {n} frame(s), 0 (key frame) … {n - 1}")
+    frame = int(frame) % n
+    frames = [{k: v for k, v in data.items() if not k.startswith("file_")}, *data.get("file_frames", [])]
+    chain, k = [], frame
+    while True:
+        chain.append(k)
+        props = frames[k]
+        inherit = props.get("frame_inherit", False)
+        if not isinstance(inherit, bool):
+            raise fold_error("frame_inherit", frame=k, message=f"expected true or false, got {inherit!r}")
+        if k == 0 or not inherit or "frame_parent" not in props:
+            break
+        parent = props["frame_parent"]
+        if isinstance(parent, bool) or not isinstance(parent, int) or not 0 <= parent < n:
+            raise fold_error("frame_parent", frame=k, message=f"expected a frame index 0 … {n - 1}, got {parent!r}")
+        if parent in chain:
+            raise fold_error("frame_parent", frame=k,
+                             message=f"frames inherit in a cycle ({' -> '.join(map(str, chain + [parent]))})")
+        k = parent
+    out = {}
+    for k in reversed(chain):  # ancestors first, the frame itself last
+        out.update({key: v for key, v in frames[k].items() if key not in FRAME_TREE_KEYS})
+    return out
+
+
+def unit_scale(props: Mapping, scale, frame: int = 0) -> float:
+    """Metres per coordinate unit: ``scale`` if given, else from ``frame_unit``.
+
+    Raises
+    ------
+    ValueError
+        When neither gives a physical length: ``frame_unit`` missing, ``"unit"`` or a custom
+        string, and no ``scale``.
+    """
+    unit = props.get("frame_unit", "unit")
+    if not isinstance(unit, str):
+        raise fold_error("frame_unit", frame=frame, message=f"expected a string, got {unit!r}")
+    if scale is not None:
+        if isinstance(scale, bool) or not isinstance(scale, (int, float)) or not (math.isfinite(scale) and scale > 0):
+            raise ValueError(f"scale = {scale!r} is out of range: must be a finite number > 0 (metres per unit)")
+        return float(scale)
+    if unit in UNITS:
+        return UNITS[unit]
+    what = "is missing" if "frame_unit" not in props else f"is {unit!r}, which has no physical length"
+    raise fold_error("frame_unit", frame=frame,
+                     message=f"{what}; give scale= (metres per unit) or a frame_unit among {', '.join(UNITS)}")
+
+
+def _is_number(v) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool)
+
+
+def _is_index(v) -> bool:
+    return isinstance(v, (int, np.integer)) and not isinstance(v, bool)
+
+
+def _list(props, field, frame, required=True):
+    if field not in props:
+        if required:
+            raise fold_error(field, frame=frame, message="missing; this field is required")
+        return None
+    value = props[field]
+    if not isinstance(value, list):
+        raise fold_error(field, frame=frame, message=f"expected a list, got {type(value).__name__}")
+    return value
+
+
+def check_coords(props, frame=0) -> np.ndarray:
+    """``vertices_coords`` as an (n, 3) float array (2D coordinates get z = 0)."""
+    coords = _list(props, "vertices_coords", frame)
+    if not coords:
+        raise fold_error("vertices_coords", frame=frame, message="empty; expected at least three vertices")
+    out = np.zeros((len(coords), 3))
+    for v, c in enumerate(coords):
+        if not isinstance(c, list) or len(c) not in (2, 3) or not all(_is_number(a) for a in c):
+            raise fold_error("vertices_coords", v, frame, f"expected [x, y] or [x, y, z] (numbers), got {c!r}")
+        if not all(math.isfinite(a) for a in c):
+            raise fold_error("vertices_coords", v, frame, f"expected finite numbers, got {c!r}")
+        out[v, : len(c)] = c
+    return out
+
+
+def check_index_lists(props, field, n_vertices, frame=0, *, size=None, minimum=1, required=True):
+    """A list of lists of vertex indices (``edges_vertices``: ``size=2``; ``faces_vertices``:
+    ``minimum=3``), each index in range and none repeated within a list."""
+    rows = _list(props, field, frame, required)
+    if rows is None:
+        return None
+    expected = "two vertex indices" if size == 2 else f"a list of at least {minimum} vertex indices"
+    out = []
+    for r, row in enumerate(rows):
+        if not isinstance(row, list) or not all(_is_index(v) for v in row) or \
+                (size is not None and len(row) != size) or len(row) < minimum:
+            raise fold_error(field, r, frame, f"expected {expected}, got {row!r}")
+        for v in row:
+            if not 0 <= v < n_vertices:
+                raise fold_error(field, r, frame, f"vertex {v} is out of range; expected indices 0 … {n_vertices - 1}")
+        if len(set(row)) != len(row):
+            what = "joins a vertex to itself" if size == 2 else "repeats a vertex: it is not a simple polygon"
+            raise fold_error(field, r, frame, f"{row} {what}")
+        out.append([int(v) for v in row])
+    return out
+
+
+def check_per_edge(props, field, n_edges, frame=0, *, kind):
+    """A per-edge list of strings (``kind="str"``) or numbers/null (``kind="number"``), one per edge."""
+    rows = _list(props, field, frame, required=False)
+    if rows is None:
+        return None
+    if len(rows) != n_edges:
+        raise fold_error(field, frame=frame,
+                         message=f"has {len(rows)} entries; expected one per edge of edges_vertices ({n_edges})")
+    for e, value in enumerate(rows):
+        if kind == "str" and not isinstance(value, str):
+            raise fold_error(field, e, frame, f"expected a string, got {value!r}")
+        if kind == "number" and value is not None and not (_is_number(value) and math.isfinite(value)):
+            raise fold_error(field, e, frame, f"expected a finite number (degrees) or null, got {value!r}")
+    return rows
+
+
+def check_assignments(rows, frame=0) -> list:
+    """``edges_assignment`` in upper case, each one of :data:`ASSIGNMENTS`."""
+    out = []
+    for e, a in enumerate(rows):
+        if a.upper() not in ASSIGNMENTS:
+            raise fold_error("edges_assignment", e, frame,
+                             f"unknown assignment {a!r}; expected one of {', '.join(ASSIGNMENTS)}")
+        out.append(a.upper())
+    return out
+
+
+def check_fold_angles(rows, assignment, frame=0) -> np.ndarray:
+    """``edges_foldAngle`` (degrees, null → NaN): in [−180, 180], and of the sign of the assignment
+    (M ≤ 0, V ≥ 0; B, F, C and J are unfolded, 0)."""
+    angles = np.array([np.nan if a is None else float(a) for a in rows])
+    for e, rho in enumerate(angles):
+        if np.isnan(rho):
+            continue
+        if not -180.0 <= rho <= 180.0:
+            raise fold_error("edges_foldAngle", e, frame, f"{rho:g} is out of range; expected degrees in [-180, 180]")
+        a = assignment[e]
+        if (a == "M" and rho > 0) or (a == "V" and rho < 0) or (a in "BFCJ" and rho != 0):
+            expected = {"M": "<= 0 (mountain)", "V": ">= 0 (valley)"}.get(a, f"0 ({ASSIGNMENTS[a]} edge)")
+            raise fold_error("edges_foldAngle", e, frame,
+                             f"{rho:g} does not match edges_assignment {a!r}; expected {expected}")
+    return angles
