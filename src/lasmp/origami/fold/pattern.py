@@ -263,8 +263,8 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
     lasmp = {key.split(":", 1)[1]: v for key, v in data.items() if key.startswith("file_lasmp:")}
     flat_folds = flat_folds or lasmp.get("structure", {}).get("flatFolds", "bending")
     check_choice("flat_folds", flat_folds, FLAT_FOLDS)
-    metres = spec.unit_scale(props, scale, k)
     x = spec.check_coords(props, k)
+    metres = spec.unit_scale(props, scale, k)
     n = len(x)
     flat = bool(np.all(x[:, 2] == 0))
     x = x * metres

@@ -1,0 +1,161 @@
+"""FOLD import: hand-written files of the spec (tests/data/fold), conventions, frames, units,
+assignments, rebuilt faces, rigid folding to edges_foldAngle, and an independent Miura-ori."""
+
+import json
+from pathlib import Path
+
+import numpy as np
+import pytest
+from fold_helpers import fold_angles_of, miura_fold
+from scipy.spatial.transform import Rotation
+
+from lasmp.origami import fold, patterns, shape_memory_cycle
+from lasmp.origami.dihedral import dihedral_angle
+
+DATA = Path(__file__).parents[1] / "data" / "fold"
+MATERIALS = {"mu": 0.25e9, "KF": 1.0, "Kstar": 1.0}
+
+
+def test_a_valley_folds_the_faces_towards_their_normals_and_maps_to_theta_pi_minus_rho():
+    flat, folded = fold.read(DATA / "two_triangles_2d.fold"), fold.read(DATA / "two_triangles_3d.fold")
+    assert flat.flat and not folded.flat and flat.scale == folded.scale == 0.01  # frame_unit "cm"
+    # the 2D crease pattern folded rigidly to its 90° valley is the 3D file's geometry
+    np.testing.assert_allclose(flat.nodes, folded.nodes, atol=1e-17)
+    np.testing.assert_allclose(folded.nodes[3], [0.05, 0.0, 0.05])
+    # the geometry's fold angle (by face normals, independently) is the file's, and lasmp's θ = π − ρ
+    raw = json.loads((DATA / "two_triangles_3d.fold").read_text())
+    assert fold_angles_of(np.array(raw["vertices_coords"], float), raw["faces_vertices"], raw["edges_vertices"])[0] \
+        == pytest.approx(90.0)
+    q = folded.problem(supports=[(0, 1, 1, 1), (1, 1, 1, 1), (2, 1, 1, 1)], loads=[], materials=MATERIALS)
+    s = q.structure
+    assert s.n_folds == 1 and dihedral_angle(s.nodes[s.folds])[0] == pytest.approx(np.pi / 2)
+    assert s.hinge_rest_angle[0] == pytest.approx(np.pi - np.radians(90.0))
+    assert folded.fold_angle[0] == pytest.approx(90.0)
+
+
+def test_a_3d_file_whose_fold_angles_contradict_its_geometry_is_refused_unless_they_are_rest_angles():
+    raw = json.loads((DATA / "two_triangles_3d.fold").read_text())
+    raw["edges_foldAngle"][0], raw["edges_assignment"][0] = -60, "M"
+    with pytest.raises(ValueError, match=r"edges_foldAngle\[0\].*-60.*geometry folds the edge to 90"):
+        fold.read(raw)
+    rest = fold.read(raw, fold_angles="rest")
+    q = rest.problem(supports=[(0, 1, 1, 1), (1, 1, 1, 1), (2, 1, 1, 1)], loads=[], materials=MATERIALS)
+    assert q.structure.hinge_rest_angle[0] == pytest.approx(np.radians(180 + 60))  # θ0 = π − ρ0
+    ignored = fold.read(raw, fold_angles="ignore").problem(supports=[(0, 1, 1, 1), (1, 1, 1, 1), (2, 1, 1, 1)],
+                                                           loads=[], materials=MATERIALS)
+    assert ignored.structure.hinge_rest_angle[0] == pytest.approx(np.pi / 2)
+
+
+def test_every_assignment_quads_a_pentagon_and_a_cut():
+    p = fold.read(DATA / "sampler_2d.fold")
+    assert p.scale == 1e-3 and p.flat and len(p.faces) == 6 and len(p.faces[4]) == 5
+    # the cut 6-10 runs from the boundary to vertex 6: vertex 10 gets a copy (node 13), 6 does not
+    assert p.n_nodes == 14 and p.vertex_origin[13] == 10 and list(p.vertex_origin[:13]) == list(range(13))
+    assert sum(a == "C" for a in p.assignment) == 2
+    kinds = dict(zip(map(tuple, p.edges.tolist()), p.kind))
+    assert kinds[(1, 5)] == kinds[(2, 6)] == kinds[(5, 9)] == kinds[(6, 7)] == "fold"  # V, M, U, V
+    assert kinds[(4, 5)] == kinds[(5, 6)] == "bend"  # F (flat_folds="bending"), J
+    assert kinds[(0, 1)] == "boundary" and np.all(np.isnan(p.fold_angle[p.edges_of("boundary")]))
+    assert fold.read(DATA / "sampler_2d.fold", flat_folds="fold").kind[13] == "fold"
+    q = p.problem(supports=[{"nodes": {"y": "min"}, "fix": "xyz"}, {"nodes": {"nearest": [0, 1e-3, 0]}, "fix": "z"}],
+                  loads=[{"nodes": {"y": "max"}, "force": [0.0, 0.0, 0.02]}], materials=MATERIALS, scheme="N5B8")
+    s = q.structure
+    # N5B8: a centre node per quadrilateral and pentagon; four folds; the F and J edges, the
+    # panels' inner edges are bends; the cut has no hinge
+    assert s.n_nodes == 14 + 6 and s.n_folds == 4 and len(s.bends) == 2 + 4 * 5 + 5
+    hinge_edges = {frozenset(h[1:3]) for h in s.hinges.tolist()}
+    assert frozenset((6, 10)) not in hinge_edges and frozenset((6, 13)) not in hinge_edges
+    assert {frozenset(h[1:3]) for h in s.bends.tolist()} >= {frozenset((4, 5)), frozenset((5, 6))}
+    assert fold.fold_indices(q, [p.select_edges({"assignment": "M"})[0]])[0] >= 0
+    r = shape_memory_cycle(q)
+    assert r.ok
+    # the sheet folds at the slit: the two copies of vertex 10 part
+    moved = np.abs(r.nodes_loaded - q.nodes).max()
+    assert moved > 1e-5 and np.linalg.norm(r.nodes_loaded[10] - r.nodes_loaded[13]) > 0.05 * moved
+
+
+def test_faces_are_rebuilt_from_the_planar_edge_graph():
+    given, rebuilt = fold.read(DATA / "sampler_2d.fold"), fold.read(DATA / "sampler_edges_only_2d.fold")
+
+    def canonical(p):  # the faces on the file's vertices, each up to its starting vertex
+        out = []
+        for face in p.faces:
+            face = [int(p.vertex_origin[v]) for v in face]
+            k = face.index(min(face))
+            out.append(tuple(face[k:] + face[:k]))
+        return sorted(out)
+
+    assert canonical(given) == canonical(rebuilt)
+    for face in rebuilt.faces:  # counter-clockwise
+        x = rebuilt.nodes[list(face)]
+        assert np.sum(x[:, 0] * np.roll(x[:, 1], -1) - np.roll(x[:, 0], -1) * x[:, 1]) > 0
+    assert sorted(rebuilt.assignment) == sorted(given.assignment)  # lower case read as upper case
+    assert rebuilt.n_nodes == 14
+
+
+def test_frames_inherit_from_their_parents_and_the_key_frame_is_the_default():
+    key = fold.read(DATA / "frames_inherit.fold")
+    assert key.frame == 0 and key.flat and key.scale == 0.0254
+    one = fold.read(DATA / "frames_inherit.fold", frame=1)
+    assert one.frame == 1 and not one.flat and one.faces == key.faces and one.assignment == key.assignment
+    assert one.fold_angle[4] == pytest.approx(-90.0)  # the frame's geometry: a 90° mountain
+    np.testing.assert_allclose(one.nodes[3], 0.0254 * np.array([0.5, 0.5, -np.sqrt(0.5)]))
+    two = fold.read(DATA / "frames_inherit.fold", frame=2)  # inherits frame 1, its own unit
+    np.testing.assert_allclose(two.nodes, one.nodes / 25.4, rtol=1e-15)
+    for frame in (3, -1):  # frame 3 does not inherit, so it has no geometry
+        with pytest.raises(ValueError, match=r"FOLD vertices_coords \(frame 3\): missing"):
+            fold.read(DATA / "frames_inherit.fold", frame=frame)
+    with pytest.raises(ValueError, match="frame = 4 is out of range"):
+        fold.read(DATA / "frames_inherit.fold", frame=4)
+
+
+def test_units_scale_and_a_dict_in_memory():
+    raw = json.loads((DATA / "two_triangles_2d.fold").read_text())
+    raw["frame_unit"] = "unit"
+    with pytest.raises(ValueError, match=r"frame_unit: is 'unit'.*give scale="):
+        fold.read(raw)
+    del raw["frame_unit"]
+    with pytest.raises(ValueError, match=r"frame_unit: is missing.*give scale="):
+        fold.read(raw)
+    p = fold.read(raw, scale=0.5)
+    assert p.scale == 0.5 and p.nodes[1, 0] == 5.0 and p.name == "fold"
+    raw["vertices_coords"] = np.array(raw["vertices_coords"], dtype=float)  # NumPy arrays in memory
+    assert fold.read({**raw, "frame_unit": "um"}).nodes[1, 0] == pytest.approx(1e-5)
+    assert {u: fold.UNITS[u] for u in ("m", "cm", "mm", "um", "nm", "in", "pt")}["pt"] == pytest.approx(0.0254 / 72)
+
+
+@pytest.fixture(scope="module")
+def miura_3d():
+    al = np.radians(60.0)
+    V = 20.0 / np.sqrt(1 + np.cos(np.radians(30.0)) ** 2 * np.tan(al) ** 2)  # panels at 30° to the xy-plane
+    return miura_fold(3, 3, 20.0, 20.0, 60.0, V), miura_fold(3, 3, 20.0, 20.0, 60.0, V, flat=True)
+
+
+def test_an_independent_miura_crease_pattern_folds_rigidly_to_its_3d_state(miura_3d):
+    folded3d, cp = miura_3d
+    a, b = fold.read(folded3d), fold.read(cp)
+    assert b.flat and not a.flat
+    # same shape up to a rigid motion (face 0 stays in the flat frame)
+    rot, _ = Rotation.align_vectors(a.nodes - a.nodes.mean(0), b.nodes - b.nodes.mean(0))
+    assert np.abs(rot.apply(b.nodes - b.nodes.mean(0)) - (a.nodes - a.nodes.mean(0))).max() < 1e-14
+    np.testing.assert_allclose(a.fold_angle, b.fold_angle, atol=1e-9, equal_nan=True)
+    bad = {**cp, "edges_foldAngle": [r * 1.1 for r in cp["edges_foldAngle"]]}
+    with pytest.raises(ValueError, match="do not fold the pattern rigidly"):
+        fold.read(bad)
+
+
+def test_an_independent_miura_runs_the_cycle_with_selected_supports_and_loads_as_the_builtin_one(miura_3d):
+    folded3d, _ = miura_3d
+    p = fold.read(folded3d)
+    supports = [{"nodes": {"z": "min"}, "fix": "z"}, {"nodes": {"nearest": [0, 0, 0]}, "fix": "xyz"},
+                {"nodes": {"x": "max", "y": "min"}, "fix": "yz"}]
+    loads = [{"nodes": {"x": "min"}, "force": [3.0, 0.0, 0.0]}, {"nodes": {"x": "max"}, "force": [-3.0, 0.0, 0.0]}]
+    q = p.problem(supports=supports, loads=loads, materials=MATERIALS, scheme="N4B5", KB=10.0)
+    r = shape_memory_cycle(q)
+    builtin = patterns.miura()
+    np.testing.assert_allclose(q.nodes, builtin.nodes, atol=1e-15)
+    np.testing.assert_array_equal(q.structure.fixed, builtin.structure.fixed)
+    r0 = shape_memory_cycle(builtin)
+    assert r.ok and r0.ok
+    np.testing.assert_allclose(r.nodes_temporary, r0.nodes_temporary, atol=1e-9)
+    assert np.abs(r.nodes_temporary - q.nodes).max() > 1e-4  # it did deform
