@@ -73,12 +73,18 @@ def rebuild_faces(x, edges, frame=0) -> list:
     for start in pos:  # half-edges (v, w)
         if start in seen:
             continue
-        face, (u, v) = [], start
+        face, halves, (u, v) = [], set(), start
         while (u, v) not in seen:
             seen.add((u, v))
+            halves.add((u, v))
             face.append(u)
             ws = nbrs[v]
             u, v = v, ws[(pos[(v, u)] - 1) % len(ws)]
+        both = [e for e, (a, b) in enumerate(edges) if (a, b) in halves and (b, a) in halves]
+        if both:  # the face runs an edge both ways: the edge has this face on both sides
+            e = both[0]
+            raise fold_error("edges_vertices", e, frame, f"edge {list(edges[e])} is in no face: the same face lies on "
+                                                         "both its sides (a dangling edge or a bridge)")
         ring = x[face]
         area = 0.5 * float(np.sum(_orient(np.zeros(3), ring, np.roll(ring, -1, axis=0))))
         if area > 1e-12 * _size(x) ** 2:
@@ -135,10 +141,9 @@ def check_face(x, face, f, frame=0) -> bool:
         normal += np.cross(ring[a], ring[(a + 1) % n])
     size = float(np.max(np.linalg.norm(ring - ring.mean(axis=0), axis=1)))
     area = 0.5 * np.linalg.norm(normal)
-    if size == 0 or area <= 1e-12 * size**2:
-        raise fold_error("faces_vertices", f, frame, f"{face} has zero area (its vertices are collinear or coincide); "
-                                                     "expected a simple polygon")
-    nz = normal / (2 * area)  # a bent (non-planar) face is judged in projection on its mean plane
+    # a bent (non-planar) face is judged in projection on its best-fitting plane
+    nz = np.linalg.svd(ring - ring.mean(axis=0))[2][-1]
+    nz = -nz if nz @ normal < 0 else nz
     e1 = np.cross(nz, [1.0, 0, 0] if abs(nz[0]) < 0.9 else [0, 1.0, 0])
     e1 /= np.linalg.norm(e1)
     uv = np.column_stack([ring @ e1, ring @ np.cross(nz, e1), np.zeros(n)])  # CCW about nz
@@ -155,6 +160,9 @@ def check_face(x, face, f, frame=0) -> bool:
             raise fold_error("faces_vertices", f, frame,
                              f"{face} is not a simple polygon: its sides ({face[a]}, {face[(a + 1) % n]}) and "
                              f"({face[b]}, {face[(b + 1) % n]}) cross or touch")
+    if size == 0 or area <= 1e-12 * size**2:
+        raise fold_error("faces_vertices", f, frame, f"{face} has zero area (its vertices are collinear or coincide); "
+                                                     "expected a simple polygon")
     turns = _orient(np.roll(uv, 1, axis=0), uv, np.roll(uv, -1, axis=0))
     return bool(np.all(turns > tol))
 
