@@ -43,11 +43,15 @@ def to_theta(rho, sigma) -> np.ndarray:
     return np.pi - sigma * np.radians(np.asarray(rho, dtype=float))
 
 
-def edge_fold_angles(x, edges, uses, faces) -> np.ndarray:
+def edge_fold_angles(x, edges, uses, faces, *, near=False) -> np.ndarray:
     """FOLD fold angle ρ (deg) of every edge from the geometry ``x`` (NaN on boundary edges):
     θ of the hinge (i, u, v, l) with the face running u → v first, i and l the vertices of the
-    two faces farthest from the edge's line."""
-    out = np.full(len(edges), np.nan)
+    two faces farthest from the edge's line.
+
+    ``near=True``: shape (n_edges, 4), the angles with i and l instead each one of the two face
+    neighbours of the edge's ends — the triangles a discretisation of a bent face may put at the
+    edge."""
+    out = np.full((len(edges), 4) if near else len(edges), np.nan)
     for e, use in enumerate(uses):
         if len(use) != 2:
             continue
@@ -59,6 +63,16 @@ def edge_fold_angles(x, edges, uses, faces) -> np.ndarray:
             w = np.array([p for p in face if p not in (u, v)])
             return int(w[np.argmax(np.linalg.norm(np.cross(x[w] - x[u], d), axis=1))])
 
-        theta = dihedral_angle(x[[far(faces[f]), u, v, far(faces[g])]])
-        out[e] = to_fold_angle(theta, 1.0)
+        def beside(face):  # the neighbours of the edge's ends in the face (not the edge's ends)
+            n, a = len(face), face.index(u)
+            b = face.index(v)
+            return list(dict.fromkeys(p for p in (face[(a - 1) % n], face[(a + 1) % n], face[(b - 1) % n],
+                                                  face[(b + 1) % n]) if p not in (u, v)))[:2]
+
+        if near:
+            fi, gl = beside(faces[f]), beside(faces[g])
+            quads = [[i, u, v, l] for i in fi for l in gl]
+            out[e, : len(quads)] = to_fold_angle(dihedral_angle(x[np.array(quads)]), 1.0)
+        else:
+            out[e] = to_fold_angle(dihedral_angle(x[[far(faces[f]), u, v, far(faces[g])]]), 1.0)
     return out

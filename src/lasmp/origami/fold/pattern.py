@@ -194,8 +194,9 @@ class FoldPattern:
 
     def _info(self) -> dict:
         """What :func:`lasmp.origami.fold.write` needs to write the pattern as it was read."""
+        flat_folds = "fold" if any(a == "F" and k == "fold" for a, k in zip(self.assignment, self.kind)) else "bending"
         return {"edges": self.edges.tolist(), "assignment": list(self.assignment), "flip": list(self.flip),
-                "faces": [list(f) for f in self.faces]}
+                "faces": [list(f) for f in self.faces], "flatFolds": flat_folds}
 
 
 def _materials(materials, stored):
@@ -334,7 +335,9 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
         else:
             geometric = edge_fold_angles(x, edges, uses, faces)
             checked = np.array([kd == "fold" and not (a == "U" and r == 0) for kd, a, r in zip(kind, assignment, rho)])
-            off = np.where(checked, np.abs(np.nan_to_num(geometric) - rho), np.nan)
+            near = edge_fold_angles(x, edges, uses, faces, near=True)  # a bent face: any triangle at the edge
+            diff = np.abs(near - rho[:, None])
+            off = np.where(checked, np.where(np.isnan(diff), np.inf, diff).min(axis=1), np.nan)
             if np.any(off > angle_tol):
                 e = int(np.flatnonzero(off > angle_tol)[0])
                 raise spec.fold_error("edges_foldAngle", e, k, f"{rho[e]:g}° but the geometry folds the edge to "
