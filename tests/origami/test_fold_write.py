@@ -139,3 +139,16 @@ def test_write_obj(tmp_path):
     assert [sorted(a) for a in f] == [sorted(b) for b in problem.panels]
     with pytest.raises(ValueError, match="nodes: expected finite coordinates of shape"):
         fold.write_obj(tmp_path / "c.obj", problem.nodes[:3], problem)
+
+
+def test_a_plain_fold_file_without_lasmp_fields(tmp_path):
+    problem = patterns.kresling(2)
+    result = shape_memory_cycle(problem)
+    data = json.loads(fold.write(tmp_path / "k.fold", problem, result, lasmp=False).read_text())
+    assert not [k for k in data if ":" in k] and not [k for f in data["file_frames"] for k in f if ":" in k]
+    check_fold_spec(data)
+    p = fold.read(tmp_path / "k.fold")  # a foreign file: supports and loads re-attached by selectors
+    q = p.problem(supports=[{"nodes": {"z": "min"}, "fix": "xyz"}], loads=[{"nodes": {"z": "max"}, "force": [0, 0, -11.0]}],
+                  materials=PATTERNS["kresling"].materials, scheme="N5B8")
+    assert q.structure.n_folds == problem.structure.n_folds
+    np.testing.assert_allclose(shape_memory_cycle(q).nodes_temporary, result.nodes_temporary, atol=1e-12)

@@ -27,6 +27,7 @@ from lasmp.origami.fold.select import (fold_indices, loads_from, response_from, 
 from lasmp.origami.fold.serial import MeanFoldAngleOffset
 from lasmp.origami.fold.spec import ASSIGNMENTS, UNITS
 
-__all__ = ["ASSIGNMENTS", "FLAT_FOLDS", "FOLD_ANGLES", "FoldPattern", "FoldSetup", "from_config", "MeanFoldAngleOffset", "UNITS", "fold_indices",
+__all__ = ["ASSIGNMENTS", "FLAT_FOLDS", "FOLD_ANGLES", "FoldPattern", "FoldSetup", "from_config", "MeanFoldAngleOffset",
+           "UNITS", "fold_indices",
            "loads_from", "orient_panels", "read", "response_from", "select_edges", "select_nodes", "supports_from",
            "to_dict", "write", "write_obj"]

@@ -140,8 +140,10 @@ class _Layout:
         return out
 
 
-def to_dict(problem, result=None) -> dict:
-    """The FOLD dictionary of ``problem`` (and of the cycle ``result``'s history as frames)."""
+def to_dict(problem, result=None, *, lasmp: bool = True) -> dict:
+    """The FOLD dictionary of ``problem`` (and of the cycle ``result``'s history as frames);
+    ``lasmp=False`` leaves out lasmp's namespaced fields (a plain FOLD file, which
+    :func:`~lasmp.origami.fold.read` reads as any other)."""
     s = problem.structure
     lay = _Layout(problem)
     n = s.n_input_nodes
@@ -161,10 +163,15 @@ def to_dict(problem, result=None) -> dict:
         "edges_assignment": lay.assignment(angles, key=True), "edges_foldAngle": angles,
         "faces_vertices": lay.faces,
         "faces_lasmp:flip": lay.flip, "vertices_lasmp:fixed": s.fixed[:n].astype(int).tolist(),
-        "edges_lasmp:restAngle": rest, **_lasmp_file_fields(problem),
+        "edges_lasmp:restAngle": rest, **(_lasmp_file_fields(problem) if lasmp else {}),
     }
     if result is not None:
         data.update(_cycle_fields(problem, result, lay))
+    if not lasmp:
+        data = {k: v for k, v in data.items() if ":" not in k}
+        for frame in data.get("file_frames", []):
+            for k in [k for k in frame if ":" in k]:
+                del frame[k]
     return _plain(data)
 
 
@@ -244,12 +251,13 @@ def _per_edge(lay, var, values) -> list:
     return _nan_to_none(out)
 
 
-def write(path, problem, result=None) -> Path:
+def write(path, problem, result=None, *, lasmp: bool = True) -> Path:
     """Write ``problem`` (and the frames of the cycle ``result``) as a FOLD file (see module
-    docstring); returns the path.  Coordinates in metres (``frame_unit: "m"``), written exactly
-    (shortest round-trip floats)."""
+    docstring; ``lasmp=False``: without lasmp's fields); returns the path.  Coordinates in
+    metres (``frame_unit: "m"``), written exactly (shortest round-trip floats)."""
     path = Path(path)
-    path.write_text(json.dumps(to_dict(problem, result), allow_nan=False, separators=(",", ":")), encoding="utf-8")
+    data = to_dict(problem, result, lasmp=lasmp)
+    path.write_text(json.dumps(data, allow_nan=False, separators=(",", ":")), encoding="utf-8")
     return path
 
 

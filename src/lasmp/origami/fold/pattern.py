@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-from lasmp.origami.builder import MATERIAL_KEYWORDS, Materials, PatternBuilder
+from lasmp.origami.builder import PatternBuilder
 from lasmp.origami.fold import serial, spec, topology
 from lasmp.origami.fold.hinges import edge_fold_angles, hinge_edges, hinge_signs, to_fold_angle, to_theta
 from lasmp.params.checks import check_choice
@@ -155,7 +155,7 @@ class FoldPattern:
         built = stored.get("structure", {})
         scheme = scheme or built.get("scheme", "N5B8")
         KB = KB if KB is not None else built.get("KB")
-        base, overrides = _materials(materials, stored)
+        base, overrides = serial.materials_from(materials, stored)
         b = PatternBuilder(name or self.name, base, **{**stored.get("solverOptions", {}), **overrides, **options})
         if supports is None:
             if "fixed" not in stored:
@@ -197,25 +197,6 @@ class FoldPattern:
         flat_folds = "fold" if any(a == "F" and k == "fold" for a, k in zip(self.assignment, self.kind)) else "bending"
         return {"edges": self.edges.tolist(), "assignment": list(self.assignment), "flip": list(self.flip),
                 "faces": [list(f) for f in self.faces], "flatFolds": flat_folds}
-
-
-def _materials(materials, stored):
-    """(base Materials, keyword overrides) from the argument or the file."""
-    if materials is None:
-        if "materials" not in stored:
-            raise ValueError("materials: none given and the file has no file_lasmp:materials; give "
-                             "Materials(mu=..., KF=..., Kstar=...) or a mapping of mu, KF, Kstar (area, theta1, theta2)")
-        return serial.materials_from_json(stored["materials"]), {}
-    if isinstance(materials, Materials):
-        return materials, {}
-    if not isinstance(materials, Mapping):
-        raise ValueError(f"materials = {materials!r}: expected Materials or a mapping")
-    unknown = [k for k in materials if k not in MATERIAL_KEYWORDS]
-    missing = [k for k in ("mu", "KF", "Kstar") if k not in materials]
-    if unknown or missing:
-        raise ValueError(f"materials: unknown {unknown} / missing {missing}; keys are {', '.join(MATERIAL_KEYWORDS)}")
-    base = Materials(mu=materials["mu"], KF=materials["KF"], Kstar=materials["Kstar"])
-    return base, {k: materials[k] for k in ("area", "theta1", "theta2") if k in materials}
 
 
 def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, angle_tol=0.05,
@@ -306,14 +287,15 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
         a = assignment[e]
         if (len(use) == 2 and a == "B") or (len(use) == 1 and a in "MVJ"):
             expected = "bounds one face" if a == "B" else "joins two faces"
-            raise spec.fold_error("edges_assignment", e, k, f"{a!r} ({spec.ASSIGNMENTS[a]}) but the edge {edges[e]} "
-                                                            f"is a side of {len(use)} face(s); a {spec.ASSIGNMENTS[a]} edge {expected}")
+            raise spec.fold_error("edges_assignment", e, k,
+                                  f"{a!r} ({spec.ASSIGNMENTS[a]}) but the edge {edges[e]} is a side of {len(use)} "
+                                  f"face(s); a {spec.ASSIGNMENTS[a]} edge {expected}")
     used = np.zeros(n, dtype=bool)
     used[[v for face in faces for v in face]] = True
     if not used.all():
         v = int(np.argmin(used))
         raise spec.fold_error("vertices_coords", v, k, "the vertex is in no face; expected every vertex on a face")
-    flip = _flags(props, "faces_lasmp:flip", len(faces), k)
+    flip = spec.check_flags(props, "faces_lasmp:flip", len(faces), k)
     fixed = props.get("vertices_lasmp:fixed")
     origin = np.arange(n)
     edge_origin = np.arange(E)
@@ -349,7 +331,7 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
         rest = np.where([kd == "fold" and r is not None for kd, r in zip(kind, given)],
                         np.array([np.nan if r is None else r for r in given], dtype=float), rest)
     if fixed is not None:
-        rows = _fixed(fixed, n, k)
+        rows = spec.check_fixed(fixed, n, k)
         lasmp["fixed"] = [rows[o] for o in origin]
     faces = tuple(tuple(f) for f in faces)
     return FoldPattern(
@@ -378,21 +360,3 @@ def _cut_edges(old_faces, faces, uses, edges, assignment):
             out.append([faces[f][old_faces[f].index(v)] for v in edges[e]])
             origin.append(e)
     return out, np.array(origin, dtype=np.int64)
-
-
-def _flags(props, field, count, frame) -> list:
-    value = props.get(field)
-    if value is None:
-        return [False] * count
-    if not isinstance(value, list) or len(value) != count or not all(isinstance(v, bool) for v in value):
-        raise spec.fold_error(field, frame=frame, message=f"expected {count} booleans, one per face")
-    return value
-
-
-def _fixed(rows, n, frame) -> list:
-    if not isinstance(rows, list) or len(rows) != n:
-        raise spec.fold_error("vertices_lasmp:fixed", frame=frame, message=f"expected {n} rows [fix_x, fix_y, fix_z]")
-    for v, row in enumerate(rows):
-        if not isinstance(row, list) or len(row) != 3 or not all(r in (0, 1) for r in row):
-            raise spec.fold_error("vertices_lasmp:fixed", v, frame, f"expected [fix_x, fix_y, fix_z] of 0/1, got {row!r}")
-    return [[int(r) for r in row] for row in rows]

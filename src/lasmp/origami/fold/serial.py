@@ -9,10 +9,11 @@ from __future__ import annotations
 
 import dataclasses
 import importlib
+from collections.abc import Mapping
 
 import numpy as np
 
-from lasmp.origami.builder import Materials
+from lasmp.origami.builder import MATERIAL_KEYWORDS, Materials
 from lasmp.origami.loads import ArmFollowerLoad, NodalLoad, PanelFollowerLoad
 
 
@@ -102,6 +103,26 @@ def materials_from_json(spec, where="file_lasmp:materials") -> Materials:
             not all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in spec.values()):
         raise _field(where, f"expected numbers for {', '.join(names)}, got {spec!r:.200}")
     return Materials(**spec)
+
+
+def materials_from(materials, stored):
+    """(base :class:`Materials`, keyword overrides of the builder) from the argument of
+    :meth:`FoldPattern.problem` or, without one, the file's ``file_lasmp:materials``."""
+    if materials is None:
+        if "materials" not in stored:
+            raise ValueError("materials: none given and the file has no file_lasmp:materials; give "
+                             "Materials(mu=..., KF=..., Kstar=...) or a mapping of mu, KF, Kstar (area, theta1, theta2)")
+        return materials_from_json(stored["materials"]), {}
+    if isinstance(materials, Materials):
+        return materials, {}
+    if not isinstance(materials, Mapping):
+        raise ValueError(f"materials = {materials!r}: expected Materials or a mapping")
+    unknown = [k for k in materials if k not in MATERIAL_KEYWORDS]
+    missing = [k for k in ("mu", "KF", "Kstar") if k not in materials]
+    if unknown or missing:
+        raise ValueError(f"materials: unknown {unknown} / missing {missing}; keys are {', '.join(MATERIAL_KEYWORDS)}")
+    base = Materials(mu=materials["mu"], KF=materials["KF"], Kstar=materials["Kstar"])
+    return base, {k: materials[k] for k in ("area", "theta1", "theta2") if k in materials}
 
 
 @dataclasses.dataclass(frozen=True)

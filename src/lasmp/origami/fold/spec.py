@@ -226,3 +226,23 @@ def check_fold_angles(rows, assignment, frame=0) -> np.ndarray:
             raise fold_error("edges_foldAngle", e, frame,
                              f"{rho:g} does not match edges_assignment {a!r}; expected {expected}")
     return angles
+
+
+def check_flags(props, field, count, frame) -> list:
+    """A per-face list of booleans (``faces_lasmp:flip``); all false when missing."""
+    value = props.get(field)
+    if value is None:
+        return [False] * count
+    if not isinstance(value, list) or len(value) != count or not all(isinstance(v, bool) for v in value):
+        raise fold_error(field, frame=frame, message=f"expected {count} booleans, one per face")
+    return value
+
+
+def check_fixed(rows, n, frame) -> list:
+    """``vertices_lasmp:fixed``: [fix_x, fix_y, fix_z] of 0/1 per vertex."""
+    if not isinstance(rows, list) or len(rows) != n:
+        raise fold_error("vertices_lasmp:fixed", frame=frame, message=f"expected {n} rows [fix_x, fix_y, fix_z]")
+    for v, row in enumerate(rows):
+        if not isinstance(row, list) or len(row) != 3 or not all(r in (0, 1) for r in row):
+            raise fold_error("vertices_lasmp:fixed", v, frame, f"expected [fix_x, fix_y, fix_z] of 0/1, got {row!r}")
+    return [[int(r) for r in row] for row in rows]

@@ -34,8 +34,9 @@ def check_planar_graph(x, edges, frame=0) -> None:
         cross = (o1 * o2 < -tol**2) & (o3 * o4 < -tol**2) & ~shared
         if cross.any():
             b = int(np.flatnonzero(cross)[0])
-            raise fold_error("edges_vertices", a, frame, f"edge {e[a].tolist()} crosses edge {b} {e[b].tolist()}; "
-                                                         "a 2D crease pattern must be a planar graph (split crossing edges at a vertex)")
+            raise fold_error("edges_vertices", a, frame,
+                             f"edge {e[a].tolist()} crosses edge {b} {e[b].tolist()}; a 2D crease pattern must be "
+                             "a planar graph (split crossing edges at a vertex)")
         d = q[a] - p[a]
         t = ((x - p[a]) @ d) / (d @ d)
         on = (np.abs(_orient(p[a], q[a], x)) <= tol) & (t > 1e-9) & (t < 1 - 1e-9)
