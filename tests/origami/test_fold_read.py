@@ -122,6 +122,9 @@ def test_units_scale_and_a_dict_in_memory():
     raw["vertices_coords"] = np.array(raw["vertices_coords"], dtype=float)  # NumPy arrays in memory
     assert fold.read({**raw, "frame_unit": "um"}).nodes[1, 0] == pytest.approx(1e-5)
     assert {u: fold.UNITS[u] for u in ("m", "cm", "mm", "um", "nm", "in", "pt")}["pt"] == pytest.approx(0.0254 / 72)
+    old = json.loads((DATA / "two_triangles_2d.fold").read_text())  # spec 1.0 named it edges_foldAngles
+    old["edges_foldAngles"] = old.pop("edges_foldAngle")
+    np.testing.assert_array_equal(fold.read(old).nodes, fold.read(DATA / "two_triangles_2d.fold").nodes)
 
 
 @pytest.fixture(scope="module")

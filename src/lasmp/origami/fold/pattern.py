@@ -34,7 +34,7 @@ FLAT_FOLDS = ("bending", "fold")
 FOLD_ANGLES = ("fold", "rest", "ignore")
 
 
-@dataclasses.dataclass(frozen=True)
+@dataclasses.dataclass(frozen=True, eq=False)
 class FoldPattern:
     """A FOLD pattern ready for lasmp: geometry in metres, panels, and what each edge is.
 

@@ -36,6 +36,8 @@ def _pick(points, selector, what, tol, extra=None):
     n = len(points)
     if tol is None:
         tol = 1e-9 * (float(np.max(np.ptp(points, axis=0))) or 1.0)
+    if isinstance(selector, np.ndarray):
+        selector = selector.tolist()
     if isinstance(selector, str) and selector == "all":
         return np.arange(n)
     if isinstance(selector, (int, np.integer)) and not isinstance(selector, bool):
