@@ -36,8 +36,23 @@ def _parts(chunk=5):
     return parts[::-1]  # order must not matter
 
 
-def test_combine_points_places_every_value_on_its_grid_point():
-    ds = store.combine_points(_parts(), DIMS)
+def _write_parts(tmp_path, parts):
+    paths = []
+    for i, part in enumerate(parts):
+        paths.append(store.write_atomic(part, tmp_path / "jobs" / f"{i:03d}.h5"))
+    return paths
+
+
+def _combined(tmp_path, parts=None, **kw):
+    from lasmp.streaming import combine_grid
+
+    out = combine_grid(_write_parts(tmp_path, _parts() if parts is None else parts), DIMS, tmp_path / "s.h5",
+                       categories=("geometry", "model"), **kw)
+    return xr.open_dataset(out, engine="h5netcdf").load()
+
+
+def test_combine_grid_places_every_value_on_its_grid_point(tmp_path):
+    ds = _combined(tmp_path, coords={"Ri_used": xr.DataArray(0.03, attrs={"units": "m"})})
     assert ds["ri_temp"].dims == ("geometry", "model", "T", "sigma0")
     for g in DIMS["geometry"]:
         for m in DIMS["model"]:
@@ -48,24 +63,29 @@ def test_combine_points_places_every_value_on_its_grid_point():
     assert ds["T"].attrs["units"] == "s" and ds["sigma0"].attrs["units"] == "m-1"
     assert ds["ri_temp"].attrs["units"] == "m"
     assert ds["status"].dtype.kind == "i"
-    assert "Ri_used" in ds.coords and "Ri_used" not in ds.data_vars
+    assert "Ri_used" in ds.coords and "Ri_used" not in ds.data_vars and ds["Ri_used"].dims == ()
 
 
-def test_combine_points_rejects_missing_points_and_disagreeing_coordinates():
+def test_combine_grid_rejects_missing_points_and_disagreeing_coordinates(tmp_path):
     parts = _parts()
     with pytest.raises(ValueError, match=r"the point geometry=.* is missing"):
-        store.combine_points(parts[1:], DIMS)
+        _combined(tmp_path / "a", parts[1:])
     bad = parts[0].assign_coords(T=("point", parts[0]["T"].values * 1.5))
     with pytest.raises(ValueError, match="'T' values disagree"):
-        store.combine_points([bad] + parts[1:], DIMS)
+        _combined(tmp_path / "b", [bad] + parts[1:])
     assert set(parts[0]["model"].values) == {"simple"}
     swapped = parts[0].assign_coords(model=("point", np.full(parts[0].sizes["point"], "general")))
     with pytest.raises(ValueError, match="'model' values disagree"):
-        store.combine_points([swapped] + parts[1:], DIMS)
+        _combined(tmp_path / "c", [swapped] + parts[1:])
+    with pytest.raises(ValueError, match="'Ri_used' values disagree"):
+        _combined(tmp_path / "d", coords={"Ri_used": xr.DataArray(0.04)})
+    with pytest.raises(ValueError, match="two jobs hold the same points"):
+        _combined(tmp_path / "e", parts + parts[:1])
+    assert not list((tmp_path / "e").glob("*.tmp"))  # no half-written store, no skeleton left
 
 
-def test_squeeze_constant_keeps_only_the_dims_a_value_varies_along():
-    ds = store.combine_points(_parts(), DIMS)
+def test_squeeze_constant_keeps_only_the_dims_a_value_varies_along(tmp_path):
+    ds = _combined(tmp_path).assign_coords(Ri_used=(tuple(DIMS), np.full([len(v) for v in DIMS.values()], 0.03)))
     ds = store.squeeze_constant(ds, ["Ri_used"])
     assert ds["Ri_used"].dims == () and ds["Ri_used"].item() == 0.03
     ds = store.squeeze_constant(ds, ["ri_temp"])
@@ -73,7 +93,7 @@ def test_squeeze_constant_keeps_only_the_dims_a_value_varies_along():
 
 
 def test_write_atomic_round_trip_keeps_units(tmp_path):
-    ds = store.combine_points(_parts(), DIMS)
+    ds = _combined(tmp_path)
     ds.attrs = store.provenance({"kind": "temporary_radius"})
     path = store.write_atomic(ds, tmp_path / "sub" / "s.h5")
     assert sorted(p.name for p in path.parent.iterdir()) == ["s.h5"]

@@ -19,7 +19,7 @@ Entry points, per geometry (SI units; every parameter may be a NumPy array, arra
   attenuation, photochemistry, which origami families react to light;
 * studies (:mod:`lasmp.studies`): the kinds of parameter study the Snakemake pipeline runs
   (``make run``; one YAML file per study in config/sweeps/); their stores are labelled xarray
-  Datasets in results/<study>.h5.
+  Datasets in results/<study>.h5, opened lazily by ``lasmp.open_study(name)``.
 
 The vocabulary of parameters (names, units, defaults, ranges) is :mod:`lasmp.params.vocabulary`;
 solver status codes are explained in :mod:`lasmp.status`.  Documentation: the README (how to
@@ -34,3 +34,14 @@ Example::
 """
 
 __version__ = "0.2.0"
+
+
+def open_study(name_or_path, results="results"):
+    """A study's combined store as a lazily read, dask-backed :class:`xarray.Dataset`.
+
+    ``name_or_path``: a study's name (``"ri_vs_T"`` → ``results/ri_vs_T.h5``) or a store's path;
+    see :func:`lasmp.streaming.open_study`.
+    """
+    from lasmp.streaming import open_study as _open
+
+    return _open(name_or_path, results)

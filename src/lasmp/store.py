@@ -10,7 +10,8 @@ Conventions (docs/architecture.md, "Data conventions"):
 * provenance attrs are JSON strings (:func:`provenance`);
 * files are HDF5 written with ``engine="h5netcdf"`` to ``<name>.tmp`` and renamed
   (:func:`write_atomic`), so a failed or killed job leaves no partial file;
-* ragged histories are padded along their dimension with NaN (:func:`pad_concat`).
+* ragged histories are padded along their dimension with NaN (:func:`pad_concat`);
+* a grid study's job files are combined by streaming them (:mod:`lasmp.streaming`).
 
 No physics lives here.
 """
@@ -149,51 +150,6 @@ def open_store(path: str | os.PathLike) -> xr.Dataset:
     """
     with xr.open_dataset(path, engine=ENGINE) as ds:
         return ds.load().drop_encoding()
-
-
-def combine_points(parts: Sequence[xr.Dataset], dims: Mapping[str, Sequence]) -> xr.Dataset:
-    """Assemble per-job files along ``point`` into one Dataset over ``dims``.
-
-    Each part holds a chunk of the study's grid: along ``point`` the flat (C-order)
-    index into the grid of ``dims`` and every dimension's value at that point.
-
-    Parameters
-    ----------
-    parts : sequence of xarray.Dataset
-        The per-job Datasets.
-    dims : mapping
-        Dimension name -> coordinate values, from the plan.
-
-    Raises
-    ------
-    ValueError
-        If a part's coordinates disagree with the plan, or a point is missing.
-    """
-    shape = tuple(len(v) for v in dims.values())
-    grid = dict(zip(dims, (g.ravel() for g in np.meshgrid(*[np.asarray(v) for v in dims.values()], indexing="ij"))))
-    first = parts[0]
-    names = [v for v in first.variables if first[v].dims == ("point",) and v not in dims and v != "point"]
-    out = {v: None for v in names}
-    filled = np.zeros(int(np.prod(shape)), dtype=bool)
-    for part in parts:
-        flat = part["point"].values
-        for d in dims:
-            if not np.array_equal(part[d].values, grid[d][flat]):
-                raise ValueError(f"a job's {d!r} values disagree with the study's plan; rerun that job")
-        for v in names:
-            if out[v] is None:
-                out[v] = np.zeros(filled.shape, dtype=part[v].dtype)
-            out[v][flat] = part[v].values
-        filled[flat] = True
-    if not filled.all():
-        missing = np.unravel_index(int(np.argmin(filled)), shape)
-        where = ", ".join(f"{d}={dims[d][i]!r}" for d, i in zip(dims, missing))
-        raise ValueError(f"the jobs do not cover the study: the point {where} is missing")
-    coords = {d: (d, np.asarray(dims[d]), dict(first[d].attrs)) for d in dims}
-    full = {v: (tuple(dims), out[v].reshape(shape), dict(first[v].attrs)) for v in names}
-    ds = xr.Dataset({v: full[v] for v in names if v in first.data_vars}, coords=coords)
-    ds = ds.assign_coords({v: full[v] for v in names if v not in first.data_vars})
-    return label(ds)
 
 
 def _constant_along(da: xr.DataArray, dim: str) -> bool:

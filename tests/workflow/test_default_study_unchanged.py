@@ -38,7 +38,10 @@ def _compute(name: str, tmp_path: Path) -> xr.Dataset:
         path = tmp_path / job.path
         store.write_atomic(studies.run_job(job.spec), path)
         paths.append(path)
-    return studies.combine_study(study.plan(), paths)
+    out = tmp_path / study.path
+    studies.combine_study(study.plan(), paths, out)
+    with xr.open_dataset(out, engine="h5netcdf") as ds:
+        return ds.load()
 
 
 def _plain(attrs):

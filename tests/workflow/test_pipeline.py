@@ -305,7 +305,7 @@ def test_readme_query_example_runs(workdir):
     """The README's querying example, on this module's store with a T dimension."""
     readme = (REPO / "README.md").read_text()
     block = readme.split("## Querying results", 1)[1].split("```python", 1)[1].split("```", 1)[0]
-    assert 'xr.open_dataset("results/ri_vs_T.h5", engine="h5netcdf")' in block
+    assert 'lasmp.open_study("results/ri_vs_T.h5")' in block
     proc = subprocess.run([sys.executable, "-c", block.replace("results/ri_vs_T.h5", "results/grid.h5")],
                           cwd=workdir, capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr

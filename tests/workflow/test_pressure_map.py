@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+import xarray as xr
 
 from lasmp import inflation, plots, store, studies
 from lasmp.config_schema import study_schema
@@ -15,7 +16,8 @@ def _store(tmp_path, cfg=STUDY):
     paths = []
     for job in study.jobs:
         paths.append(store.write_atomic(studies.run_job(job.spec), tmp_path / job.path))
-    return study, studies.combine_study(study.plan(), paths)
+    out = studies.combine_study(study.plan(), paths, tmp_path / study.path)
+    return study, xr.open_dataset(out, engine="h5netcdf").load()
 
 
 def test_registered_and_in_the_schema():

@@ -2,6 +2,7 @@
 
 import numpy as np
 import pytest
+import xarray as xr
 
 from lasmp import studies, sweep
 from lasmp.studies.pressure_path import one_temporary_radius_per_path
@@ -141,7 +142,7 @@ def test_figure_names():
         studies.figure_specs(clash)
 
 
-def test_a_point_that_does_not_converge_is_stored_with_its_status(monkeypatch):
+def test_a_point_that_does_not_converge_is_stored_with_its_status(monkeypatch, tmp_path):
     """The solver's per-point status reaches the store; the batch does not fail."""
     from lasmp import inflation, store
 
@@ -157,7 +158,8 @@ def test_a_point_that_does_not_converge_is_stored_with_its_status(monkeypatch):
     study = studies.plan_study("s", {"kind": "temporary_radius", "geometry": "ball", "model": "general",
                                    "sweep": {"T": [60.0, 600.0, 6000.0]}})
     (job,) = study.jobs
-    ds = store.combine_points([studies.run_job(job.spec)], study.dims)
+    path = store.write_atomic(studies.run_job(job.spec), tmp_path / job.path)
+    ds = xr.open_dataset(studies.combine_study(study.plan(), [path], tmp_path / study.path), engine="h5netcdf")
     np.testing.assert_array_equal(ds["status"].sel(geometry="ball", model="general"), [0, -2, 0])
     np.testing.assert_allclose(ds["ri_temp"].sel(geometry="ball", model="general").values,
                                real("ball", T=np.array([60.0, 600.0, 6000.0])).x)

@@ -2,13 +2,13 @@
 
 Every job file is read back first (checksums verified); one that cannot be read — truncated,
 damaged — is named in the log, removed and recomputed (lasmp.studies.heal) before the study
-is combined. The study's previous store is not touched until the new one is complete (written
-beside it and renamed; the rule marks its output `update`, so Snakemake does not delete it
-first, and restores it if this job fails).
+is combined, streaming the job files one at a time into a chunked, compressed store. The
+study's previous store is not touched until the new one is complete (written beside it and
+renamed; the rule marks its output `update`, so Snakemake does not delete it first, and
+restores it if this job fails).
 """
 import sys
 
-from lasmp.store import write_atomic
 from lasmp.studies import combine_study, heal
 
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # tracebacks go to the log
@@ -22,4 +22,4 @@ def log(text):
 healed = heal(snakemake.params.plan, snakemake.input, log=log)
 if healed:
     log(f"recomputed {len(healed)} damaged job file(s)")
-write_atomic(combine_study(snakemake.params.plan, snakemake.input), snakemake.output[0])
+combine_study(snakemake.params.plan, snakemake.input, snakemake.output[0])

@@ -114,9 +114,13 @@ def job_outcome(ds) -> str:
             + "; ".join(f"status {v} x {c} ({codes.describe(v)})" for v, c in bad))
 
 
-def combine_study(study_plan: Mapping, paths):
-    """One labelled Dataset for a study from its per-job files (``study_plan``: ``Study.plan()``)."""
-    return kind(study_plan["kind"]).combine(study_plan, paths)
+def combine_study(study_plan: Mapping, paths, out):
+    """Write a study's labelled store ``out`` from its per-job files (``study_plan``: ``Study.plan()``).
+
+    Chunked along the swept dimensions and compressed; a grid study is streamed, one job file
+    at a time (:mod:`lasmp.streaming`).
+    """
+    return kind(study_plan["kind"]).combine(study_plan, paths, out)
 
 
 def heal(study_plan: Mapping, paths, log=None) -> list[str]:

@@ -84,8 +84,8 @@ class StudyKind:
         """Run one job (its spec from :meth:`plan`); return its Dataset."""
         raise NotImplementedError
 
-    def combine(self, plan: Mapping, paths):
-        """One labelled Dataset of the study from its job files (``plan``: :meth:`Study.plan`)."""
+    def combine(self, plan: Mapping, paths, out):
+        """Write the study's labelled store ``out`` from its job files (``plan``: :meth:`Study.plan`)."""
         raise NotImplementedError
 
     def describe(self, spec: Mapping) -> str:

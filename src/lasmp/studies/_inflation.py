@@ -228,18 +228,17 @@ class InflationStudy(StudyKind):
 
     # -- combining ----------------------------------------------------------------------------
     def finish(self, ds, plan: Mapping):
-        """Kind-specific last step of :meth:`combine` (default: none)."""
+        """Kind-specific last step of :meth:`combine`, lazily on the combined Dataset (default: none)."""
         return ds
 
-    def combine(self, plan: Mapping, paths):
-        from lasmp import store
+    def combine(self, plan: Mapping, paths, out):
+        """Stream the job files into the chunked, compressed store ``out`` (:mod:`lasmp.streaming`)."""
+        from lasmp.streaming import combine_grid
 
-        parts = [store.open_store(p) for p in paths]
-        ds = store.combine_points(parts, plan["dims"])
-        ds = store.squeeze_constant(ds, [v for v in ds.coords if v.endswith("_used")])
-        ds = self.finish(ds, plan)
-        ds.attrs = provenance_attrs(plan, scenes=scene_provenance(plan))
-        return store.label(ds)
+        scene_dim = [d for d in ("model", "scene") if d in plan["dims"]][0]
+        return combine_grid(paths, plan["dims"], out, categories=("geometry", scene_dim),
+                            coords=used_coordinates(plan, self.axis), finish=lambda ds: self.finish(ds, plan),
+                            attrs=provenance_attrs(plan, scenes=scene_provenance(plan)))
 
     def schema(self) -> dict:
         from lasmp.config_schema import names
@@ -255,6 +254,56 @@ class InflationStudy(StudyKind):
                       "additionalProperties": {"$ref": "#/$defs/real"}},
             "rtol": {"description": "relative tolerance of the inflation solver", "$ref": "#/$defs/real"},
         }
+
+
+def scene_parameters(plan: Mapping) -> set:
+    """Parameters the effects of the study's scenes read, on its geometries."""
+    from lasmp.inflation import assemble
+    from lasmp.scene import resolve
+
+    dims = plan["dims"]
+    scene_dim = "model" if "model" in dims else "scene"
+    read = set()
+    for g in dims["geometry"]:
+        for s in dims[scene_dim]:
+            read |= set(assemble.effects(resolve(**scene_keywords(scene_dim, s, plan["scenes"])), g).parameters)
+    return read
+
+
+def used_coordinates(plan: Mapping, axis: str | None = None) -> dict:
+    """``<name>_used`` of every recorded parameter the study did not sweep, from the plan.
+
+    Each over the dimensions its value depends on (geometry, and the swept parameters a default
+    follows, as R̄i = 3 Ri does): found by varying one dimension at a time, then evaluated on the
+    grid of those dimensions alone — the defaults are products of one-dimension functions, so
+    this is the value at every point of the study's grid, computed without making that grid.
+    """
+    import xarray as xr
+
+    from lasmp.store import attrs_for
+
+    dims, fixed = plan["dims"], plan["fixed"]
+    swept = {p: np.asarray(v, dtype=float) for p, v in dims.items()
+             if p not in ("geometry", "model", "scene", axis)}
+    geometries = list(dims["geometry"])
+    first = {p: v[:1] for p, v in swept.items()}
+    out = {}
+    for name in recorded_parameters(scene_parameters(plan)):
+        if name in swept or name == axis:
+            continue
+
+        def value(g, params):
+            return effective_parameters(g, {**fixed, **first, **params}, [name])[name]
+
+        deps = [p for p, v in swept.items() if any(np.unique(value(g, {p: v})).size > 1 for g in geometries)]
+        by_geometry = len({float(np.ravel(value(g, {}))[0]) for g in geometries}) > 1
+        grid = np.meshgrid(*[swept[p] for p in deps], indexing="ij") if deps else []
+        cases = geometries if by_geometry else geometries[:1]
+        values = np.stack([value(g, {p: c.ravel() for p, c in zip(deps, grid)}).reshape([len(swept[p]) for p in deps])
+                           for g in cases])
+        names = (["geometry"] if by_geometry else []) + deps
+        out[f"{name}_used"] = xr.DataArray(values if by_geometry else values[0], dims=names, attrs=attrs_for(name))
+    return out
 
 
 def scene_provenance(plan: Mapping) -> dict:

@@ -103,8 +103,9 @@ class OrigamiCycle(StudyKind):
             coords["Kstar"] = ((), float(spec["Kstar"]), attrs_for("Kstar"))
         return ds.assign_coords(coords).assign_attrs(job=json.dumps(dict(spec), sort_keys=True))
 
-    def combine(self, plan, paths):
+    def combine(self, plan, paths, out):
         from lasmp import store
+        from lasmp.streaming import write_store
 
         parts = [store.open_store(p) for p in paths]
         dims = plan["dims"]
@@ -115,7 +116,7 @@ class OrigamiCycle(StudyKind):
                 raise ValueError(f"the cycles' {d!r} values {ds[d].values.tolist()} are not the plan's {list(values)}")
         ds = store.squeeze_constant(ds, ["KF_used"] + (["Kstar_used"] if "Kstar" in dims else []))
         ds.attrs = provenance_attrs(plan, scenes={})
-        return store.label(ds)
+        return write_store(store.label(ds), out, self.categories)
 
     def figures(self, study: Study):
         if "Kstar" in study.dims:

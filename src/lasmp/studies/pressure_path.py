@@ -33,7 +33,7 @@ def one_temporary_radius_per_path(ds, rtol: float):
     spread = (abs(ri_temp - first) / abs(first)).where(ok)
     if float(spread.max(skipna=True).fillna(0.0)) > 10 * rtol:
         raise ValueError(f"the batches' temporary radii of one path differ by more than 10 rtol ({rtol:g})")
-    pick = (ds["status"] != 0).argmax("ri")
+    pick = (ds["status"] != 0).argmax("ri").compute()  # (over the other dimensions only: small)
     for name in ("ri_temp", "status", "error", "nfev"):
         ds[name] = ds[name].isel(ri=pick, drop=True)
     return ds

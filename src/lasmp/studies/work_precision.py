@@ -52,17 +52,18 @@ class WorkPrecision(StudyKind):
                                    scenes={spec["name"]: PROBLEMS[spec["name"]].scene}))
         return ds
 
-    def combine(self, plan, paths):
+    def combine(self, plan, paths, out):
         import json
 
         from lasmp.accuracy import combine
         from lasmp.store import open_store, provenance
+        from lasmp.streaming import write_store
 
         parts = [open_store(path) for path in paths]
         ds = combine(parts)
         ds.attrs.update(provenance({"study": plan["name"], "problems": [json.loads(p.attrs["config"]) for p in parts]},
                                    scenes={k: v for p in parts for k, v in json.loads(p.attrs["scene"]).items()}))
-        return ds
+        return write_store(ds, out)
 
     def figures(self, study):
         from lasmp.accuracy import PROBLEMS

@@ -1,0 +1,228 @@
+"""Combining a study's job files by streaming them, into a chunked, compressed store.
+
+A grid study's jobs each hold a consecutive range of the grid's points in C order
+(:mod:`lasmp.sweep`).  :func:`combine_grid` never holds the study in memory:
+
+1. a *skeleton* file with the study's dimensions, coordinates and every variable, filled, laid
+   out contiguously (``<out>.grid.tmp``; written by xarray from dask arrays);
+2. each job file in turn is read (one at a time: memory is one job's), checked against the
+   plan (its point range and each dimension's values there) and written into the skeleton's
+   region of its points — a range of flat indices is a few rectangular blocks
+   (:func:`flat_blocks`), so each lands with h5py's slicing, no read-modify-write;
+3. the skeleton is reopened lazily (dask), given the study's last touches (a kind's ``finish``:
+   a function Dataset → Dataset that may reduce, lazily) and written again with the store's
+   chunks (:func:`chunk_sizes`) and zlib compression — dask streams this copy, a chunk at a
+   time — to a ``.tmp`` renamed onto the store.
+
+Why by hand: xarray's ``open_mfdataset`` + ``reshape`` would do step 2 lazily, but keeps every
+job file's handle and graph in memory and reshapes flat chunks that do not align with the grid;
+the region writes here cost one pass over the data and a fixed working set.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable, Mapping
+from pathlib import Path
+
+import numpy as np
+
+from lasmp.store import ENGINE, atomic_path, checksummed
+
+#: bytes of one stored chunk: about what a typical selection (a line or a map through the grid)
+#: reads per chunk, and what zlib compresses well
+CHUNK_BYTES = 1 << 20
+
+
+def flat_blocks(start: int, stop: int, shape: tuple[int, ...]):
+    """The flat (C-order) index range ``start:stop`` of an array of ``shape`` as rectangular blocks.
+
+    Yields ``(index, offset, block_shape)``: a tuple of slices into the array, the block's first
+    position within the range, and its shape; the blocks cover the range in order (at most
+    2·ndim − 1 of them).
+    """
+    if start >= stop:
+        return
+    if len(shape) == 1:
+        yield (slice(start, stop),), 0, (stop - start,)
+        return
+    inner = int(np.prod(shape[1:], dtype=np.int64))
+    first, last = start // inner, (stop - 1) // inner
+    offset = 0
+    if first == last:
+        for index, off, block in flat_blocks(start - first * inner, stop - first * inner, shape[1:]):
+            yield (slice(first, first + 1), *index), off, (1, *block)
+        return
+    if start % inner:  # the rest of the first row
+        for index, off, block in flat_blocks(start % inner, inner, shape[1:]):
+            yield (slice(first, first + 1), *index), off, (1, *block)
+        offset = inner - start % inner
+        first += 1
+    full_stop = (stop // inner) if stop % inner else last + 1
+    if full_stop > first:  # whole rows
+        yield (slice(first, full_stop), *(slice(None),) * (len(shape) - 1)), offset, (full_stop - first, *shape[1:])
+        offset += (full_stop - first) * inner
+    if stop % inner and last >= full_stop:  # the start of the last row
+        for index, off, block in flat_blocks(0, stop - last * inner, shape[1:]):
+            yield (slice(last, last + 1), *index), offset + off, (1, *block)
+
+
+def chunk_sizes(sizes: Mapping[str, int], categories=(), itemsize: int = 8, target: int = CHUNK_BYTES) -> tuple:
+    """Chunk shape of a stored variable: one category value per chunk, the swept dimensions
+    sharing the rest of ``target`` bytes about equally (a line or a map through the grid then
+    reads few chunks, whichever dimensions it runs along)."""
+    names = list(sizes)
+    chunks = {d: 1 if d in categories else sizes[d] for d in names}
+    swept = [d for d in names if d not in categories]
+    budget = max(target // itemsize, 1)
+    while swept and int(np.prod([chunks[d] for d in swept])) > budget:
+        # halve the largest swept chunk until the chunk fits
+        d = max(swept, key=lambda n: chunks[n])
+        chunks[d] = max(1, (chunks[d] + 1) // 2)
+    return tuple(max(1, min(chunks[d], sizes[d])) for d in names)
+
+
+def compressed_encoding(ds, categories=()) -> dict:
+    """Encoding for a combined store: zlib, shuffle, Fletcher-32 and :func:`chunk_sizes` per array."""
+    enc = checksummed(ds)
+    for name in ds.variables:
+        v = ds[name]
+        if v.ndim and v.dtype.kind in "fiub" and v.size > 1:
+            chunks = chunk_sizes(dict(zip(v.dims, v.shape)), categories, v.dtype.itemsize)
+            enc[name] = {**enc.get(name, {}), "zlib": True, "complevel": 4, "shuffle": True, "chunksizes": chunks}
+    return enc
+
+
+def write_store(ds, path, categories=()) -> Path:
+    """Write a combined store (chunked, compressed, checksummed), atomically; dask arrays stream."""
+    with atomic_path(path) as tmp:
+        ds.to_netcdf(tmp, engine=ENGINE, encoding=compressed_encoding(ds, categories))
+    return Path(path)
+
+
+def _fill(dtype):
+    dtype = np.dtype(dtype)
+    return np.nan if dtype.kind == "f" else (-1 if dtype.kind in "iu" else 0)
+
+
+def combine_grid(paths, dims: Mapping[str, list], out, *, categories=(), coords=None,
+                 finish: Callable | None = None, attrs: Mapping | None = None) -> Path:
+    """Stream job files of a grid study into the store ``out`` (see the module docstring).
+
+    Parameters
+    ----------
+    paths : sequence of path
+        The job files; each holds variables over ``point`` (the flat grid index) and, as
+        coordinates along ``point``, every dimension's value at its points.
+    dims : mapping
+        Dimension → values, from the plan (C order).
+    out : path
+        The combined store.
+    categories : sequence of str
+        Category dimensions (chunked one value at a time).
+    coords : mapping, optional
+        Further coordinates of the store (name → DataArray or (dims, values, attrs)), e.g.
+        the ``<name>_used`` values computed from the plan.
+    finish : callable, optional
+        Dataset → Dataset applied lazily before the final write.
+    attrs : mapping, optional
+        The store's attrs (provenance).
+
+    Raises
+    ------
+    ValueError
+        If a job's points or coordinates disagree with the plan, or a point is missing.
+    """
+    import dask.array as da
+    import h5netcdf
+    import xarray as xr
+
+    from lasmp.store import label
+
+    shape = tuple(len(v) for v in dims.values())
+    total = int(np.prod(shape, dtype=np.int64))
+    names = list(dims)
+    paths = list(paths)
+    with xr.open_dataset(paths[0], engine=ENGINE) as first:
+        variables = {v: (first[v].dtype, dict(first[v].attrs)) for v in first.data_vars
+                     if first[v].dims == ("point",)}
+        dim_attrs = {d: dict(first[d].attrs) for d in names}
+    rows = max(1, (1 << 22) // max(1, int(np.prod(shape[1:], dtype=np.int64))))
+    layout = (min(rows, shape[0]), *shape[1:]) if shape else ()
+    skeleton = xr.Dataset(
+        {v: (names, da.full(shape, _fill(dt), dtype=dt, chunks=layout), at) for v, (dt, at) in variables.items()},
+        coords={d: (d, np.asarray(dims[d]), dim_attrs[d]) for d in names})
+    grid_tmp = Path(str(out) + ".grid.tmp")
+    grid_tmp.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        skeleton.to_netcdf(grid_tmp, engine=ENGINE)
+        ranges = []
+        with h5netcdf.File(grid_tmp, "a") as f:
+            for path in paths:
+                with xr.open_dataset(path, engine=ENGINE) as part:
+                    part = part.load()
+                ranges.append(_write_part(f, path, part, dims, shape, variables, coords or {}))
+        _check_cover(ranges, dims, shape, total)
+        with xr.open_dataset(grid_tmp, engine=ENGINE, chunks=dict(zip(names, layout))) as grid:
+            ds = grid.drop_encoding()
+            if coords:
+                ds = ds.assign_coords(coords)
+            ds = label(finish(ds) if finish else ds)
+            ds.attrs = dict(attrs or {})
+            return write_store(ds, out, categories)
+    finally:
+        grid_tmp.unlink(missing_ok=True)
+
+
+def _write_part(f, path, part, dims, shape, variables, coords) -> tuple[int, int]:
+    """Check one job's points and coordinates against the plan and write its values; its range."""
+    flat = part["point"].values
+    start, stop = (int(flat[0]), int(flat[-1]) + 1) if flat.size else (0, 0)
+    if not np.array_equal(flat, np.arange(start, stop)):
+        raise ValueError(f"job file {path}: its points are not one consecutive range; rerun that job")
+    index = dict(zip(dims, np.unravel_index(flat, shape)))
+    for d in dims:
+        if not np.array_equal(part[d].values, np.asarray(dims[d])[index[d]]):
+            raise ValueError(f"job file {path}: its {d!r} values disagree with the study's plan; rerun that job")
+    for name, c in coords.items():  # values computed from the plan (e.g. <name>_used) against the job's
+        if name in part.variables:
+            expected = np.asarray(c.values)[tuple(index[d] for d in c.dims)]
+            if not np.allclose(part[name].values, expected, rtol=1e-15, atol=0.0, equal_nan=True):
+                raise ValueError(f"job file {path}: its {name!r} values disagree with the study's plan; "
+                                 "rerun that job")
+    for block, offset, block_shape in flat_blocks(start, stop, shape):
+        n = int(np.prod(block_shape))
+        for v in variables:
+            f.variables[v][block] = part[v].values[offset:offset + n].reshape(block_shape)
+    return start, stop
+
+
+def _check_cover(ranges, dims, shape, total) -> None:
+    """The jobs' ranges must tile 0..total without a gap or an overlap."""
+    expected = 0
+    for start, stop in sorted(ranges):
+        if start > expected:
+            break
+        if start < expected:
+            raise ValueError(f"two jobs hold the same points (from flat index {start}); rerun the study's jobs")
+        expected = stop
+    if expected != total:
+        missing = np.unravel_index(expected, shape)
+        where = ", ".join(f"{d}={dims[d][i]!r}" for d, i in zip(dims, missing))
+        raise ValueError(f"the jobs do not cover the study: the point {where} is missing")
+
+
+def open_study(name_or_path, results: str | os.PathLike = "results"):
+    """A study's combined store as a dask-backed, lazily read :class:`xarray.Dataset`.
+
+    ``name_or_path``: a study's name (``"ri_vs_T"`` → ``results/ri_vs_T.h5``) or a path.  The
+    store's own chunks are the dask chunks, so a selection reads only the chunks it needs.
+    """
+    import xarray as xr
+
+    path = Path(name_or_path)
+    if path.suffix != ".h5" and not path.exists():
+        path = Path(results) / f"{name_or_path}.h5"
+    if not path.exists():
+        raise ValueError(f"no study store {str(path)!r}: run the study first (snakemake --cores 2 {path.stem})")
+    return xr.open_dataset(path, engine=ENGINE, chunks={})
