@@ -21,9 +21,22 @@ def test_bad_value_lists_allowed():
     assert "'beer_lambert'" in str(err.value) and "'none'" in str(err.value)
 
 
-@pytest.mark.parametrize("value", ["bars", "bending"])
-def test_not_supported_yet(value):
-    with pytest.raises(ValueError, match="not supported yet"):
+def test_light_reactive_takes_a_list_stored_in_one_order():
+    s = Scene({"light_reactive": ["bars", "folds"]})
+    assert s["light_reactive"] == ("folds", "bars") == Scene({"light_reactive": ("folds", "bars")})["light_reactive"]
+    assert s == Scene({"light_reactive": ["folds", "bars"]}) and hash(s) == hash(Scene(s.to_dict()))
+    assert Scene.from_json(s.to_json()) == s and s.name == "light_reactive=folds+bars"
+    assert Scene({"light_reactive": ["folds"]}) == Scene() and Scene({"light_reactive": ["folds"]})["light_reactive"] == "folds"
+
+
+@pytest.mark.parametrize("value, message", [
+    ([], r"'light_reactive' = \[\] is empty; give one or more of 'folds', 'bars', 'bending'"),
+    (["folds", "bar"], r"'bar' is not allowed \(did you mean 'bars'\?\); allowed values: 'folds', 'bars', 'bending'"),
+    (["folds", "folds"], r"repeats a value"),
+    ("fold", r"'fold' is not allowed \(did you mean 'folds'\?\)"),
+])
+def test_light_reactive_bad_values(value, message):
+    with pytest.raises(ValueError, match=message):
         Scene({"light_reactive": value})
 
 
@@ -92,7 +105,7 @@ def test_photochemistry(value):
         assert res.x == temporary_radius("ball")
 
 
-@pytest.mark.parametrize("value", ["folds"])
+@pytest.mark.parametrize("value", ["folds", "bars", "bending", ("folds", "bars", "bending")])
 def test_light_reactive(value):
     """The origami family is accepted by the scene and ignored by inflation."""
     s = Scene({"light_reactive": value})

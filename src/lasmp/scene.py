@@ -18,8 +18,11 @@ without an edit:
 ``photochemistry`` :data:`lasmp.photochem.LAWS` — ``closed_form`` (2.5), ``kinetics``
                    (1.22, with cleavage and an irradiation schedule), ``saturated`` (α = 1,
                    the "simple" model), and any law added to :mod:`lasmp.photochem`.
-``light_reactive`` origami: which element families react to light. ``folds``;
-                   ``bars`` and ``bending`` are recognised but not supported yet.
+``light_reactive`` origami: which element families react to light — one of ``folds``,
+                   ``bars``, ``bending`` or a list of them (``["folds", "bars"]``); a
+                   single family is stored as its name, several as a tuple in this
+                   order (``("folds", "bars")``), so a scene compares, hashes and
+                   serialises the same however the list was written.
 
 The first value listed is the default.  Named scenes: ``general`` (all defaults, the
 thesis's general solution) and ``simple`` (``photochemistry: saturated``, the thesis's
@@ -57,12 +60,15 @@ class Option:
         The allowed values when there is no registry.
     not_supported : tuple of str
         Values that are part of the vocabulary but have no implementation yet.
+    multiple : bool
+        The option takes a list of its values too (``light_reactive``).
     """
 
     name: str
     registry: str = ""
     values: tuple[str, ...] = ()
     not_supported: tuple[str, ...] = ()
+    multiple: bool = False
 
     def allowed(self) -> tuple[str, ...]:
         if not self.registry:
@@ -78,7 +84,7 @@ _OPTIONS = (
     Option("light_source", registry="lasmp.light:SOURCES"),
     Option("attenuation", registry="lasmp.light:ATTENUATIONS"),
     Option("photochemistry", registry="lasmp.photochem:LAWS"),
-    Option("light_reactive", values=("folds", "bars", "bending"), not_supported=("bars", "bending")),
+    Option("light_reactive", values=("folds", "bars", "bending"), multiple=True),
 )
 
 
@@ -103,6 +109,32 @@ OPTIONS: Mapping[str, tuple[str, ...]] = _Options()
 
 #: values that are part of the vocabulary but have no implementation yet.
 NOT_SUPPORTED: dict[str, tuple[str, ...]] = {o.name: o.not_supported for o in _OPTIONS if o.not_supported}
+#: options that take a list of their values (stored as a tuple in the order of the allowed values)
+MULTIPLE: tuple[str, ...] = tuple(o.name for o in _OPTIONS if o.multiple)
+
+
+def as_values(name: str, value) -> tuple[str, ...]:
+    """The value(s) of option ``name`` as a tuple (``"folds"`` → ``("folds",)``)."""
+    return (value,) if isinstance(value, str) else tuple(value)
+
+
+def _canonical_list(name: str, value, allowed):
+    """A list-valued option's value: checked, its single member as a str, several as a tuple in
+    the order of ``allowed`` (ValueError naming the option, the value and what is allowed)."""
+    if isinstance(value, (list, tuple)):
+        values = list(value)
+        if not values:
+            raise ValueError(f"scene option {name!r} = {value!r} is empty; give one or more of "
+                             f"{', '.join(repr(v) for v in allowed)}")
+        for v in values:
+            if not isinstance(v, str) or v not in allowed:
+                raise ValueError(f"scene option {name!r}: {v!r} is not allowed{suggest(str(v), allowed)}; "
+                                 f"allowed values: {', '.join(repr(a) for a in allowed)} (or a list of them)")
+        if len(set(values)) != len(values):
+            raise ValueError(f"scene option {name!r} = {value!r} repeats a value")
+        ordered = tuple(v for v in allowed if v in values)
+        return ordered[0] if len(ordered) == 1 else ordered
+    return value
 
 
 def defaults() -> dict[str, str]:
@@ -146,6 +178,10 @@ class Scene(Mapping):
                     f"known options: {', '.join(repr(o) for o in OPTIONS)}"
                 )
             allowed = OPTIONS[name]
+            if name in MULTIPLE:
+                value = options[name] = _canonical_list(name, value, allowed)
+            if name in MULTIPLE and isinstance(value, tuple):
+                continue
             if not isinstance(value, str) or value not in allowed:
                 raise ValueError(
                     f"scene option {name!r} = {value!r} is not allowed{suggest(value, allowed)}; "
@@ -196,7 +232,7 @@ class Scene(Mapping):
             if self == Scene(opts):
                 return name
         base = defaults()
-        return ",".join(f"{k}={v}" for k, v in self._options.items() if v != base[k])
+        return ",".join(f"{k}={'+'.join(as_values(k, v))}" for k, v in self._options.items() if v != base[k])
 
     # --- construction and serialisation
     @classmethod
