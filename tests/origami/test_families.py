@@ -8,7 +8,7 @@ from test_elements import two_panel_structure
 
 from lasmp.origami import patterns, shape_memory_cycle
 from lasmp.origami.assembly import Model
-from lasmp.origami.bars import OgdenLaw
+from lasmp.origami.bars import MultiNetworkOgdenLaw, OgdenLaw
 from lasmp.origami.families import BarFamily, HingeFamily, Irradiated, SecondNetwork
 from lasmp.origami.hinges import EnhancedLinearLaw, enhanced_linear_law, irradiated_fold_law
 
@@ -130,10 +130,17 @@ def test_with_families_builds_a_new_model_and_keeps_the_old():
         model.with_families({"folds": other})
 
 
-def test_a_second_network_of_the_bars_is_not_implemented_yet():
+def test_a_second_network_of_the_bars_is_an_ogden_term_from_the_length_at_irradiation():
     bars = patterns.bird().model().family("bars")
-    with pytest.raises(NotImplementedError, match="bars"):
-        bars.with_second_network(SecondNetwork(1e6, bars.rest_length))
+    irradiated = bars.with_second_network(SecondNetwork(1e6, bars.rest_length))
+    assert isinstance(irradiated.law, MultiNetworkOgdenLaw) and irradiated.law.base is bars.law
+    # stress-free where it formed: at the rest lengths both networks carry nothing
+    x = patterns.bird().nodes[bars.connectivity]
+    ev = irradiated.evaluate(x)
+    assert np.all(ev.energy == 0.0) and np.all(ev.force == 0.0)
+    # irradiated again: one network more, the first kept
+    twice = irradiated.with_second_network(SecondNetwork(2e6, 1.1 * bars.rest_length))
+    assert twice.base is bars and len(twice.networks) == 2 and twice.networks[0] is irradiated.second
 
 
 def test_the_cycle_irradiates_the_families_the_scene_names():

@@ -116,15 +116,72 @@ class OgdenLaw:
         """Energy, force and tangent of bars ``rows`` with end nodes ``x`` (see :func:`bar_elements`)."""
         return bar_elements(x, rest_length, self.area[rows], self.mu[rows])
 
-    def with_second_network(self, second):
-        """The law with a light-made second network — not implemented yet.
+    def with_second_network(self, second) -> "MultiNetworkOgdenLaw":
+        """The law with a light-made second network (see :class:`MultiNetworkOgdenLaw`).
 
-        It is a small addition: the second network is the same Ogden law in the Green
-        strain from the length L* at irradiation, E2 = (ℓ² − L*²)/(2L*²), with modulus
-        μ2 and energy on the bar's original volume A·L0.  That is exactly
-        :func:`bar_elements` with rest length L* and area A·L0/L* (volume A·L0), so a
-        two-network law's :meth:`elements` returns the sum of ``bar_elements(x, L0, A,
-        μ)`` and ``bar_elements(x, L*, A L0/L*, μ2)`` (``second.memory`` = L*,
-        ``second.modulus`` = μ2).
+        ``second.modulus`` is μ2 (Pa), ``second.memory`` the lengths L* at irradiation (m).
         """
-        raise NotImplementedError("a second network of the bars is not implemented yet (light_reactive 'bars')")
+        return MultiNetworkOgdenLaw(self, (second,))
+
+
+@dataclass(frozen=True)
+class MultiNetworkOgdenLaw:
+    """Bars with light-made networks: the original Ogden law plus one term per network.
+
+    A network formed when the bar had the length L* is stress-free there: it is the same
+    Ogden law (4.2) in the Green strain measured from L*,
+
+        E2 = (ℓ² − L*²)/(2 L*²),   λ2 = ℓ/L* = λ/λ*,   λ* = L*/L0,
+
+    with its own modulus μ2, and its energy is counted on the bar's original volume
+    A·L0 (the material that crosslinks is the material of the bar):
+
+        U = A L0 [W(λ; μ) + Σ_j W(λ/λ*_j; μ2_j)].
+
+    Each term is exactly :func:`bar_elements` with rest length L*_j and area A L0/L*_j
+    (volume A L0), so forces and tangents are the sums of the terms'.  The axial
+    force of a bar is N = dU/dℓ = A [S(λ) λ + Σ_j S(λ/λ*_j; μ2_j) λ/λ*_j²]; after
+    unloading, a free bar stops where N = 0.
+
+    Agreement with MERLIN2.LUX (the thesis author's modification of MERLIN2 for light-
+    reactive bars): the same construction — a second Ogden term in the strain from L*,
+    on the original volume — and, with K* given directly, the same automatic rule for
+    its modulus, μ2 = μ K*/KF (the bars' second network stands to the first as the
+    folds' does).  Differences: here μ2 may also follow the light dose (μ2 = μ (K2/KF)
+    ᾱ_m, :mod:`lasmp.origami.irradiation`), a bar may be irradiated several times
+    (one term per stage) and a network may be cleaved again (μ2 → 0 in recovery);
+    MERLIN2.LUX irradiates once, uniformly.
+
+    Attributes
+    ----------
+    base : OgdenLaw
+        The original network (μ, A).
+    networks : tuple of SecondNetwork
+        ``modulus`` μ2 (Pa) and ``memory`` L* (m) of each light-made network, per bar.
+    """
+
+    base: OgdenLaw
+    networks: tuple
+
+    @property
+    def mu(self) -> np.ndarray:
+        return self.base.mu
+
+    @property
+    def area(self) -> np.ndarray:
+        return self.base.area
+
+    def elements(self, x, rest_length, rows=slice(None)):
+        """Energy, force and tangent of bars ``rows``: the original term and every network's."""
+        energy, force, stiffness = self.base.elements(x, rest_length, rows)
+        volume = self.base.area[rows] * rest_length
+        for net in self.networks:
+            L_star = np.asarray(net.memory, dtype=float)[rows]
+            mu2 = np.broadcast_to(np.asarray(net.modulus, dtype=float), np.shape(net.memory))[rows]
+            e, f, k = bar_elements(x, L_star, volume / L_star, mu2)  # volume A·L0 on the strain from L*
+            energy, force, stiffness = energy + e, force + f, stiffness + k
+        return energy, force, stiffness
+
+    def with_second_network(self, second) -> "MultiNetworkOgdenLaw":
+        """One more network (a later irradiation stage)."""
+        return MultiNetworkOgdenLaw(self.base, self.networks + (second,))

@@ -15,6 +15,8 @@ its families without knowing what they are; every family offers
   tangent and, for hinges, the angles) of the elements ``rows``;
 * ``measure(x, reference)`` — the state a second network remembers: bar lengths ℓ (m)
   or hinge angles θ (rad);
+* ``angle_limits()`` (hinge families) — the poles of the law per element (rad), which an
+  iterate may not reach: 0 and 2π, or ∓∞ where the law has no stiffening zone;
 * ``with_second_network(second)`` — a *new* family, composed from this one and the
   light-made network's :class:`SecondNetwork` data (its modulus and the measure at
   irradiation).  Nothing is copied and mutated: :class:`Irradiated` keeps the original
@@ -22,9 +24,11 @@ its families without knowing what they are; every family offers
   (second)`` on the original topology.
 
 For hinges that law is the thesis's: the same enhanced-linear law with K̄ = K + K* and
-θ̄ = (K θ0 + K* θ*)/K̄ (3.22–3.24).  A second network of the bars (the same Ogden law in
-the strain from L*, see :meth:`lasmp.origami.bars.OgdenLaw.with_second_network`) is the
-one method a later issue fills in; bending hinges use the folds' law already.
+θ̄ = (K θ0 + K* θ*)/K̄ (3.22–3.24) — folds and bending hinges alike.  For bars it is
+:class:`lasmp.origami.bars.MultiNetworkOgdenLaw`: the same Ogden law in the strain from
+L*, on the bar's original volume.  An irradiated family may be irradiated again (a later
+stage of a sequential irradiation): ``Irradiated.with_second_network`` composes once
+more, one network per stage.
 """
 
 from __future__ import annotations
@@ -36,7 +40,7 @@ import numpy as np
 
 from lasmp.origami.bars import OgdenLaw
 from lasmp.origami.dihedral import dihedral_angle
-from lasmp.origami.hinges import EnhancedLinearLaw
+from lasmp.origami.hinges import EnhancedLinearLaw, poles
 
 #: every slice
 ALL = slice(None)
@@ -165,26 +169,31 @@ class HingeFamily:
         """Current angles θ (rad), unwrapped against ``reference`` if given."""
         return dihedral_angle(x, reference)
 
+    def angle_limits(self):
+        """The poles of the law, (lower, upper) per hinge (rad): see :func:`lasmp.origami.hinges.poles`."""
+        return poles(self.law.theta1, self.law.theta2)
+
     def with_second_network(self, second: SecondNetwork) -> "Irradiated":
         return Irradiated(self, second)
 
 
 @dataclass(frozen=True)
 class Irradiated:
-    """A family with a light-made second network: the original family composed with its
+    """A family with a light-made network: the family before composed with its
     :class:`SecondNetwork` data.
 
     It has the original's topology and evaluates the law
     ``original.law.with_second_network(second)`` — for hinges K̄, θ̄ of (3.22) in the
-    enhanced-linear law (3.23–3.24).
+    enhanced-linear law (3.23–3.24), for bars one more Ogden term in the strain from L*.
+    ``original`` may itself be irradiated (an earlier stage): the networks compose.
 
     Attributes
     ----------
-    original : BarFamily or HingeFamily
+    original : BarFamily, HingeFamily or Irradiated
     second : SecondNetwork
     """
 
-    original: BarFamily | HingeFamily
+    original: object
     second: SecondNetwork
     law: object = field(init=False, repr=False)
 
@@ -203,11 +212,28 @@ class Irradiated:
     def has_angles(self) -> bool:
         return self.original.has_angles
 
+    @property
+    def base(self):
+        """The family before any irradiation (topology and original law)."""
+        return self.original.base if isinstance(self.original, Irradiated) else self.original
+
+    @property
+    def networks(self) -> tuple:
+        """Every light-made network, oldest first."""
+        before = self.original.networks if isinstance(self.original, Irradiated) else ()
+        return before + (self.second,)
+
     def evaluate(self, x, reference=None, rows=ALL) -> Evaluation:
         return self.original.evaluate_law(self.law, x, reference, rows)
+
+    def evaluate_law(self, law, x, reference=None, rows=ALL) -> Evaluation:
+        return self.original.evaluate_law(law, x, reference, rows)
 
     def measure(self, x, reference=None) -> np.ndarray:
         return self.original.measure(x, reference)
 
-    def with_second_network(self, second: SecondNetwork):
-        raise NotImplementedError(f"the {self.name} already have a second network")
+    def angle_limits(self):
+        return self.original.angle_limits()
+
+    def with_second_network(self, second: SecondNetwork) -> "Irradiated":
+        return Irradiated(self, second)
