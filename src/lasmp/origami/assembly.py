@@ -110,6 +110,14 @@ class Model:
             k_off, f_off, a_off = k_off + n * m * m, f_off + n * m, a_off + (n if fam.has_angles else 0)
         self._n_element_entries = k_off
         self.n_angles = a_off
+        limits = [fam.angle_limits() for fam in self.families if fam.has_angles]
+        #: the poles of the hinge laws, per angle (rad): an iterate may not reach them
+        self.angle_lower = np.concatenate([lo for lo, _ in limits] + [np.zeros(0)])
+        self.angle_upper = np.concatenate([hi for _, hi in limits] + [np.zeros(0)])
+
+    def beyond_poles(self, angles) -> bool:
+        """Whether any hinge angle reached its law's pole (0 or 2π unless that zone is off)."""
+        return bool(np.any(angles <= self.angle_lower) or np.any(angles >= self.angle_upper))
 
     def with_families(self, replacements) -> "Model":
         """A new model with some families replaced (e.g. by irradiated ones).

@@ -56,7 +56,7 @@ def residual_state(model, u_free, load_factor, reference):
         NON_FINITE for a non-finite force or tangent.
     """
     st = model.state(model.expand(u_free), load_factor, reference)
-    if np.any(st.angles <= 0.0) or np.any(st.angles >= 2.0 * np.pi):
+    if model.beyond_poles(st.angles):
         raise Failure(NOT_CONVERGED, "a hinge angle left (0, 2π), beyond the spring law's poles")
     R = load_factor * st.load - st.internal_force
     if not (np.all(np.isfinite(R)) and np.all(np.isfinite(st.tangent.data))):
@@ -189,6 +189,6 @@ def equilibrate(model, u0, load_factor, *, reference_angles=None, max_iterations
         Du += du
         st = model.state(model.expand(u), load_factor, ref)
         R = load_factor * st.load - st.internal_force
-        if not np.all(np.isfinite(R)) or np.any(st.angles <= 0.0) or np.any(st.angles >= 2.0 * np.pi):
+        if not np.all(np.isfinite(R)) or model.beyond_poles(st.angles):
             return EquilibriumResult(model.expand(u - du), ref, r0, it, NON_FINITE)
     return EquilibriumResult(model.expand(u), st.angles, r0, max_iterations, NOT_CONVERGED)

@@ -19,9 +19,19 @@ which reduces to the linear law where θ = θb.  Its energy ψ = ∫ M dθ is
 
     ψ = L [K (θb − θ0)²/2 + K (θb − θ0)(θ − θb) − K (2w/π)² ln cos(π(θ − θb)/(2w))].
 
+θ1 = 0 or θ2 = 2π switch a zone off: the spring is then linear on that side, as the
+linear springs of MERLIN's first version, with no pole — such a fold can fold past
+closed (θ beyond 0 or 2π), which the path follower then allows and
+:mod:`lasmp.origami.intersections` reports.
+
 Irradiated folds use the same law with (K̄, θ̄) of (3.22) (3.23–3.24): the
-second network is folded into the law's constants, not added as a second spring
-(in the tangent zones the two differ).  :class:`EnhancedLinearLaw` is the
+second network is folded into the law's constants, as the thesis does.  Since the
+moment (3.15) is linear in (K, K θ0) jointly with the same θ1, θ2, this law equals the
+sum of the two enhanced-linear springs (KF, θ0) and (K*, θ*) in moment and tangent in
+every zone; the energies differ by the constant L KF K* (θ0 − θ*)²/(2 K̄).  (So a fold
+irradiated outside [θ1, θ2] is out of balance: the second spring is not moment-free at
+its own θ* there.)  A later stage adds one more spring the same way: (3.22) applied to
+(K̄, θ̄) and the new (K*, θ*).  :class:`EnhancedLinearLaw` is the
 constitutive data of a hinge family; the topology (nodes i, j, k, l and L) lives
 in :class:`lasmp.origami.families.HingeFamily`.
 """
@@ -41,7 +51,8 @@ def enhanced_linear_law(theta, theta0, modulus, length, theta1, theta2):
     Parameters
     ----------
     theta : array_like
-        Dihedral angle θ (rad), π = flat; must lie in (0, 2π) (open interval).
+        Dihedral angle θ (rad), π = flat; must lie between the poles, (0, 2π) with both
+        zones (see :func:`poles`).
     theta0 : array_like
         Neutral angle θ0 (rad).
     modulus : array_like
@@ -49,7 +60,8 @@ def enhanced_linear_law(theta, theta0, modulus, length, theta1, theta2):
     length : array_like
         Undeformed hinge length L (m).
     theta1, theta2 : array_like
-        Limits of the linear zone, 0 < θ1 < θ2 < 2π (rad).
+        Limits of the linear zone, 0 ≤ θ1 < θ2 ≤ 2π (rad); θ1 = 0 (θ2 = 2π) switches the
+        lower (upper) zone off.
 
     Returns
     -------
@@ -57,8 +69,10 @@ def enhanced_linear_law(theta, theta0, modulus, length, theta1, theta2):
         Energy (J), moment (N·m, 3.15) and tangent dM/dθ (N·m/rad, 3.16).
     """
     theta = np.asarray(theta, dtype=float)
-    theta_b = np.clip(theta, theta1, theta2)
-    width = np.where(theta < theta1, theta1, 2.0 * np.pi - theta2)
+    lower, upper = angle_limits(theta1, theta2)
+    theta_b = np.clip(theta, lower, upper)
+    width = np.where(theta < lower, theta1, 2.0 * np.pi - theta2)
+    width = np.where(width > 0.0, width, 1.0)  # a zone switched off: θ = θb there, any width
     phase = np.pi * (theta - theta_b) / (2.0 * width)  # 0 in the linear zone
     c = 2.0 * width / np.pi
     LK = length * modulus
@@ -72,6 +86,21 @@ def enhanced_linear_law(theta, theta0, modulus, length, theta1, theta2):
     M = LK * (offset + c * tan)
     k = LK * (1.0 + tan**2)  # sec² = 1 + tan²
     return psi, M, k
+
+
+def angle_limits(theta1, theta2):
+    """Where the linear zone ends: θ1 and θ2, or ∓∞ for a zone switched off (θ1 = 0, θ2 = 2π).
+
+    They are also the poles of the law (the angles a hinge cannot pass): 0 and 2π, or ∓∞.
+    """
+    theta1, theta2 = np.asarray(theta1, dtype=float), np.asarray(theta2, dtype=float)
+    return np.where(theta1 > 0.0, theta1, -np.inf), np.where(theta2 < 2.0 * np.pi, theta2, np.inf)
+
+
+def poles(theta1, theta2):
+    """The angles (rad) a hinge with limits θ1, θ2 cannot reach: 0 and 2π, or ∓∞ without the zone."""
+    theta1, theta2 = np.asarray(theta1, dtype=float), np.asarray(theta2, dtype=float)
+    return np.where(theta1 > 0.0, 0.0, -np.inf), np.where(theta2 < 2.0 * np.pi, 2.0 * np.pi, np.inf)
 
 
 def hinge_elements(x, reference_angle, theta0, modulus, length, theta1, theta2):

@@ -222,7 +222,9 @@ def build_structure(
         Rotational modulus per length of folding and bending hinges (N);
         ``KB=None`` uses ``KF``.
     theta1, theta2 : float
-        Linear zone of the enhanced-linear law (rad), 0 < θ1 < π < θ2 < 2π.
+        Linear zone of the enhanced-linear law (rad), 0 ≤ θ1 < π < θ2 ≤ 2π; θ1 = 0
+        (θ2 = 2π) makes the springs linear on that side, without the pole
+        (:mod:`lasmp.origami.hinges`).
     fold_rest_angle : array_like, optional
         Neutral angles θ0 of the folds (rad, π = flat); default: the angles of
         ``nodes`` (the given state is stress-free).  Bends are always stress-free
@@ -251,8 +253,8 @@ def build_structure(
     check_range("KF", KF, lower=0.0, unit="N")
     KB = KF if KB is None else KB
     check_range("KB", KB, lower=0.0, unit="N")
-    check_range("theta1", theta1, lower=0.0, upper=np.pi, lower_inclusive=False, upper_inclusive=False, unit="rad")
-    check_range("theta2", theta2, lower=np.pi, upper=2 * np.pi, lower_inclusive=False, upper_inclusive=False, unit="rad")
+    check_range("theta1", theta1, lower=0.0, upper=np.pi, upper_inclusive=False, unit="rad")
+    check_range("theta2", theta2, lower=np.pi, upper=2 * np.pi, lower_inclusive=False, unit="rad")
     n_nodes = nodes.shape[0]
 
     panels = tuple(tuple(int(v) for v in panel) for panel in panels)
