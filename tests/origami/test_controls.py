@@ -134,8 +134,8 @@ def test_the_cycle_validates_its_scene():
         shape_memory_cycle(p, scene={"light_reactiv": "bars"})
     with pytest.raises(ValueError, match=r"unknown scene 'generl'"):
         shape_memory_cycle(p, scene="generl")
-    with pytest.raises(ValueError, match=r"light_reactive 'bending' is not supported yet"):
-        shape_memory_cycle(p, scene={"light_reactive": "bending"})
+    with pytest.raises(ValueError, match=r"light_reactive 'bend' is not allowed \(did you mean 'bending'\?\)"):
+        shape_memory_cycle(p, scene={"light_reactive": ["folds", "bend"]})
     # a scene with inflation options is a valid scene: origami reads light_reactive only
     default = shape_memory_cycle(p)
     for scene in (None, "simple", Scene({"attenuation": "none"}), {"light_reactive": "folds"}):

@@ -94,8 +94,8 @@ def test_cycle_options_are_checked():
     p = patterns.bird()
     with pytest.raises(ValueError, match=r"unknown option 'initial_stp' \(did you mean 'initial_step'\?\)"):
         shape_memory_cycle(p, initial_stp=0.1)
-    with pytest.raises(ValueError, match=r"light_reactive 'bars' is not supported yet"):
-        shape_memory_cycle(p, scene={"light_reactive": "bars"})
+    with pytest.raises(ValueError, match=r"light_reactive 'bar' is not allowed \(did you mean 'bars'\?\)"):
+        shape_memory_cycle(p, scene={"light_reactive": "bar"})
     with pytest.raises(ValueError, match=r"light_reactive 'fold' is not allowed \(did you mean 'folds'\?\)"):
         shape_memory_cycle(p, scene={"light_reactive": "fold"})
     with pytest.raises(ValueError, match=r"parameter 'Kstar' = -1 N is out of range"):

@@ -1,27 +1,39 @@
-"""The LASMP shape-memory cycle of an origami (thesis §3.5).
+"""The LASMP shape-memory cycle of an origami (thesis §3.5), programmed by the light.
 
-1. Load: follow the path ε: 0 → 1 (MGDCM).
+1. Load: follow the path ε: 0 → ε_1 (MGDCM); ε_1 = 1 for the thesis's cycle.
 2. Irradiate: the light-reactive element families — the scene's ``light_reactive``
-   option, read as data (:func:`light_reactive_families`: ``folds`` → the family
-   ``"folds"``) — each get a second network, a new family composed from the old one
-   and its :class:`~lasmp.origami.families.SecondNetwork` (modulus K*, the angles θ*
-   at ε = 1), and the model is rebuilt with them
-   (:meth:`~lasmp.origami.assembly.Model.with_families`).  Every light-reactive fold
-   gets K̄ = KF + K* and
-   θ̄ = (KF θ0 + K* θ*)/(KF + K*), θ* its angle at ε = 1 (3.22), in the same
-   enhanced-linear law (3.23–3.24).  For a fold inside [θ1, θ2] the moment is
-   unchanged, M(θ*) = L KF (θ* − θ0); for a fold outside it is not (the tangent
-   zone of the law is not linear in K), so the irradiated structure starts out of
-   balance: equilibrium is restored at ε = 1 by Newton's method and the removed
-   out-of-balance force is reported.
-3. Unload: follow the path ε: 1 → 0.  The final shape is the temporary shape.
+   option (:func:`light_reactive_families`: ``folds``, ``bars``, ``bending`` or a list
+   of them) — each get a second network, a new family composed from the old one and its
+   :class:`~lasmp.origami.families.SecondNetwork` (its modulus and the family's measure
+   now: θ* for hinges, L* for bars), and the model is rebuilt with them
+   (:meth:`~lasmp.origami.assembly.Model.with_families`).  The moduli come from
+   ``Kstar=`` given directly (the thesis: K* for every fold; μ2 = μ K*/KF for bars,
+   KB K*/KF for bends) or from the light's dose (``light=``,
+   :mod:`lasmp.origami.irradiation`).  A light-reactive fold gets K̄ = KF + K* and
+   θ̄ = (KF θ0 + K* θ*)/K̄ (3.22) in the same enhanced-linear law (3.23–3.24).  For a
+   fold inside [θ1, θ2] the moment is unchanged, M(θ*) = L KF (θ* − θ0); for a fold
+   outside it is not (the law equals two enhanced-linear springs, and the second is not
+   moment-free at its own θ* in a tangent zone), so the irradiated structure starts out
+   of balance: equilibrium is restored at ε_1 by Newton's method and the removed
+   out-of-balance force is reported.  A new bar network is stress-free at L*.
+3. Sequential irradiation (``stages=``): load (or unload) to ε_2, irradiate stage 2's
+   group, … — one :class:`~lasmp.origami.irradiation.Stage` each; one stage at ε = 1 is
+   the thesis's cycle, computed exactly as before.
+4. Unload: follow the path to ε = 0.  The final shape is the temporary shape.
+5. Recovery (``recovery=``): the cleaving light reduces every network's α
+   (:meth:`~lasmp.origami.irradiation.Programme.cleaved`); the structure is followed
+   through equilibria at ε = 0 as the networks fade, back towards its original shape.
+
+Along the way every state is checked for panels passing through each other
+(:mod:`lasmp.origami.intersections`): the history's ``intersecting_pairs`` and the
+result's ``first_intersection_step``.  The history is built in
+:mod:`lasmp.origami.history`.
 """
 
 from __future__ import annotations
 
-import json
 from collections.abc import Mapping
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 import xarray as xr
@@ -29,15 +41,15 @@ import xarray as xr
 from lasmp.origami.controls import CONTROLS
 from lasmp.origami.families import SecondNetwork
 from lasmp.origami.hinges import irradiated_fold_law  # noqa: F401  (its home before the families)
+from lasmp.origami.irradiation import REACTIVE_FAMILIES, programme
 from lasmp.origami.mgdcm import OK, PATH_OPTIONS, STATUS_MESSAGES, check_tangent, equilibrate, follow_path
 from lasmp.origami.problem import OrigamiProblem
 from lasmp.origami.structure import check_supports
-from lasmp.params.checks import check_choice, check_range, suggest
-from lasmp.scene import NOT_SUPPORTED, OPTIONS, Scene
+from lasmp.params.checks import check_choice, suggest
+from lasmp.scene import OPTIONS, Scene, as_values
 
-#: phase codes of the history's ``phase`` variable
-PHASES = ("loading", "unloading")
-
+#: scene value of ``light_reactive`` → the element families (names) that get a second network
+LIGHT_REACTIVE = {name: (family,) for name, family in REACTIVE_FAMILIES.items()}
 
 
 @dataclass
@@ -47,42 +59,54 @@ class CycleResult:
     Attributes
     ----------
     nodes_loaded : ndarray, shape (n_nodes, 3)
-        Coordinates at ε = 1 before irradiation (m); NaN if loading failed.
+        Coordinates at the last stage's load factor before its irradiation (ε = 1 for the
+        thesis's cycle) (m); NaN if loading failed.
     nodes_temporary : ndarray, shape (n_nodes, 3)
         Coordinates after unloading — the temporary shape (m); NaN if the cycle
         failed before.
+    nodes_recovered : ndarray, shape (n_nodes, 3)
+        Coordinates after the recovery (m); the temporary shape without one, NaN if it failed.
     history : xarray.Dataset
-        Converged increments of both phases over dimension ``step``:
-        ``load_factor``, ``phase`` (0 loading, 1 unloading; the unloading phase
-        starts with the irradiated, re-equilibrated state at ε = 1),
-        ``displacement`` (step, node, xyz), ``fold_angle`` (step, fold),
-        ``response`` (the pattern's measure), ``iterations``; over ``fold``:
-        ``fold_angle_irradiated`` and ``fold_outside_linear_zone``.  Attrs:
-        pattern, status, message, KF, Kstar, the removed residual, parameters.
+        Converged states of every phase over dimension ``step`` (:mod:`lasmp.origami.history`):
+        ``load_factor``, ``phase`` (0 loading, 1 unloading, 2 recovery, 3 loading between
+        irradiation stages; a phase after an irradiation starts with the irradiated,
+        re-equilibrated state), ``stage``, ``displacement``, ``fold_angle``, ``response``,
+        ``iterations``, ``intersecting_pairs``; over ``fold``: ``fold_angle_irradiated``,
+        ``fold_outside_linear_zone`` and ``fold_Kstar``.  Attrs: pattern, status, message,
+        KF, Kstar, the removed residual, fixity, recovery, parameters.
     status : int
-        0 = ok; otherwise the failing phase's :data:`lasmp.origami.mgdcm`
-        status code (1 no convergence, 2 singular tangent, 3 max increments,
-        4 non-finite).
+        0 = ok; otherwise the failing phase's :data:`lasmp.origami.mgdcm` status code
+        (1 no convergence, 2 singular tangent, 3 max increments, 4 non-finite).
     message : str
         What happened; on failure which phase and increment and what failed.
     failed_phase : str or None
-        "loading", "irradiation" (re-equilibration) or "unloading".
+        "loading", "irradiation" (re-equilibration), "unloading" or "recovery".
     failed_increment : int or None
         Increment of the failed phase (1-based).
     folds_outside : ndarray of int
-        Folds whose angle θ* at irradiation lies outside [θ1, θ2].
+        Folds whose angle θ* at an irradiation lies outside [θ1, θ2].
     irradiation_residual : float
-        ‖R‖ (N) of the irradiated structure at the loaded state, removed by
-        re-equilibration (0 up to round-off when no fold is outside).
+        ‖R‖ (N) of the irradiated structure, removed by re-equilibration (the largest over
+        the stages; 0 up to round-off when no fold is outside).
     fold_angle_irradiated : ndarray, shape (n_folds,)
-        θ* (rad).
+        θ* (rad) at the last stage.
     n_increments, n_iterations : int
-        Converged increments and Newton iterations of both phases (the
-        re-equilibration's iterations included).
+        Converged increments and Newton iterations of all phases (re-equilibrations
+        included).
     light_reactive : tuple of str
         The element families that received a second network (``("folds",)``).
     scene : lasmp.scene.Scene
         The validated scene of the cycle.
+    Kstar : ndarray, shape (n_folds,)
+        The light-made modulus K* (N) of each fold, summed over the stages (0 for a fold
+        that is not light-reactive or never lit).
+    networks : dict
+        Family name → one :class:`SecondNetwork` (moduli, memory) per stage.
+    first_intersection_step : int or None
+        First step of the history with panels passing through each other, None if none.
+    fixity, recovery : float
+        (r_temp − r_orig)/(r_loaded − r_orig) and (r_temp − r_rec)/(r_temp − r_orig) on the
+        pattern's response r (NaN where not reached; recovery 0 without a recovery).
     """
 
     nodes_loaded: np.ndarray
@@ -99,14 +123,16 @@ class CycleResult:
     n_iterations: int
     light_reactive: tuple = ("folds",)
     scene: Scene | None = None
+    nodes_recovered: np.ndarray | None = None
+    Kstar: np.ndarray | None = None
+    networks: dict = field(default_factory=dict)
+    first_intersection_step: int | None = None
+    fixity: float = np.nan
+    recovery: float = np.nan
 
     @property
     def ok(self) -> bool:
         return self.status == OK
-
-
-#: scene value of ``light_reactive`` → the element families (names) that get a second network
-LIGHT_REACTIVE = {"folds": ("folds",), "bars": ("bars",), "bending": ("bends",)}
 
 
 def light_reactive_families(scene) -> tuple[Scene, tuple[str, ...]]:
@@ -114,22 +140,24 @@ def light_reactive_families(scene) -> tuple[Scene, tuple[str, ...]]:
 
     ``scene``: a :class:`~lasmp.scene.Scene`, a mapping of options, a scene name or
     None (the default scene); validated by :meth:`Scene.coerce`, so an unknown or
-    misspelt option is an error.  Values of ``light_reactive`` that the scene
-    vocabulary knows but origami does not implement yet (``bars``, ``bending``) are
-    refused.
+    misspelt option is an error.  ``light_reactive`` is one family or a list of them.
     """
     if isinstance(scene, Mapping) and not isinstance(scene, Scene) and "light_reactive" in scene:
         value = scene["light_reactive"]  # the option's own wording, before the scene's
-        check_choice("light_reactive", value, OPTIONS["light_reactive"])
-        if value in NOT_SUPPORTED["light_reactive"]:
-            supported = [v for v in OPTIONS["light_reactive"] if v not in NOT_SUPPORTED["light_reactive"]]
-            raise ValueError(f"light_reactive {value!r} is not supported yet; supported: "
-                             f"{', '.join(repr(v) for v in supported)}")
+        for v in ([value] if isinstance(value, str) else list(value) if isinstance(value, (list, tuple)) else [value]):
+            check_choice("light_reactive", v, OPTIONS["light_reactive"])
     scene = Scene() if scene is None else Scene.coerce(scene)
-    return scene, LIGHT_REACTIVE[scene["light_reactive"]]
+    return scene, tuple(REACTIVE_FAMILIES[v] for v in as_values("light_reactive", scene["light_reactive"]))
 
 
-def shape_memory_cycle(problem: OrigamiProblem, *, Kstar=None, scene=None, **path_options) -> CycleResult:
+def _check_options(path_options):
+    for key in path_options:
+        if key not in PATH_OPTIONS:
+            raise ValueError(f"unknown option {key!r}{suggest(key, PATH_OPTIONS)}; allowed: {', '.join(PATH_OPTIONS)}")
+
+
+def shape_memory_cycle(problem: OrigamiProblem, *, Kstar=None, light=None, stages=None, recovery=None, scene=None,
+                       check_intersections: bool = True, **path_options) -> CycleResult:
     """Load, irradiate and unload an origami; return its temporary shape and path.
 
     Parameters
@@ -137,13 +165,26 @@ def shape_memory_cycle(problem: OrigamiProblem, *, Kstar=None, scene=None, **pat
     problem : OrigamiProblem
         From :mod:`lasmp.origami.patterns` or built by hand.
     Kstar : float, optional
-        K* of the light-made network (N); None = ``problem.Kstar`` (Table 4.1).
+        K* of the light-made network given directly (N): the saturated, uniform case.
+        None and no ``light``: ``problem.Kstar`` (Table 4.1).
+    light : lasmp.origami.irradiation.Light or mapping, optional
+        The light that makes the networks (``I0``, ``T``, ``A``, ``sigma0``, ``t_hinge``,
+        ``K2``, ``mask``); the scene's ``photochemistry`` and ``attenuation`` apply.  Not
+        with ``Kstar``.
+    stages : sequence of Stage or mapping, optional
+        Sequential irradiation: each ``{load_factor, T, mask, I0}``; default one stage at
+        ε = 1 with the light's time and mask.
+    recovery : float, mapping or Recovery, optional
+        The cleaving light after unloading: T_recovery (s), or ``{T_recovery, I_recovery,
+        B, steps}``; default none.
     scene : lasmp.scene.Scene, mapping or str, optional
         Validated with :meth:`lasmp.scene.Scene.coerce` (None: the default scene); its
-        ``light_reactive`` option selects the element families that get a second
-        network ("folds", the default; "bars" and "bending" are not supported yet).
+        ``light_reactive`` option selects the element families that get a second network
+        ("folds", the default, "bars", "bending" or a list).
+    check_intersections : bool
+        Count panels passing through each other at every state (:mod:`lasmp.origami.intersections`).
     **path_options
-        Override ``problem.solver_options`` for both phases: ``initial_step``,
+        Override ``problem.solver_options`` for every path: ``initial_step``,
         ``control`` ("mgdcm" or "load"), ``max_increments``, ``max_iterations``,
         ``max_cutbacks``, ``rtol_force``, ``rtol_displacement``.
 
@@ -156,128 +197,153 @@ def shape_memory_cycle(problem: OrigamiProblem, *, Kstar=None, scene=None, **pat
     Raises
     ------
     ValueError
-        For unknown options or scene options, supports that leave a rigid-body mode,
-        or a singular initial stiffness (naming the free DOFs).
+        For unknown options or scene options, bad light, stage, mask or recovery input
+        (naming it, its value and what is allowed), supports that leave a rigid-body
+        mode, or a singular initial stiffness (naming the free DOFs).
     """
-    for key in path_options:
-        if key not in PATH_OPTIONS:
-            raise ValueError(f"unknown option {key!r}{suggest(key, PATH_OPTIONS)}; allowed: {', '.join(PATH_OPTIONS)}")
+    _check_options(path_options)
     scene, reactive = light_reactive_families(scene)
-    Kstar = problem.Kstar if Kstar is None else float(check_range("Kstar", Kstar, lower=0.0, unit="N"))
+    if Kstar is not None and light is not None:
+        raise ValueError("give either Kstar= (the network's modulus directly) or light= (made by the light), not both")
     options = {**problem.solver_options, **path_options}
     # the cycle's phases end on load factors, so only the load-driven controls apply
     check_choice("control", options.get("control", "mgdcm"), CONTROLS.select(lambda c: c.ends_on_load_factor))
-    s = problem.structure
-    check_supports(s)
+    check_supports(problem.structure)
     model = problem.model()
+    present = {f.name: f for f in model.families}  # a pattern without folds has no "folds" family
+    names = [n for n, fam in REACTIVE_FAMILIES.items() if fam in reactive and fam in present]
+    prog = programme(problem, present, names, scene, Kstar=problem.Kstar if Kstar is None and light is None else Kstar,
+                     light=light, stages=stages, recovery=recovery)
     check_tangent(model)
+    run = _Run(problem, model, prog, options)
+    run.irradiate_and_unload()
+    if run.status == OK and prog.values["T_recovery"] > 0:
+        run.recover()
+    from lasmp.origami.history import finish
 
-    loading = follow_path(model, None, 0.0, target=1.0, **options)
-    paths = [loading]
-    folds_outside = np.zeros(0, dtype=np.int64)
-    residual = np.nan
-    theta_star = np.full(s.n_folds, np.nan)
-    failed_phase = failed_increment = None
-    eq_iterations = 0
-    status, message = loading.status, ""
-    nan_nodes = np.full_like(s.nodes, np.nan)
-    nodes_loaded = nodes_temporary = nan_nodes
-    if loading.ok:
-        u_star = loading.u[-1]
-        nodes_loaded = model.coordinates(u_star)
-        angles_star = loading.angles[-1]
-        theta_star = angles_star[: s.n_folds]
-        outside = (theta_star < s.theta1[: s.n_folds]) | (theta_star > s.theta2[: s.n_folds])
-        folds_outside = np.flatnonzero(outside)
-        present = {f.name for f in model.families}  # a pattern without folds has no "folds" family
-        irradiated = model.with_families({
-            name: model.family(name).with_second_network(_second_network(model, name, Kstar, nodes_loaded, angles_star))
-            for name in reactive if name in present
-        })
-        eq = equilibrate(
-            irradiated, u_star, 1.0, reference_angles=angles_star,
-            rtol_force=options.get("rtol_force", 1e-9), rtol_displacement=options.get("rtol_displacement", 1e-9),
-        )
-        residual, eq_iterations = eq.initial_residual, eq.iterations
-        if not eq.ok:
-            status, failed_phase = eq.status, "irradiation"
-            message = f"re-equilibration after irradiation failed: {STATUS_MESSAGES[eq.status]}"
+    return finish(run, scene, reactive, check_intersections)
+
+
+class _Run:
+    """The phases of one cycle and what they leave: paths, states, networks, status."""
+
+    def __init__(self, problem, model, prog, options):
+        self.problem, self.model, self.prog, self.options = problem, model, prog, options
+        self.s = problem.structure
+        self.paths, self.phases, self.stage_index = [], [], []  # one PathResult (or recovery) each
+        self.networks = {name: [] for name in prog.first_moduli}
+        self.extents = {name: [] for name in prog.first_moduli}
+        self.base = {name: model.family(name) for name in prog.first_moduli}
+        self.status, self.message, self.failed_phase, self.failed_increment = OK, "", None, None
+        self.residuals, self.eq_iterations = [], 0
+        self.folds_outside = np.zeros(0, dtype=np.int64)
+        self.theta_star = np.full(self.s.n_folds, np.nan)
+        nan = np.full_like(self.s.nodes, np.nan)
+        self.nodes_loaded = self.nodes_temporary = self.nodes_recovered = nan
+        self.loaded_step = None  # history step of the last loaded state before its irradiation
+        self.current = model
+
+    def _rtol(self):
+        return {"rtol_force": self.options.get("rtol_force", 1e-9),
+                "rtol_displacement": self.options.get("rtol_displacement", 1e-9)}
+
+    def _fail(self, status, phase, message, increment=None):
+        self.status, self.failed_phase, self.message, self.failed_increment = status, phase, message, increment
+
+    def _add(self, path, phase, stage):
+        self.paths.append(path)
+        self.phases.append(phase)
+        self.stage_index.append(stage)
+
+    def irradiate_and_unload(self):
+        u, eps, ref = None, 0.0, None
+        outside = np.zeros(self.s.n_folds, dtype=bool)
+        for j, stage in enumerate(self.prog.stages):
+            path = follow_path(self.current, u, eps, target=stage.load_factor, reference_angles=ref, **self.options)
+            self._add(path, 0 if j == 0 else 3, j)
+            if not path.ok:
+                what = "loading" if j == 0 else f"loading to stage {j}"
+                return self._fail(path.status, "loading", f"{what}: {path.message}", path.failed_increment)
+            u_star, angles_star = path.u[-1], path.angles[-1]
+            x_star = self.current.coordinates(u_star)
+            self.nodes_loaded, self.loaded_step = x_star, sum(len(p.load_factor) for p in self.paths) - 1
+            self.theta_star = angles_star[: self.s.n_folds]
+            outside |= (self.theta_star < self.s.theta1[: self.s.n_folds]) | (self.theta_star > self.s.theta2[: self.s.n_folds])
+            self.current = self.current.with_families(self._networks(j, x_star, angles_star))
+            eq = equilibrate(self.current, u_star, stage.load_factor, reference_angles=angles_star, **self._rtol())
+            self.residuals.append(eq.initial_residual)
+            self.eq_iterations += eq.iterations
+            self.folds_outside = np.flatnonzero(outside)
+            if not eq.ok:
+                return self._fail(eq.status, "irradiation",
+                                  f"re-equilibration after irradiation failed: {STATUS_MESSAGES[eq.status]}")
+            u, eps, ref = eq.u, stage.load_factor, eq.angles
+        unloading = follow_path(self.current, u, eps, target=0.0, reference_angles=ref, **self.options)
+        self._add(unloading, 1, len(self.prog.stages))
+        if not unloading.ok:
+            return self._fail(unloading.status, "unloading", f"unloading: {unloading.message}",
+                              unloading.failed_increment)
+        self.nodes_temporary = self.nodes_recovered = self.current.coordinates(unloading.u[-1])
+        self.message = "cycle complete"
+
+    def _networks(self, j, x, angles):
+        """The families irradiated at stage ``j`` in the state (x, angles): one more network each."""
+        out = {}
+        for name, extent in self.prog.stage(j).items():
+            moduli = self.prog.moduli(name, extent)
+            if j > 0 and not np.any(moduli):
+                continue  # nothing of this family lit in this stage
+            family = self.current.family(name)
+            memory = angles[self.current.angle_slice(name)] if family.has_angles else family.measure(x[family.connectivity])
+            self.networks[name].append(SecondNetwork(moduli, memory))
+            self.extents[name].append(extent)
+            out[name] = family.with_second_network(self.networks[name][-1])
+        return out
+
+    def _cleaved_model(self, time):
+        """The model after ``time`` (s) of the cleaving light: every network with its faded modulus."""
+        families = {}
+        for name, nets in self.networks.items():
+            family = self.base[name]
+            for net, extent in zip(nets, self.extents[name]):
+                family = family.with_second_network(SecondNetwork(self.prog.moduli(name, self.prog.cleaved(extent, time)),
+                                                                  net.memory))
+            families[name] = family
+        return self.model.with_families(families)
+
+    def recover(self):
+        """Equilibria at ε = 0 while the cleaving light fades the networks (equal steps of the
+        remaining fraction φ = e^{−B I_r t} at the lit face; a failed step is halved)."""
+        v = self.prog.values
+        rate = v["B"] * v["I_recovery"]
+        last = self.paths[-1]
+        u, ref = last.u[-1], last.angles[-1]
+        end = np.exp(-rate * v["T_recovery"]) if rate > 0 else 1.0
+        states, phi, step, cutbacks = [], 1.0, (1.0 - end) / v["steps"], 0
+        max_cutbacks = self.options.get("max_cutbacks", 10)
+        while phi > end and step > 0:
+            target = max(end, phi - step)
+            time = v["T_recovery"] if target <= end else -np.log(target) / rate
+            eq = equilibrate(self._cleaved_model(time), u, 0.0, reference_angles=ref, **self._rtol())
+            self.eq_iterations += eq.iterations
+            if not eq.ok:
+                cutbacks += 1
+                if cutbacks > max_cutbacks:
+                    self._fail(eq.status, "recovery", f"recovery: equilibrium at t = {time:.6g} s failed "
+                               f"({STATUS_MESSAGES[eq.status]}, {max_cutbacks} step halvings tried)", len(states) + 1)
+                    break
+                step *= 0.5
+                continue
+            u, ref, phi = eq.u, eq.angles, target
+            states.append((eq.u, eq.angles, eq.iterations))
+        if states:
+            from lasmp.origami.mgdcm import PathResult
+
+            self._add(PathResult(np.array([s[0] for s in states]), np.zeros(len(states)),
+                                 np.array([s[1] for s in states]), np.array([s[2] for s in states], dtype=np.int64),
+                                 OK, "recovered"), 2, len(self.prog.stages))
+        if self.status == OK:
+            self.nodes_recovered = self.model.coordinates(u)
+            self.message += "; recovered"
         else:
-            unloading = follow_path(irradiated, eq.u, 1.0, target=0.0, reference_angles=eq.angles, **options)
-            paths.append(unloading)
-            status = unloading.status
-            if unloading.ok:
-                nodes_temporary = irradiated.coordinates(unloading.u[-1])
-                message = "cycle complete"
-            else:
-                failed_phase, failed_increment = "unloading", unloading.failed_increment
-                message = f"unloading: {unloading.message}"
-    else:
-        failed_phase, failed_increment = "loading", loading.failed_increment
-        message = f"loading: {loading.message}"
-    if len(folds_outside):
-        message += (f"; {len(folds_outside)} fold(s) outside [θ1, θ2] when irradiated (first: "
-                    f"{folds_outside[:5].tolist()}), equilibrium restored removing ‖R‖ = {residual:.3e} N")
-
-    history = _history(problem, paths, Kstar, status, message, theta_star, folds_outside, residual)
-    return CycleResult(
-        nodes_loaded=nodes_loaded,
-        nodes_temporary=nodes_temporary,
-        history=history,
-        status=int(status),
-        message=message,
-        failed_phase=failed_phase,
-        failed_increment=failed_increment,
-        folds_outside=folds_outside,
-        irradiation_residual=float(residual),
-        fold_angle_irradiated=theta_star,
-        n_increments=int(sum(len(p.load_factor) - 1 for p in paths)),
-        n_iterations=int(sum(p.iterations.sum() for p in paths) + eq_iterations),
-        light_reactive=reactive,
-        scene=scene,
-    )
-
-
-def _second_network(model, name, Kstar, x_star, angles_star) -> SecondNetwork:
-    """The light-made network of family ``name`` at the loaded state: modulus K* and the
-    family's measure there (the converged angles θ* for hinges, lengths for bars)."""
-    family = model.family(name)
-    memory = (angles_star[model.angle_slice(name)] if family.has_angles
-              else family.measure(x_star[family.connectivity]))
-    return SecondNetwork(np.full(len(memory), float(Kstar)), memory)
-
-
-def _history(problem, paths, Kstar, status, message, theta_star, folds_outside, residual) -> xr.Dataset:
-    s = problem.structure
-    u = np.concatenate([p.u for p in paths]).reshape(-1, s.n_nodes, 3)
-    lam = np.concatenate([p.load_factor for p in paths])
-    folds = np.concatenate([p.angles[:, : s.n_folds] for p in paths])
-    phase = np.concatenate([np.full(len(p.load_factor), k, dtype=np.int8) for k, p in enumerate(paths)])
-    its = np.concatenate([p.iterations for p in paths])
-    resp = problem.response
-    response = np.array([resp(s.nodes + ui, th) for ui, th in zip(u, folds)])
-    ds = xr.Dataset(
-        {
-            "load_factor": ("step", lam, {"units": "1", "long_name": "load factor ε"}),
-            "phase": ("step", phase, {"long_name": "phase of the shape-memory cycle",
-                                      "flag_values": [0, 1], "flag_meanings": " ".join(PHASES)}),
-            "displacement": (("step", "node", "xyz"), u, {"units": "m", "long_name": "node displacement"}),
-            "fold_angle": (("step", "fold"), folds,
-                           {"units": "rad", "long_name": "fold dihedral angle (π = flat)"}),
-            "response": ("step", response, {"units": resp.units, "long_name": resp.long_name,
-                                            "response_name": resp.name}),
-            "iterations": ("step", its, {"units": "1", "long_name": "Newton iterations of the increment"}),
-            "fold_angle_irradiated": ("fold", theta_star,
-                                      {"units": "rad", "long_name": "fold angle theta* when irradiated"}),
-            "fold_outside_linear_zone": ("fold", np.isin(np.arange(s.n_folds), folds_outside).astype(np.int8),
-                                         {"long_name": "fold outside [theta1, theta2] when irradiated",
-                                          "flag_values": [0, 1], "flag_meanings": "inside outside"}),
-        },
-        coords={"step": np.arange(lam.size), "node": np.arange(s.n_nodes), "xyz": ["x", "y", "z"],
-                "fold": np.arange(s.n_folds)},
-        attrs={"pattern": problem.name, "status": int(status), "message": message, "KF": problem.KF,
-               "Kstar": Kstar, "irradiation_residual_N": float(residual),
-               "parameters": json.dumps({k: float(v) if np.ndim(v) == 0 else np.asarray(v).tolist()
-                                         for k, v in problem.parameters.items()}, sort_keys=True)},
-    )
-    return ds
+            self.nodes_recovered = np.full_like(self.s.nodes, np.nan)

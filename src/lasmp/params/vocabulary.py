@@ -209,6 +209,8 @@ def axis_label(name: str, attrs: Mapping | None = None) -> str:
 # --------------------------------------------------------------------------- the thesis's vocabulary
 
 INFLATION = ("cylinder", "ball")
+#: the case of every origami parameter (the patterns share their light and photochemistry)
+ORIGAMI = ("origami",)
 
 #: R̄i/Ri when R̄i is not given (Tables 2.2, 2.3)
 RBAR_RATIO = {"cylinder": 3.0, "ball": 2.0}
@@ -236,14 +238,15 @@ for _q in (
               r"$p$ or $P$", family="light_source", default={"cylinder": 1000.0, "ball": 20.0}, lower=0.0,
               cases=INFLATION, record=True),
     Parameter("sigma0", "m-1", "extinction coefficient", r"$\sigma_0$", family="attenuation",
-              default=5000.0, lower=0.0, cases=INFLATION, record=True),
+              default=5000.0, lower=0.0, cases=INFLATION + ORIGAMI, record=True),
     # photochemistry (1.22, 1.23, 2.5)
     Parameter("A", "m2 W-1 s-1", "network formation constant", r"$A$", family="photochemistry",
-              default=2e-5, lower=0.0, cases=INFLATION, record=True),
+              default=2e-5, lower=0.0, cases=INFLATION + ORIGAMI, record=True),
     Parameter("B", "m2 W-1 s-1", "network cleavage constant", r"$B$", family="photochemistry",
-              default=0.0, lower=0.0, cases=INFLATION, record=True),
+              default={"cylinder": 0.0, "ball": 0.0, "origami": 2e-5}, lower=0.0, cases=INFLATION + ORIGAMI,
+              record=True),  # origami: the cleaving light of the recovery (formation light has Φ_B = 0, 1.18)
     Parameter("T", "s", "irradiation time", r"$T$", family="photochemistry",
-              default=600.0, lower=0.0, cases=INFLATION, record=True),
+              default=600.0, lower=0.0, cases=INFLATION + ORIGAMI, record=True),
     Parameter("schedule", "", "irradiation history: list of lasmp.photochem.Phase (kinetics only)",
               family="photochemistry", default=None, cases=INFLATION, sweepable=False),
     # origami (Table 4.1)
@@ -253,6 +256,18 @@ for _q in (
     Parameter("KF", "N", "rotational modulus per length KF", r"$K_F$", family="origami",
               default=lambda case, given: __import__("lasmp.origami.patterns", fromlist=["PATTERNS"]).PATTERNS[case]
               .materials.KF, lower=0.0, cases=("origami",), sweepable=False),
+    # origami programmed by the light (lasmp.origami.irradiation)
+    Parameter("I0", "W m-2", "light intensity on the irradiated face of the origami", r"$I_0$",
+              family="light_source", default=1000.0, lower=0.0, cases=ORIGAMI),
+    Parameter("t_hinge", "m", "thickness of the hinges and panels the light passes through", r"$t_h$",
+              family="attenuation", default=5e-4, lower=0.0, lower_inclusive=False, cases=ORIGAMI),
+    Parameter("K2", "N", "fold modulus of the fully formed second network", r"$K_2$", family="origami",
+              default=lambda case, given: __import__("lasmp.origami.patterns", fromlist=["PATTERNS"]).PATTERNS[case]
+              .materials.Kstar, lower=0.0, cases=ORIGAMI),  # the pattern's K* of Table 4.1 (saturated)
+    Parameter("T_recovery", "s", "irradiation time of the cleaving light (recovery)", r"$T_r$",
+              family="photochemistry", default=0.0, lower=0.0, cases=ORIGAMI),
+    Parameter("I_recovery", "W m-2", "intensity of the cleaving light on the irradiated face", r"$I_r$",
+              family="light_source", default=1000.0, lower=0.0, cases=ORIGAMI),
     # axes of study kinds
     Quantity("depth", "1", "normalised depth in the irradiation configuration", r"$d$"),  # d of (2.29)
     Quantity("ri", "m", "current inner radius", r"$r_i$"),
@@ -270,6 +285,10 @@ for _q in (
     Quantity("status", "", "solver status (0 = converged)"),
     Quantity("error", "m", "error estimate of ri_temp"),
     Quantity("nfev", "", "number of function evaluations"),
+    Quantity("intersecting_pairs", "1", "panel pairs that pass through each other"),
+    Quantity("first_intersection_step", "1", "first step with panels passing through each other (-1: none)"),
+    Quantity("fixity", "1", "shape fixity (r_temp - r_orig)/(r_loaded - r_orig)"),
+    Quantity("recovery", "1", "shape recovery (r_temp - r_rec)/(r_temp - r_orig)"),
 ):
     declare(_q)
 del _q

@@ -1,0 +1,482 @@
+"""The light that programs an origami: dose → extent α → the second networks' moduli.
+
+A light-reactive element's second network gets its extent α from the same photochemistry
+as the inflation solvers — the scene's ``photochemistry`` member of
+:data:`lasmp.photochem.LAWS` and its ``attenuation`` member of
+:data:`lasmp.light.ATTENUATIONS`, called through their protocols, not re-implemented.
+
+**The light at an element.**  The light falls on one face of the sheet with intensity I0
+(W/m², uniform, or only on the elements a ``mask`` names) and is attenuated through the
+thickness t_hinge of the hinge or panel: at the depth fraction s ∈ [0, 1] from the lit
+face, I(s) = I0 · attenuation.factor(s t_hinge) — Beer–Lambert, I0 e^{−σ0 s t_hinge}
+(1.15), for ``beer_lambert``.  Irradiated for the time T, α(s) = law.extent(I(s)):
+A I T/(1 + A I T) (2.5) for ``closed_form``, the kinetics (1.22) for ``kinetics``, 1 for
+``saturated``.
+
+**Averaging α over the thickness.**  Write the element's cross-section as layers at
+ζ = s − ½ ∈ [−½, ½] (ζ t from the mid-surface); the second network in a layer has the
+modulus α(ζ) E2, E2 that of the fully formed network.
+
+* A hinge (fold or bending hinge) in bending.  The bar-and-hinge model rotates the two
+  panels about the hinge line, which joins nodes on the mid-surface; the bars (far stiffer
+  in tension than the hinge in bending) keep the mid-surface from stretching, so a
+  rotation δθ over the hinge's width w strains the layer at ζ by ε = ζ t δθ/w.  The
+  second network's bending energy is then ½ (δθ/w)² t³ ∫ α(ζ) E2 ζ² dζ (per length), the
+  fully formed network's ½ (δθ/w)² t³ E2/12, so its rotational modulus is
+
+      K* = K2 ᾱ_b,    ᾱ_b = 12 ∫_{−½}^{½} α(ζ) ζ² dζ,
+
+  the squared distance from the mid-surface weighting α (ᾱ_b = α for a uniform α).  A
+  strip free to stretch would bend about its own, shifted neutral axis instead, which
+  subtracts 12 r m1²/(1 + r m0) (r = E2/E1, m_k = ∫ α ζ^k dζ); the bar-and-hinge
+  kinematics hold the rotation axis on the mid-surface, so that term does not apply —
+  and without it ᾱ_b is linear in α, so the networks of several stages and their
+  cleavage add up exactly.
+* A bar in tension: every layer stretches alike, so the second network's axial stiffness
+  is E2 A ∫ α dζ: the mean, ᾱ_m = ∫_{−½}^{½} α(ζ) dζ.
+
+The moduli of the fully formed network follow the thesis's parameters: K2 (N) for the
+folds (default: the pattern's K* of Table 4.1, the saturated value); the bars' and the
+bending hinges' stand to their first networks as the folds' do (MERLIN2.LUX's rule):
+
+    folds  K* = K2 ᾱ_b,    bends  K*_B = KB (K2/KF) ᾱ_b,    bars  μ2 = μ (K2/KF) ᾱ_m.
+
+``Kstar=`` given directly is the saturated, uniform case: α ≡ 1, K2 = K* (so μ2 = μ K*/KF).
+Since ᾱ_b and ᾱ_m are monotone in α(ζ) pointwise and α is monotone in the dose, K* grows
+with T and I0; it falls with σ0 and t_hinge, through their product σ0 t_hinge only.
+
+**Stages** (sequential irradiation): stage j irradiates the elements of its mask with
+intensity I0_j for T_j.  The formation light leaves the networks already formed alone
+(Φ_B = 0, 1.18a), so the total extent after stage j is the law's α after the history of
+the stages so far, and stage j's new network has Δα_j = α_j − α_{j−1}, stress-free in the
+state at stage j.  The history reaches each law through its own parameters: a schedule of
+phases (``kinetics``: :class:`lasmp.photochem.Phase`, scale I0_k/I0, 0 where masked), the
+time at the reference intensity, Σ (I0_k/I0) T_k, where the law reads only ``T``
+(``closed_form``: exact, since d(1/(1 − α))/dt = A I(t) with B off integrates to
+α = D/(1 + D), D = A ∫ I dt), and nothing for a law that ignores the light (``saturated``:
+α = 1 once an element has been lit).
+
+**Recovery**: the cleaving light (intensity I_r, attenuated the same way) acts on every
+network formed: (1.22) with formation off, α_j(s, t) = α_j(s) e^{−B I_r(s) t}
+(:func:`lasmp.photochem.kinetics_step` with a = 0).
+
+Quadrature over the thickness: with no attenuation (σ0 t_hinge = 0, or ``none``) α does not
+depend on s and one node is exact; otherwise Gauss–Legendre, 8 nodes on each of
+⌈2 σ0 t_hinge⌉ equal intervals (at most 256): at least 4 nodes per e-folding of the light.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field, fields
+
+import numpy as np
+
+from lasmp.params.checks import check_range, suggest
+from lasmp.params.vocabulary import check_value, parameters
+
+#: scene ``light_reactive`` value → the element family it names
+REACTIVE_FAMILIES = {"folds": "folds", "bars": "bars", "bending": "bends"}
+#: parameters of the light and the photochemistry an origami reads (vocabulary, case "origami")
+LIGHT_PARAMETERS = ("I0", "T", "A", "sigma0", "t_hinge", "K2")
+#: parameters of the cleaving light (recovery)
+RECOVERY_PARAMETERS = ("T_recovery", "I_recovery", "B")
+#: Gauss–Legendre nodes per interval of the thickness quadrature, and most intervals
+NODES_PER_INTERVAL, MAX_INTERVALS = 8, 256
+
+
+def origami_defaults(names=LIGHT_PARAMETERS) -> dict:
+    """Defaults of the light and photochemistry parameters of an origami (K2: None, the problem's K*)."""
+    declared = parameters("origami")
+    return {n: (None if n == "K2" else declared[n].default_for("origami")) for n in names}
+
+
+def _resolve(given: Mapping, names) -> dict:
+    """``given`` completed with the defaults and range-checked (vocabulary); T_recovery may be ∞."""
+    out = origami_defaults(names)
+    out.update({n: v for n, v in given.items() if v is not None})
+    for name, value in out.items():
+        if value is None:
+            continue
+        if name == "T_recovery" and np.isposinf(value):
+            continue  # complete cleavage
+        out[name] = float(check_value(name, value))
+    return out
+
+
+@dataclass(frozen=True)
+class Light:
+    """The light that programs an origami, and its photochemistry constants.
+
+    Parameters (None: the vocabulary's default for origami)
+    ----------
+    I0 : float
+        Intensity on the irradiated face (W/m²).
+    T : float
+        Irradiation time (s) of a stage that names none.
+    A : float
+        Formation constant (m²/(W s)), (1.22–1.23).  The formation light does not cleave
+        (Φ_B = 0, 1.18a); B belongs to the cleaving light (:class:`Recovery`).
+    sigma0 : float
+        Extinction coefficient (1/m), (1.15).
+    t_hinge : float
+        Thickness of the hinges and bars the light passes through (m).
+    K2 : float
+        Fold modulus of the fully formed second network (N); None: the problem's K*.
+    mask : mapping, optional
+        Family (``"folds"``, ``"bars"``, ``"bending"``) → the indices of its elements that are
+        lit (or a boolean array over them); families left out are dark.  None: every
+        light-reactive element is lit.
+    """
+
+    I0: float | None = None
+    T: float | None = None
+    A: float | None = None
+    sigma0: float | None = None
+    t_hinge: float | None = None
+    K2: float | None = None
+    mask: Mapping | None = None
+
+    @classmethod
+    def coerce(cls, value) -> "Light":
+        """A Light from a Light, a mapping of its fields, or None (all defaults)."""
+        if value is None or isinstance(value, Light):
+            return value or cls()
+        if not isinstance(value, Mapping):
+            raise ValueError(f"light = {value!r} is not allowed: give a mapping of {', '.join(_names(cls))}")
+        _check_keys("light", value, _names(cls))
+        return cls(**value)
+
+    def values(self, problem) -> dict:
+        """Every parameter's value: given, else the default (K2: ``problem.Kstar``), range-checked."""
+        out = _resolve({n: getattr(self, n) for n in LIGHT_PARAMETERS}, LIGHT_PARAMETERS)
+        if out["K2"] is None:
+            out["K2"] = float(check_value("K2", problem.Kstar))
+        return out
+
+
+@dataclass(frozen=True)
+class Recovery:
+    """The cleaving light that lets the temporary shape recover (1.18b: Φ_UB = 0, Φ_B = 1).
+
+    Parameters (None: the vocabulary's default for origami)
+    ----------
+    T_recovery : float
+        Its irradiation time (s); 0: no recovery, ``numpy.inf``: complete cleavage.
+    I_recovery : float
+        Its intensity on the irradiated face (W/m²), attenuated through the thickness as the
+        formation light.
+    B : float
+        Cleavage constant (m²/(W s)).
+    steps : int
+        Equilibria along the recovery (equal steps of the networks' remaining fraction at the
+        lit face; a step that fails is halved).
+    """
+
+    T_recovery: float | None = None
+    I_recovery: float | None = None
+    B: float | None = None
+    steps: int = 10
+
+    @classmethod
+    def coerce(cls, value) -> "Recovery":
+        """A Recovery from a Recovery, a mapping of its fields, a time T_recovery (s) or None (none)."""
+        if value is None:
+            return cls(T_recovery=0.0)
+        if isinstance(value, Recovery):
+            return value
+        if isinstance(value, Mapping):
+            _check_keys("recovery", value, _names(cls))
+            return cls(**value)
+        if isinstance(value, (int, float, np.number)) and not isinstance(value, bool):
+            return cls(T_recovery=float(value))
+        raise ValueError(f"recovery = {value!r} is not allowed: give T_recovery (s) or a mapping of "
+                         f"{', '.join(_names(cls))}")
+
+    def values(self) -> dict:
+        out = _resolve({n: getattr(self, n) for n in RECOVERY_PARAMETERS}, RECOVERY_PARAMETERS)
+        if isinstance(self.steps, bool) or int(self.steps) != self.steps or self.steps < 1:
+            raise ValueError(f"recovery steps = {self.steps!r} is not allowed: must be an integer >= 1")
+        out["steps"] = int(self.steps)
+        return out
+
+
+@dataclass(frozen=True)
+class Stage:
+    """One stage of a sequential irradiation: load to ε, then irradiate a group of elements.
+
+    Parameters
+    ----------
+    load_factor : float
+        ε at which the stage irradiates (the path goes there from the last stage).
+    T : float, optional
+        Irradiation time (s); default the light's T.
+    mask : mapping, optional
+        As :attr:`Light.mask`; default the light's mask.
+    I0 : float, optional
+        Intensity (W/m²); default the light's I0.
+    """
+
+    load_factor: float = 1.0
+    T: float | None = None
+    mask: Mapping | None = None
+    I0: float | None = None
+
+    @classmethod
+    def coerce(cls, value) -> "Stage":
+        if isinstance(value, Stage):
+            return value
+        if isinstance(value, Mapping):
+            _check_keys("stage", value, _names(cls))
+            return cls(**value)
+        raise ValueError(f"stage {value!r} is not allowed: give a Stage or a mapping of {', '.join(_names(cls))}")
+
+
+def _names(cls):
+    return [f.name for f in fields(cls)]
+
+
+def _check_keys(what, mapping, allowed):
+    for key in mapping:
+        if key not in allowed:
+            raise ValueError(f"{what}: unknown key {key!r}{suggest(str(key), allowed)}; allowed keys: "
+                             f"{', '.join(map(repr, allowed))}")
+
+
+def lit_elements(mask, reactive: Mapping[str, int]) -> dict[str, np.ndarray]:
+    """Family name → boolean array of its lit elements, from a mask (see :attr:`Light.mask`).
+
+    ``reactive``: the light-reactive families (scene name → number of elements).  Raises a
+    ValueError naming the family, the value and what is allowed for an unknown family, a
+    family that is not light-reactive, an empty mask or an index out of range.
+    """
+    if mask is None:
+        return {REACTIVE_FAMILIES[n]: np.ones(k, dtype=bool) for n, k in reactive.items()}
+    if not isinstance(mask, Mapping):
+        raise ValueError(f"mask = {mask!r} is not allowed: give a mapping of a family "
+                         f"({', '.join(map(repr, reactive))}) to the indices of its lit elements")
+    out = {REACTIVE_FAMILIES[n]: np.zeros(k, dtype=bool) for n, k in reactive.items()}
+    for name, value in mask.items():
+        if name not in REACTIVE_FAMILIES:
+            raise ValueError(f"mask: unknown family {name!r}{suggest(str(name), REACTIVE_FAMILIES)}; "
+                             f"allowed: {', '.join(map(repr, REACTIVE_FAMILIES))}")
+        if name not in reactive:
+            raise ValueError(f"mask: the family {name!r} is not light-reactive in this scene (light_reactive: "
+                             f"{', '.join(map(repr, reactive))}); add it to the scene's light_reactive")
+        n = reactive[name]
+        arr = np.asarray(value)
+        if arr.dtype == bool:
+            if arr.shape != (n,):
+                raise ValueError(f"mask {name!r}: a boolean mask must have one entry per element ({n}); "
+                                 f"got shape {arr.shape}")
+            index = np.flatnonzero(arr)
+        else:
+            if arr.size and (arr.dtype.kind not in "iu" or arr.ndim != 1):
+                raise ValueError(f"mask {name!r} = {value!r} is not allowed: give element indices (integers) "
+                                 "or a boolean array")
+            index = arr.astype(np.int64).ravel()
+        if index.size == 0:
+            raise ValueError(f"mask {name!r} = {value!r} is empty: name at least one element "
+                             f"(the {name} are numbered 0 … {n - 1}), or leave the family out")
+        bad = index[(index < 0) | (index >= n)]
+        if bad.size:
+            raise ValueError(f"mask {name!r}: element {int(bad[0])} is out of range: the {name} are numbered "
+                             f"0 … {n - 1}")
+        out[REACTIVE_FAMILIES[name]][index] = True
+    return out
+
+
+@dataclass(frozen=True)
+class Thickness:
+    """Quadrature over the thickness of an element: depth fractions s from the lit face and the
+    weights of the mean (membrane) and of the bending average 12 ζ² (ζ = s − ½); both sum to 1."""
+
+    depth: np.ndarray
+    membrane: np.ndarray
+    bending: np.ndarray
+
+    @classmethod
+    def for_decay(cls, optical_thickness: float) -> "Thickness":
+        """The quadrature for σ0 t_hinge = ``optical_thickness`` (see the module docstring)."""
+        if optical_thickness <= 0.0:
+            return cls(np.zeros(1), np.ones(1), np.ones(1))  # α uniform: one node is exact
+        n = int(min(MAX_INTERVALS, np.ceil(2.0 * optical_thickness)))
+        x, w = np.polynomial.legendre.leggauss(NODES_PER_INTERVAL)
+        edges = np.linspace(0.0, 1.0, n + 1)
+        half = 0.5 * np.diff(edges)[:, None]
+        s = ((edges[:-1, None] + edges[1:, None]) / 2 + half * x).ravel()
+        ws = (half * w).ravel()
+        return cls(s, ws, 12.0 * (s - 0.5) ** 2 * ws)
+
+
+@dataclass
+class Programme:
+    """How the light programs one cycle: the photochemistry, the light at depth and the moduli.
+
+    Built by :func:`programme`; :meth:`stage` gives each stage's new networks, :meth:`cleaved`
+    the networks after a time of the cleaving light.
+
+    Attributes
+    ----------
+    law, attenuation
+        The scene's members of :data:`lasmp.photochem.LAWS` and :data:`lasmp.light.ATTENUATIONS`.
+    values : dict
+        The light and photochemistry parameters (see :class:`Light`).
+    thickness : Thickness
+    stages : list of Stage
+        With every default filled in.
+    lit : list of dict
+        Per stage: family name → boolean array of its lit elements.
+    scale : dict
+        Family name → (n_elements, n_stages) intensity of each stage relative to the brightest
+        stage's (``reference``, W/m²); 0 where masked.
+    first_moduli : dict
+        Family name → the first network's modulus per element (KF or KB, N; μ, Pa).
+    full_ratio : dict
+        Family name → the fully formed second network's modulus over the first's (K2/KF).
+    weights : dict
+        Family name → the thickness weights of its average (bending for hinges, membrane for bars).
+    direct : bool
+        Whether K* was given directly (saturated, uniform).
+    """
+
+    law: object
+    attenuation: object
+    values: dict
+    thickness: Thickness
+    stages: list
+    lit: list
+    first_moduli: dict
+    full_ratio: dict
+    weights: dict
+    direct: bool = False
+    scale: dict = field(default_factory=dict)
+
+    def __post_init__(self):
+        #: the intensity the stages' scales refer to (W/m²): the brightest stage's
+        self.reference = max(s.I0 for s in self.stages)
+        ref = self.reference if self.reference > 0 else 1.0
+        for name in self.first_moduli:
+            cols = [np.where(lit[name], s.I0 / ref, 0.0) for s, lit in zip(self.stages, self.lit)]
+            self.scale[name] = np.stack(cols, axis=1)
+
+    def intensity(self, I0) -> np.ndarray:
+        """Intensity (W/m²) at the thickness nodes for ``I0`` on the lit face."""
+        depth = self.thickness.depth * self.values["t_hinge"]
+        return I0 * np.asarray(self.attenuation.factor(depth, {"sigma0": self.values["sigma0"]}), dtype=float)
+
+    def extent(self, name: str, upto: int) -> np.ndarray:
+        """Total α after stages 0 … ``upto`` of family ``name``, shape (n_elements, n_nodes)."""
+        scale = self.scale[name][:, : upto + 1]
+        alpha = np.zeros((scale.shape[0], self.thickness.depth.size))
+        ever = scale.max(axis=1) > 0 if scale.size else np.zeros(scale.shape[0], dtype=bool)
+        if not ever.any():
+            return alpha
+        signatures, inverse = np.unique(scale[ever], axis=0, return_inverse=True)
+        I = self.intensity(self.reference)
+        rows = np.stack([self._history_extent(I, sig, upto) for sig in signatures])
+        alpha[ever] = rows[inverse.ravel()]
+        return alpha
+
+    def _history_extent(self, I, signature, upto) -> np.ndarray:
+        """α at the nodes after the stages with relative intensities ``signature`` (module docstring)."""
+        v = self.values
+        times = [s.T for s in self.stages[: upto + 1]]
+        params = {"A": v["A"], "B": v["B"], "T": float(np.dot(signature, times))}
+        if "schedule" in self.law.parameters:
+            from lasmp.photochem import Phase
+
+            params["schedule"] = [Phase(duration=t, scale=float(k)) for t, k in zip(times, signature)]
+        return np.broadcast_to(np.asarray(self.law.extent(I, params), dtype=float), I.shape)
+
+    def stage(self, j: int) -> dict[str, np.ndarray]:
+        """Family name → the new network's extent Δα_j at the nodes, shape (n_elements, n_nodes)."""
+        out = {}
+        for name in self.first_moduli:
+            now = self.extent(name, j)
+            out[name] = now if j == 0 else np.maximum(now - self.extent(name, j - 1), 0.0)
+        return out
+
+    def moduli(self, name: str, extent: np.ndarray) -> np.ndarray:
+        """The modulus of a network with ``extent`` at the nodes (K* in N; μ2 in Pa), per element."""
+        average = extent @ self.weights[name]  # ᾱ_b or ᾱ_m
+        return self.full_ratio[name] * self.first_moduli[name] * average
+
+    def cleaved(self, extent: np.ndarray, time: float) -> np.ndarray:
+        """A network's extent after ``time`` (s) of the cleaving light (1.22 with formation off)."""
+        from lasmp.photochem import kinetics_step
+
+        b = self.values["B"] * self.intensity(self.values["I_recovery"])
+        return kinetics_step(extent, 0.0, b, min(time, np.finfo(float).max))
+
+
+def programme(problem, families: Mapping[str, object], reactive: Sequence[str], scene, *, Kstar=None, light=None,
+              stages=None, recovery=None) -> Programme:
+    """The :class:`Programme` of a cycle.
+
+    Parameters
+    ----------
+    problem : OrigamiProblem
+    families : mapping
+        Family name → the model's family (for the number of elements and first moduli).
+    reactive : sequence of str
+        The scene's light-reactive families (``"folds"``, ``"bars"``, ``"bending"``) present in
+        the model.
+    scene : lasmp.scene.Scene
+        Its ``photochemistry`` and ``attenuation`` apply (not with ``Kstar``).
+    Kstar : float, optional
+        K* given directly: the saturated, uniform case with K2 = K*.
+    light : Light or mapping, optional
+    stages : sequence of Stage or mapping, optional
+        Default: one stage at ε = 1 with the light's T and mask.
+    recovery : Recovery, mapping or float, optional
+        The cleaving light (see :class:`Recovery`); default none.
+    """
+    from lasmp.light import ATTENUATIONS
+    from lasmp.photochem import LAWS
+
+    light = Light.coerce(light)
+    values = {**light.values(problem), **Recovery.coerce(recovery).values()}
+    direct = Kstar is not None
+    if direct:
+        values["K2"] = float(check_range("Kstar", Kstar, lower=0.0, unit="N"))
+        law, attenuation = LAWS["saturated"](), ATTENUATIONS["none"]()
+    else:
+        law, attenuation = LAWS[scene["photochemistry"]](), ATTENUATIONS[scene["attenuation"]]()
+    optical = float(np.asarray(attenuation.decay_rate({"sigma0": values["sigma0"]})) * values["t_hinge"])
+    recovering = values["T_recovery"] > 0
+    if direct and recovering:  # the cleaving light is attenuated through the thickness all the same
+        optical = values["sigma0"] * values["t_hinge"] if scene["attenuation"] != "none" else 0.0
+        attenuation = ATTENUATIONS[scene["attenuation"]]()
+    thickness = Thickness.for_decay(optical)
+    if stages is None:
+        stages = [Stage()]
+    if isinstance(stages, (str, bytes, Mapping)) or not isinstance(stages, Sequence) or not len(stages):
+        raise ValueError(f"stages = {stages!r} is not allowed: give a non-empty list of stages "
+                         "(mappings of load_factor, T, mask, I0)")
+    sizes = {n: len(families[REACTIVE_FAMILIES[n]].connectivity) for n in reactive}
+    filled, lit = [], []
+    for k, stage in enumerate(map(Stage.coerce, stages)):
+        eps = float(check_range(f"stage {k}: load_factor", stage.load_factor))
+        if not np.isfinite(eps):
+            raise ValueError(f"stage {k}: load_factor = {eps} is not allowed: must be finite")
+        T = values["T"] if stage.T is None else float(check_value("T", stage.T))
+        I0 = values["I0"] if stage.I0 is None else float(check_value("I0", stage.I0))
+        filled.append(Stage(eps, T, stage.mask, I0))
+        lit.append(lit_elements(light.mask if stage.mask is None else stage.mask, sizes))
+    KF = problem.KF
+    first, ratio, weights = {}, {}, {}
+    for n in reactive:
+        name = REACTIVE_FAMILIES[n]
+        fam = families[name]
+        law0 = fam.base.law if hasattr(fam, "base") else fam.law
+        if name == "folds":
+            first[name], ratio[name] = np.ones(len(fam.connectivity)), values["K2"]  # K* = K2 ᾱ_b
+        else:
+            if KF <= 0:
+                raise ValueError(f"light-reactive {n}: their second network stands to the first as the folds' "
+                                 f"(K2/KF), which needs KF > 0; got KF = {KF:g} N")
+            first[name] = np.asarray(law0.mu if name == "bars" else law0.modulus, dtype=float)
+            ratio[name] = values["K2"] / KF
+        weights[name] = thickness.membrane if name == "bars" else thickness.bending
+    return Programme(law, attenuation, values, thickness, filled, lit, first, ratio, weights, direct)
