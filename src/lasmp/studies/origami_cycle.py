@@ -1,10 +1,17 @@
 """Study kind ``origami_cycle``: the shape-memory cycle of origami patterns (thesis ch. 3–4).
 
-One job runs one cycle (load, irradiate, unload) of one (pattern, K*).  Stores the history
-over ``step`` (``load_factor``, ``phase``, ``displacement``, ``fold_angle``, ``response``),
-the original, irradiated (loaded) and temporary shapes, the triangles, and per cycle its
-``status``, ``message`` and response at the loaded and temporary states.  Figures: shapes and
-paths per pattern (Figs 4.2–4.8), or the temporary shape against K*.
+One job runs one cycle (load, irradiate, unload, and recover if the study asks for it) of
+one pattern at one point of the study's sweep: K* given directly (``sweep.Kstar``), or the
+light that makes it (``T``, ``sigma0``, ``I0``, ``t_hinge``, ``K2``, ``A``: the cycle's
+``light=``), and the cleaving light (``T_recovery``, ``I_recovery``, ``B``: ``recovery=``);
+the study's ``fixed`` holds any of them at another value, ``scene`` gives the scene's
+options (``light_reactive``, ``photochemistry``, ``attenuation``) and ``stages`` a
+sequential irradiation.  Stores the history over ``step`` (``load_factor``, ``phase``,
+``stage``, ``displacement``, ``fold_angle``, ``response``, ``intersecting_pairs``), the
+original, irradiated (loaded), temporary and recovered shapes, the triangles, and per cycle
+its ``status``, ``message``, response at the loaded, temporary and recovered states,
+``fixity``, ``recovery`` and ``first_intersection_step`` (-1: none).  Figures: shapes and
+paths per pattern (Figs 4.2–4.8), or the temporary shape against the swept parameter.
 """
 
 from __future__ import annotations
@@ -16,9 +23,16 @@ from collections.abc import Mapping
 import numpy as np
 
 from lasmp.params.checks import check_range
+from lasmp.params.vocabulary import check_value
 from lasmp.studies import KINDS
 from lasmp.studies._base import StudyKind, figure, figure_stem, provenance_attrs
-from lasmp.sweep import Job, Study, category, job_hash, sweep_values
+from lasmp.sweep import Job, Study, category, check_keys, job_hash, real, sweep_values
+
+#: parameters of the cycle's light= and recovery= a study may sweep or fix
+#: (lasmp.origami.irradiation.LIGHT_PARAMETERS and RECOVERY_PARAMETERS, listed here so that
+#: planning does not import the solver)
+LIGHT = ("T", "sigma0", "I0", "t_hinge", "K2", "A")
+RECOVERY = ("T_recovery", "I_recovery", "B")
 
 
 def pattern_names() -> tuple[str, ...]:
@@ -33,42 +47,74 @@ class OrigamiCycle(StudyKind):
     name = "origami_cycle"
     family = "origami"
     description = "the shape-memory cycle of an origami pattern: load, irradiate, unload (ch. 4)"
-    keys = ("patterns",)
+    keys = ("patterns", "fixed", "scene", "stages")
     categories = ("pattern",)
 
     def sweepable(self):
-        return ["Kstar"]
+        return ["Kstar", *LIGHT, *RECOVERY]
 
     def plan(self, name, cfg, *, chunk_size=100, max_points=None):
         self.check_study(name, cfg)
         values = {p: sweep_values(p, spec) for p, spec in dict(cfg.get("sweep") or {}).items()}
         patterns = category("patterns", cfg.get("patterns", list(pattern_names())), pattern_names())
-        if "Kstar" in values:
-            check_range("sweep.Kstar", values["Kstar"], lower=0.0)
-        kstars = values["Kstar"].tolist() if "Kstar" in values else [None]
-        dims = {"pattern": patterns, **({"Kstar": kstars} if "Kstar" in values else {})}
-        study = Study(name, self.name, dict(cfg), dims, {}, categories=self.categories)
-        for pattern, kstar in itertools.product(patterns, kstars):
-            spec = {"kind": self.name, "pattern": pattern, "Kstar": kstar}
-            label = f"{pattern}-{'default' if kstar is None else f'{kstar:.6g}'}-{job_hash(spec)}"
-            study.jobs.append(Job(name, label, spec))
+        check_keys(f"study {name!r}: fixed", dict(cfg.get("fixed") or {}), self.sweepable())
+        fixed = {p: real(f"fixed.{p}", v) for p, v in dict(cfg.get("fixed") or {}).items()}
+        both = set(fixed) & set(values)
+        if both:
+            raise ValueError(f"study {name!r}: {sorted(both)[0]!r} is both swept and fixed; keep one")
+        for p, v in {**values, **{k: np.asarray([x]) for k, x in fixed.items()}}.items():
+            if p == "Kstar":
+                check_range("sweep.Kstar", v, lower=0.0)
+            else:
+                check_value(p, v)
+        given = set(values) | set(fixed)
+        if "Kstar" in given and given & set(LIGHT):
+            raise ValueError(f"study {name!r}: Kstar (given directly) and the light that makes it "
+                             f"({', '.join(sorted(given & set(LIGHT)))}) exclude each other; keep one")
+        extra = {}
+        if cfg.get("scene") is not None:
+            from lasmp.origami.cycle import light_reactive_families
+
+            try:
+                light_reactive_families(dict(cfg["scene"]) if isinstance(cfg["scene"], Mapping) else cfg["scene"])
+            except ValueError as error:
+                raise ValueError(f"study {name!r}: scene: {error}") from None
+            extra["scene"] = _plain(cfg["scene"])
+        if cfg.get("stages") is not None:
+            extra["stages"] = _plain(cfg["stages"])
+        swept = list(values)
+        dims = {"pattern": patterns, **{p: values[p].tolist() for p in swept}}
+        study = Study(name, self.name, dict(cfg), dims, fixed, categories=self.categories)
+        for pattern, *point in itertools.product(patterns, *(dims[p] for p in swept)):
+            at = {**fixed, **dict(zip(swept, point))}
+            spec = {"kind": self.name, "pattern": pattern, "Kstar": at.get("Kstar")}
+            light = {p: at[p] for p in LIGHT if p in at}
+            recovery = {p: at[p] for p in RECOVERY if p in at}
+            spec.update({k: v for k, v in (("light", light), ("recovery", recovery)) if v})
+            spec.update(extra)
+            if swept:
+                spec["point"] = dict(zip(swept, point))
+            label = "-".join([pattern, *(f"{v:.6g}" for v in point)] if swept else [pattern, "default"])
+            study.jobs.append(Job(name, f"{label}-{job_hash(spec)}", spec))
         return study
 
     def run(self, spec: Mapping):
-        """Run one shape-memory cycle of one (pattern, K*); return it as a Dataset.
+        """Run one shape-memory cycle of one pattern at one point; return it as a Dataset.
 
         The Dataset holds the cycle's history over ``step`` (``load_factor``, ``phase``
-        0 = loading the original structure, 1 = unloading the irradiated one,
-        ``displacement``, ``fold_angle``, ``response``), the original, irradiated
-        (loaded) and temporary node coordinates over (node, xyz), the triangulated
-        panels, and the cycle's ``status``, ``message`` and response at the loaded and
-        temporary states.
+        0 = loading the original structure, 1 = unloading the irradiated one, 2 = recovery,
+        3 = loading between stages; ``stage``, ``displacement``, ``fold_angle``,
+        ``response``, ``intersecting_pairs``), the original, irradiated (loaded), temporary
+        and recovered node coordinates over (node, xyz), the triangulated panels, and the
+        cycle's ``status``, ``message``, response at the loaded, temporary and recovered
+        states, ``fixity``, ``recovery`` and ``first_intersection_step``.
         """
         from lasmp.origami import patterns, shape_memory_cycle
         from lasmp.store import attrs_for
 
         problem = getattr(patterns, spec["pattern"])()
-        result = shape_memory_cycle(problem, Kstar=spec["Kstar"])
+        result = shape_memory_cycle(problem, Kstar=spec["Kstar"], light=spec.get("light"),
+                                    recovery=spec.get("recovery"), scene=spec.get("scene"), stages=spec.get("stages"))
         history = result.history
         response = history["response"]
         loaded = history["phase"].values == 0
@@ -78,11 +124,15 @@ class OrigamiCycle(StudyKind):
         ds["nodes_original"] = (xyz, problem.nodes, {"units": "m", "long_name": "original (stress-free) shape"})
         ds["nodes_loaded"] = (xyz, result.nodes_loaded, {"units": "m", "long_name": "irradiated shape (loaded, eps = 1)"})
         ds["nodes_temporary"] = (xyz, result.nodes_temporary, {"units": "m", "long_name": "temporary shape"})
+        ds["nodes_recovered"] = (xyz, result.nodes_recovered, {"units": "m",
+                                                               "long_name": "shape after the cleaving light (recovery)"})
         ds["triangles"] = (("triangle", "corner"), np.asarray(problem.triangles, dtype=np.int64),
                            {"long_name": "node indices of the panels' triangles (-1 pads)"})
         ok = result.status == 0
         ds["response_loaded"] = ((), response.values[loaded][-1] if loaded.any() else np.nan, ds["response"].attrs)
-        ds["response_temporary"] = ((), response.values[-1] if ok else np.nan, ds["response"].attrs)
+        unloaded = np.flatnonzero(history["phase"].values == 1)
+        ds["response_temporary"] = ((), response.values[unloaded[-1]] if ok else np.nan, ds["response"].attrs)
+        ds["response_recovered"] = ((), response.values[-1] if ok else np.nan, ds["response"].attrs)
         ds["response_name"] = ((), response.attrs.get("response_name", "response"))
         ds["response_units"] = ((), response.attrs.get("units", ""))
         ds["response_long_name"] = ((), response.attrs.get("long_name", "response"))
@@ -92,11 +142,17 @@ class OrigamiCycle(StudyKind):
         ds["n_iterations"] = ((), result.n_iterations, {"long_name": "Newton iterations of both phases"})
         ds["irradiation_residual"] = ((), result.irradiation_residual,
                                       {"units": "N", "long_name": "out-of-balance force removed after irradiation"})
+        ds["fixity"] = ((), result.fixity, attrs_for("fixity"))
+        ds["recovery"] = ((), result.recovery, attrs_for("recovery"))
+        first = result.first_intersection_step
+        ds["first_intersection_step"] = ((), -1 if first is None else first, attrs_for("first_intersection_step"))
         coords = {"pattern": spec["pattern"], "triangle": np.arange(ds.sizes["triangle"]), "corner": np.arange(3),
                   "Kstar_used": ((), float(history.attrs["Kstar"]), attrs_for("Kstar")),
                   "KF_used": ((), float(problem.KF), attrs_for("KF"))}
         if spec["Kstar"] is not None:
             coords["Kstar"] = ((), float(spec["Kstar"]), attrs_for("Kstar"))
+        for p, v in dict(spec.get("point") or {}).items():
+            coords[p] = ((), float(v), attrs_for(p))
         return ds.assign_coords(coords).assign_attrs(job=json.dumps(dict(spec), sort_keys=True))
 
     def combine(self, plan, paths):
@@ -114,12 +170,35 @@ class OrigamiCycle(StudyKind):
         return store.label(ds)
 
     def figures(self, study: Study):
-        if "Kstar" in study.dims:
-            return [figure(study.name, "lasmp.plots:kstar_sweep", {}, "Kstar")]
+        swept = study.sweep_dims
+        if len(swept) == 1:
+            return [figure(study.name, "lasmp.plots:kstar_sweep" if swept == ["Kstar"] else "lasmp.plots:origami_sweep",
+                           {}, swept[0])]
+        if len(swept) > 1:  # one figure per value of the other swept parameters would be many: against the first
+            return [figure(f"{study.name}_{p}", "lasmp.plots:origami_sweep", {q: study.dims[q][0] for q in swept
+                                                                              if q != p}, p) for p in swept]
         return [figure(figure_stem(study, {"pattern": p}), "lasmp.plots:origami_cycle", {"pattern": p})
                 for p in study.dims["pattern"]]
 
     def schema(self):
         from lasmp.config_schema import names
 
-        return {"patterns": names("origami patterns", pattern_names())}
+        from lasmp.scene import OPTIONS
+
+        families = list(OPTIONS["light_reactive"])
+        return {
+            "patterns": names("origami patterns", pattern_names()),
+            "fixed": {"description": "light, photochemistry and recovery parameters held at a value other than the "
+                                     "default", "type": "object", "propertyNames": {"enum": self.sweepable()},
+                      "additionalProperties": {"$ref": "#/$defs/real"}},
+            "scene": {"description": "scene options of the cycle: light_reactive (one of "
+                                     f"{', '.join(families)} or a list), photochemistry, attenuation",
+                      "type": "object"},
+            "stages": {"description": "sequential irradiation: a list of {load_factor, T, mask, I0}",
+                       "type": "array", "items": {"type": "object"}},
+        }
+
+
+def _plain(value):
+    """Plain JSON data of a config value (tuples as lists), for a job's spec."""
+    return json.loads(json.dumps(value))
