@@ -4,7 +4,8 @@ No physics here: every number drawn is read from a store written by the pipeline
 (results/<study>.h5).  General and simple (or any models/scenes) share the axes —
 general solid, simple dashed — as do original and irradiated structures.
 :func:`draw` dispatches a figure spec of :func:`lasmp.studies.figure_specs`.
-Work-precision figures of the accuracy study are in :mod:`lasmp.plots.accuracy`.
+Work-precision figures of the accuracy study are in :mod:`lasmp.plots.accuracy`, the
+origami figures in :mod:`lasmp.plots.origami` (re-exported here).
 """
 
 from __future__ import annotations
@@ -19,7 +20,6 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
-from mpl_toolkits.mplot3d.art3d import Poly3DCollection  # noqa: E402
 
 from lasmp.params import vocabulary  # noqa: E402
 from lasmp.store import atomic_path  # noqa: E402
@@ -156,84 +156,6 @@ def temporary_radius_map(ds: xr.Dataset, x: str) -> plt.Figure:
     return fig
 
 
-def _draw_shape(ax, nodes: np.ndarray, triangles: np.ndarray, colour: str, title: str) -> None:
-    """One shape as shaded triangles, on equal axes (NaN-padded nodes and -1 rows skipped)."""
-    triangles = triangles[(triangles >= 0).all(axis=1)]
-    keep = ~np.isnan(nodes).any(axis=1)
-    ax.add_collection3d(Poly3DCollection(nodes[triangles], facecolor=colour, edgecolor="k", linewidths=0.3,
-                                         alpha=0.7))
-    pts = nodes[keep]
-    lo, hi = pts.min(axis=0), pts.max(axis=0)
-    centre, half = (lo + hi) / 2, max(float((hi - lo).max()) / 2, 1e-9)
-    for setter, c in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), centre):
-        setter(c - half, c + half)
-    for setter, name in zip((ax.set_xlabel, ax.set_ylabel, ax.set_zlabel), "xyz"):
-        setter(f"{name} (m)", fontsize="x-small", labelpad=-2)
-    ax.tick_params(labelsize="xx-small", pad=0)
-    ax.locator_params(nbins=4)
-    ax.set_title(title, fontsize="small")
-
-
-def _response_label(ds: xr.Dataset) -> str:
-    units = {"1": "–", "degree": "°"}.get(ds["response_units"].item(), ds["response_units"].item())
-    return f"{ds['response_long_name'].item()} ({units})"
-
-
-#: phases of an origami history: 0 = loading the original structure, 1 = unloading the irradiated one
-PHASE_LABELS = ((0, "original structure (loading)", "-"), (1, "irradiated structure (unloading)", "--"))
-
-
-def origami_cycle(ds: xr.Dataset, x: str | None = None) -> plt.Figure:
-    """Original, irradiated and temporary shapes in 3D beside the load paths (Figs 4.2-4.8).
-
-    ``ds`` is one pattern (and K*) of an origami store: ``nodes_original``,
-    ``nodes_loaded`` (the irradiated shape) and ``nodes_temporary`` over
-    (node, xyz), ``triangles``, and the history over ``step``: ``load_factor``,
-    ``phase`` and the pattern's ``response``.
-    """
-    fig = plt.figure(figsize=(10, 7.5))
-    triangles = ds["triangles"].transpose("triangle", "corner").values.astype(int)
-    shapes = (("nodes_original", "original shape", "tab:blue"), ("nodes_loaded", "irradiated shape", "tab:orange"),
-              ("nodes_temporary", "temporary shape", "tab:green"))
-    for k, (name, title, colour) in enumerate(shapes):
-        ax = fig.add_subplot(2, 2, k + 1, projection="3d")
-        nodes = ds[name].transpose("node", "xyz").values
-        if np.isnan(nodes).all():
-            ax.set_title(f"{title}: not reached (status {int(ds['status'])})", fontsize="small")
-            continue
-        _draw_shape(ax, nodes, triangles, colour, title)
-    ax = fig.add_subplot(2, 2, 4)
-    for phase, text, style in PHASE_LABELS:
-        on = (ds["phase"] == phase).values
-        ax.plot(ds["response"].values[on], ds["load_factor"].values[on], style, label=text)
-    ax.set_xlabel(_response_label(ds))
-    ax.set_ylabel(r"load factor, $\varepsilon$ (–)")
-    ax.legend(fontsize="small")
-    ax.set_title("equilibrium paths", fontsize="small")
-    fig.suptitle(f"{ds['pattern'].item()}: shape-memory cycle, K* = {float(ds['Kstar_used']):g} N")
-    fig.subplots_adjust(left=0.04, right=0.97, bottom=0.08, top=0.92, wspace=0.15, hspace=0.2)
-    return fig
-
-
-def kstar_sweep(ds: xr.Dataset, x: str = "Kstar") -> plt.Figure:
-    """The temporary shape's response measure against K*, one panel per pattern."""
-    patterns = ds["pattern"].values
-    fig, axes = plt.subplots(1, len(patterns), figsize=(3.8 * len(patterns), 3.8), squeeze=False)
-    for ax, pattern in zip(axes[0], patterns):
-        one = ds.sel(pattern=pattern)
-        ax.plot(one[x], one["response_temporary"], "o-", label="temporary shape")
-        ax.plot(one[x], one["response_loaded"], "k--", label="irradiated (loaded) shape")
-        _mark_failures(ax, one[x].values, one["response_temporary"].values, one["status"].values)
-        if _is_log(ds, x):
-            ax.set_xscale("log")
-        ax.set_xlabel(axis_label(ds[x], x))
-        ax.set_ylabel(_response_label(one.isel({x: 0})), fontsize="small")
-        ax.set_title(str(pattern))
-        ax.legend(fontsize="x-small")
-    fig.tight_layout()
-    return fig
-
-
 def draw(ds: xr.Dataset, spec) -> plt.Figure:
     """The figure of a spec ``{plot, sel, x, options}`` (see :func:`lasmp.studies.figure_specs`).
 
@@ -254,3 +176,7 @@ def save(fig: plt.Figure, *paths: str | os.PathLike) -> None:
         with atomic_path(path) as tmp:
             fig.savefig(tmp, format=path.suffix.lstrip("."), dpi=150)
     plt.close(fig)
+
+
+# the origami figures (after the helpers they use)
+from lasmp.plots.origami import PHASE_LABELS, kstar_sweep, origami_cycle, origami_sweep  # noqa: E402, F401
