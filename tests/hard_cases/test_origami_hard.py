@@ -240,3 +240,19 @@ def test_table_4_1_stiffness_ratio_and_beyond(KF):
     for x in (r.nodes_loaded, r.nodes_temporary):
         strain = np.linalg.norm(x[bars[:, 0]] - x[bars[:, 1]], axis=1) / s.bar_length - 1.0
         assert np.max(np.abs(strain)) <= 10 * p.parameters["force"] / (2 * 25e9 * 1e-6) + 1e-12
+
+
+def test_kresling_folded_almost_flat_under_ten_times_its_load_does_not_pass_through_itself():
+    # 10 × Table 4.1's force: the tower ends at η < 1 % of its height, its layers stacked a
+    # hair apart; panels nearly coplanar with a gap are contact, not an intersection
+    r = shape_memory_cycle(patterns.kresling(force=110.0))
+    assert r.ok, r.message
+    h = r.history
+    assert h.response.values[h.phase.values == 0][-1] < 0.01
+    assert r.first_intersection_step is None and np.all(h.intersecting_pairs.values == 0)
+    # and the same under the light, with the bars reactive and a complete recovery
+    lit = shape_memory_cycle(patterns.kresling(force=110.0), light={}, recovery=np.inf,
+                             scene={"light_reactive": ["folds", "bars"]})
+    assert lit.ok, lit.message
+    assert lit.first_intersection_step is None
+    np.testing.assert_allclose(lit.nodes_recovered, patterns.kresling().nodes, atol=1e-10)

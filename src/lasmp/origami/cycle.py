@@ -40,7 +40,7 @@ import xarray as xr
 
 from lasmp.origami.controls import CONTROLS
 from lasmp.origami.families import SecondNetwork
-from lasmp.origami.hinges import irradiated_fold_law  # noqa: F401  (its home before the families)
+from lasmp.origami.hinges import angle_limits, irradiated_fold_law  # noqa: F401  (irradiated_fold_law: its home before)
 from lasmp.origami.irradiation import REACTIVE_FAMILIES, programme
 from lasmp.origami.mgdcm import OK, PATH_OPTIONS, STATUS_MESSAGES, check_tangent, equilibrate, follow_path
 from lasmp.origami.problem import OrigamiProblem
@@ -268,7 +268,8 @@ class _Run:
             x_star = self.current.coordinates(u_star)
             self.nodes_loaded, self.loaded_step = x_star, sum(len(p.load_factor) for p in self.paths) - 1
             self.theta_star = angles_star[: self.s.n_folds]
-            outside |= (self.theta_star < self.s.theta1[: self.s.n_folds]) | (self.theta_star > self.s.theta2[: self.s.n_folds])
+            lower, upper = angle_limits(self.s.theta1[: self.s.n_folds], self.s.theta2[: self.s.n_folds])
+            outside |= (self.theta_star < lower) | (self.theta_star > upper)
             self.current = self.current.with_families(self._networks(j, x_star, angles_star))
             eq = equilibrate(self.current, u_star, stage.load_factor, reference_angles=angles_star, **self._rtol())
             self.residuals.append(eq.initial_residual)

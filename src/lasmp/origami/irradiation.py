@@ -60,8 +60,10 @@ time at the reference intensity, Σ (I0_k/I0) T_k, where the law reads only ``T`
 network formed: (1.22) with formation off, α_j(s, t) = α_j(s) e^{−B I_r(s) t}
 (:func:`lasmp.photochem.kinetics_step` with a = 0).
 
-Quadrature over the thickness: with no attenuation (σ0 t_hinge = 0, or ``none``) α does not
-depend on s and one node is exact; otherwise Gauss–Legendre, 8 nodes on each of
+Quadrature over the thickness: with no attenuation (σ0 t_hinge = 0, or ``none``), or a law
+whose α does not depend on the light (its ``uniform``: ``saturated``), α does not depend on
+s and one node is exact — so the saturated light and ``Kstar=`` give the same moduli to the
+last bit; otherwise Gauss–Legendre, 8 nodes on each of
 ⌈2 σ0 t_hinge⌉ equal intervals (at most 256): at least 4 nodes per e-folding of the light.
 """
 
@@ -443,11 +445,12 @@ def programme(problem, families: Mapping[str, object], reactive: Sequence[str], 
         law, attenuation = LAWS["saturated"](), ATTENUATIONS["none"]()
     else:
         law, attenuation = LAWS[scene["photochemistry"]](), ATTENUATIONS[scene["attenuation"]]()
-    optical = float(np.asarray(attenuation.decay_rate({"sigma0": values["sigma0"]})) * values["t_hinge"])
     recovering = values["T_recovery"] > 0
     if direct and recovering:  # the cleaving light is attenuated through the thickness all the same
-        optical = values["sigma0"] * values["t_hinge"] if scene["attenuation"] != "none" else 0.0
         attenuation = ATTENUATIONS[scene["attenuation"]]()
+    optical = float(np.asarray(attenuation.decay_rate({"sigma0": values["sigma0"]})) * values["t_hinge"])
+    if law.uniform is not None and not recovering:
+        optical = 0.0  # α does not depend on the light, so not on the depth either: one node is exact
     thickness = Thickness.for_decay(optical)
     if stages is None:
         stages = [Stage()]

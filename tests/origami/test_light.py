@@ -1,0 +1,141 @@
+"""K* from the light: the dose through the scene's photochemistry and attenuation, averaged over
+the hinge thickness — against independent integrals, K* given directly, and bad input."""
+
+import numpy as np
+import pytest
+from scipy.integrate import quad
+
+from lasmp.origami import patterns, shape_memory_cycle
+from lasmp.origami.irradiation import Light, Thickness, programme
+from lasmp.scene import Scene
+
+DEFAULTS = {"I0": 1000.0, "T": 600.0, "A": 2e-5, "sigma0": 5000.0, "t_hinge": 5e-4}
+
+
+def closed_form(A, I, T):
+    return A * I * T / (1 + A * I * T)  # (2.5)
+
+
+def alpha_bar(weight, A, I0, T, sigma0, t):
+    """∫ weight(ζ) α(ζ) dζ over the thickness, ζ = s − ½, I = I0 e^{−σ0 t s} (1.15), α of (2.5)."""
+    return quad(lambda s: weight(s - 0.5) * closed_form(A, I0 * np.exp(-sigma0 * t * s), T), 0.0, 1.0,
+                epsabs=1e-14, epsrel=1e-13)[0]
+
+
+def bending(z):
+    return 12.0 * z**2
+
+
+def membrane(z):
+    return 1.0
+
+
+def fold_kstar(problem=None, scene=None, **light):
+    """K* of the folds that :func:`programme` gives (no cycle), per fold."""
+    problem = problem or patterns.bird()
+    families = {f.name: f for f in problem.model().families}
+    prog = programme(problem, families, ["folds"], Scene.coerce(scene or {}), light=light)
+    return prog.moduli("folds", prog.stage(0)["folds"])
+
+
+def test_the_light_gives_the_thickness_average_of_the_closed_form():
+    p = patterns.bird()
+    r = shape_memory_cycle(p, light={})
+    expected = p.Kstar * alpha_bar(bending, **{k: DEFAULTS[k] for k in ("A", "I0", "T", "sigma0")},
+                                   t=DEFAULTS["t_hinge"])
+    assert r.ok and r.Kstar[0] == pytest.approx(expected, rel=1e-11)
+    assert 0.5 * p.Kstar < r.Kstar[0] < p.Kstar  # partly formed and attenuated
+    assert r.history.attrs["Kstar"] == r.Kstar[0] and r.history["fold_Kstar"].values[0] == r.Kstar[0]
+
+
+def test_the_quadrature_integrates_the_weights_and_a_sharp_front():
+    for optical in (0.0, 0.3, 2.5, 40.0, 1000.0):
+        q = Thickness.for_decay(optical)
+        assert q.membrane.sum() == pytest.approx(1.0, rel=1e-14) and q.bending.sum() == pytest.approx(1.0, rel=1e-13)
+    # a dose whose front lies well inside a strongly attenuating hinge
+    light = {"T": 1e5, "sigma0": 4e4, "t_hinge": 5e-4}
+    expected = 2.0 * alpha_bar(bending, A=2e-5, I0=1000.0, T=1e5, sigma0=4e4, t=5e-4)
+    assert fold_kstar(**light)[0] == pytest.approx(expected, rel=1e-8)
+
+
+def test_kstar_given_directly_is_the_saturated_uniform_light():
+    p = patterns.kresling()
+    direct = shape_memory_cycle(p, Kstar=5.0, scene={"light_reactive": ["folds", "bars"]})
+    light = shape_memory_cycle(p, light={"K2": 5.0}, scene={"light_reactive": ["folds", "bars"],
+                                                            "photochemistry": "saturated"})
+    assert direct.ok and light.ok
+    np.testing.assert_array_equal(light.Kstar, direct.Kstar)
+    np.testing.assert_allclose(light.nodes_temporary, direct.nodes_temporary, rtol=1e-12, atol=1e-15)
+    # and the light's K* given back directly: the same cycle to round-off
+    made = shape_memory_cycle(p, light={})
+    again = shape_memory_cycle(p, Kstar=float(made.Kstar[0]))
+    np.testing.assert_allclose(again.nodes_temporary, made.nodes_temporary, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(again.history.response.values, made.history.response.values, rtol=1e-12)
+
+
+def test_every_photochemistry_and_attenuation_applies():
+    kinetics = fold_kstar(scene={"photochemistry": "kinetics"})
+    assert kinetics[0] == pytest.approx(fold_kstar()[0], rel=1e-12)  # one formation phase = (2.5)
+    assert fold_kstar(scene={"photochemistry": "saturated"})[0] == 2.0  # α = 1: K2
+    clear = fold_kstar(scene={"attenuation": "none"})[0]
+    assert clear == pytest.approx(2.0 * closed_form(2e-5, 1000.0, 600.0), rel=1e-14)  # uniform α
+    assert fold_kstar(sigma0=0.0)[0] == clear
+
+
+@pytest.mark.parametrize("name, values", [("T", np.geomspace(1.0, 1e6, 13)), ("I0", np.geomspace(1.0, 1e6, 13))])
+def test_kstar_grows_with_the_irradiation_time_and_the_intensity(name, values):
+    k = np.array([fold_kstar(**{name: v})[0] for v in values])
+    assert np.all(np.diff(k) > 0) and k[-1] < 2.0 and k[-1] > 0.99 * 2.0 and k[0] < 0.01 * 2.0
+
+
+def test_kstar_falls_with_the_optical_thickness_and_depends_on_it_alone():
+    products = np.array([0.0, 0.5, 1.0, 2.5, 5.0, 10.0, 50.0])
+    k = np.array([fold_kstar(sigma0=5000.0, t_hinge=x / 5000.0 if x else 5e-4)[0] if x else
+                  fold_kstar(sigma0=0.0)[0] for x in products])
+    assert np.all(np.diff(k) < 0)
+    assert fold_kstar(sigma0=2500.0, t_hinge=8e-4)[0] == pytest.approx(fold_kstar(sigma0=5000.0, t_hinge=4e-4)[0],
+                                                                       rel=1e-13)
+
+
+def test_a_mask_lights_only_its_folds():
+    p = patterns.beelze()
+    r = shape_memory_cycle(p, light={"mask": {"folds": [0, 2]}})
+    assert r.ok and r.Kstar[0] > 0 and r.Kstar[2] == r.Kstar[0] and r.Kstar[1] == 0 and r.Kstar[3] == 0
+    boolean = shape_memory_cycle(p, light={"mask": {"folds": np.array([True, False, True, False])}})
+    np.testing.assert_array_equal(boolean.nodes_temporary, r.nodes_temporary)
+    dark = shape_memory_cycle(p, light={"I0": 0.0})
+    assert np.all(dark.Kstar == 0) and np.allclose(dark.nodes_temporary, p.nodes, atol=1e-9)
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"light": {"T": -1.0}}, r"parameter 'T' = -1 s is out of range: must be >= 0 s"),
+    ({"light": {"I0": -5.0}}, r"parameter 'I0' = -5 W/m\^2 is out of range: must be >= 0"),
+    ({"light": {"t_hinge": 0.0}}, r"parameter 't_hinge' = 0 m is out of range: must be > 0 m"),
+    ({"stages": [{"T": -2.0}]}, r"parameter 'T' = -2 s is out of range"),
+    ({"stages": [{"I0": -1.0}]}, r"parameter 'I0' = -1 W/m\^2 is out of range"),
+    ({"recovery": -1.0}, r"parameter 'T_recovery' = -1 s is out of range: must be >= 0 s"),
+    ({"recovery": {"I_recovery": -3.0, "T_recovery": 1.0}}, r"parameter 'I_recovery' = -3 W/m\^2 is out of range"),
+    ({"light": {"mask": {"folds": []}}}, r"mask 'folds' = \[\] is empty: name at least one element \(the folds are "
+                                         r"numbered 0 … 3\)"),
+    ({"light": {"mask": {"folds": [1, 4]}}}, r"mask 'folds': element 4 is out of range: the folds are numbered 0 … 3"),
+    ({"light": {"mask": {"folds": [-1]}}}, r"mask 'folds': element -1 is out of range"),
+    ({"light": {"mask": {"fold": [0]}}}, r"mask: unknown family 'fold' \(did you mean 'folds'\?\); allowed: 'folds', "
+                                         r"'bars', 'bending'"),
+    ({"light": {"mask": {"bars": [0]}}}, r"mask: the family 'bars' is not light-reactive in this scene"),
+    ({"light": {"mask": {"folds": [0.5]}}}, r"mask 'folds' = \[0.5\] is not allowed: give element indices"),
+    ({"light": {"Tt": 1.0}}, r"light: unknown key 'Tt' \(did you mean 'T'\?\)"),
+    ({"stages": [{"load": 1.0}]}, r"stage: unknown key 'load'"),
+    ({"stages": []}, r"stages = \[\] is not allowed: give a non-empty list"),
+    ({"light": {}, "Kstar": 1.0}, r"give either Kstar= .* or light="),
+    ({"scene": {"light_reactive": ["folds", "hinges"]}}, r"light_reactive 'hinges' is not allowed; allowed values: "
+                                                         r"'folds', 'bars', 'bending'"),
+])
+def test_bad_light_input_names_it_its_value_and_what_is_allowed(kwargs, message):
+    with pytest.raises(ValueError, match=message):
+        shape_memory_cycle(patterns.beelze(), **kwargs)
+
+
+def test_light_coerces_and_checks():
+    assert Light.coerce(None) == Light() and Light.coerce({"T": 1.0}).T == 1.0
+    with pytest.raises(ValueError, match=r"light = 3 is not allowed"):
+        Light.coerce(3)
