@@ -10,6 +10,11 @@
    CSC conversion each iteration (instead of the precomputed pattern) and a dense
    LU factorisation (scipy.linalg.lu_factor, up to ~2000 DOFs).
 
+3. The light-programmed cycle (issue 14) beside today's, in the same run: the Kresling
+   cycle with folds and bars light-reactive and the panel-intersection check at every
+   state, against the folds-only cycle without the check (the cycle before issue 14), with
+   the target of under 2× its time; and the cost of the check alone per state.
+
 Options: ``--quick`` (fewer sizes and repeats).
 """
 
@@ -127,6 +132,39 @@ def bench_iteration(layer_counts, repeats):
     print()
 
 
+def bench_light(repeats):
+    print("## The light-programmed cycle beside today's (Kresling, same run)\n")
+    from lasmp.origami.intersections import IntersectionCheck
+
+    problem = patterns.kresling()
+    cases = (
+        ("folds only, no intersection check (before issue 14)", {"check_intersections": False}),
+        ("folds only, intersection check", {}),
+        ("folds + bars, intersection check", {"scene": {"light_reactive": ["folds", "bars"]}}),
+        ("folds + bars, K* from the light, intersection check",
+         {"scene": {"light_reactive": ["folds", "bars"]}, "light": {}}),
+    )
+    print(f"| {'cycle':<52} | {'wall time [s]':>13} | {'CPU time [s]':>12} | {'ratio (CPU)':>11} | "
+          f"{'states':>6} | {'Newton its':>10} |")
+    print("|" + "|".join("-" * w for w in (54, 15, 14, 13, 8, 12)) + "|")
+    base = None
+    for label, kwargs in cases:
+        result = shape_memory_cycle(problem, **kwargs)
+        wall = best_time(lambda: shape_memory_cycle(problem, **kwargs), repeats)
+        cpu = cpu_time(lambda: shape_memory_cycle(problem, **kwargs), repeats)
+        base = cpu if base is None else base
+        print(f"| {label:<52} | {wall:>13.3f} | {cpu:>12.3f} | {cpu / base:>11.2f} | "
+              f"{result.history.sizes['step']:>6} | {result.n_iterations:>10} |")
+    result = shape_memory_cycle(problem)
+    check = IntersectionCheck(problem.structure)
+    x = problem.nodes[None] + result.history.displacement.values
+    angles = result.history.fold_angle.values
+    states = len(x)
+    t = cpu_time(lambda: check.along(x, angles), repeats)
+    print(f"\nintersection check alone: {1e3 * t / states:.3f} ms per state ({states} states, "
+          f"{len(problem.triangles)} triangles); target: folds + bars with the check under 2x the first row\n")
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="fewer sizes and repeats")
@@ -137,6 +175,7 @@ def main():
 
     print(f"load average at start: {os.getloadavg()[0]:.2f} (2 cores shared with other jobs)\n")
     bench_cycles(repeats)
+    bench_light(repeats)
     bench_iteration(layers, repeats)
 
 
