@@ -8,7 +8,10 @@ Layers, from the top:
 * :class:`~lasmp.origami.builder.PatternBuilder` — materials, discretisation and solver
   options → :class:`OrigamiProblem`, for the patterns and a user's own;
 * :func:`shape_memory_cycle` — load, irradiate (the scene's light-reactive families get
-  a second network), unload (§3.5);
+  a second network), unload (§3.5), in stages and with a recovery; the light's dose makes
+  the networks (:mod:`~lasmp.origami.irradiation`, its input :mod:`~lasmp.origami.lighting`),
+  panels passing through each other are reported (:mod:`~lasmp.origami.intersections`),
+  the history is built in :mod:`~lasmp.origami.history`;
 * :func:`follow_path` — one equilibrium path; the path controls (MGDCM, load,
   displacement) are strategy objects in :data:`CONTROLS`
   (:mod:`~lasmp.origami.controls`); Newton's shared pieces and :func:`equilibrate` in
@@ -17,7 +20,8 @@ Layers, from the top:
   folds, bends — topology composed with a law) and assembles energy, internal force and
   tangent on a precomputed sparsity pattern;
 * :func:`build_structure` — nodes, panels, supports → bars and hinges (N4B5/N5B8);
-* element laws: :mod:`~lasmp.origami.bars` (Ogden), :mod:`~lasmp.origami.hinges`
+* element laws: :mod:`~lasmp.origami.bars` (Ogden, and with light-made networks),
+  :mod:`~lasmp.origami.hinges`
   (enhanced-linear, (3.22)), :mod:`~lasmp.origami.dihedral`; loads:
   :mod:`~lasmp.origami.loads`.
 """
@@ -32,7 +36,9 @@ _EXPORTS = {
     "ArmFollowerLoad": "loads", "NodalLoad": "loads", "PanelFollowerLoad": "loads", "PathResult": "mgdcm",
     "follow_path": "mgdcm", "ArmAngleOffset": "problem", "FoldAngleOffset": "problem",
     "OrigamiProblem": "problem", "RelativeHeight": "problem", "Structure": "structure",
-    "build_structure": "structure", "check_supports": "structure",
+    "build_structure": "structure", "check_supports": "structure", "MultiNetworkOgdenLaw": "bars",
+    "Light": "lighting", "Stage": "lighting", "Recovery": "lighting", "IntersectionCheck": "intersections",
+    "triangles_intersect": "intersections",
 }
 
 
@@ -48,8 +54,9 @@ def __getattr__(name):
 
 __all__ = [
     "ArmAngleOffset", "ArmFollowerLoad", "BarFamily", "CONTROLS", "CycleResult", "EquilibriumResult",
-    "FoldAngleOffset", "HingeFamily", "Irradiated", "Materials", "Model", "NodalLoad", "OrigamiProblem",
-    "PanelFollowerLoad", "PathResult", "PatternBuilder", "RelativeHeight", "STATUS_MESSAGES", "SecondNetwork", "Structure",
+    "FoldAngleOffset", "HingeFamily", "IntersectionCheck", "Irradiated", "Light", "Materials", "Model",
+    "MultiNetworkOgdenLaw", "NodalLoad", "OrigamiProblem", "PanelFollowerLoad", "PathResult", "PatternBuilder",
+    "Recovery", "RelativeHeight", "STATUS_MESSAGES", "SecondNetwork", "Stage", "Structure",
     "build_structure", "check_supports", "check_tangent", "equilibrate", "follow_path", "patterns",
-    "shape_memory_cycle",
+    "shape_memory_cycle", "triangles_intersect",
 ]
