@@ -1,0 +1,91 @@
+"""The origami_cycle study kind with the light: sweeps of T and friends, their stores and figures."""
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from lasmp import plots, store, studies
+from lasmp.origami import patterns, shape_memory_cycle
+
+
+def test_a_sweep_of_the_irradiation_time_plans_one_cycle_per_point():
+    study = studies.plan_study("t", {"kind": "origami_cycle", "patterns": ["bird", "kresling"],
+                                   "sweep": {"T": [10.0, 100.0]}, "fixed": {"sigma0": 2000.0},
+                                   "scene": {"light_reactive": ["folds", "bars"]}})
+    assert study.dims == {"pattern": ["bird", "kresling"], "T": [10.0, 100.0]}
+    specs = [j.spec for j in study.jobs]
+    assert [s["light"] for s in specs] == [{"T": 10.0, "sigma0": 2000.0}, {"T": 100.0, "sigma0": 2000.0}] * 2
+    assert all(s["Kstar"] is None and s["scene"] == {"light_reactive": ["folds", "bars"]} for s in specs)
+    (fig,) = studies.figure_specs({"t": study}).values()
+    assert fig == {"study": "t", "plot": "lasmp.plots:origami_sweep", "sel": {}, "x": "T"}
+
+
+@pytest.mark.parametrize("cfg, message", [
+    ({"sweep": {"Kstar": [1.0], "T": [1.0]}}, r"Kstar \(given directly\) and the light that makes it \(T\) exclude"),
+    ({"sweep": {"T": [-1.0]}}, r"parameter 'T' = -1 s \(at index \(0,\)\) is out of range: must be >= 0 s"),
+    ({"fixed": {"Tt": 1.0}}, r"fixed: unknown key 'Tt' \(did you mean 'T'\?\)"),
+    ({"sweep": {"T": [1.0]}, "fixed": {"T": 2.0}}, r"'T' is both swept and fixed"),
+    ({"scene": {"light_reactive": ["folds", "bar"]}}, r"scene: light_reactive 'bar' is not allowed"),
+    ({"sweep": {"mu2": [1.0]}}, r"unknown key 'mu2'"),
+])
+def test_bad_origami_studies_fail_at_plan_time(cfg, message):
+    with pytest.raises(ValueError, match=message):
+        studies.plan_study("bad", {"kind": "origami_cycle", "patterns": "bird", **cfg})
+
+
+@pytest.fixture(scope="module")
+def light_store(tmp_path_factory):
+    study = studies.plan_study("lit", {"kind": "origami_cycle", "patterns": ["bird"], "sweep": {"T": [60.0, 600.0]},
+                                     "fixed": {"T_recovery": 100.0}})
+    tmp = tmp_path_factory.mktemp("lit")
+    paths = []
+    for job in study.jobs:
+        paths.append(tmp / job.path)
+        store.write_atomic(studies.run_job(job.spec), paths[-1])
+    return studies.combine_study(study.plan(), paths)
+
+
+def test_the_store_of_a_light_sweep_holds_the_new_variables(light_store):
+    ds = light_store
+    assert ds["response_temporary"].dims == ("pattern", "T")
+    assert ds["intersecting_pairs"].dims == ("pattern", "T", "step") and ds["stage"].dims == ("pattern", "T", "step")
+    np.testing.assert_array_equal(ds["first_intersection_step"], [[-1, -1]])
+    direct = shape_memory_cycle(patterns.bird(), light={"T": 600.0}, recovery=100.0)
+    one = ds.sel(pattern="bird", T=600.0)
+    assert float(one["Kstar_used"]) == pytest.approx(direct.Kstar[0], rel=1e-14)
+    assert float(one["fixity"]) == pytest.approx(direct.fixity, rel=1e-12)
+    assert float(one["recovery"]) == pytest.approx(direct.recovery, rel=1e-12) and 0 < direct.recovery < 1
+    np.testing.assert_allclose(one["nodes_recovered"].values, direct.nodes_recovered, rtol=1e-12, atol=1e-16)
+    assert float(one["response_recovered"]) == pytest.approx(direct.history.response.values[-1], rel=1e-12)
+    assert ds["T"].attrs["units"] == "s" and ds["fixity"].attrs["long_name"].startswith("shape fixity")
+    # more light, more fixity
+    assert float(ds["fixity"].sel(pattern="bird", T=600.0)) > float(ds["fixity"].sel(pattern="bird", T=60.0))
+
+
+def _texts(fig):
+    return " ".join(t.get_text() for t in fig.texts)
+
+
+def test_the_cycle_figure_draws_the_recovery_and_warns_of_intersections(light_store):
+    one = light_store.sel(pattern="bird", T=600.0)
+    one = one.isel(step=np.flatnonzero(np.isfinite(one["load_factor"].values)))
+    fig = plots.origami_cycle(one)
+    assert [ax.get_title() for ax in fig.axes[:4]] == ["original shape", "irradiated shape", "temporary shape",
+                                                       "recovered shape"]
+    labels = [line.get_label() for line in fig.axes[4].get_lines()]
+    assert "recovery (cleaving light, ε = 0)" in labels and "warning" not in _texts(fig)
+    flagged = one.copy()
+    flagged["intersecting_pairs"] = flagged["intersecting_pairs"].where(flagged["step"] < 3, 2)
+    flagged["first_intersection_step"] = xr.DataArray(3)
+    fig = plots.origami_cycle(flagged)
+    assert "warning: panels pass through each other from step 3 (2 pair(s) at most)" in _texts(fig)
+    assert "panels pass through each other" in [line.get_label() for line in fig.axes[4].get_lines()]
+
+
+def test_the_sweep_figure_marks_the_points_whose_panels_intersect(light_store):
+    ds = light_store.copy()
+    assert "panels pass through each other" not in [ln.get_label() for ln in plots.origami_sweep(ds, "T").axes[0].lines]
+    ds["first_intersection_step"] = ds["first_intersection_step"].copy(data=[[-1, 4]])
+    lines = {ln.get_label(): ln for ln in plots.origami_sweep(ds, "T").axes[0].lines}
+    np.testing.assert_array_equal(lines["panels pass through each other"].get_xdata(), [600.0])
+    assert "recovered shape" in lines
