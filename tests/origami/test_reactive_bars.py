@@ -8,7 +8,7 @@ import pytest
 from scipy.integrate import quad
 from scipy.optimize import brentq
 from test_families import family_check
-from test_light import alpha_bar, membrane
+from test_light_dose import alpha_bar, membrane
 
 from lasmp.origami import NodalLoad, OrigamiProblem, build_structure, patterns, shape_memory_cycle
 from lasmp.origami.assembly import Model

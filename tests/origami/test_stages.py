@@ -3,7 +3,7 @@ closed form; recovery by the cleaving light."""
 
 import numpy as np
 import pytest
-from test_light import closed_form
+from test_light_dose import closed_form
 
 from lasmp.origami import patterns, shape_memory_cycle
 

@@ -143,14 +143,16 @@ class MultiNetworkOgdenLaw:
     force of a bar is N = dU/dℓ = A [S(λ) λ + Σ_j S(λ/λ*_j; μ2_j) λ/λ*_j²]; after
     unloading, a free bar stops where N = 0.
 
-    Agreement with MERLIN2.LUX (the thesis author's modification of MERLIN2 for light-
-    reactive bars): the same construction — a second Ogden term in the strain from L*,
-    on the original volume — and, with K* given directly, the same automatic rule for
-    its modulus, μ2 = μ K*/KF (the bars' second network stands to the first as the
-    folds' does).  Differences: here μ2 may also follow the light dose (μ2 = μ (K2/KF)
-    ᾱ_m, :mod:`lasmp.origami.irradiation`), a bar may be irradiated several times
-    (one term per stage) and a network may be cleaved again (μ2 → 0 in recovery);
-    MERLIN2.LUX irradiates once, uniformly.
+    Agreement with MERLIN2.LUX, the thesis author's modification of MERLIN2 with light-
+    reactive bars (as issue 14 describes it; its source is not part of lasmp): the same
+    construction — a second Ogden term in the strain from L*, on the original volume —
+    and, with K* given directly, the same automatic rule for its modulus, μ2 = μ K*/KF
+    (the bars' second network stands to the first as the folds' does).  Differences, and
+    why: here μ2 may also follow the light's dose, μ2 = μ (K2/KF) ᾱ_m with ᾱ_m the extent
+    averaged over the thickness (:mod:`lasmp.origami.irradiation`), because the sweeps
+    name the light, not K*; a bar may be irradiated in several stages (one term each) and
+    its networks cleaved again (μ2 → 0 in the recovery), because the cycle has stages and a
+    recovery; MERLIN2.LUX irradiates once, uniformly.
 
     Attributes
     ----------
