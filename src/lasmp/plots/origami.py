@@ -93,10 +93,11 @@ def origami_cycle(ds: xr.Dataset, x: str | None = None) -> plt.Figure:
     ax.set_title("equilibrium paths", fontsize="small")
     fig.suptitle(f"{ds['pattern'].item()}: shape-memory cycle, K* = {float(ds['Kstar_used']):g} N")
     if first is not None:
-        fig.text(0.5, 0.955, f"warning: {INTERSECTION_WARNING} from step {first} "
+        fig.text(0.5, 0.925, f"warning: {INTERSECTION_WARNING} from step {first} "
                  f"({int(ds['intersecting_pairs'].max())} pair(s) at most) — no contact in the model",
                  color="red", ha="center", fontsize="small")
-    fig.subplots_adjust(left=0.04, right=0.97, bottom=0.08, top=0.9, wspace=0.15, hspace=0.2)
+    fig.subplots_adjust(left=0.04, right=0.97, bottom=0.08, top=0.88 if first is not None else 0.92, wspace=0.15,
+                        hspace=0.2)
     return fig
 
 
