@@ -99,8 +99,8 @@ def angle_limits(theta1, theta2):
 
 def poles(theta1, theta2):
     """The angles (rad) a hinge with limits θ1, θ2 cannot reach: 0 and 2π, or ∓∞ without the zone."""
-    theta1, theta2 = np.asarray(theta1, dtype=float), np.asarray(theta2, dtype=float)
-    return np.where(theta1 > 0.0, 0.0, -np.inf), np.where(theta2 < 2.0 * np.pi, 2.0 * np.pi, np.inf)
+    lower, upper = angle_limits(theta1, theta2)
+    return np.where(np.isfinite(lower), 0.0, lower), np.where(np.isfinite(upper), 2.0 * np.pi, upper)
 
 
 def hinge_elements(x, reference_angle, theta0, modulus, length, theta1, theta2):
