@@ -62,23 +62,19 @@ def study_schema() -> dict:
         "max_points": {"description": "largest grid this study may have (overrides the config's max_points)",
                        "type": "integer", "minimum": 1},
     }
-    sweepable = {}
-    for k in kinds.values():
-        for key, spec in k.schema().items():
-            properties.setdefault(key, spec)
-        sweepable.update(dict.fromkeys(k.sweepable()))
-    properties["sweep"] = {"description": "parameter -> values; the study's grid is their outer product",
-                           "type": "object", "propertyNames": {"enum": list(sweepable)},
-                           "additionalProperties": {"$ref": "#/$defs/values"}}
-    # each kind admits only its own keys
-    branches = [{"if": {"properties": {"kind": {"const": n}}, "required": ["kind"]},
-                 "then": {"propertyNames": {"enum": [*COMMON_KEYS, *k.keys]}}}
-                for n, k in kinds.items()]
+    # each kind admits only its own keys, with its own schema for each (a key may mean different
+    # things to two kinds: `scene` names scenes for the inflation kinds, gives options for origami)
+    branches = []
+    for n, k in kinds.items():
+        own = {**k.schema(), "sweep": {
+            "description": "parameter -> values; the study's grid is their outer product", "type": "object",
+            "propertyNames": {"enum": list(k.sweepable())}, "additionalProperties": {"$ref": "#/$defs/values"}}}
+        branches.append({"if": {"properties": {"kind": {"const": n}}, "required": ["kind"]},
+                         "then": {"propertyNames": {"enum": [*COMMON_KEYS, *k.keys]}, "properties": own}})
     return {
         "$schema": "https://json-schema.org/draft/2020-12/schema",
         "title": "one study (an entry of `studies` in config/config.yaml, or a file config/sweeps/<name>.yaml)",
         "type": "object",
-        "additionalProperties": False,
         "required": ["kind"],
         "$defs": {"real": REAL, "values": VALUES},
         "properties": properties,

@@ -10,15 +10,22 @@ from lasmp.params.vocabulary import Parameter
 from lasmp.studies.origami_cycle import pattern_names
 
 
+def kind_properties(schema, kind):
+    """The properties the schema gives a study of ``kind`` (its branch)."""
+    (branch,) = [b for b in schema["allOf"] if b["if"]["properties"]["kind"]["const"] == kind]
+    return branch["then"]["properties"]
+
+
 def test_schema_lists_come_from_the_registries():
     schema = config_schema.study_schema()
     jsonschema.Draft202012Validator.check_schema(schema)
-    props = schema["properties"]
-    assert props["kind"]["enum"] == list(studies.KINDS)
-    assert props["geometry"]["else"]["enum"] == [g for g in GEOMETRIES if GEOMETRIES[g].family == "inflation"]
-    assert props["patterns"]["else"]["enum"] == list(pattern_names())
+    assert schema["properties"]["kind"]["enum"] == list(studies.KINDS)
+    radius, cycle = kind_properties(schema, "temporary_radius"), kind_properties(schema, "origami_cycle")
+    assert radius["geometry"]["else"]["enum"] == [g for g in GEOMETRIES if GEOMETRIES[g].family == "inflation"]
+    assert cycle["patterns"]["else"]["enum"] == list(pattern_names())
+    for k in studies.KINDS:
+        assert kind_properties(schema, k)["sweep"]["propertyNames"]["enum"] == list(studies.kind(k).sweepable())
     sweepable = {n for k in studies.KINDS for n in studies.kind(k).sweepable()}
-    assert set(props["sweep"]["propertyNames"]["enum"]) == sweepable
     assert {"Ri", "sigma0", "T", "depth", "ri", "Kstar"} <= sweepable
     assert "schedule" not in sweepable  # not a number
 
@@ -27,7 +34,7 @@ def test_a_newly_declared_parameter_is_in_the_schema_without_an_edit(monkeypatch
     p = Parameter("eta_test", "1", "a test parameter", family="photochemistry", default=0.5, lower=0.0,
                   cases=("cylinder", "ball"))
     monkeypatch.setitem(vocabulary.QUANTITIES, p.name, p)
-    props = config_schema.study_schema()["properties"]
+    props = kind_properties(config_schema.study_schema(), "temporary_radius")
     assert "eta_test" in props["sweep"]["propertyNames"]["enum"]
     assert "eta_test" in props["fixed"]["propertyNames"]["enum"]
 
