@@ -5,7 +5,8 @@
 # Schema: workflow/schemas/config.schema.yaml (this file's keys) and, for each study, the one
 # lasmp generates from its registries (`python -m lasmp.config_schema` prints it).
 
-chunk_size: 800      # inflation points per job, solved vectorised in one call
+job_seconds: 3       # seconds of work per job: jobs are sized by the cost of their points
+                     # (a study's chunk_size fixes the points per job instead)
 threads: 1           # threads per solver job (OMP/OPENBLAS/MKL_NUM_THREADS follow it)
 sweeps: config/sweeps/*.yaml
 

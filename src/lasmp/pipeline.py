@@ -91,7 +91,7 @@ def load_run(config: Mapping, sweeps: Mapping[str, tuple[str, object]] | None = 
     """
     if sweeps is None:
         sweeps = read_sweeps(config.get("sweeps", "config/sweeps/*.yaml"))
-    settings = {"chunk_size": int(config.get("chunk_size", 100)), "max_points": config.get("max_points")}
+    settings = {k: config.get(k) for k in ("chunk_size", "max_points", "job_seconds")}
     entries = {name: ("config", study) for name, study in dict(config.get("studies") or {}).items()}
     for name, (path, study) in sweeps.items():
         if name in entries:

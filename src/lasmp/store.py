@@ -131,11 +131,13 @@ def verify(paths) -> None:
     CorruptFiles
         Naming each file that fails, and why.
     """
+    import h5py
+
     problems = {}
     for path in paths:
-        try:
-            with xr.open_dataset(path, engine=ENGINE) as ds:
-                ds.load()
+        try:  # h5py directly: a small part of xarray's cost per file (studies may have thousands)
+            with h5py.File(path, "r") as f:
+                f.visititems(lambda name, item: item[()] if isinstance(item, h5py.Dataset) else None)
         except Exception as error:  # noqa: BLE001 - any failure to read back is a damaged file
             problems[str(path)] = f"{type(error).__name__}: {error}"
     if problems:

@@ -134,7 +134,7 @@ def combine_grid(paths, dims: Mapping[str, list], out, *, categories=(), coords=
         If a job's points or coordinates disagree with the plan, or a point is missing.
     """
     import dask.array as da
-    import h5netcdf
+    import h5py
     import xarray as xr
 
     from lasmp.store import label
@@ -145,7 +145,7 @@ def combine_grid(paths, dims: Mapping[str, list], out, *, categories=(), coords=
     paths = list(paths)
     with xr.open_dataset(paths[0], engine=ENGINE) as first:
         variables = {v: (first[v].dtype, dict(first[v].attrs)) for v in first.data_vars
-                     if first[v].dims == ("point",)}
+                     if first[v].dims == ("point",) and v not in dims}
         dim_attrs = {d: dict(first[d].attrs) for d in names}
     rows = max(1, (1 << 22) // max(1, int(np.prod(shape[1:], dtype=np.int64))))
     layout = (min(rows, shape[0]), *shape[1:]) if shape else ()
@@ -157,11 +157,10 @@ def combine_grid(paths, dims: Mapping[str, list], out, *, categories=(), coords=
     try:
         skeleton.to_netcdf(grid_tmp, engine=ENGINE)
         ranges = []
-        with h5netcdf.File(grid_tmp, "a") as f:
+        wanted = ["point", *names, *variables, *(coords or {})]
+        with h5py.File(grid_tmp, "a") as f:  # h5py: the skeleton's variables are its datasets
             for path in paths:
-                with xr.open_dataset(path, engine=ENGINE) as part:
-                    part = part.load()
-                ranges.append(_write_part(f, path, part, dims, shape, variables, coords or {}))
+                ranges.append(_write_part(f, path, read_arrays(path, wanted), dims, shape, variables, coords or {}))
         _check_cover(ranges, dims, shape, total)
         with xr.open_dataset(grid_tmp, engine=ENGINE, chunks=dict(zip(names, layout))) as grid:
             ds = grid.drop_encoding()
@@ -174,26 +173,40 @@ def combine_grid(paths, dims: Mapping[str, list], out, *, categories=(), coords=
         grid_tmp.unlink(missing_ok=True)
 
 
+def read_arrays(path, names) -> dict:
+    """The arrays ``names`` of an HDF5/netCDF file (those it has), as NumPy arrays.
+
+    Read with h5py directly: many times cheaper than opening an xarray Dataset, which
+    matters when a study has thousands of job files.  Values as stored (no CF decoding: job files
+    are written without scale factors or fill values).
+    """
+    import h5py
+
+    with h5py.File(path, "r") as f:  # a netCDF4 variable is an HDF5 dataset of the same name
+        return {n: np.asarray(f[n][()]) for n in names if n in f}
+
+
 def _write_part(f, path, part, dims, shape, variables, coords) -> tuple[int, int]:
     """Check one job's points and coordinates against the plan and write its values; its range."""
-    flat = part["point"].values
+    flat = part["point"]
     start, stop = (int(flat[0]), int(flat[-1]) + 1) if flat.size else (0, 0)
     if not np.array_equal(flat, np.arange(start, stop)):
         raise ValueError(f"job file {path}: its points are not one consecutive range; rerun that job")
     index = dict(zip(dims, np.unravel_index(flat, shape)))
     for d in dims:
-        if not np.array_equal(part[d].values, np.asarray(dims[d])[index[d]]):
+        if not np.array_equal(part[d].astype(str) if part[d].dtype.kind in "OSU" else part[d],
+                              np.asarray(dims[d])[index[d]]):
             raise ValueError(f"job file {path}: its {d!r} values disagree with the study's plan; rerun that job")
     for name, c in coords.items():  # values computed from the plan (e.g. <name>_used) against the job's
-        if name in part.variables:
+        if name in part:
             expected = np.asarray(c.values)[tuple(index[d] for d in c.dims)]
-            if not np.allclose(part[name].values, expected, rtol=1e-15, atol=0.0, equal_nan=True):
+            if not np.allclose(part[name], expected, rtol=1e-15, atol=0.0, equal_nan=True):
                 raise ValueError(f"job file {path}: its {name!r} values disagree with the study's plan; "
                                  "rerun that job")
     for block, offset, block_shape in flat_blocks(start, stop, shape):
         n = int(np.prod(block_shape))
         for v in variables:
-            f.variables[v][block] = part[v].values[offset:offset + n].reshape(block_shape)
+            f[v][block] = part[v][offset:offset + n].reshape(block_shape)
     return start, stop
 
 

@@ -93,6 +93,18 @@ def sweep_size(name: str, spec) -> int:
 MAX_POINTS = 5_000_000
 
 
+#: seconds of work a job is sized for when the study gives no ``chunk_size``: large enough that a
+#: job's start-up (importing xarray and the solvers, ~1 s) is a small part of it, small enough that
+#: a study still spreads over the cores
+JOB_SECONDS = 3.0
+
+
+def points_per_job(seconds_per_point: float, job_seconds: float | None = None) -> int:
+    """Points per job for a kind that costs ``seconds_per_point`` (measured on this machine)."""
+    target = JOB_SECONDS if job_seconds is None else float(job_seconds)
+    return max(1, int(target / max(seconds_per_point, 1e-12)))
+
+
 def check_size(study: str, sizes: Mapping[str, int], max_points) -> int:
     """The grid's number of points; a ValueError with the size and how to raise the limit if too big."""
     total = 1

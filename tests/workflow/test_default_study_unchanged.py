@@ -58,11 +58,18 @@ def _expected_attrs(var, attrs):
     return attrs_for(base) if _plain(attrs) == {"long_name": base} else _plain(attrs)
 
 
+#: the inflation solver's error estimate (m) is ~1e-16 m at the defaults and its last digits depend on
+#: how the points are batched into jobs (the summation order of the quadrature's rows), which the
+#: jobs' sizing may change: it is compared to 1e-13 of the radii (3e-15 m), not of itself
+ESTIMATES = {"error": 1e-13 * 0.03}
+
+
 def _equal_values(name, new, old):
     a, b = np.asarray(new.values), np.asarray(old.values)
     assert a.shape == b.shape, name
     if b.dtype.kind == "f":
-        np.testing.assert_allclose(a, b, rtol=1e-13, atol=0.0, equal_nan=True, err_msg=name)
+        atol = ESTIMATES.get(name.split(": ")[-1], 0.0)
+        np.testing.assert_allclose(a, b, rtol=1e-13, atol=atol, equal_nan=True, err_msg=name)
     else:
         np.testing.assert_array_equal(a, b, err_msg=name)
 

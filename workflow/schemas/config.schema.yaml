@@ -4,10 +4,13 @@ type: object
 additionalProperties: false
 properties:
   chunk_size:
-    description: parameter points per inflation job (one job solves them vectorised)
+    description: parameter points per job for every study (default - sized by cost, see job_seconds)
     type: integer
     minimum: 1
-    default: 100
+  job_seconds:
+    description: seconds of work per job when no chunk_size is given (jobs sized by each kind's cost per point)
+    type: number
+    exclusiveMinimum: 0
   max_points:
     description: largest grid a study may have (a study's own max_points wins); default 5,000,000
     type: integer

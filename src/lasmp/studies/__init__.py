@@ -39,7 +39,8 @@ def kind(name, label: str = "kind"):
     return KINDS[KINDS.check(name, label)]()
 
 
-def plan_study(name: str, cfg: Mapping, *, chunk_size: int = 100, max_points: int | None = None):
+def plan_study(name: str, cfg: Mapping, *, chunk_size: int | None = None, max_points: int | None = None,
+               job_seconds: float | None = None):
     """Check one study and cut it into jobs (:class:`lasmp.sweep.Study`).
 
     Parameters
@@ -48,11 +49,14 @@ def plan_study(name: str, cfg: Mapping, *, chunk_size: int = 100, max_points: in
         Study name; the combined store is ``results/<name>.h5``.
     cfg : mapping
         The study as in the config.
-    chunk_size : int
-        Parameter points per inflation job (the study's own ``chunk_size`` wins).
+    chunk_size : int, optional
+        Parameter points per job (the study's own ``chunk_size`` wins); default: sized by cost,
+        ``job_seconds`` of work per job.
     max_points : int, optional
         Largest grid allowed (the study's own ``max_points`` wins; default
         :data:`lasmp.sweep.MAX_POINTS`).
+    job_seconds : float, optional
+        Seconds of work per job when no chunk size is given (default :data:`lasmp.sweep.JOB_SECONDS`).
 
     Raises
     ------
@@ -61,9 +65,10 @@ def plan_study(name: str, cfg: Mapping, *, chunk_size: int = 100, max_points: in
     """
     if not isinstance(cfg, Mapping):
         raise ValueError(f"study {name!r} is {type(cfg).__name__} {cfg!r}, not a mapping of keys (kind, sweep, ...)")
-    study = kind(cfg.get("kind"), f"study {name!r}: kind").plan(name, cfg, chunk_size=chunk_size,
-                                                                 max_points=max_points)
-    study.settings = {"chunk_size": chunk_size, "max_points": max_points}
+    the_kind = kind(cfg.get("kind"), f"study {name!r}: kind")
+    the_kind.settings = {"job_seconds": job_seconds}
+    study = the_kind.plan(name, cfg, chunk_size=chunk_size, max_points=max_points)
+    study.settings = {"chunk_size": chunk_size, "max_points": max_points, "job_seconds": job_seconds}
     return study
 
 
@@ -77,7 +82,7 @@ def plan(config: Mapping, sweeps: Mapping[str, Mapping] = ()) -> dict:
     sweeps : mapping of str to mapping
         Study name (the file's stem) to its contents, from config/sweeps/*.yaml.
     """
-    settings = {"chunk_size": int(config.get("chunk_size", 100)), "max_points": config.get("max_points")}
+    settings = {k: config.get(k) for k in ("chunk_size", "max_points", "job_seconds")}
     studies = dict(config.get("studies") or {})
     for sname in sweeps:
         if sname in studies:

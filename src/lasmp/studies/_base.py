@@ -51,6 +51,8 @@ class StudyKind:
     categories: tuple = ()
     axis: str | None = None
     default_target = True
+    seconds_per_point = 1e-5
+    settings: dict = {}
 
     # -- planning -------------------------------------------------------------------------
     def sweepable(self) -> list[str]:
@@ -75,7 +77,7 @@ class StudyKind:
         if self.axis and self.axis not in (cfg.get("sweep") or {}):
             raise ValueError(f"study {name!r}: kind {self.name!r} needs sweep.{self.axis}")
 
-    def plan(self, name: str, cfg: Mapping, *, chunk_size: int = 100, max_points: int | None = None) -> Study:
+    def plan(self, name: str, cfg: Mapping, *, chunk_size: int | None = None, max_points: int | None = None) -> Study:
         """Check one study and cut it into jobs (ValueError naming the key at fault)."""
         raise NotImplementedError
 

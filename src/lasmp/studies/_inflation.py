@@ -1,7 +1,8 @@
 """What the inflation study kinds share: geometries × scenes × swept parameters, in batches.
 
 A study's grid is the outer product of its geometries, its models or scenes, and its swept
-parameters.  One job takes ``chunk_size`` consecutive grid points (C order) and solves those
+parameters.  One job takes consecutive grid points (C order; as many as ``job_seconds`` of work
+at the kind's ``seconds_per_point``, or the study's ``chunk_size``) and solves those
 of each (geometry, model/scene) in one vectorised call.  A kind fills in
 :meth:`InflationStudy.solve` (what one group of points computes) and its figures.
 
@@ -30,6 +31,7 @@ from lasmp.sweep import (
     chunks,
     grid_columns,
     job_hash,
+    points_per_job,
     real,
     sweep_size,
     sweep_values,
@@ -124,10 +126,11 @@ class InflationStudy(StudyKind):
     def check_axis(self, values: np.ndarray) -> None:
         """Range of the kind's own axis (``depth`` ∈ [0, 1], ``ri`` > 0)."""
 
-    def plan(self, name: str, cfg: Mapping, *, chunk_size: int = 100, max_points: int | None = None) -> Study:
+    def plan(self, name: str, cfg: Mapping, *, chunk_size: int | None = None, max_points: int | None = None) -> Study:
         self.check_study(name, cfg)
         raw, cfg = dict(cfg), {**DEFAULTS, **dict(cfg)}
-        chunk_size = cfg.get("chunk_size", chunk_size)
+        chunk_size = cfg.get("chunk_size", chunk_size) or points_per_job(self.seconds_per_point,
+                                                                           self.settings.get("job_seconds"))
         geometries = category("geometry", cfg.get("geometry", list(GEOMETRIES)), GEOMETRIES)
         scene_dim, scene_names, scenes = _scene_dim(name, cfg)
         sweep = dict(cfg["sweep"])

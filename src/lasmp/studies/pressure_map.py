@@ -24,7 +24,7 @@ class PressureMap(PressurePath):
     name = "pressure_map"
     description = "the pressure difference Delta P over (ri, one swept parameter) (2.27, 2.51)"
 
-    def plan(self, name, cfg, *, chunk_size=100, max_points=None):
+    def plan(self, name, cfg, *, chunk_size=None, max_points=None):
         others = [p for p in (cfg.get("sweep") or {}) if p != "ri"]
         if len(others) != 1 and "ri" in (cfg.get("sweep") or {}):
             raise ValueError(f"study {name!r}: kind 'pressure_map' needs sweep.ri and exactly one other swept "

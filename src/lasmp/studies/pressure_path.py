@@ -43,6 +43,7 @@ def one_temporary_radius_per_path(ds, rtol: float):
 class PressurePath(InflationStudy):
     name = "pressure_path"
     description = "the pressure difference Delta P against the current inner radius ri (2.27, 2.51)"
+    seconds_per_point = 3e-5  # three pressure differences (~8 µs) and a temporary radius a point, with margin
     axis = "ri"
 
     def check_axis(self, values):

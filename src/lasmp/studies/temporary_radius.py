@@ -32,6 +32,7 @@ def temporary_radius_columns(geometry, scene, params, rtol, n) -> dict:
 class TemporaryRadius(InflationStudy):
     name = "temporary_radius"
     description = "the temporary inner radius ri in the unloaded, stress-free shape (2.28, 2.52)"
+    seconds_per_point = 1e-5  # ~7 µs a point at rtol 1e-10 (benchmarks/bench_inflation.py), with margin
 
     def solve(self, geometry, scene, x, params, rtol, n):
         data = temporary_radius_columns(geometry, scene, params, rtol, n)

@@ -27,7 +27,7 @@ class WorkPrecision(StudyKind):
     categories = ("problem",)
     default_target = False  # it times things: run on its own, by name
 
-    def plan(self, name, cfg, *, chunk_size=100, max_points=None):
+    def plan(self, name, cfg, *, chunk_size=None, max_points=None):
         from lasmp.accuracy import PROBLEMS
 
         self.check_study(name, cfg)
