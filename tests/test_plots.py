@@ -98,6 +98,24 @@ def test_temporary_radius_map_is_a_colour_map_over_both_parameters():
     assert "r_i/R_i" in fig.axes[1].get_ylabel()  # colour bar
 
 
+def test_a_dense_map_is_drawn_thinned_from_a_lazy_store(tmp_path):
+    """A map of a big study draws every k-th value (at most plots.MAP_RESOLUTION a side)."""
+    T, s = np.geomspace(1, 1e4, 1000), np.linspace(0, 2e4, 900)
+    field = 0.03 + 0.01 * np.add.outer(np.log10(T), -s / 2e4)
+    ds = label(xr.Dataset(
+        {"ri_temp": (("T", "sigma0"), field), "status": (("T", "sigma0"), np.zeros(field.shape, int))},
+        coords={"T": T, "sigma0": s, "geometry": "ball", "model": "general", "Ri_used": 0.03},
+        attrs=_config(T={"spacing": "log"}),
+    ))
+    ds.to_netcdf(tmp_path / "big.h5", engine="h5netcdf")
+    lazy = xr.open_dataset(tmp_path / "big.h5", engine="h5netcdf", chunks={})
+    fig = plots.temporary_radius_map(lazy, "T")
+    mesh = fig.axes[0].collections[0]
+    values = np.asarray(mesh.get_array()).reshape(300, 334)  # every 3rd sigma0, every 3rd T
+    np.testing.assert_allclose(values, (field[::3, ::3] / 0.03).T)
+    assert "(drawn: one in 3 T, one in 3 sigma0)" in fig.axes[0].get_title() and mesh.get_rasterized()
+
+
 def _cycle(pattern="bird", ok=True):
     nodes = np.array([[0.07, 0, 0], [0, 0.025, 0], [-0.07, 0, 0], [0, -0.025, 0]])
     moved = nodes + [[0, 0, 0.05], [0, 0, 0], [0, 0, 0], [0, 0, 0]]

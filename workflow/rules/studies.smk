@@ -12,6 +12,8 @@ rule solve:
     threads: config["threads"]
     log:
         "logs/{study}/jobs/{job}.log",
+    benchmark:
+        "logs/{study}/jobs/{job}.benchmark.tsv"  # wall time and peak memory (max_rss) of the job
     conda:
         "../envs/lasmp.yaml"
     script:
@@ -30,6 +32,8 @@ rule combine:
     threads: 1
     log:
         "logs/{study}/combine.log",
+    benchmark:
+        "logs/{study}/combine.benchmark.tsv"
     conda:
         "../envs/lasmp.yaml"
     script:

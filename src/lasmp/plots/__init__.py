@@ -131,13 +131,23 @@ def temporary_radius_curve(ds: xr.Dataset, x: str) -> plt.Figure:
     return fig
 
 
+#: largest number of values a map draws along each axis (a denser store is drawn at every k-th value)
+MAP_RESOLUTION = 400
+
+
 def temporary_radius_map(ds: xr.Dataset, x: str) -> plt.Figure:
-    """Temporary inner radius over two swept parameters as a colour map."""
+    """Temporary inner radius over two swept parameters as a colour map.
+
+    A store denser than :data:`MAP_RESOLUTION` values along an axis is drawn at every k-th
+    value (said in the title), read lazily: a map of a 10-million-point study stays a figure.
+    """
     dims = [d for d in ds["ri_temp"].dims]
     y = [d for d in dims if d != x][0]
+    steps = {d: max(1, -(-ds.sizes[d] // MAP_RESOLUTION)) for d in (x, y)}
+    ds = ds.isel({d: slice(None, None, k) for d, k in steps.items()}).load()
     field = (ds["ri_temp"] / _used(ds, "Ri")).transpose(y, x)
     fig, ax = plt.subplots(figsize=(6, 4.5))
-    mesh = ax.pcolormesh(ds[x], ds[y], field, shading="nearest", cmap="viridis")
+    mesh = ax.pcolormesh(ds[x], ds[y], field, shading="nearest", cmap="viridis", rasterized=True)
     ax.contour(ds[x], ds[y], field, colors="w", linewidths=0.6)
     bad = (ds["status"].transpose(y, x) != 0).values
     if bad.any():
@@ -151,7 +161,9 @@ def temporary_radius_map(ds: xr.Dataset, x: str) -> plt.Figure:
     ax.set_xlabel(axis_label(ds[x], x))
     ax.set_ylabel(axis_label(ds[y], y))
     dim = _scene_dim(ds)
-    ax.set_title(f"{ds['geometry'].item()}, {ds[dim].item()}: temporary shape")
+    thinned = (" (drawn: one in " + ", one in ".join(f"{k} {d}" for d, k in steps.items() if k > 1) + ")"
+               if max(steps.values()) > 1 else "")
+    ax.set_title(f"{ds['geometry'].item()}, {ds[dim].item()}: temporary shape{thinned}", fontsize="medium")
     fig.tight_layout()
     return fig
 
@@ -167,8 +179,12 @@ def draw(ds: xr.Dataset, spec) -> plt.Figure:
     module, function = spec["plot"].split(":")
     plot = getattr(importlib.import_module(module), function)
     x = {"x": spec["x"]} if spec.get("x") is not None else {}
-    # a lazily opened store: read only the selection this figure draws
-    return plot(ds.sel(spec.get("sel") or {}).load(), **x, **spec.get("options", {}))
+    # a lazily opened store: read the selection this figure draws, unless it is large (a map of a
+    # big study thins it out itself)
+    selection = ds.sel(spec.get("sel") or {})
+    if selection.nbytes < 2**28:
+        selection = selection.load()
+    return plot(selection, **x, **spec.get("options", {}))
 
 
 def save(fig: plt.Figure, *paths: str | os.PathLike) -> None:
