@@ -11,17 +11,28 @@ sequential irradiation.  Stores the history over ``step`` (``load_factor``, ``ph
 original, irradiated (loaded), temporary and recovered shapes, the triangles, and per cycle
 its ``status``, ``message``, response at the loaded, temporary and recovered states,
 ``fixity``, ``recovery`` and ``first_intersection_step`` (-1: none).  Figures: shapes and
-paths per pattern (Figs 4.2–4.8), or the temporary shape against the swept parameter.
+paths per pattern (Figs 4.2–4.8) with an animated GIF of each cycle, or the temporary shape
+against the swept parameter.
+
+A pattern is a registered name or a FOLD file with its supports, loads and light
+(``pattern: {fold: ..., supports: ..., loads: ..., light: ...}``, see
+:mod:`lasmp.origami.fold.config`); its path is relative to the working directory (where
+Snakemake runs, beside ``config/``), and the job's spec carries the resolved path and the
+file's SHA-256, so that editing the file reruns its jobs.  Every cycle is also written as a
+FOLD file with its frames (:meth:`OrigamiCycle.exports`, by the figure stage from the store).
 """
 
 from __future__ import annotations
 
 import itertools
 import json
+import re
 from collections.abc import Mapping
+from pathlib import Path
 
 import numpy as np
 
+from lasmp.params.checks import check_choice
 from lasmp.params.vocabulary import check_value
 from lasmp.studies import KINDS
 from lasmp.studies._base import StudyKind, figure, figure_stem, provenance_attrs, study_line, thesis
@@ -32,6 +43,10 @@ from lasmp.sweep import Job, Study, category, check_keys, job_hash, real, sweep_
 #: planning does not import the solver)
 LIGHT = ("T", "sigma0", "I0", "t_hinge", "K2", "A")
 RECOVERY = ("T_recovery", "I_recovery", "B")
+#: a pattern's name in the store, its jobs' and figures' file names
+NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]*")
+#: Fig. numbers of the thesis drawn by the cycle figures of the registered patterns
+THESIS_FIGURES = {"bird": "4.2", "beelze": "4.4", "beelze_n": "4.6", "kresling": "4.8"}
 
 
 def pattern_names() -> tuple[str, ...]:
@@ -46,7 +61,7 @@ class OrigamiCycle(StudyKind):
     name = "origami_cycle"
     family = "origami"
     description = "the shape-memory cycle of an origami pattern: load, irradiate, unload (ch. 4)"
-    keys = ("patterns", "fixed", "scene", "stages")
+    keys = ("patterns", "pattern", "fixed", "scene", "stages")
     categories = ("pattern",)
 
     def sweepable(self):
@@ -55,7 +70,7 @@ class OrigamiCycle(StudyKind):
     def plan(self, name, cfg, *, chunk_size=100, max_points=None):
         self.check_study(name, cfg)
         values = {p: sweep_values(p, spec) for p, spec in dict(cfg.get("sweep") or {}).items()}
-        patterns = category("patterns", cfg.get("patterns", list(pattern_names())), pattern_names())
+        patterns, folds = study_patterns(name, cfg)
         check_keys(f"study {name!r}: fixed", dict(cfg.get("fixed") or {}), self.sweepable())
         fixed = {p: real(f"fixed.{p}", v) for p, v in dict(cfg.get("fixed") or {}).items()}
         both = set(fixed) & set(values)
@@ -84,6 +99,8 @@ class OrigamiCycle(StudyKind):
         for pattern, *point in itertools.product(patterns, *(dims[p] for p in swept)):
             at = {**fixed, **dict(zip(swept, point))}
             spec = {"kind": self.name, "pattern": pattern, "Kstar": at.get("Kstar")}
+            if pattern in folds:
+                spec["fold"] = folds[pattern]
             light = {p: at[p] for p in LIGHT if p in at}
             recovery = {p: at[p] for p in RECOVERY if p in at}
             spec.update({k: v for k, v in (("light", light), ("recovery", recovery)) if v})
@@ -96,7 +113,8 @@ class OrigamiCycle(StudyKind):
 
     def describe(self, spec: Mapping) -> str:
         kstar = "its default K*" if spec["Kstar"] is None else f"K* = {spec['Kstar']:g} N"
-        return f"{self.name}: shape-memory cycle of pattern {spec['pattern']!r} with {kstar}"
+        source = f" (FOLD file {spec['fold']['fold']})" if "fold" in spec else ""
+        return f"{self.name}: shape-memory cycle of pattern {spec['pattern']!r}{source} with {kstar}"
 
     def run(self, spec: Mapping):
         """Run one shape-memory cycle of one pattern at one point; return it as a Dataset.
@@ -109,12 +127,12 @@ class OrigamiCycle(StudyKind):
         cycle's ``status``, ``message``, response at the loaded, temporary and recovered
         states, ``fixity``, ``recovery`` and ``first_intersection_step``.
         """
-        from lasmp.origami import patterns, shape_memory_cycle
+        from lasmp.origami import shape_memory_cycle
         from lasmp.store import attrs_for
 
-        problem = getattr(patterns, spec["pattern"])()
+        problem, stages = problem_of(spec)
         result = shape_memory_cycle(problem, Kstar=spec["Kstar"], light=spec.get("light"),
-                                    recovery=spec.get("recovery"), scene=spec.get("scene"), stages=spec.get("stages"))
+                                    recovery=spec.get("recovery"), scene=spec.get("scene"), stages=stages)
         history = result.history
         response = history["response"]
         loaded = history["phase"].values == 0
@@ -183,23 +201,50 @@ class OrigamiCycle(StudyKind):
                            {q: study.dims[q][0] for q in swept if q != p}, p, category="origami",
                            caption=caption.format(x=f"``{p}`` (the other swept parameters at their first values)"))
                     for p in swept]
-        numbers = {"bird": "4.2", "beelze": "4.4", "beelze_n": "4.6", "kresling": "4.8"}
-        return [figure(figure_stem(study, {"pattern": p}), "lasmp.plots:origami_cycle", {"pattern": p},
-                       category="origami",
-                       caption=(f"Shape-memory cycle of the {p} pattern: original, irradiated (loaded) and "
-                                "temporary shapes, and the equilibrium paths of the original (loading) and "
-                                "irradiated (unloading) structure; a warning where panels pass through each other."
-                                + thesis(numbers.get(p)) + study_line(study)))
-                for p in study.dims["pattern"]]
+        return [self._cycle_figure(study, p) for p in study.dims["pattern"]]
+
+    def _cycle_figure(self, study: Study, pattern: str) -> dict:
+        """The figure of one pattern's cycle, with its animation (a GIF, see :mod:`lasmp.pipeline`)."""
+        spec = study.config.get("pattern")
+        fold = any(isinstance(p, Mapping) and _fold_name(p) == pattern
+                   for p in ([spec] if spec is not None else _as_list(study.config.get("patterns", ()))))
+        what = f"the FOLD pattern {pattern}" if fold else f"the {pattern} pattern"
+        thesis_line = thesis(None if fold else THESIS_FIGURES.get(pattern))
+        out = figure(figure_stem(study, {"pattern": pattern}), "lasmp.plots:origami_cycle", {"pattern": pattern},
+                     category="origami",
+                     caption=(f"Shape-memory cycle of {what}: original, irradiated (loaded) and "
+                              "temporary shapes, and the equilibrium paths of the original (loading) and "
+                              "irradiated (unloading) structure; a warning where panels pass through each other."
+                              + thesis_line + study_line(study)))
+        out["animation"] = {
+            "plot": "lasmp.plots.origami:cycle_animation",
+            "caption": (f"Animation of the shape-memory cycle of {what}: the shape at each converged "
+                        "state of loading, irradiation, unloading (and recovery), with the phase and the load "
+                        "factor on each frame, beside the equilibrium path (response against load factor) "
+                        "traced so far." + study_line(study))}
+        return out
+
+    def exports(self, study: Study) -> list[dict]:
+        """One FOLD file per cycle, ``results/<study>/fold/<pattern>-<point>.fold`` (the job's name
+        without its hash), written from the store by :func:`write_fold`."""
+        out = []
+        for job in study.jobs:
+            spec = job.spec
+            sel = {"pattern": spec["pattern"], **dict(spec.get("point") or {})}
+            label = job.name.rsplit("-", 1)[0]
+            out.append({"path": f"results/{study.name}/fold/{label}.fold", "study": study.name,
+                        "write": "lasmp.studies.origami_cycle:write_fold", "sel": sel, "spec": spec})
+        return out
 
     def schema(self):
-        from lasmp.config_schema import names
-
         from lasmp.scene import OPTIONS
 
         families = list(OPTIONS["light_reactive"])
         return {
-            "patterns": names("origami patterns", pattern_names()),
+            "patterns": patterns_schema(),
+            "pattern": {"description": "one pattern: a registered name or a FOLD file with its supports, loads "
+                                       "and light (instead of patterns)",
+                        "if": {"type": "object"}, "then": fold_schema(), "else": {"enum": list(pattern_names())}},
             "fixed": {"description": "light, photochemistry and recovery parameters held at a value other than the "
                                      "default", "type": "object", "propertyNames": {"enum": self.sweepable()},
                       "additionalProperties": {"$ref": "#/$defs/real"}},
@@ -209,6 +254,110 @@ class OrigamiCycle(StudyKind):
             "stages": {"description": "sequential irradiation: a list of {load_factor, T, mask, I0}",
                        "type": "array", "items": {"type": "object"}},
         }
+
+
+def patterns_schema() -> dict:
+    """Schema of ``patterns``: one registered name, or a list of names and FOLD entries."""
+    from lasmp.config_schema import names
+
+    out = names("origami patterns: a registered name, or a list of names and FOLD files (mappings as for "
+                "pattern)", pattern_names())
+    out["then"]["items"] = {"if": {"type": "object"}, "then": fold_schema(), "else": out["then"]["items"]}
+    return out
+
+
+def fold_schema() -> dict:
+    """Schema of a FOLD pattern entry (:func:`lasmp.origami.fold.config.schema`)."""
+    from lasmp.origami.fold.config import schema
+
+    return schema()
+
+
+def _as_list(value) -> list:
+    return [value] if isinstance(value, (str, Mapping)) else list(value)
+
+
+def _fold_name(entry: Mapping) -> str:
+    """A FOLD entry's pattern name: its ``name``, else the file's stem."""
+    return str(entry.get("name") or Path(str(entry["fold"])).stem)
+
+
+def study_patterns(name: str, cfg: Mapping) -> tuple[list[str], dict]:
+    """The study's pattern names (its ``pattern`` dimension) and, per FOLD pattern among them, its
+    entry resolved for the jobs (:func:`lasmp.origami.fold.config.resolve`: the file's absolute
+    path and SHA-256).  A FOLD entry is checked here in full — the file read, the problem built,
+    the selectors applied — so that a bad one stops planning, naming the key.  A relative path
+    is relative to the working directory.
+
+    Raises
+    ------
+    ValueError
+        ``study '<name>': <key>: ...`` (``pattern``, ``patterns[i]``, and the entry's key).
+    """
+    if "pattern" in cfg and "patterns" in cfg:
+        raise ValueError(f"study {name!r}: give pattern (one) or patterns (a list), not both")
+    if "pattern" in cfg:
+        items = [("pattern", cfg["pattern"])]
+    else:
+        given = cfg.get("patterns", list(pattern_names()))
+        if isinstance(given, (str, Mapping)):
+            items = [("patterns", given)]
+        else:
+            if not given:
+                category("patterns", given, pattern_names())  # "patterns is empty; allowed values: ..."
+            items = [(f"patterns[{i}]", v) for i, v in enumerate(given)]
+    names, folds = [], {}
+    for where, value in items:
+        if isinstance(value, Mapping):
+            from lasmp.origami.fold.config import from_config, resolve
+
+            pattern = _fold_name(value)
+            if not NAME.fullmatch(pattern):
+                raise ValueError(f"study {name!r}: {where}: the pattern name {pattern!r} (the file's stem) is not "
+                                 "allowed in file names; give name: (letters, digits, '_', '-', '.')")
+            try:
+                entry = resolve({**dict(value), "name": pattern}, Path.cwd(), where=where)
+                from_config(entry, where=where)
+            except ValueError as error:
+                raise ValueError(f"study {name!r}: {error}") from None
+            folds[pattern] = _plain(entry)
+        else:
+            pattern = check_choice(where, value, pattern_names())
+        if pattern in names:
+            raise ValueError(f"study {name!r}: {where}: the pattern name {pattern!r} is used twice; give a FOLD "
+                             "entry its own name:")
+        names.append(pattern)
+    return names, folds
+
+
+def problem_of(spec: Mapping):
+    """(problem, stages) of a job: a registered pattern's problem and the study's stages, or a FOLD
+    pattern's problem rebuilt from its entry (its file's SHA-256 checked) and the stages with its
+    light selection as their mask (:func:`lasmp.origami.fold.config.light_mask`; a stage with its
+    own mask keeps it)."""
+    stages = spec.get("stages")
+    if "fold" not in spec:
+        from lasmp.origami import patterns
+
+        return getattr(patterns, spec["pattern"])(), stages
+    from lasmp.origami.fold.config import from_config, light_mask
+
+    setup = from_config(spec["fold"], where=f"pattern {spec['pattern']!r}")
+    mask = light_mask(setup, spec.get("scene"))
+    if mask is not None:
+        stages = [{"load_factor": 1.0, "mask": mask}] if stages is None else \
+            [{**dict(stage), "mask": dict(stage).get("mask", mask)} for stage in stages]
+    return setup.problem, stages
+
+
+def write_fold(ds, spec: Mapping, path) -> None:
+    """Write one stored cycle (``ds``: the store at one pattern and point) as a FOLD file with its
+    frames (:func:`lasmp.origami.fold.write`), the problem rebuilt from the job's ``spec``."""
+    from lasmp.origami.fold import write
+    from lasmp.origami.fold.stored import stored_cycle
+
+    problem, _ = problem_of(spec)
+    write(path, problem, stored_cycle(ds, problem))
 
 
 def _plain(value):

@@ -26,6 +26,7 @@ from), ``edges_foldAngle`` (deg, valley > 0).  lasmp's own fields (``lasmp:`` na
 from __future__ import annotations
 
 import json
+import os
 from pathlib import Path
 
 import numpy as np
@@ -205,7 +206,11 @@ def _cycle_fields(problem, result, lay) -> dict:
     s, h = problem.structure, result.history
     n = s.n_input_nodes
     x = s.nodes[None] + h["displacement"].values
-    phases = str(h["phase"].attrs.get("flag_meanings", "loading unloading")).split()
+    from lasmp.origami.history import PHASES
+
+    phases = dict(enumerate(PHASES))  # by code: a history's flag_values name only the phases it has
+    meanings = str(h["phase"].attrs.get("flag_meanings", "")).split()
+    phases.update(zip(np.atleast_1d(h["phase"].attrs.get("flag_values", [])).tolist(), meanings))
     known = {"load_factor", "phase", "displacement", "fold_angle", "response", "iterations"}
     frames = []
     for i in range(h.sizes["step"]):
@@ -257,8 +262,19 @@ def write(path, problem, result=None, *, lasmp: bool = True) -> Path:
     metres (``frame_unit: "m"``), written exactly (shortest round-trip floats)."""
     path = Path(path)
     data = to_dict(problem, result, lasmp=lasmp)
-    path.write_text(json.dumps(data, allow_nan=False, separators=(",", ":")), encoding="utf-8")
+    _write_atomic(path, json.dumps(data, allow_nan=False, separators=(",", ":")))
     return path
+
+
+def _write_atomic(path: Path, text: str) -> None:
+    """Write ``text`` to ``<path>.tmp`` and rename it onto ``path`` (never a half-written file)."""
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    try:
+        tmp.write_text(text, encoding="utf-8")
+        os.replace(tmp, path)
+    finally:
+        tmp.unlink(missing_ok=True)
 
 
 def write_obj(path, nodes, problem) -> Path:
@@ -274,5 +290,5 @@ def write_obj(path, nodes, problem) -> Path:
     lines += [f"v {a!r} {b!r} {c!r}" for a, b, c in x.tolist()]
     lines += ["f " + " ".join(str(v + 1) for v in face) for face in _Layout(problem).faces]
     path = Path(path)
-    path.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    _write_atomic(path, "\n".join(lines) + "\n")
     return path
