@@ -2,8 +2,14 @@
 
 :func:`load_run` reads the config's studies and the sweep files, checks each study against
 the generated schema (:mod:`lasmp.config_schema`) and plans it (:mod:`lasmp.studies`) —
-all before any job runs — and returns a :class:`Run`: the studies, their jobs and figures.
-Every error names the file (or ``config``), the study and the key.
+all before any job runs — and returns a :class:`Run`: the studies, their jobs, figures and
+exports.  Every error names the file (or ``config``), the study and the key.
+
+A figure is ``results/figures/<stem>.png`` and ``.svg``; one whose spec has an ``animation``
+(``{plot, caption}``: a function returning an object with ``save(path)``) also has
+``results/animations/<stem>.gif`` (:func:`figure_paths`).  A kind with an ``exports(study)``
+method names further files its figure stage writes from the store (the origami cycles as
+FOLD files, ``results/<study>/fold/*.fold``); :func:`draw_figures` writes them all.
 
 Importing this module (the Snakefile does, at parse time) must stay cheap: no solver,
 matplotlib or mpmath is imported here or by the planning code.
@@ -32,11 +38,16 @@ class Run:
         Figure stem → spec (:func:`lasmp.studies.figure_specs`).
     sources : dict
         Study name → where it was defined (``config`` or the sweep file's path).
+    exports : dict
+        Path → ``{study, write, sel, spec}``: a file the study's figure stage writes from its
+        store by ``write`` = "module:function" (called with the store at ``sel``, ``spec`` and
+        the path).
     """
 
     studies: dict
     figures: dict
     sources: dict = field(default_factory=dict)
+    exports: dict = field(default_factory=dict)
 
     @property
     def jobs(self) -> dict:
@@ -46,6 +57,10 @@ class Run:
     def figures_of(self, study: str) -> list[str]:
         """Figure stems of one study, in order."""
         return [stem for stem, spec in self.figures.items() if spec["study"] == study]
+
+    def exports_of(self, study: str) -> list[str]:
+        """Paths of the files one study's figure stage exports, in order."""
+        return [path for path, spec in self.exports.items() if spec["study"] == study]
 
     def default_studies(self) -> list[str]:
         """Studies the default target computes (kinds that time things are left out)."""
@@ -106,7 +121,51 @@ def load_run(config: Mapping, sweeps: Mapping[str, tuple[str, object]] | None = 
             text = str(error)
             prefix = f"study {name!r}"
             raise ValueError(f"{source}: {text if text.startswith(prefix) else f'{prefix}: {text}'}") from None
-    return Run(studies, figure_specs(studies), {n: s for n, (s, _) in entries.items()})
+    exports = {}
+    for study in studies.values():
+        for spec in getattr(kind(study.kind), "exports", lambda s: [])(study):
+            exports[spec["path"]] = {k: v for k, v in spec.items() if k != "path"}
+    return Run(studies, figure_specs(studies), {n: s for n, (s, _) in entries.items()}, exports)
+
+
+#: where a figure's animation goes (beside results/figures/, which holds the PNG and SVG only)
+ANIMATIONS = "results/animations"
+
+
+def figure_paths(stem: str, spec: Mapping) -> list[str]:
+    """The files of one figure: ``results/figures/<stem>.png`` and ``.svg``, and with an
+    ``animation`` in its spec ``results/animations/<stem>.gif``."""
+    out = [f"results/figures/{stem}.{ext}" for ext in ("png", "svg")]
+    if spec.get("animation"):
+        out.append(f"{ANIMATIONS}/{stem}.gif")
+    return out
+
+
+def draw_figures(store_path, figures, exports=()) -> None:
+    """The figure stage of one study: draw each figure from the store ``store_path`` (opened
+    lazily; each reads only its selection) to its ``paths`` (:func:`figure_paths`), its
+    animation to the ``.gif`` among them, and write each export to its ``path``.
+
+    ``figures``: specs of :func:`lasmp.studies.figure_specs` with their ``paths``;
+    ``exports``: specs of :attr:`Run.exports` with their ``path``.  Every file is written
+    atomically.
+    """
+    import importlib
+
+    from lasmp import open_study, plots
+
+    store = open_study(store_path)
+    for spec in figures:
+        still = [p for p in spec["paths"] if not str(p).endswith(".gif")]
+        plots.save(plots.draw(store, spec), *still)
+        for path in (p for p in spec["paths"] if str(p).endswith(".gif")):
+            animation = spec["animation"]
+            plots.draw(store, {"plot": animation["plot"], "sel": spec.get("sel"), "x": spec.get("x"),
+                               "options": animation.get("options", {})}).save(path)
+    for spec in exports:
+        module, function = spec["write"].split(":")
+        write = getattr(importlib.import_module(module), function)
+        write(store.sel(spec.get("sel") or {}).load(), spec["spec"], spec["path"])
 
 
 def write_caption(folder, stem: str, spec: Mapping) -> str:

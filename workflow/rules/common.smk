@@ -9,7 +9,7 @@ from pathlib import Path
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
-from lasmp.pipeline import load_run
+from lasmp.pipeline import figure_paths, load_run
 
 
 validate(config, "../schemas/config.schema.yaml")
@@ -44,12 +44,14 @@ def study_plan(wildcards):
 
 
 def figure_files(study):
-    """PNG and SVG of every figure of one study."""
-    return [f"results/figures/{stem}.{ext}" for stem in RUN.figures_of(study) for ext in ("png", "svg")]
+    """PNG and SVG of every figure of one study (GIF of an animated one), and its exports."""
+    return [p for stem in RUN.figures_of(study) for p in figure_paths(stem, RUN.figures[stem])] + RUN.exports_of(
+        study
+    )
 
 
-def report_caption(stem):
-    """Path of a figure's caption file (reStructuredText) for `snakemake --report`.
+def report_caption(stem, animation=False):
+    """Path of a figure's (or its animation's) caption file (reStructuredText) for `snakemake --report`.
 
     Written here, when the workflow is parsed, from the study kind's caption (lasmp.studies), into
     .snakemake/lasmp/captions/ (only when its text changed): Snakemake's report reads a caption
@@ -57,19 +59,29 @@ def report_caption(stem):
     """
     from lasmp.pipeline import write_caption
 
-    return write_caption(Path(".snakemake/lasmp/captions"), stem, RUN.figures[stem])
+    spec = RUN.figures[stem]
+    if animation:
+        return write_caption(Path(".snakemake/lasmp/captions"), f"{stem}.animation", {**spec, **spec["animation"]})
+    return write_caption(Path(".snakemake/lasmp/captions"), stem, spec)
 
 
 def figure_outputs(study):
-    """A study's figure files, each marked for the report with its caption and category."""
+    """A study's figure files (PNG and GIF marked for the report with caption and category), then its exports."""
     out = []
     for stem in RUN.figures_of(study):
         spec = RUN.figures[stem]
-        for ext in ("png", "svg"):
-            path = f"results/figures/{stem}.{ext}"
-            out.append(report(path, caption=report_caption(stem), category=spec.get("category", "other"),
-                              subcategory=study) if ext == "png" else path)
-    return out
+        for path in figure_paths(stem, spec):
+            if path.endswith((".png", ".gif")):
+                path = report(path, caption=report_caption(stem, path.endswith(".gif")),
+                              category=spec.get("category", "other"), subcategory=study)
+            out.append(path)
+    return out + RUN.exports_of(study)
+
+
+def figure_params(study):
+    """What the figure stage draws: each figure's spec with its files, each export's with its path."""
+    figures = [{**RUN.figures[stem], "paths": figure_paths(stem, RUN.figures[stem])} for stem in RUN.figures_of(study)]
+    return {"figures": figures, "exports": [{**RUN.exports[p], "path": p} for p in RUN.exports_of(study)]}
 
 
 def print_summary():

@@ -1,5 +1,7 @@
 # Figures, drawn only from the combined stores: one job per study draws all of its
-# figures (importing matplotlib once), each as PNG and SVG in results/figures/.
+# figures (importing matplotlib once), each as PNG and SVG in results/figures/ (an origami
+# cycle's also as an animated GIF in results/animations/), and writes the study's exports
+# (each origami cycle as a FOLD file in results/<study>/fold/).
 
 for _study in RUN.studies:
     if RUN.figures_of(_study):
@@ -12,7 +14,8 @@ for _study in RUN.studies:
             output:
                 figure_outputs(_study),
             params:
-                specs=[RUN.figures[stem] for stem in RUN.figures_of(_study)],
+                figures=figure_params(_study)["figures"],
+                exports=figure_params(_study)["exports"],
             threads: 1
             log:
                 f"logs/figures/{_study}.log",

@@ -1,6 +1,7 @@
 """Origami figures from the ``origami_cycle`` stores: the cycle's shapes and paths, and sweeps.
 
-No physics here: every number drawn is read from a store (results/<study>.h5).  A cycle
+No physics here: every number drawn is read from a store (results/<study>.h5).  Each cycle
+is also animated (:func:`cycle_animation`: a GIF through matplotlib's Pillow writer).  A cycle
 whose panels pass through each other (``first_intersection_step`` ≥ 0, see
 :mod:`lasmp.origami.intersections`) is flagged in red: in the title of its figure, on its
 path, and on the sweep's points.
@@ -11,6 +12,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 import xarray as xr
+from matplotlib.animation import FuncAnimation, PillowWriter
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from lasmp.plots import _is_log, _mark_failures, axis_label
@@ -132,3 +134,146 @@ def origami_sweep(ds: xr.Dataset, x: str = "Kstar") -> plt.Figure:
 def kstar_sweep(ds: xr.Dataset, x: str = "Kstar") -> plt.Figure:
     """The temporary shape's response measure against K*, one panel per pattern (:func:`origami_sweep`)."""
     return origami_sweep(ds, x)
+
+
+#: what each frame of a cycle's animation says it shows, by phase code (see :data:`PHASE_LABELS`)
+FRAME_PHASES = {0: "loading", 1: "unloading (irradiated)", 2: "recovery (cleaving light)",
+                3: "loading between irradiation stages"}
+#: the shape's colour in each phase
+PHASE_COLOURS = {0: "tab:blue", 1: "tab:orange", 2: "tab:purple", 3: "tab:cyan"}
+
+
+def animation_steps(phase: np.ndarray, max_frames: int = 80) -> np.ndarray:
+    """The history steps an animation shows: every step if there are at most ``max_frames``, else
+    evenly spaced ones that keep the first and last state of every phase (the loaded, irradiated,
+    temporary and recovered shapes)."""
+    n = int(np.size(phase))
+    if n <= max_frames:
+        return np.arange(n)
+    change = np.flatnonzero(np.diff(phase) != 0)
+    keep = np.unique(np.concatenate([[0, n - 1], change, change + 1]))
+    spare = max(max_frames - keep.size, 2)
+    return np.unique(np.concatenate([keep, np.round(np.linspace(0, n - 1, spare)).astype(int)]))[: max(max_frames, keep.size)]
+
+
+class CycleAnimation:
+    """The animation of one stored shape-memory cycle: the 3-D shape at each shown step beside the
+    equilibrium path (response against load factor) traced so far, the phase and load factor on
+    each frame.  Drawn from the store only (``nodes_original``, the history's ``displacement``,
+    ``load_factor``, ``phase``, ``response`` over ``step``, the ``triangles``).
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        One pattern (and point) of an ``origami_cycle`` store.
+    max_frames : int
+        Most frames (steps are subsampled, see :func:`animation_steps`).
+    fps : float
+        Frames per second; the last frame is held ``hold`` seconds.
+    dpi : float
+        Pixels per inch of the 9 × 4 in frames.
+    """
+
+    def __init__(self, ds: xr.Dataset, max_frames: int = 60, fps: float = 8.0, hold: float = 2.0, dpi: float = 72.0):
+        valid = np.isfinite(ds["load_factor"].values)
+        self.load_factor = ds["load_factor"].values[valid]
+        self.phase = ds["phase"].values[valid].astype(int)
+        self.response = ds["response"].values[valid]
+        x0 = ds["nodes_original"].transpose("node", "xyz").values
+        nodes = ~np.isnan(x0).any(axis=1)
+        self.x = x0[nodes][None] + ds["displacement"].transpose("step", "node", "xyz").values[valid][:, nodes]
+        triangles = ds["triangles"].transpose("triangle", "corner").values.astype(int)
+        self.triangles = triangles[(triangles >= 0).all(axis=1)]
+        self.steps = animation_steps(self.phase, max_frames)
+        self.fps, self.hold, self.dpi = fps, hold, dpi
+        self.pattern = str(ds["pattern"].item())
+        self.kstar = float(ds["Kstar_used"])
+        self._figure(ds)
+
+    def _figure(self, ds):
+        self.fig = plt.figure(figsize=(9, 4))
+        grid = self.fig.add_gridspec(1, 2, width_ratios=(1.25, 1))
+        ax = self.fig.add_subplot(grid[0], projection="3d")
+        pts = self.x[self.steps].reshape(-1, 3)
+        lo, hi = np.nanmin(pts, axis=0), np.nanmax(pts, axis=0)
+        size = max(float((hi - lo).max()), 1e-9)
+        ranges = np.maximum(hi - lo, 0.1 * size)  # every frame inside, one scale on all three axes
+        for setter, c, r in zip((ax.set_xlim, ax.set_ylim, ax.set_zlim), (lo + hi) / 2, ranges):
+            setter(c - r / 2, c + r / 2)
+        ax.set_box_aspect(ranges, zoom=1.3)
+        ax.set_axis_off()  # the shape alone, at a fixed scale (and a third of the drawing time)
+        ax.set_title(f"shape ({size * 1e3:.3g} mm across)", fontsize="small")
+        self.shape = Poly3DCollection(self.x[0][self.triangles], facecolor=PHASE_COLOURS[0], edgecolor="k",
+                                      linewidths=0.3, alpha=0.8)
+        ax.add_collection3d(self.shape)
+        path = self.fig.add_subplot(grid[1])
+        path.plot(self.response, self.load_factor, color="0.85", lw=1.0)  # the whole path, faint
+        self.traced = {}
+        for phase, text, style in PHASE_LABELS:
+            if (self.phase == phase).any():
+                self.traced[phase], = path.plot([], [], style, color=PHASE_COLOURS[phase], label=text)
+        self.marker, = path.plot([], [], "o", color="k", ms=5)
+        path.set_xlabel(_response_label(ds), fontsize="small")
+        path.set_ylabel(r"load factor, $\varepsilon$ (–)", fontsize="small")
+        path.tick_params(labelsize="x-small")
+        path.legend(fontsize="x-small", loc="best")
+        path.set_title("equilibrium path", fontsize="small")
+        self.title = self.fig.suptitle("", fontsize="medium")
+        self.fig.subplots_adjust(left=0.02, right=0.97, bottom=0.13, top=0.86, wspace=0.2)
+
+    def label(self, step: int) -> str:
+        """What the frame of history ``step`` says: pattern, phase and load factor."""
+        phase = int(self.phase[step])
+        after_light = phase in (1, 3) and step > 0 and self.phase[step - 1] != phase
+        what = "irradiation (networks formed, re-equilibrated)" if after_light else FRAME_PHASES.get(phase, "?")
+        return (f"{self.pattern}, K* = {self.kstar:g} N: {what}\n"
+                f"load factor ε = {self.load_factor[step]:.3f}, step {step} of {len(self.phase) - 1}")
+
+    def draw(self, frame: int) -> str:
+        """Draw frame ``frame`` (an index into :attr:`steps`); return its label."""
+        step = int(self.steps[frame])
+        phase = int(self.phase[step])
+        self.shape.set_verts(self.x[step][self.triangles])
+        self.shape.set_facecolor(PHASE_COLOURS.get(phase, "0.5"))
+        for p, line in self.traced.items():
+            on = np.flatnonzero(self.phase[: step + 1] == p)
+            line.set_data(self.response[on], self.load_factor[on])
+        self.marker.set_data([self.response[step]], [self.load_factor[step]])
+        self.title.set_text(self.label(step))
+        return self.title.get_text()
+
+    def animation(self):
+        """The :class:`matplotlib.animation.FuncAnimation` of the frames."""
+        return FuncAnimation(self.fig, self.draw, frames=len(self.steps), interval=1000.0 / self.fps, repeat=False)
+
+    def save(self, path) -> None:
+        """Write the animation as a GIF (Pillow, no ffmpeg) atomically, then close the figure."""
+        from lasmp.store import atomic_path
+
+        durations = [1000.0 / self.fps] * len(self.steps)
+        durations[-1] = 1000.0 * self.hold
+        try:
+            with atomic_path(path) as tmp:
+                self.animation().save(tmp, writer=GifWriter(fps=self.fps, durations=durations), dpi=self.dpi)
+        finally:
+            plt.close(self.fig)
+
+
+class GifWriter(PillowWriter):
+    """matplotlib's Pillow writer, saving GIF whatever the file's suffix (the atomic write's
+    ``.tmp``), each frame for its own duration (ms; the last one held)."""
+
+    def __init__(self, *args, durations=None, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.durations = durations
+
+    def finish(self):
+        duration = [int(d) for d in self.durations] if self.durations else int(1000 / self.fps)
+        self._frames[0].save(self.outfile, format="GIF", save_all=True, append_images=self._frames[1:],
+                             duration=duration, loop=0)
+
+
+def cycle_animation(ds: xr.Dataset, x: str | None = None, **options) -> CycleAnimation:
+    """The animated cycle of one pattern (and point) of an origami store (:class:`CycleAnimation`;
+    ``options``: ``max_frames``, ``fps``, ``hold``, ``dpi``); its ``save(path)`` writes the GIF."""
+    return CycleAnimation(ds, **options)
