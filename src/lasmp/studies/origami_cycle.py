@@ -316,8 +316,8 @@ def study_patterns(name: str, cfg: Mapping) -> tuple[list[str], dict]:
                 raise ValueError(f"study {name!r}: {where}: the pattern name {pattern!r} (the file's stem) is not "
                                  "allowed in file names; give name: (letters, digits, '_', '-', '.')")
             try:
+                from_config({**dict(value), "name": pattern}, Path.cwd(), where=where)  # errors name the path given
                 entry = resolve({**dict(value), "name": pattern}, Path.cwd(), where=where)
-                from_config(entry, where=where)
             except ValueError as error:
                 raise ValueError(f"study {name!r}: {error}") from None
             folds[pattern] = _plain(entry)
