@@ -9,14 +9,17 @@
 * selectors for files without lasmp's fields: :func:`select_nodes`, :func:`select_edges`,
   :func:`supports_from`, :func:`loads_from`, :func:`response_from`, :func:`fold_indices`, and
   :func:`from_config` (a configuration entry ``{fold: path, supports: ..., loads: ..., light: ...}``
-  → pattern, problem and light-reactive folds).
+  → pattern, problem and light-reactive folds; what an ``origami_cycle`` study's
+  ``pattern: {fold: ...}`` calls, with :func:`~.config.resolve` pinning the file for its jobs and
+  :func:`~.config.light_mask` lighting only the selected folds).
 
 Conventions.  FOLD's fold angle ρ (``edges_foldAngle``, deg in [−180, 180]) is the deviation
 from flat, valley > 0 (the faces' counter-clockwise normals turn towards each other); lasmp's
 θ (rad, π = flat) is the angle on the side of the first triangle's normal, so ρ = σ(π − θ)
 with σ = ±1 per hinge (:mod:`.hinges`).  Submodules: :mod:`.spec` (fields, frames, units),
 :mod:`.topology` (faces, cuts, rigid folding), :mod:`.pattern` (reading), :mod:`.export`
-(writing), :mod:`.serial` (lasmp's fields), :mod:`.select` (selectors), :mod:`.config`.
+(writing), :mod:`.serial` (lasmp's fields), :mod:`.select` (selectors), :mod:`.config`,
+:mod:`.stored` (a cycle read back from a study's store, for :func:`write`).
 """
 
 from lasmp.origami.fold.config import FoldSetup, from_config
