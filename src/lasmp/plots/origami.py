@@ -152,8 +152,8 @@ def animation_steps(phase: np.ndarray, max_frames: int = 80) -> np.ndarray:
         return np.arange(n)
     change = np.flatnonzero(np.diff(phase) != 0)
     keep = np.unique(np.concatenate([[0, n - 1], change, change + 1]))
-    spare = max(max_frames - keep.size, 2)
-    return np.unique(np.concatenate([keep, np.round(np.linspace(0, n - 1, spare)).astype(int)]))[: max(max_frames, keep.size)]
+    spare = max(max_frames - keep.size, 0)  # the union has at most max_frames steps (or just ``keep``)
+    return np.unique(np.concatenate([keep, np.round(np.linspace(0, n - 1, spare)).astype(int)]))
 
 
 class CycleAnimation:
