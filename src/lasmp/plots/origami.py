@@ -12,6 +12,7 @@ from __future__ import annotations
 import matplotlib.pyplot as plt
 import numpy as np
 import xarray as xr
+from PIL import Image
 from matplotlib.animation import FuncAnimation, PillowWriter
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
@@ -191,7 +192,7 @@ class CycleAnimation:
         self._figure(ds)
 
     def _figure(self, ds):
-        self.fig = plt.figure(figsize=(9, 4))
+        self.fig = plt.figure(figsize=(9, 4), dpi=self.dpi)  # the canvas is the frame (GifWriter)
         grid = self.fig.add_gridspec(1, 2, width_ratios=(1.25, 1))
         ax = self.fig.add_subplot(grid[0], projection="3d")
         pts = self.x[self.steps].reshape(-1, 3)
@@ -261,11 +262,20 @@ class CycleAnimation:
 
 class GifWriter(PillowWriter):
     """matplotlib's Pillow writer, saving GIF whatever the file's suffix (the atomic write's
-    ``.tmp``), each frame for its own duration (ms; the last one held)."""
+    ``.tmp``), each frame for its own duration (ms; the last one held).
+
+    A frame is taken from the canvas the animation has just drawn (Agg draws at once on
+    ``draw_idle``), not drawn a second time by ``savefig``: half the cost of a frame.
+    """
 
     def __init__(self, *args, durations=None, **kwargs):
         super().__init__(*args, **kwargs)
         self.durations = durations
+
+    def grab_frame(self, **savefig_kwargs):
+        canvas = self.fig.canvas
+        size = canvas.get_width_height(physical=True)
+        self._frames.append(Image.frombuffer("RGBA", size, canvas.buffer_rgba(), "raw", "RGBA", 0, 1).convert("RGB"))
 
     def finish(self):
         duration = [int(d) for d in self.durations] if self.durations else int(1000 / self.fps)
