@@ -55,6 +55,13 @@ def test_a_fold_entry_plans_and_its_job_carries_the_resolved_file(workdir):
     assert len(spec["fold"]["sha256"]) == 64 and json.loads(json.dumps(spec)) == spec  # plain data
     assert "fold" not in study.jobs[0].spec  # the named pattern's job is as before
     assert run.exports_of("x") == ["results/x/fold/bird-default.fold", "results/x/fold/two_folds-default.fold"]
+    figures = {stem: run.figures[stem] for stem in run.figures_of("x")}
+    assert sorted(figures) == ["x_bird", "x_two_folds"]
+    assert "Reproduces Fig. 4.2" in figures["x_bird"]["caption"]
+    assert "the FOLD pattern two_folds" in figures["x_two_folds"]["caption"]
+    assert "Beyond the thesis" in figures["x_two_folds"]["caption"]
+    animation = figures["x_two_folds"]["animation"]
+    assert animation["plot"] == "lasmp.plots.origami:cycle_animation" and "load factor" in animation["caption"]
     # the file's stem names the pattern without name:
     assert plan({"kind": "origami_cycle", "pattern": entry()}).studies["x"].dims["pattern"] == ["strip"]
 

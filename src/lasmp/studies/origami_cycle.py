@@ -205,9 +205,7 @@ class OrigamiCycle(StudyKind):
 
     def _cycle_figure(self, study: Study, pattern: str) -> dict:
         """The figure of one pattern's cycle, with its animation (a GIF, see :mod:`lasmp.pipeline`)."""
-        spec = study.config.get("pattern")
-        fold = any(isinstance(p, Mapping) and _fold_name(p) == pattern
-                   for p in ([spec] if spec is not None else _as_list(study.config.get("patterns", ()))))
+        fold = any(job.spec["pattern"] == pattern and "fold" in job.spec for job in study.jobs)
         what = f"the FOLD pattern {pattern}" if fold else f"the {pattern} pattern"
         thesis_line = thesis(None if fold else THESIS_FIGURES.get(pattern))
         out = figure(figure_stem(study, {"pattern": pattern}), "lasmp.plots:origami_cycle", {"pattern": pattern},
@@ -271,10 +269,6 @@ def fold_schema() -> dict:
     from lasmp.origami.fold.config import schema
 
     return schema()
-
-
-def _as_list(value) -> list:
-    return [value] if isinstance(value, (str, Mapping)) else list(value)
 
 
 def _fold_name(entry: Mapping) -> str:
