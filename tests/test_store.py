@@ -43,6 +43,16 @@ def _write_parts(tmp_path, parts):
     return paths
 
 
+@pytest.fixture(params=["in memory", "through the skeleton file"], autouse=True)
+def combine_path(request, monkeypatch):
+    """Every combine test runs both ways a grid study is combined (a small one in memory)."""
+    from lasmp import streaming
+
+    if request.param != "in memory":
+        monkeypatch.setattr(streaming, "IN_MEMORY_BYTES", 0)
+    return request.param
+
+
 def _combined(tmp_path, parts=None, **kw):
     from lasmp.streaming import combine_grid
 

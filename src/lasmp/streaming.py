@@ -4,7 +4,8 @@ A grid study's jobs each hold a consecutive range of the grid's points in C orde
 (:mod:`lasmp.sweep`).  :func:`combine_grid` never holds the study in memory:
 
 1. a *skeleton* file with the study's dimensions, coordinates and every variable, filled, laid
-   out contiguously (``<out>.grid.tmp``; written by xarray from dask arrays);
+   out contiguously (``<out>.grid.tmp``; written by xarray from dask arrays) — or, for a study
+   of at most :data:`IN_MEMORY_BYTES`, arrays in memory;
 2. each job file in turn is read (one at a time: memory is one job's), checked against the
    plan (its point range and each dimension's values there) and written into the skeleton's
    region of its points — a range of flat indices is a few rectangular blocks
@@ -28,6 +29,10 @@ from pathlib import Path
 import numpy as np
 
 from lasmp.store import ENGINE, atomic_path, checksummed
+
+#: a study whose variables take at most this many bytes is combined in memory (the same steps
+#: without the skeleton file); a larger one streams through the skeleton
+IN_MEMORY_BYTES = 64 << 20
 
 #: bytes of one stored chunk: about what a typical selection (a line or a map through the grid)
 #: reads per chunk, and what zlib compresses well
@@ -149,26 +154,36 @@ def combine_grid(paths, dims: Mapping[str, list], out, *, categories=(), coords=
         dim_attrs = {d: dict(first[d].attrs) for d in names}
     rows = max(1, (1 << 22) // max(1, int(np.prod(shape[1:], dtype=np.int64))))
     layout = (min(rows, shape[0]), *shape[1:]) if shape else ()
+    wanted = ["point", *names, *variables, *(coords or {})]
+    coordinates = {d: (d, np.asarray(dims[d]), dim_attrs[d]) for d in names}
+
+    def finished(ds):
+        if coords:
+            ds = ds.assign_coords(coords)
+        ds = label(finish(ds) if finish else ds)
+        ds.attrs = dict(attrs or {})
+        return write_store(ds, out, categories)
+
+    def fill(target):
+        ranges = [_write_part(target, path, read_arrays(path, wanted), dims, shape, variables, coords or {})
+                  for path in paths]
+        _check_cover(ranges, dims, shape, total)
+
+    if total * len(variables) * 8 <= IN_MEMORY_BYTES:  # a small study: the same, without the skeleton file
+        arrays = {v: np.full(shape, _fill(dt), dtype=dt) for v, (dt, _) in variables.items()}
+        fill(arrays)
+        return finished(xr.Dataset({v: (names, arrays[v], at) for v, (_, at) in variables.items()}, coords=coordinates))
     skeleton = xr.Dataset(
         {v: (names, da.full(shape, _fill(dt), dtype=dt, chunks=layout), at) for v, (dt, at) in variables.items()},
-        coords={d: (d, np.asarray(dims[d]), dim_attrs[d]) for d in names})
+        coords=coordinates)
     grid_tmp = Path(str(out) + ".grid.tmp")
     grid_tmp.parent.mkdir(parents=True, exist_ok=True)
     try:
         skeleton.to_netcdf(grid_tmp, engine=ENGINE)
-        ranges = []
-        wanted = ["point", *names, *variables, *(coords or {})]
         with h5py.File(grid_tmp, "a") as f:  # h5py: the skeleton's variables are its datasets
-            for path in paths:
-                ranges.append(_write_part(f, path, read_arrays(path, wanted), dims, shape, variables, coords or {}))
-        _check_cover(ranges, dims, shape, total)
+            fill(f)
         with xr.open_dataset(grid_tmp, engine=ENGINE, chunks=dict(zip(names, layout))) as grid:
-            ds = grid.drop_encoding()
-            if coords:
-                ds = ds.assign_coords(coords)
-            ds = label(finish(ds) if finish else ds)
-            ds.attrs = dict(attrs or {})
-            return write_store(ds, out, categories)
+            return finished(grid.drop_encoding())
     finally:
         grid_tmp.unlink(missing_ok=True)
 

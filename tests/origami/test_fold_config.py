@@ -10,6 +10,7 @@ from pathlib import Path
 
 import pytest
 
+from lasmp.studies.origami_cycle import OrigamiCycle
 from lasmp import studies
 from lasmp.pipeline import load_run
 
@@ -50,10 +51,12 @@ def test_a_fold_entry_plans_and_its_job_carries_the_resolved_file(workdir):
     run = plan({"kind": "origami_cycle", "patterns": ["bird", entry(name="two_folds")]})
     study = run.studies["x"]
     assert study.dims["pattern"] == ["bird", "two_folds"]
-    spec = study.jobs[1].spec
+    cycles = OrigamiCycle.cycles(study)
+    spec = cycles[1]
     assert spec["pattern"] == "two_folds" and spec["fold"]["fold"] == str(workdir / "patterns" / "strip.fold")
     assert len(spec["fold"]["sha256"]) == 64 and json.loads(json.dumps(spec)) == spec  # plain data
-    assert "fold" not in study.jobs[0].spec  # the named pattern's job is as before
+    assert "fold" not in cycles[0]  # the named pattern's cycle is as before
+    assert [job.spec["cycles"] for job in study.jobs] == [cycles[:1], cycles[1:]]  # one pattern a job
     assert run.exports_of("x") == ["results/x/fold/bird-default.fold", "results/x/fold/two_folds-default.fold"]
     figures = {stem: run.figures[stem] for stem in run.figures_of("x")}
     assert sorted(figures) == ["x_bird", "x_two_folds"]

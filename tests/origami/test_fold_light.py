@@ -12,6 +12,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from lasmp.studies.origami_cycle import OrigamiCycle
 from lasmp import studies
 from lasmp.origami import fold, shape_memory_cycle
 
@@ -44,7 +45,7 @@ def test_only_the_selected_fold_is_irradiated_and_the_other_springs_back(strip_d
     study = _study(ENTRY)
     (job,) = study.jobs
     assert study.dims == {"pattern": ["strip"]}
-    ds = studies.run_job(job.spec)
+    ds = studies.run_job(job.spec).isel(cycle=0)
     assert int(ds["status"]) == 0
     setup = fold.from_config(ENTRY, base_dir=strip_dir)
     lit = int(setup.light_folds[0])
@@ -69,14 +70,14 @@ def test_only_the_selected_fold_is_irradiated_and_the_other_springs_back(strip_d
 
 def test_every_fold_lit_by_default_and_stages_take_the_selection(strip_dir):
     entry = {k: v for k, v in ENTRY.items() if k != "light"}
-    ds = studies.run_job(_study(entry).jobs[0].spec)
+    ds = studies.run_job(_study(entry).jobs[0].spec).isel(cycle=0)
     theta0 = fold.from_config(entry).problem.structure.hinge_rest_angle[:2]
     assert np.all(np.abs(ds["fold_angle"].values[-1] - theta0) > 0.05)  # both keep part of their fold
     np.testing.assert_array_equal(ds["fold_Kstar"].values, [1.0, 1.0])
     # a study's stages without a mask get the selection; a K* sweep applies as for a named pattern
     study = _study(ENTRY, stages=[{"load_factor": 0.5}, {"load_factor": 1.0}], sweep={"Kstar": [0.5, 2.0]})
-    assert [j.spec["Kstar"] for j in study.jobs] == [0.5, 2.0]
-    ds = studies.run_job(study.jobs[1].spec)
+    assert [c["Kstar"] for c in OrigamiCycle.cycles(study)] == [0.5, 2.0]
+    ds = studies.run_job(study.jobs[0].spec).isel(cycle=1)  # one job: the two cycles of one pattern
     lit = int(fold.from_config(ENTRY).light_folds[0])
     # (K* given directly is the saturated network: formed at the first stage, not again at the second)
     assert int(ds["status"]) == 0 and ds["fold_Kstar"].values.tolist() == [2.0 if f == lit else 0.0 for f in (0, 1)]

@@ -13,7 +13,9 @@ def test_a_sweep_of_the_irradiation_time_plans_one_cycle_per_point():
                                    "sweep": {"T": [10.0, 100.0]}, "fixed": {"sigma0": 2000.0},
                                    "scene": {"light_reactive": ["folds", "bars"]}})
     assert study.dims == {"pattern": ["bird", "kresling"], "T": [10.0, 100.0]}
-    specs = [j.spec for j in study.jobs]
+    from lasmp.studies.origami_cycle import OrigamiCycle
+
+    specs = OrigamiCycle.cycles(study)
     assert [s["light"] for s in specs] == [{"T": 10.0, "sigma0": 2000.0}, {"T": 100.0, "sigma0": 2000.0}] * 2
     assert all(s["Kstar"] is None and s["scene"] == {"light_reactive": ["folds", "bars"]} for s in specs)
     (fig,) = studies.figure_specs({"t": study}).values()

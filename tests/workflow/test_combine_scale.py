@@ -53,7 +53,9 @@ def combine_in_a_process(paths, out):
     plan.write_text(json.dumps({"paths": paths, "dims": DIMS}))
     code = textwrap.dedent(f"""
         import json, resource
+        from lasmp import streaming
         from lasmp.streaming import combine_grid
+        streaming.IN_MEMORY_BYTES = 0  # through the skeleton file, as a large study
         plan = json.loads(open({str(plan)!r}).read())
         combine_grid(plan["paths"], plan["dims"], {str(out)!r}, categories=("geometry", "model"))
         print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss)

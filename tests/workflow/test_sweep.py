@@ -99,7 +99,10 @@ def test_pressure_path_needs_its_axis_and_origami_takes_patterns():
     study = studies.plan_study("o", {"kind": "origami_cycle", "patterns": ["bird", "kresling"],
                                    "sweep": {"Kstar": [1.0, 2.0]}})
     assert study.dims == {"pattern": ["bird", "kresling"], "Kstar": [1.0, 2.0]}
-    assert [j.spec["Kstar"] for j in study.jobs] == [1.0, 2.0, 1.0, 2.0]
+    from lasmp.studies.origami_cycle import OrigamiCycle
+
+    assert [c["Kstar"] for c in OrigamiCycle.cycles(study)] == [1.0, 2.0, 1.0, 2.0]
+    assert [len(j.spec["cycles"]) for j in study.jobs] == [2, 2]  # a job: the cycles of one pattern
     with pytest.raises(ValueError, match=r"patterns 'brid' is not allowed \(did you mean 'bird'\?\)"):
         studies.plan_study("o", {"kind": "origami_cycle", "patterns": "brid"})
     with pytest.raises(ValueError, match=r"unknown key 'geometry'"):

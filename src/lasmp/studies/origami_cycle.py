@@ -1,6 +1,6 @@
 """Study kind ``origami_cycle``: the shape-memory cycle of origami patterns (thesis ch. 3–4).
 
-One job runs one cycle (load, irradiate, unload, and recover if the study asks for it) of
+A job runs a few cycles (load, irradiate, unload, and recover if the study asks for it) of
 one pattern at one point of the study's sweep: K* given directly (``sweep.Kstar``), or the
 light that makes it (``T``, ``sigma0``, ``I0``, ``t_hinge``, ``K2``, ``A``: the cycle's
 ``light=``), and the cleaving light (``T_recovery``, ``I_recovery``, ``B``: ``recovery=``);
@@ -36,7 +36,12 @@ from lasmp.params.checks import check_choice
 from lasmp.params.vocabulary import check_value
 from lasmp.studies import KINDS
 from lasmp.studies._base import StudyKind, figure, figure_stem, provenance_attrs, study_line, thesis
-from lasmp.sweep import Job, Study, category, check_keys, job_hash, real, sweep_values
+from lasmp.sweep import JOB_SECONDS, Job, Study, category, check_keys, job_hash, real, sweep_values
+
+#: seconds one cycle costs on the project's 2-core machine (benchmarks/bench_origami.py, with margin):
+#: jobs are filled with cycles up to job_seconds of work
+CYCLE_SECONDS = {"bird": 0.15, "beelze": 0.25, "beelze_n": 0.3, "kresling": 0.4}
+DEFAULT_CYCLE_SECONDS = 1.0  # a pattern without an estimate (miura, a FOLD file)
 
 #: parameters of the cycle's light= and recovery= a study may sweep or fix
 #: (lasmp.origami.irradiation.LIGHT_PARAMETERS and RECOVERY_PARAMETERS, listed here so that
@@ -67,7 +72,7 @@ class OrigamiCycle(StudyKind):
     def sweepable(self):
         return ["Kstar", *LIGHT, *RECOVERY]
 
-    def plan(self, name, cfg, *, chunk_size=100, max_points=None):
+    def plan(self, name, cfg, *, chunk_size=None, max_points=None):
         self.check_study(name, cfg)
         values = {p: sweep_values(p, spec) for p, spec in dict(cfg.get("sweep") or {}).items()}
         patterns, folds = study_patterns(name, cfg)
@@ -96,9 +101,10 @@ class OrigamiCycle(StudyKind):
         swept = list(values)
         dims = {"pattern": patterns, **{p: values[p].tolist() for p in swept}}
         study = Study(name, self.name, dict(cfg), dims, fixed, categories=self.categories)
+        cycles = []
         for pattern, *point in itertools.product(patterns, *(dims[p] for p in swept)):
             at = {**fixed, **dict(zip(swept, point))}
-            spec = {"kind": self.name, "pattern": pattern, "Kstar": at.get("Kstar")}
+            spec = {"pattern": pattern, "Kstar": at.get("Kstar")}
             if pattern in folds:
                 spec["fold"] = folds[pattern]
             light = {p: at[p] for p in LIGHT if p in at}
@@ -107,16 +113,50 @@ class OrigamiCycle(StudyKind):
             spec.update(extra)
             if swept:
                 spec["point"] = dict(zip(swept, point))
-            label = "-".join([pattern, *(f"{v:.6g}" for v in point)] if swept else [pattern, "default"])
-            study.jobs.append(Job(name, f"{label}-{job_hash(spec)}", spec))
+            spec["label"] = "-".join([pattern, *(f"{v:.6g}" for v in point)] if swept else [pattern, "default"])
+            cycles.append(spec)
+        # several cycles of one pattern a job, by their cost (a job's start-up costs about a second;
+        # one pattern a job: editing a FOLD file reruns its cycles only)
+        fixed_count = cfg.get("chunk_size", chunk_size)
+        budget = self.settings.get("job_seconds") or JOB_SECONDS
+        batch, cost = [], 0.0
+        for number, spec in enumerate(cycles):
+            batch.append(spec)
+            cost += CYCLE_SECONDS.get(spec["pattern"], DEFAULT_CYCLE_SECONDS)
+            last = number == len(cycles) - 1 or cycles[number + 1]["pattern"] != spec["pattern"]
+            if last or (len(batch) >= fixed_count if fixed_count else cost >= budget):
+                job = {"kind": self.name, "cycles": batch}
+                label = batch[0]["label"] + (f"+{len(batch) - 1}" if len(batch) > 1 else "")
+                study.jobs.append(Job(name, f"{label}-{job_hash(job)}", job))
+                batch, cost = [], 0.0
         return study
 
+    @staticmethod
+    def cycles(study: Study):
+        """Every cycle's spec of the study, in the grid's order (each job holds a few)."""
+        return [c for job in study.jobs for c in job.spec["cycles"]]
+
     def describe(self, spec: Mapping) -> str:
-        kstar = "its default K*" if spec["Kstar"] is None else f"K* = {spec['Kstar']:g} N"
-        source = f" (FOLD file {spec['fold']['fold']})" if "fold" in spec else ""
-        return f"{self.name}: shape-memory cycle of pattern {spec['pattern']!r}{source} with {kstar}"
+        def one(c):
+            kstar = "its default K*" if c["Kstar"] is None else f"K* = {c['Kstar']:g} N"
+            source = f" (FOLD file {c['fold']['fold']})" if "fold" in c else ""
+            point = ", ".join(f"{k} = {v:g}" for k, v in dict(c.get("point") or {}).items() if k != "Kstar")
+            return f"{c['pattern']!r}{source} with {kstar}" + (f", {point}" if point else "")
+
+        cycles = spec["cycles"]
+        listed = "; ".join(one(c) for c in cycles[:4]) + (f"; … ({len(cycles) - 4} more)" if len(cycles) > 4 else "")
+        return f"{self.name}: {len(cycles)} shape-memory cycle(s): {listed}"
 
     def run(self, spec: Mapping):
+        """Run a job's cycles; return them stacked along ``cycle`` (padded, as the combined store is)."""
+        from lasmp import store
+
+        parts = [self.run_cycle(c).assign_coords(cycle=i) for i, c in enumerate(spec["cycles"])]
+        ints = {v: -1 for p in parts for v in p.data_vars if p[v].dtype.kind in "iu" and p[v].ndim}
+        return store.pad_concat(parts, "cycle", fill_value=ints).assign_attrs(
+            job=json.dumps(dict(spec), sort_keys=True))
+
+    def run_cycle(self, spec: Mapping):
         """Run one shape-memory cycle of one pattern at one point; return it as a Dataset.
 
         The Dataset holds the cycle's history over ``step`` (``load_factor``, ``phase``
@@ -177,7 +217,8 @@ class OrigamiCycle(StudyKind):
         from lasmp import store
         from lasmp.streaming import write_store
 
-        parts = [store.open_store(p) for p in paths]
+        parts = [job.isel(cycle=i).drop_vars("cycle") for job in map(store.open_store, paths)
+                 for i in range(job.sizes["cycle"])]
         dims = plan["dims"]
         ints = {v: -1 for p in parts for v in p.data_vars if p[v].dtype.kind in "iu" and p[v].ndim}
         ds = store.pad_concat(parts, list(dims), fill_value=ints)
@@ -205,7 +246,7 @@ class OrigamiCycle(StudyKind):
 
     def _cycle_figure(self, study: Study, pattern: str) -> dict:
         """The figure of one pattern's cycle, with its animation (a GIF, see :mod:`lasmp.pipeline`)."""
-        fold = any(job.spec["pattern"] == pattern and "fold" in job.spec for job in study.jobs)
+        fold = any(c["pattern"] == pattern and "fold" in c for c in self.cycles(study))
         what = f"the FOLD pattern {pattern}" if fold else f"the {pattern} pattern"
         thesis_line = thesis(None if fold else THESIS_FIGURES.get(pattern))
         out = figure(figure_stem(study, {"pattern": pattern}), "lasmp.plots:origami_cycle", {"pattern": pattern},
@@ -226,11 +267,9 @@ class OrigamiCycle(StudyKind):
         """One FOLD file per cycle, ``results/<study>/fold/<pattern>-<point>.fold`` (the job's name
         without its hash), written from the store by :func:`write_fold`."""
         out = []
-        for job in study.jobs:
-            spec = job.spec
+        for spec in self.cycles(study):
             sel = {"pattern": spec["pattern"], **dict(spec.get("point") or {})}
-            label = job.name.rsplit("-", 1)[0]
-            out.append({"path": f"results/{study.name}/fold/{label}.fold", "study": study.name,
+            out.append({"path": f"results/{study.name}/fold/{spec['label']}.fold", "study": study.name,
                         "write": "lasmp.studies.origami_cycle:write_fold", "sel": sel, "spec": spec})
         return out
 
