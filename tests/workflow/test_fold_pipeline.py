@@ -157,7 +157,7 @@ def test_editing_the_fold_file_reruns_only_its_cycles(workdir):
     try:
         path.write_text(saved.replace("three panels in a row", "three panels in a row, edited"))
         dry = snakemake(workdir, "-n").stdout
-        assert re.search(r"^solve\s+2$", dry, re.M)  # the strip's two cycles
+        assert re.search(r"^solve\s+1$", dry, re.M)  # the strip's two cycles (one job: one pattern's cycles)
         assert "output: results/strip_K.h5" in dry and "output: results/miura" not in dry
     finally:
         path.write_text(saved)
