@@ -20,6 +20,9 @@ without an edit:
                    the "simple" model), ``uniform`` (α = α0 given, an optically thin body),
                    ``none`` (no network: the null member the dark scene maps to), and any
                    law added to :mod:`lasmp.photochem`.
+``recovery_light`` inflation, recovery by cleaving light (:func:`lasmp.inflation.recovered_radius`):
+                   ``temporary`` (the light field computed once, in the temporary shape),
+                   ``current`` (the light follows the body as it recovers).
 ``light_reactive`` origami: which element families react to light. ``folds``;
                    ``bars`` and ``bending`` are recognised but not supported yet.
 
@@ -80,6 +83,7 @@ _OPTIONS = (
     Option("light_source", registry="lasmp.light:SOURCES"),
     Option("attenuation", registry="lasmp.light:ATTENUATIONS"),
     Option("photochemistry", registry="lasmp.photochem:LAWS"),
+    Option("recovery_light", values=("temporary", "current")),
     Option("light_reactive", values=("folds", "bars", "bending"), not_supported=("bars", "bending")),
 )
 

@@ -31,6 +31,9 @@ def temporary_radius_result(
     scene=None,
     quadrature: str = "gauss_legendre",
     maxiter: int | None = None,
+    program=None,
+    nodes: int | None = None,
+    time_rtol: float | None = None,
     **params,
 ) -> TemporaryRadiusResult:
     """Solve ΔP(ri) = 0 (2.28, 2.52) for the temporary inner radius, per point, with status.
@@ -57,6 +60,16 @@ def temporary_radius_result(
     maxiter : int, optional
         Root-search iteration limit: Newton's (at most ``NEWTON_MAXITER``), and what is
         left of it for find_root (default: find_root's own).  Not used by ``quad``.
+    program : sequence of mapping, optional
+        Multi-stage programming ``[{"Rbar_i": m, "T": s}, ...]``, one light-made network per
+        stage (:mod:`lasmp.inflation.program`); a stage leaving a key out takes the call's
+        parameter; values may be arrays (they broadcast).  One stage is the thesis's model.
+    nodes : int, optional
+        Gauss–Legendre nodes per panel instead of those ``rtol`` implies (the integral is then
+        taken over the material coordinate, :mod:`lasmp.inflation.material`).
+    time_rtol : float, optional
+        Tolerance of the depth integration of the coupled extinction (``attenuation: coupled``,
+        :mod:`lasmp.inflation.coupled`; default ``rtol``).
     **params
         ``Ri, Ro, Rbar_i, mu1, mu2`` and those the scene's effects read (for the
         defaults: ``sigma0, A, power, T``; ``B`` and ``schedule`` for the kinetics), SI,
@@ -70,12 +83,49 @@ def temporary_radius_result(
     check_choice("quadrature", quadrature, QUADRATURES)
     if not (quadrature == "quad" and rtol is None):
         check_range("rtol", rtol, lower=1e-15, lower_inclusive=True, upper=0.1)
-    prob = set_up(geometry, model, scene, params, quadrature=quadrature)
-    return prob.fx.solver(prob, rtol, maxiter)
+    if program is None and nodes is None:
+        prob = set_up(geometry, model, scene, params, quadrature=quadrature)
+        if not couples(prob):
+            return prob.fx.solver(prob, rtol, maxiter)
+    body = body_for(geometry, model, scene, params, program, quadrature)
+    if couples(body.prob):
+        from lasmp.inflation import coupled
+
+        return coupled.temporary(body, rtol, maxiter, nodes, time_rtol)[0]
+    return body.temporary(rtol, maxiter, nodes)
+
+
+def couples(prob) -> bool:
+    """Whether the problem's attenuation depends on α (``attenuation: coupled``, 1.24)."""
+    return getattr(prob.fx.attenuation, "couples", False)
+
+
+def body_for(geometry, model, scene, params, program, quadrature, shape=()):
+    """The programmed body (:func:`lasmp.inflation.program.set_up_body`); only ``gauss_legendre`` integrates it."""
+    from lasmp.inflation.program import set_up_body
+
+    if quadrature != "gauss_legendre":
+        raise ValueError(f"quadrature {quadrature!r} is not available with program=, nodes= or the coupled "
+                         "extinction; allowed: 'gauss_legendre'")
+    return set_up_body(geometry, model, scene, params, program, quadrature=quadrature, shape=shape)
+
+
+def converged_or_nan(res, name: str, variant: str):
+    """``res.x`` with NaN where the solve did not converge, and a RuntimeWarning saying how many and why."""
+    ok = res.success | (res.status == -5)
+    if not np.all(ok):
+        bad = np.argwhere(~ok)[0] if res.x.ndim else ()
+        warnings.warn(
+            f"{name}: {int(np.sum(~ok))} point(s) did not converge and are NaN "
+            f"(first at index {tuple(int(i) for i in bad)}, status {int(res.status[tuple(bad)])}: "
+            f"{STATUS.get(int(res.status[tuple(bad)]), '?')}); use {variant} for details",
+            RuntimeWarning, stacklevel=3,
+        )
+    return np.where(ok, res.x, np.nan)
 
 
 def temporary_radius(geometry: str, *, model: str = "general", rtol: float = 1e-10, scene=None,
-                     quadrature: str = "gauss_legendre", **params):
+                     quadrature: str = "gauss_legendre", program=None, **params):
     """Inner radius [m] of the unloaded irradiated body: the root of ΔP(ri) = 0 (2.28, 2.52).
 
     Same arguments as :func:`temporary_radius_result`; returns only ``x``
@@ -83,21 +133,13 @@ def temporary_radius(geometry: str, *, model: str = "general", rtol: float = 1e-
     did not converge are NaN here, with a RuntimeWarning saying how many and
     why — use ``temporary_radius_result`` for their status.
     """
-    res = temporary_radius_result(geometry, model=model, rtol=rtol, scene=scene, quadrature=quadrature, **params)
-    ok = res.success | (res.status == -5)
-    if not np.all(ok):
-        bad = np.argwhere(~ok)[0] if res.x.ndim else ()
-        warnings.warn(
-            f"temporary_radius: {int(np.sum(~ok))} point(s) did not converge and are NaN "
-            f"(first at index {tuple(int(i) for i in bad)}, status {int(res.status[tuple(bad)])}: "
-            f"{STATUS.get(int(res.status[tuple(bad)]), '?')}); use temporary_radius_result for details",
-            RuntimeWarning, stacklevel=2,
-        )
-    return np.where(ok, res.x, np.nan)
+    res = temporary_radius_result(geometry, model=model, rtol=rtol, scene=scene, quadrature=quadrature,
+                                  program=program, **params)
+    return converged_or_nan(res, "temporary_radius", "temporary_radius_result")
 
 
 def pressure_difference(geometry: str, ri, *, network: str = "total", model: str = "general", scene=None,
-                        rtol: float = 1e-12, quadrature: str = "gauss_legendre", **params):
+                        rtol: float = 1e-12, quadrature: str = "gauss_legendre", program=None, **params):
     """Pressure difference ΔP = Pi − Po [Pa] needed to hold the inner radius ``ri`` (2.27, 2.51).
 
     Parameters
@@ -114,6 +156,8 @@ def pressure_difference(geometry: str, ri, *, network: str = "total", model: str
         Tolerance of the second network's quadrature.
     quadrature : {"gauss_legendre", "tanhsinh"}
         The methods with an integrator of their own (not the per-point ``quad``).
+    program : sequence of mapping, optional
+        Multi-stage programming (as :func:`temporary_radius_result`); ``second`` is then Σ_j ΔP_j.
 
     Returns
     -------
@@ -124,13 +168,22 @@ def pressure_difference(geometry: str, ri, *, network: str = "total", model: str
     check_choice("quadrature", quadrature, [q for q, m in METHODS.items() if m.integrator is not None])
     ri = check_range("ri", ri, lower=0.0, lower_inclusive=False, unit="m")
     prob = set_up(geometry, model, scene, params, quadrature=quadrature, shape=ri.shape)
+    second = None
+    if program is not None or couples(prob):  # the body's networks, on panels in Z
+        body = body_for(geometry, model, scene, params, program, quadrature, shape=ri.shape)
+        prob = body.prob
+        if network != "original":
+            from lasmp.inflation import coupled
+
+            second = (coupled.networks(body, rtol) if couples(prob)
+                      else body.networks(rtol, body.breakpoints(rtol), body.field()))
     u = kinematics.displacement_ratio(prob.p["Ri"], np.broadcast_to(ri, prob.shape).reshape(-1))
     idx = np.arange(u.size)
     out = np.zeros(u.size)
     if network in ("total", "original"):
         out += prob.original_pressure(u, idx)
     if network in ("total", "second"):
-        out += prob.second_network(rtol).pressure(u, idx)
+        out += (second or prob.second_network(rtol)).pressure(u, idx)
     return out.reshape(prob.shape)
 
 
@@ -153,5 +206,10 @@ def alpha_profile(geometry: str, depth, *, model: str = "general", scene=None, *
     d = check_range("depth", depth, lower=0.0, upper=1.0)
     prob = set_up(geometry, model, scene, params, shape=d.shape)
     p = prob.p
+    if couples(prob):  # α and the light evolved together: the depth integration of lasmp.inflation.coupled
+        from lasmp.inflation import coupled
+
+        body = body_for(geometry, model, scene, params, None, "gauss_legendre", shape=d.shape)
+        return coupled.alpha_profile(body, np.broadcast_to(d, prob.shape).reshape(-1)).reshape(prob.shape)
     Rbar = p["Rbar_i"] + np.broadcast_to(d, prob.shape).reshape(-1) * p["wall"]
     return prob.alpha(Rbar, np.arange(Rbar.size)).reshape(prob.shape)

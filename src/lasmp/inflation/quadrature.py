@@ -97,17 +97,33 @@ def depth_breakpoints(k: int, Ri, Rbar_i, wall, decay, centres, rtol: float = 1e
     if x0s:  # the last layer's cut-off, in x = decay · s
         x_end = np.max(x0s, axis=0) + layer_cutoff(rtol)
         end = np.where(decay > 0, np.minimum(wall, x_end / safe), wall)
-    x_stop = (end * decay)[:, None]
     cols = [np.zeros_like(wall)[:, None], end[:, None]]
-    for x0 in x0s:
-        x = x0[:, None] + LAYER_OFFSETS
-        at_end = (decay[:, None] <= 0) | (x > x_stop - MIN_LAYER_PANEL)
-        cols.append(np.where(at_end, end[:, None], np.where(x < MIN_LAYER_PANEL, 0.0, x / safe[:, None])))
+    cols += [layer_breakpoints(x0, decay, end) for x0 in x0s]
     delta = singularity_distance(k, Ri, Rbar_i)
     ratio = float(np.max(end / delta)) if end.size else 0.0
     J = int(np.clip(np.ceil(np.log(ratio + 1.0) / np.log(GEOMETRIC_RATIO)), 1, 80))
     cols.append(delta[:, None] * (GEOMETRIC_RATIO ** np.arange(1, J + 1) - 1.0))
-    s = np.sort(np.clip(np.concatenate(cols, axis=1), 0.0, end[:, None]), axis=1)
+    return merge_breakpoints(cols, end)
+
+
+def layer_breakpoints(x0, decay, end) -> np.ndarray:
+    """Breakpoints [m] of one boundary layer centred at depth x0/decay, one row per point.
+
+    ``x0`` (N,) is the centre in units of 1/decay, ``decay`` (N,) the attenuation rate [1/m]
+    (0: no layer, every breakpoint at ``end``), ``end`` (N,) where the integral stops [m].
+    The breakpoints sit at (x0 + ``LAYER_OFFSETS``)/decay; one closer than ``MIN_LAYER_PANEL``
+    to the surface or to ``end`` is moved onto it.
+    """
+    safe = np.where(decay > 0, decay, 1.0)
+    x_stop = (end * decay)[:, None]
+    x = x0[:, None] + LAYER_OFFSETS
+    at_end = (decay[:, None] <= 0) | (x > x_stop - MIN_LAYER_PANEL)
+    return np.where(at_end, end[:, None], np.where(x < MIN_LAYER_PANEL, 0.0, x / safe[:, None]))
+
+
+def merge_breakpoints(rows, end) -> np.ndarray:
+    """Sorted union of several breakpoint arrays (each (N, M_i)), clipped to [0, end], repeats dropped."""
+    s = np.sort(np.clip(np.concatenate(rows, axis=1), 0.0, end[:, None]), axis=1)
     return _drop_repeats(s, end)
 
 

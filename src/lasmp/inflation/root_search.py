@@ -129,7 +129,8 @@ def newton(prob: Problem, second: SecondNetwork, idx, lo, hi, rtol, maxiter) -> 
         P2, dP2 = second.pressure_slope(ua, i)
         out.nfev[act] += 1
         with np.errstate(all="ignore"):
-            H = np.log(P1) - np.log(-P2)
+            # (several networks: ΔP2 ≥ 0 where ri passed the smaller stress-free radii; there ΔP > 0)
+            H = np.where(P2 < 0, np.log(P1) - np.log(-P2), np.inf)
             dH = (dP1 / P1 - dP2 / P2) * ua * q  # dH/dv, with du/dv = u q
             step = H / dH
             va = v[act]
@@ -187,6 +188,8 @@ def bracketed(prob: Problem, second: SecondNetwork, idx, lo, hi, rtol, maxiter) 
         shape, u, idx = u.shape, u.reshape(-1), idx.reshape(-1)
         total = prob.original_pressure(u, idx)
         pulled = u < p["ubar"][idx]  # at ri = R̄i the second network is stress-free: no quadrature
+        if not getattr(second, "free_at_ubar", True):  # several networks: only the outermost one is
+            pulled[:] = True
         total[pulled] += second.pressure(u[pulled], idx[pulled])
         return (total / p["mu1"][idx]).reshape(shape)
 

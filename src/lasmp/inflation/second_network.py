@@ -138,6 +138,10 @@ class GaussLegendre(_Panels):
 
     def __init__(self, prob: Problem, n: int, rtol: float):
         super().__init__(prob, rtol)
+        self._set_up_rule(n, rtol, prob.p["wall"])
+
+    def _set_up_rule(self, n: int, rtol: float, full):
+        """The n-point rule on ``self.breaks``; ``full``: where the integral would end without a cut-off."""
         self.n = n
         self.panels = np.count_nonzero(np.diff(self.breaks, axis=1) > 0, axis=1)  # zero-width ones are last
         self.order = np.argsort(self.panels, kind="stable")
@@ -146,7 +150,7 @@ class GaussLegendre(_Panels):
         self.rule = self._rule(n)
         self.neval = np.zeros(self.order.size, dtype=int)  # kernel evaluations (nodes of weight > 0) per point
         # points whose integral stops at the layer's cut-off, and the bound on what it leaves out
-        self.cut = self.breaks[:, -1] < prob.p["wall"]
+        self.cut = self.breaks[:, -1] < full
         self.tail = quadrature.tail_fraction(rtol)
 
     @classmethod

@@ -14,8 +14,9 @@ photochemistry in place of a law that would see no light.
 
 The members are registered by name — the values of the scene options
 ``light_source`` (:data:`SOURCES`) and ``attenuation`` (:data:`ATTENUATIONS`) — in
-this package's modules (:mod:`~lasmp.light.sources`, :mod:`~lasmp.light.attenuation`);
-a new member is a new module here.  All functions are NumPy-vectorised; parameters
+this package's modules (:mod:`~lasmp.light.sources`, :mod:`~lasmp.light.attenuation`,
+:mod:`~lasmp.light.coupled`: the extinction coupled to α, 1.24, whose ``couples`` tells the
+solvers to integrate light and chemistry together); a new member is a new module here.  All functions are NumPy-vectorised; parameters
 broadcast with the radii.
 """
 

@@ -17,6 +17,7 @@ class BeerLambert:
 
     name: ClassVar[str] = "beer_lambert"
     parameters: ClassVar[tuple[str, ...]] = ("sigma0",)
+    couples: ClassVar[bool] = False  #: σ does not depend on α (the coupled member: lasmp.light.coupled)
 
     def factor(self, depth, params) -> np.ndarray:
         return np.exp(-np.asarray(params["sigma0"], dtype=float) * np.asarray(depth, dtype=float))  # (1.15)
@@ -32,6 +33,7 @@ class NoAttenuation:
 
     name: ClassVar[str] = "none"
     parameters: ClassVar[tuple[str, ...]] = ()
+    couples: ClassVar[bool] = False
 
     def factor(self, depth, params) -> np.ndarray:
         return np.ones_like(np.asarray(depth, dtype=float))

@@ -237,6 +237,15 @@ def _rbar_i_default(case, given):
     return RBAR_RATIO[case] * np.asarray(Ri, dtype=float)
 
 
+def _programming_value(name):
+    """Default of a recovery parameter: the programming light's value of ``name`` (given, else its default)."""
+
+    def default(case, given):
+        return given[name] if name in given else QUANTITIES[name].default_for(case, given)
+
+    return default
+
+
 for _q in (
     # mechanics of the inflated bodies (Tables 2.1–2.3)
     Parameter("Ri", "m", "inner radius in the stress-free reference configuration", r"$R_i$",
@@ -264,6 +273,14 @@ for _q in (
               default=600.0, lower=0.0, cases=INFLATION, record=True),
     Parameter("schedule", "", "irradiation history: list of lasmp.photochem.Phase (kinetics only)",
               family="photochemistry", default=None, cases=INFLATION, sweepable=False),
+    # recovery: the unloaded body irradiated with light above the critical frequency (1.18b, 1.22)
+    Parameter("T_recovery", "s", "recovery irradiation time (cleaving light)", r"$T_\mathrm{rec}$",
+              family="recovery", default=600.0, lower=0.0, cases=INFLATION),
+    Parameter("sigma0_recovery", "m-1", "extinction coefficient of the recovery light", r"$\sigma_{0,\mathrm{rec}}$",
+              family="recovery", default=_programming_value("sigma0"), lower=0.0, cases=INFLATION),
+    Parameter("power_recovery", "W m-1 (cylinder), W (ball)", "power of the recovery light source",
+              r"$p_\mathrm{rec}$ or $P_\mathrm{rec}$", family="recovery", default=_programming_value("power"),
+              lower=0.0, cases=INFLATION),
     # origami (Table 4.1)
     Parameter("Kstar", "N", "fold modulus added by irradiation", r"$K^*$", family="origami",
               default=lambda case, given: __import__("lasmp.origami.patterns", fromlist=["PATTERNS"]).PATTERNS[case]
@@ -288,6 +305,12 @@ for _q in (
     Quantity("status", "", "solver status (0 = converged)"),
     Quantity("error", "m", "error estimate of ri_temp"),
     Quantity("nfev", "", "number of function evaluations"),
+    Quantity("ri_rec", "m", "inner radius after recovery by cleaving light", r"$r_{i,\mathrm{rec}}$"),
+    Quantity("status_rec", "", "solver status of ri_rec (0 = converged)"),
+    Quantity("error_rec", "m", "error estimate of ri_rec"),
+    Quantity("nfev_rec", "", "number of function evaluations of the recovery solve"),
+    Quantity("fixity", "1", "shape fixity (ri_temp - Ri)/(Rbar_i - Ri)", r"$R_f$"),
+    Quantity("recovery", "1", "shape recovery (ri_temp - ri_rec)/(ri_temp - Ri)", r"$R_r$"),
 ):
     declare(_q)
 del _q

@@ -72,11 +72,13 @@ LAWS: Registry = Registry("photochemistry", package="lasmp.photochem", order=("c
 from lasmp.photochem.formulas import (  # noqa: E402
     REGIMES,
     Phase,
+    cleaved_fraction_left,
     closed_form_extent,
     default_schedule,
     kinetics_extent,
     kinetics_step,
     rate_constants,
+    stage_extent,
 )
 from lasmp.photochem.closed_form import ClosedForm  # noqa: E402
 from lasmp.photochem.kinetics import Kinetics  # noqa: E402
@@ -84,4 +86,5 @@ from lasmp.photochem.none import NoPhotochemistry  # noqa: E402
 from lasmp.photochem.saturated import Saturated  # noqa: E402
 
 __all__ = ["ClosedForm", "Kinetics", "LAWS", "NoPhotochemistry", "Phase", "Photochemistry", "REGIMES", "Saturated",
-           "closed_form_extent", "default_schedule", "kinetics_extent", "kinetics_step", "rate_constants"]
+           "cleaved_fraction_left", "closed_form_extent", "default_schedule", "kinetics_extent", "kinetics_step",
+           "rate_constants", "stage_extent"]

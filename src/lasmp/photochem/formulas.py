@@ -1,5 +1,9 @@
 """Formulas the photochemistry laws share: (2.5), the exact kinetics step of (1.22), (1.23).
 
+Also the pieces of the shape-memory cycle (geometry-agnostic: functions of α, dose and time):
+:func:`stage_extent` — one formation stage of a multi-stage program (N networks);
+:func:`cleaved_fraction_left` — cleavage by light above the critical frequency (recovery).
+
 Irradiation histories are lists of :class:`Phase`; :func:`kinetics_extent` integrates
 the kinetics over one.
 """
@@ -83,6 +87,47 @@ def kinetics_step(alpha0, a, b, t) -> np.ndarray:
     y0 = alpha0 - alpha_minus
     y = y0 * np.exp(-D * t) / (1.0 - a * y0 * _phi(D, t))
     return alpha_minus + y
+
+
+def stage_extent(free, dose) -> np.ndarray:
+    """Extent of the network one formation stage makes from the groups still free (N networks, 1.22).
+
+    Stage j of a multi-stage program irradiates with light below the critical frequency
+    (Φ_UB = 1, Φ_B = 0, 1.18a) while the body is held in configuration j; the chromophores it
+    bonds form network j, stress-free there, out of the groups no earlier network took.  With
+    f = 1 − Σ_m α_m the free fraction, (1.16)–(1.19) per network read
+
+        ∂α_j/∂t = A I_j (1 − Σ_m α_m)² = A I_j f²,      ∂α_m/∂t = 0 for m ≠ j,
+
+    so df/dt = −A I_j f² and, at constant intensity over the stage's time T_j, from f0 = 1 − β
+    (β = Σ_{m<j} α_m, what the earlier stages left bonded):
+
+        f = f0 / (1 + f0 d),   α_j = f0 − f = f0² d / (1 + f0 d),   d = A I_j T_j.
+
+    f0 = 1 is (2.5); two stages at the same intensity compose to one of the summed time
+    (f after both is 1 / (1 + d1 + d2)).  Σ_m α_m = 1 − f ≤ 1: the groups are conserved.
+
+    Parameters
+    ----------
+    free : array_like
+        f0 ∈ [0, 1], the fraction of chromophores still unbonded when the stage starts.
+    dose : array_like
+        d = A I_j T_j ≥ 0 (dimensionless).
+    """
+    free = np.asarray(free, dtype=float)
+    fd = free * np.asarray(dose, dtype=float)
+    return free * fd / (1.0 + fd)
+
+
+def cleaved_fraction_left(dose) -> np.ndarray:
+    """exp(−d): the fraction of every network that cleavage at dose d = B I t leaves (1.22, 1.18b).
+
+    Above the critical frequency (Φ_UB = 0, Φ_B = 1) (1.22) reads ∂α_m/∂t = −B I α_m for
+    each network alike (a bonded pair cleaves whichever network it belongs to), so at
+    constant intensity α_m(t) = α_m(0) e^{−B I t}; under a time-varying intensity d is
+    B ∫ I dt.
+    """
+    return np.exp(-np.asarray(dose, dtype=float))
 
 
 @dataclass(frozen=True)

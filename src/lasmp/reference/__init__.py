@@ -116,46 +116,51 @@ def temporary_radius(geometry, *, model="general", dps=DEFAULT_DPS, guess=None, 
         def f(u):
             return _pressure(geometry, Ri * (1 + u), "total", model, **p) / p["mu1"]
 
-        ubar = (Rbar_i - Ri) / Ri
-        f0 = f(mp.mpf(0))
-        if f0 == 0:
-            return +Ri, mp.mpf(0)
-        lo, hi, flo, fhi = mp.mpf(0), ubar, f0, f(ubar)
-        if guess is not None and guess > 0:
-            g = mp.mpf(guess) / Ri
-            a, b = g * (1 - mp.mpf("1e-8")), min(g * (1 + mp.mpf("1e-8")), ubar)
-            fa, fb = f(a), f(b)
-            if a > 0 and fa < 0 < fb:
-                lo, hi, flo, fhi = a, b, fa, fb
-        # Bisection in log u down to a bracket of relative width 1e-3 ...
-        while hi - lo > hi * mp.mpf("1e-3"):
-            mid = mp.sqrt(lo * hi) if lo > 0 else hi * mp.mpf("1e-4")
-            if hi * mp.mpf("1e-4") < ubar * mp.mpf("1e-40"):
-                mid = (lo + hi) / 2
-            fm = f(mid)
-            if fm < 0:
-                lo, flo = mid, fm
-            else:
-                hi, fhi = mid, fm
-        # ... then the secant method between the latest two iterates (order 1.6), kept
-        # inside the bracket (a step that would leave it is replaced by bisection); it stops
-        # when the correction is below the wanted digits.
-        tol = mp.mpf(10) ** (-digits)
-        x0, f0_, x1, f1 = lo, flo, hi, fhi
-        for _ in range(200):
-            x = x1 - f1 * (x1 - x0) / (f1 - f0_) if f1 != f0_ else (lo + hi) / 2
-            if not lo <= x <= hi:
-                x = (lo + hi) / 2
-            if abs(x - x1) < tol * abs(x) or hi - lo < tol * hi:
-                break
-            fx = f(x)
-            if fx == 0:
-                break
-            if fx < 0:
-                lo, flo = x, fx
-            else:
-                hi, fhi = x, fx
-            x0, f0_, x1, f1 = x1, f1, x, fx
-        lo = hi = x
-        u = (lo + hi) / 2
+        u = solve_displacement(f, (Rbar_i - Ri) / Ri, None if guess is None else mp.mpf(guess) / Ri, digits)
         return Ri * (1 + u), Ri * u
+
+
+def solve_displacement(f, ubar, guess, digits):
+    """The root u ∈ [0, ū] of an increasing f with f(0) ≤ 0 < f(ū), to ``digits`` digits (mpf).
+
+    ``guess`` (a u, or None) is used only if f changes sign on guess·(1 ± 1e-8).
+    """
+    f0 = f(mp.mpf(0))
+    if f0 == 0:
+        return mp.mpf(0)
+    lo, hi, flo, fhi = mp.mpf(0), ubar, f0, f(ubar)
+    if guess is not None and guess > 0:
+        a, b = guess * (1 - mp.mpf("1e-8")), min(guess * (1 + mp.mpf("1e-8")), ubar)
+        fa, fb = f(a), f(b)
+        if a > 0 and fa < 0 < fb:
+            lo, hi, flo, fhi = a, b, fa, fb
+    # Bisection in log u down to a bracket of relative width 1e-3 ...
+    while hi - lo > hi * mp.mpf("1e-3"):
+        mid = mp.sqrt(lo * hi) if lo > 0 else hi * mp.mpf("1e-4")
+        if hi * mp.mpf("1e-4") < ubar * mp.mpf("1e-40"):
+            mid = (lo + hi) / 2
+        fm = f(mid)
+        if fm < 0:
+            lo, flo = mid, fm
+        else:
+            hi, fhi = mid, fm
+    # ... then the secant method between the latest two iterates (order 1.6), kept
+    # inside the bracket (a step that would leave it is replaced by bisection); it stops
+    # when the correction is below the wanted digits.
+    tol = mp.mpf(10) ** (-digits)
+    x0, f0_, x1, f1 = lo, flo, hi, fhi
+    for _ in range(200):
+        x = x1 - f1 * (x1 - x0) / (f1 - f0_) if f1 != f0_ else (lo + hi) / 2
+        if not lo <= x <= hi:
+            x = (lo + hi) / 2
+        if abs(x - x1) < tol * abs(x) or hi - lo < tol * hi:
+            break
+        fx = f(x)
+        if fx == 0:
+            break
+        if fx < 0:
+            lo, flo = x, fx
+        else:
+            hi, fhi = x, fx
+        x0, f0_, x1, f1 = x1, f1, x, fx
+    return x

@@ -1,0 +1,237 @@
+"""Recovery in the current light: α and the body's shape evolve together (``recovery_light: current``).
+
+The cleaving light follows the body as it recovers.  With D(Z, t) = B ∫_0^t I dt' the cleavage
+dose of the material point Z (the volume coordinate of :mod:`lasmp.inflation.material`), the
+recovery of :mod:`lasmp.inflation.recovery` becomes the quasi-static coupled problem
+
+    ∂D/∂t = B I(Z, t),   D(Z, 0) = 0,   α_j(Z, t) = α_j(Z, 0) e^{−D(Z, t)}           (1.22, Φ_UB = 0)
+    I(Z, t) = S(r) e^{−τ(Z, t)},   r = (ri(t)^k + Z)^(1/k)                         (2.22, 2.46)
+    τ = σ_rec (r − ri)  (1.15),  or  ∫_0^Z σ(α_tot(Z', t)) dr/dZ' dZ'  (coupled: 1.14, 1.24)
+    ΔP1(ri(t)) + Σ_j ΔP_j(ri(t); α_j(·, t)) = 0                                      (recovery equilibrium)
+
+— an index-1 differential-algebraic system: ri(t) is fixed by D at every instant.
+
+Discretisation (method of lines)
+--------------------------------
+*Depth*: D is carried at the nodes of the very rules that integrate ΔP — the body's panels in Z
+(its programming layers, plus the cleavage layer of the temporary configuration and of the
+original one, ri = Ri, between which the moving front stays), with n and n + 2 Gauss–Legendre
+nodes per panel.  α therefore reaches the quadrature with no interpolation: each rule has its
+own complete discretisation, and the final solve's error estimate |Q_{n+2} − Q_n| measures
+quadrature *and* depth resolution (for the coupled τ, each rule integrates σ on its own nodes:
+:func:`lasmp.inflation.coupled.optical_depth`).
+
+*Time*: ``scipy.integrate.solve_ivp`` (DOP853, error-controlled) in τ = t/T_rec ∈ [0, 1], so one
+call integrates a batch of points with different recovery times.  Each right-hand side solves
+the equilibrium for ri by Newton's method warm-started at the previous call's root (1–2
+steps; hand-written for the same reasons as :func:`lasmp.inflation.root_search.newton`: no
+scipy solver takes a per-element warm start with per-element stopping), then evaluates I and
+B T_rec I at both rules' nodes.  solve_ivp's error norm is the RMS over all components; over
+a batch of N points one point may then err √N times more than the norm, so the batch's
+tolerance is ``time_rtol``/√N: the guarantee holds per point.
+
+*Error*: the final ri is solved by :func:`lasmp.inflation.root_search.solve` on the tabulated α
+(root and quadrature error, as for the temporary radius), plus the time integration's,
+estimated from a second integration at 10·``time_rtol``: |ri − ri_loose|/9 (the global error
+of a tolerance-proportional integrator scales with its tolerance).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from lasmp.inflation import kinematics, quadrature
+from lasmp.inflation.pressure import root_k, second_network_sums
+from lasmp.inflation.second_network import ERROR_EXTRA_NODES
+
+#: points per time integration (the √N tolerance factor and the right-hand side's cost grow with it)
+BATCH = 128
+
+#: Newton iterations per right-hand side before the bracket's bisection takes over
+NEWTON_STEPS = 30
+
+
+class Nodes:
+    """The material points of a batch: Z at the nodes of rules n and n + 2 on the body's panels.
+
+    Attributes
+    ----------
+    Z : dict
+        n → (N, P n) material coordinates [m^k] of the n-point rule's nodes.
+    weights : dict
+        n → (N, P n) the rule's weights in Z [m^k].
+    """
+
+    def __init__(self, breaks, n: int):
+        self.breaks, self.rules = breaks, (n, n + ERROR_EXTRA_NODES)
+        self.Z, self.weights = {}, {}
+        for m in self.rules:
+            self.Z[m], self.weights[m] = quadrature.gauss_legendre(breaks, m)
+
+
+class Equilibrium:
+    """ΔP1 + Σ_j ΔP_j of a batch with α tabulated at the n-rule's nodes, and its root in u (warm-started)."""
+
+    def __init__(self, body, points, nodes: Nodes, alpha0, rtol: float):
+        self.body, self.points, self.rtol = body, points, rtol
+        n, k = nodes.rules[0], body.k
+        self.n = n
+        self.Z = nodes.Z[n][points]
+        self.views = [body.view(j) for j in range(len(body.stages))]
+        # per network: y_j = R̄_j^k at the nodes and the weight w α_j(Z, 0) / (k R̄_j²) (module material)
+        self.y, self.w0 = [], []
+        for j, view in enumerate(self.views):
+            y = self.Z + view.p["Rbar_i"][points, None] ** k
+            self.y.append(y)
+            self.w0.append(alpha0[n][j][points] * nodes.weights[n][points] / (k * (y if k == 2 else root_k(k, y) ** 2)))
+        self.ubar = body.ubar[points]
+        self.u = None
+
+    def pressure_slope(self, u, left):
+        """ΔP [Pa] and dΔP/du at u with the fraction ``left`` = e^{−D} of every network left."""
+        p, k, idx = self.body.prob, self.body.k, self.points
+        P, dP = p.original_pressure_slope(u, idx)
+        b, db = p.inner_power(u, idx), p.inner_power_slope(u, idx)
+        rows = np.arange(u.size)
+        for view, y, w0 in zip(self.views, self.y, self.w0):
+            S, dS = second_network_sums(k, self.Z, y, w0 * left, b, rows, slope=True)
+            m, cbar = -(k - 1) * view.p["mu2"][idx], view.irradiation_gap(u, idx)
+            P = P + m * cbar * S
+            dP = dP + m * (cbar * dS - S) * db
+        return P, dP
+
+    def solve(self, left, u0=None):
+        """u of ΔP = 0 for every point of the batch: safeguarded Newton from ``u0`` (default: the last root)."""
+        u = (self.u if u0 is None else u0).copy()
+        lo, hi = np.zeros_like(u), self.ubar.copy()
+        tol = 1e-3 * self.rtol
+        for _ in range(NEWTON_STEPS):
+            P, dP = self.pressure_slope(u, left)
+            lo = np.where(P < 0, u, lo)
+            hi = np.where(P > 0, u, hi)
+            with np.errstate(all="ignore"):
+                step = P / dP
+                new = u - step
+            # a step below the tolerance is convergence (it may not move u off the bracket's end)
+            small = np.isfinite(step) & (np.abs(step) <= tol * np.maximum(u, 1e-300))
+            inside = np.isfinite(new) & (new > lo) & (new < hi)
+            new = np.where((P == 0) | small | inside, np.where(P == 0, u, new), 0.5 * (lo + hi))
+            done = (P == 0) | small
+            u = new
+            if done.all():
+                break
+        self.u = u
+        return u
+
+
+def recovery_system(body, rec, nodes: Nodes, alpha0, points, rtol, optical_depth=None):
+    """The batch's right-hand side f(τ, D) of dD/dτ = T_rec B I and the equilibrium it solves on the way.
+
+    ``alpha0``: n → list over networks of (N, P n) α_j(Z, 0) at the nodes; ``optical_depth``
+    (coupled extinction): ``(m, Z, r, inner, alpha_tot) -> τ`` at the m-rule's nodes.
+    """
+    k = body.k
+    eq = Equilibrium(body, points, nodes, alpha0, rtol)
+    sizes = [nodes.Z[m][points].size for m in nodes.rules]
+    shapes = [nodes.Z[m][points].shape for m in nodes.rules]
+    q = rec.gather(points)
+    rate = (q["B"] * q["T_recovery"])[:, None]
+
+    def split(D):
+        return [part.reshape(shape) for part, shape in zip(np.split(D, [sizes[0]]), shapes)]
+
+    def rhs(tau, D):
+        Dn, Dn2 = (np.maximum(part, 0.0) for part in split(D))  # (a trial stage may undershoot D ≥ 0)
+        u = eq.solve(np.exp(-Dn))
+        ri = body.prob.p["Ri"][points] * (1 + u)
+        ri_k = body.prob.inner_power(u, points)[:, None]
+        out = []
+        for m, Dm in zip(nodes.rules, (Dn, Dn2)):
+            Z = nodes.Z[m][points]
+            r = root_k(k, ri_k + Z)
+            qq = {name: v[:, None] for name, v in q.items()}
+            if optical_depth is None:
+                factor = rec.attenuation.factor(kinematics.wall_thickness(k, ri[:, None], r, Z), qq)
+            else:
+                alpha_tot = sum(a[points] for a in alpha0[m]) * np.exp(-Dm)
+                factor = np.exp(-optical_depth(m, points, r, ri, alpha_tot))
+            out.append((rate * rec.source.intensity(r, qq) * factor).reshape(-1))
+        return np.concatenate(out)
+
+    return rhs, eq, sizes
+
+
+def integrate(body, rec, temporary_u, nodes: Nodes, alpha0, time_rtol, rtol, optical_depth=None):
+    """D at both rules' nodes after the recovery time, batch by batch: n → (N, P n)."""
+    D = {m: np.zeros(nodes.Z[m].shape) for m in nodes.rules}
+    moving = np.flatnonzero(rec.acts)
+    for start in range(0, moving.size, BATCH):
+        points = moving[start:start + BATCH]
+        rhs, eq, sizes = recovery_system(body, rec, nodes, alpha0, points, rtol, optical_depth)
+        eq.u = temporary_u[points].copy()
+        tol = time_rtol / np.sqrt(points.size)
+        sol = solve_ivp(rhs, (0.0, 1.0), np.zeros(sum(sizes)), method="DOP853", rtol=tol, atol=tol)
+        if not sol.success:
+            raise RuntimeError(f"recovery in the current light: the time integration failed ({sol.message})")
+        Dn, Dn2 = np.split(sol.y[:, -1], [sizes[0]])
+        D[nodes.rules[0]][points] = Dn.reshape(-1, nodes.Z[nodes.rules[0]].shape[1])
+        D[nodes.rules[1]][points] = Dn2.reshape(-1, nodes.Z[nodes.rules[1]].shape[1])
+    return D
+
+
+def tabulated(table):
+    """``alpha(j)`` for :meth:`lasmp.inflation.program.Body.networks` from tables n → [α_j (N, P n)]."""
+    return lambda j: (lambda n, Z, points: table[n][j][points, : Z.shape[1]])
+
+
+def band_breakpoints(body, rec, temporary_u, rtol, extra_decays=None):
+    """The body's panels plus the cleavage layers of the temporary and of the original configuration."""
+    p = body.prob.p
+    breaks0 = body.breakpoints(rtol)
+    end = breaks0[:, -1]
+    riT = p["Ri"] * (1 + temporary_u)
+    rows = [breaks0]
+    for decay in extra_decays or [None]:
+        rows += [rec.breakpoints(riT, end, decay), rec.breakpoints(p["Ri"].copy(), end, decay)]
+    return quadrature.merge_breakpoints(rows, end)
+
+
+def recover(body, temporary, rec, rtol, maxiter=None, n=None, time_rtol=None, field=None, *, breaks=None,
+            optical_depth=None):
+    """ri after recovery in the current light: the time integration of the module docstring.
+
+    ``field``: the programming α (a callable ``alpha(j)`` as for :meth:`Body.networks`; default
+    the closed form); ``breaks``, ``optical_depth``: the coupled extinction's panels and τ.
+    """
+    from lasmp.inflation.recovery import temporary_inner
+
+    n = quadrature.nodes_for_rtol(rtol) if n is None else n
+    time_rtol = rtol if time_rtol is None else time_rtol
+    riT, _ = temporary_inner(temporary, body.prob.p["Ri"])
+    uT = kinematics.displacement_ratio(body.prob.p["Ri"], riT)
+    if breaks is None:
+        breaks = band_breakpoints(body, rec, uT, rtol)
+    nodes = Nodes(breaks, n)
+    field = field or body.field()
+    alpha0 = {m: [np.asarray(field(j)(m, nodes.Z[m], np.arange(body.size)), dtype=float)
+                  for j in range(len(body.stages))] for m in nodes.rules}
+
+    def solve_at(tol):
+        D = integrate(body, rec, uT, nodes, alpha0, tol, rtol, optical_depth)
+        table = {m: [a * np.exp(-D[m]) for a in alpha0[m]] for m in nodes.rules}
+        return body.solve(body.networks(rtol, breaks, tabulated(table), n), rtol, maxiter)
+
+    return with_integration_error(solve_at, time_rtol, rtol)
+
+
+def with_integration_error(solve_at, tol: float, rtol: float):
+    """``solve_at(tol)`` with the integrator's error added to its estimate: |ri(tol) − ri(10 tol)|/9.
+
+    (The global error of an integrator with tolerance-proportional error control scales with its
+    tolerance.)  A point whose estimate then exceeds 10 rtol ri gets status −5.
+    """
+    res, loose = solve_at(tol), solve_at(10 * tol)
+    res.error = res.error + np.abs(res.displacement - loose.displacement) / 9.0
+    res.status[(res.status == 0) & (res.error > 10 * rtol * res.x)] = -5
+    return res

@@ -1,0 +1,255 @@
+"""Multi-stage programming: one light-made network per stage (thesis Ch. 1 and Conclusion; Sodhi & Rao).
+
+A *program* is an ordered sequence of stages ``[{"Rbar_i": R̄i_1, "T": T_1}, {"Rbar_i": R̄i_2,
+"T": T_2}, ...]``.  In stage j the body is held at inner radius R̄i_j and irradiated from the
+central source with light below the critical frequency for the time T_j; the chromophores
+bonded then form network j, stress-free in configuration j, out of the groups no earlier stage
+took.  After the last stage the body is unloaded.
+
+*Kinetics* (1.16–1.22 with one term per network; :func:`lasmp.photochem.stage_extent`):
+with f = 1 − Σ_m α_m the free fraction, stage j forms α_j at ∂α_j/∂t = A I_j f² while
+every other α_m stays, so at the constant intensity I_j of stage j, from f0 = 1 − Σ_{m<j} α_m,
+
+    α_j = f0² d_j / (1 + f0 d_j),   d_j = A I_j T_j,   Σ_m α_m ≤ 1.
+
+The light of stage j is computed in stage j's configuration: the material point Z (the volume
+coordinate of :mod:`lasmp.inflation.material`) sat at R̄_j = (R̄i_j^k + Z)^(1/k), where
+I_j = source(R̄_j) · attenuation(R̄_j − R̄i_j) (2.22, 2.46, 1.15).
+
+*Equilibrium*: the strain energy is W = W1(B) + Σ_j α_j W2(B̃_j), with B̃_j the left
+Cauchy–Green tensor from configuration j (1.27–1.29, one term per network, each stress-free
+where it formed).  The radial equilibrium of the unloaded body then adds one term per network
+to (2.19–2.27, 2.43–2.51):
+
+    ΔP1(ri) + Σ_j ΔP_j(ri) = 0,
+
+where ΔP_j is (2.26, 2.50) with R̄i → R̄i_j and α → α_j.  Each ΔP_j increases with ri and
+vanishes at R̄i_j, so the root lies in [Ri, max_j R̄i_j] and is unique.
+
+*One stage is today's model exactly*: a body with one stage and the homogeneous light is
+solved by the thesis's solver unchanged (:meth:`Body.temporary`).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from lasmp import light
+from lasmp.inflation import kinematics, quadrature, root_search
+from lasmp.inflation.material import MaterialGaussLegendre, Networks, to_material
+from lasmp.inflation.pressure import root_k
+from lasmp.inflation.problem import Problem, set_up
+from lasmp.inflation.second_network import layer_centres
+from lasmp.params.checks import suggest
+from lasmp.params.vocabulary import as_float_array, check_value
+from lasmp.photochem.formulas import stage_extent
+
+#: what a stage may give (each defaults to the call's own parameter of that name)
+STAGE_KEYS = ("Rbar_i", "T")
+
+
+def parse_program(program) -> list[dict] | None:
+    """The stages of ``program`` as float arrays (a key a stage leaves out is None), checked for form.
+
+    Raises
+    ------
+    ValueError
+        If ``program`` is not an ordered sequence of mappings, is empty, or a stage has an
+        unknown key or a value that is not a number (the message names the stage).
+    """
+    if program is None:
+        return None
+    if isinstance(program, (str, bytes, Mapping)) or not isinstance(program, Sequence):
+        raise ValueError(f"parameter 'program' = {program!r} is not allowed: give an ordered sequence (a list) of "
+                         "stages, each a mapping {'Rbar_i': ... (m), 'T': ... (s)}")
+    if len(program) == 0:
+        raise ValueError("parameter 'program' is empty: give at least one stage {'Rbar_i': ... (m), 'T': ... (s)}")
+    stages = []
+    for j, stage in enumerate(program, 1):
+        if not isinstance(stage, Mapping):
+            raise ValueError(f"program stage {j} = {stage!r} is not a mapping of 'Rbar_i' (m) and 'T' (s)")
+        for key in stage:
+            if key not in STAGE_KEYS:
+                raise ValueError(f"program stage {j}: unknown key {key!r}{suggest(key, STAGE_KEYS)}; allowed keys: "
+                                 f"{', '.join(map(repr, STAGE_KEYS))}")
+        stages.append({key: as_float_array(f"program stage {j}: {key}", stage[key]) if key in stage else None
+                       for key in STAGE_KEYS})
+    return stages
+
+
+@dataclass
+class _Solved(Problem):
+    """The body's problem as the root search sees it: ū = max_j ū_j and its networks' integrator."""
+
+    integrator: object = None
+
+    def second_network(self, rtol: float):
+        return self.integrator
+
+
+@dataclass
+class Body:
+    """A programmed body: the call's problem and the stages that formed its networks.
+
+    Attributes
+    ----------
+    prob : Problem
+        The call's parameters (flat) and assembled effects (:func:`lasmp.inflation.problem.set_up`).
+    stages : list of dict
+        Per stage, flat arrays (N,): ``Rbar_i``, ``T`` and the configuration's ``Rbar_o``,
+        ``wall``, ``ubar``, ``Ebar`` (as :class:`Problem` derives them for R̄i).
+    single : bool
+        One stage given by the call's own ``Rbar_i`` and ``T``, its α from the scene's law
+        exactly as the thesis's solver computes it.
+    """
+
+    prob: Problem
+    stages: list
+    single: bool
+
+    @property
+    def k(self) -> int:
+        return self.prob.k
+
+    @property
+    def size(self) -> int:
+        return self.prob.size
+
+    @property
+    def ubar(self):
+        """ū = max_j R̄i_j/Ri − 1: the root lies in [0, ū]."""
+        return np.max([s["ubar"] for s in self.stages], axis=0)
+
+    @property
+    def last_Rbar_i(self):
+        """R̄i of the last stage: the shape the body is unloaded from [m]."""
+        return self.stages[-1]["Rbar_i"]
+
+    def view(self, j: int) -> Problem:
+        """The problem as network j sees it: R̄i, T and the derived radii of stage j."""
+        return replace(self.prob, p={**self.prob.p, **self.stages[j]})
+
+    def stage_alpha(self, j: int, Z, points, free=1.0):
+        """α_j at material points Z (rows ``points``) formed by stage j from the free fraction ``free``."""
+        view, k = self.view(j), self.k
+        Rbi = view.p["Rbar_i"][points, None]
+        Rbar = root_k(k, Rbi**k + Z)
+        depth = kinematics.wall_thickness(k, Rbi, Rbar, Z)
+        if self.single:  # the scene's law, as the thesis's solver evaluates it
+            return view.alpha(Rbar, points[:, None], depth=depth)
+        q = view.gather(points[:, None])
+        chem = view.fx.photochemistry
+        if not chem.reads_light:  # saturated: everything bonds in stage 1; none: nothing ever does
+            return np.full(np.broadcast_shapes(np.shape(Z), np.shape(free)), chem.uniform if j == 0 else 0.0)
+        I = light.intensity(view.fx.source, view.fx.attenuation, Rbar, Rbi, q, depth)  # (2.22, 2.46)
+        return stage_extent(free, q["A"] * q["T"] * I)
+
+    def alpha(self, j: int, Z, points):
+        """α_j at material points Z: the stages before j take their share of the groups first."""
+        free = 1.0
+        for m in range(j + 1):
+            a = self.stage_alpha(m, Z, points, free)
+            if m == j:
+                return a
+            free = free - a
+
+    def breakpoints(self, rtol: float, decays=None, extra=()) -> np.ndarray:
+        """Panel ends in Z [m^k] (N, M): every stage's boundary layer and kernel grading, and ``extra``.
+
+        Each stage's panels are those of :func:`lasmp.inflation.quadrature.depth_breakpoints` in
+        its own depth (with attenuation rate ``decays`` — one set per rate — else the scene's),
+        taken to Z; the integral stops at the farthest stage's cut-off (every α_j is below its own
+        stage's dose bound there).  ``extra``: further breakpoint arrays in Z (the recovery light's).
+        """
+        k, p = self.k, self.prob.p
+        rows, ends = [], []
+        for j in range(len(self.stages)):
+            view = self.view(j)
+            for decay in decays or [view.fx.attenuation.decay_rate(view.p)]:
+                s = quadrature.depth_breakpoints(k, p["Ri"], view.p["Rbar_i"], view.p["wall"], decay,
+                                                 layer_centres(view), rtol)
+                rows.append(to_material(k, s, view.p["Rbar_i"][:, None]))
+                ends.append(rows[-1][:, -1])
+        end = np.minimum(np.max(ends, axis=0), p["W"])
+        return quadrature.merge_breakpoints(rows + list(extra), end)
+
+    def networks(self, rtol: float, breaks, alpha, n: int | None = None):
+        """The second-network integrator: one :class:`MaterialGaussLegendre` per network (``alpha(j)``: its field)."""
+        n = quadrature.nodes_for_rtol(rtol) if n is None else n
+        members = [MaterialGaussLegendre(self.view(j), n, rtol, breaks, alpha(j)) for j in range(len(self.stages))]
+        if len(members) == 1:
+            return members[0]
+        return Networks(members, [s["ubar"] for s in self.stages])
+
+    def solve(self, integrator, rtol: float, maxiter=None):
+        """ri of ΔP1 + Σ_j ΔP_j = 0 with ``integrator`` (:func:`lasmp.inflation.root_search.solve`)."""
+        prob = _Solved(self.prob.fx, {**self.prob.p, "ubar": self.ubar}, self.prob.shape, self.prob.scene,
+                       integrator=integrator)
+        return root_search.solve(prob, rtol, maxiter)
+
+    def temporary(self, rtol: float, maxiter=None, n: int | None = None):
+        """The temporary radius after unloading (homogeneous light): one stage by the thesis's solver."""
+        if self.single and n is None:
+            return self.prob.fx.solver(self.prob, rtol, maxiter)
+        breaks = self.breakpoints(rtol)
+        return self.solve(self.networks(rtol, breaks, self.field(), n), rtol, maxiter)
+
+    def field(self):
+        """``alpha(j)``: the callable ``(n, Z, points) -> α_j`` of network j (closed form)."""
+        return lambda j: (lambda n, Z, points: self.alpha(j, Z, points))
+
+
+def stage_arrays(stage: Mapping, prob: Problem, j: int) -> dict:
+    """One stage's flat arrays, its range checked (ValueError naming the stage, the value and the bound)."""
+    p, k = prob.p, prob.k
+    out = {}
+    for key in STAGE_KEYS:
+        if stage[key] is None:  # the call's own value (T: 0 where the law does not read it)
+            out[key] = p[key] if key in p else np.zeros(prob.size)
+        else:
+            out[key] = np.ascontiguousarray(np.broadcast_to(stage[key], prob.shape)).reshape(-1)
+        try:
+            check_value(key, out[key], {"Ri": p["Ri"]})
+        except ValueError as error:
+            raise ValueError(f"program stage {j + 1}: {error}") from None
+    out["Rbar_o"] = kinematics.outer_radius(k, out["Rbar_i"], p["W"])
+    out["wall"] = kinematics.wall_thickness(k, out["Rbar_i"], out["Rbar_o"], p["W"])
+    out["ubar"] = kinematics.displacement_ratio(p["Ri"], out["Rbar_i"])
+    out["Ebar"] = kinematics.stretch_ratio(k, out["ubar"])
+    return out
+
+
+def set_up_body(geometry, model="general", scene=None, params=None, program=None, *, quadrature="gauss_legendre",
+                shape=()) -> Body:
+    """The call's problem (:func:`lasmp.inflation.problem.set_up`) with its stages (``program``, or one).
+
+    Stage values may be arrays; they broadcast with the parameters (and ``shape``).
+
+    Raises
+    ------
+    ValueError
+        Bad parameters (as :func:`set_up`), a malformed program (:func:`parse_program`), a stage
+        out of range (R̄i_j < Ri, T_j < 0: the message names the stage), or a program of several
+        stages with a law it cannot split into stages (``uniform``, ``kinetics`` with a schedule).
+    """
+    stages = parse_program(program)
+    params = dict(params or {})
+    if stages is not None:
+        shape = np.broadcast_shapes(shape, *(np.shape(v) for s in stages for v in s.values() if v is not None))
+    prob = set_up(geometry, model, scene, params, quadrature=quadrature, shape=shape)
+    if stages is None or len(stages) == 1 and all(v is None for v in stages[0].values()):
+        own = {key: prob.p[key] for key in ("Rbar_o", "wall", "ubar", "Ebar", *STAGE_KEYS) if key in prob.p}
+        return Body(prob, [own], single=True)
+    if len(stages) == 1:  # one stage: the call's parameters with the stage's values put in
+        one = {key: v for key, v in stages[0].items() if v is not None}
+        return set_up_body(geometry, model, scene, {**params, **one}, None, quadrature=quadrature, shape=shape)
+    chem = prob.fx.photochemistry
+    if chem.name == "kinetics" and params.get("schedule") is not None or not chem.reads_light and chem.uniform is None:
+        raise ValueError(f"program= with {len(stages)} stages needs a photochemistry law that forms each stage's "
+                         f"network from the light (closed_form, kinetics without a schedule) or fixes it "
+                         f"(saturated, none); got {chem.name!r}" + (" with a schedule" if chem.name == "kinetics"
+                                                                     else ""))
+    return Body(prob, [stage_arrays(s, prob, j) for j, s in enumerate(stages)], single=False)

@@ -1,0 +1,322 @@
+"""Recovery: the unloaded temporary body irradiated with cleaving light, back towards its original shape.
+
+The unloaded body in its temporary shape (inner radius ri_T) is irradiated from the same central
+source with light above the critical frequency (Φ_UB = 0, Φ_B = 1, 1.18b) for the time
+T_recovery, with its own extinction ``sigma0_recovery`` and source power ``power_recovery``
+(defaults: the programming values).  No bond forms; (1.22) leaves ∂α_j/∂t = −B I α_j for every
+network alike, with the cleavage constant B (1.23b; default B = A, the formation constant:
+the same chromophore absorbing at the two wavelengths with equal quantum efficiency — set B
+from :func:`lasmp.photochem.rate_constants` for a real material).
+
+Recovery equilibrium
+--------------------
+A material point keeps its α: α_j(Z, t) is attached to the material point Z (the volume
+coordinate, :mod:`lasmp.inflation.material`), which during recovery sits at
+r = (ri(t)^k + Z)^(1/k) — not where it was irradiated, R̄_j = (R̄i_j^k + Z)^(1/k).  Cleavage
+only removes bonds; every bond network j still has was made in configuration j, so network j
+stays stress-free in its *irradiation* configuration, with the reduced density α_j(Z, t):
+
+    W = W1(B) + Σ_j α_j(Z, t) W2(B̃_j),   B̃_j from configuration j          (1.27–1.29)
+
+Recovery is slow against the body's mechanics (seconds to hours against the elastic waves'
+microseconds), so the body passes through equilibria, unloaded at each instant.  The radial
+equilibrium is then (2.19–2.27, 2.43–2.51) with each α_j replaced by its current value, and
+the same kernels:
+
+    ΔP1(ri(t)) + Σ_j ΔP_j(ri(t); α_j(·, t)) = 0.
+
+Since α_j only falls, each pull −ΔP_j weakens and the body moves towards Ri; as T_recovery → ∞
+every α_j → 0 and ri → Ri (full recovery) wherever the cleaving light reaches.
+
+The light (scene option ``recovery_light``)
+-------------------------------------------
+``temporary``  the light field is computed once, in the temporary configuration: the material
+               point Z is lit at r_T = (ri_T^k + Z)^(1/k) with I(Z) = source(r_T) ·
+               attenuation(r_T − ri_T), constant in time, so α_j(Z) = α_j(Z, 0) exp(−B I T_rec)
+               (closed form, :func:`lasmp.photochem.cleaved_fraction_left`) and one root solve
+               gives ri.
+``current``    the light follows the body: I(Z, t) is computed in the current configuration
+               r(Z, t), which itself solves the equilibrium for the current α — a quasi-static
+               coupled problem, integrated in time (:mod:`lasmp.inflation.current`).
+
+A dark scene (``light_source: none``) has no recovery light: α, and the shape, stay.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from lasmp import light
+from lasmp.inflation import assemble, kinematics, quadrature
+from lasmp.inflation.material import to_material
+from lasmp.inflation.pressure import root_k
+from lasmp.inflation.result import TemporaryRadiusResult
+from lasmp.params.inflation import defaults
+from lasmp.photochem.formulas import cleaved_fraction_left
+from lasmp.scene import resolve
+
+#: parameters of the recovery light and their programming counterparts (the defaults)
+RECOVERY_DEFAULTS = {"B": "A", "sigma0_recovery": "sigma0", "power_recovery": "power"}
+
+
+def fixity(ri_temp, Ri, Rbar_i):
+    """Shape fixity (ri_temp − Ri)/(R̄i − Ri) [-]: how much of the programmed displacement stays.
+
+    ``Rbar_i`` is the radius the body was unloaded from (a program's last stage).  NaN where
+    R̄i = Ri (nothing was programmed).
+    """
+    Ri = np.asarray(Ri, dtype=float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(np.asarray(Rbar_i) > Ri, (np.asarray(ri_temp) - Ri) / (np.asarray(Rbar_i) - Ri), np.nan)
+
+
+def recovery_ratio(ri_temp, ri_rec, Ri):
+    """Shape recovery (ri_temp − ri_rec)/(ri_temp − Ri) [-]: 0 none, 1 back to the original shape.
+
+    NaN where ri_temp = Ri (nothing was fixed).
+    """
+    Ri, ri_temp = np.asarray(Ri, dtype=float), np.asarray(ri_temp, dtype=float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(ri_temp > Ri, (ri_temp - np.asarray(ri_rec)) / (ri_temp - Ri), np.nan)
+
+
+@dataclass
+class RecoveredRadiusResult(TemporaryRadiusResult):
+    """Per-point outcome of a recovery: the recovered radius (``x``) with its status and error.
+
+    The attributes of :class:`TemporaryRadiusResult` describe the recovered inner radius
+    ri_rec [m] (``error``: its estimate, which includes the temporary radius's; ``status``: the
+    recovery solve's, or the temporary solve's where that one failed), plus:
+
+    Attributes
+    ----------
+    temporary : TemporaryRadiusResult
+        The temporary radius ri_temp the recovery started from.
+    loaded : ndarray
+        R̄i the body was unloaded from (a program's last stage) [m].
+    reference : ndarray
+        Ri [m].
+    fixity, recovery : ndarray
+        :func:`fixity` and :func:`recovery_ratio` of the point (from the displacements, without
+        cancellation).
+    """
+
+    temporary: TemporaryRadiusResult = field(default=None)
+    loaded: np.ndarray = field(default=None)
+    reference: np.ndarray = field(default=None)
+
+    @property
+    def fixity(self):
+        return fixity(self.temporary.displacement, 0.0, self.loaded - self.reference)
+
+    @property
+    def recovery(self):
+        return recovery_ratio(self.temporary.displacement, self.displacement, 0.0)
+
+
+@dataclass
+class RecoveryLight:
+    """The cleaving light: the scene's source and attenuation at the recovery parameters.
+
+    Attributes
+    ----------
+    source, attenuation
+        The scene's light effects (the real ones even where the programming law reads no light).
+    p : dict
+        Flat arrays (N,): ``power`` (= power_recovery), ``sigma0`` (= sigma0_recovery), ``B``,
+        ``T_recovery`` and the coupled attenuation's parameters where the scene has it.
+    """
+
+    k: int
+    source: light.LightSource
+    attenuation: light.Attenuation
+    p: dict
+
+    @classmethod
+    def of(cls, body, geometry: str, scene) -> RecoveryLight:
+        p = body.prob.p
+        q = {"power": p["power_recovery"], "sigma0": p["sigma0_recovery"], "B": p["B"], "T_recovery": p["T_recovery"]}
+        attenuation = light.ATTENUATIONS[scene["attenuation"]]()
+        q.update({n: p[n] for n in attenuation.parameters if n in p and n not in q})  # (the coupled σ's)
+        return cls(body.k, assemble.light_source(scene, geometry), attenuation, q)
+
+    def gather(self, points):
+        return {n: v[points] for n, v in self.p.items()}
+
+    @property
+    def acts(self):
+        """Points where any bond is cleaved: light, a cleavage constant and time (elsewhere α stays)."""
+        if self.source.dark:
+            return np.zeros(self.p["B"].shape, dtype=bool)
+        return (self.p["B"] * self.p["T_recovery"] * self.p["power"]) > 0
+
+    def intensity(self, Z, inner, points, sigma=None):
+        """I [W/m²] at material points Z (rows ``points``) of the configuration with inner radius ``inner``.
+
+        ``inner`` (N,) [m]; ``sigma``: the extinction coefficient to use (default the recovery light's;
+        a homogeneous one: the coupled attenuation integrates its own, :mod:`lasmp.inflation.coupled`).
+        """
+        k = self.k
+        a = inner[points, None]
+        r = root_k(k, a**k + Z)
+        q = {n: v[points, None] for n, v in self.p.items()}
+        if sigma is not None:
+            q["sigma0"] = sigma[points, None]
+        depth = kinematics.wall_thickness(k, a, r, Z)
+        return self.source.intensity(r, q) * self.attenuation.factor(depth, q)
+
+    def dose_rate(self, Z, inner, points):
+        """B I [1/s] at material points Z in the configuration with inner radius ``inner``."""
+        return self.p["B"][points, None] * self.intensity(Z, inner, points)
+
+    def breakpoints(self, inner, end, decay=None):
+        """The cleavage layer's breakpoints in Z [m^k] for the configuration with inner radius ``inner`` (N,).
+
+        Centre x0 = ln(B T_rec I(inner)) in units of 1/σ (``decay``, default the recovery light's
+        rate) of depth below ``inner``; no cut-off (deep in the wall nothing is cleaved: α stays),
+        ``end`` (N,) [m^k] is where the body's panels end.
+        """
+        k, p = self.k, self.p
+        decay = np.broadcast_to(self.attenuation.decay_rate(p) if decay is None else decay, inner.shape)
+        I0 = self.source.intensity(inner, p)
+        with np.errstate(divide="ignore"):
+            x0 = np.log(p["B"] * p["T_recovery"] * I0)
+        x0 = np.clip(np.nan_to_num(x0, nan=0.0, neginf=0.0, posinf=0.0), 0.0, None)
+        depth_end = kinematics.wall_thickness(k, inner, root_k(k, inner**k + end), end)
+        s = quadrature.layer_breakpoints(x0, np.asarray(decay, dtype=float), depth_end)
+        return to_material(k, s, inner[:, None])
+
+
+def temporary_inner(temporary: TemporaryRadiusResult, Ri):
+    """Flat ri_T [m] of the temporary result (Ri where its solve failed: such points are not recovered)."""
+    u = (temporary.displacement.reshape(-1) / Ri)
+    ok = np.isfinite(u) & np.isin(temporary.status.reshape(-1), (0, -5))
+    return Ri * (1.0 + np.where(ok, u, 0.0)), ok
+
+
+def recover_in_temporary_light(body, temporary, rec: RecoveryLight, rtol, maxiter=None, n=None):
+    """ri after recovery with the light field of the temporary configuration (closed-form α_j)."""
+    riT, _ = temporary_inner(temporary, body.prob.p["Ri"])
+    breaks0 = body.breakpoints(rtol)
+    end = breaks0[:, -1]
+    breaks = quadrature.merge_breakpoints([breaks0, rec.breakpoints(riT, end)], end)
+
+    def survival(Z, points):  # exp(−B I T_rec) at the material points (1.22, 1.18b)
+        return cleaved_fraction_left(rec.dose_rate(Z, riT, points) * rec.p["T_recovery"][points, None])
+
+    def alpha(j):
+        return lambda n, Z, points: body.alpha(j, Z, points) * survival(Z, points)
+
+    return body.solve(body.networks(rtol, breaks, alpha, n), rtol, maxiter)
+
+
+def recovery_parameters(geometry: str, params: dict, **given) -> dict:
+    """The recovery parameters with their defaults: B = A, sigma0_recovery = sigma0, power_recovery = power."""
+    d = defaults(geometry)
+    out = {}
+    for name, programming in RECOVERY_DEFAULTS.items():
+        value = given.get(name)
+        out[name] = value if value is not None else params.get(programming, d[programming])
+    out["T_recovery"] = given["T_recovery"]
+    return out
+
+
+def combine(temporary, recovered, acts, ok, body, shape) -> RecoveredRadiusResult:
+    """The recovery's result: the temporary values where nothing is cleaved, its failure where it failed."""
+    flat = {n: np.asarray(getattr(recovered, n)).reshape(-1).copy()
+            for n in ("x", "displacement", "status", "error", "nfev", "neval", "nit")}
+    t = {n: np.asarray(getattr(temporary, n)).reshape(-1) for n in flat}
+    keep = ~acts | ~ok
+    for n in flat:
+        flat[n][keep] = t[n][keep]
+    # the recovered radius inherits the temporary one's error (the light's geometry depends on it)
+    flat["error"][~keep] += t["error"][~keep]
+    res = RecoveredRadiusResult.from_flat(shape, body.prob.scene, **flat)
+    res.temporary, res.loaded, res.reference = temporary, body.last_Rbar_i.reshape(shape), body.prob.p["Ri"].reshape(shape)
+    return res
+
+
+def recovered_radius_result(geometry: str, *, T_recovery, B=None, sigma0_recovery=None, power_recovery=None,
+                            rtol: float = 1e-10, scene=None, model: str = "general", program=None,
+                            maxiter: int | None = None, time_rtol: float | None = None, nodes: int | None = None,
+                            **params) -> RecoveredRadiusResult:
+    """Inner radius after recovery by cleaving light, per point, with status and error.
+
+    Parameters
+    ----------
+    geometry : {"cylinder", "ball"}
+    T_recovery : array_like
+        Recovery irradiation time [s] (≥ 0; 0 returns the temporary radius itself).
+    B : array_like, optional
+        Cleavage constant (1.23b) [m²/(W s)] (≥ 0); default: A.
+    sigma0_recovery : array_like, optional
+        Extinction coefficient of the recovery light [1/m]; default: sigma0.
+    power_recovery : array_like, optional
+        Recovery source power [W/m (cylinder), W (ball)]; default: power.
+    rtol : float
+        Relative tolerance of ri − Ri, for both solves (panels, nodes, root search) and for the
+        time integration of the ``current`` light.
+    scene, model
+        Effects (:mod:`lasmp.scene`); ``recovery_light`` (``temporary``, ``current``) selects
+        how the light follows the body; ``attenuation: coupled`` couples σ to α (1.24).
+    program : sequence of mapping, optional
+        Multi-stage programming (:mod:`lasmp.inflation.program`).
+    maxiter : int, optional
+        Root-search iteration limit (as :func:`lasmp.inflation.temporary_radius_result`).
+    time_rtol : float, optional
+        Tolerance of the time integrator (``current``; default ``rtol``).
+    nodes : int, optional
+        Gauss–Legendre nodes per panel (default from ``rtol``); also the depth resolution of
+        the time-integrated fields.
+    **params
+        As for :func:`lasmp.inflation.temporary_radius_result` (SI; defaults: thesis Tables 2.1–2.3).
+
+    Returns
+    -------
+    RecoveredRadiusResult
+        ``x`` = ri_rec [m], arrays of the broadcast parameter shape; ``temporary`` holds ri_temp.
+    """
+    from lasmp.inflation.program import set_up_body
+
+    sc = resolve(model, scene)
+    rec_params = recovery_parameters(geometry, params, T_recovery=T_recovery, B=B, sigma0_recovery=sigma0_recovery,
+                                     power_recovery=power_recovery)
+    d = defaults(geometry)  # the recovery light's attenuation reads its parameters even where programming does not
+    rec_params.update({n: params.get(n, d[n]) for n in light.ATTENUATIONS[sc["attenuation"]].parameters})
+    body = set_up_body(geometry, model, scene, {**params, **rec_params}, program)
+    rec = RecoveryLight.of(body, geometry, sc)
+    coupled_light = getattr(rec.attenuation, "couples", False)
+    if coupled_light:  # α and the light evolve together (1.24): lasmp.inflation.coupled
+        from lasmp.inflation import coupled
+
+        temporary = coupled.temporary(body, rtol, maxiter, nodes, time_rtol)[0]
+    else:
+        temporary = body.temporary(rtol, maxiter, nodes)
+    ok = temporary_inner(temporary, body.prob.p["Ri"])[1]
+    if sc["recovery_light"] == "current" and coupled_light:
+        recovered = coupled.recover_in_current_light(body, temporary, rec, rtol, maxiter, nodes, time_rtol)
+    elif sc["recovery_light"] == "current":
+        from lasmp.inflation import current
+
+        recovered = current.recover(body, temporary, rec, rtol, maxiter, nodes, time_rtol)
+    elif coupled_light:
+        recovered = coupled.recover_in_temporary_light(body, temporary, rec, rtol, maxiter, nodes, time_rtol)
+    else:
+        recovered = recover_in_temporary_light(body, temporary, rec, rtol, maxiter, nodes)
+    return combine(temporary, recovered, rec.acts, ok, body, body.prob.shape)
+
+
+def recovered_radius(geometry: str, *, T_recovery, B=None, sigma0_recovery=None, power_recovery=None,
+                     rtol: float = 1e-10, scene=None, **params):
+    """Inner radius [m] after recovery by cleaving light (vectorised like :func:`temporary_radius`).
+
+    Same arguments as :func:`recovered_radius_result`; returns only ``x``, NaN where a solve
+    did not converge (with a RuntimeWarning; use ``recovered_radius_result`` for the status).
+    """
+    from lasmp.inflation.api import converged_or_nan
+
+    res = recovered_radius_result(geometry, T_recovery=T_recovery, B=B, sigma0_recovery=sigma0_recovery,
+                                  power_recovery=power_recovery, rtol=rtol, scene=scene, **params)
+    return converged_or_nan(res, "recovered_radius", "recovered_radius_result")

@@ -1,0 +1,132 @@
+"""The extinction coupled to α (attenuation: coupled, 1.14, 1.24; lasmp.inflation.coupled).
+
+Checked against the homogeneous closed form where (1.24) is homogeneous (ε_B = 2 ε_UB), against
+the method of lines *in time* on a uniform grid (lasmp.reference.time_stepping: a different
+integrator than the fast path's depth integration of the fluence), and for the consistency of
+its multi-stage form (a second stage at the same radius continues the first).
+"""
+
+import functools
+
+import numpy as np
+import pytest
+
+from lasmp.inflation import alpha_profile, recovered_radius_result, temporary_radius_result
+from lasmp.inflation.program import set_up_body
+from lasmp.light.coupled import cleavage_log_fluence_slope, coefficients, formation_log_fluence_slope
+from lasmp.params.inflation import defaults
+from lasmp.reference import time_stepping
+
+#: scene option values whose integration test is here (tests/test_scene.py finds them)
+SCENE_OPTION_TESTS = {"attenuation": ("coupled",)}
+
+GEOMETRIES = ("cylinder", "ball")
+COUPLED = {"attenuation": "coupled"}
+HOMOGENEOUS = {"eps_B": 80.0}  # = 2 ε_UB: σ ≡ σ0 = C0 ε_UB + A_matrix = 5000 1/m
+
+
+def point(geometry, **changes):
+    d = defaults(geometry)
+    names = ("Ri", "Ro", "Rbar_i", "mu1", "mu2", "A", "power", "T", "eps_B", "eps_UB", "C0", "A_matrix")
+    return {k: d[k] for k in names} | changes
+
+
+def test_scene_option():
+    """The default material bleaches as it reacts (σ 5000 → 2000 1/m): light reaches deeper, more is fixed."""
+    for geometry in GEOMETRIES:
+        coupled = temporary_radius_result(geometry, scene=COUPLED)
+        plain = temporary_radius_result(geometry)
+        assert coupled.status == 0 and coupled.x > plain.x
+        darkening = temporary_radius_result(geometry, scene=COUPLED, eps_B=400.0)
+        assert darkening.x < plain.x
+
+
+def test_defaults_give_the_thesis_extinction():
+    sigma_u, a = coefficients(defaults("ball"))
+    assert sigma_u == 5000.0 and sigma_u + a == 2000.0
+
+
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+def test_homogeneous_limit_is_the_closed_form(geometry):
+    T = np.array([1.0, 60.0, 600.0, 1e5])
+    Rbar_i = np.array([[1.5], [1.0]]) * defaults(geometry)["Rbar_i"]
+    coupled = temporary_radius_result(geometry, scene=COUPLED, T=T, Rbar_i=Rbar_i, **HOMOGENEOUS)
+    plain = temporary_radius_result(geometry, T=T, Rbar_i=Rbar_i, sigma0=5000.0)
+    assert np.all(coupled.status == 0)
+    np.testing.assert_allclose(coupled.displacement, plain.displacement, rtol=1e-11)
+    d = np.linspace(0.0, 1.0, 11)
+    np.testing.assert_allclose(alpha_profile(geometry, d, scene=COUPLED, **HOMOGENEOUS), alpha_profile(geometry, d),
+                               rtol=1e-9, atol=1e-15)
+    for light in ("temporary", "current"):
+        scene = {"recovery_light": light}
+        a = recovered_radius_result(geometry, T_recovery=1e3, scene=COUPLED | scene, **HOMOGENEOUS)
+        b = recovered_radius_result(geometry, T_recovery=1e3, scene=scene, sigma0=5000.0, sigma0_recovery=5000.0)
+        assert a.status == 0 and float(a.displacement) == pytest.approx(float(b.displacement), rel=1e-10)
+
+
+@functools.lru_cache(maxsize=None)
+def mol_programming(geometry, eps_B, T):
+    p = point(geometry, eps_B=eps_B, T=T)
+    return p, time_stepping.temporary_radius(geometry, **p)
+
+
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+@pytest.mark.parametrize("eps_B, T", [(20.0, 600.0), (200.0, 600.0), (20.0, 1e4)])
+def test_programming_matches_the_method_of_lines_in_time(geometry, eps_B, T):
+    p, ref = mol_programming(geometry, eps_B, T)
+    res = temporary_radius_result(geometry, scene=COUPLED, **p)
+    assert res.status == 0
+    assert abs(float((res.displacement - (ref - p["Ri"])) / (ref - p["Ri"]))) <= 1e-9
+
+
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+@pytest.mark.parametrize("light", ["temporary", "current"])
+def test_recovery_matches_the_method_of_lines_in_time(geometry, light):
+    p = point(geometry)
+    kw = {"B": p["A"], "sigma0_recovery": 5000.0, "power_recovery": p["power"]}
+    res = recovered_radius_result(geometry, T_recovery=300.0, scene=COUPLED | {"recovery_light": light}, **kw, **p)
+    _, ref = time_stepping.recovered_radius(geometry, T_recovery=300.0, light=light, points=4001, **kw, **p)
+    assert res.status == 0
+    assert abs(float((res.displacement - (ref - p["Ri"])) / (ref - p["Ri"]))) <= 1e-9
+
+
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+def test_a_second_stage_at_the_same_radius_continues_the_first(geometry):
+    """The light of stage 2 sees the α stage 1 left: together they are one stage of the summed time."""
+    Rbar_i = defaults(geometry)["Rbar_i"]
+    two = temporary_radius_result(geometry, scene=COUPLED, program=[{"Rbar_i": Rbar_i, "T": 200.0},
+                                                                    {"Rbar_i": Rbar_i, "T": 1800.0}])
+    one = temporary_radius_result(geometry, scene=COUPLED, T=2000.0)
+    assert float(two.displacement) == pytest.approx(float(one.displacement), rel=1e-9)
+
+
+def test_reacted_groups_are_conserved_with_the_coupled_light():
+    from lasmp.inflation import coupled
+
+    program = [{"Rbar_i": 0.09, "T": 1e5}, {"Rbar_i": 0.05, "T": 1e6}]
+    body = set_up_body("cylinder", scene=COUPLED, params={}, program=program)
+    breaks = coupled.breakpoints(body, 1e-10)
+    table = coupled.tables(body, breaks, (7,), 1e-10)[7]
+    total = table[0] + table[1]
+    assert np.all((total >= 0) & (total <= 1.0)) and total.max() > 0.99
+
+
+def test_slopes_reduce_to_the_homogeneous_rate():
+    """ln Q falls at −σ of the material the light crosses: unreacted at zero dose, fully reacted at large."""
+    su, a = 5000.0, -3000.0
+    assert formation_log_fluence_slope(0.0, 1.0, su, a) == pytest.approx(-su)
+    assert formation_log_fluence_slope(1e12, 1.0, su, a) == pytest.approx(-(su + a), rel=1e-9)
+    assert formation_log_fluence_slope(1e-12, 0.4, su, a) == pytest.approx(-(su + a * 0.6))
+    assert cleavage_log_fluence_slope(0.0, 0.8, su, a) == pytest.approx(-(su + 0.8 * a))
+    assert cleavage_log_fluence_slope(1e12, 0.8, su, a) == pytest.approx(-su, rel=1e-9)
+
+
+@pytest.mark.parametrize("name", ["eps_B", "eps_UB", "C0", "A_matrix"])
+def test_negative_absorptivities_are_rejected_by_name(name):
+    with pytest.raises(ValueError, match=rf"parameter '{name}' = -1 .*must be >= 0"):
+        temporary_radius_result("ball", scene=COUPLED, **{name: -1.0})
+
+
+def test_an_extinction_below_zero_is_rejected():
+    with pytest.raises(ValueError, match=r"sigma = -1000 1/m < 0 .*sigma\(1\) = -1000"):
+        coefficients({"eps_B": 0.0, "eps_UB": 40.0, "C0": 100.0, "A_matrix": -1000.0})

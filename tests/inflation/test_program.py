@@ -1,0 +1,125 @@
+"""Multi-stage programming (lasmp.inflation.program): N networks, their kinetics and equilibrium.
+
+Checked against the thesis's model (one stage), against itself where the kinetics say two stages
+compose (a second stage at the first stage's radius is one stage of the summed time), against
+the independent mpmath reference for genuine programs (lasmp.reference.cycle), and for the
+conservation of the reacted groups.
+"""
+
+import numpy as np
+import pytest
+
+from lasmp.inflation import pressure_difference, recovered_radius_result, temporary_radius, temporary_radius_result
+from lasmp.inflation.program import set_up_body
+from lasmp.params.inflation import defaults
+from lasmp.reference import cycle
+
+GEOMETRIES = ("cylinder", "ball")
+
+
+def point(geometry):
+    d = defaults(geometry)
+    return {k: d[k] for k in ("Ri", "Ro", "mu1", "mu2", "sigma0", "A", "power")}
+
+
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+@pytest.mark.parametrize("model", ["general", "simple"])
+def test_one_stage_is_the_thesis_model_exactly(geometry, model):
+    d = defaults(geometry)
+    one = temporary_radius_result(geometry, model=model, program=[{"Rbar_i": d["Rbar_i"], "T": 600.0}])
+    plain = temporary_radius_result(geometry, model=model)
+    assert one.x == plain.x and one.error == plain.error and one.nfev == plain.nfev
+
+
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+@pytest.mark.parametrize("scene", [{}, {"photochemistry": "kinetics"}])
+def test_second_stage_at_the_same_radius_is_one_stage_of_the_summed_time(geometry, scene):
+    Rbar_i = defaults(geometry)["Rbar_i"]
+    T1 = np.array([1.0, 100.0, 600.0])
+    T2 = np.array([[10.0], [1000.0]])
+    two = temporary_radius_result(geometry, scene=scene, program=[{"Rbar_i": Rbar_i, "T": T1},
+                                                                   {"Rbar_i": Rbar_i, "T": T2}])
+    one = temporary_radius_result(geometry, scene=scene, T=T1 + T2)
+    assert two.x.shape == (2, 3) and np.all(two.status == 0)
+    np.testing.assert_allclose(two.displacement, one.displacement, rtol=1e-10)
+
+
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+@pytest.mark.parametrize("stages", [((1.0, 600.0), (0.6, 3000.0)), ((0.5, 100.0), (1.0, 300.0), (0.7, 1e4))],
+                         ids=["two", "three"])
+def test_programs_match_the_mpmath_reference(geometry, stages):
+    p = point(geometry)
+    Rbar_i = defaults(geometry)["Rbar_i"]
+    # radii between Ri and the default irradiation radius (fractions of the way)
+    program = [(p["Ri"] + f * (Rbar_i - p["Ri"]), T) for f, T in stages]
+    res = temporary_radius_result(geometry, program=[{"Rbar_i": R, "T": T} for R, T in program], **p)
+    ri, disp = cycle.program_temporary_radius(geometry, stages=program, guess=float(res.displacement), **p)
+    assert res.status == 0
+    assert abs(float((res.displacement - disp) / disp)) <= 1e-9
+    assert abs(float(res.x - ri)) <= 100 * float(res.error)
+    # and ΔP vanishes there, with the program's networks in the pressure
+    dp = pressure_difference(geometry, res.x, program=[{"Rbar_i": R, "T": T} for R, T in program], **p)
+    dp1 = pressure_difference(geometry, res.x, network="original", **p)
+    assert abs(dp) <= 1e-9 * abs(dp1)
+
+
+def test_reacted_groups_are_conserved():
+    """Σ_j α_j ≤ 1 everywhere, also after long stages that bond nearly every group."""
+    program = [{"Rbar_i": 0.09, "T": 1e6}, {"Rbar_i": 0.05, "T": 1e7}, {"Rbar_i": 0.07, "T": 1e8}]
+    body = set_up_body("cylinder", params={"sigma0": 100.0}, program=program)
+    Z = np.linspace(0.0, body.prob.p["W"][0], 2001)[None, :]
+    total = sum(body.alpha(j, Z, np.array([0])) for j in range(3))
+    assert np.all(total <= 1.0) and np.all(total >= 0.0)
+    assert total.max() > 1 - 1e-6  # nearly everything reacted near the light
+    alphas = [body.alpha(j, Z, np.array([0])) for j in range(3)]
+    assert alphas[1].max() < 1e-3 and alphas[2].max() < 1e-3  # little left for the later stages
+
+
+def test_stage_values_broadcast_and_a_stage_takes_the_call_parameters():
+    T2 = np.array([0.0, 100.0, 1e4])
+    ri = temporary_radius("ball", program=[{"T": 600.0}, {"Rbar_i": 0.04, "T": T2}])
+    assert ri.shape == (3,)
+    assert ri[0] == pytest.approx(float(temporary_radius("ball")), rel=1e-10)  # an empty second stage
+    assert np.all(np.diff(ri) < 0)  # network 2, stress-free at 0.04, pulls the body in
+
+
+def test_a_program_recovers_too():
+    program = [{"Rbar_i": 0.09, "T": 600.0}, {"Rbar_i": 0.06, "T": 600.0}]
+    res = recovered_radius_result("cylinder", T_recovery=np.array([0.0, 1e3, 1e14]), sigma0_recovery=300.0,
+                                  program=program)
+    assert np.all(res.status == 0)
+    assert res.x[0] == res.temporary.x[0] and res.x[1] < res.x[0]
+    assert res.x[2] - 0.03 < 1e-9 * 0.03
+    assert np.all(res.loaded == 0.06)  # unloaded from the last stage
+
+
+@pytest.mark.parametrize("program, words", [
+    ([], ["'program' is empty"]),
+    ({"Rbar_i": 0.09, "T": 600.0}, ["'program'", "ordered sequence"]),
+    ({0.09, 600.0}, ["'program'", "ordered sequence"]),
+    ("0.09, 600", ["'program'", "ordered sequence"]),
+    ([{"Rbar_i": 0.09, "T": 600.0}, {"Rbar_i": 0.02, "T": 60.0}], ["stage 2", "'Rbar_i'", "0.02", ">= Ri (0.03 m)"]),
+    ([{"Rbar_i": 0.09, "T": 600.0}, {"Rbar_i": 0.06, "T": -1.0}], ["stage 2", "'T'", "-1", ">= 0"]),
+    ([{"Rbar": 0.09, "T": 600.0}], ["stage 1", "unknown key 'Rbar'", "did you mean 'Rbar_i'"]),
+    ([{"Rbar_i": 0.09}, 600.0], ["stage 2", "not a mapping"]),
+    ([{"Rbar_i": "big"}], ["stage 1", "Rbar_i", "not a number"]),
+])
+def test_bad_programs_name_the_stage_the_value_and_what_is_allowed(program, words):
+    with pytest.raises(ValueError) as info:
+        temporary_radius_result("cylinder", program=program)
+    for w in words:
+        assert w in str(info.value)
+
+
+def test_a_program_needs_a_law_that_makes_networks_stage_by_stage():
+    two = [{"T": 600.0}, {"Rbar_i": 0.05, "T": 60.0}]
+    with pytest.raises(ValueError, match=r"program= with 2 stages.*'uniform'"):
+        temporary_radius_result("cylinder", scene={"photochemistry": "uniform"}, program=two)
+    with pytest.raises(ValueError, match=r"'kinetics' with a schedule"):
+        temporary_radius_result("cylinder", scene={"photochemistry": "kinetics"}, program=two,
+                                schedule=[{"duration": 600.0}])
+    with pytest.raises(ValueError, match=r"quadrature 'tanhsinh' is not available with program="):
+        temporary_radius_result("cylinder", program=two, quadrature="tanhsinh")
+    # saturated: stage 1 bonds everything, so later stages change nothing
+    sat = temporary_radius_result("cylinder", model="simple", program=two)
+    assert sat.x == pytest.approx(float(temporary_radius_result("cylinder", model="simple").x), rel=1e-11)

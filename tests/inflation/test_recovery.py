@@ -1,0 +1,169 @@
+"""Recovery by cleaving light (lasmp.inflation.recovery, .current): limits, references, ratios, bad input.
+
+The temporary light is checked against the independent 34-digit mpmath solution
+(lasmp.reference.cycle), the current light against fixed-step RK4 with a brentq root at every
+stage on a uniform grid (lasmp.reference.time_stepping): references that share no code with
+the fast path.
+"""
+
+import functools
+
+import numpy as np
+import pytest
+
+from lasmp.inflation import fixity, recovered_radius, recovered_radius_result, recovery_ratio, temporary_radius_result
+from lasmp.params.inflation import defaults
+from lasmp.reference import cycle, time_stepping
+
+#: scene option values whose integration test is here (tests/test_scene.py finds them)
+SCENE_OPTION_TESTS = {"recovery_light": ("temporary", "current")}
+
+GEOMETRIES = ("cylinder", "ball")
+CURRENT = {"recovery_light": "current"}
+
+
+def point(geometry, **changes):
+    d = defaults(geometry)
+    return {k: d[k] for k in ("Ri", "Ro", "Rbar_i", "mu1", "mu2", "sigma0", "A", "power", "T")} | changes
+
+
+def test_scene_option():
+    """Both values solve, and the light that follows the body recovers it less (it moves deeper into the dark)."""
+    for geometry in GEOMETRIES:
+        temporary = recovered_radius(geometry, T_recovery=3000.0)
+        current = recovered_radius(geometry, T_recovery=3000.0, scene=CURRENT)
+        ri_T = temporary_radius_result(geometry).x
+        Ri = defaults(geometry)["Ri"]
+        assert Ri < temporary < current < ri_T
+
+
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+@pytest.mark.parametrize("light", ["temporary", "current"])
+def test_no_recovery_time_is_the_temporary_radius_exactly(geometry, light):
+    res = recovered_radius_result(geometry, T_recovery=np.array([0.0, 10.0]), scene={"recovery_light": light})
+    assert res.x[0] == res.temporary.x[0] and res.status[0] == 0
+    assert res.x[1] < res.temporary.x[1]
+    assert res.recovery[0] == 0.0
+
+
+SCENES = [
+    {},
+    {"photochemistry": "saturated"},
+    {"photochemistry": "kinetics"},
+    {"photochemistry": "uniform"},
+    {"attenuation": "none"},
+    {"light_source": "none"},
+    {"photochemistry": "none"},
+    {"recovery_light": "current"},
+    {"recovery_light": "current", "photochemistry": "saturated"},
+]
+
+
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+@pytest.mark.parametrize("scene", SCENES, ids=lambda s: ",".join(f"{k}={v}" for k, v in s.items()) or "general")
+def test_long_recovery_returns_to_the_original_shape(geometry, scene):
+    """T_recovery → ∞: every bond the light reaches is cleaved, ri → Ri (σ_rec small enough for light
+    to reach the whole wall; the dark scene formed nothing, so it is at Ri already)."""
+    Ri = defaults(geometry)["Ri"]
+    res = recovered_radius_result(geometry, T_recovery=np.array([1e2, 1e6, 1e12]), sigma0_recovery=200.0,
+                                  scene=scene)
+    assert np.all(res.status == 0)
+    assert np.all(np.diff(res.x) <= 0)  # monotone towards Ri
+    assert res.x[-1] - Ri <= 1e-9 * Ri
+    ok = np.isfinite(res.recovery)
+    assert np.all((res.recovery[ok] >= 0) & (res.recovery[ok] <= 1 + 1e-12))
+
+
+@functools.lru_cache(maxsize=None)
+def temporary_light_case(geometry, T_recovery, changes):
+    p = point(geometry, **dict(changes))
+    kw = {"B": p["A"] / 2, "sigma0_recovery": 1.5 * p["sigma0"], "power_recovery": 2 * p["power"]}
+    res = recovered_radius_result(geometry, T_recovery=T_recovery, **kw, **p)
+    riT, ri, disp = cycle.recovered_radius(geometry, T_recovery=T_recovery, **kw, guess=float(res.displacement),
+                                           guess_temporary=float(res.temporary.displacement), **p)
+    return res, riT, ri, disp
+
+
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+@pytest.mark.parametrize("T_recovery, changes", [(300.0, ()), (1e3, (("sigma0", 1e5),)),
+                                                 (100.0, (("Ro", 0.06), ("mu2", 5e7)))])
+def test_temporary_light_matches_the_mpmath_reference(geometry, T_recovery, changes):
+    res, riT, ri, disp = temporary_light_case(geometry, T_recovery, changes)
+    assert res.status == 0
+    assert abs(float((res.temporary.x - riT) / riT)) <= 1e-12
+    assert abs(float((res.x - ri) / ri)) <= 1e-10
+    assert abs(float((res.displacement - disp) / disp)) <= 1e-9
+    assert abs(float(res.x - ri)) <= 100 * float(res.error)  # the estimate bounds the actual error
+
+
+@functools.lru_cache(maxsize=None)
+def current_light_case(geometry, T_recovery, mu2):
+    p = point(geometry, mu2=mu2)
+    kw = {"B": p["A"], "sigma0_recovery": p["sigma0"], "power_recovery": p["power"]}
+    res = recovered_radius_result(geometry, T_recovery=T_recovery, scene=CURRENT, **kw, **p)
+    _, ri = time_stepping.recovered_radius(geometry, T_recovery=T_recovery, **kw, **p)
+    return res, ri, p["Ri"]
+
+
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+def test_current_light_matches_fixed_step_time_stepping(geometry):
+    res, ri, Ri = current_light_case(geometry, 1000.0, 5e6)
+    assert res.status == 0
+    assert abs(float((res.displacement - (ri - Ri)) / (ri - Ri))) <= 1e-9
+    assert abs(float(res.x - ri)) <= 10 * float(res.error) + 1e-13 * ri
+
+
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+def test_current_light_tends_to_temporary_light_as_the_new_network_softens(geometry):
+    """μ2 → 0: the body barely moves while it recovers, so the light's configuration hardly changes."""
+    gaps = []
+    for mu2 in (5e6, 5e4, 5e2):
+        a = recovered_radius_result(geometry, T_recovery=1e3, mu2=mu2)
+        b = recovered_radius_result(geometry, T_recovery=1e3, mu2=mu2, scene=CURRENT)
+        gaps.append(abs(float((b.displacement - a.displacement) / a.displacement)))
+    assert gaps[0] > 1e-2
+    assert gaps[1] < 3e-2 and gaps[2] < 3e-4
+    assert gaps[2] < 2e-2 * gaps[1]  # the difference vanishes with μ2 (∝ μ2)
+
+
+def test_ratios_as_functions_and_in_the_result():
+    res = recovered_radius_result("cylinder", T_recovery=np.array([0.0, 1e3, 1e30]))
+    Ri, Rbar_i = 0.03, 0.09
+    f = fixity(res.temporary.x, Ri, Rbar_i)
+    np.testing.assert_allclose(res.fixity, f, rtol=1e-12)
+    assert np.all((f > 0) & (f < 1))
+    r = recovery_ratio(res.temporary.x, res.x, Ri)
+    np.testing.assert_allclose(res.recovery, r, rtol=1e-9, atol=1e-12)
+    assert r[0] == 0.0 and 0 < r[1] < 1
+    assert np.isnan(fixity(0.03, 0.03, 0.03)) and np.isnan(recovery_ratio(0.03, 0.03, 0.03))
+
+
+def test_vectorised_like_the_temporary_radius():
+    T_rec = np.logspace(0, 4, 5)
+    sigma0 = np.array([[1e3], [5e3]])
+    sweep = recovered_radius("ball", T_recovery=T_rec, sigma0=sigma0)
+    assert sweep.shape == (2, 5)
+    for i in range(2):
+        for j in (0, 4):
+            one = recovered_radius("ball", T_recovery=T_rec[j], sigma0=float(sigma0[i, 0]))
+            assert sweep[i, j] == pytest.approx(float(one), rel=1e-12)
+
+
+def test_defaults_of_the_recovery_light_are_the_programming_ones():
+    a = recovered_radius("cylinder", T_recovery=500.0, sigma0=3000.0, power=800.0, A=3e-5)
+    b = recovered_radius("cylinder", T_recovery=500.0, sigma0=3000.0, power=800.0, A=3e-5, B=3e-5,
+                         sigma0_recovery=3000.0, power_recovery=800.0)
+    assert a == b
+
+
+@pytest.mark.parametrize("kwargs, words", [
+    ({"T_recovery": -1.0}, ["'T_recovery'", "-1", ">= 0"]),
+    ({"T_recovery": 10.0, "B": -1e-5}, ["'B'", "-1e-05", ">= 0"]),
+    ({"T_recovery": 10.0, "sigma0_recovery": -3.0}, ["'sigma0_recovery'", ">= 0"]),
+    ({"T_recovery": 10.0, "power_recovery": np.array([1.0, -2.0])}, ["'power_recovery'", "-2", ">= 0"]),
+])
+def test_bad_recovery_input_names_the_parameter(kwargs, words):
+    with pytest.raises(ValueError) as info:
+        recovered_radius_result("ball", **kwargs)
+    for w in words:
+        assert w in str(info.value)
