@@ -217,8 +217,9 @@ def breakpoints(body, rtol, extra=()):
     return body.breakpoints(rtol, decays=[lo, hi], extra=extra)
 
 
-def _rules(rtol, n):
-    n = quadrature.nodes_for_rtol(rtol) if n is None else n
+def _rules(rtol, n, recovery=False):
+    if n is None:
+        n = quadrature.recovery_nodes(rtol) if recovery else quadrature.nodes_for_rtol(rtol)
     return n, (n, n + ERROR_EXTRA_NODES)
 
 
@@ -232,7 +233,7 @@ def temporary(body, rtol, maxiter=None, n=None, time_rtol=None):
 
 def _solve(body, breaks, rtol, maxiter, n, time_rtol, rec=None, riT=None):
     """The root with α tabulated by the rays' integration, its error estimate including that integration's."""
-    n, rules = _rules(rtol, n)
+    n, rules = _rules(rtol, n, recovery=rec is not None)
 
     def solve_at(tol):
         return body.solve(body.networks(rtol, breaks, tabulated(tables(body, breaks, rules, tol, rec, riT)), n),
@@ -262,8 +263,9 @@ def recover_in_temporary_light(body, temporary_result, rec, rtol, maxiter=None, 
     riT, _ = temporary_inner(temporary_result, body.prob.p["Ri"])
     breaks0 = breakpoints(body, rtol)
     end = breaks0[:, -1]
-    breaks = quadrature.merge_breakpoints([breaks0] + [rec.breakpoints(riT, end, d) for d in _recovery_rates(rec)],
-                                          end)
+    breaks = breaks0
+    for rate in _recovery_rates(rec):
+        breaks = quadrature.add_breakpoints(breaks, rec.breakpoints(riT, end, rtol, rate), end)
     return _solve(body, breaks, rtol, maxiter, n, time_rtol, rec, riT)
 
 
@@ -307,7 +309,7 @@ def recover_in_current_light(body, temporary_result, rec, rtol, maxiter=None, n=
     from lasmp.inflation import current
     from lasmp.inflation.recovery import temporary_inner
 
-    n, rules = _rules(rtol, n)
+    n, rules = _rules(rtol, n, recovery=True)
     riT, _ = temporary_inner(temporary_result, body.prob.p["Ri"])
     uT = riT / body.prob.p["Ri"] - 1.0
     breaks = band_breakpoints(body, rec, uT, rtol, extra_decays=_recovery_rates(rec))

@@ -182,7 +182,7 @@ def integrate(body, rec, temporary_u, nodes: Nodes, alpha0, time_rtol, rtol, opt
 
 def tabulated(table):
     """``alpha(j)`` for :meth:`lasmp.inflation.program.Body.networks` from tables n → [α_j (N, P n)]."""
-    return lambda j: (lambda n, Z, points: table[n][j][points, : Z.shape[1]])
+    return lambda j: (lambda n, Z, points, own=None: table[n][j][points, : Z.shape[1]])
 
 
 def band_breakpoints(body, rec, temporary_u, rtol, extra_decays=None):
@@ -191,10 +191,11 @@ def band_breakpoints(body, rec, temporary_u, rtol, extra_decays=None):
     breaks0 = body.breakpoints(rtol)
     end = breaks0[:, -1]
     riT = p["Ri"] * (1 + temporary_u)
-    rows = [breaks0]
+    breaks = breaks0
     for decay in extra_decays or [None]:
-        rows += [rec.breakpoints(riT, end, decay), rec.breakpoints(p["Ri"].copy(), end, decay)]
-    return quadrature.merge_breakpoints(rows, end)
+        for inner in (riT, p["Ri"].copy()):
+            breaks = quadrature.add_breakpoints(breaks, rec.breakpoints(inner, end, rtol, decay), end)
+    return breaks
 
 
 def recover(body, temporary, rec, rtol, maxiter=None, n=None, time_rtol=None, field=None, *, breaks=None,
@@ -206,7 +207,7 @@ def recover(body, temporary, rec, rtol, maxiter=None, n=None, time_rtol=None, fi
     """
     from lasmp.inflation.recovery import temporary_inner
 
-    n = quadrature.nodes_for_rtol(rtol) if n is None else n
+    n = quadrature.recovery_nodes(rtol) if n is None else n
     time_rtol = rtol if time_rtol is None else time_rtol
     riT, _ = temporary_inner(temporary, body.prob.p["Ri"])
     uT = kinematics.displacement_ratio(body.prob.p["Ri"], riT)

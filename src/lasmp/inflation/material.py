@@ -42,10 +42,23 @@ def to_material(k: int, depth, inner):
     return kinematics.depth_measure(k, depth, inner)
 
 
+def radius_and_depth(k: int, Z, inner):
+    """Radius ρ = (a^k + Z)^(1/k) [m] of the material point Z where the inner radius is a, and its depth ρ − a.
+
+    The depth without cancellation, Z / Σ_j ρ^{k−1−j} a^j, the sum by Horner's scheme in ρ.
+    """
+    inner = np.asarray(inner, dtype=float)
+    rho = root_k(k, inner**k + Z)
+    den = rho + inner
+    for j in range(2, k):
+        den *= rho
+        den += inner**j
+    return rho, Z / den
+
+
 def to_depth(k: int, Z, inner):
     """Depth s = (a^k + Z)^(1/k) − a of the material point Z below an inner surface of radius a [m]."""
-    inner = np.asarray(inner, dtype=float)
-    return kinematics.wall_thickness(k, inner, root_k(k, inner**k + Z), Z)
+    return radius_and_depth(k, Z, inner)[1]
 
 
 def node_positions(breaks, n: int):
@@ -68,7 +81,9 @@ class MaterialGaussLegendre(GaussLegendre):
     breaks : ndarray, shape (N, M)
         Sorted panel ends in Z [m^k] (shared by every network of the body).
     alpha : callable
-        ``alpha(n, Z, points) -> α`` at the nodes Z (rows ``points``) of the n-point rule.
+        ``alpha(n, Z, points, own) -> α`` at the nodes Z (rows ``points``) of the n-point rule;
+        ``own`` = (R̄_j, R̄_j − R̄i_j) there, the nodes' radius and depth in the network's own
+        configuration (a closed form needs them; a table ignores them).
     """
 
     def __init__(self, view, n: int, rtol: float, breaks, alpha):
@@ -81,9 +96,12 @@ class MaterialGaussLegendre(GaussLegendre):
         """z = Z, y = R̄_j^k and weight × α_j / (k R̄_j²) at the n-point rule's nodes (module docstring)."""
         k = self.prob.k
         Z, w = quadrature.gauss_legendre(self.breaks[points, : self.panels[points].max() + 1], n)
-        y = Z + self.prob.p["Rbar_i"][points, None] ** k
-        wa = np.array(self.alpha_at(n, Z, points), dtype=float)  # (a copy: scaled in place below)
-        wa *= w / (k * (y if k == 2 else root_k(k, y) ** 2))  # k R̄² (= k R̄^k for the cylinder)
+        Rbar_i = self.prob.p["Rbar_i"][points, None]
+        Rbar, depth = radius_and_depth(k, Z, Rbar_i)
+        y = Z + Rbar_i**k
+        wa = np.array(self.alpha_at(n, Z, points, (Rbar, depth)), dtype=float)  # (a copy: scaled in place)
+        wa *= w
+        wa /= k * (y if k == 2 else Rbar * Rbar)  # k R̄² (= k R̄^k for the cylinder)
         return Z, y, wa
 
 

@@ -39,8 +39,7 @@ import numpy as np
 
 from lasmp import light
 from lasmp.inflation import kinematics, quadrature, root_search
-from lasmp.inflation.material import MaterialGaussLegendre, Networks, to_material
-from lasmp.inflation.pressure import root_k
+from lasmp.inflation.material import MaterialGaussLegendre, Networks, radius_and_depth, to_material
 from lasmp.inflation.problem import Problem, set_up
 from lasmp.inflation.second_network import layer_centres
 from lasmp.params.checks import suggest
@@ -130,14 +129,19 @@ class Body:
 
     def view(self, j: int) -> Problem:
         """The problem as network j sees it: R̄i, T and the derived radii of stage j."""
-        return replace(self.prob, p={**self.prob.p, **self.stages[j]})
+        views = self.__dict__.setdefault("_views", {})
+        if j not in views:
+            views[j] = replace(self.prob, p={**self.prob.p, **self.stages[j]})
+        return views[j]
 
-    def stage_alpha(self, j: int, Z, points, free=1.0):
-        """α_j at material points Z (rows ``points``) formed by stage j from the free fraction ``free``."""
-        view, k = self.view(j), self.k
+    def stage_alpha(self, j: int, Z, points, free=1.0, own=None):
+        """α_j at material points Z (rows ``points``) formed by stage j from the free fraction ``free``.
+
+        ``own``: (R̄_j, R̄_j − R̄i_j) at Z if the caller has them.
+        """
+        view = self.view(j)
         Rbi = view.p["Rbar_i"][points, None]
-        Rbar = root_k(k, Rbi**k + Z)
-        depth = kinematics.wall_thickness(k, Rbi, Rbar, Z)
+        Rbar, depth = radius_and_depth(self.k, Z, Rbi) if own is None else own
         if self.single:  # the scene's law, as the thesis's solver evaluates it
             return view.alpha(Rbar, points[:, None], depth=depth)
         q = view.gather(points[:, None])
@@ -147,11 +151,14 @@ class Body:
         I = light.intensity(view.fx.source, view.fx.attenuation, Rbar, Rbi, q, depth)  # (2.22, 2.46)
         return stage_extent(free, q["A"] * q["T"] * I)
 
-    def alpha(self, j: int, Z, points):
-        """α_j at material points Z: the stages before j take their share of the groups first."""
+    def alpha(self, j: int, Z, points, own=None):
+        """α_j at material points Z: the stages before j take their share of the groups first.
+
+        ``own``: network j's (R̄_j, depth) at Z, if known.
+        """
         free = 1.0
         for m in range(j + 1):
-            a = self.stage_alpha(m, Z, points, free)
+            a = self.stage_alpha(m, Z, points, free, own if m == j else None)
             if m == j:
                 return a
             free = free - a
@@ -174,6 +181,8 @@ class Body:
                 rows.append(to_material(k, s, view.p["Rbar_i"][:, None]))
                 ends.append(rows[-1][:, -1])
         end = np.minimum(np.max(ends, axis=0), p["W"])
+        if len(rows) == 1 and not extra:  # one stage's own panels: sorted, no repeats
+            return rows[0]
         return quadrature.merge_breakpoints(rows + list(extra), end)
 
     def networks(self, rtol: float, breaks, alpha, n: int | None = None):
@@ -184,11 +193,14 @@ class Body:
             return members[0]
         return Networks(members, [s["ubar"] for s in self.stages])
 
-    def solve(self, integrator, rtol: float, maxiter=None):
-        """ri of ΔP1 + Σ_j ΔP_j = 0 with ``integrator`` (:func:`lasmp.inflation.root_search.solve`)."""
+    def solve(self, integrator, rtol: float, maxiter=None, start=None):
+        """ri of ΔP1 + Σ_j ΔP_j = 0 with ``integrator`` (:func:`lasmp.inflation.root_search.solve`).
+
+        ``start``: displacement ratios u to start Newton from (default ū/2).
+        """
         prob = _Solved(self.prob.fx, {**self.prob.p, "ubar": self.ubar}, self.prob.shape, self.prob.scene,
                        integrator=integrator)
-        return root_search.solve(prob, rtol, maxiter)
+        return root_search.solve(prob, rtol, maxiter, start)
 
     def temporary(self, rtol: float, maxiter=None, n: int | None = None):
         """The temporary radius after unloading (homogeneous light): one stage by the thesis's solver."""
@@ -199,7 +211,7 @@ class Body:
 
     def field(self):
         """``alpha(j)``: the callable ``(n, Z, points) -> α_j`` of network j (closed form)."""
-        return lambda j: (lambda n, Z, points: self.alpha(j, Z, points))
+        return lambda j: (lambda n, Z, points, own=None: self.alpha(j, Z, points, own))
 
 
 def stage_arrays(stage: Mapping, prob: Problem, j: int) -> dict:

@@ -31,6 +31,11 @@ from lasmp.inflation.kinematics import singularity_distance
 #: breakpoints about the boundary-layer centre, in units of 1/σ0 (the cut-off comes on top).
 LAYER_OFFSETS = np.array([-27.0, -9.0, -3.0, -1.0, 0.0, 1.0, 3.0, 7.0, 14.0, 24.0])
 
+#: breakpoints of a cleavage layer (recovery): the fraction left, exp(−e^{x0 − x}), is 0 to
+#: round-off for x < x0 − 4 (an entire function: nothing to resolve there), so the offsets on the
+#: light's side of the centre stop at −3; on the far side it tends to 1 like 1 − e^{x0 − x}, as α does.
+CLEAVAGE_OFFSETS = LAYER_OFFSETS[LAYER_OFFSETS >= -3.0]
+
 #: narrowest layer panel next to the surface or the cut-off, in units of 1/σ0.
 MIN_LAYER_PANEL = 0.5
 
@@ -51,6 +56,18 @@ def nodes_for_rtol(rtol: float) -> int:
         if rtol >= limit:
             return n
     return NODES_FOR_RTOL[-1][1]
+
+
+#: nodes per panel added for a recovered body, whose α is the product of a formation layer and a
+#: cleavage layer (2 × 2460 points over T_rec ∈ [1, 1e5] s, σ_rec ∈ [1e3, 1e5] 1/m, T ∈ [60, 1e4] s,
+#: σ0 ∈ {5e3, 1e5} 1/m, Ro ∈ {0.04, 0.1} m against 16 nodes: with 7 nodes at rtol = 1e-10 the worst
+#: error of ri was 5e-10 and 2 % of the points had status −5; with 8, 5e-11 and 0.2 %)
+RECOVERY_EXTRA_NODES = 1
+
+
+def recovery_nodes(rtol: float) -> int:
+    """Nodes per panel for a recovered body: :func:`nodes_for_rtol` + ``RECOVERY_EXTRA_NODES``."""
+    return nodes_for_rtol(rtol) + RECOVERY_EXTRA_NODES
 
 
 def layer_cutoff(rtol: float) -> float:
@@ -106,19 +123,49 @@ def depth_breakpoints(k: int, Ri, Rbar_i, wall, decay, centres, rtol: float = 1e
     return merge_breakpoints(cols, end)
 
 
-def layer_breakpoints(x0, decay, end) -> np.ndarray:
+def layer_breakpoints(x0, decay, end, offsets=LAYER_OFFSETS) -> np.ndarray:
     """Breakpoints [m] of one boundary layer centred at depth x0/decay, one row per point.
 
     ``x0`` (N,) is the centre in units of 1/decay, ``decay`` (N,) the attenuation rate [1/m]
     (0: no layer, every breakpoint at ``end``), ``end`` (N,) where the integral stops [m].
-    The breakpoints sit at (x0 + ``LAYER_OFFSETS``)/decay; one closer than ``MIN_LAYER_PANEL``
+    The breakpoints sit at (x0 + ``offsets``)/decay; one closer than ``MIN_LAYER_PANEL``
     to the surface or to ``end`` is moved onto it.
     """
     safe = np.where(decay > 0, decay, 1.0)
     x_stop = (end * decay)[:, None]
-    x = x0[:, None] + LAYER_OFFSETS
+    x = x0[:, None] + offsets
     at_end = (decay[:, None] <= 0) | (x > x_stop - MIN_LAYER_PANEL)
     return np.where(at_end, end[:, None], np.where(x < MIN_LAYER_PANEL, 0.0, x / safe[:, None]))
+
+
+#: a breakpoint added to given panels is dropped if one of theirs lies within this fraction of its
+#: own panel width (the distance to its nearest neighbour among the added ones): the given breakpoint
+#: then serves both structures, and no sliver panel is cut (every panel costs the same nodes)
+ADD_SLACK = 0.2
+
+
+def add_breakpoints(base, extra, end, slack: float = ADD_SLACK) -> np.ndarray:
+    """``base`` (N, M) sorted panel ends with the breakpoints ``extra`` (N, K) added, slivers avoided.
+
+    An extra breakpoint whose nearest base breakpoint is closer than ``slack`` × its distance to
+    its nearest extra neighbour is dropped (its panels move by at most that fraction of their
+    width); the rest are merged (:func:`merge_breakpoints`).
+    """
+    N, M = base.shape
+    extra = np.sort(np.clip(extra, 0.0, end[:, None]), axis=1)
+    gaps = np.diff(extra, axis=1)
+    big = np.full((N, 1), np.inf)
+    own = np.minimum(np.concatenate([big, gaps], axis=1), np.concatenate([gaps, big], axis=1))
+    own = np.where(own > 0, own, np.inf)  # repeats (padding) count as having no neighbour
+    span = 2.0 * float(np.max(end)) + 1.0  # rows laid end to end: one searchsorted for all of them
+    offset = (np.arange(N) * span)[:, None]
+    i = np.searchsorted((base + offset).ravel(), (extra + offset).ravel()).reshape(extra.shape) - np.arange(N)[:, None] * M
+    above = np.take_along_axis(base, np.clip(i, 0, M - 1), axis=1)
+    below = np.take_along_axis(base, np.clip(i - 1, 0, M - 1), axis=1)
+    near = np.minimum(np.abs(above - extra), np.abs(extra - below))
+    with np.errstate(invalid="ignore"):  # (0 × inf for slack = 0: keep)
+        drop = near <= slack * own
+    return merge_breakpoints([base, np.where(drop, end[:, None], extra)], end)
 
 
 def merge_breakpoints(rows, end) -> np.ndarray:
@@ -128,13 +175,18 @@ def merge_breakpoints(rows, end) -> np.ndarray:
 
 
 def _drop_repeats(s, wall):
-    """Remove repeated breakpoints row by row (padding with ``wall``), so no node is spent on empty panels."""
-    keep = np.ones(s.shape, dtype=bool)
-    keep[:, 1:] = np.diff(s, axis=1) > 0
-    rank = np.cumsum(keep, axis=1) - 1
-    out = np.broadcast_to(wall[:, None], (s.shape[0], int(rank[:, -1].max()) + 1)).copy()
-    rows = np.broadcast_to(np.arange(s.shape[0])[:, None], s.shape)
-    out[rows[keep], rank[keep]] = s[keep]
+    """Remove repeated breakpoints row by row (padding with ``wall``), so no node is spent on empty panels.
+
+    ``s`` is sorted along its rows: each repeat becomes +inf, a second sort moves those to the end,
+    and they are padded with ``wall`` (no fancy indexing: about twice as fast on a sweep).
+    """
+    out = s.copy()
+    out[:, 1:][np.diff(s, axis=1) <= 0] = np.inf
+    out.sort(axis=1)
+    width = int(np.max(np.count_nonzero(np.isfinite(out), axis=1)))
+    out = out[:, :width]
+    pad = np.isinf(out)
+    out[pad] = np.broadcast_to(wall[:, None], out.shape)[pad]
     return out
 
 

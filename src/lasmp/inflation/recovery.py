@@ -49,12 +49,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from lasmp import light
-from lasmp.inflation import assemble, kinematics, quadrature
-from lasmp.inflation.material import to_material
-from lasmp.inflation.pressure import root_k
+from lasmp.inflation import assemble, quadrature
+from lasmp.inflation.material import radius_and_depth, to_material
 from lasmp.inflation.result import TemporaryRadiusResult
 from lasmp.params.inflation import defaults
-from lasmp.photochem.formulas import cleaved_fraction_left
 from lasmp.scene import resolve
 
 #: parameters of the recovery light and their programming counterparts (the defaults)
@@ -158,34 +156,53 @@ class RecoveryLight:
         ``inner`` (N,) [m]; ``sigma``: the extinction coefficient to use (default the recovery light's;
         a homogeneous one: the coupled attenuation integrates its own, :mod:`lasmp.inflation.coupled`).
         """
-        k = self.k
-        a = inner[points, None]
-        r = root_k(k, a**k + Z)
+        r, depth = radius_and_depth(self.k, Z, inner[points, None])
         q = {n: v[points, None] for n, v in self.p.items()}
         if sigma is not None:
             q["sigma0"] = sigma[points, None]
-        depth = kinematics.wall_thickness(k, a, r, Z)
         return self.source.intensity(r, q) * self.attenuation.factor(depth, q)
 
     def dose_rate(self, Z, inner, points):
         """B I [1/s] at material points Z in the configuration with inner radius ``inner``."""
         return self.p["B"][points, None] * self.intensity(Z, inner, points)
 
-    def breakpoints(self, inner, end, decay=None):
+    def left_after(self, inner):
+        """``left(Z, points)``: the fraction exp(−B I T_rec) of every network the light of the configuration
+        with inner radius ``inner`` (N,) leaves at material points Z (1.22, 1.18b; constant I).
+
+        The source term is taken at the power B T_rec P, so I there is the dose itself (the sources
+        are linear in their power), and the exponentials are taken in place: this runs at every node.
+        """
+        scale = {"power": self.p["B"] * self.p["T_recovery"] * self.p["power"]}
+        params = {n: v for n, v in self.p.items() if n != "power"}
+
+        def left(Z, points):
+            r, depth = radius_and_depth(self.k, Z, inner[points, None])
+            dose = self.source.intensity(r, {"power": scale["power"][points, None]})
+            dose *= self.attenuation.factor(depth, {n: v[points, None] for n, v in params.items()})
+            np.negative(dose, out=dose)
+            return np.exp(dose, out=dose)
+
+        return left
+
+    def breakpoints(self, inner, end, rtol, decay=None):
         """The cleavage layer's breakpoints in Z [m^k] for the configuration with inner radius ``inner`` (N,).
 
         Centre x0 = ln(B T_rec I(inner)) in units of 1/σ (``decay``, default the recovery light's
-        rate) of depth below ``inner``; no cut-off (deep in the wall nothing is cleaved: α stays),
-        ``end`` (N,) [m^k] is where the body's panels end.
+        rate) of depth below ``inner``, offsets :data:`lasmp.inflation.quadrature.CLEAVAGE_OFFSETS`;
+        no cut-off (deep in the wall nothing is cleaved: α stays), ``end`` (N,) [m^k] is where the
+        body's panels end.  Where the dose at the surface B T_rec I is below ``rtol`` the fraction
+        cleaved is O(rtol) everywhere and smooth: no layer (its breakpoints are put at ``end``).
         """
         k, p = self.k, self.p
         decay = np.broadcast_to(self.attenuation.decay_rate(p) if decay is None else decay, inner.shape)
-        I0 = self.source.intensity(inner, p)
+        dose = p["B"] * p["T_recovery"] * self.source.intensity(inner, p)
         with np.errstate(divide="ignore"):
-            x0 = np.log(p["B"] * p["T_recovery"] * I0)
+            x0 = np.log(dose)
         x0 = np.clip(np.nan_to_num(x0, nan=0.0, neginf=0.0, posinf=0.0), 0.0, None)
-        depth_end = kinematics.wall_thickness(k, inner, root_k(k, inner**k + end), end)
-        s = quadrature.layer_breakpoints(x0, np.asarray(decay, dtype=float), depth_end)
+        depth_end = radius_and_depth(k, end, inner)[1]
+        s = quadrature.layer_breakpoints(x0, np.where(dose >= rtol, np.asarray(decay, dtype=float), 0.0), depth_end,
+                                         quadrature.CLEAVAGE_OFFSETS)
         return to_material(k, s, inner[:, None])
 
 
@@ -198,18 +215,20 @@ def temporary_inner(temporary: TemporaryRadiusResult, Ri):
 
 def recover_in_temporary_light(body, temporary, rec: RecoveryLight, rtol, maxiter=None, n=None):
     """ri after recovery with the light field of the temporary configuration (closed-form α_j)."""
+    n = quadrature.recovery_nodes(rtol) if n is None else n
     riT, _ = temporary_inner(temporary, body.prob.p["Ri"])
     breaks0 = body.breakpoints(rtol)
     end = breaks0[:, -1]
-    breaks = quadrature.merge_breakpoints([breaks0, rec.breakpoints(riT, end)], end)
+    breaks = quadrature.add_breakpoints(breaks0, rec.breakpoints(riT, end, rtol), end)
 
-    def survival(Z, points):  # exp(−B I T_rec) at the material points (1.22, 1.18b)
-        return cleaved_fraction_left(rec.dose_rate(Z, riT, points) * rec.p["T_recovery"][points, None])
+    left = rec.left_after(riT)  # exp(−B I T_rec) (lasmp.photochem.cleaved_fraction_left, in place)
 
     def alpha(j):
-        return lambda n, Z, points: body.alpha(j, Z, points) * survival(Z, points)
+        return lambda n, Z, points, own=None: body.alpha(j, Z, points, own) * left(Z, points)
 
-    return body.solve(body.networks(rtol, breaks, alpha, n), rtol, maxiter)
+    # Newton starts from the temporary shape (the recovered one is near it unless T_rec is long)
+    start = np.minimum(riT / body.prob.p["Ri"] - 1.0, body.ubar)
+    return body.solve(body.networks(rtol, breaks, alpha, n), rtol, maxiter, start)
 
 
 def recovery_parameters(geometry: str, params: dict, **given) -> dict:

@@ -53,7 +53,7 @@ class Roots:
     hi: np.ndarray = None
 
 
-def solve(prob: Problem, rtol: float, maxiter: int | None = None) -> TemporaryRadiusResult:
+def solve(prob: Problem, rtol: float, maxiter: int | None = None, start=None) -> TemporaryRadiusResult:
     """ri of every point of ``prob``: the stages of the module docstring, with per-point status.
 
     Parameters
@@ -64,6 +64,9 @@ def solve(prob: Problem, rtol: float, maxiter: int | None = None) -> TemporaryRa
     maxiter : int, optional
         Root-search iteration limit: Newton's (at most ``NEWTON_MAXITER``), and what is left
         of it for find_root (default: find_root's own).
+    start : ndarray, optional
+        Displacement ratios u (N,) to start Newton from (a nearby solution, e.g. the temporary
+        shape a recovery starts from); default u = ū/2 (v = 0).
     """
     p, N = prob.p, prob.size
     second = prob.second_network(rtol)
@@ -80,7 +83,8 @@ def solve(prob: Problem, rtol: float, maxiter: int | None = None) -> TemporaryRa
     for stage, limit in stages:
         if not active.size or limit is not None and limit <= 0:
             continue
-        res = stage(prob, second, active, lo, hi, rtol, limit)
+        res = (stage(prob, second, active, lo, hi, rtol, limit, None if start is None else start[active])
+               if stage is newton else stage(prob, second, active, lo, hi, rtol, limit))
         u[active], status[active], error_u[active] = res.u, res.status, res.error_u
         nfev[active] += res.nfev
         nit[active] += res.nit
@@ -93,7 +97,7 @@ def solve(prob: Problem, rtol: float, maxiter: int | None = None) -> TemporaryRa
                                            error=error, nfev=nfev, neval=second.neval, nit=nit)
 
 
-def newton(prob: Problem, second: SecondNetwork, idx, lo, hi, rtol, maxiter) -> Roots:
+def newton(prob: Problem, second: SecondNetwork, idx, lo, hi, rtol, maxiter, start=None) -> Roots:
     """Safeguarded Newton on H(v) = ln ΔP1 − ln(−ΔP2) = 0 in v = logit(u/ū) (2.28, 2.52).
 
     ΔP1 ∝ u near u = 0 and −ΔP2 ∝ ū − u near u = ū (the second network is stress-free at
@@ -116,6 +120,8 @@ def newton(prob: Problem, second: SecondNetwork, idx, lo, hi, rtol, maxiter) -> 
     v = np.zeros(m)
     with np.errstate(divide="ignore"):
         lo, hi = logit(lo / ubar), logit(hi / ubar)  # [0, ū] → [−∞, ∞]
+        if start is not None:  # a warm start, kept a little inside the bracket
+            v = np.nan_to_num(np.clip(logit(start / ubar), -30.0, 30.0), nan=0.0)
     prev = np.full(m, np.nan)  # previous Newton step |Δv| (nan: none yet, or a bisection)
     out = Roots(u=np.zeros(m), status=np.full(m, -2), nfev=np.zeros(m, dtype=int), error_u=np.zeros(m))
     last_u, last_P2, last_slope = np.zeros(m), np.zeros(m), np.ones(m)
