@@ -60,6 +60,14 @@ studies:
       T: {start: 1.0, stop: 1.0e+6, num: 40, spacing: log}
       sigma0: {start: 100.0, stop: 1.0e+5, num: 40, spacing: log}
 
+  shape_memory_cycle:  # beyond the thesis: the whole cycle, recovery by cleaving light (temporary light)
+    kind: shape_memory_cycle
+    geometry: [cylinder, ball]
+    model: general
+    sweep:
+      T: {start: 1.0, stop: 1.0e+4, num: 21, spacing: log}
+      T_recovery: {start: 1.0, stop: 1.0e+5, num: 26, spacing: log}
+
   origami:           # Figs 4.2, 4.4, 4.6, 4.8: shape-memory cycle with Table 4.1's K*
     kind: origami_cycle
     patterns: [bird, beelze, beelze_n, kresling]

@@ -177,8 +177,10 @@ def test_readme_and_example_studies_are_valid():
     assert example.dims["scene"] == ["general", "transparent"]
     default = studies.plan(yaml.safe_load((repo / "config/config.yaml").read_text()))
     figures = studies.figure_specs(default)
-    assert len([f for f in figures.values() if f["study"] != "accuracy"]) == 17  # the default run's
-    assert len([f for f in figures.values() if f["study"] == "accuracy"]) == 12  # work-precision figures
+    # the default run's (17 of the thesis's studies, 4 of shape_memory_cycle: cycle and ratio maps per geometry)
+    assert len([f for f in figures.values() if f["study"] != "accuracy"]) == 21
+    # work-precision figures (12 of the thesis's solvers, 14 of the shape-memory cycle's problems)
+    assert len([f for f in figures.values() if f["study"] == "accuracy"]) == 26
 
 
 def test_pattern_names_are_the_pattern_functions():
