@@ -201,3 +201,32 @@ def test_snakemake_target_accuracy_and_not_in_the_default_run():
     plan = snakemake_dry_run("accuracy")
     assert "solve" in plan and "combine" in plan and "figures_accuracy" in plan
     assert "figures_accuracy" not in snakemake_dry_run()
+
+
+def test_the_cycle_problems_are_in_the_study():
+    names = set(accuracy.PROBLEMS)
+    assert {"recovery_cylinder_temporary", "recovery_ball_temporary", "recovery_cylinder_current_time_rtol",
+            "recovery_cylinder_current_nodes", "coupled_cylinder_time_rtol", "coupled_cylinder_nodes",
+            "coupled_cylinder_current_time_rtol"} <= names
+    current = accuracy.PROBLEMS["recovery_cylinder_current_time_rtol"]
+    assert current.methods == ("dop853",) and current.scene["recovery_light"] == "current"
+    assert accuracy.PROBLEMS["coupled_cylinder_nodes"].scene["attenuation"] == "coupled"
+    assert "after recovery" in accuracy.PROBLEMS["recovery_ball_temporary"].description
+    assert min(accuracy.TOLERANCES["time_rtol"]) == 1e-12 and max(accuracy.TOLERANCES["nodes"]) == 16
+
+
+def test_recovery_in_the_temporary_light_meets_rtol_against_mpmath():
+    ds = accuracy.measure("recovery_cylinder_temporary", repeats=1, warmup=0, tolerances=(1e-5, 1e-10))
+    err = ds["error"].sel({"problem": "recovery_cylinder_temporary", "method": "gauss_legendre"})
+    assert (ds["status"] == 0).all()
+    for rtol in (1e-5, 1e-10):
+        assert 0.0 <= float(err.sel({"tolerance": rtol})) <= 10 * rtol
+    assert "mpmath" in str(ds["reference"].values[0])
+
+
+def test_depth_resolution_of_the_coupled_extinction_converges():
+    ds = accuracy.measure("coupled_cylinder_nodes", repeats=1, warmup=0, tolerances=(3.0, 8.0))
+    err = ds["error"].sel({"problem": "coupled_cylinder_nodes", "method": "gauss_legendre"})
+    coarse, fine = (float(err.sel({"tolerance": n})) for n in (3.0, 8.0))
+    assert fine <= 1e-10 and coarse > 10 * fine  # more nodes, fewer errors; measured (not failed) either way
+    assert "method of lines in time" in str(ds["reference"].values[0])

@@ -14,6 +14,13 @@ the method under test:
   σ0 = 1e6 1/m.  The error of ri is ``error``; that of the displacement ri − Ri
   (what a thin boundary layer makes hard, as ri is then Ri to many digits) is
   ``error_displacement``;
+* the shape-memory cycle (also ``solver = "inflation"``, ``quantity`` says which radius) — the
+  radius after recovery by cleaving light in the temporary light (over rtol, against the 34-digit
+  mpmath reference :mod:`lasmp.reference.cycle`) and in the current light, and the temporary
+  radius with the extinction coupled to α, over the time (or depth) integrator's tolerance
+  ``time_rtol`` and over the depth resolution (Gauss–Legendre ``nodes`` per panel), against
+  :mod:`lasmp.reference.time_stepping` (fixed-step RK4 with a brentq root at every stage, or
+  the method of lines in time, on a uniform grid: a different method, at a tighter accuracy);
 * origami — the temporary shape (node displacements after the full
   shape-memory cycle, §3.5) of the Bird and Kresling patterns, over the initial
   load step Δε0 and over the Newton tolerance (``rtol_force`` =
@@ -44,6 +51,8 @@ from lasmp.scene import scene_for_model
 #: what the ``tolerance`` coordinate means for each knob
 KNOBS = {
     "rtol": "relative tolerance rtol of the temporary radius (root search and quadrature)",
+    "time_rtol": "tolerance time_rtol of the time (or depth) integrator, quadrature at rtol = 1e-12",
+    "nodes": "depth resolution: Gauss-Legendre nodes per panel, integrators at 1e-12",
     "initial_step": "initial load-factor increment Δε0 of the path follower",
     "newton_rtol": "Newton tolerance rtol_force = rtol_displacement of every increment",
 }
@@ -51,6 +60,8 @@ KNOBS = {
 #: knob values (written as literals so equal values of two knobs are equal floats)
 TOLERANCES = {
     "rtol": (1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12, 1e-13),
+    "time_rtol": (1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10, 1e-11, 1e-12),
+    "nodes": (3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 10.0, 12.0, 16.0),
     "initial_step": (0.5, 0.2, 0.1, 0.05),
     "newton_rtol": (1e-1, 1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8, 1e-9, 1e-10),
 }
@@ -91,6 +102,11 @@ class AccuracyProblem:
         Timed and untimed runs per point: 5 for the inflation (a run costs 2–700 ms,
         and the machine is shared, so the minimum needs several), 2 for the origami
         (a cycle costs 0.1–5 s).
+    scene_options : dict
+        Options of the scene every run includes (default: the thesis's general scene).
+    quantity : {"temporary", "recovered"}
+        Inflation: which radius is measured — the temporary one, or the one after recovery
+        (``T_recovery`` and the recovery light's parameters in ``parameters``).
     """
 
     name: str
@@ -100,29 +116,42 @@ class AccuracyProblem:
     parameters: dict = field(default_factory=dict)
     repeats: int = 5
     warmup: int = 1
+    scene_options: dict = field(default_factory=dict)
+    quantity: str = "temporary"
 
     @property
     def tolerances(self) -> tuple:
         return TOLERANCES[self.knob]
 
     @property
+    def thesis_case(self) -> bool:
+        """The thesis's temporary radius over rtol, which every quadrature solves."""
+        return self.solver == "inflation" and self.quantity == "temporary" and not self.scene_options
+
+    @property
     def methods(self) -> tuple:
-        if self.solver == "inflation":
+        if self.thesis_case and self.knob == "rtol":
             from lasmp.inflation import QUADRATURES
 
             return tuple(QUADRATURES)
+        if self.solver == "inflation":  # the cycle's solvers integrate on their own rule
+            return ("dop853",) if self.knob == "time_rtol" else ("gauss_legendre",)
         return PATH_CONTROLS
 
     @property
     def scene(self) -> dict:
-        """The effects every run includes: the thesis's general scene (the solvers' default)."""
-        return scene_for_model("general").to_dict()
+        """The effects every run includes (default: the thesis's general scene, the solvers' default)."""
+        from lasmp.scene import Scene
+
+        return Scene(self.scene_options).to_dict() if self.scene_options else scene_for_model("general").to_dict()
 
     @property
     def description(self) -> str:
-        what = "temporary inner radius ri" if self.solver == "inflation" else "temporary shape (node displacements)"
+        what = ("temporary shape (node displacements)" if self.solver == "origami" else
+                "inner radius after recovery ri_rec" if self.quantity == "recovered" else "temporary inner radius ri")
         extra = ", ".join(f"{k} = {v:g}" for k, v in self.parameters.items()) or "defaults"
-        return f"{self.case}, {extra}: {what} against {KNOBS[self.knob]}"
+        effects = ", ".join(f"{k}: {v}" for k, v in self.scene_options.items())
+        return f"{self.case}, {extra}{f' ({effects})' if effects else ''}: {what} against {KNOBS[self.knob]}"
 
 
 def _problems() -> dict[str, AccuracyProblem]:
@@ -134,7 +163,31 @@ def _problems() -> dict[str, AccuracyProblem]:
     for pattern in ("bird", "kresling"):
         for knob in ("initial_step", "newton_rtol"):
             out.append(AccuracyProblem(f"origami_{pattern}_{knob}", "origami", pattern, knob, repeats=2))
+    out += cycle_problems()
     return {p.name: p for p in out}
+
+
+#: recovery times of the cycle's problems [s]: the temporary light's, and the current light's (shorter:
+#: its reference takes fixed steps)
+RECOVERY_TIMES = {"temporary": 1000.0, "current": 300.0}
+
+
+def cycle_problems() -> list[AccuracyProblem]:
+    """The shape-memory cycle's problems: recovery (temporary, current light) and the coupled extinction."""
+    out = []
+    for geometry in ("cylinder", "ball"):
+        out.append(AccuracyProblem(f"recovery_{geometry}_temporary", "inflation", geometry, "rtol",
+                                   {"T_recovery": RECOVERY_TIMES["temporary"]}, repeats=3, quantity="recovered"))
+    current = {"T_recovery": RECOVERY_TIMES["current"]}
+    for knob in ("time_rtol", "nodes"):
+        out.append(AccuracyProblem(f"recovery_cylinder_current_{knob}", "inflation", "cylinder", knob, current,
+                                   repeats=2, scene_options={"recovery_light": "current"}, quantity="recovered"))
+        out.append(AccuracyProblem(f"coupled_cylinder_{knob}", "inflation", "cylinder", knob, repeats=3,
+                                   scene_options={"attenuation": "coupled"}))
+    out.append(AccuracyProblem("coupled_cylinder_current_time_rtol", "inflation", "cylinder", "time_rtol", current,
+                               repeats=2, scene_options={"attenuation": "coupled", "recovery_light": "current"},
+                               quantity="recovered"))
+    return out
 
 
 #: every problem of the study, by name
@@ -173,6 +226,69 @@ def mp_relative_error(value, ref) -> float:
     with mp.workdps(reference.DEFAULT_DPS):
         ref = mp.mpf(ref)
         return float(abs(mp.mpf(float(np.asarray(value))) - ref) / abs(ref))
+
+
+#: the recovery light of the cycle's problems: the programming values, B = A (the library's defaults)
+_RECOVERY_NAMES = ("B", "sigma0_recovery", "power_recovery")
+
+#: the coupled extinction's parameters
+_COUPLED_NAMES = ("eps_B", "eps_UB", "C0", "A_matrix")
+
+
+def cycle_point(prob: AccuracyProblem) -> dict:
+    """All parameters of a cycle problem (SI), explicit: thesis defaults, the problem's overrides, B = A."""
+    d = defaults(prob.case)
+    point = {n: float(prob.parameters.get(n, d[n])) for n in _INFLATION_NAMES}
+    if prob.scene_options.get("attenuation") == "coupled":
+        point.pop("sigma0")
+        point.update({n: float(prob.parameters.get(n, d[n])) for n in _COUPLED_NAMES})
+    if prob.quantity == "recovered":
+        point["T_recovery"] = float(prob.parameters["T_recovery"])
+        point.update(B=point["A"], sigma0_recovery=float(d["sigma0"]), power_recovery=point["power"])
+    return point
+
+
+def cycle_reference(prob: AccuracyProblem, point: dict):
+    """(ri, ri − Ri) of a cycle problem from a reference that does not use the fast path, and its description."""
+    from lasmp import reference
+    from lasmp.reference import cycle, time_stepping
+
+    light = prob.scene_options.get("recovery_light", "temporary")
+    p = dict(point)
+    if prob.quantity == "recovered" and light == "temporary" and "sigma0" in p:
+        from lasmp.inflation import recovered_radius_result
+
+        fast = recovered_radius_result(prob.case, rtol=1e-12, **p)
+        _, ri, disp = cycle.recovered_radius(prob.case, guess=float(fast.displacement),
+                                             guess_temporary=float(fast.temporary.displacement), **p)
+        return (ri, disp), f"mpmath reference (lasmp.reference.cycle, {reference.DEFAULT_DPS} digits)"
+    if prob.quantity == "recovered":
+        _, ri = time_stepping.recovered_radius(prob.case, light=light, **p)
+        what = "fixed-step RK4 (Richardson) with a brentq root at every stage on a uniform grid"
+    else:
+        ri = time_stepping.temporary_radius(prob.case, **p)
+        what = "the method of lines in time on a uniform grid (solve_ivp at 1e-12)"
+    return (ri, ri - p["Ri"]), f"lasmp.reference.time_stepping: {what}"
+
+
+def cycle_methods(prob: AccuracyProblem, point: dict, displacements: dict | None = None) -> dict:
+    """``run(value) -> (ri, status)`` of a cycle problem, ``value`` setting its knob (rtol, time_rtol, nodes)."""
+    from lasmp.inflation import recovered_radius_result, temporary_radius_result
+
+    solve = recovered_radius_result if prob.quantity == "recovered" else temporary_radius_result
+
+    def run(value):
+        options = ({"rtol": value} if prob.knob == "rtol" else {"rtol": 1e-12, "time_rtol": value}
+                   if prob.knob == "time_rtol" else {"rtol": 1e-12, "time_rtol": 1e-12, "nodes": int(value)})
+        res = solve(prob.case, scene=prob.scene_options or None, **options, **point)
+        if displacements is not None:
+            displacements[prob.methods[0], value] = float(res.displacement)
+        # −5 (converged, estimate above 10 rtol ri) is what a loose time_rtol or few nodes must give
+        # against the fixed rtol = 1e-12 of these knobs: the error is measured all the same
+        status = int(res.status)
+        return float(res.x), 0 if status == -5 and prob.knob != "rtol" else status
+
+    return {prob.methods[0]: run}
 
 
 def inflation_methods(geometry: str, point: dict, displacements: dict | None = None) -> dict:
@@ -271,7 +387,13 @@ def measure(name: str, *, repeats: int | None = None, warmup: int | None = None,
     for t in tols:
         check_range("tolerances", t, lower=0.0, lower_inclusive=False)
     displacements = {}
-    if prob.solver == "inflation":
+    if prob.solver == "inflation" and not prob.thesis_case:
+        point = cycle_point(prob)
+        runs = cycle_methods(prob, point, displacements)
+        (ref, ref_displacement), what = cycle_reference(prob, point)
+        error = mp_relative_error
+        ref_text = f"{what}: ri = {float(ref):.17g} m, ri - Ri = {float(ref_displacement):.17g} m"
+    elif prob.solver == "inflation":
         point = inflation_point(prob.case, **prob.parameters)
         runs = inflation_methods(prob.case, point, displacements)
         (ref, ref_displacement), error = inflation_reference(prob.case, point), mp_relative_error
