@@ -295,8 +295,8 @@ def optical_depth_along(body, rec, nodes):
 
     def tau(m, points, r, ri, alpha_tot):
         f = (sigma_u[points, None] + a[points, None] * alpha_tot) / (k * r ** (k - 1))
-        f = f.reshape(points.size, -1, m)
-        dZ = widths[points]
+        f = f.reshape(points.size, -1, m)  # (the batch's panels: the first ones of every point)
+        dZ = widths[points, : f.shape[1]]
         panel = (f @ weights[m]) * dZ
         before = np.cumsum(panel, axis=1) - panel
         return (before[..., None] + (f @ mats[m].T) * dZ[..., None]).reshape(points.size, -1)

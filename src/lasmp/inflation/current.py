@@ -71,113 +71,170 @@ class Nodes:
 
 
 class Equilibrium:
-    """ΔP1 + Σ_j ΔP_j of a batch with α tabulated at the n-rule's nodes, and its root in u (warm-started)."""
+    """ΔP1 + Σ_j ΔP_j of a batch with α tabulated at the n-rule's nodes, and its root in u (warm-started).
 
-    def __init__(self, body, points, nodes: Nodes, alpha0, rtol: float):
-        self.body, self.points, self.rtol = body, points, rtol
-        n, k = nodes.rules[0], body.k
-        self.n = n
-        self.Z = nodes.Z[n][points]
+    ``batch``: the batch's arrays (:class:`Batch`).
+    """
+
+    def __init__(self, body, batch, rtol: float):
+        self.body, self.points, self.rtol = body, batch.points, rtol
+        n, k = batch.rules[0], body.k
+        self.Z = batch.Z[n]
         self.views = [body.view(j) for j in range(len(body.stages))]
         # per network: y_j = R̄_j^k at the nodes and the weight w α_j(Z, 0) / (k R̄_j²) (module material)
         self.y, self.w0 = [], []
         for j, view in enumerate(self.views):
-            y = self.Z + view.p["Rbar_i"][points, None] ** k
+            y = self.Z + view.p["Rbar_i"][self.points, None] ** k
             self.y.append(y)
-            self.w0.append(alpha0[n][j][points] * nodes.weights[n][points] / (k * (y if k == 2 else root_k(k, y) ** 2)))
-        self.ubar = body.ubar[points]
+            self.w0.append(batch.alpha0[n][j] * batch.weights[n] / (k * (y if k == 2 else root_k(k, y) ** 2)))
+        self.ubar = body.ubar[self.points]
         self.u = None
 
-    def pressure_slope(self, u, left):
-        """ΔP [Pa] and dΔP/du at u with the fraction ``left`` = e^{−D} of every network left."""
-        p, k, idx = self.body.prob, self.body.k, self.points
+    def pressure_slope(self, u, weights, rows):
+        """ΔP [Pa] and dΔP/du at u of the batch's rows ``rows``, with the networks' node weights ``weights``."""
+        p, k, idx = self.body.prob, self.body.k, self.points[rows]
         P, dP = p.original_pressure_slope(u, idx)
         b, db = p.inner_power(u, idx), p.inner_power_slope(u, idx)
-        rows = np.arange(u.size)
-        for view, y, w0 in zip(self.views, self.y, self.w0):
-            S, dS = second_network_sums(k, self.Z, y, w0 * left, b, rows, slope=True)
+        for view, y, wa in zip(self.views, self.y, weights):
+            S, dS = second_network_sums(k, self.Z, y, wa, b, rows, slope=True)
             m, cbar = -(k - 1) * view.p["mu2"][idx], view.irradiation_gap(u, idx)
             P = P + m * cbar * S
             dP = dP + m * (cbar * dS - S) * db
         return P, dP
 
     def solve(self, left, u0=None):
-        """u of ΔP = 0 for every point of the batch: safeguarded Newton from ``u0`` (default: the last root)."""
+        """u of ΔP = 0 for every point of the batch: safeguarded Newton from ``u0`` (default: the last root).
+
+        ``left`` = e^{−D} at the nodes.  Per point, on an active set: a step that leaves the bracket
+        the evaluations narrowed is replaced by bisection; a point is done when its step is below
+        10⁻³ rtol u, or has stopped shrinking while below 10⁻⁹ u (the rounding noise of ΔP).
+        """
         u = (self.u if u0 is None else u0).copy()
+        weights = [w0 * left for w0 in self.w0]
         lo, hi = np.zeros_like(u), self.ubar.copy()
+        prev = np.full(u.size, np.inf)
         tol = 1e-3 * self.rtol
+        act = np.arange(u.size)
         for _ in range(NEWTON_STEPS):
-            P, dP = self.pressure_slope(u, left)
-            lo = np.where(P < 0, u, lo)
-            hi = np.where(P > 0, u, hi)
+            ua = u[act]
+            P, dP = self.pressure_slope(ua, weights, act)
+            lo[act] = np.where(P < 0, ua, lo[act])
+            hi[act] = np.where(P > 0, ua, hi[act])
             with np.errstate(all="ignore"):
                 step = P / dP
-                new = u - step
-            # a step below the tolerance is convergence (it may not move u off the bracket's end)
-            small = np.isfinite(step) & (np.abs(step) <= tol * np.maximum(u, 1e-300))
-            inside = np.isfinite(new) & (new > lo) & (new < hi)
-            new = np.where((P == 0) | small | inside, np.where(P == 0, u, new), 0.5 * (lo + hi))
-            done = (P == 0) | small
-            u = new
-            if done.all():
+                new = ua - step
+            size = np.abs(step)
+            scale = np.maximum(ua, 1e-300)
+            done = (P == 0) | (size <= tol * scale) | ((size >= 0.5 * prev[act]) & (size <= 1e-9 * scale))
+            inside = np.isfinite(new) & (new > lo[act]) & (new < hi[act])
+            u[act] = np.where(P == 0, ua, np.where(done | inside, new, 0.5 * (lo[act] + hi[act])))
+            prev[act] = np.where(inside, size, np.inf)
+            act = act[~done]
+            if not act.size:
                 break
         self.u = u
         return u
 
 
-def recovery_system(body, rec, nodes: Nodes, alpha0, points, rtol, optical_depth=None):
+class Batch:
+    """The nodes of a batch of points, cut to the columns its points use (whole panels), and the live nodes.
+
+    ``Z``, ``weights``, ``alpha0``: m → (n_b, w_m) (``alpha0[m]``: a list over networks); ``live``:
+    m → the nodes of weight > 0 (padding panels of zero width have none), the ODE's state.
+    """
+
+    def __init__(self, nodes: Nodes, alpha0, points):
+        self.points, self.rules = points, nodes.rules[:1]  # the ODE lives on the n-rule's nodes
+        self.Z, self.weights, self.alpha0, self.live = {}, {}, {}, {}
+        for m in self.rules:
+            live = nodes.weights[m][points] > 0
+            width = int(live.sum(axis=1).max()) if live.size else 0
+            self.Z[m] = nodes.Z[m][points, :width]
+            self.weights[m] = nodes.weights[m][points, :width]
+            self.alpha0[m] = [a[points, :width] for a in alpha0[m]]
+            self.live[m] = live[:, :width]
+        self.sizes = [int(self.live[m].sum()) for m in self.rules]
+
+    def unpack(self, D):
+        """The state vector as m → (n_b, w_m) arrays (0 at the dead nodes), each D clipped at 0."""
+        out = {}
+        for m, part in zip(self.rules, np.split(D, np.cumsum(self.sizes)[:-1])):
+            full = np.zeros(self.live[m].shape)
+            full[self.live[m]] = np.maximum(part, 0.0)  # (a trial stage may undershoot D ≥ 0)
+            out[m] = full
+        return out
+
+    def pack(self, values):
+        return np.concatenate([values[m][self.live[m]] for m in self.rules])
+
+
+def recovery_system(body, rec, batch: Batch, rtol, optical_depth=None):
     """The batch's right-hand side f(τ, D) of dD/dτ = T_rec B I and the equilibrium it solves on the way.
 
-    ``alpha0``: n → list over networks of (N, P n) α_j(Z, 0) at the nodes; ``optical_depth``
-    (coupled extinction): ``(m, Z, r, inner, alpha_tot) -> τ`` at the m-rule's nodes.
+    ``optical_depth`` (coupled extinction): ``(m, points, r, ri, alpha_tot) -> τ`` at the m-rule's nodes.
     """
-    k = body.k
-    eq = Equilibrium(body, points, nodes, alpha0, rtol)
-    sizes = [nodes.Z[m][points].size for m in nodes.rules]
-    shapes = [nodes.Z[m][points].shape for m in nodes.rules]
+    k, points = body.k, batch.points
+    eq = Equilibrium(body, batch, rtol)
     q = rec.gather(points)
+    qq = {name: v[:, None] for name, v in q.items()}
     rate = (q["B"] * q["T_recovery"])[:, None]
 
-    def split(D):
-        return [part.reshape(shape) for part, shape in zip(np.split(D, [sizes[0]]), shapes)]
-
     def rhs(tau, D):
-        Dn, Dn2 = (np.maximum(part, 0.0) for part in split(D))  # (a trial stage may undershoot D ≥ 0)
-        u = eq.solve(np.exp(-Dn))
+        Ds = batch.unpack(D)
+        u = eq.solve(np.exp(-Ds[batch.rules[0]]))
         ri = body.prob.p["Ri"][points] * (1 + u)
         ri_k = body.prob.inner_power(u, points)[:, None]
-        out = []
-        for m, Dm in zip(nodes.rules, (Dn, Dn2)):
-            Z = nodes.Z[m][points]
+        out = {}
+        for m in batch.rules:
+            Z = batch.Z[m]
             r = root_k(k, ri_k + Z)
-            qq = {name: v[:, None] for name, v in q.items()}
             if optical_depth is None:
                 factor = rec.attenuation.factor(kinematics.wall_thickness(k, ri[:, None], r, Z), qq)
             else:
-                alpha_tot = sum(a[points] for a in alpha0[m]) * np.exp(-Dm)
+                alpha_tot = sum(batch.alpha0[m]) * np.exp(-Ds[m])
                 factor = np.exp(-optical_depth(m, points, r, ri, alpha_tot))
-            out.append((rate * rec.source.intensity(r, qq) * factor).reshape(-1))
-        return np.concatenate(out)
+            out[m] = rate * rec.source.intensity(r, qq) * factor
+        return batch.pack(out)
 
-    return rhs, eq, sizes
+    return rhs, eq
 
 
 def integrate(body, rec, temporary_u, nodes: Nodes, alpha0, time_rtol, rtol, optical_depth=None):
-    """D at both rules' nodes after the recovery time, batch by batch: n → (N, P n)."""
+    """D at both rules' nodes after the recovery time, batch by batch: m → (N, P m).
+
+    The moving points are batched in order of their panel count, so a batch's arrays are
+    cut to few columns.
+    """
     D = {m: np.zeros(nodes.Z[m].shape) for m in nodes.rules}
     moving = np.flatnonzero(rec.acts)
+    moving = moving[np.argsort(np.count_nonzero(nodes.weights[nodes.rules[0]][moving] > 0, axis=1), kind="stable")]
     for start in range(0, moving.size, BATCH):
-        points = moving[start:start + BATCH]
-        rhs, eq, sizes = recovery_system(body, rec, nodes, alpha0, points, rtol, optical_depth)
-        eq.u = temporary_u[points].copy()
-        tol = time_rtol / np.sqrt(points.size)
-        sol = solve_ivp(rhs, (0.0, 1.0), np.zeros(sum(sizes)), method="DOP853", rtol=tol, atol=tol)
+        batch = Batch(nodes, alpha0, moving[start:start + BATCH])
+        rhs, eq = recovery_system(body, rec, batch, rtol, optical_depth)
+        eq.u = temporary_u[batch.points].copy()
+        tol = time_rtol / np.sqrt(batch.points.size)
+        sol = solve_ivp(rhs, (0.0, 1.0), np.zeros(sum(batch.sizes)), method="DOP853", rtol=tol, atol=tol)
         if not sol.success:
             raise RuntimeError(f"recovery in the current light: the time integration failed ({sol.message})")
-        Dn, Dn2 = np.split(sol.y[:, -1], [sizes[0]])
-        D[nodes.rules[0]][points] = Dn.reshape(-1, nodes.Z[nodes.rules[0]].shape[1])
-        D[nodes.rules[1]][points] = Dn2.reshape(-1, nodes.Z[nodes.rules[1]].shape[1])
+        for m, values in batch.unpack(sol.y[:, -1]).items():
+            D[m][batch.points, : values.shape[1]] = values
+    n, n2 = nodes.rules
+    D[n2] = interpolate_dose(D[n], n, n2)
     return D
+
+
+def interpolate_dose(D, n: int, m: int):
+    """D at the m-rule's nodes from the n-rule's, panel by panel: the interpolating polynomial of ln D.
+
+    ln D is nearly linear in depth (D ∝ the light, an exponential of the optical depth, summed
+    over time), so its degree-(n − 1) interpolant is accurate where that of D itself would not
+    be (an exponential over a panel several decay lengths wide).  The interpolation's error
+    enters the m-rule's value, hence the error estimate |Q_m − Q_n|.
+    """
+    leg = np.polynomial.legendre
+    L = leg.legvander(leg.leggauss(m)[0], n - 1) @ np.linalg.inv(leg.legvander(leg.leggauss(n)[0], n - 1))
+    logD = np.log(np.maximum(D, 1e-300)).reshape(D.shape[0], -1, n)
+    return np.exp(logD @ L.T).reshape(D.shape[0], -1) * (np.repeat(D.reshape(D.shape[0], -1, n).max(axis=2), m, axis=1) > 0)
 
 
 def tabulated(table):
