@@ -59,10 +59,12 @@ def nodes_for_rtol(rtol: float) -> int:
 
 
 #: nodes per panel added for a recovered body, whose α is the product of a formation layer and a
-#: cleavage layer (2 × 2460 points over T_rec ∈ [1, 1e5] s, σ_rec ∈ [1e3, 1e5] 1/m, T ∈ [60, 1e4] s,
-#: σ0 ∈ {5e3, 1e5} 1/m, Ro ∈ {0.04, 0.1} m against 16 nodes: with 7 nodes at rtol = 1e-10 the worst
-#: error of ri was 5e-10 and 2 % of the points had status −5; with 8, 5e-11 and 0.2 %)
-RECOVERY_EXTRA_NODES = 1
+#: cleavage layer, against 16 nodes at rtol = 1e-10: over 2 × 2460 points (T_rec ∈ [1, 1e5] s,
+#: σ_rec ∈ [1e3, 1e5] 1/m, T ∈ [60, 1e4] s, σ0 ∈ {5e3, 1e5} 1/m, Ro ∈ {0.04, 0.1} m) the worst error
+#: of ri was 5e-10 with 7 nodes (2 % of the points with status −5), 5e-11 with 8 (0.2 %); over the
+#: 2 × 10,000 points of benchmarks/bench_cycle.py 1.1e-10 with 8 (1 % with status −5, where the two
+#: layers share panels), 1e-11 with 9 (none)
+RECOVERY_EXTRA_NODES = 2
 
 
 def recovery_nodes(rtol: float) -> int:
