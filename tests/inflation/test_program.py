@@ -83,10 +83,11 @@ def test_stage_values_broadcast_and_a_stage_takes_the_call_parameters():
     assert np.all(np.diff(ri) < 0)  # network 2, stress-free at 0.04, pulls the body in
 
 
-def test_a_program_recovers_too():
+@pytest.mark.parametrize("light", ["temporary", "current"])
+def test_a_program_recovers_too(light):
     program = [{"Rbar_i": 0.09, "T": 600.0}, {"Rbar_i": 0.06, "T": 600.0}]
     res = recovered_radius_result("cylinder", T_recovery=np.array([0.0, 1e3, 1e14]), sigma0_recovery=300.0,
-                                  program=program)
+                                  program=program, scene={"recovery_light": light})
     assert np.all(res.status == 0)
     assert res.x[0] == res.temporary.x[0] and res.x[1] < res.x[0]
     assert res.x[2] - 0.03 < 1e-9 * 0.03

@@ -109,7 +109,11 @@ def newton(prob: Problem, second: SecondNetwork, idx, lo, hi, rtol, maxiter, sta
     once the steps shrink quadratically (else |Δv|), is below rtol/10 in u/u.
 
     The bracket [``lo``, ``hi``] in u is taken to v (the physics' [0, ū] is all of v); the
-    one returned is what the evaluations narrowed it to.
+    one returned is what the evaluations narrowed it to.  ``start`` (u per point) replaces the
+    start v = 0 where a nearby solution is known.
+
+    Several networks (:class:`lasmp.inflation.material.Networks`): above the smaller stress-free
+    radii ΔP2 may be ≥ 0, where ΔP = ΔP1 + ΔP2 > 0; H is taken as +∞ there (a bisection step).
 
     Hand-written: scipy.optimize.newton's array form has one absolute tolerance for all
     elements, no bracket and no per-element counts, and scipy.optimize.elementwise has no
