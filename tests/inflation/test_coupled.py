@@ -130,3 +130,15 @@ def test_negative_absorptivities_are_rejected_by_name(name):
 def test_an_extinction_below_zero_is_rejected():
     with pytest.raises(ValueError, match=r"sigma = -1000 1/m < 0 .*sigma\(1\) = -1000"):
         coefficients({"eps_B": 0.0, "eps_UB": 40.0, "C0": 100.0, "A_matrix": -1000.0})
+
+
+@pytest.mark.parametrize("scene", [{"photochemistry": "saturated"}, {"photochemistry": "uniform"},
+                                   {"photochemistry": "saturated", "recovery_light": "current"},
+                                   {"light_source": "none"}], ids=lambda s: ",".join(s.values()))
+def test_recovery_through_the_coupled_extinction_whatever_made_the_network(scene):
+    """A law that reads no light still has its network cleaved by the light through σ(α)."""
+    res = recovered_radius_result("ball", T_recovery=np.array([0.0, 100.0, 1e14]), sigma0_recovery=300.0,
+                                  scene=COUPLED | scene, C0=10.0, A_matrix=0.0)
+    assert np.all(res.status == 0)
+    assert res.x[0] == res.temporary.x[0] and res.x[2] - 0.03 <= 1e-9 * 0.03
+    assert res.x[1] < res.x[0] or res.x[0] == 0.03  # (the dark scene formed nothing)

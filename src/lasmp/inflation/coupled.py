@@ -129,7 +129,7 @@ class Rays:
     def rhs(self, Z0, dZ):
         """f(θ, y) on the panel Z = Z0 + θ dZ (all points of the batch)."""
         body, k, view = self.body, self.body.k, self.body.prob
-        power = view.p["power"][self.points]
+        power = view.p["power"][self.points] if self.coupled else None  # (the programming light's)
 
         def f(theta, yflat):
             Y = yflat.reshape(-1, self.points.size)
@@ -212,7 +212,12 @@ def tables(body, breaks, rules, tol, rec=None, riT=None):
 
 
 def breakpoints(body, rtol, extra=()):
-    """The body's panels at both extreme rates of σ(α) (the front lies between), with ``extra``."""
+    """The body's panels at both extreme rates of σ(α) (the front lies between), with ``extra``.
+
+    (Where programming does not couple — a law that reads no light — its own panels.)
+    """
+    if not _couples(body.prob):
+        return body.breakpoints(rtol, extra=extra)
     lo, hi = body.prob.fx.attenuation.rates(body.prob.p)
     return body.breakpoints(rtol, decays=[lo, hi], extra=extra)
 
