@@ -239,7 +239,7 @@ def interpolate_dose(D, n: int, m: int):
 
 def tabulated(table):
     """``alpha(j)`` for :meth:`lasmp.inflation.program.Body.networks` from tables n → [α_j (N, P n)]."""
-    return lambda j: (lambda n, Z, points, own=None: table[n][j][points, : Z.shape[1]])
+    return lambda j: (lambda n, Z, points, own=None: table[n][j][points, : Z.shape[1]])  # (fancy index: a copy)
 
 
 def band_breakpoints(body, rec, temporary_u, rtol, extra_decays=None):

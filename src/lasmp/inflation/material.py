@@ -42,18 +42,20 @@ def to_material(k: int, depth, inner):
     return kinematics.depth_measure(k, depth, inner)
 
 
-def radius_and_depth(k: int, Z, inner):
+def radius_and_depth(k: int, Z, inner, power=None):
     """Radius ρ = (a^k + Z)^(1/k) [m] of the material point Z where the inner radius is a, and its depth ρ − a.
 
-    The depth without cancellation, Z / Σ_j ρ^{k−1−j} a^j, the sum by Horner's scheme in ρ.
+    The depth without cancellation, Z / Σ_j ρ^{k−1−j} a^j, the sum by Horner's scheme in ρ (in place:
+    this runs at every node).  ``power``: ρ^k = a^k + Z if the caller has it.
     """
     inner = np.asarray(inner, dtype=float)
-    rho = root_k(k, inner**k + Z)
+    rho = root_k(k, inner**k + Z if power is None else power)
     den = rho + inner
     for j in range(2, k):
         den *= rho
         den += inner**j
-    return rho, Z / den
+    np.divide(Z, den, out=den)
+    return rho, den
 
 
 def to_depth(k: int, Z, inner):
@@ -81,9 +83,10 @@ class MaterialGaussLegendre(GaussLegendre):
     breaks : ndarray, shape (N, M)
         Sorted panel ends in Z [m^k] (shared by every network of the body).
     alpha : callable
-        ``alpha(n, Z, points, own) -> α`` at the nodes Z (rows ``points``) of the n-point rule;
-        ``own`` = (R̄_j, R̄_j − R̄i_j) there, the nodes' radius and depth in the network's own
-        configuration (a closed form needs them; a table ignores them).
+        ``alpha(n, Z, points, own) -> α`` at the nodes Z (rows ``points``) of the n-point rule, a
+        new float array (it is scaled in place); ``own`` = (R̄_j, R̄_j − R̄i_j) there, the nodes'
+        radius and depth in the network's own configuration (a closed form needs them; a table
+        ignores them).
     """
 
     def __init__(self, view, n: int, rtol: float, breaks, alpha):
@@ -97,9 +100,9 @@ class MaterialGaussLegendre(GaussLegendre):
         k = self.prob.k
         Z, w = quadrature.gauss_legendre(self.breaks[points, : self.panels[points].max() + 1], n)
         Rbar_i = self.prob.p["Rbar_i"][points, None]
-        Rbar, depth = radius_and_depth(k, Z, Rbar_i)
         y = Z + Rbar_i**k
-        wa = np.array(self.alpha_at(n, Z, points, (Rbar, depth)), dtype=float)  # (a copy: scaled in place)
+        Rbar, depth = radius_and_depth(k, Z, Rbar_i, y)
+        wa = self.alpha_at(n, Z, points, (Rbar, depth))  # (a fresh array: scaled in place)
         wa *= w
         wa /= k * (y if k == 2 else Rbar * Rbar)  # k R̄² (= k R̄^k for the cylinder)
         return Z, y, wa
