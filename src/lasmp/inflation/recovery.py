@@ -150,22 +150,6 @@ class RecoveryLight:
             return np.zeros(self.p["B"].shape, dtype=bool)
         return (self.p["B"] * self.p["T_recovery"] * self.p["power"]) > 0
 
-    def intensity(self, Z, inner, points, sigma=None):
-        """I [W/m²] at material points Z (rows ``points``) of the configuration with inner radius ``inner``.
-
-        ``inner`` (N,) [m]; ``sigma``: the extinction coefficient to use (default the recovery light's;
-        a homogeneous one: the coupled attenuation integrates its own, :mod:`lasmp.inflation.coupled`).
-        """
-        r, depth = radius_and_depth(self.k, Z, inner[points, None])
-        q = {n: v[points, None] for n, v in self.p.items()}
-        if sigma is not None:
-            q["sigma0"] = sigma[points, None]
-        return self.source.intensity(r, q) * self.attenuation.factor(depth, q)
-
-    def dose_rate(self, Z, inner, points):
-        """B I [1/s] at material points Z in the configuration with inner radius ``inner``."""
-        return self.p["B"][points, None] * self.intensity(Z, inner, points)
-
     def left_after(self, inner):
         """``left(Z, points)``: the fraction exp(−B I T_rec) of every network the light of the configuration
         with inner radius ``inner`` (N,) leaves at material points Z (1.22, 1.18b; constant I).
