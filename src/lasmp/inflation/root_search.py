@@ -53,7 +53,7 @@ class Roots:
     hi: np.ndarray = None
 
 
-def solve(prob: Problem, rtol: float, maxiter: int | None = None) -> TemporaryRadiusResult:
+def solve(prob: Problem, rtol: float, maxiter: int | None = None, start=None) -> TemporaryRadiusResult:
     """ri of every point of ``prob``: the stages of the module docstring, with per-point status.
 
     Parameters
@@ -64,6 +64,9 @@ def solve(prob: Problem, rtol: float, maxiter: int | None = None) -> TemporaryRa
     maxiter : int, optional
         Root-search iteration limit: Newton's (at most ``NEWTON_MAXITER``), and what is left
         of it for find_root (default: find_root's own).
+    start : ndarray, optional
+        Displacement ratios u (N,) to start Newton from (a nearby solution, e.g. the temporary
+        shape a recovery starts from); default u = ū/2 (v = 0).
     """
     p, N = prob.p, prob.size
     second = prob.second_network(rtol)
@@ -80,7 +83,8 @@ def solve(prob: Problem, rtol: float, maxiter: int | None = None) -> TemporaryRa
     for stage, limit in stages:
         if not active.size or limit is not None and limit <= 0:
             continue
-        res = stage(prob, second, active, lo, hi, rtol, limit)
+        res = (stage(prob, second, active, lo, hi, rtol, limit, None if start is None else start[active])
+               if stage is newton else stage(prob, second, active, lo, hi, rtol, limit))
         u[active], status[active], error_u[active] = res.u, res.status, res.error_u
         nfev[active] += res.nfev
         nit[active] += res.nit
@@ -93,7 +97,7 @@ def solve(prob: Problem, rtol: float, maxiter: int | None = None) -> TemporaryRa
                                            error=error, nfev=nfev, neval=second.neval, nit=nit)
 
 
-def newton(prob: Problem, second: SecondNetwork, idx, lo, hi, rtol, maxiter) -> Roots:
+def newton(prob: Problem, second: SecondNetwork, idx, lo, hi, rtol, maxiter, start=None) -> Roots:
     """Safeguarded Newton on H(v) = ln ΔP1 − ln(−ΔP2) = 0 in v = logit(u/ū) (2.28, 2.52).
 
     ΔP1 ∝ u near u = 0 and −ΔP2 ∝ ū − u near u = ū (the second network is stress-free at
@@ -105,7 +109,11 @@ def newton(prob: Problem, second: SecondNetwork, idx, lo, hi, rtol, maxiter) -> 
     once the steps shrink quadratically (else |Δv|), is below rtol/10 in u/u.
 
     The bracket [``lo``, ``hi``] in u is taken to v (the physics' [0, ū] is all of v); the
-    one returned is what the evaluations narrowed it to.
+    one returned is what the evaluations narrowed it to.  ``start`` (u per point) replaces the
+    start v = 0 where a nearby solution is known.
+
+    Several networks (:class:`lasmp.inflation.material.Networks`): above the smaller stress-free
+    radii ΔP2 may be ≥ 0, where ΔP = ΔP1 + ΔP2 > 0; H is taken as +∞ there (a bisection step).
 
     Hand-written: scipy.optimize.newton's array form has one absolute tolerance for all
     elements, no bracket and no per-element counts, and scipy.optimize.elementwise has no
@@ -116,6 +124,8 @@ def newton(prob: Problem, second: SecondNetwork, idx, lo, hi, rtol, maxiter) -> 
     v = np.zeros(m)
     with np.errstate(divide="ignore"):
         lo, hi = logit(lo / ubar), logit(hi / ubar)  # [0, ū] → [−∞, ∞]
+        if start is not None:  # a warm start, kept a little inside the bracket
+            v = np.nan_to_num(np.clip(logit(start / ubar), -30.0, 30.0), nan=0.0)
     prev = np.full(m, np.nan)  # previous Newton step |Δv| (nan: none yet, or a bisection)
     out = Roots(u=np.zeros(m), status=np.full(m, -2), nfev=np.zeros(m, dtype=int), error_u=np.zeros(m))
     last_u, last_P2, last_slope = np.zeros(m), np.zeros(m), np.ones(m)
@@ -129,7 +139,8 @@ def newton(prob: Problem, second: SecondNetwork, idx, lo, hi, rtol, maxiter) -> 
         P2, dP2 = second.pressure_slope(ua, i)
         out.nfev[act] += 1
         with np.errstate(all="ignore"):
-            H = np.log(P1) - np.log(-P2)
+            # (several networks: ΔP2 ≥ 0 where ri passed the smaller stress-free radii; there ΔP > 0)
+            H = np.where(P2 < 0, np.log(P1) - np.log(-P2), np.inf)
             dH = (dP1 / P1 - dP2 / P2) * ua * q  # dH/dv, with du/dv = u q
             step = H / dH
             va = v[act]
@@ -187,6 +198,8 @@ def bracketed(prob: Problem, second: SecondNetwork, idx, lo, hi, rtol, maxiter) 
         shape, u, idx = u.shape, u.reshape(-1), idx.reshape(-1)
         total = prob.original_pressure(u, idx)
         pulled = u < p["ubar"][idx]  # at ri = R̄i the second network is stress-free: no quadrature
+        if not getattr(second, "free_at_ubar", True):  # several networks: only the outermost one is
+            pulled[:] = True
         total[pulled] += second.pressure(u[pulled], idx[pulled])
         return (total / p["mu1"][idx]).reshape(shape)
 

@@ -236,6 +236,15 @@ def _rbar_i_default(case, given):
     return RBAR_RATIO[case] * np.asarray(Ri, dtype=float)
 
 
+def _programming_value(name):
+    """Default of a recovery parameter: the programming light's value of ``name`` (given, else its default)."""
+
+    def default(case, given):
+        return given[name] if name in given else QUANTITIES[name].default_for(case, given)
+
+    return default
+
+
 for _q in (
     # mechanics of the inflated bodies (Tables 2.1–2.3)
     Parameter("Ri", "m", "inner radius in the stress-free reference configuration", r"$R_i$",
@@ -264,6 +273,15 @@ for _q in (
               default=600.0, lower=0.0, cases=INFLATION + ORIGAMI, record=True),
     Parameter("schedule", "", "irradiation history: list of lasmp.photochem.Phase (kinetics only)",
               family="photochemistry", default=None, cases=INFLATION, sweepable=False),
+    # recovery: the unloaded body irradiated with light above the critical frequency (1.18b, 1.22)
+    Parameter("T_recovery", "s", "recovery irradiation time (cleaving light)", r"$T_\mathrm{rec}$",
+              family="recovery", default={"cylinder": 600.0, "ball": 600.0, "origami": 0.0}, lower=0.0,
+              cases=INFLATION + ORIGAMI),  # origami: no recovery unless a study asks for it
+    Parameter("sigma0_recovery", "m-1", "extinction coefficient of the recovery light", r"$\sigma_{0,\mathrm{rec}}$",
+              family="recovery", default=_programming_value("sigma0"), lower=0.0, cases=INFLATION),
+    Parameter("power_recovery", "W m-1 (cylinder), W (ball)", "power of the recovery light source",
+              r"$p_\mathrm{rec}$ or $P_\mathrm{rec}$", family="recovery", default=_programming_value("power"),
+              lower=0.0, cases=INFLATION),
     # origami (Table 4.1)
     Parameter("Kstar", "N", "fold modulus added by irradiation", r"$K^*$", family="origami",
               default=lambda case, given: __import__("lasmp.origami.patterns", fromlist=["PATTERNS"]).PATTERNS[case]
@@ -282,8 +300,6 @@ for _q in (
     Parameter("K2", "N", "fold modulus of the fully formed second network", r"$K_2$", family="origami",
               default=lambda case, given: __import__("lasmp.origami.patterns", fromlist=["PATTERNS"]).PATTERNS[case]
               .materials.Kstar, lower=0.0, cases=ORIGAMI),  # the pattern's K* of Table 4.1 (saturated)
-    Parameter("T_recovery", "s", "irradiation time of the cleaving light (recovery)", r"$T_r$",
-              family="photochemistry", default=0.0, lower=0.0, cases=ORIGAMI),
     Parameter("I_recovery", "W m-2", "intensity of the cleaving light on the irradiated face", r"$I_r$",
               family="light_source", default=1000.0, lower=0.0, cases=ORIGAMI),
     # axes of study kinds
@@ -305,8 +321,13 @@ for _q in (
     Quantity("nfev", "", "number of function evaluations"),
     Quantity("intersecting_pairs", "1", "panel pairs that pass through each other"),
     Quantity("first_intersection_step", "1", "first step with panels passing through each other (-1: none)"),
-    Quantity("fixity", "1", "shape fixity (r_temp - r_orig)/(r_loaded - r_orig)"),
-    Quantity("recovery", "1", "shape recovery (r_temp - r_rec)/(r_temp - r_orig)"),
+    Quantity("ri_rec", "m", "inner radius after recovery by cleaving light", r"$r_{i,\mathrm{rec}}$"),
+    Quantity("status_rec", "", "solver status of ri_rec (0 = converged)"),
+    Quantity("error_rec", "m", "error estimate of ri_rec"),
+    Quantity("nfev_rec", "", "number of function evaluations of the recovery solve"),
+    # the ratios SMP papers report, for every body (inflation: r = ri, loaded = R̄i, original = Ri)
+    Quantity("fixity", "1", "shape fixity (r_temp - r_orig)/(r_loaded - r_orig)", r"$R_f$"),
+    Quantity("recovery", "1", "shape recovery (r_temp - r_rec)/(r_temp - r_orig)", r"$R_r$"),
 ):
     declare(_q)
 del _q
