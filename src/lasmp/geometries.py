@@ -26,11 +26,13 @@ class Geometry:
     name : str
         As in the API and the configs (``"cylinder"``).
     family : str
-        Which solver computes it: ``"inflation"`` (hollow bodies, :mod:`lasmp.inflation`).
+        Which solver computes it: ``"inflation"`` (hollow bodies, :mod:`lasmp.inflation`),
+        ``"strip"`` (the flat strip, :mod:`lasmp.strip`).
     k : int or None
         Dimension of the hollow body's cross-section measure (2 cylinder, 3 ball).
     central_source : str
-        The light source that ``light_source: central`` means here (``"line"``, ``"point"``).
+        The light source that ``light_source: central`` means here (``"line"``, ``"point"``,
+        ``"face"``).
     long_name : str
     """
 
@@ -45,3 +47,4 @@ GEOMETRIES: Registry[Geometry] = Registry("geometry", order=("cylinder", "ball")
 
 GEOMETRIES.register(Geometry("cylinder", "inflation", 2, "line", "hollow cylinder (plane strain), line source"))
 GEOMETRIES.register(Geometry("ball", "inflation", 3, "point", "hollow ball, point source"))
+GEOMETRIES.register(Geometry("strip", "strip", None, "face", "strip (plane strain) irradiated from one face"))

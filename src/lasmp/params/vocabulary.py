@@ -227,6 +227,10 @@ def axis_label(name: str, attrs: Mapping | None = None) -> str:
 # --------------------------------------------------------------------------- the thesis's vocabulary
 
 INFLATION = ("cylinder", "ball")
+#: the stretched strip irradiated from one face (lasmp.strip)
+STRIP = ("strip",)
+#: bodies of the two-network material: they share the moduli, the attenuation and the photochemistry
+MATERIAL = INFLATION + STRIP
 
 #: R̄i/Ri when R̄i is not given (Tables 2.2, 2.3)
 RBAR_RATIO = {"cylinder": 3.0, "ball": 2.0}
@@ -246,24 +250,24 @@ for _q in (
     Parameter("Rbar_i", "m", "inner radius during irradiation", r"$\bar R_i$",
               default=_rbar_i_default, lower="Ri", cases=INFLATION, record=True),
     Parameter("mu1", "Pa", "shear modulus of the original network", r"$\mu_1$",
-              default=1e6, lower=0.0, lower_inclusive=False, cases=INFLATION, record=True),
+              default=1e6, lower=0.0, lower_inclusive=False, cases=MATERIAL, record=True),
     Parameter("mu2", "Pa", "shear modulus of the light-activated (second) network", r"$\mu_2$",
-              default=5e6, lower=0.0, cases=INFLATION, record=True),
+              default=5e6, lower=0.0, cases=MATERIAL, record=True),
     # light (2.22, 2.46) and attenuation (1.15, 2.3)
     Parameter("power", "W m-1 (cylinder), W (ball)", "power of the line (cylinder) or point (ball) light source",
               r"$p$ or $P$", family="light_source", default={"cylinder": 1000.0, "ball": 20.0}, lower=0.0,
               cases=INFLATION, record=True),
     Parameter("sigma0", "m-1", "extinction coefficient", r"$\sigma_0$", family="attenuation",
-              default=5000.0, lower=0.0, cases=INFLATION, record=True),
+              default=5000.0, lower=0.0, cases=MATERIAL, record=True),
     # photochemistry (1.22, 1.23, 2.5)
     Parameter("A", "m2 W-1 s-1", "network formation constant", r"$A$", family="photochemistry",
-              default=2e-5, lower=0.0, cases=INFLATION, record=True),
+              default=2e-5, lower=0.0, cases=MATERIAL, record=True),
     Parameter("B", "m2 W-1 s-1", "network cleavage constant", r"$B$", family="photochemistry",
-              default=0.0, lower=0.0, cases=INFLATION, record=True),
+              default=0.0, lower=0.0, cases=MATERIAL, record=True),
     Parameter("T", "s", "irradiation time", r"$T$", family="photochemistry",
-              default=600.0, lower=0.0, cases=INFLATION, record=True),
+              default=600.0, lower=0.0, cases=MATERIAL, record=True),
     Parameter("schedule", "", "irradiation history: list of lasmp.photochem.Phase (kinetics only)",
-              family="photochemistry", default=None, cases=INFLATION, sweepable=False),
+              family="photochemistry", default=None, cases=MATERIAL, sweepable=False),
     # origami (Table 4.1)
     Parameter("Kstar", "N", "fold modulus added by irradiation", r"$K^*$", family="origami",
               default=lambda case, given: __import__("lasmp.origami.patterns", fromlist=["PATTERNS"]).PATTERNS[case]
@@ -288,6 +292,35 @@ for _q in (
     Quantity("status", "", "solver status (0 = converged)"),
     Quantity("error", "m", "error estimate of ri_temp"),
     Quantity("nfev", "", "number of function evaluations"),
+):
+    declare(_q)
+del _q
+
+# --------------------------------------------------------------------------- the strip (lasmp.strip)
+
+UNIT_TEXT["rad m-1"] = UNIT_LABEL["rad m-1"] = "rad/m"
+
+for _q in (
+    # mechanics and light of the strip (its moduli, attenuation and photochemistry are the ones above)
+    Parameter("stretch", "1", "length stretch of the strip during irradiation (programming stretch)",
+              r"$\bar\lambda$", default=1.5, lower=0.0, lower_inclusive=False, cases=STRIP, record=True),
+    Parameter("H", "m", "thickness of the strip in the stress-free reference configuration", r"$H$",
+              default=1e-3, lower=0.0, lower_inclusive=False, cases=STRIP, record=True),
+    Parameter("I0", "W m-2", "intensity of the light on the irradiated face", r"$I_0$", family="light_source",
+              default=1000.0, lower=0.0, cases=STRIP, record=True),
+    # categories and results
+    Quantity("mode", "", "strip mode: plane strain (width held) or uniaxial (width free)"),
+    Quantity("curvature", "m-1", "curvature of the mid-surface in the temporary shape (> 0: irradiated face convex)",
+             r"$1/r_m$"),
+    Quantity("angle_per_length", "rad m-1", "bending angle per original length in the temporary shape",
+             r"$\kappa$"),
+    Quantity("stretch_mid", "1", "length stretch of the mid-surface in the temporary shape", r"$\lambda_m$"),
+    Quantity("stretch_front", "1", "length stretch of the irradiated face in the temporary shape", r"$\lambda_0$"),
+    Quantity("stretch_back", "1", "length stretch of the back face in the temporary shape", r"$\lambda_H$"),
+    Quantity("thickness", "m", "thickness of the strip in the temporary shape", r"$t$"),
+    Quantity("curvature_error", "m-1", "error estimate of the curvature"),
+    Quantity("stretch_error", "1", "error estimate of the mid-surface stretch"),
+    Quantity("nit", "", "number of Newton iterations"),
 ):
     declare(_q)
 del _q

@@ -1,0 +1,167 @@
+"""The public strip API: the temporary shape, with and without per-point status.
+
+Each call sets the problem up (:func:`lasmp.strip.problem.set_up`: parameters → flat arrays,
+scene → effects, the irradiation → a programme of networks) and hands it to the solver of its
+mode: the flexure (:func:`lasmp.strip.newton.solve`) in plane strain, the closed form with a
+free width (:func:`uniaxial`).  The keyword defaults are the vocabulary's
+(:mod:`lasmp.params.vocabulary`), filled into the signatures here so they are declared once.
+"""
+
+from __future__ import annotations
+
+import warnings
+from typing import NamedTuple
+
+import numpy as np
+
+from lasmp.params.checks import check_range
+from lasmp.strip import flexure, quadrature
+from lasmp.strip.newton import solve
+from lasmp.strip.problem import GEOMETRY, Problem, set_up
+from lasmp.strip.result import STATUS, StripShapeResult
+
+#: keywords of the signatures whose defaults are the vocabulary's (for the strip)
+KEYWORDS = ("stretch", "H", "I0", "sigma0", "A", "T", "mu1", "mu2")
+
+
+def temporary_shape_result(*, stretch=None, H=None, I0=None, sigma0=None, A=None, T=None, mu1=None, mu2=None,
+                           mode: str = "plane_strain", rtol: float = 1e-10, scene=None, maxiter: int | None = None,
+                           **params) -> StripShapeResult:
+    """Temporary shape of the released strip, per point, with status and error estimate.
+
+    A strip of thickness ``H`` is stretched by ``stretch`` along its length (width held),
+    irradiated from the face X = 0 with surface intensity ``I0`` (Beer–Lambert through the
+    current depth X/λ̄, α from the scene's photochemistry: (2.5) by default), and released; the
+    light-made network (modulus μ2 α) is stress-free in the stretched configuration.  In plane
+    strain the temporary shape is the exact Rivlin flexure of (F3) (:mod:`lasmp.strip.flexure`).
+
+    Parameters
+    ----------
+    stretch : array_like
+        Programming stretch λ̄ [-] (> 0; default 1.5).
+    H : array_like
+        Thickness of the original strip [m] (> 0; default 1e-3).
+    I0 : array_like
+        Intensity on the irradiated face [W/m²] (≥ 0; default 1000).
+    sigma0, A, T : array_like
+        Extinction coefficient [1/m], formation constant [m²/(W s)], irradiation time [s]
+        (defaults 5000, 2e-5, 600; read where the scene's effects read them).
+    mu1, mu2 : array_like
+        Moduli of the original and of the light-made network [Pa] (defaults 1e6, 5e6).
+    mode : {"plane_strain", "uniaxial"}
+        Width held (the flexure) or free (uniaxial stress: closed form, α uniform only — a graded
+        α there has no exact solution and is a ValueError).
+    rtol : float
+        Relative tolerance of curvature and stretch: sets the Gauss–Legendre nodes per panel
+        (:func:`lasmp.inflation.quadrature.nodes_for_rtol`) and Newton's stopping test (step
+        below rtol/10 relative, or below the rounding bound of a zero curvature).
+    scene : Scene, mapping or str, optional
+        Effects to include (:mod:`lasmp.scene`): ``light_source`` ``central`` (= ``face``) or
+        ``none``, any attenuation and photochemistry.
+    maxiter : int, optional
+        Newton iterations per stage (default :data:`lasmp.strip.newton.NEWTON_MAXITER`).
+    **params
+        Further parameters the scene's effects read (``B``, ``schedule`` for the kinetics,
+        ``alpha0`` for the uniform law).
+
+    Returns
+    -------
+    StripShapeResult
+        Arrays of the parameters' broadcast shape.
+
+    Raises
+    ------
+    ValueError
+        A parameter out of its range (naming it, its value and what is allowed), an unknown
+        parameter, mode or scene option, or a graded α in uniaxial mode.
+    """
+    check_range("rtol", rtol, lower=1e-15, upper=0.1)
+    given = {n: v for n, v in zip(KEYWORDS, (stretch, H, I0, sigma0, A, T, mu1, mu2)) if v is not None}
+    prob = set_up({**given, **params}, scene, mode)
+    if prob.mode == "uniaxial":
+        return uniaxial(prob, rtol)
+    return solve(prob, rtol, maxiter)
+
+
+class TemporaryShape(NamedTuple):
+    """Curvature [1/m], angle per length [rad/m], mid-surface stretch [-] and thickness [m], per point."""
+
+    curvature: np.ndarray
+    angle_per_length: np.ndarray
+    stretch_mid: np.ndarray
+    thickness: np.ndarray
+
+
+def temporary_shape(*, stretch=None, H=None, I0=None, sigma0=None, A=None, T=None, mu1=None, mu2=None,
+                    mode: str = "plane_strain", rtol: float = 1e-10, scene=None, **params) -> TemporaryShape:
+    """The temporary shape of the released strip: curvature, angle per length, stretch, thickness.
+
+    Same arguments as :func:`temporary_shape_result`.  Points that did not converge are NaN
+    here, with a RuntimeWarning saying how many and why — use ``temporary_shape_result`` for
+    their status and the error estimates.
+    """
+    res = temporary_shape_result(stretch=stretch, H=H, I0=I0, sigma0=sigma0, A=A, T=T, mu1=mu1, mu2=mu2, mode=mode,
+                                 rtol=rtol, scene=scene, **params)
+    ok = res.success | (res.status == -5)
+    if not np.all(ok):
+        bad = tuple(int(i) for i in np.argwhere(~ok)[0]) if res.status.ndim else ()
+        code = int(res.status[bad])
+        warnings.warn(f"temporary_shape: {int(np.sum(~ok))} point(s) did not converge and are NaN (first at index "
+                      f"{bad}, status {code}: {STATUS.get(code, '?')}); use temporary_shape_result for details",
+                      RuntimeWarning, stacklevel=2)
+    return TemporaryShape(*(np.where(ok, getattr(res, f), np.nan) for f in TemporaryShape._fields))
+
+
+def _vocabulary_defaults(*functions) -> None:
+    """Show the vocabulary's defaults (for the strip) in the signatures of ``functions``."""
+    from lasmp.params.vocabulary import QUANTITIES
+
+    for fn in functions:
+        fn.__kwdefaults__.update({n: QUANTITIES[n].default_for(GEOMETRY) for n in KEYWORDS})
+
+
+_vocabulary_defaults(temporary_shape_result, temporary_shape)
+
+
+def uniaxial(prob: Problem, rtol: float) -> StripShapeResult:
+    """The free-width strip: λ³ = Σ μ_j λ_j / Σ μ_j λ_j⁻² (:func:`lasmp.strip.flexure.uniaxial_stretch`), flat.
+
+    Raises
+    ------
+    ValueError
+        Where α varies through the thickness: the free width would then curl anticlastically,
+        and the uniaxial state is no solution (nor is any known closed form).
+    """
+    N = prob.size
+    every = np.arange(N)
+    breaks = np.concatenate([prob.breakpoints(every, rtol), np.zeros((N, 1)), np.ones((N, 1))], axis=1)
+    xi, _w = quadrature.rule(breaks, quadrature.nodes_for_rtol(rtol))
+    xi = np.concatenate([np.zeros((N, 1)), xi, np.ones((N, 1))], axis=1)  # the faces too
+    networks = prob.networks(xi, every[:, None])
+    for stage, (beta, _lam) in zip(prob.stages, networks):
+        beta = np.broadcast_to(beta, xi.shape)
+        graded = np.ptp(beta, axis=1) > 2 * flexure.EPS * np.max(np.abs(beta), axis=1)
+        if np.any(graded):
+            i = int(np.flatnonzero(graded)[0])
+            alpha = stage.alpha(xi[i, [0, -1]], np.array([i]))
+            where = f" at index {tuple(int(j) for j in np.unravel_index(i, prob.shape))}," if prob.shape else ""
+            raise ValueError(
+                f"mode 'uniaxial' is not allowed with a graded extent α:{where} α varies from {float(alpha[0]):.6g} "
+                f"at the irradiated face to {float(alpha[-1]):.6g} at the back face ({_light(stage, i)}); a strip "
+                "with a free width and a graded α has no exact solution (its width would curl too), so it is not "
+                "approximated; allowed: mode 'plane_strain', or a uniform α in mode 'uniaxial' (attenuation "
+                "'none', photochemistry 'uniform' or 'saturated', sigma0 = 0)")
+    lam = flexure.uniaxial_stretch([np.broadcast_to(b, xi.shape)[:, 0] for b, _ in networks], [np.broadcast_to(s, (N, 1))[:, 0] for _, s in networks])
+    zero = np.zeros(N)
+    shape = flexure.Shape(curvature=zero, angle_per_length=zero, stretch_mid=lam, stretch_front=lam, stretch_back=lam,
+                          thickness=prob.p["H"] / np.sqrt(lam))
+    return StripShapeResult.from_flat(prob, shape, status=np.zeros(N, dtype=int), error=zero, stretch_error=4 * flexure.EPS * lam,
+                                      nit=np.zeros(N, dtype=int), neval=np.zeros(N, dtype=int))
+
+
+def _light(stage, i: int) -> str:
+    """The light parameters of point i of a stage, for a message (``sigma0 = 5000 1/m, ...``)."""
+    from lasmp.params.vocabulary import QUANTITIES
+
+    names = stage.fx.source.parameters + stage.fx.attenuation.parameters
+    return ", ".join(f"{n} = {float(stage.p[n][i]):g} {QUANTITIES[n].unit_text}".rstrip() for n in names)

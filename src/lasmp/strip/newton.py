@@ -1,0 +1,301 @@
+"""The solver of (F3): damped Newton on the strip's convex energy, elementwise over a batch of points.
+
+Stages, each taking over the points the one before left (every point keeps its own status):
+
+1. *Uniform networks* (α the same at every node: no light, σ0 = 0, T = 0, μ2 = 0, a law that
+   does not read the light): the flat strip in closed form, κ = 0 exactly
+   (:func:`lasmp.strip.flexure.flat_extension`).
+2. *Newton on the layer panels*: the rule of the boundary layers alone
+   (:func:`lasmp.strip.quadrature.layer_breakpoints`), from the flat strip of the mean
+   networks (κ = 0): :func:`newton`.
+3. *Newton on the pole panels*: where the solution puts the pole of 1/s within two
+   thicknesses of a face, the panels graded towards it are added and Newton continues from
+   there (a few steps); again if the pole moved closer than the grading assumed.
+4. *Error estimate*: one pass of the rule with two more nodes per panel; its Newton step from
+   the solution is taken (it costs nothing more), and its size, the last Newton step, the
+   bound on α past a layer's cut-off and the rounding bound of the sums are the error
+   reported (the coarser rule's, so conservative).  Where that exceeds the tolerance — the
+   curvature is a small difference of the networks' large shares, e.g. α nearly saturated —
+   every panel is halved and stages 2 and 4 repeated (at most ``MAX_REFINEMENTS`` times).
+
+:func:`newton` is hand-written: the Hessian is exact and 2 × 2 per point, so each step is
+Cramer's rule on sums the rule gives at once; ``scipy.optimize.root`` and ``fsolve`` solve
+one system at a time (a Python loop over 10⁴ points) and ``scipy.optimize.elementwise`` has
+only scalar root finders.  Convexity of the energy makes it safe: a step that would leave the
+domain s > 0 or not lower the energy enough is halved (backtracking, Armijo).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from lasmp.strip import flexure, quadrature
+from lasmp.strip.result import StripShapeResult
+
+#: Newton iterations per stage before a point is given up (status −2); 3–10 suffice over the issue's box
+NEWTON_MAXITER = 40
+
+#: halvings of a step by the line search
+MAX_HALVINGS = 30
+
+#: a step keeps s at each face above this fraction of its present value (the domain s > 0)
+TO_BOUNDARY = 0.1
+
+#: regradings of the pole panels (stage 3) before the rule is taken as it is
+MAX_REGRADINGS = 3
+
+#: halvings of every panel where the error estimate exceeds the tolerance (stage 4)
+MAX_REFINEMENTS = 3
+
+#: nodes per panel added for the rule that estimates the quadrature error
+ERROR_EXTRA_NODES = 2
+
+
+@dataclass
+class Rule:
+    """Panel ends, nodes, weights and the networks there (:class:`lasmp.strip.flexure.Networks`), for the points ``idx``."""
+
+    idx: np.ndarray
+    breaks: np.ndarray
+    xi: np.ndarray
+    w: np.ndarray
+    nets: flexure.Networks
+
+    @classmethod
+    def build(cls, prob, idx, breaks, n) -> Rule:
+        xi, w = quadrature.rule(breaks, n)
+        return cls(idx, breaks, xi, w, prob.fields(xi, idx[:, None]))
+
+    def sums(self, e, k, rows=slice(None), noise=False) -> flexure.Sums:
+        return flexure.sums(e, k, self.xi[rows], self.w[rows], self.nets[rows], noise=noise)
+
+    def energy(self, e, k, rows=slice(None)):
+        return flexure.energy(e, k, self.xi[rows], self.w[rows], self.nets[rows])
+
+    def take(self, rows) -> Rule:
+        """The rule of the points at ``rows`` only."""
+        return Rule(self.idx[rows], self.breaks[rows], self.xi[rows], self.w[rows], self.nets[rows])
+
+    def uniform(self) -> np.ndarray:
+        """Points whose networks are the same at every node of weight > 0 (then κ = 0 exactly)."""
+        used = self.w > 0
+        out = np.ones(self.idx.size, dtype=bool)
+        for field in self.nets.moduli + self.nets.rests:
+            field = np.broadcast_to(field, used.shape)
+            out &= np.all((field == field[:, :1]) | ~used, axis=1)
+        return out
+
+    def flat(self, rows=slice(None), mean=False) -> np.ndarray:
+        """e of the flat strip with each point's networks at its first node (``mean``: their means)."""
+        w = self.w[rows]
+        moduli = [(w * b[rows]).sum(axis=1) if mean else b[rows, 0] for b in self.nets.moduli]  # the weights sum to 1
+        return flexure.flat_extension(moduli, [r[rows, 0] for r in self.nets.rests])
+
+    @property
+    def neval(self) -> np.ndarray:
+        """Nodes of weight > 0 per point."""
+        return np.count_nonzero(self.w > 0, axis=1)
+
+
+@dataclass
+class Iterates:
+    """Per-point state of the iteration (arrays over the points of a rule)."""
+
+    e: np.ndarray
+    k: np.ndarray
+    status: np.ndarray
+    nit: np.ndarray
+    step_e: np.ndarray  #: |last step| + the rounding bound: the root's error once converged
+    step_k: np.ndarray
+
+
+def newton(rule: Rule, e, k, rtol: float, maxiter: int) -> Iterates:
+    """Damped Newton on (F3) from (e, k) for every point of ``rule``.
+
+    Converged when the step just taken is below rtol/10 relative in s0 = 1 + e and in k — in k
+    or below the bound its rounding sets, computed at the start (a flat or symmetric strip has
+    k = 0, known to that bound only).  Status −3 where a step is not finite, −2 at ``maxiter``.
+    """
+    m = rule.idx.size
+    it = Iterates(np.array(e, dtype=float), np.array(k, dtype=float), np.full(m, -2), np.zeros(m, dtype=int),
+                  np.zeros(m), np.zeros(m))
+    start = rule.sums(it.e, it.k, noise=True)
+    noise_e, noise_k = start.propagate(start.noise1, start.noise2)
+    energy = np.full(m, np.nan)  # computed where the line search needs it
+    act = np.arange(m)
+    S = start
+    for _ in range(maxiter):
+        if not act.size:
+            break
+        ea, ka = it.e[act], it.k[act]
+        de, dk = S.newton_step()
+        it.nit[act] += 1
+        bad = ~(np.isfinite(de) & np.isfinite(dk))
+        de, dk = np.where(bad, 0.0, de), np.where(bad, 0.0, dk)
+        tau = _step_length(rule, act, ea, ka, de, dk, S, energy)
+        de, dk = tau * de, tau * dk
+        it.e[act], it.k[act] = ea + de, ka + dk
+        it.step_e[act], it.step_k[act] = np.abs(de) + noise_e[act], np.abs(dk) + noise_k[act]
+        done = (tau == 1.0) & (np.abs(de) <= 0.1 * rtol * (1.0 + ea)) & (np.abs(dk) <= 0.1 * rtol * np.abs(ka)
+                                                                          + noise_k[act])
+        it.status[act[done]] = 0
+        it.status[act[bad]] = -3
+        act = act[~(done | bad)]
+        if act.size:
+            S = rule.sums(it.e[act], it.k[act], act)
+    return it
+
+
+def _step_length(rule, act, e, k, de, dk, S, energy):
+    """Step fractions τ ∈ (0, 1]: s > 0 kept at both faces, then Armijo backtracking on the energy.
+
+    ``energy`` (over the rule's points) holds Π where known (NaN elsewhere); it is updated at the
+    points the line search checks.
+    """
+    s0, sH = 1.0 + e, 1.0 + e - 2.0 * k
+    with np.errstate(divide="ignore", invalid="ignore"):
+        # largest τ with s_face + τ δs_face ≥ TO_BOUNDARY s_face at both faces
+        lim0 = np.where(de < 0, (1.0 - TO_BOUNDARY) * s0 / -de, np.inf)
+        limH = np.where(de - 2 * dk < 0, (1.0 - TO_BOUNDARY) * sH / -(de - 2 * dk), np.inf)
+    tau = np.minimum(1.0, np.minimum(lim0, limH))
+    decrement = S.decrement(de, dk)
+    # near the solution the energy changes by less than its rounding: the step is taken as it is
+    check = np.flatnonzero(decrement > 1e-10 * (1.0 + np.abs(S.g1)))
+    if check.size:
+        rows = act[check]
+        stale = np.isnan(energy[rows])
+        energy[rows[stale]] = rule.energy(e[check[stale]], k[check[stale]], rows[stale])
+    for _ in range(MAX_HALVINGS):
+        if not check.size:
+            break
+        t, rows = tau[check], act[check]
+        trial = rule.energy(e[check] + t * de[check], k[check] + t * dk[check], rows)
+        ok = trial <= energy[rows] - 0.25 * t * decrement[check]  # Armijo: g·δ = −δᵀHδ
+        energy[rows[ok]] = trial[ok]
+        tau[check[~ok]] *= 0.5
+        check = check[~ok]
+    energy[act[decrement <= 1e-10 * (1.0 + np.abs(S.g1))]] = np.nan  # moved without a check: stale
+    return tau
+
+
+class _Graded:
+    """The points with graded networks: their rule, iterates and counts through stages 2–4."""
+
+    def __init__(self, prob, rule: Rule, rtol, n, maxiter):
+        self.prob, self.idx, self.rtol, self.n, self.maxiter = prob, rule.idx, rtol, n, maxiter
+        self.rule, idx = rule, rule.idx
+        self.neval = self.rule.neval.copy()
+        self.it = newton(self.rule, self.rule.flat(mean=True), np.zeros(idx.size), rtol, maxiter)
+        self.noise_e, self.noise_k = np.zeros(idx.size), np.zeros(idx.size)
+
+    def resolve(self, rows, breaks) -> None:
+        """Newton again at ``rows`` on the panels ``breaks``, from where they are."""
+        sub = Rule.build(self.prob, self.idx[rows], breaks, self.n)
+        again = newton(sub, self.it.e[rows], self.it.k[rows], self.rtol, self.maxiter)
+        _replace(self.rule, sub, rows)
+        for name in ("e", "k", "status", "step_e", "step_k"):
+            getattr(self.it, name)[rows] = getattr(again, name)
+        self.it.nit[rows] += again.nit
+        self.neval[rows] += sub.neval
+
+    def grade_to_pole(self) -> None:
+        """Stage 3: add panels graded towards the pole of 1/s where it is within 2 of a face."""
+        used = np.full(self.idx.size, np.inf)
+        for _ in range(MAX_REGRADINGS):
+            d, _face = quadrature.pole_distance(self.it.e, self.it.k)
+            rows = np.flatnonzero((self.it.status == 0) & (d < 2.0) & (d < used / quadrature.GEOMETRIC_RATIO))
+            if not rows.size:
+                return
+            used[rows] = d[rows]
+            layers = self.prob.breakpoints(self.idx[rows], self.rtol)
+            self.resolve(rows, np.concatenate([layers, quadrature.pole_breakpoints(self.it.e[rows], self.it.k[rows])],
+                                              axis=1))
+
+    def estimate(self, rows) -> None:
+        """Stage 4 at ``rows``: the finer rule's step (taken) and the error bounds of (e, k)."""
+        it, rtol = self.it, self.rtol
+        if not rows.size:
+            return
+        fine = Rule.build(self.prob, self.idx[rows], self.rule.breaks[rows], self.n + ERROR_EXTRA_NODES)
+        F = fine.sums(it.e[rows], it.k[rows], noise=True)
+        de, dk = F.newton_step()
+        it.e[rows] += de
+        it.k[rows] += dk
+        # α past a layer's cut-off: at most tail_fraction of the light-made networks' share, integrated roughly
+        tail = quadrature.tail_fraction(rtol) * self.prob.cut(fine.idx, rtol)
+        L1, L2 = flexure.light_stress(it.e[rows], it.k[rows], fine.xi, fine.w, fine.nets)
+        te, tk = F.propagate(tail * L1, tail * L2)
+        self.error_e[rows] = it.step_e[rows] + np.abs(de) + te
+        self.error_k[rows] = it.step_k[rows] + np.abs(dk) + tk
+        self.noise_e[rows], self.noise_k[rows] = F.propagate(F.noise1, F.noise2)
+        self.neval[rows] += fine.neval
+
+    def loose(self, rows) -> np.ndarray:
+        """Those of ``rows`` whose error bounds exceed 10 rtol (beyond k's rounding bound)."""
+        it, r = self.it, self.rtol
+        return rows[(self.error_e[rows] > 10 * r * (1.0 + it.e[rows]))
+                    | (self.error_k[rows] > 10 * r * np.abs(it.k[rows]) + 2 * self.noise_k[rows])]
+
+    def estimate_and_refine(self) -> None:
+        """Stage 4, halving every panel of the points whose estimate exceeds the tolerance."""
+        self.error_e, self.error_k = np.zeros(self.idx.size), np.zeros(self.idx.size)
+        rows = np.flatnonzero(self.it.status == 0)
+        self.estimate(rows)
+        for _ in range(MAX_REFINEMENTS):
+            rows = self.loose(rows)
+            if not rows.size:
+                break
+            ends = np.zeros((rows.size, 1))
+            b = np.sort(np.concatenate([ends, self.rule.breaks[rows], ends + 1.0], axis=1), axis=1)
+            self.resolve(rows, np.concatenate([b, 0.5 * (b[:, 1:] + b[:, :-1])], axis=1))
+            rows = rows[self.it.status[rows] == 0]
+            self.estimate(rows)
+        self.it.status[self.loose(np.flatnonzero(self.it.status == 0))] = -5
+
+
+def solve(prob, rtol: float, maxiter: int | None = None) -> StripShapeResult:
+    """The temporary shape of every point of ``prob`` in plane strain: the stages of the module docstring."""
+    N = prob.size
+    maxiter = NEWTON_MAXITER if maxiter is None else maxiter
+    n = quadrature.nodes_for_rtol(rtol)
+    every = np.arange(N)
+    first = Rule.build(prob, every, prob.breakpoints(every, rtol), n)
+    e, k, err_e, err_k = (np.zeros(N) for _ in range(4))
+    status, nit, neval = np.zeros(N, dtype=int), np.zeros(N, dtype=int), first.neval
+    # stage 1: uniform networks, the flat strip in closed form
+    uniform = first.uniform()
+    e[uniform] = first.flat(uniform)
+    graded = np.flatnonzero(~uniform)
+    if graded.size:
+        g = _Graded(prob, first.take(graded), rtol, n, maxiter)  # stage 2
+        g.grade_to_pole()  # stage 3
+        g.estimate_and_refine()  # stage 4
+        e[graded], k[graded], status[graded], nit[graded] = g.it.e, g.it.k, g.it.status, g.it.nit
+        err_e[graded], err_k[graded], neval[graded] = g.error_e, g.error_k, g.neval
+    H = prob.p["H"]
+    shape = flexure.shape(e, k, H)
+    curvature_error, stretch_error = flexure.shape_errors(e, k, H, err_e, err_k)
+    return StripShapeResult.from_flat(prob, shape, status=status, error=curvature_error, stretch_error=stretch_error,
+                                      nit=nit, neval=neval)
+
+
+def _replace(rule: Rule, sub: Rule, rows) -> None:
+    """Put ``sub``'s panels, nodes and networks into ``rule`` at ``rows`` (widening the arrays with padding)."""
+
+    def put(old, new, pad):
+        if old.shape[1] == 1 and new.shape[1] == 1:  # a rest per point
+            old = old.copy()
+            old[rows] = new
+            return old
+        grown = np.full((old.shape[0], max(old.shape[1], new.shape[1])), pad)
+        grown[:, : old.shape[1]] = old
+        grown[rows] = pad
+        grown[rows, : new.shape[1]] = new
+        return grown
+
+    rule.breaks, rule.xi, rule.w = (put(getattr(rule, n), getattr(sub, n), pad)  # padding: at ξ = 1, weight 0
+                                    for n, pad in (("breaks", 1.0), ("xi", 1.0), ("w", 0.0)))
+    rule.nets = flexure.Networks([put(a, b, 0.0) for a, b in zip(rule.nets.moduli, sub.nets.moduli)],
+                                 [put(a, b, 0.0) for a, b in zip(rule.nets.rests, sub.nets.rests)])

@@ -1,0 +1,122 @@
+"""Quadrature through the strip's thickness: panels placed where the integrands have structure.
+
+The integrands of (F3) (:mod:`lasmp.strip.flexure`) in ξ = X/H ∈ [0, 1] have two kinds of
+structure, both known before a node is placed:
+
+* the light's boundary layer of each irradiation: α is a logistic function of the scaled
+  depth x = rate · ξ (rate = σ0 H/λ̄ per unit ξ) about x0 = ln(exposure · I0), with poles at
+  x0 ± iπ; panels are graded about x0 as for the hollow bodies
+  (:data:`lasmp.inflation.quadrature.LAYER_OFFSETS`, no slivers narrower than
+  ``MIN_LAYER_PANEL``/rate at either face) — :func:`layer_breakpoints`;
+* the pole of 1/s at ξ* = s0/(2k), outside [0, 1] but close to a face when the strip is
+  curled hard (λ at one face several times that at the other): panels at distances
+  d (q^j − 1) from the face nearer to it, d that face's distance to the pole, q = 1.5, keep
+  every panel half as wide as its distance to the pole (:data:`GEOMETRIC_RATIO`) —
+  :func:`pole_breakpoints`.  The pole moves with the solution, so the solver places these
+  panels from a first solution and solves again on them (:mod:`lasmp.strip.newton`).
+
+Gauss–Legendre nodes per panel come from the requested tolerance
+(:func:`lasmp.inflation.quadrature.nodes_for_rtol`), the rule from the panel ends by one
+matrix product (:func:`lasmp.inflation.quadrature.gauss_legendre`): the same numerics as the
+hollow bodies' second network, which the strip reuses rather than repeats.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from lasmp.inflation.quadrature import (
+    GEOMETRIC_RATIO,
+    LAYER_OFFSETS,
+    MIN_LAYER_PANEL,
+    gauss_legendre,
+    layer_cutoff,
+    nodes_for_rtol,
+    tail_fraction,
+)
+
+__all__ = ["GEOMETRIC_RATIO", "MAX_POLE_PANELS", "gauss_legendre", "layer_breakpoints", "nodes_for_rtol",
+           "layer_cutoff", "pole_breakpoints", "pole_distance", "rule", "tail_fraction"]
+
+#: most panels graded towards the pole (d (q^J − 1) ≥ 1 for d ≥ 1e-9 at J = 52)
+MAX_POLE_PANELS = 52
+
+
+def layer_breakpoints(rate, centres, face: int = 0, rtol: float = 1e-10) -> np.ndarray:
+    """Panel ends ξ ∈ [0, 1] about each boundary-layer centre, one row per point.
+
+    Besides ``LAYER_OFFSETS``, a panel ends at x0 + ln(100/rtol)
+    (:func:`lasmp.inflation.quadrature.layer_cutoff`): beyond it α ≤ e^{x0 − x} is below
+    rtol/60 of the layer's integral (:func:`tail_fraction`), and the one panel on to the far
+    face integrates it with an error no larger than that.
+
+    Parameters
+    ----------
+    rate : ndarray, shape (N,)
+        Attenuation rate per unit ξ (σ0 H/λ̄); 0: no boundary layer (no breakpoints).
+    centres : list of ndarray, shape (N,)
+        Layer centres x0 in units of 1/rate (−inf: no layer; below 0 taken as 0).
+    face : {0, 1}
+        The irradiated face: the light enters at ξ = 0 (or ξ = 1: the breakpoints mirrored).
+    rtol : float
+        Relative tolerance the cut-off panel is placed for.
+    """
+    rate = np.asarray(rate, dtype=float)
+    if not centres:
+        return np.zeros((rate.size, 0))
+    safe = np.where(rate > 0, rate, 1.0)[:, None]  # ξ = 1 in units of 1/rate
+    offsets = np.append(LAYER_OFFSETS, layer_cutoff(rtol))
+    cols = []
+    for x0 in centres:
+        x = np.clip(np.nan_to_num(x0, nan=0.0, neginf=0.0), 0.0, None)[:, None] + offsets
+        xi = np.where(x < MIN_LAYER_PANEL, 0.0, np.where(x > safe - MIN_LAYER_PANEL, 1.0, x / safe))
+        cols.append(np.where(rate[:, None] > 0, np.clip(xi, 0.0, 1.0), 0.0))
+    xi = np.concatenate(cols, axis=1)
+    return xi if face == 0 else 1.0 - xi
+
+
+def pole_distance(e, k):
+    """Distance in ξ from the nearer face to the pole of 1/s (s = 1 + e − 2kξ), and which face (0 or 1).
+
+    k > 0: the pole lies beyond ξ = 1, at s_H/(2k); k < 0: before ξ = 0, at s0/(2|k|); k = 0: none (inf).
+    """
+    e, k = np.asarray(e, dtype=float), np.asarray(k, dtype=float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        d = np.where(k > 0, (1.0 + e - 2.0 * k) / (2.0 * k), np.where(k < 0, (1.0 + e) / (-2.0 * k), np.inf))
+    return d, np.where(k > 0, 1, 0)
+
+
+def pole_breakpoints(e, k) -> np.ndarray:
+    """Panel ends graded geometrically towards the face nearer to the pole of 1/s, one row per point.
+
+    At distances d (q^j − 1), j = 1, 2, … from that face (d its distance to the pole, q =
+    GEOMETRIC_RATIO) while inside the strip; nothing where the pole is farther than d (q − 1) ≥ 1.
+    """
+    d, face = pole_distance(e, k)
+    d = np.maximum(d, 1e-300)
+    J = int(np.clip(np.ceil(np.log1p(1.0 / d.min(initial=np.inf)) / np.log(GEOMETRIC_RATIO)), 0, MAX_POLE_PANELS)) \
+        if d.size and np.isfinite(d.min()) else 0
+    if J == 0:
+        return np.zeros((d.size, 0))
+    gap = np.minimum(d[:, None] * (GEOMETRIC_RATIO ** np.arange(1, J + 1) - 1.0), 1.0)
+    return np.where(face[:, None] == 1, 1.0 - gap, gap)
+
+
+def rule(breaks, n: int):
+    """Nodes ξ and weights of the n-point Gauss–Legendre rule on the panels of each row of ``breaks``.
+
+    ``breaks`` (N, m): panel ends in [0, 1] in any order (the faces 0 and 1 are added); repeated
+    ends are moved to ξ = 1 (a zero-width panel there, weight 0) and the columns that every row
+    leaves empty are dropped.
+
+    Returns
+    -------
+    xi, w : ndarray, shape (N, (M − 1) n)
+    """
+    N = breaks.shape[0]
+    s = np.sort(np.concatenate([np.zeros((N, 1)), np.ones((N, 1)), np.clip(breaks, 0.0, 1.0)], axis=1), axis=1)
+    repeat = np.zeros(s.shape, dtype=bool)
+    repeat[:, 1:] = np.diff(s, axis=1) <= 0.0
+    s = np.sort(np.where(repeat, 1.0, s), axis=1)
+    M = int((~repeat).sum(axis=1).max(initial=2))
+    return gauss_legendre(np.ascontiguousarray(s[:, :M]), n)

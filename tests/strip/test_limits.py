@@ -1,0 +1,106 @@
+"""Limits of the strip that could fail: the original strip, the flat strip's closed forms, symmetry, sign."""
+
+import numpy as np
+import pytest
+from scipy.integrate import quad
+from scipy.optimize import brentq
+
+from lasmp.strip import temporary_shape_result
+from lasmp.strip.problem import Stage, set_up
+from lasmp.strip.newton import solve
+
+DEFAULTS = dict(stretch=1.5, H=1e-3, I0=1000.0, sigma0=5000.0, A=2e-5, T=600.0, mu1=1e6, mu2=5e6)
+
+
+def plane_strain_stretch(mu1, mu2_alpha, stretch):
+    """λ of μ1(λ² − λ⁻²) + μ2 α((λ/λ̄)² − (λ̄/λ)²) = 0 by brentq on [1, λ̄] (or [λ̄, 1])."""
+    def f(lam):
+        return mu1 * (lam**2 - lam**-2) + mu2_alpha * ((lam / stretch) ** 2 - (stretch / lam) ** 2)
+    lo, hi = sorted((1.0, stretch))
+    return brentq(f, lo, hi, xtol=1e-15, rtol=1e-15) if lo < hi else 1.0
+
+
+@pytest.mark.parametrize("change", [{"mu2": 0.0}, {"T": 0.0}, {"A": 0.0}, {"I0": 0.0}, {"stretch": 1.0},
+                                    {"scene": {"light_source": "none"}}, {"scene": {"photochemistry": "none"}}])
+def test_no_light_made_network_gives_the_original_strip(change):
+    res = temporary_shape_result(**{**DEFAULTS, **change})
+    assert res.status == 0
+    assert res.curvature == 0.0 and res.angle_per_length == 0.0
+    assert res.stretch_mid == 1.0 and res.thickness == DEFAULTS["H"]
+
+
+@pytest.mark.parametrize("stretch", [0.7, 1.01, 1.5, 3.0])
+@pytest.mark.parametrize("mu2", [1e4, 5e6, 1e8])
+def test_uniform_alpha_is_flat_with_the_closed_form_stretch(stretch, mu2):
+    res = temporary_shape_result(**{**DEFAULTS, "sigma0": 0.0, "stretch": stretch, "mu2": mu2})
+    alpha = 2e-5 * 1000.0 * 600.0 / (1 + 2e-5 * 1000.0 * 600.0)  # (2.5), no attenuation
+    lam = plane_strain_stretch(1e6, mu2 * alpha, stretch)
+    assert res.status == 0 and res.curvature == 0.0 and res.angle_per_length == 0.0
+    assert float(res.stretch_mid) == pytest.approx(lam, rel=1e-14)
+    assert res.stretch_front == res.stretch_mid == res.stretch_back
+    assert float(res.thickness) == pytest.approx(DEFAULTS["H"] / lam, rel=1e-14)  # plane strain: H/λ
+
+
+@pytest.mark.parametrize("scene", [{"photochemistry": "saturated"}, {"photochemistry": "uniform"},
+                                   {"attenuation": "none"}])
+def test_scenes_with_a_uniform_alpha_are_flat(scene):
+    res = temporary_shape_result(**DEFAULTS, scene=scene)
+    assert res.status == 0 and res.curvature == 0.0 and res.stretch_mid > 1.0
+
+
+def test_flat_limit_is_continuous():
+    """σ0 → 0: the curvature vanishes linearly in σ0 and the stretch tends to the closed form (no special case)."""
+    sigma0 = np.array([1e-2, 1e-1, 1.0, 10.0])
+    res = temporary_shape_result(**{**DEFAULTS, "sigma0": sigma0})
+    flat = temporary_shape_result(**{**DEFAULTS, "sigma0": 0.0})
+    assert np.all(res.status == 0) and np.all(res.curvature > 0)
+    slope = res.curvature / sigma0
+    assert np.allclose(slope[:3], slope[0], rtol=2e-3)  # ∝ σ0 (the next order is σ0 H/λ̄ ~ 1e-3)
+    assert abs(float(res.stretch_mid[0] - flat.stretch_mid)) < 1e-6
+
+
+def test_alpha_symmetric_about_the_mid_plane_gives_no_curvature():
+    """Two irradiations at the same stretch, from either face, make α(X) = α(H − X): the strip stays flat.
+
+    The stretch is then that of the flat strip with the mean extent (both faces' networks at λ̄).
+    """
+    prob = set_up(DEFAULTS)
+    first = prob.stages[0]
+    prob.stages.append(Stage(first.fx, first.p, first.depth_scale, face=1))
+    res = solve(prob, 1e-10)
+    one = temporary_shape_result(**DEFAULTS)
+    assert res.status == 0
+    assert abs(float(res.curvature)) < 1e-9 * float(one.curvature)
+    mean, _ = quad(lambda X: 2 * float(first.alpha(np.array([X / 1e-3]), np.array([0]))[0]), 0, 1e-3,
+                   epsabs=0, epsrel=1e-13, limit=200)
+    lam = plane_strain_stretch(1e6, 5e6 * mean / 1e-3, 1.5)
+    assert float(res.stretch_mid) == pytest.approx(lam, rel=1e-12)
+
+
+def test_sign_of_the_curvature():
+    """Stretched: the irradiated face keeps more stretch and is convex (κ > 0); compressed: the reverse."""
+    res = temporary_shape_result(**{**DEFAULTS, "stretch": np.array([0.7, 1.5, 3.0])})
+    assert np.all(res.status == 0)
+    assert res.curvature[0] < 0 and res.angle_per_length[0] < 0 and res.stretch_front[0] < res.stretch_back[0]
+    assert np.all(res.curvature[1:] > 0) and np.all(res.stretch_front[1:] > res.stretch_back[1:])
+    # mid-surface curvature and angle per length: r_mid = λ_mid/|κ|
+    assert np.allclose(res.curvature, res.angle_per_length / res.stretch_mid, rtol=1e-15)
+    # the stretch lies between the original network's rest (1) and the light-made one's (λ̄)
+    assert np.all((res.stretch_mid - 1) * (res.stretch_mid - np.array([0.7, 1.5, 3.0])) < 0)
+
+
+def test_uniaxial_mode_matches_the_abaqus_material_check():
+    """α = 5/7, μ2/μ1 = 3, λ̄ = 3: λ³ = (μ1 + μ2 α λ̄)/(μ1 + μ2 α/λ̄²) = 6."""
+    res = temporary_shape_result(mode="uniaxial", stretch=3.0, mu1=1e6, mu2=3e6, scene={"photochemistry": "uniform"},
+                                 alpha0=5 / 7)
+    assert float(res.stretch_mid) == pytest.approx(6 ** (1 / 3), rel=1e-15)
+    assert float(res.stretch_mid) == pytest.approx(1.8171205928321397, rel=1e-15)
+    assert res.curvature == 0.0 and res.status == 0
+    assert float(res.thickness) == pytest.approx(1e-3 / 6 ** (1 / 6), rel=1e-15)  # free width: H/√λ
+
+
+def test_uniaxial_mode_closed_form_with_unattenuated_light():
+    res = temporary_shape_result(mode="uniaxial", **{**DEFAULTS, "sigma0": 0.0})
+    alpha = 12.0 / 13.0
+    assert float(res.stretch_mid) ** 3 == pytest.approx((1e6 + 5e6 * alpha * 1.5) / (1e6 + 5e6 * alpha / 1.5**2),
+                                                        rel=1e-14)
