@@ -1,0 +1,242 @@
+"""Study kind ``strip_shape``: the temporary shape of the released strip (lasmp.strip) at each point.
+
+Grid, jobs and combining as the inflation kinds (:class:`~lasmp.studies._inflation.InflationStudy`:
+geometries × models/scenes × swept parameters, in batches of ``chunk_size`` points solved in
+one vectorised call); the geometries are those of the ``strip`` family, the parameters the
+strip's (:func:`lasmp.params.vocabulary.parameters` of ``strip``: ``stretch``, ``H``, ``I0``,
+``mu1``, ``mu2``, ``sigma0``, ``A``, ``T``, ``B``).  Keys besides the inflation kinds':
+``mode`` (``plane_strain``, default, or ``uniaxial``) and ``shapes`` (draw the temporary
+shapes: ``{length: <original length drawn, m>, at: [values of the swept parameter]}``).
+
+Stores ``curvature``, ``angle_per_length``, ``stretch_mid``, ``stretch_front``,
+``stretch_back``, ``thickness``, ``status``, ``curvature_error``, ``stretch_error`` and
+``nit``, with ``<name>_used`` for the parameters not swept.  Figures (:mod:`lasmp.plots.strip`):
+curvature and stretch against the swept parameter — against σ0·H, with curvature·H, where
+σ0 or H is swept (the strip's shape depends on their product only), one line per model/scene or
+per value of a second swept parameter — and, with ``shapes``, the temporary shapes to scale.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Mapping
+
+import numpy as np
+
+from lasmp.geometries import GEOMETRIES
+from lasmp.params import vocabulary
+from lasmp.studies import KINDS
+from lasmp.studies._base import figure, figure_stem, study_line, thesis
+from lasmp.studies._inflation import DEFAULTS, InflationStudy, _scene_dim, scene_keywords
+from lasmp.sweep import (
+    Job,
+    Study,
+    category,
+    check_keys,
+    check_size,
+    chunks,
+    grid_columns,
+    job_hash,
+    real,
+    sweep_size,
+    sweep_values,
+)
+
+#: the strip's geometries (the ``strip`` family)
+STRIPS = GEOMETRIES.select(lambda g: g.family == "strip")
+
+#: ``mode:`` (the first is the default; lasmp.strip.MODES, without importing the solver)
+MODES = ("plane_strain", "uniaxial")
+
+#: most values of the swept parameter one shapes figure draws
+MAX_SHAPES = 8
+
+#: stored results: name in the store ← field of lasmp.strip.StripShapeResult
+RESULTS = {"curvature": "curvature", "angle_per_length": "angle_per_length", "stretch_mid": "stretch_mid",
+           "stretch_front": "stretch_front", "stretch_back": "stretch_back", "thickness": "thickness",
+           "status": "status", "curvature_error": "error", "stretch_error": "stretch_error", "nit": "nit"}
+
+
+def sweepable_parameters() -> list[str]:
+    """Numeric parameters of the strip (vocabulary) a study may sweep or fix."""
+    return [n for g in STRIPS for n, p in vocabulary.parameters(g).items() if p.sweepable]
+
+
+def recorded() -> list[str]:
+    """The strip's parameters that every study stores as ``<name>_used`` (declared ``record``)."""
+    return [n for g in STRIPS for n, p in vocabulary.parameters(g).items() if p.sweepable and p.record]
+
+
+def check_values(where: str, values: Mapping) -> None:
+    """Each value against the vocabulary's range (the strip's bounds are numbers, none names another)."""
+    for p, v in values.items():
+        try:
+            vocabulary.check_value(p, v)
+        except ValueError as error:
+            raise ValueError(f"{where}: {error}") from None
+
+
+@KINDS.register
+class StripShape(InflationStudy):
+    name = "strip_shape"
+    family = "strip"
+    description = "the temporary shape of the released strip: curvature and photo-fixed stretch (exact flexure)"
+    keys = ("geometry", "model", "scene", "scenes", "fixed", "rtol", "mode", "shapes")
+
+    def sweepable(self) -> list[str]:
+        return sweepable_parameters()
+
+    def plan(self, name: str, cfg: Mapping, *, chunk_size: int = 100, max_points: int | None = None) -> Study:
+        self.check_study(name, cfg)
+        raw, cfg = dict(cfg), {**DEFAULTS, "mode": MODES[0], **dict(cfg)}
+        geometries = category("geometry", cfg.get("geometry", list(STRIPS)), STRIPS)
+        scene_dim, scene_names, scenes = _scene_dim(name, cfg)
+        self._check_sources(name, geometries, scene_dim, scene_names, scenes)
+        sweep = dict(cfg["sweep"])
+        check_size(name, {"geometry": len(geometries), scene_dim: len(scene_names),
+                          **{p: sweep_size(p, spec) for p, spec in sweep.items()}}, cfg.get("max_points", max_points))
+        values = {p: sweep_values(p, spec) for p, spec in sweep.items()}
+        check_keys(f"study {name!r}: fixed", cfg["fixed"], sweepable_parameters())
+        fixed = {p: real(f"fixed.{p}", v) for p, v in cfg["fixed"].items()}
+        both = set(fixed) & set(values)
+        if both:
+            raise ValueError(f"study {name!r}: {sorted(both)[0]!r} is both swept and fixed; keep one")
+        check_values(f"study {name!r}", {**fixed, **values})
+        mode = cfg["mode"]
+        if mode not in MODES:
+            raise ValueError(f"study {name!r}: mode {mode!r} is not allowed; allowed values: "
+                             f"{', '.join(map(repr, MODES))}")
+        rtol = real("rtol", cfg["rtol"])
+        if not 0 < rtol < 1:
+            raise ValueError(f"study {name!r}: rtol = {rtol!r} is not allowed: must be > 0 and < 1")
+        self._check_shapes(name, cfg.get("shapes"), values)
+        dims = {"geometry": geometries, scene_dim: scene_names, **{p: v.tolist() for p, v in values.items()}}
+        study = Study(name, self.name, raw, dims, fixed, scenes, categories=("geometry", scene_dim))
+        for number, start, stop in chunks(study.size, cfg.get("chunk_size", chunk_size)):
+            spec = {"kind": self.name, "scene_dim": scene_dim, "scene_options": scenes, "dims": dims, "fixed": fixed,
+                    "rtol": rtol, "mode": mode, "start": start, "stop": stop}
+            study.jobs.append(Job(name, f"{number:04d}-{job_hash(spec)}", spec))
+        return study
+
+    @staticmethod
+    def _check_sources(name, geometries, scene_dim, scene_names, scenes) -> None:
+        """Every scene's light source fits the strip (checked now, not in a job)."""
+        from lasmp.light import SOURCES
+
+        for s in scene_names:
+            source = scene_keywords(scene_dim, s, scenes).get("scene")
+            option = SOURCES[source["light_source"]] if source is not None else None
+            for g in geometries:
+                if option is not None and not option.fits(GEOMETRIES[g]):
+                    raise ValueError(f"study {name!r}: scenes.{s}: light_source {option.name!r} does not fit "
+                                     f"geometry {g!r}")
+
+    @staticmethod
+    def _check_shapes(name, shapes, values) -> None:
+        if shapes is None:
+            return
+        if not isinstance(shapes, Mapping):
+            raise ValueError(f"study {name!r}: shapes = {shapes!r} is not allowed: give {{length: <m>, at: [...]}}")
+        check_keys(f"study {name!r}: shapes", shapes, ("length", "at"))
+        if "length" not in shapes or real("shapes.length", shapes["length"]) <= 0:
+            raise ValueError(f"study {name!r}: shapes.length (the original length drawn, m) must be given and > 0")
+        if len(values) != 1:
+            raise ValueError(f"study {name!r}: shapes needs exactly one swept parameter; got {list(values) or 'none'}")
+        at = shapes.get("at", [])
+        if not isinstance(at, (list, tuple)) or len(at) > MAX_SHAPES:
+            raise ValueError(f"study {name!r}: shapes.at = {at!r} is not allowed: at most {MAX_SHAPES} values")
+        for i, v in enumerate(at):
+            real(f"shapes.at[{i}]", v)
+
+    # -- one job ---------------------------------------------------------------------------
+    def run(self, spec: Mapping):
+        """Solve one batch of strip points; return it as a Dataset over ``point`` (as the inflation kinds)."""
+        import xarray as xr
+
+        from lasmp.scene import Scene
+        from lasmp.store import attrs_for
+        from lasmp.strip import temporary_shape_result
+        from lasmp.strip.problem import MECHANICS, effects, strip_parameters as resolve
+
+        scene_dim, points = spec["scene_dim"], grid_columns(spec["dims"], spec["start"], spec["stop"])
+        n = spec["stop"] - spec["start"]
+        swept = [p for p in points if p not in ("geometry", scene_dim)]
+        numbers = {p: np.asarray(points[p], dtype=float) for p in swept}
+        geometry, scene = np.asarray(points["geometry"]), np.asarray(points[scene_dim])
+        out, used = {}, {}
+        for g, sc in dict.fromkeys(zip(geometry.tolist(), scene.tolist())):
+            on = (geometry == g) & (scene == sc)
+            m = int(on.sum())
+            kw = scene_keywords(scene_dim, sc, spec["scene_options"])
+            the_scene = kw.get("scene") or Scene.named(kw["model"])
+            params = {**spec["fixed"], **{p: v[on] for p, v in numbers.items()}}
+            res = temporary_shape_result(mode=spec["mode"], rtol=spec["rtol"], scene=the_scene, **params)
+            for name, field in RESULTS.items():
+                value = np.broadcast_to(np.asarray(getattr(res, field)), (m,))
+                out.setdefault(name, np.zeros(n, dtype=value.dtype))[on] = value
+            # the values each point used, recorded as <name>_used: the strip's recorded ones and the scene's
+            read = [p for p in dict.fromkeys([*MECHANICS, *recorded(), *effects(the_scene).parameters])
+                    if p not in swept and p in sweepable_parameters()]
+            resolved = resolve(read, params)
+            for p in read:
+                used.setdefault(p, np.full(n, np.nan))[on] = np.broadcast_to(resolved[p], (m,))
+        coords = {"point": np.arange(spec["start"], spec["stop"]), "geometry": ("point", geometry),
+                  scene_dim: ("point", scene), "mode": spec["mode"],
+                  **{p: ("point", v, attrs_for(p)) for p, v in numbers.items()},
+                  **{f"{p}_used": ("point", v, attrs_for(p)) for p, v in used.items()}}
+        variables = {name: ("point", v, attrs_for(name)) for name, v in out.items()}
+        return xr.Dataset(variables, coords=coords, attrs={"job": json.dumps(dict(spec), sort_keys=True)})
+
+    def describe(self, spec: Mapping) -> str:
+        return super().describe(spec) + f", {spec['mode']}"
+
+    def finish(self, ds, plan: Mapping):
+        """The mode as a scalar coordinate (the jobs' own is not kept by the combine)."""
+        return ds.assign_coords(mode=plan["config"].get("mode", MODES[0]))
+
+    # -- figures ------------------------------------------------------------------------------
+    def figures(self, study: Study) -> list[dict]:
+        scene_dim = study.category_dims[1]
+        swept = study.sweep_dims
+        shapes = study.config.get("shapes")
+        out = []
+        for g in study.dims["geometry"]:
+            if len(swept) in (1, 2) and (len(swept) == 1 or len(study.dims[swept[1]]) <= 8):
+                per = scene_dim if len(swept) == 1 else swept[1]
+                sels = [{"geometry": g}] if len(swept) == 1 else [{"geometry": g, scene_dim: s}
+                                                                 for s in study.dims[scene_dim]]
+                for sel in sels:
+                    x = "σ0·H" if swept[0] in ("sigma0", "H") else f"``{swept[0]}``"
+                    caption = (f"The released strip ({g}): curvature of its mid-surface (positive: the irradiated "
+                               f"face is convex) and its photo-fixed stretch, against {x}; one line per {per}."
+                               + thesis(None) + study_line(study))
+                    out.append(figure(figure_stem(study, sel), "lasmp.plots.strip:shape_curves", sel, swept[0],
+                                      caption=caption, category="strip", per=per))
+            if shapes:
+                for s in study.dims[scene_dim]:
+                    sel = {"geometry": g, scene_dim: s}
+                    caption = (f"Temporary shapes of a strip ({g}, {scene_dim} {s}) of original length "
+                               f"{real('shapes.length', shapes['length']) * 1e3:g} mm, to scale, for several "
+                               f"``{swept[0]}``: stretched, irradiated from one face (marked), released — it keeps "
+                               "a stretch and curls with the irradiated face outside (Lendlein et al., Nature "
+                               "2005)." + thesis(None) + study_line(study))
+                    out.append(figure(figure_stem(study, sel) + "_shapes", "lasmp.plots.strip:temporary_shapes", sel,
+                                      swept[0], caption=caption, category="strip",
+                                      length=real("shapes.length", shapes["length"]),
+                                      at=[real("shapes.at", v) for v in shapes.get("at", [])]))
+        return out
+
+    def schema(self) -> dict:
+        from lasmp.config_schema import names
+
+        out = super().schema()
+        return {**out,
+                "geometry": names("the strip", STRIPS),
+                "fixed": {**out["fixed"], "propertyNames": {"enum": sweepable_parameters()}},
+                "mode": {"description": "strip: width held (plane_strain, the exact flexure) or free (uniaxial)",
+                         "enum": list(MODES)},
+                "shapes": {"description": "strip: also draw the temporary shapes, to scale", "type": "object",
+                           "additionalProperties": False, "required": ["length"],
+                           "properties": {"length": {"$ref": "#/$defs/real"},
+                                          "at": {"type": "array", "maxItems": MAX_SHAPES,
+                                                 "items": {"$ref": "#/$defs/real"}}}}}
