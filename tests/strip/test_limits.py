@@ -49,11 +49,16 @@ def test_scenes_with_a_uniform_alpha_are_flat(scene):
 
 
 def test_flat_limit_is_continuous():
-    """σ0 → 0: the curvature vanishes linearly in σ0 and the stretch tends to the closed form (no special case)."""
+    """σ0 → 0: the curvature vanishes linearly in σ0 and the stretch tends to the closed form (no special case).
+
+    At σ0 H/λ̄ ≲ 1e-4 the curvature rests on α's variation of ~1e-5 of α: rounding leaves it ~1e-9
+    relative, which the solver's status (−5) and error estimate say.
+    """
     sigma0 = np.array([1e-2, 1e-1, 1.0, 10.0])
     res = temporary_shape_result(**{**DEFAULTS, "sigma0": sigma0})
     flat = temporary_shape_result(**{**DEFAULTS, "sigma0": 0.0})
-    assert np.all(res.status == 0) and np.all(res.curvature > 0)
+    assert np.all(res.status[2:] == 0) and np.all(res.status[:2] == -5) and np.all(res.curvature > 0)
+    assert np.all(res.error[:2] < 1e-7 * res.curvature[:2])
     slope = res.curvature / sigma0
     assert np.allclose(slope[:3], slope[0], rtol=2e-3)  # ∝ σ0 (the next order is σ0 H/λ̄ ~ 1e-3)
     assert abs(float(res.stretch_mid[0] - flat.stretch_mid)) < 1e-6

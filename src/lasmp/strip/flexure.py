@@ -103,8 +103,8 @@ class Sums:
     h0: np.ndarray  #: ∫ c dξ
     h1: np.ndarray  #: ∫ ξ c dξ
     h2: np.ndarray  #: ∫ ξ² c dξ
-    noise1: np.ndarray  #: rounding bound of g1 (a few ulps of every term)
-    noise2: np.ndarray  #: rounding bound of g2
+    noise1: np.ndarray  #: rounding estimate of g1 (its terms' rounding and α's, as independent errors)
+    noise2: np.ndarray  #: rounding estimate of g2
 
     def newton_step(self):
         """(δe, δk): Newton's step on (F3) with the exact Hessian (Cramer's rule, 2 × 2)."""
@@ -186,7 +186,10 @@ def _sums(e, k, xi, w, nets: Networks, noise: bool = False) -> Sums:
     nets : Networks
         The light-made networks at the nodes.
     noise : bool
-        Also the rounding bounds (else ``noise1``, ``noise2`` are None).
+        Also the rounding estimates (else ``noise1``, ``noise2`` are None): each term of the sums
+        (and α in it) carries a relative error of an ulp or two, independent from node to node, so
+        the sums' errors are about ε (Σ (w t)²)^½; 4 ε (Σ (w t)²)^½ is taken (it bounded the error
+        against the mpmath reference wherever rounding decided it, tests/strip/test_accuracy.py).
     """
     d = e[:, None] - 2.0 * k[:, None] * xi  # s − 1, exact near the original strip (F1)
     s = 1.0 + d
@@ -201,9 +204,9 @@ def _sums(e, k, xi, w, nets: Networks, noise: bool = False) -> Sums:
         return np.einsum("ij,ij->i", a, b)
 
     n1 = n2 = None
-    if noise:  # each term to a few ulps
-        size = np.abs(original) + size
-        n1, n2 = 4 * EPS * dot(w, size), 4 * EPS * dot(wx, size)
+    if noise:  # each term to an ulp or two, independently: the sums to about ε (Σ (w t)²)^½
+        size = w * (np.abs(original) + size)
+        n1, n2 = 4 * EPS * np.sqrt(dot(size, size)), 4 * EPS * np.sqrt(dot(size * xi, size * xi))
     wcx = wc * xi
     return Sums(g1=dot(w, tau), g2=dot(wx, tau), h0=wc.sum(axis=1), h1=wcx.sum(axis=1), h2=dot(wcx, xi),
                 noise1=n1, noise2=n2)

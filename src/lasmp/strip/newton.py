@@ -16,7 +16,11 @@ Stages, each taking over the points the one before left (every point keeps its o
    bound on α past a layer's cut-off and the rounding bound of the sums are the error
    reported (the coarser rule's, so conservative).  Where that exceeds the tolerance — the
    curvature is a small difference of the networks' large shares, e.g. α nearly saturated —
-   every panel is halved and stages 2 and 4 repeated (at most ``MAX_REFINEMENTS`` times).
+   every panel is halved and stages 2 and 4 repeated (at most ``MAX_REFINEMENTS`` times); a
+   point still above it is status −5 — also where rounding alone keeps a curvature well above
+   zero from the tolerance (α nearly uniform and saturated: the curvature rests on α's last
+   digits, ~1e-16 A I0 T λ̄/(σ0 H) of it), not where a flat or symmetric strip's zero curvature
+   is known to rounding only.
 
 :func:`newton` is hand-written: the Hessian is exact and 2 × 2 per point, so each step is
 Cramer's rule on sums the rule gives at once; ``scipy.optimize.root`` and ``fsolve`` solve
@@ -232,11 +236,20 @@ class _Graded:
         self.noise_e[rows], self.noise_k[rows] = F.propagate(F.noise1, F.noise2)
         self.neval[rows] += fine.neval
 
-    def loose(self, rows) -> np.ndarray:
-        """Those of ``rows`` whose error bounds exceed 10 rtol (beyond k's rounding bound)."""
+    def loose(self, rows, final: bool = False) -> np.ndarray:
+        """Those of ``rows`` whose error estimates exceed 10 rtol.
+
+        What rounding leaves of k (2 × its estimate) is excused while halving panels (they do not
+        change it) and, at the end, where k is within 100 times of it (a flat or symmetric strip,
+        curvature zero within rounding); a curvature above that must meet the tolerance, rounding
+        included (α nearly uniform and saturated: it rests on α's last digits).
+        """
         it, r = self.it, self.rtol
+        excused = 2 * self.noise_k[rows]
+        if final:
+            excused = np.where(np.abs(it.k[rows]) > 100 * self.noise_k[rows], 0.0, excused)
         return rows[(self.error_e[rows] > 10 * r * (1.0 + it.e[rows]))
-                    | (self.error_k[rows] > 10 * r * np.abs(it.k[rows]) + 2 * self.noise_k[rows])]
+                    | (self.error_k[rows] > 10 * r * np.abs(it.k[rows]) + excused)]
 
     def estimate_and_refine(self) -> None:
         """Stage 4, halving every panel of the points whose estimate exceeds the tolerance."""
@@ -252,7 +265,7 @@ class _Graded:
             self.resolve(rows, np.concatenate([b, 0.5 * (b[:, 1:] + b[:, :-1])], axis=1))
             rows = rows[self.it.status[rows] == 0]
             self.estimate(rows)
-        self.it.status[self.loose(np.flatnonzero(self.it.status == 0))] = -5
+        self.it.status[self.loose(np.flatnonzero(self.it.status == 0), final=True)] = -5
 
 
 def solve(prob, rtol: float, maxiter: int | None = None) -> StripShapeResult:

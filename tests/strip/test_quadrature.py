@@ -1,0 +1,43 @@
+"""Panels of the strip's quadrature: boundary layers, the grading towards the pole of 1/s, the rule."""
+
+import numpy as np
+import pytest
+
+from lasmp.strip import quadrature
+
+
+def test_layer_breakpoints_follow_the_layer_and_mirror_for_the_back_face():
+    rate = np.array([1e4, 1.0, 0.0])
+    x0 = np.array([np.log(12.0), np.log(12.0), np.log(12.0)])
+    front = quadrature.layer_breakpoints(rate, [x0])
+    back = quadrature.layer_breakpoints(rate, [x0], face=1)
+    assert front.shape[0] == 3 and np.all((front >= 0) & (front <= 1))
+    inside = front[0][(front[0] > 0) & (front[0] < 1)]
+    assert inside.min() == pytest.approx((np.log(12.0) - 1.0) / 1e4) and inside.max() < 40 / 1e4  # thin layer
+    assert np.all((front[1] == 0) | (front[1] == 1)) and np.all(front[2] == 0)  # thick layer, none
+    np.testing.assert_array_equal(back, 1.0 - front)
+
+
+@pytest.mark.parametrize("e, k", [(5.5, 3.1), (0.9, -0.2), (2.0, 1.49)])
+def test_graded_rule_integrates_the_pole_of_1_over_s(e, k):
+    """∫₀¹ s⁻³ dξ = (s0 + s1)/(2 s0² s1²) for s = 1 + e − 2kξ to 1e-11 with 7 nodes, however close the pole."""
+    s0, s1 = 1 + e, 1 + e - 2 * k
+    d, face = quadrature.pole_distance(np.array([e]), np.array([k]))
+    assert face[0] == (1 if k > 0 else 0) and d[0] == pytest.approx(min(s0, s1) / (2 * abs(k)))
+    breaks = quadrature.pole_breakpoints(np.array([e]), np.array([k]))
+    xi, w = quadrature.rule(breaks, 7)
+    s = 1 + e - 2 * k * xi
+    assert float((w / s**3).sum()) == pytest.approx((s0 + s1) / (2 * s0**2 * s1**2), rel=1e-11)
+    plain_xi, plain_w = quadrature.rule(np.zeros((1, 0)), 7)
+    plain = float((plain_w / (1 + e - 2 * k * plain_xi) ** 3).sum())
+    if d[0] < 0.1:  # without the grading one panel is far off
+        assert abs(plain / ((s0 + s1) / (2 * s0**2 * s1**2)) - 1) > 1e-6
+
+
+def test_rule_drops_repeated_breakpoints():
+    xi, w = quadrature.rule(np.array([[0.5, 0.5, 0.0, 1.0], [0.25, 0.75, 0.75, 1.0]]), 3)
+    assert xi.shape == (2, 9)  # at most three panels a row
+    np.testing.assert_allclose(w.sum(axis=1), 1.0, rtol=1e-15)
+    assert np.all(w[0, 6:] == 0)  # the first row has two panels
+    empty = quadrature.rule(np.zeros((0, 3)), 5)
+    assert empty[0].shape[0] == 0
