@@ -4,8 +4,9 @@ Run by hand:  .venv/bin/python benchmarks/bench_strip.py [--quick]
 
 1. a 10,000-point sweep (T × σ0, 100 × 100 log-spaced, T ∈ [1, 1e6] s, σ0 ∈ [1, 1e6] 1/m,
    other parameters at the defaults; and the same at λ̄ = 3, μ2/μ1 = 100: strong curls)
-   solved in one call at rtol = 1e-10 (best of 5 runs; nit = Newton iterations, neval =
-   integrand nodes per point over all rules);
+   solved in one call at rtol = 1e-10 (best of 5 runs after an untimed one, lasmp.bench.time_call;
+   nit = Newton iterations, neval = integrand nodes per point over all rules; bad = status ≠ 0:
+   here −5, where α is nearly uniform and saturated and rounding limits the curvature);
 2. the naive loop (lasmp.strip.naive: scipy.integrate.quad of both equations inside
    scipy.optimize.fsolve, one point at a time, α from the scene's effects at each node) timed
    on a subsample, per point: at the routines' default tolerances, and at rtol = 1e-10
@@ -20,10 +21,10 @@ from __future__ import annotations
 
 import os
 import sys
-import time
 
 import numpy as np
 
+from lasmp.bench import time_call
 from lasmp.strip import naive, reference, temporary_shape_result
 from lasmp.strip.problem import set_up
 
@@ -34,15 +35,6 @@ N_TIGHT = 4 if QUICK else 10
 N_REF = 3 if QUICK else 6
 BASE = dict(stretch=1.5, H=1e-3, I0=1000.0, A=2e-5, mu1=1e6, mu2=5e6)
 CASES = {"defaults": {}, "λ̄=3, μ2/μ1=100": {"stretch": 3.0, "mu2": 1e8}}
-
-
-def timed(fn, repeats=1):
-    best, out = np.inf, None
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        out = fn()
-        best = min(best, time.perf_counter() - t0)
-    return out, best
 
 
 def load() -> float:
@@ -57,13 +49,12 @@ def main():
     rows = []
     for case, change in CASES.items():
         p = {**BASE, **change}
-        temporary_shape_result(T=T[:50], sigma0=sigma0[:50], **p)  # warm-up
-        fast, t_fast = timed(lambda: temporary_shape_result(T=T, sigma0=sigma0, rtol=1e-10, **p), repeats=5)
+        fast, t_fast = time_call(lambda: temporary_shape_result(T=T, sigma0=sigma0, rtol=1e-10, **p), repeats=5)
         sub = np.random.default_rng(1).choice(T.size, N_NAIVE, replace=False)
         prob = set_up({**p, "T": T[sub], "sigma0": sigma0[sub]})
-        loose, t_loose = timed(lambda: naive.solve(prob, None))
+        loose, t_loose = time_call(lambda: naive.solve(prob, None), repeats=1, warmup=0)
         tight_prob = set_up({**p, "T": T[sub[:N_TIGHT]], "sigma0": sigma0[sub[:N_TIGHT]]})
-        tight, t_tight = timed(lambda: naive.solve(tight_prob, 1e-10))
+        tight, t_tight = time_call(lambda: naive.solve(tight_prob, 1e-10), repeats=1, warmup=0)
         errors = {"fast": [], "loose": [], "tight": []}
         for j, i in enumerate(sub[:N_REF]):
             q = {**p, "T": T[i], "sigma0": sigma0[i]}
