@@ -154,6 +154,8 @@ def temporary_shapes(ds: xr.Dataset, x: str, length: float = 0.02, at=()) -> plt
         top = ys[2] + 0.3 * width
     ax.set_ylim(bottom * 1e3, top * 1e3)
     ax.set_xlim((-0.6 * step) * 1e3, ((len(shapes) - 0.4) * step) * 1e3)
+    wide = fig.get_size_inches()[0]
+    fig.set_size_inches(wide, max(2.5, 0.85 * wide * (top - bottom) / (len(shapes) * step) + 1.3))  # to the data
     ax.set_aspect("equal")
     ax.set_xlabel("x (mm)")
     ax.set_ylabel("y (mm)")
