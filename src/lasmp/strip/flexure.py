@@ -189,7 +189,7 @@ def _sums(e, k, xi, w, nets: Networks, noise: bool = False) -> Sums:
         Also the rounding estimates (else ``noise1``, ``noise2`` are None): each term of the sums
         (and α in it) carries a relative error of an ulp or two, independent from node to node, so
         the sums' errors are about ε (Σ (w t)²)^½; 4 ε (Σ (w t)²)^½ is taken (it bounded the error
-        against the mpmath reference wherever rounding decided it, tests/strip/test_accuracy.py).
+        against the mpmath reference wherever rounding decided it, tests/strip/test_strip_accuracy.py).
     """
     d = e[:, None] - 2.0 * k[:, None] * xi  # s − 1, exact near the original strip (F1)
     s = 1.0 + d

@@ -2,7 +2,7 @@
 
 Points: the defaults, and corners of the issue's box — σ0 ∈ [0, 1e6] 1/m, T ∈ [1, 1e6] s,
 λ̄ ∈ [1.01, 3], μ2/μ1 ∈ [1e-2, 1e2], H ∈ [1e-4, 1e-2] m (σ0 = 0 is the flat strip's closed form,
-tests/strip/test_limits.py):
+tests/strip/test_strip_limits.py):
 
 * every corner at σ0 = 1e6 1/m: thin boundary layers, σ0 H/λ̄ from 33 to 1e4 (near-flat where
   μ2 is small);
