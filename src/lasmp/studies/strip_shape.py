@@ -163,23 +163,28 @@ class StripShape(InflationStudy):
         swept = [p for p in points if p not in ("geometry", scene_dim)]
         numbers = {p: np.asarray(points[p], dtype=float) for p in swept}
         geometry, scene = np.asarray(points["geometry"]), np.asarray(points[scene_dim])
-        out, used = {}, {}
-        for g, sc in dict.fromkeys(zip(geometry.tolist(), scene.tolist())):
+        groups = list(dict.fromkeys(zip(geometry.tolist(), scene.tolist())))
+        scenes = {}
+        for _g, sc in groups:
+            kw = scene_keywords(scene_dim, sc, spec["scene_options"])
+            scenes[sc] = kw.get("scene") or Scene.named(kw["model"])
+        # the values each point used, recorded as <name>_used: the strip's recorded parameters and
+        # those any of the study's scenes read (the same columns for every point)
+        read = [p for p in dict.fromkeys([*MECHANICS, *recorded(), *(n for s in scenes.values()
+                                                                      for n in effects(s).parameters)])
+                if p not in swept and p in sweepable_parameters()]
+        out, used = {}, {p: np.full(n, np.nan) for p in read}
+        for g, sc in groups:
             on = (geometry == g) & (scene == sc)
             m = int(on.sum())
-            kw = scene_keywords(scene_dim, sc, spec["scene_options"])
-            the_scene = kw.get("scene") or Scene.named(kw["model"])
             params = {**spec["fixed"], **{p: v[on] for p, v in numbers.items()}}
-            res = temporary_shape_result(mode=spec["mode"], rtol=spec["rtol"], scene=the_scene, **params)
+            res = temporary_shape_result(mode=spec["mode"], rtol=spec["rtol"], scene=scenes[sc], **params)
             for name, field in RESULTS.items():
                 value = np.broadcast_to(np.asarray(getattr(res, field)), (m,))
                 out.setdefault(name, np.zeros(n, dtype=value.dtype))[on] = value
-            # the values each point used, recorded as <name>_used: the strip's recorded ones and the scene's
-            read = [p for p in dict.fromkeys([*MECHANICS, *recorded(), *effects(the_scene).parameters])
-                    if p not in swept and p in sweepable_parameters()]
             resolved = resolve(read, params)
             for p in read:
-                used.setdefault(p, np.full(n, np.nan))[on] = np.broadcast_to(resolved[p], (m,))
+                used[p][on] = np.broadcast_to(resolved[p], (m,))
         coords = {"point": np.arange(spec["start"], spec["stop"]), "geometry": ("point", geometry),
                   scene_dim: ("point", scene), "mode": spec["mode"],
                   **{p: ("point", v, attrs_for(p)) for p, v in numbers.items()},
