@@ -161,3 +161,61 @@ def second_network_sums(k: int, z, y, wa, b, rows, slope: bool = False, width=No
             K /= t
             dS[part] = np.einsum("ij,ij->i", w, inv) - p * np.einsum("ij,ij->i", w, K)
     return (S, dS) if slope else S
+
+
+def column_sums(a, b):
+    """Σ_i a_ij b_ij for every column j of C-contiguous (m, c) arrays, summed in the order of i.
+
+    ``einsum`` runs this as one fused pass with the columns innermost, so each column's sum is
+    accumulated row by row from the first: trailing rows of zero weight leave it unchanged and
+    the other columns never enter it.  (For c = 1 einsum would reduce the one column as a vector
+    instead, in another order: that column is summed beside a copy of itself.)
+    """
+    if a.shape[1] == 1:
+        return np.einsum("ij,ij->j", np.repeat(a, 2, axis=1), np.repeat(b, 2, axis=1))[:1]
+    return np.einsum("ij,ij->j", a, b)
+
+
+def node_major_sums(k: int, z, wa, wy, b, slope: bool = False):
+    """Quadrature sums of ΔP2 on fixed nodes stored node-major, and their ri-derivative.
+
+    With t = r^k = z + b and p = 3 − 2/k (:func:`second_network_kernel`: K = (t + y)/t^p)
+
+        S  = Σ_i wa_i K_i = Σ_i wa_i t_i^{1−p} + Σ_i (wa y)_i t_i^{−p},
+        S' = ∂S/∂b = (1 − p) Σ_i wa_i t_i^{−p} − p Σ_i (wa y)_i t_i^{−p−1}
+
+    (every term of each sum has one sign: no cancellation).
+
+    Parameters
+    ----------
+    z : ndarray, shape (m, c)
+        z = R̄^k − R̄i^k (or Z) at node i of column (point) j [m^k], C-contiguous.
+    wa, wy : ndarray, shape (m, c)
+        Weight × α × R̄^{k−3} at the nodes, and that times y = R̄^k; 0 on padding nodes.
+    b : ndarray, shape (c,)
+        ri^k [m^k] of each column.
+
+    Returns
+    -------
+    S : ndarray, shape (c,)
+    S' : ndarray, shape (c,) (only if ``slope``) [1/m^k]
+
+    Each column is summed in node order (:func:`column_sums`), so a point's sums depend on its
+    own nodes alone, not on the other columns or the padding rows of the array it sits in.
+    """
+    t = z + b
+    r = _kernel_power(k, t)
+    np.reciprocal(r, out=r)  # t^−p
+    S = column_sums(wy, r)
+    if slope:
+        dS = column_sums(wa, r)
+    r *= t  # t^{1−p}
+    S += column_sums(wa, r)
+    if not slope:
+        return S
+    r /= t
+    r /= t  # t^{−p−1}
+    p = kernel_exponent(k)
+    dS *= 1.0 - p
+    dS -= p * column_sums(wy, r)
+    return S, dS

@@ -193,22 +193,12 @@ def _drop_repeats(s, wall):
 
 
 @lru_cache(maxsize=64)
-def _panel_maps(n: int, M: int):
-    """Matrices that take M sorted panel ends to the nodes and weights of the n-point rule.
-
-    The node at x_i ∈ (0, 1) of panel j is a_j (1 − x_i) + a_{j+1} x_i and its weight
-    (a_{j+1} − a_j) w_i: both linear in the ends, so one matrix product each (BLAS) builds
-    the whole rule — much faster than broadcasting over a short axis of n nodes.
-    """
+def unit_rule(n: int):
+    """Nodes and weights of the n-point Gauss–Legendre rule on [0, 1] (read-only arrays)."""
     x, w = np.polynomial.legendre.leggauss(n)
     x, w = (x + 1.0) / 2.0, w / 2.0
-    nodes = np.zeros((M, (M - 1) * n))
-    weights = np.zeros((M, (M - 1) * n))
-    for j in range(M - 1):
-        cols = slice(j * n, (j + 1) * n)
-        nodes[j, cols], nodes[j + 1, cols] = 1.0 - x, x
-        weights[j, cols], weights[j + 1, cols] = -w, w
-    return nodes, weights
+    x.flags.writeable = w.flags.writeable = False
+    return x, w
 
 
 def gauss_legendre(breaks: np.ndarray, n: int):
@@ -222,6 +212,14 @@ def gauss_legendre(breaks: np.ndarray, n: int):
     Returns
     -------
     nodes, weights : ndarray, shape (N, (M − 1) n)
+        Node i of panel j is a_j + h_j x_i with h_j = a_{j+1} − a_j, its weight h_j w_i.
+
+    Elementwise (not a matrix product, which BLAS may round differently with the matrix's
+    shape): a node's value depends on its own panel only, whichever points share the call and
+    however many panels the widest of them has.
     """
-    to_nodes, to_weights = _panel_maps(n, breaks.shape[1])
-    return breaks @ to_nodes, breaks @ to_weights
+    x, w = unit_rule(n)
+    N = breaks.shape[0]
+    a = breaks[:, :-1, None]
+    h = np.diff(breaks, axis=1)[:, :, None]
+    return (a + h * x).reshape(N, -1), (h * w).reshape(N, -1)

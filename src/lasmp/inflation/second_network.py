@@ -21,13 +21,11 @@ import numpy as np
 from scipy.integrate import tanhsinh
 
 from lasmp.inflation import kinematics, quadrature
-from lasmp.inflation.pressure import second_network_kernel, second_network_sums
+from lasmp.inflation.pressure import second_network_kernel
+from lasmp.inflation.rule import NodeRule, rule_sums
 
 if TYPE_CHECKING:
     from lasmp.inflation.problem import Problem
-
-#: points per pass when building a rule: its temporaries then stay in the CPU cache.
-CHUNK = 256
 
 #: nodes per panel added for the rule that estimates the quadrature error.
 ERROR_EXTRA_NODES = 2
@@ -126,12 +124,10 @@ class _Panels:
 class GaussLegendre(_Panels):
     """Composite Gauss–Legendre rule on fixed panels; α precomputed at the nodes.
 
-    Points have different numbers of panels (the breakpoints of a point's layer and of its
-    kernel grading coincide or not), the rows of a rectangular array the most of all of them.
-    So the rule is stored with the points sorted by their panel count (``order``: storage row
-    → point, ``slot``: point → storage row), and every pass over CHUNK sorted rows reads only
-    the columns its widest row needs: in a sweep that skips most of the padding (about a
-    quarter of the nodes).
+    The rule is a :class:`lasmp.inflation.rule.NodeRule`: points sorted by their panel count
+    (the breakpoints of a point's layer and of its kernel grading coincide or not), stored
+    node-major in cache-sized chunks, each chunk as wide as its widest point; a point's sums
+    depend on its own nodes only (not on the batch it is solved in).
     """
 
     provides_slope: ClassVar[bool] = True
@@ -144,11 +140,8 @@ class GaussLegendre(_Panels):
         """The n-point rule on ``self.breaks``; ``full``: where the integral would end without a cut-off."""
         self.n = n
         self.panels = np.count_nonzero(np.diff(self.breaks, axis=1) > 0, axis=1)  # zero-width ones are last
-        self.order = np.argsort(self.panels, kind="stable")
-        self.slot = np.empty_like(self.order)
-        self.slot[self.order] = np.arange(self.order.size)
-        self.rule = self._rule(n)
-        self.neval = np.zeros(self.order.size, dtype=int)  # kernel evaluations (nodes of weight > 0) per point
+        self.rule = NodeRule(lambda points: self._rule_rows(n, points), self.panels * n)
+        self.neval = np.zeros(self.panels.size, dtype=int)  # kernel evaluations (nodes of weight > 0) per point
         # points whose integral stops at the layer's cut-off, and the bound on what it leaves out
         self.cut = self.breaks[:, -1] < full
         self.tail = quadrature.tail_fraction(rtol)
@@ -160,7 +153,7 @@ class GaussLegendre(_Panels):
     def _rule_rows(self, n, points):
         """z = R̄^k − R̄i^k, y = R̄^k and weight × α × R̄^{k−3} at the n-point rule's nodes.
 
-        For the points ``points``, on their first max(panels) panels.
+        For the points ``points``, on their first max(panels) panels (rows: points).
         """
         p, k = self.prob.p, self.prob.k
         s, w = quadrature.gauss_legendre(self.breaks[points, : self.panels[points].max() + 1], n)
@@ -171,50 +164,27 @@ class GaussLegendre(_Panels):
         z = kinematics.depth_measure(k, s, Rbar_i, Rbar)
         return z, z + Rbar_i**k, wa
 
-    def _rule(self, n):
-        """The n-point rule in storage order, built CHUNK rows at a time (cache-sized temporaries).
-
-        Columns a chunk does not need hold z = y = 1, weight 0 (another pass may read them).
-        """
-        N, M = self.breaks.shape[0], (self.breaks.shape[1] - 1) * n
-        z, y, wa = np.ones((N, M)), np.ones((N, M)), np.zeros((N, M))
-        for start in range(0, N, CHUNK):
-            part = slice(start, min(N, start + CHUNK))
-            zc, yc, wc = self._rule_rows(n, self.order[part])
-            m = zc.shape[1]
-            z[part, :m], y[part, :m], wa[part, :m] = zc, yc, wc
-        return z, y, wa
-
-    def _sum(self, rule, u, idx, n, slope=False, rows=None):
-        """ΔP2 (and dΔP2/du) of the points idx from an n-point rule's arrays.
-
-        ``rows``: the rows of ``rule`` that hold idx (default: the stored rule's storage rows).
-        """
-        z, y, wa = rule
+    def _pressure(self, S, u, idx, dS=None):
+        """ΔP2 = −(k − 1) μ2 c̄ S (and dΔP2/du from S' = dS/db) of the points idx at u."""
         m = -(self.prob.k - 1) * self.prob.p["mu2"][idx]
-        cbar, b = self.prob.irradiation_gap(u, idx), self.prob.inner_power(u, idx)
-        self.neval[idx] += self.panels[idx] * n
-        rows = self.slot[idx] if rows is None else rows
-        sort = np.argsort(rows, kind="stable")  # passes over rows of similar width
-        width = self.panels[idx[sort]] * n
-        sums = second_network_sums(self.prob.k, z, y, wa, b[sort], rows[sort], slope=slope, width=width)
-        S, dS = (sums, None) if not slope else sums
-        S = S[np.argsort(sort)]
-        if not slope:
+        cbar = self.prob.irradiation_gap(u, idx)
+        if dS is None:
             return m * cbar * S
-        dS = dS[np.argsort(sort)]
         # ΔP2 = m c̄ S(b), dc̄/db = −1  →  dΔP2/db = m (c̄ S' − S)
         return m * cbar * S, m * (cbar * dS - S) * self.prob.inner_power_slope(u, idx)
 
     def pressure(self, u, idx):
-        return self._sum(self.rule, u, idx, self.n)
+        self.neval[idx] += self.panels[idx] * self.n
+        return self._pressure(self.rule.sums(self.prob.k, self.prob.inner_power(u, idx), idx), u, idx)
 
     def pressure_slope(self, u, idx):
         """ΔP2 and dΔP2/du [Pa] on the same nodes."""
-        return self._sum(self.rule, u, idx, self.n, slope=True)
+        self.neval[idx] += self.panels[idx] * self.n
+        S, dS = self.rule.sums(self.prob.k, self.prob.inner_power(u, idx), idx, slope=True)
+        return self._pressure(S, u, idx, dS)
 
     def pulls(self):
-        return (self.prob.p["mu2"] > 0) & np.any(self.rule[2] > 0, axis=1)[self.slot]
+        return (self.prob.p["mu2"] > 0) & self.rule.positive
 
     def error(self, u, idx, value=None, signed=False):
         """|Q_{n+2} − Q_n| at u (``value``: Q_n there if known; ``signed``: without |·|).
@@ -224,17 +194,15 @@ class GaussLegendre(_Panels):
         ERROR_EXTRA_NODES = 2 more nodes is ρ^4 ≳ 30 times more accurate and |Q_{n+2} − Q_n|
         estimates the n-point error (measured against a 30-node rule over the issue's box:
         the true error is at most 5× the estimate, median 1×; tests/inflation/test_quadrature.py).
-        The finer rule is built and summed CHUNK points at a time (in storage order), never stored.
+        The finer rule is built and summed a chunk of points at a time, never stored.
         """
         if value is None:
             value = self.pressure(u, idx)
-        fine = np.empty(idx.size)
-        by_slot = np.argsort(self.slot[idx], kind="stable")
-        for start in range(0, idx.size, CHUNK):
-            part = by_slot[start : start + CHUNK]
-            points = idx[part]
-            n = self.n + ERROR_EXTRA_NODES
-            fine[part] = self._sum(self._rule_rows(n, points), u[part], points, n, rows=np.arange(points.size))
+        n = self.n + ERROR_EXTRA_NODES
+        self.neval[idx] += self.panels[idx] * n
+        S = rule_sums(self.prob.k, lambda points: self._rule_rows(n, points), self.panels * n,
+                      self.prob.inner_power(u, idx), idx)
+        fine = self._pressure(S, u, idx)
         return fine - value if signed else np.abs(fine - value) + self.truncation(idx, value)
 
     def truncation(self, idx, value):

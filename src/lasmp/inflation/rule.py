@@ -1,0 +1,110 @@
+"""A quadrature rule for a batch of points, stored node-major in chunks of points.
+
+The second network's integrators (:class:`lasmp.inflation.second_network.GaussLegendre` and
+:class:`lasmp.inflation.material.MaterialGaussLegendre`) evaluate the same fixed nodes at every
+step of the root search; their weighted sums are the solver's inner loop.  Two things shape how
+the rule is stored:
+
+* **cache**: the points are kept in chunks of ``CHUNK`` (sorted by their number of nodes, so a
+  chunk's narrower points waste little padding), and every pass over a chunk stays in the CPU
+  cache (a pass over the whole rule is memory-bound, about twice as slow);
+* **one point, one result**: a chunk is stored node-major, (nodes, points), and its sums run
+  over the nodes in order (:func:`lasmp.inflation.pressure.node_major_sums`), so a point's sum is
+  accumulated from its own nodes alone — the same value whichever points share its chunk, its
+  call or its block, and however much padding the widest of them needs.  (Row-major sums, as
+  before, reduce each row with a pairwise/SIMD scheme whose order depends on the row's padded
+  length: the last digits then depended on the batch.)
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import numpy as np
+
+from lasmp.inflation.pressure import node_major_sums
+
+#: points per chunk: a chunk's rule and the kernel's temporaries (about 8 arrays of nodes × CHUNK
+#: doubles) stay within the L2 cache for the usual 50–150 nodes of a point
+CHUNK = 256
+
+
+def node_major(rows):
+    """(z, y, wa) rows (c, m) of a chunk → C-contiguous node-major (z, wa, wa·y), each (m, c)."""
+    z, y, wa = rows
+    return np.ascontiguousarray(z.T), np.ascontiguousarray(wa.T), np.ascontiguousarray((wa * y).T)
+
+
+class NodeRule:
+    """A rule's nodes for N points, built and stored CHUNK points at a time, node-major.
+
+    Parameters
+    ----------
+    rows : callable
+        ``rows(points) -> (z, y, wa)``, each (len(points), m): the rule at the nodes of the points
+        ``points`` (z = R̄^k − R̄i^k or Z, y = R̄^k, wa = weight × α × the Jacobian), on as many
+        columns m as the widest of them needs (the others padded with weight 0).
+    width : ndarray of int, shape (N,)
+        Nodes of each point (its panels × nodes per panel), all first in its row.
+
+    Attributes
+    ----------
+    order : ndarray of int
+        Storage position → point (sorted by width, stable).
+    slot : ndarray of int
+        Point → storage position.
+    chunks : list of tuple
+        Per chunk of CHUNK storage positions: (z, wa, wy), each (m_chunk, c) node-major.
+    positive : ndarray of bool, shape (N,)
+        Points with any node of weight > 0.
+    """
+
+    def __init__(self, rows: Callable, width):
+        self.width = np.asarray(width)
+        N = self.width.size
+        self.order = np.argsort(self.width, kind="stable")
+        self.slot = np.empty_like(self.order)
+        self.slot[self.order] = np.arange(N)
+        self.chunks = [node_major(rows(self.order[start:start + CHUNK])) for start in range(0, N, CHUNK)]
+        self.positive = np.zeros(N, dtype=bool)
+        for start, (_, wa, _) in zip(range(0, N, CHUNK), self.chunks):
+            self.positive[self.order[start:start + CHUNK]] = np.any(wa > 0, axis=0)
+
+    def sums(self, k: int, b, idx, slope: bool = False):
+        """S (and S') of :func:`lasmp.inflation.pressure.node_major_sums` for the points ``idx`` at ri^k = ``b``."""
+        S = np.empty(idx.size)
+        dS = np.empty(idx.size) if slope else None
+        slots = self.slot[idx]
+        by_slot = np.argsort(slots, kind="stable")
+        slots = slots[by_slot]
+        bounds = np.searchsorted(slots, np.arange(0, len(self.chunks) + 1) * CHUNK)
+        for c, (lo, hi) in enumerate(zip(bounds[:-1], bounds[1:])):
+            if hi == lo:
+                continue
+            where = by_slot[lo:hi]
+            z, wa, wy = self.chunks[c]
+            m = int(self.width[idx[where]].max())
+            cols = slots[lo:hi] - c * CHUNK
+            if cols.size == z.shape[1]:  # the whole chunk (in order, as the slots are sorted)
+                z, wa, wy = z[:m], wa[:m], wy[:m]
+            else:
+                z, wa, wy = (a[:m].take(cols, axis=1) for a in (z, wa, wy))
+            out = node_major_sums(k, z, wa, wy, b[where], slope)
+            if slope:
+                S[where], dS[where] = out
+            else:
+                S[where] = out
+        return (S, dS) if slope else S
+
+
+def rule_sums(k: int, rows: Callable, width, b, idx):
+    """S of a rule built for the points ``idx`` only, CHUNK of them at a time (by width), and not kept.
+
+    ``rows(points)`` and ``width`` as for :class:`NodeRule` (``width`` of all points); ``b`` (len(idx),).
+    """
+    S = np.empty(idx.size)
+    by_width = np.argsort(width[idx], kind="stable")
+    for start in range(0, idx.size, CHUNK):
+        part = by_width[start:start + CHUNK]
+        S[part] = node_major_sums(k, *node_major(rows(idx[part])), b[part])
+    return S
