@@ -11,9 +11,9 @@ import warnings
 
 import numpy as np
 
-from lasmp.inflation import kinematics
+from lasmp.inflation import blocks, kinematics
 from lasmp.inflation.assemble import METHODS
-from lasmp.inflation.problem import set_up
+from lasmp.inflation.problem import check, set_up
 from lasmp.inflation.result import STATUS, TemporaryRadiusResult
 from lasmp.params.checks import check_choice, check_range
 from lasmp.params.vocabulary import check_value
@@ -84,6 +84,24 @@ def temporary_radius_result(
     check_choice("quadrature", quadrature, QUADRATURES)
     if not (quadrature == "quad" and rtol is None):
         check_value("rtol", rtol)  # lasmp.params.vocabulary: 1e-15 <= rtol <= 0.1
+    kw = dict(model=model, rtol=rtol, scene=scene, quadrature=quadrature, maxiter=maxiter, nodes=nodes,
+              time_rtol=time_rtol)
+    scenes = []
+
+    def solve(q, prog, _):
+        res = _temporary_radius_result(geometry, q, prog, **kw)
+        scenes.append(res.scene)
+        return res.fields()
+
+    blocked = blocks.run(solve, params, program, check=lambda: check(geometry, model, scene, params,
+                                                                     quadrature=quadrature))
+    if blocked is None:
+        return _temporary_radius_result(geometry, params, program, **kw)
+    return TemporaryRadiusResult.from_flat(blocked[1], scenes[0], **blocked[0])
+
+
+def _temporary_radius_result(geometry, params, program, *, model, rtol, scene, quadrature, maxiter, nodes, time_rtol):
+    """:func:`temporary_radius_result` on one batch of points (all of them, or one block)."""
     if program is None and nodes is None:
         prob = set_up(geometry, model, scene, params, quadrature=quadrature)
         if not couples(prob):
@@ -168,6 +186,17 @@ def pressure_difference(geometry: str, ri, *, network: str = "total", model: str
     check_choice("network", network, NETWORKS)
     check_choice("quadrature", quadrature, [q for q, m in METHODS.items() if m.integrator is not None])
     ri = check_range("ri", ri, lower=0.0, lower_inclusive=False, unit="m")
+    kw = dict(network=network, model=model, scene=scene, rtol=rtol, quadrature=quadrature)
+    blocked = blocks.run(lambda q, prog, ex: {"dP": _pressure_difference(geometry, ex["ri"], q, prog, **kw)},
+                         params, program, {"ri": ri},
+                         check=lambda: check(geometry, model, scene, params, quadrature=quadrature))
+    if blocked is None:
+        return _pressure_difference(geometry, ri, params, program, **kw)
+    return blocked[0]["dP"].reshape(blocked[1])
+
+
+def _pressure_difference(geometry, ri, params, program, *, network, model, scene, rtol, quadrature):
+    """:func:`pressure_difference` on one batch of points."""
     prob = set_up(geometry, model, scene, params, quadrature=quadrature, shape=ri.shape)
     second = None
     if program is not None or couples(prob):  # the body's networks, on panels in Z
@@ -205,6 +234,15 @@ def alpha_profile(geometry: str, depth, *, model: str = "general", scene=None, *
         α, shape of ``depth`` broadcast with the parameters.
     """
     d = check_range("depth", depth, lower=0.0, upper=1.0)
+    blocked = blocks.run(lambda q, _, ex: {"alpha": _alpha_profile(geometry, ex["depth"], model, scene, q)}, params,
+                         extra={"depth": d}, check=lambda: check(geometry, model, scene, params))
+    if blocked is None:
+        return _alpha_profile(geometry, d, model, scene, params)
+    return blocked[0]["alpha"].reshape(blocked[1])
+
+
+def _alpha_profile(geometry, d, model, scene, params):
+    """:func:`alpha_profile` on one batch of points."""
     prob = set_up(geometry, model, scene, params, shape=d.shape)
     p = prob.p
     if couples(prob):  # α and the light evolved together: the depth integration of lasmp.inflation.coupled

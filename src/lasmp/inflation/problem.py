@@ -133,3 +133,13 @@ def set_up(geometry, model="general", scene=None, params=None, *, quadrature="ga
     flat["ubar"] = kinematics.displacement_ratio(flat["Ri"], flat["Rbar_i"])  # irradiation displacement ratio
     flat["Ebar"] = kinematics.stretch_ratio(k, flat["ubar"])  # (R̄i^k − Ri^k)/Ri^k
     return Problem(fx, flat, shape, sc)
+
+
+def check(geometry, model="general", scene=None, params=None, *, quadrature="gauss_legendre") -> None:
+    """Validate a call as :func:`set_up` does, without broadcasting its parameters (cheap at any size).
+
+    A blocked call (:mod:`lasmp.inflation.blocks`) runs this once first, so it reports a bad
+    value exactly as the unblocked call would, before any block is solved.
+    """
+    fx = assemble.effects(resolve(model, scene), geometry, quadrature)
+    inflation_parameters(geometry, fx.parameters, params or {})

@@ -159,9 +159,9 @@ def add_breakpoints(base, extra, end, slack: float = ADD_SLACK) -> np.ndarray:
     big = np.full((N, 1), np.inf)
     own = np.minimum(np.concatenate([big, gaps], axis=1), np.concatenate([gaps, big], axis=1))
     own = np.where(own > 0, own, np.inf)  # repeats (padding) count as having no neighbour
-    span = 2.0 * float(np.max(end)) + 1.0  # rows laid end to end: one searchsorted for all of them
-    offset = (np.arange(N) * span)[:, None]
-    i = np.searchsorted((base + offset).ravel(), (extra + offset).ravel()).reshape(extra.shape) - np.arange(N)[:, None] * M
+    # per row, how many base breakpoints lie below each extra one (exact comparisons, row by row: laying the
+    # rows end to end for one searchsorted would round them by an offset that depends on the batch)
+    i = np.count_nonzero(base[:, None, :] < extra[:, :, None], axis=2)
     above = np.take_along_axis(base, np.clip(i, 0, M - 1), axis=1)
     below = np.take_along_axis(base, np.clip(i - 1, 0, M - 1), axis=1)
     near = np.minimum(np.abs(above - extra), np.abs(extra - below))

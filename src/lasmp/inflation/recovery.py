@@ -49,9 +49,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from lasmp import light
-from lasmp.inflation import assemble, quadrature
+from lasmp.inflation import assemble, blocks, quadrature
 from lasmp.inflation.material import radius_and_depth, to_material
-from lasmp.inflation.result import TemporaryRadiusResult
+from lasmp.inflation.problem import check
+from lasmp.inflation.result import FIELDS, TemporaryRadiusResult
 from lasmp.params.inflation import defaults
 from lasmp.scene import resolve
 
@@ -226,10 +227,17 @@ def recovery_parameters(geometry: str, params: dict, **given) -> dict:
     return out
 
 
+def all_parameters(geometry, model, scene, params, given) -> dict:
+    """The call's parameters with the recovery light's (``given``, defaults filled in)."""
+    rec_params = recovery_parameters(geometry, params, **given)
+    d = defaults(geometry)  # the recovery light's attenuation reads its parameters even where programming does not
+    rec_params.update({n: params.get(n, d[n]) for n in light.ATTENUATIONS[resolve(model, scene)["attenuation"]].parameters})
+    return {**params, **rec_params}
+
+
 def combine(temporary, recovered, acts, ok, body, shape) -> RecoveredRadiusResult:
     """The recovery's result: the temporary values where nothing is cleaved, its failure where it failed."""
-    flat = {n: np.asarray(getattr(recovered, n)).reshape(-1).copy()
-            for n in ("x", "displacement", "status", "error", "nfev", "neval", "nit")}
+    flat = {n: np.asarray(getattr(recovered, n)).reshape(-1).copy() for n in FIELDS}
     t = {n: np.asarray(getattr(temporary, n)).reshape(-1) for n in flat}
     keep = ~acts | ~ok
     for n in flat:
@@ -281,14 +289,36 @@ def recovered_radius_result(geometry: str, *, T_recovery, B=None, sigma0_recover
     RecoveredRadiusResult
         ``x`` = ri_rec [m], arrays of the broadcast parameter shape; ``temporary`` holds ri_temp.
     """
+    given = {n: v for n, v in dict(T_recovery=T_recovery, B=B, sigma0_recovery=sigma0_recovery,
+                                    power_recovery=power_recovery).items() if v is not None}
+    kw = dict(rtol=rtol, scene=scene, model=model, maxiter=maxiter, time_rtol=time_rtol, nodes=nodes)
+    found = []
+
+    def solve(q, prog, ex):
+        res = _recovered_radius_result(geometry, q, prog, ex, **kw)
+        found.append(res.scene)
+        flat = res.fields()
+        flat.update({f"temporary_{n}": v for n, v in res.temporary.fields().items()})
+        flat.update(loaded=res.loaded.reshape(-1), reference=res.reference.reshape(-1))
+        return flat
+
+    blocked = blocks.run(solve, params, program, given,
+                         check=lambda: check(geometry, model, scene, all_parameters(geometry, model, scene, params, given)))
+    if blocked is None:
+        return _recovered_radius_result(geometry, params, program, given, **kw)
+    flat, shape = blocked
+    res = RecoveredRadiusResult.from_flat(shape, found[0], **{n: flat[n] for n in FIELDS})
+    res.temporary = TemporaryRadiusResult.from_flat(shape, found[0], **{n: flat[f"temporary_{n}"] for n in FIELDS})
+    res.loaded, res.reference = flat["loaded"].reshape(shape), flat["reference"].reshape(shape)
+    return res
+
+
+def _recovered_radius_result(geometry, params, program, given, *, rtol, scene, model, maxiter, time_rtol, nodes):
+    """:func:`recovered_radius_result` on one batch of points (``given``: the recovery light's arguments)."""
     from lasmp.inflation.program import set_up_body
 
     sc = resolve(model, scene)
-    rec_params = recovery_parameters(geometry, params, T_recovery=T_recovery, B=B, sigma0_recovery=sigma0_recovery,
-                                     power_recovery=power_recovery)
-    d = defaults(geometry)  # the recovery light's attenuation reads its parameters even where programming does not
-    rec_params.update({n: params.get(n, d[n]) for n in light.ATTENUATIONS[sc["attenuation"]].parameters})
-    body = set_up_body(geometry, model, scene, {**params, **rec_params}, program)
+    body = set_up_body(geometry, model, scene, all_parameters(geometry, model, scene, params, given), program)
     rec = RecoveryLight.of(body, geometry, sc)
     coupled_light = getattr(rec.attenuation, "couples", False)
     if coupled_light:  # α and the light evolve together (1.24): lasmp.inflation.coupled

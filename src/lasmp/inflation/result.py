@@ -17,6 +17,10 @@ from lasmp.status import messages
 STATUS: dict[int, str] = messages("inflation")
 
 
+#: the per-point arrays of a result, as :meth:`TemporaryRadiusResult.from_flat` takes them
+FIELDS = ("x", "displacement", "status", "error", "nfev", "neval", "nit")
+
+
 @dataclass
 class TemporaryRadiusResult:
     """Per-point outcome of a temporary-radius solve (like scipy.optimize.elementwise's results).
@@ -58,6 +62,10 @@ class TemporaryRadiusResult:
     neval: np.ndarray
     nit: np.ndarray
     scene: Scene = field(default=None)
+
+    def fields(self) -> dict:
+        """The per-point arrays (:data:`FIELDS`) by name, flat."""
+        return {n: np.asarray(getattr(self, n)).reshape(-1) for n in FIELDS}
 
     def __repr__(self) -> str:
         return (
