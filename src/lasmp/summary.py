@@ -47,20 +47,29 @@ def study_summary(study, figures=(), results: str | Path = ".") -> dict:
     out = {"study": study.name, "kind": study.kind, "points": study.size, "store": study.path,
            "figures": [f"results/figures/{stem}.png" for stem in figures]}
     with xr.open_dataset(path, engine=ENGINE, chunks={}) as ds:
-        if "status" not in ds:
-            out["outcomes"] = 0
-            out["note"] = "closed form or fixed quadrature: no solver status"
-            return out
-        values, counts = np.unique(np.asarray(ds["status"].values), return_counts=True)
-        dims = list(ds["status"].dims)
-    tally = {int(v): int(c) for v, c in zip(values, counts)}
-    out["outcomes"] = int(sum(tally.values()))
+        names = [v for v in ds.data_vars if v == "status" or v.startswith("status_")]
+        tallies = {}
+        for name in names:  # status, and e.g. status_rec of the recovery solve
+            values, counts = np.unique(np.asarray(ds[name].values), return_counts=True)
+            tallies[name] = ({int(v): int(c) for v, c in zip(values, counts)}, list(ds[name].dims))
+    if not tallies:
+        out["outcomes"] = 0
+        out["note"] = "closed form or fixed quadrature: no solver status"
+        return out
+    tally, dims = tallies.pop("status") if "status" in tallies else tallies.pop(next(iter(tallies)))
+    out.update(_counted(tally))
     out["outcome_dims"] = dims
-    out["converged"] = tally.get(codes.CONVERGED, 0)
-    out["not_measured"] = tally.get(NOT_FAILURES[1], 0)
-    out["failed"] = {str(c): {"count": n, "message": codes.describe(c)} for c, n in sorted(tally.items())
-                     if c not in NOT_FAILURES}
+    for name, (other, _) in tallies.items():  # further solves of each point, counted the same way
+        out[name] = _counted(other)
     return out
+
+
+def _counted(tally: Mapping[int, int]) -> dict:
+    """outcomes, converged, not_measured and failed (code → count and message) of a tally."""
+    return {"outcomes": int(sum(tally.values())), "converged": tally.get(codes.CONVERGED, 0),
+            "not_measured": tally.get(NOT_FAILURES[1], 0),
+            "failed": {str(c): {"count": n, "message": codes.describe(c)} for c, n in sorted(tally.items())
+                       if c not in NOT_FAILURES}}
 
 
 def run_summary(run, results: str | Path = ".") -> dict:
@@ -70,7 +79,9 @@ def run_summary(run, results: str | Path = ".") -> dict:
 
 
 def failures(entry: Mapping) -> int:
-    return sum(f["count"] for f in entry.get("failed", {}).values())
+    """Failed solves of a study, its further solves (``status_*``) included."""
+    extra = [v for k, v in entry.items() if k.startswith("status_") and isinstance(v, Mapping)]
+    return sum(f["count"] for e in (entry, *extra) for f in e.get("failed", {}).values())
 
 
 def format_table(summary: Mapping) -> str:
@@ -82,6 +93,10 @@ def format_table(summary: Mapping) -> str:
         lines.append(f"  {name:<20} {e['kind']:<18} {e['points']:>9,} {converged!s:>10} {failures(e):>7}  {e['store']}")
         for code, f in e.get("failed", {}).items():
             lines.append(f"      status {code}: {f['count']} x {f['message']}")
+        for key, extra in e.items():
+            if key.startswith("status_") and isinstance(extra, Mapping):
+                for code, f in extra.get("failed", {}).items():
+                    lines.append(f"      {key} {code}: {f['count']} x {f['message']}")
     figures = sum(len(e["figures"]) for e in summary.values())
     lines.append(f"  figures: {figures} in results/figures/ (PNG and SVG)")
     return "\n".join(lines)

@@ -1,0 +1,32 @@
+"""lasmp.summary counts every solve a store records: status, and status_<name> of further solves."""
+
+import numpy as np
+import xarray as xr
+
+from lasmp import summary
+from lasmp.sweep import Study
+
+
+def test_every_status_variable_is_counted_with_its_messages(tmp_path):
+    study = Study("c", "shape_memory_cycle", {}, {"T": [1.0, 2.0, 3.0]})
+    (tmp_path / "results").mkdir()
+    xr.Dataset({"ri_temp": ("T", [0.04, 0.05, 0.06]), "status": ("T", [0, -2, 0]),
+                "status_rec": ("T", [0, 0, -3])}, coords={"T": [1.0, 2.0, 3.0]}).to_netcdf(
+        tmp_path / "results" / "c.h5", engine="h5netcdf")
+    entry = summary.study_summary(study, ["c"], tmp_path)
+    assert entry["outcomes"] == 3 and entry["converged"] == 2
+    assert entry["failed"] == {"-2": {"count": 1, "message": "maximum number of iterations reached"}}
+    assert entry["status_rec"]["failed"] == {"-3": {"count": 1, "message": "non-finite value encountered"}}
+    assert summary.failures(entry) == 2
+    text = summary.format_table({"c": entry})
+    assert "status -2: 1 x maximum number of iterations reached" in text
+    assert "status_rec -3: 1 x non-finite value encountered" in text
+
+
+def test_a_store_without_status_has_no_outcomes(tmp_path):
+    study = Study("a", "alpha_profile", {}, {"depth": [0.0, 1.0]})
+    (tmp_path / "results").mkdir()
+    xr.Dataset({"alpha": ("depth", np.array([1.0, 0.5]))}, coords={"depth": [0.0, 1.0]}).to_netcdf(
+        tmp_path / "results" / "a.h5", engine="h5netcdf")
+    entry = summary.study_summary(study, [], tmp_path)
+    assert entry["outcomes"] == 0 and "no solver status" in entry["note"] and summary.failures(entry) == 0
