@@ -102,8 +102,11 @@ def inflation_parameters(geometry: str, needed: Iterable[str], params: Mapping) 
     known = known_parameters(geometry)
     wanted = set(MECHANICS) | set(needed)
     p = {k: as_float_array(k, params[k]) for k in params if k != "schedule"}
-    for name in sorted(wanted - set(p) - {"schedule"}, key=lambda n: (_ORDER.index(n) if n in _ORDER else 9, n)):
-        p[name] = as_float_array(name, known[name].default_for(geometry, p if name == "Rbar_i" else {}))
+    # plain defaults first, then those that follow other parameters (R̄i = 3 Ri, sigma0_recovery = sigma0),
+    # each with the values given or resolved so far
+    missing = sorted(wanted - set(p) - {"schedule"}, key=lambda n: (callable(known[n].default), n))
+    for name in missing:
+        p[name] = as_float_array(name, known[name].default_for(geometry, p))
     _validate(p)
     try:
         shape = np.broadcast_shapes(*(v.shape for v in p.values()))
