@@ -248,3 +248,28 @@ def test_mgdcm_unloads_a_fold_pressed_against_the_pole():
     assert r.fold_angle_irradiated[0] == pytest.approx(theta_star, abs=1e-9)
     theta_bar = irradiated_fold_law(KF, Kstar, np.pi, theta_star)[1]
     assert r.history.fold_angle.values[-1, 0] == pytest.approx(theta_bar, abs=1e-9)
+
+
+def test_a_cycle_logs_its_phases_and_every_increment_as_it_goes(caplog):
+    # issue 9 item 4: a long cycle is seen in its job's log while it runs
+    with caplog.at_level("INFO", logger="lasmp.origami"):
+        r = shape_memory_cycle(patterns.bird())
+    messages = [rec.getMessage() for rec in caplog.records]
+    increments = [m for m in messages if m.startswith("increment ")]
+    assert len(increments) == r.n_increments > 5
+    n_paths = sum(1 for m in messages if m.startswith("path to "))
+    assert n_paths == 2  # loading and unloading, each announced at its end
+    assert any(m.startswith("stage 1 of 1: loading to ε = 1") for m in messages)
+    assert any(m.startswith("unloading from ε = 1") for m in messages)
+    assert all(rec.levelname == "INFO" for rec in caplog.records)
+    # the last increment of the loading reaches the target
+    loading = messages[: next(i for i, m in enumerate(messages) if m.startswith("path to 1"))]
+    assert "ε = 1," in [m for m in loading if m.startswith("increment ")][-1]
+
+
+def test_a_failed_path_logs_a_warning(caplog):
+    with caplog.at_level("INFO", logger="lasmp.origami"):
+        r = shape_memory_cycle(patterns.bird(), max_increments=2)
+    assert not r.ok
+    warnings = [rec.getMessage() for rec in caplog.records if rec.levelname == "WARNING"]
+    assert len(warnings) == 1 and "has not reached the target" in warnings[0]

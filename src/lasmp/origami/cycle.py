@@ -33,6 +33,7 @@ result's ``first_intersection_step``.  The history is built in
 from __future__ import annotations
 
 from collections.abc import Mapping
+import logging
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -47,6 +48,9 @@ from lasmp.origami.problem import OrigamiProblem
 from lasmp.origami.structure import check_supports
 from lasmp.params.checks import check_choice, suggest
 from lasmp.scene import OPTIONS, Scene, as_values
+
+#: the phases of a cycle as they start (INFO); the increments of each path log in lasmp.origami.mgdcm
+log = logging.getLogger(__name__)
 
 #: scene value of ``light_reactive`` → the element families (names) that get a second network
 LIGHT_REACTIVE = {name: (family,) for name, family in REACTIVE_FAMILIES.items()}
@@ -259,6 +263,7 @@ class _Run:
         u, eps, ref = None, 0.0, None
         outside = np.zeros(self.s.n_folds, dtype=bool)
         for j, stage in enumerate(self.prog.stages):
+            log.info("stage %d of %d: loading to ε = %g", j + 1, len(self.prog.stages), stage.load_factor)
             path = follow_path(self.current, u, eps, target=stage.load_factor, reference_angles=ref, **self.options)
             self._add(path, 0 if j == 0 else 3, j)
             if not path.ok:
@@ -278,7 +283,9 @@ class _Run:
             if not eq.ok:
                 return self._fail(eq.status, "irradiation",
                                   f"re-equilibration after irradiation failed: {STATUS_MESSAGES[eq.status]}")
+            log.info("stage %d irradiated: re-equilibrated in %d iterations", j + 1, eq.iterations)
             u, eps, ref = eq.u, stage.load_factor, eq.angles
+        log.info("unloading from ε = %g", eps)
         unloading = follow_path(self.current, u, eps, target=0.0, reference_angles=ref, **self.options)
         self._add(unloading, 1, len(self.prog.stages))
         if not unloading.ok:
@@ -336,6 +343,7 @@ class _Run:
                 step *= 0.5
                 continue
             u, ref, phi = eq.u, eq.angles, target
+            log.info("recovery at t = %.6g s: network fraction left %.4g, %d iterations", time, target, eq.iterations)
             states.append((eq.u, eq.angles, eq.iterations))
         if states:
             from lasmp.origami.mgdcm import PathResult

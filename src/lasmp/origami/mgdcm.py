@@ -43,6 +43,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import logging
+
 import numpy as np
 
 from lasmp.origami.assembly import Model
@@ -52,6 +54,10 @@ from lasmp.origami.equilibrium import (  # noqa: F401  (re-exported: the path AP
     check_tangent, converged, equilibrate, factorize, force_scale, residual_state,
 )
 from lasmp.params.checks import check_range
+
+#: one line per converged increment and per finished path (INFO; WARNING when it failed): a job's log
+#: shows a long cycle as it goes (workflow/scripts/job.py configures it), a library call prints nothing unless asked
+log = logging.getLogger(__name__)
 
 
 @dataclass
@@ -274,11 +280,15 @@ def follow_path(
         hist_lam.append(lam)
         hist_th.append(angles.copy())
         hist_it.append(steps.evaluations)
+        log.info("increment %d (%s): ε = %.6g, at %.6g of the target %g, %d iterations, %d cut-backs",
+                 increment, control, lam, position(u, lam), target, steps.evaluations, cutbacks)
         if crossed or abs(position(u, lam) - target) <= 1e-14 * max(1.0, abs(target)):
             status, message = OK, "target reached"
             break
     if status == MAX_INCREMENTS:
         message = f"{max_increments} increments done, ε = {lam:.6g} has not reached the target {target:g}"
+    log.log(logging.INFO if status == OK else logging.WARNING, "path to %g (%s): %s after %d increments",
+            target, control, message, len(hist_lam) - 1)
     return PathResult(
         u=np.array(hist_u),
         load_factor=np.array(hist_lam),
