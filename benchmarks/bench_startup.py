@@ -1,0 +1,98 @@
+"""Start-up cost of the pipeline: what Snakemake's parse and each job import, against importing everything.
+
+Run by hand:  .venv/bin/python benchmarks/bench_startup.py [--repeats 5]
+
+Every Snakemake job is a fresh Python process, so what it imports before its first point is paid
+once per job (issue: "no heavy imports at Snakefile parse or job start that the job does not
+need; measure them"). Each row is a fresh interpreter (the minimum wall time of ``--repeats``
+runs, so other work on the machine inflates it less) and lists which of the heavy packages it
+loaded:
+
+* ``plan`` — what the Snakefile imports to plan a run (``lasmp.pipeline``) and the plan itself;
+* ``job start`` — what ``workflow/scripts/job.py`` imports before it solves (``lasmp.store``,
+  ``lasmp.studies``);
+* ``job: <kind>`` — job start plus one small job of that kind run to the end (its solver's imports
+  and a first solve), for the kinds of the default study;
+* baseline ``everything`` — the same interpreter importing every lasmp subpackage eagerly (the
+  solvers, the plots with matplotlib, mpmath), i.e. what a job would pay if lasmp's ``__init__``
+  imported its submodules or the job script imported the whole package.
+
+Measured (2026-12-16, load 1.9, minimum of 2): empty interpreter 0.02 s; plan 0.50 s (numpy, yaml;
+``lasmp.origami``'s package is lazy, PEP 562, so no solver); job start 0.60 s (xarray and pandas:
+the job returns a Dataset and writes it); a first job run to the end 1.2–1.7 s by kind (its solver,
+scipy; dask is loaded by xarray itself, ``xarray.namedarray.pycompat``, when it is installed);
+importing everything 2.08 s, with matplotlib and mpmath that no solver job needs.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+HEAVY = ("scipy", "xarray", "h5py", "h5netcdf", "dask", "matplotlib", "mpmath", "pandas", "yaml", "lasmp.origami",
+         "lasmp.inflation", "lasmp.strip", "lasmp.plots")
+
+#: one small job per kind of the default study (the job's spec as the plan writes it)
+PLAN = """
+import yaml
+from lasmp.pipeline import load_run
+run = load_run(yaml.safe_load(open({config!r})))
+"""
+JOB_START = "from lasmp.store import write_atomic\nfrom lasmp.studies import describe_job, job_outcome, run_job\n"
+EVERYTHING = ("import lasmp.inflation, lasmp.origami, lasmp.strip, lasmp.plots, lasmp.reference, lasmp.studies, "
+              "lasmp.store, lasmp.streaming\nimport lasmp.origami.fold\n")
+
+
+def first_jobs(config: Path) -> dict[str, dict]:
+    """The first planned job of each study kind of the default study (its spec)."""
+    import yaml
+
+    from lasmp.pipeline import load_run
+
+    run = load_run(yaml.safe_load(config.read_text()))
+    out = {}
+    for name in run.default_studies():
+        for job in run.studies[name].jobs:
+            out.setdefault(job.spec["kind"], job.spec)
+            break
+    return out
+
+
+def fresh(code: str, repeats: int) -> tuple[float, list[str]]:
+    """Minimum wall time (s) of ``code`` in a fresh interpreter, and the heavy packages it loaded."""
+    probe = code + f"\nimport sys, json\nprint(json.dumps([m for m in {HEAVY!r} if m in sys.modules]))\n"
+    best, loaded = float("inf"), []
+    for _ in range(repeats):
+        start = time.perf_counter()
+        proc = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, cwd=ROOT)
+        best = min(best, time.perf_counter() - start)
+        if proc.returncode:
+            raise RuntimeError(proc.stderr[-2000:])
+        loaded = json.loads(proc.stdout.strip().splitlines()[-1])
+    return best, loaded
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--repeats", type=int, default=5)
+    args = parser.parse_args()
+    config = ROOT / "config" / "config.yaml"
+    rows = [("python (empty interpreter)", "pass\n"), ("plan (Snakefile's imports + plan)", PLAN.format(config=str(config))),
+            ("job start (job.py's imports)", JOB_START)]
+    for kind, spec in first_jobs(config).items():
+        rows.append((f"job: {kind} (first job, run)", JOB_START + f"ds = run_job({spec!r})\n"))
+    rows.append(("baseline: everything imported", EVERYTHING))
+    print(f"fresh interpreters, minimum of {args.repeats} runs each; load {open('/proc/loadavg').read().split()[0]}")
+    print(f"{'what':48s} {'wall s':>7s}  heavy packages loaded")
+    for label, code in rows:
+        wall, loaded = fresh(code, args.repeats)
+        print(f"{label:48s} {wall:7.2f}  {', '.join(loaded) or '-'}")
+
+
+if __name__ == "__main__":
+    main()
