@@ -64,11 +64,25 @@ def _expected_attrs(var, attrs):
 ESTIMATES = {"error": 1e-13 * 0.03}
 
 
-def _equal_values(name, new, old):
+#: a sum that cancels where it crosses zero (ΔP = ΔP1 + ΔP2 of a path through the root): its rounding
+#: is that of its terms, so it is compared to 1e-13 of them (the terms themselves to 1e-13 of
+#: their own values).  Near the root ΔP is ~1e-4 of ΔP1: a last-digit change of the quadrature's
+#: nodes or of its summation order (a point's sums summed node by node, independent of its batch,
+#: since 9ec982e) moved ΔP there by 2e-16 of ΔP1, which is 4e-13 of ΔP.
+CANCELLING = {"dP_total": ("dP_original", "dP_second")}
+
+
+def _equal_values(name, new, old, ref=None):
     a, b = np.asarray(new.values), np.asarray(old.values)
     assert a.shape == b.shape, name
     if b.dtype.kind == "f":
-        atol = ESTIMATES.get(name.split(": ")[-1], 0.0)
+        var = name.split(": ")[-1]
+        atol = ESTIMATES.get(var, 0.0)
+        if var in CANCELLING and ref is not None:
+            scale = sum(np.abs(np.asarray(ref[t].values)) for t in CANCELLING[var])
+            worst = np.max(np.abs(a - b) / np.maximum(scale, np.abs(b)))
+            assert worst <= 1e-13, f"{name}: {worst:.2e} of its terms"
+            return
         np.testing.assert_allclose(a, b, rtol=1e-13, atol=atol, equal_nan=True, err_msg=name)
     else:
         np.testing.assert_array_equal(a, b, err_msg=name)
@@ -83,7 +97,7 @@ def test_store_is_unchanged(name, tmp_path):
     for var in ref.variables:
         assert var in new.variables, f"{name}: {var!r} is missing"
         assert new[var].dims == ref[var].dims, f"{name}: dims of {var!r}"
-        _equal_values(f"{name}: {var}", new[var], ref[var])
+        _equal_values(f"{name}: {var}", new[var], ref[var], ref)
         assert _plain(new[var].attrs) == _expected_attrs(var, ref[var].attrs), f"{name}: attrs of {var!r}"
     assert set(ref.coords) <= set(new.coords)
     kept = {k: v for k, v in ref.attrs.items() if k not in PROVENANCE}
