@@ -35,6 +35,7 @@ import numpy as np
 from lasmp.inflation import kinematics, quadrature
 from lasmp.inflation.pressure import root_k
 from lasmp.inflation.second_network import GaussLegendre
+from lasmp.inflation.rule import node_major
 
 
 def to_material(k: int, depth, inner):
@@ -94,6 +95,10 @@ class MaterialGaussLegendre(GaussLegendre):
         self.breaks = breaks
         self.alpha_at = alpha
         self._set_up_rule(n, rtol, view.p["W"])
+
+    def _rule_nodes(self, n, points):
+        """The rule of :meth:`_rule_rows`, node-major (:class:`lasmp.inflation.rule.NodeRule`)."""
+        return node_major(self._rule_rows(n, points))
 
     def _rule_rows(self, n, points):
         """z = Z, y = R̄_j^k and weight × α_j / (k R̄_j²) at the n-point rule's nodes (module docstring)."""

@@ -40,10 +40,11 @@ class NodeRule:
 
     Parameters
     ----------
-    rows : callable
-        ``rows(points) -> (z, y, wa)``, each (len(points), m): the rule at the nodes of the points
-        ``points`` (z = R̄^k − R̄i^k or Z, y = R̄^k, wa = weight × α × the Jacobian), on as many
-        columns m as the widest of them needs (the others padded with weight 0).
+    nodes : callable
+        ``nodes(points) -> (z, wa, wy)``, each (m, len(points)), node-major: the rule at the nodes of
+        the points ``points`` (z = R̄^k − R̄i^k or Z, wa = weight × α × the Jacobian, wy = wa · R̄^k),
+        on as many rows m as the widest of them needs (the others padded with weight 0);
+        :func:`node_major` makes them from rows.
     width : ndarray of int, shape (N,)
         Nodes of each point (its panels × nodes per panel), all first in its row.
 
@@ -59,13 +60,13 @@ class NodeRule:
         Points with any node of weight > 0.
     """
 
-    def __init__(self, rows: Callable, width):
+    def __init__(self, nodes: Callable, width):
         self.width = np.asarray(width)
         N = self.width.size
         self.order = np.argsort(self.width, kind="stable")
         self.slot = np.empty_like(self.order)
         self.slot[self.order] = np.arange(N)
-        self.chunks = [node_major(rows(self.order[start:start + CHUNK])) for start in range(0, N, CHUNK)]
+        self.chunks = [nodes(self.order[start:start + CHUNK]) for start in range(0, N, CHUNK)]
         self.positive = np.zeros(N, dtype=bool)
         for start, (_, wa, _) in zip(range(0, N, CHUNK), self.chunks):
             self.positive[self.order[start:start + CHUNK]] = np.any(wa > 0, axis=0)
@@ -97,14 +98,14 @@ class NodeRule:
         return (S, dS) if slope else S
 
 
-def rule_sums(k: int, rows: Callable, width, b, idx):
+def rule_sums(k: int, nodes: Callable, width, b, idx):
     """S of a rule built for the points ``idx`` only, CHUNK of them at a time (by width), and not kept.
 
-    ``rows(points)`` and ``width`` as for :class:`NodeRule` (``width`` of all points); ``b`` (len(idx),).
+    ``nodes(points)`` and ``width`` as for :class:`NodeRule` (``width`` of all points); ``b`` (len(idx),).
     """
     S = np.empty(idx.size)
     by_width = np.argsort(width[idx], kind="stable")
     for start in range(0, idx.size, CHUNK):
         part = by_width[start:start + CHUNK]
-        S[part] = node_major_sums(k, *node_major(rows(idx[part])), b[part])
+        S[part] = node_major_sums(k, *nodes(idx[part]), b[part])
     return S

@@ -140,7 +140,7 @@ class GaussLegendre(_Panels):
         """The n-point rule on ``self.breaks``; ``full``: where the integral would end without a cut-off."""
         self.n = n
         self.panels = np.count_nonzero(np.diff(self.breaks, axis=1) > 0, axis=1)  # zero-width ones are last
-        self.rule = NodeRule(lambda points: self._rule_rows(n, points), self.panels * n)
+        self.rule = NodeRule(lambda points: self._rule_nodes(n, points), self.panels * n)
         self.neval = np.zeros(self.panels.size, dtype=int)  # kernel evaluations (nodes of weight > 0) per point
         # points whose integral stops at the layer's cut-off, and the bound on what it leaves out
         self.cut = self.breaks[:, -1] < full
@@ -150,19 +150,22 @@ class GaussLegendre(_Panels):
     def build(cls, prob: Problem, rtol: float) -> GaussLegendre:
         return cls(prob, quadrature.nodes_for_rtol(rtol), rtol)
 
-    def _rule_rows(self, n, points):
-        """z = R̄^k − R̄i^k, y = R̄^k and weight × α × R̄^{k−3} at the n-point rule's nodes.
+    def _rule_nodes(self, n, points):
+        """z = R̄^k − R̄i^k, weight × α × R̄^{k−3} and that × y = R̄^k at the n-point rule's nodes.
 
-        For the points ``points``, on their first max(panels) panels (rows: points).
+        For the points ``points``, on their first max(panels) panels, node-major ((nodes, points):
+        :class:`lasmp.inflation.rule.NodeRule`), built so directly (every pass runs over the points).
         """
         p, k = self.prob.p, self.prob.k
-        s, w = quadrature.gauss_legendre(self.breaks[points, : self.panels[points].max() + 1], n)
-        Rbar_i = p["Rbar_i"][points, None]
+        s, w = quadrature.gauss_legendre_node_major(self.breaks[points, : self.panels[points].max() + 1], n)
+        Rbar_i = p["Rbar_i"][points][None, :]
         Rbar = Rbar_i + s
-        wa = self.prob.alpha(Rbar, points[:, None], depth=s)
+        wa = self.prob.alpha(Rbar, points[None, :], depth=s)  # α (2.22–2.23, 2.46–2.47 or the scene's law)
         wa *= w if k == 3 else w / Rbar if k == 2 else w * Rbar ** (k - 3)
         z = kinematics.depth_measure(k, s, Rbar_i, Rbar)
-        return z, z + Rbar_i**k, wa
+        wy = z + Rbar_i**k  # y = R̄^k
+        wy *= wa
+        return z, wa, wy
 
     def _pressure(self, S, u, idx, dS=None):
         """ΔP2 = −(k − 1) μ2 c̄ S (and dΔP2/du from S' = dS/db) of the points idx at u."""
@@ -200,7 +203,7 @@ class GaussLegendre(_Panels):
             value = self.pressure(u, idx)
         n = self.n + ERROR_EXTRA_NODES
         self.neval[idx] += self.panels[idx] * n
-        S = rule_sums(self.prob.k, lambda points: self._rule_rows(n, points), self.panels * n,
+        S = rule_sums(self.prob.k, lambda points: self._rule_nodes(n, points), self.panels * n,
                       self.prob.inner_power(u, idx), idx)
         fine = self._pressure(S, u, idx)
         return fine - value if signed else np.abs(fine - value) + self.truncation(idx, value)
