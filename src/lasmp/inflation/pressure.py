@@ -184,7 +184,11 @@ def node_major_sums(k: int, z, wa, wy, b, slope: bool = False):
         S  = Σ_i wa_i K_i = Σ_i wa_i t_i^{1−p} + Σ_i (wa y)_i t_i^{−p},
         S' = ∂S/∂b = (1 − p) Σ_i wa_i t_i^{−p} − p Σ_i (wa y)_i t_i^{−p−1}
 
-    (every term of each sum has one sign: no cancellation).
+    (every term of each sum has one sign: no cancellation).  Every power is one of 1/t times
+    t^{1−p} = (1/t)^{1 + (k−2)/k}: the cylinder's (p = 2) are 1/t, (1/t)², (1/t)³, the ball's
+    (p = 7/3) ∛(1/t) times those, so one division (and one cube root) per node and a product per
+    further power: 8 passes over the nodes with the slope, 5 without (for the ball one more each;
+    before, 10 and 7: t^p, its reciprocal, then t^{1−p} and t^{−p−1} from it by · t and / t²).
 
     Parameters
     ----------
@@ -203,19 +207,22 @@ def node_major_sums(k: int, z, wa, wy, b, slope: bool = False):
     Each column is summed in node order (:func:`column_sums`), so a point's sums depend on its
     own nodes alone, not on the other columns or the padding rows of the array it sits in.
     """
-    t = z + b
-    r = _kernel_power(k, t)
-    np.reciprocal(r, out=r)  # t^−p
-    S = column_sums(wy, r)
-    if slope:
-        dS = column_sums(wa, r)
-    r *= t  # t^{1−p}
-    S += column_sums(wa, r)
+    inv = z + b
+    np.reciprocal(inv, out=inv)  # 1/t
+    if k == 2:
+        r = inv  # t^{1−p} = 1/t (not written to: the next power is a new array)
+    elif k == 3:
+        r = np.cbrt(inv)
+        r *= inv  # t^{1−p} = (1/t) ∛(1/t)
+    else:
+        r = inv ** (2.0 - 2.0 / k)
+    S = column_sums(wa, r)  # Σ wa t^{1−p}
+    r = r * inv  # t^{−p}
+    S += column_sums(wy, r)  # + Σ wa y t^{−p}
     if not slope:
         return S
-    r /= t
-    r /= t  # t^{−p−1}
     p = kernel_exponent(k)
-    dS *= 1.0 - p
+    dS = (1.0 - p) * column_sums(wa, r)
+    r *= inv  # t^{−p−1}
     dS -= p * column_sums(wy, r)
     return S, dS
