@@ -121,3 +121,16 @@ def test_blocked_call_reports_a_bad_value_as_the_unblocked_one(monkeypatch):
             temporary_radius_result("ball", T=T, sigma0=np.full(50, 1e4))
         messages.append(str(error.value))
     assert messages[0] == messages[1] and "'T'" in messages[0]
+
+
+@pytest.mark.parametrize("geometry", ["cylinder", "ball"])
+@pytest.mark.parametrize("maxiter", [None, 2])  # 2: Newton stops early, many points are left unconverged
+def test_blocks_of_seven_broadcast_and_unconverged(geometry, maxiter, monkeypatch):
+    """Block size 7 against one block, on broadcasting inputs (T down, σ0 and R̄i across)."""
+    kw = dict(T=np.logspace(-2, 6, 9)[:, None], sigma0=np.logspace(2, 6, 13)[None, :],
+              Rbar_i=defaults(geometry)["Ri"] * np.linspace(1.1, 3.0, 13)[None, :], maxiter=maxiter)
+    blocked, whole = blocked_and_not(monkeypatch, temporary_radius_result, geometry, block=7, **kw)
+    assert blocked.x.shape == (9, 13)
+    if maxiter is not None:
+        assert np.any(whole.status != 0)
+    assert_same(blocked, whole)
