@@ -51,11 +51,13 @@ if naive:
 temporary_radius_result(geometry, T=T[:3], Rbar_i=Rbar_i[:, :3], **kw)  # imports and caches warm
 before = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024  # MB (Linux: KB)
 repeats = 5 if size <= 10**4 else 1
-cpu = wall = float("inf")
+cpus, walls = [], []
 for _ in range(repeats):
     c0, w0 = time.process_time(), time.perf_counter()
     res = temporary_radius_result(geometry, T=T, Rbar_i=Rbar_i, **kw)
-    cpu, wall = min(cpu, time.process_time() - c0), min(wall, time.perf_counter() - w0)
+    cpus.append(time.process_time() - c0)
+    walls.append(time.perf_counter() - w0)
+cpu, wall = float(np.median(cpus)), float(np.median(walls))  # (the larger sizes run once: a median is fairer)
     if repeats > 1:
         del res  # (the next call's outputs would be allocated beside this one's)
         res = None
@@ -63,7 +65,7 @@ peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 if res is None:
     res = temporary_radius_result(geometry, T=T, Rbar_i=Rbar_i, **kw)
 outputs = sum(np.asarray(getattr(res, n)).nbytes for n in ("x", "displacement", "status", "error", "nfev", "neval", "nit"))
-print(json.dumps({"cpu": cpu, "wall": wall, "points": int(res.x.size), "peak_MB": peak, "before_MB": before,
+print(json.dumps({"cpu": cpu, "cpu_min": min(cpus), "wall": wall, "points": int(res.x.size), "peak_MB": peak, "before_MB": before,
                   "outputs_MB": outputs / 2**20, "bad": int(np.sum(res.status != 0)), "nfev": float(res.nfev.mean())}))
 """
 
@@ -128,7 +130,10 @@ def main():
               f"{us / (1e6 * base):6.2f}× {new['peak_MB']:8.0f} {new['before_MB']:7.0f} {new['outputs_MB']:8.0f} "
               f"{working:8.0f} {new['bad']:4d} | {prev_txt} {us_naive / us:8.0f}×")
     print(f"\nnaive quad + brentq loop: {us_naive:.0f} µs a point (CPU, {args.naive} points of the 1e4 sweep)")
-    print(f"µs/pt: CPU time of the call / points (1e4: best of 5); peak MB: max RSS of the process; before: its "
+    first = rows[0][1]
+    if "cpu_min" in first:
+        print(f"{first['points']} points: best of 5 {1e6 * first['cpu_min'] / first['points']:.2f} µs a point")
+    print(f"µs/pt: CPU time of the call / points (1e4: median of 5); peak MB: max RSS of the process; before: its "
           f"max RSS before the call; working = peak − before − outputs. Load average now: {os.getloadavg()[0]:.2f}")
 
 
