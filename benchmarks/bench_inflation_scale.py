@@ -57,10 +57,10 @@ for _ in range(repeats):
     res = temporary_radius_result(geometry, T=T, Rbar_i=Rbar_i, **kw)
     cpus.append(time.process_time() - c0)
     walls.append(time.perf_counter() - w0)
-cpu, wall = float(np.median(cpus)), float(np.median(walls))  # (the larger sizes run once: a median is fairer)
     if repeats > 1:
         del res  # (the next call's outputs would be allocated beside this one's)
         res = None
+cpu, wall = float(np.median(cpus)), float(np.median(walls))  # (the larger sizes run once: a median is fairer)
 peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
 if res is None:
     res = temporary_radius_result(geometry, T=T, Rbar_i=Rbar_i, **kw)
