@@ -219,10 +219,11 @@ def gauss_legendre(breaks: np.ndarray, n: int):
     however many panels the widest of them has.
     """
     x, w = unit_rule(n)
-    N = breaks.shape[0]
+    N, M = breaks.shape
     a = breaks[:, :-1, None]
     h = np.diff(breaks, axis=1)[:, :, None]
-    return (a + h * x).reshape(N, -1), (h * w).reshape(N, -1)
+    shape = (N, (M - 1) * n)  # (explicit: no rows is a shape too)
+    return (a + h * x).reshape(shape), (h * w).reshape(shape)
 
 
 def gauss_legendre_node_major(breaks: np.ndarray, n: int):
@@ -234,8 +235,9 @@ def gauss_legendre_node_major(breaks: np.ndarray, n: int):
     panel (NumPy's inner loops are slow on an axis of 5–16), about 5× faster.
     """
     x, w = unit_rule(n)
-    N = breaks.shape[0]
+    N, M = breaks.shape
     ends = np.ascontiguousarray(breaks.T)  # (M, N)
     a = ends[:-1, None, :]
     h = np.diff(ends, axis=0)[:, None, :]
-    return (a + h * x[:, None]).reshape(-1, N), (h * w[:, None]).reshape(-1, N)
+    shape = ((M - 1) * n, N)
+    return (a + h * x[:, None]).reshape(shape), (h * w[:, None]).reshape(shape)
