@@ -3,7 +3,7 @@
 # and light chosen by selectors. The path is relative to the working directory (the folder
 # with config/, where snakemake runs). Editing the file reruns its cycles (the jobs carry
 # its SHA-256). Results: results/miura_fold.h5, the figure results/figures/miura_fold.png|svg,
-# its animation results/animations/miura_fold.gif and the cycle as FOLD with one frame per
+# its animation results/figures/miura_fold.gif and the cycle as FOLD with one frame per
 # step, results/miura_fold/fold/miura-default.fold (opens in Origami Simulator, Rabbit Ear).
 description: A Miura-ori sheet from a FOLD file, only its mountain folds lit
 kind: origami_cycle

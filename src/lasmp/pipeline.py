@@ -7,7 +7,7 @@ exports.  Every error names the file (or ``config``), the study and the key.
 
 A figure is ``results/figures/<stem>.png`` and ``.svg``; one whose spec has an ``animation``
 (``{plot, caption}``: a function returning an object with ``save(path)``) also has
-``results/animations/<stem>.gif`` (:func:`figure_paths`).  A kind with an ``exports(study)``
+``results/figures/<stem>.gif`` (:func:`figure_paths`).  A kind with an ``exports(study)``
 method names further files its figure stage writes from the store (the origami cycles as
 FOLD files, ``results/<study>/fold/*.fold``); :func:`draw_figures` writes them all.
 
@@ -128,13 +128,13 @@ def load_run(config: Mapping, sweeps: Mapping[str, tuple[str, object]] | None = 
     return Run(studies, figure_specs(studies), {n: s for n, (s, _) in entries.items()}, exports)
 
 
-#: where a figure's animation goes (beside results/figures/, which holds the PNG and SVG only)
-ANIMATIONS = "results/animations"
+#: where a figure's animation goes: in results/figures/, beside the figure's PNG and SVG
+ANIMATIONS = "results/figures"
 
 
 def figure_paths(stem: str, spec: Mapping) -> list[str]:
     """The files of one figure: ``results/figures/<stem>.png`` and ``.svg``, and with an
-    ``animation`` in its spec ``results/animations/<stem>.gif``."""
+    ``animation`` in its spec ``results/figures/<stem>.gif``."""
     out = [f"results/figures/{stem}.{ext}" for ext in ("png", "svg")]
     if spec.get("animation"):
         out.append(f"{ANIMATIONS}/{stem}.gif")

@@ -97,9 +97,9 @@ def test_the_stores_have_the_pattern_dimension_and_match_the_cycle_run_directly(
 
 def test_figures_animation_and_fold_exports_are_written(workdir):
     results = workdir / "results"
-    assert sorted(p.name for p in (results / "figures").iterdir()) == ["miura.png", "miura.svg", "strip_K.png",
-                                                                       "strip_K.svg"]
-    assert sorted(p.name for p in (results / "animations").iterdir()) == ["miura.gif"]  # one per cycle figure
+    # the unswept cycle's figure has its GIF beside its PNG and SVG
+    assert sorted(p.name for p in (results / "figures").iterdir()) == ["miura.gif", "miura.png", "miura.svg",
+                                                                       "strip_K.png", "strip_K.svg"]
     assert sorted(p.name for p in (results / "miura" / "fold").iterdir()) == ["miura-default.fold"]
     assert sorted(p.name for p in (results / "strip_K" / "fold").iterdir()) == ["strip-0.5.fold", "strip-2.fold"]
     assert not list(results.rglob("*.tmp"))
@@ -121,7 +121,7 @@ def test_the_gif_animates_the_cycle_with_phase_and_load_factor(workdir):
     from lasmp import open_study
     from lasmp.plots.origami import CycleAnimation, animation_steps
 
-    gif = workdir / "results" / "animations" / "miura.gif"
+    gif = workdir / "results" / "figures" / "miura.gif"
     ds = open_study(workdir / "results" / "miura.h5").sel(pattern="miura").load()
     phase = ds["phase"].values[np.isfinite(ds["load_factor"].values)]
     shown = animation_steps(phase)

@@ -137,7 +137,7 @@ def test_solver_jobs_threads_are_bounded_by_the_rule(workdir):
 
 def test_figures_are_drawn(workdir):
     figures = workdir / "results" / "figures"
-    assert sorted(p.name for p in figures.iterdir()) == ["cycle.png", "cycle.svg", "path.png", "path.svg"]
+    assert sorted(p.name for p in figures.iterdir()) == ["cycle.gif", "cycle.png", "cycle.svg", "path.png", "path.svg"]
     assert (figures / "path.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     svg = (figures / "path.svg").read_text()
     assert "<svg" in svg and "original network" in svg

@@ -1,6 +1,6 @@
 # Figures, drawn only from the combined stores: one job per study draws all of its
 # figures (importing matplotlib once), each as PNG and SVG in results/figures/ (an origami
-# cycle's also as an animated GIF in results/animations/), and writes the study's exports
+# cycle's also as an animated GIF beside them), and writes the study's exports
 # (each origami cycle as a FOLD file in results/<study>/fold/).
 
 for _study in RUN.studies:
