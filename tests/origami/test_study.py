@@ -31,10 +31,28 @@ def test_a_sweep_of_the_irradiation_time_plans_one_cycle_per_point():
     ({"sweep": {"T": [1.0]}, "fixed": {"T": 2.0}}, r"'T' is both swept and fixed"),
     ({"scene": {"light_reactive": ["folds", "bar"]}}, r"scene: .*light_reactive'?:? 'bar' is not allowed \(did you mean 'bars'\?\)"),
     ({"sweep": {"mu2": [1.0]}}, r"unknown key 'mu2'"),
+    ({"animate": "cycle"}, r"animate 'cycle' is not allowed \(did you mean 'cycles'\?\); allowed values: 'figures', "
+                           r"'cycles', 'none'"),
 ])
 def test_bad_origami_studies_fail_at_plan_time(cfg, message):
     with pytest.raises(ValueError, match=message):
         studies.plan_study("bad", {"kind": "origami_cycle", "patterns": "bird", **cfg})
+
+
+def test_animate_chooses_which_cycles_get_a_gif():
+    def plan(**cfg):
+        study = studies.plan_study("a", {"kind": "origami_cycle", "patterns": ["bird", "kresling"], **cfg})
+        figs = studies.figure_specs({"a": study}).values()
+        gifs = [e["path"] for e in studies.kind("origami_cycle").exports(study) if e["path"].endswith(".gif")]
+        return [bool(f.get("animation")) for f in figs], gifs
+
+    assert plan() == ([True, True], [])  # each unswept cycle figure animated, no per-cycle GIFs
+    assert plan(animate="none") == ([False, False], [])
+    assert plan(animate="cycles") == ([True, True], [])  # unswept: the figures' GIFs are the cycles'
+    figs, gifs = plan(animate="cycles", sweep={"Kstar": [0.5, 2.0]})
+    assert figs == [False] and gifs == ["results/figures/a/bird-0.5.gif", "results/figures/a/bird-2.gif",
+                                        "results/figures/a/kresling-0.5.gif", "results/figures/a/kresling-2.gif"]
+    assert plan(sweep={"Kstar": [0.5, 2.0]})[1] == []
 
 
 @pytest.fixture(scope="module")

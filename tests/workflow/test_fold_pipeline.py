@@ -40,7 +40,7 @@ STRIP = {
 }
 SWEEPS = {
     "miura": {"kind": "origami_cycle", "description": "a Miura-ori from FOLD, mountains lit", "pattern": MIURA},
-    "strip_K": {"kind": "origami_cycle", "patterns": [STRIP], "sweep": {"Kstar": [0.5, 2.0]}},
+    "strip_K": {"kind": "origami_cycle", "patterns": [STRIP], "sweep": {"Kstar": [0.5, 2.0]}, "animate": "cycles"},
 }
 
 
@@ -99,7 +99,18 @@ def test_figures_animation_and_fold_exports_are_written(workdir):
     results = workdir / "results"
     # the unswept cycle's figure has its GIF beside its PNG and SVG
     assert sorted(p.name for p in (results / "figures").iterdir()) == ["miura.gif", "miura.png", "miura.svg",
-                                                                       "strip_K.png", "strip_K.svg"]
+                                                                       "strip_K", "strip_K.png", "strip_K.svg"]
+    # animate: cycles gives the swept study a GIF per cycle, each frame set from its own cycle
+    gifs = sorted((results / "figures" / "strip_K").iterdir())
+    assert [p.name for p in gifs] == ["strip-0.5.gif", "strip-2.gif"]
+    frames = [Image.open(p).n_frames for p in gifs]
+    assert all(n >= 10 for n in frames)
+    last = []
+    for p in gifs:  # the temporary shapes differ with K*
+        image = Image.open(p)
+        image.seek(image.n_frames - 1)
+        last.append(image.convert("RGB"))
+    assert ImageChops.difference(*last).getbbox() is not None
     assert sorted(p.name for p in (results / "miura" / "fold").iterdir()) == ["miura-default.fold"]
     assert sorted(p.name for p in (results / "strip_K" / "fold").iterdir()) == ["strip-0.5.fold", "strip-2.fold"]
     assert not list(results.rglob("*.tmp"))

@@ -43,6 +43,10 @@ from lasmp.sweep import JOB_SECONDS, Job, Study, category, check_keys, job_hash,
 CYCLE_SECONDS = {"bird": 0.15, "beelze": 0.25, "beelze_n": 0.3, "kresling": 0.4}
 DEFAULT_CYCLE_SECONDS = 1.0  # a pattern without an estimate (miura, a FOLD file)
 
+#: values of a study's ``animate`` (the first the default): a GIF for each unswept cycle figure, also
+#: one per cycle of a swept study (1-2 s of drawing each, so not by default), or none
+ANIMATE = ("figures", "cycles", "none")
+
 #: parameters of the cycle's light= and recovery= a study may sweep or fix
 #: (lasmp.origami.irradiation.LIGHT_PARAMETERS and RECOVERY_PARAMETERS, listed here so that
 #: planning does not import the solver)
@@ -66,7 +70,7 @@ class OrigamiCycle(StudyKind):
     name = "origami_cycle"
     family = "origami"
     description = "the shape-memory cycle of an origami pattern: load, irradiate, unload (ch. 4)"
-    keys = ("patterns", "pattern", "fixed", "scene", "stages")
+    keys = ("patterns", "pattern", "fixed", "scene", "stages", "animate")
     categories = ("pattern",)
 
     def sweepable(self):
@@ -77,6 +81,7 @@ class OrigamiCycle(StudyKind):
         values = {p: sweep_values(p, spec) for p, spec in dict(cfg.get("sweep") or {}).items()}
         patterns, folds = study_patterns(name, cfg)
         check_keys(f"study {name!r}: fixed", dict(cfg.get("fixed") or {}), self.sweepable())
+        check_choice(f"study {name!r}: animate", cfg.get("animate", ANIMATE[0]), ANIMATE)
         fixed = {p: real(f"fixed.{p}", v) for p, v in dict(cfg.get("fixed") or {}).items()}
         both = set(fixed) & set(values)
         if both:
@@ -255,6 +260,8 @@ class OrigamiCycle(StudyKind):
                               "temporary shapes, and the equilibrium paths of the original (loading) and "
                               "irradiated (unloading) structure; a warning where panels pass through each other."
                               + thesis_line + study_line(study)))
+        if study.config.get("animate", ANIMATE[0]) == "none":
+            return out
         out["animation"] = {
             "plot": "lasmp.plots.origami:cycle_animation",
             "caption": (f"Animation of the shape-memory cycle of {what}: the shape at each converged "
@@ -265,12 +272,18 @@ class OrigamiCycle(StudyKind):
 
     def exports(self, study: Study) -> list[dict]:
         """One FOLD file per cycle, ``results/<study>/fold/<pattern>-<point>.fold`` (the job's name
-        without its hash), written from the store by :func:`write_fold`."""
+        without its hash), written from the store by :func:`write_fold`; with ``animate: cycles``
+        in a swept study also one GIF per cycle, ``results/figures/<study>/<pattern>-<point>.gif``
+        (:func:`write_animation`; an unswept study's cycle figures have theirs already)."""
         out = []
+        every = study.config.get("animate", ANIMATE[0]) == "cycles" and bool(study.sweep_dims)
         for spec in self.cycles(study):
             sel = {"pattern": spec["pattern"], **dict(spec.get("point") or {})}
             out.append({"path": f"results/{study.name}/fold/{spec['label']}.fold", "study": study.name,
                         "write": "lasmp.studies.origami_cycle:write_fold", "sel": sel, "spec": spec})
+            if every:
+                out.append({"path": f"results/figures/{study.name}/{spec['label']}.gif", "study": study.name,
+                            "write": "lasmp.studies.origami_cycle:write_animation", "sel": sel, "spec": spec})
         return out
 
     def schema(self):
@@ -290,6 +303,9 @@ class OrigamiCycle(StudyKind):
                       "type": "object"},
             "stages": {"description": "sequential irradiation: a list of {load_factor, T, mask, I0}",
                        "type": "array", "items": {"type": "object"}},
+            "animate": {"description": "animated GIFs: figures (default; each unswept cycle figure's), cycles "
+                                   "(also one per cycle of a swept study, results/figures/<study>/), none",
+                        "enum": list(ANIMATE)},
         }
 
 
@@ -381,6 +397,14 @@ def problem_of(spec: Mapping):
         stages = [{"load_factor": 1.0, "mask": mask}] if stages is None else \
             [{**dict(stage), "mask": dict(stage).get("mask", mask)} for stage in stages]
     return setup.problem, stages
+
+
+def write_animation(ds, spec: Mapping, path) -> None:
+    """Write one stored cycle (``ds``: the store at one pattern and point) as an animated GIF
+    (:func:`lasmp.plots.origami.cycle_animation`)."""
+    from lasmp.plots.origami import cycle_animation
+
+    cycle_animation(ds).save(path)
 
 
 def write_fold(ds, spec: Mapping, path) -> None:
