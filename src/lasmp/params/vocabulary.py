@@ -280,10 +280,10 @@ for _q in (
               family="photochemistry", default=None, cases=MATERIAL, sweepable=False),
     # recovery: the unloaded body irradiated with light above the critical frequency (1.18b, 1.22)
     Parameter("T_recovery", "s", "recovery irradiation time (cleaving light)", r"$T_\mathrm{rec}$",
-              family="recovery", default={"cylinder": 600.0, "ball": 600.0, "origami": 0.0}, lower=0.0,
-              cases=INFLATION + ORIGAMI),  # origami: no recovery unless a study asks for it
+              family="recovery", default={"cylinder": 600.0, "ball": 600.0, "origami": 0.0, "strip": 600.0},
+              lower=0.0, cases=INFLATION + ORIGAMI + STRIP),  # origami: no recovery unless a study asks for it
     Parameter("sigma0_recovery", "m-1", "extinction coefficient of the recovery light", r"$\sigma_{0,\mathrm{rec}}$",
-              family="recovery", default=_programming_value("sigma0"), lower=0.0, cases=INFLATION),
+              family="recovery", default=_programming_value("sigma0"), lower=0.0, cases=INFLATION + STRIP),
     Parameter("power_recovery", "W m-1 (cylinder), W (ball)", "power of the recovery light source",
               r"$p_\mathrm{rec}$ or $P_\mathrm{rec}$", family="recovery", default=_programming_value("power"),
               lower=0.0, cases=INFLATION),
@@ -360,6 +360,32 @@ for _q in (
     Quantity("curvature_error", "m-1", "error estimate of the curvature"),
     Quantity("stretch_error", "1", "error estimate of the mid-surface stretch"),
     Quantity("nit", "", "number of Newton iterations"),
+):
+    declare(_q)
+del _q
+
+# ------------------------------------------------- the strip's shape-memory cycle (lasmp.strip.recovery)
+
+for _q in (
+    # the cleaving light on a face of the curled strip (its B, sigma0_recovery and T_recovery are the ones above)
+    Parameter("I0_recovery", "W m-2", "intensity of the cleaving light on the irradiated face of the strip",
+              r"$I_{0,\mathrm{rec}}$", family="recovery", default=_programming_value("I0"), lower=0.0, cases=STRIP),
+    # the recovered shape (as the temporary one's), and the ratios on the strip's two measures
+    Quantity("curvature_rec", "m-1", "curvature of the mid-surface after recovery by cleaving light",
+             r"$1/r_{m,\mathrm{rec}}$"),
+    Quantity("angle_per_length_rec", "rad m-1", "bending angle per original length after recovery",
+             r"$\kappa_\mathrm{rec}$"),
+    Quantity("stretch_mid_rec", "1", "length stretch of the mid-surface after recovery", r"$\lambda_{m,\mathrm{rec}}$"),
+    Quantity("stretch_front_rec", "1", "length stretch of the face X = 0 after recovery", r"$\lambda_{0,\mathrm{rec}}$"),
+    Quantity("stretch_back_rec", "1", "length stretch of the face X = H after recovery", r"$\lambda_{H,\mathrm{rec}}$"),
+    Quantity("thickness_rec", "m", "thickness of the strip after recovery", r"$t_\mathrm{rec}$"),
+    Quantity("curvature_error_rec", "m-1", "error estimate of curvature_rec"),
+    Quantity("stretch_error_rec", "1", "error estimate of stretch_mid_rec"),
+    Quantity("nit_rec", "", "number of Newton iterations of the recovery solve"),
+    Quantity("stretch_programmed", "1", "length stretch the strip is released from (its last stage's)",
+             r"$\bar\lambda_\mathrm{last}$"),
+    Quantity("recovery_curvature", "1", "recovery of the curvature (c_temp - c_rec)/c_temp (> 1: curls the other way)",
+             r"$R_{r,\kappa}$"),
 ):
     declare(_q)
 del _q

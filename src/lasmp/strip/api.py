@@ -15,9 +15,12 @@ from typing import NamedTuple
 import numpy as np
 
 from lasmp.params.checks import check_range
+from lasmp.params.vocabulary import as_float_array, check_value
 from lasmp.strip import flexure, quadrature
 from lasmp.strip.newton import solve
 from lasmp.strip.problem import GEOMETRY, Problem, set_up
+from lasmp.strip.program import face_index
+from lasmp.strip.recovery import RecoveredShapeResult, recover, recovery_parameters
 from lasmp.strip.result import STATUS, StripShapeResult
 
 #: keywords of the signatures whose defaults are the vocabulary's (for the strip)
@@ -25,8 +28,8 @@ KEYWORDS = ("stretch", "H", "I0", "sigma0", "A", "T", "mu1", "mu2")
 
 
 def temporary_shape_result(*, stretch=None, H=None, I0=None, sigma0=None, A=None, T=None, mu1=None, mu2=None,
-                           mode: str = "plane_strain", rtol: float = 1e-10, scene=None, maxiter: int | None = None,
-                           **params) -> StripShapeResult:
+                           mode: str = "plane_strain", rtol: float = 1e-10, scene=None, program=None,
+                           maxiter: int | None = None, **params) -> StripShapeResult:
     """Temporary shape of the released strip, per point, with status and error estimate.
 
     A strip of thickness ``H`` is stretched by ``stretch`` along its length (width held),
@@ -57,7 +60,13 @@ def temporary_shape_result(*, stretch=None, H=None, I0=None, sigma0=None, A=None
         below rtol/10 relative, or below the rounding bound of a zero curvature).
     scene : Scene, mapping or str, optional
         Effects to include (:mod:`lasmp.scene`): ``light_source`` ``central`` (= ``face``) or
-        ``none``, any attenuation and photochemistry.
+        ``none``, the attenuations ``beer_lambert`` and ``none``, any photochemistry.
+    program : sequence of mapping, optional
+        Multi-stage programming (:mod:`lasmp.strip.program`): stages ``{"stretch": λ_j, "T": T_j,
+        "face": "front" | "back", "I0": I0_j}``, each forming a network from the groups still
+        unreacted, stress-free in its flat block at λ_j, lit through the named face; a key left
+        out takes the call's own parameter (``face``: ``front``).  One stage is the model without
+        a programme exactly; the strip is released from the last stage's stretch.
     maxiter : int, optional
         Newton iterations per stage (default :data:`lasmp.strip.newton.NEWTON_MAXITER`).
     **params
@@ -73,11 +82,17 @@ def temporary_shape_result(*, stretch=None, H=None, I0=None, sigma0=None, A=None
     ------
     ValueError
         A parameter out of its range (naming it, its value and what is allowed), an unknown
-        parameter, mode or scene option, or a graded α in uniaxial mode.
+        parameter, mode or scene option, a malformed programme or stage (naming the stage), or a
+        graded α in uniaxial mode.
     """
     check_range("rtol", rtol, lower=1e-15, upper=0.1)
     given = {n: v for n, v in zip(KEYWORDS, (stretch, H, I0, sigma0, A, T, mu1, mu2)) if v is not None}
-    prob = set_up({**given, **params}, scene, mode)
+    prob = set_up({**given, **params}, scene, mode, program)
+    return solve_problem(prob, rtol, maxiter)
+
+
+def solve_problem(prob: Problem, rtol: float, maxiter: int | None = None) -> StripShapeResult:
+    """The shape of the problem ``prob`` (set up, programmed, possibly cleaved) by the solver of its mode."""
     if prob.mode == "uniaxial":
         return uniaxial(prob, rtol)
     return solve(prob, rtol, maxiter)
@@ -93,7 +108,8 @@ class TemporaryShape(NamedTuple):
 
 
 def temporary_shape(*, stretch=None, H=None, I0=None, sigma0=None, A=None, T=None, mu1=None, mu2=None,
-                    mode: str = "plane_strain", rtol: float = 1e-10, scene=None, **params) -> TemporaryShape:
+                    mode: str = "plane_strain", rtol: float = 1e-10, scene=None, program=None,
+                    **params) -> TemporaryShape:
     """The temporary shape of the released strip: curvature, angle per length, stretch, thickness.
 
     Same arguments as :func:`temporary_shape_result`.  Points that did not converge are NaN
@@ -101,15 +117,95 @@ def temporary_shape(*, stretch=None, H=None, I0=None, sigma0=None, A=None, T=Non
     their status and the error estimates.
     """
     res = temporary_shape_result(stretch=stretch, H=H, I0=I0, sigma0=sigma0, A=A, T=T, mu1=mu1, mu2=mu2, mode=mode,
-                                 rtol=rtol, scene=scene, **params)
+                                 rtol=rtol, scene=scene, program=program, **params)
+    return converged_or_nan(res, "temporary_shape")
+
+
+def converged_or_nan(res: StripShapeResult, name: str) -> TemporaryShape:
+    """The shape of ``res``, NaN where its solve did not converge (with a RuntimeWarning saying how many and why)."""
     ok = res.success | (res.status == -5)
     if not np.all(ok):
         bad = tuple(int(i) for i in np.argwhere(~ok)[0]) if res.status.ndim else ()
         code = int(res.status[bad])
-        warnings.warn(f"temporary_shape: {int(np.sum(~ok))} point(s) did not converge and are NaN (first at index "
-                      f"{bad}, status {code}: {STATUS.get(code, '?')}); use temporary_shape_result for details",
-                      RuntimeWarning, stacklevel=2)
+        warnings.warn(f"{name}: {int(np.sum(~ok))} point(s) did not converge and are NaN (first at index "
+                      f"{bad}, status {code}: {STATUS.get(code, '?')}); use {name}_result for details",
+                      RuntimeWarning, stacklevel=3)
     return TemporaryShape(*(np.where(ok, getattr(res, f), np.nan) for f in TemporaryShape._fields))
+
+
+def recovered_shape_result(*, T_recovery, B=None, I0_recovery=None, sigma0_recovery=None, face: str = "front",
+                           stretch=None, H=None, I0=None, sigma0=None, A=None, T=None, mu1=None, mu2=None,
+                           mode: str = "plane_strain", rtol: float = 1e-10, scene=None, program=None,
+                           maxiter: int | None = None, **params) -> RecoveredShapeResult:
+    """Shape of the strip after recovery by cleaving light, per point, with the temporary shape and the ratios.
+
+    The released strip (its temporary shape, :func:`temporary_shape_result`) is irradiated
+    through ``face`` with cleaving light for ``T_recovery``; every network keeps the fraction
+    exp(−B I T_rec) at the light of the temporary shape, frozen (depth along the normal of the
+    flexure, :mod:`lasmp.strip.recovery`), stays stress-free in its own flat block, and the
+    recovered shape is the flexure of (F3) with the reduced α.
+
+    Parameters
+    ----------
+    T_recovery : array_like
+        Recovery irradiation time [s] (≥ 0; 0 returns the temporary shape itself).
+    B : array_like, optional
+        Cleavage constant (1.23b) [m²/(W s)] (≥ 0); default: A, the formation constant.
+    I0_recovery : array_like, optional
+        Intensity of the cleaving light on the lit face [W/m²] (≥ 0); default: I0.
+    sigma0_recovery : array_like, optional
+        Extinction coefficient of the cleaving light [1/m] (≥ 0); default: sigma0.
+    face : {"front", "back"}
+        The face the cleaving light enters: X = 0 (the programming light's, by default) or X = H.
+    stretch, H, I0, sigma0, A, T, mu1, mu2, mode, rtol, scene, program, maxiter, **params
+        As for :func:`temporary_shape_result` (the programme, its light and the solver);
+        ``rtol`` is the tolerance of both solves.  The scene's ``recovery_light`` must be
+        ``temporary`` (the light frozen in the temporary shape).
+
+    Returns
+    -------
+    RecoveredShapeResult
+        The recovered shape (arrays of the broadcast shape of every parameter), its status and
+        error estimates (which include the temporary shape's), ``temporary``, ``programmed``
+        (the stretch released from) and the ratios ``fixity``, ``recovery`` (stretch) and
+        ``recovery_curvature``.
+
+    Raises
+    ------
+    ValueError
+        As :func:`temporary_shape_result`, and a recovery parameter out of range (T_recovery,
+        B, I0_recovery, sigma0_recovery < 0), an unknown ``face`` or ``recovery_light``.
+    """
+    from lasmp.scene import Scene
+
+    check_range("rtol", rtol, lower=1e-15, upper=0.1)
+    lit = face_index(face, "parameter 'face'")
+    sc = Scene() if scene is None else Scene.coerce(scene)
+    if sc["recovery_light"] != "temporary":
+        raise ValueError(f"recovery_light {sc['recovery_light']!r} is not implemented for the strip (a light that "
+                         "follows the uncurling strip); allowed: 'temporary' (the light frozen in the temporary shape)")
+    given = {n: v for n, v in zip(KEYWORDS, (stretch, H, I0, sigma0, A, T, mu1, mu2)) if v is not None}
+    rec = {n: check_value(n, as_float_array(n, v)) for n, v in
+           (("T_recovery", T_recovery), ("B", B), ("I0_recovery", I0_recovery), ("sigma0_recovery", sigma0_recovery))
+           if v is not None}
+    shape = np.broadcast_shapes(*(v.shape for v in rec.values()))
+    prob = set_up({**given, **params}, sc, mode, program, shape=shape)
+    rec = recovery_parameters({**given, **params}, rec, prob.shape, prob.size)
+    return recover(prob, solve_problem(prob, rtol, maxiter), rec, lit, rtol, maxiter)
+
+
+def recovered_shape(*, T_recovery, B=None, I0_recovery=None, sigma0_recovery=None, face: str = "front", stretch=None,
+                    H=None, I0=None, sigma0=None, A=None, T=None, mu1=None, mu2=None, mode: str = "plane_strain",
+                    rtol: float = 1e-10, scene=None, program=None, **params) -> TemporaryShape:
+    """The shape after recovery by cleaving light: curvature, angle per length, stretch, thickness.
+
+    Same arguments as :func:`recovered_shape_result`; NaN where a solve did not converge (with a
+    RuntimeWarning; use ``recovered_shape_result`` for the status, the temporary shape and the ratios).
+    """
+    res = recovered_shape_result(T_recovery=T_recovery, B=B, I0_recovery=I0_recovery, sigma0_recovery=sigma0_recovery,
+                                 face=face, stretch=stretch, H=H, I0=I0, sigma0=sigma0, A=A, T=T, mu1=mu1, mu2=mu2,
+                                 mode=mode, rtol=rtol, scene=scene, program=program, **params)
+    return converged_or_nan(res, "recovered_shape")
 
 
 def _vocabulary_defaults(*functions) -> None:
@@ -120,7 +216,7 @@ def _vocabulary_defaults(*functions) -> None:
         fn.__kwdefaults__.update({n: QUANTITIES[n].default_for(GEOMETRY) for n in KEYWORDS})
 
 
-_vocabulary_defaults(temporary_shape_result, temporary_shape)
+_vocabulary_defaults(temporary_shape_result, temporary_shape, recovered_shape_result, recovered_shape)
 
 
 def uniaxial(prob: Problem, rtol: float) -> StripShapeResult:
@@ -138,16 +234,20 @@ def uniaxial(prob: Problem, rtol: float) -> StripShapeResult:
     xi, _w = quadrature.rule(breaks, quadrature.nodes_for_rtol(rtol))
     xi = np.concatenate([np.zeros((N, 1)), xi, np.ones((N, 1))], axis=1)  # the faces too
     networks = prob.networks(xi, every[:, None])
-    for stage, (beta, _lam) in zip(prob.stages, networks):
+    for j, (stage, (beta, _lam)) in enumerate(zip(prob.stages, networks)):
         beta = np.broadcast_to(beta, xi.shape)
         graded = np.ptp(beta, axis=1) > 2 * flexure.EPS * np.max(np.abs(beta), axis=1)
         if np.any(graded):
             i = int(np.flatnonzero(graded)[0])
-            alpha = stage.alpha(xi[i, [0, -1]], np.array([i]))
+            alpha = np.broadcast_to(prob.extents(xi[i:i + 1, [0, -1]], np.array([[i]]))[j], (1, 2))[0]
+            faces = ("irradiated", "back") if stage.face == 0 else ("unlit front", "irradiated back")
+            light = _light(stage, i) + "".join(f"; cleaving light {c.describe(i)}" for c in prob.cleavages)
+            which = f"the extent α of stage {j + 1}" if len(prob.stages) > 1 else "α"
             where = f" at index {tuple(int(j) for j in np.unravel_index(i, prob.shape))}," if prob.shape else ""
             raise ValueError(
-                f"mode 'uniaxial' is not allowed with a graded extent α:{where} α varies from {float(alpha[0]):.6g} "
-                f"at the irradiated face to {float(alpha[-1]):.6g} at the back face ({_light(stage, i)}); a strip "
+                f"mode 'uniaxial' is not allowed with a graded extent α:{where} {which} varies from "
+                f"{float(alpha[0]):.6g} at the {faces[0]} face to {float(alpha[-1]):.6g} at the {faces[1]} face "
+                f"({light}); a strip "
                 "with a free width and a graded α has no exact solution (its width would curl too), so it is not "
                 "approximated; allowed: mode 'plane_strain', or a uniform α in mode 'uniaxial' (attenuation "
                 "'none', photochemistry 'uniform' or 'saturated', sigma0 = 0)")

@@ -9,10 +9,13 @@ scene through the geometry registry (``light_source: central`` is the face sourc
 :func:`set_up` validates the parameters against the vocabulary (:mod:`lasmp.params.vocabulary`:
 units, ranges, defaults), broadcasts and flattens them, and builds the *programme*: a list of
 :class:`Stage`, each an irradiation that leaves a light-made network stress-free in the
-stretched block of that stage.  The solver sees the programme only through
-:meth:`Problem.fields` (the networks' moduli and rests at any nodes,
-:class:`lasmp.strip.flexure.Networks`) and :meth:`Problem.breakpoints` (their boundary layers), so a programme of several stages
-(a second irradiation from the other face, a cleaving one) is more stages, not a new solver.
+stretched block of that stage (:mod:`lasmp.strip.program`: several stages share the groups,
+α_j = f0² d/(1 + f0 d)).  The solver sees the programme only through :meth:`Problem.fields`
+(the networks' moduli and rests at any nodes, :class:`lasmp.strip.flexure.Networks`) and
+:meth:`Problem.breakpoints` (their boundary layers), so a programme of several stages (a second
+irradiation from the other face) is more stages, and a recovery by cleaving light
+(:mod:`lasmp.strip.recovery`) a *cleavage* that scales every network's α at each node — not a new
+solver.
 """
 
 from __future__ import annotations
@@ -27,6 +30,7 @@ from lasmp.params.checks import check_choice, suggest
 from lasmp.params.vocabulary import as_float_array, check_value, parameters
 from lasmp.scene import Scene
 from lasmp.strip import flexure, quadrature
+from lasmp.strip.program import check_law, parse_program, stage_shape, stage_values
 
 GEOMETRY = "strip"
 
@@ -58,6 +62,9 @@ def effects(scene: Scene) -> StripEffects:
 
     source = light_source(scene, GEOMETRY)
     attenuation = light.ATTENUATIONS[scene["attenuation"]]()
+    if getattr(attenuation, "couples", False):
+        raise ValueError(f"attenuation {attenuation.name!r} is not implemented for the strip (its light and α would "
+                         "have to be integrated together through the thickness); allowed: 'beer_lambert', 'none'")
     chem = photochem.LAWS[scene["photochemistry"]]()
     if source.dark and chem.reads_light:  # no light, no light-made network: α ≡ 0
         chem = photochem.NoPhotochemistry()
@@ -94,12 +101,28 @@ class Stage:
         q["schedule"] = self.p.get("schedule")
         return q
 
-    def alpha(self, xi, idx) -> np.ndarray:
-        """α of this stage's network at ξ (nodes of the points ``idx``, broadcastable with ``xi``)."""
-        q = self.gather(idx)
+    def intensity(self, xi, idx, q) -> np.ndarray:
+        """The stage's light [W/m²] at ξ: Beer–Lambert (1.15) through the depth in its flat block."""
         depth = self.depth_scale[idx] * (xi if self.face == 0 else 1.0 - xi)  # below the irradiated face [m]
-        I = light.intensity(self.fx.source, self.fx.attenuation, depth, 0.0, q, depth)  # (1.15)
-        return self.fx.photochemistry.extent(I, q)
+        return light.intensity(self.fx.source, self.fx.attenuation, depth, 0.0, q, depth)
+
+    def alpha(self, xi, idx) -> np.ndarray:
+        """α of this stage's network at ξ by the scene's law (nodes of the points ``idx``, broadcastable with ``xi``)."""
+        q = self.gather(idx)
+        return self.fx.photochemistry.extent(self.intensity(xi, idx, q), q)
+
+    def extent(self, xi, idx, free, first: bool) -> np.ndarray:
+        """α of the network this stage of a programme forms from the free fraction ``free`` at ξ.
+
+        α_j = f0² d/(1 + f0 d), d = A I_j T_j (:func:`lasmp.photochem.stage_extent`); a law that
+        reads no light fixes α: ``saturated`` bonds everything in the first stage, ``none`` nothing.
+        """
+        chem = self.fx.photochemistry
+        if not chem.reads_light:
+            shape = np.broadcast_shapes(np.shape(xi), np.shape(free), np.shape(idx))
+            return np.full(shape, chem.uniform if first else 0.0)
+        q = self.gather(idx)
+        return photochem.stage_extent(free, q["A"] * q["T"] * self.intensity(xi, idx, q))
 
     def layers(self, idx):
         """The stage's boundary layers at the points ``idx``: attenuation rate per unit ξ, and centres.
@@ -142,6 +165,13 @@ class Problem:
         The parameters' broadcast shape.
     scene : Scene
     mode : str
+    program : bool
+        The stages share the groups (a programme: :meth:`Stage.extent`); else each stage's α is
+        the scene's law on its own (one stage: today's model).
+    cleavages : list
+        Cleaving irradiations after release (:class:`lasmp.strip.recovery.Cleavage`): each
+        scales every network's α by the fraction ``left(xi, idx)`` it leaves, and adds its
+        layer's ``breakpoints(idx, rtol)``.
     """
 
     p: dict
@@ -149,15 +179,43 @@ class Problem:
     shape: tuple = ()
     scene: Scene = None
     mode: str = "plane_strain"
+    program: bool = False
+    cleavages: list = field(default_factory=list)
 
     @property
     def size(self) -> int:
         return self.p["H"].size
 
+    @property
+    def released_stretch(self) -> np.ndarray:
+        """λ̄ of the last stage: the stretch the strip is released from (N,)."""
+        return self.stages[-1].p["stretch"]
+
+    def extents(self, xi, idx) -> list:
+        """α_j of every stage's network at ξ after programming (and after the cleavages, if any)."""
+        if not self.program:
+            out = [stage.alpha(xi, idx) for stage in self.stages]
+        else:
+            out, free = [], 1.0
+            for j, stage in enumerate(self.stages):
+                out.append(stage.extent(xi, idx, free, j == 0))
+                free = free - out[-1]
+        if self.cleavages:
+            left = self.left(xi, idx)
+            out = [a * left for a in out]
+        return out
+
+    def left(self, xi, idx):
+        """The fraction of every network the cleavages leave at ξ (1.0 without any)."""
+        out = 1.0
+        for cleavage in self.cleavages:
+            out = out * cleavage.left(xi, idx)
+        return out
+
     def networks(self, xi, idx):
         """[(μ_j/μ1, λ_j)] of the light-made networks at ξ (nodes of the points ``idx``)."""
         beta = self.p["mu2"][idx] / self.p["mu1"][idx]
-        return [(beta * stage.alpha(xi, idx), stage.p["stretch"][idx]) for stage in self.stages]
+        return [(beta * a, stage.p["stretch"][idx]) for a, stage in zip(self.extents(xi, idx), self.stages)]
 
     def fields(self, xi, idx) -> flexure.Networks:
         """The light-made networks at ξ as the solver takes them: b_j = μ_j/μ1 and r_j = λ_j² − 1."""
@@ -171,6 +229,7 @@ class Problem:
     def breakpoints(self, idx, rtol: float) -> np.ndarray:
         """Panel ends in ξ of every stage's boundary layers, one row per point of ``idx`` (placed for ``rtol``)."""
         rows = [stage.breakpoints(idx, rtol) for stage in self.stages]
+        rows += [cleavage.breakpoints(idx, rtol) for cleavage in self.cleavages]
         return np.concatenate(rows, axis=1) if rows else np.zeros((idx.size, 0))
 
     def cut(self, idx, rtol: float) -> np.ndarray:
@@ -182,19 +241,24 @@ class Problem:
 
 
 def check_names(given, read) -> None:
-    """Reject parameter names the strip does not know, with a "did you mean" hint."""
-    known = list(dict.fromkeys([*parameters(GEOMETRY), *read]))
+    """Reject parameter names the strip does not know, with a "did you mean" hint.
+
+    The recovery light's parameters (family ``recovery``) are known only where ``read`` names
+    them (:func:`lasmp.strip.recovered_shape_result`): a temporary shape would ignore them.
+    """
+    known = list(dict.fromkeys([*(n for n, q in parameters(GEOMETRY).items() if q.family != "recovery"), *read]))
     for name in given:
         if name not in known:
             raise ValueError(f"unknown parameter {name!r}{suggest(name, known)}; "
                              f"known parameters of the strip: {', '.join(known)}")
 
 
-def strip_parameters(read, params: Mapping) -> dict:
+def strip_parameters(read, params: Mapping, shape: tuple = ()) -> dict:
     """Validated parameter arrays, broadcast to one shape (key ``"shape"``), defaults from the vocabulary.
 
     ``read``: the parameters the scene's effects read (the mechanics' are always read); only
-    those get defaults.  Every given parameter is validated and takes part in broadcasting.
+    those get defaults.  Every given parameter is validated and takes part in broadcasting, with
+    ``shape`` (a programme's stage values).
     """
     from lasmp.params.vocabulary import QUANTITIES
 
@@ -206,10 +270,10 @@ def strip_parameters(read, params: Mapping) -> dict:
     for name, value in p.items():
         check_value(name, value, p)
     try:
-        shape = np.broadcast_shapes(*(v.shape for v in p.values()))
+        shape = np.broadcast_shapes(shape, *(v.shape for v in p.values()))
     except ValueError:
         shapes = ", ".join(f"{k}{v.shape}" for k, v in p.items() if v.ndim)
-        raise ValueError(f"parameter arrays do not broadcast: {shapes}") from None
+        raise ValueError(f"parameter arrays do not broadcast: {shapes}" + (f" with {shape}" if shape else "")) from None
     out = {n: np.ascontiguousarray(np.broadcast_to(v, shape)).reshape(-1) for n, v in p.items()}
     if "schedule" in read:
         out["schedule"] = params.get("schedule", QUANTITIES["schedule"].default)
@@ -217,8 +281,8 @@ def strip_parameters(read, params: Mapping) -> dict:
     return out
 
 
-def set_up(params: Mapping, scene=None, mode: str = "plane_strain") -> Problem:
-    """The problem of one call: the scene's effects, validated flat parameters, one irradiation stage.
+def set_up(params: Mapping, scene=None, mode: str = "plane_strain", program=None, shape: tuple = ()) -> Problem:
+    """The problem of one call: the scene's effects, validated flat parameters, the programme's stages.
 
     Parameters
     ----------
@@ -227,13 +291,42 @@ def set_up(params: Mapping, scene=None, mode: str = "plane_strain") -> Problem:
     scene : Scene, mapping or str, optional
         Effects to include (:mod:`lasmp.scene`; default: the general scene).
     mode : {"plane_strain", "uniaxial"}
+    program : sequence of mapping, optional
+        Stages ``{"stretch", "T", "face", "I0"}`` (:mod:`lasmp.strip.program`); default: one
+        stage of the call's own ``stretch``, ``T``, ``I0`` through the front face.  One stage
+        is the call's parameters with the stage's values put in (today's model exactly).
+    shape : tuple
+        A shape the parameters are broadcast with (the recovery light's).
+
+    Raises
+    ------
+    ValueError
+        Bad parameters, a malformed programme or a stage out of range (naming the stage), or a
+        programme of several stages with a law it cannot split into stages.
     """
     check_choice("mode", mode, MODES)
+    stages = parse_program(program)
+    if stages is not None and len(stages) == 1:  # the call's parameters with the stage's values put in
+        one = stages[0]
+        prob = set_up({**params, **{k: v for k, v in one.items() if k != "face" and v is not None}}, scene, mode,
+                      shape=shape)
+        prob.stages[0].face = one["face"]
+        return prob
     sc = Scene() if scene is None else Scene.coerce(scene)
     fx = effects(sc)
-    p = strip_parameters(fx.parameters, params)
+    p = strip_parameters(fx.parameters, params, np.broadcast_shapes(shape, stage_shape(stages)))
     shape = p.pop("shape")
-    stretch = p["stretch"]
-    thinning = stretch if mode == "plane_strain" else np.sqrt(stretch)  # thickness of the stretched block: H/…
-    stage = Stage(fx, {n: p[n] for n in ("stretch", *fx.parameters) if n in p}, p["H"] / thinning)
-    return Problem(p, [stage], shape, sc, mode)
+    own = {n: p[n] for n in ("stretch", *fx.parameters) if n in p}
+    if stages is None:
+        return Problem(p, [Stage(fx, own, _depth_scale(p["H"], p["stretch"], mode))], shape, sc, mode)
+    check_law(fx.photochemistry, params, len(stages))
+    out = []
+    for stage in stages:
+        q = {**own, **stage_values(stage, p, fx.parameters, shape, p["H"].size)}
+        out.append(Stage(fx, q, _depth_scale(p["H"], q["stretch"], mode), stage["face"]))
+    return Problem(p, out, shape, sc, mode, program=True)
+
+
+def _depth_scale(H, stretch, mode: str):
+    """Thickness of the block held at ``stretch`` [m]: H/λ in plane strain, H/√λ with a free width."""
+    return H / (stretch if mode == "plane_strain" else np.sqrt(stretch))
