@@ -1,21 +1,34 @@
 """High-precision reference for the strip, with mpmath (≥ 30 digits): energy stationarity.
 
-Written independently of the fast path (:mod:`lasmp.strip.flexure`, :mod:`lasmp.strip.newton`):
-it does not use the stress equations (F3), the variables (e, k) or any quadrature rule of
-lasmp.  It takes the flexure as geometry — r(X)² = r0² − 2X/κ, length stretch λ = |κ| r,
-r0 = λ0/|κ| — writes the strip's energy per unit original length and width,
+Written independently of the fast path (:mod:`lasmp.strip.flexure`, :mod:`lasmp.strip.newton`,
+:mod:`lasmp.strip.program`, :mod:`lasmp.strip.recovery`): it does not use the stress equations
+(F3), the variables (e, k), any quadrature rule of lasmp or its light and photochemistry.  It
+takes the flexure as geometry — r(X)² = r0² − 2X/κ, length stretch λ = |κ| r, r0 = λ0/|κ| —
+writes the strip's energy per unit original length and width,
 
-    Π(λ0, κ) = ∫₀ᴴ [μ1/2 (λ² + λ⁻² − 2) + μ2 α(X)/2 ((λ/λ̄)² + (λ̄/λ)² − 2)] dX,
+    Π(λ0, κ) = ∫₀ᴴ [μ1/2 (λ² + λ⁻² − 2) + Σ_j μ2 α_j(X)/2 ((λ/λ_j)² + (λ_j/λ)² − 2)] dX,
 
-with its own light and photochemistry (Beer–Lambert through the current depth X/λ̄ of a
-face source, α of (2.5)), and finds where its gradient vanishes,
-∂Π/∂λ0 = ∫ W'(λ) λ0/λ dX and ∂Π/∂κ = −∫ W'(λ) X/λ dX (∂λ/∂p of the geometry, W' = ∂W/∂λ),
-with ``mpmath.findroot`` (Newton, the Hessian of Π as its Jacobian) from a given start.  The
-integrals are ``mpmath.quad`` (Gauss–Legendre, or tanh–sinh where its error estimate is not
-small) split at the boundary layer and graded towards the face nearer to the singularity of 1/λ.
+one term per light-made network j, stress-free in the flat block at λ_j, and finds where its
+gradient vanishes, ∂Π/∂λ0 = ∫ W'(λ) λ0/λ dX and ∂Π/∂κ = −∫ W'(λ) X/λ dX (∂λ/∂p of the
+geometry, W' = ∂W/∂λ), with ``mpmath.findroot`` (Newton, the Hessian of Π as its Jacobian) from
+a given start.  The integrals are ``mpmath.quad`` (Gauss–Legendre, or tanh–sinh where its error
+estimate is not small) split at the boundary layers and graded towards the face nearer to the
+singularity of 1/λ.
 
-Covers the scene of the thesis's general solution on the strip (closed form (2.5),
-Beer–Lambert, the face source) and plane strain.  Slow (seconds per point): tests use few.
+The networks' α, with its own light (Beer–Lambert through the depth below the lit face, a face
+source of intensity I0):
+
+* one stage (:func:`temporary_shape`): α of (2.5), α = d/(1 + d), d = A I0 T e^{−σ0 X/λ̄};
+* a programme (:func:`programmed_shape`): stage j lit through the front (depth X/λ_j) or the
+  back ((H − X)/λ_j) forms α_j = f0² d_j/(1 + f0 d_j) from the free fraction f0 = 1 − Σ_{m<j} α_m
+  (the solution of dα_j/dt = A I_j f², df/dt = −A I_j f², integrated here by hand);
+* recovery (:func:`recovered_shape`): every α_j times e^{−B I_rec T_rec}, the light
+  I_rec = I0_rec e^{−σ_rec D} at the depth D of the plane X below the lit face of the *temporary*
+  flexure, measured along the radius: D = |r(0) − r(X)| (front) or |r(X) − r(H)| (back), the
+  radii of the geometry (not the fast path's 2X/(λ(0) + λ(X))).
+
+Covers the closed-form photochemistry, Beer–Lambert, the face source and plane strain.  Slow
+(seconds per point): tests use few.
 """
 
 from __future__ import annotations
@@ -24,48 +37,71 @@ import mpmath as mp
 
 DEFAULT_DPS = 34
 
+#: offsets (in units of the attenuation length) about a light layer's centre where the integrals are split
+LAYER_OFFSETS = (-20, -5, -1, 0, 1, 3, 8, 16, 28, 45, 70)
+
 
 def _alpha(X, *, stretch, I0, sigma0, A, T):
     dose = A * T * I0 * mp.exp(-sigma0 * X / stretch)  # (1.15) at depth X/λ̄, then (2.5)
     return dose / (1 + dose)
 
 
-def _splits(lam0, kappa, *, H, stretch, I0, sigma0, A, T):
-    """Points in X where to split the integrals: the boundary layer and a grading towards the pole."""
-    pts = {mp.mpf(0), H}
-    dose0 = A * T * I0
-    if sigma0 > 0 and dose0 > 0:
-        x0 = max(mp.mpf(0), mp.log(dose0))
-        for dx in (-20, -5, -1, 0, 1, 3, 8, 16, 28, 45, 70):
-            X = (x0 + dx) * stretch / sigma0
-            if 0 < X < H:
-                pts.add(X)
-    if kappa != 0:  # λ² = λ0² − 2κX vanishes at X* = λ0²/(2κ), outside [0, H]
+def _program_alphas(X, stages, p):
+    """α_j of every stage at X (closed form of each stage's kinetics from the free fraction)."""
+    H, out, free = p["H"], [], mp.mpf(1)
+    for st in stages:
+        depth = (X if st["face"] == "front" else H - X) / st["stretch"]
+        dose = p["A"] * st["T"] * st["I0"] * mp.exp(-p["sigma0"] * depth)
+        a = free**2 * dose / (1 + free * dose)
+        out.append(a)
+        free -= a
+    return out
+
+
+def _layer_splits(H, centre, rate, to_X):
+    """Split points X = to_X(depth) about a layer e^{−rate·depth} centred at rate·depth = centre."""
+    pts = []
+    if rate > 0:
+        for dx in LAYER_OFFSETS:
+            x = max(mp.mpf(0), centre) + dx
+            if x > 0:
+                X = to_X(x / rate)
+                if X is not None and 0 < X < H:
+                    pts.append(X)
+    return pts
+
+
+def _pole_splits(lam0, kappa, H):
+    """Grading towards the face nearer to λ² = λ0² − 2κX = 0 (at X* = λ0²/(2κ), outside [0, H])."""
+    pts = []
+    if kappa != 0:
         star = lam0**2 / (2 * kappa)
         end, gap = (H, star - H) if kappa > 0 else (mp.mpf(0), -star)
         step = gap
         while step < H:
-            pts.add(end - step if kappa > 0 else end + step)
+            pts.append(end - step if kappa > 0 else end + step)
             step *= 2
-    return sorted(pts)
+    return pts
 
 
-def _derivatives(lam0, kappa, p):
+def _derivatives(lam0, kappa, p, networks, splits):
     """Gradient and Hessian of Π over (λ0, κ) [per unit original width and length].
 
+    ``networks(X)`` → [(α_j, λ_j)]; ``splits``: points in X where the light's layers are.
     ∂Π/∂p = ∫ W' ∂λ/∂p dX and ∂²Π/∂p∂q = ∫ (W'' ∂λ/∂p ∂λ/∂q + W' ∂²λ/∂p∂q) dX, with the
     flexure's λ(X) and its derivatives (λ² = κ² r(X)² = λ0² − 2κX): ∂λ/∂λ0 = λ0/λ,
     ∂λ/∂κ = −X/λ, ∂²λ/∂λ0² = 1/λ − λ0²/λ³, ∂²λ/∂λ0∂κ = λ0 X/λ³, ∂²λ/∂κ² = −X²/λ³.
     """
-    H, stretch, mu1, mu2 = p["H"], p["stretch"], p["mu1"], p["mu2"]
+    H, mu1, mu2 = p["H"], p["mu1"], p["mu2"]
     r0 = lam0 / abs(kappa)
-    pts = _splits(lam0, kappa, **{n: p[n] for n in ("H", "stretch", "I0", "sigma0", "A", "T")})
+    pts = sorted({mp.mpf(0), H, *splits, *_pole_splits(lam0, kappa, H)})
 
     def parts(X):
         L = abs(kappa) * mp.sqrt(r0**2 - 2 * X / kappa)  # the flexure's length stretch, |κ| r(X)
-        a = _alpha(X, stretch=stretch, I0=p["I0"], sigma0=p["sigma0"], A=p["A"], T=p["T"])
-        W1 = mu1 * (L - L**-3) + mu2 * a * (L / stretch**2 - stretch**2 / L**3)  # ∂W/∂λ
-        W2 = mu1 * (1 + 3 * L**-4) + mu2 * a * (1 / stretch**2 + 3 * stretch**2 / L**4)  # ∂²W/∂λ²
+        W1, W2 = mu1 * (L - L**-3), mu1 * (1 + 3 * L**-4)  # ∂W/∂λ, ∂²W/∂λ²
+        for a, lam in networks(X):
+            W1 += mu2 * a * (L / lam**2 - lam**2 / L**3)
+            W2 += mu2 * a * (1 / lam**2 + 3 * lam**2 / L**4)
         return L, W1, W2
 
     def integral(term):  # Gauss–Legendre on the analytic pieces (3× faster than tanh–sinh), tanh–sinh if unsure
@@ -80,6 +116,34 @@ def _derivatives(lam0, kappa, p):
     return grad, [[haa, hak], [hak, hkk]]
 
 
+def _stationary(p, networks, splits, guess, dps):
+    """(curvature, stretch_mid, λ0, κ) where ∇Π = 0, Newton in (λ0, κH) from ``guess`` = (λ0, κ)."""
+    H = p["H"]
+    scale = p["mu1"] * H
+    cache = {}
+
+    def derivatives(lam0, kh):  # unknowns λ0 and κH (dimensionless, of order 1)
+        key = (lam0, kh)
+        if key not in cache:
+            cache.clear()
+            cache[key] = _derivatives(lam0, kh / H, p, networks, splits)
+        return cache[key]
+
+    def F(lam0, kh):
+        (g1, g2), _ = derivatives(lam0, kh)
+        return [g1 / scale, g2 / (scale * H)]
+
+    def J(lam0, kh):
+        _, ((a, b), (_b, c)) = derivatives(lam0, kh)
+        return [[a / scale, b / (scale * H)], [b / (scale * H), c / (scale * H**2)]]
+
+    lam0, kh = mp.findroot(F, (mp.mpf(guess[0]), mp.mpf(guess[1]) * H), solver="mdnewton", J=J,
+                           tol=mp.mpf(10) ** (5 - dps))
+    kappa = kh / H
+    lam_mid = mp.sqrt(lam0**2 - kappa * H)
+    return kappa / lam_mid, lam_mid, lam0, kappa
+
+
 def temporary_shape(*, guess, dps=DEFAULT_DPS, **params):
     """(curvature [1/m], stretch_mid [-], λ0, κ) as mpf: the stationary point of Π near ``guess``.
 
@@ -90,29 +154,73 @@ def temporary_shape(*, guess, dps=DEFAULT_DPS, **params):
     Jacobian) in (λ0, κH) to a step below 10^(5 − dps); Π is strictly convex, so the
     stationary point it finds is the only one.
     """
+    stage = {"stretch": params["stretch"], "T": params["T"], "I0": params["I0"], "face": "front"}
+    return programmed_shape(stages=[stage], guess=guess, dps=dps,
+                            **{n: v for n, v in params.items() if n not in ("stretch", "T", "I0")})
+
+
+def _mp_stages(stages):
+    return [{"face": st["face"], **{k: mp.mpf(st[k]) for k in ("stretch", "T", "I0")}} for st in stages]
+
+
+def _program_splits(stages, p):
+    out = []
+    for st in stages:
+        front = st["face"] == "front"
+        to_X = (lambda d, lam=st["stretch"]: d * lam) if front else (lambda d, lam=st["stretch"]: p["H"] - d * lam)
+        dose0 = p["A"] * st["T"] * st["I0"]
+        if dose0 > 0:
+            out += _layer_splits(p["H"], mp.log(dose0), p["sigma0"], to_X)
+    return out
+
+
+def programmed_shape(*, stages, guess, dps=DEFAULT_DPS, **params):
+    """(curvature, stretch_mid, λ0, κ) as mpf of a strip programmed by ``stages``, released.
+
+    ``stages``: [{"stretch", "T", "I0", "face": "front" | "back"}] (every key given);
+    ``params``: ``H, sigma0, A, mu1, mu2``.  As :func:`temporary_shape` otherwise.
+    """
     with mp.workdps(dps):
         p = {n: mp.mpf(v) for n, v in params.items()}
-        H = p["H"]
-        scale = p["mu1"] * H
-        cache = {}
+        sts = _mp_stages(stages)
+        networks = lambda X: list(zip(_program_alphas(X, sts, p), (s["stretch"] for s in sts)))  # noqa: E731
+        return _stationary(p, networks, _program_splits(sts, p), guess, dps)
 
-        def derivatives(lam0, kh):  # unknowns λ0 and κH (dimensionless, of order 1)
-            key = (lam0, kh)
-            if key not in cache:
-                cache.clear()
-                cache[key] = _derivatives(lam0, kh / H, p)
-            return cache[key]
 
-        def F(lam0, kh):
-            (g1, g2), _ = derivatives(lam0, kh)
-            return [g1 / scale, g2 / (scale * H)]
+def curled_depth(X, lam0, kappa, H, face):
+    """Depth of the plane X below the lit face of the flexure (λ0, κ), along the radius: |r(0) − r(X)| or |r(X) − r(H)|."""
+    r = lambda x: mp.sqrt((lam0 / kappa) ** 2 - 2 * x / kappa)  # noqa: E731
+    return abs(r(0) - r(X)) if face == "front" else abs(r(X) - r(H))
 
-        def J(lam0, kh):
-            _, ((a, b), (_b, c)) = derivatives(lam0, kh)
-            return [[a / scale, b / (scale * H)], [b / (scale * H), c / (scale * H**2)]]
 
-        lam0, kh = mp.findroot(F, (mp.mpf(guess[0]), mp.mpf(guess[1]) * H), solver="mdnewton", J=J,
-                               tol=mp.mpf(10) ** (5 - dps))
-        kappa = kh / H
-        lam_mid = mp.sqrt(lam0**2 - kappa * H)
-        return kappa / lam_mid, lam_mid, lam0, kappa
+def recovered_shape(*, stages, temporary, T_recovery, B, I0_recovery, sigma0_recovery, face, guess,
+                    dps=DEFAULT_DPS, **params):
+    """(curvature, stretch_mid, λ0, κ) as mpf after recovery of the strip programmed by ``stages``.
+
+    ``temporary`` = (λ0, κ) of the temporary shape (e.g. :func:`programmed_shape`'s, κ ≠ 0);
+    the cleaving light enters ``face`` of it and is frozen there; every network keeps
+    e^{−B I_rec T_rec}.  ``guess`` = (λ0, κ) of the recovered shape to start from (κ ≠ 0).
+    """
+    with mp.workdps(dps):
+        p = {n: mp.mpf(v) for n, v in params.items()}
+        sts = _mp_stages(stages)
+        lam0_t, kappa_t = (mp.mpf(v) for v in temporary)
+        B, T_rec, I_rec, s_rec = (mp.mpf(v) for v in (B, T_recovery, I0_recovery, sigma0_recovery))
+
+        def networks(X):
+            left = mp.exp(-B * T_rec * I_rec * mp.exp(-s_rec * curled_depth(X, lam0_t, kappa_t, p["H"], face)))
+            return [(a * left, s["stretch"]) for a, s in zip(_program_alphas(X, sts, p), sts)]
+
+        r0 = lam0_t / abs(kappa_t)
+        rH = mp.sqrt(r0**2 - 2 * p["H"] / kappa_t)
+        sign = 1 if kappa_t > 0 else -1  # r decreases with X where κ > 0
+
+        def to_X(D):  # the plane at depth D below the lit face: r = r(0) ∓ D or r(H) ± D, X = κ (r0² − r²)/2
+            r = r0 - sign * D if face == "front" else rH + sign * D
+            return kappa_t * (r0**2 - r**2) / 2 if r > 0 else None
+
+        splits = _program_splits(sts, p)
+        dose = B * T_rec * I_rec
+        if dose > 0:
+            splits += _layer_splits(p["H"], mp.log(dose), s_rec, to_X)
+        return _stationary(p, networks, splits, guess, dps)
