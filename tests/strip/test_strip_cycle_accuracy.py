@@ -1,0 +1,83 @@
+"""Programmes and recovery against the independent mpmath reference (lasmp.strip.reference, 30 digits).
+
+The reference finds the stationary point of the strip's energy with its own light, its own
+stage kinetics and, for recovery, the cleaving light at the *radial* depth |r(0) − r(X)| (or
+|r(X) − r(H)|) of its own temporary flexure — the fast path uses 2X/(λ(0) + λ(X)), the
+programme's closed forms and the stress equations (F3).  Points: the defaults lit for recovery
+through either face, a steep cleaving layer, a thin one (σ0 H/λ̄ ≈ 40), a strip nearly recovered
+(its cleaving front beyond the far face: what is left is a sliver there), a compressed strip,
+and a two-stage programme from the two faces at two stretches, with its recovery.  Curvature and
+mid-surface stretch within 1e-10 relative, the error estimate bounding the error.
+"""
+
+import functools
+
+import pytest
+
+from lasmp.strip import recovered_shape_result, reference, temporary_shape_result
+
+BASE = dict(stretch=1.5, H=1e-3, I0=1000.0, sigma0=5000.0, A=2e-5, T=600.0, mu1=1e6, mu2=5e6)
+TWO = [{"stretch": 1.8, "T": 600.0, "face": "front"}, {"stretch": 1.4, "T": 100.0, "face": "back"}]
+
+CASES = {  # name: (parameters, programme or None, recovery or None)
+    "front": (BASE, None, dict(T_recovery=600.0, face="front")),
+    "back": (BASE, None, dict(T_recovery=600.0, face="back")),
+    "steep-layer": (BASE, None, dict(T_recovery=60.0, sigma0_recovery=2e4, face="front")),
+    "thin": (dict(BASE, sigma0=1e5, stretch=2.5), None, dict(T_recovery=1e3, sigma0_recovery=1e5, B=5e-5,
+                                                             face="front")),
+    "nearly-recovered": (BASE, None, dict(T_recovery=2e4, face="front")),
+    "compressed": (dict(BASE, stretch=0.8), None, dict(T_recovery=300.0, I0_recovery=300.0, face="front")),
+    "two-stage": (BASE, TWO, None),
+    "two-stage-recovered": (BASE, TWO, dict(T_recovery=300.0, face="back")),
+}
+
+
+def stages_of(p, program):
+    if program is None:
+        return [{"stretch": p["stretch"], "T": p["T"], "I0": p["I0"], "face": "front"}]
+    return [{"stretch": s.get("stretch", p["stretch"]), "T": s.get("T", p["T"]), "I0": s.get("I0", p["I0"]),
+             "face": s.get("face", "front")} for s in program]
+
+
+@functools.lru_cache(maxsize=None)
+def solved(name):
+    p, program, rec = CASES[name]
+    mech = {k: p[k] for k in ("H", "sigma0", "A", "mu1", "mu2")}
+    stages = stages_of(p, program)
+    if rec is None:
+        fast = temporary_shape_result(**p, program=program)
+        temp = fast
+    else:
+        fast = recovered_shape_result(**p, program=program, **rec)
+        temp = fast.temporary
+    t_ref = reference.programmed_shape(stages=stages, guess=(float(temp.stretch_front), float(temp.angle_per_length)),
+                                       dps=30, **mech)
+    if rec is None:
+        return fast, t_ref
+    light = dict(T_recovery=rec["T_recovery"], B=rec.get("B", p["A"]), I0_recovery=rec.get("I0_recovery", p["I0"]),
+                 sigma0_recovery=rec.get("sigma0_recovery", p["sigma0"]), face=rec["face"])
+    r_ref = reference.recovered_shape(stages=stages, temporary=t_ref[2:], guess=(float(fast.stretch_front),
+                                      float(fast.angle_per_length)), dps=30, **light, **mech)
+    return fast, r_ref
+
+
+@pytest.mark.parametrize("name", list(CASES))
+def test_matches_reference(name):
+    fast, (curvature, stretch_mid, _, _) = solved(name)
+    curvature, stretch_mid = float(curvature), float(stretch_mid)
+    assert fast.status == 0
+    err = abs(float(fast.curvature) - curvature)
+    assert err <= 1e-10 * abs(curvature), err / abs(curvature)
+    serr = abs(float(fast.stretch_mid) - stretch_mid)
+    assert serr <= 1e-10 * stretch_mid
+    assert err <= float(fast.error)  # the estimate bounds the error
+    assert serr <= float(fast.stretch_error) + 1e-16 * stretch_mid
+
+
+def test_the_points_are_what_they_claim():
+    assert float(solved("front")[0].curvature) < 0 < float(solved("front")[0].temporary.curvature)  # curls back
+    assert float(solved("back")[0].curvature) > float(solved("back")[0].temporary.curvature)  # curls more
+    near = solved("nearly-recovered")[0]
+    assert 0 < float(near.stretch_mid) - 1 < 1e-2 * (float(near.temporary.stretch_mid) - 1)
+    assert float(solved("compressed")[0].temporary.curvature) < 0
+    assert 0.05 < float(solved("thin")[0].recovery_curvature) < 0.95  # the cleaving front inside the thin layer
