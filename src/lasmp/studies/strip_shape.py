@@ -58,9 +58,19 @@ RESULTS = {"curvature": "curvature", "angle_per_length": "angle_per_length", "st
            "status": "status", "curvature_error": "error", "stretch_error": "stretch_error", "nit": "nit"}
 
 
-def sweepable_parameters() -> list[str]:
-    """Numeric parameters of the strip (vocabulary) a study may sweep or fix."""
-    return [n for g in STRIPS for n, p in vocabulary.parameters(g).items() if p.sweepable]
+def sweepable_parameters(recovery: bool = False) -> list[str]:
+    """Numeric parameters of the strip (vocabulary) a study may sweep or fix.
+
+    The recovery light's (family ``recovery``: ``T_recovery``, ``sigma0_recovery``,
+    ``I0_recovery``) only with ``recovery`` (kind ``strip_cycle``): a temporary shape ignores them.
+    """
+    return list(dict.fromkeys(n for g in STRIPS for n, p in vocabulary.parameters(g).items()
+                              if p.sweepable and (recovery or p.family != "recovery")))
+
+
+def recovery_light() -> list[str]:
+    """The recovery light's parameters of the strip (family ``recovery``; kind ``strip_cycle`` only)."""
+    return [n for n in sweepable_parameters(recovery=True) if n not in sweepable_parameters()]
 
 
 def recorded() -> list[str]:
@@ -108,8 +118,14 @@ class StripShape(InflationStudy):
     seconds_per_point = 1e-4  # ~40-100 µs a point at rtol 1e-10 (benchmarks/bench_strip.py), with margin
     keys = ("geometry", "model", "scene", "scenes", "fixed", "rtol", "mode", "shapes")
 
+    #: whether the recovery light's parameters may be swept or fixed (kind ``strip_cycle``)
+    recovery = False
+
+    #: stored results: name in the store ← field of the result
+    results = RESULTS
+
     def sweepable(self) -> list[str]:
-        return sweepable_parameters()
+        return sweepable_parameters(self.recovery)
 
     def plan(self, name: str, cfg: Mapping, *, chunk_size: int | None = None, max_points: int | None = None) -> Study:
         self.check_study(name, cfg)
@@ -121,7 +137,7 @@ class StripShape(InflationStudy):
         check_size(name, {"geometry": len(geometries), scene_dim: len(scene_names),
                           **{p: sweep_size(p, spec) for p, spec in sweep.items()}}, cfg.get("max_points", max_points))
         values = {p: sweep_values(p, spec) for p, spec in sweep.items()}
-        check_keys(f"study {name!r}: fixed", cfg["fixed"], sweepable_parameters())
+        check_keys(f"study {name!r}: fixed", cfg["fixed"], self.sweepable())
         fixed = {p: real(f"fixed.{p}", v) for p, v in cfg["fixed"].items()}
         both = set(fixed) & set(values)
         if both:
@@ -180,7 +196,6 @@ class StripShape(InflationStudy):
 
         from lasmp.scene import Scene
         from lasmp.store import attrs_for
-        from lasmp.strip import temporary_shape_result
         from lasmp.strip.problem import MECHANICS, effects, strip_parameters as resolve
 
         scene_dim, points = spec["scene_dim"], grid_columns(spec["dims"], spec["start"], spec["stop"])
@@ -203,11 +218,9 @@ class StripShape(InflationStudy):
             on = (geometry == g) & (scene == sc)
             m = int(on.sum())
             params = {**spec["fixed"], **{p: v[on] for p, v in numbers.items()}}
-            res = temporary_shape_result(mode=spec["mode"], rtol=spec["rtol"], scene=scenes[sc], **params)
-            for name, field in RESULTS.items():
-                value = np.broadcast_to(np.asarray(getattr(res, field)), (m,))
+            for name, value in self.solve(spec, scenes[sc], params, m).items():
                 out.setdefault(name, np.zeros(n, dtype=value.dtype))[on] = value
-            resolved = resolve(read, params)
+            resolved = resolve(read, {k: v for k, v in params.items() if k not in recovery_light()})
             for p in read:
                 used[p][on] = np.broadcast_to(resolved[p], (m,))
         coords = {"point": np.arange(spec["start"], spec["stop"]), "geometry": ("point", geometry),
@@ -216,6 +229,13 @@ class StripShape(InflationStudy):
                   **{f"{p}_used": ("point", v, attrs_for(p)) for p, v in used.items()}}
         variables = {name: ("point", v, attrs_for(name)) for name, v in out.items()}
         return xr.Dataset(variables, coords=coords, attrs={"job": json.dumps(dict(spec), sort_keys=True)})
+
+    def solve(self, spec: Mapping, scene, params: Mapping, m: int) -> dict:
+        """The stored results of ``m`` points of one scene (arrays (m,)): the temporary shapes."""
+        from lasmp.strip import temporary_shape_result
+
+        res = temporary_shape_result(mode=spec["mode"], rtol=spec["rtol"], scene=scene, **params)
+        return {name: np.broadcast_to(np.asarray(getattr(res, f)), (m,)) for name, f in self.results.items()}
 
     def describe(self, spec: Mapping) -> str:
         return super().describe(spec) + f", {spec['mode']}"
@@ -272,7 +292,7 @@ class StripShape(InflationStudy):
         out = super().schema()
         return {**out,
                 "geometry": names("the strip", STRIPS),
-                "fixed": {**out["fixed"], "propertyNames": {"enum": sweepable_parameters()}},
+                "fixed": {**out["fixed"], "propertyNames": {"enum": self.sweepable()}},
                 "mode": {"description": "strip: width held (plane_strain, the exact flexure) or free (uniaxial)",
                          "enum": list(MODES)},
                 "shapes": {"description": "strip: also draw the temporary shapes, to scale", "type": "object",
