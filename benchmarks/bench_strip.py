@@ -12,7 +12,14 @@ Run by hand:  .venv/bin/python benchmarks/bench_strip.py [--quick]
    on a subsample, per point: at the routines' default tolerances, and at rtol = 1e-10
    (quad's epsrel and fsolve's xtol) for equal accuracy;
 3. every method's relative error of the curvature against the mpmath reference
-   (lasmp.strip.reference) on a few points of the subsample.
+   (lasmp.strip.reference) on a few points of the subsample;
+4. the cycle: recovered_shape_result (temporary shape, then the cleaving light frozen in it and
+   the recovered shape: two solves) on a 10,000-point sweep T × T_recovery (100 × 100
+   log-spaced, T ∈ [1, 1e6] s, T_recovery ∈ [1, 1e5] s), beside temporary_shape_result on the
+   same points in the same run, at rtol = 1e-10 — recovery through the lit face, through the
+   other face, and after a two-stage programme from the two faces (stage 2: λ̄ = 1.3, 60 s
+   through the back) — with the recovered curvature's relative error against the mpmath
+   reference (lasmp.strip.reference.recovered_shape) on a few points.
 
 Timings are wall-clock on a shared machine: the load is printed before and after.
 """
@@ -25,7 +32,7 @@ import sys
 import numpy as np
 
 from lasmp.bench import time_call
-from lasmp.strip import naive, reference, temporary_shape_result
+from lasmp.strip import naive, recovered_shape_result, reference, temporary_shape_result
 from lasmp.strip.problem import set_up
 
 QUICK = "--quick" in sys.argv
@@ -35,6 +42,8 @@ N_TIGHT = 4 if QUICK else 10
 N_REF = 3 if QUICK else 6
 BASE = dict(stretch=1.5, H=1e-3, I0=1000.0, A=2e-5, mu1=1e6, mu2=5e6)
 CASES = {"defaults": {}, "λ̄=3, μ2/μ1=100": {"stretch": 3.0, "mu2": 1e8}}
+TWO = [{"face": "front"}, {"face": "back", "stretch": 1.3, "T": 60.0}]
+CYCLES = {"front face": (None, "front"), "back face": (None, "back"), "two faces, front": (TWO, "front")}
 
 
 def load() -> float:
@@ -82,5 +91,42 @@ def main():
           f"of the curvature against mpmath on {N_REF} of them; machine load (1 min) now: {load()})")
 
 
+def cycle():
+    """Section 4: µs per point of the recovered shape beside the temporary shape's, and accuracy against mpmath."""
+    T, T_rec = np.broadcast_arrays(np.logspace(0, 6, N_SIDE)[:, None], np.logspace(0, 5, N_SIDE)[None, :])
+    T, T_rec = T.ravel(), T_rec.ravel()
+    p = {**BASE, "sigma0": 5000.0}
+    mech = {k: p[k] for k in ("H", "A", "mu1", "mu2", "sigma0")}
+    rows = []
+    for case, (program, face) in CYCLES.items():
+        temp, t_temp = time_call(lambda: temporary_shape_result(T=T, rtol=1e-10, program=program, **p), repeats=3)
+        rec, t_rec = time_call(lambda: recovered_shape_result(T=T, T_recovery=T_rec, face=face, rtol=1e-10,
+                                                               program=program, **p), repeats=3)
+        errors = []
+        for i in np.random.default_rng(2).choice(T.size, N_REF, replace=False):
+            stages = [{"stretch": s.get("stretch", p["stretch"]), "T": s.get("T", T[i]), "I0": p["I0"],
+                       "face": s.get("face", "front")} for s in (program or [{}])]
+            t = rec.temporary
+            if t.curvature[i] == 0 or rec.curvature[i] == 0:
+                continue
+            t_ref = reference.programmed_shape(stages=stages, guess=(t.stretch_front[i], t.angle_per_length[i]),
+                                               dps=30, **mech)
+            r_ref = reference.recovered_shape(stages=stages, temporary=t_ref[2:], T_recovery=T_rec[i], B=p["A"],
+                                              I0_recovery=p["I0"], sigma0_recovery=p["sigma0"], face=face,
+                                              guess=(rec.stretch_front[i], rec.angle_per_length[i]), dps=30, **mech)
+            errors.append(abs(rec.curvature[i] / float(r_ref[0]) - 1))
+        rows.append((case, T.size, 1e6 * t_temp / T.size, 1e6 * t_rec / T.size, max(errors) if errors else np.nan,
+                     len(errors), int(np.sum(rec.status != 0)), rec.nit.mean(), temp.nit.mean()))
+    print("\nThe cycle, 10,000-point sweep T x T_recovery in [1, 1e6] x [1, 1e5], rtol = 1e-10: recovered_shape_result "
+          "(both solves) beside temporary_shape_result in the same run")
+    print(f"{'case':17} {'points':>6} {'temporary µs/pt':>16} {'recovered µs/pt':>16} {'ratio':>6} "
+          f"{'max rel err (mpmath)':>21} {'bad':>4} {'nit rec':>8} {'nit temp':>8}")
+    for r in rows:
+        print(f"{r[0]:17} {r[1]:6d} {r[2]:16.1f} {r[3]:16.1f} {r[3] / r[2]:6.2f} {r[4]:13.1e} (of {r[5]}) {r[6]:4d} "
+              f"{r[7]:8.1f} {r[8]:8.1f}")
+    print(f"(best of 3 runs after an untimed one; machine load (1 min) now: {load()})")
+
+
 if __name__ == "__main__":
     main()
+    cycle()

@@ -132,7 +132,7 @@ class StripCycle(StripShape):
 
     @staticmethod
     def _check_stages(name, program, cfg):
-        """Each numeric stage value in its range, and the programme a law can split (checked now, not in a job)."""
+        """Each numeric stage value in its range (checked now, not in a job)."""
         from lasmp.params.vocabulary import check_value
 
         for j, stage in enumerate(program, 1):
