@@ -14,7 +14,7 @@ import json
 import re
 from collections.abc import Mapping
 
-from lasmp.sweep import Study, check_keys
+from lasmp.sweep import Study, check_keys, real
 
 #: keys every study may have
 COMMON_KEYS = ("kind", "description", "sweep", "chunk_size", "max_points")
@@ -153,3 +153,51 @@ def provenance_attrs(plan: Mapping, scenes: Mapping | None = None) -> dict:
     attrs["study"] = json.dumps(plan["name"])
     attrs["kind"] = json.dumps(plan["kind"])
     return attrs
+
+
+def check_program(study: str, program, numbers: tuple[str, ...], choices: Mapping | None = None) -> list[dict] | None:
+    """A study's ``program`` key as plain data (a multi-stage programme; ValueError naming the stage).
+
+    Parameters
+    ----------
+    study : str
+        The study's name, for the messages.
+    program : list of mapping or None
+        The stages as the config gives them; None: no programme (the study's own parameters).
+    numbers : tuple of str
+        Keys a stage may give as a number, or as the key itself (a reference to the study's swept
+        or fixed parameter of that name at each point).
+    choices : mapping, optional
+        Keys a stage may give as one of a few names (key → allowed names), e.g. the strip's face.
+    """
+    if program is None:
+        return None
+    choices = dict(choices or {})
+    keys = ", ".join(repr(k) for k in (*numbers, *choices))
+    if not isinstance(program, (list, tuple)) or not program:
+        raise ValueError(f"study {study!r}: program = {program!r} is not allowed: give a non-empty list of stages, "
+                         f"mappings of {keys}")
+    out = []
+    for j, stage in enumerate(program, 1):
+        where = f"study {study!r}: program stage {j}"
+        if not isinstance(stage, Mapping):
+            raise ValueError(f"{where} = {stage!r} is not a mapping of {keys}")
+        one = {}
+        for key, value in stage.items():
+            if key in choices:
+                if value not in choices[key]:
+                    raise ValueError(f"{where}: {key} = {value!r} is not allowed; allowed values: "
+                                     f"{', '.join(map(repr, choices[key]))}")
+                one[key] = value
+            elif key not in numbers:
+                raise ValueError(f"{where}: unknown key {key!r}; allowed keys: {keys}")
+            elif value == key:  # a reference to the study's own parameter
+                one[key] = key
+            else:
+                try:
+                    one[key] = real(f"{where}: {key}", value)
+                except ValueError:
+                    raise ValueError(f"{where}: {key} = {value!r} is not allowed: give a number or {key!r} (the "
+                                     f"study's {key} at each point)") from None
+        out.append(one)
+    return out

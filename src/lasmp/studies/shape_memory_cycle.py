@@ -38,43 +38,15 @@ from collections.abc import Mapping
 import numpy as np
 
 from lasmp.studies import KINDS
-from lasmp.studies._base import figure, figure_stem, study_line, thesis
+from lasmp.studies._base import check_program, figure, figure_stem, study_line, thesis
 from lasmp.studies._inflation import InflationStudy
-from lasmp.sweep import Job, job_hash, real
+from lasmp.sweep import Job, job_hash
 
 #: the recovery light's parameters recorded as ``<name>_used`` (with what they default to)
 RECOVERY_PARAMETERS = ("T_recovery", "B", "sigma0_recovery", "power_recovery")
 
 #: keys of a stage
 STAGE_KEYS = ("Rbar_i", "T")
-
-
-def check_program(study: str, program) -> list[dict] | None:
-    """The ``program`` key as plain data: stages of numbers or parameter references (ValueError naming the stage)."""
-    if program is None:
-        return None
-    if not isinstance(program, (list, tuple)) or not program:
-        raise ValueError(f"study {study!r}: program = {program!r} is not allowed: give a non-empty list of stages "
-                         "{Rbar_i: ..., T: ...}")
-    out = []
-    for j, stage in enumerate(program, 1):
-        where = f"study {study!r}: program stage {j}"
-        if not isinstance(stage, Mapping):
-            raise ValueError(f"{where} = {stage!r} is not a mapping of 'Rbar_i' and 'T'")
-        one = {}
-        for key, value in stage.items():
-            if key not in STAGE_KEYS:
-                raise ValueError(f"{where}: unknown key {key!r}; allowed keys: 'Rbar_i', 'T'")
-            if value == key:  # a reference to the study's own parameter
-                one[key] = key
-                continue
-            try:
-                one[key] = real(f"{where}: {key}", value)
-            except ValueError:
-                raise ValueError(f"{where}: {key} = {value!r} is not allowed: give a number or {key!r} (the study's "
-                                 f"{key} at each point)") from None
-        out.append(one)
-    return out
 
 
 def stages_at(program, params: Mapping, n: int) -> list[dict] | None:
@@ -103,7 +75,7 @@ class ShapeMemoryCycle(InflationStudy):
 
     # -- planning ---------------------------------------------------------------------------
     def plan(self, name, cfg, *, chunk_size=None, max_points=None):
-        program = check_program(name, cfg.get("program"))
+        program = check_program(name, cfg.get("program"), STAGE_KEYS)
         study = super().plan(name, cfg, chunk_size=chunk_size, max_points=max_points)
         if program is not None:
             self._check_stage_radii(name, study, program)

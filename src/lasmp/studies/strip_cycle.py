@@ -45,7 +45,7 @@ from collections.abc import Mapping
 import numpy as np
 
 from lasmp.studies import KINDS
-from lasmp.studies._base import figure, figure_stem, study_line, thesis
+from lasmp.studies._base import check_program, figure, figure_stem, study_line, thesis
 from lasmp.studies.strip_shape import RESULTS, StripShape
 from lasmp.sweep import Job, job_hash, real
 
@@ -70,36 +70,6 @@ def check_face(study: str, where: str, value) -> str:
     return value
 
 
-def check_program(study: str, program) -> list[dict] | None:
-    """The ``program`` key as plain data: stages of numbers, references and faces (ValueError naming the stage)."""
-    if program is None:
-        return None
-    if not isinstance(program, (list, tuple)) or not program:
-        raise ValueError(f"study {study!r}: program = {program!r} is not allowed: give a non-empty list of stages "
-                         "{stretch: ..., T: ..., I0: ..., face: front | back}")
-    out = []
-    for j, stage in enumerate(program, 1):
-        where = f"study {study!r}: program stage {j}"
-        if not isinstance(stage, Mapping):
-            raise ValueError(f"{where} = {stage!r} is not a mapping of 'stretch', 'T', 'I0', 'face'")
-        one = {}
-        for key, value in stage.items():
-            if key == "face":
-                one[key] = check_face(study, f"program stage {j}: face", value)
-            elif key not in NUMERIC_STAGE_KEYS:
-                raise ValueError(f"{where}: unknown key {key!r}; allowed keys: 'stretch', 'T', 'I0', 'face'")
-            elif value == key:  # a reference to the study's own parameter
-                one[key] = key
-            else:
-                try:
-                    one[key] = real(f"{where}: {key}", value)
-                except ValueError:
-                    raise ValueError(f"{where}: {key} = {value!r} is not allowed: give a number or {key!r} (the "
-                                     f"study's {key} at each point)") from None
-        out.append(one)
-    return out
-
-
 def stages_at(program) -> list[dict] | None:
     """The library's ``program=``: a reference is the call's own parameter, i.e. the key left out."""
     if program is None:
@@ -119,7 +89,7 @@ class StripCycle(StripShape):
 
     # -- planning ---------------------------------------------------------------------------
     def plan(self, name, cfg, *, chunk_size=None, max_points=None):
-        program = check_program(name, cfg.get("program"))
+        program = check_program(name, cfg.get("program"), NUMERIC_STAGE_KEYS, {"face": FACES})
         face = check_face(name, "face", cfg.get("face", FACES[0]))
         if program is not None:
             self._check_stages(name, program, cfg)
