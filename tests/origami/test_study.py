@@ -59,12 +59,7 @@ def test_animate_chooses_which_cycles_get_a_gif():
 def light_store(tmp_path_factory):
     study = studies.plan_study("lit", {"kind": "origami_cycle", "patterns": ["bird"], "sweep": {"T": [60.0, 600.0]},
                                      "fixed": {"T_recovery": 100.0}})
-    tmp = tmp_path_factory.mktemp("lit")
-    paths = []
-    for job in study.jobs:
-        paths.append(tmp / job.path)
-        store.write_atomic(studies.run_job(job.spec), paths[-1])
-    return xr.open_dataset(studies.combine_study(study.plan(), paths, tmp / study.path), engine="h5netcdf").load()
+    return xr.open_dataset(studies.compute(study, tmp_path_factory.mktemp("lit")), engine="h5netcdf").load()
 
 
 def test_the_store_of_a_light_sweep_holds_the_new_variables(light_store):

@@ -24,14 +24,7 @@ TWO_FACES = {"kind": "strip_cycle", "face": "back", "program": [{"face": "front"
 
 def compute(name, cfg, tmp_path):
     study = studies.plan_study(name, cfg, chunk_size=5)
-    paths = []
-    for job in study.jobs:
-        path = tmp_path / job.path
-        store.write_atomic(studies.run_job(job.spec), path)
-        paths.append(path)
-    out = tmp_path / f"{name}.h5"
-    studies.combine_study(study.plan(), paths, out)
-    return study, store.open_store(out)
+    return study, store.open_store(studies.compute(study, tmp_path))
 
 
 def test_store_holds_the_library_values_with_units(tmp_path):

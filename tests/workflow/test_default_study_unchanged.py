@@ -29,18 +29,11 @@ def _default_studies():
 
 def _compute(name: str, tmp_path: Path) -> xr.Dataset:
     """One study of the default config, as the pipeline computes it (plan, jobs, combine)."""
-    from lasmp import store, studies
+    from lasmp import studies
 
     config, sweeps = _default_studies()
     study = studies.plan(config, sweeps)[name]
-    paths = []
-    for job in study.jobs:
-        path = tmp_path / job.path
-        store.write_atomic(studies.run_job(job.spec), path)
-        paths.append(path)
-    out = tmp_path / study.path
-    studies.combine_study(study.plan(), paths, out)
-    with xr.open_dataset(out, engine="h5netcdf") as ds:
+    with xr.open_dataset(studies.compute(study, tmp_path), engine="h5netcdf") as ds:
         return ds.load()
 
 

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import xarray as xr
 
-from lasmp import inflation, plots, store, studies
+from lasmp import inflation, plots, studies
 from lasmp.config_schema import study_schema
 
 STUDY = {"kind": "pressure_map", "geometry": "cylinder", "model": ["general", "simple"],
@@ -13,11 +13,7 @@ STUDY = {"kind": "pressure_map", "geometry": "cylinder", "model": ["general", "s
 
 def _store(tmp_path, cfg=STUDY):
     study = studies.plan_study("pm", cfg, chunk_size=25)
-    paths = []
-    for job in study.jobs:
-        paths.append(store.write_atomic(studies.run_job(job.spec), tmp_path / job.path))
-    out = studies.combine_study(study.plan(), paths, tmp_path / study.path)
-    return study, xr.open_dataset(out, engine="h5netcdf").load()
+    return study, xr.open_dataset(studies.compute(study, tmp_path), engine="h5netcdf").load()
 
 
 def test_registered_and_in_the_schema():

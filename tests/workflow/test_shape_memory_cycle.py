@@ -7,7 +7,7 @@ import pytest
 import xarray as xr
 import yaml
 
-from lasmp import inflation, plots, store, studies
+from lasmp import inflation, plots, studies
 from lasmp.config_schema import study_schema, validate_study
 
 STUDY = {"kind": "shape_memory_cycle", "geometry": ["cylinder", "ball"], "model": ["general", "simple"],
@@ -20,9 +20,7 @@ PROGRAM = {"kind": "shape_memory_cycle", "geometry": "cylinder",
 
 def _store(tmp_path, cfg=STUDY, name="smc"):
     study = studies.plan_study(name, cfg, chunk_size=10)
-    paths = [store.write_atomic(studies.run_job(job.spec), tmp_path / job.path) for job in study.jobs]
-    out = studies.combine_study(study.plan(), paths, tmp_path / study.path)
-    return study, xr.open_dataset(out, engine="h5netcdf").load()
+    return study, xr.open_dataset(studies.compute(study, tmp_path), engine="h5netcdf").load()
 
 
 def test_registered_in_the_schema_and_the_default_study():

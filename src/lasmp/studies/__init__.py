@@ -128,6 +128,25 @@ def combine_study(study_plan: Mapping, paths, out):
     return kind(study_plan["kind"]).combine(study_plan, paths, out)
 
 
+def compute(study, folder):
+    """Compute a planned study in this process, as the pipeline does without Snakemake.
+
+    Each job of ``study`` (:func:`plan_study`) is run and written atomically to
+    ``folder/<job.path>``, then the jobs are combined into ``folder/<study.path>``
+    (``results/<study>.h5`` below ``folder``); returns that path.  For a small study in a
+    script or a test; a large one belongs to ``snakemake`` (jobs in parallel, reruns of the
+    missing ones only).
+    """
+    from pathlib import Path
+
+    from lasmp.store import write_atomic
+
+    folder = Path(folder)
+    paths = [write_atomic(run_job(job.spec), folder / job.path) for job in study.jobs]
+    combine_study(study.plan(), paths, folder / study.path)
+    return folder / study.path
+
+
 def heal(study_plan: Mapping, paths, log=None) -> list[str]:
     """Recompute the study's job files among ``paths`` that cannot be read back.
 
