@@ -168,6 +168,20 @@ def squeeze_constant(ds: xr.Dataset, variables: Sequence[str]) -> xr.Dataset:
     return ds
 
 
+def used_coordinates(ds: xr.Dataset, parameters: Sequence[str]) -> xr.Dataset:
+    """The variables ``used_<p>`` (the value a solve used for parameter p, e.g. a default that follows
+    another parameter) as coordinates ``<p>_used`` kept only along the dimensions they vary along;
+    a swept p (a dimension already) drops its ``used_<p>``."""
+    names = []
+    for p in parameters:
+        values = ds[f"used_{p}"]
+        ds = ds.drop_vars(f"used_{p}")
+        if p not in ds.dims:
+            ds = ds.assign_coords({f"{p}_used": values.assign_attrs(attrs_for(p))})
+            names.append(f"{p}_used")
+    return squeeze_constant(ds, names)
+
+
 def pad_concat(parts: Sequence[xr.Dataset], dim: str | Sequence[str], *, fill_value: Mapping | None = None) -> xr.Dataset:
     """Stack ragged Datasets along new dimension(s), padding their own dimensions.
 

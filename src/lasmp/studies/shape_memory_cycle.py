@@ -132,14 +132,7 @@ class ShapeMemoryCycle(InflationStudy):
         """The recovery light's effective parameters as ``<name>_used`` coordinates (kept only where they vary)."""
         from lasmp import store
 
-        names = []
-        for p in RECOVERY_PARAMETERS:
-            values = ds[f"used_{p}"]
-            ds = ds.drop_vars(f"used_{p}")
-            if p not in ds.dims:
-                ds = ds.assign_coords({f"{p}_used": values.assign_attrs(store.attrs_for(p))})
-                names.append(f"{p}_used")
-        return store.squeeze_constant(ds, names)
+        return store.used_coordinates(ds, RECOVERY_PARAMETERS)
 
     # -- figures ------------------------------------------------------------------------------
     def figures(self, study):

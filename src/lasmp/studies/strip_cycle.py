@@ -145,14 +145,7 @@ class StripCycle(StripShape):
         """The recovery light's values as ``<name>_used`` coordinates (kept only where they vary), and the mode."""
         from lasmp import store
 
-        names = []
-        for p in RECOVERY_PARAMETERS:
-            values = ds[f"used_{p}"]
-            ds = ds.drop_vars(f"used_{p}")
-            if p not in ds.dims:
-                ds = ds.assign_coords({f"{p}_used": values.assign_attrs(store.attrs_for(p))})
-                names.append(f"{p}_used")
-        return super().finish(store.squeeze_constant(ds, names), plan)
+        return super().finish(store.used_coordinates(ds, RECOVERY_PARAMETERS), plan)
 
     # -- figures ------------------------------------------------------------------------------
     def figures(self, study) -> list[dict]:
