@@ -206,11 +206,28 @@ class Model:
     def state(self, u, load_factor, reference=None) -> State:
         """Angles, internal force, load and tangent at (u, ε) in one pass.
 
-        Elements are evaluated family by family in blocks of ``CHUNK`` that stay in
-        cache, written straight into the value buffer of the precomputed pattern.
-        ``reference``: the last converged angles (rad); default each law's θ0.
+        :meth:`element_values` then :meth:`assemble`.  ``reference``: the last converged
+        angles (rad); default each law's θ0.
         """
         x = self.coordinates(u)
+        values, element_forces, theta = self.element_values(x, reference)
+        return self.assemble(x, load_factor, values, element_forces, theta)
+
+    def element_values(self, x, reference=None):
+        """Element tangents, forces and angles at the coordinates ``x`` (m), flat.
+
+        Elements are evaluated family by family in blocks of ``CHUNK`` that stay in
+        cache, written straight into the value buffer of the precomputed pattern.
+
+        Returns
+        -------
+        values : ndarray, shape (n_entries,)
+            Every element-matrix entry (N/m), followed by room for the load stiffness.
+        element_forces : ndarray, shape (n_force_entries,)
+            Element internal forces (N).
+        theta : ndarray, shape (n_angles,)
+            Hinge angles (rad).
+        """
         values = np.empty(self._slot.size)
         element_forces = np.empty(self._force_dofs.size)
         theta = np.empty(self.n_angles)
@@ -224,6 +241,11 @@ class Model:
                 element_forces[f_off + m * a : f_off + m * b] = ev.force.reshape(-1)
                 if angles is not None:
                     theta[angles.start + a : angles.start + b] = ev.angles
+        return values, element_forces, theta
+
+    def assemble(self, x, load_factor, values, element_forces, theta) -> State:
+        """The :class:`State` from :meth:`element_values` at ``x``: loads, and the sums onto
+        the DOFs and into the precomputed CSC pattern (one ``bincount`` each)."""
         T = np.bincount(self._force_dofs, weights=element_forces, minlength=self.n_dofs)
         f = np.zeros(self.n_dofs)
         offset = self._n_element_entries

@@ -33,7 +33,7 @@ from lasmp.registry import Registry
 
 #: keywords of :func:`~lasmp.origami.mgdcm.follow_path` that a problem or a cycle may set for its paths
 PATH_OPTIONS = ("initial_step", "control", "max_increments", "max_iterations", "max_cutbacks",
-                "rtol_force", "rtol_displacement")
+                "rtol_force", "rtol_displacement", "linear_solver")
 
 #: name → path-control class
 CONTROLS: Registry = Registry("control", order=("mgdcm", "load", "displacement"))

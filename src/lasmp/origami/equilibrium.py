@@ -18,6 +18,7 @@ import numpy as np
 from scipy.sparse.linalg import splu
 
 from lasmp import status as _status
+from lasmp.origami.linear import SingularTangent, make_solver
 
 #: status codes of the origami solvers (:mod:`lasmp.status`)
 OK = _status.CONVERGED
@@ -127,7 +128,7 @@ class EquilibriumResult:
     initial_residual : float
         ‖R(u0)‖ on the free DOFs (N) — the out-of-balance force removed.
     iterations : int
-        Newton iterations (factorisations).
+        Newton iterations (tangent solves).
     status : int
         0 = converged, else a :data:`STATUS_MESSAGES` code.
     """
@@ -148,7 +149,7 @@ class EquilibriumResult:
 
 
 def equilibrate(model, u0, load_factor, *, reference_angles=None, max_iterations=50,
-                rtol_force=1e-9, rtol_displacement=1e-9) -> EquilibriumResult:
+                rtol_force=1e-9, rtol_displacement=1e-9, linear_solver="auto") -> EquilibriumResult:
     """Restore equilibrium at a fixed load factor by Newton's method.
 
     Parameters
@@ -163,6 +164,8 @@ def equilibrate(model, u0, load_factor, *, reference_angles=None, max_iterations
     max_iterations : int
     rtol_force, rtol_displacement : float
         Relative tolerances, as in :func:`lasmp.origami.mgdcm.follow_path`.
+    linear_solver : str
+        "auto", "splu" or "gmres" (:mod:`lasmp.origami.linear`), as in ``follow_path``.
 
     Returns
     -------
@@ -177,13 +180,14 @@ def equilibrate(model, u0, load_factor, *, reference_angles=None, max_iterations
     coordinate_scale = float(np.abs(model.structure.nodes).max())
     Du = np.zeros_like(u)
     du = np.zeros_like(u)
+    solver = make_solver(linear_solver, free.size)
     for it in range(max_iterations + 1):
         if converged(R, force_scale(st), du, Du, it > 0, coordinate_scale + np.abs(u).max(initial=0.0),
                      rtol_force, rtol_displacement):
             return EquilibriumResult(model.expand(u), st.angles, r0, it, OK)
         try:
-            du = splu(st.tangent).solve(R)
-        except RuntimeError:
+            du = solver.solve(st.tangent, R)
+        except SingularTangent:
             return EquilibriumResult(model.expand(u), st.angles, r0, it, SINGULAR)
         u = u + du
         Du += du

@@ -8,8 +8,9 @@ objects of :mod:`lasmp.origami.controls`, selected by name from its registry
 convergence test, status codes, :func:`equilibrate`) are in
 :mod:`lasmp.origami.equilibrium`.
 
-One iteration factorises the tangent K = ∂T/∂u − ε ∂f/∂u once (``splu``) and
-solves it for two right-hand sides, δu_p = K⁻¹ f and δu_r = K⁻¹ R with the
+One iteration solves the tangent K = ∂T/∂u − ε ∂f/∂u (a fresh ``splu`` for small
+models; GMRES preconditioned by a reused LU for large ones, :mod:`lasmp.origami.linear`)
+for two right-hand sides, δu_p = K⁻¹ f and δu_r = K⁻¹ R with the
 out-of-balance force R = ε f − T.  The correction is δu = δε δu_p + δu_r with
 
 * MGDCM, first iteration of increment k:  δε = ±Δε0 √|GSP|,
@@ -51,6 +52,7 @@ from lasmp.origami.equilibrium import (  # noqa: F401  (re-exported: the path AP
     MAX_INCREMENTS, NON_FINITE, NOT_CONVERGED, OK, SINGULAR, STATUS_MESSAGES, EquilibriumResult, Failure,
     check_tangent, converged, equilibrate, factorize, force_scale, residual_state,
 )
+from lasmp.origami.linear import SingularTangent, make_solver
 from lasmp.params.checks import check_range
 
 
@@ -67,7 +69,7 @@ class PathResult:
     angles : ndarray, shape (n_steps, n_hinges)
         Hinge angles (rad, unwrapped).
     iterations : ndarray of int, shape (n_steps,)
-        Newton iterations (factorisations) of each increment, cut-back attempts
+        Newton iterations (tangent solves) of each increment, cut-back attempts
         included; 0 for the start.
     status : int
         0 = target reached; see :data:`STATUS_MESSAGES`.
@@ -75,6 +77,10 @@ class PathResult:
         What happened (and what failed at which increment).
     failed_increment : int or None
         Number of the increment that failed (1-based), else None.
+    linear_solver : str
+        The tangent solver used ("splu" or "gmres", :mod:`lasmp.origami.linear`).
+    factorizations, krylov_iterations : int
+        LU factorisations of the tangent and GMRES iterations along the path.
     """
 
     u: np.ndarray
@@ -84,6 +90,9 @@ class PathResult:
     status: int
     message: str
     failed_increment: int | None = None
+    linear_solver: str = "splu"
+    factorizations: int = 0
+    krylov_iterations: int = 0
 
     @property
     def ok(self) -> bool:
@@ -98,8 +107,9 @@ def make_control(control, model: Model, control_dof=None) -> PathControl:
 class _Increments:
     """Newton's method for one increment at a time, counting state evaluations."""
 
-    def __init__(self, model, max_iterations, rtol_force, rtol_displacement):
+    def __init__(self, model, max_iterations, rtol_force, rtol_displacement, linear_solver="auto"):
         self.model = model
+        self.solver = make_solver(linear_solver, model.free.size)
         self.max_iterations = max_iterations
         self.rtol = (rtol_force, rtol_displacement)
         self.coordinate_scale = float(np.abs(model.structure.nodes).max())
@@ -109,6 +119,13 @@ class _Increments:
         self.evaluations += 1
         return residual_state(self.model, u, lam, reference)
 
+    def solve(self, st, R):
+        """δu_p = K⁻¹ f and δu_r = K⁻¹ R at the state ``st``; raises :class:`Failure` (SINGULAR)."""
+        try:
+            return self.solver.solve(st.tangent, np.column_stack([st.load, R])).T
+        except SingularTangent as err:
+            raise Failure(SINGULAR, f"tangent stiffness singular ({err})") from None
+
     def newton(self, u_n, lam_n, reference, control, h=0.0, distance=0.0, predictor_du=None, start=None):
         """One increment from a converged state (whose state/residual may be given as
         ``start`` to save an evaluation); δε from ``control``'s predictor and corrector.
@@ -116,8 +133,7 @@ class _Increments:
         Returns (u, ε, δu_p¹, angles, final state and residual); raises :class:`Failure`.
         """
         st, R = self.residual_state(u_n, lam_n, reference) if start is None else start
-        lu = factorize(st.tangent)
-        dup, dur = lu.solve(np.column_stack([st.load, R])).T
+        dup, dur = self.solve(st, R)
         dup1 = dup
         dlam = control.predictor(dup, dur, h, distance)
         du = dlam * dup + dur if predictor_du is None else predictor_du
@@ -130,8 +146,7 @@ class _Increments:
                 return u_n + Du, lam_n + Dlam, dup1, st.angles, (st, R)
             if it == self.max_iterations:
                 break
-            lu = factorize(st.tangent)
-            dup, dur = lu.solve(np.column_stack([st.load, R])).T
+            dup, dur = self.solve(st, R)
             dlam = control.corrector(dup1, dup, dur)
             du = dlam * dup + dur
             if not np.all(np.isfinite(du)):
@@ -158,6 +173,7 @@ def follow_path(
     max_cutbacks: int = 10,
     rtol_force: float = 1e-9,
     rtol_displacement: float = 1e-9,
+    linear_solver: str = "auto",
 ) -> PathResult:
     """Follow the equilibrium path from (u0, ε0) to a target.
 
@@ -186,6 +202,10 @@ def follow_path(
         Limits per path, per increment, and step halvings per increment.
     rtol_force, rtol_displacement : float
         Relative convergence tolerances on ‖R‖/‖f‖ and ‖δu‖/‖Δu‖.
+    linear_solver : str
+        How the tangent systems are solved (:mod:`lasmp.origami.linear`): "splu" (a fresh LU
+        each iteration), "gmres" (GMRES preconditioned by a reused LU, for large models) or
+        "auto" ("gmres" from :data:`lasmp.origami.linear.AUTO_THRESHOLD` free DOFs on).
 
     Returns
     -------
@@ -213,7 +233,7 @@ def follow_path(
     position = strategy.position
     strategy.start(u, lam, target, initial_step)
     step_size = strategy.step_size
-    steps = _Increments(model, max_iterations, rtol_force, rtol_displacement)
+    steps = _Increments(model, max_iterations, rtol_force, rtol_displacement, linear_solver)
     scale = 1.0
     status, message, failed = MAX_INCREMENTS, STATUS_MESSAGES[MAX_INCREMENTS], None
     start = None  # state and residual of the last converged point
@@ -287,4 +307,7 @@ def follow_path(
         status=status,
         message=message,
         failed_increment=failed,
+        linear_solver=steps.solver.name,
+        factorizations=steps.solver.factorizations,
+        krylov_iterations=steps.solver.krylov_iterations,
     )

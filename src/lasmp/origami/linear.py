@@ -1,0 +1,203 @@
+"""Linear solvers for the tangent systems of Newton's method: K δu = b, two right-hand sides.
+
+Every Newton iteration of :mod:`lasmp.origami.mgdcm` solves the tangent K = ∂T/∂u − ε ∂f/∂u
+for δu_p = K⁻¹ f and δu_r = K⁻¹ R.  Two solvers, selected by name (:data:`SOLVERS`):
+
+``splu``
+    A fresh sparse LU (``scipy.sparse.linalg.splu``, SuperLU with its default COLAMD
+    ordering and partial pivoting) of every tangent: the path of lasmp before issue 13,
+    bit for bit.
+``gmres``
+    GMRES (``scipy.sparse.linalg.gmres``) preconditioned by the LU of an *earlier* tangent,
+    kept across Newton iterations and increments while it works.  The tangent changes
+    little from one iteration to the next, so the old factors are an excellent
+    preconditioner and GMRES needs a few iterations, each one triangular solve and one
+    product with K — much cheaper than a factorisation once models are large.  A solve
+    converges to the accuracy of a backward-stable direct solve (:func:`residual_floor`),
+    so the Newton corrections are splu's up to round-off amplified by the condition of K.
+    Refactorisation policy: a solve that does not converge within ``max_krylov``
+    iterations refactorises the current tangent at once (and is refined by GMRES with the
+    fresh factors); a solve that needed more than ``refactor_after`` iterations marks the
+    factors stale, so the next solve refactorises.  SuperLU is asked for the ordering that
+    suits a (nearly) symmetric tangent — MMD on Kᵀ+K, pivots preferred on the diagonal —
+    which fills less than COLAMD for the 2D sheets; the pivoting is only a preconditioner's
+    here, GMRES makes up for it.
+``auto``
+    ``gmres`` from :data:`AUTO_THRESHOLD` free DOFs on, ``splu`` below: small models keep
+    today's exact path.
+
+Why a hand-written policy around library solvers: scipy offers the LU and GMRES but not
+the reuse of a factorisation across a sequence of changing matrices (a quasi-Newton
+preconditioner); the policy is a few counters.
+
+Is the tangent symmetric?  Without follower loads it is the Hessian of the strain energy,
+symmetric to round-off (bars, folds and bends are; measured ‖K − Kᵀ‖/‖K‖ ≈ 1e-16).  Follower
+loads (Bird's, Beelze's) add −ε ∂f/∂u, which is not symmetric; and past a limit point K is
+indefinite.  Hence no Cholesky or conjugate gradients: LU and GMRES work in every case.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from scipy.sparse.linalg import LinearOperator, gmres, splu
+
+#: free DOFs from which ``solver="auto"`` uses ``gmres`` (measured, benchmarks/bench_origami_scale.py)
+AUTO_THRESHOLD = 4000
+
+#: names accepted by :func:`make_solver`
+SOLVERS = ("auto", "splu", "gmres")
+
+#: SuperLU options of the factorisations that precondition GMRES (see module docstring)
+PRECONDITIONER_LU = {"permc_spec": "MMD_AT_PLUS_A", "diag_pivot_thresh": 0.01, "options": {"SymmetricMode": True}}
+
+
+class SingularTangent(Exception):
+    """The tangent could not be factorised (SuperLU: "Factor is exactly singular")."""
+
+
+def residual_floor(K, x, abs_K=None):
+    """‖ |K| |x| ‖₂ · 32 eps (N): the residual a backward-stable direct solve leaves (round-off).
+
+    ``abs_K``: |K| if already at hand.
+    """
+    abs_K = abs(K) if abs_K is None else abs_K
+    return 32.0 * np.finfo(float).eps * float(np.linalg.norm(abs_K @ np.abs(x)))
+
+
+class DirectSolver:
+    """A fresh ``splu`` of every tangent (the path before issue 13, unchanged).
+
+    Attributes
+    ----------
+    factorizations, solves, krylov_iterations : int
+        Counters (krylov_iterations is always 0).
+    """
+
+    name = "splu"
+
+    def __init__(self):
+        self.factorizations = self.solves = self.krylov_iterations = 0
+
+    def solve(self, K, rhs):
+        """K⁻¹ rhs; ``rhs`` of shape (n,) or (n, k).  Raises :class:`SingularTangent`."""
+        self.factorizations += 1
+        self.solves += 1
+        try:
+            lu = splu(K)
+        except RuntimeError as err:
+            raise SingularTangent(str(err)) from None
+        return lu.solve(rhs)
+
+
+class ReusedFactorizationSolver:
+    """GMRES preconditioned by the LU of an earlier tangent (see module docstring).
+
+    Parameters
+    ----------
+    rtol : float
+        Relative residual ‖b − K x‖ ≤ rtol ‖b‖ each solve reaches, or the round-off floor
+        :func:`residual_floor` if that is larger.
+    max_krylov : int
+        GMRES iterations per right-hand side before the tangent is refactorised at once.
+    refactor_after : int
+        A solve that needed more iterations (per right-hand side, on average) refactorises
+        at the next solve.
+    max_misfit : float
+        The old factors are not tried (the tangent is refactorised at once) when their
+        solution x0 leaves a residual ‖b − K x0‖ above ``max_misfit`` ‖b‖: a tangent that
+        changed this much (e.g. the first corrector after a long predictor through a snap)
+        needs more GMRES iterations than a factorisation is worth.
+    lu_options : dict
+        Keywords of ``splu`` for the preconditioner's factorisations.
+
+    Attributes
+    ----------
+    factorizations, solves, krylov_iterations : int
+        Counters since construction.
+    """
+
+    name = "gmres"
+
+    def __init__(self, rtol=1e-12, max_krylov=20, refactor_after=8, max_misfit=0.5, lu_options=None):
+        self.rtol, self.max_krylov, self.refactor_after = rtol, max_krylov, refactor_after
+        self.max_misfit = max_misfit
+        self.lu_options = dict(PRECONDITIONER_LU if lu_options is None else lu_options)
+        self.lu = None
+        self.stale = False
+        self.factorizations = self.solves = self.krylov_iterations = 0
+
+    def _factorize(self, K):
+        self.factorizations += 1
+        self.stale = False
+        try:
+            self.lu = splu(K, **self.lu_options)
+        except RuntimeError as err:
+            self.lu = None
+            raise SingularTangent(str(err)) from None
+
+    def _krylov(self, K, abs_K, b):
+        """GMRES from the preconditioned guess; (x, iterations, converged)."""
+        lu = self.lu
+        M = LinearOperator(K.shape, matvec=lu.solve, dtype=float)
+        x0 = lu.solve(b)
+        b_norm = float(np.linalg.norm(b))
+        target = max(self.rtol * b_norm, residual_floor(K, x0, abs_K))
+        r0 = float(np.linalg.norm(b - K @ x0))
+        if r0 <= target:
+            return x0, 0, True
+        if r0 > self.max_misfit * b_norm:  # factors of a tangent too unlike K: not worth trying
+            return x0, 0, False
+        count = [0]
+
+        def counter(_):
+            count[0] += 1
+            if count[0] >= self.max_krylov:
+                raise _GiveUp
+
+        try:  # restarted after max_krylov // 2 inner iterations, given up after max_krylov
+            x, info = gmres(K, b, x0=x0, rtol=0.0, atol=target, restart=max(1, self.max_krylov // 2),
+                            maxiter=self.max_krylov, M=M, callback=counter, callback_type="pr_norm")
+        except _GiveUp:
+            return x0, count[0], False
+        return x, count[0], info == 0 and bool(np.all(np.isfinite(x)))
+
+    def solve(self, K, rhs):
+        """K⁻¹ rhs; ``rhs`` of shape (n,) or (n, k).  Raises :class:`SingularTangent`."""
+        self.solves += 1
+        rhs = np.asarray(rhs, dtype=float)
+        columns = rhs.reshape(rhs.shape[0], -1)
+        fresh = self.lu is None or self.stale
+        if fresh:
+            self._factorize(K)
+        abs_K = abs(K)
+        out = np.empty_like(columns)
+        iterations = 0  # with the factors in use at the end
+        for j in range(columns.shape[1]):
+            x, its, ok = self._krylov(K, abs_K, columns[:, j])
+            self.krylov_iterations += its
+            iterations += its
+            if not ok and not fresh:  # the old factors no longer precondition K: refactorise now
+                self._factorize(K)
+                fresh = True
+                x, its, ok = self._krylov(K, abs_K, columns[:, j])
+                self.krylov_iterations += its
+                iterations = its
+            if not ok:  # fresh factors of K itself: their solution, as splu's would be
+                x = self.lu.solve(columns[:, j])
+            out[:, j] = x
+        if iterations > self.refactor_after * columns.shape[1]:
+            self.stale = True
+        return out.reshape(rhs.shape)
+
+
+class _GiveUp(Exception):
+    """Raised from GMRES's callback to stop it after ``max_krylov`` iterations."""
+
+
+def make_solver(name, n_free):
+    """The tangent solver ``name`` (one of :data:`SOLVERS`) for a model of ``n_free`` free DOFs."""
+    if name not in SOLVERS:
+        raise ValueError(f"linear_solver must be one of {', '.join(SOLVERS)}, not {name!r}")
+    if name == "auto":
+        name = "gmres" if n_free >= AUTO_THRESHOLD else "splu"
+    return ReusedFactorizationSolver() if name == "gmres" else DirectSolver()
