@@ -16,9 +16,11 @@ for δu_p = K⁻¹ f and δu_r = K⁻¹ R.  Two solvers, selected by name (:data
     converges to the accuracy of a backward-stable direct solve (:func:`residual_floor`),
     so the Newton corrections are splu's up to round-off amplified by the condition of K.
     Refactorisation policy: a solve that does not converge within ``max_krylov``
-    iterations refactorises the current tangent at once (and is refined by GMRES with the
-    fresh factors); a solve that needed more than ``refactor_after`` iterations marks the
-    factors stale, so the next solve refactorises.  SuperLU is asked for the ordering that
+    iterations (or whose old factors misfit K badly) refactorises the current tangent at
+    once (and is refined by GMRES with the fresh factors), and the next few solves
+    factorise too (a back-off that doubles while reuse keeps failing); a solve that needed
+    more than ``refactor_after`` iterations marks the factors stale, so the next solve
+    refactorises.  SuperLU is asked for the ordering that
     suits a (nearly) symmetric tangent — MMD on Kᵀ+K, pivots preferred on the diagonal —
     which fills less than COLAMD for the 2D sheets; the pivoting is only a preconditioner's
     here, GMRES makes up for it.
@@ -107,6 +109,11 @@ class ReusedFactorizationSolver:
         solution x0 leaves a residual ‖b − K x0‖ above ``max_misfit`` ‖b‖: a tangent that
         changed this much (e.g. the first corrector after a long predictor through a snap)
         needs more GMRES iterations than a factorisation is worth.
+    max_skip : int
+        Back-off: after reused factors failed, the next 1, 2, 4, … (at most ``max_skip``)
+        solves factorise without trying them, reset by a reuse that works — so a path
+        whose tangent changes a lot every iteration (a tower snapping layer by layer)
+        costs about what ``splu`` costs.
     lu_options : dict
         Keywords of ``splu`` for the preconditioner's factorisations.
 
@@ -118,9 +125,10 @@ class ReusedFactorizationSolver:
 
     name = "gmres"
 
-    def __init__(self, rtol=1e-12, max_krylov=20, refactor_after=8, max_misfit=0.5, lu_options=None):
+    def __init__(self, rtol=1e-12, max_krylov=20, refactor_after=8, max_misfit=0.5, max_skip=8, lu_options=None):
         self.rtol, self.max_krylov, self.refactor_after = rtol, max_krylov, refactor_after
-        self.max_misfit = max_misfit
+        self.max_misfit, self.max_skip = max_misfit, max_skip
+        self.skip, self.penalty = 0, 1  # back-off after failed reuse (see solve)
         self.lu_options = dict(PRECONDITIONER_LU if lu_options is None else lu_options)
         self.lu = None
         self.stale = False
@@ -166,8 +174,9 @@ class ReusedFactorizationSolver:
         self.solves += 1
         rhs = np.asarray(rhs, dtype=float)
         columns = rhs.reshape(rhs.shape[0], -1)
-        fresh = self.lu is None or self.stale
+        fresh = self.lu is None or self.stale or self.skip > 0
         if fresh:
+            self.skip = max(0, self.skip - 1)
             self._factorize(K)
         abs_K = abs(K)
         out = np.empty_like(columns)
@@ -176,12 +185,16 @@ class ReusedFactorizationSolver:
             x, its, ok = self._krylov(K, abs_K, columns[:, j])
             self.krylov_iterations += its
             iterations += its
-            if not ok and not fresh:  # the old factors no longer precondition K: refactorise now
+            if not ok and not fresh:  # the old factors no longer precondition K: refactorise now,
+                # and the next ``penalty`` solves too (doubling while reuse keeps failing)
+                self.skip, self.penalty = self.penalty, min(2 * self.penalty, self.max_skip)
                 self._factorize(K)
                 fresh = True
                 x, its, ok = self._krylov(K, abs_K, columns[:, j])
                 self.krylov_iterations += its
                 iterations = its
+            elif ok and not fresh:
+                self.penalty = 1
             if not ok:  # fresh factors of K itself: their solution, as splu's would be
                 x = self.lu.solve(columns[:, j])
             out[:, j] = x
