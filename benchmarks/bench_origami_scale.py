@@ -20,7 +20,8 @@ with the MMD(Kᵀ+K) ordering, :mod:`lasmp.origami.linear`):
    with ``linear.AUTO_THRESHOLD`` set to ∞, so that its re-equilibrations use splu too).
 
 Times are CPU seconds of this process (``time.process_time``, all threads; less sensitive
-than wall time to other jobs on the shared cores) unless marked wall; best of ``repeats``.
+than wall time to other jobs on the shared cores) unless marked wall; the parts best of
+``repeats`` after a warm-up, the paths and the cycle one run each.
 """
 
 from __future__ import annotations
@@ -42,20 +43,15 @@ from scipy.sparse.linalg import splu  # noqa: E402
 from lasmp.origami import linear, patterns, shape_memory_cycle  # noqa: E402
 from lasmp.origami.mgdcm import follow_path  # noqa: E402
 
+from bench_origami import best_time  # noqa: E402  (benchmarks/ is the script's folder)
+
 KRESLING = (30, 85, 280, 850, 2800)  # layers: 1044 … 100764 free DOFs
 MIURA = (10, 18, 32, 56, 100)  # m = n cells: ~1.1e3 … ~1.0e5 free DOFs
 
 
-def best(fun, repeats, clock=time.process_time):
-    """Best of ``repeats`` calls (after a warm-up when ``repeats`` > 1), seconds on ``clock``."""
-    if repeats > 1:
-        fun()
-    times = []
-    for _ in range(repeats):
-        t = clock()
-        fun()
-        times.append(clock() - t)
-    return min(times)
+def best(fun, repeats):
+    """Best CPU time of ``repeats`` calls after a warm-up (s)."""
+    return best_time(fun, repeats, time.process_time)
 
 
 def problem_of(kind, size):
@@ -110,7 +106,7 @@ def parts(kind, size, repeats, rng):
     rhs = np.column_stack([st.load, st.load - st.internal_force])
     row = {"kind": kind, "size": size, "dofs": K.shape[0], "nnz": K.nnz, "elements": t_elements,
            "assembly": t_assembly, "model_bytes": model_bytes(model), "state_peak": state_peak}
-    lu_repeats = max(1, min(repeats, 3 if K.shape[0] < 30000 else 1))
+    lu_repeats = min(repeats, 3 if K.shape[0] < 30000 else 1)
     for label, options in (("colamd", {}), ("mmd", linear.PRECONDITIONER_LU)):
         row[f"lu_{label}"] = best(lambda: splu(K, **options), lu_repeats)
         lu = splu(K, **options)
@@ -191,7 +187,7 @@ def bench_sizes(kinds, sizes, repeats, increments):
     return rows
 
 
-def bench_cycle(kind, size, repeats):
+def bench_cycle(kind, size):
     problem = problem_of(kind, size)
     n = problem.structure.free_dofs.size
     print(f"## 4. One whole shape-memory cycle: {kind} {size} ({n} free DOFs), load average "
@@ -203,14 +199,9 @@ def bench_cycle(kind, size, repeats):
     for name in ("splu", "gmres"):
         linear.AUTO_THRESHOLD = math.inf if name == "splu" else 0  # the re-equilibrations too
         try:
-            result = None
-
-            def run():
-                nonlocal result
-                result = shape_memory_cycle(problem, check_intersections=False, linear_solver=name)
-
-            cpu = best(run, repeats)
-            wall = best(run, 1, time.perf_counter)
+            cpu, wall = time.process_time(), time.perf_counter()
+            result = shape_memory_cycle(problem, check_intersections=False, linear_solver=name)
+            cpu, wall = time.process_time() - cpu, time.perf_counter() - wall
         finally:
             linear.AUTO_THRESHOLD = threshold
         results[name] = result
@@ -236,7 +227,7 @@ def main():
     bench_sizes(("kresling", "miura"), sizes, repeats, args.increments)
     if args.cycle != "none":
         kind, size = args.cycle.split(":")
-        bench_cycle(kind, int(size), 1)
+        bench_cycle(kind, int(size))
 
 
 if __name__ == "__main__":

@@ -14,13 +14,13 @@ for δu_p = K⁻¹ f and δu_r = K⁻¹ R.  Two solvers, selected by name (:data
     preconditioner and GMRES needs a few iterations, each one triangular solve and one
     product with K — much cheaper than a factorisation once models are large.  A solve
     converges to the accuracy of a backward-stable direct solve (:func:`residual_floor`),
-    so the Newton corrections are splu's up to round-off amplified by the condition of K.
+    so the Newton corrections are splu's up to round-off amplified by the condition of K
+    (fresh factors are used directly, like splu's; their ordering and pivots differ).
     Refactorisation policy: a solve that does not converge within ``max_krylov``
     iterations (or whose old factors misfit K badly) refactorises the current tangent at
-    once (and is refined by GMRES with the fresh factors), and the next few solves
-    factorise too (a back-off that doubles while reuse keeps failing); a solve that needed
-    more than ``refactor_after`` iterations marks the factors stale, so the next solve
-    refactorises.  SuperLU is asked for the ordering that
+    once and uses the fresh factors directly; after GMRES failed, the next few solves
+    factorise too (a back-off that doubles while reuse keeps failing); a solve that needed more than
+    ``refactor_after`` iterations marks the factors stale, so the next solve refactorises.  SuperLU is asked for the ordering that
     suits a (nearly) symmetric tangent — MMD on Kᵀ+K, pivots preferred on the diagonal —
     which fills less than COLAMD for the 2D sheets; the pivoting is only a preconditioner's
     here, GMRES makes up for it.
@@ -44,7 +44,7 @@ import numpy as np
 from scipy.sparse.linalg import LinearOperator, gmres, splu
 
 #: free DOFs from which ``solver="auto"`` uses ``gmres`` (measured, benchmarks/bench_origami_scale.py)
-AUTO_THRESHOLD = 4000
+AUTO_THRESHOLD = 2000
 
 #: names accepted by :func:`make_solver`
 SOLVERS = ("auto", "splu", "gmres")
@@ -110,8 +110,8 @@ class ReusedFactorizationSolver:
         changed this much (e.g. the first corrector after a long predictor through a snap)
         needs more GMRES iterations than a factorisation is worth.
     max_skip : int
-        Back-off: after reused factors failed, the next 1, 2, 4, … (at most ``max_skip``)
-        solves factorise without trying them, reset by a reuse that works — so a path
+        Back-off: after GMRES failed on reused factors, the next 1, 2, 4, … (at most
+        ``max_skip``) solves factorise without trying them, reset by a reuse that works — so a path
         whose tangent changes a lot every iteration (a tower snapping layer by layer)
         costs about what ``splu`` costs.
     lu_options : dict
@@ -144,17 +144,20 @@ class ReusedFactorizationSolver:
             raise SingularTangent(str(err)) from None
 
     def _krylov(self, K, abs_K, b):
-        """GMRES from the preconditioned guess; (x, iterations, converged)."""
+        """GMRES from the preconditioned guess; (x, iterations, converged).  ``abs_K``: a
+        one-element list holding |K| once computed (only if the old factors fit K at all)."""
         lu = self.lu
-        M = LinearOperator(K.shape, matvec=lu.solve, dtype=float)
         x0 = lu.solve(b)
         b_norm = float(np.linalg.norm(b))
-        target = max(self.rtol * b_norm, residual_floor(K, x0, abs_K))
         r0 = float(np.linalg.norm(b - K @ x0))
-        if r0 <= target:
-            return x0, 0, True
         if r0 > self.max_misfit * b_norm:  # factors of a tangent too unlike K: not worth trying
             return x0, 0, False
+        if not abs_K:
+            abs_K.append(abs(K))
+        target = max(self.rtol * b_norm, residual_floor(K, x0, abs_K[0]))
+        if r0 <= target:
+            return x0, 0, True
+        M = LinearOperator(K.shape, matvec=lu.solve, dtype=float)
         count = [0]
 
         def counter(_):
@@ -169,38 +172,44 @@ class ReusedFactorizationSolver:
             return x0, count[0], False
         return x, count[0], info == 0 and bool(np.all(np.isfinite(x)))
 
+    def _reuse(self, K, columns):
+        """GMRES on every column with the factors at hand: the solutions, or None if one failed."""
+        abs_K = []
+        out = np.empty_like(columns)
+        iterations = 0
+        for j in range(columns.shape[1]):
+            out[:, j], its, ok = self._krylov(K, abs_K, columns[:, j])
+            self.krylov_iterations += its
+            iterations += its
+            if not ok:
+                if its > 0:  # GMRES tried and failed (a misfit is found at the cost of one solve)
+                    self.skip, self.penalty = self.penalty, min(2 * self.penalty, self.max_skip)
+                return None
+        if iterations > self.refactor_after * columns.shape[1]:
+            self.stale = True  # still worth it now, but refactorise at the next solve
+        return out
+
     def solve(self, K, rhs):
-        """K⁻¹ rhs; ``rhs`` of shape (n,) or (n, k).  Raises :class:`SingularTangent`."""
+        """K⁻¹ rhs; ``rhs`` of shape (n,) or (n, k).  Raises :class:`SingularTangent`.
+
+        With the factors at hand (unless stale or backing off): GMRES on each column; if a
+        column fails, the tangent is refactorised now, and if GMRES had iterated in vain the
+        next ``penalty`` solves refactorise too (doubling while that goes on, reset when
+        reuse works).  Fresh
+        factors of K itself are used directly, as ``splu``'s would be.
+        """
         self.solves += 1
         rhs = np.asarray(rhs, dtype=float)
         columns = rhs.reshape(rhs.shape[0], -1)
-        fresh = self.lu is None or self.stale or self.skip > 0
-        if fresh:
-            self.skip = max(0, self.skip - 1)
-            self._factorize(K)
-        abs_K = abs(K)
-        out = np.empty_like(columns)
-        iterations = 0  # with the factors in use at the end
-        for j in range(columns.shape[1]):
-            x, its, ok = self._krylov(K, abs_K, columns[:, j])
-            self.krylov_iterations += its
-            iterations += its
-            if not ok and not fresh:  # the old factors no longer precondition K: refactorise now,
-                # and the next ``penalty`` solves too (doubling while reuse keeps failing)
-                self.skip, self.penalty = self.penalty, min(2 * self.penalty, self.max_skip)
-                self._factorize(K)
-                fresh = True
-                x, its, ok = self._krylov(K, abs_K, columns[:, j])
-                self.krylov_iterations += its
-                iterations = its
-            elif ok and not fresh:
+        if self.lu is not None and not self.stale and self.skip == 0:
+            out = self._reuse(K, columns)
+            if out is not None:
                 self.penalty = 1
-            if not ok:  # fresh factors of K itself: their solution, as splu's would be
-                x = self.lu.solve(columns[:, j])
-            out[:, j] = x
-        if iterations > self.refactor_after * columns.shape[1]:
-            self.stale = True
-        return out.reshape(rhs.shape)
+                return out.reshape(rhs.shape)
+        elif self.skip > 0:
+            self.skip -= 1
+        self._factorize(K)
+        return self.lu.solve(columns).reshape(rhs.shape)
 
 
 class _GiveUp(Exception):
