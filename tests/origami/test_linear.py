@@ -68,6 +68,27 @@ def test_refactorises_when_gmres_fails(tower, monkeypatch):
     assert _relative(x, splu(st1.tangent).solve(_rhs(st1))) <= 1e-9
 
 
+def test_backs_off_after_gmres_iterated_in_vain(tower, monkeypatch):
+    """GMRES iterates and fails: refactorised now, and the next solve factorises without trying."""
+    _, (st0, st1) = tower
+    solver = linear.ReusedFactorizationSolver()
+    solver.solve(st0.tangent, _rhs(st0))
+
+    def stalling(A, b, x0=None, callback=None, **kwargs):
+        for _ in range(3):
+            callback(0.5)
+        return x0, 1
+
+    monkeypatch.setattr(linear, "gmres", stalling)
+    solver.solve(st1.tangent, _rhs(st1))
+    assert solver.factorizations == 2 and solver.skip == 1 and solver.krylov_iterations == 3
+    solver.solve(st1.tangent, _rhs(st1))
+    assert solver.factorizations == 3 and solver.krylov_iterations == 3  # not tried
+    monkeypatch.undo()
+    solver.solve(st0.tangent, _rhs(st0))  # tried again, and it works: the penalty is reset
+    assert solver.factorizations == 3 and solver.penalty == 1
+
+
 def test_refactorises_when_iterations_grow(tower):
     """More GMRES iterations than ``refactor_after``: stale, the next solve refactorises."""
     _, (st0, st1) = tower
