@@ -15,9 +15,14 @@ with the MMD(Kᵀ+K) ordering, :mod:`lasmp.origami.linear`):
    iterations; largest difference of u relative to max |u|).  The fitted log–log exponent
    of the cost per iteration against the DOFs (1 = linear).
 3. Memory per DOF: the model's arrays, the temporaries of one state (tracemalloc peak),
-   the LU factors (values and row indices of L and U), and the process's peak RSS.
+   the LU factors (values and row indices of L and U), and the peak RSS of a fresh process
+   that builds the model and solves two tangents with the gmres solver (Python, numpy and
+   scipy themselves take ~100 MiB of it).
 4. One whole shape-memory cycle of a large model with either solver (the splu baseline
-   with ``linear.AUTO_THRESHOLD`` set to ∞, so that its re-equilibrations use splu too).
+   with ``linear.AUTO_THRESHOLD`` set to ∞, so that its re-equilibrations use splu too):
+   a Miura sheet of ~2·10⁴ DOFs and a Kresling tower of 85 rings (3024 DOFs) — a tower's
+   path grows with its rings (they snap one after another: 240 Newton iterations to load 30
+   rings, 2310 for 200), so a cycle of a 2·10⁴-DOF tower takes hours here.
 
 Times are CPU seconds of this process (``time.process_time``, all threads; less sensitive
 than wall time to other jobs on the shared cores) unless marked wall; the parts best of
@@ -30,6 +35,8 @@ import argparse
 import math
 import os
 import resource
+import subprocess
+import sys
 import time
 import tracemalloc
 
@@ -114,8 +121,28 @@ def parts(kind, size, repeats, rng):
         row[f"fill_{label}"] = (lu.L.nnz + lu.U.nnz) / K.nnz
         row[f"factor_bytes_{label}"] = factor_bytes(lu)
         del lu
-    row["rss"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+    row["rss"] = fresh_process_rss(kind, size)
     return problem, model, row
+
+
+def rss_of_one_model(kind, size):
+    """In this (fresh) process: build the model, solve two nearby tangents with the gmres
+    solver (a factorisation, then GMRES on the reused factors); print the peak RSS (bytes)."""
+    model = problem_of(kind, size).model()
+    u = np.zeros(model.n_dofs)
+    u[model.free] = 1e-4 * np.random.default_rng(0).normal(size=model.free.size)
+    solver = linear.ReusedFactorizationSolver()
+    for scale in (1.0, 1.01):
+        st = model.state(scale * u, 0.5, model.hinge_angles(u))
+        solver.solve(st.tangent, np.column_stack([st.load, st.load - st.internal_force]))
+    print(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024)
+
+
+def fresh_process_rss(kind, size):
+    """Peak RSS (bytes) of a fresh Python process holding and solving one model."""
+    out = subprocess.run([sys.executable, __file__, "--rss", f"{kind}:{size}"], capture_output=True, text=True,
+                         check=True)
+    return int(out.stdout.split()[-1])
 
 
 def along_path(problem, model, increments):
@@ -177,7 +204,7 @@ def bench_sizes(kinds, sizes, repeats, increments):
                   f"{fit(dofs, [cost(r) for r in mine]):.2f}")
     print("\n## 3. Memory per free DOF (bytes)\n")
     print("| pattern | free DOFs | model arrays | state temporaries (tracemalloc peak) | LU factors COLAMD | "
-          "LU factors MMD | process peak RSS so far |")
+          "LU factors MMD | peak RSS of a process holding and solving the model (gmres) |")
     print("|" + "---|" * 7)
     for r in rows:
         n = r["dofs"]
@@ -218,15 +245,22 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="sizes up to ~10⁴ DOFs, one repeat")
     parser.add_argument("--increments", type=int, default=3, help="increments of each path in section 2")
-    parser.add_argument("--cycle", default="miura:44", help="KIND:SIZE of the whole cycle (section 4), or none")
+    parser.add_argument("--cycle", default="miura:44,kresling:85",
+                        help="KIND:SIZE[,KIND:SIZE…] of the whole cycles (section 4), or none")
+    parser.add_argument("--no-sizes", action="store_true", help="only the cycles")
+    parser.add_argument("--rss", help=argparse.SUPPRESS)  # KIND:SIZE, internal: see fresh_process_rss
     args = parser.parse_args()
+    if args.rss:
+        kind, size = args.rss.split(":")
+        return rss_of_one_model(kind, int(size))
     repeats = 1 if args.quick else 3
     sizes = {"kresling": KRESLING[:3] if args.quick else KRESLING, "miura": MIURA[:3] if args.quick else MIURA}
     print(f"load average at start: {os.getloadavg()[0]:.2f} (2 cores shared with other jobs); "
           f"AUTO_THRESHOLD = {linear.AUTO_THRESHOLD} free DOFs\n")
-    bench_sizes(("kresling", "miura"), sizes, repeats, args.increments)
-    if args.cycle != "none":
-        kind, size = args.cycle.split(":")
+    if not args.no_sizes:
+        bench_sizes(("kresling", "miura"), sizes, repeats, args.increments)
+    for spec in ([] if args.cycle == "none" else args.cycle.split(",")):
+        kind, size = spec.split(":")
         bench_cycle(kind, int(size))
 
 

@@ -9,21 +9,25 @@ for δu_p = K⁻¹ f and δu_r = K⁻¹ R.  Two solvers, selected by name (:data
     bit for bit.
 ``gmres``
     GMRES (``scipy.sparse.linalg.gmres``) preconditioned by the LU of an *earlier* tangent,
-    kept across Newton iterations and increments while it works.  The tangent changes
-    little from one iteration to the next, so the old factors are an excellent
-    preconditioner and GMRES needs a few iterations, each one triangular solve and one
-    product with K — much cheaper than a factorisation once models are large.  A solve
+    kept across Newton iterations and increments while it works.  Where the tangent changes
+    little from one iteration to the next (a Miura sheet folding), the old factors are an
+    excellent preconditioner and GMRES needs a few iterations, each one triangular solve
+    and one product with K — much cheaper than a factorisation once models are large;
+    where it changes a lot (a Kresling tower snapping layer by layer) the policy below
+    falls back to factorising nearly every iteration, at about splu's cost.  A solve
     converges to the accuracy of a backward-stable direct solve (:func:`residual_floor`),
     so the Newton corrections are splu's up to round-off amplified by the condition of K
     (fresh factors are used directly, like splu's; their ordering and pivots differ).
     Refactorisation policy: a solve that does not converge within ``max_krylov``
     iterations (or whose old factors misfit K badly) refactorises the current tangent at
     once and uses the fresh factors directly; after GMRES failed, the next few solves
-    factorise too (a back-off that doubles while reuse keeps failing); a solve that needed more than
-    ``refactor_after`` iterations marks the factors stale, so the next solve refactorises.  SuperLU is asked for the ordering that
-    suits a (nearly) symmetric tangent — MMD on Kᵀ+K, pivots preferred on the diagonal —
-    which fills less than COLAMD for the 2D sheets; the pivoting is only a preconditioner's
-    here, GMRES makes up for it.
+    factorise too (a back-off that doubles while reuse keeps failing); a solve that
+    needed more than ``refactor_after`` iterations marks the factors stale, so the next
+    solve refactorises.  SuperLU is asked for the ordering that suits a (nearly)
+    symmetric tangent — MMD on Kᵀ+K, pivots kept on the diagonal unless 100× smaller than
+    the column's largest entry — which fills less than COLAMD for the 2D sheets (fill 15
+    against 27 at 10⁵ DOFs, the factorisation twice as fast); measured, the corrections
+    from these factors are splu's to ~1e-11.
 ``auto``
     ``gmres`` from :data:`AUTO_THRESHOLD` free DOFs on, ``splu`` below: small models keep
     today's exact path.
@@ -33,9 +37,10 @@ the reuse of a factorisation across a sequence of changing matrices (a quasi-New
 preconditioner); the policy is a few counters.
 
 Is the tangent symmetric?  Without follower loads it is the Hessian of the strain energy,
-symmetric to round-off (bars, folds and bends are; measured ‖K − Kᵀ‖/‖K‖ ≈ 1e-16).  Follower
-loads (Bird's, Beelze's) add −ε ∂f/∂u, which is not symmetric; and past a limit point K is
-indefinite.  Hence no Cholesky or conjugate gradients: LU and GMRES work in every case.
+symmetric to round-off (Kresling, Miura: measured ‖K − Kᵀ‖/‖K‖ ≈ 1e-16).  Follower loads add
+−ε ∂f/∂u, which is not (Bird 1e-5, Beelze 2e-4, BeelzeN 4e-3 at ε = 0.5); and past a limit
+point K is indefinite.  Hence no Cholesky, conjugate gradients or MINRES (whose preconditioner
+must be positive definite; scipy has no sparse LDLᵀ): LU and GMRES work in every case.
 """
 
 from __future__ import annotations
