@@ -170,3 +170,4 @@ def test_singular_tangent_is_status_2(solver):
     assert path.status == SINGULAR and "singular" in path.message and len(path.load_factor) >= 2
     eq = equilibrate(_SingularAfter(model, 0), np.zeros(model.n_dofs), 0.5, linear_solver=solver)
     assert eq.status == SINGULAR
+

@@ -5,7 +5,8 @@
 loops over the families without knowing their laws.
 On construction it works out, once, where every element-matrix entry goes in the
 reduced (free-DOF) tangent stored as CSC: an index array ``slot`` with one entry
-per element-matrix entry (−1 for entries on fixed DOFs).  Each assembly is then
+per element-matrix entry (nnz, an extra bin, for entries on fixed DOFs), found from
+the node pairs the elements couple (:func:`_csc_pattern`).  Each assembly is then
 one ``numpy.bincount`` over the element values and a CSC matrix built from the
 fixed ``indices``/``indptr`` — no sorting, no COO→CSC conversion per iteration.
 
@@ -27,6 +28,77 @@ def _element_dofs(node_lists):
     """DOF indices of element nodes, shape (n, 3·nodes_per_element)."""
     node_lists = np.asarray(node_lists, dtype=np.int64)
     return (3 * node_lists[:, :, None] + np.arange(3)).reshape(node_lists.shape[0], 3 * node_lists.shape[1])
+
+
+def _csc_pattern(node_blocks, reduced):
+    """The reduced tangent's CSC pattern and the CSC position of every element-matrix entry.
+
+    Parameters
+    ----------
+    node_blocks : list of (rows, cols)
+        Per element family (or load stiffness): node indices of each element's rows,
+        shape (n, p), and columns, shape (n, q); its element matrices are (n, 3p, 3q),
+        node-major.
+    reduced : ndarray of int, shape (n_dofs,)
+        Free-DOF index of every DOF, −1 for a fixed one.
+
+    Returns
+    -------
+    slot : ndarray of int64, shape (Σ 9 n p q,)
+        CSC position of every element-matrix entry, in the order of the blocks' values;
+        ``nnz`` (an extra bin) for entries on fixed DOFs.
+    indices, indptr : ndarray of int32
+        The CSC pattern (rows sorted in each column).
+    nnz : int
+
+    Every element couples all three DOFs of each of its nodes with all three of the
+    others', so the pattern is worked out on node pairs — a ninth of the entries — and
+    the DOFs' positions follow arithmetically: the entry (3I + α, 3J + β) lies at
+    ``indptr[column of 3J + β]`` plus the free rows of the nodes coupled to J before I
+    plus α's rank among I's free axes.  (Sorting every DOF-level entry instead, with
+    ``numpy.unique``, peaked at ~17 kB per DOF while the model was built.)
+    """
+    free_mask = (reduced >= 0).reshape(-1, 3)
+    n_nodes = free_mask.shape[0]
+    n_free_axes = free_mask.sum(axis=1)
+    axis_rank = np.cumsum(free_mask, axis=1) - free_mask  # rank of a free axis among its node's
+    keys = np.concatenate([(cols[:, None, :].astype(np.int64) * n_nodes + rows[:, :, None]).ravel()
+                           for rows, cols in node_blocks] + [np.zeros(0, np.int64)])
+    pairs, pair_of = np.unique(keys, return_inverse=True)  # sorted by (column node, row node)
+    del keys
+    pair_row, pair_col = pairs % n_nodes, pairs // n_nodes
+    rows_of_pair = n_free_axes[pair_row]
+    before = np.cumsum(rows_of_pair) - rows_of_pair  # free rows of earlier pairs, all columns
+    first = np.searchsorted(pair_col, np.arange(n_nodes))  # each column node's first pair
+    before_in_column = before - before[np.minimum(first[pair_col], max(pairs.size - 1, 0))]
+    column_length = np.bincount(pair_col, weights=rows_of_pair, minlength=n_nodes).astype(np.int64)
+    free = np.flatnonzero(reduced >= 0)
+    lengths = column_length[free // 3]
+    indptr = np.concatenate([[0], np.cumsum(lengths)]).astype(np.int64)
+    nnz = int(indptr[-1])
+    # one column's rows for each column node: the free DOFs of its pairs' row nodes, in order
+    pair_entry = np.arange(rows_of_pair.sum()) - np.repeat(before, rows_of_pair)  # k-th free row of the pair
+    row_nodes = np.repeat(pair_row, rows_of_pair)
+    free_axes_sorted = np.argsort(~free_mask, axis=1, kind="stable")  # free axes first, in order
+    row_dofs = 3 * row_nodes + free_axes_sorted[row_nodes, pair_entry]
+    column_start = before[np.minimum(first, max(pairs.size - 1, 0))]  # of each column node in row_dofs
+    offsets = np.arange(nnz) - np.repeat(indptr[:-1], lengths) + np.repeat(column_start[free // 3], lengths)
+    indices = reduced[row_dofs[offsets]].astype(np.int32)
+    # the position of every element-matrix entry (e, 3i + α, 3j + β)
+    slots, start = [], 0
+    for rows, cols in node_blocks:
+        n, p_, q_ = rows.shape[0], rows.shape[1], cols.shape[1]
+        pair = pair_of[start : start + n * p_ * q_].reshape(n, p_, 1, q_, 1)
+        start += n * p_ * q_
+        column_dof = reduced[3 * cols[:, :, None] + np.arange(3)]  # (n, q, 3)
+        row_free = free_mask[rows]  # (n, p, 3)
+        col_start = np.where(column_dof >= 0, indptr[np.maximum(column_dof, 0)], 0)
+        slot = before_in_column[pair] + axis_rank[rows][:, :, :, None, None] + col_start[:, None, None, :, :]
+        fixed = ~(row_free[:, :, :, None, None] & (column_dof >= 0)[:, None, None, :, :])
+        slot[fixed] = nnz
+        slots.append(slot.reshape(-1))
+    slot = np.concatenate(slots + [np.zeros(0, np.int64)])
+    return slot, indices, indptr.astype(np.int32), nnz
 
 
 @dataclass
@@ -77,27 +149,15 @@ class Model:
         reduced[self.free] = np.arange(n_free)
         self._reduced = reduced
         self._family_dofs = [_element_dofs(f.connectivity) for f in self.families]
-        blocks = [(d, d) for d in self._family_dofs]
+        node_blocks = [(f.connectivity, f.connectivity) for f in self.families]
         self._load_dofs = []
         for load in self.loads:
             rows = _element_dofs(load.nodes[:, None])
             cols = _element_dofs(load.depends_on)
             self._load_dofs.append((rows, cols))
             if load.stiffness(s.nodes) is not None:
-                blocks.append((rows, cols))
-        r = np.concatenate([np.broadcast_to(a[:, :, None], (a.shape[0], a.shape[1], b.shape[1])).ravel() for a, b in blocks])
-        c = np.concatenate([np.broadcast_to(b[:, None, :], (a.shape[0], a.shape[1], b.shape[1])).ravel() for a, b in blocks])
-        rr, cc = reduced[r], reduced[c]
-        keep = (rr >= 0) & (cc >= 0)
-        key = np.where(keep, cc * n_free + rr, -1)  # column-major → CSC order
-        unique, slot = np.unique(key[keep], return_inverse=True)
-        self._nnz = unique.size
-        # CSC position of every element-matrix entry; entries on fixed DOFs go to
-        # an extra bin (index nnz) that is dropped after the bincount
-        self._slot = np.full(key.size, self._nnz, dtype=np.int64)
-        self._slot[keep] = slot
-        self._indices = (unique % n_free).astype(np.int32)
-        self._indptr = np.searchsorted(unique // n_free, np.arange(n_free + 1)).astype(np.int32)
+                node_blocks.append((load.nodes[:, None], load.depends_on))
+        self._slot, self._indices, self._indptr, self._nnz = _csc_pattern(node_blocks, reduced)
         self._shape = (n_free, n_free)
         self._force_dofs = np.concatenate([d.ravel() for d in self._family_dofs] + [np.zeros(0, np.int64)])
         # where each family writes: offsets into the tangent values, the element forces
