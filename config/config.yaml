@@ -5,7 +5,8 @@
 # Schema: workflow/schemas/config.schema.yaml (this file's keys) and, for each study, the one
 # lasmp generates from its registries (`python -m lasmp.config_schema` prints it).
 
-chunk_size: 800      # inflation points per job, solved vectorised in one call
+job_seconds: 3       # seconds of work per job: jobs are sized by the cost of their points
+                     # (a study's chunk_size fixes the points per job instead)
 threads: 1           # threads per solver job (OMP/OPENBLAS/MKL_NUM_THREADS follow it)
 sweeps: config/sweeps/*.yaml
 
@@ -59,6 +60,14 @@ studies:
     sweep:
       T: {start: 1.0, stop: 1.0e+6, num: 40, spacing: log}
       sigma0: {start: 100.0, stop: 1.0e+5, num: 40, spacing: log}
+
+  shape_memory_cycle:  # beyond the thesis: the whole cycle, recovery by cleaving light (temporary light)
+    kind: shape_memory_cycle
+    geometry: [cylinder, ball]
+    model: general
+    sweep:
+      T: {start: 1.0, stop: 1.0e+4, num: 21, spacing: log}
+      T_recovery: {start: 1.0, stop: 1.0e+5, num: 26, spacing: log}
 
   origami:           # Figs 4.2, 4.4, 4.6, 4.8: shape-memory cycle with Table 4.1's K*
     kind: origami_cycle

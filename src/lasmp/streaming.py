@@ -4,7 +4,8 @@ A grid study's jobs each hold a consecutive range of the grid's points in C orde
 (:mod:`lasmp.sweep`).  :func:`combine_grid` never holds the study in memory:
 
 1. a *skeleton* file with the study's dimensions, coordinates and every variable, filled, laid
-   out contiguously (``<out>.grid.tmp``; written by xarray from dask arrays);
+   out contiguously (``<out>.grid.tmp``; written by xarray from dask arrays) — or, for a study
+   of at most :data:`IN_MEMORY_BYTES`, arrays in memory;
 2. each job file in turn is read (one at a time: memory is one job's), checked against the
    plan (its point range and each dimension's values there) and written into the skeleton's
    region of its points — a range of flat indices is a few rectangular blocks
@@ -28,6 +29,10 @@ from pathlib import Path
 import numpy as np
 
 from lasmp.store import ENGINE, atomic_path, checksummed
+
+#: a study whose variables take at most this many bytes is combined in memory (the same steps
+#: without the skeleton file); a larger one streams through the skeleton
+IN_MEMORY_BYTES = 64 << 20
 
 #: bytes of one stored chunk: about what a typical selection (a line or a map through the grid)
 #: reads per chunk, and what zlib compresses well
@@ -134,7 +139,7 @@ def combine_grid(paths, dims: Mapping[str, list], out, *, categories=(), coords=
         If a job's points or coordinates disagree with the plan, or a point is missing.
     """
     import dask.array as da
-    import h5netcdf
+    import h5py
     import xarray as xr
 
     from lasmp.store import label
@@ -145,55 +150,78 @@ def combine_grid(paths, dims: Mapping[str, list], out, *, categories=(), coords=
     paths = list(paths)
     with xr.open_dataset(paths[0], engine=ENGINE) as first:
         variables = {v: (first[v].dtype, dict(first[v].attrs)) for v in first.data_vars
-                     if first[v].dims == ("point",)}
+                     if first[v].dims == ("point",) and v not in dims}
         dim_attrs = {d: dict(first[d].attrs) for d in names}
     rows = max(1, (1 << 22) // max(1, int(np.prod(shape[1:], dtype=np.int64))))
     layout = (min(rows, shape[0]), *shape[1:]) if shape else ()
+    wanted = ["point", *names, *variables, *(coords or {})]
+    coordinates = {d: (d, np.asarray(dims[d]), dim_attrs[d]) for d in names}
+
+    def finished(ds):
+        if coords:
+            ds = ds.assign_coords(coords)
+        ds = label(finish(ds) if finish else ds)
+        ds.attrs = dict(attrs or {})
+        return write_store(ds, out, categories)
+
+    def fill(target):
+        ranges = [_write_part(target, path, read_arrays(path, wanted), dims, shape, variables, coords or {})
+                  for path in paths]
+        _check_cover(ranges, dims, shape, total)
+
+    if total * len(variables) * 8 <= IN_MEMORY_BYTES:  # a small study: the same, without the skeleton file
+        arrays = {v: np.full(shape, _fill(dt), dtype=dt) for v, (dt, _) in variables.items()}
+        fill(arrays)
+        return finished(xr.Dataset({v: (names, arrays[v], at) for v, (_, at) in variables.items()}, coords=coordinates))
     skeleton = xr.Dataset(
         {v: (names, da.full(shape, _fill(dt), dtype=dt, chunks=layout), at) for v, (dt, at) in variables.items()},
-        coords={d: (d, np.asarray(dims[d]), dim_attrs[d]) for d in names})
+        coords=coordinates)
     grid_tmp = Path(str(out) + ".grid.tmp")
     grid_tmp.parent.mkdir(parents=True, exist_ok=True)
     try:
         skeleton.to_netcdf(grid_tmp, engine=ENGINE)
-        ranges = []
-        with h5netcdf.File(grid_tmp, "a") as f:
-            for path in paths:
-                with xr.open_dataset(path, engine=ENGINE) as part:
-                    part = part.load()
-                ranges.append(_write_part(f, path, part, dims, shape, variables, coords or {}))
-        _check_cover(ranges, dims, shape, total)
+        with h5py.File(grid_tmp, "a") as f:  # h5py: the skeleton's variables are its datasets
+            fill(f)
         with xr.open_dataset(grid_tmp, engine=ENGINE, chunks=dict(zip(names, layout))) as grid:
-            ds = grid.drop_encoding()
-            if coords:
-                ds = ds.assign_coords(coords)
-            ds = label(finish(ds) if finish else ds)
-            ds.attrs = dict(attrs or {})
-            return write_store(ds, out, categories)
+            return finished(grid.drop_encoding())
     finally:
         grid_tmp.unlink(missing_ok=True)
 
 
+def read_arrays(path, names) -> dict:
+    """The arrays ``names`` of an HDF5/netCDF file (those it has), as NumPy arrays.
+
+    Read with h5py directly: many times cheaper than opening an xarray Dataset, which
+    matters when a study has thousands of job files.  Values as stored (no CF decoding: job files
+    are written without scale factors or fill values).
+    """
+    import h5py
+
+    with h5py.File(path, "r") as f:  # a netCDF4 variable is an HDF5 dataset of the same name
+        return {n: np.asarray(f[n][()]) for n in names if n in f}
+
+
 def _write_part(f, path, part, dims, shape, variables, coords) -> tuple[int, int]:
     """Check one job's points and coordinates against the plan and write its values; its range."""
-    flat = part["point"].values
+    flat = part["point"]
     start, stop = (int(flat[0]), int(flat[-1]) + 1) if flat.size else (0, 0)
     if not np.array_equal(flat, np.arange(start, stop)):
         raise ValueError(f"job file {path}: its points are not one consecutive range; rerun that job")
     index = dict(zip(dims, np.unravel_index(flat, shape)))
     for d in dims:
-        if not np.array_equal(part[d].values, np.asarray(dims[d])[index[d]]):
+        if not np.array_equal(part[d].astype(str) if part[d].dtype.kind in "OSU" else part[d],
+                              np.asarray(dims[d])[index[d]]):
             raise ValueError(f"job file {path}: its {d!r} values disagree with the study's plan; rerun that job")
     for name, c in coords.items():  # values computed from the plan (e.g. <name>_used) against the job's
-        if name in part.variables:
+        if name in part:
             expected = np.asarray(c.values)[tuple(index[d] for d in c.dims)]
-            if not np.allclose(part[name].values, expected, rtol=1e-15, atol=0.0, equal_nan=True):
+            if not np.allclose(part[name], expected, rtol=1e-15, atol=0.0, equal_nan=True):
                 raise ValueError(f"job file {path}: its {name!r} values disagree with the study's plan; "
                                  "rerun that job")
     for block, offset, block_shape in flat_blocks(start, stop, shape):
         n = int(np.prod(block_shape))
         for v in variables:
-            f.variables[v][block] = part[v].values[offset:offset + n].reshape(block_shape)
+            f[v][block] = part[v][offset:offset + n].reshape(block_shape)
     return start, stop
 
 

@@ -99,7 +99,10 @@ def test_pressure_path_needs_its_axis_and_origami_takes_patterns():
     study = studies.plan_study("o", {"kind": "origami_cycle", "patterns": ["bird", "kresling"],
                                    "sweep": {"Kstar": [1.0, 2.0]}})
     assert study.dims == {"pattern": ["bird", "kresling"], "Kstar": [1.0, 2.0]}
-    assert [j.spec["Kstar"] for j in study.jobs] == [1.0, 2.0, 1.0, 2.0]
+    from lasmp.studies.origami_cycle import OrigamiCycle
+
+    assert [c["Kstar"] for c in OrigamiCycle.cycles(study)] == [1.0, 2.0, 1.0, 2.0]
+    assert [len(j.spec["cycles"]) for j in study.jobs] == [2, 2]  # a job: the cycles of one pattern
     with pytest.raises(ValueError, match=r"patterns 'brid' is not allowed \(did you mean 'bird'\?\)"):
         studies.plan_study("o", {"kind": "origami_cycle", "patterns": "brid"})
     with pytest.raises(ValueError, match=r"unknown key 'geometry'"):
@@ -179,8 +182,10 @@ def test_readme_and_example_studies_are_valid():
     assert example.dims["scene"] == ["general", "transparent"]
     default = studies.plan(yaml.safe_load((repo / "config/config.yaml").read_text()))
     figures = studies.figure_specs(default)
-    assert len([f for f in figures.values() if f["study"] != "accuracy"]) == 17  # the default run's
-    assert len([f for f in figures.values() if f["study"] == "accuracy"]) == 12  # work-precision figures
+    # the default run's (17 of the thesis's studies, 4 of shape_memory_cycle: cycle and ratio maps per geometry)
+    assert len([f for f in figures.values() if f["study"] != "accuracy"]) == 21
+    # work-precision figures (12 of the thesis's solvers, 14 of the shape-memory cycle's problems)
+    assert len([f for f in figures.values() if f["study"] == "accuracy"]) == 26
 
 
 def test_pattern_names_are_the_pattern_functions():
