@@ -171,3 +171,58 @@ def test_singular_tangent_is_status_2(solver):
     eq = equilibrate(_SingularAfter(model, 0), np.zeros(model.n_dofs), 0.5, linear_solver=solver)
     assert eq.status == SINGULAR
 
+
+
+@pytest.fixture(scope="module")
+def sheet():
+    """A 10 × 10 Miura sheet (1089 free DOFs): its problem and model."""
+    problem = patterns.miura(10, 10)
+    return problem, problem.model()
+
+
+def test_gmres_on_tangents_along_a_real_path(sheet):
+    """The factors of a converged state's tangent reused 5 % into the next increment (like a
+    Newton iterate): splu's solution to 1e-10 of its largest entry."""
+    problem, model = sheet
+    path = follow_path(model, target=1.0, max_increments=2, linear_solver="splu", **problem.solver_options)
+    (u0, u1), (lam0, lam1) = path.u[1:3], path.load_factor[1:3]
+    states = [model.state(u0 + s * (u1 - u0), lam0 + s * (lam1 - lam0), path.angles[1]) for s in (0.0, 0.05)]
+    solver = linear.ReusedFactorizationSolver()
+    for st in states:
+        K, rhs = st.tangent, _rhs(st)
+        assert _relative(solver.solve(K, rhs), splu(K).solve(rhs)) <= 1e-10
+    assert solver.factorizations == 1 and solver.krylov_iterations > 0
+
+
+def test_same_path_on_a_miura_sheet(sheet):
+    problem, model = sheet
+    a, b = (follow_path(model, target=1.0, max_increments=3, linear_solver=name, **problem.solver_options)
+            for name in ("splu", "gmres"))
+    assert a.status == b.status and len(a.load_factor) == 4  # three increments, no failure
+    np.testing.assert_array_equal(a.iterations, b.iterations)
+    assert b.factorizations < a.factorizations
+    assert _relative(b.u, a.u) <= 1e-11
+    np.testing.assert_allclose(b.load_factor, a.load_factor, rtol=0, atol=1e-12)
+
+
+def test_auto_in_follow_path(monkeypatch):
+    """``auto`` follows AUTO_THRESHOLD, read when the path starts."""
+    model = patterns.kresling(layers=8).model()
+    assert follow_path(model, target=0.1, max_increments=1, linear_solver="auto").linear_solver == "splu"
+    monkeypatch.setattr(linear, "AUTO_THRESHOLD", model.free.size)
+    assert follow_path(model, target=0.1, max_increments=1, linear_solver="auto").linear_solver == "gmres"
+    monkeypatch.setattr(linear, "AUTO_THRESHOLD", model.free.size + 1)
+    assert follow_path(model, target=0.1, max_increments=1, linear_solver="auto").linear_solver == "splu"
+
+
+@pytest.mark.parametrize("call", ["make_solver", "follow_path", "equilibrate"])
+def test_bad_linear_solver_names_parameter_value_and_choices(call):
+    model = patterns.kresling(layers=4).model()
+    calls = {"make_solver": lambda: linear.make_solver("cholesky", 10),
+             "follow_path": lambda: follow_path(model, target=0.1, linear_solver="cholesky"),
+             "equilibrate": lambda: equilibrate(model, np.zeros(model.n_dofs), 0.1, linear_solver="cholesky")}
+    with pytest.raises(ValueError) as err:
+        calls[call]()
+    message = str(err.value)
+    assert "linear_solver" in message and "'cholesky'" in message
+    assert all(f"'{name}'" in message for name in linear.SOLVERS)

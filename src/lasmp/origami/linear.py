@@ -48,6 +48,8 @@ from __future__ import annotations
 import numpy as np
 from scipy.sparse.linalg import LinearOperator, gmres, splu
 
+from lasmp.params.checks import check_choice
+
 #: free DOFs from which ``solver="auto"`` uses ``gmres`` (measured, benchmarks/bench_origami_scale.py)
 AUTO_THRESHOLD = 2000
 
@@ -222,9 +224,14 @@ class _GiveUp(Exception):
 
 
 def make_solver(name, n_free):
-    """The tangent solver ``name`` (one of :data:`SOLVERS`) for a model of ``n_free`` free DOFs."""
-    if name not in SOLVERS:
-        raise ValueError(f"linear_solver must be one of {', '.join(SOLVERS)}, not {name!r}")
+    """The tangent solver ``name`` (one of :data:`SOLVERS`) for a model of ``n_free`` free DOFs.
+
+    Raises
+    ------
+    ValueError
+        For another name, naming the parameter ``linear_solver``, the value and the allowed names.
+    """
+    check_choice("linear_solver", name, SOLVERS)
     if name == "auto":
         name = "gmres" if n_free >= AUTO_THRESHOLD else "splu"
     return ReusedFactorizationSolver() if name == "gmres" else DirectSolver()
