@@ -41,6 +41,9 @@ symmetric to round-off (Kresling, Miura: measured ‖K − Kᵀ‖/‖K‖ ≈ 1
 −ε ∂f/∂u, which is not (Bird 1e-5, Beelze 2e-4, BeelzeN 4e-3 at ε = 0.5); and past a limit
 point K is indefinite.  Hence no Cholesky, conjugate gradients or MINRES (whose preconditioner
 must be positive definite; scipy has no sparse LDLᵀ): LU and GMRES work in every case.
+Nor SuperLU's incomplete LU (``spilu``) as the preconditioner: measured on a Miura sheet of
+3·10⁴ DOFs, it took as long as the complete MMD factorisation (0.6–1.0 s against 0.7 s) and
+then 13–78 GMRES iterations.
 """
 
 from __future__ import annotations
