@@ -9,8 +9,8 @@ Snakefile and the workflow profile (2 cores):
    configured: every figure of chapters 2 and 4, the K* sweep and the T x sigma0 map;
 2. the same again: a rerun with nothing to do;
 3. the baseline: the same inflation studies with chunk_size = 50 (many small jobs),
-   and the default chunk_size on the same inflation studies side by side, to show
-   what batching saves (the origami studies are one job per cycle either way).
+   and the default jobs sized by their cost (``job_seconds`` of config/config.yaml) on the
+   same inflation studies side by side, to show what batching saves.
 
 --quick runs only the inflation part (3). Wall and CPU (of snakemake and its jobs)
 are printed; the machine may be shared with other work, so read them as noisy.
@@ -84,8 +84,8 @@ def main() -> None:
             n = jobs(default)
             rows.append(("default study, full run", n, *run(default)[:2]))
             rows.append(("default study, rerun (nothing to do)", 0, *run(default)[:2]))
-        chunk = yaml.safe_load((REPO / "config" / "config.yaml").read_text())["chunk_size"]
-        for label, size in ((f"inflation studies, chunk_size {chunk} (default)", None),
+        seconds = yaml.safe_load((REPO / "config" / "config.yaml").read_text())["job_seconds"]
+        for label, size in ((f"inflation studies, jobs of {seconds} s (default)", None),
                             ("inflation studies, chunk_size 50 (baseline)", 50)):
             work = tmp / f"inflation-{size}"
             setup(work, inflation_only=True, chunk_size=size)

@@ -13,7 +13,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import xarray as xr
 from PIL import Image
-from matplotlib.animation import FuncAnimation, PillowWriter
+from matplotlib.animation import FuncAnimation
 from mpl_toolkits.mplot3d.art3d import Poly3DCollection
 
 from lasmp.plots import _is_log, _mark_failures, axis_label
@@ -192,7 +192,7 @@ class CycleAnimation:
         self._figure(ds)
 
     def _figure(self, ds):
-        self.fig = plt.figure(figsize=(9, 4), dpi=self.dpi)  # the canvas is the frame (GifWriter)
+        self.fig = plt.figure(figsize=(9, 4), dpi=self.dpi)  # the canvas is the frame (:meth:`frames`)
         grid = self.fig.add_gridspec(1, 2, width_ratios=(1.25, 1))
         ax = self.fig.add_subplot(grid[0], projection="3d")
         pts = self.x[self.steps].reshape(-1, 3)
@@ -247,40 +247,40 @@ class CycleAnimation:
         """The :class:`matplotlib.animation.FuncAnimation` of the frames."""
         return FuncAnimation(self.fig, self.draw, frames=len(self.steps), interval=1000.0 / self.fps, repeat=False)
 
+    def frames(self) -> list:
+        """Every frame as a PIL image, drawn by blitting: the static parts (axes, ticks, labels, the
+        faint whole path) are drawn once and copied, and each frame draws only what moves (the
+        shape, the traced path, the marker, the title) over that copy — matplotlib's blitting
+        recipe, which ``Animation.save`` does not use (it redraws every artist of every frame)."""
+        canvas = self.fig.canvas
+        moving = [self.shape, *self.traced.values(), self.marker, self.title]
+        for artist in moving:
+            artist.set_animated(True)
+        canvas.draw()  # the static parts only: animated artists are left out
+        background = canvas.copy_from_bbox(self.fig.bbox)
+        size = canvas.get_width_height(physical=True)
+        out = []
+        for frame in range(len(self.steps)):
+            self.draw(frame)
+            canvas.restore_region(background)
+            self.shape.do_3d_projection()  # what Axes3D.draw does for its collections, at the fixed view
+            for artist in moving:
+                self.fig.draw_artist(artist)
+            out.append(Image.frombuffer("RGBA", size, canvas.buffer_rgba(), "raw", "RGBA", 0, 1).convert("RGB"))
+        return out
+
     def save(self, path) -> None:
         """Write the animation as a GIF (Pillow, no ffmpeg) atomically, then close the figure."""
         from lasmp.store import atomic_path
 
-        durations = [1000.0 / self.fps] * len(self.steps)
-        durations[-1] = 1000.0 * self.hold
+        durations = [int(1000.0 / self.fps)] * len(self.steps)
+        durations[-1] = int(1000.0 * self.hold)
         try:
+            images = self.frames()
             with atomic_path(path) as tmp:
-                self.animation().save(tmp, writer=GifWriter(fps=self.fps, durations=durations), dpi=self.dpi)
+                images[0].save(tmp, format="GIF", save_all=True, append_images=images[1:], duration=durations, loop=0)
         finally:
             plt.close(self.fig)
-
-
-class GifWriter(PillowWriter):
-    """matplotlib's Pillow writer, saving GIF whatever the file's suffix (the atomic write's
-    ``.tmp``), each frame for its own duration (ms; the last one held).
-
-    A frame is taken from the canvas the animation has just drawn (Agg draws at once on
-    ``draw_idle``), not drawn a second time by ``savefig``: half the cost of a frame.
-    """
-
-    def __init__(self, *args, durations=None, **kwargs):
-        super().__init__(*args, **kwargs)
-        self.durations = durations
-
-    def grab_frame(self, **savefig_kwargs):
-        canvas = self.fig.canvas
-        size = canvas.get_width_height(physical=True)
-        self._frames.append(Image.frombuffer("RGBA", size, canvas.buffer_rgba(), "raw", "RGBA", 0, 1).convert("RGB"))
-
-    def finish(self):
-        duration = [int(d) for d in self.durations] if self.durations else int(1000 / self.fps)
-        self._frames[0].save(self.outfile, format="GIF", save_all=True, append_images=self._frames[1:],
-                             duration=duration, loop=0)
 
 
 def cycle_animation(ds: xr.Dataset, x: str | None = None, **options) -> CycleAnimation:
