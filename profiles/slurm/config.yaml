@@ -9,19 +9,21 @@ rerun-incomplete: true
 rerun-triggers: [mtime, params, input]
 latency-wait: 60            # seconds to wait for outputs on a shared filesystem
 retries: 1
-# Jobs sized by their cost (lasmp.sweep.points_per_job): a minute of work each on a cluster
-# instead of the 3 s of config/config.yaml, so a job's start-up (1.2-1.7 s: its imports and a
-# first solve, benchmarks/bench_startup.py) is 2-3 % of it and a 1e9-point study is thousands of
-# jobs, not hundreds of thousands (README: "A study of 10^9 points").
+# Jobs sized by their cost (lasmp.sweep.points_per_job): half a minute of estimated work each
+# on a cluster instead of the 3 s of config/config.yaml, so a job's start-up (1.2-1.7 s: its
+# imports and a first solve, benchmarks/bench_startup.py) is a few per cent of it and a
+# 1e9-point study is hundreds of jobs, not hundreds of thousands (README: "A study of 10^7
+# points end to end, and one of 10^9"). An inflation job of 3e6 points peaks at about 1.6 GB
+# (about 510 bytes a point: the results with each point's coordinates, and their writing).
 config:
-  - job_seconds=60
+  - job_seconds=30
 default-resources:
   slurm_account: "your_account"
   slurm_partition: "your_partition"
-  runtime: 30               # minutes per SLURM job: a group of 20 one-minute jobs, with room
-  mem_mb: 2000
+  runtime: 30               # minutes per SLURM job: a group of 20 half-minute jobs, with room
+  mem_mb: 3000
   cpus_per_task: 1
-# Small jobs ride together: one SLURM job runs up to 20 solver jobs (about 20 min), or up to 10 of the
+# Small jobs ride together: one SLURM job runs up to 20 solver jobs (about 10-15 min), or up to 10 of the
 # studies' combine jobs (a group is submitted as one job and runs its members with the
 # group's resources). Each study's figures are one job already.
 groups:

@@ -1,4 +1,4 @@
-"""The SLURM profile sizes its jobs and groups from the cost model of the plan (issue 13 item 6)."""
+"""The SLURM profile sizes its jobs and groups from the cost model of the plan and a job's measured memory."""
 
 import math
 from pathlib import Path
@@ -18,12 +18,20 @@ def profile():
     return cfg, {k: float(v) for k, v in overrides.items()}
 
 
-def test_the_profile_gives_jobs_of_a_minute_and_groups_that_fit_the_slurm_runtime():
+#: peak memory of an inflation job per point (MB): ~510 bytes measured at 3e5 and 2e6 points (the results
+#: with each point's coordinates, and their writing), over ~100 MB of imports
+JOB_MB_PER_POINT, JOB_BASE_MB = 510e-6, 100.0
+
+
+def test_the_profile_gives_jobs_that_fit_its_memory_and_groups_that_fit_its_runtime():
     cfg, overrides = profile()
     job_seconds = overrides["job_seconds"]
     assert job_seconds >= 30  # a job's start-up (~1.5 s, benchmarks/bench_startup.py) stays a few per cent
     group = cfg["group-components"]["solve"]
-    assert group * job_seconds <= 0.8 * 60 * cfg["default-resources"]["runtime"]  # room for slow nodes
+    resources = cfg["default-resources"]
+    assert group * job_seconds <= 0.8 * 60 * resources["runtime"]  # room for slow nodes
+    points = points_per_job(studies.kind("temporary_radius").seconds_per_point, job_seconds)
+    assert JOB_BASE_MB + JOB_MB_PER_POINT * points <= 0.9 * resources["mem_mb"]
     assert cfg["groups"]["solve"] == "solve" and cfg["executor"] == "slurm"
 
 
@@ -38,6 +46,6 @@ def test_a_1e8_point_study_plans_into_jobs_of_the_profiles_size():
     assert len(jobs) == math.ceil(10**8 / per_job)
     sizes = [job.spec["stop"] - job.spec["start"] for job in jobs]
     assert max(sizes) == per_job and sum(sizes) == 10**8
-    # the same study at the laptop's job size: twenty times as many jobs
+    # the same study at the laptop's job size: ten times as many jobs
     laptop = load_run({"studies": {"big": study}, "job_seconds": 3}, sweeps={})
-    assert len(laptop.studies["big"].jobs) >= 19 * len(jobs)
+    assert len(laptop.studies["big"].jobs) >= 9.5 * len(jobs)
