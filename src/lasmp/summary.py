@@ -38,20 +38,20 @@ def study_summary(study, figures=(), results: str | Path = ".") -> dict:
         store has a ``status``: ``outcomes`` (how many solver outcomes it holds and what
         they are of), ``converged``, ``failed`` (code → count and message), ``not_measured``.
     """
+    import h5netcdf
     import numpy as np
-    import xarray as xr
-
-    from lasmp.store import ENGINE
 
     path = Path(results) / study.path
     out = {"study": study.name, "kind": study.kind, "points": study.size, "store": study.path,
            "figures": [f"results/figures/{stem}.png" for stem in figures]}
-    with xr.open_dataset(path, engine=ENGINE, chunks={}) as ds:
-        names = [v for v in ds.data_vars if v == "status" or v.startswith("status_")]
+    # h5netcdf's own reader, not xarray's: only the status variables are read (integer codes, no CF
+    # decoding to do), and opening a store costs a tenth of decoding all its variables
+    with h5netcdf.File(path, "r") as f:
+        names = [v for v in f.variables if v == "status" or v.startswith("status_")]
         tallies = {}
         for name in names:  # status, and e.g. status_rec of the recovery solve
-            values, counts = np.unique(np.asarray(ds[name].values), return_counts=True)
-            tallies[name] = ({int(v): int(c) for v, c in zip(values, counts)}, list(ds[name].dims))
+            values, counts = np.unique(np.asarray(f.variables[name][...]), return_counts=True)
+            tallies[name] = ({int(v): int(c) for v, c in zip(values, counts)}, list(f.variables[name].dimensions))
     if not tallies:
         out["outcomes"] = 0
         out["note"] = "closed form or fixed quadrature: no solver status"
