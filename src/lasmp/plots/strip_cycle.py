@@ -81,8 +81,9 @@ def cycle_curves(ds: xr.Dataset, x: str | None = "T_recovery") -> plt.Figure:
             s = one.sel({dim: name})
             style = _style(str(name), i)
             ax.plot(s["T_recovery"], s["recovery"], style, color="tab:blue", label=f"{name}: recovery of the stretch")
-            ax.plot(s["T_recovery"], s["recovery_curvature"], style, color="tab:red",
-                    label=f"{name}: recovery of the curvature")
+            if np.isfinite(s["recovery_curvature"].values).any():  # none where the strip was fixed flat
+                ax.plot(s["T_recovery"], s["recovery_curvature"], style, color="tab:red",
+                        label=f"{name}: recovery of the curvature")
             ax.plot(s["T_recovery"], s["fixity"], style, color="0.4", lw=1, label=f"{name}: fixity of the stretch")
             bad = ((s["status"] != 0) | (s["status_rec"] != 0)).values
             if bad.any():
