@@ -32,7 +32,7 @@ solved by the thesis's solver unchanged (:meth:`Body.temporary`).
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -42,12 +42,15 @@ from lasmp.inflation import kinematics, quadrature, root_search
 from lasmp.inflation.material import MaterialGaussLegendre, Networks, radius_and_depth, to_material
 from lasmp.inflation.problem import Problem, set_up
 from lasmp.inflation.second_network import layer_centres
-from lasmp.params.checks import suggest
+from lasmp.params.checks import stage_mappings
 from lasmp.params.vocabulary import as_float_array, check_value
 from lasmp.photochem.formulas import stage_extent
 
 #: what a stage may give (each defaults to the call's own parameter of that name)
 STAGE_KEYS = ("Rbar_i", "T")
+
+#: a stage, for the messages
+FORM = "{'Rbar_i': ... (m), 'T': ... (s)}"
 
 
 def parse_program(program) -> list[dict] | None:
@@ -59,24 +62,11 @@ def parse_program(program) -> list[dict] | None:
         If ``program`` is not an ordered sequence of mappings, is empty, or a stage has an
         unknown key or a value that is not a number (the message names the stage).
     """
-    if program is None:
+    stages = stage_mappings(program, STAGE_KEYS, FORM)
+    if stages is None:
         return None
-    if isinstance(program, (str, bytes, Mapping)) or not isinstance(program, Sequence):
-        raise ValueError(f"parameter 'program' = {program!r} is not allowed: give an ordered sequence (a list) of "
-                         "stages, each a mapping {'Rbar_i': ... (m), 'T': ... (s)}")
-    if len(program) == 0:
-        raise ValueError("parameter 'program' is empty: give at least one stage {'Rbar_i': ... (m), 'T': ... (s)}")
-    stages = []
-    for j, stage in enumerate(program, 1):
-        if not isinstance(stage, Mapping):
-            raise ValueError(f"program stage {j} = {stage!r} is not a mapping of 'Rbar_i' (m) and 'T' (s)")
-        for key in stage:
-            if key not in STAGE_KEYS:
-                raise ValueError(f"program stage {j}: unknown key {key!r}{suggest(key, STAGE_KEYS)}; allowed keys: "
-                                 f"{', '.join(map(repr, STAGE_KEYS))}")
-        stages.append({key: as_float_array(f"program stage {j}: {key}", stage[key]) if key in stage else None
-                       for key in STAGE_KEYS})
-    return stages
+    return [{key: as_float_array(f"program stage {j}: {key}", stage[key]) if key in stage else None
+             for key in STAGE_KEYS} for j, stage in enumerate(stages, 1)]
 
 
 @dataclass

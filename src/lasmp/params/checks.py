@@ -12,7 +12,7 @@ first offending element and its index.
 from __future__ import annotations
 
 import difflib
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping, Sequence
 
 import numpy as np
 
@@ -129,3 +129,38 @@ def check_choice(name: str, value, choices: Iterable[str]) -> str:
             f"allowed values: {', '.join(repr(c) for c in choices)}"
         )
     return value
+
+
+def stage_mappings(program, keys: Sequence[str], form: str) -> list[Mapping] | None:
+    """The stages of a multi-stage ``program``, checked for form only (each solver converts the values).
+
+    Parameters
+    ----------
+    program : sequence of mapping or None
+        None: no programme.
+    keys : sequence of str
+        The keys a stage may give.
+    form : str
+        What a stage looks like, for the messages (e.g. ``"{'Rbar_i': ... (m), 'T': ... (s)}"``).
+
+    Raises
+    ------
+    ValueError
+        If ``program`` is not an ordered sequence (a list), is empty, or a stage is not a mapping
+        or has an unknown key; the message names the stage and what is allowed.
+    """
+    if program is None:
+        return None
+    if isinstance(program, (str, bytes, Mapping)) or not isinstance(program, Sequence):
+        raise ValueError(f"parameter 'program' = {program!r} is not allowed: give an ordered sequence (a list) of "
+                         f"stages, each a mapping {form}")
+    if len(program) == 0:
+        raise ValueError(f"parameter 'program' is empty: give at least one stage {form}")
+    for j, stage in enumerate(program, 1):
+        if not isinstance(stage, Mapping):
+            raise ValueError(f"program stage {j} = {stage!r} is not a mapping: give {form}")
+        for key in stage:
+            if key not in keys:
+                raise ValueError(f"program stage {j}: unknown key {key!r}{suggest(str(key), keys)}; allowed keys: "
+                                 f"{', '.join(map(repr, keys))}")
+    return list(program)

@@ -49,11 +49,11 @@ stage's values put in, α from the scene's law (:func:`lasmp.strip.problem.set_u
 
 from __future__ import annotations
 
-from collections.abc import Mapping, Sequence
+from collections.abc import Mapping
 
 import numpy as np
 
-from lasmp.params.checks import suggest
+from lasmp.params.checks import stage_mappings, suggest
 from lasmp.params.vocabulary import as_float_array, check_value
 
 #: what a stage may give: the stretch, time and intensity of its irradiation, and the face it enters
@@ -84,22 +84,12 @@ def parse_program(program) -> list[dict] | None:
         value out of range (stretch ≤ 0, T < 0, I0 < 0): the message names the stage, the key,
         the value and what is allowed.
     """
-    if program is None:
+    stages = stage_mappings(program, STAGE_KEYS, FORM)
+    if stages is None:
         return None
-    if isinstance(program, (str, bytes, Mapping)) or not isinstance(program, Sequence):
-        raise ValueError(f"parameter 'program' = {program!r} is not allowed: give an ordered sequence (a list) of "
-                         f"stages, each a mapping {FORM}")
-    if len(program) == 0:
-        raise ValueError(f"parameter 'program' is empty: give at least one stage {FORM}")
-    stages = []
-    for j, stage in enumerate(program, 1):
+    out = []
+    for j, stage in enumerate(stages, 1):
         where = f"program stage {j}"
-        if not isinstance(stage, Mapping):
-            raise ValueError(f"{where} = {stage!r} is not allowed: give a mapping {FORM}")
-        for key in stage:
-            if key not in STAGE_KEYS:
-                raise ValueError(f"{where}: unknown key {key!r}{suggest(str(key), STAGE_KEYS)}; allowed keys: "
-                                 f"{', '.join(map(repr, STAGE_KEYS))}")
         one = {"face": face_index(stage.get("face", "front"), f"{where}: face")}
         for key in ("stretch", "T", "I0"):
             if key in stage:
@@ -109,8 +99,8 @@ def parse_program(program) -> list[dict] | None:
                     raise ValueError(f"{where}: {error}") from None
             else:
                 one[key] = None
-        stages.append(one)
-    return stages
+        out.append(one)
+    return out
 
 
 def stage_shape(stages) -> tuple:
