@@ -48,7 +48,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from lasmp import light
+from lasmp import light, ratios
 from lasmp.inflation import assemble, blocks, quadrature
 from lasmp.inflation.material import radius_and_depth, to_material
 from lasmp.inflation.problem import check
@@ -66,9 +66,8 @@ def fixity(ri_temp, Ri, Rbar_i):
     ``Rbar_i`` is the radius the body was unloaded from (a program's last stage).  NaN where
     R̄i = Ri (nothing was programmed).
     """
-    Ri = np.asarray(Ri, dtype=float)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(np.asarray(Rbar_i) > Ri, (np.asarray(ri_temp) - Ri) / (np.asarray(Rbar_i) - Ri), np.nan)
+    # a loaded radius below Ri is no programme either: taken as Ri, it gives NaN
+    return ratios.fixity(ri_temp, np.maximum(Rbar_i, Ri), Ri)
 
 
 def recovery_ratio(ri_temp, ri_rec, Ri):
@@ -76,9 +75,8 @@ def recovery_ratio(ri_temp, ri_rec, Ri):
 
     NaN where ri_temp = Ri (nothing was fixed).
     """
-    Ri, ri_temp = np.asarray(Ri, dtype=float), np.asarray(ri_temp, dtype=float)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(ri_temp > Ri, (ri_temp - np.asarray(ri_rec)) / (ri_temp - Ri), np.nan)
+    # nor a temporary radius below Ri: taken as Ri, it gives NaN
+    return ratios.recovery_ratio(np.maximum(ri_temp, Ri), ri_rec, Ri)
 
 
 @dataclass

@@ -10,7 +10,7 @@ response r:
     recovery = (r_temp − r_rec)/(r_temp − r_orig),
 
 r_orig the original shape's, r_loaded the loaded shape's at the (last) irradiation, r_temp
-the temporary shape's and r_rec the recovered one's (r_temp without a recovery).
+the temporary shape's and r_rec the recovered one's (r_temp without a recovery); :mod:`lasmp.ratios`.
 """
 
 from __future__ import annotations
@@ -20,14 +20,11 @@ import json
 import numpy as np
 import xarray as xr
 
+from lasmp import ratios
 from lasmp.origami.intersections import IntersectionCheck, first_step
 
 #: phase codes of the history's ``phase`` variable
 PHASES = ("loading", "unloading", "recovery", "loading_between_stages")
-
-
-def _ratio(numerator, denominator):
-    return float(numerator / denominator) if np.isfinite(numerator) and denominator != 0 else np.nan
 
 
 def shape_ratios(response, loaded_step, temporary_step, recovered_step):
@@ -35,7 +32,7 @@ def shape_ratios(response, loaded_step, temporary_step, recovered_step):
     r = np.asarray(response, dtype=float)
     pick = (lambda k: r[k] if k is not None and k < r.size else np.nan)
     orig, loaded, temp, rec = r[0], pick(loaded_step), pick(temporary_step), pick(recovered_step)
-    return _ratio(temp - orig, loaded - orig), _ratio(temp - rec, temp - orig)
+    return float(ratios.fixity(temp, loaded, orig)), float(ratios.recovery_ratio(temp, rec, orig))
 
 
 def finish(run, scene, reactive, check_intersections=True):

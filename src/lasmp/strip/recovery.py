@@ -58,9 +58,10 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from lasmp import light, photochem
+from lasmp import light, photochem, ratios
 from lasmp.inflation.quadrature import CLEAVAGE_OFFSETS, MIN_LAYER_PANEL
 from lasmp.params.vocabulary import QUANTITIES, as_float_array, check_value
+from lasmp.ratios import recovery_ratio  # of a stretch (original 1) or a curvature (original 0)
 from lasmp.strip.problem import GEOMETRY, Problem
 from lasmp.strip.result import StripShapeResult
 
@@ -97,17 +98,9 @@ def plane_at_depth(d, lam_front, lam_back, k, face: int):
 
 
 def fixity(stretch_temp, stretch_programmed):
-    """Fixity of the stretch (λ_temp − 1)/(λ̄ − 1) [-]; NaN where λ̄ = 1 (nothing was programmed)."""
-    lam_t, lam_p = np.asarray(stretch_temp, dtype=float), np.asarray(stretch_programmed, dtype=float)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(lam_p != 1.0, (lam_t - 1.0) / (lam_p - 1.0), np.nan)
-
-
-def recovery_ratio(temporary, recovered, original):
-    """Recovery (temp − rec)/(temp − orig) [-] of a stretch (orig 1) or curvature (orig 0); NaN where temp = orig."""
-    t, r, o = (np.asarray(v, dtype=float) for v in (temporary, recovered, original))
-    with np.errstate(divide="ignore", invalid="ignore"):
-        return np.where(t != o, (t - r) / (t - o), np.nan)
+    """Fixity of the stretch (λ_temp − 1)/(λ̄ − 1) [-] (:func:`lasmp.ratios.fixity`, the original
+    stretch 1); NaN where λ̄ = 1 (nothing was programmed)."""
+    return ratios.fixity(stretch_temp, stretch_programmed, 1.0)
 
 
 @dataclass

@@ -1,0 +1,34 @@
+"""The shape-memory ratios SMP papers report, for any measure r of a body's shape.
+
+    fixity   = (r_temp − r_orig)/(r_loaded − r_orig)    how much of the programmed change stays,
+    recovery = (r_temp − r_rec)/(r_temp − r_orig)       how much of the fixed change is undone,
+
+with r_orig the original shape's, r_loaded the shape the body was released (unloaded) from,
+r_temp the temporary shape's and r_rec the recovered one's.  NaN where the denominator is zero:
+nothing was programmed (fixity) or nothing was fixed (recovery).  The hollow bodies use them on
+the inner radius (:mod:`lasmp.inflation.recovery`), the strip on its mid-surface stretch and
+curvature (:mod:`lasmp.strip.recovery`), origami on the pattern's response
+(:mod:`lasmp.origami.history`).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def _ratio(numerator, denominator):
+    numerator, denominator = np.asarray(numerator, dtype=float), np.asarray(denominator, dtype=float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where(denominator != 0, numerator / denominator, np.nan)
+
+
+def fixity(temporary, loaded, original):
+    """(r_temp − r_orig)/(r_loaded − r_orig) [-]; NaN where r_loaded = r_orig.  Broadcasts."""
+    original = np.asarray(original, dtype=float)
+    return _ratio(np.asarray(temporary, dtype=float) - original, np.asarray(loaded, dtype=float) - original)
+
+
+def recovery_ratio(temporary, recovered, original):
+    """(r_temp − r_rec)/(r_temp − r_orig) [-]: 0 none, 1 back to the original shape; NaN where r_temp = r_orig."""
+    temporary = np.asarray(temporary, dtype=float)
+    return _ratio(temporary - np.asarray(recovered, dtype=float), temporary - np.asarray(original, dtype=float))

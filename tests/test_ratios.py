@@ -1,0 +1,30 @@
+"""lasmp.ratios: the fixity and recovery ratios every body reports, and the bodies' own forms of them."""
+
+import numpy as np
+
+from lasmp import inflation, ratios, strip
+from lasmp.origami.history import shape_ratios
+
+
+def test_the_definitions_on_known_values_broadcast():
+    np.testing.assert_allclose(ratios.fixity([0.5, 1.5], 2.0, 1.0), [-0.5, 0.5])
+    np.testing.assert_allclose(ratios.recovery_ratio(1.5, [1.5, 1.25, 1.0, 0.5], 1.0), [0.0, 0.5, 1.0, 2.0])
+
+
+def test_nan_where_nothing_was_programmed_or_fixed():
+    assert np.isnan(ratios.fixity(1.0, 1.0, 1.0)) and np.isnan(ratios.recovery_ratio(1.0, 0.7, 1.0))
+    assert np.isnan(ratios.fixity(np.nan, 2.0, 1.0)) and np.isnan(ratios.recovery_ratio(1.5, np.nan, 1.0))
+
+
+def test_each_body_uses_them_on_its_own_measure():
+    # hollow bodies: ri against Ri and R̄i, NaN unless R̄i > Ri (and ri_temp > Ri for the recovery)
+    np.testing.assert_allclose(inflation.fixity(0.06, 0.03, 0.09), 0.5)
+    assert np.isnan(inflation.fixity(0.06, 0.03, 0.02)) and np.isnan(inflation.recovery_ratio(0.02, 0.03, 0.03))
+    np.testing.assert_allclose(inflation.recovery_ratio(0.06, 0.045, 0.03), 0.5)
+    # the strip: the stretch against 1, the curvature against 0
+    np.testing.assert_allclose(strip.fixity(1.25, 1.5), 0.5)
+    np.testing.assert_allclose(strip.recovery_ratio(80.0, -20.0, 0.0), 1.25)  # curled the other way
+    # origami: the response at the original, loaded, temporary and recovered steps
+    assert shape_ratios([0.0, 135.0, 90.0, 45.0], 1, 2, 3) == (2.0 / 3.0, 0.5)
+    fixity, recovery = shape_ratios([0.0, 135.0, 90.0], 1, 2, None)
+    assert fixity == 2.0 / 3.0 and np.isnan(recovery)
