@@ -53,6 +53,20 @@ def _used(ds: xr.Dataset, name: str) -> xr.DataArray:
     return ds[name] if name in ds.dims else ds[f"{name}_used"]
 
 
+def _map_axes(ax, ds: xr.Dataset, grid: xr.Dataset, x: str, y: str, bad: np.ndarray, **legend) -> None:
+    """Dress a map over (x, y): red crosses where ``bad`` (shape (y, x)) with a legend, log axes where
+    the study swept log-spaced, axis labels from ``grid``'s coordinates."""
+    if bad.any():
+        xx, yy = np.meshgrid(grid[x], grid[y])
+        ax.plot(xx[bad], yy[bad], "rx", ms=4, label="not converged")
+        ax.legend(**legend)
+    for d, setter in ((x, ax.set_xscale), (y, ax.set_yscale)):
+        if _is_log(ds, d):
+            setter("log")
+    ax.set_xlabel(axis_label(grid[x], x))
+    ax.set_ylabel(axis_label(grid[y], y))
+
+
 def _mark_failures(ax, x, y, status) -> None:
     bad = np.asarray(status) != 0
     if bad.any():
@@ -149,17 +163,8 @@ def temporary_radius_map(ds: xr.Dataset, x: str) -> plt.Figure:
     fig, ax = plt.subplots(figsize=(6, 4.5))
     mesh = ax.pcolormesh(ds[x], ds[y], field, shading="nearest", cmap="viridis", rasterized=True)
     ax.contour(ds[x], ds[y], field, colors="w", linewidths=0.6)
-    bad = (ds["status"].transpose(y, x) != 0).values
-    if bad.any():
-        xx, yy = np.meshgrid(ds[x], ds[y])
-        ax.plot(xx[bad], yy[bad], "rx", ms=4, label="not converged")
-        ax.legend()
+    _map_axes(ax, ds, ds, x, y, (ds["status"].transpose(y, x) != 0).values)
     fig.colorbar(mesh, ax=ax, label=r"temporary inner radius, $r_i/R_i$ (–)")
-    for d, setter in ((x, ax.set_xscale), (y, ax.set_yscale)):
-        if _is_log(ds, d):
-            setter("log")
-    ax.set_xlabel(axis_label(ds[x], x))
-    ax.set_ylabel(axis_label(ds[y], y))
     dim = _scene_dim(ds)
     thinned = (" (drawn: one in " + ", one in ".join(f"{k} {d}" for d, k in steps.items() if k > 1) + ")"
                if max(steps.values()) > 1 else "")

@@ -15,7 +15,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 
-from lasmp.plots import _is_log, _scene_dim, _style, _used, axis_label  # noqa: E402
+from lasmp.plots import _is_log, _map_axes, _scene_dim, _style, _used, axis_label  # noqa: E402
 
 #: at most this many recovery times are drawn as separate cycles
 CYCLES = 5
@@ -102,16 +102,8 @@ def ratio_maps(ds: xr.Dataset, x: str) -> plt.Figure:
         field = one[name].transpose(y, x)
         mesh = ax.pcolormesh(one[x], one[y], field, shading="nearest", cmap="magma", vmin=0.0, vmax=1.0)
         ax.contour(one[x], one[y], field, levels=[0.1, 0.5, 0.9], colors="w", linewidths=0.6)
-        if bad.any():
-            xx, yy = np.meshgrid(one[x], one[y])
-            ax.plot(xx[bad], yy[bad], "rx", ms=4, label="not converged")
-            ax.legend(fontsize="small")
+        _map_axes(ax, ds, one, x, y, bad, fontsize="small")
         fig.colorbar(mesh, ax=ax, label=f"{label} (–)")
-        for d, setter in ((x, ax.set_xscale), (y, ax.set_yscale)):
-            if _is_log(ds, d):
-                setter("log")
-        ax.set_xlabel(axis_label(one[x], x))
-        ax.set_ylabel(axis_label(one[y], y))
     dim = _scene_dim(ds)
     fig.suptitle(f"{ds['geometry'].item()}, {ds[dim].item()}: shape fixity and recovery")
     fig.tight_layout()
