@@ -5,6 +5,7 @@
 
 for _study in RUN.studies:
     if RUN.figures_of(_study):
+        _params = figure_params(_study)
 
         rule:
             name:
@@ -14,8 +15,8 @@ for _study in RUN.studies:
             output:
                 figure_outputs(_study),
             params:
-                figures=figure_params(_study)["figures"],
-                exports=figure_params(_study)["exports"],
+                figures=_params["figures"],
+                exports=_params["exports"],
             threads: 1
             log:
                 f"logs/figures/{_study}.log",
