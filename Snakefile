@@ -12,9 +12,8 @@ configfile: "config/config.yaml"
 
 # Validation and the plan of every study (functions and tables the rules use).
 include: "workflow/rules/common.smk"
-# One rule per step, the same for every study kind: solve a job, combine a study, draw it.
+# The steps, the same for every study kind: solve a job; combine a study and draw it.
 include: "workflow/rules/studies.smk"
-include: "workflow/rules/figures.smk"
 include: "workflow/rules/summary.smk"
 
 

@@ -1,6 +1,6 @@
 """The default study end to end through Snakemake, against many small jobs.
 
-Run by hand:  .venv/bin/python benchmarks/bench_pipeline.py [--quick]
+Run by hand:  .venv/bin/python benchmarks/bench_pipeline.py [--quick] [--against REV]
 
 Each configuration runs in a fresh temporary directory with this checkout's
 Snakefile and the workflow profile (2 cores):
@@ -12,12 +12,16 @@ Snakefile and the workflow profile (2 cores):
    and the default jobs sized by their cost (``job_seconds`` of config/config.yaml) on the
    same inflation studies side by side, to show what batching saves.
 
---quick runs only the inflation part (3). Wall and CPU (of snakemake and its jobs)
-are printed; the machine may be shared with other work, so read them as noisy.
+--quick runs only the inflation part (3). ``--against REV`` adds the default study fresh from
+the git revision REV (its Snakefile and src/, exported with ``git archive``, run with this
+.venv), alternating with this checkout's, twice each: the baseline side by side in the same run.
+Wall and CPU (of snakemake and its jobs) are printed; the machine may be shared with other work,
+so read them as noisy.
 """
 
 from __future__ import annotations
 
+import os
 import resource
 import shutil
 import subprocess
@@ -31,14 +35,15 @@ import yaml
 REPO = Path(__file__).resolve().parents[1]
 
 
-def run(workdir: Path, *args: str) -> tuple[float, float, str]:
-    """Wall and CPU time (s) of one snakemake invocation, and its last line of output."""
+def run(workdir: Path, *args: str, repo: Path = REPO) -> tuple[float, float, str]:
+    """Wall and CPU time (s) of one snakemake invocation of ``repo``'s workflow, and its last line of output."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
+    env = {**os.environ, "PYTHONPATH": str(repo / "src")}  # (its lasmp, also in the jobs)
     proc = subprocess.run(
-        [sys.executable, "-m", "snakemake", "--snakefile", str(REPO / "Snakefile"), "--directory", str(workdir),
+        [sys.executable, "-m", "snakemake", "--snakefile", str(repo / "Snakefile"), "--directory", str(workdir),
          "--cores", "2", *args],
-        capture_output=True, text=True,
+        capture_output=True, text=True, env=env,
     )
     wall = time.perf_counter() - t0
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
@@ -48,10 +53,10 @@ def run(workdir: Path, *args: str) -> tuple[float, float, str]:
     return wall, cpu, (proc.stdout + proc.stderr).strip().splitlines()[-1]
 
 
-def jobs(workdir: Path) -> int:
+def jobs(workdir: Path, repo: Path = REPO) -> int:
     out = subprocess.run(
-        [sys.executable, "-m", "snakemake", "--snakefile", str(REPO / "Snakefile"), "--directory", str(workdir),
-         "-n", "--quiet", "rules"], capture_output=True, text=True,
+        [sys.executable, "-m", "snakemake", "--snakefile", str(repo / "Snakefile"), "--directory", str(workdir),
+         "-n", "--quiet", "rules"], capture_output=True, text=True, env={**os.environ, "PYTHONPATH": str(repo / "src")},
     ).stdout
     table = out.split("Job stats:", 1)[1]  # a dry run prints the table twice
     for line in table.splitlines():
@@ -73,11 +78,27 @@ def setup(workdir: Path, *, inflation_only: bool = False, chunk_size: int | None
         (workdir / "config" / "config.yaml").write_text(yaml.safe_dump(config, sort_keys=False))
 
 
+def export(rev: str, where: Path) -> Path:
+    """The files of git revision ``rev`` of this repository, in ``where``."""
+    where.mkdir()
+    archive = subprocess.run(["git", "archive", rev], cwd=REPO, capture_output=True, check=True).stdout
+    subprocess.run(["tar", "-x", "-C", str(where)], input=archive, check=True)
+    return where
+
+
 def main() -> None:
     quick = "--quick" in sys.argv
+    against = sys.argv[sys.argv.index("--against") + 1] if "--against" in sys.argv else None
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
+        if against:
+            base = export(against, tmp / "baseline")
+            for turn in (1, 2):
+                for label, repo in ((f"default study at {against}", base), ("default study, this checkout", REPO)):
+                    work = tmp / f"against-{turn}-{repo == REPO}"
+                    shutil.copytree(repo / "config", work / "config")  # (each revision its own study)
+                    rows.append((f"{label} (turn {turn})", jobs(work, repo), *run(work, repo=repo)[:2]))
         if not quick:
             default = tmp / "default"
             setup(default)
@@ -91,9 +112,9 @@ def main() -> None:
             setup(work, inflation_only=True, chunk_size=size)
             n = jobs(work)
             rows.append((label, n, *run(work)[:2]))
-    print(f"{'configuration':45s} {'jobs':>5s} {'wall (s)':>9s} {'CPU (s)':>8s}")
+    print(f"{"configuration":52s} {'jobs':>5s} {'wall (s)':>9s} {'CPU (s)':>8s}")
     for label, n, wall, cpu in rows:
-        print(f"{label:45s} {n:5d} {wall:9.1f} {cpu:8.1f}")
+        print(f"{label:52s} {n:5d} {wall:9.1f} {cpu:8.1f}")
 
 
 if __name__ == "__main__":

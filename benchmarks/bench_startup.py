@@ -43,7 +43,11 @@ import yaml
 from lasmp.pipeline import load_run
 run = load_run(yaml.safe_load(open({config!r})))
 """
-JOB_START = "from lasmp.store import write_atomic\nfrom lasmp.studies import describe_job, job_outcome, run_job\n"
+#: job.py's start: dask hidden from xarray, then its imports; VISIBLE_DASK: the same without hiding
+#: dask (as before), the baseline side by side
+JOB_IMPORTS = "from lasmp.store import write_atomic\nfrom lasmp.studies import describe_job, job_outcome, run_job\n"
+JOB_START = "import sys\nsys.modules.setdefault('dask', None)  # as workflow/scripts/job.py\n" + JOB_IMPORTS
+VISIBLE_DASK = JOB_IMPORTS
 EVERYTHING = ("import lasmp.inflation, lasmp.origami, lasmp.strip, lasmp.plots, lasmp.reference, lasmp.studies, "
               "lasmp.store, lasmp.streaming\nimport lasmp.origami.fold\n")
 
@@ -65,7 +69,7 @@ def first_jobs(config: Path) -> dict[str, dict]:
 
 def fresh(code: str, repeats: int) -> tuple[float, list[str]]:
     """Minimum wall time (s) of ``code`` in a fresh interpreter, and the heavy packages it loaded."""
-    probe = code + f"\nimport sys, json\nprint(json.dumps([m for m in {HEAVY!r} if m in sys.modules]))\n"
+    probe = code + f"\nimport sys, json\nprint(json.dumps([m for m in {HEAVY!r} if sys.modules.get(m) is not None]))\n"
     best, loaded = float("inf"), []
     for _ in range(repeats):
         start = time.perf_counter()
@@ -85,7 +89,9 @@ def main():
     rows = [("python (empty interpreter)", "pass\n"), ("plan (Snakefile's imports + plan)", PLAN.format(config=str(config))),
             ("job start (job.py's imports)", JOB_START)]
     for kind, spec in first_jobs(config).items():
-        rows.append((f"job: {kind} (first job, run)", JOB_START + f"ds = run_job({spec!r})\n"))
+        run = f"ds = run_job({spec!r})\n"
+        rows.append((f"job: {kind} (first job, run)", JOB_START + run))
+        rows.append((f"  the same, dask visible to xarray (before)", VISIBLE_DASK + run))
     rows.append(("baseline: everything imported", EVERYTHING))
     print(f"fresh interpreters, minimum of {args.repeats} runs each; load {open('/proc/loadavg').read().split()[0]}")
     print(f"{'what':48s} {'wall s':>7s}  heavy packages loaded")

@@ -199,8 +199,8 @@ def snakemake_dry_run(*targets):
 
 def test_snakemake_target_accuracy_and_not_in_the_default_run():
     plan = snakemake_dry_run("accuracy")
-    assert "solve" in plan and "combine" in plan and "figures_accuracy" in plan
-    assert "figures_accuracy" not in snakemake_dry_run()
+    assert "solve" in plan and "combine_accuracy" in plan  # (combined and drawn in one job)
+    assert "combine_accuracy" not in snakemake_dry_run()
 
 
 def test_the_cycle_problems_are_in_the_study():

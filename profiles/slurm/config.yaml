@@ -1,5 +1,5 @@
 # SLURM: `snakemake --profile profiles/slurm` on the cluster's login node.
-# Needs snakemake-executor-plugin-slurm (pinned in requirements.lock). Set your account and
+# Needs snakemake-executor-plugin-slurm: `pip install -e ".[slurm]"` (README). Set your account and
 # partition below (or with --default-resources slurm_account=... slurm_partition=...).
 executor: slurm
 jobs: 100                   # SLURM jobs in flight at once
@@ -24,11 +24,10 @@ default-resources:
   mem_mb: 3000
   cpus_per_task: 1
 # Small jobs ride together: one SLURM job runs up to 20 solver jobs (about 10-15 min), or up to 10 of the
-# studies' combine jobs (a group is submitted as one job and runs its members with the
-# group's resources). Each study's figures are one job already.
+# studies' combine jobs (each combines a study and draws its figures; the rules put themselves in
+# group "combine"). A group is submitted as one job and runs its members with the group's resources.
 groups:
   solve: solve
-  combine: combine
 group-components:
   solve: 20
   combine: 10

@@ -138,7 +138,6 @@ def combine_grid(paths, dims: Mapping[str, list], out, *, categories=(), coords=
     ValueError
         If a job's points or coordinates disagree with the plan, or a point is missing.
     """
-    import dask.array as da
     import h5py
     import xarray as xr
 
@@ -173,6 +172,8 @@ def combine_grid(paths, dims: Mapping[str, list], out, *, categories=(), coords=
         arrays = {v: np.full(shape, _fill(dt), dtype=dt) for v, (dt, _) in variables.items()}
         fill(arrays)
         return finished(xr.Dataset({v: (names, arrays[v], at) for v, (_, at) in variables.items()}, coords=coordinates))
+    import dask.array as da  # (only here: importing it, with the scipy it loads, costs a small study's combine 0.45 s)
+
     skeleton = xr.Dataset(
         {v: (names, da.full(shape, _fill(dt), dtype=dt, chunks=layout), at) for v, (dt, at) in variables.items()},
         coords=coordinates)

@@ -218,7 +218,7 @@ def test_a_truncated_job_file_is_named_and_recomputed_and_the_store_ends_correct
     victim.write_bytes(data[: len(data) // 2])  # truncated, as by a full disk or a killed copy
 
     dry = snakemake(workdir, "-n").stdout
-    assert not re.search(r"^solve\s+\d+$", dry, re.M) and re.search(r"^combine\s+1$", dry, re.M)
+    assert not re.search(r"^solve\s+\d+$", dry, re.M) and re.search(r"^combine_grid\s+1$", dry, re.M)
     proc = snakemake(workdir)
     text = proc.stdout + proc.stderr
     assert f"job file results/grid/jobs/{victim.name} cannot be read" in text and "recomputed" in text

@@ -33,14 +33,17 @@ def job_spec(wildcards):
     return JOBS[(wildcards.study, wildcards.job)].spec
 
 
-def study_jobs(wildcards):
-    """The per-job files of one study."""
-    return [job.path for job in RUN.studies[wildcards.study].jobs]
+def study_priority(study):
+    """Snakemake's priority of a study's jobs: its kind's (the longest work first, lasmp.studies)."""
+    from lasmp.studies import kind
+
+    return kind(RUN.studies[study].kind).priority
 
 
-def study_plan(wildcards):
-    """What the combiner needs: kind, dims with their values, config and scenes."""
-    return RUN.studies[wildcards.study].plan()
+def combine_rule(study):
+    """Name of the rule that combines ``study`` and draws its figures (a rule name is an identifier)."""
+    identifier = re.sub(r"\W", "_", study)
+    return f"combine_{identifier}"
 
 
 def figure_files(study):
@@ -82,6 +85,15 @@ def figure_params(study):
     """What the figure stage draws: each figure's spec with its files, each export's with its path."""
     figures = [{**RUN.figures[stem], "paths": figure_paths(stem, RUN.figures[stem])} for stem in RUN.figures_of(study)]
     return {"figures": figures, "exports": [{**RUN.exports[p], "path": p} for p in RUN.exports_of(study)]}
+
+
+def write_summary(studies, json_path, tsv_path, log_path):
+    """results/summary.json and .tsv of ``studies`` (lasmp.summary), in Snakemake's own process."""
+    from lasmp import summary
+
+    table = summary.run_summary(RUN)
+    summary.write({n: table[n] for n in studies if n in table}, json_path, tsv_path)
+    Path(log_path).write_text(f"summary of {len(table)} studies: {json_path}, {tsv_path}\n")
 
 
 def print_summary():

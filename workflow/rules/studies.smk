@@ -1,7 +1,8 @@
 # The jobs of every study kind: one rule solves one job (a batch of inflation points, one
-# origami cycle, one work-precision problem; lasmp.studies says which), one rule combines a
-# study's job files into results/<study>.h5. Job files are named by a hash of what they
-# compute and have no inputs, so they are recomputed only when missing.
+# origami cycle, one work-precision problem; lasmp.studies says which); one rule per study
+# combines its job files into results/<study>.h5 and draws its figures from that store. Job
+# files are named by a hash of what they compute and have no inputs, so they are recomputed
+# only when missing.
 
 
 rule solve:
@@ -10,6 +11,7 @@ rule solve:
     params:
         spec=job_spec,
     threads: config["threads"]
+    priority: lambda wildcards: study_priority(wildcards.study)
     log:
         "logs/{study}/jobs/{job}.log",
     benchmark:
@@ -20,30 +22,48 @@ rule solve:
         "../scripts/job.py"
 
 
-# `update`: Snakemake does not delete the previous store before the job runs (the script writes
-# the new one beside it and renames it; a failed combine leaves the old one as it was).
-rule combine:
-    input:
-        study_jobs,
-    output:
-        update("results/{study}.h5"),
-    params:
-        plan=study_plan,
-    threads: 1
-    log:
-        "logs/{study}/combine.log",
-    benchmark:
-        "logs/{study}/combine.benchmark.tsv"
-    conda:
-        "../envs/lasmp.yaml"
-    script:
-        "../scripts/combine.py"
+# One job per study after its solves: the job files combined into results/<study>.h5, then the
+# study's figures drawn from that store, each as PNG and SVG in results/figures/ (an origami
+# cycle's also as an animated GIF beside them), and its exports written (each origami cycle as a
+# FOLD file in results/<study>/fold/). One process rather than two: a job's start-up (Python,
+# xarray, dask, lasmp) costs about a second, as much as a small study's combine and draw
+# (docs/architecture.md, "Jobs"). `update`: Snakemake does not delete the previous store before
+# the job runs (the script writes the new one beside it and renames it; if the job fails,
+# Snakemake puts the old one back). `group`: on a cluster, small jobs ride together
+# (profiles/slurm).
+for _study in RUN.studies:
+    _draw = figure_params(_study)
+
+    rule:
+        name:
+            combine_rule(_study)
+        input:
+            [job.path for job in RUN.studies[_study].jobs],
+        output:
+            update(RUN.studies[_study].path),
+            figure_outputs(_study),
+        params:
+            plan=RUN.studies[_study].plan(),
+            figures=_draw["figures"],
+            exports=_draw["exports"],
+        threads: 1
+        priority: study_priority(_study)
+        group:
+            "combine"
+        log:
+            f"logs/{_study}/combine.log",
+        benchmark:
+            f"logs/{_study}/combine.benchmark.tsv"
+        conda:
+            "../envs/lasmp.yaml"
+        script:
+            "../scripts/combine.py"
 
 
 # `snakemake --cores 2 <study>`: one study's store and figures (e.g. `accuracy`, which the
 # default target leaves out because it times things).
 for _name in RUN.studies:
-    if _name.isidentifier() and _name not in ("all", "solve", "combine"):
+    if _name.isidentifier() and _name not in ("all", "solve", "summary") and not _name.startswith("combine_"):
 
         rule:
             name:

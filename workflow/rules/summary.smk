@@ -3,8 +3,10 @@
 # and, for the Snakemake report, as a table; printed when a run ends (also after a failure).
 
 
+# Run in Snakemake's own process (`run:`): the run is planned there already, and reading the
+# stores' status variables takes about 0.1 s against a second to start a job.
 rule summary:
-    localrule: True  # a few seconds of reading: not worth a cluster job
+    localrule: True
     input:
         [RUN.studies[name].path for name in RUN.default_studies()],
     output:
@@ -15,10 +17,8 @@ rule summary:
     threads: 1
     log:
         "logs/summary.log",
-    conda:
-        "../envs/lasmp.yaml"
-    script:
-        "../scripts/summary.py"
+    run:
+        write_summary(params.studies, output.json, output.tsv, log[0])
 
 
 onsuccess:

@@ -1,11 +1,13 @@
-"""Combine a study's per-job files into results/<study>.h5 (lasmp.studies.combine_study).
+"""Combine a study's per-job files into results/<study>.h5 (lasmp.studies.combine_study), then
+draw the study's figures from that store as PNG and SVG (and GIF) and write its exports
+(lasmp.pipeline.draw_figures).
 
 Every job file is read back first (checksums verified); one that cannot be read — truncated,
 damaged — is named in the log, removed and recomputed (lasmp.studies.heal) before the study
 is combined, streaming the job files one at a time into a chunked, compressed store. The
 study's previous store is not touched until the new one is complete (written beside it and
 renamed; the rule marks its output `update`, so Snakemake does not delete it first, and
-restores it if this job fails).
+restores it if this job fails). The figures read only the store just written.
 """
 import sys
 
@@ -23,3 +25,7 @@ healed = heal(snakemake.params.plan, snakemake.input, log=log)
 if healed:
     log(f"recomputed {len(healed)} damaged job file(s)")
 combine_study(snakemake.params.plan, snakemake.input, snakemake.output[0])
+if snakemake.params.figures or snakemake.params.exports:
+    from lasmp.pipeline import draw_figures
+
+    draw_figures(snakemake.output[0], snakemake.params.figures, snakemake.params.exports)

@@ -8,8 +8,14 @@ import os
 import sys
 import time
 
-from lasmp.store import write_atomic
-from lasmp.studies import describe_job, job_outcome, run_job
+# A solve job computes and writes NumPy arrays, never a dask array: hide dask from xarray, which
+# would otherwise import dask.array (with scipy.sparse: 0.4 s of each job's start-up) only to check
+# whether an array is one (xarray.namedarray.pycompat; a module set to None counts as not
+# installed). Before xarray is imported; benchmarks/bench_startup.py measures it.
+sys.modules.setdefault("dask", None)
+
+from lasmp.store import write_atomic  # noqa: E402
+from lasmp.studies import describe_job, job_outcome, run_job  # noqa: E402
 
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # tracebacks go to the log
 logging.basicConfig(stream=sys.stderr, level=logging.INFO, format="%(asctime)s %(name)s: %(message)s")

@@ -20,8 +20,6 @@ written out on Python floats, as transcribed (``math``-speed, cancellation and a
 from __future__ import annotations
 
 import numpy as np
-from scipy.integrate import quad
-from scipy.optimize import brentq
 
 from lasmp import light
 from lasmp.inflation.result import TemporaryRadiusResult
@@ -29,6 +27,8 @@ from lasmp.inflation.result import TemporaryRadiusResult
 
 def _point_pressure(prob, i, quad_kw):
     """ΔP(ri) for point i as a Python function, with a counter of integrand evaluations."""
+    from scipy.integrate import quad  # (here: importing lasmp.inflation needs no scipy.integrate)
+
     p, k = prob.p, prob.k
     Ri, Rbi, W = float(p["Ri"][i]), float(p["Rbar_i"][i]), float(p["W"][i])
     mu1, mu2 = float(p["mu1"][i]), float(p["mu2"][i])
@@ -63,6 +63,8 @@ def solve(prob, rtol, maxiter=None):
 
     ``maxiter`` is not used (brentq's own iteration limit applies).
     """
+    from scipy.optimize import brentq
+
     N = prob.size
     quad_kw = {} if rtol is None else {"epsrel": rtol, "epsabs": 0.0}
     x = np.empty(N)

@@ -20,8 +20,6 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
-from scipy.optimize.elementwise import find_root
-from scipy.special import expit, logit
 
 from lasmp.inflation.result import TemporaryRadiusResult
 
@@ -119,6 +117,8 @@ def newton(prob: Problem, second: SecondNetwork, idx, lo, hi, rtol, maxiter, sta
     elements, no bracket and no per-element counts, and scipy.optimize.elementwise has no
     derivative-based root finder.  Points left unconverged go to :func:`bracketed`.
     """
+    from scipy.special import expit, logit  # (here, not at import: a combine or figure job needs no scipy)
+
     m = idx.size
     ubar = prob.p["ubar"][idx]
     v = np.zeros(m)
@@ -191,6 +191,8 @@ def newton(prob: Problem, second: SecondNetwork, idx, lo, hi, rtol, maxiter, sta
 
 def bracketed(prob: Problem, second: SecondNetwork, idx, lo, hi, rtol, maxiter) -> Roots:
     """scipy.optimize.elementwise.find_root on ΔP(u)/μ1 in the bracket [lo, hi] of u."""
+    from scipy.optimize.elementwise import find_root
+
     p = prob.p
 
     def f(u, idx):

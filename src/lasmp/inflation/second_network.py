@@ -18,7 +18,6 @@ from __future__ import annotations
 from typing import TYPE_CHECKING, ClassVar, Protocol
 
 import numpy as np
-from scipy.integrate import tanhsinh
 
 from lasmp.inflation import kinematics, quadrature
 from lasmp.inflation.pressure import second_network_kernel
@@ -241,6 +240,8 @@ class TanhSinh(_Panels):
         a, b = p["Rbar_i"][idx] ** k, self.prob.inner_power(u, idx)
         lo, hi = self.breaks[idx, :-1], self.breaks[idx, 1:]
         args = [np.broadcast_to(v[:, None], lo.shape) for v in (a, b, idx.astype(float))]
+        from scipy.integrate import tanhsinh  # (here: importing the package needs no scipy.integrate)
+
         res = tanhsinh(self._integrand, lo, hi, args=tuple(args), rtol=self.rtol, atol=0.0)
         np.add.at(self.neval, idx, res.nfev.sum(axis=1))
         val = np.where(hi > lo, res.integral, 0.0).sum(axis=1)

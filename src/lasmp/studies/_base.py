@@ -42,6 +42,11 @@ class StudyKind:
     default_target : bool
         Whether ``snakemake`` (``make run``) computes its studies by default; a kind that
         times things (the work-precision study) runs only when asked for by name.
+    priority : int
+        Snakemake's priority of its studies' jobs (solves and combine): of the jobs ready to run,
+        those of higher priority start first.  The longest work first (origami cycles, whose
+        figures are animated) keeps the 2 cores busy to the end of a run: the many short jobs fill
+        the gaps, instead of one long combine running alone after them.
     """
 
     name = ""
@@ -51,6 +56,7 @@ class StudyKind:
     categories: tuple = ()
     axis: str | None = None
     default_target = True
+    priority = 0
     seconds_per_point = 1e-5
     settings: dict = {}
 

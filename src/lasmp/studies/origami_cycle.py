@@ -66,6 +66,7 @@ class OrigamiCycle(StudyKind):
     description = "the shape-memory cycle of an origami pattern: load, irradiate, unload (ch. 4)"
     keys = ("patterns", "pattern", "fixed", "scene", "stages", "animate")
     categories = ("pattern",)
+    priority = 1  # a cycle takes seconds and its figures are animated: start these first
 
     def sweepable(self):
         return ["Kstar", *LIGHT, *RECOVERY]

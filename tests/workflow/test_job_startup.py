@@ -1,0 +1,83 @@
+"""What a job pays before its work: the jobs' start-up choices of workflow/scripts/job.py and the rules.
+
+* A solve job hides dask from xarray (it writes NumPy arrays only): every kind of the default study
+  must then still run, and must not have imported dask or matplotlib.
+* The scheduler starts the longest work first: an origami study's solve and combine jobs carry a
+  higher priority than the inflation studies' (lasmp.studies.StudyKind.priority).
+"""
+
+import json
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+from lasmp.pipeline import load_run
+from lasmp.studies import kind
+
+REPO = Path(__file__).resolve().parents[2]
+JOB_SCRIPT = (REPO / "workflow" / "scripts" / "job.py").read_text()
+
+
+def first_jobs():
+    run = load_run(yaml.safe_load((REPO / "config" / "config.yaml").read_text()))
+    out = {}
+    for name in run.default_studies():
+        for job in run.studies[name].jobs:
+            out.setdefault(job.spec["kind"], job.spec)
+    return out
+
+
+def test_job_script_hides_dask_before_it_imports_xarray():
+    hide = JOB_SCRIPT.index('sys.modules.setdefault("dask", None)')
+    assert hide < JOB_SCRIPT.index("from lasmp.store import")
+
+
+@pytest.mark.parametrize("spec", list(first_jobs().values()), ids=list(first_jobs()))
+def test_every_kind_of_job_runs_with_dask_hidden(spec, tmp_path):
+    code = (
+        "import sys, json\n"
+        'sys.modules.setdefault("dask", None)\n'
+        "from lasmp.store import write_atomic\n"
+        "from lasmp.studies import job_outcome, run_job\n"
+        f"ds = run_job({spec!r})\n"
+        f"write_atomic(ds, {str(tmp_path / 'job.h5')!r})\n"
+        "print(json.dumps({'outcome': job_outcome(ds), 'loaded': [m for m in ('dask', 'dask.array', 'matplotlib') "
+        "if sys.modules.get(m) is not None]}))\n"
+    )
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=REPO, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    report = json.loads(proc.stdout.strip().splitlines()[-1])
+    assert report["loaded"] == []
+    assert (tmp_path / "job.h5").stat().st_size > 0
+
+
+def dry_run_jobs():
+    """(rule, study, priority) of every job of the default target, from a forced dry run."""
+    out = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--forceall", "--nolock"], cwd=REPO,
+                         capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr[-3000:]
+    jobs = []
+    for block in re.split(r"\n(?=\s*(?:local)?rule \S+:)", out.stdout):  # (a group's jobs are indented)
+        head = re.match(r"\s*(?:local)?rule (\S+):", block)
+        if not head:
+            continue
+        study = re.search(r"wildcards: study=([^,\s]+)", block)
+        priority = re.search(r"priority: (\d+)", block)
+        rule = head.group(1)
+        name = study.group(1) if study else rule.removeprefix("combine_") if rule.startswith("combine_") else None
+        jobs.append((rule, name, int(priority.group(1)) if priority else 0))
+    return jobs
+
+
+def test_origami_jobs_are_scheduled_before_the_inflation_studies():
+    assert kind("origami_cycle").priority > kind("temporary_radius").priority == 0
+    run = load_run(yaml.safe_load((REPO / "config" / "config.yaml").read_text()))
+    jobs = [(rule, study, priority) for rule, study, priority in dry_run_jobs() if study in run.studies]
+    assert {rule for rule, _, _ in jobs} >= {"solve", "combine_origami", "combine_ri_vs_T"}
+    for rule, study, priority in jobs:
+        assert priority == kind(run.studies[study].kind).priority, (rule, study, priority)
+    assert any(priority > 0 for *_, priority in jobs) and any(priority == 0 for *_, priority in jobs)
