@@ -112,7 +112,7 @@ def main() -> None:
             setup(work, inflation_only=True, chunk_size=size)
             n = jobs(work)
             rows.append((label, n, *run(work)[:2]))
-    print(f"{"configuration":52s} {'jobs':>5s} {'wall (s)':>9s} {'CPU (s)':>8s}")
+    print(f"{'configuration':52s} {'jobs':>5s} {'wall (s)':>9s} {'CPU (s)':>8s}")
     for label, n, wall, cpu in rows:
         print(f"{label:52s} {n:5d} {wall:9.1f} {cpu:8.1f}")
 
