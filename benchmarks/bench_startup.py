@@ -17,11 +17,13 @@ loaded:
   solvers, the plots with matplotlib, mpmath), i.e. what a job would pay if lasmp's ``__init__``
   imported its submodules or the job script imported the whole package.
 
-Measured (2026-12-16, load 1.9, minimum of 2): empty interpreter 0.02 s; plan 0.50 s (numpy, yaml;
-``lasmp.origami``'s package is lazy, PEP 562, so no solver); job start 0.60 s (xarray and pandas:
-the job returns a Dataset and writes it); a first job run to the end 1.2–1.7 s by kind (its solver,
-scipy; dask is loaded by xarray itself, ``xarray.namedarray.pycompat``, when it is installed);
-importing everything 2.08 s, with matplotlib and mpmath that no solver job needs.
+Measured (2026-12-16, load 1.2, minimum of 3): empty interpreter 0.02 s; plan 0.42 s (numpy, yaml;
+``lasmp.origami``'s package is lazy, PEP 562, so no solver); job start 0.55 s (xarray and pandas:
+the job returns a Dataset and writes it); a first job run to the end 0.52–0.79 s by kind, against
+0.84–1.21 s with dask visible to xarray (``xarray.namedarray.pycompat`` imports dask.array, and
+scipy.sparse with it, to probe arrays; job.py hides it); importing everything 1.00 s, with
+matplotlib and mpmath that no solver job needs. Before this round's start-up work a first job
+took 1.2–1.7 s (scipy.optimize and scipy.integrate at ``import lasmp.inflation``, and dask).
 """
 
 from __future__ import annotations
