@@ -29,7 +29,10 @@ factor: true/estimate 0.8e-5–4.2e-5 (median 0.8e-5–2.6e-5), i.e. after calib
 within a factor of 5 of the truth everywhere here, like today's estimate; the adaptive variant
 scatters more (median 2e-4–4e-4, max up to 0.03).  CPU, as this script computes them (one
 unchunked pass; inside the solver the finer rule costs about 0.9 µs a point): finer rule
-1.95–2.46 µs a point, null rules 0.52–0.60 µs.  Not adopted yet: it needs C calibrated
+1.95–2.46 µs a point, null rules 0.52–0.60 µs.  Mind that the finer rule does more than
+estimate: :func:`lasmp.inflation.root_search.newton` also moves the root by −(Q_{n+2} − Q_n)/slope,
+so today's results carry the finer rule's accuracy; a null rule alone would return the n-point
+root, and NODES_FOR_RTOL would have to be calibrated again for it.  Not adopted yet: it needs C calibrated
 for every n of ``NODES_FOR_RTOL``, every scene and the material-coordinate (recovery)
 integrands, against mpmath, and a look at which points would then be flagged −5.
 """

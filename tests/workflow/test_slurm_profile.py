@@ -26,7 +26,7 @@ JOB_MB_PER_POINT, JOB_BASE_MB = 510e-6, 100.0
 def test_the_profile_gives_jobs_that_fit_its_memory_and_groups_that_fit_its_runtime():
     cfg, overrides = profile()
     job_seconds = overrides["job_seconds"]
-    assert job_seconds >= 30  # a job's start-up (~1.5 s, benchmarks/bench_startup.py) stays a few per cent
+    assert job_seconds >= 30  # a job's start-up (0.5-0.8 s, benchmarks/bench_startup.py) stays a few per cent
     group = cfg["group-components"]["solve"]
     resources = cfg["default-resources"]
     assert group * job_seconds <= 0.8 * 60 * resources["runtime"]  # room for slow nodes
