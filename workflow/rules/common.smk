@@ -87,15 +87,6 @@ def figure_params(study):
     return {"figures": figures, "exports": [{**RUN.exports[p], "path": p} for p in RUN.exports_of(study)]}
 
 
-def write_summary(studies, json_path, tsv_path, log_path):
-    """results/summary.json and .tsv of ``studies`` (lasmp.summary), in Snakemake's own process."""
-    from lasmp import summary
-
-    table = summary.run_summary(RUN)
-    summary.write({n: table[n] for n in studies if n in table}, json_path, tsv_path)
-    Path(log_path).write_text(f"summary of {len(table)} studies: {json_path}, {tsv_path}\n")
-
-
 def print_summary():
     """The summary of every study whose store exists (lasmp.summary), to the run's output."""
     from lasmp import summary

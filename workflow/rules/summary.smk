@@ -3,10 +3,10 @@
 # and, for the Snakemake report, as a table; printed when a run ends (also after a failure).
 
 
-# Run in Snakemake's own process (`run:`): the run is planned there already, and reading the
-# stores' status variables takes about 0.1 s against a second to start a job.
+# A script, not a `run:` block: Snakemake spawns a `run:` job as a new Snakemake process that
+# parses the whole workflow again (about 2.4 s of waiting, measured, against about 1 s here).
 rule summary:
-    localrule: True
+    localrule: True  # a second of reading: not worth a cluster job
     input:
         [RUN.studies[name].path for name in RUN.default_studies()],
     output:
@@ -17,8 +17,10 @@ rule summary:
     threads: 1
     log:
         "logs/summary.log",
-    run:
-        write_summary(params.studies, output.json, output.tsv, log[0])
+    conda:
+        "../envs/lasmp.yaml"
+    script:
+        "../scripts/summary.py"
 
 
 onsuccess:
