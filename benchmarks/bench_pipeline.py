@@ -35,16 +35,19 @@ import yaml
 REPO = Path(__file__).resolve().parents[1]
 
 
+def snakemake(workdir: Path, *args: str, repo: Path = REPO) -> subprocess.CompletedProcess:
+    """One snakemake invocation of ``repo``'s workflow in ``workdir``, with ``repo``'s lasmp (also in its jobs)."""
+    return subprocess.run(
+        [sys.executable, "-m", "snakemake", "--snakefile", str(repo / "Snakefile"), "--directory", str(workdir), *args],
+        capture_output=True, text=True, env={**os.environ, "PYTHONPATH": str(repo / "src")},
+    )
+
+
 def run(workdir: Path, *args: str, repo: Path = REPO) -> tuple[float, float, str]:
-    """Wall and CPU time (s) of one snakemake invocation of ``repo``'s workflow, and its last line of output."""
+    """Wall and CPU time (s) of one snakemake run of ``repo``'s workflow on 2 cores, and its last line of output."""
     before = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.perf_counter()
-    env = {**os.environ, "PYTHONPATH": str(repo / "src")}  # (its lasmp, also in the jobs)
-    proc = subprocess.run(
-        [sys.executable, "-m", "snakemake", "--snakefile", str(repo / "Snakefile"), "--directory", str(workdir),
-         "--cores", "2", *args],
-        capture_output=True, text=True, env=env,
-    )
+    proc = snakemake(workdir, "--cores", "2", *args, repo=repo)
     wall = time.perf_counter() - t0
     after = resource.getrusage(resource.RUSAGE_CHILDREN)
     if proc.returncode != 0:
@@ -54,10 +57,7 @@ def run(workdir: Path, *args: str, repo: Path = REPO) -> tuple[float, float, str
 
 
 def jobs(workdir: Path, repo: Path = REPO) -> int:
-    out = subprocess.run(
-        [sys.executable, "-m", "snakemake", "--snakefile", str(repo / "Snakefile"), "--directory", str(workdir),
-         "-n", "--quiet", "rules"], capture_output=True, text=True, env={**os.environ, "PYTHONPATH": str(repo / "src")},
-    ).stdout
+    out = snakemake(workdir, "-n", "--quiet", "rules", repo=repo).stdout
     table = out.split("Job stats:", 1)[1]  # a dry run prints the table twice
     for line in table.splitlines():
         if line.startswith("total"):
@@ -65,8 +65,9 @@ def jobs(workdir: Path, repo: Path = REPO) -> int:
     raise RuntimeError(out)
 
 
-def setup(workdir: Path, *, inflation_only: bool = False, chunk_size: int | None = None) -> None:
-    shutil.copytree(REPO / "config", workdir / "config")
+def setup(workdir: Path, *, repo: Path = REPO, inflation_only: bool = False, chunk_size: int | None = None) -> None:
+    """``repo``'s study config in ``workdir`` (each revision its own), optionally cut down or re-chunked."""
+    shutil.copytree(repo / "config", workdir / "config")
     if inflation_only or chunk_size:
         config = yaml.safe_load((workdir / "config" / "config.yaml").read_text())
         if inflation_only:
@@ -97,7 +98,7 @@ def main() -> None:
             for turn in (1, 2):
                 for label, repo in ((f"default study at {against}", base), ("default study, this checkout", REPO)):
                     work = tmp / f"against-{turn}-{repo == REPO}"
-                    shutil.copytree(repo / "config", work / "config")  # (each revision its own study)
+                    setup(work, repo=repo)
                     rows.append((f"{label} (turn {turn})", jobs(work, repo), *run(work, repo=repo)[:2]))
         if not quick:
             default = tmp / "default"
