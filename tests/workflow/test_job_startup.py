@@ -20,15 +20,19 @@ from lasmp.studies import kind
 
 REPO = Path(__file__).resolve().parents[2]
 JOB_SCRIPT = (REPO / "workflow" / "scripts" / "job.py").read_text()
+RUN = load_run(yaml.safe_load((REPO / "config" / "config.yaml").read_text()))
 
 
 def first_jobs():
-    run = load_run(yaml.safe_load((REPO / "config" / "config.yaml").read_text()))
+    """The first job's spec of each kind of the default study."""
     out = {}
-    for name in run.default_studies():
-        for job in run.studies[name].jobs:
+    for name in RUN.default_studies():
+        for job in RUN.studies[name].jobs:
             out.setdefault(job.spec["kind"], job.spec)
     return out
+
+
+FIRST_JOBS = first_jobs()
 
 
 def test_job_script_hides_dask_before_it_imports_xarray():
@@ -36,7 +40,7 @@ def test_job_script_hides_dask_before_it_imports_xarray():
     assert hide < JOB_SCRIPT.index("from lasmp.store import")
 
 
-@pytest.mark.parametrize("spec", list(first_jobs().values()), ids=list(first_jobs()))
+@pytest.mark.parametrize("spec", list(FIRST_JOBS.values()), ids=list(FIRST_JOBS))
 def test_every_kind_of_job_runs_with_dask_hidden(spec, tmp_path):
     code = (
         "import sys, json\n"
@@ -55,13 +59,10 @@ def test_every_kind_of_job_runs_with_dask_hidden(spec, tmp_path):
     assert (tmp_path / "job.h5").stat().st_size > 0
 
 
-def dry_run_jobs():
-    """(rule, study, priority) of every job of the default target, from a forced dry run."""
-    out = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--forceall", "--nolock"], cwd=REPO,
-                         capture_output=True, text=True, timeout=120)
-    assert out.returncode == 0, out.stderr[-3000:]
+def dry_run_jobs(stdout):
+    """(rule, study, priority) of every job in a dry run's ``stdout``."""
     jobs = []
-    for block in re.split(r"\n(?=\s*(?:local)?rule \S+:)", out.stdout):  # (a group's jobs are indented)
+    for block in re.split(r"\n(?=\s*(?:local)?rule \S+:)", stdout):  # (a group's jobs are indented)
         head = re.match(r"\s*(?:local)?rule (\S+):", block)
         if not head:
             continue
@@ -73,11 +74,10 @@ def dry_run_jobs():
     return jobs
 
 
-def test_origami_jobs_are_scheduled_before_the_inflation_studies():
+def test_origami_jobs_are_scheduled_before_the_inflation_studies(forced_dry_run):
     assert kind("origami_cycle").priority > kind("temporary_radius").priority == 0
-    run = load_run(yaml.safe_load((REPO / "config" / "config.yaml").read_text()))
-    jobs = [(rule, study, priority) for rule, study, priority in dry_run_jobs() if study in run.studies]
+    jobs = [(rule, study, priority) for rule, study, priority in dry_run_jobs(forced_dry_run) if study in RUN.studies]
     assert {rule for rule, _, _ in jobs} >= {"solve", "combine_origami", "combine_ri_vs_T"}
     for rule, study, priority in jobs:
-        assert priority == kind(run.studies[study].kind).priority, (rule, study, priority)
+        assert priority == kind(RUN.studies[study].kind).priority, (rule, study, priority)
     assert any(priority > 0 for *_, priority in jobs) and any(priority == 0 for *_, priority in jobs)

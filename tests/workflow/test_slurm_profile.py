@@ -51,17 +51,11 @@ def test_a_1e8_point_study_plans_into_jobs_of_the_profiles_size():
     assert len(laptop.studies["big"].jobs) >= 9.5 * len(jobs)
 
 
-def test_the_combine_jobs_are_in_the_group_the_profile_sizes():
+def test_the_combine_jobs_are_in_the_group_the_profile_sizes(forced_dry_run):
     """The profile's group-components name the groups the rules declare: solve by the profile,
     each study's combine (with its figures) by its rule (one rule per study, so not by name)."""
-    import subprocess
-    import sys
-
     cfg, _ = profile()
     assert set(cfg["group-components"]) == {"solve", "combine"}
-    out = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--forceall", "--nolock"],
-                         cwd=PROFILE.parents[2], capture_output=True, text=True, timeout=120)
-    assert out.returncode == 0, out.stderr[-3000:]
-    groups = out.stdout.count("Group job combine")
-    combines = len([line for line in out.stdout.splitlines() if line.strip().startswith("rule combine_")])
+    groups = forced_dry_run.count("Group job combine")
+    combines = len([line for line in forced_dry_run.splitlines() if line.strip().startswith("rule combine_")])
     assert groups == combines > 0
