@@ -235,8 +235,8 @@ def all_parameters(geometry, model, scene, params, given) -> dict:
 
 def combine(temporary, recovered, acts, ok, body, shape) -> RecoveredRadiusResult:
     """The recovery's result: the temporary values where nothing is cleaved, its failure where it failed."""
-    flat = {n: np.asarray(getattr(recovered, n)).reshape(-1).copy() for n in FIELDS}
-    t = {n: np.asarray(getattr(temporary, n)).reshape(-1) for n in flat}
+    flat = {n: v.copy() for n, v in recovered.fields().items()}
+    t = temporary.fields()
     keep = ~acts | ~ok
     for n in flat:
         flat[n][keep] = t[n][keep]
