@@ -22,7 +22,11 @@ code        solver                      meaning
 
 from __future__ import annotations
 
+import warnings
+from collections.abc import Mapping
 from dataclasses import dataclass
+
+import numpy as np
 
 
 @dataclass(frozen=True)
@@ -78,3 +82,21 @@ def code(solver: str, name: str) -> int:
         if s.name == name and s.solver in (solver, "all"):
             return s.code
     raise ValueError(f"no status {name!r} for solver {solver!r}")
+
+
+def usable(res, name: str, variant: str, messages: Mapping[int, str]) -> np.ndarray:
+    """Where a per-point result may be used: converged, or converged with its quadrature estimate above rtol (−5).
+
+    Elsewhere a RuntimeWarning names ``name`` (the function the caller called), how many points
+    failed, the first one's index and status (its message from ``messages``) and ``variant``, the
+    function that returns the status; the caller's value there is NaN.  ``res`` has ``success``
+    and ``status`` arrays of one shape.
+    """
+    ok = res.success | (res.status == -5)
+    if not np.all(ok):
+        bad = tuple(int(i) for i in np.argwhere(~ok)[0]) if np.ndim(res.status) else ()
+        status = int(res.status[bad])
+        warnings.warn(f"{name}: {int(np.sum(~ok))} point(s) did not converge and are NaN (first at index {bad}, "
+                      f"status {status}: {messages.get(status, '?')}); use {variant} for details",
+                      RuntimeWarning, stacklevel=4)  # (the user's call: its function, then converged_or_nan)
+    return ok

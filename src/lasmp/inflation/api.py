@@ -7,7 +7,6 @@ the submodel the assembly chose; none of them knows which effects or integrator 
 
 from __future__ import annotations
 
-import warnings
 
 import numpy as np
 
@@ -17,6 +16,7 @@ from lasmp.inflation.problem import check, set_up
 from lasmp.inflation.result import STATUS, TemporaryRadiusResult
 from lasmp.params.checks import check_choice, check_range
 from lasmp.params.vocabulary import check_value
+from lasmp.status import usable
 
 #: values of ``quadrature=`` (the first is the default)
 QUADRATURES = tuple(METHODS)
@@ -131,16 +131,7 @@ def body_for(geometry, model, scene, params, program, quadrature, shape=()):
 
 def converged_or_nan(res, name: str, variant: str):
     """``res.x`` with NaN where the solve did not converge, and a RuntimeWarning saying how many and why."""
-    ok = res.success | (res.status == -5)
-    if not np.all(ok):
-        bad = np.argwhere(~ok)[0] if res.x.ndim else ()
-        warnings.warn(
-            f"{name}: {int(np.sum(~ok))} point(s) did not converge and are NaN "
-            f"(first at index {tuple(int(i) for i in bad)}, status {int(res.status[tuple(bad)])}: "
-            f"{STATUS.get(int(res.status[tuple(bad)]), '?')}); use {variant} for details",
-            RuntimeWarning, stacklevel=3,
-        )
-    return np.where(ok, res.x, np.nan)
+    return np.where(usable(res, name, variant, STATUS), res.x, np.nan)
 
 
 def temporary_radius(geometry: str, *, model: str = "general", rtol: float = 1e-10, scene=None,

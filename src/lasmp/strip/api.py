@@ -9,13 +9,13 @@ free width (:func:`uniaxial`).  The keyword defaults are the vocabulary's
 
 from __future__ import annotations
 
-import warnings
 from typing import NamedTuple
 
 import numpy as np
 
 from lasmp.params.checks import check_range
 from lasmp.params.vocabulary import as_float_array, check_value
+from lasmp.status import usable
 from lasmp.strip import flexure, quadrature
 from lasmp.strip.newton import solve
 from lasmp.strip.problem import GEOMETRY, Problem, set_up
@@ -123,13 +123,7 @@ def temporary_shape(*, stretch=None, H=None, I0=None, sigma0=None, A=None, T=Non
 
 def converged_or_nan(res: StripShapeResult, name: str) -> TemporaryShape:
     """The shape of ``res``, NaN where its solve did not converge (with a RuntimeWarning saying how many and why)."""
-    ok = res.success | (res.status == -5)
-    if not np.all(ok):
-        bad = tuple(int(i) for i in np.argwhere(~ok)[0]) if res.status.ndim else ()
-        code = int(res.status[bad])
-        warnings.warn(f"{name}: {int(np.sum(~ok))} point(s) did not converge and are NaN (first at index "
-                      f"{bad}, status {code}: {STATUS.get(code, '?')}); use {name}_result for details",
-                      RuntimeWarning, stacklevel=3)
+    ok = usable(res, name, f"{name}_result", STATUS)
     return TemporaryShape(*(np.where(ok, getattr(res, f), np.nan) for f in TemporaryShape._fields))
 
 
