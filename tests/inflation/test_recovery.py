@@ -156,6 +156,22 @@ def test_defaults_of_the_recovery_light_are_the_programming_ones():
     assert a == b
 
 
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+@pytest.mark.parametrize("B", [None, 1e-6])
+def test_the_recovery_light_leaves_the_programming_alone(geometry, B):
+    """The recovery's B is the cleaving light's only: a programming schedule that also cleaves (the general
+    law 1.22, regime ``both``) keeps its own B (default 0), so the temporary shape a recovery starts from is
+    temporary_radius's with the same programming arguments, whatever B the recovery is given."""
+    kinetics = {"photochemistry": "kinetics"}
+    schedule = [{"duration": 600.0, "regime": "both"}]
+    res = recovered_radius_result(geometry, T_recovery=100.0, B=B, scene=kinetics, schedule=schedule)
+    alone = temporary_radius_result(geometry, scene=kinetics, schedule=schedule)
+    cleaving = temporary_radius_result(geometry, scene=kinetics, schedule=schedule, B=2e-5)
+    assert res.temporary.x == alone.x
+    assert abs(cleaving.x - alone.x) > 1e-3 * (alone.x - defaults(geometry)["Ri"])  # (the schedule does read B)
+    assert res.x < res.temporary.x
+
+
 @pytest.mark.parametrize("kwargs, words", [
     ({"T_recovery": -1.0}, ["'T_recovery'", "-1", ">= 0"]),
     ({"T_recovery": 10.0, "B": -1e-5}, ["'B'", "-1e-05", ">= 0"]),

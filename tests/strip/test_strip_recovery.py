@@ -33,6 +33,20 @@ def test_no_cleaving_dose_leaves_the_temporary_shape(change, face):
     assert rec.recovery == 0.0 and rec.recovery_curvature == 0.0
 
 
+@pytest.mark.parametrize("B", [None, 1e-6])
+def test_the_recovery_light_leaves_the_programming_alone(B):
+    """The recovery's B is the cleaving light's only: a programming schedule that also cleaves (regime ``both``)
+    keeps its own B (default 0), so the recovery starts from temporary_shape's strip whatever B it is given."""
+    kinetics = {"photochemistry": "kinetics"}
+    schedule = [{"duration": 600.0, "regime": "both"}]
+    rec = recovered_shape_result(**DEFAULTS, T_recovery=100.0, B=B, scene=kinetics, schedule=schedule)
+    alone = temporary_shape_result(**DEFAULTS, scene=kinetics, schedule=schedule)
+    cleaving = temporary_shape_result(**DEFAULTS, scene=kinetics, schedule=schedule, B=2e-5)
+    assert rec.temporary.curvature == alone.curvature
+    assert abs(cleaving.curvature - alone.curvature) > 1e-3 * abs(alone.curvature)  # (the schedule does read B)
+    assert rec.status == 0 and rec.recovery_curvature > 0  # (cleaving the lit face first may overshoot: > 1)
+
+
 @pytest.mark.parametrize("change", [{"T_recovery": 1e12}, {"T_recovery": 600.0, "B": 1e3}])
 @pytest.mark.parametrize("face", ["front", "back"])
 @pytest.mark.parametrize("program", [None, [{"face": "front"}, {"face": "back", "stretch": 1.2, "T": 60.0}]])

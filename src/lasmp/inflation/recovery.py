@@ -54,10 +54,11 @@ from lasmp.inflation.material import radius_and_depth, to_material
 from lasmp.inflation.problem import check
 from lasmp.inflation.result import FIELDS, TemporaryRadiusResult
 from lasmp.params.inflation import defaults
+from lasmp.params.vocabulary import as_float_array, check_value, recovery_value
 from lasmp.scene import resolve
 
-#: parameters of the recovery light and their programming counterparts (the defaults)
-RECOVERY_DEFAULTS = {"B": "A", "sigma0_recovery": "sigma0", "power_recovery": "power"}
+#: the recovery light's parameters besides T_recovery (defaults: lasmp.params.vocabulary.RECOVERY_COUNTERPARTS)
+RECOVERY_LIGHT = ("B", "sigma0_recovery", "power_recovery")
 
 
 def fixity(ri_temp, Ri, Rbar_i):
@@ -122,8 +123,9 @@ class RecoveryLight:
     source, attenuation
         The scene's light effects (the real ones even where the programming law reads no light).
     p : dict
-        Flat arrays (N,): ``power`` (= power_recovery), ``sigma0`` (= sigma0_recovery), ``B``,
-        ``T_recovery`` and the coupled attenuation's parameters where the scene has it.
+        Flat arrays (N,): ``power`` (= power_recovery), ``sigma0`` (= sigma0_recovery), ``B`` (the
+        recovery's, not the programming law's), ``T_recovery`` and the coupled attenuation's
+        parameters where the scene has it.
     """
 
     k: int
@@ -132,9 +134,11 @@ class RecoveryLight:
     p: dict
 
     @classmethod
-    def of(cls, body, geometry: str, scene) -> RecoveryLight:
+    def of(cls, body, geometry: str, scene, B) -> RecoveryLight:
+        """The recovery light of ``body`` (its parameters from the body's), with the cleavage constant ``B``."""
         p = body.prob.p
-        q = {"power": p["power_recovery"], "sigma0": p["sigma0_recovery"], "B": p["B"], "T_recovery": p["T_recovery"]}
+        q = {"power": p["power_recovery"], "sigma0": p["sigma0_recovery"], "T_recovery": p["T_recovery"],
+             "B": np.ascontiguousarray(np.broadcast_to(B, body.prob.shape), dtype=float).reshape(-1)}
         attenuation = light.ATTENUATIONS[scene["attenuation"]]()
         q.update({n: p[n] for n in attenuation.parameters if n in p and n not in q})  # (the coupled σ's)
         return cls(body.k, assemble.light_source(scene, geometry), attenuation, q)
@@ -216,21 +220,24 @@ def recover_in_temporary_light(body, temporary, rec: RecoveryLight, rtol, maxite
 
 def recovery_parameters(geometry: str, params: dict, **given) -> dict:
     """The recovery parameters with their defaults: B = A, sigma0_recovery = sigma0, power_recovery = power."""
-    d = defaults(geometry)
-    out = {}
-    for name, programming in RECOVERY_DEFAULTS.items():
-        value = given.get(name)
-        out[name] = value if value is not None else params.get(programming, d[programming])
+    out = {name: recovery_value(name, geometry, given, params) for name in RECOVERY_LIGHT}
     out["T_recovery"] = given["T_recovery"]
     return out
 
 
-def all_parameters(geometry, model, scene, params, given) -> dict:
-    """The call's parameters with the recovery light's (``given``, defaults filled in)."""
+def all_parameters(geometry, model, scene, params, given) -> tuple[dict, np.ndarray]:
+    """The body's parameters — the call's with the recovery light's (``given``, defaults filled in) — and B.
+
+    The recovery's cleavage constant B is returned apart, checked: the programming law reads its
+    own B (the cleavage phases of a kinetics schedule; default 0), so the temporary shape a
+    recovery starts from is :func:`lasmp.inflation.temporary_radius_result`'s for the same
+    programming arguments, whatever B the recovery is given.
+    """
     rec_params = recovery_parameters(geometry, params, **given)
+    B = check_value("B", as_float_array("B", rec_params.pop("B")))
     d = defaults(geometry)  # the recovery light's attenuation reads its parameters even where programming does not
     rec_params.update({n: params.get(n, d[n]) for n in light.ATTENUATIONS[resolve(model, scene)["attenuation"]].parameters})
-    return {**params, **rec_params}
+    return {**params, **rec_params}, B
 
 
 def combine(temporary, recovered, acts, ok, body, shape) -> RecoveredRadiusResult:
@@ -259,7 +266,9 @@ def recovered_radius_result(geometry: str, *, T_recovery, B=None, sigma0_recover
     T_recovery : array_like
         Recovery irradiation time [s] (≥ 0; 0 returns the temporary radius itself).
     B : array_like, optional
-        Cleavage constant (1.23b) [m²/(W s)] (≥ 0); default: A.
+        Cleavage constant (1.23b) of the recovery light [m²/(W s)] (≥ 0); default: A.  The
+        programming keeps its own B (a kinetics schedule's cleavage phases; default 0): the
+        temporary radius is :func:`lasmp.inflation.temporary_radius_result`'s.
     sigma0_recovery : array_like, optional
         Extinction coefficient of the recovery light [1/m]; default: sigma0.
     power_recovery : array_like, optional
@@ -301,7 +310,7 @@ def recovered_radius_result(geometry: str, *, T_recovery, B=None, sigma0_recover
         return flat
 
     blocked = blocks.run(solve, params, program, given,
-                         check=lambda: check(geometry, model, scene, all_parameters(geometry, model, scene, params, given)))
+                         check=lambda: check(geometry, model, scene, all_parameters(geometry, model, scene, params, given)[0]))
     if blocked is None:
         return _recovered_radius_result(geometry, params, program, given, **kw)
     flat, shape = blocked
@@ -316,8 +325,9 @@ def _recovered_radius_result(geometry, params, program, given, *, rtol, scene, m
     from lasmp.inflation.program import set_up_body
 
     sc = resolve(model, scene)
-    body = set_up_body(geometry, model, scene, all_parameters(geometry, model, scene, params, given), program)
-    rec = RecoveryLight.of(body, geometry, sc)
+    programming, B = all_parameters(geometry, model, scene, params, given)
+    body = set_up_body(geometry, model, scene, programming, program, shape=B.shape)
+    rec = RecoveryLight.of(body, geometry, sc, B)
     coupled_light = getattr(rec.attenuation, "couples", False)
     if coupled_light:  # α and the light evolve together (1.24): lasmp.inflation.coupled
         from lasmp.inflation import coupled

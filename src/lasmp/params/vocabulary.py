@@ -240,13 +240,33 @@ def _rbar_i_default(case, given):
     return RBAR_RATIO[case] * np.asarray(Ri, dtype=float)
 
 
+#: the recovery light's parameters that default to a programming one (1.18b, 1.22): the cleavage constant
+#: B to the formation constant A (the same chromophore absorbing at the two wavelengths with equal quantum
+#: efficiency), the recovery light's extinction and source to the programming light's
+RECOVERY_COUNTERPARTS = {"B": "A", "sigma0_recovery": "sigma0", "power_recovery": "power", "I0_recovery": "I0"}
+
+
+def recovery_value(name: str, case: str, recovery: Mapping, programming: Mapping):
+    """The recovery light's ``name``: its value in ``recovery``, else its programming counterpart's.
+
+    The counterpart (:data:`RECOVERY_COUNTERPARTS`) is taken from ``programming`` (the values given
+    for the programming), else its default for ``case``.  One lookup for every body: the hollow
+    bodies', the strip's and the studies' records of the values used.
+    """
+    value = recovery.get(name)
+    if value is not None:
+        return value
+    counterpart = RECOVERY_COUNTERPARTS[name]
+    value = programming.get(counterpart)
+    return value if value is not None else QUANTITIES[counterpart].default_for(case, programming)
+
+
 def _programming_value(name):
-    """Default of a recovery parameter: the programming light's value of ``name`` (given, else its default)."""
+    """Vocabulary default of the recovery parameter ``name``: :func:`recovery_value` with nothing given for it.
 
-    def default(case, given):
-        return given[name] if name in given else QUANTITIES[name].default_for(case, given)
-
-    return default
+    (Not for B, whose vocabulary default is the programming's, 0: :func:`recovery_value` gives B = A.)
+    """
+    return lambda case, given: recovery_value(name, case, {}, given)
 
 
 for _q in (
@@ -283,9 +303,9 @@ for _q in (
               family="recovery", default={"cylinder": 600.0, "ball": 600.0, "origami": 0.0, "strip": 600.0},
               lower=0.0, cases=INFLATION + ORIGAMI + STRIP),  # origami: no recovery unless a study asks for it
     Parameter("sigma0_recovery", "m-1", "extinction coefficient of the recovery light", r"$\sigma_{0,\mathrm{rec}}$",
-              family="recovery", default=_programming_value("sigma0"), lower=0.0, cases=INFLATION + STRIP),
+              family="recovery", default=_programming_value("sigma0_recovery"), lower=0.0, cases=INFLATION + STRIP),
     Parameter("power_recovery", "W m-1 (cylinder), W (ball)", "power of the recovery light source",
-              r"$p_\mathrm{rec}$ or $P_\mathrm{rec}$", family="recovery", default=_programming_value("power"),
+              r"$p_\mathrm{rec}$ or $P_\mathrm{rec}$", family="recovery", default=_programming_value("power_recovery"),
               lower=0.0, cases=INFLATION),
     # origami (Table 4.1)
     Parameter("Kstar", "N", "fold modulus added by irradiation", r"$K^*$", family="origami",
@@ -369,7 +389,7 @@ del _q
 for _q in (
     # the cleaving light on a face of the curled strip (its B, sigma0_recovery and T_recovery are the ones above)
     Parameter("I0_recovery", "W m-2", "intensity of the cleaving light on the irradiated face of the strip",
-              r"$I_{0,\mathrm{rec}}$", family="recovery", default=_programming_value("I0"), lower=0.0, cases=STRIP),
+              r"$I_{0,\mathrm{rec}}$", family="recovery", default=_programming_value("I0_recovery"), lower=0.0, cases=STRIP),
     # the recovered shape (as the temporary one's), and the ratios on the strip's two measures
     Quantity("curvature_rec", "m-1", "curvature of the mid-surface after recovery by cleaving light",
              r"$1/r_{m,\mathrm{rec}}$"),

@@ -60,7 +60,7 @@ import numpy as np
 
 from lasmp import light, photochem, ratios
 from lasmp.inflation.quadrature import CLEAVAGE_OFFSETS, MIN_LAYER_PANEL
-from lasmp.params.vocabulary import QUANTITIES, as_float_array, check_value
+from lasmp.params.vocabulary import QUANTITIES, as_float_array, check_value, recovery_value
 from lasmp.ratios import recovery_ratio  # of a stretch (original 1) or a curvature (original 0)
 from lasmp.strip.problem import GEOMETRY, Problem
 from lasmp.strip.result import StripShapeResult
@@ -71,8 +71,9 @@ FAR_OFFSETS = np.array([0.5, 1.0, 2.0, 3.5, 5.5, 8.5, 13.0, 19.0, 28.0, 40.0])
 #: beyond L = e^{x0 − x_t} of this the fraction left at the far face, e^{−L}, is 0 in double precision
 FAR_LIMIT = 800.0
 
-#: the recovery light's parameters, and the programming parameters they default to (None: no default)
-RECOVERY_DEFAULTS = {"T_recovery": None, "B": "A", "sigma0_recovery": "sigma0", "I0_recovery": "I0"}
+#: the recovery light's parameters (defaults: the programming ones, lasmp.params.vocabulary.RECOVERY_COUNTERPARTS;
+#: T_recovery has none and is always given)
+RECOVERY_LIGHT = ("T_recovery", "B", "sigma0_recovery", "I0_recovery")
 
 
 def flexure_depth(xi, lam_front, lam_back, k, face: int):
@@ -197,12 +198,8 @@ class Cleavage:
 def recovery_parameters(given: dict, rec: dict, shape: tuple, size: int) -> dict:
     """The recovery light's flat arrays (N,): the given values, else the programming ones (B = A, …), checked."""
     out = {}
-    for name, programming in RECOVERY_DEFAULTS.items():
-        value = rec.get(name)
-        if value is None:
-            value = given.get(programming)
-        if value is None:
-            value = QUANTITIES[programming].default_for(GEOMETRY, given)
+    for name in RECOVERY_LIGHT:
+        value = rec.get(name) if name == "T_recovery" else recovery_value(name, GEOMETRY, rec, given)
         value = check_value(name, as_float_array(name, value))
         out[name] = np.ascontiguousarray(np.broadcast_to(value, shape), dtype=float).reshape(size)
     return out

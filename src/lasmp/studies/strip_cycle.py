@@ -55,7 +55,7 @@ FACES = ("front", "back")
 #: keys of a stage whose values are numbers or a reference to the study's parameter of that name
 NUMERIC_STAGE_KEYS = ("stretch", "T", "I0")
 
-#: the recovery light's parameters recorded as ``<name>_used`` (lasmp.strip.recovery.RECOVERY_DEFAULTS)
+#: the recovery light's parameters recorded as ``<name>_used`` (lasmp.strip.recovery.RECOVERY_LIGHT)
 RECOVERY_PARAMETERS = ("T_recovery", "B", "sigma0_recovery", "I0_recovery")
 
 #: stored results of the recovered shape: name in the store ← field of RecoveredShapeResult
