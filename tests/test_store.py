@@ -133,6 +133,28 @@ def test_write_atomic_failure_leaves_no_file_and_keeps_the_old_one(tmp_path, mon
     xr.testing.assert_identical(store.open_store(path), old)
 
 
+def test_verify_reads_every_array_and_names_a_file_damaged_in_any_of_them(tmp_path):
+    """A flipped byte in the data of each array in turn (the first, a middle and the last one written)
+    fails its Fletcher-32 checksum: verify reads every array, not only the first it visits."""
+    import h5py
+
+    names = ("a_first", "m_middle", "z_last")
+    ds = xr.Dataset({n: ("point", np.linspace(1.0, 2.0, 500) + i) for i, n in enumerate(names)})
+    good = store.write_atomic(ds, tmp_path / "good.h5")
+    store.verify([good])
+    for n in names:
+        path = tmp_path / f"bad_{n}.h5"
+        path.write_bytes(good.read_bytes())
+        with h5py.File(path, "r") as f:
+            offset = f[n].id.get_chunk_info(0).byte_offset + 10
+        data = bytearray(path.read_bytes())
+        data[offset] ^= 0xFF
+        path.write_bytes(bytes(data))
+        with pytest.raises(store.CorruptFiles) as info:
+            store.verify([good, path])
+        assert list(info.value.problems) == [str(path)], n
+
+
 def test_pad_concat_pads_ragged_histories_with_nan():
     def run(pattern, nstep, nnode):
         return xr.Dataset(

@@ -123,6 +123,17 @@ class CorruptFiles(ValueError):
         super().__init__(f"{len(self.problems)} file(s) cannot be read: {listing}")
 
 
+def _read_dataset(name, item) -> None:
+    """Read one HDF5 dataset whole (its checksum is verified on the way); return None, so visititems goes on.
+
+    (A visititems callback that returns anything but None stops the walk: one array read, not all.)
+    """
+    import h5py
+
+    if isinstance(item, h5py.Dataset):
+        item[()]
+
+
 def verify(paths) -> None:
     """Open every file and read all of its data (checksums verified on the way).
 
@@ -137,7 +148,7 @@ def verify(paths) -> None:
     for path in paths:
         try:  # h5py directly: a small part of xarray's cost per file (studies may have thousands)
             with h5py.File(path, "r") as f:
-                f.visititems(lambda name, item: item[()] if isinstance(item, h5py.Dataset) else None)
+                f.visititems(_read_dataset)
         except Exception as error:  # noqa: BLE001 - any failure to read back is a damaged file
             problems[str(path)] = f"{type(error).__name__}: {error}"
     if problems:
