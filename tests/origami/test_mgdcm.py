@@ -78,6 +78,41 @@ def test_load_control_stops_at_the_target_and_checks_its_arguments():
         follow_path(truss(F), control="arclength")
 
 
+@pytest.mark.parametrize("kwargs, words", [
+    ({"target": np.inf}, ["'target' = inf", "finite"]),
+    ({"target": np.nan}, ["'target' = nan"]),
+    ({"load_factor0": np.nan}, ["'load_factor0' = nan"]),
+    ({"u0": "nan"}, ["'u0'", "nan"]),
+    ({"u0": np.zeros(2)}, ["'u0' has shape (2,)", "vector of"]),
+    ({"reference_angles": [np.inf]}, ["'reference_angles'", "inf"]),
+    ({"max_increments": 2.5}, ["'max_increments' = 2.5", "integer >= 1"]),
+    ({"max_iterations": True}, ["'max_iterations' = True", "integer >= 1"]),
+    ({"max_cutbacks": -1}, ["'max_cutbacks' = -1", "integer >= 0"]),
+])
+def test_a_bad_start_or_limit_names_the_parameter(kwargs, words):
+    """Non-finite starts and targets, wrong lengths and non-integer limits are refused before any step
+    (an infinite target was reported reached after one increment; NaN ones ran into status 3 or 4)."""
+    from lasmp.origami import patterns
+
+    model = patterns.bird().model()  # (one fold hinge)
+    if isinstance(kwargs.get("u0"), str):
+        kwargs = {"u0": np.full(model.n_dofs, np.nan)}
+    with pytest.raises(ValueError) as info:
+        follow_path(model, **kwargs)
+    for w in words:
+        assert w in str(info.value)
+
+
+def test_equilibrate_checks_its_start():
+    from lasmp.origami.mgdcm import equilibrate
+
+    model = truss(0.5 * truss_limit_force()[0])
+    with pytest.raises(ValueError, match=r"'u0' has shape \(2,\)"):
+        equilibrate(model, np.zeros(2), 1.0)
+    with pytest.raises(ValueError, match=r"'load_factor' = nan"):
+        equilibrate(model, np.zeros(model.n_dofs), np.nan)
+
+
 def test_non_convergence_is_reported_and_the_history_kept():
     F = 2.0 * truss_limit_force()[0]
     few = follow_path(truss(F), target=1.0, initial_step=0.05, max_increments=4)

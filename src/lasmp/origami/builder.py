@@ -24,7 +24,7 @@ import numpy as np
 from lasmp.origami.controls import PATH_OPTIONS
 from lasmp.origami.problem import OrigamiProblem
 from lasmp.origami.structure import Structure, build_structure
-from lasmp.params.checks import check_range, suggest
+from lasmp.params.checks import check_count, check_range, suggest  # (check_count: used by the patterns)
 from lasmp.params.origami import BAR_AREA, THETA1, THETA2, table_4_1
 
 #: material keywords a pattern accepts (theta1, theta2 in degrees there)
@@ -92,13 +92,6 @@ def check_positive(unit: str = "m", **values) -> None:
     """Each of ``values`` (name → value) must be > 0 (a length, a force, …)."""
     for name, value in values.items():
         check_range(name, value, lower=0.0, lower_inclusive=False, unit=unit)
-
-
-def check_count(name: str, value, minimum: int) -> int:
-    """``value`` as an int, which it must be, and ≥ ``minimum`` (cells, rings, …)."""
-    if int(value) != value or value < minimum:
-        raise ValueError(f"parameter {name!r} = {value!r} is out of range: must be an integer >= {minimum}")
-    return int(value)
 
 
 def check_angle(name: str, value, upper: float) -> None:

@@ -19,6 +19,7 @@ from scipy.sparse.linalg import splu
 
 from lasmp import status as _status
 from lasmp.origami.linear import SingularTangent, make_solver
+from lasmp.params.checks import check_count, check_finite_vector, check_range
 
 #: status codes of the origami solvers (:mod:`lasmp.status`)
 OK = _status.CONVERGED
@@ -148,6 +149,19 @@ class EquilibriumResult:
         return STATUS_MESSAGES[self.status]
 
 
+def start_state(model, u0, reference_angles):
+    """The start of a solve: displacements (n_dofs,) [m], zero if ``u0`` is None, and the hinge angles [rad].
+
+    ``reference_angles`` (one per hinge, for unwrapping; default from ``u0``) and ``u0`` are checked:
+    the right length, finite.
+    """
+    u_full = np.zeros(model.n_dofs) if u0 is None else check_finite_vector("u0", u0, model.n_dofs, "m").copy()
+    ref = model.hinge_angles(u_full)
+    if reference_angles is not None:
+        ref = model.hinge_angles(u_full, check_finite_vector("reference_angles", reference_angles, ref.size, "rad"))
+    return u_full, ref
+
+
 def equilibrate(model, u0, load_factor, *, reference_angles=None, max_iterations=50,
                 rtol_force=1e-9, rtol_displacement=1e-9, linear_solver="auto") -> EquilibriumResult:
     """Restore equilibrium at a fixed load factor by Newton's method.
@@ -171,9 +185,12 @@ def equilibrate(model, u0, load_factor, *, reference_angles=None, max_iterations
     -------
     EquilibriumResult
     """
+    check_range("load_factor", load_factor)
+    check_count("max_iterations", max_iterations, 0)
     free = model.free
-    u = np.asarray(u0, dtype=float)[free].copy()
-    ref = model.hinge_angles(model.expand(u), reference_angles)
+    u_full, given = start_state(model, u0, reference_angles)
+    u = u_full[free].copy()
+    ref = model.hinge_angles(model.expand(u), None if reference_angles is None else given)
     st = model.state(model.expand(u), load_factor, ref)
     R = load_factor * st.load - st.internal_force
     r0 = float(np.linalg.norm(R))

@@ -52,10 +52,10 @@ from lasmp.origami.assembly import Model
 from lasmp.origami.controls import CONTROLS, PATH_OPTIONS, Landing, PathControl  # noqa: F401 (PATH_OPTIONS re-exported)
 from lasmp.origami.equilibrium import (  # noqa: F401  (re-exported: the path API)
     MAX_INCREMENTS, NON_FINITE, NOT_CONVERGED, OK, SINGULAR, STATUS_MESSAGES, EquilibriumResult, Failure,
-    check_tangent, converged, equilibrate, factorize, force_scale, residual_state,
+    check_tangent, converged, equilibrate, factorize, force_scale, residual_state, start_state,
 )
 from lasmp.origami.linear import SingularTangent, make_solver
-from lasmp.params.checks import check_range
+from lasmp.params.checks import check_count, check_range
 
 #: one line per converged increment and per finished path (INFO; WARNING when it failed): a job's log
 #: shows a long cycle as it goes (workflow/scripts/job.py configures it), a library call prints nothing unless asked
@@ -220,20 +220,20 @@ def follow_path(
         up to the last converged increment are kept.
     """
     CONTROLS.check(control, "control")
+    check_range("target", target)  # (finite: a path cannot reach ±inf)
+    check_range("load_factor0", load_factor0)
     check_range("initial_step", abs(initial_step), lower=0.0, lower_inclusive=False)
     check_range("rtol_force", rtol_force, lower=0.0, lower_inclusive=False)
     check_range("rtol_displacement", rtol_displacement, lower=0.0, lower_inclusive=False)
     for name, value in (("max_increments", max_increments), ("max_iterations", max_iterations)):
-        check_range(name, value, lower=1)
-    check_range("max_cutbacks", max_cutbacks, lower=0)
+        check_count(name, value, 1)
+    check_count("max_cutbacks", max_cutbacks, 0)
     strategy = make_control(control, model, control_dof)
     free = model.free
 
-    u_full = np.zeros(model.n_dofs) if u0 is None else np.array(u0, dtype=float)
+    u_full, ref = start_state(model, u0, reference_angles)
     u = u_full[free].copy()
     lam = float(load_factor0)
-    ref = model.hinge_angles(u_full) if reference_angles is None else np.asarray(reference_angles, float)
-    ref = model.hinge_angles(u_full, ref)
 
     hist_u, hist_lam, hist_th, hist_it = [model.expand(u)], [lam], [ref.copy()], [0]
     position = strategy.position

@@ -108,6 +108,41 @@ def check_range(
     return arr
 
 
+def check_count(name: str, value, minimum: int) -> int:
+    """``value`` as an int, which it must be (an integral float is taken), and ≥ ``minimum`` (cells, rings, limits).
+
+    Raises
+    ------
+    ValueError
+        Naming the parameter and its value (a bool, NaN, ±inf, a fraction or a non-number included).
+    """
+    message = f"parameter {name!r} = {value!r} is out of range: must be an integer >= {minimum}"
+    if isinstance(value, (bool, np.bool_)) or np.ndim(value) != 0:
+        raise ValueError(message)
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(message) from None
+    if not np.isfinite(number) or number != int(number) or number < minimum:
+        raise ValueError(message)
+    return int(number)
+
+
+def check_finite_vector(name: str, value, size: int, unit: str = "") -> np.ndarray:
+    """``value`` as a float vector of ``size`` finite elements (a state: displacements, angles).
+
+    Raises
+    ------
+    ValueError
+        Naming the parameter, its shape or its first non-finite element, and what is allowed.
+    """
+    arr = as_numbers(name, value)
+    if arr.shape != (size,):
+        raise ValueError(f"parameter {name!r} has shape {arr.shape}: must be a vector of {size} values")
+    check_range(name, arr, unit=unit)
+    return arr
+
+
 def suggest(word: str, choices: Iterable[str]) -> str:
     """Return ``" (did you mean 'x'?)"`` for the closest choice, or ``""``."""
     close = difflib.get_close_matches(str(word), [str(c) for c in choices], n=1, cutoff=0.6)
