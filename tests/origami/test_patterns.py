@@ -80,6 +80,27 @@ def test_the_builder_checks_the_keywords():
         PatternBuilder("x", Materials(1e9, 1.0, 1.0), initial_step=2.0)
 
 
+@pytest.mark.parametrize("name, kwargs, words", [
+    ("bird", {"force": np.nan}, ["'force' = nan"]),
+    ("bird", {"offset": -10.0}, ["'offset' = -10 deg", ">= 0 deg"]),
+    ("bird", {"theta1": -5.0}, ["'theta1' = -5 deg", "< 180 deg"]),
+    ("beelze", {"theta2": 400.0}, ["'theta2' = 400 deg", "<= 360 deg"]),
+    ("beelze", {"force": np.inf}, ["'force' = inf"]),
+    ("beelze_n", {"moment": np.nan}, ["'moment' = nan"]),
+    ("beelze_n", {"force": -1.0}, ["'force' = -1 N"]),
+    ("kresling", {"force": np.nan}, ["'force' = nan"]),
+    ("kresling", {"layers": np.nan}, ["'layers' = nan", "integer >= 2"]),
+    ("beelze_n", {"N": 3.5}, ["'N' = 3.5", "integer >= 3"]),
+])
+def test_a_bad_load_or_angle_is_named_in_the_users_units(name, kwargs, words):
+    """A pattern's load (force, offset, moment), counts and linear-zone angles are checked as given, in
+    the units given (degrees), not later as a follower load's 'magnitude' or in radians."""
+    with pytest.raises(ValueError) as info:
+        PATTERNS[name](**kwargs)
+    for w in words:
+        assert w in str(info.value)
+
+
 def test_pattern_materials_by_keyword():
     p = patterns.beelze(mu=1e9, KF=2.0, Kstar=3.0, theta2=350.0)
     assert (p.KF, p.Kstar) == (2.0, 3.0)

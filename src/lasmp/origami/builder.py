@@ -63,6 +63,11 @@ class Materials:
 
     def given(self, *, mu=None, KF=None, Kstar=None, area=None, theta1=None, theta2=None) -> "Materials":
         """These materials with the given ones replacing them (``theta1``, ``theta2`` in degrees)."""
+        # the linear zone's ends in the degrees given (the structure checks them again, in rad)
+        if theta1 is not None:
+            check_range("theta1", theta1, lower=0.0, upper=180.0, upper_inclusive=False, unit="deg")
+        if theta2 is not None:
+            check_range("theta2", theta2, lower=180.0, upper=360.0, lower_inclusive=False, unit="deg")
         m = Materials(
             mu=self.mu if mu is None else mu,
             KF=self.KF if KF is None else KF,

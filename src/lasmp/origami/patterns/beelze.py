@@ -7,6 +7,7 @@ import numpy as np
 from lasmp.origami.builder import Materials, PatternBuilder, check_angle, check_positive
 from lasmp.origami.loads import ArmFollowerLoad
 from lasmp.origami.patterns import pattern
+from lasmp.params.checks import check_range
 from lasmp.origami.problem import ArmAngleOffset, OrigamiProblem
 
 
@@ -70,6 +71,7 @@ def beelze(
     """
     b = PatternBuilder.registered("beelze", initial_step=initial_step, **options)
     check_positive(R1=R1, R2=R2, R3=R3)
+    check_range("force", force, lower=0.0, unit="N")
     check_angle("alpha", alpha, 180.0)
     a = np.radians(alpha)
     nodes = np.array([

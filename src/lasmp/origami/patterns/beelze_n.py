@@ -7,6 +7,7 @@ import numpy as np
 from lasmp.origami.builder import Materials, PatternBuilder, check_count, check_positive
 from lasmp.origami.loads import ArmFollowerLoad
 from lasmp.origami.patterns import pattern
+from lasmp.params.checks import check_range
 from lasmp.origami.problem import ArmAngleOffset, OrigamiProblem
 
 
@@ -69,7 +70,10 @@ def beelze_n(
         panels += [(i, 2 * N + i, N + i), (N + i, 2 * N + i, c), (j, N + j, 2 * N + i), (N + j, c, 2 * N + i)]
     supports = [(N + i, 1, 1, 1) for i in range(N)] + [(c, 1, 1, 1)]
     s = b.structure(nodes, panels, supports)
-    f = moment / R2 if force is None else force
+    if force is None:
+        f = float(check_range("moment", moment, lower=0.0, unit="N m")) / R2
+    else:
+        f = float(check_range("force", force, lower=0.0, unit="N"))
     tangential = np.column_stack([-np.sin(phi), np.cos(phi), np.zeros(N)])
     load = ArmFollowerLoad(np.arange(N, 2 * N), np.arange(N), tangential, np.full(N, f), nodes, [0.0, 0.0, 1.0])
     return b.problem(s, loads=(load,), response=ArmAngleOffset(N, c, 0),
