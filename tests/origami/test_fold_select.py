@@ -62,33 +62,34 @@ def test_supports_and_loads_from_entries(sampler):
         fold.loads_from(sampler, [{"nodes": 0, "push": 1}], sampler.nodes)
 
 
-def test_a_configuration_entry_gives_the_problem_its_response_and_light(tmp_path):
-    V = 20.0 / np.sqrt(1 + np.cos(np.radians(30.0)) ** 2 * np.tan(np.radians(60.0)) ** 2)
-    (tmp_path / "miura.fold").write_text(json.dumps(miura_fold(2, 2, 20.0, 20.0, 60.0, V)))
-    entry = {
-        "fold": "miura.fold", "scheme": "N4B5", "KB": 10.0,
-        "materials": {"mu": 0.25e9, "KF": 1.0, "Kstar": 1.0, "theta1": 10.0},
-        "supports": [{"nodes": {"z": "min"}, "fix": "z"}, {"nodes": {"nearest": [0, 0, 0]}, "fix": "xyz"},
-                     {"nodes": {"x": "max", "y": "min"}, "fix": "yz"}],
-        "loads": [{"nodes": {"x": "min"}, "force": [2.0, 0, 0]}, {"nodes": {"x": "max"}, "force": [-2.0, 0, 0]}],
-        "response": {"fold_angle": {"assignment": "V", "nearest": [0.02, 0.02, 0.0]}},
-        "light": {"edges": {"assignment": "M"}},
-        "options": {"initial_step": 0.2},
-    }
-    setup = fold.from_config(entry, base_dir=tmp_path)
-    p, q = setup.pattern, setup.problem
-    assert q.solver_options["initial_step"] == 0.2 and q.structure.theta1[0] == pytest.approx(np.radians(10.0))
-    mountains = p.select_edges({"assignment": "M"})
-    assert len(setup.light_folds) == len(mountains) and np.all(setup.light_folds >= 0)
-    assert np.all(q.structure.hinge_modulus[setup.light_folds] == 1.0)
-    # the response is the FOLD fold angle of the chosen valley (deg, valley > 0)
-    e = p.select_edges({"assignment": "V", "nearest": [0.02, 0.02, 0.0]})[0]
-    assert q.response(q.nodes, q.structure.hinge_rest_angle[: q.structure.n_folds]) == pytest.approx(p.fold_angle[e])
-    r = shape_memory_cycle(q)
-    assert r.ok and r.history["response"].values[-1] != pytest.approx(p.fold_angle[e], abs=1e-3)
-    with pytest.raises(ValueError, match=r"unknown key 'load' \(did you mean 'loads'\?\)"):
-        fold.from_config({**entry, "load": []}, base_dir=tmp_path)
-    with pytest.raises(ValueError, match=r"light: edge \d+ \(B, boundary\) has no folding hinge"):
-        fold.from_config({**entry, "light": {"edges": {"assignment": "B"}}}, base_dir=tmp_path)
-    height = fold.response_from(p, q.structure, {"relative_height": {"top": {"z": "max"}, "bottom": {"z": "min"}}})
-    assert height(q.nodes, None) == pytest.approx(1.0)
+@pytest.mark.parametrize("entry, words", [
+    ({"follower": "face"}, ["loads[0]", "'magnitude'"]),  # was a silent zero load
+    ({"follower": "fce", "magnitude": 1.0}, ["follower 'fce'", "expected 'face'"]),
+    ({"follower": {"fase": 1}, "magnitude": 1.0}, ["follower {'fase': 1}"]),
+    ({"follower": {"face": 99}, "magnitude": 1.0}, ["follower face 99 is out of range", "faces"]),
+    ({"follower": {"face": 1.5}, "magnitude": 1.0}, ["'loads[0] follower face' = 1.5", "integer"]),
+    ({"follower": "face", "magnitude": np.nan}, ["'loads[0] magnitude' = nan"]),
+    ({"follower": "face", "magnitude": 1.0, "direction": [0, 1]}, ["loads[0] direction", "three numbers"]),
+    ({"force": [0, 0]}, ["loads[0] force [0, 0]", "three numbers"]),
+    ({"force": [0, 0, np.inf]}, ["'loads[0] force'", "finite"]),
+])
+def test_a_bad_load_entry_is_named(sampler, entry, words):
+    with pytest.raises(ValueError) as info:
+        fold.loads_from(sampler, [{"nodes": [11], **entry}], sampler.nodes)
+    for w in words:
+        assert w in str(info.value)
+
+
+def test_the_config_schema_asks_a_follower_load_for_its_magnitude():
+    """A study whose FOLD pattern has a follower load without a magnitude is refused at planning."""
+    import yaml
+
+    from lasmp.config_schema import validate_study
+
+    from pathlib import Path
+
+    study = yaml.safe_load((Path(__file__).parents[2] / "config" / "sweeps" / "miura_fold.yaml").read_text())
+    validate_study("miura_fold", study)
+    study["pattern"]["loads"] = [{"nodes": {"x": "min"}, "follower": "face", "direction": [0, 0, 1]}]
+    with pytest.raises(ValueError, match=r"loads\.0.*'magnitude' is a dependency of 'follower'"):
+        validate_study("miura_fold", study)

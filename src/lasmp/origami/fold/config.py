@@ -247,6 +247,7 @@ def schema() -> dict:
                    "if": {"type": "string"}, "then": {"pattern": "^[xyz]+$"},
                    "else": {"type": "array", "items": {"enum": [0, 1]}, "minItems": 3, "maxItems": 3}}}}
     load = {"type": "object", "additionalProperties": False, "required": ["nodes"],
+            "dependentRequired": {"follower": ["magnitude"]},
             "description": "{nodes, force: [fx, fy, fz]} (N on each node) or {nodes, follower: face | {face: f}, "
                            "magnitude, direction}",
             "properties": {"nodes": nodes, "force": vector, "magnitude": {"type": "number"}, "direction": vector,

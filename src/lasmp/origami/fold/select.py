@@ -24,6 +24,7 @@ import numpy as np
 from lasmp.origami.fold.hinges import hinge_edges, hinge_signs
 from lasmp.origami.loads import NodalLoad, PanelFollowerLoad
 from lasmp.origami.problem import FoldAngleOffset, RelativeHeight
+from lasmp.params.checks import as_numbers, check_count, check_range
 
 AXES = {"x": 0, "y": 1, "z": 2}
 NODE_KEYS = ("index", "x", "y", "z", "box", "near", "radius", "nearest")
@@ -152,16 +153,40 @@ def loads_from(pattern, entries, reference_nodes) -> list:
             continue
         nodes = pattern.select_nodes(entry.get("nodes", "all"))
         if "force" in entry and set(entry) <= {"nodes", "force"}:
-            out.append(NodalLoad(nodes, entry["force"]))
-        elif "follower" in entry and set(entry) <= {"nodes", "follower", "magnitude", "direction"}:
-            face = entry["follower"].get("face") if isinstance(entry["follower"], Mapping) else None
+            out.append(NodalLoad(nodes, _vector(f"loads[{r}] force", entry["force"])))
+        elif "follower" in entry and "magnitude" in entry and set(entry) <= {"nodes", "follower", "magnitude",
+                                                                           "direction"}:
+            face = _follower_face(r, entry["follower"], len(pattern.faces))
             tris = [_face_triangle(pattern, int(v), face) for v in nodes]
-            out.append(PanelFollowerLoad(nodes, tris, np.full(len(nodes), float(entry.get("magnitude", 0.0))),
-                                         reference_nodes, entry.get("direction", [0.0, 0.0, 1.0])))
+            magnitude = check_range(f"loads[{r}] magnitude", entry["magnitude"], lower=0.0, unit="N")
+            direction = _vector(f"loads[{r}] direction", entry.get("direction", [0.0, 0.0, 1.0]))
+            out.append(PanelFollowerLoad(nodes, tris, np.full(len(nodes), float(magnitude)), reference_nodes, direction))
         else:
             raise ValueError(f"loads[{r}] {dict(entry)!r}: expected {{'nodes', 'force'}} or "
-                             "{'nodes', 'follower', 'magnitude', 'direction'}")
+                             "{'nodes', 'follower', 'magnitude'} (and optionally 'direction')")
     return out
+
+
+def _vector(name: str, value) -> np.ndarray:
+    """A force or direction [x, y, z]: three finite numbers."""
+    arr = as_numbers(name, value)
+    if arr.shape != (3,):
+        raise ValueError(f"{name} {value!r}: expected [x, y, z], three numbers")
+    return check_range(name, arr)
+
+
+def _follower_face(r: int, follower, n_faces: int):
+    """The face a follower load is normal to: None for ``"face"`` (each node's first face), else ``{"face": f}``'s f."""
+    if follower == "face":
+        return None
+    if not (isinstance(follower, Mapping) and set(follower) == {"face"}):
+        raise ValueError(f"loads[{r}] follower {follower!r}: expected 'face' (each node's first face) or "
+                         "{'face': f} (a face index)")
+    face = check_count(f"loads[{r}] follower face", follower["face"], 0)
+    if face >= n_faces:
+        raise ValueError(f"loads[{r}] follower face {face} is out of range: the pattern has {n_faces} faces "
+                         f"(0 … {n_faces - 1})")
+    return face
 
 
 def fold_indices(problem, edges) -> np.ndarray:
