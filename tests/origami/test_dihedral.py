@@ -2,7 +2,7 @@
 
 import numpy as np
 import pytest
-from conftest import central_difference, rotation
+from derivatives import central_difference, rotation
 
 from lasmp.origami.dihedral import dihedral_angle, dihedral_angle_derivatives, dihedral_gradient, unwrap
 

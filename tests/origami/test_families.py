@@ -3,7 +3,7 @@ the second network as a new, composed family."""
 
 import numpy as np
 import pytest
-from conftest import central_difference
+from derivatives import central_difference
 from test_elements import two_panel_structure
 
 from lasmp.origami import patterns, shape_memory_cycle

@@ -101,6 +101,17 @@ def test_a_bad_load_or_angle_is_named_in_the_users_units(name, kwargs, words):
         assert w in str(info.value)
 
 
+def test_path_options_are_checked_where_the_problem_is_built():
+    """A pattern's (or a FOLD entry's) path options are checked when the problem is made — a study refuses
+    them at planning — and the cycle's own options by the same check."""
+    with pytest.raises(ValueError, match=r"'max_increments' = -1 is out of range: must be an integer >= 1"):
+        patterns.bird(max_increments=-1)
+    with pytest.raises(ValueError, match=r"linear_solver 'lu' is not allowed"):
+        patterns.kresling(linear_solver="lu")
+    with pytest.raises(ValueError, match=r"'rtol_force' = 0 is out of range"):
+        shape_memory_cycle(patterns.bird(), rtol_force=0.0)
+
+
 def test_pattern_materials_by_keyword():
     p = patterns.beelze(mu=1e9, KF=2.0, Kstar=3.0, theta2=350.0)
     assert (p.KF, p.Kstar) == (2.0, 3.0)

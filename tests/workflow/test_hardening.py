@@ -90,6 +90,13 @@ def test_origami_rejects_unknown_scene_options_and_bad_kstar():
      ["config/sweeps/x.yaml", "study 'x'", "sweep.T.start", "must be > 0"]),
     ({"kind": "temporary_radius", "fixed": {"Ro": 0.02}}, ["config/sweeps/x.yaml", "study 'x'", "'Ro' = 0.02 m",
                                                            "must be > Ri"]),
+    # an origami study's stages and options, which its jobs used to be the first to read
+    ({"kind": "origami_cycle", "patterns": ["bird"], "stages": [{"load_factr": 1.0}]},
+     ["config/sweeps/x.yaml", "study 'x'", "pattern 'bird'", "unknown key 'load_factr'", "'load_factor'"]),
+    ({"kind": "origami_cycle", "patterns": ["kresling"], "stages": [{"load_factor": 1.0, "mask": {"folds": [999]}}]},
+     ["config/sweeps/x.yaml", "pattern 'kresling'", "mask 'folds': element 999 is out of range"]),
+    ({"kind": "origami_cycle", "patterns": ["bird"], "stages": [{"load_factor": 1.0, "T": -5.0}]},
+     ["config/sweeps/x.yaml", "pattern 'bird'", "-5"]),
 ])
 def test_every_plan_error_names_the_file_the_study_and_the_key(content, words):
     with pytest.raises(ValueError) as err:

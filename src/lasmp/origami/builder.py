@@ -90,7 +90,11 @@ def solver_options(initial_step, **extra) -> dict:
         if key not in PATH_OPTIONS:
             raise ValueError(f"unknown option {key!r}{suggest(key, PATH_OPTIONS + MATERIAL_KEYWORDS)}; allowed: "
                              f"geometry and material keywords of the pattern and {', '.join(PATH_OPTIONS)}")
-    return {"initial_step": float(initial_step), **{k: v for k, v in extra.items() if v is not None}}
+    given = {k: v for k, v in extra.items() if v is not None}
+    from lasmp.origami.controls import check_path_options  # (a problem's options are checked where it is built)
+
+    check_path_options(**given)
+    return {"initial_step": float(initial_step), **given}
 
 
 def check_positive(unit: str = "m", **values) -> None:

@@ -35,6 +35,9 @@ from lasmp.registry import Registry
 PATH_OPTIONS = ("initial_step", "control", "max_increments", "max_iterations", "max_cutbacks",
                 "rtol_force", "rtol_displacement", "linear_solver")
 
+#: the tangent solvers (:mod:`lasmp.origami.linear`), by name
+SOLVERS = ("auto", "splu", "gmres")
+
 #: name → path-control class
 CONTROLS: Registry = Registry("control", order=("mgdcm", "load", "displacement"))
 
@@ -170,3 +173,30 @@ class Landing(PathControl):
 
     def corrector(self, dup1, dup, dur):
         return 0.0
+
+
+def check_path_options(**options) -> None:
+    """Check the values of path options (any of :data:`lasmp.origami.controls.PATH_OPTIONS`, as given).
+
+    One check for :func:`lasmp.origami.mgdcm.follow_path` and for the problems that carry options (patterns, FOLD
+    entries), so a study's bad option is refused when it is planned, not in its job.
+
+    Raises
+    ------
+    ValueError
+        Naming the option, its value and what is allowed.
+    """
+    from lasmp.params.checks import check_choice, check_count, check_range
+
+    checks = {
+        "control": lambda v: CONTROLS.check(v, "control"),
+        "initial_step": lambda v: check_range("initial_step", abs(v), lower=0.0, lower_inclusive=False),
+        "max_increments": lambda v: check_count("max_increments", v, 1),
+        "max_iterations": lambda v: check_count("max_iterations", v, 1),
+        "max_cutbacks": lambda v: check_count("max_cutbacks", v, 0),
+        "rtol_force": lambda v: check_range("rtol_force", v, lower=0.0, lower_inclusive=False),
+        "rtol_displacement": lambda v: check_range("rtol_displacement", v, lower=0.0, lower_inclusive=False),
+        "linear_solver": lambda v: check_choice("linear_solver", v, SOLVERS),
+    }
+    for name, value in options.items():
+        checks[name](value)

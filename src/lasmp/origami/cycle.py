@@ -43,7 +43,9 @@ from lasmp.origami.controls import CONTROLS
 from lasmp.origami.families import SecondNetwork
 from lasmp.origami.hinges import angle_limits, irradiated_fold_law  # noqa: F401  (irradiated_fold_law: its home before)
 from lasmp.origami.irradiation import REACTIVE_FAMILIES, programme
-from lasmp.origami.mgdcm import OK, PATH_OPTIONS, STATUS_MESSAGES, check_tangent, equilibrate, follow_path
+from lasmp.origami.mgdcm import (
+    OK, PATH_OPTIONS, STATUS_MESSAGES, check_path_options, check_tangent, equilibrate, follow_path,
+)
 from lasmp.origami.problem import OrigamiProblem
 from lasmp.origami.structure import check_supports
 from lasmp.params.checks import check_choice, suggest
@@ -160,6 +162,36 @@ def _check_options(path_options):
             raise ValueError(f"unknown option {key!r}{suggest(key, PATH_OPTIONS)}; allowed: {', '.join(PATH_OPTIONS)}")
 
 
+def _prepare(problem, Kstar, light, stages, recovery, scene, path_options):
+    """What a cycle needs before it solves, every argument checked: (scene, reactive, options, model, programme)."""
+    _check_options(path_options)
+    check_path_options(**path_options)
+    scene, reactive = light_reactive_families(scene)
+    if Kstar is not None and light is not None:
+        raise ValueError("give either Kstar= (the network's modulus directly) or light= (made by the light), not both")
+    options = {**problem.solver_options, **path_options}
+    # the cycle's phases end on load factors, so only the load-driven controls apply
+    check_choice("control", options.get("control", "mgdcm"), CONTROLS.select(lambda c: c.ends_on_load_factor))
+    check_supports(problem.structure)
+    model = problem.model()
+    present = {f.name: f for f in model.families}  # a pattern without folds has no "folds" family
+    names = [n for n, fam in REACTIVE_FAMILIES.items() if fam in reactive and fam in present]
+    prog = programme(problem, present, names, scene, Kstar=problem.Kstar if Kstar is None and light is None else Kstar,
+                     light=light, stages=stages, recovery=recovery)
+    return scene, reactive, options, model, prog
+
+
+def check_cycle(problem: OrigamiProblem, *, Kstar=None, light=None, stages=None, recovery=None, scene=None,
+                **path_options) -> None:
+    """Check the arguments of :func:`shape_memory_cycle` without solving anything.
+
+    Raises the ValueError ``shape_memory_cycle`` would raise for them (options, scene, light,
+    stages with their masks, recovery, supports) — so a study refuses them when it is planned,
+    not when its job runs.
+    """
+    _prepare(problem, Kstar, light, stages, recovery, scene, path_options)
+
+
 def shape_memory_cycle(problem: OrigamiProblem, *, Kstar=None, light=None, stages=None, recovery=None, scene=None,
                        check_intersections: bool = True, **path_options) -> CycleResult:
     """Load, irradiate and unload an origami; return its temporary shape and path.
@@ -205,19 +237,7 @@ def shape_memory_cycle(problem: OrigamiProblem, *, Kstar=None, light=None, stage
         (naming it, its value and what is allowed), supports that leave a rigid-body
         mode, or a singular initial stiffness (naming the free DOFs).
     """
-    _check_options(path_options)
-    scene, reactive = light_reactive_families(scene)
-    if Kstar is not None and light is not None:
-        raise ValueError("give either Kstar= (the network's modulus directly) or light= (made by the light), not both")
-    options = {**problem.solver_options, **path_options}
-    # the cycle's phases end on load factors, so only the load-driven controls apply
-    check_choice("control", options.get("control", "mgdcm"), CONTROLS.select(lambda c: c.ends_on_load_factor))
-    check_supports(problem.structure)
-    model = problem.model()
-    present = {f.name: f for f in model.families}  # a pattern without folds has no "folds" family
-    names = [n for n, fam in REACTIVE_FAMILIES.items() if fam in reactive and fam in present]
-    prog = programme(problem, present, names, scene, Kstar=problem.Kstar if Kstar is None and light is None else Kstar,
-                     light=light, stages=stages, recovery=recovery)
+    scene, reactive, options, model, prog = _prepare(problem, Kstar, light, stages, recovery, scene, path_options)
     check_tangent(model)
     run = _Run(problem, model, prog, options)
     run.irradiate_and_unload()

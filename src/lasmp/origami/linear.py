@@ -51,13 +51,11 @@ from __future__ import annotations
 import numpy as np
 from scipy.sparse.linalg import LinearOperator, gmres, splu
 
+from lasmp.origami.controls import SOLVERS  # noqa: F401  (the names make_solver accepts; declared with the path options)
 from lasmp.params.checks import check_choice
 
 #: free DOFs from which ``solver="auto"`` uses ``gmres`` (measured, benchmarks/bench_origami_scale.py)
 AUTO_THRESHOLD = 2000
-
-#: names accepted by :func:`make_solver`
-SOLVERS = ("auto", "splu", "gmres")
 
 #: SuperLU options of the factorisations that precondition GMRES (see module docstring)
 PRECONDITIONER_LU = {"permc_spec": "MMD_AT_PLUS_A", "diag_pivot_thresh": 0.01, "options": {"SymmetricMode": True}}

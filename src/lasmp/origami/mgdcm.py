@@ -49,7 +49,9 @@ import logging
 import numpy as np
 
 from lasmp.origami.assembly import Model
-from lasmp.origami.controls import CONTROLS, PATH_OPTIONS, Landing, PathControl  # noqa: F401 (PATH_OPTIONS re-exported)
+from lasmp.origami.controls import (  # noqa: F401 (PATH_OPTIONS, check_path_options re-exported)
+    CONTROLS, PATH_OPTIONS, Landing, PathControl, check_path_options,
+)
 from lasmp.origami.equilibrium import (  # noqa: F401  (re-exported: the path API)
     MAX_INCREMENTS, NON_FINITE, NOT_CONVERGED, OK, SINGULAR, STATUS_MESSAGES, EquilibriumResult, Failure,
     check_tangent, converged, equilibrate, factorize, force_scale, residual_state, start_state,
@@ -219,15 +221,11 @@ def follow_path(
         Non-convergence is reported through ``status`` (no exception); the states
         up to the last converged increment are kept.
     """
-    CONTROLS.check(control, "control")
     check_range("target", target)  # (finite: a path cannot reach ±inf)
     check_range("load_factor0", load_factor0)
-    check_range("initial_step", abs(initial_step), lower=0.0, lower_inclusive=False)
-    check_range("rtol_force", rtol_force, lower=0.0, lower_inclusive=False)
-    check_range("rtol_displacement", rtol_displacement, lower=0.0, lower_inclusive=False)
-    for name, value in (("max_increments", max_increments), ("max_iterations", max_iterations)):
-        check_count(name, value, 1)
-    check_count("max_cutbacks", max_cutbacks, 0)
+    check_path_options(control=control, initial_step=abs(initial_step), max_increments=max_increments,
+                       max_iterations=max_iterations, max_cutbacks=max_cutbacks, rtol_force=rtol_force,
+                       rtol_displacement=rtol_displacement, linear_solver=linear_solver)
     strategy = make_control(control, model, control_dof)
     free = model.free
 

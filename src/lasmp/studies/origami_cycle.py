@@ -59,6 +59,24 @@ RECOVERY = ("T_recovery", "I_recovery", "B")
 THESIS_FIGURES = {"bird": "4.2", "beelze": "4.4", "beelze_n": "4.6", "kresling": "4.8"}
 
 
+def check_cycle_spec(study: str, spec: Mapping) -> None:
+    """A cycle's spec checked as its job would run it (:func:`lasmp.origami.cycle.check_cycle`), without solving.
+
+    Raises
+    ------
+    ValueError
+        ``study '<study>': pattern '<pattern>': <what shape_memory_cycle would say>``.
+    """
+    from lasmp.origami.cycle import check_cycle
+
+    problem, stages = problem_of(spec)
+    try:
+        check_cycle(problem, Kstar=spec["Kstar"], light=spec.get("light"), recovery=spec.get("recovery"),
+                    scene=spec.get("scene"), stages=stages)
+    except ValueError as error:
+        raise ValueError(f"study {study!r}: pattern {spec['pattern']!r}: {error}") from None
+
+
 @KINDS.register
 class OrigamiCycle(StudyKind):
     name = "origami_cycle"
@@ -115,6 +133,9 @@ class OrigamiCycle(StudyKind):
                 spec["point"] = dict(zip(swept, point))
             spec["label"] = "-".join([pattern, *(f"{v:.6g}" for v in point)] if swept else [pattern, "default"])
             cycles.append(spec)
+        if cfg.get("stages") is not None:  # checked before any job runs: their keys and masks need each problem
+            for pattern in patterns:  # (only then: it imports the solver, which planning otherwise does not)
+                check_cycle_spec(name, next(c for c in cycles if c["pattern"] == pattern))
         # several cycles of one pattern a job, by their cost (a job's start-up costs about a second;
         # one pattern a job: editing a FOLD file reruns its cycles only)
         fixed_count = cfg.get("chunk_size", chunk_size)

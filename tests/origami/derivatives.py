@@ -1,4 +1,5 @@
-"""Shared helpers for the origami tests."""
+"""Shared helpers of the origami tests: a central-difference derivative and a rotation (a module of its own
+name, not conftest: tests/workflow has a conftest too, and `from conftest import` took whichever loaded first)."""
 
 import numpy as np
 
