@@ -147,6 +147,23 @@ def test_an_independent_miura_crease_pattern_folds_rigidly_to_its_3d_state(miura
         fold.read(bad)
 
 
+def test_two_creases_on_one_line_given_opposite_angles_are_refused():
+    """A 2 × 2 grid folded along its middle line: the creases 1–4 (M, −20°) and 4–7 (V, +20°) cannot both
+    hold — the faces follow whichever crease places them, and the vertices still agree, so only a check of
+    every crease's own angle finds it (this file was read, and exported with edge 9 at −20° marked V)."""
+    grid = {"frame_unit": "cm", "vertices_coords": [[x, y] for y in range(3) for x in range(3)],
+            "faces_vertices": [[0, 1, 4, 3], [1, 2, 5, 4], [3, 4, 7, 6], [4, 5, 8, 7]],
+            "edges_vertices": [[0, 1], [1, 2], [2, 5], [5, 8], [8, 7], [7, 6], [6, 3], [3, 0], [1, 4], [4, 7], [3, 4],
+                               [4, 5]],
+            "edges_assignment": ["B"] * 8 + ["M", "V", "U", "F"], "edges_foldAngle": [0] * 8 + [-20, 20, 0, 0]}
+    with pytest.raises(ValueError, match=r"edges_foldAngle\[9\]: the fold angles do not fold the pattern rigidly: "
+                                         r"this crease is given 20°, but the others fold its faces 2 and 3 to -20°"):
+        fold.read(grid)
+    consistent = {**grid, "edges_assignment": ["B"] * 8 + ["M", "M", "U", "F"],
+                  "edges_foldAngle": [0] * 8 + [-20, -20, 0, 0]}
+    np.testing.assert_allclose(fold.read(consistent).fold_angle[[8, 9]], [-20.0, -20.0], atol=1e-12)  # (degrees)
+
+
 def test_an_independent_miura_runs_the_cycle_with_selected_supports_and_loads_as_the_builtin_one(miura_3d):
     folded3d, _ = miura_3d
     p = fold.read(folded3d)

@@ -251,6 +251,35 @@ def _rotation(axis, angle):
     return np.eye(3) + np.sin(angle) * K + (1 - np.cos(angle)) * K @ K
 
 
+def _check_crease_angles(x, uses, edges, rho, placed, via, frame, rtol) -> None:
+    """Every crease between two placed faces is folded by its own angle, not only those faces were placed across.
+
+    Placing g across a→b of f makes R_g = R_f Q(a→b, ρ); a crease left out of the placing tree
+    must satisfy the same, R_fᵀ R_g = Q(a→b, ρ_e), or its two faces meet at another angle than
+    the file gives it (the vertices may still agree: two creases on one line given opposite angles).
+    The angle between the faces is θ from R_fᵀ R_g = M: sin θ = k·vee(M − Mᵀ)/2, cos θ = (tr M − 1)/2,
+    k the unit crease direction; the tolerance is the vertex check's, rtol × size / crease length.
+    """
+    tree = {e for e in via if e is not None}
+    size = _size(x)
+    for e, use in enumerate(uses):
+        if len(use) != 2 or e in tree:
+            continue
+        (f, _), (g, _) = use
+        a, b = edges[e] if dict(use)[g] else edges[e][::-1]  # g runs a→b
+        axis = x[b] - x[a]
+        M = placed[f][0].T @ placed[g][0]
+        k = axis / np.linalg.norm(axis)
+        vee = np.array([M[2, 1] - M[1, 2], M[0, 2] - M[2, 0], M[1, 0] - M[0, 1]]) / 2
+        folded = float(np.arctan2(k @ vee, (np.trace(M) - 1) / 2))
+        off = abs((folded - rho[e] + np.pi) % (2 * np.pi) - np.pi)
+        if off > rtol * size / np.linalg.norm(axis):
+            raise fold_error("edges_foldAngle", e, frame,
+                             f"the fold angles do not fold the pattern rigidly: this crease is given "
+                             f"{np.degrees(rho[e]):.6g}°, but the others fold its faces {f} and {g} to "
+                             f"{np.degrees(folded):.6g}°; give consistent angles, a 3D file, or fold_angles='rest'")
+
+
 def fold_rigidly(x, faces, uses, edges, fold_angle, frame=0, rtol=1e-6) -> np.ndarray:
     """Coordinates of a flat crease pattern folded rigidly to ``fold_angle`` (rad, FOLD sign:
     valley > 0; NaN = 0).
@@ -262,9 +291,10 @@ def fold_rigidly(x, faces, uses, edges, fold_angle, frame=0, rtol=1e-6) -> np.nd
     Raises
     ------
     ValueError
-        If the fold angles are not rigidly compatible: the faces round a vertex place it at
-        points more than ``rtol`` times the pattern's size apart (naming the first edge whose
-        angles do not close).
+        If the fold angles are not rigidly compatible: a crease not used to place a face has
+        its two faces folded by another angle than its own (:func:`_check_crease_angles`), or
+        the faces round a vertex place it at points more than ``rtol`` times the pattern's size
+        apart (naming the first edge whose angles do not close).
     """
     rho = np.nan_to_num(np.asarray(fold_angle, dtype=float))
     adjacent = [[] for _ in faces]
@@ -291,6 +321,7 @@ def fold_rigidly(x, faces, uses, edges, fold_angle, frame=0, rtol=1e-6) -> np.nd
                 placed[g] = (R @ Q, R @ (x[a] - Q @ x[a]) + t)
                 via[g] = e
                 queue.append(g)
+    _check_crease_angles(x, uses, edges, rho, placed, via, frame, rtol)
     points: dict[int, list] = {}
     for f, face in enumerate(faces):
         R, t = placed[f]
