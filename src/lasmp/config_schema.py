@@ -106,7 +106,10 @@ def validate_study(name: str, study, source: str | None = None) -> None:
     errors = sorted(validator.iter_errors(study), key=lambda e: (-len(e.absolute_path), e.path))
     if errors:
         best = jsonschema.exceptions.best_match(errors)
-        raise ValueError(f"{where}study {name!r}: {_where(best)}{best.message}")
+        # a string that is not a number fails REAL's pattern: say so, not the pattern
+        message = (f"{best.instance!r} is not a number" if best.validator == "pattern" and best.schema is REAL
+                   else best.message)
+        raise ValueError(f"{where}study {name!r}: {_where(best)}{message}")
 
 
 if __name__ == "__main__":  # pragma: no cover - a reading aid

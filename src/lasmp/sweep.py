@@ -58,6 +58,8 @@ def sweep_values(name: str, spec) -> np.ndarray:
             if key not in spec:
                 raise ValueError(f"sweep.{name}: a range needs 'start', 'stop' and 'num' (missing {key!r})")
         start, stop = real(f"sweep.{name}.start", spec["start"]), real(f"sweep.{name}.stop", spec["stop"])
+        for key, end in (("start", start), ("stop", stop)):  # (a range to ±inf has no points to give)
+            check_range(f"sweep.{name}.{key}", end)
         num = spec["num"]
         if isinstance(num, bool) or not isinstance(num, int) or num < 1:
             raise ValueError(f"sweep.{name}.num = {num!r} is not allowed: must be an integer >= 1")

@@ -90,6 +90,9 @@ def test_origami_rejects_unknown_scene_options_and_bad_kstar():
      ["config/sweeps/x.yaml", "study 'x'", "sweep.T.start", "must be > 0"]),
     ({"kind": "temporary_radius", "fixed": {"Ro": 0.02}}, ["config/sweeps/x.yaml", "study 'x'", "'Ro' = 0.02 m",
                                                            "must be > Ri"]),
+    ({"kind": "temporary_radius", "sweep": {"T": ["ten", 2.0]}}, ["config/sweeps/x.yaml", "sweep.T.0: 'ten' is not a number"]),
+    ({"kind": "temporary_radius", "sweep": {"T": {"start": 1.0, "stop": np.inf, "num": 5}}},
+     ["config/sweeps/x.yaml", "'sweep.T.stop' = inf", "finite"]),
     # an origami study's stages and options, which its jobs used to be the first to read
     ({"kind": "origami_cycle", "patterns": ["bird"], "stages": [{"load_factr": 1.0}]},
      ["config/sweeps/x.yaml", "study 'x'", "pattern 'bird'", "unknown key 'load_factr'", "'load_factor'"]),
