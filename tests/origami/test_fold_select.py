@@ -93,3 +93,21 @@ def test_the_config_schema_asks_a_follower_load_for_its_magnitude():
     study["pattern"]["loads"] = [{"nodes": {"x": "min"}, "follower": "face", "direction": [0, 0, 1]}]
     with pytest.raises(ValueError, match=r"loads\.0.*'magnitude' is a dependency of 'follower'"):
         validate_study("miura_fold", study)
+
+
+@pytest.mark.parametrize("selector, words", [
+    ({"nearest": [0, 0]}, ["nearest must be [x, y, z]"]),
+    ({"box": [0, 1]}, ["box must be [[x, y, z], [x, y, z]]"]),
+    ({"near": [0, 0, 0], "radius": np.nan}, ["'node selector radius' = nan"]),
+    ({"nearest": [0, 0, np.inf]}, ["finite numbers"]),
+])
+def test_a_bad_point_in_a_selector_is_named(sampler, selector, words):
+    with pytest.raises(ValueError) as info:
+        sampler.select_nodes(selector)
+    for w in words:
+        assert w in str(info.value)
+
+
+def test_a_fold_source_that_is_neither_a_path_nor_a_mapping_is_named():
+    with pytest.raises(ValueError, match=r"FOLD source \[1, 2\]: expected a path to a .fold file or a FOLD mapping"):
+        fold.read([1, 2])

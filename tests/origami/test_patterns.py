@@ -110,6 +110,8 @@ def test_path_options_are_checked_where_the_problem_is_built():
         patterns.kresling(linear_solver="lu")
     with pytest.raises(ValueError, match=r"'rtol_force' = 0 is out of range"):
         shape_memory_cycle(patterns.bird(), rtol_force=0.0)
+    with pytest.raises(ValueError, match=r"'Kstar' = \[1.0, 2.0\]: must be one number \(N\) per cycle"):
+        shape_memory_cycle(patterns.bird(), Kstar=[1.0, 2.0])
 
 
 def test_pattern_materials_by_keyword():

@@ -237,6 +237,9 @@ def programme(problem, families: Mapping[str, object], reactive: Sequence[str], 
     values = {**light.values(problem), **Recovery.coerce(recovery).values()}
     direct = Kstar is not None
     if direct:
+        if np.ndim(Kstar) != 0:
+            raise ValueError(f"parameter 'Kstar' = {Kstar!r}: must be one number (N) per cycle; sweep K* in a "
+                             "study (origami_cycle) or call shape_memory_cycle once per value")
         values["K2"] = float(check_range("Kstar", Kstar, lower=0.0, unit="N"))
         law, attenuation = LAWS["saturated"](), ATTENUATIONS["none"]()
     else:

@@ -71,21 +71,34 @@ def _pick(points, selector, what, tol, extra=None):
                 raise ValueError(f"{what} selector {dict(selector)!r}: {key} must be 'min', 'max' or a number (m)")
             mask &= np.abs(c - target) <= tol
         elif key == "box":
-            lo, hi = np.asarray(value, dtype=float).reshape(2, 3)
+            lo, hi = _points(what, selector, key, value, 2)
             mask &= np.all((points >= lo - tol) & (points <= hi + tol), axis=1)
         elif key == "near":
             if "radius" not in selector:
                 raise ValueError(f"{what} selector {dict(selector)!r}: 'near' needs a 'radius' (m)")
-            mask &= np.linalg.norm(points - np.asarray(value, dtype=float), axis=1) <= float(selector["radius"]) + tol
+            radius = check_range(f"{what} selector radius", selector["radius"], lower=0.0, unit="m")
+            mask &= np.linalg.norm(points - _points(what, selector, key, value, 1)[0], axis=1) <= radius + tol
         elif key in ("assignment", "kind"):
             mask &= extra(key, value)
     out = np.flatnonzero(mask)
     if "nearest" in selector and out.size:
-        d = np.linalg.norm(points[out] - np.asarray(selector["nearest"], dtype=float), axis=1)
+        d = np.linalg.norm(points[out] - _points(what, selector, "nearest", selector["nearest"], 1)[0], axis=1)
         out = out[[int(np.argmin(d))]]
     if not out.size:
         raise ValueError(f"{what} selector {dict(selector)!r} selects nothing")
     return out
+
+
+def _points(what, selector, key, value, count) -> np.ndarray:
+    """``count`` points [x, y, z] (m) of a selector's ``key`` (one for near/nearest, two corners for box), checked."""
+    form = "[x, y, z] (m)" if count == 1 else "[[x, y, z], [x, y, z]] (m, the corners)"
+    try:
+        arr = np.asarray(value, dtype=float).reshape(count, 3)
+    except (TypeError, ValueError):
+        raise ValueError(f"{what} selector {dict(selector)!r}: {key} must be {form}") from None
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{what} selector {dict(selector)!r}: {key} must be {form} of finite numbers")
+    return arr
 
 
 def select_nodes(nodes, selector, tol=None) -> np.ndarray:

@@ -9,6 +9,7 @@ not the key frame) and what was expected, e.g.::
 from __future__ import annotations
 
 import json
+import os
 import math
 from collections.abc import Mapping
 from pathlib import Path
@@ -39,6 +40,9 @@ def load(source) -> dict:
     mapping already in memory (copied, not changed)."""
     if isinstance(source, Mapping):
         return _plain(dict(source))
+    if not isinstance(source, (str, os.PathLike)):
+        raise ValueError(f"FOLD source {source!r:.80}: expected a path to a .fold file or a FOLD mapping, "
+                         f"got {type(source).__name__}")
     path = Path(source)
     try:
         data = json.loads(path.read_text(encoding="utf-8"))
