@@ -78,6 +78,35 @@ def test_bad_parameters(geometry, kwargs, words):
         assert w in str(err.value)
 
 
+SETTINGS = [
+    ({"maxiter": 0}, ["'maxiter' = 0", "integer >= 1"]),  # (was ri = Ri with status 0)
+    ({"maxiter": 2.5}, ["'maxiter' = 2.5", "integer >= 1"]),
+    ({"nodes": 0}, ["'nodes' = 0", "integer >= 1"]),
+    ({"rtol": 0.0}, ["'rtol' = 0", ">= 1e-15 and <= 0.1"]),  # (was a ZeroDivisionError in recovered_radius)
+    ({"rtol": [1e-5]}, ["'rtol' = [1e-05]", "one number"]),
+    ({"time_rtol": np.nan, "scene": {"attenuation": "coupled"}}, ["'time_rtol' = nan"]),  # (never ended)
+    ({"time_rtol": -1.0, "scene": {"attenuation": "coupled"}}, ["'time_rtol' = -1", ">= 1e-15"]),
+]
+
+
+@pytest.mark.parametrize("kwargs, words", SETTINGS)
+@pytest.mark.parametrize("function", ["temporary", "recovered"])
+def test_bad_solver_settings_are_named_before_any_work(function, kwargs, words):
+    from lasmp.inflation import recovered_radius_result
+
+    call = (lambda **k: temporary_radius_result("ball", **k)) if function == "temporary" else \
+        (lambda **k: recovered_radius_result("ball", T_recovery=600.0, **k))
+    with pytest.raises(ValueError) as info:
+        call(**kwargs)
+    for w in words:
+        assert w in str(info.value)
+
+
+def test_pressure_difference_checks_its_tolerance():
+    with pytest.raises(ValueError, match=r"'rtol' = nan is out of range"):
+        pressure_difference("cylinder", 0.05, rtol=np.nan)
+
+
 def test_bad_choices():
     with pytest.raises(ValueError, match="geometry 'sphere'.*allowed values: 'cylinder', 'ball'"):
         temporary_radius("sphere")

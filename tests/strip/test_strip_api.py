@@ -97,6 +97,8 @@ def test_cleavage_during_irradiation_lowers_the_curvature():
     ({"Ri": 0.03}, ["unknown parameter 'Ri'", "known parameters of the strip"]),
     ({"stretchh": 2.0}, ["did you mean 'stretch'"]),
     ({"rtol": 0.5}, ["'rtol' = 0.5", "<= 0.1"]),
+    ({"rtol": [1e-5]}, ["'rtol' = [1e-05]", "one number"]),
+    ({"maxiter": 0}, ["'maxiter' = 0", "integer >= 1"]),
     ({"scene": {"light_source": "point"}}, ["does not fit geometry 'strip'"]),
     ({"T": [1.0, 2.0], "H": [1e-3, 2e-3, 3e-3]}, ["do not broadcast"]),
 ])

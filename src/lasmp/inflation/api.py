@@ -14,8 +14,7 @@ from lasmp.inflation import blocks, kinematics
 from lasmp.inflation.assemble import METHODS
 from lasmp.inflation.problem import check, set_up
 from lasmp.inflation.result import STATUS, TemporaryRadiusResult
-from lasmp.params.checks import check_choice, check_range
-from lasmp.params.vocabulary import check_value
+from lasmp.params.checks import check_choice, check_range, solver_settings
 from lasmp.status import usable
 
 #: values of ``quadrature=`` (the first is the default)
@@ -82,8 +81,10 @@ def temporary_radius_result(
         Arrays of the broadcast parameter shape.
     """
     check_choice("quadrature", quadrature, QUADRATURES)
-    if not (quadrature == "quad" and rtol is None):
-        check_value("rtol", rtol)  # lasmp.params.vocabulary: 1e-15 <= rtol <= 0.1
+    if quadrature == "quad" and rtol is None:  # (the naive baseline at the libraries' defaults)
+        maxiter, nodes, time_rtol = solver_settings(1e-10, maxiter, nodes, time_rtol)[1:]
+    else:
+        rtol, maxiter, nodes, time_rtol = solver_settings(rtol, maxiter, nodes, time_rtol)
     kw = dict(model=model, rtol=rtol, scene=scene, quadrature=quadrature, maxiter=maxiter, nodes=nodes,
               time_rtol=time_rtol)
     scenes = []
@@ -177,6 +178,7 @@ def pressure_difference(geometry: str, ri, *, network: str = "total", model: str
     check_choice("network", network, NETWORKS)
     check_choice("quadrature", quadrature, [q for q, m in METHODS.items() if m.integrator is not None])
     ri = check_range("ri", ri, lower=0.0, lower_inclusive=False, unit="m")
+    rtol = solver_settings(rtol)[0]
     kw = dict(network=network, model=model, scene=scene, rtol=rtol, quadrature=quadrature)
     blocked = blocks.run(lambda q, prog, ex: {"dP": _pressure_difference(geometry, ex["ri"], q, prog, **kw)},
                          params, program, {"ri": ri},

@@ -53,6 +53,7 @@ from lasmp.inflation import assemble, blocks, quadrature
 from lasmp.inflation.material import radius_and_depth, to_material
 from lasmp.inflation.problem import check
 from lasmp.inflation.result import FIELDS, TemporaryRadiusResult
+from lasmp.params.checks import solver_settings
 from lasmp.params.inflation import defaults
 from lasmp.params.vocabulary import as_float_array, check_value, recovery_value
 from lasmp.scene import resolve
@@ -296,6 +297,9 @@ def recovered_radius_result(geometry: str, *, T_recovery, B=None, sigma0_recover
     RecoveredRadiusResult
         ``x`` = ri_rec [m], arrays of the broadcast parameter shape; ``temporary`` holds ri_temp.
     """
+    if T_recovery is None:
+        raise ValueError("parameter 'T_recovery' = None is not a number: give the recovery time (s, >= 0)")
+    rtol, maxiter, nodes, time_rtol = solver_settings(rtol, maxiter, nodes, time_rtol)
     given = {n: v for n, v in dict(T_recovery=T_recovery, B=B, sigma0_recovery=sigma0_recovery,
                                     power_recovery=power_recovery).items() if v is not None}
     kw = dict(rtol=rtol, scene=scene, model=model, maxiter=maxiter, time_rtol=time_rtol, nodes=nodes)

@@ -13,7 +13,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from lasmp.params.checks import check_range
+from lasmp.params.checks import solver_settings
 from lasmp.params.vocabulary import as_float_array, check_value
 from lasmp.status import usable
 from lasmp.strip import flexure, quadrature
@@ -85,7 +85,7 @@ def temporary_shape_result(*, stretch=None, H=None, I0=None, sigma0=None, A=None
         parameter, mode or scene option, a malformed programme or stage (naming the stage), or a
         graded α in uniaxial mode.
     """
-    check_range("rtol", rtol, lower=1e-15, upper=0.1)
+    rtol, maxiter = solver_settings(rtol, maxiter)[:2]
     given = {n: v for n, v in zip(KEYWORDS, (stretch, H, I0, sigma0, A, T, mu1, mu2)) if v is not None}
     prob = set_up({**given, **params}, scene, mode, program)
     return solve_problem(prob, rtol, maxiter)
@@ -172,7 +172,7 @@ def recovered_shape_result(*, T_recovery, B=None, I0_recovery=None, sigma0_recov
     """
     from lasmp.scene import Scene
 
-    check_range("rtol", rtol, lower=1e-15, upper=0.1)
+    rtol, maxiter = solver_settings(rtol, maxiter)[:2]
     lit = face_index(face, "parameter 'face'")
     sc = Scene() if scene is None else Scene.coerce(scene)
     if sc["recovery_light"] != "temporary":
