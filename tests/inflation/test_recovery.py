@@ -158,17 +158,19 @@ def test_defaults_of_the_recovery_light_are_the_programming_ones():
 
 @pytest.mark.parametrize("geometry", GEOMETRIES)
 @pytest.mark.parametrize("B", [None, 1e-6])
-def test_the_recovery_light_leaves_the_programming_alone(geometry, B):
-    """The recovery's B is the cleaving light's only: a programming schedule that also cleaves (the general
-    law 1.22, regime ``both``) keeps its own B (default 0), so the temporary shape a recovery starts from is
-    temporary_radius's with the same programming arguments, whatever B the recovery is given."""
+def test_the_temporary_radius_of_a_recovery_is_temporary_radius_with_the_same_arguments(geometry, B):
+    """A programming schedule that also cleaves (the general law 1.22, regime ``both``) reads B: a given B is
+    the material's, for both lights; without one the programming keeps its own default (0) while the
+    recovery's is A — either way the recovery starts from temporary_radius's shape for the same arguments
+    (B's default A was handed to the programming, and a given B was not)."""
     kinetics = {"photochemistry": "kinetics"}
     schedule = [{"duration": 600.0, "regime": "both"}]
     res = recovered_radius_result(geometry, T_recovery=100.0, B=B, scene=kinetics, schedule=schedule)
-    alone = temporary_radius_result(geometry, scene=kinetics, schedule=schedule)
+    alone = temporary_radius_result(geometry, scene=kinetics, schedule=schedule, **({} if B is None else {"B": B}))
+    uncleaved = temporary_radius_result(geometry, scene=kinetics, schedule=schedule)
     cleaving = temporary_radius_result(geometry, scene=kinetics, schedule=schedule, B=2e-5)
     assert res.temporary.x == alone.x
-    assert abs(cleaving.x - alone.x) > 1e-3 * (alone.x - defaults(geometry)["Ri"])  # (the schedule does read B)
+    assert abs(cleaving.x - uncleaved.x) > 1e-3 * (uncleaved.x - defaults(geometry)["Ri"])  # (the schedule reads B)
     assert res.x < res.temporary.x
 
 

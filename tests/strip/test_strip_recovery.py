@@ -34,16 +34,17 @@ def test_no_cleaving_dose_leaves_the_temporary_shape(change, face):
 
 
 @pytest.mark.parametrize("B", [None, 1e-6])
-def test_the_recovery_light_leaves_the_programming_alone(B):
-    """The recovery's B is the cleaving light's only: a programming schedule that also cleaves (regime ``both``)
-    keeps its own B (default 0), so the recovery starts from temporary_shape's strip whatever B it is given."""
+def test_the_temporary_shape_of_a_recovery_is_temporary_shape_with_the_same_arguments(B):
+    """A programming schedule that also cleaves (regime ``both``) reads B: a given B is the material's, for
+    both lights; without one the programming keeps its default (0) and the recovery's is A."""
     kinetics = {"photochemistry": "kinetics"}
     schedule = [{"duration": 600.0, "regime": "both"}]
     rec = recovered_shape_result(**DEFAULTS, T_recovery=100.0, B=B, scene=kinetics, schedule=schedule)
-    alone = temporary_shape_result(**DEFAULTS, scene=kinetics, schedule=schedule)
+    alone = temporary_shape_result(**DEFAULTS, scene=kinetics, schedule=schedule, **({} if B is None else {"B": B}))
+    uncleaved = temporary_shape_result(**DEFAULTS, scene=kinetics, schedule=schedule)
     cleaving = temporary_shape_result(**DEFAULTS, scene=kinetics, schedule=schedule, B=2e-5)
     assert rec.temporary.curvature == alone.curvature
-    assert abs(cleaving.curvature - alone.curvature) > 1e-3 * abs(alone.curvature)  # (the schedule does read B)
+    assert abs(cleaving.curvature - uncleaved.curvature) > 1e-3 * abs(uncleaved.curvature)  # (the schedule reads B)
     assert rec.status == 0 and rec.recovery_curvature > 0  # (cleaving the lit face first may overshoot: > 1)
 
 

@@ -229,16 +229,20 @@ def recovery_parameters(geometry: str, params: dict, **given) -> dict:
 def all_parameters(geometry, model, scene, params, given) -> tuple[dict, np.ndarray]:
     """The body's parameters — the call's with the recovery light's (``given``, defaults filled in) — and B.
 
-    The recovery's cleavage constant B is returned apart, checked: the programming law reads its
-    own B (the cleavage phases of a kinetics schedule; default 0), so the temporary shape a
-    recovery starts from is :func:`lasmp.inflation.temporary_radius_result`'s for the same
-    programming arguments, whatever B the recovery is given.
+    The recovery's cleavage constant B is returned apart, checked.  A B the call gives is the
+    material's, for the programming law too (the cleavage phases of a kinetics schedule); the
+    default differs: the recovery's is A, the programming's its own, 0.  Either way the temporary
+    shape a recovery starts from is :func:`lasmp.inflation.temporary_radius_result`'s for the
+    same arguments.
     """
     rec_params = recovery_parameters(geometry, params, **given)
     B = check_value("B", as_float_array("B", rec_params.pop("B")))
     d = defaults(geometry)  # the recovery light's attenuation reads its parameters even where programming does not
     rec_params.update({n: params.get(n, d[n]) for n in light.ATTENUATIONS[resolve(model, scene)["attenuation"]].parameters})
-    return {**params, **rec_params}, B
+    programming = {**params, **rec_params}
+    if given.get("B") is not None:
+        programming["B"] = B
+    return programming, B
 
 
 def combine(temporary, recovered, acts, ok, body, shape) -> RecoveredRadiusResult:
@@ -267,9 +271,10 @@ def recovered_radius_result(geometry: str, *, T_recovery, B=None, sigma0_recover
     T_recovery : array_like
         Recovery irradiation time [s] (≥ 0; 0 returns the temporary radius itself).
     B : array_like, optional
-        Cleavage constant (1.23b) of the recovery light [m²/(W s)] (≥ 0); default: A.  The
-        programming keeps its own B (a kinetics schedule's cleavage phases; default 0): the
-        temporary radius is :func:`lasmp.inflation.temporary_radius_result`'s.
+        Cleavage constant (1.23b) [m²/(W s)] (≥ 0), of the recovery light and, where a kinetics
+        schedule cleaves while programming, of the programming too; default: A for the recovery,
+        0 (its own default) for the programming — the temporary radius is always
+        :func:`lasmp.inflation.temporary_radius_result`'s with the same arguments.
     sigma0_recovery : array_like, optional
         Extinction coefficient of the recovery light [1/m]; default: sigma0.
     power_recovery : array_like, optional

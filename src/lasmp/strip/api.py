@@ -144,7 +144,10 @@ def recovered_shape_result(*, T_recovery, B=None, I0_recovery=None, sigma0_recov
     T_recovery : array_like
         Recovery irradiation time [s] (≥ 0; 0 returns the temporary shape itself).
     B : array_like, optional
-        Cleavage constant (1.23b) [m²/(W s)] (≥ 0); default: A, the formation constant.
+        Cleavage constant (1.23b) [m²/(W s)] (≥ 0), of the cleaving light and, where a kinetics
+        schedule cleaves while programming, of the programming too; default: A (the formation
+        constant) for the recovery, 0 for the programming — the temporary shape is always
+        :func:`temporary_shape_result`'s with the same arguments.
     I0_recovery : array_like, optional
         Intensity of the cleaving light on the lit face [W/m²] (≥ 0); default: I0.
     sigma0_recovery : array_like, optional
@@ -183,7 +186,8 @@ def recovered_shape_result(*, T_recovery, B=None, I0_recovery=None, sigma0_recov
            (("T_recovery", T_recovery), ("B", B), ("I0_recovery", I0_recovery), ("sigma0_recovery", sigma0_recovery))
            if v is not None}
     shape = np.broadcast_shapes(*(v.shape for v in rec.values()))
-    prob = set_up({**given, **params}, sc, mode, program, shape=shape)
+    programming = {**given, **params, **({"B": B} if B is not None else {})}  # a given B is the material's: both lights
+    prob = set_up(programming, sc, mode, program, shape=shape)
     rec = recovery_parameters({**given, **params}, rec, prob.shape, prob.size)
     return recover(prob, solve_problem(prob, rtol, maxiter), rec, lit, rtol, maxiter)
 
