@@ -47,7 +47,7 @@ _TABLE = (
     Status(-2, "max_iterations", "inflation", "maximum number of iterations reached"),
     Status(-3, "non_finite_value", "inflation", "non-finite value encountered"),
     Status(-5, "quadrature_error", "inflation",
-           "root converged but the quadrature error estimate exceeds rtol·ri"),
+           "root converged but the quadrature error estimate exceeds 10·rtol·ri"),
     # origami: path following and the shape-memory cycle
     Status(1, "not_converged", "origami",
            "Newton iterations did not converge within max_iterations, even after max_cutbacks step halvings"),
@@ -87,12 +87,18 @@ def code(solver: str, name: str) -> int:
 def usable(res, name: str, variant: str, messages: Mapping[int, str]) -> np.ndarray:
     """Where a per-point result may be used: converged, or converged with its quadrature estimate above rtol (−5).
 
-    Elsewhere a RuntimeWarning names ``name`` (the function the caller called), how many points
+    A −5 point is kept with a RuntimeWarning that says it is less accurate than asked.  Elsewhere a RuntimeWarning names ``name`` (the function the caller called), how many points
     failed, the first one's index and status (its message from ``messages``) and ``variant``, the
     function that returns the status; the caller's value there is NaN.  ``res`` has ``success``
     and ``status`` arrays of one shape.
     """
     ok = res.success | (res.status == -5)
+    rough = res.status == -5
+    if np.any(rough):  # kept, but said: the value is less accurate than the call asked
+        first = tuple(int(i) for i in np.argwhere(rough)[0]) if np.ndim(res.status) else ()
+        warnings.warn(f"{name}: {int(np.sum(rough))} point(s) are less accurate than rtol asks (first at index "
+                      f"{first}, status -5: {messages.get(-5, '?')}); their values are kept; use {variant} for "
+                      "the error estimates", RuntimeWarning, stacklevel=4)
     if not np.all(ok):
         bad = tuple(int(i) for i in np.argwhere(~ok)[0]) if np.ndim(res.status) else ()
         status = int(res.status[bad])

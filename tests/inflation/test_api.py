@@ -141,3 +141,12 @@ def test_non_converged_points_warn_and_are_nan(monkeypatch):
     with pytest.warns(RuntimeWarning, match="2 point.*did not converge.*status -2"):
         x = solve.temporary_radius("cylinder", T=np.array([1.0, 600.0]))
     assert np.all(np.isnan(x))
+
+
+def test_a_point_less_accurate_than_asked_is_kept_with_a_warning():
+    """Status −5 (converged, error estimate above 10 rtol ri): temporary_radius returns the value, and says so."""
+    res = temporary_radius_result("cylinder", nodes=3)
+    assert res.status == -5 and res.error > 10 * 1e-10 * res.x
+    with pytest.warns(RuntimeWarning, match=r"1 point\(s\) are less accurate than rtol asks .* status -5"):
+        value = temporary_radius("cylinder", nodes=3)
+    assert value == res.x
