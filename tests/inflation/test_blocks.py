@@ -123,6 +123,28 @@ def test_blocked_call_reports_a_bad_value_as_the_unblocked_one(monkeypatch):
     assert messages[0] == messages[1] and "'T'" in messages[0]
 
 
+@pytest.mark.parametrize("function", ["temporary", "recovered"])
+@pytest.mark.parametrize("program", [
+    lambda T: [{"T": T}, {"T": 1.0}],
+    lambda T: [{"T": T}],  # (one stage: solved as the plain call, still named as a stage)
+])
+def test_a_blocked_call_names_a_bad_stage_value_with_the_users_index(monkeypatch, function, program):
+    """The stages are checked before the first block, on the arrays as given: the index is the user's
+    (a block's own index, 37 − 35 = 2, was reported, after solving the blocks before it)."""
+    T = np.full(50, 600.0)
+    T[37] = -1.0
+    call = (lambda **k: temporary_radius_result("ball", **k)) if function == "temporary" else \
+        (lambda **k: recovered_radius_result("ball", T_recovery=1.0, **k))
+    messages = []
+    for block in (10**9, 7):
+        monkeypatch.setattr(blocks, "BLOCK", block)
+        with pytest.raises(ValueError) as error:
+            call(program=program(T))
+        messages.append(str(error.value))
+    assert messages[0] == messages[1]
+    assert messages[0].startswith("program stage 1: parameter 'T' = -1 s (at index (37,))")
+
+
 @pytest.mark.parametrize("geometry", ["cylinder", "ball"])
 @pytest.mark.parametrize("maxiter", [None, 2])  # 2: Newton stops early, many points are left unconverged
 def test_blocks_of_seven_broadcast_and_unconverged(geometry, maxiter, monkeypatch):

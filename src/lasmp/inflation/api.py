@@ -95,7 +95,7 @@ def temporary_radius_result(
         return res.fields()
 
     blocked = blocks.run(solve, params, program, check=lambda: check(geometry, model, scene, params,
-                                                                     quadrature=quadrature))
+                                                                     quadrature=quadrature, program=program))
     if blocked is None:
         return _temporary_radius_result(geometry, params, program, **kw)
     return TemporaryRadiusResult.from_flat(blocked[1], scenes[0], **blocked[0])
@@ -182,7 +182,8 @@ def pressure_difference(geometry: str, ri, *, network: str = "total", model: str
     kw = dict(network=network, model=model, scene=scene, rtol=rtol, quadrature=quadrature)
     blocked = blocks.run(lambda q, prog, ex: {"dP": _pressure_difference(geometry, ex["ri"], q, prog, **kw)},
                          params, program, {"ri": ri},
-                         check=lambda: check(geometry, model, scene, params, quadrature=quadrature))
+                         check=lambda: check(geometry, model, scene, params, quadrature=quadrature,
+                                             program=program))
     if blocked is None:
         return _pressure_difference(geometry, ri, params, program, **kw)
     return blocked[0]["dP"].reshape(blocked[1])

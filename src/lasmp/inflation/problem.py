@@ -18,6 +18,7 @@ from lasmp import light
 from lasmp.inflation import assemble, kinematics
 from lasmp.inflation.pressure import network_pressure, network_pressure_slope
 from lasmp.params.inflation import inflation_parameters
+from lasmp.params.vocabulary import QUANTITIES
 from lasmp.scene import Scene, resolve
 
 
@@ -135,11 +136,16 @@ def set_up(geometry, model="general", scene=None, params=None, *, quadrature="ga
     return Problem(fx, flat, shape, sc)
 
 
-def check(geometry, model="general", scene=None, params=None, *, quadrature="gauss_legendre") -> None:
+def check(geometry, model="general", scene=None, params=None, *, quadrature="gauss_legendre", program=None) -> None:
     """Validate a call as :func:`set_up` does, without broadcasting its parameters (cheap at any size).
 
     A blocked call (:mod:`lasmp.inflation.blocks`) runs this once first, so it reports a bad
-    value exactly as the unblocked call would, before any block is solved.
+    value exactly as the unblocked call would, before any block is solved — the ``program``'s
+    stages too (:func:`lasmp.inflation.program.check_program`), with the index the user's array has.
     """
+    from lasmp.inflation.program import check_program
+
     fx = assemble.effects(resolve(model, scene), geometry, quadrature)
-    inflation_parameters(geometry, fx.parameters, params or {})
+    params = params or {}
+    inflation_parameters(geometry, fx.parameters, params)
+    check_program(program, params["Ri"] if "Ri" in params else QUANTITIES["Ri"].default_for(geometry))

@@ -43,7 +43,7 @@ from lasmp.inflation.material import MaterialGaussLegendre, Networks, radius_and
 from lasmp.inflation.problem import Problem, set_up
 from lasmp.inflation.second_network import layer_centres
 from lasmp.params.checks import stage_mappings
-from lasmp.params.vocabulary import as_float_array, check_value
+from lasmp.params.vocabulary import QUANTITIES, as_float_array, check_value
 from lasmp.photochem.formulas import stage_extent
 
 #: what a stage may give (each defaults to the call's own parameter of that name)
@@ -224,6 +224,24 @@ def stage_arrays(stage: Mapping, prob: Problem, j: int) -> dict:
     return out
 
 
+def check_program(program, Ri) -> None:
+    """The program's form and its stages' values checked as :func:`stage_arrays` checks them, on the arrays as given.
+
+    Cheap at any size (nothing is broadcast to the call's shape): a blocked call runs it first,
+    so a bad stage value is named with its index in the array the user gave, before any work.
+    ``Ri`` [m]: the call's inner radius (a stage's R̄i must not be below it).
+    """
+    stages = parse_program(program)
+    for j, stage in enumerate(stages or ()):
+        for key in STAGE_KEYS:
+            if stage[key] is None:
+                continue
+            try:
+                check_value(key, stage[key], {"Ri": Ri})
+            except ValueError as error:
+                raise ValueError(f"program stage {j + 1}: {error}") from None
+
+
 def set_up_body(geometry, model="general", scene=None, params=None, program=None, *, quadrature="gauss_legendre",
                 shape=()) -> Body:
     """The call's problem (:func:`lasmp.inflation.problem.set_up`) with its stages (``program``, or one).
@@ -246,6 +264,7 @@ def set_up_body(geometry, model="general", scene=None, params=None, program=None
         own = {key: prob.p[key] for key in ("Rbar_o", "wall", "ubar", "Ebar", *STAGE_KEYS) if key in prob.p}
         return Body(prob, [own], single=True)
     if len(stages) == 1:  # one stage: the call's parameters with the stage's values put in
+        check_program(program, params.get("Ri", QUANTITIES["Ri"].default_for(geometry)))  # (named as a stage)
         one = {key: v for key, v in stages[0].items() if v is not None}
         return set_up_body(geometry, model, scene, {**params, **one}, None, quadrature=quadrature, shape=shape)
     chem = prob.fx.photochemistry

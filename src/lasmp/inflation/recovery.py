@@ -319,7 +319,8 @@ def recovered_radius_result(geometry: str, *, T_recovery, B=None, sigma0_recover
         return flat
 
     blocked = blocks.run(solve, params, program, given,
-                         check=lambda: check(geometry, model, scene, all_parameters(geometry, model, scene, params, given)[0]))
+                         check=lambda: check(geometry, model, scene, all_parameters(geometry, model, scene, params, given)[0],
+                                             program=program))
     if blocked is None:
         return _recovered_radius_result(geometry, params, program, given, **kw)
     flat, shape = blocked
