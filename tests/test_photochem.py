@@ -99,6 +99,22 @@ def test_phase_validation_and_coercion():
         Phase(-1.0)
 
 
+
+@pytest.mark.parametrize("schedule, words", [
+    ([{"durtion": 600.0}], ["unknown key 'durtion'", "did you mean 'duration'"]),  # (were TypeErrors)
+    ([{"scale": 1.0}], ["no 'duration'"]),
+    (600.0, ["'schedule' = 600.0", "a list of phases"]),
+    ([600.0], ["schedule phase 600.0", "expected a mapping"]),
+])
+def test_a_bad_schedule_is_named(schedule, words):
+    from lasmp.inflation import temporary_radius
+
+    with pytest.raises(ValueError) as info:
+        temporary_radius("cylinder", scene={"photochemistry": "kinetics"}, schedule=schedule)
+    for w in words:
+        assert w in str(info.value)
+
+
 def test_effect_members_share_one_protocol():
     I = np.array([0.0, 1.0, 1e3])
     p = {"A": 2e-5, "T": 600.0, "B": 0.0, "schedule": None}

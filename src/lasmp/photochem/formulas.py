@@ -15,7 +15,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lasmp.params.checks import check_choice, check_range
+from lasmp.params.checks import check_choice, check_range, suggest
 
 REGIMES = ("formation", "cleavage", "both")
 
@@ -166,9 +166,25 @@ class Phase:
         """A Phase from a Phase, a mapping (as in a YAML file) or a (duration, scale, regime) tuple."""
         if isinstance(value, Phase):
             return value
+        keys = ("duration", "scale", "regime")
         if isinstance(value, Mapping):
+            unknown = [k for k in value if k not in keys]
+            if unknown or "duration" not in value:
+                what = f"unknown key {unknown[0]!r}{suggest(unknown[0], keys)}" if unknown else "no 'duration'"
+                raise ValueError(f"schedule phase {dict(value)!r}: {what}; a phase is {{duration, scale, regime}}")
             return cls(**value)
-        return cls(*value)
+        if isinstance(value, (list, tuple)) and 1 <= len(value) <= 3:
+            return cls(*value)
+        raise ValueError(f"schedule phase {value!r}: expected a mapping {{duration, scale, regime}} or a "
+                         "(duration, scale, regime) tuple")
+
+    @staticmethod
+    def schedule(value) -> list[Phase]:
+        """The phases of a ``schedule`` (a sequence of what :meth:`coerce` takes), or a ValueError naming it."""
+        if isinstance(value, (str, bytes, Mapping)) or not isinstance(value, (list, tuple)):
+            raise ValueError(f"parameter 'schedule' = {value!r:.80}: expected a list of phases "
+                             "{duration, scale, regime}")
+        return [Phase.coerce(p) for p in value]
 
     def to_dict(self) -> dict:
         return {"duration": float(self.duration), "scale": float(self.scale), "regime": self.regime}

@@ -28,7 +28,7 @@ class Kinetics:
     @staticmethod
     def schedule(params) -> list[Phase]:
         given = params.get("schedule")
-        return [Phase.coerce(p) for p in given] if given is not None else default_schedule(params["T"])
+        return Phase.schedule(given) if given is not None else default_schedule(params["T"])
 
     def extent(self, intensity, params):
         return kinetics_extent(intensity, self.schedule(params), params["A"], params["B"])
