@@ -150,3 +150,20 @@ def test_a_point_less_accurate_than_asked_is_kept_with_a_warning():
     with pytest.warns(RuntimeWarning, match=r"1 point\(s\) are less accurate than rtol asks .* status -5"):
         value = temporary_radius("cylinder", nodes=3)
     assert value == res.x
+
+
+@pytest.mark.parametrize("call, words", [
+    (lambda: temporary_radius_result("cylinder", program=[{"Rbar_i": [.05, .06]}, {"Rbar_i": [.05, .06, .07]}]),
+     ["program stage 1: Rbar_i (2,)", "program stage 2: Rbar_i (3,)"]),
+    (lambda: __import__("lasmp.inflation", fromlist=["x"]).recovered_radius_result(
+        "cylinder", T_recovery=[1.0, 2.0, 3.0], B=[1e-5, 2e-5]), ["T_recovery (3,)", "B (2,)"]),
+    (lambda: pressure_difference("cylinder", [0.04, 0.05], T=[1.0, 2.0, 3.0]), ["T (3,)", "ri (2,)"]),
+    (lambda: alpha_profile("cylinder", [0.1, 0.2], T=[1.0, 2.0, 3.0]), ["T (3,)", "depth (2,)"]),
+])
+def test_arrays_that_do_not_broadcast_are_named_with_their_shapes(call, words):
+    """Parameters, program stages and the call's own arrays alike (numpy's 'shape mismatch' named none)."""
+    with pytest.raises(ValueError) as info:
+        call()
+    assert "do not broadcast to one shape" in str(info.value)
+    for w in words:
+        assert w in str(info.value)

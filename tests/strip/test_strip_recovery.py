@@ -137,6 +137,7 @@ def test_recovered_shape_is_the_result_where_converged():
 
 @pytest.mark.parametrize("change, words", [
     ({"face": "side"}, ["'face'", "'side'", "'front', 'back'"]),
+    ({"T_recovery": [1.0, 2.0, 3.0], "B": [1e-5, 2e-5]}, ["do not broadcast", "T_recovery (3,)", "B (2,)"]),
     ({"T_recovery": -1.0}, ["'T_recovery'", "-1", ">= 0"]),
     ({"B": -1e-5}, ["'B'", "-1e-05", ">= 0"]),
     ({"sigma0_recovery": -1.0}, ["'sigma0_recovery'", ">= 0"]),

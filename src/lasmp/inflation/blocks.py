@@ -49,12 +49,25 @@ def _arrays(params: Mapping, program, extra: Mapping):
     return out
 
 
+def _label(key) -> str:
+    """How a user names an argument of ``_arrays``: 'T', 'program stage 2: T', 'ri'."""
+    return f"program stage {key[1] + 1}: {key[2]}" if key[0] == "stage" else key[1]
+
+
 def _shape(arrays):
-    """Broadcast shape of the arguments, or None where they do not broadcast (the solver then says so)."""
+    """Broadcast shape of the arguments.
+
+    Raises
+    ------
+    ValueError
+        Where they do not broadcast, naming each array argument and its shape (parameters,
+        program stages and the call's own arrays alike: numpy's message names none of them).
+    """
     try:
         return np.broadcast_shapes(*(a.shape for a in arrays.values()))
     except ValueError:
-        return None
+        shapes = ", ".join(f"{_label(k)} {a.shape}" for k, a in arrays.items() if a.ndim)
+        raise ValueError(f"the arguments' arrays do not broadcast to one shape: {shapes}") from None
 
 
 def _block_call(arrays, shape, index, params, program, extra):
@@ -111,8 +124,13 @@ def run(solve: Callable, params: Mapping, program=None, extra: Mapping | None = 
     -------
     (dict, tuple) or None
         Flat arrays of all points and the broadcast shape; None where the call has at most one
-        block of points, or arguments that are not numeric or do not broadcast (the unblocked
-        call then runs as it is and reports them).
+        block of points, or arguments that are not numeric (the unblocked call then runs as it
+        is and reports them).
+
+    Raises
+    ------
+    ValueError
+        If the arrays do not broadcast (naming each and its shape), whatever their size.
     """
     block = BLOCK if block is None else int(block)
     extra = dict(extra or {})
@@ -120,9 +138,9 @@ def run(solve: Callable, params: Mapping, program=None, extra: Mapping | None = 
                                 not all(isinstance(s, Mapping) for s in program)):
         return None  # (the unblocked call says what is wrong with it)
     arrays = _arrays(params, program, extra)
-    shape = None if arrays is None else _shape(arrays)
-    if shape is None:
+    if arrays is None:
         return None
+    shape = _shape(arrays)
     size = int(np.prod(shape, dtype=np.int64))
     if size <= block:
         return None
