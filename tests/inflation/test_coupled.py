@@ -91,6 +91,27 @@ def test_recovery_matches_the_method_of_lines_in_time(geometry, light):
 
 
 @pytest.mark.parametrize("geometry", GEOMETRIES)
+@pytest.mark.parametrize("rtol", [1e-3, 1e-6])
+def test_the_error_estimate_bounds_the_error(geometry, rtol):
+    """Against the same solve at rtol = 1e-13 (a tolerance 1e7 times tighter), over random points and the
+    point where |ri(tol) − ri(10 tol)|/9 fell 9× short (the estimate now takes the integrator's tolerance
+    as a floor: lasmp.inflation.current.with_integration_error)."""
+    rng = np.random.default_rng(11)
+    n, Ri = 24, 0.03
+    kw = dict(T=10 ** rng.uniform(-1, 6, n), sigma0=10 ** rng.uniform(0, 7, n),
+              Rbar_i=Ri * (1 + 10 ** rng.uniform(-6, 1, n)), mu2=10 ** rng.uniform(3, 9, n),
+              Ro=Ri * (1 + 10 ** rng.uniform(-3, 1, n)))
+    worst = dict(T=69231.86536258922, sigma0=877596.5035349639, Rbar_i=0.037874051261064384,
+                 mu2=440314.6802833972, Ro=0.03495896187131602)  # (the ball's shortfall seen at rtol 1e-3)
+    kw = {k: np.append(v, worst[k]) for k, v in kw.items()}
+    res = temporary_radius_result(geometry, scene=COUPLED, rtol=rtol, **kw)
+    ref = temporary_radius_result(geometry, scene=COUPLED, rtol=1e-13, **kw)
+    ok = (res.status == 0) & (ref.status == 0)
+    assert ok.sum() >= n - 2
+    assert np.all(np.abs(res.displacement - ref.displacement)[ok] <= res.error[ok] + ref.error[ok])
+
+
+@pytest.mark.parametrize("geometry", GEOMETRIES)
 def test_a_second_stage_at_the_same_radius_continues_the_first(geometry):
     """The light of stage 2 sees the α stage 1 left: together they are one stage of the summed time."""
     Rbar_i = defaults(geometry)["Rbar_i"]

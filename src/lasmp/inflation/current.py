@@ -284,12 +284,17 @@ def recover(body, temporary, rec, rtol, maxiter=None, n=None, time_rtol=None, fi
 
 
 def with_integration_error(solve_at, tol: float, rtol: float):
-    """``solve_at(tol)`` with the integrator's error added to its estimate: |ri(tol) − ri(10 tol)|/9.
+    """``solve_at(tol)`` with the integrator's error added to its estimate: max(|ri(tol) − ri(10 tol)|, tol |ri − Ri|).
 
-    (The global error of an integrator with tolerance-proportional error control scales with its
-    tolerance.)  A point whose estimate then exceeds 10 rtol ri gets status −5.
+    Were the integrator's global error proportional to its tolerance, |ri(tol) − ri(10 tol)|/9
+    would be it.  Against references at rtol = 1e-13 (the coupled extinction, 2 × 200 random
+    points over T, σ0, R̄i, μ2, Ro at rtol 1e-3, 1e-6, 1e-10) it is not: that estimate fell short
+    of the true error by up to 27×, the plain difference by up to 9×, while the true error stayed
+    below tol |ri − Ri| (0.85 of it at most).  So the estimate is the larger of the plain
+    difference and tol |ri − Ri|, which bounded the error at every one of those points.  A point
+    whose estimate then exceeds 10 rtol ri gets status −5.
     """
     res, loose = solve_at(tol), solve_at(10 * tol)
-    res.error = res.error + np.abs(res.displacement - loose.displacement) / 9.0
+    res.error = res.error + np.maximum(np.abs(res.displacement - loose.displacement), tol * np.abs(res.displacement))
     res.status[(res.status == 0) & (res.error > 10 * rtol * res.x)] = -5
     return res

@@ -150,16 +150,16 @@ class EquilibriumResult:
 
 
 def start_state(model, u0, reference_angles):
-    """The start of a solve: displacements (n_dofs,) [m], zero if ``u0`` is None, and the hinge angles [rad].
+    """The start of a solve, checked: displacements (n_dofs,) [m] (zero if ``u0`` is None) and the
+    reference hinge angles [rad] as floats (None if not given).
 
-    ``reference_angles`` (one per hinge, for unwrapping; default from ``u0``) and ``u0`` are checked:
-    the right length, finite.
+    Both must have the right length and be finite.
     """
     u_full = np.zeros(model.n_dofs) if u0 is None else check_finite_vector("u0", u0, model.n_dofs, "m").copy()
-    ref = model.hinge_angles(u_full)
     if reference_angles is not None:
-        ref = model.hinge_angles(u_full, check_finite_vector("reference_angles", reference_angles, ref.size, "rad"))
-    return u_full, ref
+        reference_angles = check_finite_vector("reference_angles", reference_angles,
+                                               model.hinge_angles(u_full).size, "rad")
+    return u_full, reference_angles
 
 
 def equilibrate(model, u0, load_factor, *, reference_angles=None, max_iterations=50,
@@ -188,9 +188,9 @@ def equilibrate(model, u0, load_factor, *, reference_angles=None, max_iterations
     check_range("load_factor", load_factor)
     check_count("max_iterations", max_iterations, 0)
     free = model.free
-    u_full, given = start_state(model, u0, reference_angles)
+    u_full, reference_angles = start_state(model, u0, reference_angles)
     u = u_full[free].copy()
-    ref = model.hinge_angles(model.expand(u), None if reference_angles is None else given)
+    ref = model.hinge_angles(model.expand(u), reference_angles)
     st = model.state(model.expand(u), load_factor, ref)
     R = load_factor * st.load - st.internal_force
     r0 = float(np.linalg.norm(R))

@@ -229,9 +229,11 @@ def follow_path(
     strategy = make_control(control, model, control_dof)
     free = model.free
 
-    u_full, ref = start_state(model, u0, reference_angles)
+    u_full, reference_angles = start_state(model, u0, reference_angles)
     u = u_full[free].copy()
     lam = float(load_factor0)
+    ref = model.hinge_angles(u_full) if reference_angles is None else reference_angles
+    ref = model.hinge_angles(u_full, ref)
 
     hist_u, hist_lam, hist_th, hist_it = [model.expand(u)], [lam], [ref.copy()], [0]
     position = strategy.position
