@@ -31,9 +31,9 @@ a batch of N points one point may then err √N times more than the norm, so the
 tolerance is ``time_rtol``/√N: the guarantee holds per point.
 
 *Error*: the final ri is solved by :func:`lasmp.inflation.root_search.solve` on the tabulated α
-(root and quadrature error, as for the temporary radius), plus the time integration's,
-estimated from a second integration at 10·``time_rtol``: |ri − ri_loose|/9 (the global error
-of a tolerance-proportional integrator scales with its tolerance).
+(root and quadrature error, as for the temporary radius), plus the time integration's: the
+larger of |ri − ri_loose| (a second integration at 10·``time_rtol``) and ``time_rtol``·|ri − Ri|
+(:func:`with_integration_error` says why not |ri − ri_loose|/9).
 """
 
 from __future__ import annotations
