@@ -1,7 +1,7 @@
 # An example of adding a study: drop a file like this into config/sweeps/ and rerun
 # `snakemake` (or `make run`); only this study's jobs are computed, into
 # results/example_mu2.h5 and results/figures/example_mu2_<geometry>.png|svg.
-# The file's stem names the study. Schema: workflow/schemas/study.schema.yaml.
+# The file's stem names the study. Schema: `python -m lasmp.config_schema` prints it (generated from lasmp's registries).
 #
 # kind:      temporary_radius | alpha_profile (needs sweep.depth) |
 #            pressure_path (needs sweep.ri) | origami_cycle (with patterns, sweep.Kstar)

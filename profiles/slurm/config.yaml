@@ -10,7 +10,7 @@ rerun-triggers: [mtime, params, input]
 latency-wait: 60            # seconds to wait for outputs on a shared filesystem
 retries: 1
 # Jobs sized by their cost (lasmp.sweep.points_per_job): half a minute of estimated work each
-# on a cluster instead of the 3 s of config/config.yaml, so a job's start-up (1.2-1.7 s: its
+# on a cluster instead of the 3 s of config/config.yaml, so a job's start-up (0.5-0.8 s: its
 # imports and a first solve, benchmarks/bench_startup.py) is a few per cent of it and a
 # 1e9-point study is hundreds of jobs, not hundreds of thousands (README: "A study of 10^7
 # points end to end, and one of 10^9"). An inflation job of 3e6 points peaks at about 1.6 GB

@@ -5,7 +5,7 @@ The entry (YAML shown; coordinates in metres, after ``scale``)::
     pattern:
       fold: patterns/sheet.fold          # the file, relative to base_dir
       name: sheet                        # the store's pattern name (default: the file's stem)
-      scale: 0.001                       # metres per unit, if the file has no frame_unit
+      scale: 0.001                       # metres per file unit (overrides the file's frame_unit)
       frame: 0                           # 0 = key frame
       flat_folds: bending                # or fold
       fold_angles: fold                  # or rest, ignore
@@ -265,7 +265,7 @@ def schema() -> dict:
                      "type": "string", "minLength": 1},
             "name": {"description": "the pattern's name in the store (default: the file's stem)",
                      "type": "string", "pattern": r"^[A-Za-z0-9][A-Za-z0-9_.-]*$"},
-            "scale": {"description": "metres per file unit (when the file has no frame_unit)",
+            "scale": {"description": "metres per file unit (overrides the file's frame_unit)",
                       "type": "number", "exclusiveMinimum": 0},
             "frame": {"type": "integer"}, "flat_folds": {"enum": list(FLAT_FOLDS)},
             "fold_angles": {"enum": list(FOLD_ANGLES)}, "scheme": {"enum": ["N5B8", "N4B5"]},
