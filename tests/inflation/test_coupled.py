@@ -93,7 +93,8 @@ def test_recovery_matches_the_method_of_lines_in_time(geometry, light):
 @pytest.mark.parametrize("geometry", GEOMETRIES)
 @pytest.mark.parametrize("rtol", [1e-3, 1e-6])
 def test_the_error_estimate_bounds_the_error(geometry, rtol):
-    """Against the same solve at rtol = 1e-13 (a tolerance 1e7 times tighter), over random points and the
+    """Against the same solve at rtol = 1e-12 (a tolerance 1e6 times tighter or more; at 1e-13 the batch's
+    integration tolerance, rtol/√N, would go below solve_ivp's floor), over random points and the
     point where |ri(tol) − ri(10 tol)|/9 fell 9× short (the estimate now takes the integrator's tolerance
     as a floor: lasmp.inflation.current.with_integration_error)."""
     rng = np.random.default_rng(11)
@@ -105,7 +106,7 @@ def test_the_error_estimate_bounds_the_error(geometry, rtol):
                  mu2=440314.6802833972, Ro=0.03495896187131602)  # (the ball's shortfall seen at rtol 1e-3)
     kw = {k: np.append(v, worst[k]) for k, v in kw.items()}
     res = temporary_radius_result(geometry, scene=COUPLED, rtol=rtol, **kw)
-    ref = temporary_radius_result(geometry, scene=COUPLED, rtol=1e-13, **kw)
+    ref = temporary_radius_result(geometry, scene=COUPLED, rtol=1e-12, **kw)
     ok = (res.status == 0) & (ref.status == 0)
     assert ok.sum() >= n - 2
     assert np.all(np.abs(res.displacement - ref.displacement)[ok] <= res.error[ok] + ref.error[ok])
