@@ -198,3 +198,22 @@ def test_combining_files_keeps_every_string_whole(tmp_path):
     back = store.open_store(store.write_atomic(combined, tmp_path / "all.h5"))
     assert back["response_long_name"].values.tolist() == ["fold angle", "relative height H/H0, a longer text"]
     assert back["pattern"].values.tolist() == ["bird", "kresling"]
+
+
+def test_open_study_finds_the_store_by_name_beside_its_job_folder(tmp_path, monkeypatch):
+    """results/<name>/ (the job files) and results/<name>.h5 (the store) sit side by side: a name opens the
+    store from any working directory — the folder is no path to a study (it was opened as one)."""
+    results = tmp_path / "results"
+    (results / "grid" / "jobs").mkdir(parents=True)
+    ds = xr.Dataset({"ri_temp": ("T", np.array([1.0, 2.0]))}, coords={"T": [60.0, 600.0]})
+    store.write_atomic(ds, results / "grid.h5")
+    for cwd in (tmp_path, results):
+        monkeypatch.chdir(cwd)
+        with lasmp.open_study("grid", results=results) as opened:
+            np.testing.assert_array_equal(opened["ri_temp"].values, [1.0, 2.0])
+    with pytest.raises(ValueError, match=r"no study store .*nothing\.h5.*run the study first"):
+        lasmp.open_study("nothing", results=results)
+    half = results / "half.h5"
+    half.write_bytes((results / "grid.h5").read_bytes()[:3000])
+    with pytest.raises(ValueError, match=r"half\.h5' is not a complete study store"):
+        lasmp.open_study(half)

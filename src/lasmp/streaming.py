@@ -250,8 +250,12 @@ def open_study(name_or_path, results: str | os.PathLike = "results"):
     import xarray as xr
 
     path = Path(name_or_path)
-    if path.suffix != ".h5" and not path.exists():
-        path = Path(results) / f"{name_or_path}.h5"
-    if not path.exists():
+    if not str(name_or_path) or (path.suffix != ".h5" and not path.is_file()):  # a name (results/<name>/ is
+        path = Path(results) / f"{name_or_path}.h5"                              # its job folder, not a store)
+    if not path.is_file():
         raise ValueError(f"no study store {str(path)!r}: run the study first (snakemake --cores 2 {path.stem})")
-    return xr.open_dataset(path, engine=ENGINE, chunks={})
+    try:
+        return xr.open_dataset(path, engine=ENGINE, chunks={})
+    except OSError as error:  # (HDF5's messages name neither the file nor what it should be)
+        raise ValueError(f"{str(path)!r} is not a complete study store (an HDF5 file written by the combine): "
+                         f"{error}") from None
