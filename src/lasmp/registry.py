@@ -104,7 +104,10 @@ class Registry(Mapping, Generic[T]):
 
     def __contains__(self, name) -> bool:
         self._load()
-        return name in self._members
+        try:
+            return name in self._members
+        except TypeError:  # an unhashable value (a list, a mapping) names no member
+            return False
 
     def __getitem__(self, name: str) -> T:
         self._load()

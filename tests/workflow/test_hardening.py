@@ -113,6 +113,30 @@ def test_errors_of_studies_in_the_config_name_the_config():
         load_run({"studies": {"a": {"kind": "temporary_radius", "rtol": 0.5}}}, {})
 
 
+@pytest.mark.parametrize("settings, words", [
+    ({"chunk_size": -3}, ["'chunk_size' = -3", "integer >= 1"]),  # (planned 0 jobs, silently)
+    ({"chunk_size": 2.5}, ["'chunk_size' = 2.5"]),
+    ({"max_points": 0}, ["'max_points' = 0"]),
+    ({"job_seconds": np.nan}, ["'job_seconds' = nan", "> 0 s"]),
+    ({"job_seconds": -1.0}, ["'job_seconds' = -1 s"]),  # (gave one point a job, silently)
+])
+def test_the_planners_settings_are_checked(settings, words):
+    with pytest.raises(ValueError) as err:
+        studies.plan_study("x", {"kind": "temporary_radius", "geometry": "cylinder", "sweep": {"T": [1.0, 10.0]}},
+                           **settings)
+    for w in words:
+        assert w in str(err.value)
+
+
+def test_heal_refuses_a_damaged_file_that_is_no_job_of_the_study_and_keeps_it(tmp_path):
+    study = studies.plan_study("x", {"kind": "temporary_radius", "geometry": "cylinder", "sweep": {"T": [1.0, 10.0]}})
+    stranger = tmp_path / "9999-deadbeef.h5"
+    stranger.write_bytes(b"not an HDF5 file")
+    with pytest.raises(ValueError, match=r"9999-deadbeef\.h5' cannot be read .* is not a job file of study 'x'"):
+        studies.heal(study.plan(), [str(stranger)])
+    assert stranger.exists()
+
+
 def test_the_size_guard_stops_a_huge_study_at_plan_time_without_making_its_grid():
     big = {"kind": "temporary_radius", "sweep": {"T": {"start": 1, "stop": 2, "num": 100_000_000}}}
     with pytest.raises(ValueError, match=r"has 200,000,000 points .* more than max_points = 5,000,000; .*max_points"):

@@ -65,6 +65,14 @@ def plan_study(name: str, cfg: Mapping, *, chunk_size: int | None = None, max_po
     """
     if not isinstance(cfg, Mapping):
         raise ValueError(f"study {name!r} is {type(cfg).__name__} {cfg!r}, not a mapping of keys (kind, sweep, ...)")
+    from lasmp.params.checks import check_count, check_range
+
+    if chunk_size is not None:  # (the study's own chunk_size and max_points are checked with its keys)
+        chunk_size = check_count("chunk_size", chunk_size, 1)
+    if max_points is not None:
+        max_points = check_count("max_points", max_points, 1)
+    if job_seconds is not None:
+        job_seconds = float(check_range("job_seconds", job_seconds, lower=0.0, lower_inclusive=False, unit="s"))
     the_kind = kind(cfg.get("kind"), f"study {name!r}: kind")
     the_kind.settings = {"job_seconds": job_seconds}
     study = the_kind.plan(name, cfg, chunk_size=chunk_size, max_points=max_points)
@@ -169,6 +177,10 @@ def heal(study_plan: Mapping, paths, log=None) -> list[str]:
         damaged = bad.problems
     jobs = {job.name: job for job in
             plan_study(study_plan["name"], study_plan["config"], **study_plan.get("settings", {})).jobs}
+    strangers = [p for p in damaged if Path(p).stem not in jobs]
+    if strangers:  # (checked before anything is removed: such a file is no job of this study to recompute)
+        raise ValueError(f"{strangers[0]!r} cannot be read ({damaged[strangers[0]]}) and is not a job file of study "
+                         f"{study_plan['name']!r}: remove it, or combine the study's own job files")
     for path, why in damaged.items():
         if log:
             log(f"job file {path} cannot be read ({why}); removed and recomputed")
