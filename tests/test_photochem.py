@@ -39,6 +39,32 @@ def test_kinetics_step_matches_solve_ivp(alpha0, a, b, t):
     assert kinetics_step(alpha0, a, b, t) == pytest.approx(ivp(alpha0, a, b, t), rel=1e-9, abs=1e-12)
 
 
+def _kinetics_step_mpmath(alpha0, a, b, t):
+    """The Riccati solution of kinetics_step's docstring in 50 digits (no cancellation to fear there)."""
+    import mpmath as mp
+
+    with mp.workdps(50):
+        alpha0, a, b, t = map(mp.mpf, (alpha0, a, b, t))
+        D = mp.sqrt(b * (4 * a + b))
+        am = 2 * a / (2 * a + b + D) if 2 * a + b + D > 0 else mp.mpf(1)
+        y0 = alpha0 - am
+        phi = -mp.expm1(-D * t) / D if D * t > 0 else t
+        return float(am + y0 * mp.exp(-D * t) / (1 - a * y0 * phi))
+
+
+def test_kinetics_step_keeps_its_relative_accuracy_at_small_doses_and_long_times():
+    """Against 50 digits: the tiny extents of a small dose (α₋ + y cancelled there: a t = 1e-16 gave 0, 1e-12
+    an error of 9e-5) and the long tails of cleavage, and random cases across the regimes, to 1e-13."""
+    rng = np.random.default_rng(3)
+    cases = [(0.0, 1e-16, 0.0, 1.0), (0.0, 1e-12, 0.0, 1.0), (0.0, 1e-10, 1e-10, 1.0), (0.7, 0.0, 1e-3, 1e5),
+             (1.0, 0.0, 1.0, 700.0), (0.9, 1.0, 1.0, 3.0), (0.0, 1.0, 0.0, 1e6)]
+    cases += [(rng.uniform(0, 1), 10 ** rng.uniform(-12, 3), 10 ** rng.uniform(-12, 3) * (rng.uniform() < 0.7),
+               10 ** rng.uniform(-3, 4)) for _ in range(300)]
+    for case in cases:
+        assert float(kinetics_step(*case)) == pytest.approx(_kinetics_step_mpmath(*case), rel=1e-13, abs=0), case
+    np.testing.assert_allclose(kinetics_step(0.0, 1e-16, 0.0, 1.0), closed_form_extent(1.0, 1e-16, 1.0), rtol=1e-15)
+
+
 def test_formation_only_is_closed_form():
     A, I, t = 2e-5, np.array([0.0, 10.0, 1e3, 1e6]), 600.0
     assert np.allclose(kinetics_step(0.0, A * I, 0.0, t), closed_form_extent(A, I, t), rtol=1e-14, atol=0)

@@ -28,6 +28,8 @@ def as_numbers(name: str, value) -> np.ndarray:
         raw = np.asarray(value)
         if raw.dtype.kind == "O":  # numpy would turn None into NaN: convert element by element
             return np.vectorize(float, otypes=[float])(raw) if raw.size else raw.astype(float)
+        if raw.dtype.kind in "bc":  # (True is no length, and 1+2j no real number: numpy would take 1.0)
+            raise TypeError
         return raw.astype(float)
     except (TypeError, ValueError):
         raise ValueError(f"parameter {name!r} = {value!r} is not a number or an array of numbers") from None

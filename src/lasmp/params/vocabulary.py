@@ -193,13 +193,17 @@ def check_value(name: str, value, given: Mapping | None = None) -> np.ndarray:
     ValueError
         Naming the parameter, the (first) offending value and what is allowed.
     """
-    p = QUANTITIES[name]
+    p = QUANTITIES[name] if name in QUANTITIES else quantity(name)  # (a plug-in's: loaded on first use)
+    if not isinstance(p, Parameter):
+        raise ValueError(f"{name!r} is a quantity, not a parameter with a range to check")
     arr = as_float_array(name, value)
     kw = {"unit": p.unit_text}
     for side in ("lower", "upper"):
         bound = getattr(p, side)
         if isinstance(bound, str):
-            kw[side], kw[f"{side}_name"] = (given or {})[bound], bound
+            if bound not in (given or {}):
+                raise ValueError(f"checking parameter {name!r} needs the value of {bound!r}, its {side} bound, in given=")
+            kw[side], kw[f"{side}_name"] = given[bound], bound
         elif bound is not None:
             kw[side] = bound
         kw[f"{side}_inclusive"] = getattr(p, f"{side}_inclusive")

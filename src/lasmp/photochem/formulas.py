@@ -85,8 +85,16 @@ def kinetics_step(alpha0, a, b, t) -> np.ndarray:
     with np.errstate(divide="ignore", invalid="ignore"):
         alpha_minus = np.where(denom > 0, 2.0 * a / np.where(denom > 0, denom, 1.0), 1.0)
     y0 = alpha0 - alpha_minus
-    y = y0 * np.exp(-D * t) / (1.0 - a * y0 * _phi(D, t))
-    return alpha_minus + y
+    phi = _phi(D, t)
+    grow = 1.0 - a * y0 * phi
+    # α = α₋ + y where α falls to α₋ from above (y0 > 0: both terms ≥ 0), and α = α0 + (y − y0),
+    # y − y0 = y0 φ (a y0 − D)/(1 − a y0 φ) with φ = (1 − e^{−Dt})/D, where it rises from below
+    # (both terms ≥ 0 again): each sum is free of cancellation in its own regime, so (2.5)'s
+    # a t/(1 + a t) keeps its relative accuracy at small doses (α₋ + y lost it: 0 at a t = 1e-16)
+    # and pure cleavage its α0 e^{−b t} at long times.
+    falling = alpha_minus + y0 * np.exp(-D * t) / grow
+    rising = alpha0 + y0 * (a * y0 - D) * phi / grow
+    return np.where(y0 > 0, falling, rising)
 
 
 def stage_extent(free, dose) -> np.ndarray:
