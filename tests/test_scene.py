@@ -167,3 +167,15 @@ def test_kinetics_default_schedule_follows_array_T():
     a = temporary_radius("ball", scene={"photochemistry": "kinetics"}, T=T)
     b = temporary_radius("ball", T=T)
     assert a.shape == (4,) and np.allclose(a, b, rtol=1e-11, atol=0)
+
+
+def test_a_scene_that_is_not_json_is_named():
+    with pytest.raises(ValueError, match=r"scene '\{bad' is not valid JSON"):
+        Scene.coerce("{bad")
+
+
+def test_a_status_that_is_no_code_is_unknown_not_truncated():
+    from lasmp.status import describe
+
+    assert describe(2.7) == "unknown status 2.7" and describe(float("nan")) == "unknown status nan"
+    assert describe(2.0) == describe(2) != describe(2.7)

@@ -108,6 +108,8 @@ def test_measure_checks_its_arguments():
         accuracy.measure("origami_bird_newton_rtol", methods=("fast",), tolerances=(1e-2,))
     with pytest.raises(ValueError, match=r"tolerances.*0"):
         accuracy.measure("origami_bird_newton_rtol", tolerances=(0.0,))
+    with pytest.raises(ValueError, match=r"'repeats' = 0 is out of range: must be an integer >= 1"):
+        accuracy.measure("inflation_cylinder_defaults", repeats=0, tolerances=(1e-6,))  # (was status −100 a method)
     with pytest.raises(ValueError, match=r"knob"):
         accuracy.origami_methods("bird", "rtol")
 

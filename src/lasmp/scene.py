@@ -271,7 +271,14 @@ class Scene(Mapping):
 
     @classmethod
     def from_json(cls, text: str) -> Scene:
-        return cls(json.loads(text))
+        try:
+            options = json.loads(text)
+        except json.JSONDecodeError as error:
+            raise ValueError(f"scene {text!r:.80} is not valid JSON ({error}); give a mapping of scene options, "
+                             "its JSON text or a named scene") from None
+        if not isinstance(options, dict):
+            raise ValueError(f"scene {text!r:.80}: expected a JSON object of scene options")
+        return cls(options)
 
     def replace(self, **options: str) -> Scene:
         """A copy with some options changed."""

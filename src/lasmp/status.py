@@ -67,6 +67,12 @@ CONVERGED = 0
 
 def describe(code: int) -> str:
     """The message of a status code (``"unknown status <code>"`` for a code not in the table)."""
+    try:
+        whole = float(code) == int(code)
+    except (TypeError, ValueError, OverflowError):  # (NaN, inf, a string)
+        whole = False
+    if not whole:
+        return f"unknown status {code!r}"  # (not truncated to a code: 2.7 is no status 2)
     status = STATUS.get(int(code))
     return status.message if status else f"unknown status {int(code)}"
 

@@ -11,7 +11,7 @@ from lasmp.accuracy.methods import (
     mp_relative_error, origami_methods, origami_reference,
 )
 from lasmp.accuracy.problems import KNOBS, ORIGAMI_REFERENCE_OPTIONS, PROBLEMS, STATUS_NOT_MEASURED
-from lasmp.params.checks import check_choice, check_range
+from lasmp.params.checks import check_choice, check_count, check_range
 
 # --------------------------------------------------------------------------- the study
 
@@ -46,8 +46,8 @@ def measure(name: str, *, repeats: int | None = None, warmup: int | None = None,
 
     check_choice("problem", name, PROBLEMS)
     prob = PROBLEMS[name]
-    repeats = prob.repeats if repeats is None else repeats
-    warmup = prob.warmup if warmup is None else warmup
+    repeats = prob.repeats if repeats is None else check_count("repeats", repeats, 1)
+    warmup = prob.warmup if warmup is None else check_count("warmup", warmup, 0)
     tols = prob.tolerances if tolerances is None else tuple(tolerances)
     for t in tols:
         check_range("tolerances", t, lower=0.0, lower_inclusive=False)

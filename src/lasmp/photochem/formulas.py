@@ -159,8 +159,11 @@ class Phase:
     regime: str = "formation"
 
     def __post_init__(self):
-        check_range("phase duration", self.duration, lower=0.0, unit="s")
-        check_range("phase scale", self.scale, lower=0.0)
+        # the checked numbers are kept (frozen: set through object.__setattr__), so a string or a
+        # bool given for a duration is refused here, not multiplied later
+        for name, value, unit in (("duration", self.duration, "s"), ("scale", self.scale, "")):
+            arr = check_range(f"phase {name}", value, lower=0.0, unit=unit)
+            object.__setattr__(self, name, float(arr) if arr.ndim == 0 else arr)
         check_choice("phase regime", self.regime, REGIMES)
 
     def rates(self, A, B):
@@ -195,7 +198,8 @@ class Phase:
         return [Phase.coerce(p) for p in value]
 
     def to_dict(self) -> dict:
-        return {"duration": float(self.duration), "scale": float(self.scale), "regime": self.regime}
+        return {"duration": np.asarray(self.duration).tolist(), "scale": np.asarray(self.scale).tolist(),
+                "regime": self.regime}  # (floats, or lists for the arrays a default schedule of an array T holds)
 
 
 def kinetics_extent(intensity, schedule: Sequence[Phase], A, B=0.0) -> np.ndarray:
