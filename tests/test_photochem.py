@@ -114,6 +114,8 @@ def test_rate_constants_from_molecular_constants():
     assert A == 0.0 and B == pytest.approx(eps_B / E, rel=1e-15)
     with pytest.raises(ValueError, match="'wavelength'"):
         rate_constants(-1.0, 400e-9, zeta_UB=1, epsilon_B=1, C0=1)
+    with pytest.raises(ValueError, match=r"'zeta_UB' = -1 m5 mol-2 is out of range: must be >= 0"):
+        rate_constants(400e-9, 300e-9, zeta_UB=-1, epsilon_B=1, C0=1)  # (gave A < 0)
 
 
 def test_phase_validation_and_coercion():

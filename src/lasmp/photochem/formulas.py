@@ -6,6 +6,11 @@ Also the pieces of the shape-memory cycle (geometry-agnostic: functions of α, d
 
 Irradiation histories are lists of :class:`Phase`; :func:`kinetics_extent` integrates
 the kinetics over one.
+
+The formulas do not check their arguments' domains (α in [0, 1], rates, doses and times ≥ 0):
+they run at every quadrature node of every solve, and the solvers check the parameters they
+are made from (:mod:`lasmp.params.vocabulary`) once per call.  :class:`Phase` and
+:func:`rate_constants` are checked where they are made.
 """
 
 from __future__ import annotations
@@ -254,8 +259,11 @@ def rate_constants(wavelength, critical_wavelength, *, zeta_UB, epsilon_B, C0):
     formation = lam > lam_c  # ν < ν̄  (1.18a)
     phi_UB = np.where(formation, 1.0, 0.0)
     phi_B = 1.0 - phi_UB
-    A = phi_UB * np.asarray(zeta_UB, dtype=float) * np.asarray(C0, dtype=float) / photon_energy  # (1.23a)
-    B = phi_B * np.asarray(epsilon_B, dtype=float) / photon_energy  # (1.23b)
+    zeta_UB, epsilon_B, C0 = (check_range(n, v, lower=0.0, unit=u) for n, v, u in
+                              (("zeta_UB", zeta_UB, "m5 mol-2"), ("epsilon_B", epsilon_B, "m2 mol-1"),
+                               ("C0", C0, "mol m-3")))
+    A = phi_UB * zeta_UB * C0 / photon_energy  # (1.23a)
+    B = phi_B * epsilon_B / photon_energy  # (1.23b)
     return A, B
 
 
