@@ -18,7 +18,6 @@ from lasmp import light
 from lasmp.inflation import assemble, kinematics
 from lasmp.inflation.pressure import network_pressure, network_pressure_slope
 from lasmp.params.inflation import inflation_parameters
-from lasmp.params.vocabulary import QUANTITIES
 from lasmp.scene import Scene, resolve
 
 
@@ -148,4 +147,4 @@ def check(geometry, model="general", scene=None, params=None, *, quadrature="gau
     fx = assemble.effects(resolve(model, scene), geometry, quadrature)
     params = params or {}
     inflation_parameters(geometry, fx.parameters, params)
-    check_program(program, params["Ri"] if "Ri" in params else QUANTITIES["Ri"].default_for(geometry))
+    check_program(program, geometry, params)

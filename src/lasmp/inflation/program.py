@@ -204,8 +204,8 @@ class Body:
         return lambda j: (lambda n, Z, points, own=None: self.alpha(j, Z, points, own))
 
 
-def stage_arrays(stage: Mapping, prob: Problem, j: int) -> dict:
-    """One stage's flat arrays, its range checked (ValueError naming the stage, the value and the bound)."""
+def stage_arrays(stage: Mapping, prob: Problem) -> dict:
+    """One stage's flat arrays (its given values already checked: :func:`check_stages`)."""
     p, k = prob.p, prob.k
     out = {}
     for key in STAGE_KEYS:
@@ -213,10 +213,6 @@ def stage_arrays(stage: Mapping, prob: Problem, j: int) -> dict:
             out[key] = p[key] if key in p else np.zeros(prob.size)
         else:
             out[key] = np.ascontiguousarray(np.broadcast_to(stage[key], prob.shape)).reshape(-1)
-        try:
-            check_value(key, out[key], {"Ri": p["Ri"]})
-        except ValueError as error:
-            raise ValueError(f"program stage {j + 1}: {error}") from None
     out["Rbar_o"] = kinematics.outer_radius(k, out["Rbar_i"], p["W"])
     out["wall"] = kinematics.wall_thickness(k, out["Rbar_i"], out["Rbar_o"], p["W"])
     out["ubar"] = kinematics.displacement_ratio(p["Ri"], out["Rbar_i"])
@@ -224,14 +220,15 @@ def stage_arrays(stage: Mapping, prob: Problem, j: int) -> dict:
     return out
 
 
-def check_program(program, Ri) -> None:
-    """The program's form and its stages' values checked as :func:`stage_arrays` checks them, on the arrays as given.
+def check_stages(stages, geometry: str, params: Mapping) -> None:
+    """The values the parsed ``stages`` give, checked against the vocabulary's ranges, on the arrays as given.
 
-    Cheap at any size (nothing is broadcast to the call's shape): a blocked call runs it first,
-    so a bad stage value is named with its index in the array the user gave, before any work.
-    ``Ri`` [m]: the call's inner radius (a stage's R̄i must not be below it).
+    Cheap at any size (nothing is broadcast to the call's shape), so a blocked call runs it
+    before any work (:func:`check_program`) and a bad stage value is named with its index in
+    the array the user gave.  A stage's R̄i must not be below the call's Ri (``params``' or its
+    default for ``geometry``).
     """
-    stages = parse_program(program)
+    Ri = params.get("Ri", QUANTITIES["Ri"].default_for(geometry))
     for j, stage in enumerate(stages or ()):
         for key in STAGE_KEYS:
             if stage[key] is None:
@@ -240,6 +237,11 @@ def check_program(program, Ri) -> None:
                 check_value(key, stage[key], {"Ri": Ri})
             except ValueError as error:
                 raise ValueError(f"program stage {j + 1}: {error}") from None
+
+
+def check_program(program, geometry: str, params: Mapping) -> None:
+    """``program``'s form (:func:`parse_program`) and its stages' values (:func:`check_stages`)."""
+    check_stages(parse_program(program), geometry, params)
 
 
 def set_up_body(geometry, model="general", scene=None, params=None, program=None, *, quadrature="gauss_legendre",
@@ -260,11 +262,11 @@ def set_up_body(geometry, model="general", scene=None, params=None, program=None
     if stages is not None:
         shape = np.broadcast_shapes(shape, *(np.shape(v) for s in stages for v in s.values() if v is not None))
     prob = set_up(geometry, model, scene, params, quadrature=quadrature, shape=shape)
+    check_stages(stages, geometry, params)
     if stages is None or len(stages) == 1 and all(v is None for v in stages[0].values()):
         own = {key: prob.p[key] for key in ("Rbar_o", "wall", "ubar", "Ebar", *STAGE_KEYS) if key in prob.p}
         return Body(prob, [own], single=True)
     if len(stages) == 1:  # one stage: the call's parameters with the stage's values put in
-        check_program(program, params.get("Ri", QUANTITIES["Ri"].default_for(geometry)))  # (named as a stage)
         one = {key: v for key, v in stages[0].items() if v is not None}
         return set_up_body(geometry, model, scene, {**params, **one}, None, quadrature=quadrature, shape=shape)
     chem = prob.fx.photochemistry
@@ -273,4 +275,4 @@ def set_up_body(geometry, model="general", scene=None, params=None, program=None
                          f"network from the light (closed_form, kinetics without a schedule) or fixes it "
                          f"(saturated, none); got {chem.name!r}" + (" with a schedule" if chem.name == "kinetics"
                                                                      else ""))
-    return Body(prob, [stage_arrays(s, prob, j) for j, s in enumerate(stages)], single=False)
+    return Body(prob, [stage_arrays(s, prob) for s in stages], single=False)
