@@ -90,23 +90,28 @@ def code(solver: str, name: str) -> int:
     raise ValueError(f"no status {name!r} for solver {solver!r}")
 
 
+def _first(mask) -> tuple:
+    """Index of the first True of ``mask`` (() for a scalar)."""
+    return tuple(int(i) for i in np.argwhere(mask)[0]) if np.ndim(mask) else ()
+
+
 def usable(res, name: str, variant: str, messages: Mapping[int, str]) -> np.ndarray:
     """Where a per-point result may be used: converged, or converged with its quadrature estimate above rtol (−5).
 
-    A −5 point is kept with a RuntimeWarning that says it is less accurate than asked.  Elsewhere a RuntimeWarning names ``name`` (the function the caller called), how many points
-    failed, the first one's index and status (its message from ``messages``) and ``variant``, the
-    function that returns the status; the caller's value there is NaN.  ``res`` has ``success``
-    and ``status`` arrays of one shape.
+    A −5 point is kept with a RuntimeWarning that says it is less accurate than asked.  Elsewhere
+    a RuntimeWarning names ``name`` (the function the caller called), how many points failed, the
+    first one's index and status (its message from ``messages``) and ``variant``, the function
+    that returns the status; the caller's value there is NaN.  ``res`` has ``success`` and
+    ``status`` arrays of one shape.
     """
-    ok = res.success | (res.status == -5)
     rough = res.status == -5
+    ok = res.success | rough
     if np.any(rough):  # kept, but said: the value is less accurate than the call asked
-        first = tuple(int(i) for i in np.argwhere(rough)[0]) if np.ndim(res.status) else ()
         warnings.warn(f"{name}: {int(np.sum(rough))} point(s) are less accurate than rtol asks (first at index "
-                      f"{first}, status -5: {messages.get(-5, '?')}); their values are kept; use {variant} for "
-                      "the error estimates", RuntimeWarning, stacklevel=4)
+                      f"{_first(rough)}, status -5: {messages.get(-5, '?')}); their values are kept; use {variant} "
+                      "for the error estimates", RuntimeWarning, stacklevel=4)
     if not np.all(ok):
-        bad = tuple(int(i) for i in np.argwhere(~ok)[0]) if np.ndim(res.status) else ()
+        bad = _first(~ok)
         status = int(res.status[bad])
         warnings.warn(f"{name}: {int(np.sum(~ok))} point(s) did not converge and are NaN (first at index {bad}, "
                       f"status {status}: {messages.get(status, '?')}); use {variant} for details",

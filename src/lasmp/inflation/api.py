@@ -14,7 +14,7 @@ from lasmp.inflation import blocks, kinematics
 from lasmp.inflation.assemble import METHODS
 from lasmp.inflation.problem import check, set_up
 from lasmp.inflation.result import STATUS, TemporaryRadiusResult
-from lasmp.params.checks import check_choice, check_range, solver_settings
+from lasmp.params.checks import check_choice, check_range, check_tolerance, solver_settings
 from lasmp.status import usable
 
 #: values of ``quadrature=`` (the first is the default)
@@ -178,7 +178,7 @@ def pressure_difference(geometry: str, ri, *, network: str = "total", model: str
     check_choice("network", network, NETWORKS)
     check_choice("quadrature", quadrature, [q for q, m in METHODS.items() if m.integrator is not None])
     ri = check_range("ri", ri, lower=0.0, lower_inclusive=False, unit="m")
-    rtol = solver_settings(rtol)[0]
+    rtol = check_tolerance("rtol", rtol)
     kw = dict(network=network, model=model, scene=scene, rtol=rtol, quadrature=quadrature)
     blocked = blocks.run(lambda q, prog, ex: {"dP": _pressure_difference(geometry, ex["ri"], q, prog, **kw)},
                          params, program, {"ri": ri},

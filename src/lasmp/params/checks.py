@@ -130,10 +130,17 @@ def check_count(name: str, value, minimum: int) -> int:
     return int(number)
 
 
+def check_tolerance(name: str, value) -> float:
+    """A relative tolerance: one number in [1e-15, 0.1] (ValueError naming ``name`` otherwise)."""
+    if np.ndim(value) != 0:
+        raise ValueError(f"parameter {name!r} = {value!r} is out of range: must be one number in [1e-15, 0.1]")
+    return float(check_range(name, value, lower=1e-15, upper=0.1))
+
+
 def solver_settings(rtol, maxiter=None, nodes=None, time_rtol=None) -> tuple:
     """A solver call's settings, checked and converted: (rtol, maxiter, nodes, time_rtol).
 
-    ``rtol`` and ``time_rtol`` (None: rtol's) are single numbers in [1e-15, 0.1]; ``maxiter``
+    ``rtol`` and ``time_rtol`` (None: rtol's) are tolerances (:func:`check_tolerance`); ``maxiter``
     (iterations, ≥ 1) and ``nodes`` (Gauss–Legendre nodes per panel, ≥ 1) integers or None.
 
     Raises
@@ -142,17 +149,10 @@ def solver_settings(rtol, maxiter=None, nodes=None, time_rtol=None) -> tuple:
         Naming the setting, its value and what is allowed (a root search of 0 iterations
         returned ri = Ri with status 0; rtol = 0 divided by zero; a NaN time_rtol never ended).
     """
-    out = []
-    for name, value in (("rtol", rtol), ("time_rtol", time_rtol)):
-        if value is None and name == "time_rtol":
-            out.append(None)
-            continue
-        if np.ndim(value) != 0:
-            raise ValueError(f"parameter {name!r} = {value!r} is out of range: must be one number in [1e-15, 0.1]")
-        out.append(float(check_range(name, value, lower=1e-15, upper=0.1)))
-    maxiter = None if maxiter is None else check_count("maxiter", maxiter, 1)
-    nodes = None if nodes is None else check_count("nodes", nodes, 1)
-    return out[0], maxiter, nodes, out[1]
+    return (check_tolerance("rtol", rtol),
+            None if maxiter is None else check_count("maxiter", maxiter, 1),
+            None if nodes is None else check_count("nodes", nodes, 1),
+            None if time_rtol is None else check_tolerance("time_rtol", time_rtol))
 
 
 def check_finite_vector(name: str, value, size: int, unit: str = "") -> np.ndarray:
