@@ -23,6 +23,8 @@ from collections.abc import Callable, Mapping
 
 import numpy as np
 
+from lasmp.params.checks import broadcast_shape
+
 #: points per block: its working set (the rule, the root search's arrays and the quadrature's
 #: temporaries, about 2 KB a point) is about 30 MB, and its Python overhead (a few thousand
 #: NumPy calls) is below 0.1 µs a point
@@ -63,11 +65,7 @@ def _shape(arrays):
         Where they do not broadcast, naming each array argument and its shape (parameters,
         program stages and the call's own arrays alike: numpy's message names none of them).
     """
-    try:
-        return np.broadcast_shapes(*(a.shape for a in arrays.values()))
-    except ValueError:
-        shapes = ", ".join(f"{_label(k)} {a.shape}" for k, a in arrays.items() if a.ndim)
-        raise ValueError(f"the arguments' arrays do not broadcast to one shape: {shapes}") from None
+    return broadcast_shape("the arguments'", {_label(k): a for k, a in arrays.items()})
 
 
 def _block_call(arrays, shape, index, params, program, extra):

@@ -155,6 +155,23 @@ def solver_settings(rtol, maxiter=None, nodes=None, time_rtol=None) -> tuple:
             None if time_rtol is None else check_tolerance("time_rtol", time_rtol))
 
 
+def broadcast_shape(what: str, arrays: Mapping, *shapes) -> tuple:
+    """The shape ``arrays`` (name → array) broadcast to, with any further ``shapes``.
+
+    Raises
+    ------
+    ValueError
+        ``<what> arrays do not broadcast to one shape: <name> <shape>, …`` (numpy's message
+        names none of them).
+    """
+    try:
+        return np.broadcast_shapes(*shapes, *(np.shape(v) for v in arrays.values()))
+    except ValueError:
+        named = ", ".join(f"{n} {np.shape(v)}" for n, v in arrays.items() if np.ndim(v))
+        raise ValueError(f"{what} arrays do not broadcast to one shape: {named}"
+                         + "".join(f" with {s}" for s in shapes if s)) from None
+
+
 def check_finite_vector(name: str, value, size: int, unit: str = "") -> np.ndarray:
     """``value`` as a float vector of ``size`` finite elements (a state: displacements, angles).
 

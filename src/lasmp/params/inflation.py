@@ -17,7 +17,7 @@ from collections.abc import Iterable, Mapping
 import numpy as np
 
 from lasmp.geometries import GEOMETRIES as _REGISTRY
-from lasmp.params.checks import suggest
+from lasmp.params.checks import broadcast_shape, suggest
 from lasmp.params.vocabulary import RBAR_RATIO, as_float_array, check_value, parameters
 
 __all__ = ["GEOMETRIES", "MECHANICS", "RBAR_RATIO", "defaults", "dimension", "inflation_parameters",
@@ -108,11 +108,7 @@ def inflation_parameters(geometry: str, needed: Iterable[str], params: Mapping) 
     for name in missing:
         p[name] = as_float_array(name, known[name].default_for(geometry, p))
     _validate(p)
-    try:
-        shape = np.broadcast_shapes(*(v.shape for v in p.values()))
-    except ValueError:
-        shapes = ", ".join(f"{k}{v.shape}" for k, v in p.items() if v.ndim)
-        raise ValueError(f"parameter arrays do not broadcast: {shapes}") from None
+    shape = broadcast_shape("parameter", p)
     out = {k: np.broadcast_to(v, shape) for k, v in p.items()}
     if "schedule" in wanted:
         out["schedule"] = params.get("schedule", known["schedule"].default)

@@ -13,7 +13,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from lasmp.params.checks import solver_settings
+from lasmp.params.checks import broadcast_shape, solver_settings
 from lasmp.params.vocabulary import as_float_array, check_value
 from lasmp.status import usable
 from lasmp.strip import flexure, quadrature
@@ -185,11 +185,7 @@ def recovered_shape_result(*, T_recovery, B=None, I0_recovery=None, sigma0_recov
     rec = {n: check_value(n, as_float_array(n, v)) for n, v in
            (("T_recovery", T_recovery), ("B", B), ("I0_recovery", I0_recovery), ("sigma0_recovery", sigma0_recovery))
            if v is not None}
-    try:
-        shape = np.broadcast_shapes(*(v.shape for v in rec.values()))
-    except ValueError:
-        shapes = ", ".join(f"{n} {v.shape}" for n, v in rec.items() if v.ndim)
-        raise ValueError(f"the recovery light's arrays do not broadcast to one shape: {shapes}") from None
+    shape = broadcast_shape("the recovery light's", rec)
     programming = {**given, **params, **({"B": B} if B is not None else {})}  # a given B is the material's: both lights
     prob = set_up(programming, sc, mode, program, shape=shape)
     rec = recovery_parameters({**given, **params}, rec, prob.shape, prob.size)

@@ -26,7 +26,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from lasmp import light, photochem
-from lasmp.params.checks import check_choice, suggest
+from lasmp.params.checks import broadcast_shape, check_choice, suggest
 from lasmp.params.vocabulary import as_float_array, check_value, parameters
 from lasmp.scene import Scene
 from lasmp.strip import flexure, quadrature
@@ -269,11 +269,7 @@ def strip_parameters(read, params: Mapping, shape: tuple = ()) -> dict:
             p[name] = as_float_array(name, QUANTITIES[name].default_for(GEOMETRY, p))
     for name, value in p.items():
         check_value(name, value, p)
-    try:
-        shape = np.broadcast_shapes(shape, *(v.shape for v in p.values()))
-    except ValueError:
-        shapes = ", ".join(f"{k}{v.shape}" for k, v in p.items() if v.ndim)
-        raise ValueError(f"parameter arrays do not broadcast: {shapes}" + (f" with {shape}" if shape else "")) from None
+    shape = broadcast_shape("parameter", p, shape)
     out = {n: np.ascontiguousarray(np.broadcast_to(v, shape)).reshape(-1) for n, v in p.items()}
     if "schedule" in read:
         out["schedule"] = params.get("schedule", QUANTITIES["schedule"].default)
