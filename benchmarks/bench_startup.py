@@ -93,7 +93,7 @@ def main():
     for kind, spec in first_jobs(config).items():
         run = f"ds = run_job({spec!r})\n"
         rows.append((f"job: {kind} (first job, run)", JOB_START + run))
-        rows.append((f"  the same, dask visible to xarray (before)", VISIBLE_DASK + run))
+        rows.append(("  the same, dask visible to xarray (before)", VISIBLE_DASK + run))
     rows.append(("baseline: everything imported", EVERYTHING))
     print(f"fresh interpreters, minimum of {args.repeats} runs each; load {open('/proc/loadavg').read().split()[0]}")
     print(f"{'what':48s} {'wall s':>7s}  heavy packages loaded")

@@ -223,7 +223,7 @@ def follow_path(
     """
     check_range("target", target)  # (finite: a path cannot reach ±inf)
     check_range("load_factor0", load_factor0)
-    check_path_options(control=control, initial_step=abs(initial_step), max_increments=max_increments,
+    check_path_options(control=control, initial_step=initial_step, max_increments=max_increments,
                        max_iterations=max_iterations, max_cutbacks=max_cutbacks, rtol_force=rtol_force,
                        rtol_displacement=rtol_displacement, linear_solver=linear_solver)
     strategy = make_control(control, model, control_dof)

@@ -27,6 +27,7 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
+from lasmp.params.checks import check_count, check_range
 from lasmp.registry import Registry
 
 #: kind name → StudyKind subclass (modules register theirs with ``@KINDS.register``)
@@ -65,8 +66,6 @@ def plan_study(name: str, cfg: Mapping, *, chunk_size: int | None = None, max_po
     """
     if not isinstance(cfg, Mapping):
         raise ValueError(f"study {name!r} is {type(cfg).__name__} {cfg!r}, not a mapping of keys (kind, sweep, ...)")
-    from lasmp.params.checks import check_count, check_range
-
     if chunk_size is not None:  # (the study's own chunk_size and max_points are checked with its keys)
         chunk_size = check_count("chunk_size", chunk_size, 1)
     if max_points is not None:

@@ -9,8 +9,8 @@ not the key frame) and what was expected, e.g.::
 from __future__ import annotations
 
 import json
-import os
 import math
+import os
 from collections.abc import Mapping
 from pathlib import Path
 

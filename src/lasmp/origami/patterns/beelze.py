@@ -7,8 +7,8 @@ import numpy as np
 from lasmp.origami.builder import Materials, PatternBuilder, check_angle, check_positive
 from lasmp.origami.loads import ArmFollowerLoad
 from lasmp.origami.patterns import pattern
-from lasmp.params.checks import check_range
 from lasmp.origami.problem import ArmAngleOffset, OrigamiProblem
+from lasmp.params.checks import check_range
 
 
 @pattern(Materials.table_4_1("beelze"))

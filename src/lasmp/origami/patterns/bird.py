@@ -6,9 +6,9 @@ import numpy as np
 
 from lasmp.origami.builder import Materials, PatternBuilder, check_positive
 from lasmp.origami.loads import PanelFollowerLoad
-from lasmp.params.checks import check_range
 from lasmp.origami.patterns import pattern
 from lasmp.origami.problem import FoldAngleOffset, OrigamiProblem, fold_sign
+from lasmp.params.checks import check_range
 
 
 @pattern(Materials.table_4_1("bird"))
