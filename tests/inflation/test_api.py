@@ -3,7 +3,9 @@
 import numpy as np
 import pytest
 
-from lasmp.inflation import alpha_profile, pressure_difference, temporary_radius, temporary_radius_result
+from lasmp.inflation import (
+    alpha_profile, pressure_difference, recovered_radius_result, temporary_radius, temporary_radius_result,
+)
 from lasmp.params.inflation import defaults
 
 GEOMETRIES = ["cylinder", "ball"]
@@ -92,8 +94,6 @@ SETTINGS = [
 @pytest.mark.parametrize("kwargs, words", SETTINGS)
 @pytest.mark.parametrize("function", ["temporary", "recovered"])
 def test_bad_solver_settings_are_named_before_any_work(function, kwargs, words):
-    from lasmp.inflation import recovered_radius_result
-
     call = (lambda **k: temporary_radius_result("ball", **k)) if function == "temporary" else \
         (lambda **k: recovered_radius_result("ball", T_recovery=600.0, **k))
     with pytest.raises(ValueError) as info:
@@ -155,8 +155,8 @@ def test_a_point_less_accurate_than_asked_is_kept_with_a_warning():
 @pytest.mark.parametrize("call, words", [
     (lambda: temporary_radius_result("cylinder", program=[{"Rbar_i": [.05, .06]}, {"Rbar_i": [.05, .06, .07]}]),
      ["program stage 1: Rbar_i (2,)", "program stage 2: Rbar_i (3,)"]),
-    (lambda: __import__("lasmp.inflation", fromlist=["x"]).recovered_radius_result(
-        "cylinder", T_recovery=[1.0, 2.0, 3.0], B=[1e-5, 2e-5]), ["T_recovery (3,)", "B (2,)"]),
+    (lambda: recovered_radius_result("cylinder", T_recovery=[1.0, 2.0, 3.0], B=[1e-5, 2e-5]),
+     ["T_recovery (3,)", "B (2,)"]),
     (lambda: pressure_difference("cylinder", [0.04, 0.05], T=[1.0, 2.0, 3.0]), ["T (3,)", "ri (2,)"]),
     (lambda: alpha_profile("cylinder", [0.1, 0.2], T=[1.0, 2.0, 3.0]), ["T (3,)", "depth (2,)"]),
 ])
