@@ -101,9 +101,16 @@ class MaterialGaussLegendre(GaussLegendre):
         return node_major(self._rule_rows(n, points))
 
     def _rule_rows(self, n, points):
-        """z = Z, y = R̄_j^k and weight × α_j / (k R̄_j²) at the n-point rule's nodes (module docstring)."""
+        """z = Z, y = R̄_j^k and weight × α_j / (k R̄_j²) at the n-point rule's nodes (module docstring).
+
+        Rows (points, nodes) as the fields take them, but stored node-major: Z and w are the
+        transposes of :func:`lasmp.inflation.quadrature.gauss_legendre_node_major`'s arrays, so
+        every elementwise pass here and in the field runs along the points (NumPy keeps the
+        layout), and :func:`lasmp.inflation.rule.node_major` takes them back without copies —
+        the same values as the row-major rule, 6–11 % faster for a recovery (benchmarks/bench_cycle.py).
+        """
         k = self.prob.k
-        Z, w = quadrature.gauss_legendre(self.breaks[points, : self.panels[points].max() + 1], n)
+        Z, w = (a.T for a in quadrature.gauss_legendre_node_major(self.breaks[points, : self.panels[points].max() + 1], n))
         Rbar_i = self.prob.p["Rbar_i"][points, None]
         y = Z + Rbar_i**k
         Rbar, depth = radius_and_depth(k, Z, Rbar_i, y)
