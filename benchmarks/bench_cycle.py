@@ -6,10 +6,11 @@ Single-threaded BLAS, as the pipeline's jobs run (``threads: 1``): set below bef
 loads (a multi-threaded BLAS on a shared 2-core machine stalls the time integrations' small
 matrix products).  For each geometry, side by side in the same run (interleaved, best of 5):
 
-1. µs per point of a 10,000-point sweep T_recovery × R̄i/Ri solved by ``recovered_radius_result``
-   in the temporary light (rtol = 1e-10), against ``temporary_radius_result`` on the sweep
-   T × R̄i/Ri of ``bench_inflation.py`` and on the recovery sweep's own bodies (T at its default,
-   600 s, at every T_recovery) — a recovery includes its temporary solve;
+1. µs per point of ``temporary_radius_result`` on the 10,000-point sweep T × R̄i/Ri of
+   ``bench_inflation.py``, against ``recovered_radius_result`` in the temporary light (rtol = 1e-10)
+   on the recovery sweep T_recovery × R̄i/Ri (T at its default, 600 s: 100 programmed bodies,
+   whose temporary radius is solved once each) and on T_recovery = T × R̄i/Ri (10,000 bodies,
+   each temporary solve paid) — a recovery includes its temporary solve; ratio: to the first row;
 2. µs per point of the current light (``recovery_light: current``), of the coupled extinction
    (``attenuation: coupled``, programming) and of both, at rtol = 1e-6 and 1e-10, on smaller
    sweeps (points in the table; best of 2).
@@ -29,7 +30,7 @@ import time  # noqa: E402
 import numpy as np  # noqa: E402
 
 from lasmp.inflation import recovered_radius_result, temporary_radius_result  # noqa: E402
-from lasmp.params.inflation import RBAR_RATIO, defaults  # noqa: E402
+from lasmp.params.inflation import RBAR_RATIO  # noqa: E402
 
 QUICK = "--quick" in sys.argv
 N_SIDE = 100  # 100 × 100 = 10,000 points
@@ -60,19 +61,24 @@ def main():
     print(__doc__.split("\n\n")[0])
     print(f"machine load (1 min): {os.getloadavg()[0]:.2f}\n")
     print("1. Recovery in the temporary light against the temporary radius, 10,000 points, rtol = 1e-10")
-    print(f"{'geometry':9} {'temporary µs/pt':>16} {'same bodies':>12} {'recovery µs/pt':>15} {'ratio':>6} "
-          f"{'(same)':>7} {'bad':>4} {'nfev':>5} {'neval':>6}")
+    print(f"{'geometry':9} {'solve':46} {'bodies':>6} {'µs/pt':>7} {'ratio':>6} {'bad':>4} {'nfev':>5} {'neval':>6}")
     for geometry in ("cylinder", "ball"):
         times, Rbar_i = grid(geometry, N_SIDE, N_SIDE)
-        programmed = np.full_like(times, defaults(geometry)["T"])  # the recovery sweep's own bodies
-        (temp, _, rec), (t_temp, t_same, t_rec) = interleaved(
-            [lambda: temporary_radius_result(geometry, T=times, Rbar_i=Rbar_i),
-             lambda: temporary_radius_result(geometry, T=programmed, Rbar_i=Rbar_i),
-             lambda: recovered_radius_result(geometry, T_recovery=times, Rbar_i=Rbar_i)], repeats=3 if QUICK else 5)
+        cases = [  # (label, distinct programmed bodies, call)
+            ("temporary_radius, T × R̄i/Ri", N_SIDE**2,
+             lambda: temporary_radius_result(geometry, T=times, Rbar_i=Rbar_i)),
+            # the recovery sweep: T at its default, so 100 bodies, each solved once (recovery.distinct_temporary)
+            ("recovered_radius, T_recovery × R̄i/Ri", N_SIDE,
+             lambda: recovered_radius_result(geometry, T_recovery=times, Rbar_i=Rbar_i)),
+            # every point its own body: the temporary solve of each point is paid in full
+            ("recovered_radius, T_recovery = T × R̄i/Ri", N_SIDE**2,
+             lambda: recovered_radius_result(geometry, T_recovery=times, T=times, Rbar_i=Rbar_i)),
+        ]
+        outs, best = interleaved([call for _, _, call in cases], repeats=3 if QUICK else 5)
         n = times.size * Rbar_i.size
-        print(f"{geometry:9} {1e6 * t_temp / n:16.2f} {1e6 * t_same / n:12.2f} {1e6 * t_rec / n:15.2f} "
-              f"{t_rec / t_temp:6.2f} {t_rec / t_same:7.2f} {int(np.sum(rec.status != 0)):4d} {rec.nfev.mean():5.2f} "
-              f"{rec.neval.mean():6.0f}")
+        for (label, bodies, _), res, t in zip(cases, outs, best):
+            print(f"{geometry:9} {label:46} {bodies:6d} {1e6 * t / n:7.2f} {t / best[0]:6.2f} "
+                  f"{int(np.sum(res.status != 0)):4d} {res.nfev.mean():5.2f} {res.neval.mean():6.0f}")
     print(f"(machine load now: {os.getloadavg()[0]:.2f})\n")
 
     print(f"2. The time-dependent solves, {SMALL[0] * SMALL[1]}-point sweeps (T or T_recovery × R̄i/Ri), best of 2")

@@ -124,3 +124,29 @@ def test_a_program_needs_a_law_that_makes_networks_stage_by_stage():
     # saturated: stage 1 bonds everything, so later stages change nothing
     sat = temporary_radius_result("cylinder", model="simple", program=two)
     assert sat.x == pytest.approx(float(temporary_radius_result("cylinder", model="simple").x), rel=1e-11)
+
+
+def test_distinct_bodies_groups_points_equal_in_every_parameter_read():
+    """Body.distinct: equal bit for bit in every flat parameter and stage value but those ignored."""
+    body = set_up_body("cylinder", params={"Rbar_i": np.array([0.04, 0.05, 0.04, 0.04]),
+                                           "T": np.array([600.0, 600.0, 600.0, 300.0]),
+                                           "T_recovery": np.array([1.0, 2.0, 3.0, 4.0])})
+    first, group = body.distinct()
+    assert first.size == 4  # T_recovery tells them apart
+    first, group = body.distinct(ignore={"T_recovery"})
+    assert first.size == 3 and group[0] == group[2] and len({group[0], group[1], group[3]}) == 3
+    assert np.array_equal(body.prob.p["Rbar_i"][first[group]], body.prob.p["Rbar_i"])
+    assert np.array_equal(body.prob.p["T"][first[group]], body.prob.p["T"])
+    # a stage's own values count, and the sub-body carries every flat array of its points
+    staged = set_up_body("cylinder", params={"Rbar_i": 0.04},
+                         program=[{"T": 300.0}, {"Rbar_i": np.array([0.05, 0.05, 0.06]), "T": 100.0}])
+    first, group = staged.distinct()
+    assert first.size == 2 and group[0] == group[1] != group[2]
+    part = staged.take(first)
+    assert part.size == 2 and part.prob.shape == (2,)
+    assert np.array_equal(part.stages[1]["Rbar_i"], staged.stages[1]["Rbar_i"][first])
+    assert np.array_equal(part.stages[1]["ubar"], staged.stages[1]["ubar"][first])
+    # one point, no points
+    assert [a.tolist() for a in set_up_body("ball").distinct()] == [[0], [0]]
+    empty = set_up_body("ball", params={"T": np.zeros(0)})
+    assert [a.size for a in empty.distinct()] == [0, 0]

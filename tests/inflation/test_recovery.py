@@ -149,6 +149,25 @@ def test_vectorised_like_the_temporary_radius():
             assert sweep[i, j] == pytest.approx(float(one), rel=1e-12)
 
 
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+@pytest.mark.parametrize("program", [None, [{"Rbar_i": 0.045, "T": 300.0}, {"T": 200.0}]])
+def test_points_sharing_a_programmed_body_get_what_each_gets_alone(geometry, program):
+    """A recovery sweep over few bodies solves each temporary radius once (recovery.distinct_temporary):
+    every field of every point, the temporary one's too, is bit for bit that of the point solved alone."""
+    T_rec = np.array([[0.0], [30.0], [3e3]])
+    B = np.array([[1e-5], [2e-5], [1e-5]])  # not read by the programming law: bodies still shared
+    Rbar_i = np.array([0.04, 0.05, 0.04])  # two of the three bodies are one
+    res = recovered_radius_result(geometry, T_recovery=T_rec, B=B, Rbar_i=Rbar_i, program=program)
+    assert res.x.shape == (3, 3)
+    for i in range(3):
+        for j in range(3):
+            one = recovered_radius_result(geometry, T_recovery=float(T_rec[i, 0]), B=float(B[i, 0]),
+                                          Rbar_i=float(Rbar_i[j]), program=program)
+            for name in ("x", "displacement", "status", "error", "nfev", "neval"):
+                assert getattr(res, name)[i, j] == getattr(one, name), name
+                assert getattr(res.temporary, name)[i, j] == getattr(one.temporary, name), name
+
+
 def test_defaults_of_the_recovery_light_are_the_programming_ones():
     a = recovered_radius("cylinder", T_recovery=500.0, sigma0=3000.0, power=800.0, A=3e-5)
     b = recovered_radius("cylinder", T_recovery=500.0, sigma0=3000.0, power=800.0, A=3e-5, B=3e-5,

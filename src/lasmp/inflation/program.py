@@ -112,6 +112,50 @@ class Body:
         """ū = max_j R̄i_j/Ri − 1: the root lies in [0, ū]."""
         return np.max([s["ubar"] for s in self.stages], axis=0)
 
+    def distinct(self, ignore=()):
+        """Points whose bodies are the same: the first point of each group of equal ones, and each point's group.
+
+        Two points are one body where every flat parameter but ``ignore`` (names the caller's
+        solve does not read) and every stage's R̄i and T are equal bit for bit; the derived
+        arrays (W, R̄o, wall, ū, Ē) are functions of those.  Only the columns that vary are
+        compared, ordered by ``numpy.lexsort`` (``np.unique(axis=0)`` sorts rows as opaque byte
+        strings, about 10× slower on 10⁴ points).
+
+        Returns
+        -------
+        first : ndarray of int, shape (G,)
+            One point of each of the G distinct bodies.
+        group : ndarray of int, shape (N,)
+            The index into ``first`` of each point's body.
+        """
+        N = self.size
+        derived = ("W", "Rbar_o", "wall", "ubar", "Ebar")
+        cols = [v for n, v in self.prob.p.items()
+                if n not in derived and n not in ignore and isinstance(v, np.ndarray) and v.shape == (N,)]
+        cols += [s[key] for s in self.stages for key in STAGE_KEYS if key in s]
+        bits = [c.view(np.int64) for c in map(np.ascontiguousarray, cols) if N and np.any(c != c[0])]
+        if not bits:
+            return np.arange(min(N, 1)), np.zeros(N, dtype=int)
+        order = np.lexsort(bits)
+        new = np.zeros(N, dtype=bool)
+        new[0] = True
+        for b in bits:
+            ranked = b[order]
+            new[1:] |= ranked[1:] != ranked[:-1]
+        group = np.empty(N, dtype=int)
+        group[order] = np.cumsum(new) - 1
+        return order[new], group
+
+    def take(self, points) -> Body:
+        """The body of the points ``points`` only (an integer array): every flat array taken there."""
+        N = self.size
+
+        def part(values):
+            return {n: v[points] if isinstance(v, np.ndarray) and v.shape == (N,) else v for n, v in values.items()}
+
+        prob = replace(self.prob, p=part(self.prob.p), shape=(len(points),))
+        return Body(prob, [part(s) for s in self.stages], self.single)
+
     @property
     def last_Rbar_i(self):
         """R̄i of the last stage: the shape the body is unloaded from [m]."""

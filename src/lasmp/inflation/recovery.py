@@ -201,6 +201,24 @@ def temporary_inner(temporary: TemporaryRadiusResult, Ri):
     return Ri * (1.0 + np.where(ok, u, 0.0)), ok
 
 
+def distinct_temporary(body, rtol, maxiter=None, nodes=None) -> TemporaryRadiusResult:
+    """The temporary radius of every point, solved once per distinct programmed body.
+
+    A recovery sweep varies the recovery light (T_recovery, B, σ_rec, P_rec) over few programmed
+    bodies: those parameters are not read by the programming (unless its own law reads B), so
+    points that differ only in them share one temporary solve (:meth:`Body.distinct`).  A point's
+    solve does not depend on the other points of its batch (:mod:`lasmp.inflation.rule`), so
+    the result is bit for bit the one every point would get alone; the per-point counts
+    (nfev, neval) are the shared solve's.
+    """
+    first, group = body.distinct(ignore={"T_recovery", *RECOVERY_LIGHT} - set(body.prob.fx.parameters))
+    if first.size == body.size:
+        return body.temporary(rtol, maxiter, nodes)
+    shared = body.take(first).temporary(rtol, maxiter, nodes)
+    return TemporaryRadiusResult.from_flat(body.prob.shape, shared.scene,
+                                           **{n: v[group] for n, v in shared.fields().items()})
+
+
 def recover_in_temporary_light(body, temporary, rec: RecoveryLight, rtol, maxiter=None, n=None):
     """ri after recovery with the light field of the temporary configuration (closed-form α_j)."""
     n = quadrature.recovery_nodes(rtol) if n is None else n
@@ -344,7 +362,7 @@ def _recovered_radius_result(geometry, params, program, given, *, rtol, scene, m
 
         temporary = coupled.temporary(body, rtol, maxiter, nodes, time_rtol)[0]
     else:
-        temporary = body.temporary(rtol, maxiter, nodes)
+        temporary = distinct_temporary(body, rtol, maxiter, nodes)
     ok = temporary_inner(temporary, body.prob.p["Ri"])[1]
     if sc["recovery_light"] == "current" and coupled_light:
         recovered = coupled.recover_in_current_light(body, temporary, rec, rtol, maxiter, nodes, time_rtol)
