@@ -92,3 +92,16 @@ def test_naive_loop_fails_silently_at_a_thin_boundary_layer():
     ri, disp = reference.temporary_radius("cylinder", guess=float(fast.displacement), **p)
     assert abs(float((fast.displacement - disp) / disp)) <= 1e-8
     assert naive.status == 0 and abs(float((naive.displacement - disp) / disp)) > 0.5
+
+
+@pytest.mark.parametrize("geometry, sigma0, nodes", [("cylinder", 1e5, 5), ("ball", 1e7, 4)])
+def test_too_few_nodes_are_corrected_by_the_finer_rule_and_the_error_bounds_it(geometry, sigma0, nodes):
+    """With fewer nodes than rtol asks the n-point rule alone misses rtol; Newton's last step takes the
+    finer rule's correction (root_search.newton), so ri still meets it — and the estimate, which is the
+    coarser rule's, bounds the actual error (against the 34-digit mpmath solution)."""
+    p = default_point(geometry) | {"sigma0": sigma0}
+    res = temporary_radius_result(geometry, rtol=1e-10, nodes=nodes, **p)
+    ri_ref = float(reference.temporary_radius(geometry, guess=float(res.displacement), **p)[0])
+    actual = abs(float(res.x) - ri_ref)
+    assert actual <= 1e-10 * ri_ref
+    assert actual <= float(res.error)

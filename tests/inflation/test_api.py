@@ -39,7 +39,7 @@ def test_sweep_equals_pointwise(geometry):
     for i in range(3):
         for j in range(4):
             single = temporary_radius(geometry, T=T[j], sigma0=sigma0[i, 0])
-            assert sweep[i, j] == pytest.approx(float(single), rel=1e-12)
+            assert sweep[i, j] == pytest.approx(float(single), rel=1e-12, abs=0)
 
 
 @pytest.mark.parametrize("geometry", GEOMETRIES)
@@ -150,6 +150,19 @@ def test_a_point_less_accurate_than_asked_is_kept_with_a_warning():
     with pytest.warns(RuntimeWarning, match=r"1 point\(s\) are less accurate than rtol asks .* status -5"):
         value = temporary_radius("cylinder", nodes=3)
     assert value == res.x
+
+
+@pytest.mark.parametrize("geometry", ["cylinder", "ball"])
+def test_status_minus_5_is_exactly_an_error_estimate_above_10_rtol_ri(geometry):
+    """The threshold of status −5 (lasmp.status): on converged points, −5 if and only if error > 10 rtol ri —
+    checked over estimates that fall on both sides of it, some between 10 and 1000 rtol ri."""
+    rtol = 1e-10
+    runs = [temporary_radius_result(geometry, rtol=rtol, nodes=n, sigma0=np.array([5e3, 1e5, 1e7])) for n in (3, 4, 5, 7)]
+    status = np.concatenate([r.status for r in runs])
+    ratio = np.concatenate([r.error / (rtol * r.x) for r in runs])
+    assert np.isin(status, (0, -5)).all()
+    np.testing.assert_array_equal(status == -5, ratio > 10)
+    assert np.any((ratio > 10) & (ratio < 1000)) and np.any(ratio <= 10)
 
 
 @pytest.mark.parametrize("call, words", [

@@ -61,7 +61,7 @@ def test_homogeneous_limit_is_the_closed_form(geometry):
         scene = {"recovery_light": light}
         a = recovered_radius_result(geometry, T_recovery=1e3, scene=COUPLED | scene, **HOMOGENEOUS)
         b = recovered_radius_result(geometry, T_recovery=1e3, scene=scene, sigma0=5000.0, sigma0_recovery=5000.0)
-        assert a.status == 0 and float(a.displacement) == pytest.approx(float(b.displacement), rel=1e-10)
+        assert a.status == 0 and float(a.displacement) == pytest.approx(float(b.displacement), rel=1e-10, abs=0)
 
 
 @functools.lru_cache(maxsize=None)
@@ -119,7 +119,44 @@ def test_a_second_stage_at_the_same_radius_continues_the_first(geometry):
     two = temporary_radius_result(geometry, scene=COUPLED, program=[{"Rbar_i": Rbar_i, "T": 200.0},
                                                                     {"Rbar_i": Rbar_i, "T": 1800.0}])
     one = temporary_radius_result(geometry, scene=COUPLED, T=2000.0)
-    assert float(two.displacement) == pytest.approx(float(one.displacement), rel=1e-9)
+    assert float(two.displacement) == pytest.approx(float(one.displacement), rel=1e-9, abs=0)
+
+
+def test_three_stages_at_one_radius_are_one_stage_of_the_summed_time():
+    """Each stage forms its network from the groups the earlier ones left (f0 = 1 − Σα): only a third
+    stage sees an f0 other than 1 − α_1, so two stages cannot test the free fraction's update."""
+    Rbar_i = defaults("cylinder")["Rbar_i"]
+    three = temporary_radius_result("cylinder", scene=COUPLED, program=[
+        {"Rbar_i": Rbar_i, "T": 200.0}, {"Rbar_i": Rbar_i, "T": 300.0}, {"Rbar_i": Rbar_i, "T": 500.0}])
+    one = temporary_radius_result("cylinder", scene=COUPLED, T=1000.0)
+    assert three.status == 0 and one.status == 0
+    assert float(three.displacement) == pytest.approx(float(one.displacement), rel=1e-10, abs=0)
+
+
+#: a strongly bleaching material: σ falls from 20100 to 100 1/m as it bonds, so its front runs deep
+BLEACHING = {"eps_B": 0.0, "eps_UB": 200.0, "C0": 100.0, "A_matrix": 100.0, "T": 6000.0}
+
+
+@pytest.mark.parametrize("light", ["temporary", "current"])
+def test_a_strongly_bleaching_body_keeps_its_deep_network_while_it_recovers(light):
+    """A nanosecond of cleaving light leaves the temporary shape (to ~1e-11 of its displacement).  The
+    current light's panels ended where α would stop at the unreacted rate σ(0); the front, at σ(1),
+    runs far deeper, and the network beyond was dropped: a 10 % "recovery" in 1 ns, with status 0."""
+    res = recovered_radius_result("cylinder", T_recovery=1e-9, nodes=30, scene=COUPLED | {"recovery_light": light},
+                                  **BLEACHING)
+    assert res.status == 0 and res.temporary.status == 0
+    Ri = defaults("cylinder")["Ri"]
+    assert abs(float(res.x - res.temporary.x)) <= 1e-9 * float(res.temporary.x - Ri)
+
+
+@pytest.mark.parametrize("light", ["temporary", "current"])
+def test_a_temporary_radius_less_accurate_than_asked_makes_the_recovered_one_so(light):
+    """At the default nodes the bleaching front is under-resolved: the temporary radius has status −5, and
+    the recovered radius, which inherits its error, must say so too (it said 0 in the current light)."""
+    res = recovered_radius_result("cylinder", T_recovery=np.array([1.0, 300.0, 3e4]),
+                                  scene=COUPLED | {"recovery_light": light}, **BLEACHING)
+    assert np.all(res.temporary.status == -5)
+    assert np.all(res.status == -5) and np.all(res.error >= res.temporary.error)
 
 
 def test_reacted_groups_are_conserved_with_the_coupled_light():
@@ -137,10 +174,10 @@ def test_slopes_reduce_to_the_homogeneous_rate():
     """ln Q falls at −σ of the material the light crosses: unreacted at zero dose, fully reacted at large."""
     su, a = 5000.0, -3000.0
     assert formation_log_fluence_slope(0.0, 1.0, su, a) == pytest.approx(-su)
-    assert formation_log_fluence_slope(1e12, 1.0, su, a) == pytest.approx(-(su + a), rel=1e-9)
+    assert formation_log_fluence_slope(1e12, 1.0, su, a) == pytest.approx(-(su + a), rel=1e-9, abs=0)
     assert formation_log_fluence_slope(1e-12, 0.4, su, a) == pytest.approx(-(su + a * 0.6))
     assert cleavage_log_fluence_slope(0.0, 0.8, su, a) == pytest.approx(-(su + 0.8 * a))
-    assert cleavage_log_fluence_slope(1e12, 0.8, su, a) == pytest.approx(-su, rel=1e-9)
+    assert cleavage_log_fluence_slope(1e12, 0.8, su, a) == pytest.approx(-su, rel=1e-9, abs=0)
 
 
 @pytest.mark.parametrize("name", ["eps_B", "eps_UB", "C0", "A_matrix"])

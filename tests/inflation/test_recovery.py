@@ -146,7 +146,7 @@ def test_vectorised_like_the_temporary_radius():
     for i in range(2):
         for j in (0, 4):
             one = recovered_radius("ball", T_recovery=T_rec[j], sigma0=float(sigma0[i, 0]))
-            assert sweep[i, j] == pytest.approx(float(one), rel=1e-12)
+            assert sweep[i, j] == pytest.approx(float(one), rel=1e-12, abs=0)
 
 
 @pytest.mark.parametrize("geometry", GEOMETRIES)
@@ -166,6 +166,14 @@ def test_points_sharing_a_programmed_body_get_what_each_gets_alone(geometry, pro
             for name in ("x", "displacement", "status", "error", "nfev", "neval"):
                 assert getattr(res, name)[i, j] == getattr(one, name), name
                 assert getattr(res.temporary, name)[i, j] == getattr(one.temporary, name), name
+
+
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+@pytest.mark.parametrize("scene, nodes", [(None, None), (None, 4), (CURRENT, None)])
+def test_the_recovered_error_includes_the_temporary_radius_error(geometry, scene, nodes):
+    """The recovery starts from the temporary radius and lights it there: its error carries over."""
+    res = recovered_radius_result(geometry, T_recovery=np.array([30.0, 300.0, 3000.0]), scene=scene, nodes=nodes)
+    assert np.all(res.error >= res.temporary.error) and np.all(res.temporary.error > 0)
 
 
 def test_defaults_of_the_recovery_light_are_the_programming_ones():

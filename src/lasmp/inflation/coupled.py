@@ -317,9 +317,10 @@ def recover_in_current_light(body, temporary_result, rec, rtol, maxiter=None, n=
     n, rules = _rules(rtol, n, recovery=True)
     riT, _ = temporary_inner(temporary_result, body.prob.p["Ri"])
     uT = riT / body.prob.p["Ri"] - 1.0
-    breaks = band_breakpoints(body, rec, uT, rtol, extra_decays=_recovery_rates(rec))
+    # the cleavage bands on the programming's panels, which end where the slower of σ(0), σ(1) has
+    # left α at the dose bound (graded at the σ_u rate alone they cut off the network beyond)
+    breaks = band_breakpoints(body, rec, uT, rtol, extra_decays=_recovery_rates(rec), base=breakpoints(body, rtol))
     if _couples(body.prob):
-        breaks = quadrature.merge_breakpoints([breaks, breakpoints(body, rtol)], breaks[:, -1])
         field = tabulated(tables(body, breaks, rules, rtol if time_rtol is None else time_rtol))
     else:
         field = body.field()

@@ -43,6 +43,7 @@ from scipy.integrate import solve_ivp
 
 from lasmp.inflation import kinematics, quadrature
 from lasmp.inflation.pressure import root_k, second_network_sums
+from lasmp.inflation.result import flag_inaccurate
 from lasmp.inflation.second_network import ERROR_EXTRA_NODES
 
 #: points per time integration (the √N tolerance factor and the right-hand side's cost grow with it)
@@ -242,10 +243,14 @@ def tabulated(table):
     return lambda j: (lambda n, Z, points, own=None: table[n][j][points, : Z.shape[1]])  # (fancy index: a copy)
 
 
-def band_breakpoints(body, rec, temporary_u, rtol, extra_decays=None):
-    """The body's panels plus the cleavage layers of the temporary and of the original configuration."""
+def band_breakpoints(body, rec, temporary_u, rtol, extra_decays=None, base=None):
+    """The body's panels plus the cleavage layers of the temporary and of the original configuration.
+
+    ``base``: the body's panels if not its own (the coupled extinction's, graded at both extreme
+    rates of σ(α)); the integral ends where they end.
+    """
     p = body.prob.p
-    breaks0 = body.breakpoints(rtol)
+    breaks0 = body.breakpoints(rtol) if base is None else base
     end = breaks0[:, -1]
     riT = p["Ri"] * (1 + temporary_u)
     breaks = breaks0
@@ -296,5 +301,5 @@ def with_integration_error(solve_at, tol: float, rtol: float):
     """
     res, loose = solve_at(tol), solve_at(10 * tol)
     res.error = res.error + np.maximum(np.abs(res.displacement - loose.displacement), tol * np.abs(res.displacement))
-    res.status[(res.status == 0) & (res.error > 10 * rtol * res.x)] = -5
+    flag_inaccurate(res.status, res.error, res.x, rtol)
     return res

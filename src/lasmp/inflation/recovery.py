@@ -52,7 +52,7 @@ from lasmp import light, ratios
 from lasmp.inflation import assemble, blocks, quadrature
 from lasmp.inflation.material import radius_and_depth, to_material
 from lasmp.inflation.problem import check
-from lasmp.inflation.result import FIELDS, TemporaryRadiusResult
+from lasmp.inflation.result import FIELDS, TemporaryRadiusResult, flag_inaccurate
 from lasmp.params.checks import solver_settings
 from lasmp.params.inflation import defaults
 from lasmp.params.vocabulary import as_float_array, check_value, recovery_value
@@ -87,7 +87,8 @@ class RecoveredRadiusResult(TemporaryRadiusResult):
 
     The attributes of :class:`TemporaryRadiusResult` describe the recovered inner radius
     ri_rec [m] (``error``: its estimate, which includes the temporary radius's; ``status``: the
-    recovery solve's, or the temporary solve's where that one failed), plus:
+    recovery solve's, or the temporary solve's where that one failed, and −5 where the error
+    estimate exceeds 10 rtol ri_rec — always where the temporary radius has −5), plus:
 
     Attributes
     ----------
@@ -263,15 +264,20 @@ def all_parameters(geometry, model, scene, params, given) -> tuple[dict, np.ndar
     return programming, B
 
 
-def combine(temporary, recovered, acts, ok, body, shape) -> RecoveredRadiusResult:
-    """The recovery's result: the temporary values where nothing is cleaved, its failure where it failed."""
+def combine(temporary, recovered, acts, ok, body, shape, rtol) -> RecoveredRadiusResult:
+    """The recovery's result: the temporary values where nothing is cleaved, its failure where it failed.
+
+    The recovered radius inherits the temporary one's error (the recovery starts from it, and the
+    light's geometry depends on it), so a point whose sum then exceeds 10 rtol ri gets status −5 —
+    a temporary radius of status −5 always passes it on.
+    """
     flat = {n: v.copy() for n, v in recovered.fields().items()}
     t = temporary.fields()
     keep = ~acts | ~ok
     for n in flat:
         flat[n][keep] = t[n][keep]
-    # the recovered radius inherits the temporary one's error (the light's geometry depends on it)
     flat["error"][~keep] += t["error"][~keep]
+    flag_inaccurate(flat["status"], flat["error"], flat["x"], rtol)
     res = RecoveredRadiusResult.from_flat(shape, body.prob.scene, **flat)
     res.temporary, res.loaded, res.reference = temporary, body.last_Rbar_i.reshape(shape), body.prob.p["Ri"].reshape(shape)
     return res
@@ -374,7 +380,7 @@ def _recovered_radius_result(geometry, params, program, given, *, rtol, scene, m
         recovered = coupled.recover_in_temporary_light(body, temporary, rec, rtol, maxiter, nodes, time_rtol)
     else:
         recovered = recover_in_temporary_light(body, temporary, rec, rtol, maxiter, nodes)
-    return combine(temporary, recovered, rec.acts, ok, body, body.prob.shape)
+    return combine(temporary, recovered, rec.acts, ok, body, body.prob.shape, rtol)
 
 
 def recovered_radius(geometry: str, *, T_recovery, B=None, sigma0_recovery=None, power_recovery=None,

@@ -17,6 +17,15 @@ from lasmp.status import messages
 STATUS: dict[int, str] = messages("inflation")
 
 
+#: a converged point whose error estimate exceeds this many times rtol · ri gets status −5
+INACCURATE_FACTOR = 10
+
+
+def flag_inaccurate(status, error, x, rtol: float) -> None:
+    """Status −5 (in place) where a converged point's error estimate exceeds 10 · rtol · x (:mod:`lasmp.status`)."""
+    status[(status == 0) & (error > INACCURATE_FACTOR * rtol * x)] = -5
+
+
 #: the per-point arrays of a result, as :meth:`TemporaryRadiusResult.from_flat` takes them
 FIELDS = ("x", "displacement", "status", "error", "nfev", "neval", "nit")
 

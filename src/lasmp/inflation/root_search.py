@@ -21,7 +21,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from lasmp.inflation.result import TemporaryRadiusResult
+from lasmp.inflation.result import TemporaryRadiusResult, flag_inaccurate
 
 if TYPE_CHECKING:
     from lasmp.inflation.problem import Problem
@@ -90,7 +90,7 @@ def solve(prob: Problem, rtol: float, maxiter: int | None = None, start=None) ->
         active, lo, hi = active[keep], res.lo[keep], res.hi[keep]
     ri = p["Ri"] * (1.0 + u)
     error = p["Ri"] * error_u
-    status[(status == 0) & (error > 10 * rtol * ri)] = -5
+    flag_inaccurate(status, error, ri, rtol)
     return TemporaryRadiusResult.from_flat(prob.shape, prob.scene, x=ri, displacement=p["Ri"] * u, status=status,
                                            error=error, nfev=nfev, neval=second.neval, nit=nit)
 
