@@ -7,7 +7,7 @@ from lasmp import bench
 
 
 def test_relative_error_scalar_and_array():
-    assert bench.relative_error(1.0 + 1e-6, 1.0) == pytest.approx(1e-6, rel=1e-9)
+    assert bench.relative_error(1.0 + 1e-6, 1.0) == pytest.approx(1e-6, rel=1e-9, abs=0)
     ref = np.array([[0.0, 2.0], [4.0, -1.0]])
     val = ref + np.array([[0.0, 0.0], [0.0, 0.04]])
     assert bench.relative_error(val, ref) == pytest.approx(0.01)

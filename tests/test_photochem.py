@@ -75,7 +75,7 @@ def test_long_irradiation_reaches_equilibrium():
     a, b = 2.0, 0.5
     # root of a(1−α)² = bα in (0, 1)
     alpha_eq = ((2 * a + b) - np.sqrt(b * (4 * a + b))) / (2 * a)
-    assert kinetics_step(0.0, a, b, 1e3) == pytest.approx(alpha_eq, rel=1e-13)
+    assert kinetics_step(0.0, a, b, 1e3) == pytest.approx(alpha_eq, rel=1e-13, abs=0)
 
 
 def test_cleavage_undoes_the_network():
@@ -84,15 +84,15 @@ def test_cleavage_undoes_the_network():
     schedule = [Phase(600.0), Phase(2000.0, regime="cleavage")]
     formed = kinetics_extent(I, schedule[:1], A=2e-5, B=1e-5)
     undone = kinetics_extent(I, schedule, A=2e-5, B=1e-5)
-    assert formed[0] == pytest.approx(closed_form_extent(2e-5, 100.0, 600.0), rel=1e-14)
-    assert undone[0] == pytest.approx(formed[0] * np.exp(-1e-5 * 100.0 * 2000.0), rel=1e-12)
+    assert formed[0] == pytest.approx(closed_form_extent(2e-5, 100.0, 600.0), rel=1e-14, abs=0)
+    assert undone[0] == pytest.approx(formed[0] * np.exp(-1e-5 * 100.0 * 2000.0), rel=1e-12, abs=0)
     # piecewise history against one ODE integration with a time-dependent right-hand side
     def rhs(t, y):
         a, b = (2e-5 * 100.0, 0.0) if t < 600.0 else (0.0, 1e-5 * 100.0)
         return a * (1 - y) ** 2 - b * y
     sol = solve_ivp(rhs, (0, 2600.0), [0.0], rtol=1e-12, atol=1e-14, method="DOP853", t_eval=[2600.0],
                     first_step=1e-3, max_step=10.0)
-    assert undone[0] == pytest.approx(sol.y[0, -1], rel=1e-8)
+    assert undone[0] == pytest.approx(sol.y[0, -1], rel=1e-8, abs=0)
 
 
 def test_dark_phase_changes_nothing_and_scale_scales_intensity():
@@ -108,10 +108,10 @@ def test_rate_constants_from_molecular_constants():
     zeta, eps_B, C0 = 3.0, 7.0, 11.0
     E = constants.N_A * constants.h * constants.c / 500e-9  # photon energy per mole at 500 nm
     A, B = rate_constants(500e-9, 400e-9, zeta_UB=zeta, epsilon_B=eps_B, C0=C0)  # λ > λ̄: formation
-    assert A == pytest.approx(zeta * C0 / E, rel=1e-15) and B == 0.0
+    assert A == pytest.approx(zeta * C0 / E, rel=1e-15, abs=0) and B == 0.0
     E = constants.N_A * constants.h * constants.c / 300e-9
     A, B = rate_constants(300e-9, 400e-9, zeta_UB=zeta, epsilon_B=eps_B, C0=C0)  # λ < λ̄: cleavage
-    assert A == 0.0 and B == pytest.approx(eps_B / E, rel=1e-15)
+    assert A == 0.0 and B == pytest.approx(eps_B / E, rel=1e-15, abs=0)
     with pytest.raises(ValueError, match="'wavelength'"):
         rate_constants(-1.0, 400e-9, zeta_UB=1, epsilon_B=1, C0=1)
     with pytest.raises(ValueError, match=r"'zeta_UB' = -1 m5 mol-2 is out of range: must be >= 0"):

@@ -42,5 +42,5 @@ def test_one_stage_is_the_closed_form_and_two_compose():
 def test_cleavage_leaves_an_exponential_fraction():
     b, t = 3e-3, 500.0
     sol = solve_ivp(lambda _, a: [-b * a[0]], (0.0, t), [0.7], rtol=1e-12, atol=1e-15, method="DOP853")
-    assert 0.7 * cleaved_fraction_left(b * t) == pytest.approx(sol.y[0, -1], rel=1e-10)
+    assert 0.7 * cleaved_fraction_left(b * t) == pytest.approx(sol.y[0, -1], rel=1e-10, abs=0)
     assert cleaved_fraction_left(0.0) == 1.0

@@ -73,12 +73,12 @@ def test_against_quad_and_brentq_of_the_r_form_integrands(geometry):
     # (a bracket inside [Ri, R̄i]: at its ends one integrand vanishes and quad cannot meet epsrel)
     expected = brentq(dP, 1.001 * Ri, 0.999 * Rbi, xtol=1e-15, rtol=1e-14)
     res = temporary_radius_result(geometry, scene=SCENE, alpha0=alpha0)
-    assert float(res.x) == pytest.approx(expected, rel=1e-11)
+    assert float(res.x) == pytest.approx(expected, rel=1e-11, abs=0)
     # ΔP2 is linear in α0
     ri = 0.5 * (Ri + Rbi)
     second = pressure_difference(geometry, ri, network="second", scene=SCENE, alpha0=alpha0)
     assert second == pytest.approx(alpha0 * pressure_difference(geometry, ri, network="second", model="simple"),
-                                   rel=1e-14)
+                                   rel=1e-14, abs=0)
 
 
 @pytest.mark.parametrize("geometry", GEOMETRIES)

@@ -88,7 +88,7 @@ def test_attenuation(value):
     assert res.status == 0
     if value == "none":
         # transparent = Beer–Lambert with σ0 = 0, and sigma0 is never required
-        assert res.x == pytest.approx(float(temporary_radius("cylinder", sigma0=0.0)), rel=1e-12)
+        assert res.x == pytest.approx(float(temporary_radius("cylinder", sigma0=0.0)), rel=1e-12, abs=0)
         a = alpha_profile("cylinder", np.array([0.0, 1.0]), scene={"attenuation": "none"})
         assert a[1] < a[0] and a[1] > 0.5  # only the 1/R̄ spreading of the line source
     else:
@@ -103,7 +103,7 @@ def test_photochemistry(value):
         assert res.x == defaults("ball")["Ri"] and res.displacement == 0.0 and res.neval == 0 and res.nfev == 0
         assert np.all(alpha_profile("ball", np.linspace(0, 1, 5), scene={"photochemistry": value}) == 0.0)
     elif value == "kinetics":  # default schedule (one formation phase of T) = closed form
-        assert res.x == pytest.approx(float(temporary_radius("ball")), rel=1e-11)
+        assert res.x == pytest.approx(float(temporary_radius("ball")), rel=1e-11, abs=0)
     elif value == "saturated":
         assert res.x == temporary_radius("ball", model="simple")
     else:

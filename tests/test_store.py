@@ -102,6 +102,16 @@ def test_squeeze_constant_keeps_only_the_dims_a_value_varies_along(tmp_path):
     assert ds["ri_temp"].dims == ("geometry", "model", "T", "sigma0")
 
 
+def test_squeeze_constant_takes_nan_as_equal_to_nan():
+    """A value that is NaN all along a dimension (a quantity a case does not have) is constant along it."""
+    ds = xr.Dataset({"v": (("a", "b"), [[np.nan, 1.0], [np.nan, 1.0], [np.nan, 1.0]]),
+                     "w": ("a", [np.nan, np.nan, np.nan]), "x": ("a", [np.nan, 1.0, np.nan])})
+    out = store.squeeze_constant(ds, ["v", "w", "x"])
+    assert out["v"].dims == ("b",) and np.isnan(out["v"].values[0]) and out["v"].values[1] == 1.0
+    assert out["w"].dims == () and np.isnan(out["w"].item())
+    assert out["x"].dims == ("a",)
+
+
 def test_write_atomic_round_trip_keeps_units(tmp_path):
     ds = _combined(tmp_path)
     ds.attrs = store.provenance({"kind": "temporary_radius"})
@@ -134,12 +144,15 @@ def test_write_atomic_failure_leaves_no_file_and_keeps_the_old_one(tmp_path, mon
 
 
 def test_verify_reads_every_array_and_names_a_file_damaged_in_any_of_them(tmp_path):
-    """A flipped byte in the data of each array in turn (the first, a middle and the last one written)
-    fails its Fletcher-32 checksum: verify reads every array, not only the first it visits."""
+    """A flipped byte in the data of each array in turn (the first, a middle and the last one written; floats,
+    integers and booleans) fails its Fletcher-32 checksum: verify reads every array, not only the first it visits."""
     import h5py
 
-    names = ("a_first", "m_middle", "z_last")
-    ds = xr.Dataset({n: ("point", np.linspace(1.0, 2.0, 500) + i) for i, n in enumerate(names)})
+    names = ("a_first", "i_status", "m_middle", "o_ok", "z_last")
+    values = {n: np.linspace(1.0, 2.0, 500) + i for i, n in enumerate(names)}
+    values["i_status"] = np.arange(500, dtype=np.int64) % 7 - 5  # integers and booleans are checksummed too
+    values["o_ok"] = np.arange(500) % 3 == 0
+    ds = xr.Dataset({n: ("point", v) for n, v in values.items()})
     good = store.write_atomic(ds, tmp_path / "good.h5")
     store.verify([good])
     for n in names:

@@ -97,7 +97,7 @@ def test_mp_relative_error_sees_below_double_rounding():
     with mp.workdps(34):
         ref = mp.mpf(1) / 3
         exact = float(abs(mp.mpf(1 / 3) - ref) * 3)
-    assert accuracy.mp_relative_error(1 / 3, ref) == pytest.approx(exact, rel=1e-12)
+    assert accuracy.mp_relative_error(1 / 3, ref) == pytest.approx(exact, rel=1e-12, abs=0)
     assert 0.0 < exact < 1e-16
 
 

@@ -97,15 +97,15 @@ def test_the_extremes_approach_their_limits_at_the_expected_rate(geometry):
     solved = lambda factor, value: solve(geometry, factor, value)  # noqa: E731
     disp = lambda factor, value: float(solved(factor, value)[1].displacement)  # noqa: E731
     # T → 0: α ≈ A T I, so the displacement is proportional to T
-    assert disp("T", 1e-3) / disp("T", 1e-4) == pytest.approx(10.0, rel=1e-3)
+    assert disp("T", 1e-3) / disp("T", 1e-4) == pytest.approx(10.0, rel=1e-3, abs=0)
     # μ2/μ1 → ∞: ri → R̄i (the second network is stress-free there), deficit ∝ μ1/μ2
     deficit = lambda v: solved("mu2/mu1", v)[0]["Rbar_i"] - float(solved("mu2/mu1", v)[1].x)  # noqa: E731
     assert 0.0 < deficit(1e4) < deficit(1e3)
-    assert deficit(1e3) / deficit(1e4) == pytest.approx(10.0, rel=0.05)
+    assert deficit(1e3) / deficit(1e4) == pytest.approx(10.0, rel=0.05, abs=0)
     # R̄i → Ri: the displacement is a fixed fraction of the irradiation stretch R̄i − Ri (linear response)
     gap = lambda v: solved("Rbar_i/Ri", v)[0]["Rbar_i"] - solved("Rbar_i/Ri", v)[0]["Ri"]  # noqa: E731
     frac = lambda v: disp("Rbar_i/Ri", v) / gap(v)  # noqa: E731
     assert 0.0 < frac(1.0001) < 1.0
-    assert frac(1.0001) == pytest.approx(frac(1.00001), rel=1e-3)
+    assert frac(1.0001) == pytest.approx(frac(1.00001), rel=1e-3, abs=0)
     # Ro → Ri: the thin-wall (membrane) limit exists
-    assert disp("Ro/Ri", 1.001) == pytest.approx(disp("Ro/Ri", 1.0001), rel=1e-3)
+    assert disp("Ro/Ri", 1.001) == pytest.approx(disp("Ro/Ri", 1.0001), rel=1e-3, abs=0)

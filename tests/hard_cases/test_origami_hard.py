@@ -159,7 +159,7 @@ def test_a_small_load_gives_the_linear_response_about_flat(offset, control):
     r = follow_path(p.model(), target=1.0, control=control, initial_step=0.25, max_increments=40)
     assert r.ok, r.message
     # (4.3) in the linear zone: the fold turns by exactly the offset
-    assert abs(r.angles[-1][0] - np.pi) == pytest.approx(np.radians(offset), rel=1e-6)
+    assert abs(r.angles[-1][0] - np.pi) == pytest.approx(np.radians(offset), rel=1e-6, abs=0)
 
 
 # --------------------------------------------------------------------------- snap-through
@@ -215,7 +215,7 @@ def test_snap_through_of_a_panel_tent_three_path_methods_agree():
     assert disp.load_factor[-1] == pytest.approx(1.0, abs=1e-6)
     # and displacement control, which samples the same path in z, sees the same limit load
     disp_peak = int(np.argmax(np.diff(disp.load_factor) < 0))
-    assert disp.load_factor[disp_peak] == pytest.approx(lam[peak], rel=0.05)
+    assert disp.load_factor[disp_peak] == pytest.approx(lam[peak], rel=0.05, abs=0)
 
 
 # --------------------------------------------------------------------------- stiffness ratio

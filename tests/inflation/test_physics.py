@@ -37,7 +37,7 @@ def test_closed_form_original_network_against_quadrature(geometry, Ro_over_Ri, s
     # the float r-form itself loses eps·ri/(ro − ri) in its interval length on thin walls
     ro = (ri**k + (Ro_over_Ri * Ri) ** k - Ri**k) ** (1 / k)
     rel = 1e-12 + 8 * np.finfo(float).eps * ri / (ro - ri)
-    assert closed == pytest.approx(r_form_original(geometry, ri, Ri, Ro_over_Ri * Ri, 1e6), rel=rel)
+    assert closed == pytest.approx(r_form_original(geometry, ri, Ri, Ro_over_Ri * Ri, 1e6), rel=rel, abs=0)
 
 
 @pytest.mark.parametrize("geometry", ["cylinder", "ball"])
@@ -49,14 +49,14 @@ def test_original_network_at_tiny_displacement(geometry, u):
     u_exact = (ri - Ri) / Ri  # the displacement ratio the float ri actually represents
     closed = pressure_difference(geometry, ri, network="original", Ri=Ri, Ro=Ro)
     linear = 2 * (k - 1) * 1e6 * (1 - (Ri / Ro) ** k) * u_exact
-    assert closed == pytest.approx(linear, rel=10 * u + 1e-13)
+    assert closed == pytest.approx(linear, rel=10 * u + 1e-13, abs=0)
 
 
 def test_cylinder_original_network_tends_to_log_ratio():
     """For ri → ∞ the cylinder's ΔP1 → μ1 ln(Ro/Ri) (F(λ) ~ ln λ and λi/λo → Ro/Ri)."""
     Ri, Ro = 0.03, 0.04
     far = pressure_difference("cylinder", 1e4 * Ri, network="original", Ri=Ri, Ro=Ro)
-    assert far == pytest.approx(1e6 * np.log(Ro / Ri), rel=1e-8)
+    assert far == pytest.approx(1e6 * np.log(Ro / Ri), rel=1e-8, abs=0)
 
 
 @pytest.mark.parametrize("geometry", ["cylinder", "ball"])
@@ -67,7 +67,7 @@ def test_second_network_against_mpmath(geometry, sigma0):
     fast = pressure_difference(geometry, ri, network="second", sigma0=sigma0)
     p = {k: d[k] for k in ("Ri", "Ro", "Rbar_i", "mu1", "mu2", "A", "power", "T")}
     ref = reference.pressure_difference(geometry, ri, network="second", sigma0=sigma0, dps=30, **p)
-    assert fast == pytest.approx(float(ref), rel=1e-12)
+    assert fast == pytest.approx(float(ref), rel=1e-12, abs=0)
     assert fast < 0  # the second network pulls towards R̄i
 
 
@@ -83,7 +83,7 @@ def test_saturated_second_network_closed_form_against_quadrature(geometry):
         return (Rb ** (2 * k) - r ** (2 * k)) / (r ** (2 * k - 1) * Rb**2)
 
     expected = -(k - 1) * d["mu2"] * quad(f, ri, ro, epsabs=0, epsrel=1e-13)[0]
-    assert pressure_difference(geometry, ri, network="second", model="simple") == pytest.approx(expected, rel=1e-11)
+    assert pressure_difference(geometry, ri, network="second", model="simple") == pytest.approx(expected, rel=1e-11, abs=0)
 
 
 @pytest.mark.parametrize("geometry", ["cylinder", "ball"])
@@ -158,7 +158,7 @@ def test_kinetics_cleavage_undoes_the_temporary_shape():
     undone = temporary_radius("cylinder", scene=scene, B=1e-5,
                               schedule=[{"duration": 600.0}, {"duration": 1e6, "regime": "cleavage"}])
     Ri = defaults("cylinder")["Ri"]
-    assert formed == pytest.approx(float(temporary_radius("cylinder")), rel=1e-11)
+    assert formed == pytest.approx(float(temporary_radius("cylinder")), rel=1e-11, abs=0)
     assert Ri < undone < partly < formed
     assert undone - Ri < 1e-3 * (formed - Ri)
 

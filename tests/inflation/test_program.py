@@ -79,7 +79,7 @@ def test_stage_values_broadcast_and_a_stage_takes_the_call_parameters():
     T2 = np.array([0.0, 100.0, 1e4])
     ri = temporary_radius("ball", program=[{"T": 600.0}, {"Rbar_i": 0.04, "T": T2}])
     assert ri.shape == (3,)
-    assert ri[0] == pytest.approx(float(temporary_radius("ball")), rel=1e-10)  # an empty second stage
+    assert ri[0] == pytest.approx(float(temporary_radius("ball")), rel=1e-10, abs=0)  # an empty second stage
     assert np.all(np.diff(ri) < 0)  # network 2, stress-free at 0.04, pulls the body in
 
 
@@ -123,7 +123,7 @@ def test_a_program_needs_a_law_that_makes_networks_stage_by_stage():
         temporary_radius_result("cylinder", program=two, quadrature="tanhsinh")
     # saturated: stage 1 bonds everything, so later stages change nothing
     sat = temporary_radius_result("cylinder", model="simple", program=two)
-    assert sat.x == pytest.approx(float(temporary_radius_result("cylinder", model="simple").x), rel=1e-11)
+    assert sat.x == pytest.approx(float(temporary_radius_result("cylinder", model="simple").x), rel=1e-11, abs=0)
 
 
 def test_distinct_bodies_groups_points_equal_in_every_parameter_read():

@@ -49,8 +49,8 @@ def test_each_control_repeats_the_old_path_through_the_snap(control):
     kw, st, n, its, lam, z = OLD_TRUSS[control]
     r = follow_path(truss(), **kw)
     assert (r.status, len(r.load_factor), int(r.iterations.sum())) == (st, n, its)
-    assert r.load_factor[-1] == pytest.approx(lam, rel=1e-12)
-    assert r.u[-1][8] == pytest.approx(z, rel=1e-12)
+    assert r.load_factor[-1] == pytest.approx(lam, rel=1e-12, abs=0)
+    assert r.u[-1][8] == pytest.approx(z, rel=1e-12, abs=0)
     if control == "mgdcm":  # through the limit point: ε falls on the way
         assert np.any(np.diff(r.load_factor) < 0)
     if control == "load":  # load control cannot pass the limit load (ε ≈ 0.12)
@@ -72,8 +72,8 @@ def test_each_control_repeats_the_old_cycles(pattern, control):
     n, its, loaded, temporary = OLD_CYCLES[pattern, control]
     r = shape_memory_cycle(getattr(patterns, pattern)(), control=control)
     assert r.ok and (r.n_increments, r.n_iterations) == (n, its)
-    assert np.abs(r.nodes_loaded).sum() == pytest.approx(loaded, rel=1e-13)
-    assert np.abs(r.nodes_temporary).sum() == pytest.approx(temporary, rel=1e-13)
+    assert np.abs(r.nodes_loaded).sum() == pytest.approx(loaded, rel=1e-13, abs=0)
+    assert np.abs(r.nodes_temporary).sum() == pytest.approx(temporary, rel=1e-13, abs=0)
 
 
 def test_a_new_control_is_one_registered_class():
@@ -119,7 +119,7 @@ def test_equilibrate_returns_a_result_object():
     np.testing.assert_array_equal(at_rest.u, u)
     # out of balance: from the flat state under the full load
     r = equilibrate(model, np.zeros(model.n_dofs), 1.0)
-    assert r.ok and r.iterations > 2 and r.initial_residual == pytest.approx(p.parameters["force"], rel=1e-12)
+    assert r.ok and r.iterations > 2 and r.initial_residual == pytest.approx(p.parameters["force"], rel=1e-12, abs=0)
     np.testing.assert_allclose(r.angles, path.angles[-1], atol=1e-9)
     np.testing.assert_allclose(r.u, u, atol=1e-9)
     few = equilibrate(model, np.zeros(model.n_dofs), 1.0, max_iterations=1)

@@ -35,7 +35,7 @@ def test_bird_against_the_analytic_solution(bird_cycle):
     R = problem.parameters["R"]
     x0 = r.nodes_temporary[0]
     assert np.degrees(np.arctan2(abs(x0[2]), x0[0])) == pytest.approx(90.0, abs=0.01)
-    assert np.hypot(x0[0], x0[2]) == pytest.approx(R, rel=1e-9)
+    assert np.hypot(x0[0], x0[2]) == pytest.approx(R, rel=1e-9, abs=0)
     assert r.folds_outside.size == 0 and r.irradiation_residual <= 1e-9
 
 
@@ -73,7 +73,7 @@ def test_bird_irradiated_in_the_tangent_zone():
     assert r.folds_outside.tolist() == [0] and "outside [θ1, θ2]" in r.message
     # the removed out-of-balance force: the moment jump over the lever arm R
     jump = moment(phi_star, K_bar, theta_bar) - moment(phi_star, KF, np.pi)
-    assert r.irradiation_residual == pytest.approx(abs(jump) / R, rel=1e-6)
+    assert r.irradiation_residual == pytest.approx(abs(jump) / R, rel=1e-6, abs=0)
 
 
 def beelze_mirror_defect(x):
@@ -150,7 +150,7 @@ def test_kresling_cycle_and_its_history():
     assert 0 < eta[load][-1] < 1 and eta[load][-1] < eta[-1] < 1  # compressed, partly recovered
     # η from the coordinates
     top = p.nodes[36:, 2].mean()
-    assert eta[-1] == pytest.approx((r.nodes_temporary[36:, 2].mean() - 0.0) / top, rel=1e-12)
+    assert eta[-1] == pytest.approx((r.nodes_temporary[36:, 2].mean() - 0.0) / top, rel=1e-12, abs=0)
     # the bottom ring never moves; the top carries 12 × 11 N at ε = 1
     assert np.all(h.displacement.values[:, :12] == 0)
     # folds that close past θ1/θ2 under the load are reported with the residual removed

@@ -17,7 +17,7 @@ def test_ogden_bar_law():
     mu = 3.0e8
     W, S, C = ogden_law(np.array([1.0]), mu)
     assert W[0] == 0 and S[0] == 0  # (3.11): stress-free reference
-    assert C[0] == pytest.approx(2 * mu, rel=1e-15)  # small-strain modulus 2μ (4.1–4.2)
+    assert C[0] == pytest.approx(2 * mu, rel=1e-15, abs=0)  # small-strain modulus 2μ (4.1–4.2)
     # S = dW/dE and C = dS/dE with E = (λ² − 1)/2
     E = np.linspace(-0.3, 0.5, 9)
     lam = lambda e: np.sqrt(2 * e + 1)  # noqa: E731

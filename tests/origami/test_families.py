@@ -108,9 +108,9 @@ def test_the_irradiated_fold_law_is_the_thesis_law_not_two_springs():
         one = enhanced_linear_law(theta, np.pi, KF[0], L, T1, T2)
         two = enhanced_linear_law(theta, theta_star[0], Kstar, L, T1, T2)
         assert thesis[1] == pytest.approx(one[1] + two[1], rel=1e-12, abs=1e-15)
-        assert thesis[2] == pytest.approx(one[2] + two[2], rel=1e-12)
+        assert thesis[2] == pytest.approx(one[2] + two[2], rel=1e-12, abs=0)
         constant = L * KF[0] * Kstar * (np.pi - theta_star[0]) ** 2 / (2 * K_bar[0])
-        assert one[0] + two[0] - thesis[0] == pytest.approx(constant, rel=1e-9)
+        assert one[0] + two[0] - thesis[0] == pytest.approx(constant, rel=1e-9, abs=0)
 
 
 def test_with_families_builds_a_new_model_and_keeps_the_old():

@@ -43,7 +43,7 @@ def test_the_light_gives_the_thickness_average_of_the_closed_form():
     r = shape_memory_cycle(p, light={})
     expected = p.Kstar * alpha_bar(bending, **{k: DEFAULTS[k] for k in ("A", "I0", "T", "sigma0")},
                                    t=DEFAULTS["t_hinge"])
-    assert r.ok and r.Kstar[0] == pytest.approx(expected, rel=1e-11)
+    assert r.ok and r.Kstar[0] == pytest.approx(expected, rel=1e-11, abs=0)
     assert 0.5 * p.Kstar < r.Kstar[0] < p.Kstar  # partly formed and attenuated
     assert r.history.attrs["Kstar"] == r.Kstar[0] and r.history["fold_Kstar"].values[0] == r.Kstar[0]
 
@@ -51,11 +51,27 @@ def test_the_light_gives_the_thickness_average_of_the_closed_form():
 def test_the_quadrature_integrates_the_weights_and_a_sharp_front():
     for optical in (0.0, 0.3, 2.5, 40.0, 1000.0):
         q = Thickness.for_decay(optical)
-        assert q.membrane.sum() == pytest.approx(1.0, rel=1e-14) and q.bending.sum() == pytest.approx(1.0, rel=1e-13)
+        assert q.membrane.sum() == pytest.approx(1.0, rel=1e-14, abs=0) and q.bending.sum() == pytest.approx(1.0, rel=1e-13, abs=0)
     # a dose whose front lies well inside a strongly attenuating hinge
     light = {"T": 1e5, "sigma0": 4e4, "t_hinge": 5e-4}
     expected = 2.0 * alpha_bar(bending, A=2e-5, I0=1000.0, T=1e5, sigma0=4e4, t=5e-4)
-    assert fold_kstar(**light)[0] == pytest.approx(expected, rel=1e-8)
+    assert fold_kstar(**light)[0] == pytest.approx(expected, rel=1e-8, abs=0)
+
+
+def test_the_thickness_quadrature_of_a_steep_dose_matches_closed_forms():
+    """α(s) = d e^{−τ s}/(1 + d e^{−τ s}) through a hinge of optical thickness τ = 20: its mean is
+    ln((1 + d)/(1 + d e^{−τ}))/τ in closed form, its bending average 12∫(s − ½)² α ds by mpmath."""
+    import mpmath
+
+    tau, d = 20.0, 1.0
+    q = Thickness.for_decay(tau)
+    alpha = d * np.exp(-tau * q.depth) / (1.0 + d * np.exp(-tau * q.depth))
+    mean = np.log((1.0 + d) / (1.0 + d * np.exp(-tau))) / tau
+    mpmath.mp.dps = 30
+    bend = 12 * mpmath.quad(lambda s: (s - 0.5) ** 2 * d * mpmath.exp(-tau * s) / (1 + d * mpmath.exp(-tau * s)),
+                            [0, 0.05, 0.1, 0.2, 0.5, 1])
+    assert alpha @ q.membrane == pytest.approx(mean, rel=1e-14, abs=0)
+    assert alpha @ q.bending == pytest.approx(float(bend), rel=1e-14, abs=0)
 
 
 def test_kstar_given_directly_is_the_saturated_uniform_light():
@@ -75,10 +91,10 @@ def test_kstar_given_directly_is_the_saturated_uniform_light():
 
 def test_every_photochemistry_and_attenuation_applies():
     kinetics = fold_kstar(scene={"photochemistry": "kinetics"})
-    assert kinetics[0] == pytest.approx(fold_kstar()[0], rel=1e-12)  # one formation phase = (2.5)
+    assert kinetics[0] == pytest.approx(fold_kstar()[0], rel=1e-12, abs=0)  # one formation phase = (2.5)
     assert fold_kstar(scene={"photochemistry": "saturated"})[0] == 2.0  # α = 1: K2
     clear = fold_kstar(scene={"attenuation": "none"})[0]
-    assert clear == pytest.approx(2.0 * closed_form(2e-5, 1000.0, 600.0), rel=1e-14)  # uniform α
+    assert clear == pytest.approx(2.0 * closed_form(2e-5, 1000.0, 600.0), rel=1e-14, abs=0)  # uniform α
     assert fold_kstar(sigma0=0.0)[0] == clear
 
 
@@ -94,7 +110,7 @@ def test_kstar_falls_with_the_optical_thickness_and_depends_on_it_alone():
                   fold_kstar(sigma0=0.0)[0] for x in products])
     assert np.all(np.diff(k) < 0)
     assert fold_kstar(sigma0=2500.0, t_hinge=8e-4)[0] == pytest.approx(fold_kstar(sigma0=5000.0, t_hinge=4e-4)[0],
-                                                                       rel=1e-13)
+                                                                       rel=1e-13, abs=0)
 
 
 def test_a_mask_lights_only_its_folds():

@@ -26,26 +26,26 @@ def test_the_sheet_is_rigid_folded_miura_ori(m, n, a, b, alpha, theta):
         # planar parallelogram with sides b (along i) and a (along j) ...
         assert abs(np.dot(np.cross(q[1] - q[0], q[3] - q[0]), q[2] - q[0])) <= 1e-15 * a * b * max(a, b)
         np.testing.assert_allclose(q[1] - q[0], q[2] - q[3], atol=1e-16)
-        assert np.linalg.norm(q[1] - q[0]) == pytest.approx(b, rel=1e-14)
-        assert np.linalg.norm(q[3] - q[0]) == pytest.approx(a, rel=1e-14)
+        assert np.linalg.norm(q[1] - q[0]) == pytest.approx(b, rel=1e-14, abs=0)
+        assert np.linalg.norm(q[3] - q[0]) == pytest.approx(a, rel=1e-14, abs=0)
         # ... with the sector angle α at two corners, and the fold angle θ to the xy-plane
         angles = sorted(corner_angle(q, (k - 1) % 4, k, (k + 1) % 4) for k in range(4))
         np.testing.assert_allclose(angles, [al, al, np.pi - al, np.pi - al], rtol=1e-12)
         normal = np.cross(q[1] - q[0], q[3] - q[0])
-        assert np.arccos(abs(normal[2]) / np.linalg.norm(normal)) == pytest.approx(th, rel=1e-12)
+        assert np.arccos(abs(normal[2]) / np.linalg.norm(normal)) == pytest.approx(th, rel=1e-12, abs=0)
     # the closed form: projected dimensions from (a, b, α, θ)
     S, L, H, V = miura_cell(a, b, al, th)
-    assert np.ptp(x[:, 0]) == pytest.approx(2 * m * S, rel=1e-14)
-    assert np.ptp(x[:, 1]) == pytest.approx(2 * n * L + V, rel=1e-14)
-    assert np.ptp(x[:, 2]) == pytest.approx(H, rel=1e-14)
-    assert S**2 + V**2 == pytest.approx(b**2, rel=1e-14) and L**2 + H**2 == pytest.approx(a**2, rel=1e-14)
-    assert S / V == pytest.approx(np.cos(th) * np.tan(al), rel=1e-14)  # S/V = cos θ tan α
-    assert H == pytest.approx(a * np.sin(th) * np.sin(al), rel=1e-14)
+    assert np.ptp(x[:, 0]) == pytest.approx(2 * m * S, rel=1e-14, abs=0)
+    assert np.ptp(x[:, 1]) == pytest.approx(2 * n * L + V, rel=1e-14, abs=0)
+    assert np.ptp(x[:, 2]) == pytest.approx(H, rel=1e-14, abs=0)
+    assert S**2 + V**2 == pytest.approx(b**2, rel=1e-14, abs=0) and L**2 + H**2 == pytest.approx(a**2, rel=1e-14, abs=0)
+    assert S / V == pytest.approx(np.cos(th) * np.tan(al), rel=1e-14, abs=0)  # S/V = cos θ tan α
+    assert H == pytest.approx(a * np.sin(th) * np.sin(al), rel=1e-14, abs=0)
     flat = miura_cell(a, b, al, 0.0)
-    assert flat[0] == pytest.approx(b * np.sin(al), rel=1e-14) and flat[2] == 0.0 and flat[1] == a
+    assert flat[0] == pytest.approx(b * np.sin(al), rel=1e-14, abs=0) and flat[2] == 0.0 and flat[1] == a
     assert miura_cell(a, b, al, np.pi / 2)[0] == pytest.approx(0.0, abs=1e-17)  # folded flat
     # response: the projected length relative to the flat sheet
-    assert p.response(x, None) == pytest.approx(S / flat[0], rel=1e-14)
+    assert p.response(x, None) == pytest.approx(S / flat[0], rel=1e-14, abs=0)
 
 
 def test_the_sheet_is_stress_free_supported_and_discretised_as_expected():
@@ -74,7 +74,7 @@ def test_a_shape_memory_cycle_of_the_sheet():
     load = h.phase.values == 0
     ratio = h.response.values
     original, loaded, temporary = ratio[0], ratio[load][-1], ratio[-1]
-    assert original == pytest.approx(p.response(p.nodes, None), rel=1e-14)
+    assert original == pytest.approx(p.response(p.nodes, None), rel=1e-14, abs=0)
     # compressed along x, the sheet folds further; the temporary shape lies between
     assert loaded < temporary < original and original - loaded > 0.03
     assert np.all(np.diff(ratio[load]) < 0)

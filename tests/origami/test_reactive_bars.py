@@ -54,11 +54,11 @@ def test_one_irradiated_bar_has_the_closed_form_temporary_length(force):
     r = shape_memory_cycle(one_bar(force), scene={"light_reactive": "bars"})
     assert r.ok, r.message
     h = r.history
-    assert h.response.values[h.phase.values == 0][-1] == pytest.approx(lam_star, rel=1e-10)
-    assert h.response.values[-1] == pytest.approx(lam_temp, rel=1e-10)
+    assert h.response.values[h.phase.values == 0][-1] == pytest.approx(lam_star, rel=1e-10, abs=0)
+    assert h.response.values[-1] == pytest.approx(lam_temp, rel=1e-10, abs=0)
     (net,) = r.networks["bars"]
-    assert net.modulus[0] == pytest.approx(mu2, rel=1e-15) and net.memory[0] == pytest.approx(0.1 * lam_star)
-    assert r.fixity == pytest.approx((lam_temp - 1) / (lam_star - 1), rel=1e-9)
+    assert net.modulus[0] == pytest.approx(mu2, rel=1e-15, abs=0) and net.memory[0] == pytest.approx(0.1 * lam_star)
+    assert r.fixity == pytest.approx((lam_temp - 1) / (lam_star - 1), rel=1e-9, abs=0)
 
 
 def test_the_bars_modulus_follows_the_light_with_the_mean_extent():
@@ -66,7 +66,7 @@ def test_the_bars_modulus_follows_the_light_with_the_mean_extent():
     r = shape_memory_cycle(p, light={}, scene={"light_reactive": "bars"})
     (net,) = r.networks["bars"]
     abar = alpha_bar(membrane, A=2e-5, I0=1000.0, T=600.0, sigma0=5000.0, t=5e-4)
-    assert net.modulus[0] == pytest.approx(1e6 * (3.0 / 1.5) * abar, rel=1e-11)  # μ2 = μ (K2/KF) ᾱ_m
+    assert net.modulus[0] == pytest.approx(1e6 * (3.0 / 1.5) * abar, rel=1e-11, abs=0)  # μ2 = μ (K2/KF) ᾱ_m
 
 
 def test_bird_with_reactive_bars_keeps_its_analytic_fold_result():
@@ -152,4 +152,4 @@ def test_thickness_average_weights_are_the_mean_and_the_squared_distance():
     from lasmp.origami.irradiation import Thickness
 
     q = Thickness.for_decay(3.0)
-    assert q.depth @ q.membrane == pytest.approx(0.5, rel=1e-14) and q.depth @ q.bending == pytest.approx(0.5, rel=1e-13)
+    assert q.depth @ q.membrane == pytest.approx(0.5, rel=1e-14, abs=0) and q.depth @ q.bending == pytest.approx(0.5, rel=1e-13, abs=0)

@@ -50,13 +50,13 @@ def test_the_bird_irradiated_at_half_and_full_load_has_the_closed_form():
                                                              {"load_factor": 1.0, "T": T2}])
     assert r.ok, r.message
     h = r.history
-    assert [net.modulus[0] for net in r.networks["folds"]] == pytest.approx([K1, Kb], rel=1e-13)
+    assert [net.modulus[0] for net in r.networks["folds"]] == pytest.approx([K1, Kb], rel=1e-13, abs=0)
     assert np.degrees(r.networks["folds"][0].memory[0] - np.pi) * p.response.sign == pytest.approx(np.degrees(phi1),
                                                                                                    abs=1e-7)
     assert h.response.values[h.phase.values == 3][-1] == pytest.approx(np.degrees(phi2), abs=1e-7)
     assert h.response.values[-1] == pytest.approx(np.degrees(phit), abs=1e-7)
     assert h.phase.attrs["flag_meanings"] == "loading unloading loading_between_stages"
-    assert r.Kstar[0] == pytest.approx(K1 + Kb, rel=1e-13)
+    assert r.Kstar[0] == pytest.approx(K1 + Kb, rel=1e-13, abs=0)
 
 
 def test_stages_light_the_groups_of_their_masks():
@@ -107,7 +107,7 @@ def test_partial_recovery_of_the_bird_follows_the_cleavage_kinetics():
     B, I, t = 2e-5, 1000.0, 30.0
     K = 2.0 * np.exp(-B * I * t)
     r = shape_memory_cycle(p, recovery={"T_recovery": t, "I_recovery": I, "B": B}, scene=CLEAR)
-    assert r.ok and r.fixity == pytest.approx(2.0 / 3.0, rel=1e-9)  # K*/(KF + K*)
+    assert r.ok and r.fixity == pytest.approx(2.0 / 3.0, rel=1e-9, abs=0)  # K*/(KF + K*)
     phi = K * 135.0 / (1.0 + K)
     assert r.history.response.values[-1] == pytest.approx(phi, abs=1e-6)
-    assert r.recovery == pytest.approx((90.0 - phi) / 90.0, rel=1e-7)
+    assert r.recovery == pytest.approx((90.0 - phi) / 90.0, rel=1e-7, abs=0)

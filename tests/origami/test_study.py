@@ -69,11 +69,11 @@ def test_the_store_of_a_light_sweep_holds_the_new_variables(light_store):
     np.testing.assert_array_equal(ds["first_intersection_step"], [[-1, -1]])
     direct = shape_memory_cycle(patterns.bird(), light={"T": 600.0}, recovery=100.0)
     one = ds.sel(pattern="bird", T=600.0)
-    assert float(one["Kstar_used"]) == pytest.approx(direct.Kstar[0], rel=1e-14)
-    assert float(one["fixity"]) == pytest.approx(direct.fixity, rel=1e-12)
-    assert float(one["recovery"]) == pytest.approx(direct.recovery, rel=1e-12) and 0 < direct.recovery < 1
+    assert float(one["Kstar_used"]) == pytest.approx(direct.Kstar[0], rel=1e-14, abs=0)
+    assert float(one["fixity"]) == pytest.approx(direct.fixity, rel=1e-12, abs=0)
+    assert float(one["recovery"]) == pytest.approx(direct.recovery, rel=1e-12, abs=0) and 0 < direct.recovery < 1
     np.testing.assert_allclose(one["nodes_recovered"].values, direct.nodes_recovered, rtol=1e-12, atol=1e-16)
-    assert float(one["response_recovered"]) == pytest.approx(direct.history.response.values[-1], rel=1e-12)
+    assert float(one["response_recovered"]) == pytest.approx(direct.history.response.values[-1], rel=1e-12, abs=0)
     assert ds["T"].attrs["units"] == "s" and ds["fixity"].attrs["long_name"].startswith("shape fixity")
     # more light, more fixity
     assert float(ds["fixity"].sel(pattern="bird", T=600.0)) > float(ds["fixity"].sel(pattern="bird", T=60.0))

@@ -53,7 +53,7 @@ def test_broadcasting_and_shapes():
         assert getattr(res, field).shape == (3, 2), field
     assert np.all(res.status == 0)
     one = temporary_shape_result(T=6000.0, H=5e-4)
-    assert res.curvature[2, 0] == pytest.approx(float(one.curvature), rel=1e-13)
+    assert res.curvature[2, 0] == pytest.approx(float(one.curvature), rel=1e-13, abs=0)
     shape = temporary_shape(T=T, H=H)
     assert np.array_equal(shape.curvature, res.curvature) and np.array_equal(shape.thickness, res.thickness)
     assert temporary_shape().curvature.shape == ()
@@ -70,7 +70,7 @@ def test_curvature_scales_with_thickness():
 def test_kinetics_with_its_default_schedule_is_the_closed_form():
     a = temporary_shape_result(scene={"photochemistry": "kinetics"})
     b = temporary_shape_result()
-    assert float(a.curvature) == pytest.approx(float(b.curvature), rel=1e-10)
+    assert float(a.curvature) == pytest.approx(float(b.curvature), rel=1e-10, abs=0)
 
 
 def test_cleavage_during_irradiation_lowers_the_curvature():

@@ -36,9 +36,9 @@ def test_uniform_alpha_is_flat_with_the_closed_form_stretch(stretch, mu2):
     alpha = 2e-5 * 1000.0 * 600.0 / (1 + 2e-5 * 1000.0 * 600.0)  # (2.5), no attenuation
     lam = plane_strain_stretch(1e6, mu2 * alpha, stretch)
     assert res.status == 0 and res.curvature == 0.0 and res.angle_per_length == 0.0
-    assert float(res.stretch_mid) == pytest.approx(lam, rel=1e-14)
+    assert float(res.stretch_mid) == pytest.approx(lam, rel=1e-14, abs=0)
     assert res.stretch_front == res.stretch_mid == res.stretch_back
-    assert float(res.thickness) == pytest.approx(DEFAULTS["H"] / lam, rel=1e-14)  # plane strain: H/λ
+    assert float(res.thickness) == pytest.approx(DEFAULTS["H"] / lam, rel=1e-14, abs=0)  # plane strain: H/λ
 
 
 @pytest.mark.parametrize("scene", [{"photochemistry": "saturated"}, {"photochemistry": "uniform"},
@@ -79,7 +79,7 @@ def test_alpha_symmetric_about_the_mid_plane_gives_no_curvature():
     mean, _ = quad(lambda X: 2 * float(first.alpha(np.array([X / 1e-3]), np.array([0]))[0]), 0, 1e-3,
                    epsabs=0, epsrel=1e-13, limit=200)
     lam = plane_strain_stretch(1e6, 5e6 * mean / 1e-3, 1.5)
-    assert float(res.stretch_mid) == pytest.approx(lam, rel=1e-12)
+    assert float(res.stretch_mid) == pytest.approx(lam, rel=1e-12, abs=0)
 
 
 def test_sign_of_the_curvature():
@@ -98,14 +98,14 @@ def test_uniaxial_mode_matches_the_abaqus_material_check():
     """α = 5/7, μ2/μ1 = 3, λ̄ = 3: λ³ = (μ1 + μ2 α λ̄)/(μ1 + μ2 α/λ̄²) = 6."""
     res = temporary_shape_result(mode="uniaxial", stretch=3.0, mu1=1e6, mu2=3e6, scene={"photochemistry": "uniform"},
                                  alpha0=5 / 7)
-    assert float(res.stretch_mid) == pytest.approx(6 ** (1 / 3), rel=1e-15)
-    assert float(res.stretch_mid) == pytest.approx(1.8171205928321397, rel=1e-15)
+    assert float(res.stretch_mid) == pytest.approx(6 ** (1 / 3), rel=1e-15, abs=0)
+    assert float(res.stretch_mid) == pytest.approx(1.8171205928321397, rel=1e-15, abs=0)
     assert res.curvature == 0.0 and res.status == 0
-    assert float(res.thickness) == pytest.approx(1e-3 / 6 ** (1 / 6), rel=1e-15)  # free width: H/√λ
+    assert float(res.thickness) == pytest.approx(1e-3 / 6 ** (1 / 6), rel=1e-15, abs=0)  # free width: H/√λ
 
 
 def test_uniaxial_mode_closed_form_with_unattenuated_light():
     res = temporary_shape_result(mode="uniaxial", **{**DEFAULTS, "sigma0": 0.0})
     alpha = 12.0 / 13.0
     assert float(res.stretch_mid) ** 3 == pytest.approx((1e6 + 5e6 * alpha * 1.5) / (1e6 + 5e6 * alpha / 1.5**2),
-                                                        rel=1e-14)
+                                                        rel=1e-14, abs=0)

@@ -35,9 +35,9 @@ def test_one_stage_through_the_back_face_is_the_mirror_image():
     front = temporary_shape_result(**DEFAULTS)
     back = temporary_shape_result(**DEFAULTS, program=[{"face": "back"}])
     assert back.status == 0 and float(front.curvature) > 10.0
-    assert float(back.curvature) == pytest.approx(-float(front.curvature), rel=1e-12)
-    assert float(back.stretch_mid) == pytest.approx(float(front.stretch_mid), rel=1e-13)
-    assert float(back.stretch_front) == pytest.approx(float(front.stretch_back), rel=1e-13)
+    assert float(back.curvature) == pytest.approx(-float(front.curvature), rel=1e-12, abs=0)
+    assert float(back.stretch_mid) == pytest.approx(float(front.stretch_mid), rel=1e-13, abs=0)
+    assert float(back.stretch_front) == pytest.approx(float(front.stretch_back), rel=1e-13, abs=0)
 
 
 @pytest.mark.parametrize("T1, T2", [(50.0, 50.0), (10.0, 590.0), (1e3, 3e4)])
@@ -46,8 +46,8 @@ def test_two_stages_on_one_face_are_one_stage_of_the_summed_time(T1, T2, face):
     two = temporary_shape_result(**DEFAULTS, rtol=1e-12, program=[{"T": T1, "face": face}, {"T": T2, "face": face}])
     one = temporary_shape_result(**DEFAULTS, rtol=1e-12, program=[{"T": T1 + T2, "face": face}])
     assert two.status == 0 and one.status == 0
-    assert float(two.curvature) == pytest.approx(float(one.curvature), rel=1e-11)
-    assert float(two.stretch_mid) == pytest.approx(float(one.stretch_mid), rel=1e-13)
+    assert float(two.curvature) == pytest.approx(float(one.curvature), rel=1e-11, abs=0)
+    assert float(two.stretch_mid) == pytest.approx(float(one.stretch_mid), rel=1e-13, abs=0)
 
 
 def mean_bonded(p, T_front, T_back):
@@ -78,8 +78,8 @@ def test_mirrored_doses_from_the_two_faces_give_a_flat_strip_with_the_closed_for
         assert abs(float(res.curvature)) <= 1e-12 * abs(float(one_face.curvature))
         alpha = mean_bonded(p, T, T)
         lam = flat_stretch(mp.mpf(p["mu1"]), mp.mpf(p["mu2"]) * alpha, mp.mpf(p["stretch"]))
-        assert float(res.stretch_mid) == pytest.approx(float(lam), rel=1e-12)
-        assert float(res.stretch_front) == pytest.approx(float(res.stretch_back), rel=1e-12)
+        assert float(res.stretch_mid) == pytest.approx(float(lam), rel=1e-12, abs=0)
+        assert float(res.stretch_front) == pytest.approx(float(res.stretch_back), rel=1e-12, abs=0)
 
 
 def test_a_programme_broadcasts_with_the_parameters_and_each_point_is_its_own_call():
@@ -92,7 +92,7 @@ def test_a_programme_broadcasts_with_the_parameters_and_each_point_is_its_own_ca
         one = temporary_shape(**{**DEFAULTS, "stretch": float(stretch[i, 0])},
                               program=[{"face": "front"}, {"face": "back", "T": float(T2[j]), "stretch": 1.4}])
         assert float(res.curvature[i, j]) == pytest.approx(float(one.curvature), rel=1e-13, abs=1e-12)
-        assert float(res.stretch_mid[i, j]) == pytest.approx(float(one.stretch_mid), rel=1e-14)
+        assert float(res.stretch_mid[i, j]) == pytest.approx(float(one.stretch_mid), rel=1e-14, abs=0)
 
 
 @pytest.mark.parametrize("program, words", [

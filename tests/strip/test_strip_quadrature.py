@@ -27,7 +27,7 @@ def test_graded_rule_integrates_the_pole_of_1_over_s(e, k):
     breaks = quadrature.pole_breakpoints(np.array([e]), np.array([k]))
     xi, w = quadrature.rule(breaks, 7)
     s = 1 + e - 2 * k * xi
-    assert float((w / s**3).sum()) == pytest.approx((s0 + s1) / (2 * s0**2 * s1**2), rel=1e-11)
+    assert float((w / s**3).sum()) == pytest.approx((s0 + s1) / (2 * s0**2 * s1**2), rel=1e-11, abs=0)
     plain_xi, plain_w = quadrature.rule(np.zeros((1, 0)), 7)
     plain = float((plain_w / (1 + e - 2 * k * plain_xi) ** 3).sum())
     if d[0] < 0.1:  # without the grading one panel is far off

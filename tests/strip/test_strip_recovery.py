@@ -87,16 +87,16 @@ def test_uniform_alpha_cleaved_uniformly_stays_flat_with_the_closed_form_stretch
 
     lam = brentq(f, *sorted((1.0, stretch)), xtol=1e-15, rtol=1e-15)
     assert res.status == 0 and res.curvature == 0.0 and res.temporary.curvature == 0.0
-    assert float(res.stretch_mid) == pytest.approx(lam, rel=1e-14)
-    assert float(res.thickness) == pytest.approx(1e-3 / lam, rel=1e-14)
+    assert float(res.stretch_mid) == pytest.approx(lam, rel=1e-14, abs=0)
+    assert float(res.thickness) == pytest.approx(1e-3 / lam, rel=1e-14, abs=0)
 
 
 def test_ratio_definitions_on_known_values():
-    assert fixity(1.2, 1.5) == pytest.approx(0.4, rel=1e-15)
+    assert fixity(1.2, 1.5) == pytest.approx(0.4, rel=1e-15, abs=0)
     assert fixity(1.5, 1.5) == 1.0 and fixity(1.0, 1.5) == 0.0
     assert np.isnan(fixity(1.0, 1.0))
-    assert recovery_ratio(1.2, 1.05, 1.0) == pytest.approx(0.75, rel=1e-14)
-    assert recovery_ratio(100.0, -20.0, 0.0) == pytest.approx(1.2, rel=1e-15)  # curls the other way
+    assert recovery_ratio(1.2, 1.05, 1.0) == pytest.approx(0.75, rel=1e-14, abs=0)
+    assert recovery_ratio(100.0, -20.0, 0.0) == pytest.approx(1.2, rel=1e-15, abs=0)  # curls the other way
     assert recovery_ratio(100.0, 100.0, 0.0) == 0.0 and np.isnan(recovery_ratio(0.0, 0.0, 0.0))
     np.testing.assert_array_equal(fixity(np.array([1.1, 1.3]), 1.5), [(1.1 - 1) / 0.5, (1.3 - 1) / 0.5])
 
@@ -121,8 +121,8 @@ def test_recovered_shape_broadcasts_and_each_point_is_its_own_call():
         for i, j in np.ndindex(3, 2):
             one = recovered_shape(**{**DEFAULTS, "stretch": float(stretch[j])}, T_recovery=float(T_rec[i, 0]),
                                   face=face)
-            assert float(res.curvature[i, j]) == pytest.approx(float(one.curvature), rel=1e-13)
-            assert float(res.stretch_mid[i, j]) == pytest.approx(float(one.stretch_mid), rel=1e-14)
+            assert float(res.curvature[i, j]) == pytest.approx(float(one.curvature), rel=1e-13, abs=0)
+            assert float(res.stretch_mid[i, j]) == pytest.approx(float(one.stretch_mid), rel=1e-14, abs=0)
         faces[face] = res
     assert np.all(faces["front"].curvature[1:] < faces["back"].curvature[1:])
 

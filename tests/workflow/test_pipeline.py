@@ -113,7 +113,7 @@ def test_path_and_cycle_stores_match_direct_library_calls(workdir):
                 ds[f"dP_{network}"].sel(geometry="ball", model=m).values,
                 inflation.pressure_difference("ball", ri, network=network, model=m), rtol=1e-10, atol=1e-6)
         assert ds["ri_temp"].sel(geometry="ball", model=m).item() == pytest.approx(
-            float(inflation.temporary_radius("ball", model=m)), rel=1e-10)
+            float(inflation.temporary_radius("ball", model=m)), rel=1e-10, abs=0)
     assert ds["ri_temp"].dims == ("geometry", "model")
     assert ds["dP_total"].attrs["units"] == "Pa"
 
