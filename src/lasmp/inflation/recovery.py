@@ -66,7 +66,9 @@ def fixity(ri_temp, Ri, Rbar_i):
     """Shape fixity (ri_temp − Ri)/(R̄i − Ri) [-]: how much of the programmed displacement stays.
 
     ``Rbar_i`` is the radius the body was unloaded from (a program's last stage).  NaN where
-    R̄i = Ri (nothing was programmed).
+    R̄i = Ri (nothing was programmed).  In [0, 1] for one stage; a program's earlier networks can
+    hold the body beyond its last stage (above 1, e.g. stages at 3 Ri then 1.17 Ri give about 4.5)
+    or short of it, and a last stage at Ri gives NaN however much the earlier ones fixed.
     """
     # a loaded radius below Ri is no programme either: taken as Ri, it gives NaN
     return ratios.fixity(ri_temp, np.maximum(Rbar_i, Ri), Ri)
@@ -300,7 +302,9 @@ def recovered_radius_result(geometry: str, *, T_recovery, B=None, sigma0_recover
         0 (its own default) for the programming — the temporary radius is always
         :func:`lasmp.inflation.temporary_radius_result`'s with the same arguments.
     sigma0_recovery : array_like, optional
-        Extinction coefficient of the recovery light [1/m]; default: sigma0.
+        Extinction coefficient of the recovery light [1/m]; default: sigma0.  Beer–Lambert's: with
+        ``attenuation: coupled`` the recovery light's extinction is σ(α) of (1.24) with the
+        programming's absorptivities, and this parameter has no effect.
     power_recovery : array_like, optional
         Recovery source power [W/m (cylinder), W (ball)]; default: power.
     rtol : float
