@@ -112,6 +112,9 @@ def test_rate_constants_from_molecular_constants():
     E = constants.N_A * constants.h * constants.c / 300e-9
     A, B = rate_constants(300e-9, 400e-9, zeta_UB=zeta, epsilon_B=eps_B, C0=C0)  # λ < λ̄: cleavage
     assert A == 0.0 and B == pytest.approx(eps_B / E, rel=1e-15, abs=0)
+    E = constants.N_A * constants.h * constants.c / 400e-9
+    A, B = rate_constants(400e-9, 400e-9, zeta_UB=zeta, epsilon_B=eps_B, C0=C0)  # λ = λ̄: cleavage (documented)
+    assert A == 0.0 and B == pytest.approx(eps_B / E, rel=1e-15, abs=0)
     with pytest.raises(ValueError, match="'wavelength'"):
         rate_constants(-1.0, 400e-9, zeta_UB=1, epsilon_B=1, C0=1)
     with pytest.raises(ValueError, match=r"'zeta_UB' = -1 m5 mol-2 is out of range: must be >= 0"):

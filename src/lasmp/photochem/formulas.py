@@ -233,7 +233,8 @@ def rate_constants(wavelength, critical_wavelength, *, zeta_UB, epsilon_B, C0):
 
     A = Φ_UB ζ_UB C0 / (N_A h ν),  B = Φ_B ε_B / (N_A h ν),  ν = c/λ, with
     Φ_UB = 1, Φ_B = 0 for ν below the critical frequency (λ > λ̄, formation) and
-    the reverse above it (λ < λ̄, cleavage).
+    the reverse above it (λ < λ̄, cleavage).  At the critical frequency itself (λ = λ̄), which (1.18)
+    leaves open, the light is taken as cleaving: the formation needs ν strictly below ν̄.
 
     Parameters
     ----------
