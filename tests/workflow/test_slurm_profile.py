@@ -59,3 +59,28 @@ def test_the_combine_jobs_are_in_the_group_the_profile_sizes(forced_dry_run):
     groups = forced_dry_run.count("Group job combine")
     combines = len([line for line in forced_dry_run.splitlines() if line.strip().startswith("rule combine_")])
     assert groups == combines > 0
+
+
+def test_jobs_are_sized_by_the_cost_of_their_scenes():
+    """A scene that integrates in time (the current recovery light, the coupled extinction) costs a
+    point hundreds of times what the temporary light does: its study gets proportionally smaller jobs."""
+    sweep = {"T": {"start": 1.0, "stop": 1e4, "num": 40, "spacing": "log"},
+             "T_recovery": {"start": 1.0, "stop": 1e5, "num": 50, "spacing": "log"}}
+
+    def jobs(kind, scenes):
+        study = {"kind": kind, "geometry": "cylinder", "scene": list(scenes), "scenes": scenes, "sweep": sweep}
+        if kind != "shape_memory_cycle":
+            study["sweep"] = {"T": sweep["T"] | {"num": 100}, "sigma0": {"start": 1e3, "stop": 1e5, "num": 50,
+                                                                          "spacing": "log"}}
+        run = load_run({"studies": {"s": study}, "job_seconds": 3}, sweeps={})
+        return [job.spec["stop"] - job.spec["start"] for job in run.studies["s"].jobs]
+
+    cycle = studies.kind("shape_memory_cycle")
+    assert jobs("shape_memory_cycle", {"lit": {"recovery_light": "temporary"}}) == [2000]  # 3 s a job: all in one
+    current = jobs("shape_memory_cycle", {"lit": {"recovery_light": "current"}})
+    assert max(current) == points_per_job(cycle.seconds_per_point + 1.5e-2, 3) == 199 and sum(current) == 2000
+    both = jobs("shape_memory_cycle", {"a": {}, "b": {"recovery_light": "current", "attenuation": "coupled"}})
+    assert max(both) == points_per_job(cycle.seconds_per_point + 1.5e-2 + 4e-3, 3) and sum(both) == 4000
+    coupled = jobs("temporary_radius", {"c": {"attenuation": "coupled"}})
+    assert max(coupled) == points_per_job(studies.kind("temporary_radius").seconds_per_point + 1e-3, 3) == 2970
+    assert sum(coupled) == 5000 and jobs("temporary_radius", {"h": {}}) == [5000]

@@ -123,16 +123,30 @@ class InflationStudy(StudyKind):
     def sweepable(self) -> list[str]:
         return inflation_parameters() + super().sweepable()
 
+    #: seconds a point of a scene with the option value (option, value), which integrates in time and
+    #: costs far more than the kind's own ``seconds_per_point`` (the coupled extinction: 0.8 ms a point
+    #: at rtol 1e-10 in 100-point batches, benchmarks/bench_cycle.py; with margin); a scene's cost is
+    #: the kind's plus those of the values it has
+    scene_seconds: dict = {("attenuation", "coupled"): 1e-3}
+
     def check_axis(self, values: np.ndarray) -> None:
         """Range of the kind's own axis (``depth`` ∈ [0, 1], ``ri`` > 0)."""
+
+    def seconds_per_point_in(self, scene_dim: str, names, options) -> float:
+        """Expected seconds a point in the costliest of the study's models or scenes (jobs are sized by it)."""
+        if scene_dim == "model" or not self.scene_seconds:
+            return self.seconds_per_point
+        scenes = [scene_keywords(scene_dim, s, options)["scene"] for s in names]
+        return max(self.seconds_per_point + sum(cost for (option, value), cost in self.scene_seconds.items()
+                                                if sc[option] == value) for sc in scenes)
 
     def plan(self, name: str, cfg: Mapping, *, chunk_size: int | None = None, max_points: int | None = None) -> Study:
         self.check_study(name, cfg)
         raw, cfg = dict(cfg), {**DEFAULTS, **dict(cfg)}
-        chunk_size = cfg.get("chunk_size", chunk_size) or points_per_job(self.seconds_per_point,
-                                                                           self.settings.get("job_seconds"))
         geometries = category("geometry", cfg.get("geometry", list(GEOMETRIES)), GEOMETRIES)
         scene_dim, scene_names, scenes = _scene_dim(name, cfg)
+        cost = self.seconds_per_point_in(scene_dim, scene_names, scenes)
+        chunk_size = cfg.get("chunk_size", chunk_size) or points_per_job(cost, self.settings.get("job_seconds"))
         sweep = dict(cfg["sweep"])
         check_size(name, {"geometry": len(geometries), scene_dim: len(scene_names),
                           **{p: sweep_size(p, spec) for p, spec in sweep.items()}}, cfg.get("max_points", max_points))

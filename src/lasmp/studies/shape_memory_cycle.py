@@ -72,6 +72,11 @@ class ShapeMemoryCycle(InflationStudy):
     description = ("the whole shape-memory cycle: temporary radius after programming, radius after recovery by "
                    "cleaving light, fixity and recovery ratios")
     keys = InflationStudy.keys + ("program",)
+    # ~12-16 µs a point in the temporary light (a temporary solve shared by the points of a body,
+    # and the recovery's); the current light and the coupled extinction integrate in time:
+    # 7.5 and 2.7 ms a point at rtol 1e-10 in 100-point batches, 18 ms both (benchmarks/bench_cycle.py)
+    seconds_per_point = 2e-5
+    scene_seconds = {("recovery_light", "current"): 1.5e-2, ("attenuation", "coupled"): 4e-3}
 
     # -- planning ---------------------------------------------------------------------------
     def plan(self, name, cfg, *, chunk_size=None, max_points=None):
