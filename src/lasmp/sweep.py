@@ -191,7 +191,14 @@ class Study:
 
     @property
     def sweep_dims(self) -> list[str]:
-        return [d for d in self.dims if d not in self.categories]
+        """The swept dimensions a figure can run along: those of two values or more (a parameter
+        swept over one value is, for the figures, a fixed one: :attr:`single_dims`)."""
+        return [d for d in self.dims if d not in self.categories and len(self.dims[d]) > 1]
+
+    @property
+    def single_dims(self) -> dict:
+        """Swept dimensions of one value, with it: each figure selects them (its data then has none)."""
+        return {d: v[0] for d, v in self.dims.items() if d not in self.categories and len(v) == 1}
 
     @property
     def path(self) -> str:

@@ -137,7 +137,10 @@ def test_solver_jobs_threads_are_bounded_by_the_rule(workdir):
 
 def test_figures_are_drawn(workdir):
     figures = workdir / "results" / "figures"
-    assert sorted(p.name for p in figures.iterdir()) == ["cycle.gif", "cycle.png", "cycle.svg", "path.png", "path.svg"]
+    maps = [f"grid_{g}_{m}.{ext}" for g in ("ball", "cylinder") for m in ("general", "simple") for ext in ("png", "svg")]
+    # (the grid sweeps mu2 over one value: a map over T × sigma0, as if mu2 were fixed)
+    assert sorted(p.name for p in figures.iterdir()) == ["cycle.gif", "cycle.png", "cycle.svg", *maps, "path.png",
+                                                         "path.svg"]
     assert (figures / "path.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     svg = (figures / "path.svg").read_text()
     assert "<svg" in svg and "original network" in svg
@@ -159,7 +162,8 @@ def test_report_has_every_figure_with_its_caption(workdir):
     snakemake(workdir, "--report", "report.html")
     html = (workdir / "report.html").read_text()
     figures = sorted(p.name for p in (workdir / "results" / "figures").glob("*.png"))
-    assert figures == ["cycle.png", "path.png"]
+    assert figures == ["cycle.png", *(f"grid_{g}_{m}.png" for g in ("ball", "cylinder") for m in ("general", "simple")),
+                       "path.png"]
     for name in figures:
         assert name in html
     assert "Reproduces Fig. 4.2 of the thesis" in html  # the Bird's caption

@@ -139,8 +139,8 @@ def test_figure_names():
         "study": "map", "plot": "lasmp.plots:temporary_radius_map", "sel": {"geometry": "ball", "model": "general"},
         "x": "T"}
     assert figures["map_ball"]["category"] == "inflation" and "ball" in figures["map_ball"]["caption"]
-    clash = studies.plan({"studies": {"a_ball": STUDY | {"sweep": {"T": [1.0]}, "geometry": "cylinder"},
-                                    "a": STUDY | {"sweep": {"T": [1.0]}}}})
+    clash = studies.plan({"studies": {"a_ball": STUDY | {"sweep": {"T": [1.0, 2.0]}, "geometry": "cylinder"},
+                                    "a": STUDY | {"sweep": {"T": [1.0, 2.0]}}}})
     with pytest.raises(ValueError, match="'a_ball' of study 'a' is also a figure of study 'a_ball'"):
         studies.figure_specs(clash)
 

@@ -49,8 +49,9 @@ def _style(name: str, i: int) -> str:
 
 
 def _used(ds: xr.Dataset, name: str) -> xr.DataArray:
-    """A parameter's value at each point: the swept coordinate or the stored ``<name>_used``."""
-    return ds[name] if name in ds.dims else ds[f"{name}_used"]
+    """A parameter's value at each point: the swept coordinate (or its value where one was selected:
+    a scalar coordinate) or the stored ``<name>_used``."""
+    return ds[name] if name in ds.dims or name in ds.coords else ds[f"{name}_used"]
 
 
 def _map_axes(ax, ds: xr.Dataset, grid: xr.Dataset, x: str, y: str, bad: np.ndarray, **legend) -> None:

@@ -201,6 +201,8 @@ def figure_specs(studies: Mapping) -> dict[str, dict]:
     for study in studies.values():
         for spec in kind(study.kind).figures(study):
             stem = spec.pop("stem")
+            if study.single_dims:  # a parameter swept over one value: selected, like a fixed one
+                spec["sel"] = {**study.single_dims, **(spec.get("sel") or {})}
             if stem in figures:
                 raise ValueError(f"figure name {stem!r} of study {study.name!r} is also a figure of study "
                                  f"{figures[stem]['study']!r}; rename one of the studies")

@@ -29,7 +29,13 @@ class PressureMap(PressurePath):
         if len(others) != 1 and "ri" in (cfg.get("sweep") or {}):
             raise ValueError(f"study {name!r}: kind 'pressure_map' needs sweep.ri and exactly one other swept "
                              f"parameter; got {others or 'none'}")
-        return super().plan(name, cfg, chunk_size=chunk_size, max_points=max_points)
+        study = super().plan(name, cfg, chunk_size=chunk_size, max_points=max_points)
+        for p in ["ri", *others]:
+            if len(study.dims[p]) < 2:
+                raise ValueError(f"study {name!r}: kind 'pressure_map' maps over ri and {others[0]!r}: sweep.{p} "
+                                 f"needs two values or more; got {study.dims[p]} (for one value of "
+                                 f"{others[0]!r}, fix it and use kind 'pressure_path')")
+        return study
 
     def figures(self, study):
         (x,) = [d for d in study.sweep_dims if d != "ri"]

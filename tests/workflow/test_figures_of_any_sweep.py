@@ -1,0 +1,47 @@
+"""Every figure a study's sweep calls for can be drawn: a swept parameter of one value, a swept
+parameter the figure reads at its middle value (the figure stage shares its job with the store:
+a figure that fails takes the study's new store with it)."""
+
+import matplotlib
+import pytest
+import xarray as xr
+
+from lasmp import plots, studies
+
+matplotlib.use("Agg")
+
+CASES = {
+    "one_sigma0": {"kind": "temporary_radius", "geometry": "cylinder", "model": "general",
+                   "sweep": {"T": [60.0, 600.0], "sigma0": [5000.0]}},
+    "one_T": {"kind": "shape_memory_cycle", "geometry": "cylinder", "model": "general",
+              "sweep": {"T": [600.0], "T_recovery": [600.0, 6000.0]}},
+    "one_T_recovery": {"kind": "shape_memory_cycle", "geometry": "cylinder", "model": "general",
+                       "sweep": {"T": [60.0, 600.0], "T_recovery": [600.0]}},
+    "Rbar_i_swept": {"kind": "shape_memory_cycle", "geometry": "cylinder", "model": "general",
+                     "sweep": {"Rbar_i": [0.06, 0.09], "T_recovery": [600.0, 1.0e4]}},
+    "stretch_swept": {"kind": "strip_cycle", "model": "general", "face": "front",
+                      "program": [{"stretch": "stretch", "T": 300.0, "face": "front"},
+                                  {"stretch": "stretch", "T": "T", "face": "back"}],
+                      "sweep": {"stretch": [1.2, 2.0], "T": [60.0, 600.0], "T_recovery": [600.0, 1.0e4]}},
+}
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+def test_every_figure_of_the_study_draws(name, tmp_path):
+    study = studies.plan_study(name, CASES[name])
+    ds = xr.open_dataset(studies.compute(study, tmp_path), engine="h5netcdf").load()
+    specs = studies.figure_specs({name: study})
+    assert specs
+    for stem, spec in specs.items():
+        fig = plots.draw(ds, spec)
+        plots.save(fig, tmp_path / f"{stem}.png")
+        assert (tmp_path / f"{stem}.png").read_bytes()[:4] == b"\x89PNG"
+    # a parameter swept over one value is no dimension a figure runs along: no map over it
+    assert not any(stem.endswith("_ratios") for stem in specs) or len(study.sweep_dims) == 2
+
+
+def test_a_map_over_one_value_is_refused_when_planned():
+    with pytest.raises(ValueError, match=r"study 'pm': kind 'pressure_map' maps over ri and 'T': sweep.T needs two "
+                                         r"values or more; got \[600.0\]"):
+        studies.plan_study("pm", {"kind": "pressure_map", "geometry": "cylinder", "model": "general",
+                                  "sweep": {"ri": {"start": 0.03, "stop": 0.09, "num": 5}, "T": [600.0]}})
