@@ -95,6 +95,8 @@ def test_the_default_run_has_the_strip_studies():
     ({"fixed": {"H": 0.0}}, ["parameter 'H' = 0 m", "must be > 0"]),
     ({"scene": ["lit"], "scenes": {"lit": {"light_source": "line"}}}, ["light_source 'line' does not fit"]),
     ({"geometry": "ball"}, ["geometry 'ball' is not allowed", "'strip'"]),
+    ({"scene": ["c"], "scenes": {"c": {"attenuation": "coupled"}}},
+     ["study 'bad': scenes.c: attenuation 'coupled' is not implemented for the strip", "allowed: 'beer_lambert'"]),
 ])
 def test_bad_studies_are_refused_before_any_job(change, words):
     cfg = {**SMALL, **change}
@@ -111,3 +113,11 @@ def test_schema_accepts_the_strip_studies():
     validate_study("small", SMALL)
     with pytest.raises(ValueError, match="shapes"):
         validate_study("x", {**SMALL, "shapes": {"length": 0.01, "colour": "red"}})
+
+
+def test_a_cycle_in_a_light_the_strip_does_not_have_is_refused_before_any_job():
+    cfg = {"kind": "strip_cycle", "scene": ["cur"], "scenes": {"cur": {"recovery_light": "current"}},
+           "sweep": {"T_recovery": [600.0, 6000.0]}}
+    with pytest.raises(ValueError, match=r"study 'bad': scenes.cur: recovery_light 'current' is not implemented for "
+                                         r"the strip; allowed: 'temporary'"):
+        studies.plan_study("bad", cfg)

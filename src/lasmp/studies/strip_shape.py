@@ -159,10 +159,12 @@ class StripShape(InflationStudy):
             study.jobs.append(Job(name, f"{number:04d}-{job_hash(spec)}", spec))
         return study
 
-    @staticmethod
-    def _check_sources(name, geometries, scene_dim, scene_names, scenes) -> None:
-        """Every scene's light source fits the strip (checked now, not in a job)."""
+    def _check_sources(self, name, geometries, scene_dim, scene_names, scenes) -> None:
+        """Every scene's effects exist for the strip (checked now, not in a job): its light source fits
+        it, its attenuation is one the strip has (lasmp.strip.problem.effects), and a cycle's recovery
+        light is the temporary one."""
         from lasmp.light import SOURCES
+        from lasmp.strip.problem import effects
 
         for s in scene_names:
             source = scene_keywords(scene_dim, s, scenes).get("scene")
@@ -171,6 +173,15 @@ class StripShape(InflationStudy):
                 if option is not None and not option.fits(GEOMETRIES[g]):
                     raise ValueError(f"study {name!r}: scenes.{s}: light_source {option.name!r} does not fit "
                                      f"geometry {g!r}")
+            if source is None:
+                continue
+            try:
+                effects(source)
+            except ValueError as error:
+                raise ValueError(f"study {name!r}: scenes.{s}: {error}") from None
+            if self.recovery and source["recovery_light"] != "temporary":
+                raise ValueError(f"study {name!r}: scenes.{s}: recovery_light {source['recovery_light']!r} is not "
+                                 "implemented for the strip; allowed: 'temporary'")
 
     @staticmethod
     def _check_shapes(name, shapes, values) -> None:
