@@ -91,3 +91,30 @@ def test_figures_cycle_and_ratio_maps(tmp_path):
     assert len(maps.axes) == 4  # two maps, two colour bars
     plots.save(maps, tmp_path / "m.png")
     assert (tmp_path / "m.png").read_bytes()[:4] == b"\x89PNG"
+
+
+def test_solver_settings_reach_every_solve(tmp_path):
+    """nodes and time_rtol, as the library takes them: the README's remedy for a strongly bleaching material."""
+    bleaching = {"eps_B": 0.0, "eps_UB": 200.0, "C0": 100.0, "A_matrix": 100.0}
+    cfg = {"kind": "shape_memory_cycle", "geometry": "cylinder", "scene": ["c"], "scenes": {"c": {"attenuation": "coupled"}},
+           "fixed": bleaching, "sweep": {"T": [600.0, 3600.0], "T_recovery": [600.0]}, "nodes": 30}
+    validate_study("smc", cfg, "smc.yaml")
+    for settings in ({"nodes": 30}, {"nodes": 30, "time_rtol": 1e-6}):
+        _, ds = _store(tmp_path / str(len(settings)), cfg | settings)
+        one = ds.sel(geometry="cylinder", scene="c", T=3600.0, T_recovery=600.0)
+        lib = inflation.recovered_radius_result("cylinder", T_recovery=600.0, T=3600.0,
+                                                scene={"attenuation": "coupled"}, **settings, **bleaching)
+        # (the coupled time integration serves a batch together: equal within the estimates, not bit for bit)
+        assert abs(float(one["ri_rec"]) - float(lib.x)) <= float(one["error_rec"]) + float(lib.error)
+        assert abs(float(one["ri_temp"]) - float(lib.temporary.x)) <= float(one["error"]) + float(lib.temporary.error)
+        if "time_rtol" in settings:  # the integrator's error estimate is at least time_rtol |ri − Ri|
+            assert float(one["error_rec"]) >= 1e-6 * float(one["ri_rec"] - 0.03) and int(one["status_rec"]) == -5
+        else:  # (-5 at the default nodes)
+            assert int(one["status"]) == 0 and int(one["status_rec"]) == 0
+    default = inflation.recovered_radius_result("cylinder", T_recovery=600.0, T=3600.0, scene={"attenuation": "coupled"},
+                                                **bleaching)
+    assert default.status == -5
+    with pytest.raises(ValueError, match=r"study 'bad': parameter 'nodes' = 0 is out of range: must be an integer >= 1"):
+        studies.plan_study("bad", cfg | {"nodes": 0})
+    with pytest.raises(ValueError, match=r"study 'bad': .*'time_rtol'"):
+        studies.plan_study("bad", cfg | {"time_rtol": -1.0})

@@ -213,3 +213,18 @@ def test_a_path_keeps_one_temporary_radius_and_never_hides_a_failure():
     bad["ri_temp"][0, 1] = 0.046
     with pytest.raises(ValueError, match="differ by more than 10 rtol"):
         one_temporary_radius_per_path(bad, 1e-10)
+
+
+def test_a_temporary_radius_study_passes_its_solver_settings(tmp_path):
+    """nodes reaches the solves (3 nodes a panel: less accurate than rtol asks, status -5, as the library says)."""
+    import xarray as xr
+
+    cfg = {"kind": "temporary_radius", "geometry": "cylinder", "model": "general", "sweep": {"T": [600.0, 6000.0]}}
+    coarse = studies.plan_study("coarse", cfg | {"nodes": 3})
+    ds = xr.open_dataset(studies.compute(coarse, tmp_path), engine="h5netcdf").load()
+    from lasmp.inflation import temporary_radius_result
+
+    lib = temporary_radius_result("cylinder", T=[600.0, 6000.0], nodes=3)
+    assert list(ds["status"].values.ravel()) == list(lib.status) == [-5, -5]
+    assert list(ds["ri_temp"].values.ravel()) == list(lib.x)
+    assert [j.name for j in studies.plan_study("fine", cfg).jobs] != [j.name for j in coarse.jobs]

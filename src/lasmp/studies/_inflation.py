@@ -19,6 +19,7 @@ from collections.abc import Mapping
 import numpy as np
 
 from lasmp.params import vocabulary
+from lasmp.params.checks import solver_settings
 from lasmp.params.inflation import GEOMETRIES
 from lasmp.scene import NAMED as NAMED_SCENES
 from lasmp.studies._base import StudyKind, provenance_attrs
@@ -42,6 +43,14 @@ MODELS = tuple(NAMED_SCENES)
 
 #: study keys and their defaults
 DEFAULTS = {"rtol": 1e-10, "fixed": {}, "sweep": {}, "scenes": {}, "description": ""}
+
+#: the config schema of the solver settings a kind may take (InflationStudy.solver_keys)
+SOLVER_SCHEMA = {
+    "nodes": {"description": "Gauss-Legendre nodes per panel (default from rtol; more for a strongly bleaching "
+                             "coupled material)", "type": "integer", "minimum": 1},
+    "time_rtol": {"description": "tolerance of the time integrations (current recovery light, coupled "
+                                 "extinction; default rtol)", "$ref": "#/$defs/real"},
+}
 
 
 def inflation_parameters() -> list[str]:
@@ -132,6 +141,23 @@ class InflationStudy(StudyKind):
     def check_axis(self, values: np.ndarray) -> None:
         """Range of the kind's own axis (``depth`` ∈ [0, 1], ``ri`` > 0)."""
 
+    #: solver settings a study of the kind may give besides rtol (``nodes``, ``time_rtol``: as the
+    #: library's keywords, lasmp.params.checks.solver_settings); passed to every solve
+    solver_keys: tuple = ()
+
+    def solver_options(self, name: str, cfg: Mapping, rtol: float) -> dict:
+        """The study's solver settings of :attr:`solver_keys` that it gives, checked."""
+        given = {k: cfg[k] for k in self.solver_keys if k in cfg}
+        try:
+            solver_settings(rtol, None, given.get("nodes"), given.get("time_rtol"))
+        except ValueError as error:
+            raise ValueError(f"study {name!r}: {error}") from None
+        return {k: int(v) if k == "nodes" else float(v) for k, v in given.items()}
+
+    def settings_of(self, spec: Mapping) -> dict:
+        """The solver settings a job's spec carries (keywords of the solve)."""
+        return {k: spec[k] for k in self.solver_keys if k in spec}
+
     def seconds_per_point_in(self, scene_dim: str, names, options) -> float:
         """Expected seconds a point in the costliest of the study's models or scenes (jobs are sized by it)."""
         if scene_dim == "model" or not self.scene_seconds:
@@ -160,6 +186,7 @@ class InflationStudy(StudyKind):
             self.check_axis(values[self.axis])
         rtol = real("rtol", cfg["rtol"])
         vocabulary.check_value("rtol", rtol)  # the range the solvers accept
+        settings = self.solver_options(name, cfg, rtol)
         dims = {"geometry": geometries, scene_dim: scene_names, **{p: v.tolist() for p, v in values.items()}}
         study = Study(name, self.name, raw, dims, fixed, scenes, categories=("geometry", scene_dim))
         swept = {p: v for p, v in values.items() if p != self.axis}
@@ -181,6 +208,7 @@ class InflationStudy(StudyKind):
                 "rtol": rtol,
                 "start": start,
                 "stop": stop,
+                **settings,  # (only those given: a study without them keeps its jobs' names)
             }
             study.jobs.append(Job(name, f"{number:04d}-{job_hash(spec)}", spec))
         return study
@@ -270,6 +298,7 @@ class InflationStudy(StudyKind):
                       "propertyNames": {"enum": inflation_parameters()},
                       "additionalProperties": {"$ref": "#/$defs/real"}},
             "rtol": {"description": "relative tolerance of the inflation solver", "$ref": "#/$defs/real"},
+            **{k: v for k, v in SOLVER_SCHEMA.items() if k in self.solver_keys},
         }
 
 

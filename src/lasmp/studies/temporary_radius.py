@@ -14,13 +14,16 @@ from lasmp.studies._base import THESIS_CURVES, figure, figure_stem, study_line, 
 from lasmp.studies._inflation import InflationStudy
 
 
-def temporary_radius_columns(geometry, scene, params, rtol, n) -> dict:
-    """ri_temp, status, error, nfev of ``n`` points, each distinct parameter set solved once."""
+def temporary_radius_columns(geometry, scene, params, rtol, n, settings=None) -> dict:
+    """ri_temp, status, error, nfev of ``n`` points, each distinct parameter set solved once.
+
+    ``settings``: further solver keywords (``nodes``, ``time_rtol``).
+    """
     from lasmp import inflation
 
     rows = np.stack([params[p] for p in params], axis=-1) if params else np.zeros((n, 0))
     unique, inverse = np.unique(rows, axis=0, return_inverse=True) if params else (rows[:1], np.zeros(n, int))
-    res = inflation.temporary_radius_result(geometry, rtol=rtol, **scene,
+    res = inflation.temporary_radius_result(geometry, rtol=rtol, **(settings or {}), **scene,
                                             **{p: unique[:, i] for i, p in enumerate(params)})
     out = {}
     for name, value in (("ri_temp", res.x), ("status", res.status), ("error", res.error), ("nfev", res.nfev)):
@@ -33,9 +36,15 @@ class TemporaryRadius(InflationStudy):
     name = "temporary_radius"
     description = "the temporary inner radius ri in the unloaded, stress-free shape (2.28, 2.52)"
     seconds_per_point = 1e-5  # ~7 µs a point at rtol 1e-10 (benchmarks/bench_inflation.py), with margin
+    keys = InflationStudy.keys + ("nodes", "time_rtol")
+    solver_keys = ("nodes", "time_rtol")
+
+    def run(self, spec):
+        self._settings = self.settings_of(spec)
+        return super().run(spec)
 
     def solve(self, geometry, scene, x, params, rtol, n):
-        data = temporary_radius_columns(geometry, scene, params, rtol, n)
+        data = temporary_radius_columns(geometry, scene, params, rtol, n, getattr(self, "_settings", None))
         return {k: np.broadcast_to(v, (n,)) for k, v in data.items()}
 
     def figures(self, study):
