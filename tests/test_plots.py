@@ -69,6 +69,13 @@ def _curve(status):
     ))
 
 
+@pytest.mark.parametrize("values, log", [([60.0, 600.0, 3600.0], True), ([600.0, 1e5], True), ([1.0, 2.0, 20.0], False),
+                                         ([0.0, 100.0, 1e4], False), ([1e-3, 1.0], True)])
+def test_a_list_of_values_spanning_decades_is_drawn_on_a_log_axis(values, log):
+    ds = xr.Dataset(coords={"T": values}, attrs=_config(T=values))
+    assert plots._is_log(ds, "T") is log
+
+
 def test_temporary_radius_curve_log_axis_and_failed_points_visible():
     status = np.zeros((2, 5), dtype=int)
     status[0, 2] = -5

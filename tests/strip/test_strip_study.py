@@ -52,7 +52,7 @@ def test_figures_draw_from_the_store(tmp_path):
     curves = plots.draw(ds, specs["small"])
     left, right = curves.axes
     assert {line.get_label() for line in left.get_lines()} >= {"general", "simple"}
-    assert left.get_xscale() == "linear" and "(1/m)" in left.get_ylabel() and "lambda_m" in right.get_ylabel()
+    assert left.get_xscale() == "log" and "(1/m)" in left.get_ylabel() and "lambda_m" in right.get_ylabel()  # T: 6 … 6000
     shapes = plots.draw(ds, specs["small_general_shapes"])
     ax = shapes.axes[0]
     assert ax.get_aspect() == 1.0  # to scale

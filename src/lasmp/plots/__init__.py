@@ -32,11 +32,21 @@ def axis_label(da: xr.DataArray, name: str | None = None) -> str:
     return vocabulary.axis_label(name or da.name, da.attrs)
 
 
+#: a list of values whose largest is this many times its smallest (all > 0) is drawn on a log axis
+LOG_SPAN = 30.0
+
+
 def _is_log(ds: xr.Dataset, dim: str) -> bool:
-    """Whether the study's config swept ``dim`` with log spacing."""
+    """Whether ``dim`` is drawn on a log axis: the study swept it with log spacing, or gave it as a
+    list of positive values spanning more than ``LOG_SPAN`` (e.g. T: [60, 600, 3600])."""
     config = json.loads(ds.attrs.get("config", "{}"))
     spec = config.get("sweep", {}).get(dim)
-    return isinstance(spec, dict) and spec.get("spacing") == "log"
+    if isinstance(spec, dict):
+        return spec.get("spacing") == "log"
+    if isinstance(spec, list) and len(spec) > 1:
+        values = np.asarray(spec, dtype=float)
+        return bool(np.all(values > 0) and values.max() >= LOG_SPAN * values.min())
+    return False
 
 
 def _scene_dim(ds: xr.Dataset) -> str:
