@@ -87,7 +87,22 @@ def read_sweeps(pattern: str) -> dict[str, tuple[str, object]]:
     return out
 
 
-def load_run(config: Mapping, sweeps: Mapping[str, tuple[str, object]] | None = None) -> Run:
+def config_sources(config_files) -> dict[str, str]:
+    """Study name → the config file that defines it (the last of ``config_files`` whose ``studies``
+    names it, as Snakemake merges them); files that do not read as YAML mappings are passed over."""
+    import yaml
+
+    sources = {}
+    for path in config_files:
+        try:
+            studies = (yaml.safe_load(Path(path).read_text()) or {}).get("studies") or {}
+        except (OSError, yaml.YAMLError, AttributeError):
+            continue
+        sources.update({name: str(path) for name in studies} if isinstance(studies, Mapping) else {})
+    return sources
+
+
+def load_run(config: Mapping, sweeps: Mapping[str, tuple[str, object]] | None = None, config_files=()) -> Run:
     """Validate and plan every study of a run.
 
     Parameters
@@ -98,6 +113,9 @@ def load_run(config: Mapping, sweeps: Mapping[str, tuple[str, object]] | None = 
     sweeps : mapping, optional
         Study name → (path, contents) of the sweep files (default: :func:`read_sweeps` of
         ``config["sweeps"]``).
+    config_files : sequence of str, optional
+        The config files Snakemake read (config/config.yaml, any ``--configfile``): a message about
+        a study defined in one names it (else "config").
 
     Raises
     ------
@@ -107,7 +125,8 @@ def load_run(config: Mapping, sweeps: Mapping[str, tuple[str, object]] | None = 
     if sweeps is None:
         sweeps = read_sweeps(config.get("sweeps", "config/sweeps/*.yaml"))
     settings = {k: config.get(k) for k in ("chunk_size", "max_points", "job_seconds")}
-    entries = {name: ("config", study) for name, study in dict(config.get("studies") or {}).items()}
+    sources = config_sources(config_files)
+    entries = {name: (sources.get(name, "config"), study) for name, study in dict(config.get("studies") or {}).items()}
     for name, (path, study) in sweeps.items():
         if name in entries:
             raise ValueError(f"{path}: study {name!r} is defined twice: in the config and in {path}")

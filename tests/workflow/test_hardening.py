@@ -113,6 +113,18 @@ def test_errors_of_studies_in_the_config_name_the_config():
         load_run({"studies": {"a": {"kind": "temporary_radius", "rtol": 0.5}}}, {})
 
 
+def test_errors_of_studies_in_a_config_file_name_the_file(tmp_path):
+    """`--configfile my.yaml`: the message names the file that defines the study (the last that does)."""
+    import yaml
+
+    bad = {"kind": "temporary_radius", "rtol": 0.5}
+    base, mine = tmp_path / "config.yaml", tmp_path / "my.yaml"
+    base.write_text(yaml.safe_dump({"studies": {"b": {"kind": "temporary_radius"}}}))
+    mine.write_text(yaml.safe_dump({"studies": {"a": bad}}))
+    with pytest.raises(ValueError, match=rf"^{re.escape(str(mine))}: study 'a': parameter 'rtol' = 0.5"):
+        load_run({"studies": {"a": bad, "b": {"kind": "temporary_radius"}}}, {}, config_files=[base, mine])
+
+
 @pytest.mark.parametrize("settings, words", [
     ({"chunk_size": -3}, ["'chunk_size' = -3", "integer >= 1"]),  # (planned 0 jobs, silently)
     ({"chunk_size": 2.5}, ["'chunk_size' = 2.5"]),

@@ -15,7 +15,7 @@ from lasmp.pipeline import figure_paths, load_run
 validate(config, "../schemas/config.schema.yaml")
 
 try:
-    RUN = load_run(config)
+    RUN = load_run(config, config_files=workflow.configfiles)
 except ValueError as error:
     raise WorkflowError(f"bad study config: {error}") from None
 
