@@ -116,3 +116,15 @@ def test_status_codes_and_nan_on_failure():
     assert np.all(np.isnan(out.curvature))
     res = temporary_shape_result(T=[600.0, 6000.0], maxiter=1)
     assert np.all(res.status == -2) and not np.any(res.success)
+
+
+def test_a_named_scene_by_model_as_the_hollow_bodies_take_it():
+    from lasmp.strip import recovered_shape_result, temporary_shape_result
+
+    simple = temporary_shape_result(model="simple")  # (α uniform through the thickness: no curl)
+    assert simple.stretch_mid == temporary_shape_result(scene="simple").stretch_mid != temporary_shape_result().stretch_mid
+    assert temporary_shape_result(model="general").curvature == temporary_shape_result().curvature != 0.0
+    assert (recovered_shape_result(T_recovery=600.0, model="simple").stretch_mid
+            == recovered_shape_result(T_recovery=600.0, scene="simple").stretch_mid)
+    with pytest.raises(ValueError, match="give either model= .* or scene=, not both"):
+        temporary_shape_result(model="simple", scene="general")

@@ -15,6 +15,7 @@ import numpy as np
 
 from lasmp.params.checks import broadcast_shape, solver_settings
 from lasmp.params.vocabulary import as_float_array, check_value
+from lasmp.scene import resolve
 from lasmp.status import usable
 from lasmp.strip import flexure, quadrature
 from lasmp.strip.newton import solve
@@ -28,8 +29,8 @@ KEYWORDS = ("stretch", "H", "I0", "sigma0", "A", "T", "mu1", "mu2")
 
 
 def temporary_shape_result(*, stretch=None, H=None, I0=None, sigma0=None, A=None, T=None, mu1=None, mu2=None,
-                           mode: str = "plane_strain", rtol: float = 1e-10, scene=None, program=None,
-                           maxiter: int | None = None, **params) -> StripShapeResult:
+                           mode: str = "plane_strain", rtol: float = 1e-10, scene=None, model: str = "general",
+                           program=None, maxiter: int | None = None, **params) -> StripShapeResult:
     """Temporary shape of the released strip, per point, with status and error estimate.
 
     A strip of thickness ``H`` is stretched by ``stretch`` along its length (width held),
@@ -61,6 +62,8 @@ def temporary_shape_result(*, stretch=None, H=None, I0=None, sigma0=None, A=None
     scene : Scene, mapping or str, optional
         Effects to include (:mod:`lasmp.scene`): ``light_source`` ``central`` (= ``face``) or
         ``none``, the attenuations ``beer_lambert`` and ``none``, any photochemistry.
+    model : {"general", "simple"}
+        A named scene instead of ``scene`` (as the hollow bodies' solvers take it; give one of them).
     program : sequence of mapping, optional
         Multi-stage programming (:mod:`lasmp.strip.program`): stages ``{"stretch": λ_j, "T": T_j,
         "face": "front" | "back", "I0": I0_j}``, each forming a network from the groups still
@@ -87,7 +90,7 @@ def temporary_shape_result(*, stretch=None, H=None, I0=None, sigma0=None, A=None
     """
     rtol, maxiter = solver_settings(rtol, maxiter)[:2]
     given = {n: v for n, v in zip(KEYWORDS, (stretch, H, I0, sigma0, A, T, mu1, mu2)) if v is not None}
-    prob = set_up({**given, **params}, scene, mode, program)
+    prob = set_up({**given, **params}, resolve(model, scene), mode, program)
     return solve_problem(prob, rtol, maxiter)
 
 
@@ -108,8 +111,8 @@ class TemporaryShape(NamedTuple):
 
 
 def temporary_shape(*, stretch=None, H=None, I0=None, sigma0=None, A=None, T=None, mu1=None, mu2=None,
-                    mode: str = "plane_strain", rtol: float = 1e-10, scene=None, program=None,
-                    **params) -> TemporaryShape:
+                    mode: str = "plane_strain", rtol: float = 1e-10, scene=None, model: str = "general",
+                    program=None, **params) -> TemporaryShape:
     """The temporary shape of the released strip: curvature, angle per length, stretch, thickness.
 
     Same arguments as :func:`temporary_shape_result`.  Points that did not converge are NaN
@@ -117,7 +120,7 @@ def temporary_shape(*, stretch=None, H=None, I0=None, sigma0=None, A=None, T=Non
     their status and the error estimates.
     """
     res = temporary_shape_result(stretch=stretch, H=H, I0=I0, sigma0=sigma0, A=A, T=T, mu1=mu1, mu2=mu2, mode=mode,
-                                 rtol=rtol, scene=scene, program=program, **params)
+                                 rtol=rtol, scene=scene, model=model, program=program, **params)
     return converged_or_nan(res, "temporary_shape")
 
 
@@ -129,8 +132,8 @@ def converged_or_nan(res: StripShapeResult, name: str) -> TemporaryShape:
 
 def recovered_shape_result(*, T_recovery, B=None, I0_recovery=None, sigma0_recovery=None, face: str = "front",
                            stretch=None, H=None, I0=None, sigma0=None, A=None, T=None, mu1=None, mu2=None,
-                           mode: str = "plane_strain", rtol: float = 1e-10, scene=None, program=None,
-                           maxiter: int | None = None, **params) -> RecoveredShapeResult:
+                           mode: str = "plane_strain", rtol: float = 1e-10, scene=None, model: str = "general",
+                           program=None, maxiter: int | None = None, **params) -> RecoveredShapeResult:
     """Shape of the strip after recovery by cleaving light, per point, with the temporary shape and the ratios.
 
     The released strip (its temporary shape, :func:`temporary_shape_result`) is irradiated
@@ -173,11 +176,9 @@ def recovered_shape_result(*, T_recovery, B=None, I0_recovery=None, sigma0_recov
         As :func:`temporary_shape_result`, and a recovery parameter out of range (T_recovery,
         B, I0_recovery, sigma0_recovery < 0), an unknown ``face`` or ``recovery_light``.
     """
-    from lasmp.scene import Scene
-
     rtol, maxiter = solver_settings(rtol, maxiter)[:2]
     lit = face_index(face, "parameter 'face'")
-    sc = Scene() if scene is None else Scene.coerce(scene)
+    sc = resolve(model, scene)
     if sc["recovery_light"] != "temporary":
         raise ValueError(f"recovery_light {sc['recovery_light']!r} is not implemented for the strip (a light that "
                          "follows the uncurling strip); allowed: 'temporary' (the light frozen in the temporary shape)")
@@ -194,7 +195,8 @@ def recovered_shape_result(*, T_recovery, B=None, I0_recovery=None, sigma0_recov
 
 def recovered_shape(*, T_recovery, B=None, I0_recovery=None, sigma0_recovery=None, face: str = "front", stretch=None,
                     H=None, I0=None, sigma0=None, A=None, T=None, mu1=None, mu2=None, mode: str = "plane_strain",
-                    rtol: float = 1e-10, scene=None, program=None, **params) -> TemporaryShape:
+                    rtol: float = 1e-10, scene=None, model: str = "general", program=None,
+                    **params) -> TemporaryShape:
     """The shape after recovery by cleaving light: curvature, angle per length, stretch, thickness.
 
     Same arguments as :func:`recovered_shape_result`; NaN where a solve did not converge (with a
@@ -202,7 +204,7 @@ def recovered_shape(*, T_recovery, B=None, I0_recovery=None, sigma0_recovery=Non
     """
     res = recovered_shape_result(T_recovery=T_recovery, B=B, I0_recovery=I0_recovery, sigma0_recovery=sigma0_recovery,
                                  face=face, stretch=stretch, H=H, I0=I0, sigma0=sigma0, A=A, T=T, mu1=mu1, mu2=mu2,
-                                 mode=mode, rtol=rtol, scene=scene, program=program, **params)
+                                 mode=mode, rtol=rtol, scene=scene, model=model, program=program, **params)
     return converged_or_nan(res, "recovered_shape")
 
 
