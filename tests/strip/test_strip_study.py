@@ -88,6 +88,7 @@ def test_the_default_run_has_the_strip_studies():
     ({"sweep": {"T": [1.0, 2.0], "H": [1e-3]}}, ["shapes needs exactly one swept parameter"]),
     ({"shapes": {"at": [1.0]}}, ["shapes.length"]),
     ({"shapes": {"length": 0.01, "at": list(range(1, 10))}}, ["at most 8 values"]),
+    ({"shapes": {"length": 0.01, "at": [60.0, 1e5]}}, ["shapes.at[1] = 100000.0 is outside the swept T [6, 6000]"]),
     ({"mode": "plane"}, ["mode 'plane' is not allowed"]),
     ({"fixed": {"Ri": 0.03}}, ["fixed: unknown key 'Ri'"]),
     ({"fixed": {"T": 10.0}}, ["'T' is both swept and fixed"]),

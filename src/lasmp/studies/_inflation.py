@@ -297,7 +297,8 @@ class InflationStudy(StudyKind):
             "fixed": {"description": "parameters held at a value other than the thesis default", "type": "object",
                       "propertyNames": {"enum": inflation_parameters()},
                       "additionalProperties": {"$ref": "#/$defs/real"}},
-            "rtol": {"description": "relative tolerance of the inflation solver", "$ref": "#/$defs/real"},
+            "rtol": {"description": "relative tolerance of the solver (ri - Ri; the strip: curvature and stretch)",
+                     "$ref": "#/$defs/real"},
             **{k: v for k, v in SOLVER_SCHEMA.items() if k in self.solver_keys},
         }
 

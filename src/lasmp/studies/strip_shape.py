@@ -197,8 +197,12 @@ class StripShape(InflationStudy):
         at = shapes.get("at", [])
         if not isinstance(at, (list, tuple)) or len(at) > MAX_SHAPES:
             raise ValueError(f"study {name!r}: shapes.at = {at!r} is not allowed: at most {MAX_SHAPES} values")
+        (swept,) = values.items()
+        lo, hi = float(np.min(swept[1])), float(np.max(swept[1]))
         for i, v in enumerate(at):
-            real(f"shapes.at[{i}]", v)
+            if not lo <= real(f"shapes.at[{i}]", v) <= hi:  # (drawn at the nearest swept value, silently)
+                raise ValueError(f"study {name!r}: shapes.at[{i}] = {v!r} is outside the swept {swept[0]} "
+                                 f"[{lo:g}, {hi:g}]: the shapes are drawn at swept values")
 
     # -- one job ---------------------------------------------------------------------------
     def run(self, spec: Mapping):
