@@ -175,12 +175,18 @@ def draw_figures(store_path, figures, exports=()) -> None:
 
     store = open_study(store_path)
     for spec in figures:
-        still = [p for p in spec["paths"] if not str(p).endswith(".gif")]
-        plots.save(plots.draw(store, spec), *still)
-        for path in (p for p in spec["paths"] if str(p).endswith(".gif")):
-            animation = spec["animation"]
-            plots.draw(store, {"plot": animation["plot"], "sel": spec.get("sel"), "x": spec.get("x"),
-                               "options": animation.get("options", {})}).save(path)
+        try:
+            still = [p for p in spec["paths"] if not str(p).endswith(".gif")]
+            plots.save(plots.draw(store, spec), *still)
+            for path in (p for p in spec["paths"] if str(p).endswith(".gif")):
+                animation = spec["animation"]
+                plots.draw(store, {"plot": animation["plot"], "sel": spec.get("sel"), "x": spec.get("x"),
+                                   "options": animation.get("options", {})}).save(path)
+        except Exception as error:  # the job fails (and Snakemake removes its new store): say what to do
+            raise RuntimeError(
+                f"figure {Path(spec['paths'][0]).stem!r} ({spec['plot']}) could not be drawn from {store_path}: "
+                f"{type(error).__name__}: {error}. The study's job files are kept: after a fix a rerun only "
+                "combines them and draws again") from error
     for spec in exports:
         module, function = spec["write"].split(":")
         write = getattr(importlib.import_module(module), function)

@@ -45,3 +45,15 @@ def test_a_map_over_one_value_is_refused_when_planned():
                                          r"values or more; got \[600.0\]"):
         studies.plan_study("pm", {"kind": "pressure_map", "geometry": "cylinder", "model": "general",
                                   "sweep": {"ri": {"start": 0.03, "stop": 0.09, "num": 5}, "T": [600.0]}})
+
+
+def test_a_figure_that_cannot_be_drawn_is_named_with_what_to_do(tmp_path):
+    from lasmp.pipeline import draw_figures
+
+    study = studies.plan_study("tr", CASES["one_sigma0"])
+    path = studies.compute(study, tmp_path)
+    spec = {"plot": "lasmp.plots:temporary_radius_curve", "sel": {"geometry": "cylinder"}, "x": "no_such_dim",
+            "paths": [str(tmp_path / "tr_cylinder.png")]}
+    with pytest.raises(RuntimeError, match=r"figure 'tr_cylinder' \(lasmp.plots:temporary_radius_curve\) could not be "
+                                           r"drawn from .*tr.h5: .*job files are kept"):
+        draw_figures(path, [spec])
