@@ -108,7 +108,10 @@ def validate_study(name: str, study, source: str | None = None) -> None:
         best = jsonschema.exceptions.best_match(errors)
         # a string that is not a number fails REAL's pattern: say so, not the pattern
         message = (f"{best.instance!r} is not a number" if best.validator == "pattern" and best.schema is REAL
-                   else best.message)
+                   # a sweep value that is neither list nor range (the schema's else branch says "object")
+                   else f"{best.instance!r} is not a list of values or a range {{start, stop, num, spacing}} "
+                        f"(for one value, fix the parameter: fixed: {{{best.path[-1]}: {best.instance!r}}})"
+                   if best.validator == "type" and best.schema is VALUES["else"] else best.message)
         raise ValueError(f"{where}study {name!r}: {_where(best)}{message}")
 
 

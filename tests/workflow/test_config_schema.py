@@ -46,6 +46,8 @@ def test_a_newly_declared_parameter_is_in_the_schema_without_an_edit(monkeypatch
         ({"kind": "temporary_radius", "sweep": {"T": {"start": 1, "stop": 2, "num": 3, "spacing": "logarithmic"}}},
          ["sweep.T.spacing", "'logarithmic' is not one of ['linear', 'log']"]),
         ({"kind": "origami_cycle", "geometry": "ball"}, ["'geometry'"]),
+        ({"kind": "temporary_radius", "sweep": {"T": 600.0}},
+         ["sweep.T: 600.0 is not a list of values or a range {start, stop, num, spacing}", "fixed: {T: 600.0}"]),
         ({"kind": "temporary_radii"}, ["kind", "'temporary_radii' is not one of"]),
         ({"sweep": {}}, ["'kind' is a required property"]),
         (None, ["empty or not a mapping"]),
