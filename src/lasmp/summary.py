@@ -90,6 +90,8 @@ def format_table(summary: Mapping) -> str:
              f"  {'study':<20} {'kind':<18} {'points':>9} {'converged':>10} {'failed':>7}  store"]
     for name, e in summary.items():
         converged = e.get("converged", "-") if e.get("outcomes") else "-"
+        if e.get("outcomes") and e["outcomes"] != e["points"]:  # fewer solves than points (a pressure path)
+            converged = f"{converged} of {e['outcomes']}"
         lines.append(f"  {name:<20} {e['kind']:<18} {e['points']:>9,} {converged!s:>10} {failures(e):>7}  {e['store']}")
         for code, f in e.get("failed", {}).items():
             lines.append(f"      status {code}: {f['count']} x {f['message']}")

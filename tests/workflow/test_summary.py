@@ -30,3 +30,11 @@ def test_a_store_without_status_has_no_outcomes(tmp_path):
         tmp_path / "results" / "a.h5", engine="h5netcdf")
     entry = summary.study_summary(study, [], tmp_path)
     assert entry["outcomes"] == 0 and "no solver status" in entry["note"] and summary.failures(entry) == 0
+
+
+def test_a_study_with_fewer_solves_than_points_says_of_how_many():
+    """A pressure path evaluates ΔP at 302 radii and solves the temporary radius twice: "2 of 2", not "2"."""
+    entry = {"kind": "pressure_path", "points": 302, "outcomes": 2, "converged": 2, "failed": {}, "store": "s.h5",
+             "figures": []}
+    line = [ln for ln in summary.format_table({"p": entry}).splitlines() if ln.strip().startswith("p ")][0]
+    assert "302" in line and "2 of 2" in line
