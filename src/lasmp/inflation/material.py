@@ -110,7 +110,8 @@ class MaterialGaussLegendre(GaussLegendre):
         the same values as the row-major rule, 6–11 % faster for a recovery (benchmarks/bench_cycle.py).
         """
         k = self.prob.k
-        Z, w = (a.T for a in quadrature.gauss_legendre_node_major(self.breaks[points, : self.panels[points].max() + 1], n))
+        breaks = self.breaks[points, : self.panels[points].max() + 1]
+        Z, w = (a.T for a in quadrature.gauss_legendre_node_major(breaks, n))
         Rbar_i = self.prob.p["Rbar_i"][points, None]
         y = Z + Rbar_i**k
         Rbar, depth = radius_and_depth(k, Z, Rbar_i, y)
