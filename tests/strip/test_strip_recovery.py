@@ -158,3 +158,12 @@ def test_bad_input_is_refused_naming_parameter_value_and_what_is_allowed(change,
 def test_the_temporary_shape_refuses_the_recovery_parameters():
     with pytest.raises(ValueError, match="unknown parameter 'T_recovery'"):
         temporary_shape(**DEFAULTS, T_recovery=60.0)
+
+
+def test_a_temporary_shape_less_accurate_than_asked_makes_the_recovered_one_so():
+    """The recovered shape inherits the temporary one's error (its light is lit in that shape), so a
+    temporary status −5 passes on — as for the hollow bodies; here a strip stretched 4× and irradiated
+    nearly to saturation through both faces, at rtol 1e-12."""
+    res = recovered_shape_result(T_recovery=np.array([10.0, 1000.0]), rtol=1e-12, sigma0=1e3, T=10**4.5, stretch=4.0)
+    assert np.all(res.temporary.status == -5)
+    assert np.all(res.status == -5) and np.all(res.error >= res.temporary.error)

@@ -227,7 +227,7 @@ class RecoveredShapeResult(StripShapeResult):
 
     The attributes of :class:`StripShapeResult` describe the recovered shape (``error``,
     ``stretch_error``: its estimates, which include the temporary shape's; ``status``: the
-    recovery solve's, or the temporary solve's where that one failed), plus:
+    recovery solve's, or the temporary solve's where that one failed or has −5), plus:
 
     Attributes
     ----------
@@ -269,8 +269,11 @@ def recover(prob: Problem, temporary: StripShapeResult, rec: dict, face: int, rt
         r, t = np.asarray(getattr(recovered, name)).reshape(-1).copy(), np.asarray(getattr(temporary, name)).reshape(-1)
         r[keep] = t[keep]
         out[name] = r.reshape(prob.shape)
-    # the light's geometry is the temporary shape's, known to its error: the recovered shape inherits it
+    # the light's geometry is the temporary shape's, known to its error: the recovered shape inherits it,
+    # and with it a temporary status −5 (an error estimate above the tolerance)
     for name in ("error", "stretch_error"):
         out[name] = np.where(keep.reshape(prob.shape), out[name], out[name] + getattr(temporary, name))
+    loose = ~keep.reshape(prob.shape) & (out["status"] == 0) & (np.asarray(temporary.status) == -5)
+    out["status"] = np.where(loose, -5, out["status"])
     return RecoveredShapeResult(**out, success=out["status"] == 0, scene=prob.scene, mode=prob.mode,
                                 temporary=temporary, programmed=prob.released_stretch.reshape(prob.shape))
