@@ -149,10 +149,11 @@ class InflationStudy(StudyKind):
         """The study's solver settings of :attr:`solver_keys` that it gives, checked."""
         given = {k: cfg[k] for k in self.solver_keys if k in cfg}
         try:
-            solver_settings(rtol, None, given.get("nodes"), given.get("time_rtol"))
+            _, _, nodes, time_rtol = solver_settings(rtol, None, given.get("nodes"), given.get("time_rtol"))
         except ValueError as error:
             raise ValueError(f"study {name!r}: {error}") from None
-        return {k: int(v) if k == "nodes" else float(v) for k, v in given.items()}
+        checked = {"nodes": nodes, "time_rtol": time_rtol}
+        return {k: checked[k] for k in given}
 
     def settings_of(self, spec: Mapping) -> dict:
         """The solver settings a job's spec carries (keywords of the solve)."""
@@ -241,6 +242,7 @@ class InflationStudy(StudyKind):
         from lasmp.inflation import assemble
         from lasmp.store import attrs_for
 
+        self._settings = self.settings_of(spec)  # (the solver settings its solves take: solver_keys)
         scene_dim, points = spec["scene_dim"], grid_columns(spec["dims"], spec["start"], spec["stop"])
         n = spec["stop"] - spec["start"]
         swept = [p for p in points if p not in ("geometry", scene_dim)]

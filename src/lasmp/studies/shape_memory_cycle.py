@@ -71,8 +71,8 @@ class ShapeMemoryCycle(InflationStudy):
     name = "shape_memory_cycle"
     description = ("the whole shape-memory cycle: temporary radius after programming, radius after recovery by "
                    "cleaving light, fixity and recovery ratios")
-    keys = InflationStudy.keys + ("program", "nodes", "time_rtol")
     solver_keys = ("nodes", "time_rtol")
+    keys = InflationStudy.keys + ("program",) + solver_keys
     # ~12-16 µs a point in the temporary light (a temporary solve shared by the points of a body,
     # and the recovery's); the current light and the coupled extinction integrate in time:
     # 7.5 and 2.7 ms a point at rtol 1e-10 in 100-point batches, 18 ms both (benchmarks/bench_cycle.py)
@@ -113,7 +113,6 @@ class ShapeMemoryCycle(InflationStudy):
     # -- one job ------------------------------------------------------------------------------
     def run(self, spec: Mapping):
         self._program = spec.get("program")
-        self._settings = self.settings_of(spec)
         return super().run(spec)
 
     def solve(self, geometry, scene, x, params, rtol, n):

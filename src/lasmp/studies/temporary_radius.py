@@ -36,12 +36,8 @@ class TemporaryRadius(InflationStudy):
     name = "temporary_radius"
     description = "the temporary inner radius ri in the unloaded, stress-free shape (2.28, 2.52)"
     seconds_per_point = 1e-5  # ~7 µs a point at rtol 1e-10 (benchmarks/bench_inflation.py), with margin
-    keys = InflationStudy.keys + ("nodes", "time_rtol")
     solver_keys = ("nodes", "time_rtol")
-
-    def run(self, spec):
-        self._settings = self.settings_of(spec)
-        return super().run(spec)
+    keys = InflationStudy.keys + solver_keys
 
     def solve(self, geometry, scene, x, params, rtol, n):
         data = temporary_radius_columns(geometry, scene, params, rtol, n, getattr(self, "_settings", None))
