@@ -120,5 +120,6 @@ def test_a_cycle_in_a_light_the_strip_does_not_have_is_refused_before_any_job():
     cfg = {"kind": "strip_cycle", "scene": ["cur"], "scenes": {"cur": {"recovery_light": "current"}},
            "sweep": {"T_recovery": [600.0, 6000.0]}}
     with pytest.raises(ValueError, match=r"study 'bad': scenes.cur: recovery_light 'current' is not implemented for "
-                                         r"the strip; allowed: 'temporary'"):
+                                         r"the strip \(a light that follows the uncurling strip\); allowed: "
+                                         r"'temporary' \(the light frozen in the temporary shape\)"):
         studies.plan_study("bad", cfg)

@@ -49,6 +49,9 @@ from lasmp.photochem.formulas import stage_extent
 #: what a stage may give (each defaults to the call's own parameter of that name)
 STAGE_KEYS = ("Rbar_i", "T")
 
+#: the arrays derived from a configuration's R̄i (as Problem derives them): outer radius, wall, ū, Ē
+CONFIGURATION = ("Rbar_o", "wall", "ubar", "Ebar")
+
 #: a stage, for the messages
 FORM = "{'Rbar_i': ... (m), 'T': ... (s)}"
 
@@ -129,7 +132,7 @@ class Body:
             The index into ``first`` of each point's body.
         """
         N = self.size
-        derived = ("W", "Rbar_o", "wall", "ubar", "Ebar")
+        derived = ("W", *CONFIGURATION)
         cols = [v for n, v in self.prob.p.items()
                 if n not in derived and n not in ignore and isinstance(v, np.ndarray) and v.shape == (N,)]
         cols += [s[key] for s in self.stages for key in STAGE_KEYS if key in s]
@@ -308,7 +311,7 @@ def set_up_body(geometry, model="general", scene=None, params=None, program=None
     prob = set_up(geometry, model, scene, params, quadrature=quadrature, shape=shape)
     check_stages(stages, geometry, params)
     if stages is None or len(stages) == 1 and all(v is None for v in stages[0].values()):
-        own = {key: prob.p[key] for key in ("Rbar_o", "wall", "ubar", "Ebar", *STAGE_KEYS) if key in prob.p}
+        own = {key: prob.p[key] for key in (*CONFIGURATION, *STAGE_KEYS) if key in prob.p}
         return Body(prob, [own], single=True)
     if len(stages) == 1:  # one stage: the call's parameters with the stage's values put in
         one = {key: v for key, v in stages[0].items() if v is not None}

@@ -19,7 +19,7 @@ from lasmp.scene import resolve
 from lasmp.status import usable
 from lasmp.strip import flexure, quadrature
 from lasmp.strip.newton import solve
-from lasmp.strip.problem import GEOMETRY, Problem, set_up
+from lasmp.strip.problem import GEOMETRY, Problem, check_recovery_light, set_up
 from lasmp.strip.program import face_index
 from lasmp.strip.recovery import RecoveredShapeResult, recover, recovery_parameters
 from lasmp.strip.result import STATUS, StripShapeResult
@@ -179,9 +179,7 @@ def recovered_shape_result(*, T_recovery, B=None, I0_recovery=None, sigma0_recov
     rtol, maxiter = solver_settings(rtol, maxiter)[:2]
     lit = face_index(face, "parameter 'face'")
     sc = resolve(model, scene)
-    if sc["recovery_light"] != "temporary":
-        raise ValueError(f"recovery_light {sc['recovery_light']!r} is not implemented for the strip (a light that "
-                         "follows the uncurling strip); allowed: 'temporary' (the light frozen in the temporary shape)")
+    check_recovery_light(sc)
     given = {n: v for n, v in zip(KEYWORDS, (stretch, H, I0, sigma0, A, T, mu1, mu2)) if v is not None}
     rec = {n: check_value(n, as_float_array(n, v)) for n, v in
            (("T_recovery", T_recovery), ("B", B), ("I0_recovery", I0_recovery), ("sigma0_recovery", sigma0_recovery))

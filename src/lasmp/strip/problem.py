@@ -56,6 +56,13 @@ class StripEffects:
                                    + self.photochemistry.parameters))
 
 
+def check_recovery_light(scene: Scene) -> None:
+    """The scene's ``recovery_light`` is one the strip has: the temporary one (ValueError otherwise)."""
+    if scene["recovery_light"] != "temporary":
+        raise ValueError(f"recovery_light {scene['recovery_light']!r} is not implemented for the strip (a light that "
+                         "follows the uncurling strip); allowed: 'temporary' (the light frozen in the temporary shape)")
+
+
 def effects(scene: Scene) -> StripEffects:
     """The effects ``scene`` calls for on the strip (a source that does not fit it is a ValueError)."""
     from lasmp.inflation.assemble import light_source  # the geometry registry's source, and its check

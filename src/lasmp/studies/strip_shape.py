@@ -164,7 +164,7 @@ class StripShape(InflationStudy):
         it, its attenuation is one the strip has (lasmp.strip.problem.effects), and a cycle's recovery
         light is the temporary one."""
         from lasmp.light import SOURCES
-        from lasmp.strip.problem import effects
+        from lasmp.strip.problem import check_recovery_light, effects
 
         for s in scene_names:
             source = scene_keywords(scene_dim, s, scenes).get("scene")
@@ -177,11 +177,10 @@ class StripShape(InflationStudy):
                 continue
             try:
                 effects(source)
+                if self.recovery:
+                    check_recovery_light(source)
             except ValueError as error:
                 raise ValueError(f"study {name!r}: scenes.{s}: {error}") from None
-            if self.recovery and source["recovery_light"] != "temporary":
-                raise ValueError(f"study {name!r}: scenes.{s}: recovery_light {source['recovery_light']!r} is not "
-                                 "implemented for the strip; allowed: 'temporary'")
 
     @staticmethod
     def _check_shapes(name, shapes, values) -> None:
