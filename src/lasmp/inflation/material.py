@@ -165,3 +165,7 @@ class Networks:
     def pulls(self):
         """Points where some network with room to pull (ū_j > 0) pulls at ri = Ri."""
         return np.any([m.pulls() & (ub > 0) for m, ub in zip(self.members, self.ubar)], axis=0)
+
+    def finite(self):
+        """Points where every network's integrand is finite."""
+        return np.all([m.finite() for m in self.members], axis=0)

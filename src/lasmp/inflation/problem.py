@@ -17,7 +17,9 @@ import numpy as np
 from lasmp import light
 from lasmp.inflation import assemble, kinematics
 from lasmp.inflation.pressure import network_pressure, network_pressure_slope
+from lasmp.params.checks import compact
 from lasmp.params.inflation import inflation_parameters
+from lasmp.photochem import check_law_doses
 from lasmp.scene import Scene, resolve
 
 
@@ -123,6 +125,7 @@ def set_up(geometry, model="general", scene=None, params=None, *, quadrature="ga
     sc = resolve(model, scene)
     fx = assemble.effects(sc, geometry, quadrature)
     p = inflation_parameters(geometry, fx.parameters, params or {})
+    check_light_doses(fx, p)
     shape = np.broadcast_shapes(p.pop("shape"), shape)
     flat = {n: np.ascontiguousarray(np.broadcast_to(v, shape)).reshape(-1) if isinstance(v, np.ndarray) else v
             for n, v in p.items()}
@@ -142,9 +145,21 @@ def check(geometry, model="general", scene=None, params=None, *, quadrature="gau
     value exactly as the unblocked call would, before any block is solved — the ``program``'s
     stages too (:func:`lasmp.inflation.program.check_program`), with the index the user's array has.
     """
-    from lasmp.inflation.program import check_program
+    from lasmp.inflation.program import check_program, check_stage_doses, parse_program
 
     fx = assemble.effects(resolve(model, scene), geometry, quadrature)
     params = params or {}
-    inflation_parameters(geometry, fx.parameters, params)
+    check_light_doses(fx, inflation_parameters(geometry, fx.parameters, params))
     check_program(program, geometry, params)
+    check_stage_doses(fx, geometry, params, parse_program(program))
+
+
+def check_light_doses(fx: assemble.InflationEffects, p) -> None:
+    """The programming light's doses at the inner surface R̄i, where it is brightest (:func:`lasmp.photochem.check_doses`).
+
+    ``p``: the validated parameters (arrays as :func:`lasmp.params.inflation.inflation_parameters` gives them).
+    """
+    if fx.source.dark or not fx.photochemistry.reads_light:
+        return
+    light = {n: compact(p[n]) for n in (*fx.source.parameters, "Rbar_i")}
+    check_law_doses(fx.photochemistry, p, fx.source.intensity(light["Rbar_i"], light), light)

@@ -40,9 +40,10 @@ import numpy as np
 from lasmp import light
 from lasmp.inflation import kinematics, quadrature, root_search
 from lasmp.inflation.material import MaterialGaussLegendre, Networks, radius_and_depth, to_material
-from lasmp.inflation.problem import Problem, set_up
+from lasmp.inflation.problem import Problem, check_light_doses, set_up
 from lasmp.inflation.second_network import layer_centres
 from lasmp.params.checks import stage_mappings
+from lasmp.params.inflation import inflation_parameters
 from lasmp.params.vocabulary import QUANTITIES, as_float_array, check_value
 from lasmp.photochem.formulas import stage_extent
 
@@ -286,6 +287,18 @@ def check_stages(stages, geometry: str, params: Mapping) -> None:
                 raise ValueError(f"program stage {j + 1}: {error}") from None
 
 
+def check_stage_doses(fx, geometry: str, params: Mapping, stages) -> None:
+    """Each stage's photo-dose at its own R̄i (:func:`lasmp.inflation.problem.check_light_doses`), naming the stage."""
+    for j, stage in enumerate(stages or ()):
+        given = {key: v for key, v in stage.items() if v is not None}
+        if not given:
+            continue
+        try:
+            check_light_doses(fx, inflation_parameters(geometry, fx.parameters, {**params, **given}))
+        except ValueError as error:
+            raise ValueError(f"program stage {j + 1}: {error}") from None
+
+
 def check_program(program, geometry: str, params: Mapping) -> None:
     """``program``'s form (:func:`parse_program`) and its stages' values (:func:`check_stages`)."""
     check_stages(parse_program(program), geometry, params)
@@ -316,6 +329,7 @@ def set_up_body(geometry, model="general", scene=None, params=None, program=None
     if len(stages) == 1:  # one stage: the call's parameters with the stage's values put in
         one = {key: v for key, v in stages[0].items() if v is not None}
         return set_up_body(geometry, model, scene, {**params, **one}, None, quadrature=quadrature, shape=shape)
+    check_stage_doses(prob.fx, geometry, params, stages)
     chem = prob.fx.photochemistry
     if chem.name == "kinetics" and params.get("schedule") is not None or not chem.reads_light and chem.uniform is None:
         raise ValueError(f"program= with {len(stages)} stages needs a photochemistry law that forms each stage's "

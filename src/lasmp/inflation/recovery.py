@@ -53,8 +53,9 @@ from lasmp.inflation import assemble, blocks, quadrature
 from lasmp.inflation.material import radius_and_depth, to_material
 from lasmp.inflation.problem import check
 from lasmp.inflation.result import FIELDS, TemporaryRadiusResult, flag_inaccurate
-from lasmp.params.checks import solver_settings
-from lasmp.params.inflation import defaults
+from lasmp.params.checks import compact, solver_settings
+from lasmp.params.inflation import defaults, inflation_parameters
+from lasmp.photochem import check_doses
 from lasmp.params.vocabulary import as_float_array, check_value, recovery_value
 from lasmp.scene import resolve
 
@@ -263,7 +264,23 @@ def all_parameters(geometry, model, scene, params, given) -> tuple[dict, np.ndar
     programming = {**params, **rec_params}
     if given.get("B") is not None:
         programming["B"] = B
+    check_recovery_doses(geometry, resolve(model, scene), programming, B)
     return programming, B
+
+
+def check_recovery_doses(geometry, scene, programming, B) -> None:
+    """The recovery light's doses B T_rec I at Ri, the innermost its lit surface can be (the brightest):
+    :func:`lasmp.photochem.check_doses` (an overflowing dose stalled the current light's integration)."""
+    source = assemble.light_source(scene, geometry)
+    if source.dark:
+        return
+    p = inflation_parameters(geometry, ("power_recovery", "T_recovery"), programming)
+    light_at = {"power_recovery": compact(p["power_recovery"]), "Ri": compact(p["Ri"])}
+    T_recovery = compact(p["T_recovery"])
+    check_doses("the recovery light", [compact(B) * T_recovery],
+                source.intensity(light_at["Ri"], {"power": light_at["power_recovery"]}),
+                {"B": B, "T_recovery": T_recovery, **light_at},
+                "the light leaves the fraction exp(−dose) of every network, 0 to double precision from a dose of 750 on")
 
 
 def combine(temporary, recovered, acts, ok, body, shape, rtol) -> RecoveredRadiusResult:

@@ -71,8 +71,10 @@ def solve(prob: Problem, rtol: float, maxiter: int | None = None, start=None) ->
     u, error_u = np.zeros(N), np.zeros(N)
     status, nfev, nit = (np.zeros(N, dtype=int) for _ in range(3))
     # Stage 1: ri = Ri exactly where nothing pulls; everywhere else ΔP < 0 at Ri and ΔP > 0 at
-    # R̄i bracket the root.
-    active = np.flatnonzero((p["ubar"] > 0) & second.pulls())
+    # R̄i bracket the root.  A non-finite integrand (α NaN) is no "nothing pulls": status −3.
+    finite = second.finite()
+    u[~finite], status[~finite] = np.nan, -3
+    active = np.flatnonzero((p["ubar"] > 0) & second.pulls() & finite)
     lo, hi = np.zeros(active.size), p["ubar"][active]
     # Stage 2: Newton where the integrator has a slope; stage 3 gets what is left of maxiter.
     n_newton = min(NEWTON_MAXITER, NEWTON_MAXITER if maxiter is None else maxiter) if second.provides_slope else 0

@@ -58,6 +58,8 @@ class NodeRule:
         Per chunk of CHUNK storage positions: (z, wa, wy), each (m_chunk, c) node-major.
     positive : ndarray of bool, shape (N,)
         Points with any node of weight > 0.
+    finite : ndarray of bool, shape (N,)
+        Points whose weights (α among them) are finite at every node.
     """
 
     def __init__(self, nodes: Callable, width):
@@ -68,8 +70,10 @@ class NodeRule:
         self.slot[self.order] = np.arange(N)
         self.chunks = [nodes(self.order[start:start + CHUNK]) for start in range(0, N, CHUNK)]
         self.positive = np.zeros(N, dtype=bool)
+        self.finite = np.ones(N, dtype=bool)
         for start, (_, wa, _) in zip(range(0, N, CHUNK), self.chunks):
             self.positive[self.order[start:start + CHUNK]] = np.any(wa > 0, axis=0)
+            self.finite[self.order[start:start + CHUNK]] = np.isfinite(wa.sum(axis=0))  # (NaN or inf iff a weight is)
 
     def sums(self, k: int, b, idx, slope: bool = False):
         """S (and S') of :func:`lasmp.inflation.pressure.node_major_sums` for the points ``idx`` at ri^k = ``b``."""

@@ -63,6 +63,10 @@ class SecondNetwork(Protocol):
     def pulls(self) -> np.ndarray:
         """Points where the second network exerts a pull at ri = Ri (elsewhere ri = Ri exactly)."""
 
+    def finite(self) -> np.ndarray:
+        """Points whose integrand is finite (elsewhere the root search fails them with status −3: a NaN
+        network must not pass for no network)."""
+
 
 class Uniform:
     """α uniform through the wall: ΔP2 in closed form (the original network's formula about R̄i), no quadrature."""
@@ -98,6 +102,9 @@ class Uniform:
 
     def pulls(self):
         return self.mu > 0
+
+    def finite(self):
+        return np.isfinite(self.mu)
 
 
 def layer_centres(prob: Problem):
@@ -188,6 +195,9 @@ class GaussLegendre(_Panels):
     def pulls(self):
         return (self.prob.p["mu2"] > 0) & self.rule.positive
 
+    def finite(self):
+        return self.rule.finite
+
     def error(self, u, idx, value=None, signed=False):
         """|Q_{n+2} − Q_n| at u (``value``: Q_n there if known; ``signed``: without |·|).
 
@@ -252,8 +262,17 @@ class TanhSinh(_Panels):
         return self._integrate(u, idx)[0]
 
     def pulls(self):
-        every = np.arange(self.breaks.shape[0])
-        return self.pressure(np.zeros(every.size), every) < 0
+        return self._at_Ri() < 0
+
+    def finite(self):
+        return np.isfinite(self._at_Ri())
+
+    def _at_Ri(self):
+        """ΔP2 at ri = Ri (computed once)."""
+        if getattr(self, "_P_at_Ri", None) is None:
+            every = np.arange(self.breaks.shape[0])
+            self._P_at_Ri = self.pressure(np.zeros(every.size), every)
+        return self._P_at_Ri
 
     def error(self, u, idx, value=None, signed=False):
         return self._integrate(u, idx)[1]

@@ -172,6 +172,17 @@ def broadcast_shape(what: str, arrays: Mapping, *shapes) -> tuple:
                          + "".join(f" with {s}" for s in shapes if s)) from None
 
 
+def compact(value):
+    """The smallest array that broadcasts to ``value`` as ``value`` does: ``value``'s axes of stride 0
+    (those :func:`numpy.broadcast_to` made) cut to length 1, no copy.
+
+    A check of a value computed from several broadcast parameters (a photo-dose, a product of three)
+    then works on arrays the size the user gave, not on the call's whole shape.
+    """
+    value = np.asarray(value)
+    return value[tuple(slice(None, 1) if stride == 0 else slice(None) for stride in value.strides)] if value.ndim else value
+
+
 def check_finite_vector(name: str, value, size: int, unit: str = "") -> np.ndarray:
     """``value`` as a float vector of ``size`` finite elements (a state: displacements, angles).
 

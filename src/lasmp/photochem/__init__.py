@@ -31,6 +31,7 @@ new parameter with :func:`lasmp.params.vocabulary.declare`).
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Protocol
 
 import numpy as np
@@ -65,6 +66,77 @@ class Photochemistry(Protocol):
         """Rate constant × time [m²/W] of each process that sets a boundary layer (none if α is uniform)."""
 
 
+#: a dose (rate constant × time × intensity) beyond which α of (2.5) is 1 to double precision
+SATURATING_DOSE = 1e17
+
+#: the largest dose a call may ask for: far beyond saturation, far below overflow (the time
+#: integrators of the current light and the coupled extinction scale a dose by further factors,
+#: and a dose of 1e306 overflowed there although it is finite)
+MAX_DOSE = 1e100
+
+
+def check_doses(what: str, exposures, intensity, named: Mapping,
+                limit: str = f"α is 1 to double precision from a dose of {SATURATING_DOSE:.0e} on; "
+                             f"photochemistry: saturated is that limit") -> None:
+    """Refuse an absurd photo-dose: each exposure × ``intensity`` must be at most :data:`MAX_DOSE`.
+
+    ``intensity`` [W/m²] is the light at the lit surface, where it is largest (every source and
+    attenuation decreases into the body), so a dose finite there is finite at every depth.  The
+    check runs on the arrays as given (:func:`lasmp.params.checks.compact`), element by element only
+    where the product of the largest exposure and the largest intensity overflows.
+
+    Parameters
+    ----------
+    what : str
+        Whose doses, for the message ("the closed_form law", "the recovery light").
+    exposures : list of array_like
+        Rate constant × time [m²/W] of each process (a law's ``exposures``).
+    intensity : array_like
+        Intensity at the lit surface [W/m²], broadcastable with the exposures.
+    named : mapping
+        Name → value of the parameters the exposures and the intensity come from (for the message).
+    limit : str
+        What a large dose does (for the message).
+
+    Raises
+    ------
+    ValueError
+        Naming the point (its index in the broadcast parameters), the parameters' values there,
+        and what is allowed.  Unchecked, an overflowing dose made α = inf/inf = NaN, and a point whose
+        network is NaN looked like one with no network (ri = Ri, status 0).
+    """
+    from lasmp.params.checks import compact
+
+    I0 = compact(np.asarray(intensity, dtype=float))
+    with np.errstate(over="ignore", invalid="ignore"):
+        for exposure in exposures:
+            exposure = compact(np.asarray(exposure, dtype=float))
+            if not exposure.size or not I0.size or np.max(exposure) * np.max(I0) <= MAX_DOSE:
+                continue
+            dose = exposure * I0
+            bad = ~(dose <= MAX_DOSE)
+            if not bad.any():
+                continue
+            at = np.unravel_index(int(np.argmax(bad)), dose.shape)
+            values = ", ".join(f"{n} = {float(v[tuple(i if d > 1 else 0 for i, d in zip(at, v.shape))]):.6g}"
+                               for n, v in ((n, compact(np.asarray(v, dtype=float))) for n, v in named.items())
+                               if v.ndim == dose.ndim)
+            raise ValueError(f"the photo-dose (rate constant × time × intensity at the lit surface) of {what} "
+                             f"is {float(dose[at]):.3g}{f' at index {tuple(int(i) for i in at)}' if dose.ndim else ''} ({values}): "
+                             f"at most {MAX_DOSE:.0e} is allowed ({limit})")
+
+
+def check_law_doses(law: Photochemistry, params: Mapping, intensity, light: Mapping) -> None:
+    """:func:`check_doses` of ``law``'s exposures at ``params``; ``light``: the intensity's parameters."""
+    from lasmp.params.checks import compact
+
+    small = {n: compact(v) if isinstance(v, np.ndarray) else v for n, v in params.items()}
+    named = {n: small[n] for n in law.parameters if isinstance(small.get(n), np.ndarray)}
+    with np.errstate(over="ignore"):  # (an exposure A·T that overflows is what check_doses reports)
+        exposures = law.exposures(small)
+    check_doses(f"the {law.name} law", exposures, intensity, {**named, **light})
+
+
 #: scene option ``photochemistry``: value → law class
 LAWS: Registry = Registry("photochemistry", package="lasmp.photochem", order=("closed_form", "kinetics", "saturated"))
 
@@ -86,5 +158,5 @@ from lasmp.photochem.none import NoPhotochemistry  # noqa: E402
 from lasmp.photochem.saturated import Saturated  # noqa: E402
 
 __all__ = ["ClosedForm", "Kinetics", "LAWS", "NoPhotochemistry", "Phase", "Photochemistry", "REGIMES", "Saturated",
-           "cleaved_fraction_left", "closed_form_extent", "default_schedule", "kinetics_extent", "kinetics_step",
+           "check_doses", "check_law_doses", "cleaved_fraction_left", "closed_form_extent", "default_schedule", "kinetics_extent", "kinetics_step",
            "rate_constants", "stage_extent"]
