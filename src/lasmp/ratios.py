@@ -22,6 +22,16 @@ def _ratio(numerator, denominator):
         return np.where(denominator != 0, numerator / denominator, np.nan)
 
 
+def where_measured(ratio, usable, fixed=None, error=None):
+    """``ratio`` where its shapes stand, NaN elsewhere: ``usable`` (the points' statuses allow their
+    values, :func:`lasmp.status.kept`) and, for a recovery, the fixed change ``fixed`` = r_temp − r_orig
+    larger than its ``error`` (a change within its own error was not fixed: the ratio would be noise over noise)."""
+    ok = np.asarray(usable, dtype=bool)
+    if fixed is not None:
+        ok = ok & (np.abs(np.asarray(fixed, dtype=float)) > np.asarray(error, dtype=float))
+    return np.where(ok, ratio, np.nan)
+
+
 def fixity(temporary, loaded, original):
     """(r_temp − r_orig)/(r_loaded − r_orig) [-]; NaN where r_loaded = r_orig.  Broadcasts."""
     original = np.asarray(original, dtype=float)

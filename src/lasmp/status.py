@@ -64,6 +64,15 @@ STATUS: dict[int, Status] = {s.code: s for s in _TABLE}
 
 CONVERGED = 0
 
+#: converged, but the error estimate exceeds 10 rtol (inflation, strip): the values are kept
+INACCURATE = -5
+
+
+def kept(status) -> np.ndarray:
+    """Where a point's values stand: converged (0) or converged less accurately than asked (−5)."""
+    status = np.asarray(status)
+    return (status == CONVERGED) | (status == INACCURATE)
+
 
 def describe(code: int) -> str:
     """The message of a status code (``"unknown status <code>"`` for a code not in the table)."""
@@ -104,8 +113,8 @@ def usable(res, name: str, variant: str, messages: Mapping[int, str]) -> np.ndar
     that returns the status; the caller's value there is NaN.  ``res`` has ``success`` and
     ``status`` arrays of one shape.
     """
-    rough = res.status == -5
-    ok = res.success | rough
+    rough = res.status == INACCURATE
+    ok = kept(res.status)
     if np.any(rough):  # kept, but said: the value is less accurate than the call asked
         warnings.warn(f"{name}: {int(np.sum(rough))} point(s) are less accurate than rtol asks (first at index "
                       f"{_first(rough)}, status -5: {messages.get(-5, '?')}); their values are kept; use {variant} "

@@ -58,6 +58,7 @@ from lasmp.params.inflation import defaults, inflation_parameters
 from lasmp.photochem import check_doses
 from lasmp.params.vocabulary import as_float_array, check_value, recovery_value
 from lasmp.scene import resolve
+from lasmp.status import kept
 
 #: the recovery light's parameters besides T_recovery (defaults: lasmp.params.vocabulary.RECOVERY_COUNTERPARTS)
 RECOVERY_LIGHT = ("B", "sigma0_recovery", "power_recovery")
@@ -103,7 +104,8 @@ class RecoveredRadiusResult(TemporaryRadiusResult):
         Ri [m].
     fixity, recovery : ndarray
         :func:`fixity` and :func:`recovery_ratio` of the point (from the displacements, without
-        cancellation).
+        cancellation); NaN where a radius they use failed (status other than 0 and −5) and, for the
+        recovery, where the temporary displacement is within its error (:func:`lasmp.ratios.where_measured`).
     """
 
     temporary: TemporaryRadiusResult = field(default=None)
@@ -112,11 +114,14 @@ class RecoveredRadiusResult(TemporaryRadiusResult):
 
     @property
     def fixity(self):
-        return fixity(self.temporary.displacement, 0.0, self.loaded - self.reference)
+        return ratios.where_measured(fixity(self.temporary.displacement, 0.0, self.loaded - self.reference),
+                                     kept(self.temporary.status))
 
     @property
     def recovery(self):
-        return recovery_ratio(self.temporary.displacement, self.displacement, 0.0)
+        temporary = self.temporary
+        return ratios.where_measured(recovery_ratio(temporary.displacement, self.displacement, 0.0),
+                                     kept(temporary.status) & kept(self.status), temporary.displacement, temporary.error)
 
 
 @dataclass

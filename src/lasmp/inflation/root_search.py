@@ -90,6 +90,12 @@ def solve(prob: Problem, rtol: float, maxiter: int | None = None, start=None) ->
         nit[active] += res.nit
         keep = res.status != 0
         active, lo, hi = active[keep], res.lo[keep], res.hi[keep]
+    # a point left unconverged: the root lies in the bracket its evaluations narrowed, so that bounds its
+    # error (Newton's stage alone left it 0); a non-finite value has none
+    within = status[active] == -2
+    left = active[within]
+    error_u[left] = np.maximum(u[left] - lo[within], hi[within] - u[left])
+    error_u[status == -3] = np.nan
     ri = p["Ri"] * (1.0 + u)
     error = p["Ri"] * error_u
     flag_inaccurate(status, error, ri, rtol)

@@ -35,6 +35,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from lasmp.status import kept
 from lasmp.strip import flexure, quadrature
 from lasmp.strip.result import StripShapeResult
 
@@ -289,6 +290,8 @@ def solve(prob, rtol: float, maxiter: int | None = None) -> StripShapeResult:
         err_e[graded], err_k[graded], neval[graded] = g.error_e, g.error_k, g.neval
     H = prob.p["H"]
     shape = flexure.shape(e, k, H)
+    failed = ~kept(status)  # (an unconverged point's last step bounds nothing: its errors are unknown)
+    err_e[failed], err_k[failed] = np.nan, np.nan
     curvature_error, stretch_error = flexure.shape_errors(e, k, H, err_e, err_k)
     return StripShapeResult.from_flat(prob, shape, status=status, error=curvature_error, stretch_error=stretch_error,
                                       nit=nit, neval=neval)

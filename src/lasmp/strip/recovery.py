@@ -62,6 +62,7 @@ from lasmp import light, photochem, ratios
 from lasmp.inflation.quadrature import CLEAVAGE_OFFSETS, MIN_LAYER_PANEL
 from lasmp.params.vocabulary import QUANTITIES, as_float_array, check_value, recovery_value
 from lasmp.ratios import recovery_ratio  # of a stretch (original 1) or a curvature (original 0)
+from lasmp.status import kept
 from lasmp.strip.problem import GEOMETRY, Problem
 from lasmp.strip.result import StripShapeResult
 
@@ -237,7 +238,10 @@ class RecoveredShapeResult(StripShapeResult):
         λ̄ the strip was released from (the last stage's stretch) [-].
     fixity, recovery, recovery_curvature : ndarray
         :func:`fixity` of the mid-surface stretch, :func:`recovery_ratio` of the stretch and of
-        the mid-surface curvature (module docstring: the curvature has no fixity).
+        the mid-surface curvature (module docstring: the curvature has no fixity); NaN where a
+        shape they use failed (status other than 0 and −5) and, for a recovery, where the temporary
+        change is within its error (:func:`lasmp.ratios.where_measured`: a flat temporary strip
+        of curvature 1e-14 gave a recovery of −3e16).
     """
 
     temporary: StripShapeResult = field(default=None)
@@ -245,15 +249,23 @@ class RecoveredShapeResult(StripShapeResult):
 
     @property
     def fixity(self):
-        return fixity(self.temporary.stretch_mid, self.programmed)
+        return ratios.where_measured(fixity(self.temporary.stretch_mid, self.programmed), kept(self.temporary.status))
 
     @property
     def recovery(self):
-        return recovery_ratio(self.temporary.stretch_mid, self.stretch_mid, 1.0)
+        temporary = self.temporary
+        return ratios.where_measured(recovery_ratio(temporary.stretch_mid, self.stretch_mid, 1.0), self._usable,
+                                     temporary.stretch_mid - 1.0, temporary.stretch_error)
 
     @property
     def recovery_curvature(self):
-        return recovery_ratio(self.temporary.curvature, self.curvature, 0.0)
+        temporary = self.temporary
+        return ratios.where_measured(recovery_ratio(temporary.curvature, self.curvature, 0.0), self._usable,
+                                     temporary.curvature, temporary.error)
+
+    @property
+    def _usable(self):
+        return kept(self.temporary.status) & kept(self.status)
 
 
 def recover(prob: Problem, temporary: StripShapeResult, rec: dict, face: int, rtol: float, maxiter=None):
