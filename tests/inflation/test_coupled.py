@@ -11,7 +11,7 @@ import functools
 import numpy as np
 import pytest
 
-from lasmp.inflation import alpha_profile, recovered_radius_result, temporary_radius_result
+from lasmp.inflation import alpha_profile, pressure_difference, recovered_radius_result, temporary_radius_result
 from lasmp.inflation.program import set_up_body
 from lasmp.light.coupled import cleavage_log_fluence_slope, coefficients, formation_log_fluence_slope
 from lasmp.params.inflation import defaults
@@ -201,3 +201,18 @@ def test_recovery_through_the_coupled_extinction_whatever_made_the_network(scene
     assert np.all(res.status == 0)
     assert res.x[0] == res.temporary.x[0] and res.x[2] - 0.03 <= 1e-9 * 0.03
     assert res.x[1] < res.x[0] or res.x[0] == 0.03  # (the dark scene formed nothing)
+
+
+@pytest.mark.parametrize("call", [
+    lambda: temporary_radius_result("cylinder", scene={"attenuation": "coupled"}, T=[]),
+    lambda: pressure_difference("cylinder", [], scene={"attenuation": "coupled"}),
+    lambda: alpha_profile("cylinder", [], scene={"attenuation": "coupled"}),
+    lambda: recovered_radius_result("cylinder", scene={"recovery_light": "current"}, T_recovery=[]),
+    lambda: recovered_radius_result("cylinder", scene={"attenuation": "coupled"}, T_recovery=[]),
+    lambda: recovered_radius_result("ball", scene={"attenuation": "coupled", "recovery_light": "current"},
+                                    T_recovery=[]),
+])
+def test_no_points_give_an_empty_result(call):
+    # (the time integrators' reshapes inferred a length from no points: TypeError, ValueError)
+    out = call()
+    assert np.shape(getattr(out, "x", out)) == (0,)

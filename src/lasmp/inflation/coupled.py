@@ -167,6 +167,8 @@ def integrate_rays(body, breaks, x, tol, rec=None, riT=None):
     Batches of :data:`BATCH` points; on each panel one solve_ivp call with ``t_eval`` = x.
     """
     N, P = breaks.shape[0], breaks.shape[1] - 1
+    if N == 0:  # (no points: no batch tells the component count, the rays of no points do)
+        return np.zeros((Rays(body, np.arange(0), rec, riT).initial.shape[0], 0, P, len(x)))
     out = None
     for start in range(0, N, BATCH):
         points = np.arange(start, min(N, start + BATCH))
@@ -201,7 +203,7 @@ def tables(body, breaks, rules, tol, rec=None, riT=None):
     for m in rules:
         cols = where[offset:offset + m]
         offset += m
-        Ym = Y[:, :, :, cols].reshape(Y.shape[0], Y.shape[1], -1)  # (C, N, P m): panel-major, as the rules
+        Ym = Y[:, :, :, cols].reshape(Y.shape[0], Y.shape[1], Y.shape[2] * m)  # (C, N, P m): panel-major, as the rules
         Z = quadrature.gauss_legendre(breaks, m)[0]
         rays = Rays(body, points, rec, riT)
         alphas = rays.alphas(Ym, Z)

@@ -234,8 +234,9 @@ def interpolate_dose(D, n: int, m: int):
     """
     leg = np.polynomial.legendre
     L = leg.legvander(leg.leggauss(m)[0], n - 1) @ np.linalg.inv(leg.legvander(leg.leggauss(n)[0], n - 1))
-    logD = np.log(np.maximum(D, 1e-300)).reshape(D.shape[0], -1, n)
-    return np.exp(logD @ L.T).reshape(D.shape[0], -1) * (np.repeat(D.reshape(D.shape[0], -1, n).max(axis=2), m, axis=1) > 0)
+    panels = (D.shape[0], D.shape[1] // n, n)  # (explicit: no points is a shape too)
+    logD = np.log(np.maximum(D, 1e-300)).reshape(panels)
+    return np.exp(logD @ L.T).reshape(D.shape[0], panels[1] * m) * (np.repeat(D.reshape(panels).max(axis=2), m, axis=1) > 0)
 
 
 def tabulated(table):
