@@ -166,3 +166,14 @@ def test_null_law_and_which_laws_read_the_light():
     assert null.parameters == () and null.uniform == 0.0 and LAWS["none"] is NoPhotochemistry
     reads = {name: LAWS[name]().reads_light for name in ("closed_form", "kinetics", "saturated", "none")}
     assert reads == {"closed_form": True, "kinetics": True, "saturated": False, "none": False}
+
+
+def test_T_beside_a_schedule_is_refused():
+    # the schedule's durations are the irradiation: a T beside it was ignored (a sweep over T gave one value).
+    # (The strip's keywords carry the vocabulary's defaults, T = 600 s among them: there a T is always given.)
+    from lasmp.inflation import temporary_radius_result
+
+    kinetics = {"photochemistry": "kinetics"}
+    with pytest.raises(ValueError, match="'T' and 'schedule' are both given"):
+        temporary_radius_result("cylinder", scene=kinetics, schedule=[(600.0,)], T=[1.0, 2.0])
+    assert temporary_radius_result("cylinder", scene=kinetics, schedule=[(600.0,)]).status == 0

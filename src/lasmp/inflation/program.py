@@ -293,8 +293,9 @@ def check_stage_doses(fx, geometry: str, params: Mapping, stages) -> None:
         given = {key: v for key, v in stage.items() if v is not None}
         if not given:
             continue
-        try:
-            check_light_doses(fx, inflation_parameters(geometry, fx.parameters, {**params, **given}))
+        try:  # (a schedule takes no stages: set_up_body refuses it; the stage's own T is its time)
+            stage_params = {n: v for n, v in {**params, **given}.items() if n != "schedule"}
+            check_light_doses(fx, inflation_parameters(geometry, fx.parameters, stage_params))
         except ValueError as error:
             raise ValueError(f"program stage {j + 1}: {error}") from None
 
@@ -329,11 +330,11 @@ def set_up_body(geometry, model="general", scene=None, params=None, program=None
     if len(stages) == 1:  # one stage: the call's parameters with the stage's values put in
         one = {key: v for key, v in stages[0].items() if v is not None}
         return set_up_body(geometry, model, scene, {**params, **one}, None, quadrature=quadrature, shape=shape)
-    check_stage_doses(prob.fx, geometry, params, stages)
     chem = prob.fx.photochemistry
     if chem.name == "kinetics" and params.get("schedule") is not None or not chem.reads_light and chem.uniform is None:
         raise ValueError(f"program= with {len(stages)} stages needs a photochemistry law that forms each stage's "
                          f"network from the light (closed_form, kinetics without a schedule) or fixes it "
                          f"(saturated, none); got {chem.name!r}" + (" with a schedule" if chem.name == "kinetics"
                                                                      else ""))
+    check_stage_doses(prob.fx, geometry, params, stages)
     return Body(prob, [stage_arrays(s, prob) for s in stages], single=False)

@@ -183,6 +183,14 @@ def compact(value):
     return value[tuple(slice(None, 1) if stride == 0 else slice(None) for stride in value.strides)] if value.ndim else value
 
 
+def check_schedule_or_T(params: Mapping, reads_schedule: bool) -> None:
+    """Refuse ``T`` beside a ``schedule`` where the law reads the schedule: the phases' durations are then
+    the irradiation, and T would be ignored without a word (a sweep over T gave one value at every point)."""
+    if reads_schedule and params.get("schedule") is not None and params.get("T") is not None:
+        raise ValueError("parameters 'T' and 'schedule' are both given: with a schedule its phases' durations are "
+                         "the irradiation time and T is not read; give one of them")
+
+
 def check_finite_vector(name: str, value, size: int, unit: str = "") -> np.ndarray:
     """``value`` as a float vector of ``size`` finite elements (a state: displacements, angles).
 

@@ -17,7 +17,7 @@ from collections.abc import Iterable, Mapping
 import numpy as np
 
 from lasmp.geometries import GEOMETRIES as _REGISTRY
-from lasmp.params.checks import broadcast_shape, suggest
+from lasmp.params.checks import broadcast_shape, check_schedule_or_T, suggest
 from lasmp.params.vocabulary import RBAR_RATIO, as_float_array, check_value, parameters
 
 __all__ = ["GEOMETRIES", "MECHANICS", "RBAR_RATIO", "defaults", "dimension", "inflation_parameters",
@@ -99,6 +99,7 @@ def inflation_parameters(geometry: str, needed: Iterable[str], params: Mapping) 
     """
     dimension(geometry)
     check_names(params, geometry)
+    check_schedule_or_T(params, "schedule" in needed)
     known = known_parameters(geometry)
     wanted = set(MECHANICS) | set(needed)
     p = {k: as_float_array(k, params[k]) for k in params if k != "schedule"}
