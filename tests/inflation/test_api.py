@@ -180,3 +180,19 @@ def test_arrays_that_do_not_broadcast_are_named_with_their_shapes(call, words):
     assert "do not broadcast to one shape" in str(info.value)
     for w in words:
         assert w in str(info.value)
+
+
+def test_an_integer_beyond_the_largest_float_is_named():
+    for T in (10**400, [1, 10**400]):
+        with pytest.raises(ValueError, match=r"parameter 'T' = .* is beyond the largest float"):
+            temporary_radius_result("cylinder", T=T)
+
+
+@pytest.mark.parametrize("geometry", ["cylinder", "ball"])
+def test_radii_whose_powers_overflow_are_a_status_not_a_crash(geometry):
+    # Ri^k overflowed to inf, the panel count became NaN and int() raised "cannot convert float NaN to integer"
+    with np.errstate(all="ignore"):  # (the overflows are the point; they are numpy's warnings to give)
+        res = temporary_radius_result(geometry, Rbar_i=[1e200, 0.09])
+    assert np.all(res.status[1:] == 0) and res.x[1] > 0.03
+    assert res.status[0] in (0, -3)  # R̄i = 1e200 m: no light reaches a network (ri = Ri), or −3 where NaN
+    assert res.status[0] == -3 or res.x[0] == 0.03

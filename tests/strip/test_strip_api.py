@@ -128,3 +128,22 @@ def test_a_named_scene_by_model_as_the_hollow_bodies_take_it():
             == recovered_shape_result(T_recovery=600.0, scene="simple").stretch_mid)
     with pytest.raises(ValueError, match="give either model= .* or scene=, not both"):
         temporary_shape_result(model="simple", scene="general")
+
+
+def test_a_misspelt_recovery_keyword_gets_the_recovery_name_suggested():
+    from lasmp.strip import recovered_shape_result
+
+    with pytest.raises(ValueError, match=r"unknown parameter 'sigma0_recovry' \(did you mean 'sigma0_recovery'\?\).*"
+                                         r"for recovered_shape_result, T_recovery, sigma0_recovery, I0_recovery"):
+        recovered_shape_result(T_recovery=1.0, sigma0_recovry=1.0)
+    with pytest.raises(ValueError, match=r"parameter 'sigma0_recovery' is the recovery light's: a temporary shape "
+                                         r"does not read it \(recovered_shape_result does\)"):
+        temporary_shape_result(sigma0_recovery=1.0)
+
+
+def test_the_uniaxial_refusal_names_only_the_light_there_is():
+    from lasmp.strip import recovered_shape_result
+
+    # saturated programming has no light to name, only the cleaving light: no '(; ' left over
+    with pytest.raises(ValueError, match=r"back face \(cleaving light I0_recovery = 1000 W/m\^2, "):
+        recovered_shape_result(T_recovery=600.0, mode="uniaxial", model="simple")

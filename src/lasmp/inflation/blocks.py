@@ -46,7 +46,7 @@ def _arrays(params: Mapping, program, extra: Mapping):
                 out[("stage", j, key)] = np.asarray(value, dtype=float)
         for name, value in extra.items():
             out[("extra", name)] = np.asarray(value, dtype=float)
-    except (TypeError, ValueError, AttributeError):
+    except (TypeError, ValueError, AttributeError, OverflowError):
         return None
     return out
 

@@ -119,7 +119,8 @@ def depth_breakpoints(k: int, Ri, Rbar_i, wall, decay, centres, rtol: float = 1e
     cols = [np.zeros_like(wall)[:, None], end[:, None]]
     cols += [layer_breakpoints(x0, decay, end) for x0 in x0s]
     delta = singularity_distance(k, Ri, Rbar_i)
-    ratio = float(np.max(end / delta)) if end.size else 0.0
+    # (a NaN ratio — radii whose powers overflow — is no panel count: those points fail on their NaN nodes)
+    ratio = float(np.nan_to_num(np.max(end / delta), nan=0.0)) if end.size else 0.0
     J = int(np.clip(np.ceil(np.log(ratio + 1.0) / np.log(GEOMETRIC_RATIO)), 1, 80))
     cols.append(delta[:, None] * (GEOMETRIC_RATIO ** np.arange(1, J + 1) - 1.0))
     return merge_breakpoints(cols, end)

@@ -31,6 +31,8 @@ def as_numbers(name: str, value) -> np.ndarray:
         if raw.dtype.kind in "bc":  # (True is no length, and 1+2j no real number: numpy would take 1.0)
             raise TypeError
         return raw.astype(float)
+    except OverflowError:  # (a Python int beyond the largest float, 10**400)
+        raise ValueError(f"parameter {name!r} = {value!r} is beyond the largest float ({np.finfo(float).max:.3g})") from None
     except (TypeError, ValueError):
         raise ValueError(f"parameter {name!r} = {value!r} is not a number or an array of numbers") from None
 

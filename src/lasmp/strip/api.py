@@ -239,7 +239,8 @@ def uniaxial(prob: Problem, rtol: float) -> StripShapeResult:
             i = int(np.flatnonzero(graded)[0])
             alpha = np.broadcast_to(prob.extents(xi[i:i + 1, [0, -1]], np.array([[i]]))[j], (1, 2))[0]
             faces = ("irradiated", "back") if stage.face == 0 else ("unlit front", "irradiated back")
-            light = _light(stage, i) + "".join(f"; cleaving light {c.describe(i)}" for c in prob.cleavages)
+            light = "; ".join(part for part in (_light(stage, i), *(f"cleaving light {c.describe(i)}"
+                                                                     for c in prob.cleavages)) if part)
             which = f"the extent α of stage {j + 1}" if len(prob.stages) > 1 else "α"
             where = f" at index {tuple(int(j) for j in np.unravel_index(i, prob.shape))}," if prob.shape else ""
             raise ValueError(

@@ -253,11 +253,18 @@ def check_names(given, read) -> None:
     The recovery light's parameters (family ``recovery``) are known only where ``read`` names
     them (:func:`lasmp.strip.recovered_shape_result`): a temporary shape would ignore them.
     """
-    known = list(dict.fromkeys([*(n for n, q in parameters(GEOMETRY).items() if q.family != "recovery"), *read]))
+    every = parameters(GEOMETRY)
+    known = list(dict.fromkeys([*(n for n, q in every.items() if q.family != "recovery"), *read]))
     for name in given:
-        if name not in known:
-            raise ValueError(f"unknown parameter {name!r}{suggest(name, known)}; "
-                             f"known parameters of the strip: {', '.join(known)}")
+        if name in every and name not in known:
+            raise ValueError(f"parameter {name!r} is the recovery light's: a temporary shape does not read it "
+                             f"(recovered_shape_result does)")
+        if name not in known:  # (the hint from every name: a misspelt recovery keyword is one of those)
+            raise ValueError(f"unknown parameter {name!r}{suggest(name, every)}; "
+                             f"known parameters of the strip: {', '.join(known)}"
+                             + ("" if set(every) <= set(known) else
+                                f" (and, for recovered_shape_result, "
+                                f"{', '.join(n for n in every if n not in known)})"))
 
 
 def strip_parameters(read, params: Mapping, shape: tuple = ()) -> dict:
