@@ -218,7 +218,8 @@ def test_open_study_finds_the_store_by_name_beside_its_job_folder(tmp_path, monk
     store from any working directory — the folder is no path to a study (it was opened as one)."""
     results = tmp_path / "results"
     (results / "grid" / "jobs").mkdir(parents=True)
-    ds = xr.Dataset({"ri_temp": ("T", np.array([1.0, 2.0]))}, coords={"T": [60.0, 600.0]})
+    ds = xr.Dataset({"ri_temp": ("T", np.array([1.0, 2.0]))}, coords={"T": [60.0, 600.0]},
+                    attrs={"study": '"grid"', "kind": '"temporary_radius"'})
     store.write_atomic(ds, results / "grid.h5")
     for cwd in (tmp_path, results):
         monkeypatch.chdir(cwd)
@@ -230,3 +231,11 @@ def test_open_study_finds_the_store_by_name_beside_its_job_folder(tmp_path, monk
     half.write_bytes((results / "grid.h5").read_bytes()[:3000])
     with pytest.raises(ValueError, match=r"half\.h5' is not a complete study store"):
         lasmp.open_study(half)
+    # mistakes the review found answered with another file's name or a phony Dataset
+    with pytest.raises(ValueError, match="name_or_path is empty"):
+        lasmp.open_study("")
+    with pytest.raises(ValueError, match=r"jobs' is a folder: a study's store is the file"):
+        lasmp.open_study(results / "grid" / "jobs", results=results)
+    other = store.write_atomic(xr.Dataset({"x": ("i", [1.0])}), tmp_path / "other.h5")
+    with pytest.raises(ValueError, match=r"other\.h5' is an HDF5 file but no study store"):
+        lasmp.open_study(other)

@@ -249,13 +249,23 @@ def open_study(name_or_path, results: str | os.PathLike = "results"):
     """
     import xarray as xr
 
-    path = Path(name_or_path)
-    if not str(name_or_path) or (path.suffix != ".h5" and not path.is_file()):  # a name (results/<name>/ is
-        path = Path(results) / f"{name_or_path}.h5"                              # its job folder, not a store)
+    if not str(name_or_path).strip():
+        raise ValueError("name_or_path is empty: give a study's name (e.g. 'ri_vs_T') or the path of its store")
+    given = path = Path(name_or_path)
+    if path.suffix != ".h5" and not path.is_file():  # a name (results/<name>/ is its job folder, not a store)
+        path = Path(results) / f"{name_or_path}.h5"
+    if not path.is_file() and given.is_dir():
+        raise ValueError(f"{str(given)!r} is a folder: a study's store is the file {results}/<study>.h5 (the folder "
+                         f"{results}/<study>/ holds its job files)")
     if not path.is_file():
         raise ValueError(f"no study store {str(path)!r}: run the study first (snakemake --cores 2 {path.stem})")
     try:
-        return xr.open_dataset(path, engine=ENGINE, chunks={})
+        ds = xr.open_dataset(path, engine=ENGINE, chunks={})
     except OSError as error:  # (HDF5's messages name neither the file nor what it should be)
         raise ValueError(f"{str(path)!r} is not a complete study store (an HDF5 file written by the combine): "
                          f"{error}") from None
+    if "study" not in ds.attrs or "kind" not in ds.attrs:  # (any HDF5 file opens: a phony_dim_0 Dataset)
+        ds.close()
+        raise ValueError(f"{str(path)!r} is an HDF5 file but no study store: it has no 'study' and 'kind' "
+                         f"attributes, which the combine writes")
+    return ds
