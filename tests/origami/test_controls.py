@@ -143,3 +143,27 @@ def test_the_cycle_validates_its_scene():
         assert r.ok and r.light_reactive == ("folds",)
         np.testing.assert_array_equal(r.nodes_temporary, default.nodes_temporary)
     assert default.scene == Scene()
+
+
+@pytest.mark.parametrize("name", ["rtol_force", "rtol_displacement"])
+@pytest.mark.parametrize("value", [1.0, 0.5, 1e-16, np.nan])
+def test_newton_tolerances_are_bounded_like_every_solver_rtol(name, value):
+    """A tolerance of 1 "converged" a Kresling cycle to a loaded shape 4 % off its path (status 0):
+    rtol_force and rtol_displacement lie in [1e-15, 0.1] wherever they are accepted."""
+    message = rf"parameter '{name}' = {value:g} is out of range: must be >= 1e-15 and <= 0.1"
+    model = truss()
+    calls = {
+        "follow_path": lambda: follow_path(model, **{name: value}),
+        "equilibrate": lambda: equilibrate(model, np.zeros(model.n_dofs), 0.5, **{name: value}),
+        "shape_memory_cycle": lambda: shape_memory_cycle(patterns.bird(), **{name: value}),
+        "pattern": lambda: patterns.kresling(**{name: value}),
+    }
+    for call in calls.values():
+        with pytest.raises(ValueError, match=message):
+            call()
+
+
+def test_newton_tolerances_at_the_bounds_are_accepted():
+    model = truss(0.5 * 0.58)
+    assert follow_path(model, target=0.2, rtol_force=0.1, rtol_displacement=1e-15, initial_step=0.1).ok
+    assert equilibrate(model, np.zeros(model.n_dofs), 0.0, rtol_force=0.1, rtol_displacement=0.1).ok

@@ -181,12 +181,15 @@ def check_path_options(**options) -> None:
     One check for :func:`lasmp.origami.mgdcm.follow_path` and for the problems that carry options (patterns, FOLD
     entries), so a study's bad option is refused when it is planned, not in its job.
 
+    ``rtol_force`` and ``rtol_displacement`` are relative tolerances in [1e-15, 0.1]
+    (:func:`lasmp.params.checks.check_tolerance`).
+
     Raises
     ------
     ValueError
         Naming the option, its value and what is allowed.
     """
-    from lasmp.params.checks import check_choice, check_count, check_range
+    from lasmp.params.checks import check_choice, check_count, check_range, check_tolerance
 
     checks = {
         "control": lambda v: CONTROLS.check(v, "control"),
@@ -194,8 +197,9 @@ def check_path_options(**options) -> None:
         "max_increments": lambda v: check_count("max_increments", v, 1),
         "max_iterations": lambda v: check_count("max_iterations", v, 1),
         "max_cutbacks": lambda v: check_count("max_cutbacks", v, 0),
-        "rtol_force": lambda v: check_range("rtol_force", v, lower=0.0, lower_inclusive=False),
-        "rtol_displacement": lambda v: check_range("rtol_displacement", v, lower=0.0, lower_inclusive=False),
+        # one number in [1e-15, 0.1], as every solver's rtol: at 1 a cycle "converged" 4 % off its path
+        "rtol_force": lambda v: check_tolerance("rtol_force", v),
+        "rtol_displacement": lambda v: check_tolerance("rtol_displacement", v),
         "linear_solver": lambda v: check_choice("linear_solver", v, SOLVERS),
     }
     for name, value in options.items():

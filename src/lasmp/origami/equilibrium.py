@@ -18,6 +18,7 @@ import numpy as np
 from scipy.sparse.linalg import splu
 
 from lasmp import status as _status
+from lasmp.origami.controls import check_path_options
 from lasmp.origami.linear import SingularTangent, make_solver
 from lasmp.params.checks import check_count, check_finite_vector, check_range
 
@@ -177,16 +178,23 @@ def equilibrate(model, u0, load_factor, *, reference_angles=None, max_iterations
         Hinge angles (rad) for unwrapping; default from u0.
     max_iterations : int
     rtol_force, rtol_displacement : float
-        Relative tolerances, as in :func:`lasmp.origami.mgdcm.follow_path`.
+        Relative tolerances in [1e-15, 0.1], as in :func:`lasmp.origami.mgdcm.follow_path`.
     linear_solver : str
         "auto", "splu" or "gmres" (:mod:`lasmp.origami.linear`), as in ``follow_path``.
 
     Returns
     -------
     EquilibriumResult
+
+    Raises
+    ------
+    ValueError
+        For a bad start, load factor, iteration limit, tolerance or solver name, naming it
+        (:func:`lasmp.origami.controls.check_path_options`).
     """
     check_range("load_factor", load_factor)
     check_count("max_iterations", max_iterations, 0)
+    check_path_options(rtol_force=rtol_force, rtol_displacement=rtol_displacement, linear_solver=linear_solver)
     free = model.free
     u_full, reference_angles = start_state(model, u0, reference_angles)
     u = u_full[free].copy()

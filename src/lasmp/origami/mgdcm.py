@@ -209,7 +209,7 @@ def follow_path(
     max_increments, max_iterations, max_cutbacks : int
         Limits per path, per increment, and step halvings per increment.
     rtol_force, rtol_displacement : float
-        Relative convergence tolerances on ‖R‖/‖f‖ and ‖δu‖/‖Δu‖.
+        Relative convergence tolerances on ‖R‖/‖f‖ and ‖δu‖/‖Δu‖, each in [1e-15, 0.1].
     linear_solver : str
         How the tangent systems are solved (:mod:`lasmp.origami.linear`): "splu" (a fresh LU
         each iteration), "gmres" (GMRES preconditioned by a reused LU, for large models) or
