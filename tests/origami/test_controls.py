@@ -167,3 +167,23 @@ def test_newton_tolerances_at_the_bounds_are_accepted():
     model = truss(0.5 * 0.58)
     assert follow_path(model, target=0.2, rtol_force=0.1, rtol_displacement=1e-15, initial_step=0.1).ok
     assert equilibrate(model, np.zeros(model.n_dofs), 0.0, rtol_force=0.1, rtol_displacement=0.1).ok
+
+
+@pytest.mark.parametrize("value", [5.0, 1.5, 0.0, -0.1])
+def test_the_initial_step_has_one_range_in_the_cycle_the_patterns_and_the_path(value):
+    """shape_memory_cycle took initial_step=5 while patterns.bird(initial_step=5) refused it (<= 1):
+    Δε0 of a load-factor control lies in (0, 1] wherever it is given."""
+    message = rf"parameter 'initial_step' = {value:g} is out of range: must be > 0 and <= 1"
+    for call in (lambda: shape_memory_cycle(patterns.bird(), initial_step=value),
+                 lambda: patterns.bird(initial_step=value),
+                 lambda: follow_path(truss(), initial_step=value),
+                 lambda: follow_path(truss(), control="load", initial_step=value)):
+        with pytest.raises(ValueError, match=message):
+            call()
+
+
+def test_a_displacement_step_is_a_length_not_a_load_factor():
+    one = follow_path(truss(), target=-0.5, control="displacement", control_dof=8, initial_step=1.5)
+    assert one.ok and len(one.load_factor) == 2 and one.u[-1][8] == -0.5  # one step of 1.5 m, capped at the target
+    with pytest.raises(ValueError, match=r"parameter 'initial_step' = -0.02 m is out of range: must be > 0 m"):
+        follow_path(truss(), target=-0.5, control="displacement", control_dof=8, initial_step=-0.02)

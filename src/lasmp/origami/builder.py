@@ -84,8 +84,8 @@ class Materials:
 
 
 def solver_options(initial_step, **extra) -> dict:
-    """Path-option defaults of a problem: Δε0 and any of ``PATH_OPTIONS`` (None dropped)."""
-    check_range("initial_step", initial_step, lower=0.0, upper=1.0, lower_inclusive=False)
+    """Path-option defaults of a problem: Δε0 and any of ``PATH_OPTIONS`` (None dropped), checked by
+    :func:`~lasmp.origami.controls.check_path_options` (Δε0 in (0, 1] for the load-factor controls)."""
     for key in extra:
         if key not in PATH_OPTIONS:
             raise ValueError(f"unknown option {key!r}{suggest(key, PATH_OPTIONS + MATERIAL_KEYWORDS)}; allowed: "
@@ -93,7 +93,7 @@ def solver_options(initial_step, **extra) -> dict:
     given = {k: v for k, v in extra.items() if v is not None}
     from lasmp.origami.controls import check_path_options  # (a problem's options are checked where it is built)
 
-    check_path_options(**given)
+    check_path_options(initial_step=initial_step, **given)
     return {"initial_step": float(initial_step), **given}
 
 

@@ -181,6 +181,8 @@ def check_path_options(**options) -> None:
     One check for :func:`lasmp.origami.mgdcm.follow_path` and for the problems that carry options (patterns, FOLD
     entries), so a study's bad option is refused when it is planned, not in its job.
 
+    ``initial_step`` is > 0 and, for a control that follows the load factor (``mgdcm``, ``load``; the
+    default ``mgdcm`` when ``control`` is not given), ≤ 1: Δε0; for ``displacement`` a displacement (m).
     ``rtol_force`` and ``rtol_displacement`` are relative tolerances in [1e-15, 0.1]
     (:func:`lasmp.params.checks.check_tolerance`).
 
@@ -191,9 +193,14 @@ def check_path_options(**options) -> None:
     """
     from lasmp.params.checks import check_choice, check_count, check_range, check_tolerance
 
+    control = CONTROLS.check(options.get("control", "mgdcm"), "control")
+    if CONTROLS[control].ends_on_load_factor:  # Δε0, a load-factor step: (0, 1], as the patterns always had it
+        step = {"upper": 1.0}
+    else:  # the controlled displacement's step (m)
+        step = {"unit": "m"}
     checks = {
-        "control": lambda v: CONTROLS.check(v, "control"),
-        "initial_step": lambda v: check_range("initial_step", abs(v), lower=0.0, lower_inclusive=False),
+        "control": lambda v: v,  # (checked above)
+        "initial_step": lambda v: check_range("initial_step", v, lower=0.0, lower_inclusive=False, **step),
         "max_increments": lambda v: check_count("max_increments", v, 1),
         "max_iterations": lambda v: check_count("max_iterations", v, 1),
         "max_cutbacks": lambda v: check_count("max_cutbacks", v, 0),

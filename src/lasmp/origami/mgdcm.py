@@ -199,8 +199,8 @@ def follow_path(
         Path control, a name in :data:`lasmp.origami.controls.CONTROLS`: "mgdcm",
         "load" or "displacement" (see module docstring).
     initial_step : float
-        Δε0 (mgdcm, load; sign ignored — the path starts towards the target) or
-        the displacement increment of ``control_dof`` (m, displacement).
+        Δε0 in (0, 1] (mgdcm, load; the path starts towards the target) or the
+        displacement increment of ``control_dof`` (m, > 0; displacement).
     control_dof : int, optional
         Global DOF index (3·node + axis) controlled in "displacement" mode; must be
         free.
