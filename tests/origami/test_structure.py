@@ -58,6 +58,46 @@ def test_bad_input_names_the_culprit(panels, supports, kwargs, match):
         build_structure(QUAD, panels, supports, **{"mu": 1e9, **kwargs})
 
 
+@pytest.mark.parametrize(
+    "panels, supports, kwargs, match",
+    [  # each was taken, truncated or wrapped (panel (1, 3.7, 2) built (1, 3, 2); row (1.9, ...) fixed node 1)
+        ([(0, 3.7, 2)], FIX_ALL, {}, r"panel 0 \(0, 3.7, 2\) refers to node 3.7, which is not a node index: "
+                                      r"nodes are numbered 0 … 3"),
+        ([(0, -1, 2)], FIX_ALL, {}, r"panel 0 \(0, -1, 2\) refers to node -1, which is out of range: "
+                                     r"nodes are numbered 0 … 3"),
+        ([(0, True, 2)], FIX_ALL, {}, r"panel 0 \(0, True, 2\) refers to node True, which is not a node index"),
+        ([(0, "1", 2)], FIX_ALL, {}, r"panel 0 \(0, '1', 2\) refers to node '1', which is not a node index"),
+        ([(0, 1, 2)], [(0, 1, 1, 1), (1.9, 1, 1, 1), (3, 1, 1, 1)], {},
+         r"support row 1 \(1.9, 1, 1, 1\) refers to node 1.9, which is not a node index"),
+        ([(0, 1, 2)], [(0, 1, 1, 1), (-1, 1, 1, 1)], {}, r"support row 1 \(-1, 1, 1, 1\) refers to node -1, "
+                                                          r"which is out of range"),
+        ([(0, 1, 2)], [(0, 1, 1, 1), (1, 0.5, 1, 1)], {},
+         r"support row 1 \(1, 0.5, 1, 1\): fix_x = 0.5 is not allowed: a support flag is 0 or 1 \(False or True\)"),
+        ([(0, 1, 2)], [(0, 1, 1, 1), (1, 1, "no", 1)], {},
+         r"support row 1 \(1, 1, 'no', 1\): fix_y = 'no' is not allowed: a support flag is 0 or 1"),
+        ([(0, 1, 2)], FIX_ALL, {"extra_bars": [(0, 2.5)]}, r"extra bar 0 \(0, 2.5\) refers to node 2.5, which is not"),
+        ([(0, 1, 2)], FIX_ALL, {"mu": [1e9, 1e9]}, r"parameter 'mu' = \[1000000000.0, 1000000000.0\] is not "
+                                                   r"allowed: must be one number \(Pa\)"),
+        ([(0, 1, 2)], FIX_ALL, {"mu": np.inf}, r"parameter 'mu' = inf is out of range: must be finite"),
+        ([(0, 1, 2)], FIX_ALL, {"KF": np.array([1.0, 2.0])}, r"parameter 'KF' = .* must be one number \(N\)"),
+        ([(0, 1, 2), (0, 2, 3)], FIX_ALL, {"fold_rest_angle": [1.0, 2.0]},
+         r"parameter 'fold_rest_angle' has shape \(2,\): must be one angle \(rad\) or one per fold, shape \(1,\)"),
+    ],
+)
+def test_indices_flags_and_moduli_are_checked_not_truncated(panels, supports, kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        build_structure(QUAD, panels, supports, **{"mu": 1e9, **kwargs})
+
+
+def test_integral_floats_and_bool_flags_are_indices_and_flags():
+    a = build_structure(QUAD, [(0, 1, 2), (0, 2, 3)], [(0, 1, 1, 1), (1, True, False, 1), (3, 1, 1, 1)], mu=1e9)
+    b = build_structure(QUAD, np.array([[0.0, 1.0, 2.0], [0.0, 2.0, 3.0]]),
+                        np.array([[0, 1, 1, 1], [1.0, 1.0, 0.0, 1.0], [3, 1, 1, 1]]), mu=1e9, fold_rest_angle=3.0)
+    assert a.panels == b.panels == ((0, 1, 2), (0, 2, 3))
+    np.testing.assert_array_equal(a.fixed, b.fixed)
+    assert a.fixed[1].tolist() == [True, False, True] and b.hinge_rest_angle[0] == 3.0
+
+
 def test_degenerate_panel():
     nodes = np.array([[0.0, 0, 0], [1.0, 0, 0], [2.0, 0, 0], [0, 1.0, 0]])
     with pytest.raises(ValueError, match=r"panel 1 \(0, 1, 2\) is degenerate"):

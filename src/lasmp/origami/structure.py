@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from lasmp.origami.dihedral import dihedral_angle
-from lasmp.params.checks import check_choice, check_range
+from lasmp.params.checks import as_numbers, check_choice, check_number, check_range
 
 SCHEMES = ("N5B8", "N4B5")
 
@@ -138,11 +138,64 @@ class Structure:
         return tuple(out)
 
 
-def _check_index(what, index, n_nodes):
-    if not (0 <= index < n_nodes):
-        raise ValueError(
-            f"{what} refers to node {index}, which is out of range: nodes are numbered 0 … {n_nodes - 1}"
-        )
+def _is_integral(v) -> bool:
+    """Whether ``v`` is an integer or an integral float (not a bool, a string, NaN or ±inf)."""
+    if isinstance(v, (bool, np.bool_)):
+        return False
+    if isinstance(v, (int, np.integer)):
+        return True
+    return isinstance(v, (float, np.floating)) and bool(np.isfinite(v)) and float(v).is_integer()
+
+
+def node_indices(what: str, value, n_nodes: int | None = None) -> np.ndarray:
+    """``value`` as node indices (int64, its shape kept), each an integer in 0 … ``n_nodes`` − 1.
+
+    An integral float (3.0) is taken; a fraction (3.7, which ``int`` would truncate), a bool, a
+    string, NaN, a negative index (which numpy would count from the end) or one past the last
+    node is not.  ``n_nodes`` None: only ≥ 0 (the nodes are not known yet, e.g. a load).
+
+    Raises
+    ------
+    ValueError
+        ``<what> refers to node <value>, which is …`` naming the allowed indices.
+    """
+    numbered = "node indices are integers >= 0" if n_nodes is None else f"nodes are numbered 0 … {n_nodes - 1}"
+    if isinstance(value, np.ndarray) and value.dtype.kind in "iu":  # (fast path: no element is a bool or a fraction)
+        arr = value.astype(np.int64)
+        flat = arr.ravel()
+        bad = np.flatnonzero((flat < 0) | (flat >= (np.iinfo(np.int64).max if n_nodes is None else n_nodes)))
+        if bad.size:
+            raise ValueError(f"{what} refers to node {int(flat[bad[0]])}, which is out of range: {numbered}")
+        return arr
+    try:
+        obj = np.asarray(value, dtype=object)
+    except ValueError:
+        raise ValueError(f"{what}: {value!r} is not allowed: give node indices ({numbered})") from None
+    out = np.empty(obj.shape, dtype=np.int64)
+    flat = out.reshape(-1)
+    for k, v in enumerate(obj.ravel()):
+        if not _is_integral(v):
+            raise ValueError(f"{what} refers to node {v!r}, which is not a node index: {numbered}")
+        if v < 0 or (n_nodes is not None and v >= n_nodes):
+            raise ValueError(f"{what} refers to node {int(v)}, which is out of range: {numbered}")
+        flat[k] = int(v)
+    return out
+
+
+def _plain(seq) -> tuple:
+    """A row as a tuple of Python scalars, for the messages (numpy 2 shows ``np.int64(3)``)."""
+    return tuple(v.item() if isinstance(v, np.generic) else v for v in seq)
+
+
+def _support_flags(where: str, flags) -> np.ndarray:
+    """A support row's (fix_x, fix_y, fix_z): each 0 or 1 (False or True); 0.5 or "no" is not a flag."""
+    out = np.zeros(3, dtype=bool)
+    for a, flag in enumerate(flags):
+        if not (isinstance(flag, (bool, np.bool_)) or (_is_integral(flag) and flag in (0, 1))):
+            raise ValueError(f"{where}: fix_{'xyz'[a]} = {flag!r} is not allowed: a support flag is 0 or 1 "
+                             "(False or True)")
+        out[a] = bool(flag)
+    return out
 
 
 def _panel_triangles(p, panel, nodes, scheme, new_nodes, n_nodes):
@@ -210,14 +263,16 @@ def build_structure(
     nodes : array_like, shape (n_nodes, 3)
         Node coordinates (m) in the stress-free state.
     panels : sequence of sequence of int
-        Each panel's node indices (0-based), in order around the panel: triangles,
-        convex quadrilaterals or convex polygons.
+        Each panel's node indices (0-based integers; an integral float such as 3.0 is
+        taken, 3.7 is not), in order around the panel: triangles, convex quadrilaterals
+        or convex polygons.
     supports : sequence of (node, fix_x, fix_y, fix_z)
-        As MERLIN2's ``Supp`` but 0-based: a 1 (True) fixes that displacement.
+        As MERLIN2's ``Supp`` but 0-based: a 1 (True) fixes that displacement, a 0
+        (False) leaves it free; no other flag is allowed.
     scheme : {"N5B8", "N4B5"}
         Discretisation of quadrilateral panels (§3.2).
     mu : float
-        Ogden shear modulus of the bars μ (Pa), (4.2).
+        Ogden shear modulus of the bars μ (Pa), (4.2): one positive finite number.
     area : float
         Bar cross-section A (m²); the thesis uses 1 mm².
     KF, KB : float
@@ -228,7 +283,8 @@ def build_structure(
         (θ2 = 2π) makes the springs linear on that side, without the pole
         (:mod:`lasmp.origami.hinges`).
     fold_rest_angle : array_like, optional
-        Neutral angles θ0 of the folds (rad, π = flat); default: the angles of
+        Neutral angles θ0 of the folds (rad, π = flat): one angle, or one per fold
+        (shape (n_folds,), in the order of ``Structure.folds``); default: the angles of
         ``nodes`` (the given state is stress-free).  Bends are always stress-free
         in the given state.
     extra_bars : sequence of (node, node)
@@ -253,22 +309,26 @@ def build_structure(
     if not np.all(np.isfinite(nodes)):
         bad = int(np.argwhere(~np.isfinite(nodes))[0, 0])
         raise ValueError(f"node {bad} has non-finite coordinates {nodes[bad].tolist()}")
-    check_range("mu", mu, lower=0.0, lower_inclusive=False, unit="Pa")
-    check_range("area", area, lower=0.0, lower_inclusive=False, unit="m^2")
-    check_range("KF", KF, lower=0.0, unit="N")
-    KB = KF if KB is None else KB
-    check_range("KB", KB, lower=0.0, unit="N")
-    check_range("theta1", theta1, lower=0.0, upper=np.pi, upper_inclusive=False, unit="rad")
-    check_range("theta2", theta2, lower=np.pi, upper=2 * np.pi, lower_inclusive=False, unit="rad")
+    # one number each, all the structure's elements share it (a list reached float() as a TypeError)
+    mu = check_number("mu", mu, lower=0.0, lower_inclusive=False, unit="Pa")
+    area = check_number("area", area, lower=0.0, lower_inclusive=False, unit="m^2")
+    KF = check_number("KF", KF, lower=0.0, unit="N")
+    KB = KF if KB is None else check_number("KB", KB, lower=0.0, unit="N")
+    theta1 = check_number("theta1", theta1, lower=0.0, upper=np.pi, upper_inclusive=False, unit="rad")
+    theta2 = check_number("theta2", theta2, lower=np.pi, upper=2 * np.pi, lower_inclusive=False, unit="rad")
     n_nodes = nodes.shape[0]
 
-    panels = tuple(tuple(int(v) for v in panel) for panel in panels)
+    given_panels, panels = panels, []
+    for p, panel in enumerate(given_panels):
+        if not isinstance(panel, (list, tuple, np.ndarray)) or np.ndim(panel) != 1:
+            raise ValueError(f"panel {p} = {panel!r} is not allowed: give its node indices in order around it")
+        panel = _plain(panel)
+        panels.append(tuple(int(v) for v in node_indices(f"panel {p} {panel}", list(panel), n_nodes)))
+    panels = tuple(panels)
     triangles, triangle_panel, new_nodes = [], [], []
     for p, panel in enumerate(panels):
         if len(panel) < 3:
             raise ValueError(f"panel {p} {panel} has fewer than 3 nodes")
-        for v in panel:
-            _check_index(f"panel {p} {panel}", v, n_nodes)
         if len(set(panel)) != len(panel):
             raise ValueError(f"panel {p} {panel} repeats a node")
         tris = _panel_triangles(p, panel, nodes, scheme, new_nodes, n_nodes)
@@ -287,8 +347,7 @@ def build_structure(
             edge_use.setdefault((min(j, k), max(j, k)), []).append((t, i, j, k))
     bars = list(edge_use)
     for b, (u, v) in enumerate(extra_bars):
-        _check_index(f"extra bar {b} ({u}, {v})", int(u), n_nodes)
-        _check_index(f"extra bar {b} ({u}, {v})", int(v), n_nodes)
+        u, v = (int(w) for w in node_indices(f"extra bar {b} ({u}, {v})", [u, v], n_nodes))
         if u == v:
             raise ValueError(f"extra bar {b} ({u}, {v}) joins a node to itself")
         key = (min(int(u), int(v)), max(int(u), int(v)))
@@ -302,7 +361,8 @@ def build_structure(
 
     bend_set = set()
     for b, (u, v) in enumerate(bend_edges):
-        key = (min(int(u), int(v)), max(int(u), int(v)))
+        u, v = (int(w) for w in node_indices(f"bend edge {b} ({u}, {v})", [u, v], n_nodes))
+        key = (min(u, v), max(u, v))
         if len(edge_use.get(key, ())) != 2:
             raise ValueError(f"bend edge {b} ({u}, {v}) is not an edge shared by two triangles")
         bend_set.add(key)
@@ -323,18 +383,21 @@ def build_structure(
     hinge_length = np.linalg.norm(nodes[hinges[:, 2]] - nodes[hinges[:, 1]], axis=1)
     rest = dihedral_angle(nodes[hinges]) if len(hinges) else np.zeros(0)
     if fold_rest_angle is not None:
-        given = np.broadcast_to(np.asarray(fold_rest_angle, dtype=float), (n_folds,))
+        given = as_numbers("fold_rest_angle", fold_rest_angle)
+        if given.shape not in ((), (n_folds,)):
+            raise ValueError(f"parameter 'fold_rest_angle' has shape {given.shape}: must be one angle (rad) or one "
+                             f"per fold, shape ({n_folds},) (the structure has {n_folds} folds)")
         check_range("fold_rest_angle", given, lower=0.0, upper=2 * np.pi, unit="rad")
         rest[:n_folds] = given
     modulus = np.concatenate([np.full(n_folds, float(KF)), np.full(len(bends), float(KB))])
 
     fixed = np.zeros((nodes.shape[0], 3), dtype=bool)
     for r, row in enumerate(supports):
-        row = tuple(row)
+        row = _plain(row)
         if len(row) != 4:
             raise ValueError(f"support row {r} {row} must be (node, fix_x, fix_y, fix_z)")
-        _check_index(f"support row {r} {row}", int(row[0]), n_nodes)
-        fixed[int(row[0])] |= np.array(row[1:], dtype=bool)
+        node = int(node_indices(f"support row {r} {row}", row[0], n_nodes))
+        fixed[node] |= _support_flags(f"support row {r} {row}", row[1:])
 
     n_h = len(hinges)
     return Structure(

@@ -130,6 +130,26 @@ def check_count(name: str, value, minimum: int) -> int:
     return int(number)
 
 
+def check_number(name: str, value, **bounds) -> float:
+    """One number (not a list or an array) within ``bounds`` (the keywords of :func:`check_range`), as a float.
+
+    Raises
+    ------
+    ValueError
+        ``parameter 'mu' = [1e9, 2e9] is not allowed: must be one number`` for anything with a shape,
+        else :func:`check_range`'s message.
+    """
+    try:
+        scalar = np.ndim(value) == 0
+    except ValueError:  # a ragged list
+        scalar = False
+    if not scalar:
+        unit = bounds.get("unit", "")
+        raise ValueError(f"parameter {name!r} = {value!r} is not allowed: must be one number"
+                         + (f" ({unit})" if unit else ""))
+    return float(check_range(name, value, **bounds))
+
+
 def check_tolerance(name: str, value) -> float:
     """A relative tolerance: one number in [1e-15, 0.1] (ValueError naming ``name`` otherwise)."""
     if np.ndim(value) != 0:
