@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
+from lasmp.origami.loads import check_loads
 from lasmp.origami.structure import Structure
 
 
@@ -129,8 +130,9 @@ class Model:
     Parameters
     ----------
     structure : Structure
-    loads : sequence
-        Load families from :mod:`lasmp.origami.loads`.
+    loads : sequence or load family
+        Load families from :mod:`lasmp.origami.loads` (one is taken as a list of one); their
+        nodes must be the structure's (:func:`lasmp.origami.loads.check_loads`).
     families : sequence of ElementFamily, optional
         The element families (:mod:`lasmp.origami.families`); default
         ``structure.families()``.  Their hinge families' angles, in this order, make
@@ -139,7 +141,7 @@ class Model:
 
     def __init__(self, structure: Structure, loads=(), families=None):
         self.structure = structure
-        self.loads = tuple(loads)
+        self.loads = check_loads(loads, structure.n_nodes)
         self.families = tuple(structure.families() if families is None else families)
         s = structure
         self.n_dofs = s.n_dofs

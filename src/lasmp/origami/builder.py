@@ -22,6 +22,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 
 from lasmp.origami.controls import PATH_OPTIONS
+from lasmp.origami.loads import check_loads
 from lasmp.origami.problem import OrigamiProblem
 from lasmp.origami.structure import Structure, build_structure
 from lasmp.params.checks import check_count, check_range, suggest  # (check_count: used by the patterns)
@@ -159,7 +160,7 @@ class PatternBuilder:
         return OrigamiProblem(
             name=self.name,
             structure=structure,
-            loads=tuple(loads),
+            loads=check_loads(loads, structure.n_nodes),
             KF=m.KF,
             Kstar=m.Kstar,
             response=response,

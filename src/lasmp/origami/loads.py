@@ -17,7 +17,43 @@ from __future__ import annotations
 
 import numpy as np
 
-from lasmp.params.checks import check_range
+from lasmp.origami.structure import node_indices
+from lasmp.params.checks import as_numbers, check_range
+
+#: what a load family offers (module docstring)
+LOAD_ATTRIBUTES = ("nodes", "depends_on", "force", "stiffness")
+
+
+def is_load(value) -> bool:
+    """Whether ``value`` is a load family (it has :data:`LOAD_ATTRIBUTES`)."""
+    return all(hasattr(value, a) for a in LOAD_ATTRIBUTES)
+
+
+def check_loads(loads, n_nodes: int) -> tuple:
+    """``loads`` as a tuple of load families whose nodes are nodes of a structure of ``n_nodes``.
+
+    ``loads``: a sequence of load families, or one load family (taken as a list of one).
+
+    Raises
+    ------
+    ValueError
+        Naming the load (its position and class) and what is wrong: not a load family, or a
+        node (loaded, or one its force depends on) that is not in 0 … n_nodes − 1.
+    """
+    if is_load(loads):
+        loads = (loads,)
+    if isinstance(loads, (str, bytes)) or not hasattr(loads, "__iter__"):
+        raise ValueError(f"loads = {loads!r} is not allowed: give a list of load families (NodalLoad, "
+                         "PanelFollowerLoad, ArmFollowerLoad from lasmp.origami.loads) or one of them")
+    loads = tuple(loads)
+    for k, load in enumerate(loads):
+        if not is_load(load):
+            raise ValueError(f"load {k} = {load!r:.200} is not a load family: give NodalLoad, PanelFollowerLoad or "
+                             f"ArmFollowerLoad (lasmp.origami.loads), or an object with {', '.join(LOAD_ATTRIBUTES)}")
+        what = f"load {k} ({type(load).__name__})"
+        node_indices(what, load.nodes, n_nodes)
+        node_indices(what, load.depends_on, n_nodes)
+    return loads
 
 
 def _skew(a):
@@ -45,13 +81,31 @@ class NodalLoad:
     Parameters
     ----------
     nodes : array_like of int, shape (k,)
+        Node indices, integers ≥ 0 (the model checks them against its nodes).
     forces : array_like, shape (k, 3) or (3,)
-        Force on each node (N), broadcast to every node if one vector is given.
+        Force on each node (N), finite, broadcast to every node if one vector is given.
+
+    Raises
+    ------
+    ValueError
+        For a node that is not an integer ≥ 0 (3.7 was truncated to 3, −1 counted from the
+        end), forces of another shape or not finite; naming the value and what is allowed.
     """
 
     def __init__(self, nodes, forces):
-        self.nodes = np.atleast_1d(np.asarray(nodes, dtype=np.int64))
-        self.forces = np.broadcast_to(np.asarray(forces, dtype=float), (self.nodes.size, 3)).copy()
+        self.nodes = np.atleast_1d(node_indices("NodalLoad", nodes))
+        if self.nodes.ndim != 1:
+            raise ValueError(f"NodalLoad: nodes has shape {self.nodes.shape}: must be a list of node indices, shape (k,)")
+        k = self.nodes.size
+        try:
+            given = as_numbers("forces", forces)
+            if given.shape not in ((3,), (k, 3)):
+                raise ValueError(f"parameter 'forces' has shape {given.shape}: must be (3,) (one force for every "
+                                 f"node) or ({k}, 3) (one per node of {self.nodes.tolist()})")
+            check_range("forces", given, unit="N")  # (NaN and ±inf: status 4 at the first increment before)
+        except ValueError as error:
+            raise ValueError(f"NodalLoad: {error}") from None
+        self.forces = np.broadcast_to(given, (k, 3)).copy()
         self.depends_on = self.nodes[:, None]
 
     def force(self, x):
@@ -82,8 +136,9 @@ class PanelFollowerLoad:
     """
 
     def __init__(self, nodes, panels, magnitude, reference_nodes, initial_direction):
-        self.nodes = np.atleast_1d(np.asarray(nodes, dtype=np.int64))
-        self.depends_on = np.asarray(panels, dtype=np.int64).reshape(self.nodes.size, 3)
+        n = len(reference_nodes)
+        self.nodes = np.atleast_1d(node_indices("PanelFollowerLoad", nodes, n))
+        self.depends_on = node_indices("PanelFollowerLoad panels", panels, n).reshape(self.nodes.size, 3)
         self.magnitude = np.broadcast_to(check_range("magnitude", magnitude, lower=0.0, unit="N"), self.nodes.shape)
         self.sign = 1.0
         n0 = self._normal(np.asarray(reference_nodes, dtype=float))[0]
@@ -138,8 +193,9 @@ class ArmFollowerLoad:
 
     def __init__(self, tails, heads, plane_normals, magnitude, reference_nodes, initial_direction,
                  plane_nodes=None):
-        heads = np.atleast_1d(np.asarray(heads, dtype=np.int64))
-        tails = np.broadcast_to(np.asarray(tails, dtype=np.int64), heads.shape)
+        n = len(reference_nodes)
+        heads = np.atleast_1d(node_indices("ArmFollowerLoad heads", heads, n))
+        tails = np.broadcast_to(node_indices("ArmFollowerLoad tails", tails, n), heads.shape)
         self.nodes = heads
         if (plane_normals is None) == (plane_nodes is None):
             raise ValueError("ArmFollowerLoad: give exactly one of plane_normals and plane_nodes")
@@ -149,7 +205,7 @@ class ArmFollowerLoad:
             self.plane_nodes = None
             self.depends_on = np.stack([tails, heads], axis=1)
         else:
-            self.plane_nodes = np.asarray(plane_nodes, dtype=np.int64).reshape(heads.size, 2)
+            self.plane_nodes = node_indices("ArmFollowerLoad plane_nodes", plane_nodes, n).reshape(heads.size, 2)
             self.depends_on = np.column_stack([tails, heads, self.plane_nodes])
         self.magnitude = np.broadcast_to(check_range("magnitude", magnitude, lower=0.0, unit="N"), heads.shape)
         self.sign = 1.0

@@ -1,0 +1,82 @@
+"""Bad loads are refused where they are made or meet the structure, naming the load and the value."""
+
+import numpy as np
+import pytest
+
+from lasmp.origami import NodalLoad, build_structure, follow_path, patterns
+from lasmp.origami.assembly import Model
+from lasmp.origami.builder import Materials, PatternBuilder
+from lasmp.origami.loads import ArmFollowerLoad, PanelFollowerLoad
+from lasmp.origami.problem import FoldAngleOffset
+
+SQUARE = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 0.0]])
+
+
+@pytest.fixture(scope="module")
+def sheet():
+    """Two triangles, one fold 0–2; node 2 free."""
+    return build_structure(SQUARE, [(0, 1, 2), (0, 2, 3)], [(0, 1, 1, 1), (1, 1, 1, 1), (3, 1, 1, 1)], mu=1e9)
+
+
+@pytest.mark.parametrize("nodes, forces, match", [
+    ([3.7], [0, 0, 1], r"NodalLoad refers to node 3.7, which is not a node index: node indices are integers >= 0"),
+    ([-1], [0, 0, 1], r"NodalLoad refers to node -1, which is out of range: node indices are integers >= 0"),
+    ([True], [0, 0, 1], r"NodalLoad refers to node True, which is not a node index"),
+    ([3], [0, 0], r"NodalLoad: parameter 'forces' has shape \(2,\): must be \(3,\) \(one force for every node\) or "
+                  r"\(1, 3\) \(one per node of \[3\]\)"),
+    ([2, 3], [[0, 0, 1]] * 3, r"NodalLoad: parameter 'forces' has shape \(3, 3\): must be \(3,\) .* or \(2, 3\)"),
+    ([2], [0, 0, np.nan], r"NodalLoad: parameter 'forces' = nan \(at index \(2,\)\) is out of range"),
+    ([2], [0, np.inf, 0], r"NodalLoad: parameter 'forces' = inf \(at index \(1,\)\) is out of range: must be finite"),
+    ([2], ["a", 0, 0], r"NodalLoad: parameter 'forces' = \['a', 0, 0\] is not a number"),
+])
+def test_a_nodal_load_checks_its_nodes_and_forces(nodes, forces, match):
+    """3.7 loaded node 3 (truncated), −1 the last node (numpy's wrap), NaN forces gave status 4 at the first
+    increment, a force of two components numpy's broadcast message."""
+    with pytest.raises(ValueError, match=match):
+        NodalLoad(nodes, forces)
+
+
+def test_a_load_on_a_node_the_structure_has_not_is_refused_by_the_model(sheet):
+    """Node 7 of a 4-node sheet was accepted and failed in follow_path as an IndexError."""
+    with pytest.raises(ValueError, match=r"load 1 \(NodalLoad\) refers to node 7, which is out of range: "
+                                         r"nodes are numbered 0 … 3"):
+        Model(sheet, [NodalLoad([2], [0, 0, 1e-3]), NodalLoad([7], [0, 0, 1e-3])])
+    b = PatternBuilder("sheet", Materials(mu=1e9, KF=1.0, Kstar=1.0))
+    with pytest.raises(ValueError, match=r"load 0 \(NodalLoad\) refers to node 4, which is out of range"):
+        b.problem(sheet, loads=[NodalLoad([4], [0, 0, 1.0])], response=FoldAngleOffset(0))
+
+
+def test_follower_loads_check_their_nodes():
+    with pytest.raises(ValueError, match=r"PanelFollowerLoad refers to node 0.5, which is not a node index: "
+                                         r"nodes are numbered 0 … 3"):
+        PanelFollowerLoad([0.5], [(0, 1, 3)], [1.0], SQUARE, [0, 0, 1])
+    with pytest.raises(ValueError, match=r"PanelFollowerLoad panels refers to node -1, which is out of range"):
+        PanelFollowerLoad([0], [(0, 1, -1)], [1.0], SQUARE, [0, 0, 1])
+    with pytest.raises(ValueError, match=r"ArmFollowerLoad heads refers to node 9, which is out of range"):
+        ArmFollowerLoad([0], [9], [0, 0, 1], [1.0], SQUARE, [0, 1, 0])
+
+
+def test_one_load_is_taken_as_a_list_of_one(sheet):
+    """Model(s, NodalLoad(...)) was a TypeError ('NodalLoad' object is not iterable)."""
+    load = NodalLoad([2], [0, 0, 1e-3])
+    one, listed = Model(sheet, load), Model(sheet, [load])
+    assert one.loads == listed.loads == (load,)
+    np.testing.assert_array_equal(follow_path(one, target=0.5).u, follow_path(listed, target=0.5).u)
+    b = PatternBuilder("sheet", Materials(mu=1e9, KF=1.0, Kstar=1.0))
+    assert b.problem(sheet, loads=load, response=FoldAngleOffset(0)).loads == (load,)
+
+
+@pytest.mark.parametrize("loads, match", [
+    ("NodalLoad", r"loads = 'NodalLoad' is not allowed: give a list of load families"),
+    (5, r"loads = 5 is not allowed: give a list of load families"),
+    ([np.zeros(3)], r"load 0 = array\(\[0., 0., 0.\]\) is not a load family: give NodalLoad"),
+])
+def test_what_is_not_a_load_is_named(sheet, loads, match):
+    with pytest.raises(ValueError, match=match):
+        Model(sheet, loads)
+
+
+def test_the_patterns_loads_pass_the_checks():
+    for name in ("bird", "beelze", "beelze_n", "kresling"):
+        problem = getattr(patterns, name)()
+        assert problem.model().loads == problem.loads
