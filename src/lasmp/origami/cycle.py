@@ -48,7 +48,7 @@ from lasmp.origami.mgdcm import (
 )
 from lasmp.origami.problem import OrigamiProblem
 from lasmp.origami.structure import check_supports
-from lasmp.params.checks import check_choice, suggest
+from lasmp.params.checks import check_choice, check_flag, suggest
 from lasmp.scene import OPTIONS, Scene, as_values
 
 #: the phases of a cycle as they start (INFO); the increments of each path log in lasmp.origami.mgdcm
@@ -162,8 +162,26 @@ def _check_options(path_options):
             raise ValueError(f"unknown option {key!r}{suggest(key, PATH_OPTIONS)}; allowed: {', '.join(PATH_OPTIONS)}")
 
 
+def check_problem(problem) -> OrigamiProblem:
+    """``problem`` if it is an :class:`OrigamiProblem`; a ValueError saying how to make one otherwise.
+
+    A pattern's name is not a problem (``shape_memory_cycle("bird")`` was an AttributeError): the
+    pattern function makes one, with its geometry, load and materials as keywords.
+    """
+    if isinstance(problem, OrigamiProblem):
+        return problem
+    from lasmp.origami.patterns import PATTERNS
+
+    names = ", ".join(repr(n) for n in PATTERNS)
+    hint = (f"patterns.{problem}()" if isinstance(problem, str) and problem in PATTERNS
+            else "a pattern's problem such as patterns.bird()")
+    raise ValueError(f"problem = {problem!r:.200} is not an OrigamiProblem: pass {hint} (lasmp.origami.patterns; "
+                     f"registered patterns: {names}), fold.read(...).problem(...) or PatternBuilder(...).problem(...)")
+
+
 def _prepare(problem, Kstar, light, stages, recovery, scene, path_options):
     """What a cycle needs before it solves, every argument checked: (scene, reactive, options, model, programme)."""
+    check_problem(problem)
     _check_options(path_options)
     check_path_options(**path_options)
     scene, reactive = light_reactive_families(scene)
@@ -199,7 +217,8 @@ def shape_memory_cycle(problem: OrigamiProblem, *, Kstar=None, light=None, stage
     Parameters
     ----------
     problem : OrigamiProblem
-        From :mod:`lasmp.origami.patterns` or built by hand.
+        From :mod:`lasmp.origami.patterns` (``patterns.bird()``; a pattern's name is not a
+        problem), a FOLD file (``fold.read(...).problem(...)``) or built by hand.
     Kstar : float, optional
         K* of the light-made network given directly (N): the saturated, uniform case.
         None and no ``light``: ``problem.Kstar`` (Table 4.1).
@@ -218,7 +237,8 @@ def shape_memory_cycle(problem: OrigamiProblem, *, Kstar=None, light=None, stage
         ``light_reactive`` option selects the element families that get a second network
         ("folds", the default, "bars", "bending" or a list).
     check_intersections : bool
-        Count panels passing through each other at every state (:mod:`lasmp.origami.intersections`).
+        Count panels passing through each other at every state (:mod:`lasmp.origami.intersections`);
+        True or False.
     **path_options
         Override ``problem.solver_options`` for every path: ``initial_step``,
         ``control`` ("mgdcm" or "load"), ``max_increments``, ``max_iterations``,
@@ -233,11 +253,13 @@ def shape_memory_cycle(problem: OrigamiProblem, *, Kstar=None, light=None, stage
     Raises
     ------
     ValueError
-        For unknown options or scene options, bad light, stage, mask or recovery input
-        (naming it, its value and what is allowed), supports that leave a rigid-body
-        mode, or a singular initial stiffness (naming the free DOFs).
+        For a problem that is not an :class:`OrigamiProblem` (a pattern's name), unknown
+        options or scene options, a ``check_intersections`` that is not a bool, bad light,
+        stage, mask or recovery input (naming it, its value and what is allowed), supports
+        that leave a rigid-body mode, or a singular initial stiffness (naming the free DOFs).
     """
     scene, reactive, options, model, prog = _prepare(problem, Kstar, light, stages, recovery, scene, path_options)
+    check_intersections = check_flag("check_intersections", check_intersections)  # ("no" was True)
     check_tangent(model)
     run = _Run(problem, model, prog, options)
     run.irradiate_and_unload()

@@ -150,6 +150,19 @@ def check_number(name: str, value, **bounds) -> float:
     return float(check_range(name, value, **bounds))
 
 
+def check_flag(name: str, value) -> bool:
+    """A yes/no option: ``True`` or ``False`` (a NumPy bool too), as a bool.
+
+    Raises
+    ------
+    ValueError
+        For anything else — a string such as ``"no"``, which ``bool`` takes as True, or a number.
+    """
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"parameter {name!r} = {value!r} is not allowed: must be True or False")
+    return bool(value)
+
+
 def check_tolerance(name: str, value) -> float:
     """A relative tolerance: one number in [1e-15, 0.1] (ValueError naming ``name`` otherwise)."""
     if np.ndim(value) != 0:

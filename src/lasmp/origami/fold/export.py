@@ -36,6 +36,7 @@ from lasmp.origami.dihedral import dihedral_angle
 from lasmp.origami.fold import serial
 from lasmp.origami.fold.hinges import hinge_edges, hinge_signs, to_fold_angle
 from lasmp.origami.fold.spec import SPEC_VERSION, _plain
+from lasmp.params.checks import check_flag
 
 #: below this (deg) a fold angle is written as 0 and the fold as unassigned/flat
 FLAT_TOLERANCE = 1e-9
@@ -144,7 +145,8 @@ class _Layout:
 def to_dict(problem, result=None, *, lasmp: bool = True) -> dict:
     """The FOLD dictionary of ``problem`` (and of the cycle ``result``'s history as frames);
     ``lasmp=False`` leaves out lasmp's namespaced fields (a plain FOLD file, which
-    :func:`~lasmp.origami.fold.read` reads as any other)."""
+    :func:`~lasmp.origami.fold.read` reads as any other; a bool, ``"no"`` is not one)."""
+    lasmp = check_flag("lasmp", lasmp)
     s = problem.structure
     lay = _Layout(problem)
     n = s.n_input_nodes

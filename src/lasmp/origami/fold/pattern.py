@@ -28,7 +28,7 @@ import numpy as np
 from lasmp.origami.builder import PatternBuilder
 from lasmp.origami.fold import serial, spec, topology
 from lasmp.origami.fold.hinges import edge_fold_angles, hinge_edges, hinge_signs, to_fold_angle, to_theta
-from lasmp.params.checks import check_choice
+from lasmp.params.checks import check_choice, check_number
 
 FLAT_FOLDS = ("bending", "fold")
 FOLD_ANGLES = ("fold", "rest", "ignore")
@@ -222,7 +222,7 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
     frame : int
         Frame to read (0 = key frame; frame k > 0 is ``file_frames[k-1]`` with what it inherits).
     angle_tol : float
-        Tolerance of the fold-angle check of a 3D file (deg).
+        Tolerance of the fold-angle check of a 3D file (deg): one finite number > 0.
     name : str, optional
         Pattern name.
 
@@ -236,9 +236,11 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
         Naming field, index (and frame) and what was expected: wrong types, indices out of
         range, NaN, missing fields, faces that are not simple (or not convex), non-manifold
         edges, edges in no face, unknown assignments, a missing unit and scale, fold angles
-        that do not match the geometry or do not fold rigidly.
+        that do not match the geometry or do not fold rigidly; a non-positive or non-finite
+        ``angle_tol``.
     """
     check_choice("fold_angles", fold_angles, FOLD_ANGLES)
+    angle_tol = check_number("angle_tol", angle_tol, lower=0.0, lower_inclusive=False, unit="deg")
     data = spec.load(source)
     props = spec.resolve_frame(data, frame)
     k = int(frame) % spec.frame_count(data)
