@@ -80,3 +80,26 @@ def test_the_patterns_loads_pass_the_checks():
     for name in ("bird", "beelze", "beelze_n", "kresling"):
         problem = getattr(patterns, name)()
         assert problem.model().loads == problem.loads
+
+
+def test_a_path_needs_a_load_on_a_free_degree_of_freedom(sheet):
+    """No load, or every force on fixed DOFs, ran to status 0 "target reached" with the sheet unmoved."""
+    from lasmp.origami import shape_memory_cycle
+    from lasmp.origami.equilibrium import equilibrate
+
+    with pytest.raises(ValueError, match=r"the model has no loads: a path in the load factor needs at least one"):
+        follow_path(Model(sheet))
+    fixed = Model(sheet, [NodalLoad([0, 1], [0.0, 0.0, 1.0])])
+    with pytest.raises(ValueError, match=r"every load acts on fixed degrees of freedom \(node 0 z, node 1 z\): "
+                                         r"the supports take it all"):
+        follow_path(fixed, control="load")
+    b = PatternBuilder("sheet", Materials(mu=1e9, KF=1.0, Kstar=1.0))
+    for loads, match in (([], "the model has no loads"), (fixed.loads, "every load acts on fixed")):
+        with pytest.raises(ValueError, match=match):
+            shape_memory_cycle(b.problem(sheet, loads=loads, response=FoldAngleOffset(0)))
+    # a model without loads is still a model: its equilibrium, and a load of zero (the structure stays put)
+    assert equilibrate(Model(sheet), np.zeros(sheet.n_dofs), 0.0).ok
+    zero = follow_path(Model(sheet, [NodalLoad([2], [0.0, 0.0, 0.0])]))
+    assert zero.ok and np.all(zero.u == 0)
+    # part of a load on a support is fine (the support takes that part)
+    assert follow_path(Model(sheet, [NodalLoad([0, 2], [0.0, 0.0, 1e-3])]), target=0.2).ok

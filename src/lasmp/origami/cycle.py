@@ -44,7 +44,7 @@ from lasmp.origami.families import SecondNetwork
 from lasmp.origami.hinges import angle_limits, irradiated_fold_law  # noqa: F401  (irradiated_fold_law: its home before)
 from lasmp.origami.irradiation import REACTIVE_FAMILIES, programme
 from lasmp.origami.mgdcm import (
-    OK, PATH_OPTIONS, STATUS_MESSAGES, check_path_options, check_tangent, equilibrate, follow_path,
+    OK, PATH_OPTIONS, STATUS_MESSAGES, check_loaded, check_path_options, check_tangent, equilibrate, follow_path,
 )
 from lasmp.origami.problem import OrigamiProblem
 from lasmp.origami.structure import check_supports
@@ -192,6 +192,7 @@ def _prepare(problem, Kstar, light, stages, recovery, scene, path_options):
     check_choice("control", options.get("control", "mgdcm"), CONTROLS.select(lambda c: c.ends_on_load_factor))
     check_supports(problem.structure)
     model = problem.model()
+    check_loaded(model)
     present = {f.name: f for f in model.families}  # a pattern without folds has no "folds" family
     names = [n for n, fam in REACTIVE_FAMILIES.items() if fam in reactive and fam in present]
     prog = programme(problem, present, names, scene, Kstar=problem.Kstar if Kstar is None and light is None else Kstar,

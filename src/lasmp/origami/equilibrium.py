@@ -5,6 +5,7 @@
   beyond the spring law's poles and non-finite ones;
 * :func:`converged` — the relative convergence test (and the round-off floor);
 * :func:`check_tangent` — a singular initial stiffness named by its free DOFs;
+* :func:`check_loaded` — a path needs a load that acts on a free DOF;
 * :func:`equilibrate` — equilibrium at a fixed load factor, returned as an
   :class:`EquilibriumResult` (the shape-memory cycle restores equilibrium with it after
   irradiation).
@@ -115,6 +116,32 @@ def check_tangent(model, u=None, load_factor=0.0) -> None:
     raise ValueError(
         f"the tangent stiffness is singular{where} — add supports or elements that restrain it"
     )
+
+
+def check_loaded(model, u=None) -> None:
+    """Raise ValueError if the model has nothing for a load factor ε to scale.
+
+    A path in ε needs a load: without any, or with every force on a fixed degree of freedom
+    (taken by the supports), ``follow_path`` reported "target reached" at status 0 with the
+    structure unmoved.  Loads whose forces are all zero (a load of magnitude 0) are allowed: the
+    structure stays where it is, which is the answer.  A model without loads is still a model
+    (element checks, :func:`equilibrate`); only a path refuses it.
+
+    Raises
+    ------
+    ValueError
+        Naming the loaded fixed degrees of freedom and what to do.
+    """
+    if not model.loads:
+        raise ValueError("the model has no loads: a path in the load factor needs at least one load family "
+                         "(lasmp.origami.loads, e.g. NodalLoad(nodes, forces)); equilibrate finds an equilibrium "
+                         "without one")
+    f = model.load_vector(np.zeros(model.n_dofs) if u is None else u)
+    if np.any(f != 0) and not np.any(f[model.free] != 0):
+        dofs = np.flatnonzero(f)
+        names = ", ".join(f"node {d // 3} {'xyz'[d % 3]}" for d in dofs[:8]) + (" …" if dofs.size > 8 else "")
+        raise ValueError(f"every load acts on fixed degrees of freedom ({names}): the supports take it all and the "
+                         "structure would not move; load a free degree of freedom")
 
 
 @dataclass

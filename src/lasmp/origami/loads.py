@@ -95,7 +95,8 @@ class NodalLoad:
     def __init__(self, nodes, forces):
         self.nodes = np.atleast_1d(node_indices("NodalLoad", nodes))
         if self.nodes.ndim != 1:
-            raise ValueError(f"NodalLoad: nodes has shape {self.nodes.shape}: must be a list of node indices, shape (k,)")
+            raise ValueError(f"NodalLoad: nodes has shape {self.nodes.shape}: must be a list of node indices, "
+                             "shape (k,)")
         k = self.nodes.size
         try:
             given = as_numbers("forces", forces)

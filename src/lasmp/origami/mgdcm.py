@@ -54,7 +54,7 @@ from lasmp.origami.controls import (  # noqa: F401 (PATH_OPTIONS, check_path_opt
 )
 from lasmp.origami.equilibrium import (  # noqa: F401  (re-exported: the path API)
     MAX_INCREMENTS, NON_FINITE, NOT_CONVERGED, OK, SINGULAR, STATUS_MESSAGES, EquilibriumResult, Failure,
-    check_tangent, converged, equilibrate, factorize, force_scale, residual_state, start_state,
+    check_loaded, check_tangent, converged, equilibrate, factorize, force_scale, residual_state, start_state,
 )
 from lasmp.origami.linear import SingularTangent, make_solver
 from lasmp.params.checks import check_count, check_range
@@ -220,6 +220,12 @@ def follow_path(
     PathResult
         Non-convergence is reported through ``status`` (no exception); the states
         up to the last converged increment are kept.
+
+    Raises
+    ------
+    ValueError
+        For a bad start, target or option (naming it), or a model with no load or with every
+        force on a fixed DOF (:func:`~lasmp.origami.equilibrium.check_loaded`).
     """
     check_range("target", target)  # (finite: a path cannot reach ±inf)
     check_range("load_factor0", load_factor0)
@@ -230,6 +236,7 @@ def follow_path(
     free = model.free
 
     u_full, reference_angles = start_state(model, u0, reference_angles)
+    check_loaded(model, u_full)
     u = u_full[free].copy()
     lam = float(load_factor0)
     ref = model.hinge_angles(u_full) if reference_angles is None else reference_angles
