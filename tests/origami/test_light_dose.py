@@ -155,3 +155,40 @@ def test_light_coerces_and_checks():
     assert Light.coerce(None) == Light() and Light.coerce({"T": 1.0}).T == 1.0
     with pytest.raises(ValueError, match=r"light = 3 is not allowed"):
         Light.coerce(3)
+
+
+@pytest.mark.parametrize("photochemistry", ["closed_form", "kinetics"])
+@pytest.mark.parametrize("kwargs, message", [
+    ({"light": {"A": 1e305}}, r"light: the photo-dose A·T·I0 \(rate constant × time × intensity\) = 1e\+305 m²/\(W s\) "
+                              r"× 600 s × 1000 W/m² is not finite: the extent α = A T I0/\(1 \+ A T I0\) would be NaN; "
+                              r"lower A, T or I0"),
+    ({"light": {"A": 1e300, "T": 1e10}}, r"photo-dose .* = 1e\+300 m²/\(W s\) × 1e\+10 s × 1000 W/m² is not finite"),
+    ({"light": {"A": 1e150}, "stages": [{"T": 1e150, "I0": 1e10}, {"T": 1e150, "I0": 1e5}]},
+     r"photo-dose .* = 1e\+150 m²/\(W s\) × 1.00001e\+150 s × 1e\+10 W/m² is not finite \(T = Σ T_j I0_j / I0 over the 2 "
+     r"stages"),
+])
+def test_a_photo_dose_that_overflows_is_refused_before_any_step(photochemistry, kwargs, message):
+    """light={"A": 1e305}: A·T·I0 overflowed, α = inf/inf = NaN, and the cycle ended with status 2 "tangent stiffness
+    singular" and K* = NaN."""
+    from lasmp.origami.cycle import check_cycle
+
+    for call in (shape_memory_cycle, check_cycle):
+        with pytest.raises(ValueError, match=message):
+            call(patterns.bird(), scene={"photochemistry": photochemistry}, **kwargs)
+
+
+def test_a_huge_formation_constant_is_fine_when_the_dose_is_finite_or_not_read():
+    bright = shape_memory_cycle(patterns.bird(), light={"A": 1e300})  # A T I0 = 6e305: α = 1 to round-off
+    assert bright.ok and np.all(np.isfinite(bright.Kstar)) and bright.Kstar[0] == pytest.approx(2.0, rel=1e-15)
+    saturated = shape_memory_cycle(patterns.bird(), light={"A": 1e305}, scene={"photochemistry": "saturated"})
+    assert saturated.ok and saturated.Kstar[0] == 2.0  # A accepted without effect
+    dark = shape_memory_cycle(patterns.bird(), light={"A": 1e305, "I0": 0.0})  # no light: no dose
+    assert dark.ok and dark.Kstar[0] == 0.0
+
+
+def test_a_modulus_that_is_not_finite_never_reaches_the_mechanics():
+    p = patterns.bird()
+    present = {f.name: f for f in p.model().families}
+    prog = programme(p, present, ["folds"], Scene(), light={"T": 1.0})
+    with pytest.raises(ValueError, match=r"the folds' second network: the modulus of element 0 is nan \(not finite\)"):
+        prog.moduli("folds", np.full((1, prog.thickness.depth.size), np.nan))

@@ -157,6 +157,31 @@ class Programme:
         for name in self.first_moduli:
             cols = [np.where(lit[name], s.I0 / ref, 0.0) for s, lit in zip(self.stages, self.lit)]
             self.scale[name] = np.stack(cols, axis=1)
+        self._check_dose()
+
+    def _check_dose(self) -> None:
+        """The photo-dose A·T·I0 (rate constant × time × intensity) of the brightest history must be finite.
+
+        The laws compute A·T, then times the intensity (:func:`lasmp.photochem.closed_form_extent`); an
+        overflow there made α = inf/inf = NaN, and the cycle reported a singular tangent with K* = NaN.
+        Checked for a law that reads the light and its ``A`` (not for ``Kstar=``, nor ``saturated``,
+        which accepts any A without effect), over every stage lit: no element's dose is larger.
+        """
+        if self.direct or not self.law.reads_light or "A" not in self.law.parameters:
+            return
+        A, ref = self.values["A"], self.reference
+        signature = [s.I0 / ref if ref > 0 else 0.0 for s in self.stages]
+        T = float(np.dot(signature, [s.T for s in self.stages]))  # the stages' time at the brightest I0
+        with np.errstate(over="ignore", invalid="ignore"):
+            exposure = A * T
+            dose = exposure * ref
+        if np.isfinite(exposure) and np.isfinite(dose):
+            return
+        what = "" if len(self.stages) == 1 else (f" (T = Σ T_j I0_j / I0 over the {len(self.stages)} stages, I0 the "
+                                                 "brightest stage's)")
+        raise ValueError(f"light: the photo-dose A·T·I0 (rate constant × time × intensity) = {A:g} m²/(W s) × "
+                         f"{T:g} s × {ref:g} W/m² is not finite{what}: the extent α = A T I0/(1 + A T I0) would "
+                         "be NaN; lower A, T or I0")
 
     def intensity(self, I0) -> np.ndarray:
         """Intensity (W/m²) at the thickness nodes for ``I0`` on the lit face."""
@@ -198,7 +223,14 @@ class Programme:
     def moduli(self, name: str, extent: np.ndarray) -> np.ndarray:
         """The modulus of a network with ``extent`` at the nodes (K* in N; μ2 in Pa), per element."""
         average = extent @ self.weights[name]  # ᾱ_b or ᾱ_m
-        return self.full_ratio[name] * self.first_moduli[name] * average
+        with np.errstate(over="ignore", invalid="ignore"):
+            out = self.full_ratio[name] * self.first_moduli[name] * average
+        if not np.all(np.isfinite(out)):  # (a NaN modulus would reach the mechanics as a singular tangent)
+            bad = int(np.flatnonzero(~np.isfinite(out))[0])
+            raise ValueError(f"the {name}' second network: the modulus of element {bad} is {out[bad]} (not finite): "
+                             f"K2/KF = {self.full_ratio[name]:g} (K2 = {self.values['K2']:g} N), first network's "
+                             f"modulus {self.first_moduli[name][bad]:g}, extent ᾱ = {average[bad]:g}")
+        return out
 
     def cleaved(self, extent: np.ndarray, time: float) -> np.ndarray:
         """A network's extent after ``time`` (s) of the cleaving light (1.22 with formation off)."""
