@@ -386,7 +386,7 @@ def build_structure(
         given = as_numbers("fold_rest_angle", fold_rest_angle)
         if given.shape not in ((), (n_folds,)):
             raise ValueError(f"parameter 'fold_rest_angle' has shape {given.shape}: must be one angle (rad) or one "
-                             f"per fold, shape ({n_folds},) (the structure has {n_folds} folds)")
+                             f"per fold, shape ({n_folds},) (the structure has {n_folds} fold(s))")
         check_range("fold_rest_angle", given, lower=0.0, upper=2 * np.pi, unit="rad")
         rest[:n_folds] = given
     modulus = np.concatenate([np.full(n_folds, float(KF)), np.full(len(bends), float(KB))])
