@@ -78,6 +78,7 @@ from lasmp.origami.lighting import (  # noqa: F401  (re-exported: the input of t
     LIGHT_PARAMETERS, REACTIVE_FAMILIES, RECOVERY_PARAMETERS, Light, Recovery, Stage, lit_elements,
 )
 from lasmp.params.checks import check_range
+from lasmp.photochem import check_doses
 from lasmp.params.vocabulary import check_value
 
 #: Gauss–Legendre nodes per interval of the thickness quadrature, and most intervals
@@ -157,6 +158,25 @@ class Programme:
         for name in self.first_moduli:
             cols = [np.where(lit[name], s.I0 / ref, 0.0) for s, lit in zip(self.stages, self.lit)]
             self.scale[name] = np.stack(cols, axis=1)
+        self._check_dose()
+
+    def _check_dose(self) -> None:
+        """The photo-dose A·T·I0 of the brightest history: :func:`lasmp.photochem.check_doses` (at most 1e100).
+
+        An overflowing dose made α = inf/inf = NaN, and the cycle reported a singular tangent with
+        K* = NaN.  Checked for a law that reads the light and its ``A`` (not for ``Kstar=``, nor
+        ``saturated``, which accepts any A without effect), over every stage lit: no element's dose
+        is larger.  T is the stages' time at the brightest stage's I0, Σ T_j I0_j / I0.
+        """
+        if self.direct or not self.law.reads_light or "A" not in self.law.parameters:
+            return
+        A, ref = self.values["A"], self.reference
+        signature = [s.I0 / ref if ref > 0 else 0.0 for s in self.stages]
+        T = float(np.dot(signature, [s.T for s in self.stages]))
+        what = "the light" if len(self.stages) == 1 else f"the light's {len(self.stages)} stages"
+        with np.errstate(over="ignore"):
+            exposure = np.asarray(A * T)
+        check_doses(f"{what} ({self.law.name} law)", [exposure], ref, {"A": A, "T": T, "I0": ref})
 
     def intensity(self, I0) -> np.ndarray:
         """Intensity (W/m²) at the thickness nodes for ``I0`` on the lit face."""
@@ -198,7 +218,14 @@ class Programme:
     def moduli(self, name: str, extent: np.ndarray) -> np.ndarray:
         """The modulus of a network with ``extent`` at the nodes (K* in N; μ2 in Pa), per element."""
         average = extent @ self.weights[name]  # ᾱ_b or ᾱ_m
-        return self.full_ratio[name] * self.first_moduli[name] * average
+        with np.errstate(over="ignore", invalid="ignore"):
+            out = self.full_ratio[name] * self.first_moduli[name] * average
+        if not np.all(np.isfinite(out)):  # (a NaN modulus would reach the mechanics as a singular tangent)
+            bad = int(np.flatnonzero(~np.isfinite(out))[0])
+            raise ValueError(f"the {name}' second network: the modulus of element {bad} is {out[bad]} (not finite): "
+                             f"K2/KF = {self.full_ratio[name]:g} (K2 = {self.values['K2']:g} N), first network's "
+                             f"modulus {self.first_moduli[name][bad]:g}, extent ᾱ = {average[bad]:g}")
+        return out
 
     def cleaved(self, extent: np.ndarray, time: float) -> np.ndarray:
         """A network's extent after ``time`` (s) of the cleaving light (1.22 with formation off)."""

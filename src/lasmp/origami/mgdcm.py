@@ -54,7 +54,7 @@ from lasmp.origami.controls import (  # noqa: F401 (PATH_OPTIONS, check_path_opt
 )
 from lasmp.origami.equilibrium import (  # noqa: F401  (re-exported: the path API)
     MAX_INCREMENTS, NON_FINITE, NOT_CONVERGED, OK, SINGULAR, STATUS_MESSAGES, EquilibriumResult, Failure,
-    check_tangent, converged, equilibrate, factorize, force_scale, residual_state, start_state,
+    check_loaded, check_tangent, converged, equilibrate, factorize, force_scale, residual_state, start_state,
 )
 from lasmp.origami.linear import SingularTangent, make_solver
 from lasmp.params.checks import check_count, check_range
@@ -199,8 +199,8 @@ def follow_path(
         Path control, a name in :data:`lasmp.origami.controls.CONTROLS`: "mgdcm",
         "load" or "displacement" (see module docstring).
     initial_step : float
-        Δε0 (mgdcm, load; sign ignored — the path starts towards the target) or
-        the displacement increment of ``control_dof`` (m, displacement).
+        Δε0 in (0, 1] (mgdcm, load; the path starts towards the target) or the
+        displacement increment of ``control_dof`` (m, > 0; displacement).
     control_dof : int, optional
         Global DOF index (3·node + axis) controlled in "displacement" mode; must be
         free.
@@ -209,7 +209,7 @@ def follow_path(
     max_increments, max_iterations, max_cutbacks : int
         Limits per path, per increment, and step halvings per increment.
     rtol_force, rtol_displacement : float
-        Relative convergence tolerances on ‖R‖/‖f‖ and ‖δu‖/‖Δu‖.
+        Relative convergence tolerances on ‖R‖/‖f‖ and ‖δu‖/‖Δu‖, each in [1e-15, 0.1].
     linear_solver : str
         How the tangent systems are solved (:mod:`lasmp.origami.linear`): "splu" (a fresh LU
         each iteration), "gmres" (GMRES preconditioned by a reused LU, for large models) or
@@ -220,6 +220,12 @@ def follow_path(
     PathResult
         Non-convergence is reported through ``status`` (no exception); the states
         up to the last converged increment are kept.
+
+    Raises
+    ------
+    ValueError
+        For a bad start, target or option (naming it), or a model with no load or with every
+        force on a fixed DOF (:func:`~lasmp.origami.equilibrium.check_loaded`).
     """
     check_range("target", target)  # (finite: a path cannot reach ±inf)
     check_range("load_factor0", load_factor0)
@@ -230,6 +236,7 @@ def follow_path(
     free = model.free
 
     u_full, reference_angles = start_state(model, u0, reference_angles)
+    check_loaded(model, u_full)
     u = u_full[free].copy()
     lam = float(load_factor0)
     ref = model.hinge_angles(u_full) if reference_angles is None else reference_angles
