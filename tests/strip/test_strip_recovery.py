@@ -156,7 +156,8 @@ def test_bad_input_is_refused_naming_parameter_value_and_what_is_allowed(change,
 
 
 def test_the_temporary_shape_refuses_the_recovery_parameters():
-    with pytest.raises(ValueError, match="unknown parameter 'T_recovery'"):
+    with pytest.raises(ValueError, match="parameter 'T_recovery' is the recovery light's: a temporary shape does not "
+                                         "read it"):
         temporary_shape(**DEFAULTS, T_recovery=60.0)
 
 
