@@ -72,8 +72,11 @@ class NodeRule:
         self.positive = np.zeros(N, dtype=bool)
         self.finite = np.ones(N, dtype=bool)
         for start, (_, wa, _) in zip(range(0, N, CHUNK), self.chunks):
-            self.positive[self.order[start:start + CHUNK]] = np.any(wa > 0, axis=0)
-            self.finite[self.order[start:start + CHUNK]] = np.isfinite(wa.sum(axis=0))  # (NaN or inf iff a weight is)
+            # one pass for both: the weights are ≥ 0 (weight × α × Jacobian), so the sum is > 0 iff one
+            # of them is, and NaN or inf iff one of them is
+            total = wa.sum(axis=0)
+            self.positive[self.order[start:start + CHUNK]] = total > 0
+            self.finite[self.order[start:start + CHUNK]] = np.isfinite(total)
 
     def sums(self, k: int, b, idx, slope: bool = False):
         """S (and S') of :func:`lasmp.inflation.pressure.node_major_sums` for the points ``idx`` at ri^k = ``b``."""
