@@ -196,3 +196,9 @@ def test_radii_whose_powers_overflow_are_a_status_not_a_crash(geometry):
     assert np.all(res.status[1:] == 0) and res.x[1] > 0.03
     assert res.status[0] in (0, -3)  # R̄i = 1e200 m: no light reaches a network (ri = Ri), or −3 where NaN
     assert res.status[0] == -3 or res.x[0] == 0.03
+
+
+def test_a_number_given_as_text_is_refused():
+    # numpy would read "600" as 600.0 (a config's "1e5", YAML 1.1's reading of 1e5, is converted when planned)
+    with pytest.raises(ValueError, match=r"parameter 'T' = '600' is not a number"):
+        temporary_radius_result("cylinder", T="600")

@@ -28,8 +28,8 @@ def as_numbers(name: str, value) -> np.ndarray:
         raw = np.asarray(value)
         if raw.dtype.kind == "O":  # numpy would turn None into NaN: convert element by element
             return np.vectorize(float, otypes=[float])(raw) if raw.size else raw.astype(float)
-        if raw.dtype.kind in "bc":  # (True is no length, and 1+2j no real number: numpy would take 1.0)
-            raise TypeError
+        if raw.dtype.kind in "bcUS":  # (True is no length, 1+2j no real number, "600" no number: numpy
+            raise TypeError          # would take 1.0, and the text; a config's "1e5" is converted by sweep.real)
         return raw.astype(float)
     except OverflowError:  # (a Python int beyond the largest float, 10**400)
         raise ValueError(f"parameter {name!r} = {value!r} is beyond the largest float ({np.finfo(float).max:.3g})") from None
