@@ -128,7 +128,9 @@ def test_phase_validation_and_coercion():
         Phase(1.0, regime="cleavge")
     with pytest.raises(ValueError, match="'phase duration'"):
         Phase(-1.0)
-    assert Phase("600").duration == 600.0 and isinstance(Phase(600).duration, float)  # (the checked number kept)
+    assert isinstance(Phase(600).duration, float)  # (the checked number kept)
+    with pytest.raises(ValueError, match=r"'phase duration' = '600' is not a number"):
+        Phase("600")  # (text is no number: numpy would have read it)
     with pytest.raises(ValueError, match=r"'phase scale' = True is not a number"):
         Phase(10.0, scale=True)
     assert Phase([1.0, 2.0]).to_dict()["duration"] == [1.0, 2.0]  # (a default schedule of an array T)
