@@ -98,8 +98,19 @@ def test_array_alpha0_broadcasts(geometry):
 
 def test_alpha0_is_declared_sweepable_and_checked():
     q = QUANTITIES["alpha0"]
-    assert q.family == "photochemistry" and q.sweepable and q.units == "1" and q.cases == ("cylinder", "ball")
+    assert q.family == "photochemistry" and q.sweepable and q.units == "1" and q.cases == ("cylinder", "ball", "strip")
     assert Uniform().extent(np.zeros(3), {"alpha0": 0.4}).tolist() == [0.4] * 3 and Uniform().exposures({}) == []
     for bad in (1.5, -0.1, np.nan):
         with pytest.raises(ValueError, match="'alpha0'"):
             temporary_radius_result("ball", scene=SCENE, alpha0=bad)
+
+
+def test_alpha0_is_known_to_the_strip_as_to_the_hollow_bodies():
+    # known everywhere, read where the law is uniform (the convention of docs/architecture.md): one sweep of
+    # alpha0 serves a uniform and a general scene of the strip, as it does the hollow bodies'
+    from lasmp.strip import temporary_shape_result
+
+    assert temporary_shape_result(alpha0=0.3).curvature == temporary_shape_result().curvature
+    assert temporary_shape_result(scene=SCENE, alpha0=0.3).curvature == 0.0  # uniform α: no curl
+    with pytest.raises(ValueError, match="'alpha0'"):
+        temporary_shape_result(alpha0=1.5)

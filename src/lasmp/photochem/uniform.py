@@ -18,12 +18,12 @@ from typing import ClassVar
 
 import numpy as np
 
-from lasmp.params.vocabulary import Parameter, declare
+from lasmp.params.vocabulary import MATERIAL, Parameter, declare
 from lasmp.photochem import LAWS
 
 declare(Parameter("alpha0", "1", "extent of the second network, uniform through an optically thin sample",
                   r"$\alpha_0$", family="photochemistry", default=0.5, lower=0.0, upper=1.0,
-                  cases=("cylinder", "ball")))
+                  cases=MATERIAL))  # (the strip too: known everywhere, read where the scene's law is uniform)
 
 
 @LAWS.register
