@@ -179,3 +179,15 @@ def test_T_beside_a_schedule_is_refused():
     with pytest.raises(ValueError, match="'T' and 'schedule' are both given"):
         temporary_radius_result("cylinder", scene=kinetics, schedule=[(600.0,)], T=[1.0, 2.0])
     assert temporary_radius_result("cylinder", scene=kinetics, schedule=[(600.0,)]).status == 0
+
+
+def test_a_given_schedule_holds_one_duration_and_scale_a_phase():
+    # arrays there met the parameters' shape nowhere: numpy's broadcast message named nothing
+    from lasmp.inflation import temporary_radius_result
+
+    kinetics = {"photochemistry": "kinetics"}
+    for phase, name in (((np.array([600.0, 1200.0]),), "duration"), ((600.0, [1.0, 2.0]), "scale")):
+        with pytest.raises(ValueError, match=rf"schedule phase 1: {name} = \[.*\] is not one number"):
+            temporary_radius_result("cylinder", scene=kinetics, schedule=[phase])
+    swept = temporary_radius_result("cylinder", scene=kinetics, T=[60.0, 600.0])  # the way to sweep it
+    assert swept.x.shape == (2,) and np.all(swept.status == 0)

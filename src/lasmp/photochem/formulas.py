@@ -200,7 +200,14 @@ class Phase:
         if isinstance(value, (str, bytes, Mapping)) or not isinstance(value, (list, tuple)):
             raise ValueError(f"parameter 'schedule' = {value!r:.80}: expected a list of phases "
                              "{duration, scale, regime}")
-        return [Phase.coerce(p) for p in value]
+        phases = [Phase.coerce(p) for p in value]
+        for j, phase in enumerate(phases):  # (arrays here met the parameters' shape nowhere: numpy's message)
+            for name in ("duration", "scale"):
+                if np.ndim(getattr(phase, name)):
+                    raise ValueError(f"schedule phase {j + 1}: {name} = {np.asarray(getattr(phase, name)).tolist()!r} "
+                                     f"is not one number: a given schedule's phases hold one duration and one scale "
+                                     f"each (to sweep the irradiation time, sweep T without a schedule)")
+        return phases
 
     def to_dict(self) -> dict:
         return {"duration": np.asarray(self.duration).tolist(), "scale": np.asarray(self.scale).tolist(),
