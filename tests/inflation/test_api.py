@@ -202,3 +202,12 @@ def test_a_number_given_as_text_is_refused():
     # numpy would read "600" as 600.0 (a config's "1e5", YAML 1.1's reading of 1e5, is converted when planned)
     with pytest.raises(ValueError, match=r"parameter 'T' = '600' is not a number"):
         temporary_radius_result("cylinder", T="600")
+
+
+def test_a_nan_parameter_is_said_to_be_no_number():
+    from lasmp.params.checks import check_range
+
+    with pytest.raises(ValueError, match=r"parameter 'mu1' = nan is out of range: must be > 0 Pa \(NaN is no number\)"):
+        temporary_radius_result("cylinder", mu1=float("nan"))
+    with pytest.raises(ValueError, match=r"parameter 'mu' = nan is out of range: must be >= 0 \(NaN is no number\)"):
+        check_range("mu", float("nan"), lower=0.0)

@@ -101,6 +101,8 @@ def check_range(
             label = f"{bname} ({_fmt(b, unit)})" if bname else _fmt(b, unit)
             allowed.append(f"{op} {label}")
         rule = " and ".join(allowed) if allowed else "a number"
+        if np.isnan(v) and allowed:  # (NaN is out of every range: say why)
+            rule += " (NaN is no number)"
         raise ValueError(
             f"parameter {name!r} = {_fmt(v, unit) if not np.isnan(v) else 'nan'}{where} is out of range: "
             f"must be {rule}"
