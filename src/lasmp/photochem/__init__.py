@@ -81,9 +81,9 @@ def check_doses(what: str, exposures, intensity, named: Mapping,
     """Refuse an absurd photo-dose: each exposure × ``intensity`` must be at most :data:`MAX_DOSE`.
 
     ``intensity`` [W/m²] is the light at the lit surface, where it is largest (every source and
-    attenuation decreases into the body), so a dose finite there is finite at every depth.  The
+    attenuation decreases into the body), so a dose allowed there is allowed at every depth.  The
     check runs on the arrays as given (:func:`lasmp.params.checks.compact`), element by element only
-    where the product of the largest exposure and the largest intensity overflows.
+    where the product of the largest exposure and the largest intensity exceeds the limit.
 
     Parameters
     ----------
@@ -118,12 +118,17 @@ def check_doses(what: str, exposures, intensity, named: Mapping,
             if not bad.any():
                 continue
             at = np.unravel_index(int(np.argmax(bad)), dose.shape)
-            values = ", ".join(f"{n} = {float(v[tuple(i if d > 1 else 0 for i, d in zip(at, v.shape))]):.6g}"
-                               for n, v in ((n, compact(np.asarray(v, dtype=float))) for n, v in named.items())
-                               if v.ndim == dose.ndim)
+            values = ", ".join(f"{n} = {_value_at(v, at):.6g}" for n, v in named.items()
+                               if np.ndim(v) == dose.ndim)
+            where = f" at index {tuple(int(i) for i in at)}" if dose.ndim else ""
             raise ValueError(f"the photo-dose (rate constant × time × intensity at the lit surface) of {what} "
-                             f"is {float(dose[at]):.3g}{f' at index {tuple(int(i) for i in at)}' if dose.ndim else ''} ({values}): "
-                             f"at most {MAX_DOSE:.0e} is allowed ({limit})")
+                             f"is {float(dose[at]):.3g}{where} ({values}): at most {MAX_DOSE:.0e} is allowed ({limit})")
+
+
+def _value_at(value, at) -> float:
+    """``value`` (an array as given, broadcastable to the dose's shape) at the dose's index ``at``."""
+    value = np.asarray(value, dtype=float)
+    return float(value[tuple(i if n > 1 else 0 for i, n in zip(at, value.shape))])
 
 
 def check_law_doses(law: Photochemistry, params: Mapping, intensity, light: Mapping) -> None:
