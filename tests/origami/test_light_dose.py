@@ -74,6 +74,35 @@ def test_the_thickness_quadrature_of_a_steep_dose_matches_closed_forms():
     assert alpha @ q.bending == pytest.approx(float(bend), rel=1e-14, abs=0)
 
 
+@pytest.mark.parametrize("tau", [1e3, 3e3, 1e4, 1e5])
+@pytest.mark.parametrize("d", [1e-6, 12.0, 1e8, 1e40])
+def test_a_hinge_many_e_foldings_thick_keeps_its_averages(tau, d):
+    """The audit's case: 256 intervals over the whole thickness lost accuracy from τ ≈ 128 on, silently (3e-5
+    at τ = 3000, 99 % at 1e5).  Against the closed-form mean and an mpmath bending average (30 digits, with
+    breakpoints at the front x = ln d)."""
+    import mpmath
+
+    mpmath.mp.dps = 30
+    q = Thickness.for_decay(tau, d)
+    alpha = d * np.exp(-tau * q.depth) / (1.0 + d * np.exp(-tau * q.depth))
+    dm = mpmath.mpf(d)
+    mean = mpmath.log((1 + dm) / (1 + dm * mpmath.exp(-tau))) / tau
+    front = float(mpmath.log(dm)) / tau
+    points = sorted({0.0, 1.0, *(min(1.0, max(0.0, front + k / tau)) for k in (-40, -10, -3, -1, 0, 1, 3, 10, 40, 80))})
+    bend = 12 * mpmath.quad(lambda s: (s - 0.5) ** 2 * dm * mpmath.exp(-tau * s) / (1 + dm * mpmath.exp(-tau * s)),
+                            points)
+    assert alpha @ q.membrane == pytest.approx(float(mean), rel=1e-13, abs=0)
+    assert alpha @ q.bending == pytest.approx(float(bend), rel=1e-13, abs=0)
+    assert q.depth.size <= 8 * (2 * 271 + 1)  # at most ln(1e100) + 40 e-foldings resolved, whatever τ
+
+
+def test_the_cycle_resolves_a_thick_hinge_from_its_own_dose():
+    # σ0 t_hinge = 1e4 (σ0 = 2e7 1/m): K* against the independent integral of (2.5) through the thickness
+    light = {"sigma0": 2e7, "t_hinge": 5e-4}
+    expected = 2.0 * alpha_bar(bending, A=2e-5, I0=1000.0, T=600.0, sigma0=2e7, t=5e-4)
+    assert fold_kstar(**light)[0] == pytest.approx(expected, rel=1e-8, abs=0)
+
+
 def test_kstar_given_directly_is_the_saturated_uniform_light():
     p = patterns.kresling()
     direct = shape_memory_cycle(p, Kstar=5.0, scene={"light_reactive": ["folds", "bars"]})

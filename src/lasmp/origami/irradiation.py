@@ -63,8 +63,12 @@ network formed: (1.22) with formation off, α_j(s, t) = α_j(s) e^{−B I_r(s) t
 Quadrature over the thickness: with no attenuation (σ0 t_hinge = 0, or ``none``), or a law
 whose α does not depend on the light (its ``uniform``: ``saturated``), α does not depend on
 s and one node is exact — so the saturated light and ``Kstar=`` give the same moduli to the
-last bit; otherwise Gauss–Legendre, 8 nodes on each of
-⌈2 σ0 t_hinge⌉ equal intervals (at most 256): at least 4 nodes per e-folding of the light.
+last bit; otherwise Gauss–Legendre, 8 nodes on each of equal intervals half an e-folding of the
+light wide (4 nodes per e-folding), in x = σ0 t_hinge s, from the lit face to x = ln D + 40 (D the
+largest photo-dose of any process at the lit face, at most 1e100: every light front lies at
+x ≤ ln D), or to the far face if that comes first; beyond, α ≤ D e^{−x} < e^{−40} and one interval
+covers the rest.  (A cap of 256 intervals over the whole thickness, as before, lost accuracy from
+σ0 t_hinge ≈ 128 on without a word: 3e-5 at 3000, 99 % at 1e5, an independent audit found.)
 """
 
 from __future__ import annotations
@@ -81,8 +85,11 @@ from lasmp.params.checks import check_range
 from lasmp.photochem import check_doses
 from lasmp.params.vocabulary import check_value
 
-#: Gauss–Legendre nodes per interval of the thickness quadrature, and most intervals
-NODES_PER_INTERVAL, MAX_INTERVALS = 8, 256
+#: Gauss–Legendre nodes per interval of the thickness quadrature
+NODES_PER_INTERVAL = 8
+
+#: e-foldings of the light resolved beyond the deepest front (x = ln D): α < e^{−40} D e^{−ln D} there
+FRONT_TAIL = 40.0
 
 
 @dataclass(frozen=True)
@@ -95,13 +102,20 @@ class Thickness:
     bending: np.ndarray
 
     @classmethod
-    def for_decay(cls, optical_thickness: float) -> "Thickness":
-        """The quadrature for σ0 t_hinge = ``optical_thickness`` (see the module docstring)."""
+    def for_decay(cls, optical_thickness: float, dose: float = 1.0) -> "Thickness":
+        """The quadrature for σ0 t_hinge = ``optical_thickness`` and a largest photo-dose ``dose`` at the
+        lit face (module docstring): intervals half an e-folding wide to x = ln(dose) + FRONT_TAIL."""
         if optical_thickness <= 0.0:
             return cls(np.zeros(1), np.ones(1), np.ones(1))  # α uniform: one node is exact
-        n = int(min(MAX_INTERVALS, np.ceil(2.0 * optical_thickness)))
+        from lasmp.photochem import MAX_DOSE
+
+        front = float(np.log(min(max(dose, 1.0), MAX_DOSE)))  # (T_recovery = ∞: every front within ln 1e100)
+        resolved = min(optical_thickness, front + FRONT_TAIL)
+        n = int(np.ceil(2.0 * resolved))
         x, w = np.polynomial.legendre.leggauss(NODES_PER_INTERVAL)
-        edges = np.linspace(0.0, 1.0, n + 1)
+        edges = np.linspace(0.0, resolved / optical_thickness, n + 1)
+        if resolved < optical_thickness:  # the rest, where α < e^{−40} of its value at the fronts: one interval
+            edges = np.append(edges, 1.0)
         half = 0.5 * np.diff(edges)[:, None]
         s = ((edges[:-1, None] + edges[1:, None]) / 2 + half * x).ravel()
         ws = (half * w).ravel()
@@ -277,7 +291,6 @@ def programme(problem, families: Mapping[str, object], reactive: Sequence[str], 
     optical = float(np.asarray(attenuation.decay_rate({"sigma0": values["sigma0"]})) * values["t_hinge"])
     if law.uniform is not None and not recovering:
         optical = 0.0  # α does not depend on the light, so not on the depth either: one node is exact
-    thickness = Thickness.for_decay(optical)
     if stages is None:
         stages = [Stage()]
     if isinstance(stages, (str, bytes, Mapping)) or not isinstance(stages, Sequence) or not len(stages):
@@ -293,6 +306,13 @@ def programme(problem, families: Mapping[str, object], reactive: Sequence[str], 
         I0 = values["I0"] if stage.I0 is None else float(check_value("I0", stage.I0))
         filled.append(Stage(eps, T, stage.mask, I0))
         lit.append(lit_elements(light.mask if stage.mask is None else stage.mask, sizes))
+    # the largest photo-dose at the lit face: formation (and a kinetics law's cleavage) over every stage at the
+    # brightest stage's intensity, and the cleaving light's (check_doses has bounded the programming's)
+    exposure = sum(s.T for s in filled) * max(s.I0 for s in filled)
+    with np.errstate(over="ignore", invalid="ignore"):
+        dose = max(values["A"] * exposure, values.get("B", 0.0) * exposure,
+                   values.get("B", 0.0) * values["I_recovery"] * values["T_recovery"] if recovering else 0.0)
+    thickness = Thickness.for_decay(optical, dose if np.isfinite(dose) else np.inf)
     KF = problem.KF
     first, ratio, weights = {}, {}, {}
     for n in reactive:
