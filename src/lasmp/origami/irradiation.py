@@ -185,8 +185,7 @@ class Programme:
         if self.direct or not self.law.reads_light or "A" not in self.law.parameters:
             return
         A, ref = self.values["A"], self.reference
-        signature = [s.I0 / ref if ref > 0 else 0.0 for s in self.stages]
-        T = float(np.dot(signature, [s.T for s in self.stages]))
+        T = brightest_exposure(self.stages) / ref if ref > 0 else 0.0
         what = "the light" if len(self.stages) == 1 else f"the light's {len(self.stages)} stages"
         with np.errstate(over="ignore"):
             exposure = np.asarray(A * T)
@@ -249,6 +248,11 @@ class Programme:
         return kinetics_step(extent, 0.0, b, min(time, np.finfo(float).max))
 
 
+def brightest_exposure(stages) -> float:
+    """Σ_j T_j I0_j [J/m²]: the light an element lit in every stage receives at its lit face, the most any does."""
+    return float(sum(s.T * s.I0 for s in stages))
+
+
 def programme(problem, families: Mapping[str, object], reactive: Sequence[str], scene, *, Kstar=None, light=None,
               stages=None, recovery=None) -> Programme:
     """The :class:`Programme` of a cycle.
@@ -306,9 +310,9 @@ def programme(problem, families: Mapping[str, object], reactive: Sequence[str], 
         I0 = values["I0"] if stage.I0 is None else float(check_value("I0", stage.I0))
         filled.append(Stage(eps, T, stage.mask, I0))
         lit.append(lit_elements(light.mask if stage.mask is None else stage.mask, sizes))
-    # the largest photo-dose at the lit face: formation (and a kinetics law's cleavage) over every stage at the
-    # brightest stage's intensity, and the cleaving light's (check_doses has bounded the programming's)
-    exposure = sum(s.T for s in filled) * max(s.I0 for s in filled)
+    # the largest photo-dose at the lit face: formation (and a kinetics law's cleavage) of an element lit in
+    # every stage, and the cleaving light's (Programme._check_dose bounds the programming's)
+    exposure = brightest_exposure(filled)
     with np.errstate(over="ignore", invalid="ignore"):
         dose = max(values["A"] * exposure, values.get("B", 0.0) * exposure,
                    values.get("B", 0.0) * values["I_recovery"] * values["T_recovery"] if recovering else 0.0)
