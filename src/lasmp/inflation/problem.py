@@ -143,15 +143,17 @@ def check(geometry, model="general", scene=None, params=None, *, quadrature="gau
 
     A blocked call (:mod:`lasmp.inflation.blocks`) runs this once first, so it reports a bad
     value exactly as the unblocked call would, before any block is solved — the ``program``'s
-    stages too (:func:`lasmp.inflation.program.check_program`), with the index the user's array has.
+    stages too (:func:`lasmp.inflation.program.check_stages`, their doses
+    :func:`~lasmp.inflation.program.check_stage_doses`), with the index the user's array has.
     """
-    from lasmp.inflation.program import check_program, check_stage_doses, parse_program
+    from lasmp.inflation.program import check_stage_doses, check_stages, parse_program
 
     fx = assemble.effects(resolve(model, scene), geometry, quadrature)
     params = params or {}
     check_light_doses(fx, inflation_parameters(geometry, fx.parameters, params))
-    check_program(program, geometry, params)
-    check_stage_doses(fx, geometry, params, parse_program(program))
+    stages = parse_program(program)
+    check_stages(stages, geometry, params)
+    check_stage_doses(fx, geometry, params, stages)
 
 
 def check_light_doses(fx: assemble.InflationEffects, p) -> None:

@@ -272,7 +272,7 @@ def check_stages(stages, geometry: str, params: Mapping) -> None:
     """The values the parsed ``stages`` give, checked against the vocabulary's ranges, on the arrays as given.
 
     Cheap at any size (nothing is broadcast to the call's shape), so a blocked call runs it
-    before any work (:func:`check_program`) and a bad stage value is named with its index in
+    before any work (:func:`lasmp.inflation.problem.check`) and a bad stage value is named with its index in
     the array the user gave.  A stage's R̄i must not be below the call's Ri (``params``' or its
     default for ``geometry``).
     """
@@ -298,11 +298,6 @@ def check_stage_doses(fx, geometry: str, params: Mapping, stages) -> None:
             check_light_doses(fx, inflation_parameters(geometry, fx.parameters, stage_params))
         except ValueError as error:
             raise ValueError(f"program stage {j + 1}: {error}") from None
-
-
-def check_program(program, geometry: str, params: Mapping) -> None:
-    """``program``'s form (:func:`parse_program`) and its stages' values (:func:`check_stages`)."""
-    check_stages(parse_program(program), geometry, params)
 
 
 def set_up_body(geometry, model="general", scene=None, params=None, program=None, *, quadrature="gauss_legendre",

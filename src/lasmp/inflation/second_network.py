@@ -231,6 +231,7 @@ class TanhSinh(_Panels):
         super().__init__(prob, rtol)
         self.rtol = rtol
         self.neval = np.zeros(self.breaks.shape[0], dtype=int)
+        self._P_at_Ri = None  # ΔP2 at ri = Ri, for pulls() and finite()
 
     @classmethod
     def build(cls, prob: Problem, rtol: float) -> TanhSinh:
@@ -269,7 +270,7 @@ class TanhSinh(_Panels):
 
     def _at_Ri(self):
         """ΔP2 at ri = Ri (computed once)."""
-        if getattr(self, "_P_at_Ri", None) is None:
+        if self._P_at_Ri is None:
             every = np.arange(self.breaks.shape[0])
             self._P_at_Ri = self.pressure(np.zeros(every.size), every)
         return self._P_at_Ri
