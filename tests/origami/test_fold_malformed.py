@@ -133,3 +133,16 @@ def test_bad_options_and_problem_inputs():
         p.select_nodes({"x": 0.5})
     with pytest.raises(ValueError, match="unknown key 'colour'"):
         p.select_edges({"colour": "red"})
+
+
+def test_a_follower_load_with_a_sign_that_is_not_one_is_refused(tmp_path):
+    """A FOLD file's follower load with sign 0.5 had its force halved without a word (the sign scaled it)."""
+    from lasmp.origami import patterns
+
+    bird = patterns.bird()
+    data = json.loads(fold.write(tmp_path / "bird.fold", bird).read_text())
+    assert data["file_lasmp:loads"][0]["type"] == "PanelFollowerLoad"
+    data["file_lasmp:loads"][0]["sign"] = [0.5]
+    with pytest.raises(ValueError, match=r"FOLD file_lasmp:loads: cannot rebuild the load .*PanelFollowerLoad: "
+                                         r"sign = \[0.5\] is not allowed: must be \+1 or -1"):
+        fold.read(data).problem()

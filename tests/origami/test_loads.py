@@ -103,3 +103,67 @@ def test_a_path_needs_a_load_on_a_free_degree_of_freedom(sheet):
     assert zero.ok and np.all(zero.u == 0)
     # part of a load on a support is fine (the support takes that part)
     assert follow_path(Model(sheet, [NodalLoad([0, 2], [0.0, 0.0, 1e-3])]), target=0.2).ok
+
+
+TILTED = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [1.0, 1.0, 0.0], [0.0, 1.0, 1.0]])
+
+
+@pytest.mark.parametrize("direction, match", [
+    ([0, 0, np.nan], r"PanelFollowerLoad: parameter 'initial_direction' = nan \(at index \(2,\)\) is out of range"),
+    ([0, 0, 0], r"PanelFollowerLoad: initial_direction of member 0 is the zero vector"),
+    ([1, 0, 0], r"PanelFollowerLoad: initial_direction \[1.0, 0.0, 0.0\] of member 0 is perpendicular to its force's "
+                r"line \[0.0, 0.0, 1.0\]: it cannot fix the force's sense"),
+    ([0, 1], r"PanelFollowerLoad: parameter 'initial_direction' has shape \(2,\): must be \(3,\)"),
+])
+def test_a_panel_follower_load_checks_its_initial_direction(direction, match):
+    """A NaN, zero or in-plane direction gave the force a sense by round-off (the sign of a dot product 0 or NaN
+    was taken as +1); a direction of two components numpy's broadcast message."""
+    with pytest.raises(ValueError, match=match):
+        PanelFollowerLoad([2], [(0, 1, 2)], [1.0], SQUARE, direction)
+
+
+def test_a_follower_load_refuses_a_force_line_undefined_at_the_reference():
+    """A panel of three collinear nodes has no normal (NaN forces at the first increment before); nor has an arm
+    along its plane's normal."""
+    line = np.array([[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [2.0, 0.0, 0.0]])
+    with pytest.raises(ValueError, match=r"PanelFollowerLoad: the force's line of member 0 is undefined"):
+        PanelFollowerLoad([2], [(0, 1, 2)], [1.0], line, [0, 0, 1])
+    with pytest.raises(ValueError, match=r"ArmFollowerLoad: the force's line of member 0 is undefined"):
+        ArmFollowerLoad([0], [1], [1, 0, 0], [1.0], SQUARE, [0, 1, 0])
+
+
+@pytest.mark.parametrize("normal, match", [
+    ([0, 0, 0], r"ArmFollowerLoad: plane_normals of member 0 is the zero vector"),
+    ([0, np.inf, 1], r"ArmFollowerLoad: parameter 'plane_normals' = inf \(at index \(1,\)\) is out of range"),
+    ([[0, 0, 1]] * 2, r"ArmFollowerLoad: parameter 'plane_normals' has shape \(2, 3\): must be \(3,\) .* or \(1, 3\)"),
+])
+def test_an_arm_follower_load_checks_its_plane_normals(normal, match):
+    """A zero or infinite normal gave NaN forces (0/0, inf/inf) at the first increment."""
+    with pytest.raises(ValueError, match=match):
+        ArmFollowerLoad([0], [1], normal, [1.0], SQUARE, [0, 1, 0])
+
+
+def test_a_follower_load_takes_its_sense_from_the_direction_or_a_given_sign():
+    """The force on node 3 of the tilted triangle (0, 1, 3) is F n̂ with n = e1 × e2 = (1, 0, 0) × (0, 1, 1)
+    = (0, −1, 1), by hand; a direction on either side of the panel, or sign = ±1, gives it either sense."""
+    n_hat = np.array([0.0, -1.0, 1.0]) / np.sqrt(2.0)
+    for direction, sense in (([0, 0, 1], 1.0), ([0, 1, 0], -1.0), ([0, -2, 5], 1.0)):
+        by_direction = PanelFollowerLoad([3], [(0, 1, 3)], [2.0], TILTED, direction)
+        by_sign = PanelFollowerLoad([3], [(0, 1, 3)], [2.0], TILTED, sign=[sense])
+        np.testing.assert_allclose(by_direction.force(TILTED), [2.0 * sense * n_hat], rtol=0, atol=1e-15)
+        np.testing.assert_array_equal(by_sign.force(TILTED), by_direction.force(TILTED))
+    # the arm 0 → 1 in the plane of normal z: w = z × x = y
+    arm = ArmFollowerLoad([0], [1], [0, 0, 1], [3.0], SQUARE, sign=-1)
+    np.testing.assert_array_equal(arm.force(SQUARE), [[0.0, -3.0, 0.0]])
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    ({"sign": [0.5]}, r"sign = \[0.5\] is not allowed: must be \+1 or -1"),
+    ({"sign": [1, -1]}, r"sign = \[1.0, -1.0\] is not allowed: .* for each of the 1"),
+    ({}, r"give exactly one of initial_direction .* and sign"),
+    ({"initial_direction": [0, 0, 1], "sign": 1}, r"give exactly one of initial_direction .* and sign"),
+])
+def test_a_follower_load_wants_one_sense(kwargs, match):
+    """A sign of 0.5 (a FOLD file's) halved the force without a word."""
+    with pytest.raises(ValueError, match=r"PanelFollowerLoad: " + match):
+        PanelFollowerLoad([3], [(0, 1, 3)], [1.0], TILTED, **kwargs)

@@ -68,6 +68,56 @@ def _skew(a):
     )
 
 
+def _vectors(what: str, name: str, value, k: int) -> np.ndarray:
+    """``value`` as k finite, non-zero 3-vectors, shape (k, 3), from one (3,) or k (k, 3)."""
+    given = as_numbers(name, value)
+    if given.shape not in ((3,), (k, 3)):
+        raise ValueError(f"{what}: parameter {name!r} has shape {given.shape}: must be (3,) (one vector for every "
+                         f"member) or ({k}, 3) (one per member)")
+    try:
+        check_range(name, given)
+    except ValueError as error:
+        raise ValueError(f"{what}: {error}") from None
+    vectors = np.broadcast_to(given, (k, 3))
+    zero = np.flatnonzero(~np.any(vectors != 0.0, axis=1))
+    if zero.size:
+        raise ValueError(f"{what}: {name} of member {zero[0]} is the zero vector: a direction must have a length")
+    return vectors
+
+
+def _senses(what: str, directions, initial_direction, sign) -> np.ndarray:
+    """σ = ±1 per member: the sense of ``initial_direction`` along ``directions`` (k, 3), or ``sign`` as given.
+
+    ``directions`` are the forces' unit lines at the reference coordinates; a member whose line
+    is undefined there (a panel of no area, an arm along its plane's normal) or whose
+    ``initial_direction`` is perpendicular to it (|cos| ≤ 1e-8: the sense is left to round-off)
+    is refused, naming it.
+    """
+    k = len(directions)
+    if (initial_direction is None) == (sign is None):
+        raise ValueError(f"{what}: give exactly one of initial_direction (the force's sense in the reference "
+                         "configuration) and sign (±1 per member, as a FOLD file stores it)")
+    if sign is not None:
+        given = as_numbers("sign", sign)
+        if given.shape not in ((), (k,)) or np.any(np.abs(given) != 1.0):
+            raise ValueError(f"{what}: sign = {given.tolist()!r:.200} is not allowed: must be +1 or -1, one for "
+                             f"every member or one for each of the {k}")
+        return np.broadcast_to(given, (k,)).copy()
+    undefined = np.flatnonzero(~np.all(np.isfinite(directions), axis=1))
+    if undefined.size:
+        raise ValueError(f"{what}: the force's line of member {undefined[0]} is undefined in the reference "
+                         "coordinates (its panel has no area, or its arm has no length or lies along its plane's "
+                         "normal)")
+    d0 = _vectors(what, "initial_direction", initial_direction, k)
+    cos = np.einsum("ka,ka->k", directions, d0) / np.linalg.norm(d0, axis=1)
+    across = np.flatnonzero(np.abs(cos) <= 1e-8)
+    if across.size:
+        q = across[0]
+        raise ValueError(f"{what}: initial_direction {d0[q].tolist()} of member {q} is perpendicular to its force's "
+                         f"line {np.round(directions[q], 12).tolist()}: it cannot fix the force's sense")
+    return np.where(cos > 0, 1.0, -1.0)
+
+
 def _unit_derivative(w):
     """ŵ and ∂ŵ/∂w = (I − ŵŵᵀ)/|w| for vectors w, shape (k, 3)."""
     norm = np.linalg.norm(w, axis=-1)[:, None]
@@ -122,7 +172,7 @@ class PanelFollowerLoad:
     The force on ``nodes[q]`` is F σ n̂, n̂ the unit normal of triangle
     ``panels[q] = (a, b, c)``, n ∝ (x_b − x_a) × (x_c − x_a); the sign σ = ±1 is
     fixed at construction so that the force initially points along
-    ``initial_direction``.
+    ``initial_direction`` (or given as ``sign``).
 
     Parameters
     ----------
@@ -133,18 +183,26 @@ class PanelFollowerLoad:
     reference_nodes : ndarray, shape (n_nodes, 3)
         Coordinates where the initial direction is evaluated (m).
     initial_direction : array_like, shape (k, 3) or (3,)
-        Direction the force should have in ``reference_nodes`` (need not be unit).
+        Direction the force should have in ``reference_nodes`` (need not be unit; finite, not
+        zero, not perpendicular to the panel's normal).
+    sign : array_like, shape (k,), optional
+        σ = ±1 per member directly, instead of ``initial_direction`` (a FOLD file's).
+
+    Raises
+    ------
+    ValueError
+        For a node index, magnitude or direction that is not allowed, or a panel of no area in
+        ``reference_nodes``; naming the member and what is allowed.
     """
 
-    def __init__(self, nodes, panels, magnitude, reference_nodes, initial_direction):
+    def __init__(self, nodes, panels, magnitude, reference_nodes, initial_direction=None, *, sign=None):
         n = len(reference_nodes)
         self.nodes = np.atleast_1d(node_indices("PanelFollowerLoad", nodes, n))
         self.depends_on = node_indices("PanelFollowerLoad panels", panels, n).reshape(self.nodes.size, 3)
         self.magnitude = np.broadcast_to(check_range("magnitude", magnitude, lower=0.0, unit="N"), self.nodes.shape)
-        self.sign = 1.0
-        n0 = self._normal(np.asarray(reference_nodes, dtype=float))[0]
-        d0 = np.broadcast_to(np.asarray(initial_direction, dtype=float), n0.shape)
-        self.sign = np.where(np.einsum("ka,ka->k", n0, d0) >= 0, 1.0, -1.0)
+        with np.errstate(invalid="ignore", divide="ignore"):  # (a panel of no area: refused by _senses)
+            n0 = self._normal(np.asarray(reference_nodes, dtype=float))[0]
+        self.sign = _senses("PanelFollowerLoad", n0, initial_direction, sign)
 
     def _normal(self, x):
         xa, xb, xc = (x[self.depends_on[:, s]] for s in range(3))
@@ -190,10 +248,19 @@ class ArmFollowerLoad:
     initial_direction : array_like, shape (k, 3) or (3,)
     plane_nodes : array_like of int, shape (k, 2), optional
         Nodes (a, b) with p = x_b − x_a, instead of ``plane_normals``.
+    sign : array_like, shape (k,), optional
+        σ = ±1 per member directly, instead of ``initial_direction`` (a FOLD file's).
+
+    Raises
+    ------
+    ValueError
+        For a node index, magnitude, plane normal or direction that is not allowed (finite, not
+        zero; the direction not perpendicular to the force's line), or an arm whose force's line
+        is undefined in ``reference_nodes``; naming the member and what is allowed.
     """
 
-    def __init__(self, tails, heads, plane_normals, magnitude, reference_nodes, initial_direction,
-                 plane_nodes=None):
+    def __init__(self, tails, heads, plane_normals, magnitude, reference_nodes, initial_direction=None,
+                 plane_nodes=None, *, sign=None):
         n = len(reference_nodes)
         heads = np.atleast_1d(node_indices("ArmFollowerLoad heads", heads, n))
         tails = np.broadcast_to(node_indices("ArmFollowerLoad tails", tails, n), heads.shape)
@@ -201,7 +268,7 @@ class ArmFollowerLoad:
         if (plane_normals is None) == (plane_nodes is None):
             raise ValueError("ArmFollowerLoad: give exactly one of plane_normals and plane_nodes")
         if plane_nodes is None:
-            p = np.broadcast_to(np.asarray(plane_normals, dtype=float), (heads.size, 3))
+            p = _vectors("ArmFollowerLoad", "plane_normals", plane_normals, heads.size)
             self.plane_normal = p / np.linalg.norm(p, axis=1)[:, None]
             self.plane_nodes = None
             self.depends_on = np.stack([tails, heads], axis=1)
@@ -209,10 +276,9 @@ class ArmFollowerLoad:
             self.plane_nodes = node_indices("ArmFollowerLoad plane_nodes", plane_nodes, n).reshape(heads.size, 2)
             self.depends_on = np.column_stack([tails, heads, self.plane_nodes])
         self.magnitude = np.broadcast_to(check_range("magnitude", magnitude, lower=0.0, unit="N"), heads.shape)
-        self.sign = 1.0
-        d = self.force(np.asarray(reference_nodes, dtype=float))
-        d0 = np.broadcast_to(np.asarray(initial_direction, dtype=float), d.shape)
-        self.sign = np.where(np.einsum("ka,ka->k", d, d0) >= 0, 1.0, -1.0)
+        with np.errstate(invalid="ignore", divide="ignore"):  # (an undefined line: refused by _senses)
+            d = self._direction(np.asarray(reference_nodes, dtype=float))[0]
+        self.sign = _senses("ArmFollowerLoad", d, initial_direction, sign)
 
     def _normal(self, x):
         if self.plane_nodes is None:

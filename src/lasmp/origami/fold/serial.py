@@ -49,18 +49,13 @@ def load_from_json(spec, nodes, where="file_lasmp:loads"):
         kind = spec["type"]
         if kind == "NodalLoad":
             return NodalLoad(spec["nodes"], spec["forces"])
-        sign = np.asarray(spec["sign"], dtype=float)
         if kind == "PanelFollowerLoad":
-            probe = PanelFollowerLoad(spec["nodes"], spec["panels"], spec["magnitude"], nodes, [0.0, 0.0, 1.0])
-            normal = probe._normal(nodes)[0]
-            return PanelFollowerLoad(spec["nodes"], spec["panels"], spec["magnitude"], nodes, sign[:, None] * normal)
+            return PanelFollowerLoad(spec["nodes"], spec["panels"], spec["magnitude"], nodes, sign=spec["sign"])
         if kind == "ArmFollowerLoad":
             plane = {"plane_nodes": spec["planeNodes"]} if "planeNodes" in spec else {}
             normals = spec.get("planeNormals") if not plane else None
-            unit = np.ones_like(sign)
-            probe = ArmFollowerLoad(spec["tails"], spec["heads"], normals, unit, nodes, [0.0, 0.0, 1.0], **plane)
-            direction = (probe.sign * sign)[:, None] * probe.force(nodes)
-            return ArmFollowerLoad(spec["tails"], spec["heads"], normals, spec["magnitude"], nodes, direction, **plane)
+            return ArmFollowerLoad(spec["tails"], spec["heads"], normals, spec["magnitude"], nodes, sign=spec["sign"],
+                                   **plane)
     except (KeyError, TypeError, IndexError, ValueError) as err:
         raise _field(where, f"cannot rebuild the load {spec!r:.200}: {err}") from None
     raise _field(where, f"unknown load type {kind!r}; expected NodalLoad, PanelFollowerLoad or ArmFollowerLoad")
