@@ -70,6 +70,8 @@ def test_supports_and_loads_from_entries(sampler):
     ({"follower": {"face": 1.5}, "magnitude": 1.0}, ["'loads[0] follower face' = 1.5", "integer"]),
     ({"follower": "face", "magnitude": np.nan}, ["'loads[0] magnitude' = nan"]),
     ({"follower": "face", "magnitude": 1.0, "direction": [0, 1]}, ["loads[0] direction", "three numbers"]),
+    ({"follower": "face", "magnitude": 1.0, "direction": [1, 0, 0]},  # in the (flat) face's plane
+     ["loads[0] (direction [1.0, 0.0, 0.0], nodes [11])", "perpendicular to its force's line", "cannot fix"]),
     ({"force": [0, 0]}, ["loads[0] force [0, 0]", "three numbers"]),
     ({"force": [0, 0, np.inf]}, ["'loads[0] force'", "finite"]),
 ])

@@ -114,7 +114,7 @@ def _senses(what: str, directions, initial_direction, sign) -> np.ndarray:
     if across.size:
         q = across[0]
         raise ValueError(f"{what}: initial_direction {d0[q].tolist()} of member {q} is perpendicular to its force's "
-                         f"line {np.round(directions[q], 12).tolist()}: it cannot fix the force's sense")
+                         f"line {(np.round(directions[q], 12) + 0.0).tolist()}: it cannot fix the force's sense")
     return np.where(cos > 0, 1.0, -1.0)
 
 

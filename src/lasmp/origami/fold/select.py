@@ -173,7 +173,12 @@ def loads_from(pattern, entries, reference_nodes) -> list:
             tris = [_face_triangle(pattern, int(v), face) for v in nodes]
             magnitude = check_range(f"loads[{r}] magnitude", entry["magnitude"], lower=0.0, unit="N")
             direction = _vector(f"loads[{r}] direction", entry.get("direction", [0.0, 0.0, 1.0]))
-            out.append(PanelFollowerLoad(nodes, tris, np.full(len(nodes), float(magnitude)), reference_nodes, direction))
+            try:
+                out.append(PanelFollowerLoad(nodes, tris, np.full(len(nodes), float(magnitude)), reference_nodes,
+                                             direction))
+            except ValueError as error:  # (a direction in a face's plane: the member is a selected node)
+                where = f"loads[{r}] (direction {direction.tolist()}, nodes {np.asarray(nodes).tolist()})"
+                raise ValueError(f"{where}: {error}") from None
         else:
             raise ValueError(f"loads[{r}] {dict(entry)!r}: expected {{'nodes', 'force'}} or "
                              "{'nodes', 'follower', 'magnitude'} (and optionally 'direction')")
