@@ -11,12 +11,17 @@ Entry points, per geometry (SI units; every parameter may be a NumPy array, arra
 
 * hollow cylinder and ball (:mod:`lasmp.inflation`):
   ``temporary_radius(geometry, **params)`` and ``temporary_radius_result`` (per-point status
-  and error), ``pressure_difference(geometry, ri)``, ``alpha_profile(geometry, depth)``;
+  and error), ``pressure_difference(geometry, ri)``, ``alpha_profile(geometry, depth)``, and the
+  whole cycle: ``recovered_radius(geometry, T_recovery=...)`` and ``recovered_radius_result``
+  (fixity and recovery ratios);
+* the strip (:mod:`lasmp.strip`): ``temporary_shape`` / ``temporary_shape_result`` (curvature
+  and photo-fixed stretch of a strip lit from one face), ``recovered_shape`` /
+  ``recovered_shape_result`` (recovery by cleaving light);
 * origami whose folds (and panels) react to light (:mod:`lasmp.origami`):
   ``shape_memory_cycle(patterns.bird())`` and the other registered patterns
   (``lasmp.origami.patterns.PATTERNS``), ``follow_path`` for one equilibrium path;
 * scenes (:class:`lasmp.scene.Scene`): which effects a computation includes — light source,
-  attenuation, photochemistry, which origami families react to light;
+  attenuation, photochemistry, the recovery light, which origami families react to light;
 * studies (:mod:`lasmp.studies`): the kinds of parameter study the Snakemake pipeline runs
   (``make run``; one YAML file per study in config/sweeps/); their stores are labelled xarray
   Datasets in results/<study>.h5, opened lazily by ``lasmp.open_study(name)``.
