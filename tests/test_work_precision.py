@@ -232,3 +232,23 @@ def test_depth_resolution_of_the_coupled_extinction_converges():
     coarse, fine = (float(err.sel({"tolerance": n})) for n in (3.0, 8.0))
     assert fine <= 1e-10 and coarse > 10 * fine  # more nodes, fewer errors; measured (not failed) either way
     assert "method of lines in time" in str(ds["reference"].values[0])
+
+
+def test_the_study_combines_into_a_store_its_figures_open(tmp_path):
+    """The path of ``snakemake accuracy``: jobs, combine, then the figures from ``open_study``.  The combined
+    store had no ``study`` and ``kind`` attrs, which ``open_study`` requires: the figure stage failed and
+    Snakemake removed the store."""
+    from lasmp import open_study, studies
+    from lasmp.pipeline import draw_figures
+
+    study = studies.plan_study("accuracy", {"kind": "work_precision", "problems": ["origami_bird_newton_rtol"]})
+    for job in study.jobs:  # one timed run at two tolerances, not the study's repeats
+        job.spec.update(repeats=1, warmup=0, tolerances=[1e-1, 1e-8])
+    path = studies.compute(study, tmp_path)
+    store = open_study(path)
+    assert (store.attrs["study"], store.attrs["kind"]) == ('"accuracy"', '"work_precision"')  # (JSON)
+    assert list(store["problem"].values) == ["origami_bird_newton_rtol"]
+    specs = studies.figure_specs({"accuracy": study})
+    assert specs
+    draw_figures(path, [{**spec, "paths": [str(tmp_path / f"{stem}.png")]} for stem, spec in specs.items()])
+    assert all((tmp_path / f"{stem}.png").read_bytes()[:4] == b"\x89PNG" for stem in specs)

@@ -151,11 +151,15 @@ def thesis(figure_number: str | None) -> str:
     return f" Reproduces Fig. {figure_number} of the thesis." if figure_number else " Beyond the thesis's figures."
 
 
-def provenance_attrs(plan: Mapping, scenes: Mapping | None = None) -> dict:
-    """A combined store's attrs: provenance (:func:`lasmp.store.provenance`), the study and its kind."""
+def provenance_attrs(plan: Mapping, scenes: Mapping | None = None, config: Mapping | None = None) -> dict:
+    """A combined store's attrs: provenance (:func:`lasmp.store.provenance`), the study and its kind.
+
+    ``config``: the configuration to record, if not the plan's (``lasmp.open_study`` knows a store
+    by its ``study`` and ``kind``, so every kind's combine writes them here).
+    """
     from lasmp import store
 
-    attrs = store.provenance(plan["config"], scenes=scenes)
+    attrs = store.provenance(plan["config"] if config is None else config, scenes=scenes)
     attrs["study"] = json.dumps(plan["name"])
     attrs["kind"] = json.dumps(plan["kind"])
     return attrs

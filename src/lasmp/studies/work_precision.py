@@ -14,7 +14,7 @@ from collections.abc import Mapping
 from dataclasses import asdict
 
 from lasmp.studies import KINDS
-from lasmp.studies._base import StudyKind, figure, study_line
+from lasmp.studies._base import StudyKind, figure, provenance_attrs, study_line
 from lasmp.sweep import Job, Study, category, job_hash
 
 
@@ -56,13 +56,15 @@ class WorkPrecision(StudyKind):
         import json
 
         from lasmp.accuracy import combine
-        from lasmp.store import open_store, provenance
+        from lasmp.store import open_store
         from lasmp.streaming import write_store
 
         parts = [open_store(path) for path in paths]
         ds = combine(parts)
-        ds.attrs.update(provenance({"study": plan["name"], "problems": [json.loads(p.attrs["config"]) for p in parts]},
-                                   scenes={k: v for p in parts for k, v in json.loads(p.attrs["scene"]).items()}))
+        # (the study and its kind too: open_study refuses a store without them, so the figures did)
+        ds.attrs.update(provenance_attrs(plan, config={"study": plan["name"],
+                                                       "problems": [json.loads(p.attrs["config"]) for p in parts]},
+                                         scenes={k: v for p in parts for k, v in json.loads(p.attrs["scene"]).items()}))
         return write_store(ds, out)
 
     def figures(self, study):
