@@ -79,6 +79,36 @@ def test_the_store_of_a_light_sweep_holds_the_new_variables(light_store):
     assert float(ds["fixity"].sel(pattern="bird", T=600.0)) > float(ds["fixity"].sel(pattern="bird", T=60.0))
 
 
+def test_a_lit_study_records_the_light_it_did_not_sweep(light_store, tmp_path):
+    """Every light parameter the study did not sweep is a ``<name>_used`` coordinate: the value the cycle read,
+    the study's fixed one or the vocabulary's default.  Before, a lit study's store recorded only K* and KF,
+    and could not tell which light had made them."""
+    from lasmp.params.vocabulary import parameters
+
+    declared = parameters("origami")
+    ds = light_store
+    assert "T_used" not in ds.coords  # swept
+    assert float(ds["T_recovery_used"]) == 100.0  # fixed
+    for name in ("I0", "A", "sigma0", "t_hinge", "I_recovery", "B"):  # defaults
+        assert ds[f"{name}_used"].dims == ()
+        assert float(ds[f"{name}_used"]) == declared[name].default_for("origami"), name
+        assert ds[f"{name}_used"].attrs["units"] == declared[name].units
+    assert float(ds["K2_used"]) == patterns.bird().Kstar  # the fully formed network: the pattern's K* (Table 4.1)
+    # a recovery of no time reads no cleaving light: NaN there, not a value it did not use
+    study = studies.plan_study("rec", {"kind": "origami_cycle", "patterns": ["bird"],
+                                       "sweep": {"T_recovery": [0.0, 100.0]}})
+    rec = xr.open_dataset(studies.compute(study, tmp_path), engine="h5netcdf").load()
+    assert rec["I_recovery_used"].dims == ("T_recovery",)
+    assert np.isnan(rec["I_recovery_used"].sel(T_recovery=0.0)) and float(rec["B_used"].sel(T_recovery=100.0)) > 0
+    assert np.isnan(rec["I0_used"]) and np.isnan(rec["K2_used"])  # K* given directly: no formation light read
+
+
+def test_a_study_of_k_star_given_directly_records_no_light(tmp_path):
+    study = studies.plan_study("k", {"kind": "origami_cycle", "patterns": ["bird"], "sweep": {"Kstar": [0.5, 2.0]}})
+    ds = xr.open_dataset(studies.compute(study, tmp_path), engine="h5netcdf").load()
+    assert not [c for c in ds.coords if c.endswith("_used") and c not in ("KF_used", "Kstar_used")]
+
+
 def _texts(fig):
     return " ".join(t.get_text() for t in fig.texts)
 

@@ -108,6 +108,10 @@ class CycleResult:
         that is not light-reactive or never lit).
     networks : dict
         Family name → one :class:`SecondNetwork` (moduli, memory) per stage.
+    light_used : dict
+        The light's and the cleaving light's parameters the cycle read, defaults filled in, NaN
+        where not read (:meth:`lasmp.origami.irradiation.Programme.used`; SI units as
+        :class:`lasmp.origami.lighting.Light` and ``Recovery``).
     first_intersection_step : int or None
         First step of the history with panels passing through each other, None if none.
     fixity, recovery : float
@@ -132,6 +136,7 @@ class CycleResult:
     nodes_recovered: np.ndarray | None = None
     Kstar: np.ndarray | None = None
     networks: dict = field(default_factory=dict)
+    light_used: dict = field(default_factory=dict)
     first_intersection_step: int | None = None
     fixity: float = np.nan
     recovery: float = np.nan

@@ -85,6 +85,7 @@ def finish(run, scene, reactive, check_intersections=True):
         nodes_recovered=run.nodes_recovered,
         Kstar=kstar,
         networks={name: list(nets) for name, nets in run.networks.items()},
+        light_used=run.prog.used(),
         first_intersection_step=first,
         fixity=fixity,
         recovery=recovery,

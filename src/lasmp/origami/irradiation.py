@@ -191,6 +191,24 @@ class Programme:
             exposure = np.asarray(A * T)
         check_doses(f"{what} ({self.law.name} law)", [exposure], ref, {"A": A, "T": T, "I0": ref})
 
+    def used(self) -> dict:
+        """The light and cleaving-light parameters this cycle read: name → value, NaN where not read.
+
+        The formation light's (I0, T, A, σ0, t_hinge, K2) where it made the networks (not with K*
+        given directly); T and I0 where one value held for every stage (not where each stage names
+        its own); the cleaving light's (T_recovery always; I_recovery, B, and σ0, t_hinge through
+        which it is attenuated, where T_recovery > 0).
+        """
+        v = self.values
+        read = set() if self.direct else set(LIGHT_PARAMETERS)
+        for name in ("T", "I0"):
+            if {getattr(s, name) for s in self.stages} != {v[name]}:
+                read.discard(name)
+        read.add("T_recovery")
+        if v["T_recovery"] > 0:
+            read |= {"I_recovery", "B", "sigma0", "t_hinge"}
+        return {n: (float(v[n]) if n in read else np.nan) for n in (*LIGHT_PARAMETERS, *RECOVERY_PARAMETERS)}
+
     def intensity(self, I0) -> np.ndarray:
         """Intensity (W/m²) at the thickness nodes for ``I0`` on the lit face."""
         depth = self.thickness.depth * self.values["t_hinge"]

@@ -10,7 +10,9 @@ sequential irradiation.  Stores the history over ``step`` (``load_factor``, ``ph
 ``stage``, ``displacement``, ``fold_angle``, ``response``, ``intersecting_pairs``), the
 original, irradiated (loaded), temporary and recovered shapes, the triangles, and per cycle
 its ``status``, ``message``, response at the loaded, temporary and recovered states,
-``fixity``, ``recovery`` and ``first_intersection_step`` (-1: none).  Figures: shapes and
+``fixity``, ``recovery`` and ``first_intersection_step`` (-1: none), with ``Kstar_used``,
+``KF_used`` and, in a study that gives the light, the light's parameters it did not sweep as
+``<name>_used`` (:func:`used_light`).  Figures: shapes and
 paths per pattern (Figs 4.2–4.8) with an animated GIF of each cycle, or the temporary shape
 against the swept parameter.
 
@@ -57,6 +59,20 @@ RECOVERY = ("T_recovery", "I_recovery", "B")
 #: a pattern's name in the store, its jobs' and figures' file names
 #: Fig. numbers of the thesis drawn by the cycle figures of the registered patterns
 THESIS_FIGURES = {"bird": "4.2", "beelze": "4.4", "beelze_n": "4.6", "kresling": "4.8"}
+
+
+def used_light(spec: Mapping, result) -> dict:
+    """The light parameters a cycle of a lit study used (``<name>_used``), except those the study swept.
+
+    A study that gives the light (or the cleaving light) records, per cycle, every parameter of
+    both that it did not sweep: the value the cycle read (the study's ``fixed`` or the
+    vocabulary's default) or NaN where the cycle read none (:attr:`CycleResult.light_used`).  A
+    study with K* given directly and no recovery records none (``Kstar_used`` says it all).
+    """
+    if not (spec.get("light") or spec.get("recovery")):
+        return {}
+    swept = set(dict(spec.get("point") or {}))
+    return {p: v for p, v in result.light_used.items() if p not in swept}
 
 
 def check_cycle_spec(study: str, spec: Mapping) -> None:
@@ -230,8 +246,10 @@ class OrigamiCycle(StudyKind):
                   "KF_used": ((), float(problem.KF), attrs_for("KF"))}
         if spec["Kstar"] is not None:
             coords["Kstar"] = ((), float(spec["Kstar"]), attrs_for("Kstar"))
-        for p, v in dict(spec.get("point") or {}).items():
+        point = dict(spec.get("point") or {})
+        for p, v in point.items():
             coords[p] = ((), float(v), attrs_for(p))
+        coords.update({f"{p}_used": ((), v, attrs_for(p)) for p, v in used_light(spec, result).items()})
         return ds.assign_coords(coords).assign_attrs(job=json.dumps(dict(spec), sort_keys=True))
 
     def combine(self, plan, paths, out):
@@ -246,7 +264,8 @@ class OrigamiCycle(StudyKind):
         for d, values in dims.items():
             if ds[d].values.tolist() != list(values):
                 raise ValueError(f"the cycles' {d!r} values {ds[d].values.tolist()} are not the plan's {list(values)}")
-        ds = store.squeeze_constant(ds, ["KF_used"] + (["Kstar_used"] if "Kstar" in dims else []))
+        used = [c for c in ds.coords if c.endswith("_used") and c[:-5] in (*LIGHT, *RECOVERY)]
+        ds = store.squeeze_constant(ds, ["KF_used", *used] + (["Kstar_used"] if "Kstar" in dims else []))
         ds.attrs = provenance_attrs(plan, scenes={})
         return write_store(store.label(ds), out, self.categories)
 
