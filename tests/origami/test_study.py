@@ -103,6 +103,16 @@ def test_a_lit_study_records_the_light_it_did_not_sweep(light_store, tmp_path):
     assert np.isnan(rec["I0_used"]) and np.isnan(rec["K2_used"])  # K* given directly: no formation light read
 
 
+def test_a_cycle_says_which_light_it_read():
+    """T is the light's where every stage takes it, and no single value where the stages name their own."""
+    bird = patterns.bird()
+    one = shape_memory_cycle(bird, light={"T": 300.0}, stages=[{"load_factor": 1.0}, {"load_factor": 0.5}])
+    assert one.light_used["T"] == 300.0 and one.light_used["I0"] == 1000.0
+    own = shape_memory_cycle(bird, light={"T": 300.0}, stages=[{"T": 100.0}, {"T": 200.0, "load_factor": 0.5}])
+    assert np.isnan(own.light_used["T"]) and own.light_used["I0"] == 1000.0
+    assert own.light_used["T_recovery"] == 0.0 and np.isnan(own.light_used["B"])
+
+
 def test_a_study_of_k_star_given_directly_records_no_light(tmp_path):
     study = studies.plan_study("k", {"kind": "origami_cycle", "patterns": ["bird"], "sweep": {"Kstar": [0.5, 2.0]}})
     ds = xr.open_dataset(studies.compute(study, tmp_path), engine="h5netcdf").load()
