@@ -24,15 +24,15 @@ import os
 for _name in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
     os.environ.setdefault(_name, "1")
 
-import sys  # noqa: E402
 import time  # noqa: E402
 
 import numpy as np  # noqa: E402
 
+from lasmp.bench import quick_option  # noqa: E402
 from lasmp.inflation import recovered_radius_result, temporary_radius_result  # noqa: E402
 from lasmp.params.inflation import RBAR_RATIO  # noqa: E402
 
-QUICK = "--quick" in sys.argv
+QUICK = quick_option(__doc__, __name__)
 N_SIDE = 100  # 100 × 100 = 10,000 points
 SMALL = (5, 4) if QUICK else (10, 10)  # the costlier solves' sweep
 CURRENT = {"recovery_light": "current"}

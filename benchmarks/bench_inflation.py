@@ -20,16 +20,16 @@ repeated runs is reported for the sweep).
 
 from __future__ import annotations
 
-import sys
 import time
 
 import numpy as np
 
 from lasmp import reference
+from lasmp.bench import quick_option
 from lasmp.inflation import temporary_radius_result
 from lasmp.params.inflation import RBAR_RATIO, defaults
 
-QUICK = "--quick" in sys.argv
+QUICK = quick_option(__doc__, __name__)
 N_SIDE = 100  # 100 × 100 = 10,000 points
 N_NAIVE = 10 if QUICK else 40
 N_REF = 3 if QUICK else 8

@@ -21,6 +21,8 @@ so read them as noisy.
 
 from __future__ import annotations
 
+import argparse
+
 import os
 import resource
 import shutil
@@ -88,8 +90,11 @@ def export(rev: str, where: Path) -> Path:
 
 
 def main() -> None:
-    quick = "--quick" in sys.argv
-    against = sys.argv[sys.argv.index("--against") + 1] if "--against" in sys.argv else None
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--quick", action="store_true", help="only the inflation part (3)")
+    parser.add_argument("--against", metavar="REV", help="also the default study fresh from this git revision")
+    args = parser.parse_args()
+    quick, against = args.quick, args.against
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)

@@ -10,6 +10,7 @@ point.  The machine is shared: treat the figures as noisy.
 
 from __future__ import annotations
 
+import argparse
 import os
 import time
 
@@ -44,6 +45,7 @@ def best_time(fn, repeats=5):
 
 
 def main():
+    argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter).parse_args()
     print(__doc__.split("\n\n")[0])
     print(f"machine load (1 min): {os.getloadavg()[0]:.2f}\n")
     print(f"{'scene':50} {'geometry':9} {'sweep s':>8} {'µs/pt':>7} {'neval/pt':>9} {'status≠0':>8}")

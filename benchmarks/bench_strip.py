@@ -27,15 +27,14 @@ Timings are wall-clock on a shared machine: the load is printed before and after
 from __future__ import annotations
 
 import os
-import sys
 
 import numpy as np
 
-from lasmp.bench import time_call
+from lasmp.bench import quick_option, time_call
 from lasmp.strip import naive, recovered_shape_result, reference, temporary_shape_result
 from lasmp.strip.problem import set_up
 
-QUICK = "--quick" in sys.argv
+QUICK = quick_option(__doc__, __name__)
 N_SIDE = 100  # 100 × 100 = 10,000 points
 N_NAIVE = 8 if QUICK else 30
 N_TIGHT = 4 if QUICK else 10

@@ -42,3 +42,22 @@ def test_work_precision_keeps_failures_as_nan_with_status():
     r = ds.sel({"problem": "pi", "method": "raises"})
     assert np.all(r["status"] == bench.STATUS_EXCEPTION) and np.all(np.isnan(r["error"]))
     assert "boom" in str(r["message"].values[0])
+
+
+def test_quick_option_reads_the_command_line_only_when_run(monkeypatch, capsys):
+    """``bench_pipeline.py --help`` started a full pipeline run: the scripts looked for '--quick' in sys.argv and
+    took anything else for nothing."""
+    import sys
+
+    from lasmp.bench import quick_option
+
+    monkeypatch.setattr(sys, "argv", ["bench_x.py", "--quick"])
+    assert quick_option("doc", "__main__") is True
+    assert quick_option("doc", "bench_x") is False  # imported, not run: no command line
+    monkeypatch.setattr(sys, "argv", ["bench_x.py", "--quik"])
+    with pytest.raises(SystemExit):
+        quick_option("doc", "__main__")
+    monkeypatch.setattr(sys, "argv", ["bench_x.py", "--help"])
+    with pytest.raises(SystemExit) as info:
+        quick_option("The benchmark's docstring.", "__main__")
+    assert info.value.code == 0 and "The benchmark's docstring." in capsys.readouterr().out

@@ -26,6 +26,19 @@ import xarray as xr
 STATUS_EXCEPTION = -100
 
 
+def quick_option(doc: str, module: str) -> bool:
+    """A benchmark script's ``--quick`` flag; ``--help`` prints its docstring ``doc`` and exits.
+
+    ``module``: the script's ``__name__``; imported (not run), it reads no command line.
+    """
+    import argparse
+    import sys
+
+    parser = argparse.ArgumentParser(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--quick", action="store_true", help="a smaller run, for a first look")
+    return parser.parse_args(sys.argv[1:] if module == "__main__" else []).quick
+
+
 def relative_error(value, reference) -> float:
     """Max-norm relative error ``max|value - reference| / max|reference|`` (1).
 
