@@ -93,6 +93,9 @@ def test_origami_rejects_unknown_scene_options_and_bad_kstar():
     ({"kind": "temporary_radius", "sweep": {"T": ["ten", 2.0]}}, ["config/sweeps/x.yaml", "sweep.T.0: 'ten' is not a number"]),
     ({"kind": "temporary_radius", "sweep": {"T": {"start": 1.0, "stop": np.inf, "num": 5}}},
      ["config/sweeps/x.yaml", "'sweep.T.stop' = inf", "finite"]),
+    ({"kind": "temporary_radius", "scene": ["general", "foo"]},  # (the hint that a new scene is defined under scenes:)
+     ["config/sweeps/x.yaml", "study 'x'", "scene 'foo' is not allowed", "'general', 'simple'",
+      "or define it under 'scenes:'"]),
     # an origami study's stages and options, which its jobs used to be the first to read
     ({"kind": "origami_cycle", "patterns": ["bird"], "stages": [{"load_factr": 1.0}]},
      ["config/sweeps/x.yaml", "study 'x'", "pattern 'bird'", "unknown key 'load_factr'", "'load_factor'"]),

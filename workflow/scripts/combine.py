@@ -25,11 +25,11 @@ healed = heal(snakemake.params.plan, snakemake.input, log=log)
 if healed:
     log(f"recomputed {len(healed)} damaged job file(s)")
 combine_study(snakemake.params.plan, snakemake.input, snakemake.output[0])
-if not snakemake.params.figures:  # say so: a study sweeping three parameters gets its store only
+if not snakemake.params.figures:  # say so: a sweep its kind draws no figure of gets its store only
     plan = snakemake.params.plan
     swept = [d for d in plan["config"].get("sweep") or {} if len(plan["dims"].get(d, ())) > 1]
-    log(f"no figure for this study (swept: {', '.join(swept) or 'nothing'}): the figures are curves over one "
-        "swept parameter and maps over two; the store holds every point")
+    log(f"no figure for this study (kind {plan['kind']!r}, swept: {', '.join(swept) or 'nothing'}): this kind draws "
+        "none for such a sweep (which sweeps get figures: README, 'Adding a study'); the store holds every point")
 if snakemake.params.figures or snakemake.params.exports:
     from lasmp.pipeline import draw_figures
 

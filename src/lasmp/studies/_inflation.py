@@ -86,7 +86,12 @@ def _scene_dim(name: str, cfg: Mapping) -> tuple[str, list[str], dict]:
         return "model", category("model", cfg.get("model", ["general"]), MODELS), {}
     defined = dict(cfg.get("scenes", {}))
     allowed = list(MODELS) + [s for s in defined if s not in MODELS]
-    names = category("scene", cfg["scene"], allowed)
+    try:
+        names = category("scene", cfg["scene"], allowed)
+    except ValueError as error:  # (a new scene is defined under `scenes:`: say so)
+        raise ValueError(f"study {name!r}: {error}; or define it under 'scenes:' (its options: light_source, "
+                         "attenuation, photochemistry, recovery_light, light_reactive; README, 'Using the "
+                         "library')") from None
     options = {s: dict(defined[s]) if s in defined else {"named": s} for s in names}
     for s in names:  # a scene's options are checked now, not in a job
         try:
