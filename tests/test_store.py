@@ -239,3 +239,8 @@ def test_open_study_finds_the_store_by_name_beside_its_job_folder(tmp_path, monk
     other = store.write_atomic(xr.Dataset({"x": ("i", [1.0])}), tmp_path / "other.h5")
     with pytest.raises(ValueError, match=r"other\.h5' is an HDF5 file but no study store"):
         lasmp.open_study(other)
+    # a store an earlier lasmp combined with its provenance only (the work-precision study's, without study/kind)
+    older = store.write_atomic(xr.Dataset({"x": ("i", [1.0])}, attrs=store.provenance({"study": "accuracy"})),
+                               tmp_path / "older.h5")
+    with lasmp.open_study(older) as opened:
+        assert opened["x"].values.tolist() == [1.0]

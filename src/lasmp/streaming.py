@@ -264,8 +264,10 @@ def open_study(name_or_path, results: str | os.PathLike = "results"):
     except OSError as error:  # (HDF5's messages name neither the file nor what it should be)
         raise ValueError(f"{str(path)!r} is not a complete study store (an HDF5 file written by the combine): "
                          f"{error}") from None
-    if "study" not in ds.attrs or "kind" not in ds.attrs:  # (any HDF5 file opens: a phony_dim_0 Dataset)
+    # (any HDF5 file opens: a phony_dim_0 Dataset.)  A store names its study and kind; one combined by an
+    # earlier lasmp may have only the provenance every store has carried (the work-precision study's had)
+    if not ({"study", "kind"} <= set(ds.attrs) or "lasmp_version" in ds.attrs):
         ds.close()
-        raise ValueError(f"{str(path)!r} is an HDF5 file but no study store: it has no 'study' and 'kind' "
-                         f"attributes, which the combine writes")
+        raise ValueError(f"{str(path)!r} is an HDF5 file but no study store: it has none of the attributes the "
+                         "combine writes ('study' and 'kind', 'lasmp_version')")
     return ds
