@@ -41,3 +41,18 @@ def test_rule_drops_repeated_breakpoints():
     assert np.all(w[0, 6:] == 0)  # the first row has two panels
     empty = quadrature.rule(np.zeros((0, 3)), 5)
     assert empty[0].shape[0] == 0
+
+
+def test_layer_breakpoints_leave_no_sliver_at_either_face():
+    """No panel end lies within MIN_LAYER_PANEL/rate of a face (such an end is moved onto the face): every
+    end is 0, 1 or in [MIN/rate, 1 − MIN/rate] (module docstring), for layer centres swept through the
+    strip and past its far face (x = rate)."""
+    from lasmp.inflation.quadrature import MIN_LAYER_PANEL
+
+    rate = np.full(400, 50.0)
+    x0 = np.linspace(0.0, 80.0, 400)
+    for face in (0, 1):
+        xi = quadrature.layer_breakpoints(rate, [x0], face=face)
+        inner = xi[(xi > 0.0) & (xi < 1.0)]
+        assert inner.size and inner.min() >= MIN_LAYER_PANEL / 50.0 * (1 - 1e-12)
+        assert inner.max() <= 1.0 - MIN_LAYER_PANEL / 50.0 * (1 - 1e-12)
