@@ -75,3 +75,78 @@ def test_rounding_limited_corner_is_flagged_by_its_error_estimate(p):
     assert fast.status in (0, -5)
     assert abs(float(fast.curvature) - curvature) <= float(fast.error)
     assert abs(float(fast.stretch_mid) - stretch_mid) <= 1e-10 * stretch_mid  # the stretch keeps its digits
+
+
+def _default_rule():
+    """The solver's rule (layer panels, rtol 1e-10) for the default strip, and its flat start e."""
+    import numpy as np
+
+    from lasmp.strip import quadrature
+    from lasmp.strip.newton import Rule
+    from lasmp.strip.problem import set_up
+
+    prob = set_up(BASE)
+    idx = np.arange(1)
+    rule = Rule.build(prob, idx, prob.breakpoints(idx, 1e-10), quadrature.nodes_for_rtol(1e-10))
+    return rule, rule.flat(mean=True)
+
+
+def test_propagated_bound_is_the_worst_case_of_the_linear_step():
+    """:meth:`Sums.propagate` is |H⁻¹| |d|: the largest change of the Newton step (linear in (g1, g2))
+    over the errors (±d1, ±d2) — the worst of the four corners, componentwise, equals it exactly."""
+    import numpy as np
+
+    rule, e = _default_rule()
+    S = rule.sums(e, np.array([0.02]))
+    de0, dk0 = S.newton_step()
+    d1, d2 = np.array([3e-9]), np.array([7e-9])
+    corners = []
+    for s1, s2 in itertools.product((-1, 1), repeat=2):
+        T = type(S)(S.g1 + s1 * d1, S.g2 + s2 * d2, S.h0, S.h1, S.h2, None, None)
+        de, dk = T.newton_step()
+        corners.append((abs(float(de[0] - de0[0])), abs(float(dk[0] - dk0[0]))))
+    worst_e, worst_k = np.max(corners, axis=0)
+    be, bk = S.propagate(d1, d2)
+    assert float(be[0]) == pytest.approx(worst_e, rel=1e-6) and float(bk[0]) == pytest.approx(worst_k, rel=1e-6)
+
+
+def test_shape_error_bounds_are_the_first_order_worst_case():
+    """:func:`flexure.shape_errors` bounds the change of curvature k/(H √(1 + e − k)) and of λ_mid = √(1 + e − k)
+    from errors (±de, ±dk); for k > 0 both bounds are the first-order worst case, so tight: checked against
+    the largest change over the four corners (second order ~1e-7 relative here) by plain evaluation."""
+    import numpy as np
+
+    from lasmp.strip import flexure
+
+    H, e, k = 1e-3, 0.2, 0.5  # λ_mid² = 0.7: the bound's k/(2 λ³) term is a third of the curvature's
+    de, dk = 1e-7, 2e-7
+    curvature = lambda e, k: k / (H * np.sqrt(1 + e - k))  # noqa: E731
+    stretch = lambda e, k: np.sqrt(1 + e - k)  # noqa: E731
+    worst_c = max(abs(curvature(e + a * de, k + b * dk) - curvature(e, k)) for a in (-1, 1) for b in (-1, 1))
+    worst_s = max(abs(stretch(e + a * de, k + b * dk) - stretch(e, k)) for a in (-1, 1) for b in (-1, 1))
+    bc, bs = flexure.shape_errors(np.array(e), np.array(k), H, np.array(de), np.array(dk))
+    assert float(bc) == pytest.approx(worst_c, rel=1e-6) and float(bs) == pytest.approx(worst_s, rel=1e-6)
+
+
+def test_light_stress_is_the_integral_of_the_light_made_share():
+    """:func:`flexure.light_stress` gives ∫ |τ_light| dξ and ∫ ξ |τ_light| dξ, τ_light = b (s − s_j)(s + s_j)/(s_j s²)
+    (F2): checked against scipy's quad on a curled strip (no sign change of s − s_j, a smooth integrand)
+    and, on a flat one, the second moment is half the first (∫₀¹ ξ dξ = ½)."""
+    import numpy as np
+    from scipy.integrate import quad
+
+    from lasmp.strip import flexure, quadrature
+
+    b, r = 3.0, 0.2
+    xi, w = quadrature.rule(np.zeros((2, 0)), 20)
+    nets = flexure.Networks([np.full(xi.shape, b)], [np.full((2, 1), r)])
+    e, k = np.array([0.5, 0.5]), np.array([0.1, 0.0])
+    L1, L2 = flexure.light_stress(e, k, xi, w, nets)
+
+    def tau(x, kk):
+        s = 1 + 0.5 - 2 * kk * x
+        return abs(b * (s - 1 - r) * (s + 1 + r) / ((1 + r) * s * s))
+
+    assert float(L1[0]) == pytest.approx(quad(tau, 0, 1, args=(0.1,), epsabs=0, epsrel=1e-13)[0], rel=1e-12)
+    assert float(L2[0]) == pytest.approx(quad(lambda x: x * tau(x, 0.1), 0, 1, epsabs=0, epsrel=1e-13)[0], rel=1e-12)
+    assert float(L2[1]) == pytest.approx(0.5 * float(L1[1]), rel=1e-14)
