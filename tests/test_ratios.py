@@ -1,6 +1,7 @@
 """lasmp.ratios: the fixity and recovery ratios every body reports, and the bodies' own forms of them."""
 
 import numpy as np
+import pytest
 
 from lasmp import inflation, ratios, strip
 from lasmp.origami.history import shape_ratios
@@ -28,3 +29,19 @@ def test_each_body_uses_them_on_its_own_measure():
     assert shape_ratios([0.0, 135.0, 90.0, 45.0], 1, 2, 3) == (2.0 / 3.0, 0.5)
     fixity, recovery = shape_ratios([0.0, 135.0, 90.0], 1, 2, None)
     assert fixity == 2.0 / 3.0 and np.isnan(recovery)
+
+
+def test_a_programme_that_shrinks_the_body_has_the_same_ratios():
+    """Compression (r_loaded < r_orig, r_temp < r_orig): both denominators are negative and the ratios
+    keep their meaning — fixity (0.8 − 1)/(0.5 − 1) = 0.4, recovery (0.8 − 0.9)/(0.8 − 1) = 0.5."""
+    assert float(ratios.fixity(0.8, 0.5, 1.0)) == pytest.approx(0.4, rel=1e-15)
+    assert float(ratios.recovery_ratio(0.8, 0.9, 1.0)) == pytest.approx(0.5, rel=1e-15)
+    np.testing.assert_allclose(strip.fixity(0.9, 0.8), 0.5)  # the strip programmed in compression
+
+
+def test_where_measured_needs_a_fixed_change_larger_than_its_error_either_way():
+    """A recovery is kept where |r_temp − r_orig| exceeds its error, whichever the change's sign; a change
+    equal to its error is not larger than it (NaN), and neither is one below it."""
+    out = ratios.where_measured(np.full(4, 0.5), [True, True, True, False], fixed=[-0.1, 1e-3, 5e-4, 0.1],
+                                error=[1e-3, 1e-3, 1e-3, 1e-3])
+    assert out[0] == 0.5 and np.all(np.isnan(out[1:]))
