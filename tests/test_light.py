@@ -34,3 +34,31 @@ def test_beer_lambert_and_null_members():
 
 def test_only_the_null_source_is_dark():
     assert NoSource().dark and not CentralSource(2).dark and not CentralSource(3).dark
+
+
+def test_the_face_source_is_I0_at_every_depth_broadcast_with_it():
+    """A parallel beam does not spread: I = I0 at every depth, in the depths' shape (broadcast with I0's)."""
+    from lasmp.light.face import FaceSource
+
+    depth = np.linspace(0.0, 1e-3, 12).reshape(3, 4)
+    np.testing.assert_array_equal(FaceSource().intensity(depth, {"I0": 250.0}), np.full((3, 4), 250.0))
+    I0 = np.array([[1.0], [2.0], [3.0]])
+    np.testing.assert_array_equal(FaceSource().intensity(depth, {"I0": I0}), np.broadcast_to(I0, (3, 4)))
+
+
+@pytest.mark.parametrize("x", [1e-16, 1e-12, 3e-9, 9e-9, 2e-8, 1e-3])
+def test_coupled_slopes_at_small_doses_match_mpmath(x):
+    """The right-hand sides of the coupled rays' equations (lasmp.light.coupled) to 1e-14 where their
+    closed forms ln(1 + f0 d)/d and (1 − e^{−D})/D are taken by series (tiny doses) and where not,
+    against mpmath at 40 digits: −(σ_u + a) + a ln(1 + f0 d)/d and −σ_u − a α0 (1 − e^{−D})/D."""
+    import mpmath as mp
+
+    from lasmp.light.coupled import cleavage_log_fluence_slope, formation_log_fluence_slope
+
+    mp.mp.dps = 40
+    sigma_u, a, free, alpha0 = 5000.0, -3000.0, 0.5, 0.8
+    d = x / free
+    exact_f = -(sigma_u + a) + a * mp.log1p(mp.mpf(free) * mp.mpf(d)) / mp.mpf(d)
+    exact_c = -sigma_u - a * alpha0 * (-mp.expm1(-mp.mpf(x))) / mp.mpf(x)
+    assert float(formation_log_fluence_slope(d, free, sigma_u, a)) == pytest.approx(float(exact_f), rel=1e-14, abs=0)
+    assert float(cleavage_log_fluence_slope(x, alpha0, sigma_u, a)) == pytest.approx(float(exact_c), rel=1e-14, abs=0)

@@ -191,3 +191,11 @@ def test_a_given_schedule_holds_one_duration_and_scale_a_phase():
             temporary_radius_result("cylinder", scene=kinetics, schedule=[phase])
     swept = temporary_radius_result("cylinder", scene=kinetics, T=[60.0, 600.0])  # the way to sweep it
     assert swept.x.shape == (2,) and np.all(swept.status == 0)
+
+
+def test_kinetics_exposures_sum_each_process_over_the_phases_it_is_on_in():
+    """The exposures that place the boundary layers: A Σ scale·duration over the phases that form bonds
+    (``formation`` and ``both``) and B Σ scale·duration over those that cleave (``cleavage`` and ``both``)."""
+    schedule = [(100.0, 1.0, "formation"), (50.0, 2.0, "both"), (30.0, 0.5, "cleavage"), (70.0, 0.0, "formation")]
+    formation, cleavage = Kinetics().exposures({"A": 2.0, "B": 3.0, "schedule": schedule})
+    assert float(formation) == 2.0 * (100.0 + 100.0) and float(cleavage) == 3.0 * (100.0 + 15.0)
