@@ -39,6 +39,7 @@ SATURATED = [corner(1.0, (1, *lv)) for lv in itertools.product((0, 1), repeat=3)
 OTHERS = [
     BASE,
     dict(BASE, stretch=2.718, H=8.58e-4, sigma0=9.54e4, T=1391.0, mu2=6.69e7),  # curled hard: λ_H ≈ λ_0/5
+    dict(BASE, stretch=5.0, H=8.58e-4, sigma0=9.54e4, T=1391.0, mu2=6.69e7),  # harder: λ_H ≈ λ_0/13, pole 0.006 H away
     dict(BASE, stretch=3.0, sigma0=3000.0, mu2=1e8, T=1e3),
     dict(BASE, stretch=1.2, sigma0=2e4, H=3e-3, mu2=2e5, T=50.0),
     dict(BASE, stretch=0.8),  # compressed: negative curvature
