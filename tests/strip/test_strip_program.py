@@ -109,3 +109,18 @@ def test_malformed_programmes_are_refused_saying_what_is_allowed(program, words)
         temporary_shape(**DEFAULTS, program=program)
     for w in words:
         assert w in str(info.value), (w, str(info.value))
+
+
+def test_a_programme_takes_kinetics_without_a_schedule_and_refuses_one_with_it():
+    """Kinetics with formation only is the closed form (1.22 with B = 0 integrates to (2.5)), so a programme
+    of two stages under ``kinetics`` without a schedule is the closed form's programme; a schedule cannot be
+    split into the stages' irradiations, and a programme of several stages refuses it."""
+    program = [{"T": 200.0}, {"face": "back", "stretch": 1.2, "T": 60.0}]
+    kinetics = temporary_shape_result(**DEFAULTS, program=program, scene={"photochemistry": "kinetics"})
+    closed = temporary_shape_result(**DEFAULTS, program=program, scene={"photochemistry": "closed_form"})
+    assert kinetics.status == 0 and float(closed.curvature) != 0.0
+    assert float(kinetics.curvature) == pytest.approx(float(closed.curvature), rel=1e-12, abs=0)
+    assert float(kinetics.stretch_mid) == pytest.approx(float(closed.stretch_mid), rel=1e-14, abs=0)
+    with pytest.raises(ValueError, match="with a schedule"):
+        temporary_shape_result(**{k: v for k, v in DEFAULTS.items() if k != "T"}, program=program,
+                               scene={"photochemistry": "kinetics"}, schedule=[(600.0,)])
