@@ -28,7 +28,7 @@ def test_no_cleaving_dose_leaves_the_temporary_shape(change, face):
     temp = temporary_shape_result(**DEFAULTS)
     rec = recovered_shape_result(**DEFAULTS, **change, face=face)
     assert rec.status == 0
-    for f in SHAPE:
+    for f in (*SHAPE, "error", "stretch_error"):  # the temporary shape itself, its error estimates too
         assert np.array_equal(getattr(rec, f), getattr(temp, f)), f
     assert rec.recovery == 0.0 and rec.recovery_curvature == 0.0
 
@@ -168,3 +168,23 @@ def test_a_temporary_shape_less_accurate_than_asked_makes_the_recovered_one_so()
     res = recovered_shape_result(T_recovery=np.array([10.0, 1000.0]), rtol=1e-12, sigma0=1e3, T=10**4.5, stretch=4.0)
     assert np.all(res.temporary.status == -5)
     assert np.all(res.status == -5) and np.all(res.error >= res.temporary.error)
+    # and it is still recovered: bonds only go, so the stretch falls, the more the longer the light
+    assert res.stretch_mid[1] < res.stretch_mid[0] < res.temporary.stretch_mid[0]
+
+
+@pytest.mark.parametrize("face", [0, 1])
+def test_flexure_depth_is_the_integral_of_the_thickness_stretch_and_plane_at_depth_inverts_it(face):
+    """The current depth below the lit face is ∫ dξ'/λ(ξ') (λ(ξ)² = λ(0)² − 2kξ, F1): checked against scipy's
+    quad from either face of a hard-curled flexure (λ(1) = λ(0)/3); :func:`plane_at_depth` takes it back to ξ."""
+    from scipy.integrate import quad
+
+    from lasmp.strip.recovery import flexure_depth, plane_at_depth
+
+    lf, k = 2.4, 2.56  # λ(1)² = 5.76 − 5.12 = 0.64
+    lb = np.sqrt(lf * lf - 2 * k)
+    xi = np.array([0.0, 0.1, 0.37, 0.8, 0.99, 1.0])
+    depth = flexure_depth(xi, lf, lb, k, face)
+    lam = lambda x: np.sqrt(lf * lf - 2 * k * x)  # noqa: E731
+    exact = [quad(lambda x: 1 / lam(x), *((0.0, x) if face == 0 else (x, 1.0)), epsabs=1e-15, epsrel=1e-13)[0] for x in xi]
+    np.testing.assert_allclose(depth, exact, rtol=1e-12, atol=1e-15)
+    np.testing.assert_allclose(plane_at_depth(depth, lf, lb, k, face), xi, rtol=1e-13, atol=1e-15)
