@@ -60,6 +60,21 @@ def test_enhanced_linear_law(theta0):
     assert k[0] > 1e4 * L * K and k[-1] > 1e4 * L * K  # sec² ≈ (2θ1/(π·1e-3))² ≈ 2.8e4
 
 
+
+def test_a_zone_switched_off_is_linear_past_closed():
+    """θ1 = 0 (θ2 = 2π) switches its zone off: the spring is linear on that side with no pole, so a fold may
+    pass 0 (2π) with M = L K (θ − θ0), k = L K and ψ = L K (θ − θ0)²/2 (the first version's linear springs)."""
+    from lasmp.origami.hinges import poles
+
+    K, L, theta0 = 1.7, 0.03, 2.0
+    theta = np.array([-0.4, -1e-3, 0.5, 6.0, 2 * np.pi + 0.3])
+    psi, M, k = enhanced_linear_law(theta, theta0, K, L, 0.0, 2 * np.pi)
+    np.testing.assert_allclose(M, L * K * (theta - theta0), rtol=1e-14)
+    np.testing.assert_allclose(k, L * K, rtol=1e-14)
+    np.testing.assert_allclose(psi, 0.5 * L * K * (theta - theta0) ** 2, rtol=1e-14)
+    assert poles(0.0, 2 * np.pi) == (-np.inf, np.inf) and poles(T1, T2) == (0.0, 2 * np.pi)
+
+
 def two_panel_structure(fold_angle, rng, noise):
     """A bird-like pair of triangles folded to ``fold_angle`` (plus noise), and a
     quad panel (N5B8, bends) attached so that bars, folds and bends all appear."""

@@ -113,6 +113,16 @@ def test_the_irradiated_fold_law_is_the_thesis_law_not_two_springs():
         assert one[0] + two[0] - thesis[0] == pytest.approx(constant, rel=1e-9, abs=0)
 
 
+
+def test_a_fold_without_stiffness_keeps_its_rest_angle():
+    """(3.22b) θ̄ = (KF θ0 + K* θ*)/(KF + K*) is 0/0 where KF = K* = 0 (a fold with no modulus, never lit):
+    such a fold keeps θ0, not NaN; with stiffness the weighted mean."""
+    K_bar, theta_bar = irradiated_fold_law(np.array([0.0, 1.0]), np.array([0.0, 3.0]), np.array([2.5, 2.0]),
+                                           np.array([1.0, 1.0]))
+    np.testing.assert_array_equal(K_bar, [0.0, 4.0])
+    np.testing.assert_array_equal(theta_bar, [2.5, (2.0 + 3.0) / 4.0])
+
+
 def test_with_families_builds_a_new_model_and_keeps_the_old():
     p = patterns.bird()
     model = p.model()
