@@ -221,3 +221,19 @@ def test_a_modulus_that_is_not_finite_never_reaches_the_mechanics():
     prog = programme(p, present, ["folds"], Scene(), light={"T": 1.0})
     with pytest.raises(ValueError, match=r"the folds' second network: the modulus of element 0 is nan \(not finite\)"):
         prog.moduli("folds", np.full((1, prog.thickness.depth.size), np.nan))
+
+
+@pytest.mark.parametrize("time", [30.0, 100.0])
+def test_the_cleaving_light_is_attenuated_through_the_thickness_with_kstar_given_directly(time):
+    """``Kstar=`` is the saturated, uniform network, but the cleaving light is attenuated through the
+    thickness all the same (module docstring): after a time t of it the folds' K* is
+    K* ∫ 12 ζ² exp(−B I_r e^{−σ0 t_hinge s} t) ds (1.22 with formation off), not the lit face's fraction."""
+    problem = patterns.bird()
+    families = {f.name: f for f in problem.model().families}
+    B, I_r = 4e-5, 500.0  # a dose of 2 at the lit face after 100 s; σ0 t_hinge = 2.5 (the defaults)
+    prog = programme(problem, families, ["folds"], Scene(), Kstar=2.0,
+                     recovery={"T_recovery": 100.0, "I_recovery": I_r, "B": B})
+    left = prog.moduli("folds", prog.cleaved(prog.stage(0)["folds"], time))
+    expected = 2.0 * quad(lambda s: bending(s - 0.5) * np.exp(-B * I_r * np.exp(-5000.0 * 5e-4 * s) * time), 0.0, 1.0,
+                          epsabs=1e-14, epsrel=1e-13)[0]
+    assert left[0] == pytest.approx(expected, rel=1e-10, abs=0)
