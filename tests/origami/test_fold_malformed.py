@@ -65,6 +65,8 @@ CASES = {
                            r"edges_foldAngle\[0\]: 200 is out of range; expected degrees in \[-180, 180\]"),
     "angle against assignment": (variant(edges_foldAngle=[-30, 0, 0, 0, 0]),
                                  r"edges_foldAngle\[0\]: -30 does not match edges_assignment 'V'; expected >= 0"),
+    "mountain given a valley's angle": (variant(edges_assignment=["M", "B", "B", "B", "B"], edges_foldAngle=[30, 0, 0, 0, 0]),
+                                        r"edges_foldAngle\[0\]: 30 does not match edges_assignment 'M'; expected <= 0"),
     "length mismatch": (variant(edges_assignment=["V", "B"]),
                         r"edges_assignment: has 2 entries; expected one per edge of edges_vertices \(5\)"),
     "missing coordinates": (variant(vertices_coords=None), r"vertices_coords: missing; this field is required"),
@@ -84,6 +86,10 @@ CASES = {
     "dangling edge (faces rebuilt)": ({"frame_unit": "m", "vertices_coords": [[0, 0], [1, 0], [0, 1], [0.3, 0.3]],
                                        "edges_vertices": [[0, 1], [1, 2], [2, 0], [0, 3]]},
                                       r"edges_vertices\[3\]: edge \[0, 3\] is in no face"),
+    "a piece inside a face (faces rebuilt)": ({"frame_unit": "m", "vertices_coords": [[0, 0], [4, 0], [4, 4], [0, 4], [1, 1],
+                                                                                 [2, 1], [1, 2]],
+                                               "edges_vertices": [[0, 1], [1, 2], [2, 3], [3, 0], [4, 5], [5, 6], [6, 4]]},
+                                              r"the piece with vertex \d lies inside the face \[0, 1, 2, 3\] of another piece"),
     "frame parent out of range": ({**BASE, "file_frames": [{"frame_parent": 5, "frame_inherit": True}]},
                                   r"frame_parent \(frame 1\): expected a frame index 0 … 1, got 5"),
 }
@@ -133,3 +139,8 @@ def test_bad_options_and_problem_inputs():
         p.select_nodes({"x": 0.5})
     with pytest.raises(ValueError, match="unknown key 'colour'"):
         p.select_edges({"colour": "red"})
+    with pytest.raises(ValueError, match=r"node selector \{'index': \[-1\]\}: index out of range; expected 0 … 3"):
+        p.select_nodes([-1])  # (not Python's last element)
+    with pytest.raises(ValueError, match=r"loads\[0\] follower face 2 is out of range: the pattern has 2 faces"):
+        p.problem(supports=[(0, 1, 1, 1)], materials={"mu": 1e9, "KF": 1, "Kstar": 1},
+                  loads=[{"nodes": [0], "follower": {"face": 2}, "magnitude": 1.0}])
