@@ -179,3 +179,24 @@ def test_an_independent_miura_runs_the_cycle_with_selected_supports_and_loads_as
     assert r.ok and r0.ok
     np.testing.assert_allclose(r.nodes_temporary, r0.nodes_temporary, atol=1e-9)
     assert np.abs(r.nodes_temporary - q.nodes).max() > 1e-4  # it did deform
+
+
+def test_a_3d_file_is_checked_to_angle_tol():
+    """The 3D file folds its valley to 90° (by construction): a stated 90.2° is 4 × the default angle_tol
+    (0.05°) off and refused, 90.02° is within it, and angle_tol = 0.5° accepts 90.2°."""
+    raw = json.loads((DATA / "two_triangles_3d.fold").read_text())
+    raw["edges_foldAngle"][0] = 90.2
+    with pytest.raises(ValueError, match=r"edges_foldAngle\[0\].*90.2.*geometry folds the edge to 90"):
+        fold.read(raw)
+    assert fold.read(raw, angle_tol=0.5).fold_angle[0] == pytest.approx(90.0, abs=1e-9)
+    raw["edges_foldAngle"][0] = 90.02
+    assert fold.read(raw).fold_angle[0] == pytest.approx(90.0, abs=1e-9)
+
+
+def test_a_hinge_folded_flat_is_a_full_valley_or_mountain():
+    """ρ = σ (π − θ) in [−180°, 180°]: θ = 0 (closed on the normals' side) is the valley 180° for σ = +1 and
+    the mountain −180° for σ = −1; θ = 2π the reverse; θ = π is flat (0°)."""
+    from lasmp.origami.fold.hinges import to_fold_angle
+
+    np.testing.assert_array_equal(to_fold_angle([0.0, np.pi, 2 * np.pi], 1.0), [180.0, 0.0, -180.0])
+    np.testing.assert_array_equal(to_fold_angle([0.0, 2 * np.pi], -1.0), [-180.0, 180.0])
