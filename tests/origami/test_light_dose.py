@@ -160,6 +160,8 @@ def test_a_mask_lights_only_its_folds():
     ({"stages": [{"I0": -1.0}]}, r"parameter 'I0' = -1 W/m\^2 is out of range"),
     ({"recovery": -1.0}, r"parameter 'T_recovery' = -1 s is out of range: must be >= 0 s"),
     ({"recovery": {"I_recovery": -3.0, "T_recovery": 1.0}}, r"parameter 'I_recovery' = -3 W/m\^2 is out of range"),
+    ({"recovery": -np.inf}, r"parameter 'T_recovery' = -inf s is out of range"),  # (+inf: complete cleavage)
+    ({"recovery": {"T_recovery": 1.0, "steps": 0}}, r"recovery steps = 0 is not allowed: must be an integer >= 1"),
     ({"light": {"mask": {"folds": []}}}, r"mask 'folds' = \[\] is empty: name at least one element \(the folds are "
                                          r"numbered 0 … 3\)"),
     ({"light": {"mask": {"folds": [1, 4]}}}, r"mask 'folds': element 4 is out of range: the folds are numbered 0 … 3"),

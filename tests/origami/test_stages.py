@@ -111,3 +111,17 @@ def test_partial_recovery_of_the_bird_follows_the_cleavage_kinetics():
     phi = K * 135.0 / (1.0 + K)
     assert r.history.response.values[-1] == pytest.approx(phi, abs=1e-6)
     assert r.recovery == pytest.approx((90.0 - phi) / 90.0, rel=1e-7, abs=0)
+
+
+def test_the_recovery_steps_are_equal_steps_of_the_fraction_left():
+    """The recovery's equilibria sit at equal steps of φ = e^{−B I t} from 1 to e^{−B I T_rec} (Recovery.steps):
+    for the Bird with α uniform each is the closed form of the partial recovery above at its own φ,
+    K* = 2 φ and the fold K* 135°/(KF + K*)."""
+    p = patterns.bird()
+    B, I, t, steps = 2e-5, 1000.0, 30.0, 3
+    r = shape_memory_cycle(p, recovery={"T_recovery": t, "I_recovery": I, "B": B, "steps": steps}, scene=CLEAR)
+    assert r.ok
+    end = np.exp(-B * I * t)
+    K = 2.0 * (1.0 - np.arange(1, steps + 1) * (1.0 - end) / steps)
+    recovering = r.history.response.values[r.history.phase.values == 2]
+    np.testing.assert_allclose(recovering, K * 135.0 / (1.0 + K), rtol=0, atol=1e-6)
