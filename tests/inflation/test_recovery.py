@@ -212,3 +212,13 @@ def test_bad_recovery_input_names_the_parameter(kwargs, words):
         recovered_radius_result("ball", **kwargs)
     for w in words:
         assert w in str(info.value)
+
+
+def test_a_temporary_radius_of_status_minus_5_is_still_recovered():
+    """Status −5 is a converged radius, only less accurate than asked (3 nodes per panel here): the recovery
+    starts from it and lights it there like any other — the radius falls towards Ri, the more the longer the
+    light — and passes the −5 on (it inherits the error)."""
+    res = recovered_radius_result("cylinder", T_recovery=np.array([30.0, 3000.0]), nodes=3)
+    assert np.all(res.temporary.status == -5) and np.all(res.status == -5)
+    Ri = defaults("cylinder")["Ri"]
+    assert Ri < res.x[1] < res.x[0] < res.temporary.x[0]
