@@ -7,8 +7,9 @@ tests/strip/test_strip_limits.py):
 * every corner at σ0 = 1e6 1/m: thin boundary layers, σ0 H/λ̄ from 33 to 1e4 (near-flat where
   μ2 is small);
 * every corner at σ0 = 1 1/m and T = 1 s: near-flat, σ0 H/λ̄ from 3e-5 to 1e-2;
-* a strip curled hard (λ at the back face a tenth of the front's: the pole of 1/s close by)
-  and interior points.
+* a strip curled hard (λ at the back face a tenth of the front's: the pole of 1/s close by),
+  one curled harder beyond the box (λ̄ = 5, λ_H ≈ λ_0/13: without the panels graded towards the
+  pole, halving the panels does not reach the tolerance) and interior points.
 
 Both curvature and mid-surface stretch within 1e-10 relative, and the solver's error estimate
 bounds the actual error.  At σ0 = 1 1/m and T = 1e6 s (α saturated and nearly uniform) the
