@@ -133,6 +133,18 @@ def test_three_stages_at_one_radius_are_one_stage_of_the_summed_time():
     assert float(three.displacement) == pytest.approx(float(one.displacement), rel=1e-10, abs=0)
 
 
+
+def test_a_stage_of_no_time_forms_no_network_with_the_coupled_light():
+    """A stage irradiated for T = 0 gets no fluence (Q = ∫ J dt = 0): it forms nothing, so a programme
+    with such a stage after (or before) a stage of 600 s is that stage alone, at the same R̄i or another."""
+    d = defaults("cylinder")
+    one = temporary_radius_result("cylinder", scene=COUPLED, T=600.0)
+    for program in ([{"Rbar_i": d["Rbar_i"], "T": 600.0}, {"Rbar_i": 0.5 * (d["Ri"] + d["Rbar_i"]), "T": 0.0}],
+                    [{"Rbar_i": d["Rbar_i"], "T": 0.0}, {"Rbar_i": d["Rbar_i"], "T": 600.0}]):
+        staged = temporary_radius_result("cylinder", scene=COUPLED, program=program)
+        assert staged.status == 0 and one.status == 0
+        assert float(staged.displacement) == pytest.approx(float(one.displacement), rel=1e-10, abs=0)
+
 #: a strongly bleaching material: σ falls from 20100 to 100 1/m as it bonds, so its front runs deep
 BLEACHING = {"eps_B": 0.0, "eps_UB": 200.0, "C0": 100.0, "A_matrix": 100.0, "T": 6000.0}
 
