@@ -131,9 +131,10 @@ def test_shape_error_bounds_are_the_first_order_worst_case():
 
 
 def test_light_stress_is_the_integral_of_the_light_made_share():
-    """:func:`flexure.light_stress` gives ∫ |τ_light| dξ and ∫ ξ |τ_light| dξ, τ_light = b (s − s_j)(s + s_j)/(s_j s²)
-    (F2): checked against scipy's quad on a curled strip (no sign change of s − s_j, a smooth integrand)
-    and, on a flat one, the second moment is half the first (∫₀¹ ξ dξ = ½)."""
+    """:func:`flexure.light_stress` gives ∫ |τ_light| dξ and ∫ ξ |τ_light| dξ, with
+    τ_light = b (s − s_j)(s + s_j)/(s_j s²) (F2): checked against scipy's quad on a curled strip (no sign
+    change of s − s_j, a smooth integrand) and, on a flat one, the second moment is half the first
+    (∫₀¹ ξ dξ = ½)."""
     import numpy as np
     from scipy.integrate import quad
 
