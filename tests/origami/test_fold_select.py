@@ -111,3 +111,16 @@ def test_a_bad_point_in_a_selector_is_named(sampler, selector, words):
 def test_a_fold_source_that_is_neither_a_path_nor_a_mapping_is_named():
     with pytest.raises(ValueError, match=r"FOLD source \[1, 2\]: expected a path to a .fold file or a FOLD mapping"):
         fold.read([1, 2])
+
+
+def test_fold_indices_number_the_folding_hinges_only(sampler):
+    """Each fold edge (V, M, U) maps to its own folding hinge, 0 … n_folds − 1; a bend (F, J) or boundary edge
+    has no folding hinge (−1), though F and J edges carry bending hinges of the same structure."""
+    from lasmp.origami.fold.select import fold_indices
+
+    supports = [{"nodes": {"y": "min"}, "fix": "xyz"}, {"nodes": {"nearest": [0, 1e-3, 0]}, "fix": "z"}]
+    q = sampler.problem(supports=supports, loads=[], materials={"mu": 0.25e9, "KF": 1.0, "Kstar": 1.0})
+    folds = fold_indices(q, sampler.edges_of("fold"))
+    assert sorted(folds.tolist()) == list(range(q.structure.n_folds))
+    assert np.all(fold_indices(q, sampler.edges_of("bend")) == -1)
+    assert np.all(fold_indices(q, sampler.edges_of("boundary")) == -1)
