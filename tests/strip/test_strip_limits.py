@@ -48,6 +48,16 @@ def test_scenes_with_a_uniform_alpha_are_flat(scene):
     assert res.status == 0 and res.curvature == 0.0 and res.stretch_mid > 1.0
 
 
+def test_a_law_that_reads_no_light_keeps_its_alpha_in_the_dark():
+    """No light makes a law that reads it the null law, α ≡ 0; ``saturated`` reads none (α ≡ 1 whatever
+    the light), so in a dark scene it keeps α = 1: the flat strip of the closed-form stretch with μ2 α = μ2."""
+    res = temporary_shape_result(**DEFAULTS, scene={"photochemistry": "saturated", "light_source": "none"})
+    assert res.status == 0 and res.curvature == 0.0
+    assert float(res.stretch_mid) == pytest.approx(plane_strain_stretch(1e6, 5e6, 1.5), rel=1e-14, abs=0)
+    dark = temporary_shape_result(**DEFAULTS, scene={"light_source": "none"})  # closed_form reads the light
+    assert dark.stretch_mid == 1.0
+
+
 def test_flat_limit_is_continuous():
     """σ0 → 0: the curvature vanishes linearly in σ0 and the stretch tends to the closed form (no special case).
 
