@@ -200,3 +200,20 @@ def test_a_hinge_folded_flat_is_a_full_valley_or_mountain():
 
     np.testing.assert_array_equal(to_fold_angle([0.0, np.pi, 2 * np.pi], 1.0), [180.0, 0.0, -180.0])
     np.testing.assert_array_equal(to_fold_angle([0.0, 2 * np.pi], -1.0), [-180.0, 180.0])
+
+
+
+def test_an_unassigned_crease_of_angle_0_in_a_3d_file_is_not_checked():
+    """'U' with fold angle 0 is a crease whose angle the file does not know: a 3D file may fold it as its
+    geometry says without contradicting it, while the file's other angles are checked; the same crease
+    given as a valley or mountain of 0° contradicts the geometry (an independent Miura-ori, folded)."""
+    V = 10.0 / np.sqrt(1 + np.cos(np.radians(30.0)) ** 2 * np.tan(np.radians(60.0)) ** 2)  # panels at 30°
+    raw = miura_fold(1, 1, 10.0, 10.0, 60.0, V)
+    e = next(i for i, a in enumerate(raw["edges_assignment"]) if a in "MV")
+    folded = raw["edges_foldAngle"][e]
+    assert abs(folded) > 1.0
+    raw["edges_foldAngle"][e], raw["edges_assignment"][e] = 0.0, "U"
+    assert fold.read(raw).fold_angle[e] == pytest.approx(folded, abs=1e-6)
+    raw["edges_assignment"][e] = "V" if folded > 0 else "M"
+    with pytest.raises(ValueError, match=rf"edges_foldAngle\[{e}\].*geometry folds the edge to"):
+        fold.read(raw)
