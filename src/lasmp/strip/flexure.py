@@ -66,7 +66,8 @@ solution (the free width would bend anticlastically), so the solver refuses it.
 Numerical form
 --------------
 ξ = X/H ∈ [0, 1], k = κH, e = s0 − 1, moduli b_j = μ_j/μ1 and rest offsets r_j = s_j − 1
-(s_j = λ_j²), so that s − 1 = e − 2kξ and s − s_j = (s − 1) − r_j are exact where a network
+(s_j = λ_j², kept as well for the factors 1/s_j: 1 + r_j would lose it where λ_j ≪ 1), so that
+s − 1 = e − 2kξ and s − s_j = (s − 1) − r_j are exact where a network
 is near its rest (the original one where λ ≈ 1, a light-made one where λ ≈ λ̄); written as
 differences of 1/s_j and s_j/s², the networks' shares would lose digits to rounding there,
 and where a strong network nearly balances the original one.  Per unit μ1 H:
@@ -136,35 +137,48 @@ class Networks:
         b_j = μ_j/μ1 at the nodes (μ2 α_j for a network made by light).
     rests : list of ndarray, shape (N, 1) or (N, M)
         r_j = λ_j² − 1: where network j is stress-free (its programming stretch λ_j).
+    squares : list of ndarray, shaped as ``rests``
+        s_j = λ_j² itself, for the factors 1/s_j: 1 + r_j keeps only the absolute ε of r_j, all
+        of s_j's digits where λ_j ≪ 1 (λ̄ = 1e-6: s_j = 1e-12 would be 2e-4 off, and the strip's
+        curvature 1e-1).  Where λ_j ≥ 1/2 it is 1 + r_j (then accurate to 5 ε relative: the
+        same numbers as before there), below it λ_j² (:func:`rest_squares`).
     """
 
     moduli: list
     rests: list
+    squares: list
 
     def __getitem__(self, rows) -> Networks:
-        return Networks([b[rows] for b in self.moduli], [r[rows] for r in self.rests])
+        return Networks([b[rows] for b in self.moduli], [r[rows] for r in self.rests],
+                        [q[rows] for q in self.squares])
 
     def stiffness(self):
         """1 + Σ b_j s_j: the numerator of ∂²W/∂s² = (1 + Σ b_j s_j)/s³ (per μ1)."""
         out = 1.0
-        for b, r in zip(self.moduli, self.rests):
-            out = out + b * (1.0 + r)
+        for b, q in zip(self.moduli, self.squares):
+            out = out + b * q
         return out
 
     def shares(self, d, inv2):
         """Σ_j b_j (s − s_j)(s + s_j)/(s_j s²) (F2) and the sum of the terms' sizes, at s = 1 + d."""
         total, size = 0.0, 0.0
-        for b, r in zip(self.moduli, self.rests):
-            term = b * (d - r) * (d + 2.0 + r) * inv2 / (1.0 + r)
+        for b, r, q in zip(self.moduli, self.rests, self.squares):
+            term = b * (d - r) * (d + 2.0 + r) * inv2 / q
             total, size = total + term, size + np.abs(term)
         return total, size
 
     def energy(self, d, s):
         """Σ_j W_j/μ1 = Σ_j b_j (s − s_j)²/(2 s s_j) at s = 1 + d."""
         out = 0.0
-        for b, r in zip(self.moduli, self.rests):
-            out = out + b * (d - r) ** 2 / (2.0 * s * (1.0 + r))
+        for b, r, q in zip(self.moduli, self.rests, self.squares):
+            out = out + b * (d - r) ** 2 / (2.0 * s * q)
         return out
+
+
+def rest_squares(lam, rest):
+    """s_j = λ_j² beside r_j = λ_j² − 1 (``rest``): 1 + r_j where λ_j ≥ 1/2, λ_j·λ_j below (:class:`Networks`)."""
+    lam = np.asarray(lam, dtype=float)
+    return np.where(lam >= 0.5, 1.0 + rest, lam * lam)
 
 
 def sums(e, k, xi, w, nets: Networks, noise: bool = False) -> Sums:
@@ -233,20 +247,25 @@ def energy(e, k, xi, w, nets: Networks) -> np.ndarray:
 # --------------------------------------------------------------------------- closed forms
 
 
-def flat_extension(moduli, rests) -> np.ndarray:
+def flat_extension(moduli, rests, squares=None) -> np.ndarray:
     """e = λ² − 1 of the flat strip with uniform networks (κ = 0): λ⁴ = (1 + Σ b_j s_j)/(1 + Σ b_j/s_j).
 
     ``moduli``, ``rests``: sequences over the light-made networks of b_j and r_j = s_j − 1
-    (arrays of one shape).  Written as e = q/(√(1 + q) + 1) with q = λ⁴ − 1 =
-    Σ b_j r_j (s_j + 1)/s_j / (1 + Σ b_j/s_j), without cancellation where the light-made
-    networks are weak or near the original's rest (e ≈ q/2 → 0).
+    (arrays of one shape); ``squares``: their s_j (:class:`Networks`; default 1 + r_j).  Written
+    as e = q/(√(1 + q) + 1) with q = λ⁴ − 1 = Σ b_j r_j (s_j + 1)/s_j / (1 + Σ b_j/s_j), without
+    cancellation where the light-made networks are weak or near the original's rest (e ≈ q/2 → 0);
+    where λ⁴ < 1e-3, 1 + q would keep only q's absolute ε (λ̄ = 1e-6 makes λ⁴ ~ 1e-13), so λ⁴ is
+    taken from its own quotient there.
     """
-    num, den = 0.0, 1.0
-    for b, r in zip(moduli, rests):
+    num, den, top = 0.0, 1.0, 1.0
+    squares = [None] * len(rests) if squares is None else squares
+    for b, r, sq in zip(moduli, rests, squares):
         b, r = np.asarray(b, dtype=float), np.asarray(r, dtype=float)
-        num, den = num + b * r * (r + 2.0) / (1.0 + r), den + b / (1.0 + r)
+        sq = 1.0 + r if sq is None else np.asarray(sq, dtype=float)
+        num, den, top = num + b * r * (r + 2.0) / sq, den + b / sq, top + b * sq
     q = np.asarray(num / den, dtype=float)
-    return q / (np.sqrt(1.0 + q) + 1.0)
+    quartic = np.where(q < -0.999, top / den, 1.0 + q)  # λ⁴
+    return q / (np.sqrt(quartic) + 1.0)
 
 
 def uniaxial_stretch(mu_over_mu1, rest) -> np.ndarray:
@@ -289,8 +308,16 @@ def shape(e, k, H) -> Shape:
 
 
 def shape_errors(e, k, H, de, dk):
-    """Bounds on the errors of (curvature, stretch_mid) from errors up to (de, dk) in (e, k), and their rounding."""
+    """Bounds on the errors of (curvature, stretch_mid) from errors up to (de, dk) in (e, k), and their rounding.
+
+    λ_mid² = fl(fl(1 + e) − k) is off by ε/2 (|1 + e| + λ_mid²), so λ_mid (after the square root,
+    ε/2 more) by at most ε (1 + |e| + |k|)/(2 λ_mid) + ε λ_mid: ~2ε λ_mid for an ordinary strip,
+    but where the mid-surface is compressed hard (λ_mid ≪ 1) λ_mid² keeps 1 + e's absolute ε only.
+    """
     lam_mid = np.sqrt(1.0 + e - k)
     # curvature = k/(H λ_mid), λ_mid² = 1 + e − k
     dcurv = (np.abs(dk) / lam_mid + np.abs(k) * (np.abs(de) + np.abs(dk)) / (2.0 * lam_mid**3)) / H
-    return dcurv + 4 * EPS * np.abs(k) / (H * lam_mid), (np.abs(de) + np.abs(dk)) / (2.0 * lam_mid) + 2 * EPS * lam_mid
+    squared = EPS * (1.0 + np.abs(e) + np.abs(k))  # rounding of λ_mid²
+    curvature_rounding = (4 * EPS + squared / (2.0 * lam_mid**2)) * np.abs(k) / (H * lam_mid)
+    return (dcurv + curvature_rounding,
+            (np.abs(de) + np.abs(dk) + squared) / (2.0 * lam_mid) + EPS * lam_mid)

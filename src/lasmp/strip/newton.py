@@ -96,7 +96,8 @@ class Rule:
         """e of the flat strip with each point's networks at its first node (``mean``: their means)."""
         w = self.w[rows]
         moduli = [(w * b[rows]).sum(axis=1) if mean else b[rows, 0] for b in self.nets.moduli]  # the weights sum to 1
-        return flexure.flat_extension(moduli, [r[rows, 0] for r in self.nets.rests])
+        return flexure.flat_extension(moduli, [r[rows, 0] for r in self.nets.rests],
+                                      [q[rows, 0] for q in self.nets.squares])
 
     @property
     def neval(self) -> np.ndarray:
@@ -281,6 +282,10 @@ def solve(prob, rtol: float, maxiter: int | None = None) -> StripShapeResult:
     # stage 1: uniform networks, the flat strip in closed form
     uniform = first.uniform()
     e[uniform] = first.flat(uniform)
+    # its rounding: q to ~5ε, e = q/(√λ⁴ + 1) to ~6ε, and b_j's (α's) own few ε, all relative to e; where
+    # s0 = 1 + e ≪ 1 (λ̄ ≪ 1) that is more than the tolerance of s0 (e keeps s0 to ε/2 absolute only)
+    err_e[uniform] = 12 * flexure.EPS * np.abs(e[uniform])
+    status[uniform & (err_e > 10 * rtol * (1.0 + e))] = -5
     graded = np.flatnonzero(~uniform)
     if graded.size:
         g = _Graded(prob, first.take(graded), rtol, n, maxiter)  # stage 2
@@ -314,4 +319,5 @@ def _replace(rule: Rule, sub: Rule, rows) -> None:
     rule.breaks, rule.xi, rule.w = (put(getattr(rule, n), getattr(sub, n), pad)  # padding: at ξ = 1, weight 0
                                     for n, pad in (("breaks", 1.0), ("xi", 1.0), ("w", 0.0)))
     rule.nets = flexure.Networks([put(a, b, 0.0) for a, b in zip(rule.nets.moduli, sub.nets.moduli)],
-                                 [put(a, b, 0.0) for a, b in zip(rule.nets.rests, sub.nets.rests)])
+                                 [put(a, b, 0.0) for a, b in zip(rule.nets.rests, sub.nets.rests)],
+                                 [put(a, b, 1.0) for a, b in zip(rule.nets.squares, sub.nets.squares)])

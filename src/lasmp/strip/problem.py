@@ -225,13 +225,15 @@ class Problem:
         return [(beta * a, stage.p["stretch"][idx]) for a, stage in zip(self.extents(xi, idx), self.stages)]
 
     def fields(self, xi, idx) -> flexure.Networks:
-        """The light-made networks at ξ as the solver takes them: b_j = μ_j/μ1 and r_j = λ_j² − 1."""
+        """The light-made networks at ξ as the solver takes them: b_j = μ_j/μ1, r_j = λ_j² − 1 and s_j = λ_j²."""
         shape = np.shape(xi)
-        moduli, rests = [], []
+        moduli, rests, squares = [], [], []
         for beta, lam in self.networks(xi, idx):
             moduli.append(np.ascontiguousarray(np.broadcast_to(beta, shape), dtype=float))
-            rests.append(np.broadcast_to((lam - 1.0) * (lam + 1.0), shape[:1] + (1,)))  # λ² − 1
-        return flexure.Networks(moduli, rests)
+            rest = np.broadcast_to((lam - 1.0) * (lam + 1.0), shape[:1] + (1,))  # λ² − 1
+            rests.append(rest)
+            squares.append(flexure.rest_squares(np.broadcast_to(lam, rest.shape), rest))  # λ² itself
+        return flexure.Networks(moduli, rests, squares)
 
     def breakpoints(self, idx, rtol: float) -> np.ndarray:
         """Panel ends in ξ of every stage's boundary layers, one row per point of ``idx`` (placed for ``rtol``)."""
