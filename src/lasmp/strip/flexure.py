@@ -76,6 +76,16 @@ and where a strong network nearly balances the original one.  Per unit μ1 H:
     c = (1 + Σ_j b_j s_j)/s³  (= ∂²W/∂s²/μ1),
     g1 = ∫ τ dξ,  g2 = ∫ ξ τ dξ  (F3: g1 = E_a/(μ1 H), g2 = E_κ/(μ1 H²)),
     Hessian of Π/(μ1 H) in (e, k): [[h0, −2h1], [−2h1, 4h2]],  h_n = ∫ ξⁿ c dξ.
+
+Where a light-made network is far stiffer than the original one (μ2/μ1 > 100, :attr:`Networks.stiff`)
+its strain s − s_j is formed as (e − r_j) − 2kξ, not (s − 1) − r_j: s − 1 is rounded to ε/2 of
+itself, and b_j ~ 1e7 would make that error 1e7 times the network's share, whose balance with
+the original network (a share of O(1)) is what the curvature rests on.
+
+Rounding: the sums' errors are bounded node by node (:func:`rounding`) and carried through H⁻¹
+to a bound on (δe, δk) — so that Newton, whose steps stall at that floor, stops there and the
+floor enters the error estimate; cheaper forms of the same bound (:func:`rounding_simple`,
+:func:`rounding_bound`) serve where they apply.
 """
 
 from __future__ import annotations
@@ -104,8 +114,12 @@ class Sums:
     h0: np.ndarray  #: ∫ c dξ
     h1: np.ndarray  #: ∫ ξ c dξ
     h2: np.ndarray  #: ∫ ξ² c dξ
-    noise1: np.ndarray  #: rounding estimate of g1 (its terms' rounding and α's, as independent errors)
-    noise2: np.ndarray  #: rounding estimate of g2
+    noise_e: np.ndarray  #: bound on what rounding in g1, g2 moves the Newton step in e by (:func:`rounding`)
+    noise_k: np.ndarray  #: the same in k
+    expect1: np.ndarray = None  #: rounding expected in g1: 4ε (Σ (w t)²)^½, the terms' rounding as independent errors
+    expect2: np.ndarray = None  #: the same in g2 (with w ξ)
+    light1: np.ndarray = None  #: ∫ |τ_light| dξ: the size of the light-made networks' share of (F3)
+    light2: np.ndarray = None  #: ∫ ξ |τ_light| dξ
 
     def newton_step(self):
         """(δe, δk): Newton's step on (F3) with the exact Hessian (Cramer's rule, 2 × 2)."""
@@ -142,15 +156,20 @@ class Networks:
         of s_j's digits where λ_j ≪ 1 (λ̄ = 1e-6: s_j = 1e-12 would be 2e-4 off, and the strip's
         curvature 1e-1).  Where λ_j ≥ 1/2 it is 1 + r_j (then accurate to 5 ε relative: the
         same numbers as before there), below it λ_j² (:func:`rest_squares`).
+    stiff : ndarray of bool, shape (N, 1)
+        Points whose light-made networks are far stiffer than the original one (μ2/μ1 above
+        :data:`lasmp.strip.quadrature.STIFF_COVERED`): their strains s − s_j are formed from e
+        (:meth:`strains`).
     """
 
     moduli: list
     rests: list
     squares: list
+    stiff: np.ndarray
 
     def __getitem__(self, rows) -> Networks:
         return Networks([b[rows] for b in self.moduli], [r[rows] for r in self.rests],
-                        [q[rows] for q in self.squares])
+                        [q[rows] for q in self.squares], self.stiff[rows])
 
     def stiffness(self):
         """1 + Σ b_j s_j: the numerator of ∂²W/∂s² = (1 + Σ b_j s_j)/s³ (per μ1)."""
@@ -159,11 +178,26 @@ class Networks:
             out = out + b * q
         return out
 
-    def shares(self, d, inv2):
+    def strains(self, e, p, d):
+        """s − s_j of every network at s = 1 + d, d = e − p (``p`` = 2kξ): d − r_j, or (e − r_j) − p at the stiff points.
+
+        (e − r_j) − p is exact to ε/2 of itself and of e − r_j; d − r_j carries d's rounding,
+        ε/2 |d|, which a network far stiffer than the original one (μ2/μ1 = 1e7) turns into errors
+        of its share ~1e7 times larger than the share: the steps in (e, k) stalled at ~1e-16
+        absolute, a curvature k ~ 1e-8 to 1e-8 relative.  Elsewhere d − r_j, as it always was (the
+        same numbers; the rounding bound, :func:`rounding`, covers either).
+        """
+        if not self.stiff.any():
+            return [d - r for r in self.rests]
+        if self.stiff.all():
+            return [(e[:, None] - r) - p for r in self.rests]
+        return [np.where(self.stiff, (e[:, None] - r) - p, d - r) for r in self.rests]
+
+    def shares(self, d, inv2, strains):
         """Σ_j b_j (s − s_j)(s + s_j)/(s_j s²) (F2) and the sum of the terms' sizes, at s = 1 + d."""
         total, size = 0.0, 0.0
-        for b, r, q in zip(self.moduli, self.rests, self.squares):
-            term = b * (d - r) * (d + 2.0 + r) * inv2 / q
+        for b, r, q, a in zip(self.moduli, self.rests, self.squares, strains):
+            term = b * a * (d + 2.0 + r) * inv2 / q
             total, size = total + term, size + np.abs(term)
         return total, size
 
@@ -181,14 +215,19 @@ def rest_squares(lam, rest):
     return np.where(lam >= 0.5, 1.0 + rest, lam * lam)
 
 
-def sums(e, k, xi, w, nets: Networks, noise: bool = False) -> Sums:
-    """The integrals of (F3) and of the Hessian (:func:`_sums`), CHUNK points at a time."""
+def sums(e, k, xi, w, nets: Networks, noise=False) -> Sums:
+    """The integrals of (F3) and of the Hessian (:func:`_sums`), CHUNK points at a time.
+
+    ``noise``: False, True (the rounding bounds: :func:`rounding_bound`, or :func:`rounding` where
+    that one does not apply), ``"exact"`` (:func:`rounding_simple` instead of
+    :func:`rounding_bound`) or ``"full"`` (:func:`rounding` everywhere).
+    """
     parts = [_sums(e[b], k[b], xi[b], w[b], nets[b], noise) for b in _blocks(e.size)]
     return Sums(*(None if getattr(parts[0], f) is None else np.concatenate([getattr(p, f) for p in parts])
                   for f in Sums.__dataclass_fields__))
 
 
-def _sums(e, k, xi, w, nets: Networks, noise: bool = False) -> Sums:
+def _sums(e, k, xi, w, nets: Networks, noise=False) -> Sums:
     """The integrals of (F3) and of the Hessian at (e, k), by the rule (xi, w) with the networks ``nets``.
 
     Parameters
@@ -199,39 +238,215 @@ def _sums(e, k, xi, w, nets: Networks, noise: bool = False) -> Sums:
         Nodes in ξ = X/H and weights of each point's rule (padding: weight 0).
     nets : Networks
         The light-made networks at the nodes.
-    noise : bool
-        Also the rounding estimates (else ``noise1``, ``noise2`` are None): each term of the sums
-        (and α in it) carries a relative error of an ulp or two, independent from node to node, so
-        the sums' errors are about ε (Σ (w t)²)^½; 4 ε (Σ (w t)²)^½ is taken (it bounded the error
-        against the mpmath reference wherever rounding decided it, tests/strip/test_strip_accuracy.py).
+    noise : bool, "exact" or "full"
+        Also the bounds on what rounding moves the Newton step by (else ``noise_e``, ``noise_k``
+        are None): :func:`rounding_bound` from the sums' moments, the node-by-node
+        :func:`rounding` where that does not apply (stiff networks, rests s_j < 1/4);
+        ``"exact"``: :func:`rounding_simple` instead of :func:`rounding_bound` (φ node by node);
+        ``"full"``: :func:`rounding` everywhere (the tightest, twice the cost of the sums).
     """
-    d = e[:, None] - 2.0 * k[:, None] * xi  # s − 1, exact near the original strip (F1)
+    p = 2.0 * k[:, None] * xi
+    d = e[:, None] - p  # s − 1, exact near the original strip (F1)
     s = 1.0 + d
     inv2 = 1.0 / (s * s)
     original = d * (s + 1.0) * inv2  # (s² − 1)/s²: the original network's f/(μ1 s) (F2)
-    light, size = nets.shares(d, inv2)
+    strains = nets.strains(e, p, d)
+    light, size = nets.shares(d, inv2, strains)
     tau = original + light
     wx = w * xi
-    wc = w * (nets.stiffness() * inv2 / s)
+    curv = nets.stiffness() * inv2 / s  # c = ∂²W/∂s²/μ1
+    wc = w * curv
 
     def dot(a, b):  # row-wise Σ a b, without a temporary
         return np.einsum("ij,ij->i", a, b)
 
-    n1 = n2 = None
-    if noise:  # each term to an ulp or two, independently: the sums to about ε (Σ (w t)²)^½
-        size = w * (np.abs(original) + size)
-        n1, n2 = 4 * EPS * np.sqrt(dot(size, size)), 4 * EPS * np.sqrt(dot(size * xi, size * xi))
     wcx = wc * xi
-    return Sums(g1=dot(w, tau), g2=dot(wx, tau), h0=wc.sum(axis=1), h1=wcx.sum(axis=1), h2=dot(wcx, xi),
-                noise1=n1, noise2=n2)
+    out = Sums(g1=dot(w, tau), g2=dot(wx, tau), h0=wc.sum(axis=1), h1=wcx.sum(axis=1), h2=dot(wcx, xi),
+               noise_e=None, noise_k=None)
+    if noise:  # the light-made networks' share, the expected floor of the sums (each term to an ulp or two,
+        # independently) and the bounds on what rounding moves the step by
+        a = w * np.abs(light)
+        out.light1, out.light2 = a.sum(axis=1), (a * xi).sum(axis=1)
+        terms = w * (np.abs(original) + size)
+        out.expect1, out.expect2 = 4 * EPS * np.sqrt(dot(terms, terms)), 4 * EPS * np.sqrt(dot(terms * xi, terms * xi))
+        args = dict(S=out, e=e, k=k, xi=xi, w=w, wx=wx, nets=nets, p=p, d=d, s=s, inv2=inv2, original=original, tau=tau,
+                    strains=strains, curv=curv, size=size)
+        simple = bounded(nets) if noise != "full" else np.zeros(e.size, dtype=bool)
+        out.noise_e, out.noise_k = np.empty(e.size), np.empty(e.size)
+        for rows, rule in ((simple, rounding_bound if noise is True else rounding_simple), (~simple, rounding)):
+            if rows.all():
+                out.noise_e[:], out.noise_k[:] = rule(**args)
+            elif rows.any():
+                out.noise_e[rows], out.noise_k[rows] = rule(**_rows(args, rows))
+    return out
 
 
-def light_stress(e, k, xi, w, nets: Networks):
-    """∫ |τ_light| dξ and ∫ ξ |τ_light| dξ: the size of the light-made networks' share of (F3)."""
-    d = e[:, None] - 2.0 * k[:, None] * xi
-    light, _size = nets.shares(d, 1.0 / (1.0 + d) ** 2)
-    a = w * np.abs(light)
-    return a.sum(axis=1), (a * xi).sum(axis=1)
+def _rows(args: dict, rows) -> dict:
+    """The arguments of the rounding bounds at some of the points."""
+    out = {}
+    for name, v in args.items():
+        if isinstance(v, Sums):
+            v = Sums(*(None if getattr(v, f) is None else getattr(v, f)[rows] for f in Sums.__dataclass_fields__))
+        elif isinstance(v, list):
+            v = [a[rows] for a in v]
+        else:
+            v = v[rows]
+        out[name] = v
+    return out
+
+
+def bounded(nets: Networks) -> np.ndarray:
+    """Points :func:`rounding_bound` applies to: no stiff network, every rest s_j ≥ 1/4 and one per point."""
+    ok = ~nets.stiff[:, 0]
+    for q in nets.squares:
+        ok &= (np.shape(q)[1] == 1) & (np.min(q, axis=1) >= 0.25)
+    return ok
+
+
+def rounding_simple(S: Sums, e, k, xi, w, wx, nets: Networks, inv2, original, curv, size, **_):
+    """:func:`rounding` where :func:`rounding_bound` applies, in a third of its operations.
+
+    Part 1 is 2c δd ≤ c (max |d| + 4|k| ξ) ε (no stiff network; d is linear in ξ), the factors'
+    and s_j's terms are folded into (``ALPHA_ULPS`` + 10 + (J − 1)/2) |τ_j| as in
+    :func:`rounding_bound` (at most 2 times :func:`rounding`'s, which keeps (s + 1)/(2 B_j) node
+    by node), |τ| ≤ |τ_1| + Σ_j |τ_j|, and s_j's δs_j/s_j at its bound 5ε instead of summed with
+    its sign; φ is kept node by node, the rests' r_j summed with their signs.
+    """
+    h0, h1, h2 = S.h0[:, None], S.h1[:, None], S.h2[:, None]
+    det = 2.0 * (h0 * h2 - h1 * h1)
+    n = 0.5 * np.sqrt(np.count_nonzero(w > 0, axis=1))[:, None]
+    dmax = np.maximum(np.abs(e), np.abs(e - 2.0 * k))[:, None]
+    per_node = ((5.0 + n) * np.abs(original) + (ALPHA_ULPS + 13.5 + 0.5 * (len(nets.moduli) - 1) + n) * size
+                + curv * (dmax + 4.0 * np.abs(k)[:, None] * xi))
+    wr = w * per_node
+    data_e = data_k = 0.0
+    for b, r, q in zip(nets.moduli, nets.rests, nets.squares):  # the rests' r_j, the same at every node
+        scale = 3.0 * np.abs(r) * (1.0 + r) / q
+        f = b * inv2
+        m0, m1 = scale * np.einsum("ij,ij->i", w, f)[:, None], scale * np.einsum("ij,ij->i", wx, f)[:, None]
+        data_e, data_k = data_e + np.abs(h1 * m1 - h2 * m0), data_k + np.abs(h0 * m1 - h1 * m0)
+    with np.errstate(all="ignore"):
+        noise_e = (np.einsum("ij,ij->i", wr, np.abs(h1 * xi - h2)) + data_e[:, 0]) / det[:, 0]
+        noise_k = (np.einsum("ij,ij->i", wr, np.abs(h0 * xi - h1)) + data_k[:, 0]) / (2.0 * det[:, 0])
+    return EPS * noise_e, EPS * noise_k
+
+
+def rounding_bound(S: Sums, e, k, xi, w, wx, nets: Networks, size, **_):
+    r"""A bound on :func:`rounding`'s, from the sums' moments: a few operations per node instead of ~40.
+
+    For a point without stiff networks (d − r_j, so part 1 is 2c δd) whose rests are s_j ≥ 1/4 per
+    point, every per-node term of :func:`rounding` is at most one of
+
+    * 2c δd ≤ 2c (max |d| /2 + 2|k| ξ)·ε, max |d| = max(|e|, |e − 2k|) (d is linear in ξ): its sums
+      are (max|d| h0 + 4|k| h1) ε and (max|d| h1 + 4|k| h2) ε;
+    * the factors' and the data's terms, each a multiple of |τ_j|: P_j |A_j|/2 = |τ_j|/2,
+      Q_j (|d + 2| + B_j)/2 = |τ_j| (s + 1 + B_j)/(2 B_j) ≤ 2.5 |τ_j| (B_j = s + s_j,
+      s_j ≥ 1/4), s_j's δs_j/s_j ≤ 5ε (|r_j|/s_j ≤ 3); with the others and |τ| ≤ |τ_1| + Σ_j |τ_j|,
+      (``ALPHA_ULPS`` + 13.5 + (J − 1)/2 + √M/2) ε Σ_j |τ_j|, summed over the nodes with w and w ξ;
+    * the original network's, (5 + √M/2) ε |τ_1|, |τ_1| = |1 − 1/s²| at most its value at a face
+      (it is monotone in s), and |τ| ≤ |τ_1| + Σ_j |τ_j|;
+    * the rests' r_j, 3|r_j| (1 + r_j) b_j/(s_j s²) ε, s² at least its smaller face value;
+
+    and then, instead of node by node, through |H⁻¹| (:meth:`Sums.propagate`): a bound on the
+    node-by-node form (|φ| ≤ |H⁻¹|'s rows), up to ~4 times larger.
+    """
+    n = np.sqrt(np.count_nonzero(w > 0, axis=1))
+    s0, sH = 1.0 + e, 1.0 + e - 2.0 * k
+    dmax, ak = np.maximum(np.abs(e), np.abs(sH - 1.0)), np.abs(k)
+    inv2 = 1.0 / np.minimum(s0, sH) ** 2
+    t1 = np.maximum(np.abs(1.0 - 1.0 / s0**2), np.abs(1.0 - 1.0 / sH**2))  # |τ_1| at most
+    shares = ALPHA_ULPS + 13.5 + 0.5 * (len(nets.moduli) - 1) + 0.5 * n
+    x1 = (dmax * S.h0 + 4.0 * ak * S.h1) + shares * np.einsum("ij,ij->i", w, size) + (5.0 + 0.5 * n) * t1
+    x2 = (dmax * S.h1 + 4.0 * ak * S.h2) + shares * np.einsum("ij,ij->i", wx, size) + (5.0 + 0.5 * n) * t1 * 0.5
+    for b, r, q in zip(nets.moduli, nets.rests, nets.squares):
+        scale = 3.0 * np.abs(r[:, 0]) * (1.0 + r[:, 0]) / q[:, 0] * inv2
+        x1 = x1 + scale * np.einsum("ij,ij->i", w, np.abs(b))
+        x2 = x2 + scale * np.einsum("ij,ij->i", wx, np.abs(b))
+    noise_e, noise_k = S.propagate(x1, x2)
+    return EPS * noise_e, EPS * noise_k
+
+
+#: relative error of b_j = μ_j/μ1 at a node, in ε, where it matters: μ2/μ1 and α's law (a few operations),
+#: whose attenuation e^{−x} is off by ε x/2 (x = σ0 depth, to ε/2 of itself) — damped by 1/(1 + A I T)
+#: where α saturates, and weighted by α itself where x is large (α ≈ A I0 T e^{−x})
+ALPHA_ULPS = 4.0
+
+
+def rounding(S: Sums, e, k, xi, w, wx, nets: Networks, p, d, s, inv2, original, tau, strains, **_):
+    r"""Bounds on what rounding moves the Newton step (δe, δk) of the sums ``S`` by.
+
+    Derivation (first order in ε = 2⁻⁵², each operation's result to ε/2 of itself).  An error δτ_i
+    of τ at node i moves the step by w_i δτ_i (φe_i, φk_i), with the rows of H⁻¹
+    (:meth:`Sums.newton_step`): φe = (h1 ξ − h2)/(2 det), φk = (h0 ξ − h1)/(4 det),
+    det = h0 h2 − h1²; so |δe| ≤ Σ w |δτ| |φe| for errors of no known sign, node by node (not
+    |H⁻¹| applied to bounds of g1, g2: φk changes sign at ξ = h1/h0, and |H⁻¹|'s entries add what
+    cancels).  Per node, with p = fl(2kξ), d = fl(e − p), the strains A_j = fl(fl(e − r_j) − p)
+    at the stiff points (:attr:`Networks.stiff`), else A_j = fl(d − r_j) (:meth:`Networks.strains`),
+    B_j = fl(fl(d + 2) + r_j) = s + s_j and τ_j = b_j A_j B_j/(s_j s²), τ_1 = d (s + 1)/s²:
+
+    1. *d.*  Off by δd ≤ ε (|d|/2 + |p|) (p to ε/2 of itself, the node ξ as much again).  It
+       enters τ_1 (∂/∂d = 2/s³) and, through s and B_j, every share (∂τ_j/∂d at fixed A_j =
+       −b_j A_j (s + 2 s_j)/(s_j s³)), coherently; where A_j = d − r_j through A_j as well
+       (b_j B_j/(s_j s²)), the sum then ∂τ/∂s = 2c.  At a stiff point A_j does not carry it: a
+       network 1e7 times stiffer than the original one, balancing it, would turn δd into errors
+       1e7 times its share (∂τ_j/∂A_j ~ 2 b_j/s_j), and the steps in (e, k) would stall at ~1e-16
+       absolute — a curvature k ~ 1e-8 to 1e-8 relative (that is the bound's d part there).
+    2. *The factors.*  A_j to ε/2 |A_j| (and, formed from e, ε/2 |e − r_j| + ε|p| more), B_j to ε/2 (|d + 2| + |B_j|),
+       times their coefficients P_j = |b_j B_j/(s_j s²)|, Q_j = |b_j A_j/(s_j s²)|; the four
+       products and quotients of τ_j (2ε |τ_j|), of τ_1 with s + 1 (1.5ε |τ_1|); 1/s², common to
+       every share at the node (s to ε/2, squared, inverted: 2ε |τ|); the sum over the J
+       networks (ε/2 (|τ| + (J − 1) Σ_j |τ_j|)); b_j (``ALPHA_ULPS`` ε |τ_j|); the weights' w and
+       w ξ products (ε |τ|); and the sum over the M nodes — recursive summation errs by ε/2 of
+       each partial sum, ~ε/2 √M Σ |w τ| for terms of one sign and rounding errors of either
+       (the one estimate here, not a bound: the worst case, (M − 1) ε/2 Σ |w τ|, never occurs).
+    3. *The rests' data*, the same at every node, so summed with their signs: r_j =
+       fl((λ_j − 1)(λ_j + 1)) off by 3ε/2 |r_j| (∂τ_j/∂r_j = −2 b_j (1 + r_j)/(s_j s²) through
+       A_j and B_j), s_j off by ε s_j/2 (λ_j² rounded) or, where it is 1 + r_j (s_j ≥ 1/4),
+       ε (s_j/2 + 3|r_j|/2) (∂τ_j/∂s_j = −τ_j/s_j): ε 3|r_j|/2 |Σ w φ 2 b_j (1 + r_j)/(s_j s²)|
+       + (δs_j/s_j) |Σ w φ τ_j|.
+
+    The step's error is then at most these (noise_e, noise_k); once Newton's steps are at that
+    floor, the iterate is within the last step plus them of the root of the exact sums (the
+    rule's).  Through H⁻¹ part 1 is at least δd in e: it also covers e's own quantisation (a
+    floating e is off by ε/2 |e| from the root: a uniform shift of d), which bounds s0 = 1 + e
+    to ε/2 |e| absolute — where s0 ≪ 1 (a face near the pole of 1/s) the tolerance of s0 may be
+    beyond it.
+    """
+    h0, h1, h2 = S.h0[:, None], S.h1[:, None], S.h2[:, None]
+    det = 2.0 * (h0 * h2 - h1 * h1)  # the step is (φe, φk) = ((h1 ξ − h2), (h0 ξ − h1)/2)/det per unit w δτ
+    stiff = nets.stiff.any()
+    shift = 2.0 * inv2 / s  # ∂τ/∂d at fixed strains
+    per_node = (3.5 + 0.5 * np.sqrt(np.count_nonzero(w > 0, axis=1)))[:, None] * np.abs(tau) + 1.5 * np.abs(original)
+    data_e, data_k = np.zeros_like(h0), np.zeros_like(h0)
+    for b, r, q, a in zip(nets.moduli, nets.rests, nets.squares, strains):
+        bq = b * inv2 / q
+        B = d + 2.0 + r
+        bqa, bqB = bq * a, bq * B
+        # d enters the share through s and B, and where A = d − r_j (not stiff) through A too
+        shift -= bqa * (1.0 + 2.0 * q / s)
+        size_a = 0.5 * np.abs(a)
+        if stiff:
+            shift += np.where(nets.stiff, 0.0, bqB)
+            size_a += np.where(nets.stiff, 0.5 * np.abs(e[:, None] - r) + np.abs(p), 0.0)
+        else:
+            shift += bqB
+        per_node += np.abs(bqB) * size_a + np.abs(bqa) * (0.5 * (np.abs(d + 2.0) + np.abs(B))
+                                                          + (2.0 + ALPHA_ULPS + 0.5 * (len(strains) - 1)) * np.abs(B))
+        # the rests' data: ∂τ_j/∂r_j δr_j = 2 b_j (1 + r_j)/(s_j s²) 3|r_j|/2, ∂τ_j/∂s_j δs_j = τ_j δs_j/s_j
+        for field, scale in ((bq, 3.0 * np.abs(r) * (1.0 + r)),
+                             (bqa * B, np.where(q >= 0.25, 0.5 + 1.5 * np.abs(r) / q, 0.5))):
+            f = field * scale if np.ndim(scale) and np.shape(scale)[-1] > 1 else field
+            m0, m1 = np.einsum("ij,ij->i", w, f)[:, None], np.einsum("ij,ij->i", wx, f)[:, None]
+            if f is field:
+                m0, m1 = m0 * scale, m1 * scale
+            data_e = data_e + np.abs(h1 * m1 - h2 * m0) / det
+            data_k = data_k + np.abs(h0 * m1 - h1 * m0) / (2.0 * det)
+    per_node += np.abs(shift) * (0.5 * np.abs(d) + np.abs(p))  # part 1
+    wr = w * per_node
+    with np.errstate(all="ignore"):
+        noise_e = (np.einsum("ij,ij->i", wr, np.abs(h1 * xi - h2)) / det[:, 0] + data_e[:, 0]) * EPS
+        noise_k = (np.einsum("ij,ij->i", wr, np.abs(h0 * xi - h1)) / (2.0 * det[:, 0]) + data_k[:, 0]) * EPS
+    return noise_e, noise_k
 
 
 def energy(e, k, xi, w, nets: Networks) -> np.ndarray:

@@ -13,14 +13,18 @@ Stages, each taking over the points the one before left (every point keeps its o
    there (a few steps); again if the pole moved closer than the grading assumed.
 4. *Error estimate*: one pass of the rule with two more nodes per panel; its Newton step from
    the solution is taken (it costs nothing more), and its size, the last Newton step, the
-   bound on α past a layer's cut-off and the rounding bound of the sums are the error
-   reported (the coarser rule's, so conservative).  Where that exceeds the tolerance — the
+   bound on α past a layer's cut-off and the bound on what rounding moves the step by
+   (:func:`lasmp.strip.flexure.rounding_simple`, or :func:`lasmp.strip.flexure.rounding` in
+   full where it decides the status) are the error reported (the coarser rule's, so
+   conservative).  Where that exceeds the tolerance — the
    curvature is a small difference of the networks' large shares, e.g. α nearly saturated —
    every panel is halved and stages 2 and 4 repeated (at most ``MAX_REFINEMENTS`` times); a
    point still above it is status −5 — also where rounding alone keeps a curvature well above
    zero from the tolerance (α nearly uniform and saturated: the curvature rests on α's last
    digits, ~1e-16 A I0 T λ̄/(σ0 H) of it), not where a flat or symmetric strip's zero curvature
-   is known to rounding only.
+   is known to rounding only — and where a face is compressed so hard that e = s0 − 1 keeps
+   its λ² to less than the tolerance (λ̄ = 1e-6: s0 ≈ 1e-7, known to ~1e-9; the curvature and
+   the mid-surface stretch keep their digits).
 
 :func:`newton` is hand-written: the Hessian is exact and 2 × 2 per point, so each step is
 Cramer's rule on sums the rule gives at once; ``scipy.optimize.root`` and ``fsolve`` solve
@@ -41,6 +45,10 @@ from lasmp.strip.result import StripShapeResult
 
 #: Newton iterations per stage before a point is given up (status −2); 3–10 suffice over the issue's box
 NEWTON_MAXITER = 40
+
+#: Newton iterations after which a point's rounding bound is computed at its own iterate (3–10 suffice
+#: for most points; the start's bound is far from the iterate's near a pole)
+NOISE_AFTER = 8
 
 #: halvings of a step by the line search
 MAX_HALVINGS = 30
@@ -113,7 +121,7 @@ class Iterates:
     k: np.ndarray
     status: np.ndarray
     nit: np.ndarray
-    step_e: np.ndarray  #: |last step| + the rounding bound: the root's error once converged
+    step_e: np.ndarray  #: |last step| (with the rounding of the sums, :func:`lasmp.strip.flexure.rounding`, the root's error once converged)
     step_k: np.ndarray
 
 
@@ -121,36 +129,52 @@ def newton(rule: Rule, e, k, rtol: float, maxiter: int) -> Iterates:
     """Damped Newton on (F3) from (e, k) for every point of ``rule``.
 
     Converged when the step just taken is below rtol/10 relative in s0 = 1 + e and in k — in k
-    or below the bound its rounding sets, computed at the start (a flat or symmetric strip has
-    k = 0, known to that bound only).  Status −3 where a step is not finite, −2 at ``maxiter``.
+    or below the floor rounding is expected to set (``Sums.expect1/2`` at the start, through
+    |H⁻¹|: a flat or symmetric strip has k = 0, known to that floor only) — or has stalled: no
+    smaller than half the step before and below the bound on rounding
+    (:func:`lasmp.strip.flexure.rounding_bound` through the Hessian).  Where the networks'
+    shares cancel beyond what the expected floor knows of, or s0 ≪ 1 (the front face near the
+    pole of 1/s: e = s0 − 1 keeps s0 to ε/2 absolute), the steps stall there.  The bound is
+    computed at the start and, for a point still iterating after ``NOISE_AFTER`` steps, at its
+    iterate (the start's is far from it near a pole).  A step still shrinking is taken even
+    below the bound: the bound may be far above the actual rounding, and the root is then found
+    as closely as rounding allows.  Status −3 where a step is not finite, −2 at ``maxiter``.
     """
     m = rule.idx.size
     it = Iterates(np.array(e, dtype=float), np.array(k, dtype=float), np.full(m, -2), np.zeros(m, dtype=int),
                   np.zeros(m), np.zeros(m))
     start = rule.sums(it.e, it.k, noise=True)
-    noise_e, noise_k = start.propagate(start.noise1, start.noise2)
+    noise_e, noise_k = start.noise_e.copy(), start.noise_k.copy()
+    _, floor_k = start.propagate(start.expect1, start.expect2)  # the expected floor of k at the start
     energy = np.full(m, np.nan)  # computed where the line search needs it
     act = np.arange(m)
     S = start
-    for _ in range(maxiter):
+    for n in range(maxiter):
         if not act.size:
             break
         ea, ka = it.e[act], it.k[act]
         de, dk = S.newton_step()
+        if n >= NOISE_AFTER:  # the bound at the iterate itself
+            noise_e[act], noise_k[act] = S.noise_e, S.noise_k
         it.nit[act] += 1
         bad = ~(np.isfinite(de) & np.isfinite(dk))
         de, dk = np.where(bad, 0.0, de), np.where(bad, 0.0, dk)
         tau = _step_length(rule, act, ea, ka, de, dk, S, energy)
         de, dk = tau * de, tau * dk
         it.e[act], it.k[act] = ea + de, ka + dk
-        it.step_e[act], it.step_k[act] = np.abs(de) + noise_e[act], np.abs(dk) + noise_k[act]
-        done = (tau == 1.0) & (np.abs(de) <= 0.1 * rtol * (1.0 + ea)) & (np.abs(dk) <= 0.1 * rtol * np.abs(ka)
-                                                                          + noise_k[act])
+        # at the floor rounding sets (the bound), a step no smaller than half the one before: a stall
+        stall_e = (np.abs(de) <= noise_e[act]) & (np.abs(de) >= 0.5 * it.step_e[act])
+        stall_k = (np.abs(dk) <= noise_k[act]) & (np.abs(dk) >= 0.5 * it.step_k[act])
+        first = it.nit[act] == 1
+        stall_e[first], stall_k[first] = False, False
+        it.step_e[act], it.step_k[act] = np.abs(de), np.abs(dk)
+        done = (tau == 1.0) & ((np.abs(de) <= 0.1 * rtol * (1.0 + ea)) | stall_e) & (
+            (np.abs(dk) <= 0.1 * rtol * np.abs(ka) + floor_k[act]) | stall_k)
         it.status[act[done]] = 0
         it.status[act[bad]] = -3
         act = act[~(done | bad)]
         if act.size:
-            S = rule.sums(it.e[act], it.k[act], act)
+            S = rule.sums(it.e[act], it.k[act], act, noise=n + 1 >= NOISE_AFTER)
     return it
 
 
@@ -225,17 +249,26 @@ class _Graded:
         if not rows.size:
             return
         fine = Rule.build(self.prob, self.idx[rows], self.rule.breaks[rows], self.n + ERROR_EXTRA_NODES)
-        F = fine.sums(it.e[rows], it.k[rows], noise=True)
+        F = fine.sums(it.e[rows], it.k[rows], noise="exact")
         de, dk = F.newton_step()
+        # where the estimate would exceed the tolerance and rounding is a tenth of it or more: the bound on
+        # rounding node by node in full (twice the cost of the sums, for a few points)
+        e0, k0 = it.e[rows], it.k[rows]
+        near = (it.step_e[rows] + np.abs(de) + F.noise_e > 10 * rtol * (1.0 + e0)) | (
+            it.step_k[rows] + np.abs(dk) + F.noise_k > 10 * rtol * np.abs(k0))
+        weigh = np.flatnonzero(near & ((F.noise_e > 0.1 * (it.step_e[rows] + np.abs(de)))
+                                       | (F.noise_k > 0.1 * (it.step_k[rows] + np.abs(dk)))))
+        if weigh.size:
+            full = fine.sums(e0[weigh], k0[weigh], weigh, noise="full")
+            F.noise_e[weigh], F.noise_k[weigh] = full.noise_e, full.noise_k
         it.e[rows] += de
         it.k[rows] += dk
         # α past a layer's cut-off: at most tail_fraction of the light-made networks' share, integrated roughly
         tail = quadrature.tail_fraction(rtol) * self.prob.cut(fine.idx, rtol)
-        L1, L2 = flexure.light_stress(it.e[rows], it.k[rows], fine.xi, fine.w, fine.nets)
-        te, tk = F.propagate(tail * L1, tail * L2)
-        self.error_e[rows] = it.step_e[rows] + np.abs(de) + te
-        self.error_k[rows] = it.step_k[rows] + np.abs(dk) + tk
-        self.noise_e[rows], self.noise_k[rows] = F.propagate(F.noise1, F.noise2)
+        te, tk = F.propagate(tail * F.light1, tail * F.light2)
+        self.noise_e[rows], self.noise_k[rows] = F.noise_e, F.noise_k  # rounding at the solution
+        self.error_e[rows] = it.step_e[rows] + np.abs(de) + te + F.noise_e
+        self.error_k[rows] = it.step_k[rows] + np.abs(dk) + tk + F.noise_k
         self.neval[rows] += fine.neval
 
     def loose(self, rows, final: bool = False) -> np.ndarray:
@@ -320,4 +353,5 @@ def _replace(rule: Rule, sub: Rule, rows) -> None:
                                     for n, pad in (("breaks", 1.0), ("xi", 1.0), ("w", 0.0)))
     rule.nets = flexure.Networks([put(a, b, 0.0) for a, b in zip(rule.nets.moduli, sub.nets.moduli)],
                                  [put(a, b, 0.0) for a, b in zip(rule.nets.rests, sub.nets.rests)],
-                                 [put(a, b, 1.0) for a, b in zip(rule.nets.squares, sub.nets.squares)])
+                                 [put(a, b, 1.0) for a, b in zip(rule.nets.squares, sub.nets.squares)],
+                                 put(rule.nets.stiff, sub.nets.stiff, False))

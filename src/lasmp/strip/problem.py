@@ -233,7 +233,8 @@ class Problem:
             rest = np.broadcast_to((lam - 1.0) * (lam + 1.0), shape[:1] + (1,))  # λ² − 1
             rests.append(rest)
             squares.append(flexure.rest_squares(np.broadcast_to(lam, rest.shape), rest))  # λ² itself
-        return flexure.Networks(moduli, rests, squares)
+        stiff = (self.p["mu2"][idx] / self.p["mu1"][idx] > quadrature.STIFF_COVERED).reshape(shape[:1] + (1,))
+        return flexure.Networks(moduli, rests, squares, stiff)
 
     def breakpoints(self, idx, rtol: float) -> np.ndarray:
         """Panel ends in ξ of every stage's boundary layers, one row per point of ``idx`` (placed for ``rtol``)."""

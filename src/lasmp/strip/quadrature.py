@@ -35,11 +35,17 @@ from lasmp.inflation.quadrature import (
     tail_fraction,
 )
 
-__all__ = ["GEOMETRIC_RATIO", "MAX_POLE_PANELS", "gauss_legendre", "layer_breakpoints", "nodes_for_rtol",
-           "layer_cutoff", "pole_breakpoints", "pole_distance", "rule", "tail_fraction"]
+__all__ = ["GEOMETRIC_RATIO", "MAX_POLE_PANELS", "STIFF_COVERED", "gauss_legendre", "layer_breakpoints",
+           "nodes_for_rtol", "layer_cutoff", "pole_breakpoints", "pole_distance", "rule", "tail_fraction"]
 
 #: most panels graded towards the pole (d (q^J − 1) ≥ 1 for d ≥ 1e-9 at J = 52)
 MAX_POLE_PANELS = 52
+
+
+#: μ2/μ1 up to which a light-made network counts as no stiffer than the original one (the issue's box,
+#: μ2/μ1 ≤ 1e2, against the mpmath reference): beyond, its strains are formed from e
+#: (:meth:`lasmp.strip.flexure.Networks.strains`)
+STIFF_COVERED = 100.0
 
 
 def layer_breakpoints(rate, centres, face: int = 0, rtol: float = 1e-10) -> np.ndarray:
