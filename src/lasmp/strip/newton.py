@@ -264,7 +264,8 @@ class _Graded:
         it.e[rows] += de
         it.k[rows] += dk
         # α past a layer's cut-off: at most tail_fraction of the light-made networks' share, integrated roughly
-        tail = quadrature.tail_fraction(rtol) * self.prob.cut(fine.idx, rtol)
+        # (the cut-off moved on for a stiff network, whose share per unit α is larger beyond its layer)
+        tail = self.prob.tail_fraction(fine.idx, rtol)
         te, tk = F.propagate(tail * F.light1, tail * F.light2)
         self.noise_e[rows], self.noise_k[rows] = F.noise_e, F.noise_k  # rounding at the solution
         self.error_e[rows] = it.step_e[rows] + np.abs(de) + te + F.noise_e

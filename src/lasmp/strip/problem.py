@@ -144,15 +144,15 @@ class Stage:
         with np.errstate(divide="ignore"):
             return rate, [np.log(np.broadcast_to(x, I0.shape) * I0) for x in exposures]
 
-    def breakpoints(self, idx, rtol: float) -> np.ndarray:
+    def breakpoints(self, idx, rtol: float, margin=0.0) -> np.ndarray:
         """Panel ends in ξ about the stage's boundary layers (:func:`lasmp.strip.quadrature.layer_breakpoints`)."""
         rate, centres = self.layers(idx)
-        return quadrature.layer_breakpoints(rate, centres, self.face, rtol)
+        return quadrature.layer_breakpoints(rate, centres, self.face, rtol, margin)
 
-    def cut(self, idx, rtol: float) -> np.ndarray:
+    def cut(self, idx, rtol: float, margin=0.0) -> np.ndarray:
         """Points whose layers all end (at the cut-off, :func:`lasmp.inflation.quadrature.layer_cutoff`) inside the strip."""
         rate, centres = self.layers(idx)
-        ends = [np.clip(np.nan_to_num(x0, nan=0.0, neginf=0.0), 0.0, None) + quadrature.layer_cutoff(rtol)
+        ends = [np.clip(np.nan_to_num(x0, nan=0.0, neginf=0.0), 0.0, None) + quadrature.layer_cutoff(rtol) + margin
                 for x0 in centres]
         return (rate > np.max(ends, axis=0)) if ends else np.zeros(idx.shape, dtype=bool)
 
@@ -236,18 +236,28 @@ class Problem:
         stiff = (self.p["mu2"][idx] / self.p["mu1"][idx] > quadrature.STIFF_COVERED).reshape(shape[:1] + (1,))
         return flexure.Networks(moduli, rests, squares, stiff)
 
+    def margin(self, idx) -> np.ndarray:
+        """How much further the layers' cut-offs go for a stiff light-made network (:func:`lasmp.strip.quadrature.stiff_margin`)."""
+        return quadrature.stiff_margin(self.p["mu2"][idx] / self.p["mu1"][idx])
+
     def breakpoints(self, idx, rtol: float) -> np.ndarray:
         """Panel ends in ξ of every stage's boundary layers, one row per point of ``idx`` (placed for ``rtol``)."""
-        rows = [stage.breakpoints(idx, rtol) for stage in self.stages]
+        margin = self.margin(idx)
+        rows = [stage.breakpoints(idx, rtol, margin) for stage in self.stages]
         rows += [cleavage.breakpoints(idx, rtol) for cleavage in self.cleavages]
         return np.concatenate(rows, axis=1) if rows else np.zeros((idx.size, 0))
 
     def cut(self, idx, rtol: float) -> np.ndarray:
         """Points where some stage's α is integrated past its layer's cut-off (bounded tail, :meth:`Stage.cut`)."""
+        margin = self.margin(idx)
         out = np.zeros(idx.shape, dtype=bool)
         for stage in self.stages:
-            out |= stage.cut(idx, rtol)
+            out |= stage.cut(idx, rtol, margin)
         return out
+
+    def tail_fraction(self, idx, rtol: float) -> np.ndarray:
+        """Bound on ∫ α past the cut-offs relative to ∫ α (:func:`lasmp.strip.quadrature.tail_fraction`; 0 where none is cut)."""
+        return quadrature.tail_fraction(rtol) * np.exp(-self.margin(idx)) * self.cut(idx, rtol)
 
 
 def check_names(given, read) -> None:

@@ -36,7 +36,8 @@ from lasmp.inflation.quadrature import (
 )
 
 __all__ = ["GEOMETRIC_RATIO", "MAX_POLE_PANELS", "STIFF_COVERED", "gauss_legendre", "layer_breakpoints",
-           "nodes_for_rtol", "layer_cutoff", "pole_breakpoints", "pole_distance", "rule", "tail_fraction"]
+           "nodes_for_rtol", "layer_cutoff", "pole_breakpoints", "pole_distance", "rule", "stiff_margin",
+           "tail_fraction"]
 
 #: most panels graded towards the pole (d (q^J − 1) ≥ 1 for d ≥ 1e-9 at J = 52)
 MAX_POLE_PANELS = 52
@@ -44,17 +45,29 @@ MAX_POLE_PANELS = 52
 
 #: μ2/μ1 up to which a light-made network counts as no stiffer than the original one (the issue's box,
 #: μ2/μ1 ≤ 1e2, against the mpmath reference): beyond, its strains are formed from e
-#: (:meth:`lasmp.strip.flexure.Networks.strains`)
+#: (:meth:`lasmp.strip.flexure.Networks.strains`) and its layers' cut-offs move on (:func:`stiff_margin`)
 STIFF_COVERED = 100.0
 
 
-def layer_breakpoints(rate, centres, face: int = 0, rtol: float = 1e-10) -> np.ndarray:
+def stiff_margin(ratio) -> np.ndarray:
+    """How much further (in units of 1/σ0) a layer's cut-off goes for a network ``ratio`` = μ2/μ1 times the original's.
+
+    The cut-off bounds what α past it adds by e^{−L} of ∫ α (:func:`tail_fraction`), assuming the
+    rest of the integrand no larger there than in the layer.  A network far stiffer than the
+    original one is held near its rest in the layer, its share per unit α there ~μ1/μ2 of what it
+    is at the strain of the strip beyond: at μ2/μ1 = 1e7 the tail moved the curvature by 1e-11
+    relative at rtol = 1e-10, against an estimate of 2e-12.  So ln(max(1, ratio/STIFF_COVERED)).
+    """
+    return np.log(np.maximum(1.0, np.asarray(ratio, dtype=float) / STIFF_COVERED))
+
+
+def layer_breakpoints(rate, centres, face: int = 0, rtol: float = 1e-10, margin=0.0) -> np.ndarray:
     """Panel ends ξ ∈ [0, 1] about each boundary-layer centre, one row per point.
 
-    Besides ``LAYER_OFFSETS``, a panel ends at x0 + ln(100/rtol)
-    (:func:`lasmp.inflation.quadrature.layer_cutoff`): beyond it α ≤ e^{x0 − x} is below
-    rtol/60 of the layer's integral (:func:`tail_fraction`), and the one panel on to the far
-    face integrates it with an error no larger than that.
+    Besides ``LAYER_OFFSETS``, a panel ends at x0 + ln(100/rtol) + ``margin``
+    (:func:`lasmp.inflation.quadrature.layer_cutoff`, :func:`stiff_margin`): beyond it
+    α ≤ e^{x0 − x} is below rtol/60 e^{−margin} of the layer's integral (:func:`tail_fraction`),
+    and the one panel on to the far face integrates it with an error no larger than that.
 
     Parameters
     ----------
@@ -66,12 +79,16 @@ def layer_breakpoints(rate, centres, face: int = 0, rtol: float = 1e-10) -> np.n
         The irradiated face: the light enters at ξ = 0 (or ξ = 1: the breakpoints mirrored).
     rtol : float
         Relative tolerance the cut-off panel is placed for.
+    margin : float or ndarray, shape (N,)
+        Added to the cut-off (:func:`stiff_margin`).
     """
     rate = np.asarray(rate, dtype=float)
     if not centres:
         return np.zeros((rate.size, 0))
     safe = np.where(rate > 0, rate, 1.0)[:, None]  # ξ = 1 in units of 1/rate
-    offsets = np.append(LAYER_OFFSETS, layer_cutoff(rtol))
+    cutoff = layer_cutoff(rtol) + np.broadcast_to(np.asarray(margin, dtype=float), rate.shape)
+    offsets = np.concatenate([np.broadcast_to(np.asarray(LAYER_OFFSETS, dtype=float), rate.shape + (len(LAYER_OFFSETS),)),
+                              cutoff[:, None]], axis=1)
     cols = []
     for x0 in centres:
         x = np.clip(np.nan_to_num(x0, nan=0.0, neginf=0.0), 0.0, None)[:, None] + offsets
