@@ -5,6 +5,10 @@ that estimate is within the tolerance:
 
 * programming stretches λ̄ ≪ 1: the networks keep s_j = λ̄² itself (1 + r_j keeps only r_j's
   absolute ε: at λ̄ = 1e-4 the curvature came out 8e-10 off with an estimate of 2e-12);
+* a light-made network 1e7 to 1e10 times stiffer than the original one, also in a thin layer;
+* the front face compressed to where e = s0 − 1 keeps s0 to ~1e-9 only;
+* the bound on rounding (lasmp.strip.flexure.rounding and its cheaper forms) against the same
+  sums evaluated exactly (mpmath) from the same floating inputs.
 """
 
 import mpmath as mp
@@ -44,3 +48,88 @@ def test_flat_strip_at_small_stretch_matches_its_closed_form(stretch):
     # e = λ² − 1 keeps λ² to ε/2 absolute: at λ̄ = 1e-6 (λ² ≈ 5e-7) that is 2e-10 relative, beyond the tolerance
     assert res.status == (0 if stretch > 1e-4 else -5)
     assert float(res.stretch_error) <= (1e-9 if stretch > 1e-4 else 1e-8) * lam
+
+
+# --------------------------------------------------------------------------- a light-made network far stiffer
+
+STIFF = [dict(BASE, mu1=0.1), dict(BASE, mu2=1e13), dict(BASE, mu2=1e16), dict(BASE, mu2=1e13, stretch=3.0),
+         dict(BASE, mu2=1e13, stretch=0.7)]
+
+
+@pytest.mark.parametrize("p", STIFF, ids=lambda p: f"mu2/mu1={p['mu2'] / p['mu1']:g}-stretch={p['stretch']:g}")
+def test_stiff_light_made_network_matches_reference(p):
+    """μ2/μ1 from 1e7 to 1e10: Newton stalled at ~1e-16 in (e, k) (status −2) before the strains were formed from e."""
+    fast, err, stretch_err = against_reference(p)
+    assert fast.status == 0
+    assert err <= float(fast.error) <= 1e-9 * abs(float(fast.curvature))
+    assert stretch_err <= float(fast.stretch_error)
+
+
+@pytest.mark.parametrize("change", [dict(mu2=1e13), dict(mu1=0.1)])
+def test_stiff_network_in_a_thin_layer_matches_reference(change):
+    """σ0 H/λ̄ = 667 and μ2/μ1 ≥ 1e7: α past the layer's cut-off pulls on the stiff network at the strip's strain.
+
+    With the cut-off of a network as stiff as the original one the curvature was 1.4e-11 off
+    against an estimate of 2.3e-12; the cut-off now moves on by ln(μ2/(100 μ1)).
+    """
+    fast, err, stretch_err = against_reference(dict(BASE, sigma0=1e6, **change))
+    assert fast.status == 0
+    assert err <= float(fast.error) <= 1e-9 * abs(float(fast.curvature))
+    assert stretch_err <= float(fast.stretch_error)
+
+
+def test_front_face_compressed_to_the_rounding_of_e():
+    """λ̄ = 1e-6: the front face is compressed to λ² ≈ 1e-7, which e = λ² − 1 keeps to ~1e-9 relative only.
+
+    Newton's steps in e stall there (status −2 before, and the curvature 1e-3 off); now they are
+    taken as converged: the curvature and the mid-surface stretch match the reference within
+    their estimates, and the status is −5 because the front stretch cannot meet the tolerance.
+    """
+    fast, err, stretch_err = against_reference(dict(BASE, stretch=1e-6, sigma0=1.0), dps=25)
+    assert fast.status == -5
+    assert float(fast.stretch_front) ** 2 < 1e-6
+    assert err <= float(fast.error) <= 1e-9 * abs(float(fast.curvature))
+    assert stretch_err <= float(fast.stretch_error)
+
+
+# --------------------------------------------------------------------------- the rounding bound itself
+
+ROUNDING_CASES = [BASE, dict(BASE, mu1=0.1), dict(BASE, mu2=1e13, stretch=3.0), dict(BASE, stretch=1e-6, sigma0=1.0),
+                  dict(BASE, sigma0=1.0, T=1e6), dict(BASE, stretch=3.0, mu2=1e8, sigma0=1.0, T=1e3),
+                  dict(BASE, stretch=0.7, sigma0=1e6, H=1e-2)]
+
+
+def exact_sums(e, k, xi, w, moduli, stretch):
+    """g1, g2 of (F3) in 40 digits from the same floating nodes, weights, moduli and stretch (s_j = λ̄² exactly)."""
+    with mp.workdps(40):
+        e, k, sj = mp.mpf(e), mp.mpf(k), mp.mpf(stretch) ** 2
+        g1 = g2 = mp.mpf(0)
+        for x, wt, b in zip(xi, w, moduli):
+            if wt == 0:
+                continue
+            s = 1 + e - 2 * k * mp.mpf(x)
+            tau = (s * s - 1) / s**2 + mp.mpf(b) * (s * s - sj * sj) / (sj * s**2)
+            g1 += mp.mpf(wt) * tau
+            g2 += mp.mpf(wt) * mp.mpf(x) * tau
+        return g1, g2
+
+
+@pytest.mark.parametrize("p", ROUNDING_CASES)
+def test_rounding_bound_bounds_the_rounding_of_the_step(p):
+    """|H⁻¹ (g − g_exact)| ≤ (noise_e, noise_k) at the solution, for each form of the bound."""
+    from lasmp.strip import newton, quadrature
+    from lasmp.strip.problem import set_up
+
+    fast = temporary_shape_result(**p)
+    e = np.array([float(fast.stretch_front) ** 2 - 1.0])
+    k = np.array([float(fast.angle_per_length) * p["H"]])
+    prob, idx = set_up(p), np.arange(1)
+    breaks = np.concatenate([prob.breakpoints(idx, 1e-10), quadrature.pole_breakpoints(e, k)], axis=1)
+    rule = newton.Rule.build(prob, idx, breaks, quadrature.nodes_for_rtol(1e-10) + 2)
+    g1, g2 = exact_sums(e[0], k[0], rule.xi[0], rule.w[0], rule.nets.moduli[0][0], p["stretch"])
+    for mode in (True, "exact", "full"):
+        S = rule.sums(e, k, noise=mode)
+        det = S.h0[0] * S.h2[0] - S.h1[0] ** 2
+        d1, d2 = float(S.g1[0] - g1), float(S.g2[0] - g2)
+        de, dk = (S.h1[0] * d2 - S.h2[0] * d1) / (2 * det), (S.h0[0] * d2 - S.h1[0] * d1) / (4 * det)
+        assert abs(de) <= S.noise_e[0] and abs(dk) <= S.noise_k[0], mode
