@@ -263,12 +263,13 @@ def _sums(e, k, xi, w, nets: Networks, noise=False) -> Sums:
     wcx = wc * xi
     out = Sums(g1=dot(w, tau), g2=dot(wx, tau), h0=wc.sum(axis=1), h1=wcx.sum(axis=1), h2=dot(wcx, xi),
                noise_e=None, noise_k=None)
-    if noise:  # the light-made networks' share, the expected floor of the sums (each term to an ulp or two,
-        # independently) and the bounds on what rounding moves the step by
-        a = w * np.abs(light)
-        out.light1, out.light2 = a.sum(axis=1), (a * xi).sum(axis=1)
+    if noise is True:  # Newton's: the expected floor of the sums (each term to an ulp or two, independently)
         terms = w * (np.abs(original) + size)
         out.expect1, out.expect2 = 4 * EPS * np.sqrt(dot(terms, terms)), 4 * EPS * np.sqrt(dot(terms * xi, terms * xi))
+    elif noise:  # the error estimate's: the light-made networks' share
+        a = w * np.abs(light)
+        out.light1, out.light2 = a.sum(axis=1), (a * xi).sum(axis=1)
+    if noise:  # the bounds on what rounding moves the step by
         args = dict(S=out, e=e, k=k, xi=xi, w=w, wx=wx, nets=nets, p=p, d=d, s=s, inv2=inv2, original=original, tau=tau,
                     strains=strains, curv=curv, size=size)
         simple = bounded(nets) if noise != "full" else np.zeros(e.size, dtype=bool)
