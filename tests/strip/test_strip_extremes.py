@@ -45,7 +45,7 @@ def test_flat_strip_at_small_stretch_matches_its_closed_form(stretch):
         lam = float(((1 + b * sj) / (1 + b / sj)) ** mp.mpf(0.25))
     assert res.curvature == 0.0
     assert abs(float(res.stretch_mid) - lam) <= float(res.stretch_error)
-    # e = λ² − 1 keeps λ² to ε/2 absolute: at λ̄ = 1e-6 (λ² ≈ 5e-7) that is 2e-10 relative, beyond the tolerance
+    # e = λ² − 1 keeps λ² to ε/2 absolute: at λ̄ = 1e-6 (λ² ≈ 5e-7) 2e-10 relative, beyond the tolerance
     assert res.status == (0 if stretch > 1e-4 else -5)
     assert float(res.stretch_error) <= (1e-9 if stretch > 1e-4 else 1e-8) * lam
 

@@ -116,7 +116,7 @@ class Sums:
     h2: np.ndarray  #: ∫ ξ² c dξ
     noise_e: np.ndarray  #: bound on what rounding in g1, g2 moves the Newton step in e by (:func:`rounding`)
     noise_k: np.ndarray  #: the same in k
-    expect1: np.ndarray = None  #: rounding expected in g1: 4ε (Σ (w t)²)^½, the terms' rounding as independent errors
+    expect1: np.ndarray = None  #: rounding expected in g1: 4ε (Σ (w t)²)^½ (the terms' as independent errors)
     expect2: np.ndarray = None  #: the same in g2 (with w ξ)
     light1: np.ndarray = None  #: ∫ |τ_light| dξ: the size of the light-made networks' share of (F3)
     light2: np.ndarray = None  #: ∫ ξ |τ_light| dξ
@@ -392,8 +392,8 @@ def rounding(S: Sums, e, k, xi, w, wx, nets: Networks, p, d, s, inv2, original, 
        network 1e7 times stiffer than the original one, balancing it, would turn δd into errors
        1e7 times its share (∂τ_j/∂A_j ~ 2 b_j/s_j), and the steps in (e, k) would stall at ~1e-16
        absolute — a curvature k ~ 1e-8 to 1e-8 relative (that is the bound's d part there).
-    2. *The factors.*  A_j to ε/2 |A_j| (and, formed from e, ε/2 |e − r_j| + ε|p| more), B_j to ε/2 (|d + 2| + |B_j|),
-       times their coefficients P_j = |b_j B_j/(s_j s²)|, Q_j = |b_j A_j/(s_j s²)|; the four
+    2. *The factors.*  A_j to ε/2 |A_j| (and, formed from e, ε/2 |e − r_j| + ε|p| more), B_j to
+       ε/2 (|d + 2| + |B_j|), times their coefficients P_j = |b_j B_j/(s_j s²)|, Q_j = |b_j A_j/(s_j s²)|; the four
        products and quotients of τ_j (2ε |τ_j|), of τ_1 with s + 1 (1.5ε |τ_1|); 1/s², common to
        every share at the node (s to ε/2, squared, inverted: 2ε |τ|); the sum over the J
        networks (ε/2 (|τ| + (J − 1) Σ_j |τ_j|)); b_j (``ALPHA_ULPS`` ε |τ_j|); the weights' w and
@@ -433,7 +433,8 @@ def rounding(S: Sums, e, k, xi, w, wx, nets: Networks, p, d, s, inv2, original, 
             shift += bqB
         per_node += np.abs(bqB) * size_a + np.abs(bqa) * (0.5 * (np.abs(d + 2.0) + np.abs(B))
                                                           + (2.0 + ALPHA_ULPS + 0.5 * (len(strains) - 1)) * np.abs(B))
-        # the rests' data: ∂τ_j/∂r_j δr_j = 2 b_j (1 + r_j)/(s_j s²) 3|r_j|/2, ∂τ_j/∂s_j δs_j = τ_j δs_j/s_j
+        # the rests' data: ∂τ_j/∂r_j δr_j = 2 b_j (1 + r_j)/(s_j s²) 3|r_j|/2 and ∂τ_j/∂s_j δs_j =
+        # τ_j δs_j/s_j
         for field, scale in ((bq, 3.0 * np.abs(r) * (1.0 + r)),
                              (bqa * B, np.where(q >= 0.25, 0.5 + 1.5 * np.abs(r) / q, 0.5))):
             f = field * scale if np.ndim(scale) and np.shape(scale)[-1] > 1 else field

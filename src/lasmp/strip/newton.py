@@ -121,7 +121,7 @@ class Iterates:
     k: np.ndarray
     status: np.ndarray
     nit: np.ndarray
-    step_e: np.ndarray  #: |last step| (with the rounding of the sums, :func:`lasmp.strip.flexure.rounding`, the root's error once converged)
+    step_e: np.ndarray  #: |last step| (with the bound on rounding: the root's error once converged)
     step_k: np.ndarray
 
 

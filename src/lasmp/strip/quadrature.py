@@ -87,8 +87,8 @@ def layer_breakpoints(rate, centres, face: int = 0, rtol: float = 1e-10, margin=
         return np.zeros((rate.size, 0))
     safe = np.where(rate > 0, rate, 1.0)[:, None]  # ξ = 1 in units of 1/rate
     cutoff = layer_cutoff(rtol) + np.broadcast_to(np.asarray(margin, dtype=float), rate.shape)
-    offsets = np.concatenate([np.broadcast_to(np.asarray(LAYER_OFFSETS, dtype=float), rate.shape + (len(LAYER_OFFSETS),)),
-                              cutoff[:, None]], axis=1)
+    offsets = np.asarray(LAYER_OFFSETS, dtype=float)
+    offsets = np.concatenate([np.broadcast_to(offsets, rate.shape + offsets.shape), cutoff[:, None]], axis=1)
     cols = []
     for x0 in centres:
         x = np.clip(np.nan_to_num(x0, nan=0.0, neginf=0.0), 0.0, None)[:, None] + offsets
