@@ -79,26 +79,12 @@ def test_rounding_limited_corner_is_flagged_by_its_error_estimate(p):
     assert abs(float(fast.stretch_mid) - stretch_mid) <= 1e-10 * stretch_mid  # the stretch keeps its digits
 
 
-def _default_rule():
-    """The solver's rule (layer panels, rtol 1e-10) for the default strip, and its flat start e."""
-    import numpy as np
-
-    from lasmp.strip import quadrature
-    from lasmp.strip.newton import Rule
-    from lasmp.strip.problem import set_up
-
-    prob = set_up(BASE)
-    idx = np.arange(1)
-    rule = Rule.build(prob, idx, prob.breakpoints(idx, 1e-10), quadrature.nodes_for_rtol(1e-10))
-    return rule, rule.flat(mean=True)
-
-
-def test_propagated_bound_is_the_worst_case_of_the_linear_step():
+def test_propagated_bound_is_the_worst_case_of_the_linear_step(default_rule):
     """:meth:`Sums.propagate` is |H⁻¹| |d|: the largest change of the Newton step (linear in (g1, g2))
     over the errors (±d1, ±d2) — the worst of the four corners, componentwise, equals it exactly."""
     import numpy as np
 
-    rule, e = _default_rule()
+    rule, e = default_rule
     S = rule.sums(e, np.array([0.02]))
     de0, dk0 = S.newton_step()
     d1, d2 = np.array([3e-9]), np.array([7e-9])
@@ -131,7 +117,7 @@ def test_shape_error_bounds_are_the_first_order_worst_case():
 
 
 def test_light_stress_is_the_integral_of_the_light_made_share():
-    """:func:`flexure.light_stress` gives ∫ |τ_light| dξ and ∫ ξ |τ_light| dξ, with
+    """:func:`flexure.sums` (the error estimate's) gives ∫ |τ_light| dξ and ∫ ξ |τ_light| dξ, with
     τ_light = b (s − s_j)(s + s_j)/(s_j s²) (F2): checked against scipy's quad on a curled strip (no sign
     change of s − s_j, a smooth integrand) and, on a flat one, the second moment is half the first
     (∫₀¹ ξ dξ = ½)."""
@@ -142,9 +128,11 @@ def test_light_stress_is_the_integral_of_the_light_made_share():
 
     b, r = 3.0, 0.2
     xi, w = quadrature.rule(np.zeros((2, 0)), 20)
-    nets = flexure.Networks([np.full(xi.shape, b)], [np.full((2, 1), r)])
+    nets = flexure.Networks([np.full(xi.shape, b)], [np.full((2, 1), r)], [np.full((2, 1), 1.0 + r)],
+                            np.zeros((2, 1), dtype=bool))
     e, k = np.array([0.5, 0.5]), np.array([0.1, 0.0])
-    L1, L2 = flexure.light_stress(e, k, xi, w, nets)
+    S = flexure.sums(e, k, xi, w, nets, noise="exact")  # (the error estimate's sums carry the light's share)
+    L1, L2 = S.light1, S.light2
 
     def tau(x, kk):
         s = 1 + 0.5 - 2 * kk * x

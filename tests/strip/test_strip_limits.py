@@ -121,38 +121,28 @@ def test_uniaxial_mode_closed_form_with_unattenuated_light():
                                                         rel=1e-14, abs=0)
 
 
-def _graded_rule():
-    """The solver's rule (layer panels, rtol 1e-10) for the default strip, and its flat start e."""
-    from lasmp.strip import quadrature
-    from lasmp.strip.newton import Rule
-
-    prob = set_up(DEFAULTS)
-    idx = np.arange(1)
-    rule = Rule.build(prob, idx, prob.breakpoints(idx, 1e-10), quadrature.nodes_for_rtol(1e-10))
-    return rule, rule.flat(mean=True)
-
-
-def test_a_step_that_is_not_finite_is_status_minus_3():
+def test_a_step_that_is_not_finite_is_status_minus_3(default_rule):
     """A network modulus that is NaN makes Newton's step NaN: the point stops after that step with
     status −3 (module docstring of lasmp.strip.newton), not −2 (iterations exhausted)."""
     from lasmp.strip import flexure
     from lasmp.strip.newton import Rule, newton
 
-    rule, e = _graded_rule()
+    rule, e = default_rule
     moduli = [np.full_like(rule.nets.moduli[0], np.nan)]
-    bad = Rule(rule.idx, rule.breaks, rule.xi, rule.w, flexure.Networks(moduli, rule.nets.rests))
+    bad = Rule(rule.idx, rule.breaks, rule.xi, rule.w, flexure.Networks(moduli, rule.nets.rests, rule.nets.squares,
+                                                                      rule.nets.stiff))
     it = newton(bad, e, np.zeros(1), 1e-10, 40)
     assert it.status.tolist() == [-3] and it.nit.tolist() == [1]
 
 
-def test_a_step_keeps_s_above_a_tenth_of_its_value_at_each_face():
+def test_a_step_keeps_s_above_a_tenth_of_its_value_at_each_face(default_rule):
     """The step fraction keeps s = 1 + e − 2kξ at both faces at or above TO_BOUNDARY of its present value
     (the domain s > 0): from a strip far too long and curled (s0 = 11, s_H = 3), Newton's full step
     would take s at the front face far below 0 (it falls like −s³ there) while the back's grows; it is
     cut to land at TO_BOUNDARY s0 or above, and the back face stays above its bound too."""
     from lasmp.strip.newton import TO_BOUNDARY, _step_length
 
-    rule, _ = _graded_rule()
+    rule, _ = default_rule
     e, k = np.array([10.0]), np.array([4.0])
     S = rule.sums(e, k)
     de, dk = S.newton_step()
@@ -164,13 +154,13 @@ def test_a_step_keeps_s_above_a_tenth_of_its_value_at_each_face():
     assert sH[0] + tau[0] * (de[0] - 2 * dk[0]) >= TO_BOUNDARY * sH[0]
 
 
-def test_the_line_search_lowers_the_energy():
+def test_the_line_search_lowers_the_energy(default_rule):
     """A step past the minimum along Newton's direction (2.2 × the Newton step, which a quadratic energy
     would climb on, from −2.2 to +0.22 of the decrement) is cut until the energy falls by the Armijo
     margin: the energy after the step taken is below the energy before it."""
     from lasmp.strip.newton import _step_length
 
-    rule, e = _graded_rule()
+    rule, e = default_rule
     k = np.zeros(1)
     S = rule.sums(e, k)
     de, dk = S.newton_step()
