@@ -13,7 +13,8 @@ structure, both known before a node is placed:
   d (q^j − 1) from the face nearer to it, d that face's distance to the pole, q = 1.5, keep
   every panel half as wide as its distance to the pole (:data:`GEOMETRIC_RATIO`) —
   :func:`pole_breakpoints`.  The pole moves with the solution, so the solver places these
-  panels from a first solution and solves again on them (:mod:`lasmp.strip.newton`).
+  panels from a first solution and solves again on them (:mod:`lasmp.strip.newton`); where
+  the first rule loses the pole, at :data:`MIN_POLE_DISTANCE` first (:func:`graded_breakpoints`).
 
 Gauss–Legendre nodes per panel come from the requested tolerance
 (:func:`lasmp.inflation.quadrature.nodes_for_rtol`), the rule from the panel ends by one
@@ -35,12 +36,15 @@ from lasmp.inflation.quadrature import (
     tail_fraction,
 )
 
-__all__ = ["GEOMETRIC_RATIO", "MAX_POLE_PANELS", "STIFF_COVERED", "gauss_legendre", "layer_breakpoints",
-           "nodes_for_rtol", "layer_cutoff", "pole_breakpoints", "pole_distance", "rule", "stiff_margin",
-           "tail_fraction"]
+__all__ = ["GEOMETRIC_RATIO", "MAX_POLE_PANELS", "MIN_POLE_DISTANCE", "STIFF_COVERED", "gauss_legendre",
+           "graded_breakpoints", "layer_breakpoints", "nodes_for_rtol", "layer_cutoff", "pole_breakpoints",
+           "pole_distance", "rule", "stiff_margin", "tail_fraction"]
 
 #: most panels graded towards the pole (d (q^J − 1) ≥ 1 for d ≥ 1e-9 at J = 52)
 MAX_POLE_PANELS = 52
+
+#: the least pole distance (in ξ) the graded panels reach, all of them (:data:`MAX_POLE_PANELS`)
+MIN_POLE_DISTANCE = 1e-9
 
 
 #: μ2/μ1 up to which a light-made network counts as no stiffer than the original one (the issue's box,
@@ -115,8 +119,16 @@ def pole_breakpoints(e, k) -> np.ndarray:
     At distances d (q^j − 1), j = 1, 2, … from that face (d its distance to the pole, q =
     GEOMETRIC_RATIO) while inside the strip; nothing where the pole is farther than d (q − 1) ≥ 1.
     """
-    d, face = pole_distance(e, k)
-    d = np.maximum(d, 1e-300)
+    return graded_breakpoints(*pole_distance(e, k))
+
+
+def graded_breakpoints(d, face) -> np.ndarray:
+    """Panel ends graded geometrically towards ``face`` (0 or 1), the pole ``d`` beyond it, one row per point.
+
+    As :func:`pole_breakpoints`, for a distance and face given (the solver grades a point whose pole
+    the layer panels lose at the least distance the panels reach, :data:`MIN_POLE_DISTANCE`).
+    """
+    d = np.maximum(np.asarray(d, dtype=float), 1e-300)
     J = int(np.clip(np.ceil(np.log1p(1.0 / d.min(initial=np.inf)) / np.log(GEOMETRIC_RATIO)), 0, MAX_POLE_PANELS)) \
         if d.size and np.isfinite(d.min()) else 0
     if J == 0:
