@@ -138,7 +138,8 @@ def newton(rule: Rule, e, k, rtol: float, maxiter: int) -> Iterates:
     computed at the start and, for a point still iterating after ``NOISE_AFTER`` steps, at its
     iterate (the start's is far from it near a pole).  A step still shrinking is taken even
     below the bound: the bound may be far above the actual rounding, and the root is then found
-    as closely as rounding allows.  Status −3 where a step is not finite, −2 at ``maxiter``.
+    as closely as rounding allows.  Status −3 where a step is not finite, −2 at ``maxiter`` or
+    where s at a face falls within rounding of 0 (the step limit chasing a minimum at s ≤ 0).
     """
     m = rule.idx.size
     it = Iterates(np.array(e, dtype=float), np.array(k, dtype=float), np.full(m, -2), np.zeros(m, dtype=int),
@@ -172,7 +173,10 @@ def newton(rule: Rule, e, k, rtol: float, maxiter: int) -> Iterates:
             (np.abs(dk) <= 0.1 * rtol * np.abs(ka) + floor_k[act]) | stall_k)
         it.status[act[done]] = 0
         it.status[act[bad]] = -3
-        act = act[~(done | bad)]
+        # s at a face within rounding of 0: the rule's discrete minimum lies at s ≤ 0 (given up, −2)
+        s0, sH = 1.0 + it.e[act], 1.0 + it.e[act] - 2.0 * it.k[act]
+        lost = np.minimum(s0, sH) <= flexure.EPS * np.maximum(s0, sH)
+        act = act[~(done | bad | lost)]
         if act.size:
             S = rule.sums(it.e[act], it.k[act], act, noise=n + 1 >= NOISE_AFTER)
     return it
