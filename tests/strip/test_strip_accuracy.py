@@ -12,10 +12,14 @@ tests/strip/test_strip_limits.py):
   pole, halving the panels does not reach the tolerance) and interior points.
 
 Both curvature and mid-surface stretch within 1e-10 relative, and the solver's error estimate
-bounds the actual error.  At σ0 = 1 1/m and T = 1e6 s (α saturated and nearly uniform) the
-curvature rests on α's variation ~ (σ0 H/λ̄)/(A I0 T) ≈ 1e-9 of α itself, below what α's
-rounding leaves: there the error is what rounding allows (~1e-16 × A I0 T λ̄/(σ0 H)), and the
-test asks that the error estimate says so.
+bounds the actual error.  The strip curled harder and its neighbours (λ̄ 4–6, μ2 and σ0 a decade
+up) also at coarser tolerances: there the layer panels alone lose the pole (their discrete
+minimum lies at s ≤ 0) and the solver grades towards it a point Newton gave up on.
+
+At σ0 = 1 1/m and T = 1e6 s (α saturated and nearly uniform) the curvature rests on α's
+variation ~ (σ0 H/λ̄)/(A I0 T) ≈ 1e-9 of α itself, below what α's rounding leaves: there the
+error is what rounding allows (~1e-16 × A I0 T λ̄/(σ0 H)), and the test asks that the error
+estimate says so.
 """
 
 import functools
@@ -141,3 +145,37 @@ def test_light_stress_is_the_integral_of_the_light_made_share():
     assert float(L1[0]) == pytest.approx(quad(tau, 0, 1, args=(0.1,), epsabs=0, epsrel=1e-13)[0], rel=1e-12)
     assert float(L2[0]) == pytest.approx(quad(lambda x: x * tau(x, 0.1), 0, 1, epsabs=0, epsrel=1e-13)[0], rel=1e-12)
     assert float(L2[1]) == pytest.approx(0.5 * float(L1[1]), rel=1e-14)
+
+
+HARD = dict(BASE, stretch=5.0, H=8.58e-4, sigma0=9.54e4, T=1391.0, mu2=6.69e7)  # λ_H ≈ λ_0/13
+HARD_CURLS = [  # (changes to HARD, rtol): each gave status −2 with the layer panels alone
+    ({}, 1e-4), ({}, 1e-5),
+    (dict(stretch=4.0, mu2=6.69e8, sigma0=9.54e5), 1e-4),
+    (dict(mu2=6.69e8), 1e-3),
+    (dict(stretch=6.0), 1e-5),
+    (dict(mu2=6.69e8, sigma0=9.54e5), 1e-10),
+]
+
+
+def hard_label(v):
+    return ("-".join(f"{n}={v[n]:g}" for n in v) or "hard") if isinstance(v, dict) else f"rtol={v:g}"
+
+
+@functools.lru_cache(maxsize=None)
+def reference_of(items, guess):
+    """(curvature, stretch_mid, stretch_front) of the reference (cached: equal solutions give equal guesses)."""
+    curvature, stretch_mid, stretch_front, _ = reference.temporary_shape(guess=guess, dps=30, **dict(items))
+    return float(curvature), float(stretch_mid), float(stretch_front)
+
+
+@pytest.mark.parametrize(("change", "rtol"), HARD_CURLS, ids=hard_label)
+def test_hard_curl_matches_reference_at_every_tolerance(change, rtol):
+    p = dict(HARD, **change)
+    fast = temporary_shape_result(rtol=rtol, **p)
+    assert fast.status == 0
+    curvature, stretch_mid, stretch_front = reference_of(tuple(p.items()),
+                                                         (float(fast.stretch_front), float(fast.angle_per_length)))
+    err = abs(float(fast.curvature) - curvature)
+    assert err <= float(fast.error) <= 10 * rtol * abs(curvature)
+    assert abs(float(fast.stretch_mid) - stretch_mid) <= float(fast.stretch_error) + 1e-16 * stretch_mid
+    assert abs(float(fast.stretch_front) - stretch_front) <= 10 * rtol * stretch_front

@@ -10,7 +10,13 @@ Stages, each taking over the points the one before left (every point keeps its o
    networks (κ = 0): :func:`newton`.
 3. *Newton on the pole panels*: where the solution puts the pole of 1/s within two
    thicknesses of a face, the panels graded towards it are added and Newton continues from
-   there (a few steps); again if the pole moved closer than the grading assumed.
+   there (a few steps); again if the pole moved closer than the grading assumed.  A point
+   stage 2 gave up on with the pole that close (curled so hard that the layer panels do not
+   resolve the pole: their discrete minimum lies at s ≤ 0, and the step limit chases it until
+   s at the face is within rounding of 0 — λ̄ = 5, λ_H ≈ λ_0/13 at rtol 1e-4, the pole 0.006 H
+   away) is first solved again from the flat start on panels graded as close to the face as
+   they go (:data:`lasmp.strip.quadrature.MIN_POLE_DISTANCE`), then graded at its solution
+   like the others.
 4. *Error estimate*: one pass of the rule with two more nodes per panel; its Newton step from
    the solution is taken (it costs nothing more), and its size, the last Newton step, the
    bound on α past a layer's cut-off and the bound on what rounding moves the step by
@@ -221,7 +227,8 @@ class _Graded:
         self.prob, self.idx, self.rtol, self.n, self.maxiter = prob, rule.idx, rtol, n, maxiter
         self.rule, idx = rule, rule.idx
         self.neval = self.rule.neval.copy()
-        self.it = newton(self.rule, self.rule.flat(mean=True), np.zeros(idx.size), rtol, maxiter)
+        self.start = self.rule.flat(mean=True)
+        self.it = newton(self.rule, self.start, np.zeros(idx.size), rtol, maxiter)
         self.noise_e, self.noise_k = np.zeros(idx.size), np.zeros(idx.size)
 
     def resolve(self, rows, breaks) -> None:
@@ -235,7 +242,19 @@ class _Graded:
         self.neval[rows] += sub.neval
 
     def grade_to_pole(self) -> None:
-        """Stage 3: add panels graded towards the pole of 1/s where it is within 2 of a face."""
+        """Stage 3: add panels graded towards the pole of 1/s where it is within 2 of a face.
+
+        A point stage 2 gave up on with its pole that close (the layer panels do not resolve it: their
+        discrete minimum lies at s ≤ 0, and the step limit chases it) is first solved again from the
+        flat start on panels graded as close as they go (``MIN_POLE_DISTANCE``), then graded at its
+        solution as every other point.
+        """
+        d, face = quadrature.pole_distance(self.it.e, self.it.k)
+        lost = np.flatnonzero((self.it.status < 0) & (d < 2.0))
+        if lost.size:
+            self.it.e[lost], self.it.k[lost] = self.start[lost], 0.0
+            closest = quadrature.graded_breakpoints(np.full(lost.size, quadrature.MIN_POLE_DISTANCE), face[lost])
+            self.resolve(lost, np.concatenate([self.prob.breakpoints(self.idx[lost], self.rtol), closest], axis=1))
         used = np.full(self.idx.size, np.inf)
         for _ in range(MAX_REGRADINGS):
             d, _face = quadrature.pole_distance(self.it.e, self.it.k)
