@@ -68,19 +68,24 @@ def _skew(a):
     )
 
 
-def _vectors(what: str, name: str, value, k: int) -> np.ndarray:
-    """``value`` as k finite, non-zero 3-vectors, shape (k, 3), from one (3,) or k (k, 3)."""
-    given = as_numbers(name, value)
-    if given.shape not in ((3,), (k, 3)):
-        raise ValueError(f"{what}: parameter {name!r} has shape {given.shape}: must be (3,) (one vector for every "
-                         f"member) or ({k}, 3) (one per member)")
+def _vectors(what: str, name: str, value, k: int, *, unit: str = "", direction: bool = True,
+             each: tuple = ("vector", "member", "member")) -> np.ndarray:
+    """``value`` as k finite 3-vectors, shape (k, 3), from one (3,) or k (k, 3); non-zero if a ``direction``.
+
+    ``each``: (what one is, what it is for, what each of the k is) for the shape's message.
+    """
+    noun, every, per = each
     try:
-        check_range(name, given)
+        given = as_numbers(name, value)
+        if given.shape not in ((3,), (k, 3)):
+            raise ValueError(f"parameter {name!r} has shape {given.shape}: must be (3,) (one {noun} for every "
+                             f"{every}) or ({k}, 3) (one per {per})")
+        check_range(name, given, unit=unit)
     except ValueError as error:
         raise ValueError(f"{what}: {error}") from None
     vectors = np.broadcast_to(given, (k, 3))
-    zero = np.flatnonzero(~np.any(vectors != 0.0, axis=1))
-    if zero.size:
+    zero = np.flatnonzero(~np.any(vectors != 0.0, axis=1)) if direction else ()
+    if len(zero):
         raise ValueError(f"{what}: {name} of member {zero[0]} is the zero vector: a direction must have a length")
     return vectors
 
@@ -148,15 +153,9 @@ class NodalLoad:
             raise ValueError(f"NodalLoad: nodes has shape {self.nodes.shape}: must be a list of node indices, "
                              "shape (k,)")
         k = self.nodes.size
-        try:
-            given = as_numbers("forces", forces)
-            if given.shape not in ((3,), (k, 3)):
-                raise ValueError(f"parameter 'forces' has shape {given.shape}: must be (3,) (one force for every "
-                                 f"node) or ({k}, 3) (one per node of {self.nodes.tolist()})")
-            check_range("forces", given, unit="N")  # (NaN and ±inf: status 4 at the first increment before)
-        except ValueError as error:
-            raise ValueError(f"NodalLoad: {error}") from None
-        self.forces = np.broadcast_to(given, (k, 3)).copy()
+        # (NaN and ±inf forces: status 4 at the first increment before)
+        self.forces = _vectors("NodalLoad", "forces", forces, k, unit="N", direction=False,
+                               each=("force", "node", f"node of {self.nodes.tolist()}")).copy()
         self.depends_on = self.nodes[:, None]
 
     def force(self, x):
