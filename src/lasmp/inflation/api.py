@@ -14,7 +14,7 @@ from lasmp.inflation import blocks, kinematics
 from lasmp.inflation.assemble import METHODS
 from lasmp.inflation.problem import check, set_up
 from lasmp.inflation.result import STATUS, TemporaryRadiusResult
-from lasmp.params.checks import check_choice, check_range, check_tolerance, solver_settings
+from lasmp.params.checks import check_choice, check_plain_arrays, check_range, check_tolerance, solver_settings
 from lasmp.status import usable
 
 #: values of ``quadrature=`` (the first is the default)
@@ -177,6 +177,7 @@ def pressure_difference(geometry: str, ri, *, network: str = "total", model: str
     """
     check_choice("network", network, NETWORKS)
     check_choice("quadrature", quadrature, [q for q, m in METHODS.items() if m.integrator is not None])
+    check_plain_arrays({"ri": ri, **params}, program)  # (before ri becomes a plain array below)
     ri = check_range("ri", ri, lower=0.0, lower_inclusive=False, unit="m")
     rtol = check_tolerance("rtol", rtol)
     kw = dict(network=network, model=model, scene=scene, rtol=rtol, quadrature=quadrature)
@@ -227,6 +228,7 @@ def alpha_profile(geometry: str, depth, *, model: str = "general", scene=None, *
     numpy.ndarray
         α, shape of ``depth`` broadcast with the parameters.
     """
+    check_plain_arrays({"depth": depth, **params})  # (before depth becomes a plain array below)
     d = check_range("depth", depth, lower=0.0, upper=1.0)
     blocked = blocks.run(lambda q, _, ex: {"alpha": _alpha_profile(geometry, ex["depth"], model, scene, q)}, params,
                          extra={"depth": d}, check=lambda: check(geometry, model, scene, params))

@@ -23,7 +23,7 @@ from collections.abc import Callable, Mapping
 
 import numpy as np
 
-from lasmp.params.checks import broadcast_shape
+from lasmp.params.checks import broadcast_shape, check_plain_arrays
 
 #: points per block: its working set (the rule, the root search's arrays and the quadrature's
 #: temporaries, about 2 KB a point) is about 30 MB, and its Python overhead (a few thousand
@@ -128,10 +128,12 @@ def run(solve: Callable, params: Mapping, program=None, extra: Mapping | None = 
     Raises
     ------
     ValueError
-        If the arrays do not broadcast (naming each and its shape), whatever their size.
+        If the arrays do not broadcast (naming each and its shape), whatever their size; for a
+        masked array or xarray arguments on different dims (:func:`~lasmp.params.checks.check_plain_arrays`).
     """
     block = BLOCK if block is None else int(block)
     extra = dict(extra or {})
+    check_plain_arrays({**{n: v for n, v in params.items() if n not in WHOLE}, **extra}, program)
     if program is not None and (isinstance(program, (str, bytes, Mapping)) or
                                 not all(isinstance(s, Mapping) for s in program)):
         return None  # (the unblocked call says what is wrong with it)

@@ -22,8 +22,68 @@ def _fmt(value, unit: str) -> str:
     return f"{text} {unit}".rstrip()
 
 
+def check_unmasked(name: str, value) -> None:
+    """Refuse a masked array with masked elements: ``numpy.asarray`` drops the mask, so the values under
+    it would be solved for as if they were given (ValueError naming the parameter and the first index)."""
+    if np.ma.isMaskedArray(value) and np.ma.count_masked(value):
+        mask = np.ma.getmaskarray(value)
+        first = tuple(int(i) for i in np.argwhere(mask)[0])
+        raise ValueError(f"parameter {name!r} is a masked array with {int(mask.sum())} masked element(s) "
+                         f"(the first at index {first}): the solvers have no mask and would use the values "
+                         f"under it; drop those points or fill them (numpy.ma.filled)")
+
+
+def _dims(value):
+    """The dimension names of an xarray object (DataArray, Variable) of at least one axis, else None."""
+    if type(value).__module__.split(".")[0] == "xarray" and np.ndim(value) >= 1:
+        return tuple(getattr(value, "dims", ()))
+    return None
+
+
+def check_plain_arrays(named: Mapping, program=None) -> None:
+    """Refuse what numpy would read silently otherwise: masked elements, and xarray arrays on different dims.
+
+    The solvers broadcast their arguments by position, as numpy does.  Two DataArrays on different
+    dimensions (``T`` on ``"T"``, ``Rbar_i`` on ``"Rbar_i"``) would then be paired element by
+    element, not crossed as xarray would cross them; DataArrays on the same dims (in the same order)
+    mean the same either way and are accepted, as are plain arrays beside them.
+
+    Parameters
+    ----------
+    named : mapping
+        The call's arguments as given (name → value).
+    program : sequence of mapping, optional
+        Program stages, whose values count as ``program stage j: <key>``.
+
+    Raises
+    ------
+    ValueError
+        Naming the parameter with masked elements, or the labelled arguments and their dims, with
+        the two ways to say what is meant (``xarray.broadcast`` first, or numpy arrays shaped to
+        broadcast).
+    """
+    items = list(named.items())
+    if program is not None and not isinstance(program, (str, bytes, Mapping)):
+        items += [(f"program stage {j + 1}: {key}", value) for j, stage in enumerate(program)
+                  if isinstance(stage, Mapping) for key, value in stage.items()]
+    labelled = {}
+    for name, value in items:
+        check_unmasked(name, value)
+        dims = _dims(value)
+        if dims is not None:
+            labelled[name] = dims
+    if len(set(labelled.values())) > 1:
+        listed = ", ".join(f"{n} (dims {d})" for n, d in labelled.items())
+        raise ValueError(f"xarray arguments on different dimensions: {listed}. The solvers broadcast by "
+                         f"position, as numpy does, so these would be paired element by element; broadcast "
+                         f"them by name first (xarray.broadcast(...), then the same dims in the same order), "
+                         f"or pass numpy arrays shaped to broadcast (one axis each, e.g. x[:, None] and y[None, :])")
+
+
 def as_numbers(name: str, value) -> np.ndarray:
-    """``value`` as a float array, or a ValueError naming the parameter (None is not a number, not NaN)."""
+    """``value`` as a float array, or a ValueError naming the parameter (None is not a number, not NaN;
+    a masked array with masked elements is refused by :func:`check_unmasked`)."""
+    check_unmasked(name, value)
     try:
         raw = np.asarray(value)
         if raw.dtype.kind == "O":  # numpy would turn None into NaN: convert element by element

@@ -13,7 +13,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from lasmp.params.checks import broadcast_shape, solver_settings
+from lasmp.params.checks import broadcast_shape, check_plain_arrays, solver_settings
 from lasmp.params.vocabulary import as_float_array, check_value
 from lasmp.scene import resolve
 from lasmp.status import usable
@@ -90,6 +90,7 @@ def temporary_shape_result(*, stretch=None, H=None, I0=None, sigma0=None, A=None
     """
     rtol, maxiter = solver_settings(rtol, maxiter)[:2]
     given = {n: v for n, v in zip(KEYWORDS, (stretch, H, I0, sigma0, A, T, mu1, mu2)) if v is not None}
+    check_plain_arrays({**given, **params}, program)
     prob = set_up({**given, **params}, resolve(model, scene), mode, program)
     return solve_problem(prob, rtol, maxiter)
 
@@ -181,9 +182,10 @@ def recovered_shape_result(*, T_recovery, B=None, I0_recovery=None, sigma0_recov
     sc = resolve(model, scene)
     check_recovery_light(sc)
     given = {n: v for n, v in zip(KEYWORDS, (stretch, H, I0, sigma0, A, T, mu1, mu2)) if v is not None}
-    rec = {n: check_value(n, as_float_array(n, v)) for n, v in
-           (("T_recovery", T_recovery), ("B", B), ("I0_recovery", I0_recovery), ("sigma0_recovery", sigma0_recovery))
-           if v is not None}
+    rec = {n: v for n, v in (("T_recovery", T_recovery), ("B", B), ("I0_recovery", I0_recovery),
+                             ("sigma0_recovery", sigma0_recovery)) if v is not None}
+    check_plain_arrays({**given, **params, **rec}, program)
+    rec = {n: check_value(n, as_float_array(n, v)) for n, v in rec.items()}
     shape = broadcast_shape("the recovery light's", rec)
     programming = {**given, **params, **({"B": B} if B is not None else {})}  # a given B is the material's: both lights
     prob = set_up(programming, sc, mode, program, shape=shape)
