@@ -108,7 +108,7 @@ def test_pressure_difference_checks_its_tolerance():
 
 
 def test_bad_choices():
-    with pytest.raises(ValueError, match="geometry 'sphere'.*allowed values: 'cylinder', 'ball'"):
+    with pytest.raises(ValueError, match=r"geometry 'sphere' is not allowed; allowed values: 'cylinder', 'ball'$"):
         temporary_radius("sphere")
     with pytest.raises(ValueError, match="model 'simpel'.*did you mean 'simple'"):
         temporary_radius("ball", model="simpel")

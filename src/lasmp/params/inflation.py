@@ -17,7 +17,7 @@ from collections.abc import Iterable, Mapping
 import numpy as np
 
 from lasmp.geometries import GEOMETRIES as _REGISTRY
-from lasmp.params.checks import broadcast_shape, check_schedule_or_T, suggest
+from lasmp.params.checks import broadcast_shape, check_choice, check_schedule_or_T, suggest
 from lasmp.params.vocabulary import RBAR_RATIO, as_float_array, check_value, parameters
 
 __all__ = ["GEOMETRIES", "MECHANICS", "RBAR_RATIO", "defaults", "dimension", "inflation_parameters",
@@ -35,10 +35,11 @@ _ORDER = ("Ri", "Ro", "Rbar_i")
 
 def dimension(geometry: str) -> int:
     """k = 2 for the cylinder, 3 for the ball."""
-    _REGISTRY.check(geometry)
     if geometry not in GEOMETRIES:
-        raise ValueError(f"geometry {geometry!r} is not a hollow body; allowed values: "
-                         f"{', '.join(repr(g) for g in GEOMETRIES)}")
+        if geometry in _REGISTRY:  # a registered geometry of another family (the strip)
+            raise ValueError(f"geometry {geometry!r} is not a hollow body; allowed values: "
+                             f"{', '.join(repr(g) for g in GEOMETRIES)}")
+        check_choice("geometry", geometry, GEOMETRIES)  # (the hollow bodies only: the strip is refused above)
     return _REGISTRY[geometry].k
 
 
