@@ -26,7 +26,8 @@ import numpy as np
 from lasmp.params.checks import broadcast_shape, check_plain_arrays
 
 #: points per block: its working set (the rule, the root search's arrays and the quadrature's
-#: temporaries, about 2 KB a point) is about 30 MB, and its Python overhead (a few thousand
+#: temporaries, about 2 KB a point) is about 35 MB (measured at 1e7 points: about 40 MB above the
+#: outputs, README "Scale / performance"), and its Python overhead (a few thousand
 #: NumPy calls) is below 0.1 µs a point
 BLOCK = 16384
 
