@@ -162,6 +162,15 @@ def test_a_mask_lights_only_its_folds():
     ({"recovery": {"I_recovery": -3.0, "T_recovery": 1.0}}, r"parameter 'I_recovery' = -3 W/m\^2 is out of range"),
     ({"recovery": -np.inf}, r"parameter 'T_recovery' = -inf s is out of range"),  # (+inf: complete cleavage)
     ({"recovery": {"T_recovery": 1.0, "steps": 0}}, r"recovery steps = 0 is not allowed: must be an integer >= 1"),
+    # (inf was an OverflowError, None a TypeError)
+    ({"recovery": {"T_recovery": 1.0, "steps": np.inf}}, r"recovery steps = inf is not allowed: must be an integer >= 1"),
+    ({"recovery": {"T_recovery": 1.0, "steps": None}}, r"recovery steps = None is not allowed: must be an integer >= 1"),
+    # one number each (a list was a TypeError from float(), a string one from numpy's isposinf)
+    ({"light": {"T": [1.0, 2.0]}}, r"parameter 'T' = \[1.0, 2.0\] is not allowed: must be one number"),
+    ({"stages": [{"I0": [1.0, 2.0]}]}, r"parameter 'I0' = \[1.0, 2.0\] is not allowed: must be one number"),
+    ({"stages": [{"load_factor": [0.5, 1.0]}]}, r"parameter 'stage 0: load_factor' = \[0.5, 1.0\] is not allowed: "
+                                                r"must be one number"),
+    ({"recovery": {"T_recovery": "600"}}, r"parameter 'T_recovery' = '600' is not a number"),
     ({"light": {"mask": {"folds": []}}}, r"mask 'folds' = \[\] is empty: name at least one element \(the folds are "
                                          r"numbered 0 … 3\)"),
     ({"light": {"mask": {"folds": [1, 4]}}}, r"mask 'folds': element 4 is out of range: the folds are numbered 0 … 3"),

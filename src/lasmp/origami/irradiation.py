@@ -79,11 +79,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from lasmp.origami.lighting import (  # noqa: F401  (re-exported: the input of the light)
-    LIGHT_PARAMETERS, REACTIVE_FAMILIES, RECOVERY_PARAMETERS, Light, Recovery, Stage, lit_elements,
+    LIGHT_PARAMETERS, REACTIVE_FAMILIES, RECOVERY_PARAMETERS, Light, Recovery, Stage, light_value, lit_elements,
 )
-from lasmp.params.checks import check_range
+from lasmp.params.checks import check_number, check_range
 from lasmp.photochem import check_doses
-from lasmp.params.vocabulary import check_value
 
 #: Gauss–Legendre nodes per interval of the thickness quadrature
 NODES_PER_INTERVAL = 8
@@ -321,11 +320,9 @@ def programme(problem, families: Mapping[str, object], reactive: Sequence[str], 
     sizes = {n: len(families[REACTIVE_FAMILIES[n]].connectivity) for n in reactive}
     filled, lit = [], []
     for k, stage in enumerate(map(Stage.coerce, stages)):
-        eps = float(check_range(f"stage {k}: load_factor", stage.load_factor))
-        if not np.isfinite(eps):
-            raise ValueError(f"stage {k}: load_factor = {eps} is not allowed: must be finite")
-        T = values["T"] if stage.T is None else float(check_value("T", stage.T))
-        I0 = values["I0"] if stage.I0 is None else float(check_value("I0", stage.I0))
+        eps = check_number(f"stage {k}: load_factor", stage.load_factor)  # (one finite number)
+        T = values["T"] if stage.T is None else light_value("T", stage.T)
+        I0 = values["I0"] if stage.I0 is None else light_value("I0", stage.I0)
         filled.append(Stage(eps, T, stage.mask, I0))
         lit.append(lit_elements(light.mask if stage.mask is None else stage.mask, sizes))
     # the largest photo-dose at the lit face: formation (and a kinetics law's cleavage) of an element lit in

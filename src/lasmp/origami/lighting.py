@@ -13,7 +13,7 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from lasmp.params.checks import suggest
+from lasmp.params.checks import check_count, check_number, suggest
 from lasmp.params.vocabulary import check_value, parameters
 
 #: scene ``light_reactive`` value → the element family it names
@@ -30,17 +30,20 @@ def origami_defaults(names=LIGHT_PARAMETERS) -> dict:
     return {n: (None if n == "K2" else declared[n].default_for("origami")) for n in names}
 
 
+def light_value(name: str, value) -> float:
+    """One value of the light (a cycle's, or a stage's): one number (a list or a string was a TypeError),
+    in the vocabulary's range; T_recovery may be ∞ (complete cleavage)."""
+    number = check_number(name, value, finite=False)
+    if name == "T_recovery" and np.isposinf(number):
+        return number
+    return float(check_value(name, number))
+
+
 def _resolve(given: Mapping, names) -> dict:
-    """``given`` completed with the defaults and range-checked (vocabulary); T_recovery may be ∞."""
+    """``given`` completed with the defaults and range-checked (:func:`light_value`)."""
     out = origami_defaults(names)
     out.update({n: v for n, v in given.items() if v is not None})
-    for name, value in out.items():
-        if value is None:
-            continue
-        if name == "T_recovery" and np.isposinf(value):
-            continue  # complete cleavage
-        out[name] = float(check_value(name, value))
-    return out
+    return {name: None if value is None else light_value(name, value) for name, value in out.items()}
 
 
 @dataclass(frozen=True)
@@ -90,7 +93,7 @@ class Light:
         """Every parameter's value: given, else the default (K2: ``problem.Kstar``), range-checked."""
         out = _resolve({n: getattr(self, n) for n in LIGHT_PARAMETERS}, LIGHT_PARAMETERS)
         if out["K2"] is None:
-            out["K2"] = float(check_value("K2", problem.Kstar))
+            out["K2"] = light_value("K2", problem.Kstar)
         return out
 
 
@@ -134,9 +137,10 @@ class Recovery:
 
     def values(self) -> dict:
         out = _resolve({n: getattr(self, n) for n in RECOVERY_PARAMETERS}, RECOVERY_PARAMETERS)
-        if isinstance(self.steps, bool) or int(self.steps) != self.steps or self.steps < 1:
-            raise ValueError(f"recovery steps = {self.steps!r} is not allowed: must be an integer >= 1")
-        out["steps"] = int(self.steps)
+        try:  # (inf was an OverflowError, None or a list a TypeError)
+            out["steps"] = check_count("steps", self.steps, 1)
+        except ValueError:
+            raise ValueError(f"recovery steps = {self.steps!r} is not allowed: must be an integer >= 1") from None
         return out
 
 
