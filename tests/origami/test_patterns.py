@@ -101,6 +101,21 @@ def test_a_bad_load_or_angle_is_named_in_the_users_units(name, kwargs, words):
         assert w in str(info.value)
 
 
+@pytest.mark.parametrize("name, key", [
+    ("bird", "R"), ("bird", "L"), ("bird", "force"), ("beelze", "R3"), ("beelze", "alpha"), ("beelze_n", "R2"),
+    ("beelze_n", "moment"), ("kresling", "D"), ("kresling", "force"), ("miura", "a"), ("miura", "force"),
+    ("miura", "bending_ratio"), ("miura", "sector_angle"), ("miura", "KF"), ("bird", "Kstar"), ("bird", "theta1"),
+])
+def test_a_pattern_parameter_is_one_number(name, key):
+    """A list where a pattern takes one number is refused by name (it was a TypeError from the pattern's
+    arithmetic, or for Kstar one from the cycle)."""
+    with pytest.raises(ValueError, match=rf"parameter '{key}' = \[1.0, 2.0\] is not allowed: must be one number"):
+        PATTERNS[name](**{key: [1.0, 2.0]})
+    if key == "KF":  # (miura multiplied the text by its bending ratio)
+        with pytest.raises(ValueError, match=r"parameter 'KF' = 'x' is not a number"):
+            PATTERNS[name](KF="x")
+
+
 def test_path_options_are_checked_where_the_problem_is_built():
     """A pattern's (or a FOLD entry's) path options are checked when the problem is made — a study refuses
     them at planning — and the cycle's own options by the same check."""

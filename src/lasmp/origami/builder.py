@@ -25,7 +25,7 @@ from lasmp.origami.controls import PATH_OPTIONS
 from lasmp.origami.loads import check_loads
 from lasmp.origami.problem import OrigamiProblem
 from lasmp.origami.structure import Structure, build_structure
-from lasmp.params.checks import check_count, check_range, suggest  # (check_count: used by the patterns)
+from lasmp.params.checks import check_count, check_number, suggest  # (check_count: used by the patterns)
 from lasmp.params.origami import BAR_AREA, THETA1, THETA2, table_4_1
 
 #: material keywords a pattern accepts (theta1, theta2 in degrees there)
@@ -66,9 +66,12 @@ class Materials:
         """These materials with the given ones replacing them (``theta1``, ``theta2`` in degrees)."""
         # the linear zone's ends in the degrees given (the structure checks them again, in rad)
         if theta1 is not None:
-            check_range("theta1", theta1, lower=0.0, upper=180.0, upper_inclusive=False, unit="deg")
+            check_number("theta1", theta1, lower=0.0, upper=180.0, upper_inclusive=False, unit="deg")
         if theta2 is not None:
-            check_range("theta2", theta2, lower=180.0, upper=360.0, lower_inclusive=False, unit="deg")
+            check_number("theta2", theta2, lower=180.0, upper=360.0, lower_inclusive=False, unit="deg")
+        for name, value in (("mu", mu), ("KF", KF), ("area", area)):  # one number each (the structure checks
+            if value is not None:                                      # the range; a pattern may use them first)
+                check_number(name, value)
         m = Materials(
             mu=self.mu if mu is None else mu,
             KF=self.KF if KF is None else KF,
@@ -77,7 +80,7 @@ class Materials:
             theta1=self.theta1 if theta1 is None else np.radians(theta1),
             theta2=self.theta2 if theta2 is None else np.radians(theta2),
         )
-        check_range("Kstar", m.Kstar, lower=0.0, unit="N")
+        check_number("Kstar", m.Kstar, lower=0.0, unit="N")  # (a list reached the cycle as a TypeError)
         return m
 
     def as_dict(self) -> dict:
@@ -99,14 +102,15 @@ def solver_options(initial_step, **extra) -> dict:
 
 
 def check_positive(unit: str = "m", **values) -> None:
-    """Each of ``values`` (name → value) must be > 0 (a length, a force, …)."""
+    """Each of ``values`` (name → value) must be one number > 0 (a length, a force, …; a list was a TypeError
+    where the pattern computed with it)."""
     for name, value in values.items():
-        check_range(name, value, lower=0.0, lower_inclusive=False, unit=unit)
+        check_number(name, value, lower=0.0, lower_inclusive=False, unit=unit)
 
 
 def check_angle(name: str, value, upper: float) -> None:
-    """An angle (deg) strictly between 0 and ``upper``."""
-    check_range(name, value, lower=0.0, upper=upper, lower_inclusive=False, upper_inclusive=False, unit="deg")
+    """An angle (deg): one number strictly between 0 and ``upper``."""
+    check_number(name, value, lower=0.0, upper=upper, lower_inclusive=False, upper_inclusive=False, unit="deg")
 
 
 class PatternBuilder:

@@ -8,7 +8,7 @@ from lasmp.origami.builder import Materials, PatternBuilder, check_angle, check_
 from lasmp.origami.loads import ArmFollowerLoad
 from lasmp.origami.patterns import pattern
 from lasmp.origami.problem import ArmAngleOffset, OrigamiProblem
-from lasmp.params.checks import check_range
+from lasmp.params.checks import check_number
 
 
 @pattern(Materials.table_4_1("beelze"))
@@ -71,7 +71,7 @@ def beelze(
     """
     b = PatternBuilder.registered("beelze", initial_step=initial_step, **options)
     check_positive(R1=R1, R2=R2, R3=R3)
-    check_range("force", force, lower=0.0, unit="N")
+    check_number("force", force, lower=0.0, unit="N")
     check_angle("alpha", alpha, 180.0)
     a = np.radians(alpha)
     nodes = np.array([

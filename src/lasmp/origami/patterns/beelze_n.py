@@ -8,7 +8,7 @@ from lasmp.origami.builder import Materials, PatternBuilder, check_count, check_
 from lasmp.origami.loads import ArmFollowerLoad
 from lasmp.origami.patterns import pattern
 from lasmp.origami.problem import ArmAngleOffset, OrigamiProblem
-from lasmp.params.checks import check_range
+from lasmp.params.checks import check_number
 
 
 @pattern(Materials.table_4_1("beelze_n"))
@@ -71,9 +71,9 @@ def beelze_n(
     supports = [(N + i, 1, 1, 1) for i in range(N)] + [(c, 1, 1, 1)]
     s = b.structure(nodes, panels, supports)
     if force is None:
-        f = float(check_range("moment", moment, lower=0.0, unit="N m")) / R2
+        f = check_number("moment", moment, lower=0.0, unit="N m") / R2
     else:
-        f = float(check_range("force", force, lower=0.0, unit="N"))
+        f = check_number("force", force, lower=0.0, unit="N")
     tangential = np.column_stack([-np.sin(phi), np.cos(phi), np.zeros(N)])
     load = ArmFollowerLoad(np.arange(N, 2 * N), np.arange(N), tangential, np.full(N, f), nodes, [0.0, 0.0, 1.0])
     return b.problem(s, loads=(load,), response=ArmAngleOffset(N, c, 0),

@@ -8,7 +8,7 @@ from lasmp.origami.builder import Materials, PatternBuilder, check_positive
 from lasmp.origami.loads import PanelFollowerLoad
 from lasmp.origami.patterns import pattern
 from lasmp.origami.problem import FoldAngleOffset, OrigamiProblem, fold_sign
-from lasmp.params.checks import check_range
+from lasmp.params.checks import check_number
 
 
 @pattern(Materials.table_4_1("bird"))
@@ -49,9 +49,9 @@ def bird(
     """
     b = PatternBuilder.registered("bird", initial_step=initial_step, **options)
     check_positive(R=R, L=L)
-    check_range("offset", offset, lower=0.0, unit="deg")
+    check_number("offset", offset, lower=0.0, unit="deg")
     if force is not None:
-        check_range("force", force, lower=0.0, unit="N")
+        check_number("force", force, lower=0.0, unit="N")
     nodes = np.array([[R, 0.0, 0.0], [0.0, L / 2, 0.0], [-R, 0.0, 0.0], [0.0, -L / 2, 0.0]])
     panels = [(0, 1, 3), (1, 2, 3)]
     supports = [(1, 1, 1, 1), (2, 1, 1, 1), (3, 1, 1, 1)]

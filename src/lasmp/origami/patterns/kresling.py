@@ -8,7 +8,7 @@ from lasmp.origami.builder import Materials, PatternBuilder, check_count, check_
 from lasmp.origami.loads import NodalLoad
 from lasmp.origami.patterns import pattern
 from lasmp.origami.problem import OrigamiProblem, RelativeHeight
-from lasmp.params.checks import check_range
+from lasmp.params.checks import check_number
 
 
 @pattern(Materials.table_4_1("kresling"))
@@ -52,7 +52,7 @@ def kresling(
     b = PatternBuilder.registered("kresling", initial_step=initial_step, **options)
     L, n = check_count("layers", layers, 2), check_count("nodes_per_layer", nodes_per_layer, 4)
     check_positive(D=D, h=h)
-    check_range("force", force, unit="N")  # (downwards; a negative one pulls the tower up)
+    check_number("force", force, unit="N")  # (downwards; a negative one pulls the tower up)
     phi = 2 * np.pi * np.arange(n) / n
     ring = np.column_stack([0.5 * D * np.cos(phi), 0.5 * D * np.sin(phi), np.zeros(n)])
     nodes = np.vstack([ring + [0.0, 0.0, r * h] for r in range(L)])
