@@ -102,6 +102,46 @@ def test_displacement_control_needs_a_free_dof():
         DisplacementControl(truss(), control_dof=6)
 
 
+@pytest.mark.parametrize("dof, message", [
+    (2.7, r"parameter 'control_dof' = 2.7 is out of range: must be an integer >= 0"),  # (was truncated to 2)
+    (True, r"parameter 'control_dof' = True is out of range: must be an integer >= 0"),  # (was DOF 1)
+    ([2], r"parameter 'control_dof' = \[2\] is out of range: must be an integer >= 0"),  # (was a TypeError)
+])
+def test_the_controlled_dof_is_an_integer(dof, message):
+    with pytest.raises(ValueError, match=message):
+        follow_path(truss(), control="displacement", control_dof=dof, target=-0.01, initial_step=0.005)
+
+
+def test_a_controlled_dof_needs_displacement_control():
+    """control_dof beside a load-factor control was ignored without a word (the path was MGDCM's)."""
+    with pytest.raises(ValueError, match=r"control_dof = 8 is given but control = 'mgdcm' follows the load factor"):
+        follow_path(truss(), control_dof=8)
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"target": [0.5, 1.0]}, r"parameter 'target' = \[0.5, 1.0\] is not allowed: must be one number"),
+    ({"load_factor0": [0.0]}, r"parameter 'load_factor0' = \[0.0\] is not allowed: must be one number"),
+])
+def test_the_path_ends_are_one_number_each(kwargs, message):
+    with pytest.raises(ValueError, match=message):  # (a TypeError in the control's comparison before)
+        follow_path(truss(), **kwargs)
+
+
+def test_counts_given_as_text_are_used_as_checked():
+    """"3" passed check_count and reached range() as text (a TypeError); a problem's options keep the checked values."""
+    path = follow_path(truss(), max_increments="3", max_iterations="25")
+    assert path.status == status.code("origami", "max_increments") and len(path.load_factor) == 4
+    assert patterns.bird(max_increments="3").solver_options["max_increments"] == 3
+
+
+def test_a_problem_is_not_a_model():
+    with pytest.raises(ValueError, match=r"model is a OrigamiProblem, not a Model \(an OrigamiProblem: pass "
+                                         r"problem.model\(\)\)"):
+        follow_path(patterns.bird())
+    with pytest.raises(ValueError, match=r"model is a str, not a Model"):
+        equilibrate("bird", None, 0.0)
+
+
 def test_status_codes_come_from_the_project_table():
     assert STATUS_MESSAGES == status.messages("origami")
     assert set(STATUS_MESSAGES) == {0, 1, 2, 3, 4}

@@ -97,8 +97,7 @@ def solver_options(initial_step, **extra) -> dict:
     given = {k: v for k, v in extra.items() if v is not None}
     from lasmp.origami.controls import check_path_options  # (a problem's options are checked where it is built)
 
-    check_path_options(initial_step=initial_step, **given)
-    return {"initial_step": float(initial_step), **given}
+    return check_path_options(initial_step=initial_step, **given)  # (as checked: "5" increments as 5)
 
 
 def check_positive(unit: str = "m", **values) -> None:

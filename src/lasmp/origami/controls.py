@@ -143,12 +143,16 @@ class DisplacementControl(PathControl):
 
     def __init__(self, model, control_dof=None):
         super().__init__(model, control_dof)
+        from lasmp.params.checks import check_count
+
         free = model.free
-        if control_dof is None or int(control_dof) not in set(free.tolist()):
+        # an integer (2.7 was truncated to 2, True taken as 1, [3] a TypeError), and a free DOF
+        dof = None if control_dof is None else check_count("control_dof", control_dof, 0)
+        if dof is None or dof not in set(free.tolist()):
             raise ValueError(
                 f"control_dof {control_dof!r} must be a free DOF index (3·node + axis) for control='displacement'"
             )
-        self.c = int(np.searchsorted(free, int(control_dof)))
+        self.c = int(np.searchsorted(free, dof))
 
     def position(self, u, load_factor):
         return u[self.c]
@@ -175,7 +179,7 @@ class Landing(PathControl):
         return 0.0
 
 
-def check_path_options(**options) -> None:
+def check_path_options(**options) -> dict:
     """Check the values of path options (any of :data:`lasmp.origami.controls.PATH_OPTIONS`, as given).
 
     One check for :func:`lasmp.origami.mgdcm.follow_path` and for the problems that carry options (patterns, FOLD
@@ -186,12 +190,17 @@ def check_path_options(**options) -> None:
     ``rtol_force`` and ``rtol_displacement`` are relative tolerances in [1e-15, 0.1]
     (:func:`lasmp.params.checks.check_tolerance`).
 
+    Returns
+    -------
+    dict
+        The options as checked: counts as int (``"5"`` as 5), tolerances and ``initial_step`` as float.
+
     Raises
     ------
     ValueError
         Naming the option, its value and what is allowed.
     """
-    from lasmp.params.checks import check_choice, check_count, check_range, check_tolerance
+    from lasmp.params.checks import check_choice, check_count, check_number, check_tolerance
 
     control = CONTROLS.check(options.get("control", "mgdcm"), "control")
     if CONTROLS[control].ends_on_load_factor:  # Δε0, a load-factor step: (0, 1], as the patterns always had it
@@ -200,7 +209,7 @@ def check_path_options(**options) -> None:
         step = {"unit": "m"}
     checks = {
         "control": lambda v: v,  # (checked above)
-        "initial_step": lambda v: check_range("initial_step", v, lower=0.0, lower_inclusive=False, **step),
+        "initial_step": lambda v: check_number("initial_step", v, lower=0.0, lower_inclusive=False, **step),
         "max_increments": lambda v: check_count("max_increments", v, 1),
         "max_iterations": lambda v: check_count("max_iterations", v, 1),
         "max_cutbacks": lambda v: check_count("max_cutbacks", v, 0),
@@ -209,5 +218,4 @@ def check_path_options(**options) -> None:
         "rtol_displacement": lambda v: check_tolerance("rtol_displacement", v),
         "linear_solver": lambda v: check_choice("linear_solver", v, SOLVERS),
     }
-    for name, value in options.items():
-        checks[name](value)
+    return {name: checks[name](value) for name, value in options.items()}

@@ -21,7 +21,7 @@ from scipy.sparse.linalg import splu
 from lasmp import status as _status
 from lasmp.origami.controls import check_path_options
 from lasmp.origami.linear import SingularTangent, make_solver
-from lasmp.params.checks import check_count, check_finite_vector, check_range
+from lasmp.params.checks import check_count, check_finite_vector, check_number
 
 #: status codes of the origami solvers (:mod:`lasmp.status`)
 OK = _status.CONVERGED
@@ -177,6 +177,15 @@ class EquilibriumResult:
         return STATUS_MESSAGES[self.status]
 
 
+def check_model(model) -> None:
+    """Refuse what has not a model's interface (``free``, ``state``, ``expand``): an ``OrigamiProblem`` or a
+    pattern's name was an AttributeError deep in the solve."""
+    if not all(hasattr(model, a) for a in ("free", "state", "expand")):
+        hint = " (an OrigamiProblem: pass problem.model())" if hasattr(model, "structure") else ""
+        raise ValueError(f"model is a {type(model).__name__}, not a Model{hint}: build one with "
+                         "lasmp.origami.Model(structure, loads)")
+
+
 def start_state(model, u0, reference_angles):
     """The start of a solve, checked: displacements (n_dofs,) [m] (zero if ``u0`` is None) and the
     reference hinge angles [rad] as floats (None if not given).
@@ -219,8 +228,9 @@ def equilibrate(model, u0, load_factor, *, reference_angles=None, max_iterations
         For a bad start, load factor, iteration limit, tolerance or solver name, naming it
         (:func:`lasmp.origami.controls.check_path_options`).
     """
-    check_range("load_factor", load_factor)
-    check_count("max_iterations", max_iterations, 0)
+    check_model(model)
+    load_factor = check_number("load_factor", load_factor)  # (one number: a list was a TypeError in the product)
+    max_iterations = check_count("max_iterations", max_iterations, 0)
     check_path_options(rtol_force=rtol_force, rtol_displacement=rtol_displacement, linear_solver=linear_solver)
     free = model.free
     u_full, reference_angles = start_state(model, u0, reference_angles)

@@ -54,10 +54,11 @@ from lasmp.origami.controls import (  # noqa: F401 (PATH_OPTIONS, check_path_opt
 )
 from lasmp.origami.equilibrium import (  # noqa: F401  (re-exported: the path API)
     MAX_INCREMENTS, NON_FINITE, NOT_CONVERGED, OK, SINGULAR, STATUS_MESSAGES, EquilibriumResult, Failure,
-    check_loaded, check_tangent, converged, equilibrate, factorize, force_scale, residual_state, start_state,
+    check_loaded, check_model, check_tangent, converged, equilibrate, factorize, force_scale, residual_state,
+    start_state,
 )
 from lasmp.origami.linear import SingularTangent, make_solver
-from lasmp.params.checks import check_count, check_range
+from lasmp.params.checks import check_number
 
 #: one line per converged increment and per finished path (INFO; WARNING when it failed): a job's log
 #: shows a long cycle as it goes (workflow/scripts/job.py configures it), a library call prints nothing unless asked
@@ -227,11 +228,19 @@ def follow_path(
         For a bad start, target or option (naming it), or a model with no load or with every
         force on a fixed DOF (:func:`~lasmp.origami.equilibrium.check_loaded`).
     """
-    check_range("target", target)  # (finite: a path cannot reach ±inf)
-    check_range("load_factor0", load_factor0)
-    check_path_options(control=control, initial_step=initial_step, max_increments=max_increments,
-                       max_iterations=max_iterations, max_cutbacks=max_cutbacks, rtol_force=rtol_force,
-                       rtol_displacement=rtol_displacement, linear_solver=linear_solver)
+    check_model(model)
+    target = check_number("target", target)  # (one finite number: a path cannot reach ±inf)
+    load_factor0 = check_number("load_factor0", load_factor0)
+    # the options as checked ("5" increments reached range() as text)
+    checked = check_path_options(control=control, initial_step=initial_step, max_increments=max_increments,
+                                 max_iterations=max_iterations, max_cutbacks=max_cutbacks, rtol_force=rtol_force,
+                                 rtol_displacement=rtol_displacement, linear_solver=linear_solver)
+    initial_step, max_increments, max_iterations, max_cutbacks, rtol_force, rtol_displacement = (
+        checked[k] for k in ("initial_step", "max_increments", "max_iterations", "max_cutbacks", "rtol_force",
+                             "rtol_displacement"))
+    if control_dof is not None and CONTROLS[control].ends_on_load_factor:
+        raise ValueError(f"control_dof = {control_dof!r} is given but control = {control!r} follows the load factor: "
+                         "control_dof is the DOF of control='displacement'")
     strategy = make_control(control, model, control_dof)
     free = model.free
 
