@@ -89,6 +89,25 @@ def test_indices_flags_and_moduli_are_checked_not_truncated(panels, supports, kw
         build_structure(QUAD, panels, supports, **{"mu": 1e9, **kwargs})
 
 
+@pytest.mark.parametrize("nodes, panels, supports, kwargs, match", [
+    # each was a TypeError, unpacking's ValueError or numpy's conversion message, naming nothing of the input
+    ([["a", 0, 0]] * 4, [(0, 1, 2)], FIX_ALL, {}, r"parameter 'nodes' = .* is not a number or an array of numbers"),
+    ([[0, 0, 0], [1, 0]], [(0, 1, 2)], FIX_ALL, {}, r"parameter 'nodes' = .* is not a number"),
+    (QUAD, None, FIX_ALL, {}, r"panels = None is not allowed: give a list of rows"),
+    (QUAD, [(0, 1, 2)], None, {}, r"supports = None is not allowed: give a list of rows"),
+    (QUAD, [(0, 1, 2)], [5], {}, r"supports row 0 = 5 is not allowed: give a sequence"),
+    (QUAD, [(0, 1, 2)], FIX_ALL, {"extra_bars": [(0, 1, 2)]}, r"extra_bars row 0 = \(0, 1, 2\) is not allowed: "
+                                                               r"give 2 entries"),
+    (QUAD, [(0, 1, 2)], FIX_ALL, {"bend_edges": None}, r"bend_edges = None is not allowed: give a list of rows"),
+    # (the same panel twice made three folds between coincident triangles)
+    (QUAD, [(0, 1, 2), (2, 0, 1)], FIX_ALL, {}, r"panel 1 \(2, 0, 1\) has the nodes of panel 0 \(0, 1, 2\): "
+                                               r"give each panel once"),
+])
+def test_malformed_nodes_panels_supports_and_edge_lists_are_named(nodes, panels, supports, kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        build_structure(nodes, panels, supports, **{"mu": 1e9, **kwargs})
+
+
 def test_integral_floats_and_bool_flags_are_indices_and_flags():
     a = build_structure(QUAD, [(0, 1, 2), (0, 2, 3)], [(0, 1, 1, 1), (1, True, False, 1), (3, 1, 1, 1)], mu=1e9)
     b = build_structure(QUAD, np.array([[0.0, 1.0, 2.0], [0.0, 2.0, 3.0]]),

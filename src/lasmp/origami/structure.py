@@ -187,6 +187,19 @@ def _plain(seq) -> tuple:
     return tuple(v.item() if isinstance(v, np.generic) else v for v in seq)
 
 
+def _rows(what: str, value, size: int | None = None) -> list:
+    """``value`` as a list of rows, each a sequence (of ``size`` entries if given): None, a number or a mapping
+    was a TypeError or unpacking's ValueError naming nothing."""
+    if isinstance(value, (str, bytes, dict)) or not hasattr(value, "__iter__"):
+        raise ValueError(f"{what} = {value!r:.80} is not allowed: give a list of rows")
+    rows = list(value)
+    for r, row in enumerate(rows):
+        if not isinstance(row, (list, tuple, np.ndarray)) or (size is not None and len(row) != size):
+            form = "a sequence" if size is None else f"{size} entries"
+            raise ValueError(f"{what} row {r} = {row!r:.80} is not allowed: give {form}")
+    return rows
+
+
 def _support_flags(where: str, flags) -> np.ndarray:
     """A support row's (fix_x, fix_y, fix_z): each 0 or 1 (False or True); 0.5 or "no" is not a flag."""
     out = np.zeros(3, dtype=bool)
@@ -303,7 +316,7 @@ def build_structure(
         Naming the node, panel, support row or option at fault.
     """
     check_choice("scheme", scheme, SCHEMES)
-    nodes = np.array(nodes, dtype=float)
+    nodes = as_numbers("nodes", nodes)  # (text, ragged rows, complex: numpy's own errors before)
     if nodes.ndim != 2 or nodes.shape[1] != 3 or nodes.shape[0] == 0:
         raise ValueError(f"nodes must have shape (n_nodes, 3); got {nodes.shape}")
     if not np.all(np.isfinite(nodes)):
@@ -318,7 +331,7 @@ def build_structure(
     theta2 = check_number("theta2", theta2, lower=np.pi, upper=2 * np.pi, lower_inclusive=False, unit="rad")
     n_nodes = nodes.shape[0]
 
-    given_panels, panels = panels, []
+    given_panels, panels = _rows("panels", panels), []
     for p, panel in enumerate(given_panels):
         if not isinstance(panel, (list, tuple, np.ndarray)) or np.ndim(panel) != 1:
             raise ValueError(f"panel {p} = {panel!r} is not allowed: give its node indices in order around it")
@@ -331,6 +344,9 @@ def build_structure(
             raise ValueError(f"panel {p} {panel} has fewer than 3 nodes")
         if len(set(panel)) != len(panel):
             raise ValueError(f"panel {p} {panel} repeats a node")
+        same = next((q for q in range(p) if set(panels[q]) == set(panel)), None)
+        if same is not None:  # (two panels on one node set made folds between coincident triangles)
+            raise ValueError(f"panel {p} {panel} has the nodes of panel {same} {panels[same]}: give each panel once")
         tris = _panel_triangles(p, panel, nodes, scheme, new_nodes, n_nodes)
         triangles += tris
         triangle_panel += [p] * len(tris)
@@ -346,7 +362,7 @@ def build_structure(
             j, k, i = int(tri[a]), int(tri[(a + 1) % 3]), int(tri[(a + 2) % 3])
             edge_use.setdefault((min(j, k), max(j, k)), []).append((t, i, j, k))
     bars = list(edge_use)
-    for b, (u, v) in enumerate(extra_bars):
+    for b, (u, v) in enumerate(_rows("extra_bars", extra_bars, 2)):
         u, v = (int(w) for w in node_indices(f"extra bar {b} ({u}, {v})", [u, v], n_nodes))
         if u == v:
             raise ValueError(f"extra bar {b} ({u}, {v}) joins a node to itself")
@@ -360,7 +376,7 @@ def build_structure(
         raise ValueError(f"bar {b} {tuple(bars[b])} has zero length: its nodes coincide")
 
     bend_set = set()
-    for b, (u, v) in enumerate(bend_edges):
+    for b, (u, v) in enumerate(_rows("bend_edges", bend_edges, 2)):
         u, v = (int(w) for w in node_indices(f"bend edge {b} ({u}, {v})", [u, v], n_nodes))
         key = (min(u, v), max(u, v))
         if len(edge_use.get(key, ())) != 2:
@@ -392,7 +408,7 @@ def build_structure(
     modulus = np.concatenate([np.full(n_folds, float(KF)), np.full(len(bends), float(KB))])
 
     fixed = np.zeros((nodes.shape[0], 3), dtype=bool)
-    for r, row in enumerate(supports):
+    for r, row in enumerate(_rows("supports", supports)):
         row = _plain(row)
         if len(row) != 4:
             raise ValueError(f"support row {r} {row} must be (node, fix_x, fix_y, fix_z)")
