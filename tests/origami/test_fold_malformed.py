@@ -120,6 +120,23 @@ def test_the_same_from_a_file_on_disk_and_bad_json(tmp_path):
         fold.read(path)
 
 
+def test_a_file_that_cannot_be_read_and_numbers_beyond_the_floats_are_named(tmp_path):
+    """A missing file or a directory were OSErrors from pathlib, bytes that are no UTF-8 a UnicodeDecodeError
+    naming no file, and an integer beyond the largest float (JSON allows it) an OverflowError from math.isfinite."""
+    with pytest.raises(ValueError, match=r"FOLD file .*nope.fold: cannot be read \(No such file or directory\)"):
+        fold.read(tmp_path / "nope.fold")
+    with pytest.raises(ValueError, match=r"FOLD file .*: cannot be read \(Is a directory\)"):
+        fold.read(tmp_path)
+    path = tmp_path / "binary.fold"
+    path.write_bytes(b"\xff\xfe{}")
+    with pytest.raises(ValueError, match=r"FOLD file .*binary.fold: not UTF-8 text"):
+        fold.read(path)
+    path.write_text('{"frame_unit": "m", "vertices_coords": [[0, 0], [1, 1' + "0" * 400 + '], [0, 1]], '
+                    '"faces_vertices": [[0, 1, 2]]}')
+    with pytest.raises(ValueError, match=r"vertices_coords\[1\]: expected finite numbers"):
+        fold.read(path)
+
+
 def test_bad_options_and_problem_inputs():
     with pytest.raises(ValueError, match="fold_angles"):
         fold.read(BASE, fold_angles="maybe")

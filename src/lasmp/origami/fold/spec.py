@@ -9,6 +9,7 @@ not the key frame) and what was expected, e.g.::
 from __future__ import annotations
 
 import json
+import sys
 import math
 import os
 from collections.abc import Mapping
@@ -48,6 +49,10 @@ def load(source) -> dict:
         data = json.loads(path.read_text(encoding="utf-8"))
     except json.JSONDecodeError as err:
         raise ValueError(f"FOLD file {path}: not valid JSON ({err})") from None
+    except UnicodeDecodeError as err:  # (a ValueError naming no file)
+        raise ValueError(f"FOLD file {path}: not UTF-8 text ({err.reason} at byte {err.start})") from None
+    except OSError as err:  # (a missing file, a directory: as a study's entry says it)
+        raise ValueError(f"FOLD file {path}: cannot be read ({err.strerror or err})") from None
     if not isinstance(data, dict):
         raise ValueError(f"FOLD file {path}: the top level must be a JSON object, got {type(data).__name__}")
     return data
@@ -160,7 +165,7 @@ def check_coords(props, frame=0) -> np.ndarray:
     for v, c in enumerate(coords):
         if not isinstance(c, list) or len(c) not in (2, 3) or not all(_is_number(a) for a in c):
             raise fold_error("vertices_coords", v, frame, f"expected [x, y] or [x, y, z] (numbers), got {c!r}")
-        if not all(math.isfinite(a) for a in c):
+        if not all(abs(a) <= sys.float_info.max for a in c):  # (NaN, ±inf, and an int beyond the floats)
             raise fold_error("vertices_coords", v, frame, f"expected finite numbers, got {c!r}")
         out[v, : len(c)] = c
     return out
@@ -199,7 +204,7 @@ def check_per_edge(props, field, n_edges, frame=0, *, kind):
     for e, value in enumerate(rows):
         if kind == "str" and not isinstance(value, str):
             raise fold_error(field, e, frame, f"expected a string, got {value!r}")
-        if kind == "number" and value is not None and not (_is_number(value) and math.isfinite(value)):
+        if kind == "number" and value is not None and not (_is_number(value) and abs(value) <= sys.float_info.max):
             raise fold_error(field, e, frame, f"expected a finite number (degrees) or null, got {value!r}")
     return rows
 
