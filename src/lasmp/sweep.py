@@ -67,8 +67,13 @@ def sweep_values(name: str, spec) -> np.ndarray:
         if spacing == "log":
             check_range(f"sweep.{name}.start", start, lower=0.0, lower_inclusive=False)
             check_range(f"sweep.{name}.stop", stop, lower=0.0, lower_inclusive=False)
-            return np.geomspace(start, stop, num)
-        return np.linspace(start, stop, num)
+            values = np.geomspace(start, stop, num)
+        else:
+            values = np.linspace(start, stop, num)
+        if np.any(np.diff(values) == 0):  # (monotone: start == stop, or ends too close for num doubles)
+            raise ValueError(f"sweep.{name} = {dict(spec)} gives repeated values ({values[1:][np.diff(values) == 0][0]:g}); "
+                             "each value must appear once: give start != stop, or num: 1")
+        return values
     if isinstance(spec, (list, tuple)) and spec:
         values = np.array([real(f"sweep.{name}[{i}]", v) for i, v in enumerate(spec)])
         if len(np.unique(values)) != len(values):

@@ -24,6 +24,10 @@ def test_sweep_values_lists_and_ranges():
         ({"start": 0, "stop": 1, "nmu": 3}, r"unknown key 'nmu' \(did you mean 'num'\?\)"),
         ({"start": 0, "stop": 1}, r"missing 'num'"),
         ([1, 1], r"repeated values"),
+        # (a range of equal ends gave the same value num times: a coordinate with repeated labels)
+        ({"start": 5.0, "stop": 5.0, "num": 3}, r"sweep.T = \{'start': 5.0, 'stop': 5.0, 'num': 3\} gives repeated "
+                                                r"values \(5\); each value must appear once"),
+        ({"start": 1.0, "stop": 1.0 + 1e-15, "num": 20, "spacing": "log"}, r"gives repeated values"),
         ([], r"non-empty list"),
         (["ten"], r"sweep.T\[0\] = 'ten' is not a number"),
     ],
