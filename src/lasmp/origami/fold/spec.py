@@ -9,9 +9,9 @@ not the key frame) and what was expected, e.g.::
 from __future__ import annotations
 
 import json
-import sys
 import math
 import os
+import sys
 from collections.abc import Mapping
 from pathlib import Path
 
