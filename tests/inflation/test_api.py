@@ -211,3 +211,22 @@ def test_a_nan_parameter_is_said_to_be_no_number():
         temporary_radius_result("cylinder", mu1=float("nan"))
     with pytest.raises(ValueError, match=r"parameter 'mu' = nan is out of range: must be >= 0 \(NaN is no number\)"):
         check_range("mu", float("nan"), lower=0.0)
+
+
+@pytest.mark.parametrize("T", [np.datetime64("2020-01-01"), np.timedelta64(600, "s"), [600.0, True], [[600.0], [np.True_]],
+                               np.array([600.0, "600"], dtype=object)],
+                         ids=["date", "duration", "list with True", "nested np.True_", "object text"])
+def test_dates_durations_and_flags_in_lists_are_no_numbers(T):
+    # numpy read a date as its days since 1970, a duration as its count, True in a list as 1.0 and an object
+    # array's text as its number: each was solved for as a time in seconds
+    with pytest.raises(ValueError, match=r"parameter 'T' = .* is not a number or an array of numbers"):
+        temporary_radius_result("cylinder", T=T)
+
+
+def test_a_complex_array_is_refused_without_numpy_s_warning():
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # (numpy's ComplexWarning came first, from the blocks' gathering)
+        with pytest.raises(ValueError, match=r"parameter 'Ri' = array\(\[0.03\+0.j\]\) is not a number"):
+            temporary_radius_result("cylinder", Ri=np.array([0.03 + 0j]))

@@ -147,3 +147,11 @@ def test_the_uniaxial_refusal_names_only_the_light_there_is():
     # saturated programming has no light to name, only the cleaving light: no '(; ' left over
     with pytest.raises(ValueError, match=r"back face \(cleaving light I0_recovery = 1000 W/m\^2, "):
         recovered_shape_result(T_recovery=600.0, mode="uniaxial", model="simple")
+
+
+def test_a_date_or_a_flag_in_a_list_is_no_number():
+    # numpy read a duration as its count and True in a list as 1.0: solved for as a time and a stretch
+    with pytest.raises(ValueError, match=r"parameter 'T' = .* is not a number or an array of numbers"):
+        temporary_shape_result(T=np.timedelta64(600, "s"))
+    with pytest.raises(ValueError, match=r"parameter 'stretch' = \[1.5, True\] is not a number or an array of numbers"):
+        temporary_shape_result(stretch=[1.5, True])

@@ -34,18 +34,27 @@ BLOCK = 16384
 WHOLE = ("schedule",)
 
 
+def _float(value) -> np.ndarray:
+    """``value`` as a float array; TypeError for a complex one (numpy would warn and drop its imaginary part:
+    the call's checks refuse it)."""
+    value = np.asarray(value)
+    if value.dtype.kind == "c":
+        raise TypeError
+    return value.astype(float)
+
+
 def _arrays(params: Mapping, program, extra: Mapping):
     """The call's per-point arguments as arrays, keyed by where they go; None if one is not numeric."""
     out = {}
     try:
         for name, value in params.items():
             if name not in WHOLE:
-                out[("param", name)] = np.asarray(value, dtype=float)
+                out[("param", name)] = _float(value)
         for j, stage in enumerate(program or ()):
             for key, value in stage.items():
-                out[("stage", j, key)] = np.asarray(value, dtype=float)
+                out[("stage", j, key)] = _float(value)
         for name, value in extra.items():
-            out[("extra", name)] = np.asarray(value, dtype=float)
+            out[("extra", name)] = _float(value)
     except (TypeError, ValueError, AttributeError, OverflowError):
         return None
     return out

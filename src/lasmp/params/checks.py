@@ -80,6 +80,19 @@ def check_plain_arrays(named: Mapping, program=None) -> None:
                          f"or pass numpy arrays shaped to broadcast (one axis each, e.g. x[:, None] and y[None, :])")
 
 
+def _real(x) -> float:
+    """One element of an object array as a float: not True, a text, bytes, a date or a duration (``float`` or
+    numpy takes them)."""
+    if isinstance(x, (bool, np.bool_, str, bytes, np.datetime64, np.timedelta64)):
+        raise TypeError
+    return float(x)
+
+
+def _has_flag(items) -> bool:
+    """Whether a (nested) list or tuple holds True or False anywhere."""
+    return any(isinstance(x, (bool, np.bool_)) or isinstance(x, (list, tuple)) and _has_flag(x) for x in items)
+
+
 def as_numbers(name: str, value) -> np.ndarray:
     """``value`` as a float array, or a ValueError naming the parameter (None is not a number, not NaN;
     a masked array with masked elements is refused by :func:`check_unmasked`)."""
@@ -87,9 +100,12 @@ def as_numbers(name: str, value) -> np.ndarray:
     try:
         raw = np.asarray(value)
         if raw.dtype.kind == "O":  # numpy would turn None into NaN: convert element by element
-            return np.vectorize(float, otypes=[float])(raw) if raw.size else raw.astype(float)
-        if raw.dtype.kind in "bcUS":  # (True is no length, 1+2j no real number, "600" no number: numpy
-            raise TypeError          # would take 1.0, and the text; a config's "1e5" is converted by sweep.real)
+            return np.vectorize(_real, otypes=[float])(raw) if raw.size else raw.astype(float)
+        if raw.dtype.kind in "bcUSmMV":  # (True is no length, 1+2j no real number, "600" no number, a date or
+            raise TypeError             # duration no SI value: numpy would take 1.0, the text, days since 1970;
+                                        # a config's "1e5" is converted by sweep.real)
+        if isinstance(value, (list, tuple)) and _has_flag(value):  # [600.0, True]: numpy reads True as 1.0
+            raise TypeError
         return raw.astype(float)
     except OverflowError:  # (a Python int beyond the largest float, 10**400)
         raise ValueError(f"parameter {name!r} = {value!r} is beyond the largest float ({np.finfo(float).max:.3g})") from None
