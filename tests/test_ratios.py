@@ -45,3 +45,20 @@ def test_where_measured_needs_a_fixed_change_larger_than_its_error_either_way():
     out = ratios.where_measured(np.full(4, 0.5), [True, True, True, False], fixed=[-0.1, 1e-3, 5e-4, 0.1],
                                 error=[1e-3, 1e-3, 1e-3, 1e-3])
     assert out[0] == 0.5 and np.all(np.isnan(out[1:]))
+
+
+@pytest.mark.parametrize("bad", [None, "1.2", True, 1 + 2j, 10**400, {"a": 1}, np.timedelta64(5, "s")],
+                         ids=["None", "text", "True", "complex", "huge int", "dict", "duration"])
+def test_a_ratio_of_no_number_names_the_argument(bad):
+    # None gave NaN, "1.2" and True were taken as numbers, the others raised numpy's TypeError or
+    # OverflowError (and inflation.recovery_ratio numpy.maximum's)
+    with pytest.raises(ValueError, match=r"parameter 'temporary' = .* is not a number|'temporary' = .* largest float"):
+        ratios.fixity(bad, 2.0, 1.0)
+    with pytest.raises(ValueError, match=r"parameter 'recovered' = .* is not a number|'recovered' = .* largest float"):
+        ratios.recovery_ratio(1.5, bad, 1.0)
+    with pytest.raises(ValueError, match=r"parameter 'ri_temp' = .* is not a number|'ri_temp' = .* largest float"):
+        inflation.recovery_ratio(bad, 0.045, 0.03)
+    with pytest.raises(ValueError, match=r"parameter 'Rbar_i' = .* is not a number|'Rbar_i' = .* largest float"):
+        inflation.fixity(0.06, 0.03, bad)
+    with pytest.raises(ValueError, match=r"parameter 'stretch_programmed' = .* is not a number|.* largest float"):
+        strip.fixity(1.25, bad)

@@ -15,6 +15,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from lasmp.params.checks import as_numbers
+
 
 def _ratio(numerator, denominator):
     numerator, denominator = np.asarray(numerator, dtype=float), np.asarray(denominator, dtype=float)
@@ -33,12 +35,25 @@ def where_measured(ratio, usable, fixed=None, error=None):
 
 
 def fixity(temporary, loaded, original):
-    """(r_temp − r_orig)/(r_loaded − r_orig) [-]; NaN where r_loaded = r_orig.  Broadcasts."""
-    original = np.asarray(original, dtype=float)
-    return _ratio(np.asarray(temporary, dtype=float) - original, np.asarray(loaded, dtype=float) - original)
+    """(r_temp − r_orig)/(r_loaded − r_orig) [-]; NaN where r_loaded = r_orig.  Broadcasts.
+
+    Raises
+    ------
+    ValueError
+        Naming the argument that is not a number or an array of numbers (None, a text, True:
+        :func:`lasmp.params.checks.as_numbers`); NaN is taken (a failed shape's), and gives NaN.
+    """
+    original = as_numbers("original", original)
+    return _ratio(as_numbers("temporary", temporary) - original, as_numbers("loaded", loaded) - original)
 
 
 def recovery_ratio(temporary, recovered, original):
-    """(r_temp − r_rec)/(r_temp − r_orig) [-]: 0 none, 1 back to the original shape; NaN where r_temp = r_orig."""
-    temporary = np.asarray(temporary, dtype=float)
-    return _ratio(temporary - np.asarray(recovered, dtype=float), temporary - np.asarray(original, dtype=float))
+    """(r_temp − r_rec)/(r_temp − r_orig) [-]: 0 none, 1 back to the original shape; NaN where r_temp = r_orig.
+
+    Raises
+    ------
+    ValueError
+        As :func:`fixity`.
+    """
+    temporary = as_numbers("temporary", temporary)
+    return _ratio(temporary - as_numbers("recovered", recovered), temporary - as_numbers("original", original))
