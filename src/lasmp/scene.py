@@ -287,7 +287,7 @@ class Scene(Mapping):
 
 def scene_for_model(model: str) -> Scene:
     """The named scene that a solver's ``model=`` stands for (``model`` is an alias of ``scene``)."""
-    if model not in NAMED:
+    if not isinstance(model, str) or model not in NAMED:  # (a mapping is unhashable: scene= takes one)
         raise ValueError(
             f"model {model!r} is not allowed{suggest(model, NAMED)}; allowed values: "
             f"{', '.join(repr(n) for n in NAMED)}"

@@ -230,3 +230,21 @@ def test_a_complex_array_is_refused_without_numpy_s_warning():
         warnings.simplefilter("error")  # (numpy's ComplexWarning came first, from the blocks' gathering)
         with pytest.raises(ValueError, match=r"parameter 'Ri' = array\(\[0.03\+0.j\]\) is not a number"):
             temporary_radius_result("cylinder", Ri=np.array([0.03 + 0j]))
+
+
+def test_solver_counts_given_as_text_or_too_large_are_refused():
+    # maxiter="3" was read as 3; nodes=10**30 raised OverflowError from int(), deep in the quadrature
+    with pytest.raises(ValueError, match=r"parameter 'maxiter' = '3' is out of range: must be an integer >= 1"):
+        temporary_radius_result("cylinder", maxiter="3")
+    with pytest.raises(ValueError, match=r"parameter 'nodes' = 10{30} is out of range: must be an integer >= 1 "
+                                         r"and <= 1000".replace("10{30}", str(10**30))):
+        temporary_radius_result("cylinder", nodes=10**30)
+    with pytest.raises(ValueError, match=r"parameter 'nodes' = 1001 is out of range: must be an integer >= 1 and <= 1000"):
+        temporary_radius_result("cylinder", nodes=1001)
+
+
+def test_a_mapping_given_as_model_is_named():
+    # model= of a mapping raised "TypeError: unhashable type: 'dict'" (a mapping of options is a scene=)
+    with pytest.raises(ValueError, match=r"model \{'photochemistry': 'saturated'\} is not allowed; allowed values: "
+                                         r"'general', 'simple'"):
+        temporary_radius_result("cylinder", model={"photochemistry": "saturated"})

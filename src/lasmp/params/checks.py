@@ -190,22 +190,25 @@ def check_range(
     return arr
 
 
-def check_count(name: str, value, minimum: int) -> int:
-    """``value`` as an int, which it must be (an integral float is taken), and ≥ ``minimum`` (cells, rings, limits).
+def check_count(name: str, value, minimum: int, maximum: int | None = None) -> int:
+    """``value`` as an int, which it must be (an integral float is taken), ≥ ``minimum`` (cells, rings, limits)
+    and, if given, ≤ ``maximum``.
 
     Raises
     ------
     ValueError
-        Naming the parameter and its value (a bool, NaN, ±inf, a fraction or a non-number included).
+        Naming the parameter and its value (a bool, a text such as "3", NaN, ±inf, a fraction or a
+        non-number included).
     """
-    message = f"parameter {name!r} = {value!r} is out of range: must be an integer >= {minimum}"
-    if isinstance(value, (bool, np.bool_)) or np.ndim(value) != 0:
+    message = (f"parameter {name!r} = {value!r} is out of range: must be an integer >= {minimum}"
+               + ("" if maximum is None else f" and <= {maximum}"))
+    if isinstance(value, (bool, np.bool_, str, bytes)) or np.ndim(value) != 0:
         raise ValueError(message)
     try:
         number = float(value)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise ValueError(message) from None
-    if not np.isfinite(number) or number != int(number) or number < minimum:
+    if not np.isfinite(number) or number != int(number) or number < minimum or maximum is not None and number > maximum:
         raise ValueError(message)
     return int(number)
 
@@ -250,11 +253,16 @@ def check_tolerance(name: str, value) -> float:
     return float(check_range(name, value, lower=1e-15, upper=0.1))
 
 
+#: most Gauss–Legendre nodes per panel ``nodes=`` may ask for: 1000 cost seconds a point (10**30 overflowed
+#: a C long, 10**4 did not end in minutes), where 16 give double precision on the panels
+MAX_NODES = 1000
+
+
 def solver_settings(rtol, maxiter=None, nodes=None, time_rtol=None) -> tuple:
     """A solver call's settings, checked and converted: (rtol, maxiter, nodes, time_rtol).
 
     ``rtol`` and ``time_rtol`` (None: rtol's) are tolerances (:func:`check_tolerance`); ``maxiter``
-    (iterations, ≥ 1) and ``nodes`` (Gauss–Legendre nodes per panel, ≥ 1) integers or None.
+    (iterations, ≥ 1) and ``nodes`` (Gauss–Legendre nodes per panel, 1 to :data:`MAX_NODES`) integers or None.
 
     Raises
     ------
@@ -264,7 +272,7 @@ def solver_settings(rtol, maxiter=None, nodes=None, time_rtol=None) -> tuple:
     """
     return (check_tolerance("rtol", rtol),
             None if maxiter is None else check_count("maxiter", maxiter, 1),
-            None if nodes is None else check_count("nodes", nodes, 1),
+            None if nodes is None else check_count("nodes", nodes, 1, MAX_NODES),
             None if time_rtol is None else check_tolerance("time_rtol", time_rtol))
 
 

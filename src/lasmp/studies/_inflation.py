@@ -19,7 +19,7 @@ from collections.abc import Mapping
 import numpy as np
 
 from lasmp.params import vocabulary
-from lasmp.params.checks import solver_settings
+from lasmp.params.checks import MAX_NODES, solver_settings
 from lasmp.params.inflation import GEOMETRIES
 from lasmp.scene import NAMED as NAMED_SCENES
 from lasmp.studies._base import StudyKind, provenance_attrs
@@ -47,7 +47,7 @@ DEFAULTS = {"rtol": 1e-10, "fixed": {}, "sweep": {}, "scenes": {}, "description"
 #: the config schema of the solver settings a kind may take (InflationStudy.solver_keys)
 SOLVER_SCHEMA = {
     "nodes": {"description": "Gauss-Legendre nodes per panel (default from rtol; more for a strongly bleaching "
-                             "coupled material)", "type": "integer", "minimum": 1},
+                             "coupled material)", "type": "integer", "minimum": 1, "maximum": MAX_NODES},
     "time_rtol": {"description": "tolerance of the time integrations (current recovery light, coupled "
                                  "extinction; default rtol)", "$ref": "#/$defs/real"},
 }
