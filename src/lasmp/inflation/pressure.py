@@ -26,7 +26,24 @@ from __future__ import annotations
 import numpy as np
 
 
-def network_pressure(k: int, mu, ak, c, W):
+def _log_stretches(k: int, ak, c, W, rik):
+    """ln λo and ln λi − ln λo of a network stress-free at a (see :func:`network_pressure`).
+
+    log1p keeps ri → a accurate; where the network is compressed to ri^k < a^k/2 (c < −a^k/2)
+    1 + c/(a^k + W) cancels, so there the logs are taken of ratios of ``rik`` = ri^k itself (given
+    by the caller without cancellation): from a^k/ri^k ~ 1e6 on, 1 + c/a^k kept under 1e-10 of its
+    digits and the root of a body irradiated at R̄i/Ri = 1e14 came out at Ri with status 0.
+    """
+    lo = c / (ak + W)
+    di = c * W / (ak * (rik + W))  # λi^k/λo^k − 1
+    with np.errstate(divide="ignore", invalid="ignore"):
+        outer = np.log((rik + W) / (ak + W))
+        log_lo = np.where(lo > -0.5, np.log1p(np.maximum(lo, -0.5)), outer) / k
+        dlog = np.where(di > -0.5, np.log1p(np.maximum(di, -0.5)), np.log(rik / ak) - outer) / k
+    return log_lo, dlog
+
+
+def network_pressure(k: int, mu, ak, c, W, rik=None):
     """Pressure difference [Pa] of one uniform network, closed form.
 
     Parameters
@@ -41,11 +58,12 @@ def network_pressure(k: int, mu, ak, c, W):
         ri^k − a^k [m^k] (negative when the body is smaller than stress-free).
     W : array_like
         Wall measure Ro^k − Ri^k [m^k].
+    rik : array_like, optional
+        ri^k [m^k] (default a^k + c), for a network compressed far below a (:func:`_log_stretches`).
     """
     ak = np.asarray(ak, dtype=float)
     c = np.asarray(c, dtype=float)
-    log_lo = np.log1p(c / (ak + W)) / k  # ln λo
-    dlog = np.log1p(c * W / (ak * (ak + c + W))) / k  # ln λi − ln λo
+    log_lo, dlog = _log_stretches(k, ak, c, W, ak + c if rik is None else rik)  # ln λo, ln λi − ln λo
     total = 0.0
     for m in (2 - 2 * k, 2 - k):
         if m == 0:
@@ -55,7 +73,7 @@ def network_pressure(k: int, mu, ak, c, W):
     return (k - 1) * np.asarray(mu, dtype=float) * total
 
 
-def network_pressure_slope(k: int, mu, ak, c, W):
+def network_pressure_slope(k: int, mu, ak, c, W, rik=None):
     """d/dc of :func:`network_pressure` [Pa/m^k], closed form.
 
     With λi^k = (a^k + c)/a^k = ri^k/a^k and λo^k = ro^k/(a^k + W), dλ/dc = λ/(k r^k), so
@@ -63,16 +81,23 @@ def network_pressure_slope(k: int, mu, ak, c, W):
         dΔP/dc = (k − 1) μ/k [G(λi)/ri^k − G(λo)/ro^k],   G(λ) = λ F'(λ) = λ^{2−2k} + λ^{2−k}.
 
     Same arguments as :func:`network_pressure`.  (Only Newton's step and the error
-    estimate use it, so the difference of the two terms needs no special care.)
+    estimate use it.)  Where the network is compressed (c < −a^k/2) and the wall is thin against
+    ri^k the two terms cancel: there each power is taken as one difference,
+    λi^m/ri^k − λo^m/ro^k = λo^m/ro^k · expm1(m (ln λi − ln λo) + ln(ro^k/ri^k)) (a slope off
+    by 1e-4 stopped Newton 2e-9 from the root of a ball at R̄i/Ri = 1e6 with status 0).
     """
     ak = np.asarray(ak, dtype=float)
     c = np.asarray(c, dtype=float)
-    rik = ak + c
+    rik = ak + c if rik is None else rik
     rok = rik + W
+    log_lo, dlog = _log_stretches(k, ak, c, W, rik)
     terms = []
-    for log_l, rk in ((np.log1p(c / ak) / k, rik), (np.log1p(c / (ak + W)) / k, rok)):
+    for log_l, rk in ((log_lo + dlog, rik), (log_lo, rok)):
         terms.append((np.exp((2 - 2 * k) * log_l) + np.exp((2 - k) * log_l)) / rk)
-    return (k - 1) / k * np.asarray(mu, dtype=float) * (terms[0] - terms[1])
+    with np.errstate(divide="ignore", invalid="ignore"):
+        shift = np.log1p(W / rik)  # ln(ro^k/ri^k)
+        apart = sum(np.exp(m * log_lo) * np.expm1(m * dlog + shift) for m in (2 - 2 * k, 2 - k)) / rok
+    return (k - 1) / k * np.asarray(mu, dtype=float) * np.where(c < -0.5 * ak, apart, terms[0] - terms[1])
 
 
 def root_k(k: int, t):

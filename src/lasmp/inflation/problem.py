@@ -91,7 +91,7 @@ class Problem:
         (:func:`lasmp.inflation.pressure.network_pressure`); with ``slope`` also dΔP/du [Pa]
         (dc/du = d(ri^k)/du, a is fixed).
         """
-        args = (self.k, mu, ak, c, self.p["W"][idx])
+        args = (self.k, mu, ak, c, self.p["W"][idx], self.inner_power(u, idx))  # (ri^k: no cancellation)
         if not slope:
             return network_pressure(*args)
         return network_pressure(*args), network_pressure_slope(*args) * self.inner_power_slope(u, idx)
