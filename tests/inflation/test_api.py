@@ -211,3 +211,40 @@ def test_a_nan_parameter_is_said_to_be_no_number():
         temporary_radius_result("cylinder", mu1=float("nan"))
     with pytest.raises(ValueError, match=r"parameter 'mu' = nan is out of range: must be >= 0 \(NaN is no number\)"):
         check_range("mu", float("nan"), lower=0.0)
+
+
+@pytest.mark.parametrize("T", [np.datetime64("2020-01-01"), np.timedelta64(600, "s"), [600.0, True], [[600.0], [np.True_]],
+                               np.array([600.0, "600"], dtype=object)],
+                         ids=["date", "duration", "list with True", "nested np.True_", "object text"])
+def test_dates_durations_and_flags_in_lists_are_no_numbers(T):
+    # numpy read a date as its days since 1970, a duration as its count, True in a list as 1.0 and an object
+    # array's text as its number: each was solved for as a time in seconds
+    with pytest.raises(ValueError, match=r"parameter 'T' = .* is not a number or an array of numbers"):
+        temporary_radius_result("cylinder", T=T)
+
+
+def test_a_complex_array_is_refused_without_numpy_s_warning():
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # (numpy's ComplexWarning came first, from the blocks' gathering)
+        with pytest.raises(ValueError, match=r"parameter 'Ri' = array\(\[0.03\+0.j\]\) is not a number"):
+            temporary_radius_result("cylinder", Ri=np.array([0.03 + 0j]))
+
+
+def test_solver_counts_given_as_text_or_too_large_are_refused():
+    # maxiter="3" was read as 3; nodes=10**30 raised OverflowError from int(), deep in the quadrature
+    with pytest.raises(ValueError, match=r"parameter 'maxiter' = '3' is out of range: must be an integer >= 1"):
+        temporary_radius_result("cylinder", maxiter="3")
+    with pytest.raises(ValueError, match=r"parameter 'nodes' = 10{30} is out of range: must be an integer >= 1 "
+                                         r"and <= 1000".replace("10{30}", str(10**30))):
+        temporary_radius_result("cylinder", nodes=10**30)
+    with pytest.raises(ValueError, match=r"parameter 'nodes' = 1001 is out of range: must be an integer >= 1 and <= 1000"):
+        temporary_radius_result("cylinder", nodes=1001)
+
+
+def test_a_mapping_given_as_model_is_named():
+    # model= of a mapping raised "TypeError: unhashable type: 'dict'" (a mapping of options is a scene=)
+    with pytest.raises(ValueError, match=r"model \{'photochemistry': 'saturated'\} is not allowed; allowed values: "
+                                         r"'general', 'simple'"):
+        temporary_radius_result("cylinder", model={"photochemistry": "saturated"})

@@ -80,6 +80,19 @@ def check_plain_arrays(named: Mapping, program=None) -> None:
                          f"or pass numpy arrays shaped to broadcast (one axis each, e.g. x[:, None] and y[None, :])")
 
 
+def _real(x) -> float:
+    """One element of an object array as a float: not True, a text, bytes, a date or a duration (``float`` or
+    numpy takes them)."""
+    if isinstance(x, (bool, np.bool_, str, bytes, np.datetime64, np.timedelta64)):
+        raise TypeError
+    return float(x)
+
+
+def _has_flag(items) -> bool:
+    """Whether a (nested) list or tuple holds True or False anywhere."""
+    return any(isinstance(x, (bool, np.bool_)) or isinstance(x, (list, tuple)) and _has_flag(x) for x in items)
+
+
 def as_numbers(name: str, value) -> np.ndarray:
     """``value`` as a float array, or a ValueError naming the parameter (None is not a number, not NaN;
     a masked array with masked elements is refused by :func:`check_unmasked`)."""
@@ -87,9 +100,12 @@ def as_numbers(name: str, value) -> np.ndarray:
     try:
         raw = np.asarray(value)
         if raw.dtype.kind == "O":  # numpy would turn None into NaN: convert element by element
-            return np.vectorize(float, otypes=[float])(raw) if raw.size else raw.astype(float)
-        if raw.dtype.kind in "bcUS":  # (True is no length, 1+2j no real number, "600" no number: numpy
-            raise TypeError          # would take 1.0, and the text; a config's "1e5" is converted by sweep.real)
+            return np.vectorize(_real, otypes=[float])(raw) if raw.size else raw.astype(float)
+        if raw.dtype.kind in "bcUSmMV":  # (True is no length, 1+2j no real number, "600" no number, a date or
+            raise TypeError             # duration no SI value: numpy would take 1.0, the text, days since 1970;
+                                        # a config's "1e5" is converted by sweep.real)
+        if isinstance(value, (list, tuple)) and _has_flag(value):  # [600.0, True]: numpy reads True as 1.0
+            raise TypeError
         return raw.astype(float)
     except OverflowError:  # (a Python int beyond the largest float, 10**400)
         raise ValueError(f"parameter {name!r} = {value!r} is beyond the largest float ({np.finfo(float).max:.3g})") from None
@@ -174,22 +190,25 @@ def check_range(
     return arr
 
 
-def check_count(name: str, value, minimum: int) -> int:
-    """``value`` as an int, which it must be (an integral float is taken), and ≥ ``minimum`` (cells, rings, limits).
+def check_count(name: str, value, minimum: int, maximum: int | None = None) -> int:
+    """``value`` as an int, which it must be (an integral float is taken), ≥ ``minimum`` (cells, rings, limits)
+    and, if given, ≤ ``maximum``.
 
     Raises
     ------
     ValueError
-        Naming the parameter and its value (a bool, NaN, ±inf, a fraction or a non-number included).
+        Naming the parameter and its value (a bool, a text such as "3", NaN, ±inf, a fraction or a
+        non-number included).
     """
-    message = f"parameter {name!r} = {value!r} is out of range: must be an integer >= {minimum}"
-    if isinstance(value, (bool, np.bool_)) or np.ndim(value) != 0:
+    message = (f"parameter {name!r} = {value!r} is out of range: must be an integer >= {minimum}"
+               + ("" if maximum is None else f" and <= {maximum}"))
+    if isinstance(value, (bool, np.bool_, str, bytes)) or np.ndim(value) != 0:
         raise ValueError(message)
     try:
         number = float(value)
-    except (TypeError, ValueError):
+    except (TypeError, ValueError, OverflowError):
         raise ValueError(message) from None
-    if not np.isfinite(number) or number != int(number) or number < minimum:
+    if not np.isfinite(number) or number != int(number) or number < minimum or maximum is not None and number > maximum:
         raise ValueError(message)
     return int(number)
 
@@ -234,11 +253,16 @@ def check_tolerance(name: str, value) -> float:
     return float(check_range(name, value, lower=1e-15, upper=0.1))
 
 
+#: most Gauss–Legendre nodes per panel ``nodes=`` may ask for: 1000 cost seconds a point (10**30 overflowed
+#: a C long, 10**4 did not end in minutes), where 16 give double precision on the panels
+MAX_NODES = 1000
+
+
 def solver_settings(rtol, maxiter=None, nodes=None, time_rtol=None) -> tuple:
     """A solver call's settings, checked and converted: (rtol, maxiter, nodes, time_rtol).
 
     ``rtol`` and ``time_rtol`` (None: rtol's) are tolerances (:func:`check_tolerance`); ``maxiter``
-    (iterations, ≥ 1) and ``nodes`` (Gauss–Legendre nodes per panel, ≥ 1) integers or None.
+    (iterations, ≥ 1) and ``nodes`` (Gauss–Legendre nodes per panel, 1 to :data:`MAX_NODES`) integers or None.
 
     Raises
     ------
@@ -248,7 +272,7 @@ def solver_settings(rtol, maxiter=None, nodes=None, time_rtol=None) -> tuple:
     """
     return (check_tolerance("rtol", rtol),
             None if maxiter is None else check_count("maxiter", maxiter, 1),
-            None if nodes is None else check_count("nodes", nodes, 1),
+            None if nodes is None else check_count("nodes", nodes, 1, MAX_NODES),
             None if time_rtol is None else check_tolerance("time_rtol", time_rtol))
 
 
