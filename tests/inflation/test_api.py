@@ -57,8 +57,8 @@ def test_pressure_and_alpha_broadcast(geometry):
 @pytest.mark.parametrize(
     "kwargs, words",
     [
-        ({"Ri": -0.01}, ["'Ri'", "-0.01", "> 0"]),
-        ({"Ri": 0.0}, ["'Ri'", "> 0"]),
+        ({"Ri": -0.01}, ["'Ri'", "-0.01", ">= 1e-09 m"]),
+        ({"Ri": 0.0}, ["'Ri'", ">= 1e-09 m"]),
         ({"Ro": 0.03}, ["'Ro'", "0.03", "> Ri"]),
         ({"Rbar_i": 0.02}, ["'Rbar_i'", "0.02", ">= Ri"]),
         ({"sigma0": -1.0}, ["'sigma0'", "-1", ">= 0"]),
@@ -189,13 +189,15 @@ def test_an_integer_beyond_the_largest_float_is_named():
 
 
 @pytest.mark.parametrize("geometry", ["cylinder", "ball"])
-def test_radii_whose_powers_overflow_are_a_status_not_a_crash(geometry):
-    # Ri^k overflowed to inf, the panel count became NaN and int() raised "cannot convert float NaN to integer"
-    with np.errstate(all="ignore"):  # (the overflows are the point; they are numpy's warnings to give)
-        res = temporary_radius_result(geometry, Rbar_i=[1e200, 0.09])
-    assert np.all(res.status[1:] == 0) and res.x[1] > 0.03
-    assert res.status[0] in (0, -3)  # R̄i = 1e200 m: no light reaches a network (ri = Ri), or −3 where NaN
-    assert res.status[0] == -3 or res.x[0] == 0.03
+@pytest.mark.parametrize("radii, name", [
+    ({"Rbar_i": [1e200, 0.09]}, "Rbar_i"), ({"Rbar_i": 1.01e9}, "Rbar_i"), ({"Ro": 2e9}, "Ro"),
+    ({"Ri": 1e300, "Ro": 2e300, "Rbar_i": 3e300}, "Ri"), ({"Ri": 1e-60, "Ro": 2e-60, "Rbar_i": 3e-60}, "Ri"),
+])
+def test_radii_beyond_the_verified_box_are_refused(geometry, radii, name):
+    # beyond RADIUS_RANGE the powers overflowed or cancelled: R̄i = 1e200 m had crashed (a NaN panel count), then
+    # given ri = Ri with status 0; R̄i = 1e120 m and Ri = 1e-60 m gave wrong radii with status 0
+    with pytest.raises(ValueError, match=rf"parameter '{name}' = [^ ]+ m (\(at index \(0,\)\) )?is out of range: must be .*<= 1e\+09 m"):
+        temporary_radius_result(geometry, **radii)
 
 
 def test_a_number_given_as_text_is_refused():

@@ -196,35 +196,14 @@ def test_properties_over_the_box(geometry, sigma0, T, rb, ro, m):
     assert np.all(res.error <= 1e-9 * res.x)
 
 
-def _uniform_root(k, Ri, Ro, Rbar_i, mu1, mu2):
-    """ri of ΔP1 + ΔP2 = 0 for α = 1, the closed form ΔP = (k − 1) μ [F(λi) − F(λo)] at 60 digits, by bisection."""
-    import mpmath as mp
-
-    with mp.workdps(60):
-        Ri, Ro, Rbar_i = mp.mpf(Ri), mp.mpf(Ro), mp.mpf(Rbar_i)
-        W = Ro**k - Ri**k
-
-        def F(lam):
-            return lam ** (2 - 2 * k) / (2 - 2 * k) + (mp.log(lam) if k == 2 else lam ** (2 - k) / (2 - k))
-
-        def net(mu, a, ri):
-            return (k - 1) * mu * (F(ri / a) - F(mp.root(ri**k + W, k) / mp.root(a**k + W, k)))
-
-        lo, hi = mp.log(Ri), mp.log(Rbar_i)
-        for _ in range(200):
-            mid = (lo + hi) / 2
-            ri = mp.e**mid
-            lo, hi = (mid, hi) if net(mu1, Ri, ri) + net(mu2, Rbar_i, ri) < 0 else (lo, mid)
-        return float(mp.e**lo)
-
-
 @pytest.mark.parametrize("geometry,k", [("cylinder", 2), ("ball", 3)])
 @pytest.mark.parametrize("stretch", [1e6, 1e10, 1e14])
-def test_a_saturated_body_irradiated_far_out_keeps_its_digits(geometry, k, stretch):
+def test_a_saturated_body_irradiated_far_out_keeps_its_digits(geometry, k, stretch, uniform_root):
     # 1 + c/(R̄i^k + W) cancelled where ri^k ≪ R̄i^k: at R̄i/Ri = 1e14 the ball came out at Ri with status 0
     # (the network holds it at ~9e7 m) and the cylinder 5 % off; at 1e6 both were off by 2e-10, status 0
-    res = temporary_radius_result(geometry, model="simple", Rbar_i=0.03 * stretch)
-    ref = _uniform_root(k, 0.03, 0.04, 0.03 * stretch, 1e6, 5e6)
+    Ri, Ro = 3e-6, 4e-6  # (R̄i up to 3e8 m: inside RADIUS_RANGE)
+    res = temporary_radius_result(geometry, model="simple", Ri=Ri, Ro=Ro, Rbar_i=Ri * stretch)
+    ref = uniform_root(k, Ri, Ro, Ri * stretch, 1e6, 5e6)
     assert res.status == 0
-    assert abs(float(res.x) - ref) <= max(float(res.error), 1e-10 * (ref - 0.03))
-    assert abs(float(res.x) - ref) <= 1e-10 * (ref - 0.03)
+    assert abs(float(res.x) - ref) <= max(float(res.error), 1e-10 * (ref - Ri))
+    assert abs(float(res.x) - ref) <= 1e-10 * (ref - Ri)
