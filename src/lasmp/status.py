@@ -41,7 +41,7 @@ class Status:
 
 _TABLE = (
     Status(0, "converged", "all",
-           "converged (also: exact ri = Ri when there is no second network, or R̄i = Ri)"),
+           "converged (inflation: also the exact ri = Ri where there is no second network, or R̄i = Ri)"),
     # inflation: the root search (codes < 0 as scipy.optimize.elementwise.find_root's)
     Status(-1, "invalid_bracket", "inflation", "invalid bracket: ΔP does not change sign on [Ri, R̄i]"),
     Status(-2, "max_iterations", "inflation", "maximum number of iterations reached"),

@@ -248,3 +248,13 @@ def test_the_cleaving_light_is_attenuated_through_the_thickness_with_kstar_given
     expected = 2.0 * quad(lambda s: bending(s - 0.5) * np.exp(-B * I_r * np.exp(-5000.0 * 5e-4 * s) * time), 0.0, 1.0,
                           epsabs=1e-14, epsrel=1e-13)[0]
     assert left[0] == pytest.approx(expected, rel=1e-10, abs=0)
+
+
+def test_a_mask_mixing_flags_and_indices_is_refused():
+    from lasmp.origami.lighting import lit_elements
+
+    # numpy reads [True, 2] as the indices [1, 2]
+    with pytest.raises(ValueError, match=r"mask 'folds' = \[True, 2\] mixes True/False with indices"):
+        lit_elements({"folds": [True, 2]}, {"folds": 4})
+    assert lit_elements({"folds": [True, False, False, True]}, {"folds": 4})["folds"].tolist() == [True, False, False, True]
+    assert lit_elements({"folds": [0, 3]}, {"folds": 4})["folds"].tolist() == [True, False, False, True]

@@ -167,3 +167,28 @@ def test_a_follower_load_wants_one_sense(kwargs, match):
     """A sign of 0.5 (a FOLD file's) halved the force without a word."""
     with pytest.raises(ValueError, match=r"PanelFollowerLoad: " + match):
         PanelFollowerLoad([3], [(0, 1, 3)], [1.0], TILTED, **kwargs)
+
+
+@pytest.mark.parametrize("make, match", [
+    (lambda: PanelFollowerLoad([2], [(0, 1, 2), (0, 2, 3)], [1.0], SQUARE, [0, 0, 1]),
+     r"PanelFollowerLoad panels: shape \(2, 3\) does not fit the 1 loaded node\(s\) \(expected shape \(1, 3\)\)"),
+    (lambda: PanelFollowerLoad([2, 3], [(0, 1, 2), (0, 2, 3)], [1.0, 2.0, 3.0], SQUARE, [0, 0, 1]),
+     r"PanelFollowerLoad magnitude: shape \(3,\) does not fit the 2 loaded node\(s\) \(expected a shape broadcasting to \(2,\)\)"),
+    (lambda: PanelFollowerLoad([2], [(0, 1, 2)], [1.0], SQUARE[:, :2], [0, 0, 1]),
+     r"PanelFollowerLoad: reference_nodes must be finite node coordinates of shape \(n_nodes, 3\); got shape \(4, 2\)"),
+    (lambda: ArmFollowerLoad([0], [2], [0, 0, 1], [1.0], SQUARE[:, :2], [1, -1, 0]),
+     r"ArmFollowerLoad: reference_nodes must be finite node coordinates of shape \(n_nodes, 3\); got shape \(4, 2\)"),
+    (lambda: ArmFollowerLoad([0], [2], [0, 0, 1], [1.0], np.where(SQUARE == 1.0, np.nan, SQUARE), [1, -1, 0]),
+     r"ArmFollowerLoad: reference_nodes must be finite"),
+    (lambda: ArmFollowerLoad([0, 1], [2, 3, 3], [0, 0, 1], 1.0, SQUARE, [1, -1, 0]),
+     r"ArmFollowerLoad tails: shape \(2,\) does not fit the 3 loaded node\(s\)"),
+    (lambda: ArmFollowerLoad([0], [2], None, [1.0, 2.0], SQUARE, [1, -1, 0], plane_nodes=[(0, 1)]),
+     r"ArmFollowerLoad magnitude: shape \(2,\) does not fit the 1 loaded node\(s\)"),
+    (lambda: ArmFollowerLoad([0], [2], None, [1.0], SQUARE, [1, -1, 0], plane_nodes=[(0, 1), (1, 3)]),
+     r"ArmFollowerLoad plane_nodes: shape \(2, 2\) does not fit the 1 loaded node\(s\) \(expected shape \(1, 2\)\)"),
+], ids=["panels", "magnitude", "2-D nodes", "arm 2-D nodes", "NaN node", "tails", "arm magnitude", "plane_nodes"])
+def test_follower_loads_whose_members_do_not_fit_are_named(make, match):
+    # numpy's reshape/broadcast messages named no load and no member; 2-D reference nodes gave an IndexError
+    # (PanelFollowerLoad) or were read silently (ArmFollowerLoad)
+    with pytest.raises(ValueError, match=match):
+        make()

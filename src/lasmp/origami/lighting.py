@@ -207,6 +207,9 @@ def lit_elements(mask, reactive: Mapping[str, int]) -> dict[str, np.ndarray]:
             raise ValueError(f"mask: the family {name!r} is not light-reactive in this scene (light_reactive: "
                              f"{', '.join(map(repr, reactive))}); add it to the scene's light_reactive")
         n = reactive[name]
+        if isinstance(value, (list, tuple)) and len({isinstance(v, (bool, np.bool_)) for v in value}) > 1:
+            raise ValueError(f"mask {name!r} = {value!r} mixes True/False with indices (numpy would read True "
+                             "as index 1): give element indices (integers) or a boolean array")
         arr = np.asarray(value)
         if arr.dtype == bool:
             if arr.shape != (n,):

@@ -56,6 +56,26 @@ def check_loads(loads, n_nodes: int) -> tuple:
     return loads
 
 
+def _coordinates(what: str, reference_nodes) -> np.ndarray:
+    """``reference_nodes`` as finite coordinates of shape (n_nodes, 3) [m], or a ValueError naming the load
+    (a 2-D array of another width gave an IndexError, or was read silently)."""
+    x = as_numbers(f"{what} reference_nodes", reference_nodes)
+    if x.ndim != 2 or x.shape[1] != 3 or not np.all(np.isfinite(x)):
+        raise ValueError(f"{what}: reference_nodes must be finite node coordinates of shape (n_nodes, 3); "
+                         f"got shape {x.shape}")
+    return x
+
+
+def _fit(what: str, name: str, value: np.ndarray, shape: tuple, *, rows: bool = False) -> np.ndarray:
+    """``value`` broadcast to ``shape`` (``rows``: reshaped to it, one row per loaded node), or a ValueError
+    naming the load, the member and both shapes (numpy's message named neither)."""
+    try:
+        return value.reshape(shape) if rows else np.broadcast_to(value, shape)
+    except ValueError:
+        raise ValueError(f"{what} {name}: shape {value.shape} does not fit the {shape[0]} loaded node(s) "
+                         f"(expected {'shape' if rows else 'a shape broadcasting to'} {shape})") from None
+
+
 def _skew(a):
     z = np.zeros(a.shape[:-1])
     return np.stack(
@@ -195,12 +215,15 @@ class PanelFollowerLoad:
     """
 
     def __init__(self, nodes, panels, magnitude, reference_nodes, initial_direction=None, *, sign=None):
-        n = len(reference_nodes)
+        x0 = _coordinates("PanelFollowerLoad", reference_nodes)
+        n = len(x0)
         self.nodes = np.atleast_1d(node_indices("PanelFollowerLoad", nodes, n))
-        self.depends_on = node_indices("PanelFollowerLoad panels", panels, n).reshape(self.nodes.size, 3)
-        self.magnitude = np.broadcast_to(check_range("magnitude", magnitude, lower=0.0, unit="N"), self.nodes.shape)
+        self.depends_on = _fit("PanelFollowerLoad", "panels", node_indices("PanelFollowerLoad panels", panels, n),
+                               (self.nodes.size, 3), rows=True)
+        self.magnitude = _fit("PanelFollowerLoad", "magnitude", check_range("magnitude", magnitude, lower=0.0, unit="N"),
+                              self.nodes.shape)
         with np.errstate(invalid="ignore", divide="ignore"):  # (a panel of no area: refused by _senses)
-            n0 = self._normal(np.asarray(reference_nodes, dtype=float))[0]
+            n0 = self._normal(x0)[0]
         self.sign = _senses("PanelFollowerLoad", n0, initial_direction, sign)
 
     def _normal(self, x):
@@ -260,9 +283,10 @@ class ArmFollowerLoad:
 
     def __init__(self, tails, heads, plane_normals, magnitude, reference_nodes, initial_direction=None,
                  plane_nodes=None, *, sign=None):
-        n = len(reference_nodes)
+        x0 = _coordinates("ArmFollowerLoad", reference_nodes)
+        n = len(x0)
         heads = np.atleast_1d(node_indices("ArmFollowerLoad heads", heads, n))
-        tails = np.broadcast_to(node_indices("ArmFollowerLoad tails", tails, n), heads.shape)
+        tails = _fit("ArmFollowerLoad", "tails", node_indices("ArmFollowerLoad tails", tails, n), heads.shape)
         self.nodes = heads
         if (plane_normals is None) == (plane_nodes is None):
             raise ValueError("ArmFollowerLoad: give exactly one of plane_normals and plane_nodes")
@@ -272,11 +296,13 @@ class ArmFollowerLoad:
             self.plane_nodes = None
             self.depends_on = np.stack([tails, heads], axis=1)
         else:
-            self.plane_nodes = node_indices("ArmFollowerLoad plane_nodes", plane_nodes, n).reshape(heads.size, 2)
+            self.plane_nodes = _fit("ArmFollowerLoad", "plane_nodes",
+                                    node_indices("ArmFollowerLoad plane_nodes", plane_nodes, n), (heads.size, 2), rows=True)
             self.depends_on = np.column_stack([tails, heads, self.plane_nodes])
-        self.magnitude = np.broadcast_to(check_range("magnitude", magnitude, lower=0.0, unit="N"), heads.shape)
+        self.magnitude = _fit("ArmFollowerLoad", "magnitude", check_range("magnitude", magnitude, lower=0.0, unit="N"),
+                              heads.shape)
         with np.errstate(invalid="ignore", divide="ignore"):  # (an undefined line: refused by _senses)
-            d = self._direction(np.asarray(reference_nodes, dtype=float))[0]
+            d = self._direction(x0)[0]
         self.sign = _senses("ArmFollowerLoad", d, initial_direction, sign)
 
     def _normal(self, x):
