@@ -152,3 +152,16 @@ def test_a_plain_fold_file_without_lasmp_fields(tmp_path):
                   materials=PATTERNS["kresling"].materials, scheme="N5B8")
     assert q.structure.n_folds == problem.structure.n_folds
     np.testing.assert_allclose(shape_memory_cycle(q).nodes_temporary, result.nodes_temporary, atol=1e-12)
+
+
+def test_write_refuses_what_is_no_problem_and_a_directory(tmp_path):
+    from lasmp.origami import fold, patterns
+
+    with pytest.raises(ValueError, match=r"problem = 'bird' is not an OrigamiProblem \(build it: lasmp.origami.patterns.bird\(\)\)"):
+        fold.write(tmp_path / "a.fold", "bird")
+    problem = patterns.bird()
+    with pytest.raises(ValueError, match=r"problem = .* is not an OrigamiProblem"):
+        fold.write_obj(tmp_path / "a.obj", problem.structure.nodes, problem.model())
+    with pytest.raises(ValueError, match=r"path '.*' is a directory: give the file to write"):
+        fold.write(tmp_path, problem)
+    assert fold.write(tmp_path / "b.fold", problem).is_file()

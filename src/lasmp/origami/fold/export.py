@@ -263,13 +263,24 @@ def write(path, problem, result=None, *, lasmp: bool = True) -> Path:
     docstring; ``lasmp=False``: without lasmp's fields); returns the path.  Coordinates in
     metres (``frame_unit: "m"``), written exactly (shortest round-trip floats)."""
     path = Path(path)
+    _check_problem(problem)
     data = to_dict(problem, result, lasmp=lasmp)
     _write_atomic(path, json.dumps(data, allow_nan=False, separators=(",", ":")))
     return path
 
 
+def _check_problem(problem) -> None:
+    """Refuse what is not an :class:`~lasmp.origami.problem.OrigamiProblem` (a pattern's name, a model: an
+    AttributeError deep in the export)."""
+    if not hasattr(problem, "structure") or not hasattr(problem, "name"):
+        hint = f" (build it: lasmp.origami.patterns.{problem}())" if isinstance(problem, str) else ""
+        raise ValueError(f"problem = {problem!r} is not an OrigamiProblem{hint}")
+
+
 def _write_atomic(path: Path, text: str) -> None:
     """Write ``text`` to ``<path>.tmp`` and rename it onto ``path`` (never a half-written file)."""
+    if path.is_dir():  # (os.replace's IsADirectoryError named no parameter)
+        raise ValueError(f"path {str(path)!r} is a directory: give the file to write")
     path.parent.mkdir(parents=True, exist_ok=True)
     tmp = path.with_name(path.name + ".tmp")
     try:
@@ -283,6 +294,7 @@ def write_obj(path, nodes, problem) -> Path:
     """Write one shape of ``problem`` as Wavefront OBJ: a ``v`` line per input node of ``nodes``
     (m; shape (n_nodes, 3) or (n_input_nodes, 3)) and an ``f`` line per input panel, oriented
     as the FOLD faces; returns the path."""
+    _check_problem(problem)
     s = problem.structure
     x = np.asarray(nodes, dtype=float)[: s.n_input_nodes]
     if x.shape != (s.n_input_nodes, 3) or not np.all(np.isfinite(x)):
