@@ -234,10 +234,12 @@ def test_a_complex_array_is_refused_without_numpy_s_warning():
             temporary_radius_result("cylinder", Ri=np.array([0.03 + 0j]))
 
 
-def test_solver_counts_given_as_text_or_too_large_are_refused():
-    # maxiter="3" was read as 3; nodes=10**30 raised OverflowError from int(), deep in the quadrature
-    with pytest.raises(ValueError, match=r"parameter 'maxiter' = '3' is out of range: must be an integer >= 1"):
-        temporary_radius_result("cylinder", maxiter="3")
+def test_solver_counts_that_are_no_integers_or_too_large_are_refused():
+    # a count written as text is its number (YAML 1.1 reads a config's 1e3 as text), other text is refused;
+    # nodes=10**30 raised OverflowError from int(), deep in the quadrature
+    assert temporary_radius_result("cylinder", maxiter="3") == temporary_radius_result("cylinder", maxiter=3)
+    with pytest.raises(ValueError, match=r"parameter 'maxiter' = 'three' is out of range: must be an integer >= 1"):
+        temporary_radius_result("cylinder", maxiter="three")
     with pytest.raises(ValueError, match=r"parameter 'nodes' = 10{30} is out of range: must be an integer >= 1 "
                                          r"and <= 1000".replace("10{30}", str(10**30))):
         temporary_radius_result("cylinder", nodes=10**30)

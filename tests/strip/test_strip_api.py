@@ -157,8 +157,10 @@ def test_a_date_or_a_flag_in_a_list_is_no_number():
         temporary_shape_result(stretch=[1.5, True])
 
 
-def test_maxiter_as_text_and_model_as_a_mapping_are_refused():
-    with pytest.raises(ValueError, match=r"parameter 'maxiter' = '3' is out of range: must be an integer >= 1"):
-        temporary_shape_result(maxiter="3")
+def test_maxiter_as_no_number_and_model_as_a_mapping_are_refused():
+    with pytest.raises(ValueError, match=r"parameter 'maxiter' = 'three' is out of range: must be an integer >= 1"):
+        temporary_shape_result(maxiter="three")
+    with pytest.raises(ValueError, match=r"parameter 'maxiter' = b'3' is out of range: must be an integer >= 1"):
+        temporary_shape_result(maxiter=b"3")
     with pytest.raises(ValueError, match=r"model \{'photochemistry': 'saturated'\} is not allowed"):
         temporary_shape_result(model={"photochemistry": "saturated"})

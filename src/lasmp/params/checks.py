@@ -192,17 +192,18 @@ def check_range(
 
 def check_count(name: str, value, minimum: int, maximum: int | None = None) -> int:
     """``value`` as an int, which it must be (an integral float is taken), ≥ ``minimum`` (cells, rings, limits)
-    and, if given, ≤ ``maximum``.
+    and, if given, ≤ ``maximum``.  A number written as text ("3", "1e3") is taken as that number: YAML 1.1
+    reads a config's ``1e3`` as text, and counts come from configs (chunk_size, max_increments, repeats).
 
     Raises
     ------
     ValueError
-        Naming the parameter and its value (a bool, a text such as "3", NaN, ±inf, a fraction or a
-        non-number included).
+        Naming the parameter and its value (a bool, bytes, a text that is no number, NaN, ±inf, a fraction or
+        a non-number included).
     """
     message = (f"parameter {name!r} = {value!r} is out of range: must be an integer >= {minimum}"
                + ("" if maximum is None else f" and <= {maximum}"))
-    if isinstance(value, (bool, np.bool_, str, bytes)) or np.ndim(value) != 0:
+    if isinstance(value, (bool, np.bool_, bytes)) or np.ndim(value) != 0:
         raise ValueError(message)
     try:
         number = float(value)
