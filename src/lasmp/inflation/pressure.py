@@ -36,11 +36,13 @@ def _log_stretches(k: int, ak, c, W, rik):
     """
     lo = c / (ak + W)
     di = c * W / (ak * (rik + W))  # λi^k/λo^k − 1
-    with np.errstate(divide="ignore", invalid="ignore"):
-        outer = np.log((rik + W) / (ak + W))
-        log_lo = np.where(lo > -0.5, np.log1p(np.maximum(lo, -0.5)), outer) / k
-        dlog = np.where(di > -0.5, np.log1p(np.maximum(di, -0.5)), np.log(rik / ak) - outer) / k
-    return log_lo, dlog
+    log_lo, dlog = np.log1p(np.maximum(lo, -0.5)), np.log1p(np.maximum(di, -0.5))
+    if np.any(lo <= -0.5) or np.any(di <= -0.5):  # (rare: the ratios' logs only where a point needs them)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            outer = np.log((rik + W) / (ak + W))
+            log_lo = np.where(lo > -0.5, log_lo, outer)
+            dlog = np.where(di > -0.5, dlog, np.log(rik / ak) - outer)
+    return log_lo / k, dlog / k
 
 
 def network_pressure(k: int, mu, ak, c, W, rik=None):
@@ -94,10 +96,14 @@ def network_pressure_slope(k: int, mu, ak, c, W, rik=None):
     terms = []
     for log_l, rk in ((log_lo + dlog, rik), (log_lo, rok)):
         terms.append((np.exp((2 - 2 * k) * log_l) + np.exp((2 - k) * log_l)) / rk)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        shift = np.log1p(W / rik)  # ln(ro^k/ri^k)
-        apart = sum(np.exp(m * log_lo) * np.expm1(m * dlog + shift) for m in (2 - 2 * k, 2 - k)) / rok
-    return (k - 1) / k * np.asarray(mu, dtype=float) * np.where(c < -0.5 * ak, apart, terms[0] - terms[1])
+    slope = terms[0] - terms[1]
+    compressed = c < -0.5 * ak
+    if np.any(compressed):  # (rare: the cancellation-free form only where a point needs it)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            shift = np.log1p(W / rik)  # ln(ro^k/ri^k)
+            apart = sum(np.exp(m * log_lo) * np.expm1(m * dlog + shift) for m in (2 - 2 * k, 2 - k)) / rok
+        slope = np.where(compressed, apart, slope)
+    return (k - 1) / k * np.asarray(mu, dtype=float) * slope
 
 
 def root_k(k: int, t):
