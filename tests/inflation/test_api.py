@@ -194,7 +194,7 @@ def test_an_integer_beyond_the_largest_float_is_named():
     ({"Ri": 1e300, "Ro": 2e300, "Rbar_i": 3e300}, "Ri"), ({"Ri": 1e-60, "Ro": 2e-60, "Rbar_i": 3e-60}, "Ri"),
 ])
 def test_radii_beyond_the_verified_box_are_refused(geometry, radii, name):
-    # beyond RADIUS_RANGE the powers overflowed or cancelled: R̄i = 1e200 m had crashed (a NaN panel count), then
+    # beyond LENGTH_RANGE the powers overflowed or cancelled: R̄i = 1e200 m had crashed (a NaN panel count), then
     # given ri = Ri with status 0; R̄i = 1e120 m and Ri = 1e-60 m gave wrong radii with status 0
     with pytest.raises(ValueError, match=rf"parameter '{name}' = [^ ]+ m (\(at index \(0,\)\) )?is out of range: must be .*<= 1e\+09 m"):
         temporary_radius_result(geometry, **radii)

@@ -201,7 +201,7 @@ def test_properties_over_the_box(geometry, sigma0, T, rb, ro, m):
 def test_a_saturated_body_irradiated_far_out_keeps_its_digits(geometry, k, stretch, uniform_root):
     # 1 + c/(R̄i^k + W) cancelled where ri^k ≪ R̄i^k: at R̄i/Ri = 1e14 the ball came out at Ri with status 0
     # (the network holds it at ~9e7 m) and the cylinder 5 % off; at 1e6 both were off by 2e-10, status 0
-    Ri, Ro = 3e-6, 4e-6  # (R̄i up to 3e8 m: inside RADIUS_RANGE)
+    Ri, Ro = 3e-6, 4e-6  # (R̄i up to 3e8 m: inside LENGTH_RANGE)
     res = temporary_radius_result(geometry, model="simple", Ri=Ri, Ro=Ro, Rbar_i=Ri * stretch)
     ref = uniform_root(k, Ri, Ro, Ri * stretch, 1e6, 5e6)
     assert res.status == 0

@@ -1,4 +1,4 @@
-"""The radii a hollow body may have (RADIUS_RANGE), checked at the corners of the box.
+"""The radii a hollow body may have (LENGTH_RANGE), checked at the corners of the box.
 
 Inside [1e-9 m, 1e9 m] every ratio R̄i/Ri and Ro/Ri up to 1e18 is allowed; the temporary radius
 there is checked against references that could disagree: the simple model (α = 1) against a
@@ -14,9 +14,9 @@ import pytest
 from lasmp import reference
 from lasmp.inflation import temporary_radius_result
 from lasmp.params.inflation import defaults
-from lasmp.params.vocabulary import RADIUS_RANGE
+from lasmp.params.vocabulary import LENGTH_RANGE
 
-LO, HI = RADIUS_RANGE
+LO, HI = LENGTH_RANGE
 K = {"cylinder": 2, "ball": 3}
 
 #: (Ri, Ro, R̄i): thin and thick walls, irradiated at Ri and far out, at both ends of the box
@@ -27,7 +27,7 @@ CORNERS = [
 
 
 def test_the_box_is_what_the_vocabulary_declares():
-    assert RADIUS_RANGE == (1e-9, 1e9)
+    assert LENGTH_RANGE == (1e-9, 1e9)
     for geometry in K:
         with pytest.raises(ValueError, match=r"parameter 'Ri' = 1e-10 m is out of range: must be >= 1e-09 m"):
             temporary_radius_result(geometry, Ri=1e-10, Ro=1e-9, Rbar_i=2e-9)

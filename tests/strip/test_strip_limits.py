@@ -168,3 +168,24 @@ def test_the_line_search_lowers_the_energy(default_rule):
     tau = _step_length(rule, np.arange(1), e, k, de, dk, S, np.full(1, np.nan))
     before, after = rule.energy(e, k), rule.energy(e + tau * de, k + tau * dk)
     assert tau[0] < 1 and after[0] < before[0]
+
+
+@pytest.mark.parametrize("extra", [{}, {"stretch": 3.0, "mu2": 5e8}])
+def test_the_thickness_at_both_ends_of_length_range_against_the_reference(extra):
+    # a 1 nm film: κ tends to a constant as H → 0 (21.37 1/m here) while the solver holds κH to ~1e-16, so at
+    # rtol 1e-10 the point is flagged −5 with an honest estimate; below 1e-18 m κH was under rounding and the
+    # strip came out flat with status 0, hence the bound.  1e9 m: status 0 and accurate.
+    from lasmp.params.vocabulary import LENGTH_RANGE
+    from lasmp.strip import reference
+
+    for H, status in ((LENGTH_RANGE[0], -5), (LENGTH_RANGE[1], 0)):
+        p = {**DEFAULTS, **extra, "H": H}
+        res = temporary_shape_result(**p)
+        ref = float(reference.temporary_shape(guess=(float(res.stretch_front), float(res.angle_per_length)),
+                                              dps=34, **p)[0])
+        assert res.status == status
+        assert abs(float(res.curvature) - ref) <= float(res.error)
+        if status == 0:
+            assert abs(float(res.curvature) - ref) <= 1e-10 * abs(ref)
+    with pytest.raises(ValueError, match=r"parameter 'H' = 1e-10 m is out of range: must be >= 1e-09 m and <= 1e\+09 m"):
+        temporary_shape_result(**{**DEFAULTS, "H": 1e-10})

@@ -93,7 +93,7 @@ def test_the_default_run_has_the_strip_studies():
     ({"fixed": {"Ri": 0.03}}, ["fixed: unknown key 'Ri'"]),
     ({"fixed": {"T": 10.0}}, ["'T' is both swept and fixed"]),
     ({"sweep": {"T": [-1.0, 2.0]}}, ["parameter 'T' = -1 s", "must be >= 0"]),
-    ({"fixed": {"H": 0.0}}, ["parameter 'H' = 0 m", "must be > 0"]),
+    ({"fixed": {"H": 0.0}}, ["parameter 'H' = 0 m", "must be >= 1e-09 m"]),
     ({"scene": ["lit"], "scenes": {"lit": {"light_source": "line"}}}, ["light_source 'line' does not fit"]),
     ({"geometry": "ball"}, ["geometry 'ball' is not allowed", "'strip'"]),
     ({"scene": ["c"], "scenes": {"c": {"attenuation": "coupled"}}},

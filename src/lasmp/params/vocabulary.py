@@ -235,11 +235,12 @@ STRIP = ("strip",)
 #: bodies of the two-network material: they share the moduli, the attenuation and the photochemistry
 MATERIAL = INFLATION + STRIP
 
-#: the radii Ri, Ro, R̄i a hollow body may have [m]: a nanocapsule to 10⁹ m, every ratio up to 10¹⁸.  Checked
-#: against the 80-digit reference (lasmp.reference) at the corners of this box (tests/inflation/test_radii.py);
-#: beyond it the powers R^k and (R̄i/Ri)^k leave the doubles or cancel, and results with status 0 were wrong
-#: (ri = Ri at R̄i = 1e120 m, the ball 100 % off at R̄i/Ri = Ro/Ri = 1e24)
-RADIUS_RANGE = (1e-9, 1e9)
+#: the lengths a body may have [m] (the radii Ri, Ro, R̄i of a hollow body, the strip's thickness H): 1 nm, below
+#: which no continuum holds, to 10⁹ m, so every ratio of radii up to 10¹⁸.  Checked against the references at the
+#: corners of this box (tests/inflation/test_radii.py, tests/strip/test_strip_limits.py); beyond it results with
+#: status 0 were wrong: the powers R^k and (R̄i/Ri)^k left the doubles or cancelled (ri = Ri at R̄i = 1e120 m, the
+#: ball 100 % off at R̄i/Ri = Ro/Ri = 1e24), and a strip of H ≤ 1e-18 m, whose κH is below rounding, came out flat
+LENGTH_RANGE = (1e-9, 1e9)
 
 #: R̄i/Ri when R̄i is not given (Tables 2.2, 2.3)
 RBAR_RATIO = {"cylinder": 3.0, "ball": 2.0}
@@ -282,11 +283,11 @@ def _programming_value(name):
 for _q in (
     # mechanics of the inflated bodies (Tables 2.1–2.3)
     Parameter("Ri", "m", "inner radius in the stress-free reference configuration", r"$R_i$",
-              default=0.03, lower=RADIUS_RANGE[0], upper=RADIUS_RANGE[1], cases=INFLATION, record=True),
+              default=0.03, lower=LENGTH_RANGE[0], upper=LENGTH_RANGE[1], cases=INFLATION, record=True),
     Parameter("Ro", "m", "outer radius in the stress-free reference configuration", r"$R_o$",
-              default=0.04, lower="Ri", lower_inclusive=False, upper=RADIUS_RANGE[1], cases=INFLATION, record=True),
+              default=0.04, lower="Ri", lower_inclusive=False, upper=LENGTH_RANGE[1], cases=INFLATION, record=True),
     Parameter("Rbar_i", "m", "inner radius during irradiation", r"$\bar R_i$",
-              default=_rbar_i_default, lower="Ri", upper=RADIUS_RANGE[1], cases=INFLATION, record=True),
+              default=_rbar_i_default, lower="Ri", upper=LENGTH_RANGE[1], cases=INFLATION, record=True),
     Parameter("mu1", "Pa", "shear modulus of the original network", r"$\mu_1$",
               default=1e6, lower=0.0, lower_inclusive=False, cases=MATERIAL, record=True),
     Parameter("mu2", "Pa", "shear modulus of the light-activated (second) network", r"$\mu_2$",
@@ -376,7 +377,7 @@ for _q in (
     Parameter("stretch", "1", "length stretch of the strip during irradiation (programming stretch)",
               r"$\bar\lambda$", default=1.5, lower=0.0, lower_inclusive=False, cases=STRIP, record=True),
     Parameter("H", "m", "thickness of the strip in the stress-free reference configuration", r"$H$",
-              default=1e-3, lower=0.0, lower_inclusive=False, cases=STRIP, record=True),
+              default=1e-3, lower=LENGTH_RANGE[0], upper=LENGTH_RANGE[1], cases=STRIP, record=True),
     # categories and results
     Quantity("mode", "", "strip mode: plane strain (width held) or uniaxial (width free)"),
     Quantity("curvature", "m-1", "curvature of the mid-surface in the temporary shape (> 0: irradiated face convex)",
