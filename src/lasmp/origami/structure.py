@@ -339,13 +339,14 @@ def build_structure(
         panels.append(tuple(int(v) for v in node_indices(f"panel {p} {panel}", list(panel), n_nodes)))
     panels = tuple(panels)
     triangles, triangle_panel, new_nodes = [], [], []
+    node_sets = {}  # node set → the first panel on it (a dict: a Miura sheet has 10⁴ panels)
     for p, panel in enumerate(panels):
         if len(panel) < 3:
             raise ValueError(f"panel {p} {panel} has fewer than 3 nodes")
         if len(set(panel)) != len(panel):
             raise ValueError(f"panel {p} {panel} repeats a node")
-        same = next((q for q in range(p) if set(panels[q]) == set(panel)), None)
-        if same is not None:  # (two panels on one node set made folds between coincident triangles)
+        same = node_sets.setdefault(frozenset(panel), p)
+        if same != p:  # (two panels on one node set made folds between coincident triangles)
             raise ValueError(f"panel {p} {panel} has the nodes of panel {same} {panels[same]}: give each panel once")
         tris = _panel_triangles(p, panel, nodes, scheme, new_nodes, n_nodes)
         triangles += tris
