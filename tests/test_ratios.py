@@ -62,3 +62,22 @@ def test_a_ratio_of_no_number_names_the_argument(bad):
         inflation.fixity(0.06, 0.03, bad)
     with pytest.raises(ValueError, match=r"parameter 'stretch_programmed' = .* is not a number|.* largest float"):
         strip.fixity(1.25, bad)
+
+
+def test_dataarrays_on_different_dims_are_refused_not_paired():
+    # the ratios broadcast by position: r_temp over (T, Rbar_i) against Rbar_i on its own dim would be paired by
+    # position, not crossed by name
+    import xarray as xr
+
+    from lasmp.inflation.recovery import fixity as inflation_fixity
+
+    r_temp = xr.DataArray(np.full((2, 3), 0.05), dims=("T", "Rbar_i"))
+    Rbar_i = xr.DataArray([0.06, 0.07, 0.09], dims="Rbar_i")
+    with pytest.raises(ValueError, match=r"xarray arguments on different dimensions: ri_temp \(dims \('T', 'Rbar_i'\)\), "
+                                         r"Rbar_i \(dims \('Rbar_i',\)\)"):
+        inflation_fixity(r_temp, 0.03, Rbar_i)
+    with pytest.raises(ValueError, match=r"xarray arguments on different dimensions: temporary .*, loaded"):
+        ratios.fixity(r_temp, Rbar_i, 0.03)
+    a, b = xr.broadcast(r_temp, Rbar_i)  # (once on one set of dims: numpy's answer)
+    np.testing.assert_allclose(inflation_fixity(a, 0.03, b), (0.05 - 0.03) / (np.array([0.06, 0.07, 0.09]) - 0.03)[None, :]
+                               * np.ones((2, 1)), rtol=1e-15)

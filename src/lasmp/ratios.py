@@ -15,7 +15,15 @@ from __future__ import annotations
 
 import numpy as np
 
-from lasmp.params.checks import as_numbers
+from lasmp.params.checks import as_numbers, check_plain_arrays
+
+
+def numbers(**named) -> tuple:
+    """The arguments ``named`` (name → value) as float arrays, in order: :func:`~lasmp.params.checks.as_numbers`
+    for each, after :func:`~lasmp.params.checks.check_plain_arrays` on all (DataArrays on different dims would
+    be paired by position, not crossed by name)."""
+    check_plain_arrays(named)
+    return tuple(as_numbers(name, value) for name, value in named.items())
 
 
 def _ratio(numerator, denominator):
@@ -41,10 +49,11 @@ def fixity(temporary, loaded, original):
     ------
     ValueError
         Naming the argument that is not a number or an array of numbers (None, a text, True:
-        :func:`lasmp.params.checks.as_numbers`); NaN is taken (a failed shape's), and gives NaN.
+        :func:`lasmp.params.checks.as_numbers`), or DataArrays on different dims (:func:`numbers`);
+        NaN is taken (a failed shape's), and gives NaN.
     """
-    original = as_numbers("original", original)
-    return _ratio(as_numbers("temporary", temporary) - original, as_numbers("loaded", loaded) - original)
+    temporary, loaded, original = numbers(temporary=temporary, loaded=loaded, original=original)
+    return _ratio(temporary - original, loaded - original)
 
 
 def recovery_ratio(temporary, recovered, original):
@@ -55,5 +64,5 @@ def recovery_ratio(temporary, recovered, original):
     ValueError
         As :func:`fixity`.
     """
-    temporary = as_numbers("temporary", temporary)
-    return _ratio(temporary - as_numbers("recovered", recovered), temporary - as_numbers("original", original))
+    temporary, recovered, original = numbers(temporary=temporary, recovered=recovered, original=original)
+    return _ratio(temporary - recovered, temporary - original)

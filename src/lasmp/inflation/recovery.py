@@ -53,7 +53,7 @@ from lasmp.inflation import assemble, blocks, quadrature
 from lasmp.inflation.material import radius_and_depth, to_material
 from lasmp.inflation.problem import check
 from lasmp.inflation.result import FIELDS, TemporaryRadiusResult, flag_inaccurate
-from lasmp.params.checks import as_numbers, compact, solver_settings
+from lasmp.params.checks import compact, solver_settings
 from lasmp.params.inflation import defaults, inflation_parameters
 from lasmp.photochem import check_doses
 from lasmp.params.vocabulary import as_float_array, check_value, recovery_value
@@ -72,7 +72,7 @@ def fixity(ri_temp, Ri, Rbar_i):
     hold the body beyond its last stage (above 1, e.g. stages at 3 Ri then 1.17 Ri give about 4.5)
     or short of it, and a last stage at Ri gives NaN however much the earlier ones fixed.
     """
-    ri_temp, Ri, Rbar_i = as_numbers("ri_temp", ri_temp), as_numbers("Ri", Ri), as_numbers("Rbar_i", Rbar_i)
+    ri_temp, Ri, Rbar_i = ratios.numbers(ri_temp=ri_temp, Ri=Ri, Rbar_i=Rbar_i)
     # a loaded radius below Ri is no programme either: taken as Ri, it gives NaN
     return ratios.fixity(ri_temp, np.maximum(Rbar_i, Ri), Ri)
 
@@ -82,7 +82,7 @@ def recovery_ratio(ri_temp, ri_rec, Ri):
 
     NaN where ri_temp = Ri (nothing was fixed).
     """
-    ri_temp, ri_rec, Ri = as_numbers("ri_temp", ri_temp), as_numbers("ri_rec", ri_rec), as_numbers("Ri", Ri)
+    ri_temp, ri_rec, Ri = ratios.numbers(ri_temp=ri_temp, ri_rec=ri_rec, Ri=Ri)
     # nor a temporary radius below Ri: taken as Ri, it gives NaN
     return ratios.recovery_ratio(np.maximum(ri_temp, Ri), ri_rec, Ri)
 

@@ -60,7 +60,6 @@ import numpy as np
 
 from lasmp import light, photochem, ratios
 from lasmp.inflation.quadrature import CLEAVAGE_OFFSETS, MIN_LAYER_PANEL
-from lasmp.params.checks import as_numbers
 from lasmp.params.vocabulary import QUANTITIES, as_float_array, check_value, recovery_value
 from lasmp.ratios import recovery_ratio  # of a stretch (original 1) or a curvature (original 0)
 from lasmp.status import kept
@@ -103,7 +102,7 @@ def plane_at_depth(d, lam_front, lam_back, k, face: int):
 def fixity(stretch_temp, stretch_programmed):
     """Fixity of the stretch (λ_temp − 1)/(λ̄ − 1) [-] (:func:`lasmp.ratios.fixity`, the original
     stretch 1); NaN where λ̄ = 1 (nothing was programmed)."""
-    return ratios.fixity(as_numbers("stretch_temp", stretch_temp), as_numbers("stretch_programmed", stretch_programmed), 1.0)
+    return ratios.fixity(*ratios.numbers(stretch_temp=stretch_temp, stretch_programmed=stretch_programmed), 1.0)
 
 
 @dataclass
