@@ -21,7 +21,7 @@ from lasmp.strip import flexure, quadrature
 from lasmp.strip.newton import solve
 from lasmp.strip.problem import GEOMETRY, Problem, check_recovery_light, set_up
 from lasmp.strip.program import face_index
-from lasmp.strip.recovery import RecoveredShapeResult, recover, recovery_parameters
+from lasmp.strip.recovery import RecoveredShapeResult, check_recovery_doses, recover, recovery_parameters
 from lasmp.strip.result import STATUS, StripShapeResult
 
 #: keywords of the signatures whose defaults are the vocabulary's (for the strip)
@@ -190,6 +190,7 @@ def recovered_shape_result(*, T_recovery, B=None, I0_recovery=None, sigma0_recov
     programming = {**given, **params, **({"B": B} if B is not None else {})}  # a given B is the material's: both lights
     prob = set_up(programming, sc, mode, program, shape=shape)
     rec = recovery_parameters({**given, **params}, rec, prob.shape, prob.size)
+    check_recovery_doses(sc, rec, prob.shape)
     return recover(prob, solve_problem(prob, rtol, maxiter), rec, lit, rtol, maxiter)
 
 

@@ -341,13 +341,33 @@ def set_up(params: Mapping, scene=None, mode: str = "plane_strain", program=None
     shape = p.pop("shape")
     own = {n: p[n] for n in ("stretch", *fx.parameters) if n in p}
     if stages is None:
+        check_stage_doses(fx, own, shape)
         return Problem(p, [Stage(fx, own, _depth_scale(p["H"], p["stretch"], mode))], shape, sc, mode)
     check_law(fx.photochemistry, params, len(stages))
     out = []
-    for stage in stages:
+    for j, stage in enumerate(stages):
         q = {**own, **stage_values(stage, p, fx.parameters, shape, p["H"].size)}
+        check_stage_doses(fx, q, shape, f"program stage {j + 1}: ")
         out.append(Stage(fx, q, _depth_scale(p["H"], q["stretch"], mode), stage["face"]))
     return Problem(p, out, shape, sc, mode, program=True)
+
+
+def check_stage_doses(fx: StripEffects, q: Mapping, shape: tuple, where: str = "") -> None:
+    """The stage's photo-dose on its lit face, where the light is brightest (:func:`lasmp.photochem.check_law_doses`).
+
+    As the hollow bodies' (at most :data:`lasmp.photochem.MAX_DOSE`): unchecked, a dose that
+    overflowed made α NaN and the point failed with status −3 and overflow warnings.  ``q``: the
+    stage's flat parameters, of the call's ``shape`` (the message's index is the call's);
+    ``where``: the message's prefix (the stage).
+    """
+    if fx.source.dark or not fx.photochemistry.reads_light:
+        return
+    q = {n: v.reshape(shape) if isinstance(v, np.ndarray) else v for n, v in q.items()}
+    light_at = {n: q[n] for n in fx.source.parameters}
+    try:
+        photochem.check_law_doses(fx.photochemistry, q, fx.source.intensity(0.0, light_at), light_at)
+    except ValueError as error:
+        raise ValueError(f"{where}{error}") from None
 
 
 def _depth_scale(H, stretch, mode: str):

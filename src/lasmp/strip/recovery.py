@@ -206,6 +206,26 @@ def recovery_parameters(given: dict, rec: dict, shape: tuple, size: int) -> dict
     return out
 
 
+def check_recovery_doses(scene, rec: dict, shape: tuple) -> None:
+    """The cleaving light's dose B T_rec I0_rec on the lit face, where it is brightest (as the hollow bodies').
+
+    At most :data:`lasmp.photochem.MAX_DOSE` (:func:`lasmp.photochem.check_doses`): beyond it the
+    dose overflowed at the nodes (the answer, all cleaved, came with overflow warnings).
+    ``rec``: the recovery light's flat arrays (:func:`recovery_parameters`), of the call's ``shape``.
+    """
+    from lasmp.inflation.assemble import light_source
+
+    source = light_source(scene, GEOMETRY)
+    if source.dark:
+        return
+    rec = {n: rec[n].reshape(shape) for n in ("B", "T_recovery", "I0_recovery")}  # (the message's index is the call's)
+    with np.errstate(over="ignore"):  # (a product that overflows is what check_doses reports)
+        exposure = rec["B"] * rec["T_recovery"]
+    photochem.check_doses("the recovery light", [exposure], source.intensity(0.0, {"I0": rec["I0_recovery"]}), rec,
+                          "the light leaves the fraction exp(−dose) of every network, 0 to double precision from a "
+                          "dose of 750 on")
+
+
 def cleavage(prob: Problem, temporary: StripShapeResult, rec: dict, face: int) -> tuple[Cleavage, np.ndarray]:
     """The cleaving light on the temporary shape of ``prob``, and the points whose temporary solve succeeded."""
     from lasmp.inflation.assemble import light_source
