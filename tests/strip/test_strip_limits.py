@@ -189,3 +189,61 @@ def test_the_thickness_at_both_ends_of_length_range_against_the_reference(extra)
             assert abs(float(res.curvature) - ref) <= 1e-10 * abs(ref)
     with pytest.raises(ValueError, match=r"parameter 'H' = 1e-10 m is out of range: must be >= 1e-09 m and <= 1e\+09 m"):
         temporary_shape_result(**{**DEFAULTS, "H": 1e-10})
+
+
+@pytest.mark.parametrize("end, extra", [(0, {}), (1, {}), (0, {"sigma0": 1e6}), (1, {"sigma0": 1e6}), (0, {"H": 1e9})],
+                         ids=["smallest", "largest", "smallest-thin-layer", "largest-thin-layer", "smallest-thick"])
+def test_the_stretch_at_both_ends_of_stretch_range_against_the_reference(end, extra):
+    # beyond STRETCH_RANGE status 0 was wrong: κ = 0 with error 0 at λ̄ = 1e20 (it is ~1.4e-8 1/m), NaN at 1e100;
+    # at its ends the estimates bound the errors and −5 flags where the tolerance is not met
+    from lasmp.params.vocabulary import STRETCH_RANGE
+    from lasmp.strip import reference
+
+    p = {**DEFAULTS, **extra, "stretch": STRETCH_RANGE[end]}
+    res = temporary_shape_result(**p)
+    curvature, stretch_mid = (float(v) for v in reference.temporary_shape(
+        guess=(float(res.stretch_front), float(res.angle_per_length)), dps=34, **p)[:2])
+    assert res.status in (0, -5)
+    assert abs(float(res.curvature) - curvature) <= float(res.error)
+    assert abs(float(res.stretch_mid) - stretch_mid) <= float(res.stretch_error)
+    if res.status == 0:
+        assert abs(float(res.curvature) - curvature) <= 1e-9 * abs(curvature)
+
+
+def test_a_stretch_beyond_stretch_range_is_refused_in_the_call_and_in_a_stage():
+    from lasmp.params.vocabulary import STRETCH_RANGE
+
+    assert STRETCH_RANGE == (1e-6, 1e6)
+    with pytest.raises(ValueError, match=r"parameter 'stretch' = 1e\+07 is out of range: must be >= 1e-06 and <= "
+                                         r"1e\+06"):
+        temporary_shape_result(**{**DEFAULTS, "stretch": 1e7})
+    with pytest.raises(ValueError, match=r"program stage 2: parameter 'stretch' = 1e-07 is out of range"):
+        temporary_shape_result(program=[{"stretch": 1.3}, {"stretch": 1e-7, "face": "back"}])
+
+
+def test_the_flat_strip_at_the_largest_stretch_has_the_closed_form_stretch():
+    # α ≡ 1: λ⁴ = (μ1 + μ2 λ̄²)/(μ1 + μ2/λ̄²), by brentq (a separate solution of the same balance)
+    res = temporary_shape_result(**{**DEFAULTS, "stretch": 1e6}, scene={"photochemistry": "saturated"})
+    assert res.status == 0 and res.curvature == 0.0
+    lam = plane_strain_stretch(DEFAULTS["mu1"], DEFAULTS["mu2"], 1e6)
+    assert float(res.stretch_mid) == pytest.approx(lam, rel=1e-13, abs=0)
+    assert abs(float(res.stretch_mid) - lam) <= float(res.stretch_error)
+
+
+def test_a_value_that_is_not_finite_is_never_kept(monkeypatch):
+    # the last guard of lasmp.strip.newton.solve: whatever the stages said, a curvature, stretch or estimate
+    # that is not finite is status −3 (beyond STRETCH_RANGE the curvature had been NaN with status 0)
+    from lasmp.strip import flexure, newton
+
+    true_shape = flexure.shape
+
+    def nan_at_the_second_point(e, k, H):
+        out = true_shape(e, k, H)
+        out.curvature[1] = np.nan
+        return out
+
+    monkeypatch.setattr(newton.flexure, "shape", nan_at_the_second_point)
+    res = temporary_shape_result(**{**DEFAULTS, "T": [600.0, 700.0, 800.0]})
+    assert res.status.tolist() == [0, -3, 0]
+    assert np.isnan(res.error[1]) and np.isnan(res.stretch_error[1])
+    assert np.all(np.isfinite(res.error[[0, 2]]))

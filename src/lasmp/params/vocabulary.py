@@ -242,6 +242,12 @@ MATERIAL = INFLATION + STRIP
 #: ball 100 % off at R̄i/Ri = Ro/Ri = 1e24), and a strip of H ≤ 1e-18 m, whose κH is below rounding, came out flat
 LENGTH_RANGE = (1e-9, 1e9)
 
+#: the strip's programming stretch λ̄ [-] (the call's and each programme stage's): a millionth to a million, far
+#: beyond any elastomer's.  Checked against the reference at both ends (tests/strip/test_strip_limits.py), where the
+#: error estimate bounds the error and flags −5 where the tolerance is not met; beyond it results with status 0 were
+#: wrong: the curvature came out 0 with error 0 at λ̄ = 1e20 (it is 1.4e-8 1/m, as λ̄^(−1/2)) and NaN at 1e100
+STRETCH_RANGE = (1e-6, 1e6)
+
 #: R̄i/Ri when R̄i is not given (Tables 2.2, 2.3)
 RBAR_RATIO = {"cylinder": 3.0, "ball": 2.0}
 
@@ -375,7 +381,7 @@ UNIT_TEXT["rad m-1"] = UNIT_LABEL["rad m-1"] = "rad/m"
 for _q in (
     # mechanics and light of the strip (its moduli, attenuation and photochemistry are the ones above)
     Parameter("stretch", "1", "length stretch of the strip during irradiation (programming stretch)",
-              r"$\bar\lambda$", default=1.5, lower=0.0, lower_inclusive=False, cases=STRIP, record=True),
+              r"$\bar\lambda$", default=1.5, lower=STRETCH_RANGE[0], upper=STRETCH_RANGE[1], cases=STRIP, record=True),
     Parameter("H", "m", "thickness of the strip in the stress-free reference configuration", r"$H$",
               default=1e-3, lower=LENGTH_RANGE[0], upper=LENGTH_RANGE[1], cases=STRIP, record=True),
     # categories and results

@@ -352,9 +352,14 @@ def solve(prob, rtol: float, maxiter: int | None = None) -> StripShapeResult:
         err_e[graded], err_k[graded], neval[graded] = g.error_e, g.error_k, g.neval
     H = prob.p["H"]
     shape = flexure.shape(e, k, H)
-    failed = ~kept(status)  # (an unconverged point's last step bounds nothing: its errors are unknown)
-    err_e[failed], err_k[failed] = np.nan, np.nan
     curvature_error, stretch_error = flexure.shape_errors(e, k, H, err_e, err_k)
+    # a value or estimate that is not finite is no result, whatever the stages said (the last guard: within the
+    # vocabulary's ranges none is known, beyond STRETCH_RANGE one had been NaN with status 0)
+    with np.errstate(invalid="ignore"):
+        finite = np.isfinite(shape.curvature + shape.stretch_mid + curvature_error + stretch_error)
+    status[kept(status) & ~finite] = -3
+    failed = ~kept(status)  # (an unconverged point's last step bounds nothing: its errors are unknown)
+    curvature_error[failed], stretch_error[failed] = np.nan, np.nan
     return StripShapeResult.from_flat(prob, shape, status=status, error=curvature_error, stretch_error=stretch_error,
                                       nit=nit, neval=neval)
 
