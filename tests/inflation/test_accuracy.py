@@ -83,6 +83,22 @@ def test_tanhsinh_at_a_thin_boundary_layer():
     assert abs(float((fast.displacement - disp) / disp)) <= 1e-8
 
 
+@pytest.mark.parametrize("geometry, change", [
+    ("cylinder", {"T": 11.4, "sigma0": 19931.65, "Rbar_i": 0.0971}),
+    ("cylinder", {"T": 89.9, "sigma0": 16746.5, "Rbar_i": 0.03784}),
+    ("ball", {"sigma0": 3e4}),
+])
+def test_tanhsinh_estimate_bounds_its_error_where_the_panels_stop_at_the_layer_cut_off(geometry, change):
+    """The panels end where the light's tail is below rtol/60 of the integral; tanhsinh's estimate left that
+    tail out and was 50–515× below the actual error of ri at rtol 1e-6 at these points (worst of 300 random
+    ones), while the Gauss–Legendre rule on the same panels counted it."""
+    p = default_point(geometry) | change
+    res = temporary_radius_result(geometry, quadrature="tanhsinh", rtol=1e-6, **p)
+    ri, _ = reference.temporary_radius(geometry, guess=float(res.displacement), **p)
+    assert res.status == 0
+    assert abs(float(res.x) - float(ri)) <= float(res.error) <= 10 * 1e-6 * float(ri)
+
+
 def test_naive_loop_fails_silently_at_a_thin_boundary_layer():
     """The baseline's known failure (why the panels are placed by construction):
     at σ0 (Ro − Ri) ≈ 1e5 quad misses the layer and returns ri ≈ Ri with status 0."""

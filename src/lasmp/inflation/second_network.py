@@ -231,6 +231,8 @@ class TanhSinh(_Panels):
         super().__init__(prob, rtol)
         self.rtol = rtol
         self.neval = np.zeros(self.breaks.shape[0], dtype=int)
+        self.cut = self.breaks[:, -1] < prob.p["wall"]  # (as the Gauss–Legendre rule's: the same panels)
+        self.tail = quadrature.tail_fraction(rtol)
         self._P_at_Ri = None  # ΔP2 at ri = Ri, for pulls() and finite()
 
     @classmethod
@@ -276,7 +278,15 @@ class TanhSinh(_Panels):
         return self._P_at_Ri
 
     def error(self, u, idx, value=None, signed=False):
-        return self._integrate(u, idx)[1]
+        """tanhsinh's own error estimate [Pa] at u, plus the bound on the tail its panels leave out (:meth:`truncation`)."""
+        value, estimate = self._integrate(u, idx)
+        return estimate + self.truncation(idx, value)
 
     def truncation(self, idx, value):
-        return np.zeros_like(value)
+        """Bound [Pa] on the part of ΔP2 beyond the layer's cut-off (0 where the wall ends first).
+
+        The panels are the Gauss–Legendre rule's, cut where :func:`lasmp.inflation.quadrature.layer_cutoff`
+        puts the tail below rtol/60 of the integral; leaving this bound out made the estimate up to
+        700× smaller than the error at rtol 1e-6.
+        """
+        return np.where(self.cut[idx], self.tail * np.abs(value), 0.0)
