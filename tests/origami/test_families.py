@@ -156,3 +156,42 @@ def test_a_second_network_of_the_bars_is_an_ogden_term_from_the_length_at_irradi
 def test_the_cycle_irradiates_the_families_the_scene_names():
     r = shape_memory_cycle(patterns.bird())
     assert r.light_reactive == ("folds",) and r.scene["light_reactive"] == "folds"
+
+
+@pytest.mark.parametrize("structure_arg, match", [
+    ("x", r"structure = 'x' \(str\) is not a Structure: build one with lasmp.origami.build_structure"),
+    ([], r"structure = \[\] \(list\) is not a Structure"),
+    (None, r"structure = None \(NoneType\) is not a Structure"),
+])
+def test_what_is_not_a_structure_is_named(structure_arg, match):
+    """Model("x", []) was an AttributeError ('str' object has no attribute 'n_nodes')."""
+    with pytest.raises(ValueError, match=match):
+        Model(structure_arg, [])
+
+
+def test_a_problem_for_a_structure_is_named_with_the_way_out():
+    with pytest.raises(ValueError, match=r"structure of type OrigamiProblem is not a Structure "
+                                         r"\(an OrigamiProblem: pass problem.structure, or use problem.model\(\)\)"):
+        Model(patterns.bird(), [])
+
+
+def test_what_is_not_a_list_of_families_is_named(structure):
+    """An empty list built a model without stiffness; a name or a family not in a list was an AttributeError
+    or a TypeError; another structure's family an IndexError in the first solve."""
+    bars = structure.families()[0]
+    cases = [
+        ([], r"families = \[\] is not allowed: a model needs at least one element family"),
+        ("bars", r"families = 'bars' \(str\) is not allowed: give a list of element families"),
+        (5, r"families = 5 \(int\) is not allowed: give a list of element families"),
+        (bars, r"families of type BarFamily is not allowed: give a list of element families"),
+        (["bars"], r"family 0 = 'bars' \(str\) is not an element family: give BarFamily, HingeFamily or Irradiated"),
+        ([bars, BarFamily(bars.connectivity + 100, bars.rest_length, bars.law)],
+         r"family 1 \(BarFamily 'bars'\) connectivity refers to node 10\d, which is out of range: nodes are numbered"),
+        ([BarFamily(bars.connectivity[0], bars.rest_length, bars.law)],
+         r"family 0 \(BarFamily 'bars'\) connectivity has shape \(2,\): must be \(elements, nodes per element\)"),
+    ]
+    for families, match in cases:
+        with pytest.raises(ValueError, match=match):
+            Model(structure, [], families)
+    given = structure.families()
+    assert all(a is b for a, b in zip(Model(structure, [], given).families, given, strict=True))

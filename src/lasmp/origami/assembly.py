@@ -21,6 +21,7 @@ from dataclasses import dataclass
 import numpy as np
 import scipy.sparse as sp
 
+from lasmp.origami.families import _described, check_families
 from lasmp.origami.loads import check_loads
 from lasmp.origami.structure import Structure
 
@@ -124,12 +125,23 @@ class State:
     tangent: sp.csc_matrix
 
 
+def check_structure(structure) -> None:
+    """Refuse what is not a :class:`Structure` (a list, a pattern's name or an ``OrigamiProblem`` was an
+    AttributeError on ``n_nodes``)."""
+    if not isinstance(structure, Structure):
+        hint = (" (an OrigamiProblem: pass problem.structure, or use problem.model())"
+                if hasattr(structure, "structure") else "")
+        raise ValueError(f"structure {_described(structure)} is not a Structure{hint}: "
+                         "build one with lasmp.origami.build_structure(nodes, panels, supports)")
+
+
 class Model:
     """Bar-and-hinge model with loads, ready for path following.
 
     Parameters
     ----------
     structure : Structure
+        From :func:`lasmp.origami.build_structure` (a problem's is ``problem.structure``).
     loads : sequence or load family
         Load families from :mod:`lasmp.origami.loads` (one is taken as a list of one); their
         nodes must be the structure's (:func:`lasmp.origami.loads.check_loads`).
@@ -137,12 +149,20 @@ class Model:
         The element families (:mod:`lasmp.origami.families`); default
         ``structure.families()``.  Their hinge families' angles, in this order, make
         up the model's angle vector.
+
+    Raises
+    ------
+    ValueError
+        Naming the argument that is wrong: ``structure`` not a :class:`Structure`, a load
+        (:func:`lasmp.origami.loads.check_loads`) or a family
+        (:func:`lasmp.origami.families.check_families`).
     """
 
     def __init__(self, structure: Structure, loads=(), families=None):
+        check_structure(structure)
         self.structure = structure
         self.loads = check_loads(loads, structure.n_nodes)
-        self.families = tuple(structure.families() if families is None else families)
+        self.families = structure.families() if families is None else check_families(families, structure.n_nodes)
         s = structure
         self.n_dofs = s.n_dofs
         self.free = s.free_dofs

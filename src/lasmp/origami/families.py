@@ -33,6 +33,7 @@ more, one network per stage.
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Protocol
 
@@ -44,6 +45,9 @@ from lasmp.origami.hinges import EnhancedLinearLaw, poles
 
 #: every slice
 ALL = slice(None)
+
+#: what a family offers (module docstring); hinge families (``has_angles``) also ``angle_limits``
+FAMILY_ATTRIBUTES = ("name", "connectivity", "has_angles", "evaluate", "measure")
 
 
 @dataclass
@@ -237,3 +241,47 @@ class Irradiated:
 
     def with_second_network(self, second: SecondNetwork) -> "Irradiated":
         return Irradiated(self, second)
+
+
+def check_families(families, n_nodes: int) -> tuple:
+    """``families`` as a tuple of element families whose elements join nodes of a structure of ``n_nodes``.
+
+    Raises
+    ------
+    ValueError
+        Naming the family (its position and class) and what is wrong: ``families`` not a list, an empty
+        one (a model without elements has no stiffness), not a family (:data:`FAMILY_ATTRIBUTES`, and
+        ``angle_limits`` for a hinge family), a connectivity that is not a 2-D array of node indices, or a
+        node that is not in 0 … n_nodes − 1 (the family of another structure).
+    """
+    from lasmp.origami.structure import node_indices  # (structure imports this module on use)
+
+    if isinstance(families, (str, bytes, Mapping)) or not hasattr(families, "__iter__") or _is_family(families):
+        raise ValueError(f"families {_described(families)} is not allowed: give a list of element families "
+                         "(BarFamily, HingeFamily, Irradiated from lasmp.origami.families), e.g. "
+                         "structure.families(), or None for the structure's own")
+    families = tuple(families)
+    if not families:
+        raise ValueError("families = [] is not allowed: a model needs at least one element family "
+                         "(None: the structure's own, structure.families())")
+    for k, fam in enumerate(families):
+        if not _is_family(fam) or fam.has_angles and not hasattr(fam, "angle_limits"):
+            raise ValueError(f"family {k} {_described(fam)} is not an element family: give BarFamily, HingeFamily or "
+                             f"Irradiated (lasmp.origami.families), or an object with {', '.join(FAMILY_ATTRIBUTES)}"
+                             " (and angle_limits if it has angles)")
+        what = f"family {k} ({type(fam).__name__} {fam.name!r}) connectivity"
+        if np.ndim(fam.connectivity) != 2:
+            raise ValueError(f"{what} has shape {np.shape(fam.connectivity)}: must be (elements, nodes per element)")
+        node_indices(what, fam.connectivity, n_nodes)
+    return families
+
+
+def _is_family(value) -> bool:
+    return all(hasattr(value, a) for a in FAMILY_ATTRIBUTES)
+
+
+def _described(value) -> str:
+    """``= <repr> (<type>)`` for a short repr, else ``of type <type>`` (a family's or a problem's repr runs
+    to pages)."""
+    text = repr(value)
+    return f"= {text} ({type(value).__name__})" if len(text) <= 60 else f"of type {type(value).__name__}"
