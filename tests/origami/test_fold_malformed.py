@@ -175,3 +175,24 @@ def test_a_follower_load_with_a_sign_that_is_not_one_is_refused(tmp_path):
     with pytest.raises(ValueError, match=r"FOLD file_lasmp:loads: cannot rebuild the load .*PanelFollowerLoad: "
                                          r"sign = \[0.5\] is not allowed: must be \+1 or -1"):
         fold.read(data).problem()
+
+
+def test_one_number_is_taken_in_any_of_numpys_forms():
+    """scale=np.array(1e-3) and scale=np.float32(1e-3) were refused while np.float64 was taken; a selector's
+    {"x": np.int64(0)} or {"x": np.array(0.0)} was refused while np.float64(0.0) was taken."""
+    import numpy as np
+
+    metres = fold.read(BASE, scale=1e-3).nodes
+    for scale in (np.array(1e-3), np.float64(1e-3)):
+        assert (fold.read(BASE, scale=scale).nodes == metres).all()
+    assert fold.read(BASE, scale=np.float32(0.5)).scale == 0.5
+    for bad in (True, "1e-3", [1e-3], np.array([1e-3]), np.nan, 0.0):
+        with pytest.raises(ValueError, match=r"scale = .* is out of range: must be a finite number > 0"):
+            fold.read(BASE, scale=bad)
+    p = fold.read(BASE)
+    left = p.select_nodes({"x": 0.0}).tolist()
+    for x in (0, np.int64(0), np.array(0.0), np.array(0)):
+        assert p.select_nodes({"x": x}).tolist() == left, repr(x)
+    for bad in (True, [0.0], np.nan):
+        with pytest.raises(ValueError, match=r"node selector \{'x': .*\}: x must be 'min', 'max' or a number \(m\)"):
+            p.select_nodes({"x": bad})

@@ -258,3 +258,19 @@ def test_a_mask_mixing_flags_and_indices_is_refused():
         lit_elements({"folds": [True, 2]}, {"folds": 4})
     assert lit_elements({"folds": [True, False, False, True]}, {"folds": 4})["folds"].tolist() == [True, False, False, True]
     assert lit_elements({"folds": [0, 3]}, {"folds": 4})["folds"].tolist() == [True, False, False, True]
+
+
+def test_a_recovery_time_is_one_number_in_any_of_numpys_forms():
+    """recovery=np.array(5.0) (a 0-d array) was refused while np.float64(5.0) was taken."""
+    from lasmp.origami.cycle import check_cycle
+    from lasmp.origami.lighting import Recovery
+
+    for value in (5, 5.0, np.float64(5.0), np.float32(5.0), np.int64(5), np.array(5.0), np.array(5)):
+        assert Recovery.coerce(value) == Recovery(T_recovery=5.0), repr(value)
+        check_cycle(patterns.beelze(), recovery=value)
+    assert Recovery.coerce(np.array(np.inf)).T_recovery == np.inf  # (complete cleavage)
+    for value in (np.array([5.0]), np.array(True), True, "5"):  # (not one number)
+        with pytest.raises(ValueError, match=r"recovery = .* is not allowed: give T_recovery \(s\) or a mapping"):
+            Recovery.coerce(value)
+    with pytest.raises(ValueError, match=r"parameter 'T_recovery' = np.complex128\(5\+1j\) is not a number"):
+        check_cycle(patterns.beelze(), recovery=np.complex128(5 + 1j))  # (float() dropped the imaginary part)

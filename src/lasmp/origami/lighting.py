@@ -122,7 +122,8 @@ class Recovery:
 
     @classmethod
     def coerce(cls, value) -> "Recovery":
-        """A Recovery from a Recovery, a mapping of its fields, a time T_recovery (s) or None (none)."""
+        """A Recovery from a Recovery, a mapping of its fields, a time T_recovery (s: one number, a 0-d array
+        too) or None (none)."""
         if value is None:
             return cls(T_recovery=0.0)
         if isinstance(value, Recovery):
@@ -130,8 +131,9 @@ class Recovery:
         if isinstance(value, Mapping):
             _check_keys("recovery", value, _names(cls))
             return cls(**value)
-        if isinstance(value, (int, float, np.number)) and not isinstance(value, bool):
-            return cls(T_recovery=float(value))
+        number = value[()] if isinstance(value, np.ndarray) and value.ndim == 0 else value  # (0-d: as np.float64)
+        if isinstance(number, (int, float, np.number)) and not isinstance(number, bool):
+            return cls(T_recovery=number)  # (checked by values(), as a mapping's: float() dropped a complex one's 1j)
         raise ValueError(f"recovery = {value!r} is not allowed: give T_recovery (s) or a mapping of "
                          f"{', '.join(_names(cls))}")
 

@@ -24,7 +24,7 @@ import numpy as np
 from lasmp.origami.fold.hinges import hinge_edges, hinge_signs
 from lasmp.origami.loads import NodalLoad, PanelFollowerLoad
 from lasmp.origami.problem import FoldAngleOffset, RelativeHeight
-from lasmp.params.checks import as_numbers, check_count, check_range
+from lasmp.params.checks import as_numbers, check_count, check_number, check_range
 
 AXES = {"x": 0, "y": 1, "z": 2}
 NODE_KEYS = ("index", "x", "y", "z", "box", "near", "radius", "nearest")
@@ -67,8 +67,11 @@ def _pick(points, selector, what, tol, extra=None):
         elif key in AXES:
             c = points[:, AXES[key]]
             target = {"min": c.min(), "max": c.max()}.get(value, value) if isinstance(value, str) else value
-            if isinstance(target, str) or isinstance(target, bool) or not isinstance(target, (int, float, np.floating)):
-                raise ValueError(f"{what} selector {dict(selector)!r}: {key} must be 'min', 'max' or a number (m)")
+            try:  # (one finite number: an integer or a 0-d array too, not a bool, a text or a list)
+                target = check_number(key, target, unit="m")
+            except ValueError:
+                raise ValueError(f"{what} selector {dict(selector)!r}: {key} must be 'min', 'max' or a number "
+                                 "(m)") from None
             mask &= np.abs(c - target) <= tol
         elif key == "box":
             lo, hi = _points(what, selector, key, value, 2)

@@ -9,13 +9,14 @@ not the key frame) and what was expected, e.g.::
 from __future__ import annotations
 
 import json
-import math
 import os
 import sys
 from collections.abc import Mapping
 from pathlib import Path
 
 import numpy as np
+
+from lasmp.params.checks import check_number
 
 #: FOLD versions this reader knows (a file with a later file_spec is read, fields it knows)
 SPEC_VERSION = 1.2
@@ -127,9 +128,11 @@ def unit_scale(props: Mapping, scale, frame: int = 0) -> float:
     if not isinstance(unit, str):
         raise fold_error("frame_unit", frame=frame, message=f"expected a string, got {unit!r}")
     if scale is not None:
-        if isinstance(scale, bool) or not isinstance(scale, (int, float)) or not (math.isfinite(scale) and scale > 0):
-            raise ValueError(f"scale = {scale!r} is out of range: must be a finite number > 0 (metres per unit)")
-        return float(scale)
+        try:  # (one number: np.float32 or a 0-d array too, not a bool, a text or a list)
+            return check_number("scale", scale, lower=0.0, lower_inclusive=False)
+        except ValueError:
+            raise ValueError(f"scale = {scale!r} is out of range: must be a finite number > 0 "
+                             "(metres per unit)") from None
     if unit in UNITS:
         return UNITS[unit]
     what = "is missing" if "frame_unit" not in props else f"is {unit!r}, which has no physical length"
