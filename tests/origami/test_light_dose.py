@@ -274,3 +274,21 @@ def test_a_recovery_time_is_one_number_in_any_of_numpys_forms():
             Recovery.coerce(value)
     with pytest.raises(ValueError, match=r"parameter 'T_recovery' = np.complex128\(5\+1j\) is not a number"):
         check_cycle(patterns.beelze(), recovery=np.complex128(5 + 1j))  # (float() dropped the imaginary part)
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"light": {"T": np.nan}}, r"parameter 'T' = nan is not finite: must be a finite number >= 0 s$"),
+    ({"light": {"I0": np.array(np.nan)}}, r"parameter 'I0' = nan is not finite: must be a finite number >= 0 W/m\^2$"),
+    ({"light": {"t_hinge": np.nan}}, r"parameter 't_hinge' = nan is not finite: must be a finite number > 0 m$"),
+    ({"light": {"T": np.inf}}, r"parameter 'T' = inf is not finite: must be a finite number >= 0 s$"),
+    ({"stages": [{"T": np.nan}]}, r"parameter 'T' = nan is not finite: must be a finite number >= 0 s$"),
+    ({"stages": [{"I0": np.inf}]}, r"parameter 'I0' = inf is not finite: must be a finite number >= 0 W/m\^2$"),
+    ({"recovery": np.nan}, r"parameter 'T_recovery' = nan is not finite: must be a number >= 0 s "
+                           r"\(inf: complete cleavage\)$"),
+    ({"recovery": {"T_recovery": 1.0, "I_recovery": np.nan}}, r"parameter 'I_recovery' = nan is not finite: must be "
+                                                              r"a finite number >= 0 W/m\^2$"),
+])
+def test_a_light_value_that_is_not_finite_is_named_with_its_range(kwargs, message):
+    """light={"T": nan} said "must be a number", which NaN (a float) seems to be, and gave no range."""
+    with pytest.raises(ValueError, match=message):
+        shape_memory_cycle(patterns.beelze(), **kwargs)

@@ -13,8 +13,8 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from lasmp.params.checks import check_count, check_number, suggest
-from lasmp.params.vocabulary import check_value, parameters
+from lasmp.params.checks import as_numbers, check_count, check_number, suggest
+from lasmp.params.vocabulary import check_value, parameters, quantity
 
 #: scene ``light_reactive`` value → the element family it names
 REACTIVE_FAMILIES = {"folds": "folds", "bars": "bars", "bending": "bends"}
@@ -32,9 +32,24 @@ def origami_defaults(names=LIGHT_PARAMETERS) -> dict:
 
 def light_value(name: str, value) -> float:
     """One value of the light (a cycle's, or a stage's): one number (a list or a string was a TypeError),
-    in the vocabulary's range; T_recovery may be ∞ (complete cleavage)."""
+    in the vocabulary's range; T_recovery may be ∞ (complete cleavage).
+
+    Raises
+    ------
+    ValueError
+        Naming the parameter and its value: not one number; NaN (and +∞ but for T_recovery) as
+        ``parameter 'T' = nan is not finite: must be a finite number >= 0 s``, with the vocabulary's range
+        (check_number's own message said only "must be a number"); out of that range.
+    """
+    complete = name == "T_recovery"  # (∞: complete cleavage)
+    if np.ndim(value) == 0 and not isinstance(value, (str, bytes)):
+        number = as_numbers(name, value)
+        if np.isnan(number) or (np.isposinf(number) and not complete):
+            rule = quantity(name).bound_rule()
+            allowed = f"a number {rule} (inf: complete cleavage)" if complete else f"a finite number {rule}"
+            raise ValueError(f"parameter {name!r} = {float(number)} is not finite: must be {allowed}")
     number = check_number(name, value, finite=False)
-    if name == "T_recovery" and np.isposinf(number):
+    if complete and np.isposinf(number):
         return number
     return float(check_value(name, number))
 
