@@ -102,11 +102,28 @@ def test_frames_inherit_from_their_parents_and_the_key_frame_is_the_default():
     np.testing.assert_allclose(one.nodes[3], 0.0254 * np.array([0.5, 0.5, -np.sqrt(0.5)]))
     two = fold.read(DATA / "frames_inherit.fold", frame=2)  # inherits frame 1, its own unit
     np.testing.assert_allclose(two.nodes, one.nodes / 25.4, rtol=1e-15)
-    for frame in (3, -1):  # frame 3 does not inherit, so it has no geometry
-        with pytest.raises(ValueError, match=r"FOLD vertices_coords \(frame 3\): missing"):
-            fold.read(DATA / "frames_inherit.fold", frame=frame)
+    with pytest.raises(ValueError, match=r"FOLD vertices_coords \(frame 3\): missing"):  # (no inherit, no geometry)
+        fold.read(DATA / "frames_inherit.fold", frame=3)
     with pytest.raises(ValueError, match="frame = 4 is out of range"):
         fold.read(DATA / "frames_inherit.fold", frame=4)
+
+
+@pytest.mark.parametrize("frame", [-1, -4, -5, 4, 1.5, True, None, [1]])
+def test_a_frame_outside_the_file_is_named_with_the_frames_it_has(frame):
+    """frame=-1 read the last frame and -4 the key frame (Python's count from the end), while node, element
+    and selector indices refuse a negative one; the message named 0 … 3 all along."""
+    with pytest.raises(ValueError, match=r"^frame = .* is out of range: the file has 4 frame\(s\), 0 \(key frame\) … 3"):
+        fold.read(DATA / "frames_inherit.fold", frame=frame)
+    if isinstance(frame, int) and frame < 0:
+        with pytest.raises(ValueError, match=r"\(the last is 3: a negative frame is not counted from the end\)$"):
+            fold.read(DATA / "frames_inherit.fold", frame=frame)
+
+
+def test_a_frame_is_one_integer_in_any_of_numpys_forms():
+    one = fold.read(DATA / "frames_inherit.fold", frame=1)
+    for frame in (np.int64(1), np.array(1), 1.0):
+        again = fold.read(DATA / "frames_inherit.fold", frame=frame)
+        assert again.frame == 1 and (again.nodes == one.nodes).all()
 
 
 def test_units_scale_and_a_dict_in_memory():

@@ -109,7 +109,7 @@ def test_the_written_file_keeps_the_spec(exported):
 
 def test_a_frame_of_the_animation_reads_back_at_its_shape(exported):
     problem, result, path = exported
-    last = fold.read(path, frame=-1)
+    last = fold.read(path, frame=len(json.loads(path.read_text())["file_frames"]))  # (the key frame is 0)
     np.testing.assert_array_equal(last.nodes, result.nodes_temporary[: problem.structure.n_input_nodes])
 
 

@@ -121,7 +121,7 @@ def test_figures_animation_and_fold_exports_are_written(workdir):
     data = json.loads(path.read_text())
     assert len(data["file_frames"]) == steps and "animation" in data["file_classes"]
     assert [f["frame_lasmp:phase"] for f in data["file_frames"]][:: steps - 1] == ["loading", "unloading"]
-    last = fold.read(path, frame=-1, fold_angles="ignore")
+    last = fold.read(path, frame=steps, fold_angles="ignore")  # (the key frame is 0, the steps 1 … steps)
     n = last.n_nodes
     np.testing.assert_allclose(last.nodes, ds["nodes_temporary"].values[:n], rtol=1e-12, atol=1e-15)
     again = fold.read(path).problem()  # the file rebuilds its problem (lasmp's fields)

@@ -6,7 +6,7 @@ The entry (YAML shown; coordinates in metres, after ``scale``)::
       fold: patterns/sheet.fold          # the file, relative to base_dir
       name: sheet                        # the store's pattern name (default: the file's stem)
       scale: 0.001                       # metres per file unit (overrides the file's frame_unit)
-      frame: 0                           # 0 = key frame
+      frame: 0                           # 0 = key frame … n - 1 (not counted from the end)
       flat_folds: bending                # or fold
       fold_angles: fold                  # or rest, ignore
       scheme: N5B8                       # or N4B5
@@ -267,7 +267,8 @@ def schema() -> dict:
                      "type": "string", "pattern": r"^[A-Za-z0-9][A-Za-z0-9_.-]*$"},
             "scale": {"description": "metres per file unit (overrides the file's frame_unit)",
                       "type": "number", "exclusiveMinimum": 0},
-            "frame": {"type": "integer"}, "flat_folds": {"enum": list(FLAT_FOLDS)},
+            "frame": {"description": "the frame to read: 0 (key frame) … n - 1", "type": "integer", "minimum": 0},
+            "flat_folds": {"enum": list(FLAT_FOLDS)},
             "fold_angles": {"enum": list(FOLD_ANGLES)}, "scheme": {"enum": ["N5B8", "N4B5"]},
             "KB": {"description": "bending modulus of the panels (N)", **real},
             "materials": {"type": "object", "additionalProperties": False,

@@ -220,7 +220,8 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
         geometry as given (pre-stressed if they differ; the cycle expects an equilibrium at
         ε = 0, so equilibrate first); "ignore".
     frame : int
-        Frame to read (0 = key frame; frame k > 0 is ``file_frames[k-1]`` with what it inherits).
+        Frame to read, 0 … n − 1 (0 = key frame; frame k > 0 is ``file_frames[k-1]`` with what it
+        inherits); a negative frame is refused, not counted from the end.
     angle_tol : float
         Tolerance of the fold-angle check of a 3D file (deg): one finite number > 0.
     name : str, optional
@@ -237,13 +238,13 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
         range, NaN, missing fields, faces that are not simple (or not convex), non-manifold
         edges, edges in no face, unknown assignments, a missing unit and scale, fold angles
         that do not match the geometry or do not fold rigidly; a non-positive or non-finite
-        ``angle_tol``.
+        ``angle_tol``; a ``frame`` outside 0 … n − 1.
     """
     check_choice("fold_angles", fold_angles, FOLD_ANGLES)
     angle_tol = check_number("angle_tol", angle_tol, lower=0.0, lower_inclusive=False, unit="deg")
     data = spec.load(source)
-    props = spec.resolve_frame(data, frame)
-    k = int(frame) % spec.frame_count(data)
+    k = spec.check_frame(data, frame)
+    props = spec.resolve_frame(data, k)
     lasmp = {key.split(":", 1)[1]: v for key, v in data.items() if key.startswith("file_lasmp:")}
     flat_folds = flat_folds or lasmp.get("structure", {}).get("flatFolds", "bending")
     check_choice("flat_folds", flat_folds, FLAT_FOLDS)

@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
-from lasmp.params.checks import check_number
+from lasmp.params.checks import check_count, check_number
 
 #: FOLD versions this reader knows (a file with a later file_spec is read, fields it knows)
 SPEC_VERSION = 1.2
@@ -80,18 +80,42 @@ def frame_count(data: Mapping) -> int:
     return 1 + len(frames)
 
 
+def check_frame(data: Mapping, frame) -> int:
+    """``frame`` as a frame index of ``data``: an integer in 0 … n − 1 (0 the key frame, n the
+    :func:`frame_count`); an integral float or a 0-d array is taken (:func:`check_count`).
+
+    Raises
+    ------
+    ValueError
+        ``frame = -1 is out of range: the file has 4 frame(s), 0 (key frame) … 3`` for anything else.
+        A negative frame is not counted from the end (it was, and -1 silently read the last frame),
+        as node and element indices are not.
+    """
+    n = frame_count(data)
+    try:
+        return check_count("frame", frame, 0, n - 1)
+    except ValueError:
+        last = f" (the last is {n - 1}: a negative frame is not counted from the end)" if _is_negative(frame) else ""
+        raise ValueError(f"frame = {frame!r} is out of range: the file has {n} frame(s), 0 (key frame) … {n - 1}"
+                         + last) from None
+
+
+def _is_negative(value) -> bool:
+    try:
+        return not isinstance(value, (bool, np.bool_, str, bytes)) and np.ndim(value) == 0 and float(value) < 0
+    except (TypeError, ValueError):
+        return False
+
+
 def resolve_frame(data: Mapping, frame: int = 0) -> dict:
-    """Frame ``frame`` (0 = key frame, k = ``file_frames[k - 1]``; negative counts from the end)
+    """Frame ``frame`` (0 = key frame, k = ``file_frames[k - 1]``, checked by :func:`check_frame`)
     with the properties it inherits (``frame_inherit: true`` from ``frame_parent``, recursively).
 
     A frame without ``frame_inherit`` (or with it false) stands alone; ``frame_inherit`` without
     ``frame_parent`` inherits nothing (there is no parent), as the spec reads.  ``file_*``
     properties are not frame properties and are left out.
     """
-    n = frame_count(data)
-    if isinstance(frame, bool) or not isinstance(frame, (int, np.integer)) or not -n <= frame < n:
-        raise ValueError(f"frame = {frame!r} is out of range: the file has {n} frame(s), 0 (key frame) … {n - 1}")
-    frame = int(frame) % n
+    frame, n = check_frame(data, frame), frame_count(data)
     frames = [{k: v for k, v in data.items() if not k.startswith("file_")}, *data.get("file_frames", [])]
     chain, k = [], frame
     while True:
