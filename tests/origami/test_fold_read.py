@@ -234,3 +234,49 @@ def test_an_unassigned_crease_of_angle_0_in_a_3d_file_is_not_checked():
     raw["edges_assignment"][e] = "V" if folded > 0 else "M"
     with pytest.raises(ValueError, match=rf"edges_foldAngle\[{e}\].*geometry folds the edge to"):
         fold.read(raw)
+
+
+def bent_sheet(h):
+    """Two unit squares joined along 1–4, the first bent: its corner 3 lifted by ``h`` (m) off the plane of
+    the other three."""
+    x = [[0, 0, 0], [1, 0, 0], [2, 0, 0], [0, 1, h], [1, 1, 0], [2, 1, 0]]
+    return {"frame_unit": "m", "vertices_coords": x, "faces_vertices": [[0, 1, 4, 3], [1, 2, 5, 4]]}
+
+
+BENT_SUPPORTS = [(0, 1, 1, 1), (1, 1, 1, 1), (4, 1, 1, 1), (2, 0, 0, 1)]
+BENT_MATERIALS = {"mu": 1e9, "KF": 1.0, "Kstar": 1.0}
+
+
+@pytest.mark.parametrize("scheme", ["N5B8", "N4B5"])
+def test_a_bent_face_is_discretised_as_given_and_stress_free(scheme):
+    """A non-planar face is a panel like any other: its corners stay where the file puts them, N5B8's added
+    node is the midpoint of the diagonals' common perpendicular (N4B5 cuts the shorter diagonal), and the
+    bending hinges inside it are stress-free in the bent shape."""
+    from lasmp.origami.assembly import Model
+
+    data = bent_sheet(0.5)
+    problem = fold.read(data).problem(supports=BENT_SUPPORTS, loads=[], materials=BENT_MATERIALS, scheme=scheme)
+    s = problem.structure
+    np.testing.assert_array_equal(s.nodes[: s.n_input_nodes], np.array(data["vertices_coords"], dtype=float))
+    if scheme == "N5B8":  # the diagonals s (1, 1, 0) and (1, 0, 0) + t (-1, 1, h) come nearest at s = 1/2,
+        h, t = 0.5, 1.0 / (2.0 + 0.5**2)  # t = 1/(2 + h²): the added node is the midpoint between them
+        centre = 0.5 * (np.array([0.5, 0.5, 0.0]) + np.array([1.0 - t, t, h * t]))
+        np.testing.assert_allclose(s.nodes[s.n_input_nodes], centre, rtol=1e-12)
+    else:
+        bars = {tuple(sorted(b)) for b in s.bars.tolist()}  # the bent face cut along 0–4 (√2 against √2.25)
+        assert s.n_nodes == s.n_input_nodes and (0, 4) in bars and (1, 3) not in bars
+    force = Model(s).internal_force(np.zeros(s.n_dofs))
+    assert np.max(np.abs(force)) < 1e-9 * problem.KF  # (the bent shape is the stress-free one)
+
+
+@pytest.mark.parametrize("scheme", ["N5B8", "N4B5"])
+@pytest.mark.parametrize("h", [1e-3, 0.1, 1.0])
+def test_a_bent_face_written_by_lasmp_reads_back(tmp_path, scheme, h):
+    """lasmp writes the fold angle of the triangle its discretisation puts at the edge; the check of a 3-D
+    file's fold angles tried the faces' vertices only, not N5B8's added node, and refused lasmp's own file
+    ("2.85528° but the geometry folds the edge to 5.71059°" for h = 0.1, 21.8° against 45° for h = 1)."""
+    problem = fold.read(bent_sheet(h)).problem(supports=BENT_SUPPORTS, loads=[], materials=BENT_MATERIALS,
+                                               scheme=scheme)
+    again = fold.read(fold.write(tmp_path / "bent.fold", problem)).problem()
+    for name in ("nodes", "hinges", "hinge_rest_angle"):
+        np.testing.assert_array_equal(getattr(again.structure, name), getattr(problem.structure, name))

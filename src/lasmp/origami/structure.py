@@ -6,8 +6,10 @@
 * every panel is cut into triangles — triangles stay as they are; a convex
   quadrilateral is cut along its shorter diagonal (**N4B5**: 4 nodes, 5 bars) or
   around an added node at the intersection of its diagonals (**N5B8**: 5 nodes,
-  8 bars); a convex polygon with more vertices is cut around an added node at its
-  vertex centroid (N5B8's generalisation; N4B5 is defined for quadrilaterals only);
+  8 bars; of a non-planar one, which do not meet, the midpoint of their common
+  perpendicular: :func:`panel_centre`); a convex polygon with more vertices is cut
+  around an added node at its vertex centroid (N5B8's generalisation; N4B5 is
+  defined for quadrilaterals only);
 * bars lie along all triangle edges (plus any ``extra_bars``);
 * a rotational spring sits on every edge shared by two triangles: a **folding
   hinge** where the triangles belong to different panels (a crease), a **bending
@@ -242,15 +244,24 @@ def _panel_triangles(p, panel, nodes, scheme, new_nodes, n_nodes):
         raise ValueError(
             f"panel {p} has {nv} nodes; scheme 'N4B5' discretises triangles and quadrilaterals only, use 'N5B8'"
         )
-    if nv == 4:  # intersection of the diagonals (least squares if slightly non-planar)
-        d1, d2 = x[2] - x[0], x[3] - x[1]
-        st = np.linalg.lstsq(np.stack([d1, -d2], axis=1), x[1] - x[0], rcond=None)[0]
-        centre = 0.5 * ((x[0] + st[0] * d1) + (x[1] + st[1] * d2))
-    else:
-        centre = x.mean(axis=0)
     c = n_nodes + len(new_nodes)
-    new_nodes.append(centre)
+    new_nodes.append(panel_centre(x))
     return [(panel[a], panel[(a + 1) % nv], c) for a in range(nv)]
+
+
+def panel_centre(x) -> np.ndarray:
+    """N5B8's added node of a panel with corners ``x`` (m), shape (nv, 3), nv ≥ 4.
+
+    A quadrilateral's is the intersection of its diagonals; where the panel is not planar they do
+    not meet, and it is the midpoint of their common perpendicular (least squares).  A polygon with
+    more vertices has its vertex centroid.
+    """
+    x = np.asarray(x, dtype=float)
+    if len(x) != 4:
+        return x.mean(axis=0)
+    d1, d2 = x[2] - x[0], x[3] - x[1]
+    st = np.linalg.lstsq(np.stack([d1, -d2], axis=1), x[1] - x[0], rcond=None)[0]
+    return 0.5 * ((x[0] + st[0] * d1) + (x[1] + st[1] * d2))
 
 
 def build_structure(

@@ -48,10 +48,14 @@ def edge_fold_angles(x, edges, uses, faces, *, near=False) -> np.ndarray:
     θ of the hinge (i, u, v, l) with the face running u → v first, i and l the vertices of the
     two faces farthest from the edge's line.
 
-    ``near=True``: shape (n_edges, 4), the angles with i and l instead each one of the two face
-    neighbours of the edge's ends — the triangles a discretisation of a bent face may put at the
-    edge."""
-    out = np.full((len(edges), 4) if near else len(edges), np.nan)
+    ``near=True``: shape (n_edges, 9), the angles with i and l instead each one of the two face
+    neighbours of the edge's ends or the face's N5B8 centre (:func:`~lasmp.origami.structure.
+    panel_centre`, faces of 4 or more vertices) — the triangles a discretisation of a bent
+    (non-planar) face may put at the edge: N4B5's (a neighbour) or N5B8's (the centre).  On a
+    planar face they all give the same angle."""
+    from lasmp.origami.structure import panel_centre
+
+    out = np.full((len(edges), 9) if near else len(edges), np.nan)
     for e, use in enumerate(uses):
         if len(use) != 2:
             continue
@@ -69,10 +73,13 @@ def edge_fold_angles(x, edges, uses, faces, *, near=False) -> np.ndarray:
             return list(dict.fromkeys(p for p in (face[(a - 1) % n], face[(a + 1) % n], face[(b - 1) % n],
                                                   face[(b + 1) % n]) if p not in (u, v)))[:2]
 
+        def candidates(face):  # the far points of the triangles a discretisation may put at the edge
+            centre = [panel_centre(x[list(face)])] if len(face) >= 4 else []
+            return [x[p] for p in beside(face)] + centre
+
         if near:
-            fi, gl = beside(faces[f]), beside(faces[g])
-            quads = [[i, u, v, l] for i in fi for l in gl]
-            out[e, : len(quads)] = to_fold_angle(dihedral_angle(x[np.array(quads)]), 1.0)
+            quads = [[i, x[u], x[v], l] for i in candidates(faces[f]) for l in candidates(faces[g])]
+            out[e, : len(quads)] = to_fold_angle(dihedral_angle(np.array(quads)), 1.0)
         else:
             out[e] = to_fold_angle(dihedral_angle(x[[far(faces[f]), u, v, far(faces[g])]]), 1.0)
     return out
