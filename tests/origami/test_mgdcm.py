@@ -158,3 +158,26 @@ def test_snap_back_through_a_soft_spring():
 
 # The zero-load and tiny-fold cases (MGDCM's 0/0 stiffness parameter, Newton at the
 # round-off floor) are tested once, in tests/hard_cases/test_origami_hard.py.
+
+
+def test_a_start_with_reference_angles_measures_them_once(monkeypatch):
+    """start_state measured every hinge angle only for the length of reference_angles, so a path or an
+    equilibrium from a given state (each stage, unloading and recovery step of a cycle) measured them twice;
+    its length is the model's n_angles.  (The results are the same to the bit: the first measure was
+    thrown away.)"""
+    from lasmp.origami import patterns
+    from lasmp.origami.equilibrium import equilibrate
+
+    model = patterns.beelze().model()
+    path = follow_path(model, target=0.2, max_increments=3)
+    calls = []
+    measure = Model.hinge_angles
+    monkeypatch.setattr(Model, "hinge_angles", lambda self, *a, **k: calls.append(a) or measure(self, *a, **k))
+    again = follow_path(model, path.u[-1], path.load_factor[-1], target=0.0, reference_angles=path.angles[-1],
+                        max_increments=3)
+    assert len(calls) == 1 and again.angles.shape[1] == model.n_angles
+    calls.clear()
+    equilibrate(model, path.u[-1], path.load_factor[-1], reference_angles=path.angles[-1])
+    assert len(calls) == 1
+    with pytest.raises(ValueError, match=rf"'reference_angles' has shape \(3,\): must be a vector of {model.n_angles}"):
+        follow_path(model, path.u[-1], reference_angles=np.zeros(3))

@@ -193,9 +193,8 @@ def start_state(model, u0, reference_angles):
     Both must have the right length and be finite.
     """
     u_full = np.zeros(model.n_dofs) if u0 is None else check_finite_vector("u0", u0, model.n_dofs, "m").copy()
-    if reference_angles is not None:
-        reference_angles = check_finite_vector("reference_angles", reference_angles,
-                                               model.hinge_angles(u_full).size, "rad")
+    if reference_angles is not None:  # (one per hinge: the model's n_angles, not its angles computed for their size)
+        reference_angles = check_finite_vector("reference_angles", reference_angles, model.n_angles, "rad")
     return u_full, reference_angles
 
 

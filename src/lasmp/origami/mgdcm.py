@@ -249,6 +249,8 @@ def follow_path(
     u = u_full[free].copy()
     lam = float(load_factor0)
     ref = model.hinge_angles(u_full) if reference_angles is None else reference_angles
+    # unwrapped against themselves: not a pure recomputation, (θ + π) − π rounds some angles by an ulp,
+    # and dropping it changed the Kresling path in its last bits (np.array_equal)
     ref = model.hinge_angles(u_full, ref)
 
     hist_u, hist_lam, hist_th, hist_it = [model.expand(u)], [lam], [ref.copy()], [0]
