@@ -102,11 +102,28 @@ def test_frames_inherit_from_their_parents_and_the_key_frame_is_the_default():
     np.testing.assert_allclose(one.nodes[3], 0.0254 * np.array([0.5, 0.5, -np.sqrt(0.5)]))
     two = fold.read(DATA / "frames_inherit.fold", frame=2)  # inherits frame 1, its own unit
     np.testing.assert_allclose(two.nodes, one.nodes / 25.4, rtol=1e-15)
-    for frame in (3, -1):  # frame 3 does not inherit, so it has no geometry
-        with pytest.raises(ValueError, match=r"FOLD vertices_coords \(frame 3\): missing"):
-            fold.read(DATA / "frames_inherit.fold", frame=frame)
+    with pytest.raises(ValueError, match=r"FOLD vertices_coords \(frame 3\): missing"):  # (no inherit, no geometry)
+        fold.read(DATA / "frames_inherit.fold", frame=3)
     with pytest.raises(ValueError, match="frame = 4 is out of range"):
         fold.read(DATA / "frames_inherit.fold", frame=4)
+
+
+@pytest.mark.parametrize("frame", [-1, -4, -5, 4, 1.5, True, None, [1]])
+def test_a_frame_outside_the_file_is_named_with_the_frames_it_has(frame):
+    """frame=-1 read the last frame and -4 the key frame (Python's count from the end), while node, element
+    and selector indices refuse a negative one; the message named 0 … 3 all along."""
+    with pytest.raises(ValueError, match=r"^frame = .* is out of range: the file has 4 frame\(s\), 0 \(key frame\) … 3"):
+        fold.read(DATA / "frames_inherit.fold", frame=frame)
+    if isinstance(frame, int) and frame < 0:
+        with pytest.raises(ValueError, match=r"\(the last is 3: a negative frame is not counted from the end\)$"):
+            fold.read(DATA / "frames_inherit.fold", frame=frame)
+
+
+def test_a_frame_is_one_integer_in_any_of_numpys_forms():
+    one = fold.read(DATA / "frames_inherit.fold", frame=1)
+    for frame in (np.int64(1), np.array(1), 1.0):
+        again = fold.read(DATA / "frames_inherit.fold", frame=frame)
+        assert again.frame == 1 and (again.nodes == one.nodes).all()
 
 
 def test_units_scale_and_a_dict_in_memory():
@@ -217,3 +234,49 @@ def test_an_unassigned_crease_of_angle_0_in_a_3d_file_is_not_checked():
     raw["edges_assignment"][e] = "V" if folded > 0 else "M"
     with pytest.raises(ValueError, match=rf"edges_foldAngle\[{e}\].*geometry folds the edge to"):
         fold.read(raw)
+
+
+def bent_sheet(h):
+    """Two unit squares joined along 1–4, the first bent: its corner 3 lifted by ``h`` (m) off the plane of
+    the other three."""
+    x = [[0, 0, 0], [1, 0, 0], [2, 0, 0], [0, 1, h], [1, 1, 0], [2, 1, 0]]
+    return {"frame_unit": "m", "vertices_coords": x, "faces_vertices": [[0, 1, 4, 3], [1, 2, 5, 4]]}
+
+
+BENT_SUPPORTS = [(0, 1, 1, 1), (1, 1, 1, 1), (4, 1, 1, 1), (2, 0, 0, 1)]
+BENT_MATERIALS = {"mu": 1e9, "KF": 1.0, "Kstar": 1.0}
+
+
+@pytest.mark.parametrize("scheme", ["N5B8", "N4B5"])
+def test_a_bent_face_is_discretised_as_given_and_stress_free(scheme):
+    """A non-planar face is a panel like any other: its corners stay where the file puts them, N5B8's added
+    node is the midpoint of the diagonals' common perpendicular (N4B5 cuts the shorter diagonal), and the
+    bending hinges inside it are stress-free in the bent shape."""
+    from lasmp.origami.assembly import Model
+
+    data = bent_sheet(0.5)
+    problem = fold.read(data).problem(supports=BENT_SUPPORTS, loads=[], materials=BENT_MATERIALS, scheme=scheme)
+    s = problem.structure
+    np.testing.assert_array_equal(s.nodes[: s.n_input_nodes], np.array(data["vertices_coords"], dtype=float))
+    if scheme == "N5B8":  # the diagonals s (1, 1, 0) and (1, 0, 0) + t (-1, 1, h) come nearest at s = 1/2,
+        h, t = 0.5, 1.0 / (2.0 + 0.5**2)  # t = 1/(2 + h²): the added node is the midpoint between them
+        centre = 0.5 * (np.array([0.5, 0.5, 0.0]) + np.array([1.0 - t, t, h * t]))
+        np.testing.assert_allclose(s.nodes[s.n_input_nodes], centre, rtol=1e-12)
+    else:
+        bars = {tuple(sorted(b)) for b in s.bars.tolist()}  # the bent face cut along 0–4 (√2 against √2.25)
+        assert s.n_nodes == s.n_input_nodes and (0, 4) in bars and (1, 3) not in bars
+    force = Model(s).internal_force(np.zeros(s.n_dofs))
+    assert np.max(np.abs(force)) < 1e-9 * problem.KF  # (the bent shape is the stress-free one)
+
+
+@pytest.mark.parametrize("scheme", ["N5B8", "N4B5"])
+@pytest.mark.parametrize("h", [1e-3, 0.1, 1.0])
+def test_a_bent_face_written_by_lasmp_reads_back(tmp_path, scheme, h):
+    """lasmp writes the fold angle of the triangle its discretisation puts at the edge; the check of a 3-D
+    file's fold angles tried the faces' vertices only, not N5B8's added node, and refused lasmp's own file
+    ("2.85528° but the geometry folds the edge to 5.71059°" for h = 0.1, 21.8° against 45° for h = 1)."""
+    problem = fold.read(bent_sheet(h)).problem(supports=BENT_SUPPORTS, loads=[], materials=BENT_MATERIALS,
+                                               scheme=scheme)
+    again = fold.read(fold.write(tmp_path / "bent.fold", problem)).problem()
+    for name in ("nodes", "hinges", "hinge_rest_angle"):
+        np.testing.assert_array_equal(getattr(again.structure, name), getattr(problem.structure, name))

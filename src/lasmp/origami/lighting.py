@@ -13,8 +13,8 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from lasmp.params.checks import check_count, check_number, suggest
-from lasmp.params.vocabulary import check_value, parameters
+from lasmp.params.checks import as_numbers, check_count, check_number, suggest
+from lasmp.params.vocabulary import check_value, parameters, quantity
 
 #: scene ``light_reactive`` value → the element family it names
 REACTIVE_FAMILIES = {"folds": "folds", "bars": "bars", "bending": "bends"}
@@ -32,9 +32,24 @@ def origami_defaults(names=LIGHT_PARAMETERS) -> dict:
 
 def light_value(name: str, value) -> float:
     """One value of the light (a cycle's, or a stage's): one number (a list or a string was a TypeError),
-    in the vocabulary's range; T_recovery may be ∞ (complete cleavage)."""
+    in the vocabulary's range; T_recovery may be ∞ (complete cleavage).
+
+    Raises
+    ------
+    ValueError
+        Naming the parameter and its value: not one number; NaN (and +∞ but for T_recovery) as
+        ``parameter 'T' = nan is not finite: must be a finite number >= 0 s``, with the vocabulary's range
+        (check_number's own message said only "must be a number"); out of that range.
+    """
+    complete = name == "T_recovery"  # (∞: complete cleavage)
+    if np.ndim(value) == 0 and not isinstance(value, (str, bytes)):
+        number = as_numbers(name, value)
+        if np.isnan(number) or (np.isposinf(number) and not complete):
+            rule = quantity(name).bound_rule()
+            allowed = f"a number {rule} (inf: complete cleavage)" if complete else f"a finite number {rule}"
+            raise ValueError(f"parameter {name!r} = {float(number)} is not finite: must be {allowed}")
     number = check_number(name, value, finite=False)
-    if name == "T_recovery" and np.isposinf(number):
+    if complete and np.isposinf(number):
         return number
     return float(check_value(name, number))
 
@@ -122,7 +137,8 @@ class Recovery:
 
     @classmethod
     def coerce(cls, value) -> "Recovery":
-        """A Recovery from a Recovery, a mapping of its fields, a time T_recovery (s) or None (none)."""
+        """A Recovery from a Recovery, a mapping of its fields, a time T_recovery (s: one number, a 0-d array
+        too) or None (none)."""
         if value is None:
             return cls(T_recovery=0.0)
         if isinstance(value, Recovery):
@@ -130,8 +146,9 @@ class Recovery:
         if isinstance(value, Mapping):
             _check_keys("recovery", value, _names(cls))
             return cls(**value)
-        if isinstance(value, (int, float, np.number)) and not isinstance(value, bool):
-            return cls(T_recovery=float(value))
+        number = value[()] if isinstance(value, np.ndarray) and value.ndim == 0 else value  # (0-d: as np.float64)
+        if isinstance(number, (int, float, np.number)) and not isinstance(number, bool):
+            return cls(T_recovery=number)  # (checked by values(), as a mapping's: float() dropped a complex one's 1j)
         raise ValueError(f"recovery = {value!r} is not allowed: give T_recovery (s) or a mapping of "
                          f"{', '.join(_names(cls))}")
 
