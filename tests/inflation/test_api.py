@@ -213,6 +213,10 @@ def test_a_nan_parameter_is_said_to_be_no_number():
         temporary_radius_result("cylinder", mu1=float("nan"))
     with pytest.raises(ValueError, match=r"parameter 'mu' = nan is out of range: must be >= 0 \(NaN is no number\)"):
         check_range("mu", float("nan"), lower=0.0)
+    # without bounds (a follow_path target, a stage's load factor) it said only "must be a number", which NaN is
+    with pytest.raises(ValueError, match=r"parameter 'target' = nan is out of range: must be a finite number "
+                                         r"\(NaN is no number\)"):
+        check_range("target", float("nan"))
 
 
 @pytest.mark.parametrize("T", [np.datetime64("2020-01-01"), np.timedelta64(600, "s"), [600.0, True], [[600.0], [np.True_]],

@@ -34,6 +34,17 @@ def test_check_intersections_is_a_bool(value):
         shape_memory_cycle(patterns.bird(), check_intersections=value)
 
 
+def test_a_flag_is_a_bool_a_numpy_bool_or_a_0d_bool_array():
+    # np.array(True) was refused while np.True_ was taken (as check_number takes 0-d arrays)
+    from lasmp.params.checks import check_flag
+
+    assert check_flag("f", np.array(True)) is True and check_flag("f", np.array(False)) is False
+    assert check_flag("f", np.True_) is True
+    for value in (np.array([True]), np.array(1), np.array("True")):
+        with pytest.raises(ValueError, match=r"parameter 'f' = .* is not allowed: must be True or False"):
+            check_flag("f", value)
+
+
 def test_check_intersections_false_skips_the_count():
     r = shape_memory_cycle(patterns.bird(), check_intersections=np.False_)
     assert r.ok and r.first_intersection_step is None

@@ -176,8 +176,8 @@ def check_range(
             b = np.broadcast_to(bound, bad.shape)[idx] if np.ndim(bound) else bound
             label = f"{bname} ({_fmt(b, unit)})" if bname else _fmt(b, unit)
             allowed.append(f"{op} {label}")
-        rule = " and ".join(allowed) if allowed else "a number"
-        if np.isnan(v) and allowed:  # (NaN is out of every range: say why)
+        rule = " and ".join(allowed) if allowed else ("a finite number" if finite else "a number")
+        if np.isnan(v):  # (NaN is out of every range, and a float: say why it is refused)
             rule += " (NaN is no number)"
         raise ValueError(
             f"parameter {name!r} = {_fmt(v, unit) if not np.isnan(v) else 'nan'}{where} is out of range: "
@@ -235,13 +235,15 @@ def check_number(name: str, value, **bounds) -> float:
 
 
 def check_flag(name: str, value) -> bool:
-    """A yes/no option: ``True`` or ``False`` (a NumPy bool too), as a bool.
+    """A yes/no option: ``True`` or ``False`` (a NumPy bool or a 0-d bool array too), as a bool.
 
     Raises
     ------
     ValueError
         For anything else — a string such as ``"no"``, which ``bool`` takes as True, or a number.
     """
+    if isinstance(value, np.ndarray) and value.shape == () and value.dtype == bool:  # (as check_number takes 0-d)
+        value = value.item()
     if not isinstance(value, (bool, np.bool_)):
         raise ValueError(f"parameter {name!r} = {value!r} is not allowed: must be True or False")
     return bool(value)
