@@ -83,8 +83,8 @@ def test_cleavage_during_irradiation_lowers_the_curvature():
 @pytest.mark.parametrize("bad, words", [
     ({"H": 0.0}, ["'H' = 0 m", "must be >= 1e-09 m and <= 1e+09 m"]),
     ({"H": -1e-3}, ["'H' = -0.001 m", "must be >= 1e-09 m"]),
-    ({"stretch": 0.0}, ["'stretch' = 0", "must be > 0"]),
-    ({"stretch": -1.5}, ["'stretch' = -1.5", "must be > 0"]),
+    ({"stretch": 0.0}, ["'stretch' = 0", "must be >= 1e-06 and <= 1e+06"]),
+    ({"stretch": -1.5}, ["'stretch' = -1.5", "must be >= 1e-06 and <= 1e+06"]),
     ({"I0": -1.0}, ["'I0' = -1 W/m^2", ">= 0"]),
     ({"sigma0": -1.0}, ["'sigma0' = -1 1/m", ">= 0"]),
     ({"mu1": 0.0}, ["'mu1' = 0 Pa", "> 0"]),
