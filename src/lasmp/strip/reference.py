@@ -28,7 +28,11 @@ source of intensity I0):
   radii of the geometry (not the fast path's 2X/(λ(0) + λ(X))).
 
 Covers the closed-form photochemistry, Beer–Lambert, the face source and plane strain.  Slow
-(seconds per point): tests use few.
+(seconds per point): tests use few.  A start is checked to be a strip (λ0 > 0, κ ≠ 0, the pole of
+1/λ outside [0, H]); a Newton trial point that is not one is halved away without evaluating Π; the
+search is bounded (``MAX_NEWTON_STEPS``, ``MAX_EVALUATIONS``) and raises a ValueError when it does
+not converge (tests/strip/test_strip_reference.py) — before, a start or trial point with the pole
+inside ran away (a list of split points growing to 20 GB).
 """
 
 from __future__ import annotations
@@ -39,6 +43,12 @@ DEFAULT_DPS = 34
 
 #: offsets (in units of the attenuation length) about a light layer's centre where the integrals are split
 LAYER_OFFSETS = (-20, -5, -1, 0, 1, 3, 8, 16, 28, 45, 70)
+
+#: Newton steps (``mpmath.findroot``'s ``maxsteps``) and evaluations of the gradient and Hessian of Π at
+#: admissible points (each costs five quadratures) before the search gives up with a ValueError: from a
+#: guess near the solution (the fast solver's) Newton takes 4–6 steps and ≲ 10 evaluations
+MAX_NEWTON_STEPS = 30
+MAX_EVALUATIONS = 100
 
 
 def _alpha(X, *, stretch, I0, sigma0, A, T):
@@ -72,16 +82,46 @@ def _layer_splits(H, centre, rate, to_X):
 
 
 def _pole_splits(lam0, kappa, H):
-    """Grading towards the face nearer to λ² = λ0² − 2κX = 0 (at X* = λ0²/(2κ), outside [0, H])."""
+    """Grading towards the face nearer to λ² = λ0² − 2κX = 0 (at X* = λ0²/(2κ), outside [0, H]).
+
+    Points at distances gap·2^j from that face, gap its distance to the pole, while below H: at
+    most log2(H/gap) + 1 of them.  The pole must lie outside [0, H] (:func:`_admissible`); with it
+    inside, gap ≤ 0 never doubled past H and the list grew without bound (a bad guess ran to 20 GB).
+    """
     pts = []
     if kappa != 0:
         star = lam0**2 / (2 * kappa)
         end, gap = (H, star - H) if kappa > 0 else (mp.mpf(0), -star)
+        if not gap > 0:
+            raise ValueError(f"the pole of 1/λ, X* = λ0²/(2κ) = {mp.nstr(star, 8)} m, is inside the strip "
+                             f"[0, {mp.nstr(H, 8)}] m")
         step = gap
         while step < H:
             pts.append(end - step if kappa > 0 else end + step)
             step *= 2
     return pts
+
+
+def _admissible(lam0, kappa, H):
+    """Whether the flexure (λ0, κ) is a strip: λ0 > 0 finite, κ ≠ 0 finite, λ² = λ0² − 2κX > 0 on [0, H]."""
+    return (all(isinstance(v, mp.mpf) and mp.isfinite(v) for v in (lam0, kappa)) and lam0 > 0 and kappa != 0
+            and lam0**2 - 2 * kappa * H > 0)
+
+
+def _check_flexure(name, value, H):
+    """``value`` = (λ0, κ) as mpf, or a ValueError naming ``name``, its value and what is allowed."""
+    try:
+        lam0, kappa = (mp.mpf(v) for v in value)
+    except (TypeError, ValueError):
+        raise ValueError(f"parameter {name!r} = {value!r} is not allowed: must be a pair (λ0, κ) of real numbers") \
+            from None
+    if not _admissible(lam0, kappa, H):
+        raise ValueError(
+            f"parameter {name!r} = {tuple(value)!r} is not allowed: must be (λ0, κ) "
+            f"[-, 1/m] with λ0 > 0, κ ≠ 0, both finite, and λ0² − 2κH > 0 (H = {mp.nstr(H, 17)} m: the stretch "
+            f"λ² = λ0² − 2κX of the flexure positive through the strip), e.g. the fast solver's "
+            f"(stretch_front, angle_per_length)")
+    return lam0, kappa
 
 
 def _derivatives(lam0, kappa, p, networks, splits):
@@ -117,31 +157,68 @@ def _derivatives(lam0, kappa, p, networks, splits):
 
 
 def _stationary(p, networks, splits, guess, dps):
-    """(curvature, stretch_mid, λ0, κ) where ∇Π = 0, Newton in (λ0, κH) from ``guess`` = (λ0, κ)."""
+    """(curvature, stretch_mid, λ0, κ) where ∇Π = 0, Newton in (λ0, κH) from ``guess`` = (λ0, κ).
+
+    Bounded: ``mpmath.findroot`` (``mdnewton``) takes at most ``MAX_NEWTON_STEPS`` steps, and each
+    step's damping halves it until ∇Π falls; a trial point that is not a strip (the pole of 1/λ
+    in [0, H], λ0 ≤ 0: Π is not defined there) gets ∇Π = ∞ without any quadrature, so it is
+    halved away.  At most ``MAX_EVALUATIONS`` evaluations at admissible points.  A guess that is
+    not a strip, a search that does not converge and a result that is not a finite real strip
+    raise ValueError.
+    """
     H = p["H"]
+    lam0_g, kappa_g = _check_flexure("guess", guess, H)
     scale = p["mu1"] * H
     cache = {}
+    count = [0]
 
     def derivatives(lam0, kh):  # unknowns λ0 and κH (dimensionless, of order 1)
         key = (lam0, kh)
         if key not in cache:
             cache.clear()
-            cache[key] = _derivatives(lam0, kh / H, p, networks, splits)
+            if not _admissible(lam0, kh / H, H):
+                cache[key] = None
+            else:
+                count[0] += 1
+                if count[0] > MAX_EVALUATIONS:
+                    raise _NoConvergence(f"{MAX_EVALUATIONS} evaluations of ∇Π")
+                cache[key] = _derivatives(lam0, kh / H, p, networks, splits)
         return cache[key]
 
     def F(lam0, kh):
-        (g1, g2), _ = derivatives(lam0, kh)
+        d = derivatives(lam0, kh)
+        if d is None:
+            return [mp.inf, mp.inf]
+        (g1, g2), _ = d
         return [g1 / scale, g2 / (scale * H)]
 
     def J(lam0, kh):
         _, ((a, b), (_b, c)) = derivatives(lam0, kh)
         return [[a / scale, b / (scale * H)], [b / (scale * H), c / (scale * H**2)]]
 
-    lam0, kh = mp.findroot(F, (mp.mpf(guess[0]), mp.mpf(guess[1]) * H), solver="mdnewton", J=J,
-                           tol=mp.mpf(10) ** (5 - dps))
+    start = f"guess (λ0, κ) = ({guess[0]}, {guess[1]} 1/m)"
+    try:
+        lam0, kh = mp.findroot(F, (lam0_g, kappa_g * H), solver="mdnewton", J=J, tol=mp.mpf(10) ** (5 - dps),
+                               maxsteps=MAX_NEWTON_STEPS)
+    except (_NoConvergence, ValueError, ZeroDivisionError) as exc:  # findroot's "could not find root", a singular J
+        raise ValueError(f"lasmp.strip.reference: Newton's method from the {start} did not converge "
+                         f"({str(exc).splitlines()[0]}); give a guess near the solution, e.g. the fast solver's "
+                         f"(stretch_front, angle_per_length)") from None
     kappa = kh / H
+    residual = mp.norm(mp.matrix(F(lam0, kh)), mp.inf)  # findroot's own test, not its looser |F|² ≤ tol after maxsteps
+    if not residual <= mp.mpf(10) ** (5 - dps) * max(1, mp.norm(mp.matrix([lam0, kh]), mp.inf)):
+        raise ValueError(f"lasmp.strip.reference: Newton's method from the {start} did not converge in "
+                         f"{MAX_NEWTON_STEPS} steps (scaled |∇Π| = {mp.nstr(residual, 3)} > 1e{5 - dps}); give a guess "
+                         f"near the solution, e.g. the fast solver's (stretch_front, angle_per_length)")
+    if not _admissible(lam0, kappa, H):
+        raise ValueError(f"lasmp.strip.reference: Newton's method from the {start} ended at (λ0, κ) = "
+                         f"({lam0!r}, {kappa!r}), not a strip")
     lam_mid = mp.sqrt(lam0**2 - kappa * H)
     return kappa / lam_mid, lam_mid, lam0, kappa
+
+
+class _NoConvergence(Exception):
+    """Raised inside the Newton search when its evaluations run out (turned into a ValueError)."""
 
 
 def temporary_shape(*, guess, dps=DEFAULT_DPS, **params):
@@ -151,8 +228,16 @@ def temporary_shape(*, guess, dps=DEFAULT_DPS, **params):
     defaults.  ``guess`` = (λ0, κ) to start from, e.g. the fast solver's (stretch_front,
     angle_per_length); κ must not be 0 (the flat strip is a closed form: test it as such).
     Newton's method (``mpmath.findroot``, solver ``mdnewton``, with the Hessian above as its
-    Jacobian) in (λ0, κH) to a step below 10^(5 − dps); Π is strictly convex, so the
-    stationary point it finds is the only one.
+    Jacobian) in (λ0, κH) until the scaled gradient is below 10^(5 − dps); Π is strictly convex,
+    so the stationary point it finds is the only one.  Bounded (``MAX_NEWTON_STEPS``,
+    ``MAX_EVALUATIONS``).
+
+    Raises
+    ------
+    ValueError
+        If ``guess`` is not a strip (λ0 ≤ 0, κ = 0, not finite, or λ0² − 2κH ≤ 0: the pole of
+        1/λ inside it), if Newton does not converge from it, or if the result is not a finite
+        real strip.
     """
     stage = {"stretch": params["stretch"], "T": params["T"], "I0": params["I0"], "face": "front"}
     return programmed_shape(stages=[stage], guess=guess, dps=dps,
@@ -204,7 +289,7 @@ def recovered_shape(*, stages, temporary, T_recovery, B, I0_recovery, sigma0_rec
     with mp.workdps(dps):
         p = {n: mp.mpf(v) for n, v in params.items()}
         sts = _mp_stages(stages)
-        lam0_t, kappa_t = (mp.mpf(v) for v in temporary)
+        lam0_t, kappa_t = _check_flexure("temporary", temporary, p["H"])
         B, T_rec, I_rec, s_rec = (mp.mpf(v) for v in (B, T_recovery, I0_recovery, sigma0_recovery))
 
         def networks(X):
