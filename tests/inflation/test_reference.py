@@ -1,0 +1,111 @@
+"""The mpmath reference of the inflation (lasmp.reference): its range and failures.
+
+At working precision dps ≥ 30 the root is right to dps − 5 digits for radii anywhere in LENGTH_RANGE
+(ratios up to 1e18), checked against things that could disagree: the simple model's closed form at
+150 digits (the conftest's uniform_root) and the reference itself at twice the digits.  Before, at
+nodes r near ri the integrands' r^k − ri^k cancelled: the simple cylinder of Ri = 1e-9, Ro = R̄i = 1e9 m
+came out 1.6e-3 off at dps 30 and the ball of Ri = 1e-9, Ro = 2e-9, R̄i = 1e9 m failed with an mpc;
+and mpmath.quad's absolute error test leaves integrals ≪ 1 few digits (the cylinder of Ri = 2.5e8 m,
+u ~ 1e-19, 4e-25 off at dps 40 without quad_relative).  What the references cannot answer is a ValueError, never a returned
+mpc, NaN or an endless search.
+"""
+
+import mpmath as mp
+import pytest
+
+from lasmp import reference
+from lasmp.inflation import temporary_radius_result
+from lasmp.params.inflation import defaults
+from lasmp.params.vocabulary import LENGTH_RANGE
+
+LO, HI = LENGTH_RANGE
+K = {"cylinder": 2, "ball": 3}
+MU = dict(mu1=1e6, mu2=5e6)
+DARK = dict(sigma0=0.0, A=0.0, power=0.0, T=0.0)
+
+
+def relative(value, exact):
+    with mp.workdps(160):
+        return abs(value - exact) / abs(exact)
+
+
+@pytest.mark.parametrize("dps", [30, 40])
+@pytest.mark.parametrize("geometry, Ri, Ro, Rbar_i", [
+    ("cylinder", LO, 2 * LO, HI),  # was 1.2e-14 off at dps 30
+    ("cylinder", LO, LO * (1 + 1e-9), HI),  # 6.1e-15
+    ("cylinder", LO, HI, HI),  # 1.6e-3
+    ("ball", LO, 2 * LO, HI),  # an mpc at dps 30, 3.7e-6 off at dps 40
+    ("ball", LO, LO * (1 + 1e-9), HI),  # an mpc at dps 30, 1.3e-5 off at dps 40
+])
+def test_the_simple_model_at_the_far_corners_against_its_closed_form(geometry, Ri, Ro, Rbar_i, dps, uniform_root):
+    exact = uniform_root(K[geometry], Ri, Ro, Rbar_i, MU["mu1"], MU["mu2"], dps=150, as_mpf=True)
+    ri, disp = reference.temporary_radius(geometry, model="simple", dps=dps, guess=float(exact) - Ri,
+                                          Ri=Ri, Ro=Ro, Rbar_i=Rbar_i, **MU, **DARK)
+    assert relative(ri, exact) <= 10.0 ** (5 - dps)
+    with mp.workdps(160):
+        assert relative(disp, exact - mp.mpf(Ri)) <= 10.0 ** (5 - dps)
+
+
+@pytest.mark.parametrize("geometry, Ri, Ro, Rbar_i", [
+    ("cylinder", LO, 2 * LO, HI), ("ball", LO, 2 * LO, HI), ("ball", LO, LO * (1 + 1e-9), HI),
+    # u ~ 1e-19: ΔP's integrals ~1e-20, 4e-25 off at dps 40 under mpmath.quad's absolute test once the digits a
+    # guess used to add (~log10(1/u)) were gone with the cancellation they made up for
+    ("cylinder", HI / 4, HI / 2, 3 * HI / 4),
+])
+def test_the_general_model_agrees_with_itself_at_twice_the_digits(geometry, Ri, Ro, Rbar_i):
+    radii = dict(Ri=Ri, Ro=Ro, Rbar_i=Rbar_i)
+    p = {k: v for k, v in defaults(geometry).items() if k in ("mu1", "mu2", "sigma0", "A", "power", "T")}
+    guess = float(temporary_radius_result(geometry, **radii).displacement)
+    ri40, disp40 = reference.temporary_radius(geometry, dps=40, guess=guess, **p, **radii)
+    ri80, disp80 = reference.temporary_radius(geometry, dps=80, guess=float(disp40), **p, **radii)
+    assert relative(ri40, ri80) <= 1e-35
+    assert relative(disp40, disp80) <= 1e-35
+
+
+def test_an_integral_much_smaller_than_one_keeps_its_relative_digits():
+    # mpmath.quad stops at an absolute error ε/8: for this integral of 3.8e-59 it gave 13 digits at dps 30
+    c, b = mp.mpf(2.5e8), mp.mpf("6e-4")
+    with mp.workdps(30):
+        value = reference.quad_relative(lambda s: mp.mpf("1e-30") / (c + s) ** 3, [mp.mpf(0), b / 3, b])
+    with mp.workdps(80):
+        exact = mp.mpf("1e-30") * b * (2 * c + b) / (2 * c**2 * (c + b) ** 2)
+    assert relative(value, exact) <= 1e-28
+
+
+@pytest.mark.parametrize("bad", [mp.mpc(1, 1), mp.nan, mp.inf])
+def test_a_pressure_that_is_not_a_finite_real_number_is_an_error(monkeypatch, bad):
+    monkeypatch.setattr(reference, "_pressure", lambda *args: bad)
+    with pytest.raises(ValueError, match=r"ΔP/μ1 of the cylinder came out .*, not a finite real number, at Ri=0\.03"):
+        reference.temporary_radius("cylinder", Ri=0.03, Ro=0.04, Rbar_i=0.09, **MU, **DARK)
+    with pytest.raises(ValueError, match=r"not a finite real number"):
+        reference.pressure_difference("cylinder", 0.05, Ri=0.03, Ro=0.04, Rbar_i=0.09, **MU)
+
+
+def test_an_integrand_that_is_not_a_finite_real_number_is_an_error():
+    with pytest.raises(ValueError, match=r"the integrand came out mpc.*not a finite real number"):
+        reference.quad_relative(lambda s: mp.sqrt(s - 1), [mp.mpf(0), mp.mpf(1)])
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"Ri": -1.0}, r"parameter 'Ri' = -1\.0 m is not allowed: must be > 0"),
+    ({"Ro": 0.02}, r"parameter 'Ro' = 0\.02 m is not allowed: must be > Ri \(0\.03 m\)"),
+    ({"Rbar_i": 0.02}, r"parameter 'Rbar_i' = 0\.02 m is not allowed: must be >= Ri \(0\.03 m\)"),
+    ({"T": float("nan")}, r"parameter 'T' = nan is not allowed: must be finite"),
+    ({"dps": 20}, r"parameter 'dps' = 20 is not allowed: must be an integer >= 30"),
+])
+def test_parameters_out_of_the_domain_are_refused_by_name(change, message):
+    p = dict(Ri=0.03, Ro=0.04, Rbar_i=0.09, **MU, **DARK) | change
+    with pytest.raises(ValueError, match=message):
+        reference.temporary_radius("cylinder", model="simple", **p)
+
+
+def test_the_root_search_refuses_a_bracket_without_a_sign_change_and_is_bounded(monkeypatch):
+    with mp.workdps(30):
+        with pytest.raises(ValueError, match=r"does not change sign on \[Ri, R̄i\].*: no root to find at the point"):
+            reference.solve_displacement(lambda u: u + 1, mp.mpf(1), None, 25, where=" at the point")
+        monkeypatch.setattr(reference, "MAX_SECANT_STEPS", 1)
+        with pytest.raises(ValueError, match=r"the secant steps did not reach 25 digits in 1 steps"):
+            reference.solve_displacement(lambda u: mp.exp(u) - 2, mp.mpf(1), None, 25)
+        monkeypatch.setattr(reference, "MAX_BISECTIONS", 2)
+        with pytest.raises(ValueError, match=r"did not bracket ΔP = 0 to 1e-3 in 2 bisections"):
+            reference.solve_displacement(lambda u: mp.exp(u) - 2, mp.mpf(1), None, 25)
