@@ -1,4 +1,4 @@
-"""The mpmath reference of the inflation (lasmp.reference): its range and failures.
+"""The mpmath references of the inflation (lasmp.reference, lasmp.reference.cycle): their range and failures.
 
 At working precision dps ≥ 30 the root is right to dps − 5 digits for radii anywhere in LENGTH_RANGE
 (ratios up to 1e18), checked against things that could disagree: the simple model's closed form at
@@ -17,6 +17,7 @@ from lasmp import reference
 from lasmp.inflation import temporary_radius_result
 from lasmp.params.inflation import defaults
 from lasmp.params.vocabulary import LENGTH_RANGE
+from lasmp.reference import cycle
 
 LO, HI = LENGTH_RANGE
 K = {"cylinder": 2, "ball": 3}
@@ -60,6 +61,15 @@ def test_the_general_model_agrees_with_itself_at_twice_the_digits(geometry, Ri, 
     ri80, disp80 = reference.temporary_radius(geometry, dps=80, guess=float(disp40), **p, **radii)
     assert relative(ri40, ri80) <= 1e-35
     assert relative(disp40, disp80) <= 1e-35
+
+
+@pytest.mark.parametrize("geometry, Ri, Ro, Rbar_i", [("cylinder", LO, 2 * LO, HI), ("ball", LO, 2 * LO, HI)])
+def test_the_cycle_reference_at_the_far_corners_against_the_closed_form(geometry, Ri, Ro, Rbar_i, uniform_root):
+    # the same integrands and quadrature (before: 1.9e-15 off, and an mpc)
+    exact = uniform_root(K[geometry], Ri, Ro, Rbar_i, MU["mu1"], MU["mu2"], dps=150, as_mpf=True)
+    ri, _ = cycle.program_temporary_radius(geometry, stages=[(Rbar_i, 600.0)], model="simple", dps=30,
+                                           guess=float(exact) - Ri, Ri=Ri, Ro=Ro, **MU, sigma0=0.0, A=0.0, power=0.0)
+    assert relative(ri, exact) <= 1e-25
 
 
 def test_an_integral_much_smaller_than_one_keeps_its_relative_digits():

@@ -14,6 +14,10 @@ own light and chemistry:
   ρ = (a^k + Z)^(1/k), a the configuration's inner radius (2.22, 2.46).
 
 The unknown is the displacement ratio u (the root search of :func:`lasmp.reference.solve_displacement`).
+The integrands are those of :mod:`lasmp.reference`, in its shifted radius r = ri + s without
+cancellation (:class:`lasmp.reference._Wall`) and integrated panel by panel relative to their
+size (:func:`lasmp.reference.quad_relative`), so its range and precision hold here too; every ΔP
+and root is checked to be a finite real number (else a ValueError).
 Slow (seconds per point): the tests use a few points.
 """
 
@@ -21,7 +25,8 @@ from __future__ import annotations
 
 import mpmath as mp
 
-from lasmp.reference import DEFAULT_DPS, solve_displacement
+from lasmp.reference import (DEFAULT_DPS, MIN_DPS, _depth, _ek, _omega, _real, _show, _Wall, quad_relative,
+                             solve_displacement)
 
 #: boundary-layer offsets (units of 1/σ about the layer's centre) where the integral is split
 _LAYER = (-20, -5, -2, -1, 0, 1, 2, 4, 8, 16, 28, 45, 70)
@@ -32,17 +37,17 @@ def _k(geometry):
 
 
 def _intensity(k, power, sigma, inner, Z):
-    """Intensity at the material point Z of the configuration with inner radius ``inner``."""
-    rho = (inner**k + Z) ** (mp.mpf(1) / k)
-    omega = 2 * mp.pi if k == 2 else 4 * mp.pi
-    return power / (omega * rho ** (k - 1)) * mp.exp(-sigma * (rho - inner))
+    """Intensity at the material point Z of the configuration with inner radius ``inner`` (2.22, 2.46)."""
+    rho, depth = _depth(inner, inner**k, Z, k)  # ρ and ρ − inner, without cancellation
+    return power / (_omega(k) * rho ** (k - 1)) * mp.exp(-sigma * depth)
 
 
 class _Body:
     """The networks of a program, as functions of the material coordinate Z, and where to split."""
 
-    def __init__(self, k, stages, p, model, recovery=None):
-        self.k, self.stages, self.p, self.model, self.recovery = k, stages, p, model, recovery
+    def __init__(self, geometry, stages, p, model, recovery=None):
+        self.geometry, self.k = geometry, _k(geometry)
+        self.stages, self.p, self.model, self.recovery = stages, p, model, recovery
 
     def alphas(self, Z):
         k, p = self.k, self.p
@@ -76,35 +81,26 @@ class _Body:
                 continue
             x0 = max(mp.mpf(0), mp.log(exposure))
             for dx in _LAYER:
-                if x0 + dx > 0:
-                    out.add((inner + (x0 + dx) / sigma) ** k - inner**k)
+                if x0 + dx > 0:  # (inner + x/σ)^k − inner^k without cancellation
+                    out.add(inner**k * _ek(k, (x0 + dx) / (sigma * inner)))
         return out
 
-    def pressure(self, ri):
-        """ΔP1 + Σ_j ΔP_j at inner radius ri (2.20, 2.26, 2.44, 2.50)."""
+    def pressure(self, u):
+        """ΔP1 + Σ_j ΔP_j [Pa] at ri = Ri (1 + u) (2.20, 2.26, 2.44, 2.50), in the shifted radius s = r − ri."""
         k, p = self.k, self.p
-        W = p["Ro"] ** k - p["Ri"] ** k
-        ro = (ri**k + W) ** (mp.mpf(1) / k)
-        pts = {ri, ro} | {(ri**k + Z) ** (mp.mpf(1) / k) for Z in self.splits() if 0 < Z < W}
-        h = (ro - ri) / 2**6  # geometric grading from the inner surface
-        while ri + h < ro:
-            pts.add(ri + h)
-            h *= 2
+        wall = _Wall(k, u, p["Ri"], p["Ro"])
+        pts = set(wall.grading()) | {s for s in map(wall.s_of, self.splits()) if 0 < s < wall.width}
         pts = sorted(pts)
+        nets = [(Rbar_i**k, wall.gap(Rbar_i)) for Rbar_i, _ in self.stages]  # (R̄i_j^k, R̄i_j^k − ri^k)
 
-        def f1(r):  # (2.20, 2.44)
-            R = (r**k - ri**k + p["Ri"] ** k) ** (mp.mpf(1) / k)
-            return (R ** (2 * k) - r ** (2 * k)) / (r ** (2 * k - 1) * R**2)
+        def f1(s):  # (2.20, 2.44)
+            return wall.kernel(s, wall.Z(s), wall.Rik, wall.gap1)
 
-        def f2(r):  # (2.26, 2.50), one term per network
-            Z = r**k - ri**k
-            total = mp.mpf(0)
-            for (Rbar_i, _), a in zip(self.stages, self.alphas(Z)):
-                Rb = (Z + Rbar_i**k) ** (mp.mpf(1) / k)
-                total += a * (Rb ** (2 * k) - r ** (2 * k)) / (r ** (2 * k - 1) * Rb**2)
-            return total
+        def f2(s):  # (2.26, 2.50), one term per network
+            Z = wall.Z(s)
+            return sum((a * wall.kernel(s, Z, ak, gap) for (ak, gap), a in zip(nets, self.alphas(Z))), mp.mpf(0))
 
-        return -(k - 1) * (p["mu1"] * mp.quad(f1, pts) + p["mu2"] * mp.quad(f2, pts))
+        return -(k - 1) * (p["mu1"] * quad_relative(f1, pts) + p["mu2"] * quad_relative(f2, pts))
 
     def radius(self, guess, digits):
         """(ri, ri − Ri): the root of ΔP = 0 in [Ri, max_j R̄i_j]."""
@@ -112,14 +108,19 @@ class _Body:
         ubar = max(Rbar_i for Rbar_i, _ in self.stages) / Ri - 1
         if ubar == 0:
             return +Ri, mp.mpf(0)
-        u = solve_displacement(lambda u: self.pressure(Ri * (1 + u)) / self.p["mu1"], ubar,
-                               None if guess is None else mp.mpf(guess) / Ri, digits)
-        return Ri * (1 + u), Ri * u
+        where = f" for the {self.geometry} at " + ", ".join(f"{n}={_show(v)}" for n, v in self.p.items())
+
+        def f(u):
+            return _real(self.pressure(u) / self.p["mu1"], "ΔP/μ1", self.geometry, self.p)
+
+        u = solve_displacement(f, ubar, None if guess is None else mp.mpf(guess) / Ri, digits, where=where)
+        return _real(Ri * (1 + u), "ri", self.geometry, self.p), _real(Ri * u, "ri − Ri", self.geometry, self.p)
 
 
-def _extra_digits(guess, Ri):
-    """Digits the r-form integrands' cancellation (~ u = ri/Ri − 1 relative) costs."""
-    return max(0, int(-mp.log10(mp.mpf(guess) / mp.mpf(Ri))) + 2) if guess is not None and guess > 0 else 0
+def _check_dps(dps):
+    """Refuse a working precision below the one the range of :mod:`lasmp.reference` is checked from."""
+    if not (isinstance(dps, int) and dps >= MIN_DPS):
+        raise ValueError(f"parameter 'dps' = {dps!r} is not allowed: must be an integer >= {MIN_DPS}")
 
 
 def program_temporary_radius(geometry, *, stages, model="general", dps=DEFAULT_DPS, guess=None, **params):
@@ -129,9 +130,10 @@ def program_temporary_radius(geometry, *, stages, model="general", dps=DEFAULT_D
     defaults).  ``guess`` (a displacement) only speeds the search up, as in
     :func:`lasmp.reference.temporary_radius`.
     """
-    with mp.workdps(dps + _extra_digits(guess, params["Ri"])):
+    _check_dps(dps)
+    with mp.workdps(dps):
         p = {n: mp.mpf(v) for n, v in params.items()}
-        body = _Body(_k(geometry), [(mp.mpf(R), mp.mpf(T)) for R, T in stages], p, model)
+        body = _Body(geometry, [(mp.mpf(R), mp.mpf(T)) for R, T in stages], p, model)
         return body.radius(guess, dps - 5)
 
 
@@ -143,6 +145,7 @@ def recovered_radius(geometry, *, T_recovery, B, sigma0_recovery, power_recovery
     A, power, T``; SI, no defaults).  ``guess_temporary``, ``guess``: displacements of the two
     roots that only speed the searches up.
     """
+    _check_dps(dps)
     params = dict(params)
     if stages is None:
         stages = [(params.pop("Rbar_i"), params.pop("T"))]
@@ -150,10 +153,10 @@ def recovered_radius(geometry, *, T_recovery, B, sigma0_recovery, power_recovery
         params.pop("Rbar_i", None), params.pop("T", None)
     riT, _ = program_temporary_radius(geometry, stages=stages, model=model, dps=dps + 5, guess=guess_temporary,
                                       **params)
-    with mp.workdps(dps + _extra_digits(guess, params["Ri"])):
+    with mp.workdps(dps):
         p = {n: mp.mpf(v) for n, v in params.items()}
         q = {"B": mp.mpf(B), "T_recovery": mp.mpf(T_recovery), "sigma0_recovery": mp.mpf(sigma0_recovery),
              "power_recovery": mp.mpf(power_recovery)}
-        body = _Body(_k(geometry), [(mp.mpf(R), mp.mpf(T)) for R, T in stages], p, model, recovery=(+riT, q))
+        body = _Body(geometry, [(mp.mpf(R), mp.mpf(T)) for R, T in stages], p, model, recovery=(+riT, q))
         ri, disp = body.radius(guess, dps - 5)
         return +riT, ri, disp
