@@ -14,6 +14,7 @@ import pytest
 from lasmp import reference
 from lasmp.inflation import temporary_radius_result
 from lasmp.params.inflation import defaults
+from lasmp.inflation.quadrature import GEOMETRIC_RATIO
 from lasmp.params.vocabulary import LENGTH_RANGE
 
 LO, HI = LENGTH_RANGE
@@ -58,8 +59,24 @@ def test_the_general_model_at_the_corners_against_the_reference(geometry, Ri, Ro
     assert abs(float(res.x) - ref) <= 1e-10 * ref
 
 
-def test_the_ball_at_the_far_corner_is_flagged_not_passed():
-    # R̄i/Ri = Ro/Ri = 1e18 with the light: the quadrature cannot resolve the layer against the wall, and
-    # the point is flagged −5 (the 80-digit reference: 3.3 m is 100 % off), never given status 0
-    res = temporary_radius_result("ball", Ri=LO, Ro=HI, Rbar_i=HI)
-    assert res.status == -5
+@pytest.mark.parametrize("geometry", ["cylinder", "ball"])
+def test_the_far_corner_against_the_reference(geometry):
+    # R̄i/Ri = Ro/Ri = 1e18 with the light.  The kernel's grading was capped at 80 panels, which stopped 5e-32 m
+    # below R̄i: one panel spanned the kernel's structure and the ball came out 3.3 m (status −5, estimate 0.09 m)
+    # against the reference's 11736.3 m.  Now the grading reaches the end (MAX_KERNEL_PANELS)
+    from lasmp.inflation.quadrature import MAX_KERNEL_PANELS, depth_breakpoints
+    from lasmp.inflation.kinematics import singularity_distance
+
+    radii = dict(Ri=LO, Ro=HI, Rbar_i=HI)
+    res = temporary_radius_result(geometry, **radii)
+    p = {k: v for k, v in defaults(geometry).items() if k in ("mu1", "mu2", "sigma0", "A", "power", "T")}
+    ref = float(reference.temporary_radius(geometry, dps=34, guess=float(res.x) - LO, **p, **radii)[0])
+    assert res.status == 0
+    assert abs(float(res.x) - ref) <= min(float(res.error), 1e-10 * ref)
+    # the grading's last panel ends at the wall: the cap is not what stops it anywhere in LENGTH_RANGE
+    k = 3 if geometry == "ball" else 2
+    delta = float(singularity_distance(k, LO, HI))
+    wall = (HI**k + HI**k - LO**k) ** (1 / k) - HI
+    assert delta * GEOMETRIC_RATIO ** MAX_KERNEL_PANELS > wall
+    breaks = depth_breakpoints(k, np.array([LO]), np.array([HI]), np.array([wall]), 0.0, [])
+    assert np.max(np.diff(breaks[0]) / (delta + breaks[0][:-1])) <= GEOMETRIC_RATIO - 1 + 1e-12

@@ -43,6 +43,13 @@ MIN_LAYER_PANEL = 0.5
 #: distance to it (the branch point is a pole of order up to 3k, so 1.5 rather than 2).
 GEOMETRIC_RATIO = 1.5
 
+#: most panels graded from the kernel's branch point: enough to reach the end of every wall LENGTH_RANGE allows.
+#: δ ≈ Ri^k/(k R̄i^{k−1}) is smallest at Ri = 1e-9 m, R̄i = 1e9 m (3.3e-46 m for the ball, 5e-28 m for the cylinder)
+#: and the wall at most ~1.3e9 m, so end/δ ≤ 4e54 and ln(4e54)/ln 1.5 ≤ 311 panels.  (The cap was 80: at that corner the
+#: grading stopped 5e-32 m below R̄i, one panel spanned the kernel's whole structure, and the ball came out 3.3 m with
+#: status −5 and an estimate of 0.09 m against the reference's 11736.3 m.)
+MAX_KERNEL_PANELS = 320
+
 #: Gauss–Legendre nodes per panel against the requested relative tolerance, calibrated against
 #: the mpmath reference at all 64 corners of the issue's box (both geometries): with 7 nodes at
 #: rtol = 1e-10 the largest errors were 1.1e-11 on ri and 8.4e-11 on ri − Ri (the corners are
@@ -121,7 +128,7 @@ def depth_breakpoints(k: int, Ri, Rbar_i, wall, decay, centres, rtol: float = 1e
     delta = singularity_distance(k, Ri, Rbar_i)
     # (a NaN ratio — radii whose powers overflow — is no panel count: those points fail on their NaN nodes)
     ratio = float(np.nan_to_num(np.max(end / delta), nan=0.0)) if end.size else 0.0
-    J = int(np.clip(np.ceil(np.log(ratio + 1.0) / np.log(GEOMETRIC_RATIO)), 1, 80))
+    J = int(np.clip(np.ceil(np.log(ratio + 1.0) / np.log(GEOMETRIC_RATIO)), 1, MAX_KERNEL_PANELS))
     cols.append(delta[:, None] * (GEOMETRIC_RATIO ** np.arange(1, J + 1) - 1.0))
     return merge_breakpoints(cols, end)
 
