@@ -121,3 +121,16 @@ def test_too_few_nodes_are_corrected_by_the_finer_rule_and_the_error_bounds_it(g
     actual = abs(float(res.x) - ri_ref)
     assert actual <= 1e-10 * ri_ref
     assert actual <= float(res.error)
+
+
+def test_newton_s_reported_error_bounds_its_error_where_it_dominates():
+    """A ball wall of 5e-10 m irradiated far out: every rule gives the same ri (the quadrature is exact to
+    rounding), and the error is Newton's last step's, which its prediction C Δv² put 1 % too low (2.41e-12
+    against 2.43e-12 relative, against the reference); the reported error has a margin of 2 on it."""
+    p = {"Ri": 0.0027210872636895937, "Ro": 0.002721087755122343, "Rbar_i": 0.6099345963156686,
+         "sigma0": 2468.6674502600977, "T": 2.7766839313246376, "mu2": 2885348.6436725287, "mu1": 1e6, "A": 2e-5,
+         "power": 13526.014522599919}
+    res = temporary_radius_result("ball", **p)
+    ri, _ = reference.temporary_radius("ball", guess=float(res.displacement), **p)
+    assert res.status == 0
+    assert 1e-12 * float(ri) < abs(float(res.x) - float(ri)) <= float(res.error) <= 1e-10 * float(ri)

@@ -38,6 +38,12 @@ NEWTON_MAXITER = 12
 QUADRATIC_REGIME = 3e-2
 
 
+#: factor on Newton's predicted error C Δv² where it is reported: the prediction is asymptotic, not a bound, and
+#: against the mpmath reference it was exceeded by up to 1 % (80 random points over LENGTH_RANGE, where Newton's
+#: error dominated: a thin ball wall, 2.43e-12 against a prediction of 2.41e-12); the stopping test keeps C Δv²
+PREDICTION_MARGIN = 2.0
+
+
 @dataclass
 class Roots:
     """Per-point outcome of one root-search stage (arrays over the points searched)."""
@@ -175,7 +181,8 @@ def newton(prob: Problem, second: SecondNetwork, idx, lo, hi, rtol, maxiter, sta
         out.status[d] = 0
         # root error: Newton's prediction plus the rounding noise of H (a few ulps of each log's
         # argument: 32 eps, as seen against a root found at rtol = 1e-13), carried to u (du = u q dv)
-        out.error_u[d] = out.u[d] * qn[done] * (np.where(H[done] == 0, 0.0, pred[done]) + 32 * eps / dH[done])
+        out.error_u[d] = out.u[d] * qn[done] * (np.where(H[done] == 0, 0.0, PREDICTION_MARGIN * pred[done])
+                                                + 32 * eps / dH[done])
         last_u[d], last_P2[d], last_slope[d] = ua[done], P2[done], dP1[done] + dP2[done]
         act = act[~done]
         if not act.size:
