@@ -201,8 +201,9 @@ def snakemake_dry_run(*targets):
 
 def test_snakemake_target_accuracy_and_not_in_the_default_run():
     plan = snakemake_dry_run("accuracy")
-    assert "solve" in plan and "combine_accuracy" in plan  # (combined and drawn in one job)
-    assert "combine_accuracy" not in snakemake_dry_run()
+    assert "solve" in plan and "combine_accuracy" in plan and "draw_accuracy" in plan
+    default = snakemake_dry_run()
+    assert "combine_accuracy" not in default and "draw_accuracy" not in default
 
 
 def test_the_cycle_problems_are_in_the_study():

@@ -23,11 +23,14 @@ default-resources:
   runtime: 30               # minutes per SLURM job: a group of 20 half-minute jobs, with room
   mem_mb: 3000
   cpus_per_task: 1
-# Small jobs ride together: one SLURM job runs up to 20 solver jobs (about 10-15 min), or up to 10 of the
-# studies' combine jobs (each combines a study and draws its figures; the rules put themselves in
-# group "combine"). A group is submitted as one job and runs its members with the group's resources.
+# Small jobs ride together: one SLURM job runs up to 20 solver jobs (about 10-15 min), up to 10 of the
+# studies' combine jobs (the rules put themselves in group "combine"), or up to 10 of their draw jobs
+# (figures and exports from the stores; group "draw"). A group is submitted as one job and runs its
+# members with the group's resources. A study's draw is not in its combine's group: a group that
+# fails fails all of its members, and a figure that cannot be drawn would take the new store with it.
 groups:
   solve: solve
 group-components:
   solve: 20
   combine: 10
+  draw: 10

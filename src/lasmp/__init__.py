@@ -41,12 +41,12 @@ Example::
 __version__ = "0.2.0"
 
 
-def open_study(name_or_path, results="results"):
+def open_study(name_or_path, results="results", *, lazy=True):
     """A study's combined store as a lazily read, dask-backed :class:`xarray.Dataset`.
 
     ``name_or_path``: a study's name (``"ri_vs_T"`` → ``results/ri_vs_T.h5``) or a store's path;
-    see :func:`lasmp.streaming.open_study`.
+    ``lazy=False`` reads it whole into memory (no dask); see :func:`lasmp.streaming.open_study`.
     """
     from lasmp.streaming import open_study as _open
 
-    return _open(name_or_path, results)
+    return _open(name_or_path, results, lazy=lazy)

@@ -160,20 +160,21 @@ def figure_paths(stem: str, spec: Mapping) -> list[str]:
     return out
 
 
-def draw_figures(store_path, figures, exports=()) -> None:
+def draw_figures(store_path, figures, exports=(), *, in_memory: bool = False) -> None:
     """The figure stage of one study: draw each figure from the store ``store_path`` (opened
     lazily; each reads only its selection) to its ``paths`` (:func:`figure_paths`), its
     animation to the ``.gif`` among them, and write each export to its ``path``.
 
     ``figures``: specs of :func:`lasmp.studies.figure_specs` with their ``paths``;
-    ``exports``: specs of :attr:`Run.exports` with their ``path``.  Every file is written
-    atomically.
+    ``exports``: specs of :attr:`Run.exports` with their ``path``; ``in_memory``: read the store
+    whole first (a small one; no dask, ``lasmp.open_study(..., lazy=False)``).  Every file is
+    written atomically.
     """
     import importlib
 
     from lasmp import open_study, plots
 
-    store = open_study(store_path)
+    store = open_study(store_path, lazy=not in_memory)
     for spec in figures:
         try:
             still = [p for p in spec["paths"] if not str(p).endswith(".gif")]
@@ -182,11 +183,11 @@ def draw_figures(store_path, figures, exports=()) -> None:
                 animation = spec["animation"]
                 plots.draw(store, {"plot": animation["plot"], "sel": spec.get("sel"), "x": spec.get("x"),
                                    "options": animation.get("options", {})}).save(path)
-        except Exception as error:  # the job fails (and Snakemake removes its new store): say what to do
+        except Exception as error:  # the draw job fails (its store stays): say what to do
             raise RuntimeError(
                 f"figure {Path(spec['paths'][0]).stem!r} ({spec['plot']}) could not be drawn from {store_path}: "
-                f"{type(error).__name__}: {error}. The study's job files are kept: after a fix a rerun only "
-                "combines them and draws again") from error
+                f"{type(error).__name__}: {error}. The study's store and job files are kept: after a fix a rerun "
+                "only draws again") from error
     for spec in exports:
         module, function = spec["write"].split(":")
         write = getattr(importlib.import_module(module), function)

@@ -241,11 +241,13 @@ def _check_cover(ranges, dims, shape, total) -> None:
         raise ValueError(f"the jobs do not cover the study: the point {where} is missing")
 
 
-def open_study(name_or_path, results: str | os.PathLike = "results"):
+def open_study(name_or_path, results: str | os.PathLike = "results", *, lazy: bool = True):
     """A study's combined store as a dask-backed, lazily read :class:`xarray.Dataset`.
 
     ``name_or_path``: a study's name (``"ri_vs_T"`` → ``results/ri_vs_T.h5``) or a path.  The
     store's own chunks are the dask chunks, so a selection reads only the chunks it needs.
+    ``lazy=False`` reads the whole store into memory instead (NumPy arrays, no dask; the file is
+    closed on return): quicker for a small store, e.g. of at most :data:`IN_MEMORY_BYTES`.
     """
     import xarray as xr
 
@@ -260,7 +262,7 @@ def open_study(name_or_path, results: str | os.PathLike = "results"):
     if not path.is_file():
         raise ValueError(f"no study store {str(path)!r}: run the study first (snakemake --cores 2 {path.stem})")
     try:
-        ds = xr.open_dataset(path, engine=ENGINE, chunks={})
+        ds = xr.open_dataset(path, engine=ENGINE, chunks={} if lazy else None)
     except OSError as error:  # (HDF5's messages name neither the file nor what it should be)
         raise ValueError(f"{str(path)!r} is not a complete study store (an HDF5 file written by the combine): "
                          f"{error}") from None
@@ -270,4 +272,7 @@ def open_study(name_or_path, results: str | os.PathLike = "results"):
         ds.close()
         raise ValueError(f"{str(path)!r} is an HDF5 file but no study store: it has none of the attributes the "
                          "combine writes ('study' and 'kind', 'lasmp_version')")
+    if not lazy:
+        with ds:
+            return ds.load()
     return ds

@@ -1,6 +1,6 @@
 """Every figure a study's sweep calls for can be drawn: a swept parameter of one value, a swept
-parameter the figure reads at its middle value (the figure stage shares its job with the store:
-a figure that fails takes the study's new store with it)."""
+parameter the figure reads at its middle value (a figure that fails fails the study's draw job and
+leaves the run failed, though its store is kept)."""
 
 import matplotlib
 import pytest
@@ -55,5 +55,7 @@ def test_a_figure_that_cannot_be_drawn_is_named_with_what_to_do(tmp_path):
     spec = {"plot": "lasmp.plots:temporary_radius_curve", "sel": {"geometry": "cylinder"}, "x": "no_such_dim",
             "paths": [str(tmp_path / "tr_cylinder.png")]}
     with pytest.raises(RuntimeError, match=r"figure 'tr_cylinder' \(lasmp.plots:temporary_radius_curve\) could not be "
-                                           r"drawn from .*tr.h5: .*job files are kept"):
+                                           r"drawn from .*tr.h5: .*store and job files are kept: after a fix a "
+                                           r"rerun only draws again"):
         draw_figures(path, [spec])
+

@@ -2,7 +2,7 @@
 
 * A solve job hides dask from xarray (it writes NumPy arrays only): every kind of the default study
   must then still run, and must not have imported dask or matplotlib.
-* The scheduler starts the longest work first: an origami study's solve and combine jobs carry a
+* The scheduler starts the longest work first: an origami study's solve, combine and draw jobs carry a
   higher priority than the inflation studies' (lasmp.studies.StudyKind.priority).
 """
 
@@ -40,6 +40,16 @@ def test_job_script_hides_dask_before_it_imports_xarray():
     assert hide < JOB_SCRIPT.index("from lasmp.store import")
 
 
+def test_draw_script_hides_dask_for_a_small_store_before_it_imports_xarray():
+    """A draw job reads a store of at most lasmp.streaming.IN_MEMORY_BYTES whole, with dask hidden
+    (decided by h5py, before lasmp and so xarray are imported); the pipeline's runs draw that way."""
+    from lasmp.streaming import IN_MEMORY_BYTES
+
+    script = (REPO / "workflow" / "scripts" / "draw.py").read_text()
+    assert f"IN_MEMORY_BYTES = {IN_MEMORY_BYTES >> 20} << 20" in script
+    assert script.index('sys.modules.setdefault("dask", None)') < script.index("from lasmp")
+
+
 @pytest.mark.parametrize("spec", list(FIRST_JOBS.values()), ids=list(FIRST_JOBS))
 def test_every_kind_of_job_runs_with_dask_hidden(spec, tmp_path):
     code = (
@@ -69,7 +79,8 @@ def dry_run_jobs(stdout):
         study = re.search(r"wildcards: study=([^,\s]+)", block)
         priority = re.search(r"priority: (\d+)", block)
         rule = head.group(1)
-        name = study.group(1) if study else rule.removeprefix("combine_") if rule.startswith("combine_") else None
+        per_study = rule.startswith(("combine_", "draw_"))
+        name = study.group(1) if study else rule.split("_", 1)[1] if per_study else None
         jobs.append((rule, name, int(priority.group(1)) if priority else 0))
     return jobs
 
@@ -77,7 +88,7 @@ def dry_run_jobs(stdout):
 def test_origami_jobs_are_scheduled_before_the_inflation_studies(forced_dry_run):
     assert kind("origami_cycle").priority > kind("temporary_radius").priority == 0
     jobs = [(rule, study, priority) for rule, study, priority in dry_run_jobs(forced_dry_run) if study in RUN.studies]
-    assert {rule for rule, _, _ in jobs} >= {"solve", "combine_origami", "combine_ri_vs_T"}
+    assert {rule for rule, _, _ in jobs} >= {"solve", "combine_origami", "draw_origami", "combine_ri_vs_T", "draw_ri_vs_T"}
     for rule, study, priority in jobs:
         assert priority == kind(RUN.studies[study].kind).priority, (rule, study, priority)
     assert any(priority > 0 for *_, priority in jobs) and any(priority == 0 for *_, priority in jobs)

@@ -253,6 +253,40 @@ def test_a_failed_combine_keeps_the_previous_store(workdir):
     np.testing.assert_array_equal(open_h5(store_path)["ri_temp"].values, good["ri_temp"].values)
 
 
+def test_a_figure_that_fails_leaves_the_new_store_complete_and_only_its_draw_to_redo(workdir):
+    """The store and the figures are two jobs: a figure that cannot be drawn fails its draw job (the run
+    fails, naming it), while the store written just before is kept, complete and readable; the rerun
+    after the fix draws again without recombining."""
+    import lasmp
+    from lasmp import store
+
+    store_path = workdir / "results" / "extra.h5"
+    figure = workdir / "results" / "figures" / "extra.png"
+    store_path.unlink()  # the study's store is combined again in this run, then drawn
+    blocker = figure.with_name(figure.name + ".tmp")
+    blocker.mkdir()  # the figure's temporary file cannot be created: its drawing fails
+    try:
+        failed = snakemake(workdir, check=False)
+        assert failed.returncode != 0
+        text = failed.stdout + failed.stderr
+        assert "Error in rule draw_extra" in text and "Error in rule combine_extra" not in text
+        assert "figure 'extra' (lasmp.plots:temporary_radius_curve) could not be drawn" in text
+        assert not figure.exists()
+        store.verify([store_path])  # every array reads back with its checksum
+        with lasmp.open_study(store_path) as ds:
+            np.testing.assert_allclose(ds["ri_temp"].sel(geometry="cylinder", model="general").values,
+                                       inflation.temporary_radius("cylinder", Rbar_i=np.linspace(0.035, 0.09, 8)),
+                                       rtol=1e-10)
+        assert json.loads((workdir / "results" / "summary.json").read_text())["extra"]["converged"] == 8
+    finally:
+        blocker.rmdir()
+    dry = snakemake(workdir, "-n").stdout
+    assert re.search(r"^draw_extra\s+1$", dry, re.M) and "combine_extra" not in dry
+    snakemake(workdir)
+    assert figure.read_bytes()[:4] == b"\x89PNG"
+    assert "Nothing to be done" in snakemake(workdir, "-n").stdout
+
+
 @pytest.mark.parametrize(
     "config, sweeps, expected",
     [
@@ -295,7 +329,7 @@ def test_cluster_generic_executor_runs_the_workflow_end_to_end(tmp_path):
     finally:
         del os.environ["CLUSTER_STANDIN_SPOOL"]
     submitted = sorted(env_spool.glob("*.exit"))
-    assert len(submitted) == 2  # the group of both batches, then the combine job
+    assert len(submitted) == 3  # the group of both batches, then the combine job, then the draw job
     assert all(p.read_text().strip() == "0" for p in submitted)
     assert "group job" in proc.stdout + proc.stderr
     ds = open_h5(tmp_path / "results" / "grid.h5")

@@ -51,14 +51,17 @@ def test_a_1e8_point_study_plans_into_jobs_of_the_profiles_size():
     assert len(laptop.studies["big"].jobs) >= 9.5 * len(jobs)
 
 
-def test_the_combine_jobs_are_in_the_group_the_profile_sizes(forced_dry_run):
-    """The profile's group-components name the groups the rules declare: solve by the profile,
-    each study's combine (with its figures) by its rule (one rule per study, so not by name)."""
+def test_the_combine_and_draw_jobs_are_in_the_groups_the_profile_sizes(forced_dry_run):
+    """The profile's group-components name the groups the rules declare: solve by the profile, each
+    study's combine and its draw (figures, exports) by their rules (one rule per study, so not by name),
+    in two groups: a failed group fails all of its members, so a figure never shares one with a store."""
     cfg, _ = profile()
-    assert set(cfg["group-components"]) == {"solve", "combine"}
-    groups = forced_dry_run.count("Group job combine")
-    combines = len([line for line in forced_dry_run.splitlines() if line.strip().startswith("rule combine_")])
-    assert groups == combines > 0
+    assert set(cfg["group-components"]) == {"solve", "combine", "draw"}
+    rules = [line.strip() for line in forced_dry_run.splitlines() if line.strip().startswith("rule ")]
+    combines = len([line for line in rules if line.startswith("rule combine_")])
+    draws = len([line for line in rules if line.startswith("rule draw_")])
+    assert forced_dry_run.count("Group job combine") == combines > 0
+    assert forced_dry_run.count("Group job draw") == draws > 0
 
 
 def test_jobs_are_sized_by_the_cost_of_their_scenes():

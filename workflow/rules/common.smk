@@ -41,9 +41,15 @@ def study_priority(study):
 
 
 def combine_rule(study):
-    """Name of the rule that combines ``study`` and draws its figures (a rule name is an identifier)."""
+    """Name of the rule that combines ``study`` into its store (a rule name is an identifier)."""
     identifier = re.sub(r"\W", "_", study)
     return f"combine_{identifier}"
+
+
+def draw_rule(study):
+    """Name of the rule that draws ``study``'s figures and writes its exports from its store."""
+    identifier = re.sub(r"\W", "_", study)
+    return f"draw_{identifier}"
 
 
 def figure_files(study):

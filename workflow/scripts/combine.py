@@ -1,13 +1,12 @@
-"""Combine a study's per-job files into results/<study>.h5 (lasmp.studies.combine_study), then
-draw the study's figures from that store as PNG and SVG (and GIF) and write its exports
-(lasmp.pipeline.draw_figures).
+"""Combine a study's per-job files into results/<study>.h5 (lasmp.studies.combine_study).
 
 Every job file is read back first (checksums verified); one that cannot be read — truncated,
 damaged — is named in the log, removed and recomputed (lasmp.studies.heal) before the study
 is combined, streaming the job files one at a time into a chunked, compressed store. The
 study's previous store is not touched until the new one is complete (written beside it and
 renamed; the rule marks its output `update`, so Snakemake does not delete it first, and
-restores it if this job fails). The figures read only the store just written.
+restores it if this job fails). Its figures are drawn by the study's draw job (draw.py), so a
+figure that fails never takes the store with it.
 """
 import sys
 
@@ -25,12 +24,8 @@ healed = heal(snakemake.params.plan, snakemake.input, log=log)
 if healed:
     log(f"recomputed {len(healed)} damaged job file(s)")
 combine_study(snakemake.params.plan, snakemake.input, snakemake.output[0])
-if not snakemake.params.figures:  # say so: a sweep its kind draws no figure of gets its store only
+if not snakemake.params.draws:  # say so: a sweep its kind draws no figure of gets its store only
     plan = snakemake.params.plan
     swept = [d for d in plan["config"].get("sweep") or {} if len(plan["dims"].get(d, ())) > 1]
     log(f"no figure for this study (kind {plan['kind']!r}, swept: {', '.join(swept) or 'nothing'}): this kind draws "
         "none for such a sweep (which sweeps get figures: README, 'Adding a study'); the store holds every point")
-if snakemake.params.figures or snakemake.params.exports:
-    from lasmp.pipeline import draw_figures
-
-    draw_figures(snakemake.output[0], snakemake.params.figures, snakemake.params.exports)
