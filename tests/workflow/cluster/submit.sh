@@ -7,5 +7,7 @@ jobscript="${!#}"
 spool="${CLUSTER_STANDIN_SPOOL:-.cluster-standin}"
 mkdir -p "$spool"
 id="job$(date +%s%N)$RANDOM"
-( bash "$jobscript" > "$spool/$id.log" 2>&1; echo $? > "$spool/$id.exit" ) > /dev/null 2>&1 < /dev/null &
+# (the exit code kept with `|| rc=$?`: under the inherited `set -e` a failed job would end the
+# subshell before its exit code is recorded, and the status command would report it running forever)
+( rc=0; bash "$jobscript" > "$spool/$id.log" 2>&1 || rc=$?; echo "$rc" > "$spool/$id.exit" ) > /dev/null 2>&1 < /dev/null &
 echo "$id"
