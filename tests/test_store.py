@@ -218,8 +218,10 @@ def test_open_study_finds_the_store_by_name_beside_its_job_folder(tmp_path, monk
     store from any working directory — the folder is no path to a study (it was opened as one)."""
     results = tmp_path / "results"
     (results / "grid" / "jobs").mkdir(parents=True)
-    ds = xr.Dataset({"ri_temp": ("T", np.array([1.0, 2.0]))}, coords={"T": [60.0, 600.0]},
-                    attrs={"study": '"grid"', "kind": '"temporary_radius"'})
+    ds = xr.Dataset({"ri_temp": ("T", np.array([1.0, 2.0])), "status": ("T", [0, 0]), "error": ("T", [0.0, 0.0]),
+                     "nfev": ("T", [3, 3])}, coords={"T": [60.0, 600.0]},
+                    attrs={**store.provenance({"kind": "temporary_radius", "sweep": {"T": [60.0, 600.0]}}),
+                           "study": '"grid"', "kind": '"temporary_radius"'})
     store.write_atomic(ds, results / "grid.h5")
     for cwd in (tmp_path, results):
         monkeypatch.chdir(cwd)
@@ -237,10 +239,12 @@ def test_open_study_finds_the_store_by_name_beside_its_job_folder(tmp_path, monk
     with pytest.raises(ValueError, match=r"jobs' is a folder: a study's store is the file"):
         lasmp.open_study(results / "grid" / "jobs", results=results)
     other = store.write_atomic(xr.Dataset({"x": ("i", [1.0])}), tmp_path / "other.h5")
-    with pytest.raises(ValueError, match=r"other\.h5' is an HDF5 file but no study store"):
+    with pytest.raises(ValueError, match=r"other\.h5' is an HDF5 file but no lasmp study store"):
         lasmp.open_study(other)
-    # a store an earlier lasmp combined with its provenance only (the work-precision study's, without study/kind)
-    older = store.write_atomic(xr.Dataset({"x": ("i", [1.0])}, attrs=store.provenance({"study": "accuracy"})),
-                               tmp_path / "older.h5")
-    with lasmp.open_study(older) as opened:
-        assert opened["x"].values.tolist() == [1.0]
+    # a work-precision store an earlier lasmp combined with its provenance only (without study/kind)
+    older = xr.Dataset({v: (("problem", "method", "tolerance"), np.ones((1, 1, 2))) for v in ("error", "time")},
+                       coords={"problem": ["p"], "method": ["m"], "tolerance": [1e-2, 1e-4]},
+                       attrs={**store.provenance({"study": "accuracy"}), "repeats": '{"p": 3}'})
+    older["status"] = older["error"].astype(int) * 0
+    with lasmp.open_study(store.write_atomic(older, tmp_path / "older.h5")) as opened:
+        assert opened["error"].shape == (1, 1, 2)

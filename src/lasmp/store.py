@@ -74,6 +74,73 @@ def provenance(config: Mapping, *, scenes: Mapping | None = None) -> dict[str, s
     }
 
 
+#: the attributes of every combined study store, each JSON text: the provenance (:func:`provenance`), the
+#: study's name and its kind (every kind's combine writes them: ``lasmp.studies._base.provenance_attrs``)
+STUDY_ATTRS = ("lasmp_version", "git_commit", "config", "scene", "study", "kind")
+
+
+def _older_work_precision(ds: xr.Dataset) -> bool:
+    """Whether ``ds`` is a work-precision store combined before the kinds wrote ``study`` and ``kind``: its
+    provenance, dimensions and variables, and ``repeats`` per problem (JSON; a job file's is one number).
+    Snakemake sees such a store up to date and does not rewrite it, so it is still opened."""
+    try:
+        per_problem = isinstance(json.loads(ds.attrs.get("repeats", "")), dict)
+    except (TypeError, ValueError):
+        per_problem = False
+    return (per_problem and "lasmp_version" in ds.attrs and {"problem", "method", "tolerance"} <= set(ds.dims)
+            and {"error", "time", "status"} <= set(ds.data_vars))
+
+
+def check_study_store(ds: xr.Dataset, path) -> str:
+    """Check that ``ds``, opened from ``path``, is a lasmp study store; return its kind.
+
+    A store carries :data:`STUDY_ATTRS` (JSON text), its ``kind`` is a registered study kind
+    (``lasmp.studies.KINDS``), and it holds the kind's ``store_variables`` and a dimension for each
+    parameter its config sweeps.
+
+    Raises
+    ------
+    ValueError
+        Naming the file and what it lacks (a job file is named as one, with the store to open).
+    """
+    from lasmp.studies import KINDS
+
+    where = f"{str(path)!r}"
+    if "job" in ds.attrs or "point" in ds.dims:
+        raise ValueError(f"{where} is a job file of a study (results/<study>/jobs/), not a study's store: open "
+                         "the study's store, results/<study>.h5 (lasmp.open_study('<study>'))")
+    missing = [a for a in STUDY_ATTRS if a not in ds.attrs]
+    if {"study", "kind"} & set(missing) and _older_work_precision(ds):
+        return "work_precision"
+    if missing:
+        raise ValueError(f"{where} is an HDF5 file but no lasmp study store: it lacks the attribute(s) "
+                         f"{', '.join(map(repr, missing))} (every store the combine writes has "
+                         f"{', '.join(map(repr, STUDY_ATTRS))})")
+    values = {}
+    for name in STUDY_ATTRS:
+        try:
+            values[name] = json.loads(ds.attrs[name])
+        except (TypeError, ValueError):
+            raise ValueError(f"{where} is no lasmp study store: its attribute {name!r} = {ds.attrs[name]!r} is not "
+                             "JSON text (a store's provenance attributes are)") from None
+    kind = values["kind"]
+    if not isinstance(kind, str) or kind not in KINDS:
+        raise ValueError(f"{where} is no lasmp study store: its kind {kind!r} is none of the study kinds "
+                         f"{', '.join(map(repr, KINDS))}")
+    spec = KINDS[kind]
+    lacking = [v for v in spec.store_variables if v not in ds.data_vars]
+    if lacking:
+        raise ValueError(f"{where} is not a complete {kind} store: it lacks the variable(s) "
+                         f"{', '.join(map(repr, lacking))} (a {kind} store holds {', '.join(spec.store_variables)})")
+    config = values["config"] if isinstance(values["config"], Mapping) else {}
+    swept = config.get("sweep") if isinstance(config.get("sweep"), Mapping) else {}
+    absent = [d for d in swept if d not in ds.dims]
+    if absent:
+        raise ValueError(f"{where} is not a complete {kind} store: it lacks the dimension(s) "
+                         f"{', '.join(map(repr, absent))} (one per parameter its config sweeps)")
+    return kind
+
+
 @contextmanager
 def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
     """Yield ``<path>.tmp`` to write to; on success rename it onto ``path`` (atomic).

@@ -248,30 +248,50 @@ def open_study(name_or_path, results: str | os.PathLike = "results", *, lazy: bo
     store's own chunks are the dask chunks, so a selection reads only the chunks it needs.
     ``lazy=False`` reads the whole store into memory instead (NumPy arrays, no dask; the file is
     closed on return): quicker for a small store, e.g. of at most :data:`IN_MEMORY_BYTES`.
+
+    Raises
+    ------
+    ValueError
+        Naming the file and what is wrong: no such store (a name: with the stores there are in
+        ``results``), a folder, no HDF5 file, a damaged or truncated one, or an HDF5 file that is
+        no study store (:func:`lasmp.store.check_study_store`: the attributes, variables and
+        dimensions a store has).
     """
+    import h5py
     import xarray as xr
+
+    from lasmp.store import check_study_store
 
     if not str(name_or_path).strip():
         raise ValueError("name_or_path is empty: give a study's name (e.g. 'ri_vs_T') or the path of its store")
     given = path = Path(name_or_path)
-    if path.suffix != ".h5" and not path.is_file():  # a name (results/<name>/ is its job folder, not a store)
+    named = path.suffix != ".h5" and not path.is_file()
+    if named:  # a name (results/<name>/ is its job folder, not a store)
         path = Path(results) / f"{name_or_path}.h5"
     if not path.is_file() and given.is_dir():
         raise ValueError(f"{str(given)!r} is a folder: a study's store is the file {results}/<study>.h5 (the folder "
                          f"{results}/<study>/ holds its job files)")
     if not path.is_file():
-        raise ValueError(f"no study store {str(path)!r}: run the study first (snakemake --cores 2 {path.stem})")
+        message = f"no study store {str(path)!r}: run the study first (snakemake --cores 2 {path.stem})"
+        if named:
+            stores = sorted(p.stem for p in Path(results).glob("*.h5"))
+            message += (f"; the stores in {str(results)!r}: {', '.join(stores)}" if stores else
+                        f"; {str(results)!r} holds no store" if Path(results).is_dir() else
+                        f"; there is no folder {str(results)!r} in {str(Path.cwd())!r}")
+        raise ValueError(message)
+    if not h5py.is_hdf5(path):
+        raise ValueError(f"{str(path)!r} is no HDF5 file (it does not begin as one): a study's store is the HDF5 "
+                         "file the combine writes, results/<study>.h5")
     try:
         ds = xr.open_dataset(path, engine=ENGINE, chunks={} if lazy else None)
     except OSError as error:  # (HDF5's messages name neither the file nor what it should be)
-        raise ValueError(f"{str(path)!r} is not a complete study store (an HDF5 file written by the combine): "
-                         f"{error}") from None
-    # (any HDF5 file opens: a phony_dim_0 Dataset.)  A store names its study and kind; one combined by an
-    # earlier lasmp may have only the provenance every store has carried (the work-precision study's had)
-    if not ({"study", "kind"} <= set(ds.attrs) or "lasmp_version" in ds.attrs):
+        raise ValueError(f"{str(path)!r} is not a complete study store (a damaged or truncated HDF5 file: {error}); "
+                         "delete it and rerun the study, which combines it again from its job files") from None
+    try:  # (any HDF5 file opens, e.g. as a Dataset of phony_dim_0)
+        check_study_store(ds, path)
+    except ValueError:
         ds.close()
-        raise ValueError(f"{str(path)!r} is an HDF5 file but no study store: it has none of the attributes the "
-                         "combine writes ('study' and 'kind', 'lasmp_version')")
+        raise
     if not lazy:
         with ds:
             return ds.load()

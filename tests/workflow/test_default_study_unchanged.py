@@ -29,12 +29,12 @@ def _default_studies():
 
 def _compute(name: str, tmp_path: Path) -> xr.Dataset:
     """One study of the default config, as the pipeline computes it (plan, jobs, combine)."""
+    import lasmp
     from lasmp import studies
 
     config, sweeps = _default_studies()
     study = studies.plan(config, sweeps)[name]
-    with xr.open_dataset(studies.compute(study, tmp_path), engine="h5netcdf") as ds:
-        return ds.load()
+    return lasmp.open_study(studies.compute(study, tmp_path), lazy=False)  # (checked as a study store)
 
 
 def _plain(attrs):

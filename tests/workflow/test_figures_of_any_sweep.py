@@ -4,8 +4,8 @@ leaves the run failed, though its store is kept)."""
 
 import matplotlib
 import pytest
-import xarray as xr
 
+import lasmp
 from lasmp import plots, studies
 
 matplotlib.use("Agg")
@@ -29,7 +29,7 @@ CASES = {
 @pytest.mark.parametrize("name", sorted(CASES))
 def test_every_figure_of_the_study_draws(name, tmp_path):
     study = studies.plan_study(name, CASES[name])
-    ds = xr.open_dataset(studies.compute(study, tmp_path), engine="h5netcdf").load()
+    ds = lasmp.open_study(studies.compute(study, tmp_path), lazy=False)  # (checked as a study store)
     specs = studies.figure_specs({name: study})
     assert specs
     for stem, spec in specs.items():

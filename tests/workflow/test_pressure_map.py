@@ -2,8 +2,8 @@
 
 import numpy as np
 import pytest
-import xarray as xr
 
+import lasmp
 from lasmp import inflation, plots, studies
 from lasmp.config_schema import study_schema
 
@@ -13,7 +13,7 @@ STUDY = {"kind": "pressure_map", "geometry": "cylinder", "model": ["general", "s
 
 def _store(tmp_path, cfg=STUDY):
     study = studies.plan_study("pm", cfg, chunk_size=25)
-    return study, xr.open_dataset(studies.compute(study, tmp_path), engine="h5netcdf").load()
+    return study, lasmp.open_study(studies.compute(study, tmp_path), lazy=False)  # (checked as a store)
 
 
 def test_registered_and_in_the_schema():

@@ -4,9 +4,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-import xarray as xr
 import yaml
 
+import lasmp
 from lasmp import inflation, plots, studies
 from lasmp.config_schema import study_schema, validate_study
 
@@ -20,7 +20,7 @@ PROGRAM = {"kind": "shape_memory_cycle", "geometry": "cylinder",
 
 def _store(tmp_path, cfg=STUDY, name="smc"):
     study = studies.plan_study(name, cfg, chunk_size=10)
-    return study, xr.open_dataset(studies.compute(study, tmp_path), engine="h5netcdf").load()
+    return study, lasmp.open_study(studies.compute(study, tmp_path), lazy=False)  # (checked as a store)
 
 
 def test_registered_in_the_schema_and_the_default_study():

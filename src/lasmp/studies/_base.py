@@ -37,6 +37,9 @@ class StudyKind:
         Config keys of this kind besides :data:`COMMON_KEYS`.
     categories : tuple of str
         Category dimensions of its stores (``geometry``, ``model``/``scene``, ``pattern``…).
+    store_variables : tuple of str
+        Variables every store of this kind holds (``lasmp.open_study`` refuses a store of the kind
+        without them, as no complete store).
     axis : str or None
         A sweep key the kind needs (``depth``, ``ri``), or None.
     default_target : bool
@@ -54,6 +57,7 @@ class StudyKind:
     description = ""
     keys: tuple = ()
     categories: tuple = ()
+    store_variables: tuple = ()
     axis: str | None = None
     default_target = True
     priority = 0

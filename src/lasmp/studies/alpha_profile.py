@@ -17,6 +17,7 @@ from lasmp.studies._inflation import InflationStudy
 @KINDS.register
 class AlphaProfile(InflationStudy):
     name = "alpha_profile"
+    store_variables = ("alpha",)
     description = "the extent alpha of the light-made network against normalised depth (2.23, 2.29)"
     seconds_per_point = 1e-6  # α is a closed form: ~0.1 µs a point, with margin
     axis = "depth"

@@ -96,6 +96,7 @@ def check_cycle_spec(study: str, spec: Mapping) -> None:
 @KINDS.register
 class OrigamiCycle(StudyKind):
     name = "origami_cycle"
+    store_variables = ("load_factor", "displacement", "response", "status")
     family = "origami"
     description = "the shape-memory cycle of an origami pattern: load, irradiate, unload (ch. 4)"
     keys = ("patterns", "pattern", "fixed", "scene", "stages", "animate")

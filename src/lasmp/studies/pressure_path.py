@@ -42,6 +42,7 @@ def one_temporary_radius_per_path(ds, rtol: float):
 @KINDS.register
 class PressurePath(InflationStudy):
     name = "pressure_path"
+    store_variables = ("dP_original", "dP_second", "dP_total", "ri_temp", "status")
     description = "the pressure difference Delta P against the current inner radius ri (2.27, 2.51)"
     seconds_per_point = 3e-5  # three pressure differences (~8 µs) and a temporary radius a point, with margin
     axis = "ri"

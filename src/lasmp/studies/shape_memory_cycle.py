@@ -69,6 +69,8 @@ def stages_at(program, params: Mapping, n: int) -> list[dict] | None:
 @KINDS.register
 class ShapeMemoryCycle(InflationStudy):
     name = "shape_memory_cycle"
+    store_variables = ("ri_temp", "status", "error", "ri_rec", "status_rec", "error_rec", "fixity",
+                       "recovery")
     description = ("the whole shape-memory cycle: temporary radius after programming, radius after recovery by "
                    "cleaving light, fixity and recovery ratios")
     solver_keys = ("nodes", "time_rtol")

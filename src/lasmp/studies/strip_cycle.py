@@ -80,6 +80,8 @@ def stages_at(program) -> list[dict] | None:
 @KINDS.register
 class StripCycle(StripShape):
     name = "strip_cycle"
+    store_variables = StripShape.store_variables + ("curvature_rec", "stretch_mid_rec", "status_rec", "fixity",
+                                                    "recovery")
     description = ("the strip's shape-memory cycle: temporary shape after programming (stages from either face), "
                    "shape after recovery by cleaving light, fixity and recovery ratios")
     seconds_per_point = 2.5e-4  # two solves of ~40-110 µs a point (benchmarks/bench_strip.py), with margin

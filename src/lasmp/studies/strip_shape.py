@@ -113,6 +113,7 @@ def check_values(where: str, values: Mapping) -> None:
 @KINDS.register
 class StripShape(InflationStudy):
     name = "strip_shape"
+    store_variables = ("curvature", "stretch_mid", "thickness", "status")
     family = "strip"
     description = "the temporary shape of the released strip: curvature and photo-fixed stretch (exact flexure)"
     seconds_per_point = 1e-4  # ~40-100 µs a point at rtol 1e-10 (benchmarks/bench_strip.py), with margin

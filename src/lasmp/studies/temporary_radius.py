@@ -34,6 +34,7 @@ def temporary_radius_columns(geometry, scene, params, rtol, n, settings=None) ->
 @KINDS.register
 class TemporaryRadius(InflationStudy):
     name = "temporary_radius"
+    store_variables = ("ri_temp", "status", "error", "nfev")
     description = "the temporary inner radius ri in the unloaded, stress-free shape (2.28, 2.52)"
     seconds_per_point = 1e-5  # ~7 µs a point at rtol 1e-10 (benchmarks/bench_inflation.py), with margin
     solver_keys = ("nodes", "time_rtol")

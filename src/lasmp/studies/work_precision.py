@@ -21,6 +21,7 @@ from lasmp.sweep import Job, Study, category, job_hash
 @KINDS.register
 class WorkPrecision(StudyKind):
     name = "work_precision"
+    store_variables = ("error", "time", "status")
     family = "benchmark"
     description = "error against time of every solver option (the work-precision study)"
     keys = ("problems",)

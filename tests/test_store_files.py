@@ -1,0 +1,100 @@
+"""Files that are not what they should be: what ``lasmp.open_study`` makes of a missing file, one that
+is no HDF5 file or no study store."""
+
+import json
+
+import numpy as np
+import pytest
+import xarray as xr
+
+import lasmp
+from lasmp import store
+
+SWEEP = {"T": [60.0, 600.0, 6000.0]}
+
+
+def grid_store(path, *, drop=(), attrs=None, config=None):
+    """A minimal temporary_radius store, as the combine writes one (variables ``drop``ped, attrs changed)."""
+    n = len(SWEEP["T"])
+    ds = xr.Dataset({"ri_temp": ("T", np.linspace(0.04, 0.05, n)), "status": ("T", np.zeros(n, int)),
+                     "error": ("T", np.full(n, 1e-16)), "nfev": ("T", np.full(n, 7))}, coords=SWEEP,
+                    attrs={**store.provenance(config or {"kind": "temporary_radius", "sweep": SWEEP}),
+                           "study": json.dumps(path.stem), "kind": '"temporary_radius"', **(attrs or {})})
+    return store.write_atomic(ds.drop_vars(list(drop)), path)
+
+
+# -- open_study: what the file is, and what it lacks ---------------------------------------------------------
+def test_a_missing_store_given_by_name_lists_the_stores_there(tmp_path):
+    results = tmp_path / "results"
+    results.mkdir()
+    with pytest.raises(ValueError, match=r"no study store .*ri_vs_T\.h5.*: run the study first .*'[^']*results' "
+                                         r"holds no store"):
+        lasmp.open_study("ri_vs_T", results=results)
+    grid_store(results / "ri_vs_sigma0.h5")
+    grid_store(results / "alpha.h5")
+    with pytest.raises(ValueError, match=r"no study store .*ri_vs_T\.h5.*the stores in '[^']*results': alpha, "
+                                         r"ri_vs_sigma0$"):
+        lasmp.open_study("ri_vs_T", results=results)
+    with pytest.raises(ValueError, match=r"there is no folder '[^']*elsewhere'"):
+        lasmp.open_study("ri_vs_T", results=tmp_path / "elsewhere")
+    with pytest.raises(ValueError, match=r"no study store '[^']*nothing\.h5': run the study first"):
+        lasmp.open_study(tmp_path / "nothing.h5")  # (a path, not a name: no listing)
+
+
+def test_a_file_that_is_no_hdf5_file_is_named_as_such(tmp_path):
+    path = tmp_path / "notes.h5"
+    path.write_text("ri_temp,T\n0.04,60\n")
+    with pytest.raises(ValueError, match=r"notes\.h5' is no HDF5 file \(it does not begin as one\)"):
+        lasmp.open_study(path)
+
+
+def test_a_truncated_store_is_named_with_what_to_do(tmp_path):
+    good = grid_store(tmp_path / "good.h5")
+    half = tmp_path / "half.h5"
+    half.write_bytes(good.read_bytes()[:3000])
+    with pytest.raises(ValueError, match=r"half\.h5' is not a complete study store \(a damaged or truncated HDF5 "
+                                         r"file: .*\); delete it and rerun the study"):
+        lasmp.open_study(half)
+
+
+@pytest.mark.parametrize("change, words", [
+    # the defect: any file with the version attribute passed for a store
+    ({"attrs": store.provenance({})}, r"lacks the attribute\(s\) 'study', 'kind' \(every store the combine writes has "
+                                      r"'lasmp_version', 'git_commit', 'config', 'scene', 'study', 'kind'\)"),
+    ({"attrs": {"study": '"x"', "kind": '"temporary_radius"'}}, r"lacks the attribute\(s\) 'lasmp_version', "
+                                                                r"'git_commit', 'config', 'scene'"),
+    ({"attrs": {"job": "{}"}}, r"is a job file of a study \(results/<study>/jobs/\), not a study's store: open the "
+                               r"study's store, results/<study>.h5"),
+    ({"point": True}, r"is a job file of a study"),
+    ({"kind": "no_such_kind"}, r"its kind 'no_such_kind' is none of the study kinds 'temporary_radius', "),
+    ({"kind": "not json"}, r"its attribute 'kind' = 'not json' is not JSON text"),
+    ({"drop": ("status", "nfev")}, r"is not a complete temporary_radius store: it lacks the variable\(s\) 'status', "
+                                   r"'nfev' \(a temporary_radius store holds ri_temp, status, error, nfev\)"),
+    ({"config": {"kind": "temporary_radius", "sweep": {"T": SWEEP["T"], "sigma0": [1.0]}}},
+     r"lacks the dimension\(s\) 'sigma0' \(one per parameter its config sweeps\)"),
+])
+def test_an_hdf5_file_that_is_no_study_store_is_named_with_what_it_lacks(tmp_path, change, words):
+    path = tmp_path / "grid.h5"
+    if "attrs" in change and "job" not in change["attrs"]:
+        ds = xr.Dataset({"ri_temp": ("T", [0.04, 0.05, 0.06])}, coords=SWEEP, attrs=change["attrs"])
+        store.write_atomic(ds, path)
+    elif "point" in change:  # a job file's layout: values over the flat grid index
+        store.write_atomic(xr.Dataset({"ri_temp": ("point", [0.04])}, attrs=store.provenance({})), path)
+    elif "kind" in change:
+        text = change["kind"] if change["kind"] == "not json" else json.dumps(change["kind"])
+        grid_store(path, attrs={"kind": text})
+    else:
+        grid_store(path, **change)
+    with pytest.raises(ValueError, match=words) as info:
+        lasmp.open_study(path)
+    assert str(path) in str(info.value)
+
+
+def test_a_work_precision_job_file_is_no_store_of_the_older_kind():
+    """A work-precision store combined before the kinds wrote study/kind is still opened (test_store.py); a job
+    file of the study has the same provenance, dimensions and variables, but one number of repeats."""
+    ds = xr.Dataset({v: (("problem", "method", "tolerance"), np.ones((1, 1, 2))) for v in ("error", "time", "status")},
+                    coords={"problem": ["p"], "method": ["m"], "tolerance": [1e-2, 1e-4]},
+                    attrs={**store.provenance({"name": "p"}), "repeats": 3})
+    with pytest.raises(ValueError, match=r"no lasmp study store: it lacks the attribute\(s\) 'study', 'kind'"):
+        store.check_study_store(ds, "results/accuracy/jobs/p.h5")
