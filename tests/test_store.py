@@ -94,6 +94,25 @@ def test_combine_grid_rejects_missing_points_and_disagreeing_coordinates(tmp_pat
     assert not list((tmp_path / "e").glob("*.tmp"))  # no half-written store, no skeleton left
 
 
+def test_combine_grid_names_a_job_file_it_cannot_read(tmp_path):
+    """A job file damaged after the pipeline's check (a flipped byte fails its chunk's Fletcher-32 checksum) is
+    named, with what to do, instead of HDF5's bare OSError."""
+    import h5py
+
+    from lasmp.streaming import combine_grid
+
+    paths = _write_parts(tmp_path, _parts())
+    with h5py.File(paths[2], "r") as f:
+        info = f["ri_temp"].id.get_chunk_info(0)
+    data = bytearray(paths[2].read_bytes())
+    data[info.byte_offset + info.size // 2] ^= 0xFF
+    paths[2].write_bytes(bytes(data))
+    with pytest.raises(store.CorruptFiles, match=re.escape(f"cannot be read: {paths[2]}: OSError") + r".*delete it "
+                                                 r"and rerun the study; a job file is computed again"):
+        combine_grid(paths, DIMS, tmp_path / "s.h5", categories=("geometry", "model"))
+    assert not (tmp_path / "s.h5").exists() and not list(tmp_path.glob("*.tmp"))
+
+
 def test_squeeze_constant_keeps_only_the_dims_a_value_varies_along(tmp_path):
     ds = _combined(tmp_path).assign_coords(Ri_used=(tuple(DIMS), np.full([len(v) for v in DIMS.values()], 0.03)))
     ds = store.squeeze_constant(ds, ["Ri_used"])

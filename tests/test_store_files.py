@@ -1,8 +1,10 @@
 """Files that are not what they should be: what ``lasmp.open_study`` makes of a missing file, one that
-is no HDF5 file or no study store."""
+is no HDF5 file or no study store; a chunk damaged after it was written (every array carries a
+Fletcher-32 checksum)."""
 
 import json
 
+import h5py
 import numpy as np
 import pytest
 import xarray as xr
@@ -21,6 +23,15 @@ def grid_store(path, *, drop=(), attrs=None, config=None):
                     attrs={**store.provenance(config or {"kind": "temporary_radius", "sweep": SWEEP}),
                            "study": json.dumps(path.stem), "kind": '"temporary_radius"', **(attrs or {})})
     return store.write_atomic(ds.drop_vars(list(drop)), path)
+
+
+def damage(path, variable):
+    """Flip a byte in the middle of the first stored chunk of ``variable`` (as a bad disk block would)."""
+    with h5py.File(path, "r") as f:
+        info = f[variable].id.get_chunk_info(0)
+    data = bytearray(path.read_bytes())
+    data[info.byte_offset + info.size // 2] ^= 0xFF
+    path.write_bytes(bytes(data))
 
 
 # -- open_study: what the file is, and what it lacks ---------------------------------------------------------
@@ -98,3 +109,33 @@ def test_a_work_precision_job_file_is_no_store_of_the_older_kind():
                     attrs={**store.provenance({"name": "p"}), "repeats": 3})
     with pytest.raises(ValueError, match=r"no lasmp study store: it lacks the attribute\(s\) 'study', 'kind'"):
         store.check_study_store(ds, "results/accuracy/jobs/p.h5")
+
+
+# -- a chunk damaged after it was written ----------------------------------------------------------------------
+def test_every_store_array_is_checksummed(tmp_path):
+    from lasmp.streaming import write_store
+
+    ds = xr.Dataset({"ri_temp": (("T", "sigma0"), np.ones((3, 4))), "status": (("T", "sigma0"), np.zeros((3, 4), int))},
+                    coords={"T": [1.0, 2.0, 3.0], "sigma0": [1.0, 2.0, 3.0, 4.0]})
+    for path in (store.write_atomic(ds, tmp_path / "job.h5"), write_store(ds, tmp_path / "store.h5")):
+        with h5py.File(path, "r") as f:
+            assert all(f[v].fletcher32 for v in ("ri_temp", "status", "T", "sigma0")), path
+
+
+def test_a_damaged_chunk_is_found_and_named_where_lasmp_reads_it(tmp_path):
+    """HDF5 verifies a chunk's checksum as it reads it, so a flipped byte is never read as a wrong number.
+    Read lazily (dask), the error is HDF5's own OSError, raised when the chunk is computed and naming no file
+    (README, "Querying results"); read whole by lasmp, the error names the file and what to do."""
+    path = grid_store(tmp_path / "grid.h5")
+    damage(path, "ri_temp")
+    with lasmp.open_study(path) as ds:  # opens: the damage is in the data, read only when needed
+        np.testing.assert_array_equal(ds["status"].values, 0)
+        with pytest.raises(OSError):
+            ds["ri_temp"].values
+    with pytest.raises(store.CorruptFiles, match=r"1 file\(s\) cannot be read: [^:]*grid\.h5: OSError: .*The file "
+                                                 r"is damaged .*Fletcher-32.*: delete it and rerun the study"):
+        lasmp.open_study(path, lazy=False)
+    with pytest.raises(store.CorruptFiles, match=r"grid\.h5: OSError"):
+        store.open_store(path)
+    with pytest.raises(store.CorruptFiles, match=r"grid\.h5"):
+        store.verify([path])

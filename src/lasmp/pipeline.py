@@ -169,6 +169,14 @@ def draw_figures(store_path, figures, exports=(), *, in_memory: bool = False) ->
     ``exports``: specs of :attr:`Run.exports` with their ``path``; ``in_memory``: read the store
     whole first (a small one; no dask, ``lasmp.open_study(..., lazy=False)``).  Every file is
     written atomically.
+
+    Raises
+    ------
+    lasmp.store.CorruptFiles
+        Naming the store, if a chunk of it cannot be read (it fails its checksum, the file is
+        truncated): HDF5's own OSError names no file.
+    RuntimeError
+        Naming the figure, its plot function and the store, if a figure cannot be drawn otherwise.
     """
     import importlib
 
@@ -184,6 +192,7 @@ def draw_figures(store_path, figures, exports=(), *, in_memory: bool = False) ->
                 plots.draw(store, {"plot": animation["plot"], "sel": spec.get("sel"), "x": spec.get("x"),
                                    "options": animation.get("options", {})}).save(path)
         except Exception as error:  # the draw job fails (its store stays): say what to do
+            _raise_if_damaged(store_path, error)
             raise RuntimeError(
                 f"figure {Path(spec['paths'][0]).stem!r} ({spec['plot']}) could not be drawn from {store_path}: "
                 f"{type(error).__name__}: {error}. The study's store and job files are kept: after a fix a rerun "
@@ -191,7 +200,25 @@ def draw_figures(store_path, figures, exports=(), *, in_memory: bool = False) ->
     for spec in exports:
         module, function = spec["write"].split(":")
         write = getattr(importlib.import_module(module), function)
-        write(store.sel(spec.get("sel") or {}).load(), spec["spec"], spec["path"])
+        try:
+            selected = store.sel(spec.get("sel") or {}).load()
+        except OSError as error:
+            _raise_if_damaged(store_path, error)
+            raise
+        write(selected, spec["spec"], spec["path"])
+
+
+def _raise_if_damaged(store_path, error: BaseException) -> None:
+    """Raise :class:`lasmp.store.CorruptFiles` naming the store if ``error`` (an OSError) came from reading it:
+    the store is read back whole (:func:`lasmp.store.verify`) to tell a damaged store from, say, a figure
+    file that could not be written."""
+    from lasmp import store
+
+    if isinstance(error, OSError):
+        try:
+            store.verify([store_path])
+        except store.CorruptFiles as bad:
+            raise store.CorruptFiles(bad.problems, store.DAMAGED) from error
 
 
 def write_caption(folder, stem: str, spec: Mapping) -> str:

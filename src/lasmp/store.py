@@ -182,12 +182,23 @@ def write_atomic(ds: xr.Dataset, path: str | os.PathLike, *, encoding: Mapping |
 
 
 class CorruptFiles(ValueError):
-    """Files that could not be read back: ``paths`` and, per file, what went wrong."""
+    """Files that could not be read back: ``problems``, per file what went wrong, and what to do (``advice``)."""
 
-    def __init__(self, problems: Mapping[str, str]):
+    def __init__(self, problems: Mapping[str, str], advice: str = ""):
         self.problems = dict(problems)
         listing = "; ".join(f"{p}: {why}" for p, why in self.problems.items())
-        super().__init__(f"{len(self.problems)} file(s) cannot be read: {listing}")
+        super().__init__(f"{len(self.problems)} file(s) cannot be read: {listing}" + (f". {advice}" if advice else ""))
+
+
+#: what to do about a file of lasmp's that cannot be read (a chunk fails its checksum, the file is truncated)
+DAMAGED = ("The file is damaged (HDF5 verifies each chunk's Fletcher-32 checksum as it reads it): delete it and "
+           "rerun the study; a job file is computed again, a study's store combined again from its job files")
+
+
+def unreadable(path, error: BaseException) -> CorruptFiles:
+    """The :class:`CorruptFiles` error for ``path``, which ``error`` (HDF5's OSError, naming no file) kept
+    from being read, with what to do (:data:`DAMAGED`)."""
+    return CorruptFiles({str(path): f"{type(error).__name__}: {error}"}, DAMAGED)
 
 
 def _read_dataset(name, item) -> None:
@@ -227,9 +238,17 @@ def open_store(path: str | os.PathLike) -> xr.Dataset:
 
     The on-disk encoding is dropped, so that combining files never writes one file's
     string widths or fill values into another's data.
+
+    Raises
+    ------
+    CorruptFiles
+        Naming the file, if it cannot be read (:func:`unreadable`).
     """
-    with xr.open_dataset(path, engine=ENGINE) as ds:
-        return ds.load().drop_encoding()
+    try:
+        with xr.open_dataset(path, engine=ENGINE) as ds:
+            return ds.load().drop_encoding()
+    except OSError as error:  # (HDF5's message names no file)
+        raise unreadable(path, error) from error
 
 
 def _constant_along(da: xr.DataArray, dim: str) -> bool:

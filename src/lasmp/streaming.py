@@ -136,21 +136,25 @@ def combine_grid(paths, dims: Mapping[str, list], out, *, categories=(), coords=
     Raises
     ------
     ValueError
-        If a job's points or coordinates disagree with the plan, or a point is missing.
+        If a job's points or coordinates disagree with the plan, or a point is missing;
+        :class:`lasmp.store.CorruptFiles` (a ValueError) naming a job file that cannot be read.
     """
     import h5py
     import xarray as xr
 
-    from lasmp.store import label
+    from lasmp.store import label, unreadable
 
     shape = tuple(len(v) for v in dims.values())
     total = int(np.prod(shape, dtype=np.int64))
     names = list(dims)
     paths = list(paths)
-    with xr.open_dataset(paths[0], engine=ENGINE) as first:
-        variables = {v: (first[v].dtype, dict(first[v].attrs)) for v in first.data_vars
-                     if first[v].dims == ("point",) and v not in dims}
-        dim_attrs = {d: dict(first[d].attrs) for d in names}
+    try:
+        with xr.open_dataset(paths[0], engine=ENGINE) as first:
+            variables = {v: (first[v].dtype, dict(first[v].attrs)) for v in first.data_vars
+                         if first[v].dims == ("point",) and v not in dims}
+            dim_attrs = {d: dict(first[d].attrs) for d in names}
+    except OSError as error:  # (HDF5's message names no file)
+        raise unreadable(paths[0], error) from error
     rows = max(1, (1 << 22) // max(1, int(np.prod(shape[1:], dtype=np.int64))))
     layout = (min(rows, shape[0]), *shape[1:]) if shape else ()
     wanted = ["point", *names, *variables, *(coords or {})]
@@ -195,11 +199,21 @@ def read_arrays(path, names) -> dict:
     Read with h5py directly: many times cheaper than opening an xarray Dataset, which
     matters when a study has thousands of job files.  Values as stored (no CF decoding: job files
     are written without scale factors or fill values).
+
+    Raises
+    ------
+    lasmp.store.CorruptFiles
+        Naming the file, if it cannot be read (:func:`lasmp.store.unreadable`).
     """
     import h5py
 
-    with h5py.File(path, "r") as f:  # a netCDF4 variable is an HDF5 dataset of the same name
-        return {n: np.asarray(f[n][()]) for n in names if n in f}
+    from lasmp.store import unreadable
+
+    try:
+        with h5py.File(path, "r") as f:  # a netCDF4 variable is an HDF5 dataset of the same name
+            return {n: np.asarray(f[n][()]) for n in names if n in f}
+    except OSError as error:  # (HDF5's message names no file)
+        raise unreadable(path, error) from error
 
 
 def _write_part(f, path, part, dims, shape, variables, coords) -> tuple[int, int]:
@@ -260,7 +274,7 @@ def open_study(name_or_path, results: str | os.PathLike = "results", *, lazy: bo
     import h5py
     import xarray as xr
 
-    from lasmp.store import check_study_store
+    from lasmp.store import check_study_store, unreadable
 
     if not str(name_or_path).strip():
         raise ValueError("name_or_path is empty: give a study's name (e.g. 'ri_vs_T') or the path of its store")
@@ -294,5 +308,8 @@ def open_study(name_or_path, results: str | os.PathLike = "results", *, lazy: bo
         raise
     if not lazy:
         with ds:
-            return ds.load()
+            try:
+                return ds.load()
+            except OSError as error:  # a chunk that fails its checksum, or cannot be read at all
+                raise unreadable(path, error) from error
     return ds

@@ -37,6 +37,11 @@ def study_summary(study, figures=(), results: str | Path = ".") -> dict:
         ``study``, ``kind``, ``points`` (grid size), ``store``, ``figures``, and where the
         store has a ``status``: ``outcomes`` (how many solver outcomes it holds and what
         they are of), ``converged``, ``failed`` (code → count and message), ``not_measured``.
+
+    Raises
+    ------
+    lasmp.store.CorruptFiles
+        Naming the store, if its status cannot be read.
     """
     import h5netcdf
     import numpy as np
@@ -44,14 +49,20 @@ def study_summary(study, figures=(), results: str | Path = ".") -> dict:
     path = Path(results) / study.path
     out = {"study": study.name, "kind": study.kind, "points": study.size, "store": study.path,
            "figures": [f"results/figures/{stem}.png" for stem in figures]}
+    from lasmp.store import unreadable
+
     # h5netcdf's own reader, not xarray's: only the status variables are read (integer codes, no CF
     # decoding to do), and opening a store costs a tenth of decoding all its variables
-    with h5netcdf.File(path, "r") as f:
-        names = [v for v in f.variables if v == "status" or v.startswith("status_")]
-        tallies = {}
-        for name in names:  # status, and e.g. status_rec of the recovery solve
-            values, counts = np.unique(np.asarray(f.variables[name][...]), return_counts=True)
-            tallies[name] = ({int(v): int(c) for v, c in zip(values, counts)}, list(f.variables[name].dimensions))
+    try:
+        with h5netcdf.File(path, "r") as f:
+            names = [v for v in f.variables if v == "status" or v.startswith("status_")]
+            tallies = {}
+            for name in names:  # status, and e.g. status_rec of the recovery solve
+                values, counts = np.unique(np.asarray(f.variables[name][...]), return_counts=True)
+                tallies[name] = ({int(v): int(c) for v, c in zip(values, counts)},
+                                 list(f.variables[name].dimensions))
+    except OSError as error:  # a damaged store: HDF5's message names no file
+        raise unreadable(path, error) from error
     if not tallies:
         out["outcomes"] = 0
         out["note"] = "closed form or fixed quadrature: no solver status"

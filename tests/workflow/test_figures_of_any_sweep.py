@@ -59,3 +59,25 @@ def test_a_figure_that_cannot_be_drawn_is_named_with_what_to_do(tmp_path):
                                            r"rerun only draws again"):
         draw_figures(path, [spec])
 
+
+def test_a_damaged_store_is_named_by_the_figure_stage(tmp_path):
+    """A chunk of the store that fails its checksum when a figure reads it (lazily, through dask: HDF5's OSError
+    names no file) is named as the damaged store, not as a figure that could not be drawn."""
+    import h5py
+
+    from lasmp import store
+    from lasmp.pipeline import draw_figures
+
+    study = studies.plan_study("tr", CASES["one_sigma0"])
+    path = studies.compute(study, tmp_path)
+    with h5py.File(path, "r") as f:
+        info = f["ri_temp"].id.get_chunk_info(0)
+    data = bytearray(path.read_bytes())
+    data[info.byte_offset + info.size // 2] ^= 0xFF
+    path.write_bytes(bytes(data))
+    specs = [{**spec, "paths": [str(tmp_path / f"{stem}.png")]} for stem, spec in studies.figure_specs(
+        {"tr": study}).items()]
+    for in_memory in (False, True):
+        with pytest.raises(store.CorruptFiles, match=rf"cannot be read: {path}: OSError: .*The file is damaged"):
+            draw_figures(path, specs, in_memory=in_memory)
+    assert not list(tmp_path.glob("*.png"))

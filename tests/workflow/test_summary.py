@@ -38,3 +38,21 @@ def test_a_study_with_fewer_solves_than_points_says_of_how_many():
              "figures": []}
     line = [ln for ln in summary.format_table({"p": entry}).splitlines() if ln.strip().startswith("p ")][0]
     assert "302" in line and "2 of 2" in line
+
+
+def test_a_store_whose_status_cannot_be_read_is_named(tmp_path):
+    import h5py
+    import pytest
+
+    from lasmp import store
+
+    study = Study("c", "temporary_radius", {}, {"T": [1.0, 2.0, 3.0]})
+    path = tmp_path / "results" / "c.h5"
+    store.write_atomic(xr.Dataset({"status": ("T", [0, -2, 0])}, coords={"T": [1.0, 2.0, 3.0]}), path)
+    with h5py.File(path, "r") as f:
+        info = f["status"].id.get_chunk_info(0)
+    data = bytearray(path.read_bytes())
+    data[info.byte_offset + info.size // 2] ^= 0xFF  # fails its Fletcher-32 checksum
+    path.write_bytes(bytes(data))
+    with pytest.raises(store.CorruptFiles, match=rf"cannot be read: {path}: OSError"):
+        summary.study_summary(study, [], tmp_path)

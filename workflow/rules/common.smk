@@ -97,6 +97,10 @@ def print_summary():
     """The summary of every study whose store exists (lasmp.summary), to the run's output."""
     from lasmp import summary
 
-    table = summary.run_summary(RUN)
+    try:
+        table = summary.run_summary(RUN)
+    except ValueError as error:  # a store that cannot be read, named (lasmp.store.CorruptFiles)
+        print(f"lasmp run summary: {error}")
+        return
     if table:
         print(summary.format_table(table))
