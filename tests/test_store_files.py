@@ -1,8 +1,11 @@
 """Files that are not what they should be: what ``lasmp.open_study`` makes of a missing file, one that
 is no HDF5 file or no study store; a chunk damaged after it was written (every array carries a
-Fletcher-32 checksum)."""
+Fletcher-32 checksum); a writer killed (SIGKILL) while it writes."""
 
 import json
+import signal
+import subprocess
+import sys
 
 import h5py
 import numpy as np
@@ -139,3 +142,41 @@ def test_a_damaged_chunk_is_found_and_named_where_lasmp_reads_it(tmp_path):
         store.open_store(path)
     with pytest.raises(store.CorruptFiles, match=r"grid\.h5"):
         store.verify([path])
+
+
+# -- a writer killed while it writes --------------------------------------------------------------------------
+KILLED_WRITER = """
+import os, signal, sys
+import numpy as np, xarray as xr
+import h5netcdf
+from lasmp import store
+
+where = sys.argv[2]
+def kill(*args, **kwargs):
+    os.kill(os.getpid(), signal.SIGKILL)
+if where == "while writing":  # the file is open and partly written: its arrays not yet flushed
+    h5netcdf.File.close = kill
+else:  # the file is written and closed, not yet renamed
+    store.os.replace = kill
+store.write_atomic(xr.Dataset({"x": ("i", np.arange(1e5))}), sys.argv[1])
+"""
+
+
+@pytest.mark.parametrize("where, existing", [("while writing", False), ("before the rename", True)])
+def test_a_writer_killed_leaves_no_file_or_the_old_one_whole(tmp_path, where, existing):
+    """A job killed (SIGKILL: no exception handler runs) while it writes its file leaves the destination as it
+    was, absent or the previous file: the file is written as <name>.tmp and renamed onto it (os.replace) only
+    when complete."""
+    path = tmp_path / "job.h5"
+    old = xr.Dataset({"x": ("i", [1.0, 2.0])})
+    if existing:
+        store.write_atomic(old, path)
+    proc = subprocess.run([sys.executable, "-c", KILLED_WRITER, str(path), where], capture_output=True, timeout=120)
+    assert proc.returncode == -signal.SIGKILL, proc.stderr.decode()[-2000:]
+    if existing:
+        xr.testing.assert_identical(store.open_store(path), old)
+    else:
+        assert not path.exists()
+    assert (tmp_path / "job.h5.tmp").exists()  # what a kill leaves: never mistaken for a result
+    store.write_atomic(old, path)  # and the rerun writes over it
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["job.h5"]
