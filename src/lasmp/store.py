@@ -74,6 +74,73 @@ def provenance(config: Mapping, *, scenes: Mapping | None = None) -> dict[str, s
     }
 
 
+#: the attributes of every combined study store, each JSON text: the provenance (:func:`provenance`), the
+#: study's name and its kind (every kind's combine writes them: ``lasmp.studies._base.provenance_attrs``)
+STUDY_ATTRS = ("lasmp_version", "git_commit", "config", "scene", "study", "kind")
+
+
+def _older_work_precision(ds: xr.Dataset) -> bool:
+    """Whether ``ds`` is a work-precision store combined before the kinds wrote ``study`` and ``kind``: its
+    provenance, dimensions and variables, and ``repeats`` per problem (JSON; a job file's is one number).
+    Snakemake sees such a store up to date and does not rewrite it, so it is still opened."""
+    try:
+        per_problem = isinstance(json.loads(ds.attrs.get("repeats", "")), dict)
+    except (TypeError, ValueError):
+        per_problem = False
+    return (per_problem and "lasmp_version" in ds.attrs and {"problem", "method", "tolerance"} <= set(ds.dims)
+            and {"error", "time", "status"} <= set(ds.data_vars))
+
+
+def check_study_store(ds: xr.Dataset, path) -> str:
+    """Check that ``ds``, opened from ``path``, is a lasmp study store; return its kind.
+
+    A store carries :data:`STUDY_ATTRS` (JSON text), its ``kind`` is a registered study kind
+    (``lasmp.studies.KINDS``), and it holds the kind's ``store_variables`` and a dimension for each
+    parameter its config sweeps.
+
+    Raises
+    ------
+    ValueError
+        Naming the file and what it lacks (a job file is named as one, with the store to open).
+    """
+    from lasmp.studies import KINDS
+
+    where = f"{str(path)!r}"
+    if "job" in ds.attrs or "point" in ds.dims:
+        raise ValueError(f"{where} is a job file of a study (results/<study>/jobs/), not a study's store: open "
+                         "the study's store, results/<study>.h5 (lasmp.open_study('<study>'))")
+    missing = [a for a in STUDY_ATTRS if a not in ds.attrs]
+    if {"study", "kind"} & set(missing) and _older_work_precision(ds):
+        return "work_precision"
+    if missing:
+        raise ValueError(f"{where} is an HDF5 file but no lasmp study store: it lacks the attribute(s) "
+                         f"{', '.join(map(repr, missing))} (every store the combine writes has "
+                         f"{', '.join(map(repr, STUDY_ATTRS))})")
+    values = {}
+    for name in STUDY_ATTRS:
+        try:
+            values[name] = json.loads(ds.attrs[name])
+        except (TypeError, ValueError):
+            raise ValueError(f"{where} is no lasmp study store: its attribute {name!r} = {ds.attrs[name]!r} is not "
+                             "JSON text (a store's provenance attributes are)") from None
+    kind = values["kind"]
+    if not isinstance(kind, str) or kind not in KINDS:
+        raise ValueError(f"{where} is no lasmp study store: its kind {kind!r} is none of the study kinds "
+                         f"{', '.join(map(repr, KINDS))}")
+    spec = KINDS[kind]
+    lacking = [v for v in spec.store_variables if v not in ds.data_vars]
+    if lacking:
+        raise ValueError(f"{where} is not a complete {kind} store: it lacks the variable(s) "
+                         f"{', '.join(map(repr, lacking))} (a {kind} store holds {', '.join(spec.store_variables)})")
+    config = values["config"] if isinstance(values["config"], Mapping) else {}
+    swept = config.get("sweep") if isinstance(config.get("sweep"), Mapping) else {}
+    absent = [d for d in swept if d not in ds.dims]
+    if absent:
+        raise ValueError(f"{where} is not a complete {kind} store: it lacks the dimension(s) "
+                         f"{', '.join(map(repr, absent))} (one per parameter its config sweeps)")
+    return kind
+
+
 @contextmanager
 def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
     """Yield ``<path>.tmp`` to write to; on success rename it onto ``path`` (atomic).
@@ -115,12 +182,23 @@ def write_atomic(ds: xr.Dataset, path: str | os.PathLike, *, encoding: Mapping |
 
 
 class CorruptFiles(ValueError):
-    """Files that could not be read back: ``paths`` and, per file, what went wrong."""
+    """Files that could not be read back: ``problems``, per file what went wrong, and what to do (``advice``)."""
 
-    def __init__(self, problems: Mapping[str, str]):
+    def __init__(self, problems: Mapping[str, str], advice: str = ""):
         self.problems = dict(problems)
         listing = "; ".join(f"{p}: {why}" for p, why in self.problems.items())
-        super().__init__(f"{len(self.problems)} file(s) cannot be read: {listing}")
+        super().__init__(f"{len(self.problems)} file(s) cannot be read: {listing}" + (f". {advice}" if advice else ""))
+
+
+#: what to do about a file of lasmp's that cannot be read (a chunk fails its checksum, the file is truncated)
+DAMAGED = ("The file is damaged (HDF5 verifies each chunk's Fletcher-32 checksum as it reads it): delete it and "
+           "rerun the study; a job file is computed again, a study's store combined again from its job files")
+
+
+def unreadable(path, error: BaseException) -> CorruptFiles:
+    """The :class:`CorruptFiles` error for ``path``, which ``error`` (HDF5's OSError, naming no file) kept
+    from being read, with what to do (:data:`DAMAGED`)."""
+    return CorruptFiles({str(path): f"{type(error).__name__}: {error}"}, DAMAGED)
 
 
 def _read_dataset(name, item) -> None:
@@ -160,9 +238,17 @@ def open_store(path: str | os.PathLike) -> xr.Dataset:
 
     The on-disk encoding is dropped, so that combining files never writes one file's
     string widths or fill values into another's data.
+
+    Raises
+    ------
+    CorruptFiles
+        Naming the file, if it cannot be read (:func:`unreadable`).
     """
-    with xr.open_dataset(path, engine=ENGINE) as ds:
-        return ds.load().drop_encoding()
+    try:
+        with xr.open_dataset(path, engine=ENGINE) as ds:
+            return ds.load().drop_encoding()
+    except OSError as error:  # (HDF5's message names no file)
+        raise unreadable(path, error) from error
 
 
 def _constant_along(da: xr.DataArray, dim: str) -> bool:

@@ -1,11 +1,11 @@
 """Every figure a study's sweep calls for can be drawn: a swept parameter of one value, a swept
-parameter the figure reads at its middle value (the figure stage shares its job with the store:
-a figure that fails takes the study's new store with it)."""
+parameter the figure reads at its middle value (a figure that fails fails the study's draw job and
+leaves the run failed, though its store is kept)."""
 
 import matplotlib
 import pytest
-import xarray as xr
 
+import lasmp
 from lasmp import plots, studies
 
 matplotlib.use("Agg")
@@ -29,7 +29,7 @@ CASES = {
 @pytest.mark.parametrize("name", sorted(CASES))
 def test_every_figure_of_the_study_draws(name, tmp_path):
     study = studies.plan_study(name, CASES[name])
-    ds = xr.open_dataset(studies.compute(study, tmp_path), engine="h5netcdf").load()
+    ds = lasmp.open_study(studies.compute(study, tmp_path), lazy=False)  # (checked as a study store)
     specs = studies.figure_specs({name: study})
     assert specs
     for stem, spec in specs.items():
@@ -55,5 +55,29 @@ def test_a_figure_that_cannot_be_drawn_is_named_with_what_to_do(tmp_path):
     spec = {"plot": "lasmp.plots:temporary_radius_curve", "sel": {"geometry": "cylinder"}, "x": "no_such_dim",
             "paths": [str(tmp_path / "tr_cylinder.png")]}
     with pytest.raises(RuntimeError, match=r"figure 'tr_cylinder' \(lasmp.plots:temporary_radius_curve\) could not be "
-                                           r"drawn from .*tr.h5: .*job files are kept"):
+                                           r"drawn from .*tr.h5: .*store and job files are kept: after a fix a "
+                                           r"rerun only draws again"):
         draw_figures(path, [spec])
+
+
+def test_a_damaged_store_is_named_by_the_figure_stage(tmp_path):
+    """A chunk of the store that fails its checksum when a figure reads it (lazily, through dask: HDF5's OSError
+    names no file) is named as the damaged store, not as a figure that could not be drawn."""
+    import h5py
+
+    from lasmp import store
+    from lasmp.pipeline import draw_figures
+
+    study = studies.plan_study("tr", CASES["one_sigma0"])
+    path = studies.compute(study, tmp_path)
+    with h5py.File(path, "r") as f:
+        info = f["ri_temp"].id.get_chunk_info(0)
+    data = bytearray(path.read_bytes())
+    data[info.byte_offset + info.size // 2] ^= 0xFF
+    path.write_bytes(bytes(data))
+    specs = [{**spec, "paths": [str(tmp_path / f"{stem}.png")]} for stem, spec in studies.figure_specs(
+        {"tr": study}).items()]
+    for in_memory in (False, True):
+        with pytest.raises(store.CorruptFiles, match=rf"cannot be read: {path}: OSError: .*The file is damaged"):
+            draw_figures(path, specs, in_memory=in_memory)
+    assert not list(tmp_path.glob("*.png"))
