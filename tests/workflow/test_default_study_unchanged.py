@@ -53,7 +53,10 @@ def _expected_attrs(var, attrs):
 
 #: the inflation solver's error estimate (m) is ~1e-16 m at the defaults and its last digits depend on
 #: how the points are batched into jobs (the summation order of the quadrature's rows), which the
-#: jobs' sizing may change: it is compared to 1e-13 of the radii (3e-15 m), not of itself
+#: jobs' sizing may change: it is compared to 1e-13 of the radii (3e-15 m), not of itself.  Since
+#: Newton's predicted error is reported with a margin (lasmp.inflation.root_search.PREDICTION_MARGIN,
+#: its prediction having been 1 % low against the reference) the estimate may be larger than v0's,
+#: by at most that factor: it is checked to lie between v0's and the margin times v0's
 ESTIMATES = {"error": 1e-13 * 0.03}
 
 
@@ -75,6 +78,14 @@ def _equal_values(name, new, old, ref=None):
             scale = sum(np.abs(np.asarray(ref[t].values)) for t in CANCELLING[var])
             worst = np.max(np.abs(a - b) / np.maximum(scale, np.abs(b)))
             assert worst <= 1e-13, f"{name}: {worst:.2e} of its terms"
+            return
+        if var in ESTIMATES:
+            from lasmp.inflation.root_search import PREDICTION_MARGIN
+
+            assert np.array_equal(np.isnan(a), np.isnan(b)), name
+            a, b = a[~np.isnan(b)], b[~np.isnan(b)]
+            assert np.all(a >= b * (1 - 1e-13) - atol), f"{name}: smaller than v0's"
+            assert np.all(a <= PREDICTION_MARGIN * b * (1 + 1e-13) + atol), f"{name}: more than the margin above v0's"
             return
         np.testing.assert_allclose(a, b, rtol=1e-13, atol=atol, equal_nan=True, err_msg=name)
     else:
