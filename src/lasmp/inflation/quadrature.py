@@ -84,9 +84,14 @@ def layer_cutoff(rtol: float) -> float:
 
     Beyond x = x0 + L (x0 ≥ 0 the largest centre) α ≤ exposure · I ≤ e^{x0 − x}
     (α ≤ the dose for (2.5) and for (1.22), whose formation rate is at most A I),
-    and the rest of the integrand decreases with depth, so the neglected tail is at
-    most e^{−L}/(1 − e^{−1}) … < 1.5 e^{−L} of the integral over [0, x0 + L]: L = ln(100/rtol)
-    keeps it below rtol/60.
+    and the rest of the integrand, g, decreases with depth, so the neglected tail is at most
+    g(x0 + L) e^{−L}.  The integral over [0, x0 + L] is at least g(x0 + L) ∫ α dx there; with
+    (2.5)'s α = d/(1 + d), d = D e^{−x} (D the dose at the surface, x0 = max(ln D, 0)), that is
+    ln((1 + D)/(1 + D e^{−x0−L})) ≥ ln 2 − e^{−L} for D ≥ 1, and ln(1 + D) − D e^{−L} ≥ D ln 2 − D e^{−L}
+    for D < 1 (where the tail is at most D e^{−L}).  Either way the tail is below
+    e^{−L}/(ln 2 − e^{−L}) < 1.5 e^{−L} of the integral (1/ln 2 = 1.44; L ≥ ln 1000 for rtol ≤ 0.1):
+    L = ln(100/rtol) keeps it below rtol/60.  (Derived for (2.5); the other laws, whose α is also
+    at most the dose, take the same constant without a lower bound of their own on ∫ α.)
     """
     return float(np.log(100.0 / rtol))
 
