@@ -126,6 +126,21 @@ class _Panels:
             k, p["Ri"], p["Rbar_i"], p["wall"], prob.fx.attenuation.decay_rate(p), layer_centres(prob), rtol
         )
 
+    def _set_up_tail(self, rtol: float, full) -> None:
+        """The points whose panels stop at the layer's cut-off before ``full`` (where the integral would
+        end without it), and the bound :func:`lasmp.inflation.quadrature.tail_fraction` on what they leave out."""
+        self.cut = self.breaks[:, -1] < full
+        self.tail = quadrature.tail_fraction(rtol)
+
+    def truncation(self, idx, value):
+        """Bound [Pa] on the part of ΔP2 beyond the layer's cut-off (0 where the wall ends first).
+
+        The panels stop where :func:`lasmp.inflation.quadrature.layer_cutoff` puts the tail below
+        rtol/60 of the integral, for every rule on them (tanhsinh's estimate without this bound was
+        up to 700× smaller than its error at rtol 1e-6).
+        """
+        return np.where(self.cut[idx], self.tail * np.abs(value), 0.0)
+
 
 class GaussLegendre(_Panels):
     """Composite Gauss–Legendre rule on fixed panels; α precomputed at the nodes.
@@ -148,9 +163,7 @@ class GaussLegendre(_Panels):
         self.panels = np.count_nonzero(np.diff(self.breaks, axis=1) > 0, axis=1)  # zero-width ones are last
         self.rule = NodeRule(lambda points: self._rule_nodes(n, points), self.panels * n)
         self.neval = np.zeros(self.panels.size, dtype=int)  # kernel evaluations (nodes of weight > 0) per point
-        # points whose integral stops at the layer's cut-off, and the bound on what it leaves out
-        self.cut = self.breaks[:, -1] < full
-        self.tail = quadrature.tail_fraction(rtol)
+        self._set_up_tail(rtol, full)
 
     @classmethod
     def build(cls, prob: Problem, rtol: float) -> GaussLegendre:
@@ -217,10 +230,6 @@ class GaussLegendre(_Panels):
         fine = self._pressure(S, u, idx)
         return fine - value if signed else np.abs(fine - value) + self.truncation(idx, value)
 
-    def truncation(self, idx, value):
-        """Bound [Pa] on the part of ΔP2 beyond the layer's cut-off (0 where the wall ends first)."""
-        return np.where(self.cut[idx], self.tail * np.abs(value), 0.0)
-
 
 class TanhSinh(_Panels):
     """scipy.integrate.tanhsinh on the same panels (adaptive within each panel; no slope)."""
@@ -231,8 +240,7 @@ class TanhSinh(_Panels):
         super().__init__(prob, rtol)
         self.rtol = rtol
         self.neval = np.zeros(self.breaks.shape[0], dtype=int)
-        self.cut = self.breaks[:, -1] < prob.p["wall"]  # (as the Gauss–Legendre rule's: the same panels)
-        self.tail = quadrature.tail_fraction(rtol)
+        self._set_up_tail(rtol, prob.p["wall"])
         self._P_at_Ri = None  # ΔP2 at ri = Ri, for pulls() and finite()
 
     @classmethod
@@ -281,12 +289,3 @@ class TanhSinh(_Panels):
         """tanhsinh's own error estimate [Pa] at u, plus the bound on the tail its panels leave out (:meth:`truncation`)."""
         value, estimate = self._integrate(u, idx)
         return estimate + self.truncation(idx, value)
-
-    def truncation(self, idx, value):
-        """Bound [Pa] on the part of ΔP2 beyond the layer's cut-off (0 where the wall ends first).
-
-        The panels are the Gauss–Legendre rule's, cut where :func:`lasmp.inflation.quadrature.layer_cutoff`
-        puts the tail below rtol/60 of the integral; leaving this bound out made the estimate up to
-        700× smaller than the error at rtol 1e-6.
-        """
-        return np.where(self.cut[idx], self.tail * np.abs(value), 0.0)
