@@ -55,7 +55,7 @@ from lasmp.inflation.problem import check
 from lasmp.inflation.result import FIELDS, TemporaryRadiusResult, flag_inaccurate
 from lasmp.params.checks import compact, solver_settings
 from lasmp.params.inflation import defaults, inflation_parameters
-from lasmp.photochem import check_doses
+from lasmp.photochem import CLEAVING_LIMIT, check_doses
 from lasmp.params.vocabulary import as_float_array, check_value, recovery_value
 from lasmp.scene import resolve
 from lasmp.status import kept
@@ -287,7 +287,7 @@ def check_recovery_doses(geometry, scene, programming, B) -> None:
     check_doses("the recovery light", [compact(B) * T_recovery],
                 source.intensity(light_at["Ri"], {"power": light_at["power_recovery"]}),
                 {"B": B, "T_recovery": T_recovery, **light_at},
-                "the light leaves the fraction exp(−dose) of every network, 0 to double precision from a dose of 750 on")
+                CLEAVING_LIMIT)
 
 
 def combine(temporary, recovered, acts, ok, body, shape, rtol) -> RecoveredRadiusResult:

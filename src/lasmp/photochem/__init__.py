@@ -74,6 +74,9 @@ SATURATING_DOSE = 1e17
 #: and a dose of 1e306 overflowed there although it is finite)
 MAX_DOSE = 1e100
 
+#: what a large dose of the cleaving light does, for :func:`check_doses`' message on a recovery light
+CLEAVING_LIMIT = "the light leaves the fraction exp(−dose) of every network, 0 to double precision from a dose of 750 on"
+
 
 def check_doses(what: str, exposures, intensity, named: Mapping,
                 limit: str = f"α is 1 to double precision from a dose of {SATURATING_DOSE:.0e} on; "

@@ -222,8 +222,7 @@ def check_recovery_doses(scene, rec: dict, shape: tuple) -> None:
     with np.errstate(over="ignore"):  # (a product that overflows is what check_doses reports)
         exposure = rec["B"] * rec["T_recovery"]
     photochem.check_doses("the recovery light", [exposure], source.intensity(0.0, {"I0": rec["I0_recovery"]}), rec,
-                          "the light leaves the fraction exp(−dose) of every network, 0 to double precision from a "
-                          "dose of 750 on")
+                          photochem.CLEAVING_LIMIT)
 
 
 def cleavage(prob: Problem, temporary: StripShapeResult, rec: dict, face: int) -> tuple[Cleavage, np.ndarray]:
