@@ -201,6 +201,16 @@ def unreadable(path, error: BaseException) -> CorruptFiles:
     return CorruptFiles({str(path): f"{type(error).__name__}: {error}"}, DAMAGED)
 
 
+@contextmanager
+def reading(path) -> Iterator[None]:
+    """Read ``path`` inside this block: an OSError there (HDF5's, naming no file) becomes :func:`unreadable`'s
+    :class:`CorruptFiles`, naming the file."""
+    try:
+        yield
+    except OSError as error:
+        raise unreadable(path, error) from error
+
+
 def _read_dataset(name, item) -> None:
     """Read one HDF5 dataset whole (its checksum is verified on the way); return None, so visititems goes on.
 
@@ -244,11 +254,8 @@ def open_store(path: str | os.PathLike) -> xr.Dataset:
     CorruptFiles
         Naming the file, if it cannot be read (:func:`unreadable`).
     """
-    try:
-        with xr.open_dataset(path, engine=ENGINE) as ds:
-            return ds.load().drop_encoding()
-    except OSError as error:  # (HDF5's message names no file)
-        raise unreadable(path, error) from error
+    with reading(path), xr.open_dataset(path, engine=ENGINE) as ds:
+        return ds.load().drop_encoding()
 
 
 def _constant_along(da: xr.DataArray, dim: str) -> bool:

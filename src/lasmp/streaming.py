@@ -142,19 +142,16 @@ def combine_grid(paths, dims: Mapping[str, list], out, *, categories=(), coords=
     import h5py
     import xarray as xr
 
-    from lasmp.store import label, unreadable
+    from lasmp.store import label, reading
 
     shape = tuple(len(v) for v in dims.values())
     total = int(np.prod(shape, dtype=np.int64))
     names = list(dims)
     paths = list(paths)
-    try:
-        with xr.open_dataset(paths[0], engine=ENGINE) as first:
-            variables = {v: (first[v].dtype, dict(first[v].attrs)) for v in first.data_vars
-                         if first[v].dims == ("point",) and v not in dims}
-            dim_attrs = {d: dict(first[d].attrs) for d in names}
-    except OSError as error:  # (HDF5's message names no file)
-        raise unreadable(paths[0], error) from error
+    with reading(paths[0]), xr.open_dataset(paths[0], engine=ENGINE) as first:
+        variables = {v: (first[v].dtype, dict(first[v].attrs)) for v in first.data_vars
+                     if first[v].dims == ("point",) and v not in dims}
+        dim_attrs = {d: dict(first[d].attrs) for d in names}
     rows = max(1, (1 << 22) // max(1, int(np.prod(shape[1:], dtype=np.int64))))
     layout = (min(rows, shape[0]), *shape[1:]) if shape else ()
     wanted = ["point", *names, *variables, *(coords or {})]
@@ -203,17 +200,14 @@ def read_arrays(path, names) -> dict:
     Raises
     ------
     lasmp.store.CorruptFiles
-        Naming the file, if it cannot be read (:func:`lasmp.store.unreadable`).
+        Naming the file, if it cannot be read (:func:`lasmp.store.reading`).
     """
     import h5py
 
-    from lasmp.store import unreadable
+    from lasmp.store import reading
 
-    try:
-        with h5py.File(path, "r") as f:  # a netCDF4 variable is an HDF5 dataset of the same name
-            return {n: np.asarray(f[n][()]) for n in names if n in f}
-    except OSError as error:  # (HDF5's message names no file)
-        raise unreadable(path, error) from error
+    with reading(path), h5py.File(path, "r") as f:  # a netCDF4 variable is an HDF5 dataset of the same name
+        return {n: np.asarray(f[n][()]) for n in names if n in f}
 
 
 def _write_part(f, path, part, dims, shape, variables, coords) -> tuple[int, int]:
@@ -274,7 +268,7 @@ def open_study(name_or_path, results: str | os.PathLike = "results", *, lazy: bo
     import h5py
     import xarray as xr
 
-    from lasmp.store import check_study_store, unreadable
+    from lasmp.store import check_study_store, reading
 
     if not str(name_or_path).strip():
         raise ValueError("name_or_path is empty: give a study's name (e.g. 'ri_vs_T') or the path of its store")
@@ -307,9 +301,6 @@ def open_study(name_or_path, results: str | os.PathLike = "results", *, lazy: bo
         ds.close()
         raise
     if not lazy:
-        with ds:
-            try:
-                return ds.load()
-            except OSError as error:  # a chunk that fails its checksum, or cannot be read at all
-                raise unreadable(path, error) from error
+        with ds, reading(path):  # (a chunk that fails its checksum, or cannot be read at all)
+            return ds.load()
     return ds

@@ -49,20 +49,16 @@ def study_summary(study, figures=(), results: str | Path = ".") -> dict:
     path = Path(results) / study.path
     out = {"study": study.name, "kind": study.kind, "points": study.size, "store": study.path,
            "figures": [f"results/figures/{stem}.png" for stem in figures]}
-    from lasmp.store import unreadable
+    from lasmp.store import reading
 
     # h5netcdf's own reader, not xarray's: only the status variables are read (integer codes, no CF
     # decoding to do), and opening a store costs a tenth of decoding all its variables
-    try:
-        with h5netcdf.File(path, "r") as f:
-            names = [v for v in f.variables if v == "status" or v.startswith("status_")]
-            tallies = {}
-            for name in names:  # status, and e.g. status_rec of the recovery solve
-                values, counts = np.unique(np.asarray(f.variables[name][...]), return_counts=True)
-                tallies[name] = ({int(v): int(c) for v, c in zip(values, counts)},
-                                 list(f.variables[name].dimensions))
-    except OSError as error:  # a damaged store: HDF5's message names no file
-        raise unreadable(path, error) from error
+    with reading(path), h5netcdf.File(path, "r") as f:
+        names = [v for v in f.variables if v == "status" or v.startswith("status_")]
+        tallies = {}
+        for name in names:  # status, and e.g. status_rec of the recovery solve
+            values, counts = np.unique(np.asarray(f.variables[name][...]), return_counts=True)
+            tallies[name] = ({int(v): int(c) for v, c in zip(values, counts)}, list(f.variables[name].dimensions))
     if not tallies:
         out["outcomes"] = 0
         out["note"] = "closed form or fixed quadrature: no solver status"
