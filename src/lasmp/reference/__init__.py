@@ -61,14 +61,19 @@ MAX_SECANT_STEPS = 200
 GRADING = 8
 
 
+def check_dps(dps) -> None:
+    """Refuse a working precision below the one the reference's range is checked from (:data:`MIN_DPS`)."""
+    if not (isinstance(dps, int) and dps >= MIN_DPS):
+        raise ValueError(f"parameter 'dps' = {dps!r} is not allowed: must be an integer >= {MIN_DPS}")
+
+
 def _check_params(geometry, model, dps, p):
     """Refuse what the reference cannot answer, naming the parameter, its value and what is allowed."""
     if geometry not in ("cylinder", "ball"):
         raise ValueError(f"parameter 'geometry' = {geometry!r} is not allowed: must be 'cylinder' or 'ball'")
     if model not in ("general", "simple"):
         raise ValueError(f"parameter 'model' = {model!r} is not allowed: must be 'general' or 'simple'")
-    if not (isinstance(dps, int) and dps >= MIN_DPS):
-        raise ValueError(f"parameter 'dps' = {dps!r} is not allowed: must be an integer >= {MIN_DPS}")
+    check_dps(dps)
     for name, value in p.items():
         if not mp.isfinite(value):
             raise ValueError(f"parameter {name!r} = {value} is not allowed: must be finite")

@@ -25,8 +25,8 @@ from __future__ import annotations
 
 import mpmath as mp
 
-from lasmp.reference import (DEFAULT_DPS, MIN_DPS, _depth, _ek, _omega, _real, _show, _Wall, quad_relative,
-                             solve_displacement)
+from lasmp.reference import (DEFAULT_DPS, _depth, _ek, _omega, _real, _show, _Wall, check_dps,
+                             quad_relative, solve_displacement)
 
 #: boundary-layer offsets (units of 1/σ about the layer's centre) where the integral is split
 _LAYER = (-20, -5, -2, -1, 0, 1, 2, 4, 8, 16, 28, 45, 70)
@@ -117,12 +117,6 @@ class _Body:
         return _real(Ri * (1 + u), "ri", self.geometry, self.p), _real(Ri * u, "ri − Ri", self.geometry, self.p)
 
 
-def _check_dps(dps):
-    """Refuse a working precision below the one the range of :mod:`lasmp.reference` is checked from."""
-    if not (isinstance(dps, int) and dps >= MIN_DPS):
-        raise ValueError(f"parameter 'dps' = {dps!r} is not allowed: must be an integer >= {MIN_DPS}")
-
-
 def program_temporary_radius(geometry, *, stages, model="general", dps=DEFAULT_DPS, guess=None, **params):
     """(ri, ri − Ri) as mpf after a multi-stage program, to about ``dps − 5`` digits.
 
@@ -130,7 +124,7 @@ def program_temporary_radius(geometry, *, stages, model="general", dps=DEFAULT_D
     defaults).  ``guess`` (a displacement) only speeds the search up, as in
     :func:`lasmp.reference.temporary_radius`.
     """
-    _check_dps(dps)
+    check_dps(dps)
     with mp.workdps(dps):
         p = {n: mp.mpf(v) for n, v in params.items()}
         body = _Body(geometry, [(mp.mpf(R), mp.mpf(T)) for R, T in stages], p, model)
@@ -145,7 +139,7 @@ def recovered_radius(geometry, *, T_recovery, B, sigma0_recovery, power_recovery
     A, power, T``; SI, no defaults).  ``guess_temporary``, ``guess``: displacements of the two
     roots that only speed the searches up.
     """
-    _check_dps(dps)
+    check_dps(dps)
     params = dict(params)
     if stages is None:
         stages = [(params.pop("Rbar_i"), params.pop("T"))]
