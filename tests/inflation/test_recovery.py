@@ -96,6 +96,21 @@ def test_temporary_light_matches_the_mpmath_reference(geometry, T_recovery, chan
     assert abs(float(res.x - ri)) <= 100 * float(res.error)  # the estimate bounds the actual error
 
 
+def test_a_cleavage_layer_past_the_formation_cut_off_is_integrated_to_its_own_cut_off():
+    """A thick wall (σ0·wall = 30 in the irradiated shape) and a high fixity (μ2/μ1 = 1e3): the temporary shape is
+    near the irradiated one, and a long recovery cleaves down to x ≈ 20, near where the programming's panels stop
+    (x0 + ln(100/rtol) ≈ 21).  What α is left lies mostly beyond: the panels must follow the cleavage layer to its
+    own cut-off (RecoveryLight.reach).  Before, the displacement came out 7.20e-8 m against the reference's
+    8.48e-8 m (15 % low) with status 0 and an estimate of 1.8e-11 m."""
+    p = dict(Ri=0.03, Ro=0.045, Rbar_i=0.09, mu1=1e6, mu2=1e9, power=1000.0, sigma0=5000.0, A=2e-5, T=600.0)
+    kw = {"T_recovery": 1.45e10, "B": 2e-5, "sigma0_recovery": 5000.0, "power_recovery": 1000.0}
+    res = recovered_radius_result("cylinder", rtol=1e-6, **kw, **p)
+    _, _, disp = cycle.recovered_radius("cylinder", dps=30, **kw, **p)
+    assert res.status == 0
+    error = abs(float(res.displacement - disp))
+    assert error <= 1e-6 * float(disp) and error <= float(res.error)
+
+
 @functools.lru_cache(maxsize=None)
 def current_light_case(geometry, T_recovery, mu2):
     p = point(geometry, mu2=mu2)

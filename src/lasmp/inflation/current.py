@@ -248,16 +248,18 @@ def band_breakpoints(body, rec, temporary_u, rtol, extra_decays=None, base=None)
     """The body's panels plus the cleavage layers of the temporary and of the original configuration.
 
     ``base``: the body's panels if not its own (the coupled extinction's, graded at both extreme
-    rates of σ(α)); the integral ends where they end.
+    rates of σ(α)); the integral ends where they end or, if deeper, where the cleavage layers' cut-offs
+    are (:meth:`lasmp.inflation.recovery.RecoveryLight.reach`).
     """
     p = body.prob.p
-    breaks0 = body.breakpoints(rtol) if base is None else base
-    end = breaks0[:, -1]
+    breaks = body.breakpoints(rtol) if base is None else base
     riT = p["Ri"] * (1 + temporary_u)
-    breaks = breaks0
-    for decay in extra_decays or [None]:
-        for inner in (riT, p["Ri"].copy()):
-            breaks = quadrature.add_breakpoints(breaks, rec.breakpoints(inner, end, rtol, decay), end)
+    layers = [(inner, decay) for decay in extra_decays or [None] for inner in (riT, p["Ri"].copy())]
+    reach = np.max([rec.reach(inner, rtol, decay) for inner, decay in layers], axis=0)
+    breaks = quadrature.extend_breakpoints(breaks, reach, p["W"])
+    end = breaks[:, -1]
+    for inner, decay in layers:
+        breaks = quadrature.add_breakpoints(breaks, rec.breakpoints(inner, end, rtol, decay), end)
     return breaks
 
 

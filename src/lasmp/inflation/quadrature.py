@@ -183,6 +183,17 @@ def add_breakpoints(base, extra, end, slack: float = ADD_SLACK) -> np.ndarray:
     return merge_breakpoints([base, np.where(drop, end[:, None], extra)], end)
 
 
+def extend_breakpoints(breaks, reach, wall) -> np.ndarray:
+    """Panels ``breaks`` (N, M) continued by one panel to ``reach`` (N,) where that is deeper, at most to ``wall`` (N,).
+
+    Rows whose panels already end at or beyond ``reach`` are returned unchanged.
+    """
+    end = np.minimum(np.maximum(breaks[:, -1], reach), wall)
+    if np.array_equal(end, breaks[:, -1]):
+        return breaks
+    return merge_breakpoints([breaks, end[:, None]], end)
+
+
 def merge_breakpoints(rows, end) -> np.ndarray:
     """Sorted union of several breakpoint arrays (each (N, M_i)), clipped to [0, end], repeats dropped."""
     s = np.sort(np.clip(np.concatenate(rows, axis=1), 0.0, end[:, None]), axis=1)

@@ -184,25 +184,51 @@ class RecoveryLight:
 
         return left
 
-    def breakpoints(self, inner, end, rtol, decay=None):
-        """The cleavage layer's breakpoints in Z [m^k] for the configuration with inner radius ``inner`` (N,).
-
-        Centre x0 = ln(B T_rec I(inner)) in units of 1/σ (``decay``, default the recovery light's
-        rate) of depth below ``inner``, offsets :data:`lasmp.inflation.quadrature.CLEAVAGE_OFFSETS`;
-        no cut-off (deep in the wall nothing is cleaved: α stays), ``end`` (N,) [m^k] is where the
-        body's panels end.  Where the dose at the surface B T_rec I is below ``rtol`` the fraction
-        cleaved is O(rtol) everywhere and smooth: no layer (its breakpoints are put at ``end``).
-        """
-        k, p = self.k, self.p
+    def _layer(self, inner, rtol, decay):
+        """The cleavage layer below ``inner`` (N,): its centre x0 = ln(B T_rec I(inner)) ≥ 0 and its rate σ
+        [1/m] (``decay``, default the recovery light's), σ = 0 where the surface dose is below ``rtol``
+        (the fraction cleaved is then O(rtol) everywhere and smooth: no layer) or the light is not attenuated."""
+        p = self.p
         decay = np.broadcast_to(self.attenuation.decay_rate(p) if decay is None else decay, inner.shape)
         dose = p["B"] * p["T_recovery"] * self.source.intensity(inner, p)
         with np.errstate(divide="ignore"):
             x0 = np.log(dose)
         x0 = np.clip(np.nan_to_num(x0, nan=0.0, neginf=0.0, posinf=0.0), 0.0, None)
-        depth_end = radius_and_depth(k, end, inner)[1]
-        s = quadrature.layer_breakpoints(x0, np.where(dose >= rtol, np.asarray(decay, dtype=float), 0.0), depth_end,
-                                         quadrature.CLEAVAGE_OFFSETS)
-        return to_material(k, s, inner[:, None])
+        return x0, np.where(dose >= rtol, np.asarray(decay, dtype=float), 0.0)
+
+    def breakpoints(self, inner, end, rtol, decay=None):
+        """The cleavage layer's breakpoints in Z [m^k] for the configuration with inner radius ``inner`` (N,).
+
+        Centre x0 = ln(B T_rec I(inner)) in units of 1/σ (``decay``, default the recovery light's
+        rate) of depth below ``inner``, offsets :data:`lasmp.inflation.quadrature.CLEAVAGE_OFFSETS`,
+        up to ``end`` (N,) [m^k], where the body's panels end (:meth:`reach` says how far they must
+        go).  Where the dose at the surface B T_rec I is below ``rtol`` there is no layer (its
+        breakpoints are put at ``end``).
+        """
+        x0, decay = self._layer(inner, rtol, decay)
+        depth_end = radius_and_depth(self.k, end, inner)[1]
+        s = quadrature.layer_breakpoints(x0, decay, depth_end, quadrature.CLEAVAGE_OFFSETS)
+        return to_material(self.k, s, inner[:, None])
+
+    def reach(self, inner, rtol, decay=None):
+        """Z [m^k] down to which the panels must go for the cleavage layer below ``inner`` (N,): its cut-off.
+
+        The programming's panels stop at the formation layers' cut-off, where what α has left
+        beyond is a bounded fraction of what it has before (:func:`lasmp.inflation.quadrature.layer_cutoff`).
+        Cleavage removes α from the surface down to its own layer, x ≲ x0 + 3, and leaves the deep
+        α: where its layer lies near or past the formation's cut-off, the α before the cut-off is
+        cleaved and the tail is most of what is left, with no bound — at Ro = 2 Ri (thick wall),
+        μ2/μ1 = 1e3 and rtol 1e-6 the recovered displacement came out 1.9e-10 m against the true
+        3.5e-9 m, with status 0 and an estimate of 2.9e-11 m.  Past x0 + L (L of ``layer_cutoff``)
+        the light leaves the fraction exp(−e^{−L}) ≥ 1 − rtol/100 of α, so from there on cleaved and
+        uncleaved α are alike and the tail is again a bounded fraction of the integral: the panels
+        must go at least that deep (:func:`lasmp.inflation.quadrature.extend_breakpoints`).  0 where
+        there is no layer.
+        """
+        x0, decay = self._layer(inner, rtol, decay)
+        layered = decay > 0
+        depth = np.where(layered, (x0 + quadrature.layer_cutoff(rtol)) / np.where(layered, decay, 1.0), 0.0)
+        return np.where(layered, to_material(self.k, depth, inner), 0.0)
 
 
 def temporary_inner(temporary: TemporaryRadiusResult, Ri):
@@ -234,7 +260,7 @@ def recover_in_temporary_light(body, temporary, rec: RecoveryLight, rtol, maxite
     """ri after recovery with the light field of the temporary configuration (closed-form α_j)."""
     n = quadrature.recovery_nodes(rtol) if n is None else n
     riT, _ = temporary_inner(temporary, body.prob.p["Ri"])
-    breaks0 = body.breakpoints(rtol)
+    breaks0 = quadrature.extend_breakpoints(body.breakpoints(rtol), rec.reach(riT, rtol), body.prob.p["W"])
     end = breaks0[:, -1]
     breaks = quadrature.add_breakpoints(breaks0, rec.breakpoints(riT, end, rtol), end)
 
