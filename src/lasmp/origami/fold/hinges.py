@@ -43,29 +43,59 @@ def to_theta(rho, sigma) -> np.ndarray:
     return np.pi - sigma * np.radians(np.asarray(rho, dtype=float))
 
 
-def edge_fold_angles(x, edges, uses, faces, *, near=False) -> np.ndarray:
-    """FOLD fold angle ρ (deg) of every edge from the geometry ``x`` (NaN on boundary edges):
-    θ of the hinge (i, u, v, l) with the face running u → v first, i and l the vertices of the
-    two faces farthest from the edge's line.
+#: two fold angles (deg) within this are the same angle: a rest angle this close to the geometry's
+#: leaves the hinge stress-free, and a face whose readings spread wider than this is bent
+SAME_ANGLE = 1e-9
 
-    ``near=True``: shape (n_edges, 9), the angles with i and l instead each one of the two face
-    neighbours of the edge's ends or the face's N5B8 centre (:func:`~lasmp.origami.structure.
+
+def model_fold_angles(structure, edges, flip) -> np.ndarray:
+    """FOLD fold angle ρ (deg, valley > 0) of every edge in ``structure``'s own geometry, as its
+    model measures it: θ (rad) of the hinge on the edge by
+    :func:`~lasmp.origami.dihedral.dihedral_angle` on the structure's triangles (the panels as
+    N4B5 or N5B8 split them), mapped by σ (:func:`hinge_signs`); NaN on an edge without a hinge.
+
+    Parameters
+    ----------
+    structure : Structure
+        The discretised pattern (:func:`~lasmp.origami.structure.build_structure`).
+    edges : array_like of int, shape (n_edges, 2)
+        The FOLD edges.
+    flip : sequence of bool
+        Per FOLD face: the panel is the face reversed.
+
+    Returns
+    -------
+    ndarray, shape (n_edges,)
+        ρ (deg).
+    """
+    out = np.full(len(edges), np.nan)
+    edge = hinge_edges(structure, edges)
+    on = edge >= 0
+    if on.any():
+        theta = dihedral_angle(structure.nodes[structure.hinges[on]])
+        out[edge[on]] = to_fold_angle(theta, hinge_signs(structure, flip)[on])
+    return out
+
+
+def edge_fold_readings(x, edges, uses, faces) -> np.ndarray:
+    """Every reading of the fold angle ρ (deg) of each edge from the geometry ``x`` (m) that a
+    discretisation may give, shape (n_edges, 9) (NaN on boundary edges and in unused columns).
+
+    θ of the hinge (i, u, v, l) with the face running u → v first, i and l each one of the two
+    face neighbours of the edge's ends or the face's N5B8 centre (:func:`~lasmp.origami.structure.
     panel_centre`, faces of 4 or more vertices) — the triangles a discretisation of a bent
     (non-planar) face may put at the edge: N4B5's (a neighbour) or N5B8's (the centre).  On a
-    planar face they all give the same angle."""
+    planar face they all give the same angle (to rounding, well within :data:`SAME_ANGLE`); beside
+    a bent face they spread, and which one the model measures depends on the scheme
+    (:func:`model_fold_angles`)."""
     from lasmp.origami.structure import panel_centre
 
-    out = np.full((len(edges), 9) if near else len(edges), np.nan)
+    out = np.full((len(edges), 9), np.nan)
     for e, use in enumerate(uses):
         if len(use) != 2:
             continue
         (f, fwd), (g, _) = use
         u, v = edges[e] if fwd else edges[e][::-1]
-        d = x[v] - x[u]
-
-        def far(face):
-            w = np.array([p for p in face if p not in (u, v)])
-            return int(w[np.argmax(np.linalg.norm(np.cross(x[w] - x[u], d), axis=1))])
 
         def beside(face):  # the neighbours of the edge's ends in the face (not the edge's ends)
             n, a = len(face), face.index(u)
@@ -77,9 +107,6 @@ def edge_fold_angles(x, edges, uses, faces, *, near=False) -> np.ndarray:
             centre = [panel_centre(x[list(face)])] if len(face) >= 4 else []
             return [x[p] for p in beside(face)] + centre
 
-        if near:
-            quads = [[i, x[u], x[v], l] for i in candidates(faces[f]) for l in candidates(faces[g])]
-            out[e, : len(quads)] = to_fold_angle(dihedral_angle(np.array(quads)), 1.0)
-        else:
-            out[e] = to_fold_angle(dihedral_angle(x[[far(faces[f]), u, v, far(faces[g])]]), 1.0)
+        quads = [[i, x[u], x[v], l] for i in candidates(faces[f]) for l in candidates(faces[g])]
+        out[e, : len(quads)] = to_fold_angle(dihedral_angle(np.array(quads)), 1.0)
     return out

@@ -20,6 +20,7 @@ How the FOLD edges become bars and hinges (every face side is a bar):
 from __future__ import annotations
 
 import dataclasses
+import warnings
 from collections.abc import Mapping
 from pathlib import Path
 
@@ -27,7 +28,9 @@ import numpy as np
 
 from lasmp.origami.builder import PatternBuilder
 from lasmp.origami.fold import serial, spec, topology
-from lasmp.origami.fold.hinges import edge_fold_angles, hinge_edges, hinge_signs, to_fold_angle, to_theta
+from lasmp.origami.fold.hinges import (SAME_ANGLE, edge_fold_readings, hinge_edges, hinge_signs, model_fold_angles,
+                                       to_fold_angle, to_theta)
+from lasmp.origami.structure import build_structure
 from lasmp.params.checks import check_choice, check_number
 
 FLAT_FOLDS = ("bending", "fold")
@@ -59,10 +62,14 @@ class FoldPattern:
     kind : tuple of str
         Per edge ``"boundary"`` (bar), ``"fold"`` (folding hinge) or ``"bend"`` (bending hinge).
     fold_angle : ndarray, shape (n_edges,)
-        Fold angle of ``nodes`` per edge (deg, FOLD convention: valley > 0; NaN on boundaries).
+        Fold angle of ``nodes`` per edge (deg, FOLD convention: valley > 0; NaN on boundaries)
+        as lasmp's model measures it: on the triangles of the default scheme (:attr:`scheme`),
+        by the model's own dihedral routine (:meth:`model_fold_angle`).  Beside a bent
+        (non-planar) face the angle depends on the triangles, so on the scheme.
     rest_angle : ndarray, shape (n_edges,)
         Stress-free fold angle per edge (deg, FOLD convention) where it is not that of
-        ``nodes`` (``fold_angles="rest"``, ``edges_lasmp:restAngle``); NaN elsewhere.
+        ``nodes`` (``fold_angles="rest"``, ``edges_lasmp:restAngle``); NaN elsewhere (the
+        hinge is stress-free in ``nodes``, its θ0 the model's angle there).
     vertex_origin, edge_origin : ndarray of int
         The file's vertex of each node and edge of each edge.
     flat : bool
@@ -96,6 +103,20 @@ class FoldPattern:
     @property
     def n_nodes(self) -> int:
         return self.nodes.shape[0]
+
+    @property
+    def scheme(self) -> str:
+        """The default discretisation of :meth:`problem`: ``file_lasmp:structure``'s, else N5B8."""
+        return _default_scheme(self.lasmp)
+
+    def model_fold_angle(self, scheme=None) -> np.ndarray:
+        """Fold angle of ``nodes`` per edge (deg, FOLD convention: valley > 0; NaN without a
+        hinge) as the model of ``scheme`` ("N5B8" or "N4B5", default :attr:`scheme`) measures
+        it: :func:`~lasmp.origami.fold.hinges.model_fold_angles` on the structure the panels
+        discretise to.  Where the faces beside an edge are planar every scheme gives the same
+        angle; beside a bent face N5B8 measures the triangle to its added node and N4B5 the one
+        its diagonal leaves at the edge."""
+        return _measure(self.nodes, self.panels, self.edges, self.flip, self.kind, scheme or self.scheme)
 
     def edges_of(self, kind: str) -> np.ndarray:
         """Indices of the edges of ``kind`` ("boundary", "fold", "bend")."""
@@ -153,7 +174,7 @@ class FoldPattern:
 
         stored = self.lasmp
         built = stored.get("structure", {})
-        scheme = scheme or built.get("scheme", "N5B8")
+        scheme = scheme or self.scheme
         KB = KB if KB is not None else built.get("KB")
         base, overrides = serial.materials_from(materials, stored)
         b = PatternBuilder(name or self.name, base, **{**stored.get("solverOptions", {}), **overrides, **options})
@@ -181,14 +202,15 @@ class FoldPattern:
         return b.problem(s, loads=loads, response=response, parameters=given)
 
     def _rest_angles(self, s) -> np.ndarray:
-        """θ0 of every hinge: the structure's (the geometry's), replaced on the folds whose
-        ``rest_angle`` differs from the geometry's by more than 1e-9° (so a stress-free state
-        stays exactly stress-free)."""
+        """θ0 (rad) of every hinge: the structure's (the geometry's, as the model measures it),
+        replaced on the folds whose ``rest_angle`` differs from it by more than
+        :data:`~lasmp.origami.fold.hinges.SAME_ANGLE` (1e-9°; so a stress-free state stays
+        exactly stress-free)."""
         rest = s.hinge_rest_angle.copy()
         sigma, edge = hinge_signs(s, self.flip), hinge_edges(s, self.edges)
         for h in range(s.n_folds):
             target = self.rest_angle[edge[h]]
-            if np.isfinite(target) and abs(target - to_fold_angle(rest[h], sigma[h])) > 1e-9:
+            if np.isfinite(target) and abs(target - to_fold_angle(rest[h], sigma[h])) > SAME_ANGLE:
                 rest[h] = to_theta(target, sigma[h])
         return rest
 
@@ -218,12 +240,22 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
         stress-free fold state — a flat pattern is folded rigidly to it, a 3D pattern must
         already have it (within ``angle_tol``); "rest": the folds' stress-free angles, the
         geometry as given (pre-stressed if they differ; the cycle expects an equilibrium at
-        ε = 0, so equilibrate first); "ignore".
+        ε = 0, so equilibrate first); "ignore".  Beside a bent (non-planar) face the geometry
+        has no one fold angle: any triangle a discretisation may put at the edge gives one
+        (:func:`~lasmp.origami.fold.hinges.edge_fold_readings`), and the model measures its
+        own.  A 3D file's angle is then checked against all of them ("fold"), and a rest angle
+        within ``angle_tol`` of one of them is the geometry's ("rest"): the hinge is
+        stress-free, θ0 the model's own angle (N5B8's or N4B5's triangle).  A rest angle off
+        every reading is the file's (pre-stressed, as on a planar face, measured on lasmp's
+        triangle) with a ``UserWarning``.  Beside planar faces a rest angle counts as the
+        geometry's only within 1e-9° (:data:`~lasmp.origami.fold.hinges.SAME_ANGLE`).
     frame : int
         Frame to read, 0 … n − 1 (0 = key frame; frame k > 0 is ``file_frames[k-1]`` with what it
         inherits); a negative frame is refused, not counted from the end.
     angle_tol : float
-        Tolerance of the fold-angle check of a 3D file (deg): one finite number > 0.
+        Tolerance of the fold-angle check of a 3D file (deg): one finite number > 0; with
+        ``fold_angles="rest"``, how near a reading of a bent face's geometry a rest angle is
+        that reading.
     name : str, optional
         Pattern name.
 
@@ -238,7 +270,14 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
         range, NaN, missing fields, faces that are not simple (or not convex), non-manifold
         edges, edges in no face, unknown assignments, a missing unit and scale, fold angles
         that do not match the geometry or do not fold rigidly; a non-positive or non-finite
-        ``angle_tol``; a ``frame`` outside 0 … n − 1.
+        ``angle_tol``; a ``frame`` outside 0 … n − 1; panels the model cannot discretise
+        (:func:`~lasmp.origami.structure.build_structure`'s message).
+
+    Warns
+    -----
+    UserWarning
+        ``fold_angles="rest"``: a rest angle beside a bent face that no reading of the geometry
+        gives (the hinge is pre-stressed at the geometry read in).
     """
     check_choice("fold_angles", fold_angles, FOLD_ANGLES)
     angle_tol = check_number("angle_tol", angle_tol, lower=0.0, lower_inclusive=False, unit="deg")
@@ -311,23 +350,38 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
         uses = topology.edge_faces(faces, edges, k)
         assignment, rho = [assignment[e] for e in edge_origin], rho[edge_origin]
     kind = [_kind(a, len(u), flat_folds) for a, u in zip(assignment, uses)]
+    panels = tuple(tuple(f[:1] + f[:0:-1] if r else f) for f, r in zip(faces, flip))
+    scheme = _default_scheme(lasmp)
     rest = np.full(len(edges), np.nan)
     if fold_angles == "rest":
         rest = np.where([kd == "fold" for kd in kind], rho, np.nan)
+        off, spread, lo, hi = _off_geometry(x, edges, uses, faces, rho)
+        bent = np.isfinite(rest) & (spread > SAME_ANGLE)  # (planar faces: _rest_angles compares to 1e-9°)
+        rest = np.where(bent & (off <= angle_tol), np.nan, rest)  # the geometry's: stress-free, the model's θ0
+        stressed = np.flatnonzero(bent & (off > angle_tol))
+        if stressed.size:
+            e, model = int(stressed[0]), _measure(x, panels, edges, flip, kind, scheme)
+            more = f" (and {stressed.size - 1} more edge(s))" if stressed.size > 1 else ""
+            warnings.warn(str(spec.fold_error(
+                "edges_foldAngle", e, k, f"{rho[e]:g}° as a rest angle beside a bent (non-planar) face, whose "
+                f"triangles at the edge fold it to {lo[e]:g}° … {hi[e]:g}° ({scheme}'s: {model[e]:g}°), none within "
+                f"angle_tol = {angle_tol:g}°: the hinge is pre-stressed at the geometry read in{more}")),
+                UserWarning, stacklevel=2)
     elif fold_angles == "fold" and np.any(np.nan_to_num(rho) != 0):
         if flat:
             x = topology.fold_rigidly(x, faces, uses, edges, np.radians(rho), k)
         else:
-            geometric = edge_fold_angles(x, edges, uses, faces)
             checked = np.array([kd == "fold" and not (a == "U" and r == 0) for kd, a, r in zip(kind, assignment, rho)])
-            near = edge_fold_angles(x, edges, uses, faces, near=True)  # a bent face: any triangle at the edge
-            diff = np.abs(near - rho[:, None])
-            off = np.where(checked, np.where(np.isnan(diff), np.inf, diff).min(axis=1), np.nan)
+            off, spread, lo, hi = _off_geometry(x, edges, uses, faces, rho)  # a bent face: any triangle at the edge
+            off = np.where(checked, off, np.nan)
             if np.any(off > angle_tol):
                 e = int(np.flatnonzero(off > angle_tol)[0])
+                geometric = _measure(x, panels, edges, flip, kind, scheme)
+                spread = (f" ({scheme}'s triangles; any triangle at the edge: {lo[e]:g}° … {hi[e]:g}°)"
+                          if spread[e] > SAME_ANGLE else "")
                 raise spec.fold_error("edges_foldAngle", e, k, f"{rho[e]:g}° but the geometry folds the edge to "
-                                                               f"{geometric[e]:g}°; give fold_angles='rest' (stress-free "
-                                                               "angles) or 'ignore'")
+                                                               f"{geometric[e]:g}°{spread}; give fold_angles='rest' "
+                                                               "(stress-free angles) or 'ignore'")
     stored_rest = props.get("edges_lasmp:restAngle")
     if stored_rest is not None:
         given = spec.check_per_edge(props, "edges_lasmp:restAngle", len(edges), k, kind="number")
@@ -340,10 +394,43 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
     return FoldPattern(
         name=name or lasmp.get("pattern") or data.get("file_title") or
         (Path(source).stem if not isinstance(source, Mapping) else "fold"),
-        nodes=x, faces=faces, panels=tuple(f[:1] + f[:0:-1] if r else f for f, r in zip(faces, flip)),
-        flip=tuple(flip), edges=np.array(edges, dtype=np.int64).reshape(-1, 2), assignment=tuple(assignment),
-        kind=tuple(kind), fold_angle=edge_fold_angles(x, edges, uses, faces), rest_angle=rest,
+        nodes=x, faces=faces, panels=panels, flip=tuple(flip), edges=np.array(edges, dtype=np.int64).reshape(-1, 2),
+        assignment=tuple(assignment), kind=tuple(kind), fold_angle=_measure(x, panels, edges, flip, kind, scheme),
+        rest_angle=rest,
         vertex_origin=origin, edge_origin=edge_origin, flat=flat, frame=k, scale=metres, lasmp=lasmp)
+
+
+def _default_scheme(lasmp) -> str:
+    """The scheme :meth:`FoldPattern.problem` uses unless given one: the file's, else N5B8."""
+    return lasmp.get("structure", {}).get("scheme", "N5B8")
+
+
+def _measure(nodes, panels, edges, flip, kind, scheme) -> np.ndarray:
+    """Fold angle (deg, FOLD convention) of every edge as the model of ``scheme`` measures it in
+    ``nodes`` (m): the structure :meth:`FoldPattern.problem` builds (its panels, its bends; the
+    materials do not change the geometry), measured by
+    :func:`~lasmp.origami.fold.hinges.model_fold_angles`."""
+    edges = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
+    bends = [tuple(edges[e]) for e in np.flatnonzero(np.array(kind) == "bend")]
+    s = build_structure(nodes, panels, [], scheme=scheme, mu=1.0, bend_edges=bends)
+    return model_fold_angles(s, edges, flip)
+
+
+def _off_geometry(x, edges, uses, faces, rho):
+    """How far (deg) each edge's fold angle ``rho`` lies from the nearest reading of the geometry
+    (:func:`~lasmp.origami.fold.hinges.edge_fold_readings`; inf without one, or for a NaN
+    ``rho``); how far the readings spread (deg, 0 without any; taken round the ±180° seam,
+    where a face folded shut reads 180° or −180°): beside a bent face more than
+    :data:`~lasmp.origami.fold.hinges.SAME_ANGLE`; and the lowest and highest reading (deg,
+    for the messages)."""
+    readings = edge_fold_readings(x, edges, uses, faces)
+    diff = np.abs(readings - rho[:, None])
+    off = np.where(np.isnan(diff), np.inf, diff).min(axis=1)
+    turn = np.abs((readings - readings[:, :1] + 180.0) % 360.0 - 180.0)
+    spread = np.where(np.isnan(turn), 0.0, turn).max(axis=1)
+    lo = np.where(np.isnan(readings), np.inf, readings).min(axis=1)
+    hi = np.where(np.isnan(readings), -np.inf, readings).max(axis=1)
+    return off, spread, lo, hi
 
 
 def _kind(assignment, n_faces, flat_folds) -> str:
