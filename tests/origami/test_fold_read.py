@@ -280,3 +280,127 @@ def test_a_bent_face_written_by_lasmp_reads_back(tmp_path, scheme, h):
     again = fold.read(fold.write(tmp_path / "bent.fold", problem)).problem()
     for name in ("nodes", "hinges", "hinge_rest_angle"):
         np.testing.assert_array_equal(getattr(again.structure, name), getattr(problem.structure, name))
+
+
+def bent_crease_file(h, rho):
+    """``bent_sheet(h)`` with its crease 1–4 stated as folded to ``rho`` (deg) and edge ``crease`` its index."""
+    data = bent_sheet(h)
+    p = fold.read(data)
+    crease = int(p.edges_of("fold")[0])
+    angles = [0.0] * len(p.edges)
+    angles[crease] = rho
+    return {**data, "edges_vertices": p.edges.tolist(), "edges_foldAngle": angles,
+            "edges_assignment": ["U" if k == "fold" else "B" for k in p.kind]}, crease
+
+
+def bent_crease_angle(h, scheme):
+    """The fold angle (deg, valley > 0) of the crease 1–4 of ``bent_sheet(h)`` on the model's triangles, by hand:
+    the flat face 1-2-5-4 against the triangle of the bent face at the edge, whose far point c is N5B8's centre
+    (``test_a_bent_face_is_discretised_as_given_and_stress_free``) or, for N4B5 (diagonal 0–4), corner 0 of
+    the flat triangle 0-1-4.  Seen along the edge (x = 1, z = 0), c lies at (1 − c_x) outward and c_z up."""
+    if scheme == "N4B5":
+        return 0.0
+    t = 1.0 / (2.0 + h**2)
+    c = 0.5 * (np.array([0.5, 0.5, 0.0]) + np.array([1.0 - t, t, h * t]))
+    return float(np.degrees(np.arctan2(c[2], 1.0 - c[0])))
+
+
+@pytest.mark.parametrize("scheme", ["N5B8", "N4B5"])
+@pytest.mark.parametrize("h", [0.1, 1.0])
+@pytest.mark.parametrize("reading", ["corner", "model"])
+def test_rest_angles_beside_a_bent_face_leave_the_read_in_geometry_in_equilibrium(scheme, h, reading):
+    """fold_angles='rest' with the angle the geometry gives: the file's crease is 'corner' the angle to the bent
+    face's lifted corner 3, atan(h) (45° for h = 1, what another tool, or lasmp before, reads), or 'model' the
+    model's own.  Either is the geometry's, so θ0 is the model's angle on its own triangles (21.8° N5B8, 0°
+    N4B5 for h = 1; the file's 45° was θ0 before, a residual of 0.84 N, 0.79 N) and the read-in geometry is in
+    equilibrium: the residual below 1e-9 KF (N; the crease is 1 m long), the crease's energy stationary by
+    central differences (1e-6 m), and θ0 the hand-computed angle."""
+    from lasmp.origami.assembly import Model
+    from lasmp.origami.fold.hinges import hinge_signs, to_fold_angle
+
+    expected = bent_crease_angle(h, scheme)
+    rho = float(np.degrees(np.arctan(h))) if reading == "corner" else expected
+    data, crease = bent_crease_file(h, rho)
+    p = fold.read(data, fold_angles="rest")
+    assert np.isnan(p.rest_angle[crease])  # the geometry's: stress-free
+    assert p.model_fold_angle(scheme)[crease] == pytest.approx(expected, rel=1e-12, abs=1e-12)
+    assert p.fold_angle[crease] == pytest.approx(bent_crease_angle(h, "N5B8"), rel=1e-12)  # the default scheme
+    problem = p.problem(supports=BENT_SUPPORTS, loads=[], materials=BENT_MATERIALS, scheme=scheme)
+    s = problem.structure
+    assert s.n_folds == 1
+    theta0 = s.hinge_rest_angle[0]
+    assert float(to_fold_angle(theta0, hinge_signs(s, p.flip)[0])) == pytest.approx(expected, rel=1e-12, abs=1e-12)
+    force = Model(s).internal_force(np.zeros(s.n_dofs))
+    assert np.max(np.abs(force[s.free_dofs])) < 1e-9 * problem.KF
+    folds = next(f for f in s.families() if f.name == "folds")  # the crease's energy L K (θ − θ0)²/2 alone
+    rng, delta = np.random.default_rng(0), 1e-6
+
+    def energy(x):
+        return folds.evaluate(x[folds.connectivity]).energy.sum()
+
+    for _ in range(3):
+        v = rng.standard_normal(s.nodes.shape)
+        slope = (energy(s.nodes + delta * v) - energy(s.nodes - delta * v)) / (2 * delta)
+        assert abs(slope) < 1e-9 * problem.KF * np.linalg.norm(v)  # (the file's 45° gave 0.1–0.8 N · |v|)
+
+
+def test_a_rest_angle_off_every_reading_of_a_bent_face_is_the_files_with_a_warning():
+    """30° beside the bent face of h = 1, whose triangles at the crease read 0°, 21.8° or 45°: a rest angle
+    the geometry does not have, kept (θ0 = π − ρ, pre-stressed as fold_angles='rest' says) and warned about,
+    naming the edge and the model's angle; 'fold' refuses it, naming both."""
+    from lasmp.origami.fold.hinges import hinge_signs, to_fold_angle
+
+    data, crease = bent_crease_file(1.0, 30.0)
+    with pytest.warns(UserWarning, match=rf"edges_foldAngle\[{crease}\]: 30° as a rest angle beside a bent .*"
+                                         r"0° … 45° \(N5B8's: 21\.8014°\).*pre-stressed"):
+        p = fold.read(data, fold_angles="rest")
+    assert p.rest_angle[crease] == 30.0
+    s = p.problem(supports=BENT_SUPPORTS, loads=[], materials=BENT_MATERIALS).structure
+    assert float(to_fold_angle(s.hinge_rest_angle[0], hinge_signs(s, p.flip)[0])) == pytest.approx(30.0, rel=1e-12)
+    with pytest.raises(ValueError, match=rf"edges_foldAngle\[{crease}\].*30° but the geometry folds the edge to "
+                                         r"21.8014° \(N5B8's triangles; any triangle at the edge: 0° … 45°\)"):
+        fold.read(data)
+
+
+def test_rest_angles_beside_planar_faces_are_the_files_to_1e_9_degrees():
+    """Planar faces keep their behaviour: a rest angle 0.02° off the geometry's 90° (inside angle_tol) is the
+    file's, exactly, without a warning; the geometry's own 90° leaves θ0 the model's dihedral, bit for bit."""
+    import warnings
+
+    from lasmp.origami.fold.hinges import hinge_signs, to_theta
+
+    raw = json.loads((DATA / "two_triangles_3d.fold").read_text())
+    supports = [(0, 1, 1, 1), (1, 1, 1, 1), (2, 1, 1, 1)]
+    for rho in (90.02, 90.0):
+        raw["edges_foldAngle"][0] = rho
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")
+            p = fold.read(raw, fold_angles="rest")
+        s = p.problem(supports=supports, loads=[], materials=MATERIALS).structure
+        geometry = dihedral_angle(s.nodes[s.folds])[0]
+        expected = to_theta(rho, hinge_signs(s, p.flip)[0]) if rho != 90.0 else geometry
+        assert s.hinge_rest_angle[0] == expected
+        assert p.fold_angle[0] == pytest.approx(90.0, abs=1e-12)
+
+
+@pytest.mark.parametrize("scheme", ["N5B8", "N4B5"])
+@pytest.mark.parametrize("h", [1e-3, 1.0])
+def test_a_bent_face_written_by_lasmp_reads_back_its_fold_angles(tmp_path, scheme, h):
+    """lasmp writes the crease's angle on its own triangles, and reads it back as the pattern's fold angle
+    (the file's scheme); read as rest angles the same file rebuilds the same stress-free structure."""
+    from lasmp.origami.assembly import Model
+
+    problem = fold.read(bent_sheet(h)).problem(supports=BENT_SUPPORTS, loads=[], materials=BENT_MATERIALS,
+                                               scheme=scheme)
+    path = fold.write(tmp_path / "bent.fold", problem)
+    written = np.array(json.loads(path.read_text())["edges_foldAngle"], dtype=float)
+    again = fold.read(path)
+    folds = again.edges_of("fold")
+    assert again.scheme == scheme
+    np.testing.assert_allclose(again.fold_angle[folds], written[folds], rtol=0, atol=1e-12)
+    assert written[folds[0]] == pytest.approx(bent_crease_angle(h, scheme), rel=1e-12, abs=1e-12)
+    rest = fold.read(path, fold_angles="rest").problem()
+    for name in ("nodes", "hinges", "hinge_rest_angle"):
+        np.testing.assert_array_equal(getattr(rest.structure, name), getattr(problem.structure, name))
+    s = rest.structure
+    assert np.max(np.abs(Model(s).internal_force(np.zeros(s.n_dofs))[s.free_dofs])) < 1e-9 * rest.KF
