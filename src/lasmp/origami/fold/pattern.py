@@ -377,10 +377,10 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
             if np.any(off > angle_tol):
                 e = int(np.flatnonzero(off > angle_tol)[0])
                 geometric = _measure(x, panels, edges, flip, kind, scheme)
-                spread = (f" ({scheme}'s triangles; any triangle at the edge: {lo[e]:g}° … {hi[e]:g}°)"
-                          if spread[e] > SAME_ANGLE else "")
+                bent = (f" ({scheme}'s triangles; any triangle at the edge: {lo[e]:g}° … {hi[e]:g}°)"
+                        if spread[e] > SAME_ANGLE else "")
                 raise spec.fold_error("edges_foldAngle", e, k, f"{rho[e]:g}° but the geometry folds the edge to "
-                                                               f"{geometric[e]:g}°{spread}; give fold_angles='rest' "
+                                                               f"{geometric[e]:g}°{bent}; give fold_angles='rest' "
                                                                "(stress-free angles) or 'ignore'")
     stored_rest = props.get("edges_lasmp:restAngle")
     if stored_rest is not None:
