@@ -90,8 +90,18 @@ def layer_cutoff(rtol: float) -> float:
     ln((1 + D)/(1 + D e^{−x0−L})) ≥ ln 2 − e^{−L} for D ≥ 1, and ln(1 + D) − D e^{−L} ≥ D ln 2 − D e^{−L}
     for D < 1 (where the tail is at most D e^{−L}).  Either way the tail is below
     e^{−L}/(ln 2 − e^{−L}) < 1.5 e^{−L} of the integral (1/ln 2 = 1.44; L ≥ ln 1000 for rtol ≤ 0.1):
-    L = ln(100/rtol) keeps it below rtol/60.  (Derived for (2.5); the other laws, whose α is also
-    at most the dose, take the same constant without a lower bound of their own on ∫ α.)
+    L = ln(100/rtol) keeps it below rtol/60.
+
+    The constant 1.5 is derived for (2.5) only, and the other α take it too.  A bound for all of them
+    follows from (1 − α)² ≥ 1 − 2α and 1 + z ≤ e^z: α ≥ d e^{−Λ}, with d the forming dose
+    and Λ = Σ_m w_m d_m a weighted sum of the doses acting (w = 2 for the kinetics (1.22)'s own
+    formation and for every earlier stage of a programme, 1 for its cleavage and a recovery's).
+    Beyond the farthest centre x0 each d_m ≤ e^{x0 − x}, so over [x0, x0 + L] with c = Σ w_m ≤ 2 × (the
+    processes) the tail is at most c e^{−L}/(e^{−c e^{−L}} − e^{−c}) of the integral.  That is 3.2 e^{−L}
+    for the kinetics with cleavage (c = 3), measured up to 1.71 e^{−L} over 3000 random schedules
+    (scipy.integrate.quad).  For a programme's j-th later stage it is about (2j + 1) e^{−L}; for a
+    recovered network one more in c.  The reported tail bound keeps 1.5 for all of them, so there it may
+    be low by up to those factors.  The tail itself stays below rtol/60 × those factors.
     """
     return float(np.log(100.0 / rtol))
 
