@@ -243,8 +243,8 @@ def _solve(body, breaks, rtol, maxiter, n, time_rtol, rec=None, riT=None):
     n, rules = _rules(rtol, n, recovery=rec is not None)
 
     def solve_at(tol):
-        return body.solve(body.networks(rtol, breaks, tabulated(tables(body, breaks, rules, tol, rec, riT)), n),
-                          rtol, maxiter)
+        return body.solve(body.networks(rtol, breaks, tabulated(tables(body, breaks, rules, tol, rec, riT)), n,
+                                        cleaved=rec is not None), rtol, maxiter)
 
     return with_integration_error(solve_at, rtol if time_rtol is None else time_rtol, rtol)
 

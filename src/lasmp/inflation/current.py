@@ -286,7 +286,7 @@ def recover(body, temporary, rec, rtol, maxiter=None, n=None, time_rtol=None, fi
     def solve_at(tol):
         D = integrate(body, rec, uT, nodes, alpha0, tol, rtol, optical_depth)
         table = {m: [a * np.exp(-D[m]) for a in alpha0[m]] for m in nodes.rules}
-        return body.solve(body.networks(rtol, breaks, tabulated(table), n), rtol, maxiter)
+        return body.solve(body.networks(rtol, breaks, tabulated(table), n, cleaved=True), rtol, maxiter)
 
     return with_integration_error(solve_at, time_rtol, rtol)
 

@@ -88,13 +88,16 @@ class MaterialGaussLegendre(GaussLegendre):
         new float array (it is scaled in place); ``own`` = (R̄_j, R̄_j − R̄i_j) there, the nodes'
         radius and depth in the network's own configuration (a closed form needs them; a table
         ignores them).
+    tail_weight : float, optional
+        c of the bound on what α leaves past the panels' cut-off
+        (:func:`lasmp.inflation.quadrature.tail_constant`); default the law's.
     """
 
-    def __init__(self, view, n: int, rtol: float, breaks, alpha):
+    def __init__(self, view, n: int, rtol: float, breaks, alpha, tail_weight: float | None = None):
         self.prob = view
         self.breaks = breaks
         self.alpha_at = alpha
-        self._set_up_rule(n, rtol, view.p["W"])
+        self._set_up_rule(n, rtol, view.p["W"], tail_weight)
 
     def _rule_nodes(self, n, points):
         """The rule of :meth:`_rule_rows`, node-major (:class:`lasmp.inflation.rule.NodeRule`)."""

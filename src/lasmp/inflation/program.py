@@ -37,7 +37,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from lasmp import light
+from lasmp import light, photochem
 from lasmp.inflation import kinematics, quadrature, root_search
 from lasmp.inflation.material import MaterialGaussLegendre, Networks, radius_and_depth, to_material
 from lasmp.inflation.problem import Problem, check_light_doses, set_up
@@ -223,13 +223,24 @@ class Body:
             return rows[0]
         return quadrature.merge_breakpoints(rows + list(extra), end)
 
-    def networks(self, rtol: float, breaks, alpha, n: int | None = None):
-        """The second-network integrator: one :class:`MaterialGaussLegendre` per network (``alpha(j)``: its field)."""
+    def networks(self, rtol: float, breaks, alpha, n: int | None = None, cleaved: bool = False):
+        """The second-network integrator: one :class:`MaterialGaussLegendre` per network (``alpha(j)``: its field).
+
+        ``cleaved``: the fields are a recovery's, α_j e^{−D}, whose cleaving dose adds 1 to the weight of
+        the bound on the tail past the cut-off (:func:`lasmp.inflation.quadrature.layer_cutoff`).
+        """
         n = quadrature.nodes_for_rtol(rtol) if n is None else n
-        members = [MaterialGaussLegendre(self.view(j), n, rtol, breaks, alpha(j)) for j in range(len(self.stages))]
+        members = [MaterialGaussLegendre(self.view(j), n, rtol, breaks, alpha(j), self.tail_weight(j) + cleaved)
+                   for j in range(len(self.stages))]
         if len(members) == 1:
             return members[0]
         return Networks(members, [s["ubar"] for s in self.stages])
+
+    def tail_weight(self, j: int) -> float:
+        """c of the tail bound of network j (:func:`lasmp.inflation.quadrature.layer_cutoff`): the law's for the
+        first or only stage; 1 + 2j for a later one, α_j = d_j/((1 + S)(1 + S + d_j)) ≥ d_j e^{−(d_j + 2S)} with S the
+        earlier stages' doses (:func:`lasmp.photochem.formulas.stage_extent`: 1/f = 1 + Σ_m d_m)."""
+        return photochem.tail_weight(self.prob.fx.photochemistry) if self.single or j == 0 else 1.0 + 2.0 * j
 
     def solve(self, integrator, rtol: float, maxiter=None, start=None):
         """ri of ΔP1 + Σ_j ΔP_j = 0 with ``integrator`` (:func:`lasmp.inflation.root_search.solve`).

@@ -92,23 +92,41 @@ def layer_cutoff(rtol: float) -> float:
     e^{−L}/(ln 2 − e^{−L}) < 1.5 e^{−L} of the integral (1/ln 2 = 1.44; L ≥ ln 1000 for rtol ≤ 0.1):
     L = ln(100/rtol) keeps it below rtol/60.
 
-    The constant 1.5 is derived for (2.5) only, and the other α take it too.  A bound for all of them
-    follows from (1 − α)² ≥ 1 − 2α and 1 + z ≤ e^z: α ≥ d e^{−Λ}, with d the forming dose
-    and Λ = Σ_m w_m d_m a weighted sum of the doses acting (w = 2 for the kinetics (1.22)'s own
-    formation and for every earlier stage of a programme, 1 for its cleavage and a recovery's).
-    Beyond the farthest centre x0 each d_m ≤ e^{x0 − x}, so over [x0, x0 + L] with c = Σ w_m ≤ 2 × (the
-    processes) the tail is at most c e^{−L}/(e^{−c e^{−L}} − e^{−c}) of the integral.  That is 3.2 e^{−L}
-    for the kinetics with cleavage (c = 3), measured up to 1.71 e^{−L} over 3000 random schedules
-    (scipy.integrate.quad).  For a programme's j-th later stage it is about (2j + 1) e^{−L}; for a
-    recovered network one more in c.  The reported tail bound keeps 1.5 for all of them, so there it may
-    be low by up to those factors.  The tail itself stays below rtol/60 × those factors.
+    The other α have constants of their own (:func:`tail_constant`).  From (1 − α)² ≥ 1 − 2α and
+    1 + z ≤ e^z, α ≥ d e^{−Λ}, with d the forming dose and Λ = Σ_m w_m d_m a weighted sum of the doses
+    acting (w = 2 for the kinetics (1.22)'s own formation and for every earlier stage of a programme,
+    1 for its cleavage and for a recovery's).  Beyond the farthest centre x0 each d_m ≤ e^{x0 − x} (all
+    processes lit in one configuration; the stages of a programme are lit in their own, whose depths
+    differ), so over [x0, x0 + L] with c = Σ w_m the tail is at most c e^{−L}/(e^{−c e^{−L}} − e^{−c}) of
+    the integral: 3.17 e^{−L} for the kinetics with cleavage (c = 3), measured up to 1.71 e^{−L} over
+    3000 random schedules (scipy.integrate.quad); for a programme's stage j ≥ 1 (c = 2j + 1) about
+    (2j + 1) e^{−L}, measured up to 1.76 and 1.98 e^{−L} for j = 1, 2; for a recovered (2.5) network
+    (c = 2) 2.32 e^{−L}, measured 1.60 (tests/inflation/test_tail_bound.py).  The tail itself stays
+    below rtol/100 × the constant.
     """
     return float(np.log(100.0 / rtol))
 
 
-def tail_fraction(rtol: float) -> float:
-    """Bound 1.5 e^{−L} on the neglected tail relative to the integral, L = :func:`layer_cutoff` (= 0.015 rtol)."""
-    return 1.5 * float(np.exp(-layer_cutoff(rtol)))
+#: e^{−L} of :func:`layer_cutoff` at the loosest tolerance it is used at (rtol = 0.1): the ε of :func:`tail_constant`
+LARGEST_TAIL = 1e-3
+
+
+def tail_constant(weight: float) -> float:
+    """C with tail ≤ C e^{−L} × integral for an α whose doses weigh ``weight`` = c (:func:`layer_cutoff`'s derivation).
+
+    C = c / (e^{−c ε} − e^{−c}), ε = :data:`LARGEST_TAIL`; c = 1 is (2.5)'s α = d/(1 + d) alone, with its own
+    sharper 1.5 (1/(ln 2 − ε) = 1.445; the general form would give 1.58).  Kinetics with cleavage (c = 3): 3.17; a programme's second stage (c = 3) the
+    same, its third (c = 5) 5.06; a recovered (2.5) network (c = 2) 2.32.
+    """
+    if weight <= 1.0:
+        return 1.5
+    return float(weight / (np.exp(-weight * LARGEST_TAIL) - np.exp(-weight)))
+
+
+def tail_fraction(rtol: float, weight: float = 1.0) -> float:
+    """Bound C e^{−L} on the neglected tail relative to the integral (C = :func:`tail_constant` of
+    ``weight``, L = :func:`layer_cutoff`: 0.015 rtol for (2.5))."""
+    return tail_constant(weight) * float(np.exp(-layer_cutoff(rtol)))
 
 
 def depth_breakpoints(k: int, Ri, Rbar_i, wall, decay, centres, rtol: float = 1e-10) -> np.ndarray:

@@ -271,7 +271,7 @@ def recover_in_temporary_light(body, temporary, rec: RecoveryLight, rtol, maxite
 
     # Newton starts from the temporary shape (the recovered one is near it unless T_rec is long)
     start = np.minimum(riT / body.prob.p["Ri"] - 1.0, body.ubar)
-    return body.solve(body.networks(rtol, breaks, alpha, n), rtol, maxiter, start)
+    return body.solve(body.networks(rtol, breaks, alpha, n, cleaved=True), rtol, maxiter, start)
 
 
 def recovery_parameters(geometry: str, params: dict, **given) -> dict:

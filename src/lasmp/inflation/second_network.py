@@ -19,6 +19,7 @@ from typing import TYPE_CHECKING, ClassVar, Protocol
 
 import numpy as np
 
+from lasmp import photochem
 from lasmp.inflation import kinematics, quadrature
 from lasmp.inflation.pressure import second_network_kernel
 from lasmp.inflation.rule import NodeRule, rule_sums
@@ -126,11 +127,12 @@ class _Panels:
             k, p["Ri"], p["Rbar_i"], p["wall"], prob.fx.attenuation.decay_rate(p), layer_centres(prob), rtol
         )
 
-    def _set_up_tail(self, rtol: float, full) -> None:
+    def _set_up_tail(self, rtol: float, full, weight: float | None = None) -> None:
         """The points whose panels stop at the layer's cut-off before ``full`` (where the integral would
-        end without it), and the bound :func:`lasmp.inflation.quadrature.tail_fraction` on what they leave out."""
+        end without it), and the bound :func:`lasmp.inflation.quadrature.tail_fraction` on what they leave
+        out, for α whose doses weigh ``weight`` (default: the law's ``tail_weight``)."""
         self.cut = self.breaks[:, -1] < full
-        self.tail = quadrature.tail_fraction(rtol)
+        self.tail = quadrature.tail_fraction(rtol, photochem.tail_weight(self.prob.fx.photochemistry) if weight is None else weight)
 
     def truncation(self, idx, value):
         """Bound [Pa] on the part of ΔP2 beyond the layer's cut-off (0 where the wall ends first).
@@ -157,13 +159,14 @@ class GaussLegendre(_Panels):
         super().__init__(prob, rtol)
         self._set_up_rule(n, rtol, prob.p["wall"])
 
-    def _set_up_rule(self, n: int, rtol: float, full):
-        """The n-point rule on ``self.breaks``; ``full``: where the integral would end without a cut-off."""
+    def _set_up_rule(self, n: int, rtol: float, full, tail_weight: float | None = None):
+        """The n-point rule on ``self.breaks``; ``full``: where the integral would end without a cut-off
+        (``tail_weight``: :meth:`_set_up_tail`'s)."""
         self.n = n
         self.panels = np.count_nonzero(np.diff(self.breaks, axis=1) > 0, axis=1)  # zero-width ones are last
         self.rule = NodeRule(lambda points: self._rule_nodes(n, points), self.panels * n)
         self.neval = np.zeros(self.panels.size, dtype=int)  # kernel evaluations (nodes of weight > 0) per point
-        self._set_up_tail(rtol, full)
+        self._set_up_tail(rtol, full, tail_weight)
 
     @classmethod
     def build(cls, prob: Problem, rtol: float) -> GaussLegendre:

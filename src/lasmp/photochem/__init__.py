@@ -52,18 +52,33 @@ class Photochemistry(Protocol):
         False if α does not depend on the intensity: then α is uniform through the wall.
     uniform : float or None
         α where the law fixes it to one number without parameters, else None.
+    tail_weight : float
+        c of :func:`lasmp.inflation.quadrature.layer_cutoff`'s bound, α ≥ d e^{−Λ} with d the forming
+        dose and Λ ≤ c e^{x0 − x} beyond the farthest layer centre x0 (the weighted doses acting):
+        what bounds the α a quadrature leaves past its cut-off (0 for a law that reads no light).
     """
 
     name: str
     parameters: tuple[str, ...]
     reads_light: bool
     uniform: float | None
+    tail_weight: float
 
     def extent(self, intensity, params) -> np.ndarray:
         """α [-] at intensity ``intensity`` [W/m²] (shape: ``intensity`` broadcast with the parameters)."""
 
     def exposures(self, params) -> list[np.ndarray]:
         """Rate constant × time [m²/W] of each process that sets a boundary layer (none if α is uniform)."""
+
+
+def tail_weight(law) -> float:
+    """The law's ``tail_weight`` (:class:`lasmp.photochem.Photochemistry`), or a TypeError naming what a law must declare."""
+    weight = getattr(law, "tail_weight", None)
+    if weight is None:
+        raise TypeError(f"the photochemistry law {law.name!r} declares no tail_weight, which bounds the alpha the "
+                        "quadrature leaves past its cut-off (lasmp.photochem.Photochemistry; "
+                        "docs/architecture.md, 'A new photochemistry law')")
+    return float(weight)
 
 
 #: a dose (rate constant × time × intensity) beyond which α of (2.5) is 1 to double precision

@@ -20,6 +20,7 @@ class ClosedForm:
     parameters: ClassVar[tuple[str, ...]] = ("A", "T")
     reads_light: ClassVar[bool] = True
     uniform: ClassVar[float | None] = None
+    tail_weight: ClassVar[float] = 1.0  # α = d/(1 + d) ≥ d e^{−d}
 
     def extent(self, intensity, params):
         return closed_form_extent(params["A"], intensity, params["T"])

@@ -24,6 +24,7 @@ class Kinetics:
     parameters: ClassVar[tuple[str, ...]] = ("A", "B", "schedule", "T")
     reads_light: ClassVar[bool] = True
     uniform: ClassVar[float | None] = None
+    tail_weight: ClassVar[float] = 3.0  # α ≥ d_A e^{−(2 d_A + d_B)}: (1 − α)² ≥ 1 − 2α in (1.22)
 
     @staticmethod
     def schedule(params) -> list[Phase]:

@@ -24,6 +24,7 @@ class NoPhotochemistry:
     parameters: ClassVar[tuple[str, ...]] = ()
     reads_light: ClassVar[bool] = False
     uniform: ClassVar[float | None] = 0.0
+    tail_weight: ClassVar[float] = 0.0  # α uniform: no layer, nothing cut
 
     def extent(self, intensity, params):
         return np.zeros_like(np.asarray(intensity, dtype=float))

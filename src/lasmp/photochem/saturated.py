@@ -19,6 +19,7 @@ class Saturated:
     parameters: ClassVar[tuple[str, ...]] = ()
     reads_light: ClassVar[bool] = False
     uniform: ClassVar[float | None] = 1.0
+    tail_weight: ClassVar[float] = 0.0  # α uniform: no layer, nothing cut
 
     def extent(self, intensity, params):
         return np.ones_like(np.asarray(intensity, dtype=float))

@@ -35,6 +35,7 @@ class Uniform:
     parameters: ClassVar[tuple[str, ...]] = ("alpha0",)
     reads_light: ClassVar[bool] = False
     uniform: ClassVar[float | None] = None  # uniform, but a parameter rather than one number
+    tail_weight: ClassVar[float] = 0.0  # α uniform: no layer, nothing cut
 
     def extent(self, intensity, params):
         alpha0 = np.asarray(params["alpha0"], dtype=float)

@@ -257,7 +257,15 @@ class Problem:
 
     def tail_fraction(self, idx, rtol: float) -> np.ndarray:
         """Bound on ∫ α past the cut-offs relative to ∫ α (:func:`lasmp.strip.quadrature.tail_fraction`; 0 where none is cut)."""
-        return quadrature.tail_fraction(rtol) * np.exp(-self.margin(idx)) * self.cut(idx, rtol)
+        return quadrature.tail_fraction(rtol, self.tail_weight) * np.exp(-self.margin(idx)) * self.cut(idx, rtol)
+
+    @property
+    def tail_weight(self) -> float:
+        """c of the tail bound (:func:`lasmp.inflation.quadrature.layer_cutoff`) of the network with the largest:
+        1 + 2j for a programme's stage j (0-based, :meth:`Stage.extent`), else the law's; 1 more per cleavage."""
+        law = max(photochem.tail_weight(stage.fx.photochemistry) for stage in self.stages)
+        own = max(law, 1.0 + 2.0 * (len(self.stages) - 1)) if self.program else law
+        return own + len(self.cleavages)
 
 
 def check_names(given, read) -> None:
