@@ -128,6 +128,22 @@ def test_errors_of_studies_in_a_config_file_name_the_file(tmp_path):
         load_run({"studies": {"a": bad, "b": {"kind": "temporary_radius"}}}, {}, config_files=[base, mine])
 
 
+@pytest.mark.parametrize("first, second", [("a-b", "a_b"), ("a.b", "a-b"), ("a_b", "a.b")])
+def test_two_studies_whose_names_give_the_same_rule_names_are_refused_naming_both_files(first, second):
+    """`a-b` and `a_b` would both be combined by rule `combine_a_b` (a rule's name is an identifier): Snakemake
+    stopped with "The name combine_a_b is already used by another rule", naming neither study nor file."""
+    study = {"kind": "temporary_radius", "geometry": "ball"}
+    sweeps = {first: (f"config/sweeps/{first}.yaml", study), second: (f"config/sweeps/{second}.yaml", study)}
+    with pytest.raises(ValueError) as err:
+        load_run({"studies": {}}, sweeps)
+    for words in (f"config/sweeps/{second}.yaml: study {second!r}", f"config/sweeps/{first}.yaml: study {first!r}",
+                  "'combine_a_b'", "'draw_a_b'", "letters, digits, '_', '-' and '.'"):
+        assert words in str(err.value), str(err.value)
+    with pytest.raises(ValueError, match=r"^config/sweeps/a-b\.yaml: study 'a-b' and config: study 'a_b'"):
+        load_run({"studies": {"a_b": study}}, {"a-b": ("config/sweeps/a-b.yaml", study)})
+    assert set(load_run({"studies": {}}, {first: sweeps[first], "a_c": sweeps[second]}).studies) == {first, "a_c"}
+
+
 @pytest.mark.parametrize("settings, words", [
     ({"chunk_size": -3}, ["'chunk_size' = -3", "integer >= 1"]),  # (planned 0 jobs, silently)
     ({"chunk_size": 2.5}, ["'chunk_size' = 2.5"]),

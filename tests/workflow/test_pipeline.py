@@ -296,6 +296,7 @@ def test_a_figure_that_fails_leaves_the_new_store_complete_and_only_its_draw_to_
          ["config/sweeps/bad.yaml", "logarithmic", "'linear', 'log'"]),
         (TINY, {"bad": {**GRID, "fixed": {"Ro": 0.02}}}, ["study 'bad'", "'Ro' = 0.02 m is out of range: must be > Ri"]),
         (TINY, {"bad": {**GRID, "model": ["general", "simpel"]}}, ["simpel", "'general', 'simple'"]),
+        (TINY, {"a-b": PATH, "a_b": PATH}, ["config/sweeps/a-b.yaml", "config/sweeps/a_b.yaml", "'combine_a_b'"]),
     ],
 )
 def test_bad_config_fails_before_any_job_naming_the_key(tmp_path, config, sweeps, expected):

@@ -9,7 +9,7 @@ from pathlib import Path
 from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
-from lasmp.pipeline import figure_paths, load_run
+from lasmp.pipeline import figure_paths, load_run, rule_identifier
 
 
 validate(config, "../schemas/config.schema.yaml")
@@ -41,15 +41,14 @@ def study_priority(study):
 
 
 def combine_rule(study):
-    """Name of the rule that combines ``study`` into its store (a rule name is an identifier)."""
-    identifier = re.sub(r"\W", "_", study)
-    return f"combine_{identifier}"
+    """Name of the rule that combines ``study`` into its store (a rule name is an identifier; load_run
+    refuses two studies whose names give the same one)."""
+    return f"combine_{rule_identifier(study)}"
 
 
 def draw_rule(study):
     """Name of the rule that draws ``study``'s figures and writes its exports from its store."""
-    identifier = re.sub(r"\W", "_", study)
-    return f"draw_{identifier}"
+    return f"draw_{rule_identifier(study)}"
 
 
 def figure_files(study):
