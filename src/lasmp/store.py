@@ -8,8 +8,9 @@ Conventions (docs/architecture.md, "Data conventions"):
 * solver outcome is data: per point ``status`` (0 = converged), an error estimate
   and the evaluation count;
 * provenance attrs are JSON strings (:func:`provenance`);
-* files are HDF5 written with ``engine="h5netcdf"`` to ``<name>.tmp`` and renamed
-  (:func:`write_atomic`), so a failed or killed job leaves no partial file;
+* files are HDF5 written with ``engine="h5netcdf"`` to ``<name>.tmp``, synced to the disk and renamed
+  (:func:`write_atomic`, :func:`lasmp.files.atomic_path`), so a failed or killed job leaves no partial
+  file, and a crash of the machine neither;
 * ragged histories are padded along their dimension with NaN (:func:`pad_concat`);
 * a grid study's job files are combined by streaming them (:mod:`lasmp.streaming`).
 
@@ -29,6 +30,7 @@ import numpy as np
 import xarray as xr
 
 import lasmp
+from lasmp.files import atomic_path  # noqa: F401 - every writer's atomic write, re-exported here
 from lasmp.params import vocabulary
 
 ENGINE = "h5netcdf"
@@ -139,23 +141,6 @@ def check_study_store(ds: xr.Dataset, path) -> str:
         raise ValueError(f"{where} is not a complete {kind} store: it lacks the dimension(s) "
                          f"{', '.join(map(repr, absent))} (one per parameter its config sweeps)")
     return kind
-
-
-@contextmanager
-def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
-    """Yield ``<path>.tmp`` to write to; on success rename it onto ``path`` (atomic).
-
-    A failure (or a kill) before the rename leaves at most the ``.tmp`` file, which
-    is removed on failure and never mistaken for a result.
-    """
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    try:
-        yield tmp
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
 
 
 def checksummed(ds: xr.Dataset) -> dict:

@@ -26,12 +26,12 @@ from), ``edges_foldAngle`` (deg, valley > 0).  lasmp's own fields (``lasmp:`` na
 from __future__ import annotations
 
 import json
-import os
 from pathlib import Path
 
 import numpy as np
 
 from lasmp import __version__
+from lasmp.files import atomic_path
 from lasmp.origami.dihedral import dihedral_angle
 from lasmp.origami.fold import serial
 from lasmp.origami.fold.hinges import hinge_edges, hinge_signs, to_fold_angle
@@ -278,16 +278,12 @@ def _check_problem(problem) -> None:
 
 
 def _write_atomic(path: Path, text: str) -> None:
-    """Write ``text`` to ``<path>.tmp`` and rename it onto ``path`` (never a half-written file)."""
+    """Write ``text`` to ``<path>.tmp`` and rename it onto ``path`` (never a half-written file;
+    :func:`lasmp.files.atomic_path`)."""
     if path.is_dir():  # (os.replace's IsADirectoryError named no parameter)
         raise ValueError(f"path {str(path)!r} is a directory: give the file to write")
-    path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
-    try:
+    with atomic_path(path) as tmp:
         tmp.write_text(text, encoding="utf-8")
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
 
 
 def write_obj(path, nodes, problem) -> Path:

@@ -1,0 +1,68 @@
+"""Files on disk, without xarray: the one atomic write.
+
+Cheap to import (the standard library only): the FOLD writer uses it without xarray.
+:mod:`lasmp.store` re-exports :func:`atomic_path`.
+"""
+
+from __future__ import annotations
+
+import errno
+import os
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+
+def fsync(path: str | os.PathLike, *, directory: bool = False) -> None:
+    """Flush ``path`` (a file, or with ``directory`` a folder: its entries) from the OS's cache to the disk.
+
+    Parameters
+    ----------
+    path : path
+        The file or folder.
+    directory : bool
+        Whether ``path`` is a folder: synced only on POSIX (Windows cannot open one), and a file
+        system that cannot sync a folder (``EINVAL``, ``ENOTSUP``) is passed over.
+
+    Raises
+    ------
+    OSError
+        If the file cannot be opened or its data not written (e.g. ``EIO``).
+    """
+    if directory and os.name != "posix":
+        return
+    # (Windows commits only a file opened for writing; POSIX syncs any descriptor)
+    flags = (os.O_RDWR if os.name == "nt" else os.O_RDONLY) | (getattr(os, "O_DIRECTORY", 0) if directory else 0)
+    fd = os.open(path, flags)
+    try:
+        os.fsync(fd)
+    except OSError as error:
+        if not (directory and error.errno in (errno.EINVAL, errno.ENOTSUP)):
+            raise
+    finally:
+        os.close(fd)
+
+
+@contextmanager
+def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
+    """Yield ``<path>.tmp`` to write to; on success sync it and rename it onto ``path`` (atomic).
+
+    Every file lasmp writes goes through here.  Once the block has written and closed the
+    ``.tmp`` file, its data are synced to the disk (:func:`fsync`), the file renamed onto
+    ``path`` (``os.replace``), then the folder synced (POSIX), so that the rename itself is on
+    the disk.  Without the first sync a crash of the machine soon after the rename could leave
+    ``path`` naming a file whose data never reached the disk (empty or partly written: the
+    kernel may write the rename before the data); without the second, the old file again.
+
+    A failure (or a kill) before the rename leaves ``path`` as it was and at most the ``.tmp``
+    file, which is removed on failure and never mistaken for a result.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    try:
+        yield tmp
+        fsync(tmp)
+        os.replace(tmp, path)
+        fsync(path.parent, directory=True)
+    finally:
+        tmp.unlink(missing_ok=True)
