@@ -1,7 +1,9 @@
-"""Files on disk, without xarray: the one atomic write.
+"""Files on disk, without xarray: the one atomic write, and the size of a store read whole.
 
-Cheap to import (the standard library only): the FOLD writer uses it without xarray.
-:mod:`lasmp.store` re-exports :func:`atomic_path`.
+Cheap to import (the standard library; h5py only inside :func:`stored_bytes`): the FOLD writer
+uses it without xarray, and the draw job (workflow/scripts/draw.py) decides with it, before
+xarray is imported, whether to read its store whole.  :mod:`lasmp.store` re-exports
+:func:`atomic_path`, :mod:`lasmp.streaming` :data:`IN_MEMORY_BYTES`.
 """
 
 from __future__ import annotations
@@ -11,6 +13,10 @@ import os
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
+
+#: a study whose variables take at most this many bytes is combined in memory (lasmp.streaming), and a
+#: store of at most this many bytes is drawn from memory, with dask hidden (workflow/scripts/draw.py)
+IN_MEMORY_BYTES = 64 << 20
 
 def fsync(path: str | os.PathLike, *, directory: bool = False) -> None:
     """Flush ``path`` (a file, or with ``directory`` a folder: its entries) from the OS's cache to the disk.
@@ -66,3 +72,20 @@ def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
         fsync(path.parent, directory=True)
     finally:
         tmp.unlink(missing_ok=True)
+
+
+def stored_bytes(path: str | os.PathLike) -> int:
+    """Bytes of all of an HDF5 file's arrays once read (h5py: shapes and types only, no data read).
+
+    Raises
+    ------
+    OSError
+        If ``path`` cannot be opened as HDF5.
+    """
+    import h5py
+
+    sizes = []
+    with h5py.File(path, "r") as f:
+        f.visititems(lambda _, item: sizes.append(item.size * item.dtype.itemsize)
+                     if isinstance(item, h5py.Dataset) else None)
+    return sum(sizes)

@@ -5,7 +5,7 @@ A grid study's jobs each hold a consecutive range of the grid's points in C orde
 
 1. a *skeleton* file with the study's dimensions, coordinates and every variable, filled, laid
    out contiguously (``<out>.grid.tmp``; written by xarray from dask arrays) — or, for a study
-   of at most :data:`IN_MEMORY_BYTES`, arrays in memory;
+   of at most :data:`lasmp.files.IN_MEMORY_BYTES`, arrays in memory;
 2. each job file in turn is read (one at a time: memory is one job's), checked against the
    plan (its point range and each dimension's values there) and written into the skeleton's
    region of its points — a range of flat indices is a few rectangular blocks
@@ -28,11 +28,12 @@ from pathlib import Path
 
 import numpy as np
 
+from lasmp.files import IN_MEMORY_BYTES  # (a module global here: a test sets it to 0)
 from lasmp.store import ENGINE, atomic_path, checksummed
 
-#: a study whose variables take at most this many bytes is combined in memory (the same steps
-#: without the skeleton file); a larger one streams through the skeleton
-IN_MEMORY_BYTES = 64 << 20
+# IN_MEMORY_BYTES (lasmp.files, where the draw job reads it without importing xarray): a study whose
+# variables take at most this many bytes is combined in memory (the same steps without the skeleton
+# file); a larger one streams through the skeleton
 
 #: bytes of one stored chunk: about what a typical selection (a line or a map through the grid)
 #: reads per chunk, and what zlib compresses well
@@ -255,7 +256,7 @@ def open_study(name_or_path, results: str | os.PathLike = "results", *, lazy: bo
     ``name_or_path``: a study's name (``"ri_vs_T"`` → ``results/ri_vs_T.h5``) or a path.  The
     store's own chunks are the dask chunks, so a selection reads only the chunks it needs.
     ``lazy=False`` reads the whole store into memory instead (NumPy arrays, no dask; the file is
-    closed on return): quicker for a small store, e.g. of at most :data:`IN_MEMORY_BYTES`.
+    closed on return): quicker for a small store, e.g. of at most :data:`lasmp.files.IN_MEMORY_BYTES`.
 
     Raises
     ------

@@ -40,14 +40,29 @@ def test_job_script_hides_dask_before_it_imports_xarray():
     assert hide < JOB_SCRIPT.index("from lasmp.store import")
 
 
-def test_draw_script_hides_dask_for_a_small_store_before_it_imports_xarray():
-    """A draw job reads a store of at most lasmp.streaming.IN_MEMORY_BYTES whole, with dask hidden
-    (decided by h5py, before lasmp and so xarray are imported); the pipeline's runs draw that way."""
-    from lasmp.streaming import IN_MEMORY_BYTES
+def test_draw_script_hides_dask_for_a_small_store_before_it_imports_xarray(tmp_path):
+    """A draw job reads a store of at most lasmp.files.IN_MEMORY_BYTES (lasmp.streaming's) whole, with dask
+    hidden (decided by h5py through lasmp.files, before xarray is imported); the pipeline's runs draw that way."""
+    from lasmp import files, streaming
 
     script = (REPO / "workflow" / "scripts" / "draw.py").read_text()
-    assert f"IN_MEMORY_BYTES = {IN_MEMORY_BYTES >> 20} << 20" in script
-    assert script.index('sys.modules.setdefault("dask", None)') < script.index("from lasmp")
+    # one threshold, imported (the script had its own copy of the number, which this test compared)
+    assert streaming.IN_MEMORY_BYTES is files.IN_MEMORY_BYTES
+    assert "from lasmp.files import IN_MEMORY_BYTES, stored_bytes" in script and "<< 20" not in script
+    assert script.index("from lasmp.files import") < script.index('sys.modules.setdefault("dask", None)')
+    assert script.index('sys.modules.setdefault("dask", None)') < script.index("from lasmp.pipeline")
+    # what the script imports and runs before it hides dask imports neither xarray nor dask
+    import h5py
+    import numpy as np
+
+    small = tmp_path / "small.h5"
+    with h5py.File(small, "w") as f:
+        f["x"] = np.zeros((3, 4))
+    code = ("import sys\nfrom lasmp.files import IN_MEMORY_BYTES, stored_bytes\n"
+            "assert stored_bytes(sys.argv[1]) == 96 <= IN_MEMORY_BYTES\n"
+            "print(sorted(m for m in ('xarray', 'dask') if m in sys.modules))")
+    proc = subprocess.run([sys.executable, "-c", code, str(small)], capture_output=True, text=True, timeout=60)
+    assert proc.returncode == 0 and proc.stdout.strip() == "[]", proc.stderr[-2000:]
 
 
 @pytest.mark.parametrize("spec", list(FIRST_JOBS.values()), ids=list(FIRST_JOBS))

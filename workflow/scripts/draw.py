@@ -9,21 +9,8 @@ import sys
 
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # tracebacks go to the log
 
-import h5py  # noqa: E402
-
-#: a store of at most this many bytes in memory is drawn from memory (lasmp.streaming.IN_MEMORY_BYTES,
-#: not imported: that would import xarray, see below)
-IN_MEMORY_BYTES = 64 << 20
-
-
-def stored_bytes(path):
-    """Bytes of all of the file's arrays once read (h5py: shapes and types only, no data read)."""
-    sizes = []
-    with h5py.File(path, "r") as f:
-        f.visititems(lambda _, item: sizes.append(item.size * item.dtype.itemsize)
-                     if isinstance(item, h5py.Dataset) else None)
-    return sum(sizes)
-
+# (lasmp.files imports neither xarray nor dask: the decision below is made before either is imported)
+from lasmp.files import IN_MEMORY_BYTES, stored_bytes  # noqa: E402
 
 # A small store is read whole and drawn with dask hidden from xarray, as job.py does (importing
 # dask.array costs a draw job about 0.5 s); a large one lazily, through dask. Decided before xarray
