@@ -74,6 +74,43 @@ def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
         tmp.unlink(missing_ok=True)
 
 
+def keep_by_link(path: str | os.PathLike, backup: str | os.PathLike) -> None:
+    """Keep the file ``path`` under a second name, ``backup``: a hard link, no data copied.
+
+    The previous version of a file that lasmp replaces only through :func:`atomic_path` (which
+    renames a new file onto it, never writes into it) stays whole under ``backup`` until
+    :func:`put_back` or an unlink.  A ``backup`` left by a killed run is replaced.
+
+    Raises
+    ------
+    OSError
+        If no hard link can be made (``backup`` on another file system, or one without links).
+    """
+    backup = Path(backup)
+    backup.parent.mkdir(parents=True, exist_ok=True)
+    backup.unlink(missing_ok=True)
+    os.link(path, backup)
+
+
+def put_back(backup: str | os.PathLike, path: str | os.PathLike) -> None:
+    """Put the file ``backup`` (:func:`keep_by_link`) back as ``path``, atomically (a rename).
+
+    If ``path`` is still the very file ``backup`` names (nothing was renamed onto it), only the
+    second name is removed.
+
+    Raises
+    ------
+    OSError
+        If ``backup`` cannot be renamed onto ``path`` (e.g. another file system).
+    """
+    backup, path = Path(backup), Path(path)
+    if path.exists() and os.path.samefile(backup, path):
+        backup.unlink()
+        return
+    os.replace(backup, path)
+    fsync(path.parent, directory=True)
+
+
 def stored_bytes(path: str | os.PathLike) -> int:
     """Bytes of all of an HDF5 file's arrays once read (h5py: shapes and types only, no data read).
 

@@ -179,6 +179,56 @@ def _check_rule_names(name: str, source: str, identifiers: dict, entries: Mappin
             "'.', and must stay distinct when '-' and '.' are read as '_'")
 
 
+def keep_stores_by_link(backups: type, stores) -> None:
+    """Make Snakemake keep a study's previous store by a hard link, not a whole copy, while it recombines.
+
+    A combine's output, the store, is flagged ``update``: Snakemake does not delete it before the
+    job, and to put it back if the job fails it first copies it, whole, to .snakemake/backups/ —
+    before every recombine the time, the disk and the I/O of a second store (a 2 GiB store: 3-6 s
+    here, more on a cluster's shared file system).  lasmp never writes into a store
+    (:func:`lasmp.files.atomic_path` writes a new file and renames it onto the old one), so a hard
+    link keeps the old store as well as the copy did (:func:`lasmp.files.keep_by_link`), and the
+    old store is put back by a rename (:func:`lasmp.files.put_back`) where Snakemake copied it back
+    into place.  Where no link can be made (another file system) Snakemake copies as before.
+
+    Parameters
+    ----------
+    backups : type
+        Snakemake's class that backs up an ``update`` output (``snakemake.persistence.FileBackupMixin``:
+        ``backup_output(path)``, ``restore_output(path)``, ``_get_backup_path(path)``); its two methods
+        are replaced (once: the Snakefile may be parsed twice in one process), Snakemake's own kept for
+        every path but ``stores``.
+    stores : iterable of str
+        The stores' paths as the rules name them (``results/<study>.h5``).
+    """
+    from lasmp import files
+
+    if "_lasmp_stores" not in vars(backups):
+        copy_backup, copy_restore = backups.backup_output, backups.restore_output
+
+        def backup_output(self, path):
+            path = Path(path)
+            if str(path) in backups._lasmp_stores and path.is_file() and not path.is_symlink():
+                try:
+                    return files.keep_by_link(path, self._get_backup_path(path))
+                except OSError:
+                    pass
+            return copy_backup(self, path)
+
+        def restore_output(self, path):
+            path, backup = Path(path), self._get_backup_path(Path(path))
+            if str(path) in backups._lasmp_stores and backup.is_file() and not path.is_symlink():
+                try:
+                    files.put_back(backup, path)
+                    return True
+                except OSError:
+                    pass
+            return copy_restore(self, path)
+
+        backups.backup_output, backups.restore_output = backup_output, restore_output
+    backups._lasmp_stores = frozenset(str(Path(s)) for s in stores)
+
+
 #: where a figure's animation goes: in results/figures/, beside the figure's PNG and SVG
 ANIMATIONS = "results/figures"
 

@@ -235,9 +235,10 @@ def test_a_truncated_job_file_is_named_and_recomputed_and_the_store_ends_correct
 
 def test_a_failed_combine_keeps_the_previous_store(workdir):
     """The combine's output is marked `update`: Snakemake neither deletes the old store before the
-    job nor leaves a broken one after a failure."""
+    job nor leaves a broken one after a failure; nor does it copy the store to keep it."""
     store_path = workdir / "results" / "grid.h5"
     good = open_h5(store_path)
+    before = store_path.stat()
     jobs = sorted((workdir / "results" / "grid" / "jobs").glob("*.h5"))
     saved = jobs[0].read_bytes()
     jobs[0].write_bytes(b"not an HDF5 file")
@@ -246,6 +247,11 @@ def test_a_failed_combine_keeps_the_previous_store(workdir):
         failed = snakemake(workdir, check=False)
         assert failed.returncode != 0
         xr.testing.assert_identical(open_h5(store_path), good)
+        # the very file, never rewritten: Snakemake kept it by a hard link, not by copying it away and back
+        # (lasmp.pipeline.keep_stores_by_link), and left no backup
+        after = store_path.stat()
+        assert (after.st_ino, after.st_mtime_ns, after.st_nlink) == (before.st_ino, before.st_mtime_ns, 1)
+        assert not [p for p in (workdir / ".snakemake" / "backups").rglob("*") if p.is_file()]
     finally:
         (workdir / "results" / "grid" / "jobs" / (jobs[0].name + ".tmp")).rmdir()
         jobs[0].write_bytes(saved)

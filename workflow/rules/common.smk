@@ -7,9 +7,10 @@ import re
 from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
+from snakemake.persistence import FileBackupMixin
 from snakemake.utils import validate
 
-from lasmp.pipeline import figure_paths, load_run, rule_identifier
+from lasmp.pipeline import figure_paths, keep_stores_by_link, load_run, rule_identifier
 
 
 validate(config, "../schemas/config.schema.yaml")
@@ -20,6 +21,11 @@ except ValueError as error:
     raise WorkflowError(f"bad study config: {error}") from None
 
 JOBS = RUN.jobs
+
+# Snakemake copies an `update` output (a combine's store) whole before its job, to put it back if the
+# job fails; the stores are only ever replaced by a rename, so a hard link keeps the old one as well,
+# in no time and no space (lasmp.pipeline.keep_stores_by_link).
+keep_stores_by_link(FileBackupMixin, [study.path for study in RUN.studies.values()])
 
 
 # Only planned studies match {study}.

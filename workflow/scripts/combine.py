@@ -5,7 +5,7 @@ damaged — is named in the log, removed and recomputed (lasmp.studies.heal) bef
 is combined, streaming the job files one at a time into a chunked, compressed store. The
 study's previous store is not touched until the new one is complete (written beside it and
 renamed; the rule marks its output `update`, so Snakemake does not delete it first, and
-restores it if this job fails). Its figures are drawn by the study's draw job (draw.py), so a
+restores it if this job fails: from a hard link to it, lasmp.pipeline.keep_stores_by_link). Its figures are drawn by the study's draw job (draw.py), so a
 figure that fails never takes the store with it.
 """
 import sys
