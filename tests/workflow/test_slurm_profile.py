@@ -1,6 +1,8 @@
 """The SLURM profile sizes its jobs and groups from the cost model of the plan and a job's measured memory."""
 
 import math
+import subprocess
+import sys
 from pathlib import Path
 
 import yaml
@@ -9,7 +11,8 @@ from lasmp import studies
 from lasmp.pipeline import load_run
 from lasmp.sweep import points_per_job
 
-PROFILE = Path(__file__).resolve().parents[2] / "profiles" / "slurm" / "config.yaml"
+REPO = Path(__file__).resolve().parents[2]
+PROFILE = REPO / "profiles" / "slurm" / "config.yaml"
 
 
 def profile():
@@ -62,6 +65,24 @@ def test_the_combine_and_draw_jobs_are_in_the_groups_the_profile_sizes(forced_dr
     draws = len([line for line in rules if line.startswith("rule draw_")])
     assert forced_dry_run.count("Group job combine") == combines > 0
     assert forced_dry_run.count("Group job draw") == draws > 0
+
+
+def test_each_study_draws_in_a_slurm_job_of_its_own_while_the_combines_ride_together():
+    """A group that fails fails all of its members and Snakemake removes all of their outputs: in a group of
+    draws one figure that could not be drawn removed every other study's figures (seen with the cluster-generic
+    executor: "Removing output files of failed job draw_good"). The profile's groups on the repository's plan:
+    every draw a group job alone, the combines in fewer group jobs than there are combines."""
+    cfg, _ = profile()
+    args = ["--groups", *(f"{k}={v}" for k, v in cfg["groups"].items()),
+            "--group-components", *(f"{k}={v}" for k, v in cfg["group-components"].items())]
+    out = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--forceall", "--nolock", *args], cwd=REPO,
+                         capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr[-3000:]
+    rules = [line.strip() for line in out.stdout.splitlines() if line.strip().startswith("rule ")]
+    draws = len([line for line in rules if line.startswith("rule draw_")])
+    combines = len([line for line in rules if line.startswith("rule combine_")])
+    assert out.stdout.count("Group job draw") == draws > 1
+    assert 0 < out.stdout.count("Group job combine") < combines
 
 
 def test_jobs_are_sized_by_the_cost_of_their_scenes():
