@@ -1,0 +1,128 @@
+"""Files on disk, without xarray: the one atomic write, and the size of a store read whole.
+
+Cheap to import (the standard library; h5py only inside :func:`stored_bytes`): the FOLD writer
+uses it without xarray, and the draw job (workflow/scripts/draw.py) decides with it, before
+xarray is imported, whether to read its store whole.  :mod:`lasmp.store` re-exports
+:func:`atomic_path`, :mod:`lasmp.streaming` :data:`IN_MEMORY_BYTES`.
+"""
+
+from __future__ import annotations
+
+import errno
+import os
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+
+#: a study whose variables take at most this many bytes is combined in memory (lasmp.streaming), and a
+#: store of at most this many bytes is drawn from memory, with dask hidden (workflow/scripts/draw.py)
+IN_MEMORY_BYTES = 64 << 20
+
+def fsync(path: str | os.PathLike, *, directory: bool = False) -> None:
+    """Flush ``path`` (a file, or with ``directory`` a folder: its entries) from the OS's cache to the disk.
+
+    Parameters
+    ----------
+    path : path
+        The file or folder.
+    directory : bool
+        Whether ``path`` is a folder: synced only on POSIX (Windows cannot open one), and a file
+        system that cannot sync a folder (``EINVAL``, ``ENOTSUP``) is passed over.
+
+    Raises
+    ------
+    OSError
+        If the file cannot be opened or its data not written (e.g. ``EIO``).
+    """
+    if directory and os.name != "posix":
+        return
+    # (Windows commits only a file opened for writing; POSIX syncs any descriptor)
+    flags = (os.O_RDWR if os.name == "nt" else os.O_RDONLY) | (getattr(os, "O_DIRECTORY", 0) if directory else 0)
+    fd = os.open(path, flags)
+    try:
+        os.fsync(fd)
+    except OSError as error:
+        if not (directory and error.errno in (errno.EINVAL, errno.ENOTSUP)):
+            raise
+    finally:
+        os.close(fd)
+
+
+@contextmanager
+def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
+    """Yield ``<path>.tmp`` to write to; on success sync it and rename it onto ``path`` (atomic).
+
+    Every file lasmp writes goes through here.  Once the block has written and closed the
+    ``.tmp`` file, its data are synced to the disk (:func:`fsync`), the file renamed onto
+    ``path`` (``os.replace``), then the folder synced (POSIX), so that the rename itself is on
+    the disk.  Without the first sync a crash of the machine soon after the rename could leave
+    ``path`` naming a file whose data never reached the disk (empty or partly written: the
+    kernel may write the rename before the data); without the second, the old file again.
+
+    A failure (or a kill) before the rename leaves ``path`` as it was and at most the ``.tmp``
+    file, which is removed on failure and never mistaken for a result.
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    try:
+        yield tmp
+        fsync(tmp)
+        os.replace(tmp, path)
+        fsync(path.parent, directory=True)
+    finally:
+        tmp.unlink(missing_ok=True)
+
+
+def keep_by_link(path: str | os.PathLike, backup: str | os.PathLike) -> None:
+    """Keep the file ``path`` under a second name, ``backup``: a hard link, no data copied.
+
+    The previous version of a file that lasmp replaces only through :func:`atomic_path` (which
+    renames a new file onto it, never writes into it) stays whole under ``backup`` until
+    :func:`put_back` or an unlink.  A ``backup`` left by a killed run is replaced.
+
+    Raises
+    ------
+    OSError
+        If no hard link can be made (``backup`` on another file system, or one without links).
+    """
+    backup = Path(backup)
+    backup.parent.mkdir(parents=True, exist_ok=True)
+    backup.unlink(missing_ok=True)
+    os.link(path, backup)
+
+
+def put_back(backup: str | os.PathLike, path: str | os.PathLike) -> None:
+    """Put the file ``backup`` (:func:`keep_by_link`) back as ``path``, atomically (a rename).
+
+    If ``path`` is still the very file ``backup`` names (nothing was renamed onto it), only the
+    second name is removed.
+
+    Raises
+    ------
+    OSError
+        If ``backup`` cannot be renamed onto ``path`` (e.g. another file system).
+    """
+    backup, path = Path(backup), Path(path)
+    if path.exists() and os.path.samefile(backup, path):
+        backup.unlink()
+        return
+    os.replace(backup, path)
+    fsync(path.parent, directory=True)
+
+
+def stored_bytes(path: str | os.PathLike) -> int:
+    """Bytes of all of an HDF5 file's arrays once read (h5py: shapes and types only, no data read).
+
+    Raises
+    ------
+    OSError
+        If ``path`` cannot be opened as HDF5.
+    """
+    import h5py
+
+    sizes = []
+    with h5py.File(path, "r") as f:
+        f.visititems(lambda _, item: sizes.append(item.size * item.dtype.itemsize)
+                     if isinstance(item, h5py.Dataset) else None)
+    return sum(sizes)
