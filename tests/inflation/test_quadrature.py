@@ -91,3 +91,28 @@ def test_cut_layer_meets_rtol_against_the_full_wall_in_mpmath(geometry):
     prob = set_up(geometry, "general", None, {**p, "sigma0": 1e6})
     end = second_network.GaussLegendre(prob, 7, 1e-10).breaks[0, -1]
     assert end < 0.02 * prob.p["wall"][0]  # the cut-off is active here
+
+
+@pytest.mark.parametrize("rtol", [1e-4, 1e-6, 1e-8, 1e-10, 1e-12])
+def test_a_cleavage_layer_meets_rtol_against_its_closed_form(rtol):
+    """The fraction a recovery leaves, exp(−D e^{−x}) (x = σ_rec depth, D the dose at the surface), on the
+    cleavage layer's panels with a recovery's nodes: ∫_0^X exp(−D e^{−x}) dx = E1(D e^{−X}) − E1(D)
+    (t = D e^{−x}), to rtol and within |Q_{n+2} − Q_n| (plus rounding).  With the offsets stopping at −3
+    the fraction's climb from x0 − 4 to x0 − 3 (1.8e-24 to 1.9e-9) sat in the panel from the surface:
+    up to 3 rtol off and 900× the estimate."""
+    from scipy.special import exp1
+
+    lnD = np.linspace(0.5, 60.0, 120)
+    D, X = np.exp(lnD), lnD + 30.0
+    layer = quadrature.layer_breakpoints(lnD, np.ones_like(lnD), X, quadrature.CLEAVAGE_OFFSETS)
+    breaks = quadrature.merge_breakpoints([np.zeros((lnD.size, 1)), X[:, None], layer], X)
+    n = quadrature.recovery_nodes(rtol)
+
+    def rule(m):
+        x, w = quadrature.gauss_legendre(breaks, m)
+        return (w * np.exp(-D[:, None] * np.exp(-x))).sum(axis=1)
+
+    exact = exp1(D * np.exp(-X)) - exp1(D)
+    value = rule(n)
+    assert np.all(np.abs(value - exact) <= rtol * exact)
+    assert np.all(np.abs(value - exact) <= np.abs(rule(n + 2) - value) + 1e-14 * exact)

@@ -32,9 +32,14 @@ from lasmp.inflation.kinematics import singularity_distance
 LAYER_OFFSETS = np.array([-27.0, -9.0, -3.0, -1.0, 0.0, 1.0, 3.0, 7.0, 14.0, 24.0])
 
 #: breakpoints of a cleavage layer (recovery): the fraction left, exp(−e^{x0 − x}), is 0 to
-#: round-off for x < x0 − 4 (an entire function: nothing to resolve there), so the offsets on the
-#: light's side of the centre stop at −3; on the far side it tends to 1 like 1 − e^{x0 − x}, as α does.
-CLEAVAGE_OFFSETS = LAYER_OFFSETS[LAYER_OFFSETS >= -3.0]
+#: round-off for x < x0 − 4 (exp(−e⁴) = 1.8e-24: nothing to resolve there), so the offsets on the
+#: light's side of the centre stop at −4; on the far side it tends to 1 like 1 − e^{x0 − x}, as α does.
+#: The −4 is needed: from x0 − 4 to x0 − 3 the fraction climbs from 1.8e-24 to exp(−e³) = 1.9e-9,
+#: and with −3 the first breakpoint that climb sat at the end of the one panel from the surface
+#: (up to x0 wide), where a recovery's few nodes missed it: ∫ exp(−e^{x0 − x}) dx was up to 3 rtol
+#: off and 900× its |Q_{n+2} − Q_n| (against the closed form E1(D e^{−X}) − E1(D),
+#: tests/inflation/test_quadrature.py), a recovered radius up to 2× its estimate with status 0.
+CLEAVAGE_OFFSETS = np.concatenate([[-4.0], LAYER_OFFSETS[LAYER_OFFSETS >= -3.0]])
 
 #: narrowest layer panel next to the surface or the cut-off, in units of 1/σ0.
 MIN_LAYER_PANEL = 0.5
