@@ -96,3 +96,22 @@ def test_error_estimate_covers_the_error_at_every_tolerance(geometry, sigma0):
         assert np.all(res.status == 0)
         assert np.all(np.abs(res.displacement - ref.displacement) <= rtol * ref.displacement)
         assert np.all(np.abs(res.x - ref.x) <= 3 * res.error + 1e-15 * ref.x)
+
+
+@pytest.mark.parametrize("geometry", ["cylinder", "ball"])
+@pytest.mark.parametrize("mu2", [1e10, 1e12])
+def test_the_estimate_covers_the_rounding_of_a_root_near_the_irradiation_radius(geometry, mu2):
+    """A stiff saturated network holds ri within (μ1/μ2) of R̄i (q = 1 − u/ū → 0): −ΔP2 ∝ c̄ = Ri^k (Ē − E(u))
+    then cancels, its rounding is relative to Ē, and the root is an ulp or two off.  Against the mpmath
+    reference the estimate covers it (it was 60–30000× short: H's noise had been taken as 32 eps of
+    −ΔP2 itself, scaled by q)."""
+    from lasmp import reference
+
+    d = defaults(geometry)
+    res = temporary_radius_result(geometry, model="simple", mu2=mu2, rtol=1e-10)
+    p = {k: d[k] for k in ("Ri", "Ro", "Rbar_i", "mu1", "sigma0", "A", "power", "T")}
+    ri, disp = reference.temporary_radius(geometry, model="simple", mu2=mu2, dps=30, guess=float(res.displacement), **p)
+    assert res.status == 0
+    assert 1 - float(disp) / (d["Rbar_i"] - d["Ri"]) < 1e-3  # fixity near 1
+    assert abs(float(res.displacement - disp)) <= res.error
+    assert abs(float(res.x - ri)) <= res.error

@@ -180,9 +180,16 @@ def newton(prob: Problem, second: SecondNetwork, idx, lo, hi, rtol, maxiter, sta
         out.u[d] = ubar[d] * expit(v[d])
         out.status[d] = 0
         # root error: Newton's prediction plus the rounding noise of H (a few ulps of each log's
-        # argument: 32 eps, as seen against a root found at rtol = 1e-13), carried to u (du = u q dv)
-        out.error_u[d] = out.u[d] * qn[done] * (np.where(H[done] == 0, 0.0, PREDICTION_MARGIN * pred[done])
-                                                + 32 * eps / dH[done])
+        # argument: 32 eps, as seen against a root found at rtol = 1e-13), carried to u (du = u q dv).
+        # −ΔP2 ∝ c̄ = Ri^k (Ē − E(u)) cancels as u → ū: its few ulps are relative to Ē, not to
+        # Ē − E ≥ k (1 + u)^{k−1} ū q, so its noise in u is u q · 32 eps Ē/(k (1 + u)^{k−1} ū q) / dH —
+        # about 32 eps u, where q → 0 (a stiff second network, fixity → 1) left the estimate an ulp of
+        # the displacement 3e4× short of its error (the simple ball at μ2/μ1 = 1e6 against lasmp.reference)
+        ud = out.u[d]
+        Ebar = np.expm1(prob.k * np.log1p(ubar[d]))
+        gap = 32 * eps * Ebar / (prob.k * (1 + ud) ** (prob.k - 1) * ubar[d] * dH[done])
+        out.error_u[d] = ud * (qn[done] * (np.where(H[done] == 0, 0.0, PREDICTION_MARGIN * pred[done])
+                                           + 32 * eps / dH[done]) + gap)
         last_u[d], last_P2[d], last_slope[d] = ua[done], P2[done], dP1[done] + dP2[done]
         act = act[~done]
         if not act.size:
