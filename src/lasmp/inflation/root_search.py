@@ -181,15 +181,18 @@ def newton(prob: Problem, second: SecondNetwork, idx, lo, hi, rtol, maxiter, sta
         out.status[d] = 0
         # root error: Newton's prediction plus the rounding noise of H (a few ulps of each log's
         # argument: 32 eps, as seen against a root found at rtol = 1e-13), carried to u (du = u q dv).
-        # −ΔP2 ∝ c̄ = Ri^k (Ē − E(u)) cancels as u → ū: its few ulps are relative to Ē, not to
-        # Ē − E ≥ k (1 + u)^{k−1} ū q, so its noise in u is u q · 32 eps Ē/(k (1 + u)^{k−1} ū q) / dH —
-        # about 32 eps u, where q → 0 (a stiff second network, fixity → 1) left the estimate an ulp of
-        # the displacement 3e4× short of its error (the simple ball at μ2/μ1 = 1e6 against lasmp.reference)
-        ud = out.u[d]
+        # −ΔP2 ∝ c̄ = Ri^k (Ē − E(u)) cancels as u → ū: its few ulps are relative to Ē, not to the
+        # gap Ē − E(u) (≥ k (1 + u)^{k−1} ū q, the sharper bound where the difference cancels), so
+        # its noise in H is 32 eps Ē/(Ē − E) — where q → 0 (a stiff second network, fixity → 1) about
+        # 32 eps u in u, which the estimate missed by up to 3e4× (the simple ball at μ2/μ1 = 1e6
+        # against lasmp.reference: an ulp or two of the displacement)
+        ud, qd = out.u[d], qn[done]
         Ebar = np.expm1(prob.k * np.log1p(ubar[d]))
-        gap = 32 * eps * Ebar / (prob.k * (1 + ud) ** (prob.k - 1) * ubar[d] * dH[done])
-        out.error_u[d] = ud * (qn[done] * (np.where(H[done] == 0, 0.0, PREDICTION_MARGIN * pred[done])
-                                           + 32 * eps / dH[done]) + gap)
+        gap = np.maximum(Ebar - np.expm1(prob.k * np.log1p(ud)), prob.k * (1 + ud) ** (prob.k - 1) * ubar[d] * qd)
+        with np.errstate(all="ignore"):
+            cancelled = np.where(gap > 0, Ebar / gap, np.inf)
+        out.error_u[d] = ud * qd * (np.where(H[done] == 0, 0.0, PREDICTION_MARGIN * pred[done])
+                                    + 32 * eps * (1 + cancelled) / dH[done])
         last_u[d], last_P2[d], last_slope[d] = ua[done], P2[done], dP1[done] + dP2[done]
         act = act[~done]
         if not act.size:
