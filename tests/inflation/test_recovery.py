@@ -237,3 +237,43 @@ def test_a_temporary_radius_of_status_minus_5_is_still_recovered():
     assert np.all(res.temporary.status == -5) and np.all(res.status == -5)
     Ri = defaults("cylinder")["Ri"]
     assert Ri < res.x[1] < res.x[0] < res.temporary.x[0]
+
+
+def test_a_recovery_light_reaching_beyond_the_programming_cut_off_keeps_an_honest_estimate():
+    """σ_rec = σ0/2 and a long recovery cleave the programmed layer and leave the network beyond the
+    programming's cut-off (x0 + ln(100/rtol) in σ0 units), where the integral stopped: that tail is no
+    longer 0.015 rtol of what remains.  The panels go on to the cleavage layer's own cut-off
+    (lasmp.inflation.recovery.RecoveryLight.reach): the mpmath reference over the full wall, with the
+    light of the same temporary radius, changes sign within ri_rec ± error.  (With the panels stopping at
+    the programming's cut-off the root lay 8.8 errors away.)"""
+    import mpmath as mp
+
+    p = {"Ri": 0.03, "Ro": 0.04, "mu1": 1e6, "mu2": 5e8, "sigma0": 1e5, "A": 2e-5, "power": 1000.0}
+    Rbar_i = 0.09
+    T = 1.0 / (p["A"] * p["power"] / (2 * np.pi * Rbar_i))  # a dose of 1 at the lit surface
+    rec = {"B": 2e-5, "sigma0_recovery": 5e4, "power_recovery": 1000.0,
+           "T_recovery": 1e5 / (2e-5 * 1000.0 / (2 * np.pi * 0.035))}
+    res = recovered_radius_result("cylinder", rtol=1e-6, Rbar_i=Rbar_i, T=T, **rec, **p)
+    assert res.status == 0
+    ends = [mp.mpf(p["Ri"]) + mp.mpf(float(res.displacement)) + s * mp.mpf(float(res.error)) for s in (-1, 1)]
+    below, above = (cycle.recovered_pressure_difference("cylinder", ri, temporary_radius=float(res.temporary.x),
+                                                         Rbar_i=Rbar_i, T=T, dps=30, **rec, **p) for ri in ends)
+    assert below < 0 < above
+
+
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+@pytest.mark.parametrize("T_recovery, changes", [(300.0, ()), (1e3, (("sigma0", 1e5),))])
+def test_the_ratios_errors_bound_theirs_against_the_mpmath_reference(geometry, T_recovery, changes):
+    """fixity_error, recovery_error (propagated from the radii's estimates) bound the ratios' errors against the
+    34-digit cycle (the ratios in mpmath from its radii), and are NaN where the ratios are."""
+    import mpmath as mp
+
+    res, riT, ri, disp = temporary_light_case(geometry, T_recovery, changes)
+    p = point(geometry, **dict(changes))
+    dT = riT - mp.mpf(p["Ri"])
+    fixity_ref, recovery_ref = dT / (mp.mpf(p["Rbar_i"]) - p["Ri"]), (dT - disp) / dT
+    assert abs(float(res.fixity - fixity_ref)) <= res.fixity_error
+    assert abs(float(res.recovery - recovery_ref)) <= res.recovery_error
+    assert 0 < res.recovery_error < 1e-8 and 0 < res.fixity_error < 1e-8
+    none = recovered_radius_result(geometry, T_recovery=0.0, Rbar_i=defaults(geometry)["Ri"])
+    assert np.isnan(none.fixity) and np.isnan(none.fixity_error) and np.isnan(none.recovery_error)

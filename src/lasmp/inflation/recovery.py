@@ -108,6 +108,11 @@ class RecoveredRadiusResult(TemporaryRadiusResult):
         :func:`fixity` and :func:`recovery_ratio` of the point (from the displacements, without
         cancellation); NaN where a radius they use failed (status other than 0 and −5) and, for the
         recovery, where the temporary displacement is within its error (:func:`lasmp.ratios.where_measured`).
+    fixity_error, recovery_error : ndarray
+        Their estimated absolute errors [-], propagated from the radii's: e_T/(R̄i − Ri) for the
+        fixity F = d_T/(R̄i − Ri), and (e_rec + |1 − R| e_T)/|d_T| for the recovery R = 1 − d_rec/d_T
+        (first order; d = r − Ri, e the radii's ``error``, e_rec including e_T), each plus the ratio's
+        own rounding, 2 eps |ratio|; NaN where the ratio is.
     """
 
     temporary: TemporaryRadiusResult = field(default=None)
@@ -124,6 +129,20 @@ class RecoveredRadiusResult(TemporaryRadiusResult):
         temporary = self.temporary
         return ratios.where_measured(recovery_ratio(temporary.displacement, self.displacement, 0.0),
                                      kept(temporary.status) & kept(self.status), temporary.displacement, temporary.error)
+
+    @property
+    def fixity_error(self):
+        F = self.fixity
+        with np.errstate(divide="ignore", invalid="ignore"):
+            e = self.temporary.error / (self.loaded - self.reference) + 2 * np.finfo(float).eps * np.abs(F)
+        return np.where(np.isnan(F), np.nan, e)
+
+    @property
+    def recovery_error(self):
+        R, temporary = self.recovery, self.temporary
+        with np.errstate(divide="ignore", invalid="ignore"):
+            return ((self.error + np.abs(1 - R) * temporary.error) / np.abs(temporary.displacement)
+                    + 2 * np.finfo(float).eps * np.abs(R))
 
 
 @dataclass

@@ -154,3 +154,29 @@ def recovered_radius(geometry, *, T_recovery, B, sigma0_recovery, power_recovery
         body = _Body(geometry, [(mp.mpf(R), mp.mpf(T)) for R, T in stages], p, model, recovery=(+riT, q))
         ri, disp = body.radius(guess, dps - 5)
         return +riT, ri, disp
+
+
+def recovered_pressure_difference(geometry, ri, *, temporary_radius, T_recovery, B, sigma0_recovery, power_recovery,
+                                  stages=None, model="general", dps=DEFAULT_DPS, **params):
+    """ΔP1 + Σ_j ΔP_j [Pa] as mpf at inner radius ``ri`` [m] of a body recovered in the temporary light.
+
+    The light is that of the configuration with inner radius ``temporary_radius`` [m] (given, not
+    solved: one evaluation, where :func:`recovered_radius` solves two roots), over the full wall
+    (2.20, 2.26, 2.44, 2.50).  ΔP increases with ri, so a sign change over [ri − e, ri + e]
+    brackets the recovered radius of that temporary radius.  ``stages``, ``params`` as
+    :func:`recovered_radius`.
+    """
+    check_dps(dps)
+    params = dict(params)
+    if stages is None:
+        stages = [(params.pop("Rbar_i"), params.pop("T"))]
+    else:
+        params.pop("Rbar_i", None), params.pop("T", None)
+    with mp.workdps(dps):
+        p = {n: mp.mpf(v) for n, v in params.items()}
+        q = {"B": mp.mpf(B), "T_recovery": mp.mpf(T_recovery), "sigma0_recovery": mp.mpf(sigma0_recovery),
+             "power_recovery": mp.mpf(power_recovery)}
+        body = _Body(geometry, [(mp.mpf(R), mp.mpf(T)) for R, T in stages], p, model,
+                     recovery=(mp.mpf(temporary_radius), q))
+        u = (mp.mpf(ri) - p["Ri"]) / p["Ri"]
+        return _real(body.pressure(u), "ΔP", geometry, p)
