@@ -44,11 +44,15 @@ def test_store_equals_the_library_and_the_ratios_are_bounded(tmp_path):
             np.testing.assert_allclose(one["ri_rec"].values, direct.x, rtol=1e-12)
             np.testing.assert_allclose(one["ri_temp"].values, direct.temporary.x, rtol=1e-12)
             np.testing.assert_allclose(one["recovery"].values, direct.recovery, rtol=1e-10, atol=1e-13)
+            np.testing.assert_allclose(one["recovery_error"].values, direct.recovery_error, rtol=1e-10)
+            np.testing.assert_allclose(one["fixity_error"].values, direct.fixity_error, rtol=1e-10)
     assert float(ds["fixity"].min()) > 0 and float(ds["fixity"].max()) < 1
     assert float(ds["recovery"].min()) == 0.0 and float(ds["recovery"].max()) <= 1.0
     assert float(ds["B_used"]) == float(ds["A_used"])  # B defaults to A, and the store says so
     assert float(ds["sigma0_recovery_used"]) == 300.0 and "T_recovery_used" not in ds.coords
     assert ds["ri_rec"].attrs["units"] == "m" and ds["fixity"].attrs["units"] == "1"
+    assert ds["fixity_error"].attrs["long_name"] == "error estimate of fixity"
+    assert 0 < float(ds["fixity_error"].max()) < 1e-8 and float(ds["recovery_error"].min()) > 0
 
 
 def test_a_program_with_a_swept_stage(tmp_path):

@@ -370,6 +370,8 @@ for _q in (
     # the ratios SMP papers report, for every body (inflation: r = ri, loaded = R̄i, original = Ri)
     Quantity("fixity", "1", "shape fixity (r_temp - r_orig)/(r_loaded - r_orig)", r"$R_f$"),
     Quantity("recovery", "1", "shape recovery (r_temp - r_rec)/(r_temp - r_orig)", r"$R_r$"),
+    Quantity("fixity_error", "1", "error estimate of fixity"),
+    Quantity("recovery_error", "1", "error estimate of recovery"),
 ):
     declare(_q)
 del _q

@@ -12,6 +12,8 @@ the light follows the recovering body), and stores
 ``error_rec``, ``nfev_rec``
 ``fixity``                         (ri_temp − Ri)/(R̄i − Ri), R̄i of the last stage
 ``recovery``                       (ri_temp − ri_rec)/(ri_temp − Ri)
+``fixity_error``,                  their error estimates, propagated from the radii's
+``recovery_error``                 (:attr:`lasmp.inflation.RecoveredRadiusResult.fixity_error`)
 =================================  ==========================================================
 
 with the recovery light's parameters as ``<name>_used`` (``B`` = A, ``sigma0_recovery`` =
@@ -133,6 +135,7 @@ class ShapeMemoryCycle(InflationStudy):
         out = {"ri_temp": t.x, "status": t.status, "error": t.error, "nfev": t.nfev,
                "ri_rec": res.x, "status_rec": res.status, "error_rec": res.error, "nfev_rec": res.nfev,
                "fixity": res.fixity, "recovery": res.recovery,
+               "fixity_error": res.fixity_error, "recovery_error": res.recovery_error,
                **{f"used_{p}": np.asarray(used[p], dtype=float) for p in RECOVERY_PARAMETERS}}
         return {k: np.broadcast_to(v, (n,)) for k, v in out.items()}
 
