@@ -51,3 +51,51 @@ def test_a_temporary_shape_that_is_not_a_strip_is_refused_by_the_recovery():
     with pytest.raises(ValueError, match=r"parameter 'temporary' = \(1\.0, 3000\.0\) is not allowed"):
         reference.recovered_shape(stages=[stage], temporary=(1.0, 3000.0), T_recovery=600.0, B=2e-5, I0_recovery=1000.0,
                                   sigma0_recovery=5000.0, face="front", guess=SOLUTION, dps=30, **p)
+
+
+# --------------------------------------------------------------------------- its units
+
+
+def stiff_limit_curvature(p):
+    """β κ as β = μ2/μ1 → ∞, from the moments A_n = ∫ ξⁿ α dξ of α (2.5) (mpmath, 30 digits).
+
+    The stiff network holds s = λ² at s_j = λ̄² up to s − s_j = u − 2kξ = O(1/β): linearised about
+    it, (F3) read ∫ ξⁿ [(s_j² − 1)/s_j² + 2β α (u − 2kξ)/s_j²] dξ = 0 (n = 0, 1), so
+    k = c (A0/2 − A1)/(2 (A1² − A0 A2)) with c = −(s_j² − 1)/(2β), and κ = k/(H λ̄).
+    """
+    import mpmath as mp
+
+    with mp.workdps(30):
+        lam, H = mp.mpf(p["stretch"]), mp.mpf(p["H"])
+        dose, rate = mp.mpf(p["A"]) * p["I0"] * p["T"], mp.mpf(p["sigma0"]) * H / lam
+        A = [mp.quad(lambda x, n=n: x**n * dose * mp.exp(-rate * x) / (1 + dose * mp.exp(-rate * x)), [0, 1])
+             for n in range(3)]
+        k = -(lam**4 - 1) / 2 * (A[0] / 2 - A[1]) / (2 * (A[1] ** 2 - A[0] * A[2]))
+        return float(k / (H * lam))
+
+
+@pytest.mark.parametrize("scale", [1e-100, 1e100])
+def test_the_reference_does_not_depend_on_the_unit_of_the_moduli(scale):
+    """μ1 and μ2 times one factor leave the strip's shape as it is ((F3) is homogeneous in the moduli).
+
+    mpmath's quadrature stops at an absolute error of 10^-dps: in SI units the integrands at
+    μ1 = 1e-94 Pa were integrated to about 1e-8 of themselves (the curvature 1.5e-10 off), those at
+    μ1 = 1e106 Pa far past their own digits (33 s instead of 2); now in units of (μ1 + μ2) H.
+    """
+    p = dict(DEFAULT_STRIP, mu1=DEFAULT_STRIP["mu1"] * scale, mu2=DEFAULT_STRIP["mu2"] * scale)
+    curvature = reference.temporary_shape(guess=SOLUTION, dps=34, **p)[0]
+    assert abs(float(curvature) / CURVATURE - 1) < 1e-15
+
+
+def test_the_reference_converges_for_a_stiff_network_from_the_fast_solvers_guess():
+    """μ2/μ1 = 1e20: in units of μ1 H the gradient's terms (~1e20) had to cancel to 10^(5 − dps), 20 digits
+    past what the quadrature kept, and Newton from the fast solver's guess did not converge (at dps 54, in
+    22 s); in units of (μ1 + μ2) H it does, to the stiff limit β κ → 1145.0061567228 1/m (corrections O(1/β))."""
+    from lasmp.strip import temporary_shape_result
+
+    p = dict(DEFAULT_STRIP, mu1=1.0, mu2=1e20)
+    fast = temporary_shape_result(**p)
+    curvature = float(reference.temporary_shape(guess=(float(fast.stretch_front), float(fast.angle_per_length)),
+                                                dps=54, **p)[0])
+    assert abs(curvature * 1e20 / stiff_limit_curvature(p) - 1) < 1e-14
+    assert abs(float(fast.curvature) - curvature) <= float(fast.error)

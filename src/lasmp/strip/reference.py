@@ -133,6 +133,7 @@ def _derivatives(lam0, kappa, p, networks, splits):
     ∂λ/∂κ = −X/λ, ∂²λ/∂λ0² = 1/λ − λ0²/λ³, ∂²λ/∂λ0∂κ = λ0 X/λ³, ∂²λ/∂κ² = −X²/λ³.
     """
     H, mu1, mu2 = p["H"], p["mu1"], p["mu2"]
+    unit_modulus = _unit(p) / H
     r0 = lam0 / abs(kappa)
     pts = sorted({mp.mpf(0), H, *splits, *_pole_splits(lam0, kappa, H)})
 
@@ -144,16 +145,37 @@ def _derivatives(lam0, kappa, p, networks, splits):
             W2 += mu2 * a * (1 / lam**2 + 3 * lam**2 / L**4)
         return L, W1, W2
 
-    def integral(term):  # Gauss–Legendre on the analytic pieces (3× faster than tanh–sinh), tanh–sinh if unsure
-        f = lambda X: term(X, *parts(X))  # noqa: E731
-        value, error = mp.quad(f, pts, method="gauss-legendre", error=True)
-        return value if error <= mp.mpf(10) ** (8 - mp.mp.dps) * (abs(value) + H * p["mu1"]) else mp.quad(f, pts)
+    unit = [X / H for X in pts]  # the splits in ξ = X/H
 
-    grad = [integral(lambda X, L, W1, W2: W1 * lam0 / L), integral(lambda X, L, W1, W2: -W1 * X / L)]
-    haa = integral(lambda X, L, W1, W2: W2 * (lam0 / L) ** 2 + W1 * (1 / L - lam0**2 / L**3))
-    hak = integral(lambda X, L, W1, W2: -W2 * lam0 * X / L**2 + W1 * lam0 * X / L**3)
-    hkk = integral(lambda X, L, W1, W2: W2 * (X / L) ** 2 - W1 * X**2 / L**3)
+    def integral(term, n):  # Gauss–Legendre on the analytic pieces (3× faster than tanh–sinh), tanh–sinh if unsure
+        # ∫ term dX = μ H^(n+1) ∫ term/(μ H^n) dξ, ξ = X/H, μ = μ1 + μ2 (:func:`_unit`), n the power of X in the term:
+        # mpmath's quadrature stops at an *absolute* error of 10^-dps, so in SI units an integrand of 1e-100
+        # (μ1 = 1e-139 Pa) was integrated to 1e-8 of itself (tanh–sinh: 5e-11) and the curvature came out 1.5e-7 off,
+        # while one of 1e200 (μ1 = 1e200 Pa) was refined far past its own digits
+        scale = unit_modulus * H**n
+        f = lambda xi: term(H * xi, *parts(H * xi)) / scale  # noqa: E731
+        value, error = mp.quad(f, unit, method="gauss-legendre", error=True)
+        return H * scale * (value if error <= mp.mpf(10) ** (8 - mp.mp.dps) * (abs(value) + 1) else mp.quad(f, unit))
+
+    grad = [integral(lambda X, L, W1, W2: W1 * lam0 / L, 0), integral(lambda X, L, W1, W2: -W1 * X / L, 1)]
+    haa = integral(lambda X, L, W1, W2: W2 * (lam0 / L) ** 2 + W1 * (1 / L - lam0**2 / L**3), 0)
+    hak = integral(lambda X, L, W1, W2: -W2 * lam0 * X / L**2 + W1 * lam0 * X / L**3, 1)
+    hkk = integral(lambda X, L, W1, W2: W2 * (X / L) ** 2 - W1 * X**2 / L**3, 2)
     return grad, [[haa, hak], [hak, hkk]]
+
+
+def _unit(p):
+    """(μ1 + μ2) H: the unit of Π's gradient (per unit κ H) and of its integrals, the strip's largest stiffness.
+
+    In units of μ1 H a network μ2 = 1e20 μ1 gave a Hessian of 1e20 and a gradient whose terms
+    cancel from 1e20 to 0: the test 10^(5 − dps) on it asked for 20 digits more than the quadrature
+    kept, and Newton from the fast solver's guess did not converge (dps 54, after 22 s).  In units
+    of (μ1 + μ2) H the Hessian is of order 1 (where the networks are comparable or the light-made one
+    is the stiffer; μ2 ≪ μ1 leaves it μ1 H), so the test bounds the error of (λ0, κH) by about
+    10^(5 − dps) absolute, whatever μ1 and μ2: a curvature with κH ≪ 1 needs dps ≳ 30 − log10 |κH|
+    for 25 digits of its own (and a network near its rest, λ/λ_j − 1 ~ 1/β, about log10 β more).
+    """
+    return (p["mu1"] + p["mu2"]) * p["H"]
 
 
 def _stationary(p, networks, splits, guess, dps):
@@ -168,7 +190,7 @@ def _stationary(p, networks, splits, guess, dps):
     """
     H = p["H"]
     lam0_g, kappa_g = _check_flexure("guess", guess, H)
-    scale = p["mu1"] * H
+    scale = _unit(p)
     cache = {}
     count = [0]
 
