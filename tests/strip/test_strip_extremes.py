@@ -11,11 +11,14 @@ that estimate is within the tolerance:
   sums evaluated exactly (mpmath) from the same floating inputs.
 """
 
+import warnings
+
 import mpmath as mp
 import numpy as np
 import pytest
+from test_strip_reference import stiff_limit_curvature
 
-from lasmp.strip import reference, temporary_shape_result
+from lasmp.strip import recovered_shape_result, reference, temporary_shape_result
 
 BASE = dict(stretch=1.5, H=1e-3, I0=1000.0, sigma0=5000.0, A=2e-5, T=600.0, mu1=1e6, mu2=5e6)
 
@@ -99,8 +102,11 @@ ROUNDING_CASES = [BASE, dict(BASE, mu1=0.1), dict(BASE, mu2=1e13, stretch=3.0), 
                   dict(BASE, stretch=0.7, sigma0=1e6, H=1e-2)]
 
 
-def exact_sums(e, k, xi, w, moduli, stretch):
-    """g1, g2 of (F3) in 40 digits from the same floating nodes, weights, moduli and stretch (s_j = λ̄² exactly)."""
+def exact_sums(e, k, xi, w, moduli, stretch, original=1.0):
+    """g1, g2 of (F3) in 40 digits from the same floating nodes, weights, moduli and stretch (s_j = λ̄² exactly).
+
+    ``original``: the original network's modulus in the solver's unit (μ1/μ2 at a stiff point, else 1).
+    """
     with mp.workdps(40):
         e, k, sj = mp.mpf(e), mp.mpf(k), mp.mpf(stretch) ** 2
         g1 = g2 = mp.mpf(0)
@@ -108,7 +114,7 @@ def exact_sums(e, k, xi, w, moduli, stretch):
             if wt == 0:
                 continue
             s = 1 + e - 2 * k * mp.mpf(x)
-            tau = (s * s - 1) / s**2 + mp.mpf(b) * (s * s - sj * sj) / (sj * s**2)
+            tau = mp.mpf(original) * (s * s - 1) / s**2 + mp.mpf(b) * (s * s - sj * sj) / (sj * s**2)
             g1 += mp.mpf(wt) * tau
             g2 += mp.mpf(wt) * mp.mpf(x) * tau
         return g1, g2
@@ -126,10 +132,45 @@ def test_rounding_bound_bounds_the_rounding_of_the_step(p):
     prob, idx = set_up(p), np.arange(1)
     breaks = np.concatenate([prob.breakpoints(idx, 1e-10), quadrature.pole_breakpoints(e, k)], axis=1)
     rule = newton.Rule.build(prob, idx, breaks, quadrature.nodes_for_rtol(1e-10) + 2)
-    g1, g2 = exact_sums(e[0], k[0], rule.xi[0], rule.w[0], rule.nets.moduli[0][0], p["stretch"])
+    g1, g2 = exact_sums(e[0], k[0], rule.xi[0], rule.w[0], rule.nets.moduli[0][0], p["stretch"],
+                        float(np.reshape(rule.nets.original, (-1,))[0]))
     for mode in (True, "exact", "full"):
         S = rule.sums(e, k, noise=mode)
         det = S.h0[0] * S.h2[0] - S.h1[0] ** 2
         d1, d2 = float(S.g1[0] - g1), float(S.g2[0] - g2)
         de, dk = (S.h1[0] * d2 - S.h2[0] * d1) / (2 * det), (S.h0[0] * d2 - S.h1[0] * d1) / (4 * det)
         assert abs(de) <= S.noise_e[0] and abs(dk) <= S.noise_k[0], mode
+
+
+# --------------------------------------------------------------------------- beyond the doubles' μ2/μ1
+
+
+@pytest.mark.parametrize("mu1, mu2", [(1.0, 1e200), (1e-8, 1e300), (1e-50, 1e200)])
+def test_a_network_up_to_1e308_times_stiffer_has_the_stiff_limits_curvature(mu1, mu2):
+    """In units of μ1 the Hessian of μ2/μ1 = 1e200 was ~1e200 and its determinant overflowed (status −3 with
+    overflow warnings); in units of μ2 (lasmp.strip.problem.Problem.weights) the curvature is β⁻¹ times the
+    stiff limit's, to rounding, and the mid-surface stretch λ̄ within its estimate, in every mode and with
+    a recovery, without a warning."""
+
+    p = dict(BASE, mu1=mu1, mu2=mu2)
+    beta = mu2 / mu1
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        res = temporary_shape_result(**p)
+        flat = temporary_shape_result(**dict(p, sigma0=0.0), mode="uniaxial")
+        rec = recovered_shape_result(**p, T_recovery=300.0)
+    exact = stiff_limit_curvature(p) / beta
+    assert res.status == 0 and rec.status == 0
+    assert abs(float(res.curvature) / exact - 1) < 1e-13
+    assert abs(float(res.curvature) - exact) <= float(res.error)
+    assert abs(float(res.stretch_mid) - 1.5) <= float(res.stretch_error)
+    assert float(flat.stretch_mid) == pytest.approx(1.5, rel=1e-15, abs=0)  # λ³ = (b_1 + α λ̄)/(b_1 + α/λ̄²)
+    assert np.isfinite(float(rec.curvature)) and abs(float(rec.curvature)) < 1e-100 and np.isfinite(float(rec.error))
+
+
+def test_a_network_beyond_the_doubles_stiffer_leaves_the_light_made_networks_alone():
+    """μ2/μ1 = 1e600 (μ2/μ1 itself overflows): the original network's weight μ1/μ2 is 0 in the doubles, and the
+    strip is the light-made network's alone, flat at λ̄ (its curvature ~1e-597 1/m is below the doubles)."""
+    res = temporary_shape_result(**dict(BASE, mu1=1e-300, mu2=1e300))
+    assert res.status == 0 and res.curvature == 0.0 and 0.0 < float(res.error) < 1e-20
+    assert abs(float(res.stretch_mid) - 1.5) <= float(res.stretch_error)

@@ -253,7 +253,8 @@ def uniaxial(prob: Problem, rtol: float) -> StripShapeResult:
                 "with a free width and a graded α has no exact solution (its width would curl too), so it is not "
                 "approximated; allowed: mode 'plane_strain', or a uniform α in mode 'uniaxial' (attenuation "
                 "'none', photochemistry 'uniform' or 'saturated', sigma0 = 0)")
-    lam = flexure.uniaxial_stretch([np.broadcast_to(b, xi.shape)[:, 0] for b, _ in networks], [np.broadcast_to(s, (N, 1))[:, 0] for _, s in networks])
+    lam = flexure.uniaxial_stretch([np.broadcast_to(b, xi.shape)[:, 0] for b, _ in networks],
+                                   [np.broadcast_to(s, (N, 1))[:, 0] for _, s in networks], prob.weights(every)[0])
     zero = np.zeros(N)
     shape = flexure.Shape(curvature=zero, angle_per_length=zero, stretch_mid=lam, stretch_front=lam, stretch_back=lam,
                           thickness=prob.p["H"] / np.sqrt(lam))

@@ -77,6 +77,12 @@ and where a strong network nearly balances the original one.  Per unit μ1 H:
     g1 = ∫ τ dξ,  g2 = ∫ ξ τ dξ  (F3: g1 = E_a/(μ1 H), g2 = E_κ/(μ1 H²)),
     Hessian of Π/(μ1 H) in (e, k): [[h0, −2h1], [−2h1, 4h2]],  h_n = ∫ ξⁿ c dξ.
 
+Units: (F3) and Π are homogeneous of degree one in the moduli, so they may be divided by any
+one modulus M per point without changing (e, k) or Newton's steps: M = μ1 (b_1 = 1, the forms
+above) but where μ2 > 100 μ1, there M = μ2 and the original network's modulus is b_1 = μ1/μ2
+(:attr:`Networks.original`; :meth:`lasmp.strip.problem.Problem.weights`): in units of μ1 the
+Hessian of a network μ2 = 1e200 μ1 was ~1e200 and its determinant overflowed.
+
 Where a light-made network is far stiffer than the original one (μ2/μ1 > 100, :attr:`Networks.stiff`)
 its strain s − s_j is formed as (e − r_j) − 2kξ, not (s − 1) − r_j: s − 1 is rounded to ε/2 of
 itself, and b_j ~ 1e7 would make that error 1e7 times the network's share, whose balance with
@@ -160,20 +166,26 @@ class Networks:
         Points whose light-made networks are far stiffer than the original one (μ2/μ1 above
         :data:`lasmp.strip.quadrature.STIFF_COVERED`): their strains s − s_j are formed from e
         (:meth:`strains`).
+    original : float or ndarray, shape (N, 1)
+        b_1 = μ1/M, the original network's modulus in the unit M of each point
+        (:meth:`lasmp.strip.problem.Problem.weights`): 1 (M = μ1) but at the stiff points, where
+        M = μ2 and b_1 = μ1/μ2 < 1e-2.  Every sum below is then per unit M H instead of μ1 H.
     """
 
     moduli: list
     rests: list
     squares: list
     stiff: np.ndarray
+    original: np.ndarray | float = 1.0
 
     def __getitem__(self, rows) -> Networks:
+        original = self.original[rows] if np.ndim(self.original) else self.original
         return Networks([b[rows] for b in self.moduli], [r[rows] for r in self.rests],
-                        [q[rows] for q in self.squares], self.stiff[rows])
+                        [q[rows] for q in self.squares], self.stiff[rows], original)
 
     def stiffness(self):
-        """1 + Σ b_j s_j: the numerator of ∂²W/∂s² = (1 + Σ b_j s_j)/s³ (per μ1)."""
-        out = 1.0
+        """b_1 + Σ b_j s_j: the numerator of ∂²W/∂s² = (b_1 + Σ b_j s_j)/s³ (per M)."""
+        out = self.original
         for b, q in zip(self.moduli, self.squares):
             out = out + b * q
         return out
@@ -249,7 +261,7 @@ def _sums(e, k, xi, w, nets: Networks, noise=False) -> Sums:
     d = e[:, None] - p  # s − 1, exact near the original strip (F1)
     s = 1.0 + d
     inv2 = 1.0 / (s * s)
-    original = d * (s + 1.0) * inv2  # (s² − 1)/s²: the original network's f/(μ1 s) (F2)
+    original = nets.original * (d * (s + 1.0) * inv2)  # b_1 (s² − 1)/s²: the original network's f/(M s) (F2)
     strains = nets.strains(e, p, d)
     light, size = nets.shares(d, inv2, strains)
     tau = original + light
@@ -355,7 +367,8 @@ def rounding_bound(S: Sums, e, k, xi, w, wx, nets: Networks, size, **_):
     s0, sH = 1.0 + e, 1.0 + e - 2.0 * k
     dmax, ak = np.maximum(np.abs(e), np.abs(sH - 1.0)), np.abs(k)
     inv2 = 1.0 / np.minimum(s0, sH) ** 2
-    t1 = np.maximum(np.abs(1.0 - 1.0 / s0**2), np.abs(1.0 - 1.0 / sH**2))  # |τ_1| at most
+    t1 = np.maximum(np.abs(1.0 - 1.0 / s0**2), np.abs(1.0 - 1.0 / sH**2))  # |τ_1| at most (per unit b_1)
+    t1 = t1 * np.reshape(nets.original, (-1,)) if np.ndim(nets.original) else t1 * nets.original
     shares = ALPHA_ULPS + 13.5 + 0.5 * (len(nets.moduli) - 1) + 0.5 * n
     x1 = (dmax * S.h0 + 4.0 * ak * S.h1) + shares * np.einsum("ij,ij->i", w, size) + (5.0 + 0.5 * n) * t1
     x2 = (dmax * S.h1 + 4.0 * ak * S.h2) + shares * np.einsum("ij,ij->i", wx, size) + (5.0 + 0.5 * n) * t1 * 0.5
@@ -416,7 +429,7 @@ def rounding(S: Sums, e, k, xi, w, wx, nets: Networks, p, d, s, inv2, original, 
     h0, h1, h2 = S.h0[:, None], S.h1[:, None], S.h2[:, None]
     det = 2.0 * (h0 * h2 - h1 * h1)  # the step is (φe, φk) = ((h1 ξ − h2), (h0 ξ − h1)/2)/det per unit w δτ
     stiff = nets.stiff.any()
-    shift = 2.0 * inv2 / s  # ∂τ/∂d at fixed strains
+    shift = nets.original * (2.0 * inv2 / s)  # ∂τ/∂d at fixed strains
     per_node = (3.5 + 0.5 * np.sqrt(np.count_nonzero(w > 0, axis=1)))[:, None] * np.abs(tau) + 1.5 * np.abs(original)
     data_e, data_k = np.zeros_like(h0), np.zeros_like(h0)
     for b, r, q, a in zip(nets.moduli, nets.rests, nets.squares, strains):
@@ -452,11 +465,11 @@ def rounding(S: Sums, e, k, xi, w, wx, nets: Networks, p, d, s, inv2, original, 
 
 
 def energy(e, k, xi, w, nets: Networks) -> np.ndarray:
-    """Π/(μ1 H) = ∫ [(s − 1)²/(2s) + Σ_j b_j (s − s_j)²/(2 s s_j)] dξ, per point (for the line search)."""
+    """Π/(M H) = ∫ [b_1 (s − 1)²/(2s) + Σ_j b_j (s − s_j)²/(2 s s_j)] dξ, per point (for the line search)."""
     def part(b):
         d = e[b, None] - 2.0 * k[b, None] * xi[b]
         s = 1.0 + d
-        return np.einsum("ij,ij->i", w[b], 0.5 * d * d / s + nets[b].energy(d, s))
+        return np.einsum("ij,ij->i", w[b], nets[b].original * (0.5 * d * d / s) + nets[b].energy(d, s))
 
     return np.concatenate([part(b) for b in _blocks(e.size)])
 
@@ -464,17 +477,18 @@ def energy(e, k, xi, w, nets: Networks) -> np.ndarray:
 # --------------------------------------------------------------------------- closed forms
 
 
-def flat_extension(moduli, rests, squares=None) -> np.ndarray:
-    """e = λ² − 1 of the flat strip with uniform networks (κ = 0): λ⁴ = (1 + Σ b_j s_j)/(1 + Σ b_j/s_j).
+def flat_extension(moduli, rests, squares=None, original=1.0) -> np.ndarray:
+    """e = λ² − 1 of the flat strip with uniform networks (κ = 0): λ⁴ = (b_1 + Σ b_j s_j)/(b_1 + Σ b_j/s_j).
 
     ``moduli``, ``rests``: sequences over the light-made networks of b_j and r_j = s_j − 1
-    (arrays of one shape); ``squares``: their s_j (:class:`Networks`; default 1 + r_j).  Written
-    as e = q/(√(1 + q) + 1) with q = λ⁴ − 1 = Σ b_j r_j (s_j + 1)/s_j / (1 + Σ b_j/s_j), without
+    (arrays of one shape); ``squares``: their s_j (:class:`Networks`; default 1 + r_j);
+    ``original``: the original network's b_1 (:attr:`Networks.original`; 1 in units of μ1).  Written
+    as e = q/(√(1 + q) + 1) with q = λ⁴ − 1 = Σ b_j r_j (s_j + 1)/s_j / (b_1 + Σ b_j/s_j), without
     cancellation where the light-made networks are weak or near the original's rest (e ≈ q/2 → 0);
     where λ⁴ < 1e-3, 1 + q would keep only q's absolute ε (λ̄ = 1e-6 makes λ⁴ ~ 1e-13), so λ⁴ is
     taken from its own quotient there.
     """
-    num, den, top = 0.0, 1.0, 1.0
+    num, den, top = 0.0, original, original
     squares = [None] * len(rests) if squares is None else squares
     for b, r, sq in zip(moduli, rests, squares):
         b, r = np.asarray(b, dtype=float), np.asarray(r, dtype=float)
@@ -485,15 +499,15 @@ def flat_extension(moduli, rests, squares=None) -> np.ndarray:
     return q / (np.sqrt(quartic) + 1.0)
 
 
-def uniaxial_stretch(mu_over_mu1, rest) -> np.ndarray:
+def uniaxial_stretch(mu_over_mu1, rest, original=1.0) -> np.ndarray:
     """Length stretch λ of a free-width strip with uniform networks: λ³ = Σ μ_j λ_j / Σ μ_j λ_j⁻².
 
-    ``mu_over_mu1``, ``rest``: sequences over the light-made networks of μ_j/μ1 and λ_j (the
-    original network, 1 and 1, is added here).  For one network of α μ2 at λ̄:
-    λ³ = (μ1 + μ2 α λ̄)/(μ1 + μ2 α/λ̄²).
+    ``mu_over_mu1``, ``rest``: sequences over the light-made networks of μ_j/M and λ_j (the
+    original network, ``original`` = μ1/M and 1, is added here; M = μ1 by default).  For one
+    network of α μ2 at λ̄: λ³ = (μ1 + μ2 α λ̄)/(μ1 + μ2 α/λ̄²).
     """
-    num = 1.0 + sum(np.asarray(m, dtype=float) * lam for m, lam in zip(mu_over_mu1, rest))
-    den = 1.0 + sum(np.asarray(m, dtype=float) / lam**2 for m, lam in zip(mu_over_mu1, rest))
+    num = original + sum(np.asarray(m, dtype=float) * lam for m, lam in zip(mu_over_mu1, rest))
+    den = original + sum(np.asarray(m, dtype=float) / lam**2 for m, lam in zip(mu_over_mu1, rest))
     return np.cbrt(num / den)
 
 

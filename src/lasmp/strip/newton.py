@@ -110,8 +110,10 @@ class Rule:
         """e of the flat strip with each point's networks at its first node (``mean``: their means)."""
         w = self.w[rows]
         moduli = [(w * b[rows]).sum(axis=1) if mean else b[rows, 0] for b in self.nets.moduli]  # the weights sum to 1
+        original = self.nets.original
+        original = original[rows, 0] if np.ndim(original) else original
         return flexure.flat_extension(moduli, [r[rows, 0] for r in self.nets.rests],
-                                      [q[rows, 0] for q in self.nets.squares])
+                                      [q[rows, 0] for q in self.nets.squares], original)
 
     @property
     def neval(self) -> np.ndarray:
@@ -201,8 +203,12 @@ def _step_length(rule, act, e, k, de, dk, S, energy):
         limH = np.where(de - 2 * dk < 0, (1.0 - TO_BOUNDARY) * sH / -(de - 2 * dk), np.inf)
     tau = np.minimum(1.0, np.minimum(lim0, limH))
     decrement = S.decrement(de, dk)
-    # near the solution the energy changes by less than its rounding: the step is taken as it is
-    check = np.flatnonzero(decrement > 1e-10 * (1.0 + np.abs(S.g1)))
+    # near the solution the energy changes by less than its rounding: the step is taken as it is (the 1 of units of
+    # μ1 is the original network's modulus b_1, μ1/μ2 in units of a stiff network's: Networks.original)
+    original = rule.nets.original
+    original = original[act, 0] if np.ndim(original) else original
+    small = 1e-10 * (original + np.abs(S.g1))
+    check = np.flatnonzero(decrement > small)
     if check.size:
         rows = act[check]
         stale = np.isnan(energy[rows])
@@ -216,7 +222,7 @@ def _step_length(rule, act, e, k, de, dk, S, energy):
         energy[rows[ok]] = trial[ok]
         tau[check[~ok]] *= 0.5
         check = check[~ok]
-    energy[act[decrement <= 1e-10 * (1.0 + np.abs(S.g1))]] = np.nan  # moved without a check: stale
+    energy[act[decrement <= small]] = np.nan  # moved without a check: stale
     return tau
 
 
@@ -383,4 +389,6 @@ def _replace(rule: Rule, sub: Rule, rows) -> None:
     rule.nets = flexure.Networks([put(a, b, 0.0) for a, b in zip(rule.nets.moduli, sub.nets.moduli)],
                                  [put(a, b, 0.0) for a, b in zip(rule.nets.rests, sub.nets.rests)],
                                  [put(a, b, 1.0) for a, b in zip(rule.nets.squares, sub.nets.squares)],
-                                 put(rule.nets.stiff, sub.nets.stiff, False))
+                                 put(rule.nets.stiff, sub.nets.stiff, False),
+                                 put(np.broadcast_to(rule.nets.original, rule.nets.stiff.shape),
+                                     np.broadcast_to(sub.nets.original, sub.nets.stiff.shape), 1.0))

@@ -219,13 +219,32 @@ class Problem:
             out = out * cleavage.left(xi, idx)
         return out
 
+    def weights(self, idx):
+        """The moduli μ1/M and μ2/M [-] in the unit M of the points ``idx``: μ1, or μ2 where μ2 > STIFF_COVERED μ1.
+
+        The equations (F3) and the energy are homogeneous of degree one in the moduli, so dividing
+        every μ_j by one modulus M per point changes neither their solution (e, k) nor Newton's
+        steps (H⁻¹ g), nor any bound relative to the sums: in units of μ1 (M = μ1, the weights 1 and
+        β = μ2/μ1 — the numbers the solver always had) a stiff light-made network made the Hessian
+        ~β and its determinant ~β², which overflowed from β ≈ 1e154 on (status −3, with overflow
+        warnings, from μ2/μ1 = 1e200; β itself overflows beyond 1.8e308 μ1).  In units of μ2
+        (M = μ2 at the stiff points, :data:`lasmp.strip.quadrature.STIFF_COVERED`) the light-made
+        networks' weight is 1 and the original network's 1/β ∈ [0, 1e-2): nothing exceeds the
+        networks' own stretches.  Where 1/β is below the doubles (μ2/μ1 > 1e308) it is 0 and the
+        original network does not enter: the strip is the light-made networks' alone.
+        """
+        mu1, mu2 = self.p["mu1"][idx], self.p["mu2"][idx]
+        stiff = mu2 > quadrature.STIFF_COVERED * mu1
+        unit = np.where(stiff, mu2, mu1)
+        return np.where(stiff, mu1 / unit, 1.0), np.where(stiff, 1.0, mu2 / unit)
+
     def networks(self, xi, idx):
-        """[(μ_j/μ1, λ_j)] of the light-made networks at ξ (nodes of the points ``idx``)."""
-        beta = self.p["mu2"][idx] / self.p["mu1"][idx]
+        """[(μ_j/M, λ_j)] of the light-made networks at ξ (nodes of the points ``idx``; M of :meth:`weights`)."""
+        beta = self.weights(idx)[1]
         return [(beta * a, stage.p["stretch"][idx]) for a, stage in zip(self.extents(xi, idx), self.stages)]
 
     def fields(self, xi, idx) -> flexure.Networks:
-        """The light-made networks at ξ as the solver takes them: b_j = μ_j/μ1, r_j = λ_j² − 1 and s_j = λ_j²."""
+        """The networks at ξ as the solver takes them: b_j = μ_j/M, r_j = λ_j² − 1, s_j = λ_j², the original's μ1/M."""
         shape = np.shape(xi)
         moduli, rests, squares = [], [], []
         for beta, lam in self.networks(xi, idx):
@@ -233,12 +252,14 @@ class Problem:
             rest = np.broadcast_to((lam - 1.0) * (lam + 1.0), shape[:1] + (1,))  # λ² − 1
             rests.append(rest)
             squares.append(flexure.rest_squares(np.broadcast_to(lam, rest.shape), rest))  # λ² itself
-        stiff = (self.p["mu2"][idx] / self.p["mu1"][idx] > quadrature.STIFF_COVERED).reshape(shape[:1] + (1,))
-        return flexure.Networks(moduli, rests, squares, stiff)
+        column = shape[:1] + (1,)
+        stiff = (self.p["mu2"][idx] > quadrature.STIFF_COVERED * self.p["mu1"][idx]).reshape(column)
+        original = np.broadcast_to(self.weights(idx)[0], np.shape(idx)).reshape(column)
+        return flexure.Networks(moduli, rests, squares, stiff, np.ascontiguousarray(original, dtype=float))
 
     def margin(self, idx) -> np.ndarray:
         """How much further the layers' cut-offs go for a stiff light-made network (:func:`lasmp.strip.quadrature.stiff_margin`)."""
-        return quadrature.stiff_margin(self.p["mu2"][idx] / self.p["mu1"][idx])
+        return quadrature.stiff_margin(self.p["mu2"][idx], self.p["mu1"][idx])
 
     def breakpoints(self, idx, rtol: float) -> np.ndarray:
         """Panel ends in ξ of every stage's boundary layers, one row per point of ``idx`` (placed for ``rtol``)."""

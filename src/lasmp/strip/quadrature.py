@@ -53,16 +53,20 @@ MIN_POLE_DISTANCE = 1e-9
 STIFF_COVERED = 100.0
 
 
-def stiff_margin(ratio) -> np.ndarray:
-    """How much further (in units of 1/σ0) a layer's cut-off goes for a network ``ratio`` = μ2/μ1 times the original's.
+def stiff_margin(mu2, mu1=1.0) -> np.ndarray:
+    """How much further (in units of 1/σ0) a layer's cut-off goes for a network μ2 against the original's μ1.
 
     The cut-off bounds what α past it adds by e^{−L} of ∫ α (:func:`tail_fraction`), assuming the
     rest of the integrand no larger there than in the layer.  A network far stiffer than the
     original one is held near its rest in the layer, its share per unit α there ~μ1/μ2 of what it
     is at the strain of the strip beyond: at μ2/μ1 = 1e7 the tail moved the curvature by 1e-11
-    relative at rtol = 1e-10, against an estimate of 2e-12.  So ln(max(1, ratio/STIFF_COVERED)).
+    relative at rtol = 1e-10, against an estimate of 2e-12.  So ln(max(1, (μ2/μ1)/STIFF_COVERED)),
+    formed from the logarithms (μ2/μ1 itself overflows beyond 1.8e308; μ2 = 0: no margin).
     """
-    return np.log(np.maximum(1.0, np.asarray(ratio, dtype=float) / STIFF_COVERED))
+    mu2, mu1 = np.asarray(mu2, dtype=float), np.asarray(mu1, dtype=float)
+    with np.errstate(divide="ignore"):
+        log_ratio = np.log(np.where(mu2 > 0, mu2, 1.0)) - np.log(mu1)
+    return np.where(mu2 > 0, np.maximum(0.0, log_ratio - np.log(STIFF_COVERED)), 0.0)
 
 
 def layer_breakpoints(rate, centres, face: int = 0, rtol: float = 1e-10, margin=0.0) -> np.ndarray:
