@@ -247,3 +247,16 @@ def test_a_value_that_is_not_finite_is_never_kept(monkeypatch):
     assert res.status.tolist() == [0, -3, 0]
     assert np.isnan(res.error[1]) and np.isnan(res.stretch_error[1])
     assert np.all(np.isfinite(res.error[[0, 2]]))
+
+
+def test_a_graded_alpha_that_rounds_to_uniform_has_its_curvature_within_the_estimate():
+    """A I0 T = 1.2e28: α = 1 − 1/(1 + d e^{−x}) is 1 in the doubles at every node, so the networks look uniform
+    and the strip comes out flat (κ = 0, stage 1), but α is graded by ~1e-28 and the curvature is 3.07e-30 1/m
+    (mpmath).  The estimate was 0; now it is the bound on what rounding of α moves κ by, and it holds it."""
+    from lasmp.strip import reference
+
+    p = {**DEFAULTS, "A": 1e27}
+    res = temporary_shape_result(**p)
+    assert res.status == 0 and res.curvature == 0.0 and res.nit == 0  # the closed form of stage 1
+    curvature = float(reference.temporary_shape(guess=(float(res.stretch_front), 1e-20), dps=70, **p)[0])
+    assert 1e-31 < curvature <= float(res.error) < 1e-11

@@ -4,7 +4,10 @@ Stages, each taking over the points the one before left (every point keeps its o
 
 1. *Uniform networks* (α the same at every node: no light, σ0 = 0, T = 0, μ2 = 0, a law that
    does not read the light): the flat strip in closed form, κ = 0 exactly
-   (:func:`lasmp.strip.flexure.flat_extension`).
+   (:func:`lasmp.strip.flexure.flat_extension`).  α the same double at every node may also be a
+   graded α rounded (saturated at A I0 T ≳ 1e17, or σ0 H/λ̄ ≲ 1e-16), whose curvature is not 0
+   but below what rounding of α can move κ by: the bound on that
+   (:func:`lasmp.strip.flexure.rounding` at the flat strip) is κ's error estimate here.
 2. *Newton on the layer panels*: the rule of the boundary layers alone
    (:func:`lasmp.strip.quadrature.layer_breakpoints`), from the flat strip of the mean
    networks (κ = 0): :func:`newton`.
@@ -349,6 +352,12 @@ def solve(prob, rtol: float, maxiter: int | None = None) -> StripShapeResult:
     # s0 = 1 + e ≪ 1 (λ̄ ≪ 1) that is more than the tolerance of s0 (e keeps s0 to ε/2 absolute only)
     err_e[uniform] = 12 * flexure.EPS * np.abs(e[uniform])
     status[uniform & (err_e > 10 * rtol * (1.0 + e))] = -5
+    # κ = 0 is exact where α is uniform, but α the same double at every node may be a graded α rounded (saturated,
+    # A I0 T ≳ 1e17, or σ0 H/λ̄ ≲ 1e-16): its curvature is then below what rounding of α can move κ by, and the bound
+    # on that (flexure.rounding at the flat strip) is its error (it was 0, against curvatures of ~1e-16/H and below)
+    flat = np.flatnonzero(uniform)
+    if flat.size:
+        err_k[flat] = first.take(flat).sums(e[flat], np.zeros(flat.size), noise="full").noise_k
     graded = np.flatnonzero(~uniform)
     if graded.size:
         g = _Graded(prob, first.take(graded), rtol, n, maxiter)  # stage 2
