@@ -4,7 +4,10 @@ Stages, each taking over the points the one before left (every point keeps its o
 
 1. *Uniform networks* (α the same at every node: no light, σ0 = 0, T = 0, μ2 = 0, a law that
    does not read the light): the flat strip in closed form, κ = 0 exactly
-   (:func:`lasmp.strip.flexure.flat_extension`).
+   (:func:`lasmp.strip.flexure.flat_extension`).  α the same double at every node may also be a
+   graded α rounded (saturated at A I0 T ≳ 1e17, or σ0 H/λ̄ ≲ 1e-16), whose curvature is not 0
+   but below what rounding of α can move κ by: the bound on that
+   (:func:`lasmp.strip.flexure.rounding` at the flat strip) is κ's error estimate here.
 2. *Newton on the layer panels*: the rule of the boundary layers alone
    (:func:`lasmp.strip.quadrature.layer_breakpoints`), from the flat strip of the mean
    networks (κ = 0): :func:`newton`.
@@ -110,8 +113,10 @@ class Rule:
         """e of the flat strip with each point's networks at its first node (``mean``: their means)."""
         w = self.w[rows]
         moduli = [(w * b[rows]).sum(axis=1) if mean else b[rows, 0] for b in self.nets.moduli]  # the weights sum to 1
+        original = self.nets.original
+        original = original[rows, 0] if np.ndim(original) else original
         return flexure.flat_extension(moduli, [r[rows, 0] for r in self.nets.rests],
-                                      [q[rows, 0] for q in self.nets.squares])
+                                      [q[rows, 0] for q in self.nets.squares], original)
 
     @property
     def neval(self) -> np.ndarray:
@@ -201,8 +206,12 @@ def _step_length(rule, act, e, k, de, dk, S, energy):
         limH = np.where(de - 2 * dk < 0, (1.0 - TO_BOUNDARY) * sH / -(de - 2 * dk), np.inf)
     tau = np.minimum(1.0, np.minimum(lim0, limH))
     decrement = S.decrement(de, dk)
-    # near the solution the energy changes by less than its rounding: the step is taken as it is
-    check = np.flatnonzero(decrement > 1e-10 * (1.0 + np.abs(S.g1)))
+    # near the solution the energy changes by less than its rounding: the step is taken as it is (the 1 of units of
+    # μ1 is the original network's modulus b_1, μ1/μ2 in units of a stiff network's: Networks.original)
+    original = rule.nets.original
+    original = original[act, 0] if np.ndim(original) else original
+    small = 1e-10 * (original + np.abs(S.g1))
+    check = np.flatnonzero(decrement > small)
     if check.size:
         rows = act[check]
         stale = np.isnan(energy[rows])
@@ -216,7 +225,7 @@ def _step_length(rule, act, e, k, de, dk, S, energy):
         energy[rows[ok]] = trial[ok]
         tau[check[~ok]] *= 0.5
         check = check[~ok]
-    energy[act[decrement <= 1e-10 * (1.0 + np.abs(S.g1))]] = np.nan  # moved without a check: stale
+    energy[act[decrement <= small]] = np.nan  # moved without a check: stale
     return tau
 
 
@@ -343,6 +352,12 @@ def solve(prob, rtol: float, maxiter: int | None = None) -> StripShapeResult:
     # s0 = 1 + e ≪ 1 (λ̄ ≪ 1) that is more than the tolerance of s0 (e keeps s0 to ε/2 absolute only)
     err_e[uniform] = 12 * flexure.EPS * np.abs(e[uniform])
     status[uniform & (err_e > 10 * rtol * (1.0 + e))] = -5
+    # κ = 0 is exact where α is uniform, but α the same double at every node may be a graded α rounded (saturated,
+    # A I0 T ≳ 1e17, or σ0 H/λ̄ ≲ 1e-16): its curvature is then below what rounding of α can move κ by, and the bound
+    # on that (flexure.rounding at the flat strip) is its error (it was 0, against curvatures of ~1e-16/H and below)
+    flat = np.flatnonzero(uniform)
+    if flat.size:
+        err_k[flat] = first.take(flat).sums(e[flat], np.zeros(flat.size), noise="full").noise_k
     graded = np.flatnonzero(~uniform)
     if graded.size:
         g = _Graded(prob, first.take(graded), rtol, n, maxiter)  # stage 2
@@ -383,4 +398,6 @@ def _replace(rule: Rule, sub: Rule, rows) -> None:
     rule.nets = flexure.Networks([put(a, b, 0.0) for a, b in zip(rule.nets.moduli, sub.nets.moduli)],
                                  [put(a, b, 0.0) for a, b in zip(rule.nets.rests, sub.nets.rests)],
                                  [put(a, b, 1.0) for a, b in zip(rule.nets.squares, sub.nets.squares)],
-                                 put(rule.nets.stiff, sub.nets.stiff, False))
+                                 put(rule.nets.stiff, sub.nets.stiff, False),
+                                 put(np.broadcast_to(rule.nets.original, rule.nets.stiff.shape),
+                                     np.broadcast_to(sub.nets.original, sub.nets.stiff.shape), 1.0))
