@@ -140,20 +140,30 @@ def recovered_radius(geometry, *, T_recovery, B, sigma0_recovery, power_recovery
     roots that only speed the searches up.
     """
     check_dps(dps)
-    params = dict(params)
-    if stages is None:
-        stages = [(params.pop("Rbar_i"), params.pop("T"))]
-    else:
-        params.pop("Rbar_i", None), params.pop("T", None)
+    stages, params = _stages(stages, params)
     riT, _ = program_temporary_radius(geometry, stages=stages, model=model, dps=dps + 5, guess=guess_temporary,
                                       **params)
     with mp.workdps(dps):
-        p = {n: mp.mpf(v) for n, v in params.items()}
-        q = {"B": mp.mpf(B), "T_recovery": mp.mpf(T_recovery), "sigma0_recovery": mp.mpf(sigma0_recovery),
-             "power_recovery": mp.mpf(power_recovery)}
-        body = _Body(geometry, [(mp.mpf(R), mp.mpf(T)) for R, T in stages], p, model, recovery=(+riT, q))
+        body = _recovered_body(geometry, stages, params, model, +riT, T_recovery, B, sigma0_recovery, power_recovery)
         ri, disp = body.radius(guess, dps - 5)
         return +riT, ri, disp
+
+
+def _stages(stages, params):
+    """(stages, the other parameters): ``stages`` or the one of ``params``' ``Rbar_i`` and ``T``."""
+    params = dict(params)
+    if stages is None:
+        return [(params.pop("Rbar_i"), params.pop("T"))], params
+    params.pop("Rbar_i", None), params.pop("T", None)
+    return stages, params
+
+
+def _recovered_body(geometry, stages, params, model, riT, T_recovery, B, sigma0_recovery, power_recovery):
+    """The programmed body in the recovery light of the temporary radius ``riT`` (at the working precision)."""
+    p = {n: mp.mpf(v) for n, v in params.items()}
+    q = {"B": mp.mpf(B), "T_recovery": mp.mpf(T_recovery), "sigma0_recovery": mp.mpf(sigma0_recovery),
+         "power_recovery": mp.mpf(power_recovery)}
+    return _Body(geometry, [(mp.mpf(R), mp.mpf(T)) for R, T in stages], p, model, recovery=(mp.mpf(riT), q))
 
 
 def recovered_pressure_difference(geometry, ri, *, temporary_radius, T_recovery, B, sigma0_recovery, power_recovery,
@@ -167,16 +177,9 @@ def recovered_pressure_difference(geometry, ri, *, temporary_radius, T_recovery,
     :func:`recovered_radius`.
     """
     check_dps(dps)
-    params = dict(params)
-    if stages is None:
-        stages = [(params.pop("Rbar_i"), params.pop("T"))]
-    else:
-        params.pop("Rbar_i", None), params.pop("T", None)
+    stages, params = _stages(stages, params)
     with mp.workdps(dps):
-        p = {n: mp.mpf(v) for n, v in params.items()}
-        q = {"B": mp.mpf(B), "T_recovery": mp.mpf(T_recovery), "sigma0_recovery": mp.mpf(sigma0_recovery),
-             "power_recovery": mp.mpf(power_recovery)}
-        body = _Body(geometry, [(mp.mpf(R), mp.mpf(T)) for R, T in stages], p, model,
-                     recovery=(mp.mpf(temporary_radius), q))
-        u = (mp.mpf(ri) - p["Ri"]) / p["Ri"]
-        return _real(body.pressure(u), "ΔP", geometry, p)
+        body = _recovered_body(geometry, stages, params, model, temporary_radius, T_recovery, B, sigma0_recovery,
+                               power_recovery)
+        u = (mp.mpf(ri) - body.p["Ri"]) / body.p["Ri"]
+        return _real(body.pressure(u), "ΔP", geometry, body.p)
