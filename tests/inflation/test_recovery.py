@@ -128,6 +128,31 @@ def test_current_light_matches_fixed_step_time_stepping(geometry):
     assert abs(float(res.x - ri)) <= 10 * float(res.error) + 1e-13 * ri
 
 
+def test_the_reference_s_two_clocks_agree_and_a_bad_one_is_refused():
+    """RK4 steps uniform in ln t give the recovery that steps uniform in t give, where these converge (the default
+    cylinder at T_recovery = 1000 s, as test_current_light_matches_fixed_step_time_stepping)."""
+    p = point("cylinder", mu2=5e6)
+    kw = {"T_recovery": 1000.0, "B": p["A"], "sigma0_recovery": p["sigma0"], "power_recovery": p["power"]}
+    _, linear = time_stepping.recovered_radius("cylinder", **kw, **p)
+    _, log = time_stepping.recovered_radius("cylinder", steps=100, clock="log", **kw, **p)
+    assert abs(log - linear) <= 1e-8 * (linear - p["Ri"])  # 2.3e-9 (50 steps: 7e-8, 200: 7e-11)
+    with pytest.raises(ValueError, match="clock='days'"):
+        time_stepping.recovered_radius("cylinder", clock="days", **kw, **p)
+
+
+def test_the_current_light_follows_the_cleavage_layer_past_the_formation_cut_off():
+    """The thick-wall corner of the temporary light's test above (Ro = 2 Ri, μ2/μ1 = 1e3, a long strong recovery) in
+    the current light, against fixed RK4 steps uniform in ln t (time_stepping, clock="log").  With the panels stopping
+    at the programming's cut-off the displacement was 5.7e-9 m off, 2.2× its estimate, status 0."""
+    p = dict(Ri=0.03, Ro=0.06, Rbar_i=0.09, mu1=1e6, mu2=1e9, power=1000.0, sigma0=5000.0, A=2e-5, T=600.0)
+    kw = {"T_recovery": 2.91e11, "B": 2e-5, "sigma0_recovery": 5000.0, "power_recovery": 1000.0}
+    res = recovered_radius_result("cylinder", rtol=1e-6, scene=CURRENT, **kw, **p)
+    _, ri = time_stepping.recovered_radius("cylinder", steps=50, clock="log", **kw, **p)
+    assert res.status == 0
+    error = abs(float(res.x) - ri)
+    assert error <= float(res.error) and error <= 1e-7 * float(res.displacement)
+
+
 @pytest.mark.parametrize("geometry", GEOMETRIES)
 def test_current_light_tends_to_temporary_light_as_the_new_network_softens(geometry):
     """μ2 → 0: the body barely moves while it recovers, so the light's configuration hardly changes."""

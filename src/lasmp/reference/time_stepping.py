@@ -110,8 +110,12 @@ class Wall:
         return B * S * np.exp(-self.optical_depth(alpha0 * np.exp(-D), ri))
 
 
+#: where a log-time integration starts, as a fraction of T_recovery (:func:`recovered_radius`, ``clock="log"``)
+LOG_START = 1e-12
+
+
 def recovered_radius(geometry, *, T_recovery, B, sigma0_recovery, power_recovery, light="current", steps=100,
-                     points=POINTS, **params):
+                     points=POINTS, clock="linear", **params):
     """(ri_T, ri_rec) [m] after recovery in the ``current`` or ``temporary`` light.
 
     ``params`` as :class:`Wall` (``sigma0`` for the homogeneous extinction, where
@@ -119,7 +123,12 @@ def recovered_radius(geometry, *, T_recovery, B, sigma0_recovery, power_recovery
     The current light: classical RK4 in time with ``steps`` and 2·``steps`` fixed steps (with
     the coupled extinction, where the rate depends on D itself, at least so many that a step is
     a tenth of the fastest cleavage time 1/(B I) at the inner surface), a brentq root at every
-    stage, Richardson-extrapolated (error ∝ h⁴).  The temporary light:
+    stage, Richardson-extrapolated (error ∝ h⁴).  ``clock="log"`` (homogeneous extinction only) takes
+    the steps uniform in s = ln t instead, dD/ds = t B I, from t0 = LOG_START · T_recovery with the
+    body still at ri_T (D(t0) = B I(ri_T) t0): a strong cleaving light moves its front by equal steps
+    in ln t (x0 = ln(B I t)), fast at first and slow later, which steps uniform in t do not follow
+    (at 400 of them one such recovery was 10× off; in ln t 100 agree with 200 to 2e-12 m).
+    The temporary light:
     the light's geometry is fixed, D = B I T (homogeneous) or the method of lines in time.
     """
     wall = Wall(geometry, points, **params)
@@ -145,14 +154,28 @@ def recovered_radius(geometry, *, T_recovery, B, sigma0_recovery, power_recovery
     if sigma is None:  # coupled: the cleavage rate depends on D through σ(α), RK4 needs h ≪ 1/(B I)
         steps = max(steps, int(np.ceil(10 * float(np.max(rate(0 * alpha0, Ri))) * float(T_recovery))))
 
+    if clock not in ("linear", "log") or clock == "log" and sigma is None:
+        raise ValueError(f"clock={clock!r}: 'linear', or 'log' with a homogeneous extinction (sigma0)")
+    if clock == "log":  # in s = ln t: dD/ds = t dD/dt
+        t0 = LOG_START * float(T_recovery)
+        x0, x1, D0 = np.log(t0), np.log(float(T_recovery)), rate(0 * alpha0, riT) * t0
+
+        def slope(x, D):
+            return np.exp(x) * rate(D, ri_of(D))
+    else:
+        x0, x1, D0 = 0.0, float(T_recovery), np.zeros_like(alpha0)
+
+        def slope(x, D):
+            return rate(D, ri_of(D))
+
     def rk4(n):
-        h, D = float(T_recovery) / n, np.zeros_like(alpha0)
+        h, x, D = (x1 - x0) / n, x0, D0
         for _ in range(n):
-            k1 = rate(D, ri_of(D))
-            k2 = rate(D + h / 2 * k1, ri_of(D + h / 2 * k1))
-            k3 = rate(D + h / 2 * k2, ri_of(D + h / 2 * k2))
-            k4 = rate(D + h * k3, ri_of(D + h * k3))
-            D = D + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4)
+            k1 = slope(x, D)
+            k2 = slope(x + h / 2, D + h / 2 * k1)
+            k3 = slope(x + h / 2, D + h / 2 * k2)
+            k4 = slope(x + h, D + h * k3)
+            D, x = D + h / 6 * (k1 + 2 * k2 + 2 * k3 + k4), x + h
         return ri_of(D) - Ri
 
     coarse, fine = rk4(steps), rk4(2 * steps)
