@@ -21,6 +21,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from lasmp.inflation.kinematics import stretch_ratio
 from lasmp.inflation.result import TemporaryRadiusResult, flag_inaccurate
 
 if TYPE_CHECKING:
@@ -187,8 +188,8 @@ def newton(prob: Problem, second: SecondNetwork, idx, lo, hi, rtol, maxiter, sta
         # 32 eps u in u, which the estimate missed by up to 3e4× (the simple ball at μ2/μ1 = 1e6
         # against lasmp.reference: an ulp or two of the displacement)
         ud, qd = out.u[d], qn[done]
-        Ebar = np.expm1(prob.k * np.log1p(ubar[d]))
-        gap = np.maximum(Ebar - np.expm1(prob.k * np.log1p(ud)), prob.k * (1 + ud) ** (prob.k - 1) * ubar[d] * qd)
+        Ebar = stretch_ratio(prob.k, ubar[d])
+        gap = np.maximum(Ebar - stretch_ratio(prob.k, ud), prob.k * (1 + ud) ** (prob.k - 1) * ubar[d] * qd)
         with np.errstate(all="ignore"):
             cancelled = np.where(gap > 0, Ebar / gap, np.inf)
         out.error_u[d] = ud * qd * (np.where(H[done] == 0, 0.0, PREDICTION_MARGIN * pred[done])
