@@ -119,9 +119,10 @@ LARGEST_TAIL = 1e-3
 def tail_constant(weight: float) -> float:
     """C with tail ≤ C e^{−L} × integral for an α whose doses weigh ``weight`` = c (:func:`layer_cutoff`'s derivation).
 
-    C = c / (e^{−c ε} − e^{−c}), ε = :data:`LARGEST_TAIL`; c = 1 is (2.5)'s α = d/(1 + d) alone, with its own
-    sharper 1.5 (1/(ln 2 − ε) = 1.445; the general form would give 1.58).  Kinetics with cleavage (c = 3): 3.17; a programme's second stage (c = 3) the
-    same, its third (c = 5) 5.06; a recovered (2.5) network (c = 2) 2.32.
+    C = c / (e^{−c ε} − e^{−c}), ε = :data:`LARGEST_TAIL`; c = 1 is (2.5)'s α = d/(1 + d) alone, with its
+    own sharper 1.5 (1/(ln 2 − ε) = 1.445; the general form would give 1.58).  Kinetics with cleavage
+    (c = 3): 3.17; a programme's second stage (c = 3) the same, its third (c = 5) 5.06; a recovered (2.5)
+    network (c = 2) 2.32.
     """
     if weight <= 1.0:
         return 1.5

@@ -132,10 +132,9 @@ class RecoveredRadiusResult(TemporaryRadiusResult):
 
     @property
     def fixity_error(self):
-        F = self.fixity
+        rounding = 2 * np.finfo(float).eps * np.abs(self.fixity)  # (NaN where the fixity is, and so the sum)
         with np.errstate(divide="ignore", invalid="ignore"):
-            e = self.temporary.error / (self.loaded - self.reference) + 2 * np.finfo(float).eps * np.abs(F)
-        return np.where(np.isnan(F), np.nan, e)
+            return self.temporary.error / (self.loaded - self.reference) + rounding
 
     @property
     def recovery_error(self):
@@ -247,7 +246,7 @@ class RecoveryLight:
         x0, decay = self._layer(inner, rtol, decay)
         layered = decay > 0
         depth = np.where(layered, (x0 + quadrature.layer_cutoff(rtol)) / np.where(layered, decay, 1.0), 0.0)
-        return np.where(layered, to_material(self.k, depth, inner), 0.0)
+        return to_material(self.k, depth, inner)  # (depth 0: Z = 0)
 
 
 def temporary_inner(temporary: TemporaryRadiusResult, Ri):

@@ -132,7 +132,8 @@ class _Panels:
         end without it), and the bound :func:`lasmp.inflation.quadrature.tail_fraction` on what they leave
         out, for α whose doses weigh ``weight`` (default: the law's ``tail_weight``)."""
         self.cut = self.breaks[:, -1] < full
-        self.tail = quadrature.tail_fraction(rtol, photochem.tail_weight(self.prob.fx.photochemistry) if weight is None else weight)
+        weight = photochem.tail_weight(self.prob.fx.photochemistry) if weight is None else weight
+        self.tail = quadrature.tail_fraction(rtol, weight)
 
     def truncation(self, idx, value):
         """Bound [Pa] on the part of ΔP2 beyond the layer's cut-off (0 where the wall ends first).
