@@ -131,6 +131,8 @@ def recovered_radius(geometry, *, T_recovery, B, sigma0_recovery, power_recovery
     The temporary light:
     the light's geometry is fixed, D = B I T (homogeneous) or the method of lines in time.
     """
+    if clock not in ("linear", "log") or clock == "log" and "sigma0" not in params:
+        raise ValueError(f"clock={clock!r}: 'linear', or 'log' with a homogeneous extinction (sigma0)")
     wall = Wall(geometry, points, **params)
     Ri = wall.p["Ri"]
     alpha0 = wall.programmed_alpha()
@@ -154,8 +156,6 @@ def recovered_radius(geometry, *, T_recovery, B, sigma0_recovery, power_recovery
     if sigma is None:  # coupled: the cleavage rate depends on D through σ(α), RK4 needs h ≪ 1/(B I)
         steps = max(steps, int(np.ceil(10 * float(np.max(rate(0 * alpha0, Ri))) * float(T_recovery))))
 
-    if clock not in ("linear", "log") or clock == "log" and sigma is None:
-        raise ValueError(f"clock={clock!r}: 'linear', or 'log' with a homogeneous extinction (sigma0)")
     if clock == "log":  # in s = ln t: dD/ds = t dD/dt
         t0 = LOG_START * float(T_recovery)
         x0, x1, D0 = np.log(t0), np.log(float(T_recovery)), rate(0 * alpha0, riT) * t0
