@@ -234,9 +234,14 @@ class Problem:
         original network does not enter: the strip is the light-made networks' alone.
         """
         mu1, mu2 = self.p["mu1"][idx], self.p["mu2"][idx]
-        stiff = mu2 > quadrature.STIFF_COVERED * mu1
+        stiff = self.stiff(idx)
         unit = np.where(stiff, mu2, mu1)
         return np.where(stiff, mu1 / unit, 1.0), np.where(stiff, 1.0, mu2 / unit)
+
+    def stiff(self, idx) -> np.ndarray:
+        """Points of ``idx`` whose light-made network is far stiffer than the original one, μ2 > STIFF_COVERED μ1
+        (:data:`lasmp.strip.quadrature.STIFF_COVERED`: their unit is μ2, :meth:`weights`; :attr:`flexure.Networks.stiff`)."""
+        return self.p["mu2"][idx] > quadrature.STIFF_COVERED * self.p["mu1"][idx]
 
     def networks(self, xi, idx):
         """[(μ_j/M, λ_j)] of the light-made networks at ξ (nodes of the points ``idx``; M of :meth:`weights`)."""
@@ -253,7 +258,7 @@ class Problem:
             rests.append(rest)
             squares.append(flexure.rest_squares(np.broadcast_to(lam, rest.shape), rest))  # λ² itself
         column = shape[:1] + (1,)
-        stiff = (self.p["mu2"][idx] > quadrature.STIFF_COVERED * self.p["mu1"][idx]).reshape(column)
+        stiff = self.stiff(idx).reshape(column)
         original = np.broadcast_to(self.weights(idx)[0], np.shape(idx)).reshape(column)
         return flexure.Networks(moduli, rests, squares, stiff, np.ascontiguousarray(original, dtype=float))
 
