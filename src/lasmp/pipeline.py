@@ -18,13 +18,12 @@ matplotlib or mpmath is imported here or by the planning code.
 from __future__ import annotations
 
 import glob
-import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from lasmp.config_schema import validate_study
-from lasmp.studies import figure_specs, kind, plan_study
+from lasmp.studies import check_names, figure_specs, kind, plan_study, rule_identifier  # noqa: F401
 
 
 @dataclass
@@ -66,15 +65,6 @@ class Run:
     def default_studies(self) -> list[str]:
         """Studies the default target computes (kinds that time things are left out)."""
         return [name for name, s in self.studies.items() if kind(s.kind).default_target]
-
-
-def rule_identifier(study: str) -> str:
-    """The study's name as part of a Snakemake rule's name (``combine_<id>``, ``draw_<id>``).
-
-    A rule's name is a Python identifier: every character but a letter, digit or ``_`` becomes
-    ``_`` (``a-b`` and ``a.b`` → ``a_b``).  :func:`load_run` refuses two studies with the same one.
-    """
-    return re.sub(r"\W", "_", study)
 
 
 def read_sweeps(pattern: str) -> dict[str, tuple[str, object]]:
@@ -130,8 +120,10 @@ def load_run(config: Mapping, sweeps: Mapping[str, tuple[str, object]] | None = 
     Raises
     ------
     ValueError
-        ``<file>: study '<name>': <key>: <what is allowed>``; or naming two studies (and their files)
-        whose rules would have the same name (:func:`rule_identifier`: ``a-b`` and ``a_b``).
+        ``<file>: study '<name>': <key>: <what is allowed>``; or, before any study is checked, a name
+        that is not allowed or two studies that cannot be in one run, naming both and their files
+        (:func:`lasmp.studies.check_names`: the same rule names, ``a-b`` and ``a_b``; names that
+        differ only in case, ``A`` and ``a``).
     """
     if sweeps is None:
         sweeps = read_sweeps(config.get("sweeps", "config/sweeps/*.yaml"))
@@ -142,8 +134,8 @@ def load_run(config: Mapping, sweeps: Mapping[str, tuple[str, object]] | None = 
         if name in entries:
             raise ValueError(f"{path}: study {name!r} is defined twice: in the config and in {path}")
         entries[name] = (path, study)
+    check_names({name: source for name, (source, _) in entries.items()})
     studies = {}
-    identifiers = {}
     for name, (source, study) in entries.items():
         validate_study(name, study, source)
         try:
@@ -152,31 +144,11 @@ def load_run(config: Mapping, sweeps: Mapping[str, tuple[str, object]] | None = 
             text = str(error)
             prefix = f"study {name!r}"
             raise ValueError(f"{source}: {text if text.startswith(prefix) else f'{prefix}: {text}'}") from None
-        _check_rule_names(name, source, identifiers, entries)
     exports = {}
     for study in studies.values():
         for spec in getattr(kind(study.kind), "exports", lambda s: [])(study):
             exports[spec["path"]] = {k: v for k, v in spec.items() if k != "path"}
     return Run(studies, figure_specs(studies), {n: s for n, (s, _) in entries.items()}, exports)
-
-
-def _check_rule_names(name: str, source: str, identifiers: dict, entries: Mapping) -> None:
-    """Record study ``name`` (defined in ``source``) in ``identifiers`` (identifier → study name).
-
-    Raises
-    ------
-    ValueError
-        Naming both studies and the files of ``entries`` that define them, if another study's rules
-        would have the same names (:func:`rule_identifier`; Snakemake's own error named neither).
-    """
-    ident = rule_identifier(name)
-    other = identifiers.setdefault(ident, name)
-    if other != name:
-        raise ValueError(
-            f"{source}: study {name!r} and {entries[other][0]}: study {other!r} would share the Snakemake rules "
-            f"'combine_{ident}' and 'draw_{ident}' (a rule's name is the study's with every character but a "
-            "letter, digit or '_' written '_'): rename one of them; study names are letters, digits, '_', '-' and "
-            "'.', and must stay distinct when '-' and '.' are read as '_'")
 
 
 def keep_stores_by_link(backups: type, stores) -> None:

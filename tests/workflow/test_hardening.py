@@ -142,6 +142,62 @@ def test_two_studies_whose_names_give_the_same_rule_names_are_refused_naming_bot
     with pytest.raises(ValueError, match=r"^config/sweeps/a-b\.yaml: study 'a-b' and config: study 'a_b'"):
         load_run({"studies": {"a_b": study}}, {"a-b": ("config/sweeps/a-b.yaml", study)})
     assert set(load_run({"studies": {}}, {first: sweeps[first], "a_c": sweeps[second]}).studies) == {first, "a_c"}
+    # planning from Python makes the same check, before any study is planned
+    with pytest.raises(ValueError, match=rf"^config/sweeps/{re.escape(second)}\.yaml: study {second!r} and "
+                                         rf"config: study {first!r} would share the Snakemake rules 'combine_a_b'"):
+        studies.plan({"studies": {first: study}}, {second: study})
+    with pytest.raises(ValueError, match=rf"^config: study {second!r} and config: study {first!r} would share"):
+        studies.plan({"studies": {first: study, second: study}})
+
+
+@pytest.mark.parametrize("names, words", [
+    # results/A.h5 and results/a.h5 are one file on macOS and Windows (a run there combined one study onto the other)
+    (("A", "a"), ["config/sweeps/a.yaml: study 'a' and config: study 'A' differ only in case", "results/a.h5",
+                  "results/A.h5", "case-insensitive file system (macOS, Windows)"]),
+    (("Grid-1", "grid-1"), ["study 'grid-1' and config: study 'Grid-1' differ only in case"]),
+    # a study's folder of job files is another's store
+    (("x", "x.h5"), ["config/sweeps/x.h5.yaml: study 'x.h5': its folder of job files and exports results/x.h5/",
+                     "the store results/x.h5 of config: study 'x'"]),
+    (("x.h5", "X"), ["config/sweeps/X.yaml: study 'X': its store results/X.h5", "results/x.h5/ of config: study "
+                     "'x.h5' (on a case-insensitive file system"]),
+])
+def test_two_studies_whose_files_would_be_one_are_refused_naming_both(names, words):
+    study = {"kind": "temporary_radius", "geometry": "ball"}
+    first, second = names
+    for plan in (lambda: load_run({"studies": {first: study}}, {second: (f"config/sweeps/{second}.yaml", study)}),
+                 lambda: studies.plan({"studies": {first: study}}, {second: study})):
+        with pytest.raises(ValueError) as err:
+            plan()
+        for w in words:
+            assert w in str(err.value), str(err.value)
+
+
+@pytest.mark.parametrize("name, words", [
+    ("my study", ["study name 'my study' is not allowed", "letters, digits, '_', '-' and '.', starting with a letter "
+                  "or digit"]),
+    ("-x", ["study name '-x' is not allowed"]), ("a/b", ["study name 'a/b' is not allowed"]),
+    ("é", ["study name 'é' is not allowed"]),
+    # YAML reads a key `1:` or `yes:` as a number or a truth value: no name at all (a TypeError deep in planning)
+    (1, ["study name 1 (int) is not allowed", "quote"]), (True, ["study name True (bool) is not allowed"]),
+    # a folder that would be a file of the run
+    ("summary.json", ["study 'summary.json': its folder of job files and exports results/summary.json/ would be "
+                      "the run's summary results/summary.json: rename the study"]),
+    ("Summary.log", ["its folder of logs logs/Summary.log/ would be the run's summary log logs/summary.log (on a "
+                     "case-insensitive"]),
+])
+def test_a_study_name_that_is_not_allowed_is_refused_saying_what_is(name, words):
+    study = {"kind": "temporary_radius", "geometry": "ball"}
+    attempts = [("config", lambda: studies.plan({"studies": {name: study}}))]
+    if isinstance(name, str) and "/" not in name:  # (a file's stem)
+        path = f"config/sweeps/{name}.yaml"
+        attempts += [(path, lambda: load_run({"studies": {}}, {name: (path, study)})),
+                     (path, lambda: studies.plan({"studies": {}}, {name: study}))]
+    for source, attempt in attempts:
+        with pytest.raises(ValueError) as err:
+            attempt()
+        assert str(err.value).startswith(f"{source}: "), str(err.value)
+        for w in words:
+            assert w in str(err.value), str(err.value)
 
 
 @pytest.mark.parametrize("settings, words", [

@@ -303,6 +303,10 @@ def test_a_figure_that_fails_leaves_the_new_store_complete_and_only_its_draw_to_
         (TINY, {"bad": {**GRID, "fixed": {"Ro": 0.02}}}, ["study 'bad'", "'Ro' = 0.02 m is out of range: must be > Ri"]),
         (TINY, {"bad": {**GRID, "model": ["general", "simpel"]}}, ["simpel", "'general', 'simple'"]),
         (TINY, {"a-b": PATH, "a_b": PATH}, ["config/sweeps/a-b.yaml", "config/sweeps/a_b.yaml", "'combine_a_b'"]),
+        # names: lasmp's one check of the config's and the sweep files' names (the config schema leaves them to it)
+        ({**TINY, "studies": {"my study": PATH}}, {}, ["config.yaml: study name 'my study' is not allowed",
+                                                       "letters, digits, '_', '-' and '.'"]),
+        (TINY, {"Path": PATH}, ["config/sweeps/Path.yaml: study 'Path' and ", "study 'path' differ only in case"]),
     ],
 )
 def test_bad_config_fails_before_any_job_naming_the_key(tmp_path, config, sweeps, expected):

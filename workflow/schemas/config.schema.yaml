@@ -27,9 +27,11 @@ properties:
   studies:
     description: >
       study name -> study; each study is checked against the schema lasmp generates from its
-      registries (`python -m lasmp.config_schema` prints it)
+      registries (`python -m lasmp.config_schema` prints it). A name is letters, digits, '_', '-'
+      and '.', starting with a letter or digit, and distinct from every other study's (the sweep
+      files' too) when '-' and '.' are read as '_' and upper and lower case alike: lasmp checks the
+      names of the config and the sweep files together (lasmp.studies.check_names), with a message
+      naming both studies and their files, so this schema leaves them to it.
     type: object
-    propertyNames:
-      pattern: '^[A-Za-z0-9][A-Za-z0-9_.-]*$'
     additionalProperties: {type: object}
     default: {}

@@ -20,6 +20,7 @@ kind                   each point
 A new kind is one new module here (docs/architecture.md, "Extending lasmp").
 
 Functions: :func:`plan` (config → validated studies and their jobs, before any job runs),
+:func:`check_names` (which names a run's studies may have, :mod:`lasmp.studies._names`),
 :func:`run_job`, :func:`combine_study`, :func:`figure_specs`.
 """
 
@@ -29,6 +30,7 @@ from collections.abc import Mapping
 
 from lasmp.params.checks import check_count, check_range
 from lasmp.registry import Registry
+from lasmp.studies._names import check_names, rule_identifier  # noqa: F401  (the package's API)
 
 #: kind name → StudyKind subclass (modules register theirs with ``@KINDS.register``)
 KINDS: Registry = Registry("kind", package="lasmp.studies",
@@ -88,12 +90,22 @@ def plan(config: Mapping, sweeps: Mapping[str, Mapping] = ()) -> dict:
         The Snakemake config (config/config.yaml, merged with any ``--configfile``).
     sweeps : mapping of str to mapping
         Study name (the file's stem) to its contents, from config/sweeps/*.yaml.
+
+    Raises
+    ------
+    ValueError
+        Naming the key, its value and what is allowed; or, before any study is planned, a study
+        defined twice, a name that is not allowed or two names that cannot be in one run
+        (:func:`check_names`: the same rule names, names that differ only in case), naming both.
     """
     settings = {k: config.get(k) for k in ("chunk_size", "max_points", "job_seconds")}
     studies = dict(config.get("studies") or {})
+    sources = {name: "config" for name in studies}
     for sname in sweeps:
         if sname in studies:
             raise ValueError(f"study {sname!r} is defined twice: in the config and in config/sweeps/{sname}.yaml")
+        sources[sname] = f"config/sweeps/{sname}.yaml"
+    check_names(sources)
     studies.update(sweeps)
     return {n: plan_study(n, s, **settings) for n, s in studies.items()}
 

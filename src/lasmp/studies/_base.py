@@ -11,15 +11,13 @@ pay for the solvers, matplotlib or mpmath; those are imported inside :meth:`Stud
 from __future__ import annotations
 
 import json
-import re
 from collections.abc import Mapping
 
+from lasmp.studies._names import check_name
 from lasmp.sweep import Study, check_keys, real
 
 #: keys every study may have
 COMMON_KEYS = ("kind", "description", "sweep", "chunk_size", "max_points")
-
-_NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]*")
 
 
 class StudyKind:
@@ -71,8 +69,7 @@ class StudyKind:
 
     def check_study(self, name: str, cfg: Mapping) -> None:
         """The checks every kind shares: the study's name and keys."""
-        if not _NAME.fullmatch(name):
-            raise ValueError(f"study name {name!r} is not allowed: use letters, digits, '_', '-' and '.'")
+        check_name(name)
         check_keys(f"study {name!r}", cfg, COMMON_KEYS + self.keys)
         chunk = cfg.get("chunk_size")
         if chunk is not None and (isinstance(chunk, bool) or not isinstance(chunk, int) or chunk < 1):
