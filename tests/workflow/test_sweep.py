@@ -147,6 +147,13 @@ def test_figure_names():
                                     "a": STUDY | {"sweep": {"T": [1.0, 2.0]}}}})
     with pytest.raises(ValueError, match="'a_ball' of study 'a' is also a figure of study 'a_ball'"):
         studies.figure_specs(clash)
+    # names that differ only in case: one file on a case-insensitive file system (macOS, Windows)
+    clash = studies.plan({"studies": {"a_Ball": STUDY | {"sweep": {"T": [1.0, 2.0]}, "geometry": "cylinder"},
+                                    "a": STUDY | {"sweep": {"T": [1.0, 2.0]}}}})
+    with pytest.raises(ValueError, match=r"figure name 'a_ball' of study 'a' and figure 'a_Ball' of study 'a_Ball' "
+                                         r"differ only in case: .* results/figures/a_ball\.png and "
+                                         r"results/figures/a_Ball\.png are one file"):
+        studies.figure_specs(clash)
 
 
 def test_a_point_that_does_not_converge_is_stored_with_its_status(monkeypatch, tmp_path):

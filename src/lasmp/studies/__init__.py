@@ -207,16 +207,24 @@ def figure_specs(studies: Mapping) -> dict[str, dict]:
     Raises
     ------
     ValueError
-        If two studies would write a figure of the same name.
+        If two studies would write a figure of the same name, or of names that differ only in case
+        (``a_Ball`` and ``a_ball``: one file on a case-insensitive file system, macOS and Windows).
     """
     figures = {}
+    folded = {}  # stem casefolded → stem
     for study in studies.values():
         for spec in kind(study.kind).figures(study):
             stem = spec.pop("stem")
             if study.single_dims:  # a parameter swept over one value: selected, like a fixed one
                 spec["sel"] = {**study.single_dims, **(spec.get("sel") or {})}
-            if stem in figures:
+            other = folded.setdefault(stem.casefold(), stem)
+            if other == stem and stem in figures:
                 raise ValueError(f"figure name {stem!r} of study {study.name!r} is also a figure of study "
                                  f"{figures[stem]['study']!r}; rename one of the studies")
+            if other != stem:
+                raise ValueError(f"figure name {stem!r} of study {study.name!r} and figure {other!r} of study "
+                                 f"{figures[other]['study']!r} differ only in case: on a case-insensitive file "
+                                 f"system (macOS, Windows) results/figures/{stem}.png and "
+                                 f"results/figures/{other}.png are one file; rename one of the studies")
             figures[stem] = {"study": study.name, **spec}
     return figures
