@@ -163,6 +163,15 @@ def keep_stores_by_link(backups: type, stores) -> None:
     old store is put back by a rename (:func:`lasmp.files.put_back`) where Snakemake copied it back
     into place.  Where no link can be made (another file system) Snakemake copies as before.
 
+    A store whose job failed and of which no backup is left is kept, not handed to Snakemake
+    (which finds "no backup" and removes the output "since it might be corrupted"): on a cluster
+    the job's own process (``snakemake --mode remote``, the only one that backs the store up) has
+    already put the previous store back, or — a member of a group job that failed for another
+    member — replaced it with its new one, and the process that submitted the job then restores
+    again (Snakemake 9.27, measured with the cluster-generic executor: every store of a failed
+    group of combines was removed, the previous ones and the new ones).  Either way the file is
+    whole: a store is only ever renamed into place complete, never written into.
+
     Parameters
     ----------
     backups : type
@@ -189,12 +198,20 @@ def keep_stores_by_link(backups: type, stores) -> None:
 
         def restore_output(self, path):
             path, backup = Path(path), self._get_backup_path(Path(path))
-            if str(path) in backups._lasmp_stores and backup.is_file() and not path.is_symlink():
-                try:
-                    files.put_back(backup, path)
+            if str(path) in backups._lasmp_stores and not path.is_symlink():
+                if backup.is_file():
+                    try:
+                        files.put_back(backup, path)
+                        return True
+                    except OSError:
+                        pass
+                elif not backup.exists() and path.is_file():  # put back or renewed by the job's own process
+                    from snakemake.logging import logger
+
+                    logger.warning(f"Kept {path}, whole (a store is only renamed into place complete): no backup "
+                                   "of it is left, as the job's own process has put the previous store back, or "
+                                   "written the new one before another job of its group failed.")
                     return True
-                except OSError:
-                    pass
             return copy_restore(self, path)
 
         backups.backup_output, backups.restore_output = backup_output, restore_output

@@ -67,6 +67,29 @@ def test_a_job_that_succeeds_drops_the_link_and_keeps_the_new_store(work):
     assert open(STORE, "rb").read() == b"new store" and not work._get_backup_path(STORE).exists()
 
 
+def test_on_a_cluster_the_second_restore_keeps_the_store_the_jobs_own_process_left(work):
+    """On a cluster the job's own process (`snakemake --mode remote`) backs the store up and, when the job fails,
+    puts it back; then the process that submitted the job restores again and finds no backup. Snakemake's own
+    restore then says "no backup found" and the output is removed "since it might be corrupted": with the
+    cluster-generic executor every store of a failed group of combines was removed, previous and new alike."""
+    old = os.stat(STORE)
+    work.backup_output(STORE)  # the job's own process: its combine renames a new store in, then fails
+    recombine()
+    assert work.restore_output(STORE) is True
+    assert work.restore_output(STORE) is True  # the submitting process: the previous store stays
+    now = os.stat(STORE)
+    assert (now.st_ino, now.st_mtime_ns) == (old.st_ino, old.st_mtime_ns)
+    # a member of a failed group whose own combine succeeded: its process dropped the backup; the new store stays
+    work.backup_output(STORE)
+    recombine(b"the new store of a good member")
+    work.cleanup_backup(STORE)
+    assert work.restore_output(STORE) is True
+    assert open(STORE, "rb").read() == b"the new store of a good member"
+    # no store at all (a first combine that failed before its rename): nothing to keep, Snakemake's answer
+    STORE.unlink()
+    assert work.restore_output(STORE) is False and not STORE.exists()
+
+
 def test_a_backup_left_by_a_killed_run_is_replaced(work):
     work.backup_output(STORE)
     recombine(b"the store of the killed run")  # Snakemake killed: the link is left in .snakemake/backups
