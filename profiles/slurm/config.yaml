@@ -23,19 +23,20 @@ default-resources:
   runtime: 30               # minutes per SLURM job: a group of 20 half-minute jobs, with room
   mem_mb: 3000
   cpus_per_task: 1
-# Small jobs ride together: one SLURM job runs up to 20 solver jobs (about 10-15 min) or up to 10 of the
-# studies' combine jobs (the rules put themselves in group "combine"). A group is submitted as one job
-# and runs its members with the group's resources; a group that fails fails all of its members, and
-# Snakemake removes every member's outputs. So a study's draw (figures and exports from its store; group
-# "draw") is not in its combine's group, where a figure that cannot be drawn would take the new store
-# with it, and each draw is a SLURM job of its own (draw: 1): in a group of draws, one figure that could
-# not be drawn removed the figures of every other study in the group (and with `retries` drew them all
-# again, to remove them again). A run has one draw per study, each of seconds to minutes: a SLURM job
-# each costs little. (A failed combine in its group puts back the previous stores of the others, or
-# removes a first one: the stores stay whole, and the next run combines the others again.)
+# Small jobs ride together: one SLURM job runs up to 20 solver jobs (about 10-15 min). A group is submitted
+# as one job and runs its members with the group's resources; a group that fails fails all of its members,
+# and Snakemake removes every member's outputs. So each study's combine (group "combine") and each study's
+# draw (figures and exports from its store; group "draw") is a SLURM job of its own. In a group of
+# combines, one study whose combine failed failed the others: their new stores were not drawn in that run,
+# and with `retries` they were all combined again, to fail again (before lasmp.pipeline.keep_stores_by_link
+# kept them, Snakemake removed them all, seen with the cluster-generic executor); the members also ran one
+# after another within the group's `runtime`, where one combine of 10^9 points takes about 30 minutes. A
+# draw shares no group with a combine, where a figure that cannot be drawn would fail the new store; in a
+# group of draws one figure that could not be drawn removed the figures of every other study in the group.
+# A run has one combine and one draw per study, each of seconds to minutes: a SLURM job each costs little.
 groups:
   solve: solve
 group-components:
   solve: 20
-  combine: 10
+  combine: 1
   draw: 1

@@ -259,6 +259,40 @@ def test_a_failed_combine_keeps_the_previous_store(workdir):
     np.testing.assert_array_equal(open_h5(store_path)["ri_temp"].values, good["ri_temp"].values)
 
 
+def test_on_a_cluster_a_failed_combine_keeps_its_previous_store_and_fails_no_other_study(workdir, monkeypatch):
+    """Through the cluster-generic executor with profiles/slurm's groups: study grid's combine fails while study
+    path recombines. grid keeps its previous store (the job's own process put it back; the submitting process
+    then found no backup and Snakemake removed the store, lasmp.pipeline.keep_stores_by_link); path's new store
+    stays and is drawn in the same run (in a group of combines, the failed group had removed it too)."""
+    groups = yaml.safe_load((REPO / "profiles" / "slurm" / "config.yaml").read_text())["group-components"]
+    stores = {s: (workdir / "results" / f"{s}.h5").stat() for s in ("grid", "path")}
+    figure = workdir / "results" / "figures" / "path.png"
+    drawn = figure.stat().st_mtime_ns
+    jobs = sorted((workdir / "results" / "grid" / "jobs").glob("*.h5"))
+    saved = jobs[0].read_bytes()
+    jobs[0].write_bytes(b"not an HDF5 file")
+    blocker = jobs[0].with_name(jobs[0].name + ".tmp")
+    blocker.mkdir()  # recomputing it fails: grid's combine fails
+    monkeypatch.setenv("CLUSTER_STANDIN_SPOOL", str(workdir / "spool"))
+    try:
+        failed = snakemake(workdir, "--executor", "cluster-generic", "--jobs", "4", "--forcerun", "combine_path",
+                           "--cluster-generic-submit-cmd", str(CLUSTER / "submit.sh"),
+                           "--cluster-generic-status-cmd", str(CLUSTER / "status.sh"),
+                           "--groups", "solve=solve", "--group-components", *(f"{k}={v}" for k, v in groups.items()),
+                           "--max-status-checks-per-second", "5", "--seconds-between-status-checks", "1",
+                           "--latency-wait", "5", check=False)
+        assert failed.returncode != 0 and "Error in rule combine_grid" in failed.stdout + failed.stderr
+        grid = (workdir / "results" / "grid.h5").stat()
+        assert (grid.st_ino, grid.st_mtime_ns) == (stores["grid"].st_ino, stores["grid"].st_mtime_ns)
+        assert (workdir / "results" / "path.h5").stat().st_ino != stores["path"].st_ino  # the new store
+        assert figure.stat().st_mtime_ns > drawn
+    finally:
+        blocker.rmdir()
+        jobs[0].write_bytes(saved)
+    snakemake(workdir)
+    assert "Nothing to be done" in snakemake(workdir, "-n").stdout
+
+
 def test_a_figure_that_fails_leaves_the_new_store_complete_and_only_its_draw_to_redo(workdir):
     """The store and the figures are two jobs: a figure that cannot be drawn fails its draw job (the run
     fails, naming it), while the store written just before is kept, complete and readable; the rerun

@@ -67,11 +67,13 @@ def test_the_combine_and_draw_jobs_are_in_the_groups_the_profile_sizes(forced_dr
     assert forced_dry_run.count("Group job draw") == draws > 0
 
 
-def test_each_study_draws_in_a_slurm_job_of_its_own_while_the_combines_ride_together():
+def test_each_study_combines_and_draws_in_slurm_jobs_of_its_own():
     """A group that fails fails all of its members and Snakemake removes all of their outputs: in a group of
     draws one figure that could not be drawn removed every other study's figures (seen with the cluster-generic
-    executor: "Removing output files of failed job draw_good"). The profile's groups on the repository's plan:
-    every draw a group job alone, the combines in fewer group jobs than there are combines."""
+    executor: "Removing output files of failed job draw_good"), in a group of combines one that failed removed
+    (now: left undrawn, and with `retries` combined again) the other studies' new stores
+    (test_pipeline.py, on a cluster). The profile's groups on the repository's plan: every combine and every
+    draw a group job alone."""
     cfg, _ = profile()
     args = ["--groups", *(f"{k}={v}" for k, v in cfg["groups"].items()),
             "--group-components", *(f"{k}={v}" for k, v in cfg["group-components"].items())]
@@ -82,7 +84,7 @@ def test_each_study_draws_in_a_slurm_job_of_its_own_while_the_combines_ride_toge
     draws = len([line for line in rules if line.startswith("rule draw_")])
     combines = len([line for line in rules if line.startswith("rule combine_")])
     assert out.stdout.count("Group job draw") == draws > 1
-    assert 0 < out.stdout.count("Group job combine") < combines
+    assert out.stdout.count("Group job combine") == combines > 1
 
 
 def test_jobs_are_sized_by_the_cost_of_their_scenes():

@@ -31,9 +31,9 @@ rule solve:
 # fails only its draw job and the store stays (docs/architecture.md, "Jobs"). `update`: Snakemake
 # does not delete the previous store before the combine runs (the script writes the new one beside
 # it and renames it; if the job fails, Snakemake puts the old one back: kept by a hard link, not the
-# whole copy Snakemake makes of an `update` output, common.smk). `group`: on a cluster,
-# small jobs ride together (profiles/slurm); the draws in their own group, since a failed group job
-# fails all of its members' outputs.
+# whole copy Snakemake makes of an `update` output, common.smk). `group`: on a cluster the profile
+# sizes the groups (profiles/slurm: one combine or one draw to a SLURM job, since a failed group job
+# fails all of its members' outputs).
 for _study in RUN.studies:
     _draw = figure_params(_study)
 
