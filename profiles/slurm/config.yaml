@@ -30,10 +30,11 @@ default-resources:
 # combines, one study whose combine failed failed the others: their new stores were not drawn in that run,
 # and with `retries` they were all combined again, to fail again (before lasmp.pipeline.keep_stores_by_link
 # kept them, Snakemake removed them all, seen with the cluster-generic executor); the members also ran one
-# after another within the group's `runtime`, where one combine of 10^9 points takes about 30 minutes. A
-# draw shares no group with a combine, where a figure that cannot be drawn would fail the new store; in a
-# group of draws one figure that could not be drawn removed the figures of every other study in the group.
-# A run has one combine and one draw per study, each of seconds to minutes: a SLURM job each costs little.
+# after another within the group's `runtime`, where one combine of 10^9 points alone is estimated at about
+# 30 minutes. A draw shares no group with a combine, where a figure that cannot be drawn would fail the new
+# store; in a group of draws one figure that could not be drawn removed the figures of every other study in
+# the group. A run has one combine and one draw per study, each of seconds to minutes: a SLURM job each
+# costs little.
 groups:
   solve: solve
 group-components:
