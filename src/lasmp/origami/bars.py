@@ -45,14 +45,20 @@ def ogden_law(stretch, mu):
     -------
     W, S, C : ndarray
         Energy density (J/m³), second Piola–Kirchhoff stress (Pa, 3.10) and its
-        derivative with respect to the Green–Lagrange strain (Pa).
+        derivative with respect to the Green–Lagrange strain (Pa).  W = O(μ (λ − 1)²) is
+        formed from expm1(αp ln λ), so its relative error is ~eps/|λ − 1| (the round-off of
+        λ − 1 itself), not the ~eps/(λ − 1)² of λ^αp − 1.
     """
     lam = np.asarray(stretch, dtype=float)
     W = np.zeros_like(lam)
     S = np.zeros_like(lam)
     C = np.zeros_like(lam)
+    with np.errstate(divide="ignore"):  # (λ = 0: ln λ = −∞ and expm1 gives −1 = λ^α − 1)
+        log_lam = np.log(lam)
     for mu_p, alpha_p in zip(ogden_coefficients(mu), OGDEN_ALPHA):
-        W = W + mu_p / alpha_p * (lam**alpha_p - 1.0)  # (3.8), λ2 = λ3 = 1
+        # (3.8), λ2 = λ3 = 1; λ^α − 1 as expm1(α ln λ): the terms are O(λ − 1) and cancel to
+        # W = O((λ − 1)²), so λ**α − 1 (absolute error eps) lost every digit below |λ − 1| ~ 1e-8
+        W = W + mu_p / alpha_p * np.expm1(alpha_p * log_lam)
         S = S + mu_p * lam ** (alpha_p - 2.0)
         # dS/dE = dS/dλ · dλ/dE = dS/dλ / λ
         C = C + mu_p * (alpha_p - 2.0) * lam ** (alpha_p - 4.0)
