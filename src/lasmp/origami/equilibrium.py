@@ -212,6 +212,7 @@ def equilibrate(model, u0, load_factor, *, reference_angles=None, max_iterations
     reference_angles : array_like, optional
         Hinge angles (rad) for unwrapping; default from u0.
     max_iterations : int
+        Newton steps (tangent solves) at most, ≥ 0; 0 only tests the start.
     rtol_force, rtol_displacement : float
         Relative tolerances in [1e-15, 0.1], as in :func:`lasmp.origami.mgdcm.follow_path`.
     linear_solver : str
@@ -220,6 +221,10 @@ def equilibrate(model, u0, load_factor, *, reference_angles=None, max_iterations
     Returns
     -------
     EquilibriumResult
+        ``status`` 0 (converged), NOT_CONVERGED (1: ``max_iterations`` used up, or an iterate
+        that took a hinge angle past a pole of its law), SINGULAR (2) or NON_FINITE (4: a
+        non-finite force or tangent).  On failure ``u`` and ``angles`` are the last good
+        iterate's (the start if the first iterate failed), not the rejected one's.
 
     Raises
     ------
@@ -246,14 +251,20 @@ def equilibrate(model, u0, load_factor, *, reference_angles=None, max_iterations
         if converged(R, force_scale(st), du, Du, it > 0, coordinate_scale + np.abs(u).max(initial=0.0),
                      rtol_force, rtol_displacement):
             return EquilibriumResult(model.expand(u), st.angles, r0, it, OK)
+        if it == max_iterations:  # (the last iterate is checked, not stepped on unchecked)
+            break
         try:
             du = solver.solve(st.tangent, R)
         except SingularTangent:
             return EquilibriumResult(model.expand(u), st.angles, r0, it, SINGULAR)
-        u = u + du
+        trial = model.state(model.expand(u + du), load_factor, ref)
+        R_trial = load_factor * trial.load - trial.internal_force
+        # a failed iterate is not kept: the result is the last good one, with its own angles, and the
+        # reason as residual_state gives it (an angle past a pole of the law is not a non-finite number)
+        if model.beyond_poles(trial.angles):
+            return EquilibriumResult(model.expand(u), st.angles, r0, it, NOT_CONVERGED)
+        if not (np.all(np.isfinite(R_trial)) and np.all(np.isfinite(trial.tangent.data))):
+            return EquilibriumResult(model.expand(u), st.angles, r0, it, NON_FINITE)
+        u, st, R = u + du, trial, R_trial
         Du += du
-        st = model.state(model.expand(u), load_factor, ref)
-        R = load_factor * st.load - st.internal_force
-        if not np.all(np.isfinite(R)) or model.beyond_poles(st.angles):
-            return EquilibriumResult(model.expand(u - du), ref, r0, it, NON_FINITE)
     return EquilibriumResult(model.expand(u), st.angles, r0, max_iterations, NOT_CONVERGED)
