@@ -154,7 +154,8 @@ def test_bar_force_and_tangent_are_the_derivatives_of_the_ogden_energy(stretch, 
     with mp.workdps(DPS):
         exact = float(mp_energy(*[mp.mpf(float(c)) for c in x.ravel()]))
     # W = O(δ²) at λ = 1 + δ: its two O(δ) terms cancel, so the error is eps relative to the terms
-    assert abs(energy[0] - exact) <= 4e-15 * abs(exact) + 4 * np.finfo(float).eps * mu * area * L0 * (abs(stretch - 1) + np.finfo(float).eps)
+    eps = np.finfo(float).eps
+    assert abs(energy[0] - exact) <= 4e-15 * abs(exact) + 4 * eps * mu * area * L0 * (abs(stretch - 1) + eps)
 
 
 @pytest.mark.parametrize("delta", [1e-3, 1e-5, -1e-6, 1e-8])

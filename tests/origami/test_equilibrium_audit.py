@@ -1,10 +1,103 @@
-"""equilibrate: the state and status it returns when it fails, and what max_iterations counts."""
+"""Are the converged states equilibria?  The stored states against an independent internal force,
+Newton's convergence rate, and small models with closed-form answers.
 
+* Every state in the history of the registered patterns' cycles (loading with the original
+  model, unloading with the irradiated one; folds, bars and bending hinges light-reactive) is
+  balanced to the solver's tolerance by the internal force of :mod:`independent` (which shares
+  no formula with the library), and one Newton step from it moves no node by more than
+  1e-11 of the structure's size.  A path that fails keeps only such states; :func:`equilibrate`
+  that fails returns its last good iterate, with its own angles and the reason.
+* With the exact tangent (follower loads' stiffness included) Newton's method converges
+  quadratically: from a perturbed equilibrium the error is squared at every step.
+* A single fold with a linear hinge and extensible bars under a constant tip force has the
+  equilibrium path ε(φ) in closed form up to one scalar root (mpmath, 30 digits).
+* The Bird irradiated by the light: its temporary angle is θ̄ of (3.22) with K* from the
+  photochemistry's closed form (2.5) averaged over the thickness.
+"""
+
+import functools
+
+import mpmath as mp
 import numpy as np
+import pytest
 from scipy.sparse.linalg import spsolve
+from independent import internal_force
+from test_light_dose import alpha_bar, bending
 
-from lasmp.origami import follow_path, patterns
+from lasmp.origami import NodalLoad, build_structure, follow_path, patterns, shape_memory_cycle
+from lasmp.origami.assembly import Model
 from lasmp.origami.equilibrium import NOT_CONVERGED, equilibrate
+
+PATTERNS = ["bird", "beelze", "beelze_n", "kresling", "miura"]
+REACTIVE = {"folds": None, "all": {"light_reactive": ["folds", "bars", "bending"]}}
+
+
+@functools.lru_cache(maxsize=None)
+def cycle(name, reactive):
+    p = getattr(patterns, name)()
+    return p, shape_memory_cycle(p, scene=REACTIVE[reactive], check_intersections=False)
+
+
+def independent_residual(problem, result, step):
+    """‖ε f − T‖/‖f‖ on the free DOFs at history step ``step``, T from :func:`independent.internal_force`
+    with the networks of the cycle once it is irradiated (phase 1, unloading)."""
+    s, h = problem.structure, result.history
+    lam = float(h.load_factor.values[step])
+    x = s.nodes + h.displacement.values[step]
+    reference = s.hinge_rest_angle.copy()
+    reference[: s.n_folds] = h.fold_angle.values[step]
+    networks = result.networks if h.phase.values[step] == 1 else None
+    T, theta = internal_force(s, x, networks, reference)
+    np.testing.assert_allclose(theta[: s.n_folds], h.fold_angle.values[step], rtol=0, atol=1e-12)
+    f = problem.model().load_vector(h.displacement.values[step].ravel())
+    free = s.free_dofs
+    return np.linalg.norm((lam * f - T)[free]) / np.linalg.norm(f[free])
+
+
+@pytest.mark.parametrize("reactive", list(REACTIVE))
+@pytest.mark.parametrize("name", PATTERNS)
+def test_every_stored_state_of_a_cycle_is_an_equilibrium(name, reactive):
+    # measured: ‖R‖/‖f‖ ≤ 4e-11 (Bird), 3e-12 (Beelze), ≤ 6e-13 (the others); the solver's test is 1e-9
+    p, r = cycle(name, reactive)
+    assert r.ok, r.message
+    h = r.history
+    assert set(h.phase.values.tolist()) == {0, 1}
+    worst = max(independent_residual(p, r, k) for k in range(h.sizes["step"]))
+    assert worst <= 1e-9
+
+
+@pytest.mark.parametrize("name", PATTERNS)
+def test_one_newton_step_from_a_converged_state_moves_nothing(name):
+    # the error of a stored state, estimated by the Newton correction K⁻¹ R it still has (the tangent is
+    # tested against mpmath in test_element_energies.py): measured ≤ 1.3e-14 of the size (Kresling), ≤ 5e-16 the others
+    p, r = cycle(name, "folds")
+    model = p.model()
+    h = r.history
+    size = np.ptp(p.structure.nodes, axis=0).max()
+    loading = np.flatnonzero(h.phase.values == 0)
+    for k in loading:
+        u = h.displacement.values[k].ravel()
+        lam = float(h.load_factor.values[k])
+        reference = np.concatenate([h.fold_angle.values[k], p.structure.hinge_rest_angle[p.structure.n_folds:]])
+        st = model.state(u, lam, model.hinge_angles(u, reference))
+        du = spsolve(st.tangent, lam * st.load - st.internal_force)
+        assert np.abs(du).max() <= 1e-11 * size
+
+
+def test_a_failing_path_keeps_only_equilibria_and_says_where_it_failed():
+    # three Newton iterations are too few for the Kresling's later increments even after halvings
+    p = patterns.kresling()
+    model = p.model()
+    path = follow_path(model, target=1.0, initial_step=0.1, max_iterations=3, max_cutbacks=2)
+    assert path.status == NOT_CONVERGED and not path.ok
+    k = path.failed_increment
+    assert k is not None and len(path.load_factor) == k  # the start and the k − 1 converged increments
+    assert f"increment {k} " in path.message and "2 step halvings" in path.message
+    s = p.structure
+    for u, lam, angles in zip(path.u, path.load_factor, path.angles):
+        T, _ = internal_force(s, s.nodes + u.reshape(-1, 3), None, angles)
+        f = model.load_vector(u)
+        assert np.linalg.norm((lam * f - T)[s.free_dofs]) <= 1e-9 * np.linalg.norm(f[s.free_dofs])
 
 
 def test_an_equilibrium_whose_iterate_passes_a_pole_says_so_and_keeps_its_last_good_state():
@@ -42,3 +135,103 @@ def test_max_iterations_is_the_number_of_newton_steps_and_the_last_one_is_checke
     again = equilibrate(model, u0, 0.5, reference_angles=path.angles[-1], max_iterations=done.iterations)
     assert again.ok and again.iterations == done.iterations
     np.testing.assert_array_equal(again.u, done.u)
+
+
+def newton_errors(model, u_star, lam, angles, perturbation, iterations=3):
+    """max |u_k − u*| / max |u*| after k = 0 … iterations Newton steps of :func:`equilibrate` from u* + δ
+    (``max_iterations=k``: k steps)."""
+    exact = equilibrate(model, u_star, lam, reference_angles=angles, rtol_force=1e-15, rtol_displacement=1e-15)
+    assert exact.ok
+    delta = np.zeros(model.n_dofs)
+    delta[model.free] = np.random.default_rng(0).uniform(-1, 1, model.free.size)
+    scale = np.abs(exact.u).max()
+    u0 = exact.u + perturbation * scale * delta
+    errors = []
+    for k in range(iterations + 1):
+        e = equilibrate(model, u0, lam, reference_angles=angles, max_iterations=k, rtol_force=1e-15,
+                        rtol_displacement=1e-15)
+        errors.append(np.abs(e.u - exact.u).max() / scale)
+    return np.array(errors)
+
+
+@pytest.mark.parametrize("name", ["bird", "beelze", "beelze_n", "miura"])
+def test_newton_converges_quadratically_with_the_exact_tangent(name):
+    # measured from a 1e-4 perturbation at ε = 0.6, the errors after 1, 2, 3 steps: Bird 4.5e-5, 6.4e-8,
+    # 7.7e-12; Beelze 2.2e-5, 1.1e-8, 6e-14; BeelzeN 1.2e-6, 8.5e-12; Miura 3.2e-7, 7e-14 — e_{k+1} ≤ C e_k²
+    # with C ≤ 5.4e3.  With the follower loads' stiffness −ε ∂f/∂u left out of the tangent the Beelze's and
+    # BeelzeN's convergence is linear (2.4e-6 and 3.8e-8 after three steps).
+    p = getattr(patterns, name)()
+    model = p.model()
+    path = follow_path(model, target=0.6, **p.solver_options)
+    e = newton_errors(model, path.u[-1], path.load_factor[-1], path.angles[-1], 1e-4)
+    assert 5e-5 < e[0] <= 1e-4
+    assert np.all(e[1:] <= 3e4 * e[:-1] ** 2 + 1e-14)
+    assert e[3] <= 1e-10
+
+
+# --------------------------------------------------------------------------- one fold, closed form
+
+C_HALF, ARM, MU, AREA, KF, FORCE = 0.05, 0.08, 1e6, 1e-6, 0.02, 0.03  # m, m, Pa, m², N, N
+
+
+def one_fold():
+    """Hinge j = (−c, 0, 0), k = (c, 0, 0); node i = (0, −a, 0) fixed with them; the wing node l = (0, a, 0)
+    free, joined to j and k by bars; a linear hinge (no tan zones); a constant force F along z on l."""
+    nodes = [[-C_HALF, 0, 0], [C_HALF, 0, 0], [0, -ARM, 0], [0, ARM, 0]]
+    s = build_structure(nodes, [(0, 1, 2), (1, 0, 3)], [(0, 1, 1, 1), (1, 1, 1, 1), (2, 1, 1, 1)], mu=MU, area=AREA,
+                        KF=KF, theta1=0.0, theta2=2 * np.pi)
+    return Model(s, [NodalLoad([3], [0, 0, FORCE])])
+
+
+def closed_form(phi):
+    """(ε, r) of the fold turned by φ: by symmetry l = (0, r cos φ, r sin φ); with ℓ = √(c² + r²) and the
+    bars' axial force N = A μ/2 ((ℓ/L0)⁴ − 1), L0 = √(c² + a²), the energy
+    2 A L0 W(ℓ/L0) + L K φ²/2 − ε F r sin φ (hinge length L = 2c) is stationary where
+        ∂/∂φ:  L K φ = ε F r cos φ,        ∂/∂r:  2 N r/ℓ = ε F sin φ,
+    so r solves 2 N(ℓ(r)) r²/ℓ = L K φ tan φ, and ε = L K φ/(F r cos φ)."""
+    with mp.workdps(30):
+        L, L0, phi = 2 * mp.mpf(C_HALF), mp.sqrt(mp.mpf(C_HALF) ** 2 + mp.mpf(ARM) ** 2), mp.mpf(phi)
+
+        def balance(r):
+            ell = mp.sqrt(mp.mpf(C_HALF) ** 2 + r**2)
+            return 2 * AREA * MU / 2 * ((ell / L0) ** 4 - 1) * r**2 / ell - L * KF * phi * mp.tan(phi)
+
+        r = mp.findroot(balance, mp.mpf(ARM))
+        return float(L * KF * phi / (FORCE * r * mp.cos(phi))), float(r)
+
+
+@pytest.mark.parametrize("control", ["mgdcm", "load"])
+def test_a_single_fold_under_a_constant_tip_force_follows_its_closed_form(control):
+    # measured: ε and r agree to ≤ 2e-15 relative at every state, φ up to 47° (the bars stretch by 0.9 %)
+    model = one_fold()
+    r = follow_path(model, target=1.0, control=control, initial_step=0.1)
+    assert r.ok, r.message
+    assert len(r.load_factor) == 11
+    x = model.structure.nodes[3] + r.u[1:, 9:12]
+    phi = np.arctan2(x[:, 2], x[:, 1])
+    np.testing.assert_allclose(r.angles[1:, 0] - np.pi, phi, rtol=0, atol=1e-14)  # θ = π + φ
+    assert np.all(np.abs(x[:, 0]) <= 1e-15) and phi[-1] > np.radians(45.0)
+    for lam, xl, ph in zip(r.load_factor[1:], x, phi):
+        eps, radius = closed_form(ph)
+        assert lam == pytest.approx(eps, rel=1e-13, abs=0)
+        assert np.hypot(xl[1], xl[2]) == pytest.approx(radius, rel=1e-13, abs=0)
+    assert abs(np.hypot(*x[-1, 1:]) / ARM - 1) > 1e-4  # the bars' stretch is in the answer
+
+
+# --------------------------------------------------------------------------- the light's rest angle
+
+
+def test_the_lit_birds_temporary_angle_is_the_closed_form_rest_angle():
+    # follower moment ε R f: θ* − π = R f/(L KF) (linear zone), K* = K2 ᾱ with ᾱ the bending average of
+    # α = A I T/(1 + A I T) (2.5) through the attenuated thickness, and at ε = 0 the fold rests at
+    # θ̄ = π + K* (θ* − π)/(KF + K*) (3.22)
+    p = patterns.bird()
+    r = shape_memory_cycle(p, light={}, check_intersections=False)
+    assert r.ok, r.message
+    R, L, f = (p.parameters[k] for k in ("R", "L", "force"))
+    offset = R * f / (L * p.KF)  # |θ* − π| (rad)
+    Kstar = p.Kstar * alpha_bar(bending, A=2e-5, I0=1000.0, T=600.0, sigma0=5000.0, t=5e-4)
+    h = r.history
+    loaded = h.fold_angle.values[h.phase.values == 0][-1, 0]
+    assert abs(loaded - np.pi) == pytest.approx(offset, rel=1e-11, abs=0)
+    assert abs(h.fold_angle.values[-1, 0] - np.pi) == pytest.approx(Kstar * offset / (p.KF + Kstar), rel=1e-10, abs=0)
