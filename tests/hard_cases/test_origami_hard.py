@@ -88,19 +88,20 @@ def test_folds_driven_into_the_tan_stiffening_zones(offset, towards):
     assert r.ok, r.message
     theta_star, theta_irr, theta_temp = bird_analytic(p, towards)
     assert (theta_star < THETA1) if towards == "theta1" else (theta_star > THETA2)
-    assert r.fold_angle_irradiated[0] == pytest.approx(theta_star, abs=1e-9)
+    # measured: every angle of these Bird cases within 5.3e-15 rad of the brentq root (was tested to 1e-9)
+    assert r.fold_angle_irradiated[0] == pytest.approx(theta_star, abs=1e-12)
     assert r.folds_outside.tolist() == [0] and r.irradiation_residual > 0.0
     h = r.history
     angles = h.fold_angle.values[:, 0]
     assert np.all(np.isfinite(angles)) and np.all((angles > 0) & (angles < 2 * np.pi))
     # the irradiated state at ε = 1 (start of unloading) and the temporary angle θ̄
     unloading = h.phase.values == 1
-    assert angles[unloading][0] == pytest.approx(theta_irr, abs=1e-9)
-    assert angles[-1] == pytest.approx(theta_temp, abs=1e-9)
+    assert angles[unloading][0] == pytest.approx(theta_irr, abs=1e-12)
+    assert angles[-1] == pytest.approx(theta_temp, abs=1e-12)
     assert THETA1 < theta_temp < THETA2
     # the coordinates say the same: the wing tip has turned by |θ_temp − π| about the hinge
     x0 = r.nodes_temporary[0]
-    assert np.arctan2(abs(x0[2]), x0[0]) == pytest.approx(abs(theta_temp - np.pi), abs=1e-9)
+    assert np.arctan2(abs(x0[2]), x0[0]) == pytest.approx(abs(theta_temp - np.pi), abs=1e-12)
 
 
 @pytest.mark.parametrize("initial_step", [1.0, 0.1])
@@ -113,10 +114,10 @@ def test_a_fold_pushed_at_the_seam_stops_short_of_it(initial_step):
     assert r.ok, r.message
     theta_star, theta_irr, theta_temp = bird_analytic(p, "theta2")
     assert 2 * np.pi - np.radians(0.2) < theta_star < 2 * np.pi
-    assert r.fold_angle_irradiated[0] == pytest.approx(theta_star, abs=1e-9)
+    assert r.fold_angle_irradiated[0] == pytest.approx(theta_star, abs=1e-12)
     angles = r.history.fold_angle.values[:, 0]
     assert np.all((angles >= np.pi - 1e-12) & (angles < 2 * np.pi))
-    assert angles[-1] == pytest.approx(theta_temp, abs=1e-9)
+    assert angles[-1] == pytest.approx(theta_temp, abs=1e-12)
 
 
 def test_a_fold_at_the_seam_under_mgdcm_reaches_the_analytic_temporary_shape():
@@ -126,8 +127,8 @@ def test_a_fold_at_the_seam_under_mgdcm_reaches_the_analytic_temporary_shape():
     # pole, where the hinge is ~1e5 times stiffer than in the linear zone, so the steps in ε
     # start tiny and must grow again (before 09d079f it ran out of increments at ε ≈ 0.14)
     assert r.ok, r.message
-    assert r.fold_angle_irradiated[0] == pytest.approx(theta_star, abs=1e-9)
-    assert r.history.fold_angle.values[-1, 0] == pytest.approx(theta_temp, abs=1e-9)
+    assert r.fold_angle_irradiated[0] == pytest.approx(theta_star, abs=1e-12)
+    assert r.history.fold_angle.values[-1, 0] == pytest.approx(theta_temp, abs=1e-12)
 
 
 # --------------------------------------------------------------------------- flat states

@@ -14,10 +14,12 @@ L0 = np.hypot(A_HALF, H)
 
 def truss_load_factor(z, F):
     """Analytic equilibrium ε(z) of the two-bar truss with apex height z under a
-    downward force εF: 2 A S(λ) z / L0 + ε F = 0, λ = √(a² + z²)/L0, S from (3.10)."""
+    downward force εF: 2 N z/ℓ + ε F = 0, ℓ = √(a² + z²) = λ L0, with the bars' axial force
+    N = dU/dℓ = A μ/2 (λ⁴ − 1) of the energy A L0 [μ/10 (λ⁵ − 1) − μ/2 (λ − 1)] (3.8, 4.2)
+    (written out here, not the library's ogden_law)."""
     lam = np.hypot(A_HALF, z) / L0
-    S = ogden_law(lam, MU)[1]
-    return -2 * AREA * S * z / (L0 * F)
+    N = AREA * MU / 2 * (lam**4 - 1)
+    return -2 * N * z / (lam * L0 * F)
 
 
 def truss_limit_force():
@@ -40,8 +42,8 @@ def test_snap_through_followed_past_the_limit_point_to_the_stable_branch():
     assert result.ok, result.message
     z = H + result.u[:, 8]
     lam = result.load_factor
-    # every converged point lies on the analytic path
-    assert np.allclose(lam, truss_load_factor(z, F), rtol=1e-8, atol=1e-10)
+    # every converged point lies on the analytic path (measured: within 1.5e-14 in ε)
+    assert np.allclose(lam, truss_load_factor(z, F), rtol=0, atol=1e-13)
     # through the limit point (ε max 0.5 at z_limit), down through the unstable
     # branch (ε < 0 between z = 0 and −H) and back up the inverted stable branch
     upper = lam[z > 0]
@@ -62,7 +64,7 @@ def test_displacement_control_follows_the_analytic_path():
     z = H + result.u[:, 8]
     assert len(z) == 26 and z[-1] == pytest.approx(-1.5 * H, abs=1e-14)
     assert np.allclose(np.diff(z), -dz, atol=1e-12)
-    assert np.allclose(result.load_factor, truss_load_factor(z, F), rtol=1e-8, atol=1e-10)
+    assert np.allclose(result.load_factor, truss_load_factor(z, F), rtol=0, atol=1e-13)
 
 
 def test_load_control_stops_at_the_target_and_checks_its_arguments():
@@ -71,7 +73,7 @@ def test_load_control_stops_at_the_target_and_checks_its_arguments():
     assert result.ok
     assert np.allclose(result.load_factor, [0, 0.3, 0.6, 0.9, 1.0], atol=1e-15)
     z = H + result.u[:, 8]
-    assert np.allclose(result.load_factor, truss_load_factor(z, F), rtol=1e-8, atol=1e-10)
+    assert np.allclose(result.load_factor, truss_load_factor(z, F), rtol=0, atol=1e-13)
     with pytest.raises(ValueError, match=r"control_dof 6 must be a free DOF"):
         follow_path(truss(F), target=-0.1, control="displacement", control_dof=6)
     with pytest.raises(ValueError, match=r"control 'arclength' is not allowed"):
@@ -147,7 +149,7 @@ def test_snap_back_through_a_soft_spring():
     z3 = H + Ls + result.u[:, 11]
     lam = result.load_factor
     lam_s = (z3 - z) / Ls
-    assert np.allclose(lam, truss_load_factor(z, F), rtol=1e-8, atol=1e-10)
+    assert np.allclose(lam, truss_load_factor(z, F), rtol=0, atol=1e-13)
     assert np.allclose(-area_spring * ogden_law(lam_s, MU)[1] * lam_s, lam * F, rtol=1e-8, atol=1e-10 * F)
     # both the load factor and the loaded node's displacement turn back
     dz3 = np.diff(z3)
