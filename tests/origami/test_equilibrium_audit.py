@@ -40,13 +40,14 @@ def cycle(name, reactive):
 
 def independent_residual(problem, result, step):
     """‖ε f − T‖/‖f‖ on the free DOFs at history step ``step``, T from :func:`independent.internal_force`
-    with the networks of the cycle once it is irradiated (phase 1, unloading)."""
+    with the networks of the stages irradiated before it (history ``stage``; every stage must have given
+    every reactive family a network)."""
     s, h = problem.structure, result.history
     lam = float(h.load_factor.values[step])
     x = s.nodes + h.displacement.values[step]
     reference = s.hinge_rest_angle.copy()
     reference[: s.n_folds] = h.fold_angle.values[step]
-    networks = result.networks if h.phase.values[step] == 1 else None
+    networks = {name: nets[: int(h.stage.values[step])] for name, nets in result.networks.items()}
     T, theta = internal_force(s, x, networks, reference)
     np.testing.assert_allclose(theta[: s.n_folds], h.fold_angle.values[step], rtol=0, atol=1e-12)
     f = problem.model().load_vector(h.displacement.values[step].ravel())
@@ -64,6 +65,19 @@ def test_every_stored_state_of_a_cycle_is_an_equilibrium(name, reactive):
     assert set(h.phase.values.tolist()) == {0, 1}
     worst = max(independent_residual(p, r, k) for k in range(h.sizes["step"]))
     assert worst <= 1e-9
+
+
+def test_the_states_between_and_after_two_irradiation_stages_are_equilibria():
+    # the Kresling (6 N: no fold outside [θ1, θ2]) lit at ε = 0.5 and again at ε = 1, folds and bars reactive:
+    # loading (phase 0), loading between the stages with the first networks (3), unloading with both (1)
+    p = patterns.kresling(force=6.0)
+    r = shape_memory_cycle(p, light={}, scene={"light_reactive": ["folds", "bars"]}, check_intersections=False,
+                           stages=[{"load_factor": 0.5, "T": 200.0}, {"load_factor": 1.0, "T": 400.0}])
+    assert r.ok, r.message
+    assert all(len(nets) == 2 for nets in r.networks.values())
+    h = r.history
+    assert set(h.phase.values.tolist()) == {0, 1, 3}
+    assert max(independent_residual(p, r, k) for k in range(h.sizes["step"])) <= 1e-9
 
 
 @pytest.mark.parametrize("name", PATTERNS)
