@@ -114,6 +114,23 @@ def test_a_failing_path_keeps_only_equilibria_and_says_where_it_failed():
         assert np.linalg.norm((lam * f - T)[s.free_dofs]) <= 1e-9 * np.linalg.norm(f[s.free_dofs])
 
 
+def test_a_sheet_larger_than_the_element_blocks_solved_by_gmres_is_in_equilibrium():
+    # Miura 12 × 12: 1776 bars, 1104 folds and 576 bends, each family over several blocks of CHUNK = 512
+    # elements, and the tangent solved by GMRES on reused factors: measured ‖R‖/‖f‖ ≤ 2e-12
+    from lasmp.origami.assembly import CHUNK
+
+    p = patterns.miura(m=12, n=12)
+    s = p.structure
+    assert min(len(s.bars), s.n_folds) > 2 * CHUNK
+    model = p.model()
+    path = follow_path(model, target=0.5, linear_solver="gmres", **p.solver_options)
+    assert path.ok and path.linear_solver == "gmres" and path.krylov_iterations > 0
+    for u, lam, angles in zip(path.u, path.load_factor, path.angles):
+        T, _ = internal_force(s, s.nodes + u.reshape(-1, 3), None, angles)
+        f = model.load_vector(u)
+        assert np.linalg.norm((lam * f - T)[s.free_dofs]) <= 1e-9 * np.linalg.norm(f[s.free_dofs])
+
+
 def test_an_equilibrium_whose_iterate_passes_a_pole_says_so_and_keeps_its_last_good_state():
     # the Bird folded 0.3 of the way to 170° (linear zone), then equilibrated at ε = 3: Newton's step
     # takes the fold past its pole at 0.  That is no convergence (status 1, as in a path), not a
