@@ -37,7 +37,8 @@ def test_the_bird_irradiated_at_half_and_full_load_has_the_closed_form():
     #   stage 1 at ε = 1/2:  φ1 = R f/(2 L KF)
     #   loading on to ε = 1: L [KF φ + K*1 (φ − φ1)] = R f       →  φ2 = (R f/L + K*1 φ1)/(KF + K*1)
     #   unloaded:            KF φ + K*1 (φ − φ1) + K*2 (φ − φ2) = 0  →  φt = (K*1 φ1 + K*2 φ2)/(KF + K*1 + K*2)
-    # with K*1 = K2 α(T1), K*2 = K2 [α(T1 + T2) − α(T1)] (formation light only adds, (2.5) in the total time)
+    # with K*1 = K2 α(T1), K*2 = K2 [α(T1 + T2) − α(T1)] (formation light only adds, (2.5) in the total time);
+    # measured: every angle within 4e-14° (was tested to 1e-7°)
     p = patterns.bird()
     R, L, KF, K2, f = (p.parameters[k] for k in ("R", "L", "KF", "Kstar", "force"))
     T1, T2 = 50.0, 300.0
@@ -52,9 +53,9 @@ def test_the_bird_irradiated_at_half_and_full_load_has_the_closed_form():
     h = r.history
     assert [net.modulus[0] for net in r.networks["folds"]] == pytest.approx([K1, Kb], rel=1e-13, abs=0)
     assert np.degrees(r.networks["folds"][0].memory[0] - np.pi) * p.response.sign == pytest.approx(np.degrees(phi1),
-                                                                                                   abs=1e-7)
-    assert h.response.values[h.phase.values == 3][-1] == pytest.approx(np.degrees(phi2), abs=1e-7)
-    assert h.response.values[-1] == pytest.approx(np.degrees(phit), abs=1e-7)
+                                                                                                   abs=1e-11)
+    assert h.response.values[h.phase.values == 3][-1] == pytest.approx(np.degrees(phi2), abs=1e-11)
+    assert h.response.values[-1] == pytest.approx(np.degrees(phit), abs=1e-11)
     assert h.phase.attrs["flag_meanings"] == "loading unloading loading_between_stages"
     assert r.Kstar[0] == pytest.approx(K1 + Kb, rel=1e-13, abs=0)
 
@@ -109,7 +110,7 @@ def test_partial_recovery_of_the_bird_follows_the_cleavage_kinetics():
     r = shape_memory_cycle(p, recovery={"T_recovery": t, "I_recovery": I, "B": B}, scene=CLEAR)
     assert r.ok and r.fixity == pytest.approx(2.0 / 3.0, rel=1e-9, abs=0)  # K*/(KF + K*)
     phi = K * 135.0 / (1.0 + K)
-    assert r.history.response.values[-1] == pytest.approx(phi, abs=1e-6)
+    assert r.history.response.values[-1] == pytest.approx(phi, abs=1e-11)
     assert r.recovery == pytest.approx((90.0 - phi) / 90.0, rel=1e-7, abs=0)
 
 
@@ -124,4 +125,4 @@ def test_the_recovery_steps_are_equal_steps_of_the_fraction_left():
     end = np.exp(-B * I * t)
     K = 2.0 * (1.0 - np.arange(1, steps + 1) * (1.0 - end) / steps)
     recovering = r.history.response.values[r.history.phase.values == 2]
-    np.testing.assert_allclose(recovering, K * 135.0 / (1.0 + K), rtol=0, atol=1e-6)
+    np.testing.assert_allclose(recovering, K * 135.0 / (1.0 + K), rtol=0, atol=1e-11)  # measured 4e-14°
