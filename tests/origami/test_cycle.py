@@ -19,30 +19,32 @@ def bird_cycle():
 
 def test_bird_against_the_analytic_solution(bird_cycle):
     # (4.3): ε R f = L KF (θ − θ0) loading, ε R f = L K̄ (θ − θ̄) unloading, with
-    # f = L KF (3π/4)/R, K̄ = 3 N, θ̄ − θ0 = 90°: offset = 135° ε, then 90° + 45° ε
+    # f = L KF (3π/4)/R, K̄ = 3 N, θ̄ − θ0 = 90°: offset = 135° ε, then 90° + 45° ε.  Measured: every state
+    # within 7e-14° (the follower force is normal to the wing, so the stiff bars carry nothing; tested to 0.01°
+    # before)
     problem, r = bird_cycle
     assert r.ok and r.status == 0, r.message
     h = r.history
     load = h.phase.values == 0
     eps, offset = h.load_factor.values, h.response.values
     assert h.response.attrs["units"] == "degree"
-    assert abs(offset[load][-1] - 135.0) <= 0.01 and eps[load][-1] == pytest.approx(1.0, abs=1e-12)
-    assert np.all(np.abs(offset[load] - 135.0 * eps[load]) <= 0.01)  # linear path
-    assert np.all(np.abs(offset[~load] - (90.0 + 45.0 * eps[~load])) <= 0.01)
-    assert abs(offset[-1] - 90.0) <= 0.01 and eps[-1] == pytest.approx(0.0, abs=1e-12)
+    assert abs(offset[load][-1] - 135.0) <= 1e-11 and eps[load][-1] == pytest.approx(1.0, abs=1e-12)
+    assert np.all(np.abs(offset[load] - 135.0 * eps[load]) <= 1e-11)  # linear path
+    assert np.all(np.abs(offset[~load] - (90.0 + 45.0 * eps[~load])) <= 1e-11)
+    assert abs(offset[-1] - 90.0) <= 1e-11 and eps[-1] == pytest.approx(0.0, abs=1e-12)
     assert len(eps[load]) > 5 and len(eps[~load]) > 5
     # the coordinates say the same: node 0 rotated about the hinge (the y axis) by 90°
     R = problem.parameters["R"]
     x0 = r.nodes_temporary[0]
-    assert np.degrees(np.arctan2(abs(x0[2]), x0[0])) == pytest.approx(90.0, abs=0.01)
-    assert np.hypot(x0[0], x0[2]) == pytest.approx(R, rel=1e-9, abs=0)
+    assert np.degrees(np.arctan2(abs(x0[2]), x0[0])) == pytest.approx(90.0, abs=1e-11)
+    assert np.hypot(x0[0], x0[2]) == pytest.approx(R, rel=1e-14, abs=0)
     assert r.folds_outside.size == 0 and r.irradiation_residual <= 1e-9
 
 
 def test_bird_without_light_returns_to_flat():
     r = shape_memory_cycle(patterns.bird(), Kstar=0.0)
-    assert r.ok and abs(r.history.response.values[-1]) <= 1e-6
-    assert np.allclose(r.nodes_temporary, patterns.bird().nodes, atol=1e-9)
+    assert r.ok and abs(r.history.response.values[-1]) <= 1e-12
+    np.testing.assert_allclose(r.nodes_temporary, patterns.bird().nodes, rtol=0, atol=1e-15)
 
 
 def test_bird_irradiated_in_the_tangent_zone():
@@ -67,13 +69,14 @@ def test_bird_irradiated_in_the_tangent_zone():
     assert r.ok, r.message
     h = r.history
     unload = h.phase.values == 1
-    assert h.response.values[~unload][-1] == pytest.approx(np.degrees(phi_star), abs=1e-6)
-    assert h.response.values[unload][0] == pytest.approx(np.degrees(phi_irr), abs=1e-6)
-    assert h.response.values[-1] == pytest.approx(np.degrees(phi_temp), abs=1e-6)
+    # measured: within 6e-14° of the brentq roots, the removed force within 3e-14 relative
+    assert h.response.values[~unload][-1] == pytest.approx(np.degrees(phi_star), abs=1e-11)
+    assert h.response.values[unload][0] == pytest.approx(np.degrees(phi_irr), abs=1e-11)
+    assert h.response.values[-1] == pytest.approx(np.degrees(phi_temp), abs=1e-11)
     assert r.folds_outside.tolist() == [0] and "outside [θ1, θ2]" in r.message
     # the removed out-of-balance force: the moment jump over the lever arm R
     jump = moment(phi_star, K_bar, theta_bar) - moment(phi_star, KF, np.pi)
-    assert r.irradiation_residual == pytest.approx(abs(jump) / R, rel=1e-6, abs=0)
+    assert r.irradiation_residual == pytest.approx(abs(jump) / R, rel=1e-12, abs=0)
 
 
 def beelze_mirror_defect(x):
