@@ -54,11 +54,11 @@ def test_one_irradiated_bar_has_the_closed_form_temporary_length(force):
     r = shape_memory_cycle(one_bar(force), scene={"light_reactive": "bars"})
     assert r.ok, r.message
     h = r.history
-    assert h.response.values[h.phase.values == 0][-1] == pytest.approx(lam_star, rel=1e-10, abs=0)
-    assert h.response.values[-1] == pytest.approx(lam_temp, rel=1e-10, abs=0)
+    assert h.response.values[h.phase.values == 0][-1] == pytest.approx(lam_star, rel=1e-13, abs=0)  # measured 1e-16
+    assert h.response.values[-1] == pytest.approx(lam_temp, rel=1e-13, abs=0)  # measured 4e-16
     (net,) = r.networks["bars"]
     assert net.modulus[0] == pytest.approx(mu2, rel=1e-15, abs=0) and net.memory[0] == pytest.approx(0.1 * lam_star)
-    assert r.fixity == pytest.approx((lam_temp - 1) / (lam_star - 1), rel=1e-9, abs=0)
+    assert r.fixity == pytest.approx((lam_temp - 1) / (lam_star - 1), rel=1e-12, abs=0)
 
 
 def test_the_bars_modulus_follows_the_light_with_the_mean_extent():
