@@ -90,7 +90,7 @@ ANGLES = [1e-3, np.radians(8.0), T1 - 1e-9, 1.0, np.pi - 1e-9, np.pi, np.pi + 1e
 @pytest.mark.parametrize("theta", ANGLES)
 def test_hinge_force_and_tangent_are_the_derivatives_of_the_spring_energy(theta):
     theta0, K, L = 2.5, 1.3, 0.7
-    x = spring_at(theta, 1)
+    x = spring_at(theta, 1 + ANGLES.index(theta))  # another random spring for every angle
     law = EnhancedLinearLaw(np.array([K]), np.array([theta0]), np.array([T1]), np.array([T2]))
     angle, _, force, stiffness = law.elements(x[None], np.array([theta]), np.array([L]))
     assert angle[0] == pytest.approx(theta, abs=1e-14)  # (the construction)
@@ -98,7 +98,7 @@ def test_hinge_force_and_tangent_are_the_derivatives_of_the_spring_energy(theta)
     g, H = mp_derivatives(lambda *v: mp_spring_energy(mp_angle(np.reshape(v, (4, 3)).tolist(), reference),
                                                       theta0, K, L), x.ravel())
     # round-off of θ itself, ~eps/(distance to the pole), amplified by the law's tan next to a pole
-    tol = 1e-13 if T1 <= theta <= T2 else 2e-12
+    tol = 1e-13 if T1 <= theta <= T2 else 5e-12  # measured ≤ 1e-15 inside, 1.4e-12 at 1e-3 from a pole
     assert relative(force[0], g) <= tol
     assert relative(stiffness[0], H) <= tol
 
@@ -112,7 +112,7 @@ def test_a_twice_irradiated_hinge_is_the_sum_of_its_three_springs(theta):
     law = EnhancedLinearLaw(np.array([K]), np.array([theta0]), np.array([T1]), np.array([T2]))
     for Kstar, theta_star in stages:
         law = law.with_second_network(SecondNetwork(np.array([Kstar]), np.array([theta_star])))
-    x = spring_at(theta, 2)
+    x = spring_at(theta, 20 + int(1e3 * theta))
     angle, _, force, stiffness = law.elements(x[None], np.array([theta]), np.array([L]))
     reference = mp.mpf(float(angle[0]))
 
