@@ -149,6 +149,34 @@ def test_singular_tangent_names_the_free_dofs():
         check_tangent(Model(s))
 
 
+def test_a_mechanism_whose_dofs_each_have_stiffness_is_singular():
+    # free nodes 3 and 4 on four bars: six DOFs, four bars, every DOF with a stiffness of its own (the
+    # diagonal is 200–3800 N/m) — the LU of the tangent scaled to a unit diagonal still finds the two zero modes
+    nodes = np.array([[0.0, 0, 0], [1.0, 0, 0], [0, 1.0, 0], [0.3, 0.3, 1.0], [0.8, 0.2, 1.1]])
+    s = build_structure(nodes, [(0, 1, 2)], [(0, 1, 1, 1), (1, 1, 1, 1), (2, 1, 1, 1)], mu=1e9,
+                        extra_bars=[(0, 3), (1, 4), (3, 4), (2, 3)])
+    assert np.all(np.abs(Model(s).state(np.zeros(s.n_dofs), 0.0).tangent.diagonal()) > 100.0)
+    with pytest.raises(ValueError, match=r"tangent stiffness is singular; the zero-stiffness mode moves node [34]"):
+        check_tangent(Model(s))
+
+
+@pytest.mark.parametrize("KF", [1e-7, 1e-8, 1e-10])
+def test_soft_folds_beside_stiff_bars_are_not_singular(KF):
+    # the Bird's 25 GPa bars and folds of K = 1e-7 … 1e-10 N: the unscaled tangent's pivots lie 1e-13 … 1e-16
+    # apart, and check_tangent refused the problem as singular ("add supports") although its path is exact:
+    # 135° loaded and 90° temporary (4.3) to 1.4e-10° (9e-14° for K ≥ 1e-8 N).  (At K = 1e-12 N the fold's
+    # own stiffness is below eps of the bars' and it is refused; the path would fail there, status 2.)
+    p = patterns.bird(mu=25e9, KF=KF, Kstar=2 * KF)
+    check_tangent(p.model())
+    r = shape_memory_cycle(p)
+    assert r.ok, r.message
+    h = r.history
+    assert h.response.values[h.phase.values == 0][-1] == pytest.approx(135.0, abs=1e-9)
+    assert h.response.values[-1] == pytest.approx(90.0, abs=1e-9)
+    with pytest.raises(ValueError, match=r"tangent stiffness is singular; the zero-stiffness mode moves node 0 z"):
+        check_tangent(patterns.bird(mu=25e9, KF=1e-12).model())
+
+
 def test_cycle_options_are_checked():
     p = patterns.bird()
     with pytest.raises(ValueError, match=r"unknown option 'initial_stp' \(did you mean 'initial_step'\?\)"):

@@ -16,6 +16,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.sparse as sp
 from scipy.sparse.linalg import splu
 
 from lasmp import status as _status
@@ -93,24 +94,41 @@ def check_tangent(model, u=None, load_factor=0.0) -> None:
 
     Used before a path starts: a singular initial stiffness means the supports or
     the elements leave a mechanism without any stiffness (e.g. a rigid-body mode).
-    The test is the LU factorisation itself (failure, or a pivot below 1e-12 of
-    the largest); the zero-stiffness mode is then named from a dense eigen-
-    decomposition when the model is small enough (≤ 3000 free DOFs).
+    A DOF whose own stiffness |K_ii| is at most eps times the largest has none (it cannot be
+    told from zero); otherwise
+    the test is the LU factorisation of the tangent scaled to a unit diagonal,
+    D^(−1/2) K D^(−1/2) with D = |diag K| (failure, or a pivot below 1e-12 of the
+    largest).  Scaled, the pivots measure how far the DOFs' stiffnesses depend on each
+    other, not how different they are: unscaled, a 25 GPa bar beside a fold of
+    K = 1e-7 N (the Bird) gave pivots 1e-12 apart and was refused as singular, though
+    its path is exact to 1e-13°.  The zero-stiffness mode is named from a dense
+    eigendecomposition of the scaled tangent when the model is small enough (≤ 3000
+    free DOFs).
     """
     u = np.zeros(model.n_dofs) if u is None else u
     K = model.state(u, load_factor).tangent
-    try:
-        pivots = np.abs(splu(K).U.diagonal())
-        if pivots.size == 0 or pivots.min() > 1e-12 * pivots.max():
-            return
-    except RuntimeError:
-        pass
+    if K.shape[0] == 0:
+        return
+    diag = np.abs(K.diagonal())
+    limp = ~(diag > np.finfo(float).eps * diag.max())  # (NaN: no stiffness either)
+    if not limp.any():
+        scale = sp.diags(1.0 / np.sqrt(diag))
+        K = (scale @ K @ scale).tocsc()
+        try:
+            pivots = np.abs(splu(K).U.diagonal())
+            if pivots.min() > 1e-12 * pivots.max():
+                return
+        except RuntimeError:
+            pass
     where = ""
-    if K.shape[0] <= 3000:
-        dense = K.toarray()
-        eig, vec = np.linalg.eigh(0.5 * (dense + dense.T))
-        mode = vec[:, np.argmin(np.abs(eig))]
-        dofs = model.free[np.abs(mode) > 0.1 * np.abs(mode).max()]
+    if limp.any() or K.shape[0] <= 3000:
+        if limp.any():
+            dofs = model.free[limp]
+        else:
+            dense = K.toarray()
+            eig, vec = np.linalg.eigh(0.5 * (dense + dense.T))
+            mode = vec[:, np.argmin(np.abs(eig))]
+            dofs = model.free[np.abs(mode) > 0.1 * np.abs(mode).max()]
         names = [f"node {d // 3} {'xyz'[d % 3]}" for d in dofs[:8]]
         where = f"; the zero-stiffness mode moves {', '.join(names)}{' …' if dofs.size > 8 else ''}"
     raise ValueError(
