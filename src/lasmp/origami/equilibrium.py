@@ -16,6 +16,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+import scipy.sparse as sp
 from scipy.sparse.linalg import splu
 
 from lasmp import status as _status
@@ -93,24 +94,41 @@ def check_tangent(model, u=None, load_factor=0.0) -> None:
 
     Used before a path starts: a singular initial stiffness means the supports or
     the elements leave a mechanism without any stiffness (e.g. a rigid-body mode).
-    The test is the LU factorisation itself (failure, or a pivot below 1e-12 of
-    the largest); the zero-stiffness mode is then named from a dense eigen-
-    decomposition when the model is small enough (≤ 3000 free DOFs).
+    A DOF whose own stiffness |K_ii| is at most eps times the largest has none (it cannot be
+    told from zero); otherwise
+    the test is the LU factorisation of the tangent scaled to a unit diagonal,
+    D^(−1/2) K D^(−1/2) with D = |diag K| (failure, or a pivot below 1e-12 of the
+    largest).  Scaled, the pivots measure how far the DOFs' stiffnesses depend on each
+    other, not how different they are: unscaled, a 25 GPa bar beside a fold of
+    K = 1e-7 N (the Bird) gave pivots 1e-12 apart and was refused as singular, though
+    its path is exact to 1e-13°.  The zero-stiffness mode is named from a dense
+    eigendecomposition of the scaled tangent when the model is small enough (≤ 3000
+    free DOFs).
     """
     u = np.zeros(model.n_dofs) if u is None else u
     K = model.state(u, load_factor).tangent
-    try:
-        pivots = np.abs(splu(K).U.diagonal())
-        if pivots.size == 0 or pivots.min() > 1e-12 * pivots.max():
-            return
-    except RuntimeError:
-        pass
+    if K.shape[0] == 0:
+        return
+    diag = np.abs(K.diagonal())
+    limp = ~(diag > np.finfo(float).eps * diag.max())  # (NaN: no stiffness either)
+    if not limp.any():
+        scale = sp.diags(1.0 / np.sqrt(diag))
+        K = (scale @ K @ scale).tocsc()
+        try:
+            pivots = np.abs(splu(K).U.diagonal())
+            if pivots.min() > 1e-12 * pivots.max():
+                return
+        except RuntimeError:
+            pass
     where = ""
-    if K.shape[0] <= 3000:
-        dense = K.toarray()
-        eig, vec = np.linalg.eigh(0.5 * (dense + dense.T))
-        mode = vec[:, np.argmin(np.abs(eig))]
-        dofs = model.free[np.abs(mode) > 0.1 * np.abs(mode).max()]
+    if limp.any() or K.shape[0] <= 3000:
+        if limp.any():
+            dofs = model.free[limp]
+        else:
+            dense = K.toarray()
+            eig, vec = np.linalg.eigh(0.5 * (dense + dense.T))
+            mode = vec[:, np.argmin(np.abs(eig))]
+            dofs = model.free[np.abs(mode) > 0.1 * np.abs(mode).max()]
         names = [f"node {d // 3} {'xyz'[d % 3]}" for d in dofs[:8]]
         where = f"; the zero-stiffness mode moves {', '.join(names)}{' …' if dofs.size > 8 else ''}"
     raise ValueError(
@@ -212,6 +230,7 @@ def equilibrate(model, u0, load_factor, *, reference_angles=None, max_iterations
     reference_angles : array_like, optional
         Hinge angles (rad) for unwrapping; default from u0.
     max_iterations : int
+        Newton steps (tangent solves) at most, ≥ 0; 0 only tests the start.
     rtol_force, rtol_displacement : float
         Relative tolerances in [1e-15, 0.1], as in :func:`lasmp.origami.mgdcm.follow_path`.
     linear_solver : str
@@ -220,6 +239,10 @@ def equilibrate(model, u0, load_factor, *, reference_angles=None, max_iterations
     Returns
     -------
     EquilibriumResult
+        ``status`` 0 (converged), NOT_CONVERGED (1: ``max_iterations`` used up, or an iterate
+        that took a hinge angle past a pole of its law), SINGULAR (2) or NON_FINITE (4: a
+        non-finite force or tangent).  On failure ``u`` and ``angles`` are the last good
+        iterate's (the start if the first iterate failed), not the rejected one's.
 
     Raises
     ------
@@ -246,14 +269,20 @@ def equilibrate(model, u0, load_factor, *, reference_angles=None, max_iterations
         if converged(R, force_scale(st), du, Du, it > 0, coordinate_scale + np.abs(u).max(initial=0.0),
                      rtol_force, rtol_displacement):
             return EquilibriumResult(model.expand(u), st.angles, r0, it, OK)
+        if it == max_iterations:  # (the last iterate is checked, not stepped on unchecked)
+            break
         try:
             du = solver.solve(st.tangent, R)
         except SingularTangent:
             return EquilibriumResult(model.expand(u), st.angles, r0, it, SINGULAR)
-        u = u + du
+        trial = model.state(model.expand(u + du), load_factor, ref)
+        R_trial = load_factor * trial.load - trial.internal_force
+        # a failed iterate is not kept: the result is the last good one, with its own angles, and the
+        # reason as residual_state gives it (an angle past a pole of the law is not a non-finite number)
+        if model.beyond_poles(trial.angles):
+            return EquilibriumResult(model.expand(u), st.angles, r0, it, NOT_CONVERGED)
+        if not (np.all(np.isfinite(R_trial)) and np.all(np.isfinite(trial.tangent.data))):
+            return EquilibriumResult(model.expand(u), st.angles, r0, it, NON_FINITE)
+        u, st, R = u + du, trial, R_trial
         Du += du
-        st = model.state(model.expand(u), load_factor, ref)
-        R = load_factor * st.load - st.internal_force
-        if not np.all(np.isfinite(R)) or model.beyond_poles(st.angles):
-            return EquilibriumResult(model.expand(u - du), ref, r0, it, NON_FINITE)
     return EquilibriumResult(model.expand(u), st.angles, r0, max_iterations, NOT_CONVERGED)
