@@ -63,6 +63,8 @@ CASES = {
     "NaN angle": (variant(edges_foldAngle=[float("nan"), 0, 0, 0, 0]), r"edges_foldAngle\[0\]: expected a finite number"),
     "angle out of range": (variant(edges_foldAngle=[200, 0, 0, 0, 0]),
                            r"edges_foldAngle\[0\]: 200 is out of range; expected degrees in \[-180, 180\]"),
+    "rest angle out of range": (variant(**{"edges_lasmp:restAngle": [200, None, None, None, None]}),
+                                r"edges_lasmp:restAngle\[0\]: 200 is out of range; expected degrees in \[-180, 180\]"),
     "angle against assignment": (variant(edges_foldAngle=[-30, 0, 0, 0, 0]),
                                  r"edges_foldAngle\[0\]: -30 does not match edges_assignment 'V'; expected >= 0"),
     "mountain given a valley's angle": (variant(edges_assignment=["M", "B", "B", "B", "B"],

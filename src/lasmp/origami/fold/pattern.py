@@ -385,8 +385,8 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
     stored_rest = props.get("edges_lasmp:restAngle")
     if stored_rest is not None:
         given = spec.check_per_edge(props, "edges_lasmp:restAngle", len(edges), k, kind="number")
-        rest = np.where([kd == "fold" and r is not None for kd, r in zip(kind, given)],
-                        np.array([np.nan if r is None else r for r in given], dtype=float), rest)
+        given = spec.check_angle_range(given, "edges_lasmp:restAngle", k)
+        rest = np.where([kd == "fold" for kd in kind] & np.isfinite(given), given, rest)
     if fixed is not None:
         rows = spec.check_fixed(fixed, n, k)
         lasmp["fixed"] = [rows[o] for o in origin]

@@ -247,15 +247,24 @@ def check_assignments(rows, frame=0) -> list:
     return out
 
 
-def check_fold_angles(rows, assignment, frame=0) -> np.ndarray:
-    """``edges_foldAngle`` (degrees, null → NaN): in [−180, 180], and of the sign of the assignment
-    (M ≤ 0, V ≥ 0; B, F, C and J are unfolded, 0)."""
+def check_angle_range(rows, field, frame=0) -> np.ndarray:
+    """Per-edge fold angles (degrees, null → NaN) in FOLD's range [−180, 180] (``edges_foldAngle``,
+    ``edges_lasmp:restAngle``: lasmp's θ = π − σρ is then in [0, 2π], the range of its hinges'
+    angles; 200° is not the −160° of the same faces but a rest angle θ0 < 0)."""
     angles = np.array([np.nan if a is None else float(a) for a in rows])
+    for e, rho in enumerate(angles):
+        if not (np.isnan(rho) or -180.0 <= rho <= 180.0):
+            raise fold_error(field, e, frame, f"{rho:g} is out of range; expected degrees in [-180, 180]")
+    return angles
+
+
+def check_fold_angles(rows, assignment, frame=0) -> np.ndarray:
+    """``edges_foldAngle`` (degrees, null → NaN): in [−180, 180] (:func:`check_angle_range`), and
+    of the sign of the assignment (M ≤ 0, V ≥ 0; B, F, C and J are unfolded, 0)."""
+    angles = check_angle_range(rows, "edges_foldAngle", frame)
     for e, rho in enumerate(angles):
         if np.isnan(rho):
             continue
-        if not -180.0 <= rho <= 180.0:
-            raise fold_error("edges_foldAngle", e, frame, f"{rho:g} is out of range; expected degrees in [-180, 180]")
         a = assignment[e]
         if (a == "M" and rho > 0) or (a == "V" and rho < 0) or (a in "BFCJ" and rho != 0):
             expected = {"M": "<= 0 (mountain)", "V": ">= 0 (valley)"}.get(a, f"0 ({ASSIGNMENTS[a]} edge)")
