@@ -358,7 +358,8 @@ def test_a_rest_angle_off_every_reading_of_a_bent_face_is_the_files_with_a_warni
     s = p.problem(supports=BENT_SUPPORTS, loads=[], materials=BENT_MATERIALS).structure
     assert float(to_fold_angle(s.hinge_rest_angle[0], hinge_signs(s, p.flip)[0])) == pytest.approx(30.0, rel=1e-12)
     with pytest.raises(ValueError, match=rf"edges_foldAngle\[{crease}\].*30° but the geometry folds the edge to "
-                                         r"21.8014° \(N5B8's triangles; any triangle at the edge: 0° … 45°\)"):
+                                         r"21.8014° \(N5B8's triangles; any triangle at the edge or the faces' "
+                                         r"normals: 0° … 45°\)"):
         fold.read(data)
 
 
@@ -404,3 +405,129 @@ def test_a_bent_face_written_by_lasmp_reads_back_its_fold_angles(tmp_path, schem
         np.testing.assert_array_equal(getattr(rest.structure, name), getattr(problem.structure, name))
     s = rest.structure
     assert np.max(np.abs(Model(s).internal_force(np.zeros(s.n_dofs))[s.free_dofs])) < 1e-9 * rest.KF
+
+
+def test_angle_distance_is_taken_round_the_180_degree_seam():
+    """179.9° and −179.9° are 0.2° apart (not 359.8°), ±180° and 0°/360° are the same angle; radians too."""
+    from lasmp.origami.fold.hinges import angle_distance
+
+    np.testing.assert_allclose(angle_distance([179.9, -180.0, 10.0, 0.0, 350.0, 90.0],
+                                              [-179.9, 180.0, -10.0, 360.0, -350.0, -90.0]),
+                               [0.2, 0.0, 20.0, 0.0, 20.0, 180.0], rtol=0, atol=1e-12)
+    assert angle_distance(np.pi - 0.1, 0.1 - np.pi, period=2 * np.pi) == pytest.approx(0.2, rel=1e-12)
+    assert np.isnan(angle_distance(np.nan, 0.0))
+
+
+def closed_triangles(rho):
+    """Two triangles on the edge 0 → 1 (along x), the second, 1-0-3, folded about it by ``rho`` (deg) towards
+    the first's normal +z: vertex 3 at (1/2, −cos ρ, sin ρ); ρ past 180° is a fold closed past shut, which the
+    geometry reads as the mountain ρ − 360°."""
+    c, s = np.cos(np.radians(rho)), np.sin(np.radians(rho))
+    return {"frame_unit": "m", "vertices_coords": [[0, 0, 0], [1, 0, 0], [0.5, 1, 0], [0.5, -c, s]],
+            "faces_vertices": [[0, 1, 2], [1, 0, 3]], "edges_vertices": [[0, 1], [1, 2], [2, 0], [0, 3], [3, 1]],
+            "edges_assignment": ["V", "B", "B", "B", "B"], "edges_foldAngle": [0.0] * 5}
+
+
+def test_the_fold_check_of_a_3d_file_wraps_at_180_degrees():
+    """A valley stated 179.98° whose faces the geometry folds 0.04° past shut (−179.98°, by the faces' normals
+    independently) is within angle_tol (0.05°) round the seam, and the pattern's angle is the geometry's; it was
+    refused, 359.96° off.  179.9° is 0.12° off and still refused."""
+    data = closed_triangles(180.02)
+    x = np.array(data["vertices_coords"], dtype=float)
+    assert fold_angles_of(x, data["faces_vertices"], data["edges_vertices"])[0] == pytest.approx(-179.98, abs=1e-9)
+    data["edges_foldAngle"][0] = 179.98
+    assert fold.read(data).fold_angle[0] == pytest.approx(-179.98, abs=1e-9)
+    data["edges_foldAngle"][0] = 179.9
+    with pytest.raises(ValueError, match=r"edges_foldAngle\[0\]: 179.9° but the geometry folds the edge to -179.98°"):
+        fold.read(data)
+
+
+def test_a_rest_angle_at_the_seam_of_a_planar_hinge_is_the_geometrys():
+    """A hinge folded shut reads θ = 0, the valley 180°; the file's rest angle −180° is the same angle round the
+    seam, so θ0 stays the geometry's 0 (it was replaced by to_theta(−180°) = 2π: the hinge 2π off its rest
+    angle, a moment of 2π KF L); −179.99° is another angle and is kept."""
+    from lasmp.origami.fold.hinges import hinge_signs, to_theta
+
+    supports = [(0, 1, 1, 1), (1, 1, 1, 1), (2, 1, 1, 1)]
+    data = closed_triangles(180.0)
+    data["vertices_coords"][3] = [0.5, 1.0, 0.0]  # exactly shut: vertex 3 on vertex 2
+    data["edges_assignment"][0] = "M"
+    for rho in (-180.0, -179.99):
+        data["edges_foldAngle"][0] = rho
+        p = fold.read(data, fold_angles="rest")
+        s = p.problem(supports=supports, loads=[], materials=MATERIALS).structure
+        geometry = dihedral_angle(s.nodes[s.folds])[0]
+        assert geometry == 0.0 and p.fold_angle[0] == 180.0
+        expected = geometry if rho == -180.0 else to_theta(rho, hinge_signs(s, p.flip)[0])
+        assert s.hinge_rest_angle[0] == expected
+
+
+def folded_bent_sheet(phi):
+    """``bent_sheet(1)`` with its flat face turned about the crease 1–4 (the line x = 1, z = 0) by ``phi`` (deg)
+    towards +z: every reading of the crease (a triangle's or the normals about the edge) is the unfolded one
+    + ``phi``, the model's N5B8 angle ``phi`` + 21.8014°, N4B5's ``phi``."""
+    c, s = np.cos(np.radians(phi)), np.sin(np.radians(phi))
+    data = bent_sheet(1.0)
+    data["vertices_coords"] = [[0, 0, 0], [1, 0, 0], [1 + c, 0, s], [0, 1, 1.0], [1, 1, 0], [1 + c, 1, s]]
+    p = fold.read(data)
+    crease = int(p.edges_of("fold")[0])
+    return {**data, "edges_vertices": p.edges.tolist(), "edges_foldAngle": [0.0] * len(p.edges),
+            "edges_assignment": ["U" if k == "fold" else "B" for k in p.kind]}, crease
+
+
+@pytest.mark.parametrize("scheme", ["N5B8", "N4B5"])
+def test_rest_angles_beside_a_bent_face_are_compared_round_the_seam(scheme):
+    """The bent sheet folded by 160°: its crease reads 160° … 205°, i.e. 160° … −155° in FOLD's range, N5B8's
+    181.8014° = −178.1986°.  A rest angle of the model's own reading, written in [−180, 180], is the geometry's:
+    no warning, the read-in geometry in equilibrium (before, −178.2° was 360° from 181.8°: a warning and θ0 off
+    by 360°); 'fold' accepts it; 120° is off every reading and the warning names the arc 160° … −155°."""
+    import warnings
+
+    from lasmp.origami.assembly import Model
+    from lasmp.origami.fold.hinges import wrap_fold_angle
+
+    data, crease = folded_bent_sheet(160.0)
+    expected = float(wrap_fold_angle(160.0 + bent_crease_angle(1.0, scheme)))
+    assert fold.read(data).model_fold_angle(scheme)[crease] == pytest.approx(expected, abs=1e-9)
+    data["edges_foldAngle"][crease] = round(float(wrap_fold_angle(160.0 + bent_crease_angle(1.0, "N5B8"))), 4)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        p = fold.read(data, fold_angles="rest")
+    assert np.isnan(p.rest_angle[crease])
+    linear = {**BENT_MATERIALS, "theta1": 0.0, "theta2": 360.0}  # (θ = 358.2° is past the default θ2 = 345°)
+    problem = p.problem(supports=BENT_SUPPORTS, loads=[], materials=linear, scheme=scheme)
+    s = problem.structure
+    assert np.max(np.abs(Model(s).internal_force(np.zeros(s.n_dofs))[s.free_dofs])) < 1e-9 * problem.KF
+    assert fold.read(data).fold_angle[crease] == pytest.approx(-178.1986, abs=1e-4)
+    data["edges_foldAngle"][crease] = 120.0
+    with pytest.warns(UserWarning, match=r"120° as a rest angle .* fold it to 160° … -155°"):
+        fold.read(data, fold_angles="rest")
+
+
+@pytest.mark.parametrize("h", [0.5, 1.0])
+@pytest.mark.parametrize("reading", ["about the edge", "between the normals"])
+def test_a_face_normal_reading_of_a_bent_face_is_the_geometrys(h, reading):
+    """A tool that writes the fold angle from the faces' (Newell) normals.  By hand: the bent face 0-1-4-3 of
+    ``bent_sheet(h)`` has the Newell normal Σ x_k × x_{k+1} = (0, 0, 1) + (h, −h, 1) = (h, −h, 2), the flat
+    face (0, 0, 1), the crease runs t = (0, 1, 0) in face 0.  About the edge (the normals' parts normal to t):
+    ρ = atan2(h, 2) (26.57° for h = 1); between the normals in full (Rabbit Ear's reading):
+    ρ = atan2(|n_f × n_g|, n_f·n_g) = atan2(√2 h, 2) (35.26°), a valley (the flat face's centre (3/2, 1/2, 0)
+    lies on the bent face's normal side: n_f·(1, 0, −h/4) = h/2 > 0).  Neither is any triangle's reading
+    (0°, atan h, N5B8's), and either was refused by 'fold' and warned about by 'rest'; now the file reads
+    as given ('fold') and stress-free ('rest')."""
+    import warnings
+
+    from lasmp.origami.assembly import Model
+
+    rho = float(np.degrees(np.arctan2(h, 2.0) if reading == "about the edge" else np.arctan2(np.sqrt(2.0) * h, 2.0)))
+    triangles = [0.0, float(np.degrees(np.arctan(h))), bent_crease_angle(h, "N5B8")]
+    assert min(abs(rho - t) for t in triangles) > 0.5  # (10 × angle_tol: 0.8° from N5B8 for h = 0.5)
+    data, crease = bent_crease_file(h, rho)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert fold.read(data).fold_angle[crease] == pytest.approx(bent_crease_angle(h, "N5B8"), rel=1e-12)
+        p = fold.read(data, fold_angles="rest")
+    assert np.isnan(p.rest_angle[crease])
+    problem = p.problem(supports=BENT_SUPPORTS, loads=[], materials=BENT_MATERIALS)
+    s = problem.structure
+    assert np.max(np.abs(Model(s).internal_force(np.zeros(s.n_dofs))[s.free_dofs])) < 1e-9 * problem.KF

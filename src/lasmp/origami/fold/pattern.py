@@ -28,8 +28,8 @@ import numpy as np
 
 from lasmp.origami.builder import PatternBuilder
 from lasmp.origami.fold import serial, spec, topology
-from lasmp.origami.fold.hinges import (SAME_ANGLE, edge_fold_readings, hinge_edges, hinge_signs, model_fold_angles,
-                                       to_fold_angle, to_theta)
+from lasmp.origami.fold.hinges import (SAME_ANGLE, angle_distance, edge_fold_readings, hinge_edges, hinge_signs,
+                                       model_fold_angles, to_fold_angle, to_theta, wrap_fold_angle)
 from lasmp.origami.structure import build_structure
 from lasmp.params.checks import check_choice, check_number
 
@@ -210,7 +210,7 @@ class FoldPattern:
         sigma, edge = hinge_signs(s, self.flip), hinge_edges(s, self.edges)
         for h in range(s.n_folds):
             target = self.rest_angle[edge[h]]
-            if np.isfinite(target) and abs(target - to_fold_angle(rest[h], sigma[h])) > SAME_ANGLE:
+            if np.isfinite(target) and angle_distance(target, to_fold_angle(rest[h], sigma[h])) > SAME_ANGLE:
                 rest[h] = to_theta(target, sigma[h])
         return rest
 
@@ -241,14 +241,17 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
         already have it (within ``angle_tol``); "rest": the folds' stress-free angles, the
         geometry as given (pre-stressed if they differ; the cycle expects an equilibrium at
         ε = 0, so equilibrate first); "ignore".  Beside a bent (non-planar) face the geometry
-        has no one fold angle: any triangle a discretisation may put at the edge gives one
+        has no one fold angle: any triangle a discretisation may put at the edge gives one, and
+        so do the faces' (Newell) normals, as a tool that reads a face's normal writes it
         (:func:`~lasmp.origami.fold.hinges.edge_fold_readings`), and the model measures its
         own.  A 3D file's angle is then checked against all of them ("fold"), and a rest angle
         within ``angle_tol`` of one of them is the geometry's ("rest"): the hinge is
         stress-free, θ0 the model's own angle (N5B8's or N4B5's triangle).  A rest angle off
         every reading is the file's (pre-stressed, as on a planar face, measured on lasmp's
         triangle) with a ``UserWarning``.  Beside planar faces a rest angle counts as the
-        geometry's only within 1e-9° (:data:`~lasmp.origami.fold.hinges.SAME_ANGLE`).
+        geometry's only within 1e-9° (:data:`~lasmp.origami.fold.hinges.SAME_ANGLE`).  Every
+        comparison goes round the ±180° seam (:func:`~lasmp.origami.fold.hinges.angle_distance`:
+        179.98° and a measured −179.98°, a fold 0.04° past shut, are 0.04° apart).
     frame : int
         Frame to read, 0 … n − 1 (0 = key frame; frame k > 0 is ``file_frames[k-1]`` with what it
         inherits); a negative frame is refused, not counted from the end.
@@ -364,21 +367,21 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
             more = f" (and {stressed.size - 1} more edge(s))" if stressed.size > 1 else ""
             warnings.warn(str(spec.fold_error(
                 "edges_foldAngle", e, k, f"{rho[e]:g}° as a rest angle beside a bent (non-planar) face, whose "
-                f"triangles at the edge fold it to {lo[e]:g}° … {hi[e]:g}° ({scheme}'s: {model[e]:g}°), none within "
-                f"angle_tol = {angle_tol:g}°: the hinge is pre-stressed at the geometry read in{more}")),
+                f"triangles and normals at the edge fold it to {lo[e]:g}° … {hi[e]:g}° ({scheme}'s: {model[e]:g}°), "
+                f"none within angle_tol = {angle_tol:g}°: the hinge is pre-stressed at the geometry read in{more}")),
                 UserWarning, stacklevel=2)
     elif fold_angles == "fold" and np.any(np.nan_to_num(rho) != 0):
         if flat:
             x = topology.fold_rigidly(x, faces, uses, edges, np.radians(rho), k)
         else:
             checked = np.array([kd == "fold" and not (a == "U" and r == 0) for kd, a, r in zip(kind, assignment, rho)])
-            off, spread, lo, hi = _off_geometry(x, edges, uses, faces, rho)  # a bent face: any triangle at the edge
+            off, spread, lo, hi = _off_geometry(x, edges, uses, faces, rho)  # a bent face: any reading at the edge
             off = np.where(checked, off, np.nan)
             if np.any(off > angle_tol):
                 e = int(np.flatnonzero(off > angle_tol)[0])
                 geometric = _measure(x, panels, edges, flip, kind, scheme)
-                bent = (f" ({scheme}'s triangles; any triangle at the edge: {lo[e]:g}° … {hi[e]:g}°)"
-                        if spread[e] > SAME_ANGLE else "")
+                bent = (f" ({scheme}'s triangles; any triangle at the edge or the faces' normals: {lo[e]:g}° … "
+                        f"{hi[e]:g}°)" if spread[e] > SAME_ANGLE else "")
                 raise spec.fold_error("edges_foldAngle", e, k, f"{rho[e]:g}° but the geometry folds the edge to "
                                                                f"{geometric[e]:g}°{bent}; give fold_angles='rest' "
                                                                "(stress-free angles) or 'ignore'")
@@ -417,19 +420,22 @@ def _measure(nodes, panels, edges, flip, kind, scheme) -> np.ndarray:
 
 
 def _off_geometry(x, edges, uses, faces, rho):
-    """How far (deg) each edge's fold angle ``rho`` lies from the nearest reading of the geometry
+    """How far (deg, round the ±180° seam: :func:`~lasmp.origami.fold.hinges.angle_distance`) each
+    edge's fold angle ``rho`` lies from the nearest reading of the geometry
     (:func:`~lasmp.origami.fold.hinges.edge_fold_readings`; inf without one, or for a NaN
-    ``rho``); how far the readings spread (deg, 0 without any; taken round the ±180° seam,
-    where a face folded shut reads 180° or −180°): beside a bent face more than
-    :data:`~lasmp.origami.fold.hinges.SAME_ANGLE`; and the lowest and highest reading (deg,
-    for the messages)."""
+    ``rho``); how far the readings spread (deg, 0 without any; round the seam too, where a face
+    folded shut reads 180° or −180°): beside a bent face more than
+    :data:`~lasmp.origami.fold.hinges.SAME_ANGLE`; and the two ends of the arc the readings span
+    (deg, in [−180, 180], for the messages: ``lo`` … ``hi`` may run through ±180°)."""
     readings = edge_fold_readings(x, edges, uses, faces)
-    diff = np.abs(readings - rho[:, None])
+    diff = angle_distance(readings, rho[:, None])
     off = np.where(np.isnan(diff), np.inf, diff).min(axis=1)
-    turn = np.abs((readings - readings[:, :1] + 180.0) % 360.0 - 180.0)
-    spread = np.where(np.isnan(turn), 0.0, turn).max(axis=1)
-    lo = np.where(np.isnan(readings), np.inf, readings).min(axis=1)
-    hi = np.where(np.isnan(readings), -np.inf, readings).max(axis=1)
+    first = np.take_along_axis(readings, np.argmax(np.isfinite(readings), axis=1)[:, None], axis=1)
+    turn = (readings - first + 180.0) % 360.0 - 180.0  # signed, from the first reading, within ±180°
+    spread = np.where(np.isnan(turn), 0.0, np.abs(turn)).max(axis=1)
+    with np.errstate(invalid="ignore"):
+        lo = wrap_fold_angle(first[:, 0] + np.where(np.isnan(turn), np.inf, turn).min(axis=1))
+        hi = wrap_fold_angle(first[:, 0] + np.where(np.isnan(turn), -np.inf, turn).max(axis=1))
     return off, spread, lo, hi
 
 

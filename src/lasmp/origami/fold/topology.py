@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from lasmp.origami.fold.hinges import angle_distance
 from lasmp.origami.fold.spec import fold_error
 
 
@@ -272,7 +273,7 @@ def _check_crease_angles(x, uses, edges, rho, placed, via, frame, rtol) -> None:
         k = axis / np.linalg.norm(axis)
         vee = np.array([M[2, 1] - M[1, 2], M[0, 2] - M[2, 0], M[1, 0] - M[0, 1]]) / 2
         folded = float(np.arctan2(k @ vee, (np.trace(M) - 1) / 2))
-        off = abs((folded - rho[e] + np.pi) % (2 * np.pi) - np.pi)
+        off = angle_distance(folded, rho[e], period=2 * np.pi)
         if off > rtol * size / np.linalg.norm(axis):
             raise fold_error("edges_foldAngle", e, frame,
                              f"the fold angles do not fold the pattern rigidly: this crease is given "
