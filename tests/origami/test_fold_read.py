@@ -531,3 +531,55 @@ def test_a_face_normal_reading_of_a_bent_face_is_the_geometrys(h, reading):
     problem = p.problem(supports=BENT_SUPPORTS, loads=[], materials=BENT_MATERIALS)
     s = problem.structure
     assert np.max(np.abs(Model(s).internal_force(np.zeros(s.n_dofs))[s.free_dofs])) < 1e-9 * problem.KF
+
+
+@pytest.mark.parametrize("written, scheme", [("N5B8", "N4B5"), ("N4B5", "N5B8")])
+@pytest.mark.parametrize("offset", [0.0, -5.0])
+def test_lasmps_rest_angles_beside_a_bent_face_keep_their_offset_under_another_scheme(tmp_path, written, scheme,
+                                                                                     offset):
+    """edges_lasmp:restAngle is θ0 on the triangles of the scheme lasmp wrote the file with (its
+    file_lasmp:structure): beside the bent face of ``bent_sheet(1)`` N5B8 reads the crease 21.8014°, N4B5 0°
+    (``bent_crease_angle``, by hand).  Read with the other scheme, the hinge keeps its offset from the geometry:
+    ρ0 = ρ_s + (ρ0_w − ρ_w), so θ − θ0 and the hinge's moment are the written ones, and a stress-free sheet
+    (offset 0) stays in equilibrium.  Before, the written ρ0 was put on the other scheme's triangle: residuals
+    of 0.38 N (N5B8 → N4B5) and 0.79 N (N4B5 → N5B8) at the read-in geometry."""
+    import dataclasses
+
+    from lasmp.origami.assembly import Model
+    from lasmp.origami.fold.hinges import hinge_signs, to_fold_angle, to_theta
+
+    p0 = fold.read(bent_sheet(1.0))
+    problem = p0.problem(supports=BENT_SUPPORTS, loads=[], materials=BENT_MATERIALS, scheme=written)
+    s = problem.structure
+    rest = s.hinge_rest_angle.copy()
+    rest[0] = to_theta(bent_crease_angle(1.0, written) + offset, hinge_signs(s, p0.flip)[0])
+    problem = dataclasses.replace(problem, structure=dataclasses.replace(s, hinge_rest_angle=rest))
+    path = fold.write(tmp_path / "bent.fold", problem)
+    assert json.loads(path.read_text())["file_lasmp:structure"]["scheme"] == written
+    p = fold.read(path)
+    crease = int(p.edges_of("fold")[0])
+    assert p.rest_scheme[crease] == written and p.scheme == written
+    for name in (written, scheme):
+        t = p.problem(scheme=name).structure
+        assert t.scheme == name and t.n_folds == 1
+        rho0 = float(to_fold_angle(t.hinge_rest_angle[0], hinge_signs(t, p.flip)[0]))
+        assert rho0 == pytest.approx(bent_crease_angle(1.0, name) + offset, rel=0, abs=1e-12)
+        gap = dihedral_angle(t.nodes[t.folds])[0] - t.hinge_rest_angle[0]
+        assert gap == pytest.approx(dihedral_angle(s.nodes[s.folds])[0] - rest[0], rel=0, abs=1e-12)
+        if offset == 0.0:
+            assert t.hinge_rest_angle[0] == dihedral_angle(t.nodes[t.folds])[0]  # exactly the geometry's
+            assert np.max(np.abs(Model(t).internal_force(np.zeros(t.n_dofs))[t.free_dofs])) < 1e-9 * problem.KF
+
+
+def test_a_rest_angle_of_the_files_own_edges_fold_angle_is_not_tied_to_a_scheme():
+    """fold_angles='rest' of another tool's file has no scheme: its rest angle (off every reading of the bent
+    face) is put on the problem's own triangles, whichever scheme it is (as before)."""
+    from lasmp.origami.fold.hinges import hinge_signs, to_fold_angle
+
+    data, crease = bent_crease_file(1.0, 30.0)
+    with pytest.warns(UserWarning, match="pre-stressed"):
+        p = fold.read(data, fold_angles="rest")
+    assert p.rest_scheme[crease] is None
+    for scheme in ("N5B8", "N4B5"):
+        t = p.problem(supports=BENT_SUPPORTS, loads=[], materials=BENT_MATERIALS, scheme=scheme).structure
+        assert float(to_fold_angle(t.hinge_rest_angle[0], hinge_signs(t, p.flip)[0])) == pytest.approx(30.0, rel=1e-12)

@@ -11,7 +11,10 @@ from), ``edges_foldAngle`` (deg, valley > 0).  lasmp's own fields (``lasmp:`` na
 
 * ``vertices_lasmp:fixed`` — [fix_x, fix_y, fix_z] (0/1) per vertex;
 * ``edges_lasmp:restAngle`` — stress-free fold angle θ0 (deg, FOLD convention; null on
-  edges without a folding hinge);
+  edges without a folding hinge), measured on the triangles of the scheme that
+  ``file_lasmp:structure`` records (beside a bent face the schemes' triangles read the
+  geometry differently; :meth:`~lasmp.origami.fold.pattern.FoldPattern.problem` with another
+  scheme keeps each hinge's offset from the key frame's geometry);
 * ``file_lasmp:pattern``, ``file_lasmp:loads``, ``file_lasmp:response``,
   ``file_lasmp:materials`` (SI, rad), ``file_lasmp:structure`` (scheme, KB, flatFolds,
   extraBars), ``file_lasmp:solverOptions``, ``file_lasmp:parameters``, and with a result

@@ -70,6 +70,16 @@ class FoldPattern:
         Stress-free fold angle per edge (deg, FOLD convention) where it is not that of
         ``nodes`` (``fold_angles="rest"``, ``edges_lasmp:restAngle``); NaN elsewhere (the
         hinge is stress-free in ``nodes``, its θ0 the model's angle there).
+    rest_scheme : tuple of (str or None)
+        Per edge, the discretisation on whose triangles ``rest_angle`` was measured: the file's
+        ``file_lasmp:structure`` scheme (else N5B8) where it comes from ``edges_lasmp:restAngle``
+        (lasmp wrote θ0 of its model); None where it is the file's ``edges_foldAngle`` or there
+        is none.  Beside a bent face the triangles' angles differ: :meth:`problem` with another
+        scheme keeps the hinge's offset from the geometry (:meth:`_rest_angles`).
+    rest_nodes : ndarray, shape (n_nodes, 3), or None
+        The geometry (m) on which the ``rest_scheme`` angles were measured: the key frame's
+        coordinates (``nodes`` when frame 0 is read); None without ``edges_lasmp:restAngle``, or
+        when the key frame has other vertices than the frame read.
     vertex_origin, edge_origin : ndarray of int
         The file's vertex of each node and edge of each edge.
     flat : bool
@@ -93,6 +103,8 @@ class FoldPattern:
     kind: tuple
     fold_angle: np.ndarray
     rest_angle: np.ndarray
+    rest_scheme: tuple
+    rest_nodes: np.ndarray | None
     vertex_origin: np.ndarray
     edge_origin: np.ndarray
     flat: bool
@@ -202,16 +214,41 @@ class FoldPattern:
         return b.problem(s, loads=loads, response=response, parameters=given)
 
     def _rest_angles(self, s) -> np.ndarray:
-        """θ0 (rad) of every hinge: the structure's (the geometry's, as the model measures it),
-        replaced on the folds whose ``rest_angle`` differs from it by more than
-        :data:`~lasmp.origami.fold.hinges.SAME_ANGLE` (1e-9°; so a stress-free state stays
-        exactly stress-free)."""
+        """θ0 (rad) of every hinge of ``s``: the structure's (the geometry's, as the model measures
+        it), replaced on the folds whose rest angle differs from it by more than
+        :data:`~lasmp.origami.fold.hinges.SAME_ANGLE` (1e-9°, round the ±180° seam; so a
+        stress-free state stays exactly stress-free).
+
+        A rest angle measured on another scheme's triangles (:attr:`rest_scheme`; it matters
+        beside a bent face, where the schemes read the geometry differently) is carried over as
+        its offset from the geometry it was measured on (:attr:`rest_nodes`): with ρ_w and ρ_s
+        that geometry's fold angles on the written scheme's triangles and on ``s``'s, the file's
+        ρ0 becomes ρ0 + (ρ_s − ρ_w) (the difference taken within ±180°).  The hinge's moment
+        L K (θ − θ0) there is then the file's: zero for a hinge that was stress-free.
+
+        Raises
+        ------
+        ValueError
+            If ``s`` has another scheme than the rest angles' and :attr:`rest_nodes` is None.
+        """
         rest = s.hinge_rest_angle.copy()
         sigma, edge = hinge_signs(s, self.flip), hinge_edges(s, self.edges)
+        target = self.rest_angle.copy()
+        for written in {w for w in self.rest_scheme if w is not None and w != s.scheme}:
+            on = np.array([w == written for w in self.rest_scheme]) & np.isfinite(target)
+            if self.rest_nodes is None:
+                raise ValueError(f"scheme = {s.scheme!r}: the file's rest angles (edges_lasmp:restAngle) were "
+                                 f"measured on {written}'s triangles of its key frame, which has other vertices "
+                                 f"than frame {self.frame}; give scheme={written!r}")
+            there = _measure(self.rest_nodes, self.panels, self.edges, self.flip, self.kind, written)
+            here = _measure(self.rest_nodes, self.panels, self.edges, self.flip, self.kind, s.scheme)
+            shift = (here - there + 180.0) % 360.0 - 180.0
+            moved = on & (angle_distance(here, there) > SAME_ANGLE)  # (the same angle on planar faces)
+            target[moved] += shift[moved]
         for h in range(s.n_folds):
-            target = self.rest_angle[edge[h]]
-            if np.isfinite(target) and angle_distance(target, to_fold_angle(rest[h], sigma[h])) > SAME_ANGLE:
-                rest[h] = to_theta(target, sigma[h])
+            e = edge[h]
+            if np.isfinite(target[e]) and angle_distance(target[e], to_fold_angle(rest[h], sigma[h])) > SAME_ANGLE:
+                rest[h] = to_theta(target[e], sigma[h])
         return rest
 
     def _info(self) -> dict:
@@ -389,7 +426,12 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
     if stored_rest is not None:
         given = spec.check_per_edge(props, "edges_lasmp:restAngle", len(edges), k, kind="number")
         given = spec.check_angle_range(given, "edges_lasmp:restAngle", k)
-        rest = np.where([kd == "fold" for kd in kind] & np.isfinite(given), given, rest)
+        lasmps = np.array([kd == "fold" for kd in kind]) & np.isfinite(given)
+        rest = np.where(lasmps, given, rest)
+        rest_scheme = tuple(scheme if own else None for own in lasmps)  # (θ0 of the model on these triangles)
+        rest_nodes = x if k == 0 else _key_nodes(data, scale, origin, n)
+    else:
+        rest_scheme, rest_nodes = (None,) * len(edges), None
     if fixed is not None:
         rows = spec.check_fixed(fixed, n, k)
         lasmp["fixed"] = [rows[o] for o in origin]
@@ -399,8 +441,19 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
         (Path(source).stem if not isinstance(source, Mapping) else "fold"),
         nodes=x, faces=faces, panels=panels, flip=tuple(flip), edges=np.array(edges, dtype=np.int64).reshape(-1, 2),
         assignment=tuple(assignment), kind=tuple(kind), fold_angle=_measure(x, panels, edges, flip, kind, scheme),
-        rest_angle=rest,
+        rest_angle=rest, rest_scheme=rest_scheme, rest_nodes=rest_nodes,
         vertex_origin=origin, edge_origin=edge_origin, flat=flat, frame=k, scale=metres, lasmp=lasmp)
+
+
+def _key_nodes(data, scale, origin, n):
+    """The key frame's coordinates (m) on the nodes of a frame read (``origin``: each node's
+    vertex, of ``n``); None when the key frame has another number of vertices (or none)."""
+    props = spec.resolve_frame(data, 0)
+    try:
+        x = spec.check_coords(props, 0) * spec.unit_scale(props, scale, 0)
+    except ValueError:
+        return None
+    return x[origin] if len(x) == n else None
 
 
 def _default_scheme(lasmp) -> str:
