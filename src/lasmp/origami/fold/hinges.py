@@ -166,6 +166,7 @@ def edge_fold_readings(x, edges, uses, faces) -> np.ndarray:
     from lasmp.origami.structure import panel_centre
 
     out = np.full((len(edges), N_READINGS), np.nan)
+    centres = {}  # face → its N5B8 centre (each face's once: it is beside several edges)
     for e, use in enumerate(uses):
         if len(use) != 2:
             continue
@@ -178,11 +179,14 @@ def edge_fold_readings(x, edges, uses, faces) -> np.ndarray:
             return list(dict.fromkeys(p for p in (face[(a - 1) % n], face[(a + 1) % n], face[(b - 1) % n],
                                                   face[(b + 1) % n]) if p not in (u, v)))[:2]
 
-        def candidates(face):  # the far points of the triangles a discretisation may put at the edge
-            centre = [panel_centre(x[list(face)])] if len(face) >= 4 else []
-            return [x[p] for p in beside(face)] + centre
+        def candidates(k):  # the far points of the triangles a discretisation may put at the edge in face k
+            face = faces[k]
+            if len(face) >= 4 and k not in centres:
+                centres[k] = panel_centre(x[list(face)])
+            return [x[p] for p in beside(face)] + ([centres[k]] if len(face) >= 4 else [])
 
-        quads = [[i, x[u], x[v], l] for i in candidates(faces[f]) for l in candidates(faces[g])]
+        near, far = candidates(f), candidates(g)
+        quads = [[i, x[u], x[v], l] for i in near for l in far]
         out[e, : len(quads)] = to_fold_angle(dihedral_angle(np.array(quads)), 1.0)
     out[:, 9:] = face_normal_readings(x, edges, uses, faces)
     return out
