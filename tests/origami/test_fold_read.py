@@ -583,3 +583,48 @@ def test_a_rest_angle_of_the_files_own_edges_fold_angle_is_not_tied_to_a_scheme(
     for scheme in ("N5B8", "N4B5"):
         t = p.problem(supports=BENT_SUPPORTS, loads=[], materials=BENT_MATERIALS, scheme=scheme).structure
         assert float(to_fold_angle(t.hinge_rest_angle[0], hinge_signs(t, p.flip)[0])) == pytest.approx(30.0, rel=1e-12)
+
+
+def test_a_pattern_is_discretised_once_and_each_problem_gets_its_own_supports_and_materials(monkeypatch):
+    """read() discretises the panels (to measure the fold angles, and to refuse what the model cannot
+    discretise) and every problem() equips that one discretisation: one build for the read and two problems of
+    the sampler (bends, a pentagon, a cut), and each problem's structure is build_structure's for its supports
+    and materials, array for array, the first unchanged by the second."""
+    import dataclasses
+
+    from lasmp.origami.fold import pattern as fold_pattern
+    from lasmp.origami.structure import build_structure
+
+    calls = []
+    real = fold_pattern.discretise
+    monkeypatch.setattr(fold_pattern, "discretise", lambda *a, **k: calls.append(k["scheme"]) or real(*a, **k))
+    p = fold.read(DATA / "sampler_2d.fold")
+    supports = ([(0, 1, 1, 1), (1, 1, 1, 1), (4, 1, 1, 1)], [(2, 1, 1, 1), (6, 1, 1, 1), (0, 0, 0, 1)])
+    materials = ({**MATERIALS, "area": 1e-6, "theta1": 15.0, "theta2": 345.0},
+                 {"mu": 2e9, "KF": 3.0, "Kstar": 1.0, "area": 2e-6, "theta1": 10.0, "theta2": 350.0})
+    first = p.problem(supports=supports[0], loads=[], materials=materials[0]).structure
+    kept = {f.name: getattr(first, f.name).copy() for f in dataclasses.fields(first)
+            if isinstance(getattr(first, f.name), np.ndarray)}
+    second = p.problem(supports=supports[1], loads=[], materials=materials[1], KB=0.25).structure
+    assert calls == ["N5B8"]
+    bends = [tuple(p.edges[e]) for e in p.edges_of("bend")]
+    for s, rows, m, KB in ((first, supports[0], materials[0], None), (second, supports[1], materials[1], 0.25)):
+        fresh = build_structure(p.nodes, p.panels, rows, mu=m["mu"], KF=m["KF"], KB=KB, area=m["area"],
+                                theta1=np.radians(m["theta1"]), theta2=np.radians(m["theta2"]), bend_edges=bends)
+        for f in dataclasses.fields(fresh):
+            if isinstance(getattr(fresh, f.name), np.ndarray):
+                np.testing.assert_array_equal(getattr(s, f.name), getattr(fresh, f.name), err_msg=f.name)
+            elif f.name != "info":
+                assert getattr(s, f.name) == getattr(fresh, f.name), f.name
+    for name, value in kept.items():
+        np.testing.assert_array_equal(getattr(first, name), value, err_msg=name)
+
+
+def test_read_refuses_panels_its_scheme_cannot_discretise():
+    """The file's scheme is N4B5, which cuts quadrilaterals only: its pentagon is refused by read(), with
+    build_structure's message, as before the discretisation was kept for the problems."""
+    raw = json.loads((DATA / "sampler_2d.fold").read_text())
+    raw["file_lasmp:structure"] = {"scheme": "N4B5"}
+    with pytest.raises(ValueError, match=r"panel 4 has 5 nodes; scheme 'N4B5' discretises triangles and "
+                                         r"quadrilaterals only"):
+        fold.read(raw)

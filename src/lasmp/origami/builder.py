@@ -24,7 +24,7 @@ import numpy as np
 from lasmp.origami.controls import PATH_OPTIONS
 from lasmp.origami.loads import check_loads
 from lasmp.origami.problem import OrigamiProblem
-from lasmp.origami.structure import Structure, build_structure
+from lasmp.origami.structure import Structure, build_structure, equip
 from lasmp.params.checks import check_count, check_number, suggest  # (check_count: used by the patterns)
 from lasmp.params.origami import BAR_AREA, THETA1, THETA2, table_4_1
 
@@ -154,6 +154,13 @@ class PatternBuilder:
         m = self.materials
         return build_structure(nodes, panels, supports, mu=m.mu, area=m.area, KF=m.KF, theta1=m.theta1,
                                theta2=m.theta2, **kwargs)
+
+    def equip(self, geometry: Structure, supports, **kwargs) -> Structure:
+        """:func:`~lasmp.origami.structure.equip` with these materials: a discretised geometry
+        (:func:`~lasmp.origami.structure.discretise`) as :meth:`structure` builds it
+        (``kwargs``: ``KB``, ``fold_rest_angle``)."""
+        m = self.materials
+        return equip(geometry, supports, mu=m.mu, area=m.area, KF=m.KF, theta1=m.theta1, theta2=m.theta2, **kwargs)
 
     def problem(self, structure: Structure, loads, response, parameters=None) -> OrigamiProblem:
         """The problem: ``loads`` (load families at ε = 1), ``response`` (see

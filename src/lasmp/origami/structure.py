@@ -16,6 +16,9 @@
   hinge** where they belong to the same panel (a panel diagonal) or the edge is one
   of ``bend_edges`` (e.g. a FOLD flat or join edge between two panels).
 
+:func:`build_structure` is :func:`discretise` (the geometry: triangles, bars, hinges) followed by
+:func:`equip` (supports and materials), so that one discretisation can serve several problems.
+
 Spring ``(i, j, k, l)`` has its hinge along ``j–k``; ``(i, j, k)`` is the first
 triangle with ``j → k`` in that triangle's vertex order and ``l`` is the far node
 of the second.  θ is the angle from the half-plane of ``i`` to that of ``l``,
@@ -25,7 +28,7 @@ right-handed about the hinge direction ``k − j`` (flat = π); see
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -340,6 +343,31 @@ def build_structure(
     KB = KF if KB is None else check_number("KB", KB, lower=0.0, unit="N")
     theta1 = check_number("theta1", theta1, lower=0.0, upper=np.pi, upper_inclusive=False, unit="rad")
     theta2 = check_number("theta2", theta2, lower=np.pi, upper=2 * np.pi, lower_inclusive=False, unit="rad")
+    geometry = discretise(nodes, panels, scheme=scheme, extra_bars=extra_bars, bend_edges=bend_edges)
+    return equip(geometry, supports, mu=mu, area=area, KF=KF, KB=KB, theta1=theta1, theta2=theta2,
+                 fold_rest_angle=fold_rest_angle)
+
+
+def discretise(nodes, panels, *, scheme: str = "N5B8", extra_bars=(), bend_edges=()) -> Structure:
+    """The geometric part of :func:`build_structure`: the panels cut into triangles (and N5B8's
+    added nodes), bars, folding and bending hinges and their lengths, θ0 the angles of ``nodes``
+    — what does not depend on the supports or the materials.  The materials are placeholders
+    (μ = 1 Pa, A = 1 m², K = 1 N, the linear zone (0, 2π)) and nothing is fixed:
+    :func:`equip` gives it its own, and ``equip(discretise(nodes, panels, ...), supports, ...)``
+    is ``build_structure(nodes, panels, supports, ...)``, array for array.  One discretisation
+    serves any number of supports and materials (:mod:`lasmp.origami.fold` builds it once to
+    measure a file's fold angles, then its problems from it).
+
+    Parameters and errors as :func:`build_structure`'s (``nodes``, ``panels``, ``scheme``,
+    ``extra_bars``, ``bend_edges``).
+    """
+    check_choice("scheme", scheme, SCHEMES)
+    nodes = as_numbers("nodes", nodes)  # (text, ragged rows, complex: numpy's own errors before)
+    if nodes.ndim != 2 or nodes.shape[1] != 3 or nodes.shape[0] == 0:
+        raise ValueError(f"nodes must have shape (n_nodes, 3); got {nodes.shape}")
+    if not np.all(np.isfinite(nodes)):
+        bad = int(np.argwhere(~np.isfinite(nodes))[0, 0])
+        raise ValueError(f"node {bad} has non-finite coordinates {nodes[bad].tolist()}")
     n_nodes = nodes.shape[0]
 
     given_panels, panels = _rows("panels", panels), []
@@ -410,23 +438,6 @@ def build_structure(
     n_folds = len(folds)
     hinge_length = np.linalg.norm(nodes[hinges[:, 2]] - nodes[hinges[:, 1]], axis=1)
     rest = dihedral_angle(nodes[hinges]) if len(hinges) else np.zeros(0)
-    if fold_rest_angle is not None:
-        given = as_numbers("fold_rest_angle", fold_rest_angle)
-        if given.shape not in ((), (n_folds,)):
-            raise ValueError(f"parameter 'fold_rest_angle' has shape {given.shape}: must be one angle (rad) or one "
-                             f"per fold, shape ({n_folds},) (the structure has {n_folds} fold(s))")
-        check_range("fold_rest_angle", given, lower=0.0, upper=2 * np.pi, unit="rad")
-        rest[:n_folds] = given
-    modulus = np.concatenate([np.full(n_folds, float(KF)), np.full(len(bends), float(KB))])
-
-    fixed = np.zeros((nodes.shape[0], 3), dtype=bool)
-    for r, row in enumerate(_rows("supports", supports)):
-        row = _plain(row)
-        if len(row) != 4:
-            raise ValueError(f"support row {r} {row} must be (node, fix_x, fix_y, fix_z)")
-        node = int(node_indices(f"support row {r} {row}", row[0], n_nodes))
-        fixed[node] |= _support_flags(f"support row {r} {row}", row[1:])
-
     n_h = len(hinges)
     return Structure(
         nodes=nodes,
@@ -436,18 +447,61 @@ def build_structure(
         triangle_panel=triangle_panel,
         bars=bars,
         bar_length=bar_length,
-        bar_area=np.full(len(bars), float(area)),
-        bar_mu=np.full(len(bars), float(mu)),
+        bar_area=np.ones(len(bars)),
+        bar_mu=np.ones(len(bars)),
         hinges=hinges,
         n_folds=n_folds,
         hinge_length=hinge_length,
-        hinge_modulus=modulus,
+        hinge_modulus=np.ones(n_h),
         hinge_rest_angle=rest,
-        theta1=np.full(n_h, float(theta1)),
-        theta2=np.full(n_h, float(theta2)),
-        fixed=fixed,
+        theta1=np.zeros(n_h),
+        theta2=np.full(n_h, 2 * np.pi),
+        fixed=np.zeros((nodes.shape[0], 3), dtype=bool),
         scheme=scheme,
     )
+
+
+def equip(structure: Structure, supports, *, mu: float, area: float = 1e-6, KF: float = 1.0, KB: float | None = None,
+          theta1: float = np.deg2rad(15.0), theta2: float = np.deg2rad(345.0), fold_rest_angle=None) -> Structure:
+    """``structure``'s geometry (:func:`discretise`) with these supports and materials: every bar
+    μ and A, every fold KF and every bend KB, all hinges θ1 and θ2, θ0 of the folds
+    ``fold_rest_angle`` (default ``structure``'s: the angles it was discretised in), the bends'
+    θ0 ``structure``'s.
+
+    Parameters and errors as :func:`build_structure`'s (``supports`` name input nodes only).
+    """
+    # one number each, all the structure's elements share it (a list reached float() as a TypeError)
+    mu = check_number("mu", mu, lower=0.0, lower_inclusive=False, unit="Pa")
+    area = check_number("area", area, lower=0.0, lower_inclusive=False, unit="m^2")
+    KF = check_number("KF", KF, lower=0.0, unit="N")
+    KB = KF if KB is None else check_number("KB", KB, lower=0.0, unit="N")
+    theta1 = check_number("theta1", theta1, lower=0.0, upper=np.pi, upper_inclusive=False, unit="rad")
+    theta2 = check_number("theta2", theta2, lower=np.pi, upper=2 * np.pi, lower_inclusive=False, unit="rad")
+
+    n_nodes, n_folds, nodes = structure.n_input_nodes, structure.n_folds, structure.nodes
+    n_h = len(structure.hinges)
+    rest = structure.hinge_rest_angle.copy()
+    if fold_rest_angle is not None:
+        given = as_numbers("fold_rest_angle", fold_rest_angle)
+        if given.shape not in ((), (n_folds,)):
+            raise ValueError(f"parameter 'fold_rest_angle' has shape {given.shape}: must be one angle (rad) or one "
+                             f"per fold, shape ({n_folds},) (the structure has {n_folds} fold(s))")
+        check_range("fold_rest_angle", given, lower=0.0, upper=2 * np.pi, unit="rad")
+        rest[:n_folds] = given
+    modulus = np.concatenate([np.full(n_folds, float(KF)), np.full(n_h - n_folds, float(KB))])
+
+    fixed = np.zeros((nodes.shape[0], 3), dtype=bool)
+    for r, row in enumerate(_rows("supports", supports)):
+        row = _plain(row)
+        if len(row) != 4:
+            raise ValueError(f"support row {r} {row} must be (node, fix_x, fix_y, fix_z)")
+        node = int(node_indices(f"support row {r} {row}", row[0], n_nodes))
+        fixed[node] |= _support_flags(f"support row {r} {row}", row[1:])
+
+    return replace(structure, bar_area=np.full(len(structure.bars), float(area)),
+                   bar_mu=np.full(len(structure.bars), float(mu)), hinge_modulus=modulus, hinge_rest_angle=rest,
+                   theta1=np.full(n_h, float(theta1)), theta2=np.full(n_h, float(theta2)), fixed=fixed,
+                   info=dict(structure.info))
 
 
 _MOTIONS = ("translation along x", "translation along y", "translation along z",

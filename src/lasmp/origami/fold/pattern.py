@@ -30,7 +30,7 @@ from lasmp.origami.builder import PatternBuilder
 from lasmp.origami.fold import serial, spec, topology
 from lasmp.origami.fold.hinges import (SAME_ANGLE, angle_distance, edge_fold_readings, hinge_edges, hinge_signs,
                                        model_fold_angles, to_fold_angle, to_theta, wrap_fold_angle)
-from lasmp.origami.structure import build_structure
+from lasmp.origami.structure import discretise
 from lasmp.params.checks import check_choice, check_number
 
 FLAT_FOLDS = ("bending", "fold")
@@ -101,7 +101,6 @@ class FoldPattern:
     edges: np.ndarray
     assignment: tuple
     kind: tuple
-    fold_angle: np.ndarray
     rest_angle: np.ndarray
     rest_scheme: tuple
     rest_nodes: np.ndarray | None
@@ -111,6 +110,13 @@ class FoldPattern:
     frame: int
     scale: float
     lasmp: dict = dataclasses.field(default_factory=dict)
+    #: discretisations of ``nodes`` by (scheme, extra bars), built once (:meth:`_geometry`)
+    _geometries: dict = dataclasses.field(default_factory=dict, init=False, repr=False, compare=False)
+
+    @property
+    def fold_angle(self) -> np.ndarray:
+        """See the class docstring: :meth:`model_fold_angle` of the default scheme."""
+        return self.model_fold_angle()
 
     @property
     def n_nodes(self) -> int:
@@ -128,7 +134,19 @@ class FoldPattern:
         discretise to.  Where the faces beside an edge are planar every scheme gives the same
         angle; beside a bent face N5B8 measures the triangle to its added node and N4B5 the one
         its diagonal leaves at the edge."""
-        return _measure(self.nodes, self.panels, self.edges, self.flip, self.kind, scheme or self.scheme)
+        return model_fold_angles(self._geometry(scheme or self.scheme), self.edges, self.flip)
+
+    def _geometry(self, scheme, extra_bars=()):
+        """The structure :meth:`problem` builds for ``scheme`` (and ``extra_bars``) before its
+        supports and materials (:func:`~lasmp.origami.structure.discretise`: its panels, its bends),
+        built once per pattern: :func:`read` measures the fold angles on it, every
+        :meth:`problem` equips it (for 900 faces the build is 0.3–0.6 s)."""
+        key = (scheme, tuple(tuple(int(v) for v in bar) for bar in extra_bars))
+        if key not in self._geometries:
+            bends = [tuple(self.edges[e]) for e in self.edges_of("bend")]
+            self._geometries[key] = discretise(self.nodes, self.panels, scheme=scheme, extra_bars=extra_bars,
+                                               bend_edges=bends)
+        return self._geometries[key]
 
     def edges_of(self, kind: str) -> np.ndarray:
         """Indices of the edges of ``kind`` ("boundary", "fold", "bend")."""
@@ -197,9 +215,7 @@ class FoldPattern:
             supports = [(v, *row) for v, row in enumerate(stored["fixed"]) if any(row)]
         elif any(isinstance(row, Mapping) for row in supports):
             supports = supports_from(self, supports)
-        bends = [tuple(self.edges[e]) for e in self.edges_of("bend")]
-        s = b.structure(self.nodes, self.panels, supports, scheme=scheme, KB=KB, bend_edges=bends,
-                        extra_bars=built.get("extraBars", ()))
+        s = b.equip(self._geometry(scheme, built.get("extraBars", ())), supports, KB=KB)
         s = dataclasses.replace(s, hinge_rest_angle=self._rest_angles(s), info={**s.info, "fold": self._info()})
         if loads is None:
             loads = [serial.load_from_json(spec_, s.nodes) for spec_ in stored.get("loads", [])]
@@ -240,8 +256,11 @@ class FoldPattern:
                 raise ValueError(f"scheme = {s.scheme!r}: the file's rest angles (edges_lasmp:restAngle) were "
                                  f"measured on {written}'s triangles of its key frame, which has other vertices "
                                  f"than frame {self.frame}; give scheme={written!r}")
-            there = _measure(self.rest_nodes, self.panels, self.edges, self.flip, self.kind, written)
-            here = _measure(self.rest_nodes, self.panels, self.edges, self.flip, self.kind, s.scheme)
+            if self.rest_nodes is self.nodes:  # (the key frame read: the pattern's own discretisations)
+                there, here = self.model_fold_angle(written), model_fold_angles(s, self.edges, self.flip)
+            else:
+                there, here = (_measure(self.rest_nodes, self.panels, self.edges, self.flip, self.kind, scheme)
+                               for scheme in (written, s.scheme))
             shift = (here - there + 180.0) % 360.0 - 180.0
             moved = on & (angle_distance(here, there) > SAME_ANGLE)  # (the same angle on planar faces)
             target[moved] += shift[moved]
@@ -392,6 +411,7 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
     kind = [_kind(a, len(u), flat_folds) for a, u in zip(assignment, uses)]
     panels = tuple(tuple(f[:1] + f[:0:-1] if r else f) for f, r in zip(faces, flip))
     scheme = _default_scheme(lasmp)
+    built = {}  # (the structure the messages measure on, kept for the pattern)
     rest = np.full(len(edges), np.nan)
     if fold_angles == "rest":
         rest = np.where([kd == "fold" for kd in kind], rho, np.nan)
@@ -400,7 +420,7 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
         rest = np.where(bent & (off <= angle_tol), np.nan, rest)  # the geometry's: stress-free, the model's θ0
         stressed = np.flatnonzero(bent & (off > angle_tol))
         if stressed.size:
-            e, model = int(stressed[0]), _measure(x, panels, edges, flip, kind, scheme)
+            e, model = int(stressed[0]), _measure(x, panels, edges, flip, kind, scheme, built)
             more = f" (and {stressed.size - 1} more edge(s))" if stressed.size > 1 else ""
             warnings.warn(str(spec.fold_error(
                 "edges_foldAngle", e, k, f"{rho[e]:g}° as a rest angle beside a bent (non-planar) face, whose "
@@ -416,7 +436,7 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
             off = np.where(checked, off, np.nan)
             if np.any(off > angle_tol):
                 e = int(np.flatnonzero(off > angle_tol)[0])
-                geometric = _measure(x, panels, edges, flip, kind, scheme)
+                geometric = _measure(x, panels, edges, flip, kind, scheme, built)
                 bent = (f" ({scheme}'s triangles; any triangle at the edge or the faces' normals: {lo[e]:g}° … "
                         f"{hi[e]:g}°)" if spread[e] > SAME_ANGLE else "")
                 raise spec.fold_error("edges_foldAngle", e, k, f"{rho[e]:g}° but the geometry folds the edge to "
@@ -436,13 +456,16 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
         rows = spec.check_fixed(fixed, n, k)
         lasmp["fixed"] = [rows[o] for o in origin]
     faces = tuple(tuple(f) for f in faces)
-    return FoldPattern(
+    pattern = FoldPattern(
         name=name or lasmp.get("pattern") or data.get("file_title") or
         (Path(source).stem if not isinstance(source, Mapping) else "fold"),
         nodes=x, faces=faces, panels=panels, flip=tuple(flip), edges=np.array(edges, dtype=np.int64).reshape(-1, 2),
-        assignment=tuple(assignment), kind=tuple(kind), fold_angle=_measure(x, panels, edges, flip, kind, scheme),
-        rest_angle=rest, rest_scheme=rest_scheme, rest_nodes=rest_nodes,
-        vertex_origin=origin, edge_origin=edge_origin, flat=flat, frame=k, scale=metres, lasmp=lasmp)
+        assignment=tuple(assignment), kind=tuple(kind), rest_angle=rest, rest_scheme=rest_scheme,
+        rest_nodes=rest_nodes, vertex_origin=origin, edge_origin=edge_origin, flat=flat, frame=k, scale=metres,
+        lasmp=lasmp)
+    pattern._geometries.update(built)
+    pattern._geometry(scheme)  # (built here: panels the model cannot discretise are refused by read)
+    return pattern
 
 
 def _key_nodes(data, scale, origin, n):
@@ -461,15 +484,21 @@ def _default_scheme(lasmp) -> str:
     return lasmp.get("structure", {}).get("scheme", "N5B8")
 
 
-def _measure(nodes, panels, edges, flip, kind, scheme) -> np.ndarray:
+def _measure(nodes, panels, edges, flip, kind, scheme, built=None) -> np.ndarray:
     """Fold angle (deg, FOLD convention) of every edge as the model of ``scheme`` measures it in
     ``nodes`` (m): the structure :meth:`FoldPattern.problem` builds (its panels, its bends; the
-    materials do not change the geometry), measured by
-    :func:`~lasmp.origami.fold.hinges.model_fold_angles`."""
+    materials do not change the geometry: :func:`~lasmp.origami.structure.discretise`),
+    measured by :func:`~lasmp.origami.fold.hinges.model_fold_angles`; the structure is kept in
+    ``built`` (a dict, as :meth:`FoldPattern._geometry` keys it) if given."""
     edges = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
-    bends = [tuple(edges[e]) for e in np.flatnonzero(np.array(kind) == "bend")]
-    s = build_structure(nodes, panels, [], scheme=scheme, mu=1.0, bend_edges=bends)
-    return model_fold_angles(s, edges, flip)
+    key = (scheme, ())
+    if built is None or key not in built:
+        bends = [tuple(edges[e]) for e in np.flatnonzero(np.array(kind) == "bend")]
+        s = discretise(nodes, panels, scheme=scheme, bend_edges=bends)
+        if built is None:
+            return model_fold_angles(s, edges, flip)
+        built[key] = s
+    return model_fold_angles(built[key], edges, flip)
 
 
 def _off_geometry(x, edges, uses, faces, rho):
