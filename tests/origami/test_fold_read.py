@@ -628,3 +628,28 @@ def test_read_refuses_panels_its_scheme_cannot_discretise():
     with pytest.raises(ValueError, match=r"panel 4 has 5 nodes; scheme 'N4B5' discretises triangles and "
                                          r"quadrilaterals only"):
         fold.read(raw)
+
+
+def test_a_later_frames_rest_angles_are_carried_over_on_the_key_frames_geometry(tmp_path):
+    """lasmp writes θ0 once, in the key frame, measured there; frame 1 (inheriting it) has the bent corner at
+    h = 0.6 instead of 1.  Read at frame 1 with N4B5 instead of the file's N5B8, the stress-free crease keeps
+    the offset it had on the key frame's geometry, 0°: ρ0 = 0° (N4B5's reading of the key frame, by hand), not
+    frame 1's N4B5 reading plus the N5B8 offset there (0° + (21.8014° − 15.3885°)); with N5B8 it is the
+    written 21.8014°."""
+    from lasmp.origami.fold.hinges import hinge_signs, to_fold_angle
+
+    problem = fold.read(bent_sheet(1.0)).problem(supports=BENT_SUPPORTS, loads=[], materials=BENT_MATERIALS)
+    data = json.loads(fold.write(tmp_path / "bent.fold", problem).read_text())
+    moved = [list(v) for v in data["vertices_coords"]]
+    moved[3][2] = 0.6
+    data["file_frames"] = [{"frame_parent": 0, "frame_inherit": True, "vertices_coords": moved,
+                            "edges_foldAngle": [0.0] * len(data["edges_vertices"])}]
+    p = fold.read(data, frame=1, fold_angles="ignore")
+    crease = int(p.edges_of("fold")[0])
+    assert p.rest_scheme[crease] == "N5B8"
+    np.testing.assert_array_equal(p.rest_nodes, np.array(data["vertices_coords"], dtype=float))
+    assert p.fold_angle[crease] == pytest.approx(bent_crease_angle(0.6, "N5B8"), rel=1e-12)
+    for scheme, expected in (("N4B5", 0.0), ("N5B8", bent_crease_angle(1.0, "N5B8"))):
+        s = p.problem(scheme=scheme).structure
+        rho0 = float(to_fold_angle(s.hinge_rest_angle[0], hinge_signs(s, p.flip)[0]))
+        assert rho0 == pytest.approx(expected, rel=0, abs=1e-12)
