@@ -653,3 +653,38 @@ def test_a_later_frames_rest_angles_are_carried_over_on_the_key_frames_geometry(
         s = p.problem(scheme=scheme).structure
         rho0 = float(to_fold_angle(s.hinge_rest_angle[0], hinge_signs(s, p.flip)[0]))
         assert rho0 == pytest.approx(expected, rel=0, abs=1e-12)
+
+
+@pytest.mark.parametrize("rho", [180.0, 179.99, 180.02, -179.99])
+@pytest.mark.parametrize("reverse", [False, True])
+def test_fold_angles_at_180_degrees_round_trip_through_a_file(tmp_path, rho, reverse):
+    """A crease folded shut (ρ = 180°: θ = 0 or 2π), just short of it or 0.02° past it, with the faces
+    oriented either way (reversed faces: the valley a mountain), stress-free and pre-stressed by 5° towards the open side (θ0 in [0, 2π],
+    the range build_structure allows): written, edges_foldAngle and edges_lasmp:restAngle are in [−180, 180]
+    and the file rebuilds θ0 to 2 ulp (a rest angle within 1e-9° of the geometry's exactly) — no 2π jump at
+    the seam."""
+    import dataclasses
+
+    from lasmp.origami.fold.hinges import angle_distance
+
+    data = closed_triangles(rho)
+    if reverse:
+        data["faces_vertices"] = [f[::-1] for f in data["faces_vertices"]]
+    del data["edges_vertices"], data["edges_assignment"], data["edges_foldAngle"]
+    supports = [(0, 1, 1, 1), (1, 1, 1, 1), (2, 1, 1, 1)]
+    linear = {**MATERIALS, "theta1": 0.0, "theta2": 360.0}
+    problem = fold.read(data).problem(supports=supports, loads=[], materials=linear)
+    s = problem.structure
+    theta = s.hinge_rest_angle[0]
+    for shift in (0.0, np.radians(5.0) if theta < np.pi else -np.radians(5.0)):
+        rest = s.hinge_rest_angle.copy()
+        rest[0] += shift
+        given = dataclasses.replace(problem, structure=dataclasses.replace(s, hinge_rest_angle=rest))
+        written = json.loads(fold.write(tmp_path / "shut.fold", given).read_text())
+        e = int(np.flatnonzero([r is not None for r in written["edges_lasmp:restAngle"]])[0])
+        assert -180.0 <= written["edges_foldAngle"][e] <= 180.0 and -180.0 <= written["edges_lasmp:restAngle"][e] <= 180
+        assert angle_distance(written["edges_foldAngle"][e], -rho if reverse else rho) < 1e-9  # (reversed: M ↔ V)
+        back = fold.read(tmp_path / "shut.fold").problem().structure
+        assert back.hinge_rest_angle[0] == pytest.approx(rest[0], rel=0, abs=4.5e-16)
+        if shift == 0.0:
+            assert back.hinge_rest_angle[0] == theta
