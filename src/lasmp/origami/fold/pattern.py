@@ -140,7 +140,7 @@ class FoldPattern:
         """The structure :meth:`problem` builds for ``scheme`` (and ``extra_bars``) before its
         supports and materials (:func:`~lasmp.origami.structure.discretise`: its panels, its bends),
         built once per pattern: :func:`read` measures the fold angles on it, every
-        :meth:`problem` equips it (for 900 faces the build is 0.3–0.6 s)."""
+        :meth:`problem` equips it (for 900 faces the build is 0.2–0.5 s)."""
         key = (scheme, tuple(tuple(int(v) for v in bar) for bar in extra_bars))
         if key not in self._geometries:
             bends = [tuple(self.edges[e]) for e in self.edges_of("bend")]
