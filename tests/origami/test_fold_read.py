@@ -358,7 +358,8 @@ def test_a_rest_angle_off_every_reading_of_a_bent_face_is_the_files_with_a_warni
     s = p.problem(supports=BENT_SUPPORTS, loads=[], materials=BENT_MATERIALS).structure
     assert float(to_fold_angle(s.hinge_rest_angle[0], hinge_signs(s, p.flip)[0])) == pytest.approx(30.0, rel=1e-12)
     with pytest.raises(ValueError, match=rf"edges_foldAngle\[{crease}\].*30° but the geometry folds the edge to "
-                                         r"21.8014° \(N5B8's triangles; any triangle at the edge: 0° … 45°\)"):
+                                         r"21.8014° \(N5B8's triangles; any triangle at the edge or the faces' "
+                                         r"normals: 0° … 45°\)"):
         fold.read(data)
 
 
@@ -404,3 +405,286 @@ def test_a_bent_face_written_by_lasmp_reads_back_its_fold_angles(tmp_path, schem
         np.testing.assert_array_equal(getattr(rest.structure, name), getattr(problem.structure, name))
     s = rest.structure
     assert np.max(np.abs(Model(s).internal_force(np.zeros(s.n_dofs))[s.free_dofs])) < 1e-9 * rest.KF
+
+
+def test_angle_distance_is_taken_round_the_180_degree_seam():
+    """179.9° and −179.9° are 0.2° apart (not 359.8°), ±180° and 0°/360° are the same angle; radians too."""
+    from lasmp.origami.fold.hinges import angle_distance
+
+    np.testing.assert_allclose(angle_distance([179.9, -180.0, 10.0, 0.0, 350.0, 90.0],
+                                              [-179.9, 180.0, -10.0, 360.0, -350.0, -90.0]),
+                               [0.2, 0.0, 20.0, 0.0, 20.0, 180.0], rtol=0, atol=1e-12)
+    assert angle_distance(np.pi - 0.1, 0.1 - np.pi, period=2 * np.pi) == pytest.approx(0.2, rel=1e-12)
+    assert np.isnan(angle_distance(np.nan, 0.0))
+
+
+def closed_triangles(rho):
+    """Two triangles on the edge 0 → 1 (along x), the second, 1-0-3, folded about it by ``rho`` (deg) towards
+    the first's normal +z: vertex 3 at (1/2, −cos ρ, sin ρ); ρ past 180° is a fold closed past shut, which the
+    geometry reads as the mountain ρ − 360°."""
+    c, s = np.cos(np.radians(rho)), np.sin(np.radians(rho))
+    return {"frame_unit": "m", "vertices_coords": [[0, 0, 0], [1, 0, 0], [0.5, 1, 0], [0.5, -c, s]],
+            "faces_vertices": [[0, 1, 2], [1, 0, 3]], "edges_vertices": [[0, 1], [1, 2], [2, 0], [0, 3], [3, 1]],
+            "edges_assignment": ["V", "B", "B", "B", "B"], "edges_foldAngle": [0.0] * 5}
+
+
+def test_the_fold_check_of_a_3d_file_wraps_at_180_degrees():
+    """A valley stated 179.98° whose faces the geometry folds 0.04° past shut (−179.98°, by the faces' normals
+    independently) is within angle_tol (0.05°) round the seam, and the pattern's angle is the geometry's; it was
+    refused, 359.96° off.  179.9° is 0.12° off and still refused."""
+    data = closed_triangles(180.02)
+    x = np.array(data["vertices_coords"], dtype=float)
+    assert fold_angles_of(x, data["faces_vertices"], data["edges_vertices"])[0] == pytest.approx(-179.98, abs=1e-9)
+    data["edges_foldAngle"][0] = 179.98
+    assert fold.read(data).fold_angle[0] == pytest.approx(-179.98, abs=1e-9)
+    data["edges_foldAngle"][0] = 179.9
+    with pytest.raises(ValueError, match=r"edges_foldAngle\[0\]: 179.9° but the geometry folds the edge to -179.98°"):
+        fold.read(data)
+
+
+def test_a_rest_angle_at_the_seam_of_a_planar_hinge_is_the_geometrys():
+    """A hinge folded shut reads θ = 0, the valley 180°; the file's rest angle −180° is the same angle round the
+    seam, so θ0 stays the geometry's 0 (it was replaced by to_theta(−180°) = 2π: the hinge 2π off its rest
+    angle, a moment of 2π KF L); −179.99° is another angle and is kept."""
+    from lasmp.origami.fold.hinges import hinge_signs, to_theta
+
+    supports = [(0, 1, 1, 1), (1, 1, 1, 1), (2, 1, 1, 1)]
+    data = closed_triangles(180.0)
+    data["vertices_coords"][3] = [0.5, 1.0, 0.0]  # exactly shut: vertex 3 on vertex 2
+    data["edges_assignment"][0] = "M"
+    for rho in (-180.0, -179.99):
+        data["edges_foldAngle"][0] = rho
+        p = fold.read(data, fold_angles="rest")
+        s = p.problem(supports=supports, loads=[], materials=MATERIALS).structure
+        geometry = dihedral_angle(s.nodes[s.folds])[0]
+        assert geometry == 0.0 and p.fold_angle[0] == 180.0
+        expected = geometry if rho == -180.0 else to_theta(rho, hinge_signs(s, p.flip)[0])
+        assert s.hinge_rest_angle[0] == expected
+
+
+def folded_bent_sheet(phi):
+    """``bent_sheet(1)`` with its flat face turned about the crease 1–4 (the line x = 1, z = 0) by ``phi`` (deg)
+    towards +z: every reading of the crease (a triangle's or the normals about the edge) is the unfolded one
+    + ``phi``, the model's N5B8 angle ``phi`` + 21.8014°, N4B5's ``phi``."""
+    c, s = np.cos(np.radians(phi)), np.sin(np.radians(phi))
+    data = bent_sheet(1.0)
+    data["vertices_coords"] = [[0, 0, 0], [1, 0, 0], [1 + c, 0, s], [0, 1, 1.0], [1, 1, 0], [1 + c, 1, s]]
+    p = fold.read(data)
+    crease = int(p.edges_of("fold")[0])
+    return {**data, "edges_vertices": p.edges.tolist(), "edges_foldAngle": [0.0] * len(p.edges),
+            "edges_assignment": ["U" if k == "fold" else "B" for k in p.kind]}, crease
+
+
+@pytest.mark.parametrize("scheme", ["N5B8", "N4B5"])
+def test_rest_angles_beside_a_bent_face_are_compared_round_the_seam(scheme):
+    """The bent sheet folded by 160°: its crease reads 160° … 205°, i.e. 160° … −155° in FOLD's range, N5B8's
+    181.8014° = −178.1986°.  A rest angle of the model's own reading, written in [−180, 180], is the geometry's:
+    no warning, the read-in geometry in equilibrium (before, −178.2° was 360° from 181.8°: a warning and θ0 off
+    by 360°); 'fold' accepts it; 120° is off every reading and the warning names the arc 160° … −155°."""
+    import warnings
+
+    from lasmp.origami.assembly import Model
+    from lasmp.origami.fold.hinges import wrap_fold_angle
+
+    data, crease = folded_bent_sheet(160.0)
+    expected = float(wrap_fold_angle(160.0 + bent_crease_angle(1.0, scheme)))
+    assert fold.read(data).model_fold_angle(scheme)[crease] == pytest.approx(expected, abs=1e-9)
+    data["edges_foldAngle"][crease] = round(float(wrap_fold_angle(160.0 + bent_crease_angle(1.0, "N5B8"))), 4)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        p = fold.read(data, fold_angles="rest")
+    assert np.isnan(p.rest_angle[crease])
+    linear = {**BENT_MATERIALS, "theta1": 0.0, "theta2": 360.0}  # (θ = 358.2° is past the default θ2 = 345°)
+    problem = p.problem(supports=BENT_SUPPORTS, loads=[], materials=linear, scheme=scheme)
+    s = problem.structure
+    assert np.max(np.abs(Model(s).internal_force(np.zeros(s.n_dofs))[s.free_dofs])) < 1e-9 * problem.KF
+    assert fold.read(data).fold_angle[crease] == pytest.approx(-178.1986, abs=1e-4)
+    data["edges_foldAngle"][crease] = 120.0
+    with pytest.warns(UserWarning, match=r"120° as a rest angle .* fold it to 160° … -155°"):
+        fold.read(data, fold_angles="rest")
+
+
+@pytest.mark.parametrize("h", [0.5, 1.0])
+@pytest.mark.parametrize("reading", ["about the edge", "between the normals"])
+def test_a_face_normal_reading_of_a_bent_face_is_the_geometrys(h, reading):
+    """A tool that writes the fold angle from the faces' (Newell) normals.  By hand: the bent face 0-1-4-3 of
+    ``bent_sheet(h)`` has the Newell normal Σ x_k × x_{k+1} = (0, 0, 1) + (h, −h, 1) = (h, −h, 2), the flat
+    face (0, 0, 1), the crease runs t = (0, 1, 0) in face 0.  About the edge (the normals' parts normal to t):
+    ρ = atan2(h, 2) (26.57° for h = 1); between the normals in full (Rabbit Ear's reading):
+    ρ = atan2(|n_f × n_g|, n_f·n_g) = atan2(√2 h, 2) (35.26°), a valley (the flat face's centre (3/2, 1/2, 0)
+    lies on the bent face's normal side: n_f·(1, 0, −h/4) = h/2 > 0).  Neither is any triangle's reading
+    (0°, atan h, N5B8's), and either was refused by 'fold' and warned about by 'rest'; now the file reads
+    as given ('fold') and stress-free ('rest')."""
+    import warnings
+
+    from lasmp.origami.assembly import Model
+
+    rho = float(np.degrees(np.arctan2(h, 2.0) if reading == "about the edge" else np.arctan2(np.sqrt(2.0) * h, 2.0)))
+    triangles = [0.0, float(np.degrees(np.arctan(h))), bent_crease_angle(h, "N5B8")]
+    assert min(abs(rho - t) for t in triangles) > 0.5  # (10 × angle_tol: 0.8° from N5B8 for h = 0.5)
+    data, crease = bent_crease_file(h, rho)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        assert fold.read(data).fold_angle[crease] == pytest.approx(bent_crease_angle(h, "N5B8"), rel=1e-12)
+        p = fold.read(data, fold_angles="rest")
+    assert np.isnan(p.rest_angle[crease])
+    problem = p.problem(supports=BENT_SUPPORTS, loads=[], materials=BENT_MATERIALS)
+    s = problem.structure
+    assert np.max(np.abs(Model(s).internal_force(np.zeros(s.n_dofs))[s.free_dofs])) < 1e-9 * problem.KF
+
+
+@pytest.mark.parametrize("written, scheme", [("N5B8", "N4B5"), ("N4B5", "N5B8")])
+@pytest.mark.parametrize("offset", [0.0, -5.0])
+def test_lasmps_rest_angles_beside_a_bent_face_keep_their_offset_under_another_scheme(tmp_path, written, scheme,
+                                                                                     offset):
+    """edges_lasmp:restAngle is θ0 on the triangles of the scheme lasmp wrote the file with (its
+    file_lasmp:structure): beside the bent face of ``bent_sheet(1)`` N5B8 reads the crease 21.8014°, N4B5 0°
+    (``bent_crease_angle``, by hand).  Read with the other scheme, the hinge keeps its offset from the geometry:
+    ρ0 = ρ_s + (ρ0_w − ρ_w), so θ − θ0 and the hinge's moment are the written ones, and a stress-free sheet
+    (offset 0) stays in equilibrium.  Before, the written ρ0 was put on the other scheme's triangle: residuals
+    of 0.38 N (N5B8 → N4B5) and 0.79 N (N4B5 → N5B8) at the read-in geometry."""
+    import dataclasses
+
+    from lasmp.origami.assembly import Model
+    from lasmp.origami.fold.hinges import hinge_signs, to_fold_angle, to_theta
+
+    p0 = fold.read(bent_sheet(1.0))
+    problem = p0.problem(supports=BENT_SUPPORTS, loads=[], materials=BENT_MATERIALS, scheme=written)
+    s = problem.structure
+    rest = s.hinge_rest_angle.copy()
+    rest[0] = to_theta(bent_crease_angle(1.0, written) + offset, hinge_signs(s, p0.flip)[0])
+    problem = dataclasses.replace(problem, structure=dataclasses.replace(s, hinge_rest_angle=rest))
+    path = fold.write(tmp_path / "bent.fold", problem)
+    assert json.loads(path.read_text())["file_lasmp:structure"]["scheme"] == written
+    p = fold.read(path)
+    crease = int(p.edges_of("fold")[0])
+    assert p.rest_scheme[crease] == written and p.scheme == written
+    for name in (written, scheme):
+        t = p.problem(scheme=name).structure
+        assert t.scheme == name and t.n_folds == 1
+        rho0 = float(to_fold_angle(t.hinge_rest_angle[0], hinge_signs(t, p.flip)[0]))
+        assert rho0 == pytest.approx(bent_crease_angle(1.0, name) + offset, rel=0, abs=1e-12)
+        gap = dihedral_angle(t.nodes[t.folds])[0] - t.hinge_rest_angle[0]
+        assert gap == pytest.approx(dihedral_angle(s.nodes[s.folds])[0] - rest[0], rel=0, abs=1e-12)
+        if offset == 0.0:
+            assert t.hinge_rest_angle[0] == dihedral_angle(t.nodes[t.folds])[0]  # exactly the geometry's
+            assert np.max(np.abs(Model(t).internal_force(np.zeros(t.n_dofs))[t.free_dofs])) < 1e-9 * problem.KF
+
+
+def test_a_rest_angle_of_the_files_own_edges_fold_angle_is_not_tied_to_a_scheme():
+    """fold_angles='rest' of another tool's file has no scheme: its rest angle (off every reading of the bent
+    face) is put on the problem's own triangles, whichever scheme it is (as before)."""
+    from lasmp.origami.fold.hinges import hinge_signs, to_fold_angle
+
+    data, crease = bent_crease_file(1.0, 30.0)
+    with pytest.warns(UserWarning, match="pre-stressed"):
+        p = fold.read(data, fold_angles="rest")
+    assert p.rest_scheme[crease] is None
+    for scheme in ("N5B8", "N4B5"):
+        t = p.problem(supports=BENT_SUPPORTS, loads=[], materials=BENT_MATERIALS, scheme=scheme).structure
+        assert float(to_fold_angle(t.hinge_rest_angle[0], hinge_signs(t, p.flip)[0])) == pytest.approx(30.0, rel=1e-12)
+
+
+def test_a_pattern_is_discretised_once_and_each_problem_gets_its_own_supports_and_materials(monkeypatch):
+    """read() discretises the panels (to measure the fold angles, and to refuse what the model cannot
+    discretise) and every problem() equips that one discretisation: one build for the read and two problems of
+    the sampler (bends, a pentagon, a cut), and each problem's structure is build_structure's for its supports
+    and materials, array for array, the first unchanged by the second."""
+    import dataclasses
+
+    from lasmp.origami.fold import pattern as fold_pattern
+    from lasmp.origami.structure import build_structure
+
+    calls = []
+    real = fold_pattern.discretise
+    monkeypatch.setattr(fold_pattern, "discretise", lambda *a, **k: calls.append(k["scheme"]) or real(*a, **k))
+    p = fold.read(DATA / "sampler_2d.fold")
+    supports = ([(0, 1, 1, 1), (1, 1, 1, 1), (4, 1, 1, 1)], [(2, 1, 1, 1), (6, 1, 1, 1), (0, 0, 0, 1)])
+    materials = ({**MATERIALS, "area": 1e-6, "theta1": 15.0, "theta2": 345.0},
+                 {"mu": 2e9, "KF": 3.0, "Kstar": 1.0, "area": 2e-6, "theta1": 10.0, "theta2": 350.0})
+    first = p.problem(supports=supports[0], loads=[], materials=materials[0]).structure
+    kept = {f.name: getattr(first, f.name).copy() for f in dataclasses.fields(first)
+            if isinstance(getattr(first, f.name), np.ndarray)}
+    second = p.problem(supports=supports[1], loads=[], materials=materials[1], KB=0.25).structure
+    assert calls == ["N5B8"]
+    bends = [tuple(p.edges[e]) for e in p.edges_of("bend")]
+    for s, rows, m, KB in ((first, supports[0], materials[0], None), (second, supports[1], materials[1], 0.25)):
+        fresh = build_structure(p.nodes, p.panels, rows, mu=m["mu"], KF=m["KF"], KB=KB, area=m["area"],
+                                theta1=np.radians(m["theta1"]), theta2=np.radians(m["theta2"]), bend_edges=bends)
+        for f in dataclasses.fields(fresh):
+            if isinstance(getattr(fresh, f.name), np.ndarray):
+                np.testing.assert_array_equal(getattr(s, f.name), getattr(fresh, f.name), err_msg=f.name)
+            elif f.name != "info":
+                assert getattr(s, f.name) == getattr(fresh, f.name), f.name
+    for name, value in kept.items():
+        np.testing.assert_array_equal(getattr(first, name), value, err_msg=name)
+
+
+def test_read_refuses_panels_its_scheme_cannot_discretise():
+    """The file's scheme is N4B5, which cuts quadrilaterals only: its pentagon is refused by read(), with
+    build_structure's message, as before the discretisation was kept for the problems."""
+    raw = json.loads((DATA / "sampler_2d.fold").read_text())
+    raw["file_lasmp:structure"] = {"scheme": "N4B5"}
+    with pytest.raises(ValueError, match=r"panel 4 has 5 nodes; scheme 'N4B5' discretises triangles and "
+                                         r"quadrilaterals only"):
+        fold.read(raw)
+
+
+def test_a_later_frames_rest_angles_are_carried_over_on_the_key_frames_geometry(tmp_path):
+    """lasmp writes θ0 once, in the key frame, measured there; frame 1 (inheriting it) has the bent corner at
+    h = 0.6 instead of 1.  Read at frame 1 with N4B5 instead of the file's N5B8, the stress-free crease keeps
+    the offset it had on the key frame's geometry, 0°: ρ0 = 0° (N4B5's reading of the key frame, by hand), not
+    frame 1's N4B5 reading plus the N5B8 offset there (0° + (21.8014° − 15.3885°)); with N5B8 it is the
+    written 21.8014°."""
+    from lasmp.origami.fold.hinges import hinge_signs, to_fold_angle
+
+    problem = fold.read(bent_sheet(1.0)).problem(supports=BENT_SUPPORTS, loads=[], materials=BENT_MATERIALS)
+    data = json.loads(fold.write(tmp_path / "bent.fold", problem).read_text())
+    moved = [list(v) for v in data["vertices_coords"]]
+    moved[3][2] = 0.6
+    data["file_frames"] = [{"frame_parent": 0, "frame_inherit": True, "vertices_coords": moved,
+                            "edges_foldAngle": [0.0] * len(data["edges_vertices"])}]
+    p = fold.read(data, frame=1, fold_angles="ignore")
+    crease = int(p.edges_of("fold")[0])
+    assert p.rest_scheme[crease] == "N5B8"
+    np.testing.assert_array_equal(p.rest_nodes, np.array(data["vertices_coords"], dtype=float))
+    assert p.fold_angle[crease] == pytest.approx(bent_crease_angle(0.6, "N5B8"), rel=1e-12)
+    for scheme, expected in (("N4B5", 0.0), ("N5B8", bent_crease_angle(1.0, "N5B8"))):
+        s = p.problem(scheme=scheme).structure
+        rho0 = float(to_fold_angle(s.hinge_rest_angle[0], hinge_signs(s, p.flip)[0]))
+        assert rho0 == pytest.approx(expected, rel=0, abs=1e-12)
+
+
+@pytest.mark.parametrize("rho", [180.0, 179.99, 180.02, -179.99])
+@pytest.mark.parametrize("reverse", [False, True])
+def test_fold_angles_at_180_degrees_round_trip_through_a_file(tmp_path, rho, reverse):
+    """A crease folded shut (ρ = 180°: θ = 0 or 2π), just short of it or 0.02° past it, with the faces
+    oriented either way (reversed faces: the valley a mountain), stress-free and pre-stressed by 5° towards the open side (θ0 in [0, 2π],
+    the range build_structure allows): written, edges_foldAngle and edges_lasmp:restAngle are in [−180, 180]
+    and the file rebuilds θ0 to 2 ulp (a rest angle within 1e-9° of the geometry's exactly) — no 2π jump at
+    the seam."""
+    import dataclasses
+
+    from lasmp.origami.fold.hinges import angle_distance
+
+    data = closed_triangles(rho)
+    if reverse:
+        data["faces_vertices"] = [f[::-1] for f in data["faces_vertices"]]
+    del data["edges_vertices"], data["edges_assignment"], data["edges_foldAngle"]
+    supports = [(0, 1, 1, 1), (1, 1, 1, 1), (2, 1, 1, 1)]
+    linear = {**MATERIALS, "theta1": 0.0, "theta2": 360.0}
+    problem = fold.read(data).problem(supports=supports, loads=[], materials=linear)
+    s = problem.structure
+    theta = s.hinge_rest_angle[0]
+    for shift in (0.0, np.radians(5.0) if theta < np.pi else -np.radians(5.0)):
+        rest = s.hinge_rest_angle.copy()
+        rest[0] += shift
+        given = dataclasses.replace(problem, structure=dataclasses.replace(s, hinge_rest_angle=rest))
+        written = json.loads(fold.write(tmp_path / "shut.fold", given).read_text())
+        e = int(np.flatnonzero([r is not None for r in written["edges_lasmp:restAngle"]])[0])
+        assert -180.0 <= written["edges_foldAngle"][e] <= 180.0 and -180.0 <= written["edges_lasmp:restAngle"][e] <= 180
+        assert angle_distance(written["edges_foldAngle"][e], -rho if reverse else rho) < 1e-9  # (reversed: M ↔ V)
+        back = fold.read(tmp_path / "shut.fold").problem().structure
+        assert back.hinge_rest_angle[0] == pytest.approx(rest[0], rel=0, abs=4.5e-16)
+        if shift == 0.0:
+            assert back.hinge_rest_angle[0] == theta

@@ -28,9 +28,9 @@ import numpy as np
 
 from lasmp.origami.builder import PatternBuilder
 from lasmp.origami.fold import serial, spec, topology
-from lasmp.origami.fold.hinges import (SAME_ANGLE, edge_fold_readings, hinge_edges, hinge_signs, model_fold_angles,
-                                       to_fold_angle, to_theta)
-from lasmp.origami.structure import build_structure
+from lasmp.origami.fold.hinges import (SAME_ANGLE, angle_distance, edge_fold_readings, hinge_edges, hinge_signs,
+                                       model_fold_angles, to_fold_angle, to_theta, wrap_fold_angle)
+from lasmp.origami.structure import discretise
 from lasmp.params.checks import check_choice, check_number
 
 FLAT_FOLDS = ("bending", "fold")
@@ -70,6 +70,16 @@ class FoldPattern:
         Stress-free fold angle per edge (deg, FOLD convention) where it is not that of
         ``nodes`` (``fold_angles="rest"``, ``edges_lasmp:restAngle``); NaN elsewhere (the
         hinge is stress-free in ``nodes``, its θ0 the model's angle there).
+    rest_scheme : tuple of (str or None)
+        Per edge, the discretisation on whose triangles ``rest_angle`` was measured: the file's
+        ``file_lasmp:structure`` scheme (else N5B8) where it comes from ``edges_lasmp:restAngle``
+        (lasmp wrote θ0 of its model); None where it is the file's ``edges_foldAngle`` or there
+        is none.  Beside a bent face the triangles' angles differ: :meth:`problem` with another
+        scheme keeps the hinge's offset from the geometry (:meth:`_rest_angles`).
+    rest_nodes : ndarray, shape (n_nodes, 3), or None
+        The geometry (m) on which the ``rest_scheme`` angles were measured: the key frame's
+        coordinates (``nodes`` when frame 0 is read); None without ``edges_lasmp:restAngle``, or
+        when the key frame has other vertices than the frame read.
     vertex_origin, edge_origin : ndarray of int
         The file's vertex of each node and edge of each edge.
     flat : bool
@@ -91,14 +101,22 @@ class FoldPattern:
     edges: np.ndarray
     assignment: tuple
     kind: tuple
-    fold_angle: np.ndarray
     rest_angle: np.ndarray
+    rest_scheme: tuple
+    rest_nodes: np.ndarray | None
     vertex_origin: np.ndarray
     edge_origin: np.ndarray
     flat: bool
     frame: int
     scale: float
     lasmp: dict = dataclasses.field(default_factory=dict)
+    #: discretisations of ``nodes`` by (scheme, extra bars), built once (:meth:`_geometry`)
+    _geometries: dict = dataclasses.field(default_factory=dict, init=False, repr=False, compare=False)
+
+    @property
+    def fold_angle(self) -> np.ndarray:
+        """See the class docstring: :meth:`model_fold_angle` of the default scheme."""
+        return self.model_fold_angle()
 
     @property
     def n_nodes(self) -> int:
@@ -116,7 +134,19 @@ class FoldPattern:
         discretise to.  Where the faces beside an edge are planar every scheme gives the same
         angle; beside a bent face N5B8 measures the triangle to its added node and N4B5 the one
         its diagonal leaves at the edge."""
-        return _measure(self.nodes, self.panels, self.edges, self.flip, self.kind, scheme or self.scheme)
+        return model_fold_angles(self._geometry(scheme or self.scheme), self.edges, self.flip)
+
+    def _geometry(self, scheme, extra_bars=()):
+        """The structure :meth:`problem` builds for ``scheme`` (and ``extra_bars``) before its
+        supports and materials (:func:`~lasmp.origami.structure.discretise`: its panels, its bends),
+        built once per pattern: :func:`read` measures the fold angles on it, every
+        :meth:`problem` equips it (for 900 faces the build is 0.2–0.5 s)."""
+        key = (scheme, tuple(tuple(int(v) for v in bar) for bar in extra_bars))
+        if key not in self._geometries:
+            bends = [tuple(self.edges[e]) for e in self.edges_of("bend")]
+            self._geometries[key] = discretise(self.nodes, self.panels, scheme=scheme, extra_bars=extra_bars,
+                                               bend_edges=bends)
+        return self._geometries[key]
 
     def edges_of(self, kind: str) -> np.ndarray:
         """Indices of the edges of ``kind`` ("boundary", "fold", "bend")."""
@@ -185,9 +215,7 @@ class FoldPattern:
             supports = [(v, *row) for v, row in enumerate(stored["fixed"]) if any(row)]
         elif any(isinstance(row, Mapping) for row in supports):
             supports = supports_from(self, supports)
-        bends = [tuple(self.edges[e]) for e in self.edges_of("bend")]
-        s = b.structure(self.nodes, self.panels, supports, scheme=scheme, KB=KB, bend_edges=bends,
-                        extra_bars=built.get("extraBars", ()))
+        s = b.equip(self._geometry(scheme, built.get("extraBars", ())), supports, KB=KB)
         s = dataclasses.replace(s, hinge_rest_angle=self._rest_angles(s), info={**s.info, "fold": self._info()})
         if loads is None:
             loads = [serial.load_from_json(spec_, s.nodes) for spec_ in stored.get("loads", [])]
@@ -202,16 +230,44 @@ class FoldPattern:
         return b.problem(s, loads=loads, response=response, parameters=given)
 
     def _rest_angles(self, s) -> np.ndarray:
-        """θ0 (rad) of every hinge: the structure's (the geometry's, as the model measures it),
-        replaced on the folds whose ``rest_angle`` differs from it by more than
-        :data:`~lasmp.origami.fold.hinges.SAME_ANGLE` (1e-9°; so a stress-free state stays
-        exactly stress-free)."""
+        """θ0 (rad) of every hinge of ``s``: the structure's (the geometry's, as the model measures
+        it), replaced on the folds whose rest angle differs from it by more than
+        :data:`~lasmp.origami.fold.hinges.SAME_ANGLE` (1e-9°, round the ±180° seam; so a
+        stress-free state stays exactly stress-free).
+
+        A rest angle measured on another scheme's triangles (:attr:`rest_scheme`; it matters
+        beside a bent face, where the schemes read the geometry differently) is carried over as
+        its offset from the geometry it was measured on (:attr:`rest_nodes`): with ρ_w and ρ_s
+        that geometry's fold angles on the written scheme's triangles and on ``s``'s, the file's
+        ρ0 becomes ρ0 + (ρ_s − ρ_w) (the difference taken within ±180°).  The hinge's moment
+        L K (θ − θ0) there is then the file's: zero for a hinge that was stress-free.
+
+        Raises
+        ------
+        ValueError
+            If ``s`` has another scheme than the rest angles' and :attr:`rest_nodes` is None.
+        """
         rest = s.hinge_rest_angle.copy()
         sigma, edge = hinge_signs(s, self.flip), hinge_edges(s, self.edges)
+        target = self.rest_angle.copy()
+        for written in {w for w in self.rest_scheme if w is not None and w != s.scheme}:
+            on = np.array([w == written for w in self.rest_scheme]) & np.isfinite(target)
+            if self.rest_nodes is None:
+                raise ValueError(f"scheme = {s.scheme!r}: the file's rest angles (edges_lasmp:restAngle) were "
+                                 f"measured on {written}'s triangles of its key frame, which has other vertices "
+                                 f"than frame {self.frame}; give scheme={written!r}")
+            if self.rest_nodes is self.nodes:  # (the key frame read: the pattern's own discretisations)
+                there, here = self.model_fold_angle(written), model_fold_angles(s, self.edges, self.flip)
+            else:
+                there, here = (_measure(self.rest_nodes, self.panels, self.edges, self.flip, self.kind, scheme)
+                               for scheme in (written, s.scheme))
+            shift = (here - there + 180.0) % 360.0 - 180.0
+            moved = on & (angle_distance(here, there) > SAME_ANGLE)  # (the same angle on planar faces)
+            target[moved] += shift[moved]
         for h in range(s.n_folds):
-            target = self.rest_angle[edge[h]]
-            if np.isfinite(target) and abs(target - to_fold_angle(rest[h], sigma[h])) > SAME_ANGLE:
-                rest[h] = to_theta(target, sigma[h])
+            e = edge[h]
+            if np.isfinite(target[e]) and angle_distance(target[e], to_fold_angle(rest[h], sigma[h])) > SAME_ANGLE:
+                rest[h] = to_theta(target[e], sigma[h])
         return rest
 
     def _info(self) -> dict:
@@ -241,14 +297,17 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
         already have it (within ``angle_tol``); "rest": the folds' stress-free angles, the
         geometry as given (pre-stressed if they differ; the cycle expects an equilibrium at
         ε = 0, so equilibrate first); "ignore".  Beside a bent (non-planar) face the geometry
-        has no one fold angle: any triangle a discretisation may put at the edge gives one
+        has no one fold angle: any triangle a discretisation may put at the edge gives one, and
+        so do the faces' (Newell) normals, as a tool that reads a face's normal writes it
         (:func:`~lasmp.origami.fold.hinges.edge_fold_readings`), and the model measures its
         own.  A 3D file's angle is then checked against all of them ("fold"), and a rest angle
         within ``angle_tol`` of one of them is the geometry's ("rest"): the hinge is
         stress-free, θ0 the model's own angle (N5B8's or N4B5's triangle).  A rest angle off
         every reading is the file's (pre-stressed, as on a planar face, measured on lasmp's
         triangle) with a ``UserWarning``.  Beside planar faces a rest angle counts as the
-        geometry's only within 1e-9° (:data:`~lasmp.origami.fold.hinges.SAME_ANGLE`).
+        geometry's only within 1e-9° (:data:`~lasmp.origami.fold.hinges.SAME_ANGLE`).  Every
+        comparison goes round the ±180° seam (:func:`~lasmp.origami.fold.hinges.angle_distance`:
+        179.98° and a measured −179.98°, a fold 0.04° past shut, are 0.04° apart).
     frame : int
         Frame to read, 0 … n − 1 (0 = key frame; frame k > 0 is ``file_frames[k-1]`` with what it
         inherits); a negative frame is refused, not counted from the end.
@@ -352,6 +411,7 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
     kind = [_kind(a, len(u), flat_folds) for a, u in zip(assignment, uses)]
     panels = tuple(tuple(f[:1] + f[:0:-1] if r else f) for f, r in zip(faces, flip))
     scheme = _default_scheme(lasmp)
+    built = {}  # (the structure the messages measure on, kept for the pattern)
     rest = np.full(len(edges), np.nan)
     if fold_angles == "rest":
         rest = np.where([kd == "fold" for kd in kind], rho, np.nan)
@@ -360,44 +420,63 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
         rest = np.where(bent & (off <= angle_tol), np.nan, rest)  # the geometry's: stress-free, the model's θ0
         stressed = np.flatnonzero(bent & (off > angle_tol))
         if stressed.size:
-            e, model = int(stressed[0]), _measure(x, panels, edges, flip, kind, scheme)
+            e, model = int(stressed[0]), _measure(x, panels, edges, flip, kind, scheme, built)
             more = f" (and {stressed.size - 1} more edge(s))" if stressed.size > 1 else ""
             warnings.warn(str(spec.fold_error(
                 "edges_foldAngle", e, k, f"{rho[e]:g}° as a rest angle beside a bent (non-planar) face, whose "
-                f"triangles at the edge fold it to {lo[e]:g}° … {hi[e]:g}° ({scheme}'s: {model[e]:g}°), none within "
-                f"angle_tol = {angle_tol:g}°: the hinge is pre-stressed at the geometry read in{more}")),
+                f"triangles and normals at the edge fold it to {lo[e]:g}° … {hi[e]:g}° ({scheme}'s: {model[e]:g}°), "
+                f"none within angle_tol = {angle_tol:g}°: the hinge is pre-stressed at the geometry read in{more}")),
                 UserWarning, stacklevel=2)
     elif fold_angles == "fold" and np.any(np.nan_to_num(rho) != 0):
         if flat:
             x = topology.fold_rigidly(x, faces, uses, edges, np.radians(rho), k)
         else:
             checked = np.array([kd == "fold" and not (a == "U" and r == 0) for kd, a, r in zip(kind, assignment, rho)])
-            off, spread, lo, hi = _off_geometry(x, edges, uses, faces, rho)  # a bent face: any triangle at the edge
+            off, spread, lo, hi = _off_geometry(x, edges, uses, faces, rho)  # a bent face: any reading at the edge
             off = np.where(checked, off, np.nan)
             if np.any(off > angle_tol):
                 e = int(np.flatnonzero(off > angle_tol)[0])
-                geometric = _measure(x, panels, edges, flip, kind, scheme)
-                bent = (f" ({scheme}'s triangles; any triangle at the edge: {lo[e]:g}° … {hi[e]:g}°)"
-                        if spread[e] > SAME_ANGLE else "")
+                geometric = _measure(x, panels, edges, flip, kind, scheme, built)
+                bent = (f" ({scheme}'s triangles; any triangle at the edge or the faces' normals: {lo[e]:g}° … "
+                        f"{hi[e]:g}°)" if spread[e] > SAME_ANGLE else "")
                 raise spec.fold_error("edges_foldAngle", e, k, f"{rho[e]:g}° but the geometry folds the edge to "
                                                                f"{geometric[e]:g}°{bent}; give fold_angles='rest' "
                                                                "(stress-free angles) or 'ignore'")
     stored_rest = props.get("edges_lasmp:restAngle")
     if stored_rest is not None:
         given = spec.check_per_edge(props, "edges_lasmp:restAngle", len(edges), k, kind="number")
-        rest = np.where([kd == "fold" and r is not None for kd, r in zip(kind, given)],
-                        np.array([np.nan if r is None else r for r in given], dtype=float), rest)
+        given = spec.check_angle_range(given, "edges_lasmp:restAngle", k)
+        lasmps = np.array([kd == "fold" for kd in kind]) & np.isfinite(given)
+        rest = np.where(lasmps, given, rest)
+        rest_scheme = tuple(scheme if own else None for own in lasmps)  # (θ0 of the model on these triangles)
+        rest_nodes = x if k == 0 else _key_nodes(data, scale, origin, n)
+    else:
+        rest_scheme, rest_nodes = (None,) * len(edges), None
     if fixed is not None:
         rows = spec.check_fixed(fixed, n, k)
         lasmp["fixed"] = [rows[o] for o in origin]
     faces = tuple(tuple(f) for f in faces)
-    return FoldPattern(
+    pattern = FoldPattern(
         name=name or lasmp.get("pattern") or data.get("file_title") or
         (Path(source).stem if not isinstance(source, Mapping) else "fold"),
         nodes=x, faces=faces, panels=panels, flip=tuple(flip), edges=np.array(edges, dtype=np.int64).reshape(-1, 2),
-        assignment=tuple(assignment), kind=tuple(kind), fold_angle=_measure(x, panels, edges, flip, kind, scheme),
-        rest_angle=rest,
-        vertex_origin=origin, edge_origin=edge_origin, flat=flat, frame=k, scale=metres, lasmp=lasmp)
+        assignment=tuple(assignment), kind=tuple(kind), rest_angle=rest, rest_scheme=rest_scheme,
+        rest_nodes=rest_nodes, vertex_origin=origin, edge_origin=edge_origin, flat=flat, frame=k, scale=metres,
+        lasmp=lasmp)
+    pattern._geometries.update(built)
+    pattern._geometry(scheme)  # (built here: panels the model cannot discretise are refused by read)
+    return pattern
+
+
+def _key_nodes(data, scale, origin, n):
+    """The key frame's coordinates (m) on the nodes of a frame read (``origin``: each node's
+    vertex, of ``n``); None when the key frame has another number of vertices (or none)."""
+    props = spec.resolve_frame(data, 0)
+    try:
+        x = spec.check_coords(props, 0) * spec.unit_scale(props, scale, 0)
+    except ValueError:
+        return None
+    return x[origin] if len(x) == n else None
 
 
 def _default_scheme(lasmp) -> str:
@@ -405,31 +484,40 @@ def _default_scheme(lasmp) -> str:
     return lasmp.get("structure", {}).get("scheme", "N5B8")
 
 
-def _measure(nodes, panels, edges, flip, kind, scheme) -> np.ndarray:
+def _measure(nodes, panels, edges, flip, kind, scheme, built=None) -> np.ndarray:
     """Fold angle (deg, FOLD convention) of every edge as the model of ``scheme`` measures it in
     ``nodes`` (m): the structure :meth:`FoldPattern.problem` builds (its panels, its bends; the
-    materials do not change the geometry), measured by
-    :func:`~lasmp.origami.fold.hinges.model_fold_angles`."""
+    materials do not change the geometry: :func:`~lasmp.origami.structure.discretise`),
+    measured by :func:`~lasmp.origami.fold.hinges.model_fold_angles`; the structure is kept in
+    ``built`` (a dict, as :meth:`FoldPattern._geometry` keys it) if given."""
     edges = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
-    bends = [tuple(edges[e]) for e in np.flatnonzero(np.array(kind) == "bend")]
-    s = build_structure(nodes, panels, [], scheme=scheme, mu=1.0, bend_edges=bends)
-    return model_fold_angles(s, edges, flip)
+    key = (scheme, ())
+    if built is None or key not in built:
+        bends = [tuple(edges[e]) for e in np.flatnonzero(np.array(kind) == "bend")]
+        s = discretise(nodes, panels, scheme=scheme, bend_edges=bends)
+        if built is None:
+            return model_fold_angles(s, edges, flip)
+        built[key] = s
+    return model_fold_angles(built[key], edges, flip)
 
 
 def _off_geometry(x, edges, uses, faces, rho):
-    """How far (deg) each edge's fold angle ``rho`` lies from the nearest reading of the geometry
+    """How far (deg, round the ±180° seam: :func:`~lasmp.origami.fold.hinges.angle_distance`) each
+    edge's fold angle ``rho`` lies from the nearest reading of the geometry
     (:func:`~lasmp.origami.fold.hinges.edge_fold_readings`; inf without one, or for a NaN
-    ``rho``); how far the readings spread (deg, 0 without any; taken round the ±180° seam,
-    where a face folded shut reads 180° or −180°): beside a bent face more than
-    :data:`~lasmp.origami.fold.hinges.SAME_ANGLE`; and the lowest and highest reading (deg,
-    for the messages)."""
+    ``rho``); how far the readings spread (deg, 0 without any; round the seam too, where a face
+    folded shut reads 180° or −180°): beside a bent face more than
+    :data:`~lasmp.origami.fold.hinges.SAME_ANGLE`; and the two ends of the arc the readings span
+    (deg, in [−180, 180], for the messages: ``lo`` … ``hi`` may run through ±180°)."""
     readings = edge_fold_readings(x, edges, uses, faces)
-    diff = np.abs(readings - rho[:, None])
+    diff = angle_distance(readings, rho[:, None])
     off = np.where(np.isnan(diff), np.inf, diff).min(axis=1)
-    turn = np.abs((readings - readings[:, :1] + 180.0) % 360.0 - 180.0)
-    spread = np.where(np.isnan(turn), 0.0, turn).max(axis=1)
-    lo = np.where(np.isnan(readings), np.inf, readings).min(axis=1)
-    hi = np.where(np.isnan(readings), -np.inf, readings).max(axis=1)
+    first = np.take_along_axis(readings, np.argmax(np.isfinite(readings), axis=1)[:, None], axis=1)
+    turn = (readings - first + 180.0) % 360.0 - 180.0  # signed, from the first reading, within ±180°
+    spread = np.where(np.isnan(turn), 0.0, np.abs(turn)).max(axis=1)
+    with np.errstate(invalid="ignore"):
+        lo = wrap_fold_angle(first[:, 0] + np.where(np.isnan(turn), np.inf, turn).min(axis=1))
+        hi = wrap_fold_angle(first[:, 0] + np.where(np.isnan(turn), -np.inf, turn).max(axis=1))
     return off, spread, lo, hi
 
 
