@@ -455,7 +455,8 @@ def test_a_rest_angle_at_the_seam_of_a_planar_hinge_is_the_geometrys():
     for rho in (-180.0, -179.99):
         data["edges_foldAngle"][0] = rho
         p = fold.read(data, fold_angles="rest")
-        s = p.problem(supports=supports, loads=[], materials=MATERIALS).structure
+        with pytest.warns(UserWarning, match="rest outside their linear zone"):  # shut is the law's pole
+            s = p.problem(supports=supports, loads=[], materials=MATERIALS).structure
         geometry = dihedral_angle(s.nodes[s.folds])[0]
         assert geometry == 0.0 and p.fold_angle[0] == 180.0
         expected = geometry if rho == -180.0 else to_theta(rho, hinge_signs(s, p.flip)[0])

@@ -224,3 +224,46 @@ def test_kresling_and_beelze_counts():
     b = patterns.beelze().structure
     assert (b.n_nodes, len(b.bars), b.n_folds) == (5, 8, 4)
     assert sorted(tuple(sorted(f[1:3])) for f in b.folds.tolist()) == [(0, 1), (0, 2), (0, 3), (0, 4)]
+
+
+def _two_triangles(rho_deg):
+    """Two unit triangles on the edge 0 → 1, the second folded by ``rho_deg`` from flat: the fold's θ = π − ρ."""
+    c, s = np.cos(np.radians(rho_deg)), np.sin(np.radians(rho_deg))
+    return np.array([[0, 0, 0], [1, 0, 0], [0.5, 1, 0], [0.5, -c, s]], float), [(0, 1, 2), (1, 0, 3)]
+
+
+@pytest.mark.parametrize("rho", [170.0, -172.0])
+def test_a_fold_resting_in_a_tan_zone_warns_with_its_moment(rho):
+    """θ0 = π − ρ (10°, or 352°) lies outside the default linear zone [15°, 345°]: the law (3.15) is not
+    moment-free there.  The warning's moment is the closed form L K [(θb − θ0) + (2w/π) tan(π(θ0 − θb)/(2w))]
+    (θb the zone's end, w = 15°), written out here; the assembled model's force at the rest state is not zero."""
+    from lasmp.origami.problem import OrigamiProblem
+
+    nodes, panels = _two_triangles(rho)
+    s = build_structure(nodes, panels, [(0, 1, 1, 1), (1, 1, 1, 1), (2, 1, 1, 1)], mu=1e6, KF=2.0)
+    theta0 = s.hinge_rest_angle[0]
+    w = np.radians(15.0)
+    edge = np.radians(15.0) if theta0 < np.pi else np.radians(345.0)
+    moment = 1.0 * 2.0 * ((edge - theta0) + 2 * w / np.pi * np.tan(np.pi * (theta0 - edge) / (2 * w)))
+    with pytest.warns(UserWarning, match=r"1 hinge\(s\) rest outside their linear zone") as record:
+        problem = OrigamiProblem("two", s, (), 2.0, 1.0, response=None)
+    text = str(record[0].message)
+    assert f"rests at {np.degrees(theta0):.6g}°" in text and f"moment of {moment:.3g} N·m" in text
+    assert abs(moment) > 1e-3
+    assert np.abs(problem.model().state(np.zeros(s.n_nodes * 3), 0.0).internal_force).max() > 1e-4
+
+
+@pytest.mark.parametrize("rho, zones", [(160.0, {}), (170.0, {"theta1": np.radians(5.0)}), (170.0, {"theta1": 0.0})])
+def test_a_fold_resting_in_its_linear_zone_does_not_warn(rho, zones):
+    """θ0 = 20° inside [15°, 345°]; 10° inside [5°, 345°]; with the lower zone switched off (θ1 = 0) there is
+    no tan zone below: no warning, and the rest state carries no force."""
+    import warnings
+
+    from lasmp.origami.problem import OrigamiProblem
+
+    nodes, panels = _two_triangles(rho)
+    s = build_structure(nodes, panels, [(0, 1, 1, 1), (1, 1, 1, 1), (2, 1, 1, 1)], mu=1e6, KF=2.0, **zones)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        problem = OrigamiProblem("two", s, (), 2.0, 1.0, response=None)
+    assert np.abs(problem.model().state(np.zeros(s.n_nodes * 3), 0.0).internal_force).max() < 1e-12

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from lasmp.origami.structure import Structure, check_supports
+from lasmp.origami.structure import Structure, check_supports, warn_prestressed
 
 
 def fold_sign(structure: Structure, fold: int, node: int, direction) -> float:
@@ -109,6 +109,7 @@ class OrigamiProblem:
 
     def __post_init__(self):
         check_supports(self.structure)
+        warn_prestressed(self.structure)
 
     @property
     def nodes(self) -> np.ndarray:

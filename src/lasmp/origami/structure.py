@@ -28,6 +28,7 @@ right-handed about the hinge direction ``k − j`` (flat = π); see
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -506,6 +507,42 @@ def equip(structure: Structure, supports, *, mu: float, area: float = 1e-6, KF: 
 
 _MOTIONS = ("translation along x", "translation along y", "translation along z",
             "rotation about x", "rotation about y", "rotation about z")
+
+
+def warn_prestressed(structure: Structure) -> None:
+    """Warn if a hinge rests outside its linear zone, where its law is not moment-free at rest.
+
+    The enhanced-linear law (3.15) is M = L K (θ − θ0) only for θ1 ≤ θ ≤ θ2; a rest angle θ0
+    below θ1 (above θ2) lies in a tan zone, where M(θ0) = L K [(θb − θ0) + (2w/π) tan(π(θ0 − θb)/(2w))]
+    ≠ 0 (θb the zone's end, w its width; :mod:`lasmp.origami.hinges`).  Such a structure is
+    pre-stressed in the geometry it was given — e.g. a FOLD file read as stress-free with a crease
+    folded past 165° against the default θ1 = 15°.  Widening the linear zone (``theta1``,
+    ``theta2``) past θ0 makes it stress-free.
+
+    Warns
+    -----
+    UserWarning
+        Naming how many hinges rest outside their zone, the worst one (its angle, its zone and its
+        moment at rest, N·m) and what to change.
+    """
+    from lasmp.origami.hinges import angle_limits, enhanced_linear_law  # (hinges imports no structure)
+
+    theta0 = structure.hinge_rest_angle
+    lower, upper = angle_limits(structure.theta1, structure.theta2)
+    outside = (theta0 < lower) | (theta0 > upper)
+    if not outside.any():
+        return
+    _, moment, _ = enhanced_linear_law(theta0, theta0, structure.hinge_modulus, structure.hinge_length,
+                                       structure.theta1, structure.theta2)
+    worst = int(np.argmax(np.where(outside, np.abs(moment), -1.0)))
+    kind = "fold" if worst < structure.n_folds else "bending hinge"
+    warnings.warn(
+        f"{int(outside.sum())} hinge(s) rest outside their linear zone [theta1, theta2], where the law (3.15) "
+        f"is not moment-free at the rest angle, so the structure starts pre-stressed: e.g. {kind} {worst} "
+        f"(nodes {structure.hinges[worst].tolist()}) rests at {np.rad2deg(theta0[worst]):.6g}° with the linear "
+        f"zone [{np.rad2deg(structure.theta1[worst]):.6g}°, {np.rad2deg(structure.theta2[worst]):.6g}°] and a "
+        f"moment of {moment[worst]:.3g} N·m there; widen theta1/theta2 past the rest angles (or switch a zone "
+        "off with 0 / 360°) for a stress-free start", UserWarning, stacklevel=2)
 
 
 def check_supports(structure: Structure) -> None:
