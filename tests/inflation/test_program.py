@@ -63,6 +63,20 @@ def test_programs_match_the_mpmath_reference(geometry, stages):
     assert abs(dp) <= 1e-9 * abs(dp1)
 
 
+def test_a_later_stage_s_cut_off_lies_beyond_the_earlier_stages_fronts():
+    """Stage 1 at Ri bonds every group to the depth x = ln(4e7) = 17.5 (in σ0 units); stage 2, lit at R̄i = 0.0484 m
+    with a dose of 1, forms its network only beyond that front — 7 of its own depth units in, where its tail bound
+    assumed its layer to start at the surface.  With the cut-off L past stage 2's own centre alone the displacement
+    came out 9.2e-6 of itself off at rtol 1e-6, 67× its estimate, with status 0 (Body.earlier_centres)."""
+    p = dict(Ri=0.03, Ro=0.04, mu1=1e6, mu2=5e6, sigma0=5000.0, A=2e-5, power=1000.0)
+    program = [(0.03, 3.6e8), (0.0484, 15.0)]
+    res = temporary_radius_result("cylinder", rtol=1e-6, program=[{"Rbar_i": R, "T": T} for R, T in program], **p)
+    _, disp = cycle.program_temporary_radius("cylinder", stages=program, dps=30, guess=float(res.displacement), **p)
+    error = abs(float(res.displacement - disp))
+    assert res.status == 0
+    assert error <= float(res.error) and error <= 1e-6 * float(disp)
+
+
 def test_reacted_groups_are_conserved():
     """Σ_j α_j ≤ 1 everywhere, also after long stages that bond nearly every group."""
     program = [{"Rbar_i": 0.09, "T": 1e6}, {"Rbar_i": 0.05, "T": 1e7}, {"Rbar_i": 0.07, "T": 1e8}]

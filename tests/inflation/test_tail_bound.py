@@ -13,6 +13,8 @@ recovered networks over random doses and schedules; and the worst kinetics sched
 import numpy as np
 import pytest
 
+from lasmp.inflation.material import to_depth, to_material
+from lasmp.inflation.program import set_up_body
 from lasmp.inflation.quadrature import layer_cutoff, tail_constant
 from lasmp.photochem import LAWS
 from lasmp.photochem.formulas import cleaved_fraction_left, stage_extent
@@ -21,8 +23,10 @@ RTOL = 1e-6
 L = layer_cutoff(RTOL)
 
 
-def tail_ratio(alpha, x0):
-    """(∫ α beyond x0 + L) / (∫ α over [0, x0 + L]) · e^{L}, α a vectorised function of the depth x."""
+def tail_ratio(alpha, x0, end=None):
+    """(∫ α beyond x0 + L) / (∫ α over [0, x0 + L]) · e^{L}, α a vectorised function of the depth x.
+
+    ``end``: where the integral stops instead of x0 + L."""
     x, w = np.polynomial.legendre.leggauss(20)
 
     def integral(a, b):
@@ -31,7 +35,7 @@ def tail_ratio(alpha, x0):
         nodes = (mid[:, None] + half[:, None] * x).ravel()
         return float(np.sum(alpha(nodes) * (half[:, None] * w).ravel()))
 
-    end = x0 + L
+    end = x0 + L if end is None else end
     return integral(end, end + 60.0) / integral(0.0, end) * np.exp(L)
 
 
@@ -89,6 +93,34 @@ def test_every_stage_of_a_programme_stays_within_its_constant(stages):
             worst[j] = max(worst[j], ratio)
             assert ratio <= tail_constant(1.0 + 2.0 * j), (j, doses)
     assert worst[-1] > 1.5  # a later stage needs more than (2.5)'s constant
+
+
+def test_every_stage_of_a_programme_lit_in_its_own_configuration_stays_within_its_constant():
+    """The cut-off of Body.breakpoints for stages lit at different radii: the tail of α_j past it, in stage j's
+    depth, within 1 + 2j's constant.  An earlier stage's front lies at another depth of stage j's (its dose is lit in
+    its own configuration); with the cut-off L past stage j's own centre alone the ratio reached 580× the constant."""
+    rng = np.random.default_rng(5)
+    worst = 0.0
+    for _ in range(60):
+        geometry = str(rng.choice(["cylinder", "ball"]))
+        k, n = (2 if geometry == "cylinder" else 3), int(rng.integers(2, 5))
+        Ri, sigma0 = 0.03, 10 ** rng.uniform(3, 5)
+        radii, doses = Ri * (1 + 10 ** rng.uniform(-3, 0.7, n)), 10 ** rng.uniform(-4, 8, n)
+        power = 1000.0 if k == 2 else 20.0
+        T = doses / (2e-5 * power / ((2 if k == 2 else 4) * np.pi * radii ** (k - 1)))  # dose A T I(R̄i)
+        body = set_up_body(geometry, params={"Ri": Ri, "Ro": 0.3, "sigma0": sigma0},
+                           program=[{"Rbar_i": R, "T": t} for R, t in zip(radii, T)])
+        end = body.breakpoints(RTOL)[0, -1]
+        assert end < body.prob.p["W"][0]  # (a wall of σ0 · 0.27 m ≥ 270 depth units: the cut-off comes first)
+        for j in range(1, n):
+            def alpha(x, j=j):
+                Z = to_material(k, x / sigma0, radii[j])[None, :]
+                return body.alpha(j, Z, np.array([0]))[0]
+            stop = sigma0 * to_depth(k, np.array([end]), radii[j])[0]
+            ratio = tail_ratio(alpha, 0.0, end=stop)
+            worst = max(worst, ratio / tail_constant(1.0 + 2.0 * j))
+            assert ratio <= tail_constant(1.0 + 2.0 * j), (geometry, j, radii, doses)
+    assert worst > 0.05  # (the bound is not vacuous here: 0.42 of it reached)
 
 
 def test_a_recovered_network_stays_within_its_constant():

@@ -39,7 +39,7 @@ import numpy as np
 
 from lasmp import light, photochem
 from lasmp.inflation import kinematics, quadrature, root_search
-from lasmp.inflation.material import MaterialGaussLegendre, Networks, radius_and_depth, to_material
+from lasmp.inflation.material import MaterialGaussLegendre, Networks, radius_and_depth, to_depth, to_material
 from lasmp.inflation.problem import Problem, check_light_doses, set_up
 from lasmp.inflation.second_network import layer_centres
 from lasmp.params.checks import stage_mappings
@@ -206,8 +206,18 @@ class Body:
 
         Each stage's panels are those of :func:`lasmp.inflation.quadrature.depth_breakpoints` in
         its own depth (with attenuation rate ``decays`` — one set per rate — else the scene's),
-        taken to Z; the integral stops at the farthest stage's cut-off (every α_j is below its own
-        stage's dose bound there).  ``extra``: further breakpoint arrays in Z (the recovery light's).
+        taken to Z; the integral stops at the farthest stage's cut-off.  ``extra``: further
+        breakpoint arrays in Z (the recovery light's).
+
+        Stage j's cut-off lies :func:`lasmp.inflation.quadrature.layer_cutoff` beyond the farthest
+        layer centre *of the stages m ≤ j seen in stage j's depth* (:meth:`earlier_centres`), not
+        beyond its own alone: the tail bound of α_j = d_j/((1 + S)(1 + S + d_j)), S = Σ_{m<j} d_m,
+        rests on α_j ≥ d_j e^{−(2S + d_j)} over the L past a depth where every dose acting on it is
+        at most 1, and an earlier stage's dose, lit in its own configuration, can be far above 1
+        deep into stage j's (there it took the groups: α_j ≈ 0).  With its own centre alone a later
+        stage's tail came out up to 580× its bound (random programmes), and a cylinder programmed
+        at Ri (dose 4e7) and then at 0.0484 m (dose 1) was 9e-6 off at rtol 1e-6, 67× its estimate,
+        with status 0 (tests/inflation/test_program.py).
         """
         k, p = self.k, self.prob.p
         rows, ends = [], []
@@ -215,13 +225,35 @@ class Body:
             view = self.view(j)
             for decay in decays or [view.fx.attenuation.decay_rate(view.p)]:
                 s = quadrature.depth_breakpoints(k, p["Ri"], view.p["Rbar_i"], view.p["wall"], decay,
-                                                 layer_centres(view), rtol)
+                                                 layer_centres(view), rtol, reach=self.earlier_centres(j, decay))
                 rows.append(to_material(k, s, view.p["Rbar_i"][:, None]))
                 ends.append(rows[-1][:, -1])
         end = np.minimum(np.max(ends, axis=0), p["W"])
         if len(rows) == 1 and not extra:  # one stage's own panels: sorted, no repeats
             return rows[0]
         return quadrature.merge_breakpoints(rows + list(extra), end)
+
+    def earlier_centres(self, j: int, decay) -> list:
+        """The layer centres of the stages before j as depths of stage j's configuration (units of 1/``decay``).
+
+        A centre x0 of stage m is the material point Z = (R̄i_m + x0/σ)^k − R̄i_m^k, which in stage
+        j's configuration lies at the depth σ ((R̄i_j^k + Z)^(1/k) − R̄i_j) (σ = ``decay``, the same
+        rate in both: one material).  Z is capped at the wall's W (a centre beyond the wall cuts
+        nothing off).  None where σ = 0 (no layer).
+        """
+        k, W = self.k, self.prob.p["W"]
+        decay = np.broadcast_to(np.asarray(decay, dtype=float), W.shape)
+        safe = np.where(decay > 0, decay, 1.0)
+        Rbi = self.view(j).p["Rbar_i"]
+        out = []
+        for m in range(j):
+            inner = self.view(m).p["Rbar_i"]
+            for x0 in layer_centres(self.view(m)):
+                x0 = np.clip(np.nan_to_num(x0, nan=0.0, neginf=0.0), 0.0, None)
+                with np.errstate(over="ignore"):
+                    Z = np.minimum(to_material(k, x0 / safe, inner), W)
+                out.append(np.where(decay > 0, decay * to_depth(k, Z, Rbi), 0.0))
+        return out
 
     def networks(self, rtol: float, breaks, alpha, n: int | None = None, cleaved: bool = False):
         """The second-network integrator: one :class:`MaterialGaussLegendre` per network (``alpha(j)``: its field).

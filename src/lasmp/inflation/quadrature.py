@@ -102,7 +102,8 @@ def layer_cutoff(rtol: float) -> float:
     acting (w = 2 for the kinetics (1.22)'s own formation and for every earlier stage of a programme,
     1 for its cleavage and for a recovery's).  Beyond the farthest centre x0 each d_m ≤ e^{x0 − x} (all
     processes lit in one configuration; the stages of a programme are lit in their own, whose depths
-    differ), so over [x0, x0 + L] with c = Σ w_m the tail is at most c e^{−L}/(e^{−c e^{−L}} − e^{−c}) of
+    differ: x0 is then the farthest of the earlier stages' centres *seen in this stage's depth*, the
+    ``reach`` of :func:`depth_breakpoints`), so over [x0, x0 + L] with c = Σ w_m the tail is at most c e^{−L}/(e^{−c e^{−L}} − e^{−c}) of
     the integral: 3.17 e^{−L} for the kinetics with cleavage (c = 3), measured up to 1.71 e^{−L} over
     3000 random schedules (scipy.integrate.quad); for a programme's stage j ≥ 1 (c = 2j + 1) about
     (2j + 1) e^{−L}, measured up to 1.76 and 1.98 e^{−L} for j = 1, 2; for a recovered (2.5) network
@@ -135,7 +136,7 @@ def tail_fraction(rtol: float, weight: float = 1.0) -> float:
     return tail_constant(weight) * float(np.exp(-layer_cutoff(rtol)))
 
 
-def depth_breakpoints(k: int, Ri, Rbar_i, wall, decay, centres, rtol: float = 1e-10) -> np.ndarray:
+def depth_breakpoints(k: int, Ri, Rbar_i, wall, decay, centres, rtol: float = 1e-10, reach=()) -> np.ndarray:
     """Sorted panel ends in depth s = R̄ − R̄i ∈ [0, end] [m], one row per point.
 
     ``end`` is the wall thickness, or the boundary layer's cut-off (:func:`layer_cutoff`)
@@ -153,14 +154,19 @@ def depth_breakpoints(k: int, Ri, Rbar_i, wall, decay, centres, rtol: float = 1e
         Boundary-layer centres x0 in units of 1/decay (may be −inf: no layer).
     rtol : float
         Relative tolerance the cut-off is set for.
+    reach : list of ndarray, shape (N,)
+        Further depths (units of 1/decay) the cut-off must lie :func:`layer_cutoff` beyond, without
+        panels of their own: where an earlier programme stage's layer centre lies in this depth
+        (:meth:`lasmp.inflation.program.Body.breakpoints`).
     """
     wall = np.asarray(wall, dtype=float)
     decay = np.broadcast_to(np.asarray(decay, dtype=float), wall.shape)
     safe = np.where(decay > 0, decay, 1.0)
     x0s = [np.clip(np.nan_to_num(x0, nan=0.0, neginf=0.0), 0.0, None) for x0 in centres]
     end = wall.copy()
-    if x0s:  # the last layer's cut-off, in x = decay · s
-        x_end = np.max(x0s, axis=0) + layer_cutoff(rtol)
+    far = x0s + [np.clip(np.nan_to_num(x, nan=0.0, neginf=0.0), 0.0, None) for x in reach]
+    if far:  # the last layer's cut-off, in x = decay · s
+        x_end = np.max(far, axis=0) + layer_cutoff(rtol)
         end = np.where(decay > 0, np.minimum(wall, x_end / safe), wall)
     cols = [np.zeros_like(wall)[:, None], end[:, None]]
     cols += [layer_breakpoints(x0, decay, end) for x0 in x0s]
