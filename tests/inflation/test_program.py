@@ -77,6 +77,25 @@ def test_a_later_stage_s_cut_off_lies_beyond_the_earlier_stages_fronts():
     assert error <= float(res.error) and error <= 1e-6 * float(disp)
 
 
+def test_a_programme_the_bracketed_search_finishes_gets_an_estimate_above_its_error():
+    """Newton does not converge in its 12 steps here (four networks, the root just inside the first stage's
+    stress-free radius) and find_root finishes: its bracket ended at the root's side, and |f|/chord slope
+    came out 1.00001× below the error (6.0896e-12 against 6.0897e-12 in u) with status 0."""
+    p = dict(Ri=0.03, Ro=0.030829056630097194, mu1=1e6, mu2=58526958.16508545, sigma0=423.1218141521788, A=2e-5,
+             power=1191.750149474993)
+    program = [(0.030446304521956607, 202065.11639588844), (0.08505205783932465, 5400.768648962499),
+               (0.031907171943260676, 706.9099056827057), (0.030031465773119617, 40352.209418638326)]
+    stages = [{"Rbar_i": R, "T": T} for R, T in program]
+    _, disp = cycle.program_temporary_radius("cylinder", stages=program, dps=30,
+                                             guess=float(temporary_radius_result("cylinder", program=stages,
+                                                                                 **p).displacement), **p)
+    for rtol in (1e-4, 1e-6):
+        res = temporary_radius_result("cylinder", rtol=rtol, program=stages, **p)
+        error = abs(float(res.displacement - disp))
+        assert res.status == 0 and res.nfev > 12  # (the bracketed search's)
+        assert error <= float(res.error) and error <= rtol * float(disp)
+
+
 def test_reacted_groups_are_conserved():
     """Σ_j α_j ≤ 1 everywhere, also after long stages that bond nearly every group."""
     program = [{"Rbar_i": 0.09, "T": 1e6}, {"Rbar_i": 0.05, "T": 1e7}, {"Rbar_i": 0.07, "T": 1e8}]

@@ -237,12 +237,24 @@ def bracketed(prob: Problem, second: SecondNetwork, idx, lo, hi, rtol, maxiter) 
     fl, fr = res.f_bracket
     # Error in u: the root's distance from where f vanishes (|f(x)| plus the rounding
     # noise of f, over the slope, capped by the final bracket) plus the quadrature error.
+    # The slope is the chord's over the final bracket, not the tangent's at the root, so the
+    # linear distance is reported twice over (PREDICTION_MARGIN, as Newton's): taken once, a
+    # 4-stage programme whose bracket ended at the root's side came out 1.00001× its estimate
+    # (6.0897e-12 against 6.0896e-12 in u, against lasmp.reference.cycle).
     with np.errstate(divide="ignore", invalid="ignore"):
         slope = (fr - fl) / (xr - xl)
         ok = np.isfinite(slope) & (slope > 0)
         slope = np.where(ok, slope, np.inf)
         noise = 8 * np.finfo(float).eps * np.abs(prob.original_pressure(res.x, idx)) / p["mu1"][idx]
         dq = second.error(res.x, idx) / p["mu1"][idx]
-        root_err = np.minimum(np.abs(xr - xl), (np.abs(res.f_x) + noise) / slope)
-    return Roots(u=res.x, status=res.status, nfev=res.nfev, nit=res.nit, error_u=root_err + dq / slope,
-                 lo=xl, hi=xr)
+        root_err = np.minimum(np.abs(xr - xl), PREDICTION_MARGIN * (np.abs(res.f_x) + noise) / slope)
+    u = res.x
+    if second.provides_slope:
+        # a Gauss–Legendre rule: as after Newton, the root moves by −(Q_{n+2} − Q_n)/slope (the finer
+        # rule's root) while the error reported stays the coarser rule's.  Unmoved, the root carried
+        # the n-point rule's error, which |Q_{n+2} − Q_n| estimates but does not bound (up to 5× it:
+        # GaussLegendre.error)
+        diff = second.error(res.x, idx, signed=True) / p["mu1"][idx]
+        with np.errstate(all="ignore"):
+            u = np.where(ok & (res.status == 0), np.clip(res.x - diff / slope, 0.0, p["ubar"][idx]), res.x)
+    return Roots(u=u, status=res.status, nfev=res.nfev, nit=res.nit, error_u=root_err + dq / slope, lo=xl, hi=xr)
