@@ -117,5 +117,5 @@ def test_the_root_search_refuses_a_bracket_without_a_sign_change_and_is_bounded(
         with pytest.raises(ValueError, match=r"the secant steps did not reach 25 digits in 1 steps"):
             reference.solve_displacement(lambda u: mp.exp(u) - 2, mp.mpf(1), None, 25)
         monkeypatch.setattr(reference, "MAX_BISECTIONS", 2)
-        with pytest.raises(ValueError, match=r"did not bracket ΔP = 0 to 1e-3 in 2 bisections"):
+        with pytest.raises(ValueError, match=r"did not bracket ΔP = 0 to 0.5 in 2 bisections"):
             reference.solve_displacement(lambda u: mp.exp(u) - 2, mp.mpf(1), None, 25)

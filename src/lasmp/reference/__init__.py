@@ -53,9 +53,16 @@ LAYER_OFFSETS = (-20, -5, -1, 0, 1, 3, 8, 16, 28, 45, 70)
 MAX_HALVINGS = 6
 MAX_RESCALES = 2
 
+#: relative width of the bracket from which :func:`solve_displacement` turns from bisection to the secant method
+#: (kept inside the bracket): from 0.5 rather than 1e-3, 12–16 evaluations of ΔP instead of 20–22 without a guess
+BRACKET_WIDTH = "0.5"
+
 #: bounds of the root search (:func:`solve_displacement`): it raises rather than run on
 MAX_BISECTIONS = 400
 MAX_SECANT_STEPS = 200
+
+#: the highest Gauss–Legendre degree (3·2^(m−1) nodes) of :func:`quad_relative`'s first pass over the panels
+FIRST_DEGREE = 3
 
 #: ratio of the geometric grading of the panels towards the inner surface, below the last six (ratio 2)
 GRADING = 8
@@ -310,7 +317,12 @@ def quad_relative(f, pts):
     (a layer's exponential tail on a wide panel, which only the double-exponential clustering
     resolves).  A panel is accepted when its error estimate is below 2^10 ε times the whole
     integral's size (a panel of negligible share need not have its own digits: the rounding of α
-    where α ≪ 1 is not), and halved (at most ``MAX_HALVINGS`` times) where it is not.
+    where α ≪ 1 is not), and halved (at most ``MAX_HALVINGS`` times) where it is not.  The first
+    pass over the panels is Gauss–Legendre to degree ``FIRST_DEGREE`` alone: the size is known only
+    after it, and only the panels whose estimate then misses the acceptance are done again in full,
+    tanh–sinh tried only where Gauss–Legendre still misses it (a layer's far tail, 1e-20 of the
+    integral and less, took tanh–sinh's 1400 nodes a panel that its estimate could not settle: 5 of
+    the 6.4 s of a 4-stage programme's ΔP, now 1.1 s).
 
     Raises
     ------
@@ -319,15 +331,17 @@ def quad_relative(f, pts):
         integral is not a finite real number: a value to no known accuracy is never returned.
     """
     small = mp.eps * 2**10
-    pieces = [_piece(f, a, b, small) for a, b in zip(pts[:-1], pts[1:]) if b > a]
+    pieces = [_piece(f, a, b) for a, b in zip(pts[:-1], pts[1:]) if b > a]
     size = abs(sum(v for _, _, v, _ in pieces))
     if size == 0:
         size = sum(abs(v) for _, _, v, _ in pieces)
+    goal = small * size
+    pieces = [piece if piece[3] <= goal else _piece(f, piece[0], piece[1], goal) for piece in pieces]
     total = mp.mpf(0)
     todo = [(0, piece) for piece in pieces]
     while todo:
         depth, (a, b, v, e) = todo.pop()
-        if e <= small * size:
+        if e <= goal:
             total += v
         elif depth >= MAX_HALVINGS:
             raise ValueError(f"lasmp.reference: the quadrature did not converge on the panel [{_show(a)}, "
@@ -335,12 +349,15 @@ def quad_relative(f, pts):
                              f"{MAX_HALVINGS} halvings")
         else:
             m = (a + b) / 2
-            todo += [(depth + 1, _piece(f, a, m, small)), (depth + 1, _piece(f, m, b, small))]
+            todo += [(depth + 1, _piece(f, a, m, goal)), (depth + 1, _piece(f, m, b, goal))]
     return total
 
 
-def _piece(f, a, b, small):
-    """(a, b, ∫_a^b f, its error estimate) with the panel's integrand scaled to order one (see quad_relative)."""
+def _piece(f, a, b, goal=None):
+    """(a, b, ∫_a^b f, its error estimate) with the panel's integrand scaled to order one (see quad_relative).
+
+    ``goal``: the error estimate that suffices [units of the integral] (:func:`_panel`); None: the
+    first pass (Gauss–Legendre alone, to degree :data:`FIRST_DEGREE`)."""
     samples = [f(a), f((a + b) / 2), f(b)]
     bad = [v for v in samples if not (isinstance(v, mp.mpf) and mp.isfinite(v))]
     if bad:
@@ -350,7 +367,7 @@ def _piece(f, a, b, small):
     if c == 0:
         return a, b, mp.mpf(0), mp.mpf(0)  # f vanishes (α = 0 to the last bit)
     for _ in range(MAX_RESCALES + 1):
-        v, e = _panel(f, a, b, c, small)
+        v, e = _panel(f, a, b, c, None if goal is None else max(mp.eps * 2**10, goal / c))
         if not (isinstance(v, mp.mpf) and mp.isfinite(v)):
             raise ValueError(f"lasmp.reference: the integral came out {v!r} on the panel [{_show(a)}, "
                              f"{_show(b)}] m, not a finite real number")
@@ -360,11 +377,17 @@ def _piece(f, a, b, small):
     return a, b, c * v, c * e
 
 
-def _panel(f, a, b, c, small):
-    """(∫ f/c, its error estimate) on [a, b]: Gauss–Legendre, else tanh–sinh if that estimates lower."""
+def _panel(f, a, b, c, need=None):
+    """(∫ f/c, its error estimate) on [a, b]: Gauss–Legendre, else tanh–sinh if its estimate is above ``need``
+    and tanh–sinh's is lower.
+
+    ``need``: the estimate that suffices (relative to c); None: Gauss–Legendre alone, to degree
+    :data:`FIRST_DEGREE` (:func:`quad_relative`'s first pass)."""
     g = lambda x: f(x) / c  # noqa: E731
+    if need is None:
+        return mp.quad(g, [a, b], method="gauss-legendre", error=True, maxdegree=FIRST_DEGREE)
     v, e = mp.quad(g, [a, b], method="gauss-legendre", error=True)
-    if not e <= small:
+    if not e <= need:
         v2, e2 = mp.quad(g, [a, b], error=True)
         if e2 <= e:
             v, e = v2, e2
@@ -439,13 +462,13 @@ def solve_displacement(f, ubar, guess, digits, where=""):
             raise ValueError(f"lasmp.reference: ΔP(ri) does not change sign on [Ri, R̄i] (ΔP/μ1 = "
                              f"{mp.nstr(flo, 5)} at ri = Ri, {mp.nstr(fhi, 5)} at ri = R̄i, u = ri/Ri − 1 ≤ "
                              f"{mp.nstr(ubar, 5)}): no root to find{where}")
-    # Bisection in log u down to a bracket of relative width 1e-3 (while lo = 0, hi shrinks by 1e4
+    # Bisection in log u down to a bracket of relative width BRACKET_WIDTH (while lo = 0, hi shrinks by 1e4
     # a step: the formulation of _Wall keeps f right at any u > 0, so no step needs to be linear) ...
     steps = 0
-    while hi - lo > hi * mp.mpf("1e-3"):
+    while hi - lo > hi * mp.mpf(BRACKET_WIDTH):
         steps += 1
         if steps > MAX_BISECTIONS:
-            raise ValueError(f"lasmp.reference: the root search did not bracket ΔP = 0 to 1e-3 in {MAX_BISECTIONS} "
+            raise ValueError(f"lasmp.reference: the root search did not bracket ΔP = 0 to {BRACKET_WIDTH} in {MAX_BISECTIONS} "
                              f"bisections (u = ri/Ri − 1 in [{mp.nstr(lo, 5)}, {mp.nstr(hi, 5)}]){where}")
         mid = mp.sqrt(lo * hi) if lo > 0 else hi * mp.mpf("1e-4")
         fm = f(mid)

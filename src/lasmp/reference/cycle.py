@@ -18,7 +18,8 @@ The integrands are those of :mod:`lasmp.reference`, in its shifted radius r = ri
 cancellation (:class:`lasmp.reference._Wall`) and integrated panel by panel relative to their
 size (:func:`lasmp.reference.quad_relative`), so its range and precision hold here too; every ΔP
 and root is checked to be a finite real number (else a ValueError).
-Slow (seconds per point): the tests use a few points.
+Slow: 0.1–12 s a point with the fast solver's displacement as ``guess`` (4–5 evaluations of ΔP),
+1–25 s without one (12–16), over random programmes of 2–4 stages; the tests use a few points.
 """
 
 from __future__ import annotations
