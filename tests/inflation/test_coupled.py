@@ -73,10 +73,10 @@ def mol_programming(geometry, eps_B, T):
 @pytest.mark.parametrize("geometry", GEOMETRIES)
 @pytest.mark.parametrize("eps_B, T", [(20.0, 600.0), (200.0, 600.0), (20.0, 1e4)])
 def test_programming_matches_the_method_of_lines_in_time(geometry, eps_B, T):
-    p, ref = mol_programming(geometry, eps_B, T)
+    p, (_, ref) = mol_programming(geometry, eps_B, T)
     res = temporary_radius_result(geometry, scene=COUPLED, **p)
     assert res.status == 0
-    assert abs(float((res.displacement - (ref - p["Ri"])) / (ref - p["Ri"]))) <= 1e-9
+    assert abs(float((res.displacement - ref) / ref)) <= 1e-9
 
 
 @pytest.mark.parametrize("geometry", GEOMETRIES)
@@ -85,9 +85,9 @@ def test_recovery_matches_the_method_of_lines_in_time(geometry, light):
     p = point(geometry)
     kw = {"B": p["A"], "sigma0_recovery": 5000.0, "power_recovery": p["power"]}
     res = recovered_radius_result(geometry, T_recovery=300.0, scene=COUPLED | {"recovery_light": light}, **kw, **p)
-    _, ref = time_stepping.recovered_radius(geometry, T_recovery=300.0, light=light, points=4001, **kw, **p)
+    _, _, ref = time_stepping.recovered_radius(geometry, T_recovery=300.0, light=light, points=4001, **kw, **p)
     assert res.status == 0
-    assert abs(float((res.displacement - (ref - p["Ri"])) / (ref - p["Ri"]))) <= 1e-9
+    assert abs(float((res.displacement - ref) / ref)) <= 1e-9
 
 
 @pytest.mark.parametrize("geometry", GEOMETRIES)

@@ -116,15 +116,15 @@ def current_light_case(geometry, T_recovery, mu2):
     p = point(geometry, mu2=mu2)
     kw = {"B": p["A"], "sigma0_recovery": p["sigma0"], "power_recovery": p["power"]}
     res = recovered_radius_result(geometry, T_recovery=T_recovery, scene=CURRENT, **kw, **p)
-    _, ri = time_stepping.recovered_radius(geometry, T_recovery=T_recovery, **kw, **p)
-    return res, ri, p["Ri"]
+    _, ri, disp = time_stepping.recovered_radius(geometry, T_recovery=T_recovery, **kw, **p)
+    return res, ri, disp
 
 
 @pytest.mark.parametrize("geometry", GEOMETRIES)
 def test_current_light_matches_fixed_step_time_stepping(geometry):
-    res, ri, Ri = current_light_case(geometry, 1000.0, 5e6)
+    res, ri, disp = current_light_case(geometry, 1000.0, 5e6)
     assert res.status == 0
-    assert abs(float((res.displacement - (ri - Ri)) / (ri - Ri))) <= 1e-9
+    assert abs(float((res.displacement - disp) / disp)) <= 1e-9
     assert abs(float(res.x - ri)) <= 10 * float(res.error) + 1e-13 * ri
 
 
@@ -133,11 +133,37 @@ def test_the_reference_s_two_clocks_agree_and_a_bad_one_is_refused():
     cylinder at T_recovery = 1000 s, as test_current_light_matches_fixed_step_time_stepping)."""
     p = point("cylinder", mu2=5e6)
     kw = {"T_recovery": 1000.0, "B": p["A"], "sigma0_recovery": p["sigma0"], "power_recovery": p["power"]}
-    _, linear = time_stepping.recovered_radius("cylinder", **kw, **p)
-    _, log = time_stepping.recovered_radius("cylinder", steps=100, clock="log", **kw, **p)
-    assert abs(log - linear) <= 1e-8 * (linear - p["Ri"])  # 2.3e-9 (50 steps: 7e-8, 200: 7e-11)
+    _, _, linear = time_stepping.recovered_radius("cylinder", **kw, **p)
+    _, _, log = time_stepping.recovered_radius("cylinder", steps=100, clock="log", **kw, **p)
+    assert abs(log - linear) <= 1e-8 * linear  # 2.3e-9 (50 steps: 7e-8, 200: 7e-11)
     with pytest.raises(ValueError, match="clock='days'"):
         time_stepping.recovered_radius("cylinder", clock="days", **kw, **p)
+
+
+@pytest.mark.parametrize("geometry", GEOMETRIES)
+def test_the_time_stepping_reference_keeps_the_digits_of_a_tiny_displacement(geometry):
+    """R̄i/Ri − 1 = 1e-5: against the mpmath reference's (lasmp.reference.temporary_radius).  R̄i^k − ri^k formed
+    as R̄i^k − (r^k − Z) left u 5.2e-12 off (cylinder), and ri − Ri formed from the float ri 1.4e-11 (the
+    displacement is now returned beside the radius)."""
+    from lasmp import reference
+
+    p = point(geometry, Rbar_i=0.0300003)
+    _, exact = reference.temporary_radius(geometry, **p)
+    ri, disp = time_stepping.temporary_radius(geometry, **p)
+    assert abs(float((disp - exact) / exact)) <= 1e-12
+    assert ri == p["Ri"] + disp
+
+
+def test_the_reference_s_linear_clock_takes_a_step_per_fastest_cleavage_time():
+    """B I T = 318 at the inner surface (the default cylinder at T_recovery = 3000 s): the 100 steps uniform in t that
+    the reference took away from the coupled extinction (its only step rule) were 3.0e-10 of the displacement off
+    (against 600 steps), the 319 of one step per cleavage time 1/(B I) 7e-13; 200 in ln t are 8.7e-11 off.  (101 grid
+    points: the clocks are compared on one grid.)"""
+    p = point("cylinder", mu2=5e6)
+    kw = {"T_recovery": 3000.0, "B": p["A"], "sigma0_recovery": p["sigma0"], "power_recovery": p["power"]}
+    _, _, linear = time_stepping.recovered_radius("cylinder", points=101, **kw, **p)
+    _, _, log = time_stepping.recovered_radius("cylinder", points=101, steps=200, clock="log", **kw, **p)
+    assert abs(linear - log) <= 2e-10 * log
 
 
 def test_the_current_light_follows_the_cleavage_layer_past_the_formation_cut_off():
@@ -147,7 +173,7 @@ def test_the_current_light_follows_the_cleavage_layer_past_the_formation_cut_off
     p = dict(Ri=0.03, Ro=0.06, Rbar_i=0.09, mu1=1e6, mu2=1e9, power=1000.0, sigma0=5000.0, A=2e-5, T=600.0)
     kw = {"T_recovery": 2.91e11, "B": 2e-5, "sigma0_recovery": 5000.0, "power_recovery": 1000.0}
     res = recovered_radius_result("cylinder", rtol=1e-6, scene=CURRENT, **kw, **p)
-    _, ri = time_stepping.recovered_radius("cylinder", steps=50, clock="log", **kw, **p)
+    _, ri, _ = time_stepping.recovered_radius("cylinder", steps=50, clock="log", **kw, **p)
     assert res.status == 0
     error = abs(float(res.x) - ri)
     assert error <= float(res.error) and error <= 1e-7 * float(res.displacement)

@@ -82,12 +82,12 @@ def cycle_reference(prob: AccuracyProblem, point: dict):
                                              guess_temporary=float(fast.temporary.displacement), **p)
         return (ri, disp), f"mpmath reference (lasmp.reference.cycle, {reference.DEFAULT_DPS} digits)"
     if prob.quantity == "recovered":
-        _, ri = time_stepping.recovered_radius(prob.case, light=light, **p)
+        _, ri, disp = time_stepping.recovered_radius(prob.case, light=light, **p)
         what = "fixed-step RK4 (Richardson) with a brentq root at every stage on a uniform grid"
     else:
-        ri = time_stepping.temporary_radius(prob.case, **p)
+        ri, disp = time_stepping.temporary_radius(prob.case, **p)
         what = "the method of lines in time on a uniform grid (solve_ivp at 1e-12)"
-    return (ri, ri - p["Ri"]), f"lasmp.reference.time_stepping: {what}"
+    return (ri, disp), f"lasmp.reference.time_stepping: {what}"
 
 
 def cycle_methods(prob: AccuracyProblem, point: dict, displacements: dict | None = None) -> dict:
