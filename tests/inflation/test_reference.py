@@ -109,6 +109,15 @@ def test_parameters_out_of_the_domain_are_refused_by_name(change, message):
         reference.temporary_radius("cylinder", model="simple", **p)
 
 
+def test_the_root_search_brackets_a_root_thousands_of_decades_down():
+    """A programme recovered under B I T = 5600 keeps α ~ e^{−4500}: its displacement is 9e-1875 m.  With hi shrinking
+    by 1e4 a step the search reached u = 4e-1602 in its 400 bisections and raised; the factor squared each step."""
+    with mp.workdps(30):
+        root = mp.mpf("1e-3000")
+        u = reference.solve_displacement(lambda u: (u - root) * (1 + u), mp.mpf(1), None, 25)
+        assert abs(u - root) <= mp.mpf("1e-25") * root
+
+
 def test_the_root_search_refuses_a_bracket_without_a_sign_change_and_is_bounded(monkeypatch):
     with mp.workdps(30):
         with pytest.raises(ValueError, match=r"does not change sign on \[Ri, R̄i\].*: no root to find at the point"):

@@ -462,20 +462,24 @@ def solve_displacement(f, ubar, guess, digits, where=""):
             raise ValueError(f"lasmp.reference: ΔP(ri) does not change sign on [Ri, R̄i] (ΔP/μ1 = "
                              f"{mp.nstr(flo, 5)} at ri = Ri, {mp.nstr(fhi, 5)} at ri = R̄i, u = ri/Ri − 1 ≤ "
                              f"{mp.nstr(ubar, 5)}): no root to find{where}")
-    # Bisection in log u down to a bracket of relative width BRACKET_WIDTH (while lo = 0, hi shrinks by 1e4
-    # a step: the formulation of _Wall keeps f right at any u > 0, so no step needs to be linear) ...
-    steps = 0
+    # Bisection in log u down to a bracket of relative width BRACKET_WIDTH (while lo = 0, hi shrinks by 1e4,
+    # 1e8, 1e16, ... — the factor squared each step, so a root at u ~ 1e-2000 (a recovery that cleaved the
+    # network to α ~ e^{−4500}) is bracketed in a dozen steps, where 400 steps of 1e4 reached 1e-1600 and
+    # gave up: the formulation of _Wall keeps f right at any u > 0, so no step needs to be linear) ...
+    steps, shrink = 0, mp.mpf("1e-4")
     while hi - lo > hi * mp.mpf(BRACKET_WIDTH):
         steps += 1
         if steps > MAX_BISECTIONS:
             raise ValueError(f"lasmp.reference: the root search did not bracket ΔP = 0 to {BRACKET_WIDTH} in {MAX_BISECTIONS} "
                              f"bisections (u = ri/Ri − 1 in [{mp.nstr(lo, 5)}, {mp.nstr(hi, 5)}]){where}")
-        mid = mp.sqrt(lo * hi) if lo > 0 else hi * mp.mpf("1e-4")
+        mid = mp.sqrt(lo * hi) if lo > 0 else hi * shrink
         fm = f(mid)
         if fm < 0:
             lo, flo = mid, fm
         else:
             hi, fhi = mid, fm
+            if lo == 0:
+                shrink *= shrink
     # ... then the secant method between the latest two iterates (order 1.6), kept
     # inside the bracket (a step that would leave it is replaced by bisection); it stops
     # when the correction is below the wanted digits.
