@@ -63,6 +63,39 @@ def test_programs_match_the_mpmath_reference(geometry, stages):
     assert abs(dp) <= 1e-9 * abs(dp1)
 
 
+def test_a_later_stage_s_cut_off_lies_beyond_the_earlier_stages_fronts():
+    """Stage 1 at Ri bonds every group to the depth x = ln(4e7) = 17.5 (in σ0 units); stage 2, lit at R̄i = 0.0484 m
+    with a dose of 1, forms its network only beyond that front — 7 of its own depth units in, where its tail bound
+    assumed its layer to start at the surface.  With the cut-off L past stage 2's own centre alone the displacement
+    came out 9.2e-6 of itself off at rtol 1e-6, 67× its estimate, with status 0 (Body.earlier_centres)."""
+    p = dict(Ri=0.03, Ro=0.04, mu1=1e6, mu2=5e6, sigma0=5000.0, A=2e-5, power=1000.0)
+    program = [(0.03, 3.6e8), (0.0484, 15.0)]
+    res = temporary_radius_result("cylinder", rtol=1e-6, program=[{"Rbar_i": R, "T": T} for R, T in program], **p)
+    _, disp = cycle.program_temporary_radius("cylinder", stages=program, dps=30, guess=float(res.displacement), **p)
+    error = abs(float(res.displacement - disp))
+    assert res.status == 0
+    assert error <= float(res.error) and error <= 1e-6 * float(disp)
+
+
+def test_a_programme_the_bracketed_search_finishes_gets_an_estimate_above_its_error():
+    """Newton does not converge in its 12 steps here (four networks, the root just inside the first stage's
+    stress-free radius) and find_root finishes: its bracket ended at the root's side, and |f|/chord slope
+    came out 1.00001× below the error (6.0896e-12 against 6.0897e-12 in u) with status 0."""
+    p = dict(Ri=0.03, Ro=0.030829056630097194, mu1=1e6, mu2=58526958.16508545, sigma0=423.1218141521788, A=2e-5,
+             power=1191.750149474993)
+    program = [(0.030446304521956607, 202065.11639588844), (0.08505205783932465, 5400.768648962499),
+               (0.031907171943260676, 706.9099056827057), (0.030031465773119617, 40352.209418638326)]
+    stages = [{"Rbar_i": R, "T": T} for R, T in program]
+    _, disp = cycle.program_temporary_radius("cylinder", stages=program, dps=30,
+                                             guess=float(temporary_radius_result("cylinder", program=stages,
+                                                                                 **p).displacement), **p)
+    for rtol in (1e-4, 1e-6):
+        res = temporary_radius_result("cylinder", rtol=rtol, program=stages, **p)
+        error = abs(float(res.displacement - disp))
+        assert res.status == 0 and res.nfev > 12  # (the bracketed search's)
+        assert error <= float(res.error) and error <= rtol * float(disp)
+
+
 def test_reacted_groups_are_conserved():
     """Σ_j α_j ≤ 1 everywhere, also after long stages that bond nearly every group."""
     program = [{"Rbar_i": 0.09, "T": 1e6}, {"Rbar_i": 0.05, "T": 1e7}, {"Rbar_i": 0.07, "T": 1e8}]
