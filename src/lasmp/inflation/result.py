@@ -51,6 +51,11 @@ class TemporaryRadiusResult:
         error (difference to the rule with 2 more nodes per panel, whose step
         Newton's result includes, or tanhsinh's own estimate) and the bound on
         the boundary layer's cut-off tail, propagated through the slope of ΔP.
+        It bounds the error of ``displacement`` and of ri in exact arithmetic; the
+        float ri = Ri + displacement carries its own rounding besides, up to
+        eps·ri (2.2e-16 relative), which an estimate below that does not include
+        (an independent audit found ri 1.2e-16 off where the estimate was 1585×
+        smaller, the displacement within it).
     nfev : ndarray of int
         Evaluations of ΔP(ri) by the root search (a Newton evaluation gives ΔP
         and its slope at once).
