@@ -330,6 +330,14 @@ def build_structure(
     ValueError
         Naming the node, panel, support row or option at fault.
     """
+    nodes = _checked_nodes(scheme, nodes)  # (the order of the checks: nodes, then materials)
+    materials = _checked_materials(mu, area, KF, KB, theta1, theta2)
+    geometry = discretise(nodes, panels, scheme=scheme, extra_bars=extra_bars, bend_edges=bend_edges)
+    return equip(geometry, supports, **materials, fold_rest_angle=fold_rest_angle)
+
+
+def _checked_nodes(scheme, nodes) -> np.ndarray:
+    """``nodes`` as a finite float array of shape (n_nodes, 3), after checking ``scheme``."""
     check_choice("scheme", scheme, SCHEMES)
     nodes = as_numbers("nodes", nodes)  # (text, ragged rows, complex: numpy's own errors before)
     if nodes.ndim != 2 or nodes.shape[1] != 3 or nodes.shape[0] == 0:
@@ -337,6 +345,11 @@ def build_structure(
     if not np.all(np.isfinite(nodes)):
         bad = int(np.argwhere(~np.isfinite(nodes))[0, 0])
         raise ValueError(f"node {bad} has non-finite coordinates {nodes[bad].tolist()}")
+    return nodes
+
+
+def _checked_materials(mu, area, KF, KB, theta1, theta2) -> dict:
+    """The materials of :func:`build_structure`, checked: keywords of :func:`equip` (``KB=None`` → ``KF``)."""
     # one number each, all the structure's elements share it (a list reached float() as a TypeError)
     mu = check_number("mu", mu, lower=0.0, lower_inclusive=False, unit="Pa")
     area = check_number("area", area, lower=0.0, lower_inclusive=False, unit="m^2")
@@ -344,9 +357,7 @@ def build_structure(
     KB = KF if KB is None else check_number("KB", KB, lower=0.0, unit="N")
     theta1 = check_number("theta1", theta1, lower=0.0, upper=np.pi, upper_inclusive=False, unit="rad")
     theta2 = check_number("theta2", theta2, lower=np.pi, upper=2 * np.pi, lower_inclusive=False, unit="rad")
-    geometry = discretise(nodes, panels, scheme=scheme, extra_bars=extra_bars, bend_edges=bend_edges)
-    return equip(geometry, supports, mu=mu, area=area, KF=KF, KB=KB, theta1=theta1, theta2=theta2,
-                 fold_rest_angle=fold_rest_angle)
+    return {"mu": mu, "area": area, "KF": KF, "KB": KB, "theta1": theta1, "theta2": theta2}
 
 
 def discretise(nodes, panels, *, scheme: str = "N5B8", extra_bars=(), bend_edges=()) -> Structure:
@@ -362,13 +373,7 @@ def discretise(nodes, panels, *, scheme: str = "N5B8", extra_bars=(), bend_edges
     Parameters and errors as :func:`build_structure`'s (``nodes``, ``panels``, ``scheme``,
     ``extra_bars``, ``bend_edges``).
     """
-    check_choice("scheme", scheme, SCHEMES)
-    nodes = as_numbers("nodes", nodes)  # (text, ragged rows, complex: numpy's own errors before)
-    if nodes.ndim != 2 or nodes.shape[1] != 3 or nodes.shape[0] == 0:
-        raise ValueError(f"nodes must have shape (n_nodes, 3); got {nodes.shape}")
-    if not np.all(np.isfinite(nodes)):
-        bad = int(np.argwhere(~np.isfinite(nodes))[0, 0])
-        raise ValueError(f"node {bad} has non-finite coordinates {nodes[bad].tolist()}")
+    nodes = _checked_nodes(scheme, nodes)
     n_nodes = nodes.shape[0]
 
     given_panels, panels = _rows("panels", panels), []
@@ -471,13 +476,8 @@ def equip(structure: Structure, supports, *, mu: float, area: float = 1e-6, KF: 
 
     Parameters and errors as :func:`build_structure`'s (``supports`` name input nodes only).
     """
-    # one number each, all the structure's elements share it (a list reached float() as a TypeError)
-    mu = check_number("mu", mu, lower=0.0, lower_inclusive=False, unit="Pa")
-    area = check_number("area", area, lower=0.0, lower_inclusive=False, unit="m^2")
-    KF = check_number("KF", KF, lower=0.0, unit="N")
-    KB = KF if KB is None else check_number("KB", KB, lower=0.0, unit="N")
-    theta1 = check_number("theta1", theta1, lower=0.0, upper=np.pi, upper_inclusive=False, unit="rad")
-    theta2 = check_number("theta2", theta2, lower=np.pi, upper=2 * np.pi, lower_inclusive=False, unit="rad")
+    m = _checked_materials(mu, area, KF, KB, theta1, theta2)
+    mu, area, KF, KB, theta1, theta2 = (m[k] for k in ("mu", "area", "KF", "KB", "theta1", "theta2"))
 
     n_nodes, n_folds, nodes = structure.n_input_nodes, structure.n_folds, structure.nodes
     n_h = len(structure.hinges)
