@@ -82,6 +82,28 @@ def test_mirrored_doses_from_the_two_faces_give_a_flat_strip_with_the_closed_for
         assert float(res.stretch_front) == pytest.approx(float(res.stretch_back), rel=1e-12, abs=0)
 
 
+def test_a_stage_after_a_nearly_saturating_one_forms_its_network_to_a_few_ulps():
+    """The free fraction after stage 1 is f1 = 1/(1 + d1), not 1 − α1: at d1 = 1e11 (f1 ≈ 1e-11) the
+    difference keeps f1 to ~1e-5 of itself, and α2 = f1² d2/(1 + f1 d2), ∝ f1², to ~2e-5.  α of both
+    stages, at nodes through the thickness, against the closed forms in mpmath (40 digits), to 1e-15 and
+    1e-14 (the light e^{−x} carries ε x/2 of its own)."""
+    from lasmp.strip.problem import set_up
+
+    d1, d2 = 1e11, 3e10  # doses on the lit face (A I0 T)
+    prog = [{"T": d1 / (DEFAULTS["A"] * DEFAULTS["I0"]), "stretch": 1.5},
+            {"T": d2 / (DEFAULTS["A"] * DEFAULTS["I0"]), "stretch": 0.7}]
+    prob = set_up(DEFAULTS, program=prog)
+    xi = np.linspace(0.0, 1.0, 7)[None, :]
+    alpha1, alpha2 = prob.extents(xi, np.zeros((1, 1), dtype=int))
+    with mp.workdps(40):
+        for x, a1, a2 in zip(xi[0], alpha1[0], alpha2[0]):
+            # both stages through the front face, at the depth X/λ_j of their own block
+            l1, l2 = (mp.exp(-mp.mpf(DEFAULTS["sigma0"]) * DEFAULTS["H"] * mp.mpf(x) / s["stretch"]) for s in prog)
+            f1 = 1 / (1 + d1 * l1)
+            assert float(a1) == pytest.approx(float(1 - f1), rel=1e-15, abs=0)
+            assert float(a2) == pytest.approx(float(f1**2 * d2 * l2 / (1 + f1 * d2 * l2)), rel=1e-14, abs=0)
+
+
 def test_a_programme_broadcasts_with_the_parameters_and_each_point_is_its_own_call():
     T2 = np.array([10.0, 100.0, 1000.0])
     stretch = np.array([[1.2], [1.8]])

@@ -118,18 +118,27 @@ class Stage:
         q = self.gather(idx)
         return self.fx.photochemistry.extent(self.intensity(xi, idx, q), q)
 
-    def extent(self, xi, idx, free, first: bool) -> np.ndarray:
-        """α of the network this stage of a programme forms from the free fraction ``free`` at ξ.
+    def extent(self, xi, idx, free, first: bool):
+        """(α_j, f): the network this stage of a programme forms from the free fraction ``free`` at ξ, and what it leaves free.
 
-        α_j = f0² d/(1 + f0 d), d = A I_j T_j (:func:`lasmp.photochem.stage_extent`); a law that
-        reads no light fixes α: ``saturated`` bonds everything in the first stage, ``none`` nothing.
+        α_j = f0² d/(1 + f0 d), d = A I_j T_j (:func:`lasmp.photochem.stage_extent`), and the free
+        fraction after it f = f0/(1 + f0 d) (the same kinetics, df/dt = −A I_j f²), both to a few ε
+        of themselves.  Not f0 − α_j: where a stage nearly saturates (f ≪ f0) the difference keeps f
+        to ε f0 absolute only, and every later stage's α, ∝ f², to ~2ε f0/f relative — a first stage
+        of dose 2e11 left f ≈ 5e-12 to 5e-5 of itself, and a stiff later network (μ2 α_2 ~ μ1) gave
+        a curvature 1.3e-4 off (131 rtol at rtol 1e-6) with status 0 and an estimate 4e4 times
+        below the error, which knows α to ``ALPHA_ULPS`` only (:func:`lasmp.strip.flexure.rounding`).
+        A law that reads no light fixes α: ``saturated`` bonds everything in the first stage,
+        ``none`` nothing (f0 − α exact there: α is 0 or f0 = 1).
         """
         chem = self.fx.photochemistry
         if not chem.reads_light:
             shape = np.broadcast_shapes(np.shape(xi), np.shape(free), np.shape(idx))
-            return np.full(shape, chem.uniform if first else 0.0)
+            alpha = np.full(shape, chem.uniform if first else 0.0)
+            return alpha, free - alpha
         q = self.gather(idx)
-        return photochem.stage_extent(free, q["A"] * q["T"] * self.intensity(xi, idx, q))
+        dose = q["A"] * q["T"] * self.intensity(xi, idx, q)
+        return photochem.stage_extent(free, dose), free / (1.0 + free * dose)
 
     def layers(self, idx):
         """The stage's boundary layers at the points ``idx``: attenuation rate per unit ξ, and centres.
@@ -205,8 +214,8 @@ class Problem:
         else:
             out, free = [], 1.0
             for j, stage in enumerate(self.stages):
-                out.append(stage.extent(xi, idx, free, j == 0))
-                free = free - out[-1]
+                alpha, free = stage.extent(xi, idx, free, j == 0)  # f from its own kinetics, not 1 − Σ α
+                out.append(alpha)
         if self.cleavages:
             left = self.left(xi, idx)
             out = [a * left for a in out]

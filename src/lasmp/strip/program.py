@@ -36,7 +36,10 @@ Kinetics (1.16–1.22, one term per network; :func:`lasmp.photochem.stage_extent
 With f = 1 − Σ_m α_m the free fraction, stage j forms α_j at ∂α_j/∂t = A I_j f² while every
 other α_m stays; at the constant I_j of the stage, from f0 = 1 − Σ_{m<j} α_m,
 
-    α_j = f0² d / (1 + f0 d),   d = A I_j T_j,   Σ_m α_m = 1 − f ≤ 1.
+    α_j = f0² d / (1 + f0 d),   d = A I_j T_j,   Σ_m α_m = 1 − f ≤ 1,
+
+and the stage leaves f = f0/(1 + f0 d) free — computed so, to a few ε of itself, not as f0 − α_j
+(which keeps only ε f0 of it where the stage nearly saturates; :meth:`lasmp.strip.problem.Stage.extent`).
 
 Two stages on one face at one stretch and intensity compose to one of the summed time
 (f = 1/(1 + d1 + d2)); from the two faces with mirrored doses d2(X) = d1(H − X) the groups
