@@ -99,3 +99,21 @@ def test_the_reference_converges_for_a_stiff_network_from_the_fast_solvers_guess
                                                 dps=54, **p)[0])
     assert abs(curvature * 1e20 / stiff_limit_curvature(p) - 1) < 1e-14
     assert abs(float(fast.curvature) - curvature) <= float(fast.error)
+
+
+@pytest.mark.parametrize("face", ["front", "back"])
+@pytest.mark.parametrize("kh", [1e-3, 1e-40, -1e-80])
+def test_the_recovery_lights_depth_in_a_nearly_flat_temporary_shape(face, kh):
+    """|r(0) − r(X)| of radii r ~ λ0/|κ| ≫ H loses log10(r/H) digits: at the working precision alone a
+    temporary flexure of κH = 1e-80 (a flat strip's κ, found to 10^(5 − dps)) had every depth 0, so the
+    reference lit its whole recovering strip at I0_rec.  Against the closed form of the same depth,
+    ∫ dX/λ = 2X/(λ(0) + λ(X)) (front; back: 2(H − X)/(λ(X) + λ(H))), to 30 digits."""
+    import mpmath as mp
+
+    with mp.workdps(40):
+        H, lam0, X = mp.mpf("1e-3"), mp.mpf("1.5"), mp.mpf("3e-4")
+        kappa = mp.mpf(kh) / H
+        lam = lambda x: mp.sqrt(lam0**2 - 2 * kappa * x)  # noqa: E731
+        exact = 2 * X / (lam0 + lam(X)) if face == "front" else 2 * (H - X) / (lam(X) + lam(H))
+        depth = reference.curled_depth(X, lam0, kappa, H, face)
+        assert abs(depth - exact) <= mp.mpf("1e-30") * exact

@@ -295,9 +295,21 @@ def programmed_shape(*, stages, guess, dps=DEFAULT_DPS, **params):
 
 
 def curled_depth(X, lam0, kappa, H, face):
-    """Depth of the plane X below the lit face of the flexure (λ0, κ), along the radius: |r(0) − r(X)| or |r(X) − r(H)|."""
-    r = lambda x: mp.sqrt((lam0 / kappa) ** 2 - 2 * x / kappa)  # noqa: E731
-    return abs(r(0) - r(X)) if face == "front" else abs(r(X) - r(H))
+    """Depth of the plane X below the lit face of the flexure (λ0, κ), along the radius: |r(0) − r(X)| or |r(X) − r(H)|.
+
+    The difference of two radii r ~ λ0/|κ| is a depth ≤ H: it loses log10(r/H) digits, so it is
+    formed with that many more (:func:`_radius_digits`).  At the working precision alone a nearly
+    flat temporary shape (κH = 1e-80, the flat strip's κ found to 10^(5 − dps)) had every depth 0 —
+    the whole strip lit at I0_rec, alike at every precision tried, and a recovered stretch 2e-8 off.
+    """
+    with mp.extradps(_radius_digits(lam0, kappa, H)):
+        r = lambda x: mp.sqrt((lam0 / kappa) ** 2 - 2 * x / kappa)  # noqa: E731
+        return +(abs(r(0) - r(X)) if face == "front" else abs(r(X) - r(H)))
+
+
+def _radius_digits(lam0, kappa, H) -> int:
+    """Digits a difference of the flexure's radii (r0 = λ0/|κ|) loses against H, and 5 more: log10(r0/H) + 5 (≥ 5)."""
+    return 5 + max(0, int(mp.ceil(mp.log10(abs(lam0 / (kappa * H))))))
 
 
 def recovered_shape(*, stages, temporary, T_recovery, B, I0_recovery, sigma0_recovery, face, guess,
@@ -318,13 +330,13 @@ def recovered_shape(*, stages, temporary, T_recovery, B, I0_recovery, sigma0_rec
             left = mp.exp(-B * T_rec * I_rec * mp.exp(-s_rec * curled_depth(X, lam0_t, kappa_t, p["H"], face)))
             return [(a * left, s["stretch"]) for a, s in zip(_program_alphas(X, sts, p), sts)]
 
-        r0 = lam0_t / abs(kappa_t)
-        rH = mp.sqrt(r0**2 - 2 * p["H"] / kappa_t)
         sign = 1 if kappa_t > 0 else -1  # r decreases with X where κ > 0
 
         def to_X(D):  # the plane at depth D below the lit face: r = r(0) ∓ D or r(H) ± D, X = κ (r0² − r²)/2
-            r = r0 - sign * D if face == "front" else rH + sign * D
-            return kappa_t * (r0**2 - r**2) / 2 if r > 0 else None
+            with mp.extradps(_radius_digits(lam0_t, kappa_t, p["H"])):  # (r0² − r² cancels as curled_depth's does)
+                r0, rH = lam0_t / abs(kappa_t), mp.sqrt((lam0_t / kappa_t) ** 2 - 2 * p["H"] / kappa_t)
+                r = r0 - sign * D if face == "front" else rH + sign * D
+                return +(kappa_t * (r0**2 - r**2) / 2) if r > 0 else None
 
         splits = _program_splits(sts, p)
         dose = B * T_rec * I_rec
