@@ -86,3 +86,25 @@ def test_the_points_are_what_they_claim():
     assert 0 < float(near.stretch_mid) - 1 < 1e-2 * (float(near.temporary.stretch_mid) - 1)
     assert float(solved("compressed")[0].temporary.curvature) < 0
     assert 0.05 < float(solved("thin")[0].recovery_curvature) < 0.95  # the cleaving front inside the thin layer
+
+
+def test_a_small_cleaving_dose_in_a_thin_layer_is_resolved():
+    """A flat temporary strip (A I0 T = 1e20: α = 1 to the doubles) lit with a cleaving dose of 5e-7 in a layer
+    1e-3 of the thickness (σ_rec H = 1e3) curls: all of the recovered curvature is that layer's.  Without panels
+    for a dose below rtol it came out −1e-14 against −3.34e-10 1/m at rtol 1e-6, with status 0 and an estimate
+    255 times below the error (its stretch 22 times beyond its estimate).  Against the reference (30 digits):
+    the error within the estimate and 1e-3 of the curvature (the estimate is the flat temporary shape's
+    rounding bound, ~4e-3 of it: status −5 is honest there)."""
+    p = dict(BASE, T=5e18)
+    rec = dict(T_recovery=2.5e-8, sigma0_recovery=1e6, face="front")
+    fast = recovered_shape_result(**p, **rec, rtol=1e-6)
+    mech = {k: p[k] for k in ("H", "sigma0", "A", "mu1", "mu2")}
+    stages = stages_of(p, None)
+    temporary = reference.programmed_shape(stages=stages, guess=(1.5, 1e-6), dps=30, **mech)
+    curvature, stretch_mid, _, _ = reference.recovered_shape(
+        stages=stages, temporary=temporary[2:], guess=(float(fast.stretch_front), float(fast.angle_per_length)),
+        dps=30, T_recovery=2.5e-8, B=p["A"], I0_recovery=p["I0"], sigma0_recovery=1e6, face="front", **mech)
+    err = abs(float(fast.curvature) - float(curvature))
+    assert fast.status in (0, -5)
+    assert err <= float(fast.error) and err <= 1e-3 * abs(float(curvature))
+    assert abs(float(fast.stretch_mid) - float(stretch_mid)) <= float(fast.stretch_error)

@@ -158,8 +158,13 @@ class Cleavage:
         Centre x0 = ln(B T_rec I0_rec) in units of 1/σ_rec of current depth, offsets
         :data:`lasmp.inflation.quadrature.CLEAVAGE_OFFSETS` (the fraction left is 0 to round-off
         on the light's side, tends to 1 like 1 − e^{x0 − x} beyond), mapped to ξ by
-        :func:`plane_at_depth`; none where the dose on the face is below ``rtol`` (the fraction
-        cleaved is then O(rtol) everywhere and smooth) or the light is not attenuated.
+        :func:`plane_at_depth`; none where the light is not attenuated.  A small dose on the face
+        has its panels too (x0 below 0 is taken as 0, as a programming layer's): the fraction it
+        cleaves is O(dose) of α, but not smooth on the rule of the temporary shape where the layer
+        is thin, and it may be all the recovered shape has — a flat temporary strip lit with a
+        dose of 1.4e-7 in a layer 1.5e-7 of the thickness curls to −1.8e-16 1/m, which with
+        no panels for a dose below ``rtol`` (as before) came out 0 with status 0 and an
+        estimate 33 times below that, and its stretch 2.8 times beyond its estimate.
 
         Where the layer lies beyond the far face (x0 > x_t, the thickness in x), all that is left
         sits in a sliver at that face: with y = x_t − x and L = e^{x0 − x_t} the fraction is
@@ -186,7 +191,7 @@ class Cleavage:
         x = np.concatenate([x, np.where(far, np.clip(total - y, 0.0, None), total)], axis=1)
         safe = np.where(rate > 0, rate, 1.0)[:, None]
         xi = np.clip(plane_at_depth(np.minimum(x, total) / safe, lf, lb, k, self.face), 0.0, 1.0)
-        none = ((rate <= 0) | (dose < rtol) | ~self.acts[idx])[:, None]
+        none = ((rate <= 0) | ~self.acts[idx])[:, None]
         return np.where(none, float(self.face), xi)
 
     def describe(self, i: int) -> str:
