@@ -28,12 +28,13 @@ Stages, each taking over the points the one before left (every point keeps its o
    conservative).  Where that exceeds the tolerance — the
    curvature is a small difference of the networks' large shares, e.g. α nearly saturated —
    every panel is halved and stages 2 and 4 repeated (at most ``MAX_REFINEMENTS`` times); a
-   point still above it is status −5 — also where rounding alone keeps a curvature well above
-   zero from the tolerance (α nearly uniform and saturated: the curvature rests on α's last
-   digits, ~1e-16 A I0 T λ̄/(σ0 H) of it), not where a flat or symmetric strip's zero curvature
-   is known to rounding only — and where a face is compressed so hard that e = s0 − 1 keeps
-   its λ² to less than the tolerance (λ̄ = 1e-6: s0 ≈ 1e-7, known to ~1e-9; the curvature and
-   the mid-surface stretch keep their digits).
+   point still above it is status −5 — also where rounding alone keeps a curvature that is not
+   zero within its estimate from the tolerance (α nearly uniform and saturated: the curvature
+   rests on α's last digits, ~1e-16 A I0 T λ̄/(σ0 H) of it), not where a flat or symmetric
+   strip's zero curvature is known to rounding only — and where a face is compressed so hard
+   that e = s0 − 1 keeps its λ² to less than the tolerance (λ̄ = 1e-6: s0 ≈ 1e-7, known to
+   ~1e-9; the curvature and the mid-surface stretch keep their digits).  The reported curvature
+   and stretch are held to the same contract (:func:`lasmp.strip.result.flag_inaccurate`).
 
 :func:`newton` is hand-written: the Hessian is exact and 2 × 2 per point, so each step is
 Cramer's rule on sums the rule gives at once; ``scipy.optimize.root`` and ``fsolve`` solve
@@ -50,7 +51,7 @@ import numpy as np
 
 from lasmp.status import kept
 from lasmp.strip import flexure, quadrature
-from lasmp.strip.result import StripShapeResult
+from lasmp.strip.result import StripShapeResult, flag_inaccurate
 
 #: Newton iterations per stage before a point is given up (status −2); 3–10 suffice over the issue's box
 NEWTON_MAXITER = 40
@@ -308,14 +309,16 @@ class _Graded:
         """Those of ``rows`` whose error estimates exceed 10 rtol.
 
         What rounding leaves of k (2 × its estimate) is excused while halving panels (they do not
-        change it) and, at the end, where k is within 100 times of it (a flat or symmetric strip,
-        curvature zero within rounding); a curvature above that must meet the tolerance, rounding
-        included (α nearly uniform and saturated: it rests on α's last digits).
+        change it) and, at the end, where k is zero within its estimate, |k| ≤ error_k (a flat or
+        symmetric strip); a curvature measured as not zero must meet the tolerance, rounding
+        included (α nearly uniform and saturated: it rests on α's last digits) — the contract of
+        :func:`lasmp.strip.result.flag_inaccurate`, which :func:`solve` applies to the reported
+        curvature and stretch as well.
         """
         it, r = self.it, self.rtol
         excused = 2 * self.noise_k[rows]
         if final:
-            excused = np.where(np.abs(it.k[rows]) > 100 * self.noise_k[rows], 0.0, excused)
+            excused = np.where(np.abs(it.k[rows]) > self.error_k[rows], 0.0, excused)
         return rows[(self.error_e[rows] > 10 * r * (1.0 + it.e[rows]))
                     | (self.error_k[rows] > 10 * r * np.abs(it.k[rows]) + excused)]
 
@@ -368,6 +371,8 @@ def solve(prob, rtol: float, maxiter: int | None = None) -> StripShapeResult:
     H = prob.p["H"]
     shape = flexure.shape(e, k, H)
     curvature_error, stretch_error = flexure.shape_errors(e, k, H, err_e, err_k)
+    # −5 on the values reported, as the hollow bodies' (the stages' tests are on e and k)
+    flag_inaccurate(status, shape.curvature, curvature_error, shape.stretch_mid, stretch_error, rtol)
     # a value or estimate that is not finite is no result, whatever the stages said (the last guard: within the
     # vocabulary's ranges none is known, beyond STRETCH_RANGE one had been NaN with status 0)
     with np.errstate(invalid="ignore"):

@@ -64,7 +64,7 @@ from lasmp.params.vocabulary import QUANTITIES, as_float_array, check_value, rec
 from lasmp.ratios import recovery_ratio  # of a stretch (original 1) or a curvature (original 0)
 from lasmp.status import kept
 from lasmp.strip.problem import GEOMETRY, Problem
-from lasmp.strip.result import StripShapeResult
+from lasmp.strip.result import StripShapeResult, flag_inaccurate
 
 #: the far-face sliver's panel ends: L (e^y − 1) at these values (:meth:`Cleavage.breakpoints`)
 FAR_OFFSETS = np.array([0.5, 1.0, 2.0, 3.5, 5.5, 8.5, 13.0, 19.0, 28.0, 40.0])
@@ -311,5 +311,8 @@ def recover(prob: Problem, temporary: StripShapeResult, rec: dict, face: int, rt
         out[name] = np.where(keep.reshape(prob.shape), out[name], out[name] + getattr(temporary, name))
     loose = ~keep.reshape(prob.shape) & (out["status"] == 0) & (np.asarray(temporary.status) == -5)
     out["status"] = np.where(loose, -5, out["status"])
+    # and the estimates with the temporary shape's against the tolerance (a nearly recovered strip's curvature is
+    # small beside the temporary one's error)
+    flag_inaccurate(out["status"], out["curvature"], out["error"], out["stretch_mid"], out["stretch_error"], rtol)
     return RecoveredShapeResult(**out, success=out["status"] == 0, scene=prob.scene, mode=prob.mode,
                                 temporary=temporary, programmed=prob.released_stretch.reshape(prob.shape))

@@ -1,8 +1,9 @@
 """Outcome of a temporary-shape solve of the strip: per-point arrays and the status codes.
 
 The codes are those of the project's status table (:mod:`lasmp.status`) that the strip's
-solver can end with: 0 converged, −2 iteration limit, −3 non-finite value, −5 converged but
-the error estimate exceeds the tolerance.
+solver can end with: 0 converged, −2 iteration limit (or a face's λ² lost to rounding:
+:mod:`lasmp.strip.newton`), −3 non-finite value, −5 converged but the error estimate exceeds the
+tolerance (:func:`flag_inaccurate`).
 """
 
 from __future__ import annotations
@@ -11,6 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from lasmp.inflation.result import INACCURATE_FACTOR
 from lasmp.scene import Scene
 from lasmp.status import STATUS as _TABLE
 
@@ -18,6 +20,24 @@ from lasmp.status import STATUS as _TABLE
 STATUS: dict[int, str] = {0: "converged (closed form where the networks are uniform)",
                           -2: _TABLE[-2].message, -3: _TABLE[-3].message,
                           -5: "converged, but the error estimate exceeds the tolerance"}
+
+
+def flag_inaccurate(status, curvature, error, stretch, stretch_error, rtol: float) -> None:
+    """Status −5 (in place) where a converged point's estimate exceeds 10 rtol of its curvature or stretch.
+
+    As the hollow bodies' (:func:`lasmp.inflation.result.flag_inaccurate`, 10 rtol ri), on the two
+    values the strip reports with estimates: ``stretch_error`` > 10 rtol ``stretch`` (the mid-surface
+    stretch), or ``error`` > 10 rtol |``curvature``| — save where the curvature is zero within its
+    estimate, |curvature| ≤ error (a flat or symmetric strip: κ = 0 known to the rounding bound,
+    which no relative tolerance can reach).  A curvature measured as not zero must meet the
+    tolerance like any value: before, one within 100 times the rounding bound passed as flat, and
+    status 0 came with a curvature 0.26 % off at rtol 1e-8 (μ2/μ1 = 3e28) and 7.7e-4 off at
+    rtol 1e-10 (a flat strip curled by a cleaving dose of 1e-7), their estimates honest.
+    """
+    with np.errstate(invalid="ignore"):
+        loose = (stretch_error > INACCURATE_FACTOR * rtol * stretch) | (
+            (error > INACCURATE_FACTOR * rtol * np.abs(curvature)) & (np.abs(curvature) > error))
+    status[(status == 0) & loose] = -5
 
 
 @dataclass
