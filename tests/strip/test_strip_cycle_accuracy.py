@@ -6,9 +6,9 @@ stage kinetics and, for recovery, the cleaving light at the *radial* depth |r(0)
 programme's closed forms and the stress equations (F3).  Points: the defaults lit for recovery
 through either face, a steep cleaving layer, a thin one (σ0 H/λ̄ ≈ 40), a strip nearly recovered
 (its cleaving front beyond the far face: what is left is a sliver there), a compressed strip,
-a two-stage programme from the two faces at two stretches, with its recovery, and a stiff second
-stage after a nearly saturating first one.  Curvature and mid-surface stretch within 1e-10
-relative, the error estimate bounding the error.
+a two-stage programme from the two faces at two stretches, with its recovery, a stiff second
+stage after a nearly saturating first one, and thin layers (3e-9 of the thickness) on both faces.
+Curvature and mid-surface stretch within 1e-10 relative, the error estimate bounding the error.
 """
 
 import functools
@@ -20,6 +20,7 @@ from lasmp.strip import recovered_shape_result, reference, temporary_shape_resul
 BASE = dict(stretch=1.5, H=1e-3, I0=1000.0, sigma0=5000.0, A=2e-5, T=600.0, mu1=1e6, mu2=5e6)
 TWO = [{"stretch": 1.8, "T": 600.0, "face": "front"}, {"stretch": 1.4, "T": 100.0, "face": "back"}]
 SATURATING = [{"stretch": 1.5, "T": 5e9, "face": "front"}, {"stretch": 0.7, "T": 5e9, "face": "front"}]
+THIN_BOTH = [{"stretch": 1.5, "T": 2.07e7 / 2e-2, "face": "front"}, {"stretch": 2.05, "T": 2.65e8 / 2e-2, "face": "back"}]
 
 CASES = {  # name: (parameters, programme or None, recovery or None)
     "front": (BASE, None, dict(T_recovery=600.0, face="front")),
@@ -34,6 +35,9 @@ CASES = {  # name: (parameters, programme or None, recovery or None)
     # a first stage of dose 1e8 leaves f ≈ 1e-8 free, and a stiff second network (μ2 α2 ~ μ1) at another stretch
     # rests on f² — f as 1 − α1 had it to 1e-8 of itself: 73 rtol off, status −5 with an estimate 5.8x too small
     "saturating-first-stage": (dict(BASE, mu2=5e13), SATURATING, None),
+    # layers 3e-9 of the thickness on both faces (σ0 H/λ̄ = 5.8e9): the back one's light from 1 − fl(ξ) was off by
+    # ~4e-7 of itself, and the curvature 4 rtol off, 7.8 times its estimate, with status 0
+    "thin-layers-both-faces": (dict(BASE, sigma0=5.84e9 * 1.5 / 1e-3, mu2=5.37e6), THIN_BOTH, None),
 }
 
 

@@ -88,8 +88,9 @@ class Rule:
 
     @classmethod
     def build(cls, prob, idx, breaks, n) -> Rule:
-        xi, w = quadrature.rule(breaks, n)
-        return cls(idx, breaks, xi, w, prob.fields(xi, idx[:, None]))
+        # the networks from 1 − ξ to a few ε of itself where a light enters the back face (quadrature.rule)
+        xi, w, eta = quadrature.rule(breaks, n, complement=True)
+        return cls(idx, breaks, xi, w, prob.fields(xi, idx[:, None], eta))
 
     def sums(self, e, k, rows=slice(None), noise=False) -> flexure.Sums:
         return flexure.sums(e, k, self.xi[rows], self.w[rows], self.nets[rows], noise=noise)

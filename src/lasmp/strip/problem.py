@@ -108,17 +108,22 @@ class Stage:
         q["schedule"] = self.p.get("schedule")
         return q
 
-    def intensity(self, xi, idx, q) -> np.ndarray:
-        """The stage's light [W/m²] at ξ: Beer–Lambert (1.15) through the depth in its flat block."""
-        depth = self.depth_scale[idx] * (xi if self.face == 0 else 1.0 - xi)  # below the irradiated face [m]
+    def intensity(self, xi, idx, q, eta=None) -> np.ndarray:
+        """The stage's light [W/m²] at ξ: Beer–Lambert (1.15) through the depth in its flat block.
+
+        ``eta``: 1 − ξ of the nodes to a few ε of itself (:func:`lasmp.strip.quadrature.rule`), for
+        the back face (default 1 − ξ, which keeps ε/4 of it absolute only).
+        """
+        back = 1.0 - xi if eta is None else eta
+        depth = self.depth_scale[idx] * (xi if self.face == 0 else back)  # below the irradiated face [m]
         return light.intensity(self.fx.source, self.fx.attenuation, depth, 0.0, q, depth)
 
-    def alpha(self, xi, idx) -> np.ndarray:
+    def alpha(self, xi, idx, eta=None) -> np.ndarray:
         """α of this stage's network at ξ by the scene's law (nodes of the points ``idx``, broadcastable with ``xi``)."""
         q = self.gather(idx)
-        return self.fx.photochemistry.extent(self.intensity(xi, idx, q), q)
+        return self.fx.photochemistry.extent(self.intensity(xi, idx, q, eta), q)
 
-    def extent(self, xi, idx, free, first: bool):
+    def extent(self, xi, idx, free, first: bool, eta=None):
         """(α_j, f): the network this stage of a programme forms from the free fraction ``free`` at ξ, and what it leaves free.
 
         α_j = f0² d/(1 + f0 d), d = A I_j T_j (:func:`lasmp.photochem.stage_extent`), and the free
@@ -137,7 +142,7 @@ class Stage:
             alpha = np.full(shape, chem.uniform if first else 0.0)
             return alpha, free - alpha
         q = self.gather(idx)
-        dose = q["A"] * q["T"] * self.intensity(xi, idx, q)
+        dose = q["A"] * q["T"] * self.intensity(xi, idx, q, eta)
         return photochem.stage_extent(free, dose), free / (1.0 + free * dose)
 
     def layers(self, idx):
@@ -207,25 +212,29 @@ class Problem:
         """λ̄ of the last stage: the stretch the strip is released from (N,)."""
         return self.stages[-1].p["stretch"]
 
-    def extents(self, xi, idx) -> list:
-        """α_j of every stage's network at ξ after programming (and after the cleavages, if any)."""
+    def extents(self, xi, idx, eta=None) -> list:
+        """α_j of every stage's network at ξ after programming (and after the cleavages, if any).
+
+        ``eta``: 1 − ξ of the nodes to a few ε of itself, for the lights through the back face
+        (:func:`lasmp.strip.quadrature.rule`; default 1 − ξ).
+        """
         if not self.program:
-            out = [stage.alpha(xi, idx) for stage in self.stages]
+            out = [stage.alpha(xi, idx, eta) for stage in self.stages]
         else:
             out, free = [], 1.0
             for j, stage in enumerate(self.stages):
-                alpha, free = stage.extent(xi, idx, free, j == 0)  # f from its own kinetics, not 1 − Σ α
+                alpha, free = stage.extent(xi, idx, free, j == 0, eta)  # f from its own kinetics, not 1 − Σ α
                 out.append(alpha)
         if self.cleavages:
-            left = self.left(xi, idx)
+            left = self.left(xi, idx, eta)
             out = [a * left for a in out]
         return out
 
-    def left(self, xi, idx):
+    def left(self, xi, idx, eta=None):
         """The fraction of every network the cleavages leave at ξ (1.0 without any)."""
         out = 1.0
         for cleavage in self.cleavages:
-            out = out * cleavage.left(xi, idx)
+            out = out * cleavage.left(xi, idx, eta)
         return out
 
     def weights(self, idx):
@@ -252,16 +261,19 @@ class Problem:
         (:data:`lasmp.strip.quadrature.STIFF_COVERED`: their unit is μ2, :meth:`weights`; :attr:`flexure.Networks.stiff`)."""
         return self.p["mu2"][idx] > quadrature.STIFF_COVERED * self.p["mu1"][idx]
 
-    def networks(self, xi, idx):
+    def networks(self, xi, idx, eta=None):
         """[(μ_j/M, λ_j)] of the light-made networks at ξ (nodes of the points ``idx``; M of :meth:`weights`)."""
         beta = self.weights(idx)[1]
-        return [(beta * a, stage.p["stretch"][idx]) for a, stage in zip(self.extents(xi, idx), self.stages)]
+        return [(beta * a, stage.p["stretch"][idx]) for a, stage in zip(self.extents(xi, idx, eta), self.stages)]
 
-    def fields(self, xi, idx) -> flexure.Networks:
-        """The networks at ξ as the solver takes them: b_j = μ_j/M, r_j = λ_j² − 1, s_j = λ_j², the original's μ1/M."""
+    def fields(self, xi, idx, eta=None) -> flexure.Networks:
+        """The networks at ξ as the solver takes them: b_j = μ_j/M, r_j = λ_j² − 1, s_j = λ_j², the original's μ1/M.
+
+        ``eta``: 1 − ξ of the nodes to a few ε of itself (:meth:`extents`).
+        """
         shape = np.shape(xi)
         moduli, rests, squares = [], [], []
-        for beta, lam in self.networks(xi, idx):
+        for beta, lam in self.networks(xi, idx, eta):
             moduli.append(np.ascontiguousarray(np.broadcast_to(beta, shape), dtype=float))
             rest = np.broadcast_to((lam - 1.0) * (lam + 1.0), shape[:1] + (1,))  # λ² − 1
             rests.append(rest)

@@ -141,16 +141,25 @@ def graded_breakpoints(d, face) -> np.ndarray:
     return np.where(face[:, None] == 1, 1.0 - gap, gap)
 
 
-def rule(breaks, n: int):
+def rule(breaks, n: int, complement: bool = False):
     """Nodes ξ and weights of the n-point Gauss–Legendre rule on the panels of each row of ``breaks``.
 
     ``breaks`` (N, m): panel ends in [0, 1] in any order (the faces 0 and 1 are added); repeated
     ends are moved to ξ = 1 (a zero-width panel there, weight 0) and the columns that every row
     leaves empty are dropped.
 
+    ``complement``: also η = 1 − ξ of every node to a few ε of *itself*, from the mirrored panels
+    (node i of [a, b] is a + h x_i, its complement (1 − b) + h x_{n−1−i}: the unit rule is
+    symmetric, x_{n−1−i} = 1 − x_i).  1 − fl(ξ) keeps only ε/4 absolute of η near ξ = 1, and the
+    light of a stage or cleavage through the back face, e^{−rate·η}, is then off by rate·ε/4
+    relative, far beyond what its error bound knows of (ε x/2) for a thin back layer:
+    rate = 5.8e9 put the mirror images of one strip 5–28 times their estimates apart.
+
     Returns
     -------
     xi, w : ndarray, shape (N, (M − 1) n)
+    eta : ndarray, shape (N, (M − 1) n)
+        Only with ``complement``.
     """
     N = breaks.shape[0]
     s = np.sort(np.concatenate([np.zeros((N, 1)), np.ones((N, 1)), np.clip(breaks, 0.0, 1.0)], axis=1), axis=1)
@@ -158,4 +167,9 @@ def rule(breaks, n: int):
     repeat[:, 1:] = np.diff(s, axis=1) <= 0.0
     s = np.sort(np.where(repeat, 1.0, s), axis=1)
     M = int((~repeat).sum(axis=1).max(initial=2))
-    return gauss_legendre(np.ascontiguousarray(s[:, :M]), n)
+    s = np.ascontiguousarray(s[:, :M])
+    xi, w = gauss_legendre(s, n)
+    if not complement:
+        return xi, w
+    mirrored = gauss_legendre(np.ascontiguousarray(1.0 - s[:, ::-1]), n)[0]  # 1 − s exact for s ≥ 1/2 (Sterbenz)
+    return xi, w, np.ascontiguousarray(mirrored[:, ::-1])

@@ -77,16 +77,17 @@ FAR_LIMIT = 800.0
 RECOVERY_LIGHT = ("T_recovery", "B", "sigma0_recovery", "I0_recovery")
 
 
-def flexure_depth(xi, lam_front, lam_back, k, face: int):
+def flexure_depth(xi, lam_front, lam_back, k, face: int, eta=None):
     """Depth per unit H of the plane ξ = X/H below the lit face of the flexure, along the normal [-].
 
     2ξ/(λ(0) + λ(ξ)) below the front, 2(1 − ξ)/(λ(ξ) + λ(1)) below the back, with
-    λ(ξ)² = λ(0)² − 2kξ (F1, k = κH): ∫ dξ/λ (module docstring).
+    λ(ξ)² = λ(0)² − 2kξ (F1, k = κH): ∫ dξ/λ (module docstring).  ``eta``: 1 − ξ to a few ε of
+    itself (:func:`lasmp.strip.quadrature.rule`; default 1 − ξ, ε/4 of it absolute only).
     """
     lam = np.sqrt(lam_front * lam_front - 2.0 * k * xi)
     if face == 0:
         return 2.0 * xi / (lam_front + lam)
-    return 2.0 * (1.0 - xi) / (lam + lam_back)
+    return 2.0 * (1.0 - xi if eta is None else eta) / (lam + lam_back)
 
 
 def plane_at_depth(d, lam_front, lam_back, k, face: int):
@@ -140,14 +141,15 @@ class Cleavage:
     def gather(self, idx) -> dict:
         return {n: v[idx] for n, v in self.p.items()}
 
-    def depth(self, xi, idx):
-        """Current depth [m] of the plane ξ below the lit face (nodes of the points ``idx``)."""
-        return self.p["H"][idx] * flexure_depth(xi, self.lam_front[idx], self.lam_back[idx], self.k[idx], self.face)
+    def depth(self, xi, idx, eta=None):
+        """Current depth [m] of the plane ξ below the lit face (nodes of the points ``idx``; ``eta``: 1 − ξ, :func:`flexure_depth`)."""
+        return self.p["H"][idx] * flexure_depth(xi, self.lam_front[idx], self.lam_back[idx], self.k[idx], self.face,
+                                                eta)
 
-    def left(self, xi, idx) -> np.ndarray:
+    def left(self, xi, idx, eta=None) -> np.ndarray:
         """exp(−B I T_rec) at ξ: the fraction of every network the frozen light leaves (1.22, 1.18b)."""
         q = self.gather(idx)
-        depth = self.depth(xi, idx)
+        depth = self.depth(xi, idx, eta)
         dose = light.intensity(self.source, self.attenuation, depth, 0.0, q, depth)
         dose *= q["B"] * q["T_recovery"]
         return photochem.cleaved_fraction_left(dose)
