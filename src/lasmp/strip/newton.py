@@ -152,7 +152,9 @@ def newton(rule: Rule, e, k, rtol: float, maxiter: int) -> Iterates:
     iterate (the start's is far from it near a pole).  A step still shrinking is taken even
     below the bound: the bound may be far above the actual rounding, and the root is then found
     as closely as rounding allows.  Status −3 where a step is not finite, −2 at ``maxiter`` or
-    where s at a face falls within rounding of 0 (the step limit chasing a minimum at s ≤ 0).
+    where s at a face falls within rounding of 0 (the step limit chasing a minimum at s ≤ 0) — also
+    where the true λ² of a face is below the rounding of 1 + e − 2k, ε s0 (a very stiff, very thin
+    layer at λ̄ ≳ 5e4 holds s0 ≈ λ̄² while the rest curls hard: no double e, k represents it).
     """
     m = rule.idx.size
     it = Iterates(np.array(e, dtype=float), np.array(k, dtype=float), np.full(m, -2), np.zeros(m, dtype=int),
