@@ -50,3 +50,11 @@ def test_a_symmetric_strip_is_flat_within_its_estimate_and_converged():
     res = temporary_shape_result(**DEFAULT_STRIP, program=[{"face": "front"}, {"face": "back"}], rtol=1e-10)
     assert abs(float(res.curvature)) <= float(res.error)
     assert res.status == 0 and contract_holds(res, 1e-10)
+
+
+def test_panels_are_halved_until_the_reported_curvature_meets_the_tolerance():
+    """The refinement tests what the result reports: at T = 21363 s the default strip's k met the tolerance but its
+    curvature's estimate, with e's error in it, was 1.002e-9 of it at rtol 1e-10 — status −5 once the contract was
+    on the reported values, until the panels were halved for it too."""
+    res = temporary_shape_result(**dict(DEFAULT_STRIP, T=21363.12749758), rtol=1e-10)
+    assert res.status == 0 and float(res.error) <= 1e-9 * abs(float(res.curvature))

@@ -309,7 +309,7 @@ class _Graded:
         self.neval[rows] += fine.neval
 
     def loose(self, rows, final: bool = False) -> np.ndarray:
-        """Those of ``rows`` whose error estimates exceed 10 rtol.
+        """Those of ``rows`` whose error estimates exceed 10 rtol: of e, k and of the curvature and stretch they give.
 
         What rounding leaves of k (2 × its estimate) is excused while halving panels (they do not
         change it) and, at the end, where k is zero within its estimate, |k| ≤ error_k (a flat or
@@ -319,11 +319,17 @@ class _Graded:
         curvature and stretch as well.
         """
         it, r = self.it, self.rtol
+        e, k, error_e, error_k = it.e[rows], it.k[rows], self.error_e[rows], self.error_k[rows]
         excused = 2 * self.noise_k[rows]
         if final:
-            excused = np.where(np.abs(it.k[rows]) > self.error_k[rows], 0.0, excused)
-        return rows[(self.error_e[rows] > 10 * r * (1.0 + it.e[rows]))
-                    | (self.error_k[rows] > 10 * r * np.abs(it.k[rows]) + excused)]
+            excused = np.where(np.abs(k) > error_k, 0.0, excused)
+        # and the values reported (per unit H: both are scale-free relative to their values), as flag_inaccurate
+        # tests them: the curvature's estimate has e's error in it too (a default strip at T = 21363 s was 1.002e-9
+        # of its curvature, at rtol 1e-10, with its k within the tolerance), so the panels are halved for it as well
+        shape = flexure.shape(e, k, 1.0)
+        curvature_error, stretch_error = flexure.shape_errors(e, k, 1.0, error_e, np.maximum(error_k - excused, 0.0))
+        return rows[(error_e > 10 * r * (1.0 + e)) | (error_k > 10 * r * np.abs(k) + excused)
+                    | (curvature_error > 10 * r * np.abs(shape.curvature)) | (stretch_error > 10 * r * shape.stretch_mid)]
 
     def estimate_and_refine(self) -> None:
         """Stage 4, halving every panel of the points whose estimate exceeds the tolerance."""
