@@ -154,7 +154,8 @@ def newton(rule: Rule, e, k, rtol: float, maxiter: int) -> Iterates:
     as closely as rounding allows.  Status −3 where a step is not finite, −2 at ``maxiter`` or
     where s at a face falls within rounding of 0 (the step limit chasing a minimum at s ≤ 0) — also
     where the true λ² of a face is below the rounding of 1 + e − 2k, ε s0 (a very stiff, very thin
-    layer at λ̄ ≳ 5e4 holds s0 ≈ λ̄² while the rest curls hard: no double e, k represents it).
+    layer at a large stretch holds s0 ≈ λ̄² while the rest curls hard, e.g. μ2/μ1 = 1.3e22 in
+    6.5e-5 of the thickness from λ̄ ≈ 5e4 on: no double e, k represents it — an estimate, README).
     """
     m = rule.idx.size
     it = Iterates(np.array(e, dtype=float), np.array(k, dtype=float), np.full(m, -2), np.zeros(m, dtype=int),
