@@ -6,8 +6,9 @@ stage kinetics and, for recovery, the cleaving light at the *radial* depth |r(0)
 programme's closed forms and the stress equations (F3).  Points: the defaults lit for recovery
 through either face, a steep cleaving layer, a thin one (σ0 H/λ̄ ≈ 40), a strip nearly recovered
 (its cleaving front beyond the far face: what is left is a sliver there), a compressed strip,
-and a two-stage programme from the two faces at two stretches, with its recovery.  Curvature and
-mid-surface stretch within 1e-10 relative, the error estimate bounding the error.
+a two-stage programme from the two faces at two stretches, with its recovery, a stiff second
+stage after a nearly saturating first one, and thin layers (3e-9 of the thickness) on both faces.
+Curvature and mid-surface stretch within 1e-10 relative, the error estimate bounding the error.
 """
 
 import functools
@@ -18,6 +19,8 @@ from lasmp.strip import recovered_shape_result, reference, temporary_shape_resul
 
 BASE = dict(stretch=1.5, H=1e-3, I0=1000.0, sigma0=5000.0, A=2e-5, T=600.0, mu1=1e6, mu2=5e6)
 TWO = [{"stretch": 1.8, "T": 600.0, "face": "front"}, {"stretch": 1.4, "T": 100.0, "face": "back"}]
+SATURATING = [{"stretch": 1.5, "T": 5e9, "face": "front"}, {"stretch": 0.7, "T": 5e9, "face": "front"}]
+THIN_BOTH = [{"stretch": 1.5, "T": 2.07e7 / 2e-2, "face": "front"}, {"stretch": 2.05, "T": 2.65e8 / 2e-2, "face": "back"}]
 
 CASES = {  # name: (parameters, programme or None, recovery or None)
     "front": (BASE, None, dict(T_recovery=600.0, face="front")),
@@ -29,6 +32,12 @@ CASES = {  # name: (parameters, programme or None, recovery or None)
     "compressed": (dict(BASE, stretch=0.8), None, dict(T_recovery=300.0, I0_recovery=300.0, face="front")),
     "two-stage": (BASE, TWO, None),
     "two-stage-recovered": (BASE, TWO, dict(T_recovery=300.0, face="back")),
+    # a first stage of dose 1e8 leaves f ≈ 1e-8 free, and a stiff second network (μ2 α2 ~ μ1) at another stretch
+    # rests on f² — f as 1 − α1 had it to 1e-8 of itself: 73 rtol off, status −5 with an estimate 5.8x too small
+    "saturating-first-stage": (dict(BASE, mu2=5e13), SATURATING, None),
+    # layers 3e-9 of the thickness on both faces (σ0 H/λ̄ = 5.8e9): the back one's light from 1 − fl(ξ) was off by
+    # ~4e-7 of itself, and the curvature 4 rtol off, 7.8 times its estimate, with status 0
+    "thin-layers-both-faces": (dict(BASE, sigma0=5.84e9 * 1.5 / 1e-3, mu2=5.37e6), THIN_BOTH, None),
 }
 
 
@@ -81,3 +90,25 @@ def test_the_points_are_what_they_claim():
     assert 0 < float(near.stretch_mid) - 1 < 1e-2 * (float(near.temporary.stretch_mid) - 1)
     assert float(solved("compressed")[0].temporary.curvature) < 0
     assert 0.05 < float(solved("thin")[0].recovery_curvature) < 0.95  # the cleaving front inside the thin layer
+
+
+def test_a_small_cleaving_dose_in_a_thin_layer_is_resolved():
+    """A flat temporary strip (A I0 T = 1e20: α = 1 to the doubles) lit with a cleaving dose of 5e-7 in a layer
+    1e-3 of the thickness (σ_rec H = 1e3) curls: all of the recovered curvature is that layer's.  Without panels
+    for a dose below rtol it came out −1e-14 against −3.34e-10 1/m at rtol 1e-6, with status 0 and an estimate
+    255 times below the error (its stretch 22 times beyond its estimate).  Against the reference (30 digits):
+    the error within the estimate and 1e-3 of the curvature (the estimate is the flat temporary shape's
+    rounding bound, ~4e-3 of it: status −5 is honest there)."""
+    p = dict(BASE, T=5e18)
+    rec = dict(T_recovery=2.5e-8, sigma0_recovery=1e6, face="front")
+    fast = recovered_shape_result(**p, **rec, rtol=1e-6)
+    mech = {k: p[k] for k in ("H", "sigma0", "A", "mu1", "mu2")}
+    stages = stages_of(p, None)
+    temporary = reference.programmed_shape(stages=stages, guess=(1.5, 1e-6), dps=30, **mech)
+    curvature, stretch_mid, _, _ = reference.recovered_shape(
+        stages=stages, temporary=temporary[2:], guess=(float(fast.stretch_front), float(fast.angle_per_length)),
+        dps=30, T_recovery=2.5e-8, B=p["A"], I0_recovery=p["I0"], sigma0_recovery=1e6, face="front", **mech)
+    err = abs(float(fast.curvature) - float(curvature))
+    assert fast.status in (0, -5)
+    assert err <= float(fast.error) and err <= 1e-3 * abs(float(curvature))
+    assert abs(float(fast.stretch_mid) - float(stretch_mid)) <= float(fast.stretch_error)

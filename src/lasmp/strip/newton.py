@@ -28,12 +28,13 @@ Stages, each taking over the points the one before left (every point keeps its o
    conservative).  Where that exceeds the tolerance — the
    curvature is a small difference of the networks' large shares, e.g. α nearly saturated —
    every panel is halved and stages 2 and 4 repeated (at most ``MAX_REFINEMENTS`` times); a
-   point still above it is status −5 — also where rounding alone keeps a curvature well above
-   zero from the tolerance (α nearly uniform and saturated: the curvature rests on α's last
-   digits, ~1e-16 A I0 T λ̄/(σ0 H) of it), not where a flat or symmetric strip's zero curvature
-   is known to rounding only — and where a face is compressed so hard that e = s0 − 1 keeps
-   its λ² to less than the tolerance (λ̄ = 1e-6: s0 ≈ 1e-7, known to ~1e-9; the curvature and
-   the mid-surface stretch keep their digits).
+   point still above it is status −5 — also where rounding alone keeps a curvature that is not
+   zero within its estimate from the tolerance (α nearly uniform and saturated: the curvature
+   rests on α's last digits, ~1e-16 A I0 T λ̄/(σ0 H) of it), not where a flat or symmetric
+   strip's zero curvature is known to rounding only — and where a face is compressed so hard
+   that e = s0 − 1 keeps its λ² to less than the tolerance (λ̄ = 1e-6: s0 ≈ 1e-7, known to
+   ~1e-9; the curvature and the mid-surface stretch keep their digits).  The reported curvature
+   and stretch are held to the same contract (:func:`lasmp.strip.result.flag_inaccurate`).
 
 :func:`newton` is hand-written: the Hessian is exact and 2 × 2 per point, so each step is
 Cramer's rule on sums the rule gives at once; ``scipy.optimize.root`` and ``fsolve`` solve
@@ -50,7 +51,7 @@ import numpy as np
 
 from lasmp.status import kept
 from lasmp.strip import flexure, quadrature
-from lasmp.strip.result import StripShapeResult
+from lasmp.strip.result import StripShapeResult, flag_inaccurate
 
 #: Newton iterations per stage before a point is given up (status −2); 3–10 suffice over the issue's box
 NEWTON_MAXITER = 40
@@ -87,8 +88,9 @@ class Rule:
 
     @classmethod
     def build(cls, prob, idx, breaks, n) -> Rule:
-        xi, w = quadrature.rule(breaks, n)
-        return cls(idx, breaks, xi, w, prob.fields(xi, idx[:, None]))
+        # the networks from 1 − ξ to a few ε of itself where a light enters the back face (quadrature.rule)
+        xi, w, eta = quadrature.rule(breaks, n, complement=True)
+        return cls(idx, breaks, xi, w, prob.fields(xi, idx[:, None], eta))
 
     def sums(self, e, k, rows=slice(None), noise=False) -> flexure.Sums:
         return flexure.sums(e, k, self.xi[rows], self.w[rows], self.nets[rows], noise=noise)
@@ -150,7 +152,10 @@ def newton(rule: Rule, e, k, rtol: float, maxiter: int) -> Iterates:
     iterate (the start's is far from it near a pole).  A step still shrinking is taken even
     below the bound: the bound may be far above the actual rounding, and the root is then found
     as closely as rounding allows.  Status −3 where a step is not finite, −2 at ``maxiter`` or
-    where s at a face falls within rounding of 0 (the step limit chasing a minimum at s ≤ 0).
+    where s at a face falls within rounding of 0 (the step limit chasing a minimum at s ≤ 0) — also
+    where the true λ² of a face is below the rounding of 1 + e − 2k, ε s0 (a very stiff, very thin
+    layer at a large stretch holds s0 ≈ λ̄² while the rest curls hard, e.g. μ2/μ1 = 1.3e22 in
+    6.5e-5 of the thickness from λ̄ ≈ 5e4 on: no double e, k represents it — an estimate, README).
     """
     m = rule.idx.size
     it = Iterates(np.array(e, dtype=float), np.array(k, dtype=float), np.full(m, -2), np.zeros(m, dtype=int),
@@ -305,19 +310,27 @@ class _Graded:
         self.neval[rows] += fine.neval
 
     def loose(self, rows, final: bool = False) -> np.ndarray:
-        """Those of ``rows`` whose error estimates exceed 10 rtol.
+        """Those of ``rows`` whose error estimates exceed 10 rtol: of e, k and of the curvature and stretch they give.
 
         What rounding leaves of k (2 × its estimate) is excused while halving panels (they do not
-        change it) and, at the end, where k is within 100 times of it (a flat or symmetric strip,
-        curvature zero within rounding); a curvature above that must meet the tolerance, rounding
-        included (α nearly uniform and saturated: it rests on α's last digits).
+        change it) and, at the end, where k is zero within its estimate, |k| ≤ error_k (a flat or
+        symmetric strip); a curvature measured as not zero must meet the tolerance, rounding
+        included (α nearly uniform and saturated: it rests on α's last digits) — the contract of
+        :func:`lasmp.strip.result.flag_inaccurate`, which :func:`solve` applies to the reported
+        curvature and stretch as well.
         """
         it, r = self.it, self.rtol
+        e, k, error_e, error_k = it.e[rows], it.k[rows], self.error_e[rows], self.error_k[rows]
         excused = 2 * self.noise_k[rows]
         if final:
-            excused = np.where(np.abs(it.k[rows]) > 100 * self.noise_k[rows], 0.0, excused)
-        return rows[(self.error_e[rows] > 10 * r * (1.0 + it.e[rows]))
-                    | (self.error_k[rows] > 10 * r * np.abs(it.k[rows]) + excused)]
+            excused = np.where(np.abs(k) > error_k, 0.0, excused)
+        # and the values reported (per unit H: both are scale-free relative to their values), as flag_inaccurate
+        # tests them: the curvature's estimate has e's error in it too (a default strip at T = 21363 s was 1.002e-9
+        # of its curvature, at rtol 1e-10, with its k within the tolerance), so the panels are halved for it as well
+        shape = flexure.shape(e, k, 1.0)
+        curvature_error, stretch_error = flexure.shape_errors(e, k, 1.0, error_e, np.maximum(error_k - excused, 0.0))
+        return rows[(error_e > 10 * r * (1.0 + e)) | (error_k > 10 * r * np.abs(k) + excused)
+                    | (curvature_error > 10 * r * np.abs(shape.curvature)) | (stretch_error > 10 * r * shape.stretch_mid)]
 
     def estimate_and_refine(self) -> None:
         """Stage 4, halving every panel of the points whose estimate exceeds the tolerance."""
@@ -368,6 +381,8 @@ def solve(prob, rtol: float, maxiter: int | None = None) -> StripShapeResult:
     H = prob.p["H"]
     shape = flexure.shape(e, k, H)
     curvature_error, stretch_error = flexure.shape_errors(e, k, H, err_e, err_k)
+    # −5 on the values reported, as the hollow bodies' (the stages' tests are on e and k)
+    flag_inaccurate(status, shape.curvature, curvature_error, shape.stretch_mid, stretch_error, rtol)
     # a value or estimate that is not finite is no result, whatever the stages said (the last guard: within the
     # vocabulary's ranges none is known, beyond STRETCH_RANGE one had been NaN with status 0)
     with np.errstate(invalid="ignore"):

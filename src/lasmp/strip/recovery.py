@@ -64,7 +64,7 @@ from lasmp.params.vocabulary import QUANTITIES, as_float_array, check_value, rec
 from lasmp.ratios import recovery_ratio  # of a stretch (original 1) or a curvature (original 0)
 from lasmp.status import kept
 from lasmp.strip.problem import GEOMETRY, Problem
-from lasmp.strip.result import StripShapeResult
+from lasmp.strip.result import StripShapeResult, flag_inaccurate
 
 #: the far-face sliver's panel ends: L (e^y − 1) at these values (:meth:`Cleavage.breakpoints`)
 FAR_OFFSETS = np.array([0.5, 1.0, 2.0, 3.5, 5.5, 8.5, 13.0, 19.0, 28.0, 40.0])
@@ -77,16 +77,17 @@ FAR_LIMIT = 800.0
 RECOVERY_LIGHT = ("T_recovery", "B", "sigma0_recovery", "I0_recovery")
 
 
-def flexure_depth(xi, lam_front, lam_back, k, face: int):
+def flexure_depth(xi, lam_front, lam_back, k, face: int, eta=None):
     """Depth per unit H of the plane ξ = X/H below the lit face of the flexure, along the normal [-].
 
     2ξ/(λ(0) + λ(ξ)) below the front, 2(1 − ξ)/(λ(ξ) + λ(1)) below the back, with
-    λ(ξ)² = λ(0)² − 2kξ (F1, k = κH): ∫ dξ/λ (module docstring).
+    λ(ξ)² = λ(0)² − 2kξ (F1, k = κH): ∫ dξ/λ (module docstring).  ``eta``: 1 − ξ to a few ε of
+    itself (:func:`lasmp.strip.quadrature.rule`; default 1 − ξ, ε/4 of it absolute only).
     """
     lam = np.sqrt(lam_front * lam_front - 2.0 * k * xi)
     if face == 0:
         return 2.0 * xi / (lam_front + lam)
-    return 2.0 * (1.0 - xi) / (lam + lam_back)
+    return 2.0 * (1.0 - xi if eta is None else eta) / (lam + lam_back)
 
 
 def plane_at_depth(d, lam_front, lam_back, k, face: int):
@@ -140,14 +141,15 @@ class Cleavage:
     def gather(self, idx) -> dict:
         return {n: v[idx] for n, v in self.p.items()}
 
-    def depth(self, xi, idx):
-        """Current depth [m] of the plane ξ below the lit face (nodes of the points ``idx``)."""
-        return self.p["H"][idx] * flexure_depth(xi, self.lam_front[idx], self.lam_back[idx], self.k[idx], self.face)
+    def depth(self, xi, idx, eta=None):
+        """Current depth [m] of the plane ξ below the lit face (nodes of the points ``idx``; ``eta``: 1 − ξ, :func:`flexure_depth`)."""
+        return self.p["H"][idx] * flexure_depth(xi, self.lam_front[idx], self.lam_back[idx], self.k[idx], self.face,
+                                                eta)
 
-    def left(self, xi, idx) -> np.ndarray:
+    def left(self, xi, idx, eta=None) -> np.ndarray:
         """exp(−B I T_rec) at ξ: the fraction of every network the frozen light leaves (1.22, 1.18b)."""
         q = self.gather(idx)
-        depth = self.depth(xi, idx)
+        depth = self.depth(xi, idx, eta)
         dose = light.intensity(self.source, self.attenuation, depth, 0.0, q, depth)
         dose *= q["B"] * q["T_recovery"]
         return photochem.cleaved_fraction_left(dose)
@@ -158,8 +160,13 @@ class Cleavage:
         Centre x0 = ln(B T_rec I0_rec) in units of 1/σ_rec of current depth, offsets
         :data:`lasmp.inflation.quadrature.CLEAVAGE_OFFSETS` (the fraction left is 0 to round-off
         on the light's side, tends to 1 like 1 − e^{x0 − x} beyond), mapped to ξ by
-        :func:`plane_at_depth`; none where the dose on the face is below ``rtol`` (the fraction
-        cleaved is then O(rtol) everywhere and smooth) or the light is not attenuated.
+        :func:`plane_at_depth`; none where the light is not attenuated.  A small dose on the face
+        has its panels too (x0 below 0 is taken as 0, as a programming layer's): the fraction it
+        cleaves is O(dose) of α, but not smooth on the rule of the temporary shape where the layer
+        is thin, and it may be all the recovered shape has — a flat temporary strip lit with a
+        dose of 1.4e-7 in a layer 1.5e-7 of the thickness curls to −1.8e-16 1/m, which with
+        no panels for a dose below ``rtol`` (as before) came out 0 with status 0 and an
+        estimate 33 times below that, and its stretch 2.8 times beyond its estimate.
 
         Where the layer lies beyond the far face (x0 > x_t, the thickness in x), all that is left
         sits in a sliver at that face: with y = x_t − x and L = e^{x0 − x_t} the fraction is
@@ -186,7 +193,7 @@ class Cleavage:
         x = np.concatenate([x, np.where(far, np.clip(total - y, 0.0, None), total)], axis=1)
         safe = np.where(rate > 0, rate, 1.0)[:, None]
         xi = np.clip(plane_at_depth(np.minimum(x, total) / safe, lf, lb, k, self.face), 0.0, 1.0)
-        none = ((rate <= 0) | (dose < rtol) | ~self.acts[idx])[:, None]
+        none = ((rate <= 0) | ~self.acts[idx])[:, None]
         return np.where(none, float(self.face), xi)
 
     def describe(self, i: int) -> str:
@@ -306,5 +313,8 @@ def recover(prob: Problem, temporary: StripShapeResult, rec: dict, face: int, rt
         out[name] = np.where(keep.reshape(prob.shape), out[name], out[name] + getattr(temporary, name))
     loose = ~keep.reshape(prob.shape) & (out["status"] == 0) & (np.asarray(temporary.status) == -5)
     out["status"] = np.where(loose, -5, out["status"])
+    # and the estimates with the temporary shape's against the tolerance (a nearly recovered strip's curvature is
+    # small beside the temporary one's error)
+    flag_inaccurate(out["status"], out["curvature"], out["error"], out["stretch_mid"], out["stretch_error"], rtol)
     return RecoveredShapeResult(**out, success=out["status"] == 0, scene=prob.scene, mode=prob.mode,
                                 temporary=temporary, programmed=prob.released_stretch.reshape(prob.shape))
