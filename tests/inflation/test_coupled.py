@@ -228,3 +228,22 @@ def test_no_points_give_an_empty_result(call):
     # (the time integrators' reshapes inferred a length from no points: TypeError, ValueError)
     out = call()
     assert np.shape(getattr(out, "x", out)) == (0,)
+
+
+@pytest.mark.parametrize("T1", [1e12, 1e14])
+def test_a_stage_after_a_saturating_one_keeps_its_digits(T1):
+    """The coupled light in its homogeneous limit (ε_B = 2 ε_UB, σ ≡ C0 ε_UB + A_matrix = 1 1/m) against the
+    plain programme's reference: stage 1 at Ri leaves f = 1/(1 + d1) free (d1 = 2e9, 2e11), stage 2 at 0.05 m bonds
+    it.  With f = f0 − α the displacement was 2.1× its estimate off (d1 = 2e9), and 2e-6 of itself (d1 = 2e11),
+    both with status 0 at rtol 1e-10; now f from the stage's kinetics (photochem.stage_free)."""
+    from lasmp.reference import cycle
+
+    p = dict(Ri=0.03, Ro=0.04, mu1=1e6, mu2=1e6, A=2e-5, power=20.0)
+    program = [(0.03, T1), (0.05, 10 * T1)]
+    res = temporary_radius_result("cylinder", rtol=1e-10, scene=COUPLED, eps_B=80.0, eps_UB=40.0, C0=0.01,
+                                  A_matrix=0.6, program=[{"Rbar_i": R, "T": T} for R, T in program], **p)
+    _, ref = cycle.program_temporary_radius("cylinder", stages=program, dps=30, sigma0=1.0,
+                                            guess=float(res.displacement), **p)
+    error = abs(float(res.displacement) - float(ref))
+    assert res.status == 0
+    assert error <= float(res.error) and error <= 1e-10 * float(ref)

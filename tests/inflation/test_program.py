@@ -183,3 +183,34 @@ def test_distinct_bodies_groups_points_equal_in_every_parameter_read():
     assert [a.tolist() for a in set_up_body("ball").distinct()] == [[0], [0]]
     empty = set_up_body("ball", params={"T": np.zeros(0)})
     assert [a.size for a in empty.distinct()] == [0, 0]
+
+
+@pytest.mark.parametrize("T1, T2, rtol", [(1e12, 1e13, 1e-10), (1e14, 1e15, 1e-10), (1e10, 1e11, 1e-6)])
+def test_a_stage_after_a_saturating_one_keeps_its_digits(T1, T2, rtol):
+    """Stage 1 at Ri with a dose of 2e7…2e11 leaves f = 1/(1 + d1) free; stage 2 at 0.05 m bonds nearly all of it,
+    and the stiff network 1 (stress-free at Ri) leaves the displacement to network 2 alone.  With f = 1 − α1 (ε
+    absolute, so ~ε d1 relative) the displacement came out 9.6e-9 of itself off at rtol 1e-10 (2.1× its estimate)
+    for d1 = 2e9, 2e-6 off for d1 = 2e11, 1.6× its estimate at rtol 1e-6 for d1 = 2e7, all with status 0; from the
+    stage's own kinetics f = f0/(1 + f0 d) (photochem.stage_free) within the estimate and near rounding."""
+    p = dict(Ri=0.03, Ro=0.04, mu1=1e6, mu2=1e6, sigma0=1.0, A=2e-5, power=20.0)
+    program = [(0.03, T1), (0.05, T2)]
+    res = temporary_radius_result("cylinder", rtol=rtol, program=[{"Rbar_i": R, "T": T} for R, T in program], **p)
+    _, disp = cycle.program_temporary_radius("cylinder", stages=program, dps=30, guess=float(res.displacement), **p)
+    error = abs(float(res.displacement) - float(disp))
+    assert res.status == 0
+    assert error <= float(res.error)
+    assert error <= 1e-12 * abs(float(disp))
+
+
+def test_stage_free_is_the_stage_kinetics_to_rounding():
+    """f = f0/(1 + f0 d) against mpmath, where f0 − α_j keeps only ε f0 absolute (d = 1e11: 8e-8 relative)."""
+    import mpmath
+
+    from lasmp.photochem import stage_extent, stage_free
+
+    mpmath.mp.dps = 40
+    for f0, d in [(1.0, 1e11), (0.3, 1e15), (1e-7, 1e3), (0.5, 0.0), (1.0, 1e-20)]:
+        exact = mpmath.mpf(f0) / (1 + mpmath.mpf(f0) * mpmath.mpf(d))
+        assert abs(float(stage_free(f0, d)) - exact) <= 4e-16 * exact
+        assert float(stage_extent(f0, d)) + float(stage_free(f0, d)) == pytest.approx(f0, rel=1e-15)
+    assert abs(float(1.0 - stage_extent(1.0, 1e11)) - 1 / (1 + mpmath.mpf(1e11))) > 1e-8 / (1 + 1e11)

@@ -60,7 +60,7 @@ from lasmp.inflation.material import to_material
 from lasmp.inflation.pressure import root_k
 from lasmp.inflation.second_network import ERROR_EXTRA_NODES
 from lasmp.light.coupled import cleavage_log_fluence_slope, coefficients, formation_log_fluence_slope
-from lasmp.photochem.formulas import stage_extent
+from lasmp.photochem.formulas import stage_extent, stage_free
 
 #: points per depth integration
 BATCH = 1024
@@ -115,9 +115,9 @@ class Rays:
         view = body.prob
         for (Rbk, A, _), y in zip(self.stages, Y):
             S = view.fx.source.intensity(root_k(k, _col(Rbk, Z) + Z), {"power": _col(view.p["power"][self.points], Z)})
-            a = stage_extent(free, _col(A, Z) * S * np.exp(y))
-            out.append(a)
-            free = free - a
+            dose = _col(A, Z) * S * np.exp(y)
+            out.append(stage_extent(free, dose))
+            free = stage_free(free, dose)  # (its own kinetics, not free − α: see stage_free)
         return out
 
     def survival(self, y, Z):

@@ -45,7 +45,7 @@ from lasmp.inflation.second_network import layer_centres
 from lasmp.params.checks import stage_mappings
 from lasmp.params.inflation import inflation_parameters
 from lasmp.params.vocabulary import QUANTITIES, as_float_array, check_value
-from lasmp.photochem.formulas import stage_extent
+from lasmp.photochem.formulas import stage_extent, stage_free
 
 #: what a stage may give (each defaults to the call's own parameter of that name)
 STAGE_KEYS = ("Rbar_i", "T")
@@ -177,17 +177,28 @@ class Body:
 
         ``own``: (R̄_j, R̄_j − R̄i_j) at Z if the caller has them.
         """
+        return self.stage(j, Z, points, free, own)[0]
+
+    def stage(self, j: int, Z, points, free=1.0, own=None):
+        """(α_j, f): what stage j forms from the free fraction ``free`` at Z, and what it leaves free.
+
+        f = f0/(1 + f0 d_j) from the stage's own kinetics (:func:`lasmp.photochem.stage_free`), not
+        f0 − α_j, which after a nearly saturating stage loses the later stages' α to ~ε f0/f.  A law
+        that reads no light (or the single stage) leaves f0 − α_j, exact there or never read.
+        """
         view = self.view(j)
         Rbi = view.p["Rbar_i"][points, None]
         Rbar, depth = radius_and_depth(self.k, Z, Rbi) if own is None else own
         if self.single:  # the scene's law, as the thesis's solver evaluates it
-            return view.alpha(Rbar, points[:, None], depth=depth)
+            a = view.alpha(Rbar, points[:, None], depth=depth)
+            return a, free - a
         q = view.gather(points[:, None])
         chem = view.fx.photochemistry
         if not chem.reads_light:  # saturated: everything bonds in stage 1; none: nothing ever does
-            return np.full(np.broadcast_shapes(np.shape(Z), np.shape(free)), chem.uniform if j == 0 else 0.0)
-        I = light.intensity(view.fx.source, view.fx.attenuation, Rbar, Rbi, q, depth)  # (2.22, 2.46)
-        return stage_extent(free, q["A"] * q["T"] * I)
+            a = np.full(np.broadcast_shapes(np.shape(Z), np.shape(free)), chem.uniform if j == 0 else 0.0)
+            return a, free - a
+        dose = q["A"] * q["T"] * light.intensity(view.fx.source, view.fx.attenuation, Rbar, Rbi, q, depth)  # (2.22, 2.46)
+        return stage_extent(free, dose), stage_free(free, dose)
 
     def alpha(self, j: int, Z, points, own=None):
         """α_j at material points Z: the stages before j take their share of the groups first.
@@ -195,11 +206,9 @@ class Body:
         ``own``: network j's (R̄_j, depth) at Z, if known.
         """
         free = 1.0
-        for m in range(j + 1):
-            a = self.stage_alpha(m, Z, points, free, own if m == j else None)
-            if m == j:
-                return a
-            free = free - a
+        for m in range(j):
+            free = self.stage(m, Z, points, free)[1]
+        return self.stage(j, Z, points, free, own)[0]
 
     def breakpoints(self, rtol: float, decays=None, extra=()) -> np.ndarray:
         """Panel ends in Z [m^k] (N, M): every stage's boundary layer and kernel grading, and ``extra``.

@@ -174,6 +174,7 @@ from lasmp.photochem.formulas import (  # noqa: E402
     kinetics_step,
     rate_constants,
     stage_extent,
+    stage_free,
 )
 from lasmp.photochem.closed_form import ClosedForm  # noqa: E402
 from lasmp.photochem.kinetics import Kinetics  # noqa: E402
@@ -182,4 +183,4 @@ from lasmp.photochem.saturated import Saturated  # noqa: E402
 
 __all__ = ["ClosedForm", "Kinetics", "LAWS", "NoPhotochemistry", "Phase", "Photochemistry", "REGIMES", "Saturated",
            "check_doses", "check_law_doses", "cleaved_fraction_left", "closed_form_extent", "default_schedule", "kinetics_extent", "kinetics_step",
-           "rate_constants", "stage_extent"]
+           "rate_constants", "stage_extent", "stage_free"]

@@ -132,6 +132,26 @@ def stage_extent(free, dose) -> np.ndarray:
     return free * fd / (1.0 + fd)
 
 
+def stage_free(free, dose) -> np.ndarray:
+    """The fraction of chromophores a formation stage leaves free: f = f0/(1 + f0 d) (1.22; see :func:`stage_extent`).
+
+    From the stage's own kinetics, to a few ε of itself — not f0 − α_j: where a stage nearly
+    saturates (f ≪ f0) the difference keeps f to ε f0 absolute only, and every later stage's α,
+    ∝ f², to ~2ε f0/f relative, which no error estimate knows of (a cylinder programmed at Ri with
+    a dose of 2e9, then at 0.05 m: the displacement 1e-8 of itself off, 2.1× its estimate, at rtol
+    1e-10 with status 0; tests/inflation/test_program.py).
+
+    Parameters
+    ----------
+    free : array_like
+        f0 ∈ [0, 1] when the stage starts.
+    dose : array_like
+        d = A I_j T_j ≥ 0 (dimensionless).
+    """
+    free = np.asarray(free, dtype=float)
+    return free / (1.0 + free * np.asarray(dose, dtype=float))
+
+
 def cleaved_fraction_left(dose) -> np.ndarray:
     """exp(−d): the fraction of every network that cleavage at dose d = B I t leaves (1.22, 1.18b).
 

@@ -143,7 +143,7 @@ class Stage:
             return alpha, free - alpha
         q = self.gather(idx)
         dose = q["A"] * q["T"] * self.intensity(xi, idx, q, eta)
-        return photochem.stage_extent(free, dose), free / (1.0 + free * dose)
+        return photochem.stage_extent(free, dose), photochem.stage_free(free, dose)
 
     def layers(self, idx):
         """The stage's boundary layers at the points ``idx``: attenuation rate per unit ξ, and centres.
