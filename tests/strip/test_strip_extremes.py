@@ -174,3 +174,35 @@ def test_a_network_beyond_the_doubles_stiffer_leaves_the_light_made_networks_alo
     res = temporary_shape_result(**dict(BASE, mu1=1e-300, mu2=1e300))
     assert res.status == 0 and res.curvature == 0.0 and 0.0 < float(res.error) < 1e-20
     assert abs(float(res.stretch_mid) - 1.5) <= float(res.stretch_error)
+
+
+#: programmes at the edges of the ranges that fail honestly (−2: a face's λ² lost to rounding; −3: a singular
+#: Hessian in the rounding bound), found by the strip audit's random sample; they printed RuntimeWarnings
+FAILING_PROGRAMMES = [
+    ({"stretch": 46288.42537517633, "H": 0.1999250259192687, "mu1": 6.117641374303482e+179,
+      "mu2": 2.8977930142053974e+197, "I0": 323533.5446381099, "T": 0.24785371842728993, "A": 5.033719110215346e+34,
+      "sigma0": 0.0009283604050771569},
+     [{"stretch": 1.216072112298423e-06, "T": 0.0006628951138274539, "face": "back", "I0": 85084315.71748914},
+      {"stretch": 447.86417833964543, "T": 11.485665945697127, "face": "back", "I0": 3956245.1890547983}]),
+    ({"stretch": 875656.1352424242, "H": 0.005005064081784077, "mu1": 2.5640976658953927e-61,
+      "mu2": 3.0679267292816897e-47, "I0": 101308.70408474679, "T": 0.2748054558991394, "A": 1.1847846010720849e+69,
+      "sigma0": 45099844183625.72},
+     [{"stretch": 3.5377990852139256e-06, "T": 0.326287965476956, "face": "back", "I0": 94984951.42248727},
+      {"stretch": 0.00862402178847241, "T": 0.001715152349584664, "face": "back", "I0": 20881044.286004923}]),
+    ({"stretch": 5616.327013190364, "H": 2.199904268142066e-09, "mu1": 60.90481495607872,
+      "mu2": 3.9685210904387807e+24, "I0": 8213072979.716668, "T": 1266843.3345335552, "A": 3.011999365370691e+18,
+      "sigma0": 13137882939500.844},
+     [{"stretch": 0.0025348977605857735, "T": 83779292.57760061, "face": "back", "I0": 687415315678.2668},
+      {"stretch": 0.6743390053631322, "T": 1016371247.2938377, "face": "back", "I0": 84423979.36971419}]),
+]
+
+
+@pytest.mark.parametrize("params, program", FAILING_PROGRAMMES)
+def test_an_honest_failure_is_quiet(params, program):
+    """Such a point is a status (−2 or −3) with NaN errors, and numpy warns of nothing: it printed 'invalid value in
+    sqrt' (the shape of a face past λ = 0) and 'divide by zero' (the rounding bound's singular determinant)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        res = temporary_shape_result(program=program, rtol=1e-6, **params)
+    assert int(res.status) in (-2, -3)
+    assert np.isnan(res.error) and np.isnan(res.stretch_error)

@@ -454,8 +454,9 @@ def rounding(S: Sums, e, k, xi, w, wx, nets: Networks, p, d, s, inv2, original, 
             m0, m1 = np.einsum("ij,ij->i", w, f)[:, None], np.einsum("ij,ij->i", wx, f)[:, None]
             if f is field:
                 m0, m1 = m0 * scale, m1 * scale
-            data_e = data_e + np.abs(h1 * m1 - h2 * m0) / det
-            data_k = data_k + np.abs(h0 * m1 - h1 * m0) / (2.0 * det)
+            with np.errstate(all="ignore"):  # (det = 0, a singular Hessian: inf, which the solver flags −3)
+                data_e = data_e + np.abs(h1 * m1 - h2 * m0) / det
+                data_k = data_k + np.abs(h0 * m1 - h1 * m0) / (2.0 * det)
     per_node += np.abs(shift) * (0.5 * np.abs(d) + np.abs(p))  # part 1
     wr = w * per_node
     with np.errstate(all="ignore"):

@@ -379,8 +379,9 @@ def solve(prob, rtol: float, maxiter: int | None = None) -> StripShapeResult:
         e[graded], k[graded], status[graded], nit[graded] = g.it.e, g.it.k, g.it.status, g.it.nit
         err_e[graded], err_k[graded], neval[graded] = g.error_e, g.error_k, g.neval
     H = prob.p["H"]
-    shape = flexure.shape(e, k, H)
-    curvature_error, stretch_error = flexure.shape_errors(e, k, H, err_e, err_k)
+    with np.errstate(invalid="ignore", divide="ignore"):  # (a face past λ = 0 of a failed point: NaN, flagged below)
+        shape = flexure.shape(e, k, H)
+        curvature_error, stretch_error = flexure.shape_errors(e, k, H, err_e, err_k)
     # −5 on the values reported, as the hollow bodies' (the stages' tests are on e and k)
     flag_inaccurate(status, shape.curvature, curvature_error, shape.stretch_mid, stretch_error, rtol)
     # a value or estimate that is not finite is no result, whatever the stages said (the last guard: within the
