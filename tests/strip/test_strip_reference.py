@@ -6,6 +6,7 @@ to 20 GB); now such a guess is refused, such a trial point is halved away, and t
 bounded by MAX_NEWTON_STEPS and MAX_EVALUATIONS.
 """
 
+import mpmath as mp
 import pytest
 
 from lasmp.strip import reference
@@ -117,3 +118,16 @@ def test_the_recovery_lights_depth_in_a_nearly_flat_temporary_shape(face, kh):
         exact = 2 * X / (lam0 + lam(X)) if face == "front" else 2 * (H - X) / (lam(X) + lam(H))
         depth = reference.curled_depth(X, lam0, kappa, H, face)
         assert abs(depth - exact) <= mp.mpf("1e-30") * exact
+
+
+def test_the_reference_programme_keeps_the_free_fraction_after_a_saturating_stage():
+    """After a first dose of 1e40, 1e-40 of the groups are free: f = 1/(1 + d1) from the stage's kinetics.  As
+    1 − α1 at 30 digits it was 0, and the second stage formed nothing (α2 = 0 against 1e-40)."""
+    with mp.workdps(30):
+        p = {"H": mp.mpf(1), "A": mp.mpf(1), "sigma0": mp.mpf(0)}
+        stages = [{"face": "front", "stretch": 1, "T": mp.mpf(10) ** 40, "I0": 1},
+                  {"face": "back", "stretch": 2, "T": mp.mpf(10) ** 45, "I0": 1}]
+        alpha = reference._program_alphas(mp.mpf("0.5"), stages, p)
+        f1 = 1 / (1 + mp.mpf(10) ** 40)
+        expected = f1**2 * mp.mpf(10) ** 45 / (1 + f1 * mp.mpf(10) ** 45)
+        assert abs(alpha[1] - expected) <= mp.mpf(10) ** -25 * expected

@@ -21,7 +21,8 @@ source of intensity I0):
 * one stage (:func:`temporary_shape`): α of (2.5), α = d/(1 + d), d = A I0 T e^{−σ0 X/λ̄};
 * a programme (:func:`programmed_shape`): stage j lit through the front (depth X/λ_j) or the
   back ((H − X)/λ_j) forms α_j = f0² d_j/(1 + f0 d_j) from the free fraction f0 = 1 − Σ_{m<j} α_m
-  (the solution of dα_j/dt = A I_j f², df/dt = −A I_j f², integrated here by hand);
+  (the solution of dα_j/dt = A I_j f², df/dt = −A I_j f², integrated here by hand), which it
+  leaves as f0/(1 + f0 d_j) (not 1 − Σ α, which at 30 digits is 0 after a dose of 1e40);
 * recovery (:func:`recovered_shape`): every α_j times e^{−B I_rec T_rec}, the light
   I_rec = I0_rec e^{−σ_rec D} at the depth D of the plane X below the lit face of the *temporary*
   flexure, measured along the radius: D = |r(0) − r(X)| (front) or |r(X) − r(H)| (back), the
@@ -62,9 +63,8 @@ def _program_alphas(X, stages, p):
     for st in stages:
         depth = (X if st["face"] == "front" else H - X) / st["stretch"]
         dose = p["A"] * st["T"] * st["I0"] * mp.exp(-p["sigma0"] * depth)
-        a = free**2 * dose / (1 + free * dose)
-        out.append(a)
-        free -= a
+        out.append(free**2 * dose / (1 + free * dose))
+        free = free / (1 + free * dose)  # (the kinetics' f, not free − α: no digits lost after a saturating stage)
     return out
 
 
