@@ -111,6 +111,33 @@ def test_a_cleavage_layer_past_the_formation_cut_off_is_integrated_to_its_own_cu
     assert error <= 1e-6 * float(disp) and error <= float(res.error)
 
 
+@pytest.mark.parametrize("geometry, program, T_recovery, before", [
+    ("ball", None, 1.37e10, "8.5e-6 of itself off, 20x its estimate"),
+    ("cylinder", [{"Rbar_i": 0.06, "T": 100.0}, {"Rbar_i": 0.21, "T": 600.0}, {"Rbar_i": 0.12, "T": 300.0}], 4.57e9,
+     "1.5e-5 of itself off, 4.5x its estimate"),
+])
+def test_the_cleavage_reach_is_measured_in_each_network_s_own_depth(geometry, program, T_recovery, before):
+    """A temporary shape far inside the one the network formed in (R̄i = 6 Ri; ri_T = 0.12 m against the ball's
+    R̄i = 0.18 m, μ2/μ1 = 100), a thick wall and a cleaving dose e^17–e^20 at the lit surface: what α is left lies
+    beyond the cleavage front, where its tail falls as the formation dose, e^{−σ0 s_j} in the network's own depth.
+    The L = ln(100/rtol) past the centre measured in the temporary shape's depth is only (ri_T/R̄i)^{k−1} L of that
+    depth (RecoveryLight.reach).  With the panels stopping there the recovered displacement was ``before``, status 0
+    (against rtol-1e-12 solves and this reference).  The reference's ΔP is taken at the fast solver's temporary
+    radius, so only the recovery solve's own estimate (its error less the temporary radius's) brackets the root;
+    the signs are the same at dps 30 and 40."""
+    p = dict(Ri=0.03, Ro=0.12, Rbar_i=0.18, mu1=1e6, mu2=1e8, sigma0=5000.0, A=2e-5, T=600.0,
+             power=1000.0 if geometry == "cylinder" else 20.0)
+    kw = {"T_recovery": T_recovery, "B": 2e-5, "sigma0_recovery": 5000.0, "power_recovery": p["power"]}
+    res = recovered_radius_result(geometry, rtol=1e-6, program=program, **kw, **p)
+    assert res.status == 0
+    own = float(res.error - res.temporary.error)
+    assert 0 < own <= 1e-6 * float(res.displacement)
+    stages = None if program is None else [(s["Rbar_i"], s["T"]) for s in program]
+    signs = [cycle.recovered_pressure_difference(geometry, float(res.x) + e, temporary_radius=float(res.temporary.x),
+                                                 stages=stages, dps=30, **kw, **p) for e in (-own, own)]
+    assert signs[0] < 0 < signs[1]
+
+
 @functools.lru_cache(maxsize=None)
 def current_light_case(geometry, T_recovery, mu2):
     p = point(geometry, mu2=mu2)

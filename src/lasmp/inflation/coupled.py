@@ -321,7 +321,9 @@ def recover_in_current_light(body, temporary_result, rec, rtol, maxiter=None, n=
     uT = riT / body.prob.p["Ri"] - 1.0
     # the cleavage bands on the programming's panels, which end where the slower of σ(0), σ(1) has
     # left α at the dose bound (graded at the σ_u rate alone they cut off the network beyond)
-    breaks = band_breakpoints(body, rec, uT, rtol, extra_decays=_recovery_rates(rec), base=breakpoints(body, rtol))
+    formation = list(body.prob.fx.attenuation.rates(body.prob.p)) if _couples(body.prob) else None
+    breaks = band_breakpoints(body, rec, uT, rtol, extra_decays=_recovery_rates(rec), base=breakpoints(body, rtol),
+                              formation=formation)
     if _couples(body.prob):
         field = tabulated(tables(body, breaks, rules, rtol if time_rtol is None else time_rtol))
     else:

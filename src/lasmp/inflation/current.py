@@ -244,18 +244,19 @@ def tabulated(table):
     return lambda j: (lambda n, Z, points, own=None: table[n][j][points, : Z.shape[1]])  # (fancy index: a copy)
 
 
-def band_breakpoints(body, rec, temporary_u, rtol, extra_decays=None, base=None):
+def band_breakpoints(body, rec, temporary_u, rtol, extra_decays=None, base=None, formation=None):
     """The body's panels plus the cleavage layers of the temporary and of the original configuration.
 
     ``base``: the body's panels if not its own (the coupled extinction's, graded at both extreme
     rates of σ(α)); the integral ends where they end or, if deeper, where the cleavage layers' cut-offs
-    are (:meth:`lasmp.inflation.recovery.RecoveryLight.reach`).
+    are (:meth:`lasmp.inflation.recovery.RecoveryLight.reach`, in every network's own depth at the rates
+    ``formation``, default the scene's).
     """
     p = body.prob.p
     breaks = body.breakpoints(rtol) if base is None else base
     riT = p["Ri"] * (1 + temporary_u)
     layers = [(inner, decay) for decay in extra_decays or [None] for inner in (riT, p["Ri"].copy())]
-    reach = np.max([rec.reach(inner, rtol, decay) for inner, decay in layers], axis=0)
+    reach = np.max([rec.reach(body, inner, rtol, decay, formation) for inner, decay in layers], axis=0)
     breaks = quadrature.extend_breakpoints(breaks, reach, p["W"])
     end = breaks[:, -1]
     for inner, decay in layers:

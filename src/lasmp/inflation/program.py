@@ -264,6 +264,34 @@ class Body:
                 out.append(np.where(decay > 0, decay * to_depth(k, Z, Rbi), 0.0))
         return out
 
+    def reach_past(self, Z, rtol: float, decays=None):
+        """Z [m^k] down to which every stage's panels must go for a layer centred at the material point ``Z`` (N,).
+
+        The tail bound of :func:`lasmp.inflation.quadrature.layer_cutoff` for network j needs its cut-off
+        L = ``layer_cutoff(rtol)`` beyond the farthest point where a dose acting on α_j is still above 1,
+        *in network j's own depth at its own rate* σ_j: its formation dose d_j ∝ e^{−σ_j s_j} is what makes
+        the tail beyond small, ∫_end d_j ≤ e^{−L} d_j(Z), against ∫ α_j ≥ d_j(Z) ∫ e^{−t − c e^{−t}} dt over the
+        L that follow.  So the centre Z (another light's, lit in another configuration: the cleaving light's,
+        :meth:`lasmp.inflation.recovery.RecoveryLight.reach`) is taken to stage j's depth
+        s_j = (R̄i_j^k + Z)^(1/k) − R̄i_j, L/σ_j added, and brought back to Z; the farthest over the stages (and
+        over ``decays``, default each stage's scene rate), at most the wall's W.  0 where Z = 0, and from a
+        stage whose rate is 0 (no layer: its panels go to the wall).
+        """
+        k, W = self.k, self.prob.p["W"]
+        Z = np.asarray(Z, dtype=float)
+        L = quadrature.layer_cutoff(rtol)
+        out = np.zeros_like(W)
+        for j in range(len(self.stages)):
+            view = self.view(j)
+            Rbi = view.p["Rbar_i"]
+            for decay in decays or [view.fx.attenuation.decay_rate(view.p)]:
+                decay = np.broadcast_to(np.asarray(decay, dtype=float), W.shape)
+                safe = np.where(decay > 0, decay, 1.0)
+                with np.errstate(over="ignore"):
+                    Zj = to_material(k, to_depth(k, Z, Rbi) + L / safe, Rbi)
+                out = np.maximum(out, np.where((decay > 0) & (Z > 0), Zj, 0.0))
+        return np.minimum(out, W)
+
     def networks(self, rtol: float, breaks, alpha, n: int | None = None, cleaved: bool = False):
         """The second-network integrator: one :class:`MaterialGaussLegendre` per network (``alpha(j)``: its field).
 

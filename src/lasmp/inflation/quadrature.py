@@ -103,7 +103,8 @@ def layer_cutoff(rtol: float) -> float:
     1 for its cleavage and for a recovery's).  Beyond the farthest centre x0 each d_m ≤ e^{x0 − x} (all
     processes lit in one configuration; the stages of a programme are lit in their own, whose depths
     differ: x0 is then the farthest of the earlier stages' centres *seen in this stage's depth*, the
-    ``reach`` of :func:`depth_breakpoints`), so over [x0, x0 + L] with c = Σ w_m the tail is at most c e^{−L}/(e^{−c e^{−L}} − e^{−c}) of
+    ``reach`` of :func:`depth_breakpoints`; a recovery's cleaving light, lit in the temporary shape, likewise:
+    its centre seen in each network's depth, :meth:`lasmp.inflation.program.Body.reach_past`), so over [x0, x0 + L] with c = Σ w_m the tail is at most c e^{−L}/(e^{−c e^{−L}} − e^{−c}) of
     the integral: 3.17 e^{−L} for the kinetics with cleavage (c = 3), measured up to 1.71 e^{−L} over
     3000 random schedules (scipy.integrate.quad); for a programme's stage j ≥ 1 (c = 2j + 1) about
     (2j + 1) e^{−L}, measured up to 1.76 and 1.98 e^{−L} for j = 1, 2; for a recovered (2.5) network

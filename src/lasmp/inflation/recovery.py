@@ -228,8 +228,8 @@ class RecoveryLight:
         s = quadrature.layer_breakpoints(x0, decay, depth_end, quadrature.CLEAVAGE_OFFSETS)
         return to_material(self.k, s, inner[:, None])
 
-    def reach(self, inner, rtol, decay=None):
-        """Z [m^k] down to which the panels must go for the cleavage layer below ``inner`` (N,): its cut-off.
+    def reach(self, body, inner, rtol, decay=None, formation=None):
+        """Z [m^k] down to which the panels of ``body`` must go for the cleavage layer below ``inner`` (N,).
 
         The programming's panels stop at the formation layers' cut-off, where what α has left
         beyond is a bounded fraction of what it has before (:func:`lasmp.inflation.quadrature.layer_cutoff`).
@@ -237,16 +237,39 @@ class RecoveryLight:
         α: where its layer lies near or past the formation's cut-off, the α before the cut-off is
         cleaved and the tail is most of what is left, with no bound — at Ro = 2 Ri (thick wall),
         μ2/μ1 = 1e3 and rtol 1e-6 the recovered displacement came out 1.9e-10 m against the true
-        3.5e-9 m, with status 0 and an estimate of 2.9e-11 m.  Past x0 + L (L of ``layer_cutoff``)
-        the light leaves the fraction exp(−e^{−L}) ≥ 1 − rtol/100 of α, so from there on cleaved and
-        uncleaved α are alike and the tail is again a bounded fraction of the integral: the panels
-        must go at least that deep (:func:`lasmp.inflation.quadrature.extend_breakpoints`).  0 where
-        there is no layer.
+        3.5e-9 m, with status 0 and an estimate of 2.9e-11 m.
+
+        Where the tail really ends, in the material coordinate Z (:mod:`lasmp.inflation.material`).
+        The recovered network is α_j(Z) e^{−D(Z)}, D = B T_rec I the cleaving dose, lit in the
+        configuration of inner radius ``inner`` (the temporary one, or one the current light passes);
+        it is at most 1 beyond the centre Z0 = (a + x0/σ_R)^k − a^k (a = ``inner``, σ_R the recovery
+        light's rate) — a set of material points, the same in every configuration.  Beyond Z0, with
+        every formation dose also ≤ 1 (the body's own cut-off takes care of those),
+        α_j e^{−D} ≥ d_j e^{−c} while α_j e^{−D} ≤ d_j, and the formation dose d_j ∝ e^{−σ_j s_j}
+        decays in network j's *own* depth s_j = (R̄i_j^k + Z)^(1/k) − R̄i_j at its rate σ_j.  The tail past
+        an end Z_e is then at most d_j(Z0) e^{−σ_j (s_j(Z_e) − s_j(Z0))} against an integral before it of
+        order d_j(Z0) e^{−c}: bounded by e^{−L} only where Z_e lies L/σ_j past Z0 in network j's depth
+        (:meth:`lasmp.inflation.program.Body.reach_past`).  The length measured in the lit configuration,
+        L/σ_R past x0, is the span σ_j ds_j = (σ_j/σ_R) (r/R̄_j)^{k−1} σ_R ds of network j's: shorter than L
+        where the lit configuration is less expanded than the forming one (r < R̄_j, a temporary shape
+        of low fixity: R̄i ≫ ri) or σ_R > σ_j.  So the tail left was e^{−κL} of the integral, κ that
+        ratio: for a ball Ri = 0.03, Ro = 0.12, R̄i = 0.18 m, μ2/μ1 = 100 (ri_T = 0.123 m, κ ≈ 0.47),
+        a surface cleaving dose e^{17.2} and rtol 1e-6 the recovered displacement was 8.5e-6 of itself
+        off (mpmath, :mod:`lasmp.reference.cycle`), 20× its estimate, with status 0.
+
+        The panels therefore go to the farther of the two: L past Z0 in every network's own depth at
+        its rate (``formation``: those rates, default the scene's; :meth:`Body.reach_past`), and L past
+        x0 in the lit configuration's depth at σ_R (there the light leaves the fraction
+        exp(−e^{−L}) ≥ 1 − rtol/100 of α: cleaved and uncleaved α are alike beyond it), extended by
+        :func:`lasmp.inflation.quadrature.extend_breakpoints`.  0 where there is no layer.
         """
         x0, decay = self._layer(inner, rtol, decay)
         layered = decay > 0
         depth = np.where(layered, (x0 + quadrature.layer_cutoff(rtol)) / np.where(layered, decay, 1.0), 0.0)
-        return to_material(self.k, depth, inner)  # (depth 0: Z = 0)
+        own = to_material(self.k, depth, inner)  # (depth 0: Z = 0)
+        centre = to_material(self.k, np.where(layered, x0 / np.where(layered, decay, 1.0), 0.0), inner)
+        formed = body.reach_past(np.where(layered, centre, 0.0), rtol, formation)
+        return np.where(layered, np.maximum(own, formed), 0.0)
 
 
 def temporary_inner(temporary: TemporaryRadiusResult, Ri):
@@ -278,7 +301,7 @@ def recover_in_temporary_light(body, temporary, rec: RecoveryLight, rtol, maxite
     """ri after recovery with the light field of the temporary configuration (closed-form α_j)."""
     n = quadrature.recovery_nodes(rtol) if n is None else n
     riT, _ = temporary_inner(temporary, body.prob.p["Ri"])
-    breaks0 = quadrature.extend_breakpoints(body.breakpoints(rtol), rec.reach(riT, rtol), body.prob.p["W"])
+    breaks0 = quadrature.extend_breakpoints(body.breakpoints(rtol), rec.reach(body, riT, rtol), body.prob.p["W"])
     end = breaks0[:, -1]
     breaks = quadrature.add_breakpoints(breaks0, rec.breakpoints(riT, end, rtol), end)
 
