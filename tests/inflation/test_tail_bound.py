@@ -137,6 +137,49 @@ def test_a_recovered_network_stays_within_its_constant():
     assert worst > 1.5
 
 
+def test_a_network_cleaved_in_another_configuration_stays_within_its_constant():
+    """α (2.5) formed at R̄i, cleaved in a temporary shape ri_T ∈ [Ri, R̄i] at a rate σ_R of its own: the tail past the
+    recovery's panels (Body.breakpoints continued to RecoveryLight.reach), in the network's own depth, within the
+    recovered (2.5) network's constant (c = 2).  The tail falls as the formation dose, so the cut-off must lie
+    ln(100/rtol) past the cleavage centre in the network's depth at σ0 (Body.reach_past); measured in the temporary
+    shape's depth at σ_R alone, 33 of these 60 profiles exceeded the constant, by up to 1.5e5×."""
+    from lasmp.inflation.quadrature import extend_breakpoints
+    from lasmp.inflation.recovery import RecoveryLight
+    from lasmp.scene import resolve
+
+    rng = np.random.default_rng(11)
+    worst = 0.0
+    for _ in range(60):
+        geometry = str(rng.choice(["cylinder", "ball"]))
+        k, Ri, sigma0 = (2 if geometry == "cylinder" else 3), 0.03, 10 ** rng.uniform(3, 5)
+        Rbi = Ri * (1 + 10 ** rng.uniform(-2, 0.8))
+        riT = Ri + rng.uniform(0, 1) * (Rbi - Ri)
+        power = 1000.0 if k == 2 else 20.0
+
+        def intensity(a):
+            return power / ((2 * np.pi if k == 2 else 4 * np.pi) * a ** (k - 1))
+
+        dose, cleaving = 10 ** rng.uniform(-4, 8), 10 ** rng.uniform(0, 40)  # A T I(R̄i), B T_rec I(ri_T)
+        p = {"Ri": Ri, "Ro": 0.3, "Rbar_i": Rbi, "sigma0": sigma0, "power": power, "A": 2e-5,
+             "T": dose / (2e-5 * intensity(Rbi)), "T_recovery": cleaving / (2e-5 * intensity(riT)),
+             "sigma0_recovery": sigma0 * 10 ** rng.uniform(-0.5, 0.5), "power_recovery": power}
+        body = set_up_body(geometry, params=p)
+        rec = RecoveryLight.of(body, geometry, resolve("general", None), 2e-5)
+        inner, here = np.array([riT]), np.array([0])
+        end = extend_breakpoints(body.breakpoints(RTOL), rec.reach(body, inner, RTOL), body.prob.p["W"])[0, -1]
+        assert end < body.prob.p["W"][0]  # (the cut-off comes first: the tail is there)
+        left = rec.left_after(inner)
+
+        def alpha(x):
+            Z = to_material(k, x / sigma0, Rbi)[None, :]
+            return body.alpha(0, Z, here)[0] * left(Z, here)[0]
+
+        ratio = tail_ratio(alpha, 0.0, end=sigma0 * to_depth(k, np.array([end]), Rbi)[0])
+        worst = max(worst, ratio / tail_constant(2.0))
+        assert ratio <= tail_constant(2.0), (geometry, Rbi, riT, p["sigma0_recovery"], dose, cleaving)
+    assert worst > 0.05  # (not vacuous: 0.51 of it reached)
+
+
 def test_a_law_without_a_tail_weight_is_named():
     from lasmp.photochem import tail_weight
 
