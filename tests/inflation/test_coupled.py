@@ -247,3 +247,22 @@ def test_a_stage_after_a_saturating_one_keeps_its_digits(T1):
     error = abs(float(res.displacement) - float(ref))
     assert res.status == 0
     assert error <= float(res.error) and error <= 1e-10 * float(ref)
+
+
+@pytest.mark.parametrize("geometry, p, T_recovery", [
+    ("cylinder", dict(Ri=0.03, Ro=0.045, Rbar_i=0.09, mu1=1e6, mu2=1e9, power=1000.0), 1.45e10),
+    ("ball", dict(Ri=0.03, Ro=0.12, Rbar_i=0.18, mu1=1e6, mu2=1e8, power=20.0), 1.37e10),
+])
+def test_recovery_in_the_temporary_light_follows_the_cleavage_layer(geometry, p, T_recovery):
+    """The coupled light's recovery in its homogeneous limit (σ ≡ 5000 1/m) against the plain model's reference: a
+    long recovery cleaves near or past the programming's cut-off, and what α is left lies beyond.  Its panels
+    stopped at that cut-off (the plain path's were extended to the cleavage layer's reach, RecoveryLight.reach): the
+    thick cylinder's displacement came out 15 % low, the ball's 8.5e-6 of itself, both with status 0."""
+    from lasmp.reference import cycle
+
+    kw = {"T_recovery": T_recovery, "B": 2e-5, "power_recovery": p["power"], "A": 2e-5, "T": 600.0}
+    res = recovered_radius_result(geometry, rtol=1e-6, scene=COUPLED, **HOMOGENEOUS, **kw, **p)
+    _, _, ref = cycle.recovered_radius(geometry, dps=30, sigma0=5000.0, sigma0_recovery=5000.0, **kw, **p)
+    error = abs(float(res.displacement) - float(ref))
+    assert res.status == 0
+    assert error <= float(res.error) and error <= 1e-6 * float(ref)

@@ -268,7 +268,12 @@ def recover_in_temporary_light(body, temporary_result, rec, rtol, maxiter=None, 
     from lasmp.inflation.recovery import temporary_inner
 
     riT, _ = temporary_inner(temporary_result, body.prob.p["Ri"])
-    breaks0 = breakpoints(body, rtol)
+    # the programming's panels, extended to the cleavage layers' reach (RecoveryLight.reach: what α the
+    # light leaves lies beyond its front, where the programming's cut-off may already have stopped; at
+    # Ro = 1.5 Ri, μ2/μ1 = 1e3 in the homogeneous limit the displacement was 15 % low with status 0)
+    formation = list(body.prob.fx.attenuation.rates(body.prob.p)) if _couples(body.prob) else None
+    reach = np.max([rec.reach(body, riT, rtol, rate, formation) for rate in _recovery_rates(rec)], axis=0)
+    breaks0 = quadrature.extend_breakpoints(breakpoints(body, rtol), reach, body.prob.p["W"])
     end = breaks0[:, -1]
     breaks = breaks0
     for rate in _recovery_rates(rec):
