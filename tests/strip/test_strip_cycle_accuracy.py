@@ -112,3 +112,27 @@ def test_a_small_cleaving_dose_in_a_thin_layer_is_resolved():
     assert fast.status in (0, -5)
     assert err <= float(fast.error) and err <= 1e-3 * abs(float(curvature))
     assert abs(float(fast.stretch_mid) - float(stretch_mid)) <= float(fast.stretch_error)
+
+
+@pytest.mark.parametrize("T_recovery", [3.16227766e4, 5.62341325e4])
+def test_a_nearly_recovered_strip_is_judged_on_the_cycle_s_curvature(T_recovery):
+    """The default strip recovered for 3.2e4 and 5.6e4 s: κ_rec = −9.6e-6 and −2.7e-11 1/m beside κ_T = 105 1/m.  Its
+    estimate carries the temporary shape's 3.6e-12 1/m in full, which on the recovered curvature's own size was −5
+    (8 of the default study's 82 points); against the reference (30 digits) it is right to far below that, so the
+    tolerance is measured on the cycle's curvature max(|κ_rec|, |κ_T|) (flag_inaccurate's ``scale``), as the hollow
+    bodies' on ri."""
+    mech = {k: BASE[k] for k in ("H", "sigma0", "A", "mu1", "mu2")}
+    fast = recovered_shape_result(**BASE, T_recovery=T_recovery, face="front", rtol=1e-10)
+    stages = stages_of(BASE, None)
+    temporary = reference.programmed_shape(stages=stages, guess=(float(fast.temporary.stretch_front),
+                                                                 float(fast.temporary.angle_per_length)),
+                                           dps=30, **mech)
+    curvature, stretch_mid, _, _ = reference.recovered_shape(
+        stages=stages, temporary=temporary[2:], guess=(float(fast.stretch_front), float(fast.angle_per_length)),
+        dps=30, T_recovery=T_recovery, B=BASE["A"], I0_recovery=BASE["I0"], sigma0_recovery=BASE["sigma0"],
+        face="front", **mech)
+    err = abs(float(fast.curvature) - float(curvature))
+    assert fast.status == 0
+    assert float(fast.error) > 10 * 1e-10 * abs(float(fast.curvature))  # (its own size would have been −5)
+    assert err <= 1e-10 * abs(float(curvature)) and err <= float(fast.error)
+    assert abs(float(fast.stretch_mid) - float(stretch_mid)) <= float(fast.stretch_error)

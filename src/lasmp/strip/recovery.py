@@ -313,8 +313,9 @@ def recover(prob: Problem, temporary: StripShapeResult, rec: dict, face: int, rt
         out[name] = np.where(keep.reshape(prob.shape), out[name], out[name] + getattr(temporary, name))
     loose = ~keep.reshape(prob.shape) & (out["status"] == 0) & (np.asarray(temporary.status) == -5)
     out["status"] = np.where(loose, -5, out["status"])
-    # and the estimates with the temporary shape's against the tolerance (a nearly recovered strip's curvature is
-    # small beside the temporary one's error)
-    flag_inaccurate(out["status"], out["curvature"], out["error"], out["stretch_mid"], out["stretch_error"], rtol)
+    # and the estimates with the temporary shape's against the tolerance, on the scale of the cycle's curvature
+    # (the temporary one's, as the hollow bodies' ri: see flag_inaccurate)
+    flag_inaccurate(out["status"], out["curvature"], out["error"], out["stretch_mid"], out["stretch_error"], rtol,
+                    scale=np.asarray(temporary.curvature))
     return RecoveredShapeResult(**out, success=out["status"] == 0, scene=prob.scene, mode=prob.mode,
                                 temporary=temporary, programmed=prob.released_stretch.reshape(prob.shape))

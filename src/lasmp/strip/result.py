@@ -22,7 +22,7 @@ STATUS: dict[int, str] = {0: "converged (closed form where the networks are unif
                           -5: "converged, but the error estimate exceeds the tolerance"}
 
 
-def flag_inaccurate(status, curvature, error, stretch, stretch_error, rtol: float) -> None:
+def flag_inaccurate(status, curvature, error, stretch, stretch_error, rtol: float, scale=0.0) -> None:
     """Status −5 (in place) where a converged point's estimate exceeds 10 rtol of its curvature or stretch.
 
     As the hollow bodies' (:func:`lasmp.inflation.result.flag_inaccurate`, 10 rtol ri), on the two
@@ -33,10 +33,19 @@ def flag_inaccurate(status, curvature, error, stretch, stretch_error, rtol: floa
     tolerance like any value: before, one within 100 times the rounding bound passed as flat, and
     status 0 came with a curvature 0.26 % off at rtol 1e-8 (μ2/μ1 = 3e28) and 7.7e-4 off at
     rtol 1e-10 (a flat strip curled by a cleaving dose of 1e-7), their estimates honest.
+
+    ``scale`` [1/m]: a curvature the tolerance is also measured on, 10 rtol max(|curvature|, scale).  A
+    recovered shape passes the temporary one's |κ_T|, as the hollow bodies judge a recovered ri on ri,
+    not on ri − Ri: its estimate carries the temporary shape's in full (a bound with sensitivity 1),
+    far above what a nearly recovered curvature inherits — the default strip recovered for 5.6e4 s has
+    κ = −2.70251e-11 1/m with an estimate of 3.6e-12 from κ_T = 105 1/m, and its solves at rtol 1e-10
+    and 1e-13 agree to 1.3e-25 1/m; judged on its own size it was −5, as were 8 of the default study's
+    82 points.  A flat temporary strip (κ_T ≈ 0) leaves the recovered curvature its own scale.
     """
     with np.errstate(invalid="ignore"):
+        size = np.maximum(np.abs(curvature), np.abs(scale))
         loose = (stretch_error > INACCURATE_FACTOR * rtol * stretch) | (
-            (error > INACCURATE_FACTOR * rtol * np.abs(curvature)) & (np.abs(curvature) > error))
+            (error > INACCURATE_FACTOR * rtol * size) & (np.abs(curvature) > error))
     status[(status == 0) & loose] = -5
 
 
