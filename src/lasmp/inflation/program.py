@@ -172,15 +172,9 @@ class Body:
             views[j] = replace(self.prob, p={**self.prob.p, **self.stages[j]})
         return views[j]
 
-    def stage_alpha(self, j: int, Z, points, free=1.0, own=None):
-        """α_j at material points Z (rows ``points``) formed by stage j from the free fraction ``free``.
-
-        ``own``: (R̄_j, R̄_j − R̄i_j) at Z if the caller has them.
-        """
-        return self.stage(j, Z, points, free, own)[0]
-
     def stage(self, j: int, Z, points, free=1.0, own=None):
-        """(α_j, f): what stage j forms from the free fraction ``free`` at Z, and what it leaves free.
+        """(α_j, f): what stage j forms from the free fraction ``free`` at material points Z (rows ``points``),
+        and what it leaves free (``own``: (R̄_j, R̄_j − R̄i_j) at Z if the caller has them).
 
         f = f0/(1 + f0 d_j) from the stage's own kinetics (:func:`lasmp.photochem.stage_free`), not
         f0 − α_j, which after a nearly saturating stage loses the later stages' α to ~ε f0/f.  A law
