@@ -258,6 +258,12 @@ def networks(body, rtol, n=None, time_rtol=None):
     return body.networks(rtol, breaks, tabulated(table), n)
 
 
+def _formation_rates(body):
+    """The extreme rates of σ(α) the body's networks formed under (coupled extinction), else None (the scene's rate):
+    the depths in which a cleavage layer's reach is measured (:meth:`lasmp.inflation.recovery.RecoveryLight.reach`)."""
+    return list(body.prob.fx.attenuation.rates(body.prob.p)) if _couples(body.prob) else None
+
+
 def _recovery_rates(rec):
     sigma_u, a = coefficients(rec.p)
     return [np.minimum(sigma_u, sigma_u + a), np.maximum(sigma_u, sigma_u + a)]
@@ -271,7 +277,7 @@ def recover_in_temporary_light(body, temporary_result, rec, rtol, maxiter=None, 
     # the programming's panels, extended to the cleavage layers' reach (RecoveryLight.reach: what α the
     # light leaves lies beyond its front, where the programming's cut-off may already have stopped; at
     # Ro = 1.5 Ri, μ2/μ1 = 1e3 in the homogeneous limit the displacement was 15 % low with status 0)
-    formation = list(body.prob.fx.attenuation.rates(body.prob.p)) if _couples(body.prob) else None
+    formation = _formation_rates(body)
     reach = np.max([rec.reach(body, riT, rtol, rate, formation) for rate in _recovery_rates(rec)], axis=0)
     breaks0 = quadrature.extend_breakpoints(breakpoints(body, rtol), reach, body.prob.p["W"])
     end = breaks0[:, -1]
@@ -326,7 +332,7 @@ def recover_in_current_light(body, temporary_result, rec, rtol, maxiter=None, n=
     uT = riT / body.prob.p["Ri"] - 1.0
     # the cleavage bands on the programming's panels, which end where the slower of σ(0), σ(1) has
     # left α at the dose bound (graded at the σ_u rate alone they cut off the network beyond)
-    formation = list(body.prob.fx.attenuation.rates(body.prob.p)) if _couples(body.prob) else None
+    formation = _formation_rates(body)
     breaks = band_breakpoints(body, rec, uT, rtol, extra_decays=_recovery_rates(rec), base=breakpoints(body, rtol),
                               formation=formation)
     if _couples(body.prob):
