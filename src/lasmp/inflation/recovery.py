@@ -265,9 +265,10 @@ class RecoveryLight:
         """
         x0, decay = self._layer(inner, rtol, decay)
         layered = decay > 0
-        depth = np.where(layered, (x0 + quadrature.layer_cutoff(rtol)) / np.where(layered, decay, 1.0), 0.0)
+        safe = np.where(layered, decay, 1.0)
+        depth = np.where(layered, (x0 + quadrature.layer_cutoff(rtol)) / safe, 0.0)
         own = to_material(self.k, depth, inner)  # (depth 0: Z = 0)
-        centre = to_material(self.k, np.where(layered, x0 / np.where(layered, decay, 1.0), 0.0), inner)
+        centre = to_material(self.k, np.where(layered, x0 / safe, 0.0), inner)
         formed = body.reach_past(np.where(layered, centre, 0.0), rtol, formation)
         return np.where(layered, np.maximum(own, formed), 0.0)
 
