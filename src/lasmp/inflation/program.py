@@ -252,7 +252,7 @@ class Body:
         for m in range(j):
             inner = self.view(m).p["Rbar_i"]
             for x0 in layer_centres(self.view(m)):
-                x0 = np.clip(np.nan_to_num(x0, nan=0.0, neginf=0.0), 0.0, None)
+                x0 = quadrature.centre_depth(x0)
                 with np.errstate(over="ignore"):
                     Z = np.minimum(to_material(k, x0 / safe, inner), W)
                 out.append(np.where(decay > 0, decay * to_depth(k, Z, Rbi), 0.0))

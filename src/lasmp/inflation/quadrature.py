@@ -163,9 +163,9 @@ def depth_breakpoints(k: int, Ri, Rbar_i, wall, decay, centres, rtol: float = 1e
     wall = np.asarray(wall, dtype=float)
     decay = np.broadcast_to(np.asarray(decay, dtype=float), wall.shape)
     safe = np.where(decay > 0, decay, 1.0)
-    x0s = [np.clip(np.nan_to_num(x0, nan=0.0, neginf=0.0), 0.0, None) for x0 in centres]
+    x0s = [centre_depth(x0) for x0 in centres]
     end = wall.copy()
-    far = x0s + [np.clip(np.nan_to_num(x, nan=0.0, neginf=0.0), 0.0, None) for x in reach]
+    far = x0s + [centre_depth(x) for x in reach]
     if far:  # the last layer's cut-off, in x = decay · s
         x_end = np.max(far, axis=0) + layer_cutoff(rtol)
         end = np.where(decay > 0, np.minimum(wall, x_end / safe), wall)
@@ -177,6 +177,12 @@ def depth_breakpoints(k: int, Ri, Rbar_i, wall, decay, centres, rtol: float = 1e
     J = int(np.clip(np.ceil(np.log(ratio + 1.0) / np.log(GEOMETRIC_RATIO)), 1, MAX_KERNEL_PANELS))
     cols.append(delta[:, None] * (GEOMETRIC_RATIO ** np.arange(1, J + 1) - 1.0))
     return merge_breakpoints(cols, end)
+
+
+def centre_depth(x0) -> np.ndarray:
+    """A boundary layer's centre x0 (units of 1/decay) as a depth ≥ 0: a centre above the lit
+    surface (a dose below 1 there), −∞ (no light) and NaN are taken at the surface, 0."""
+    return np.clip(np.nan_to_num(x0, nan=0.0, neginf=0.0), 0.0, None)
 
 
 def layer_breakpoints(x0, decay, end, offsets=LAYER_OFFSETS) -> np.ndarray:

@@ -166,8 +166,7 @@ class Stage:
     def cut(self, idx, rtol: float, margin=0.0) -> np.ndarray:
         """Points whose layers all end (at the cut-off, :func:`lasmp.inflation.quadrature.layer_cutoff`) inside the strip."""
         rate, centres = self.layers(idx)
-        ends = [np.clip(np.nan_to_num(x0, nan=0.0, neginf=0.0), 0.0, None) + quadrature.layer_cutoff(rtol) + margin
-                for x0 in centres]
+        ends = [quadrature.centre_depth(x0) + quadrature.layer_cutoff(rtol) + margin for x0 in centres]
         return (rate > np.max(ends, axis=0)) if ends else np.zeros(idx.shape, dtype=bool)
 
 

@@ -30,13 +30,14 @@ from lasmp.inflation.quadrature import (
     GEOMETRIC_RATIO,
     LAYER_OFFSETS,
     MIN_LAYER_PANEL,
+    centre_depth,
     gauss_legendre,
     layer_cutoff,
     nodes_for_rtol,
     tail_fraction,
 )
 
-__all__ = ["GEOMETRIC_RATIO", "MAX_POLE_PANELS", "MIN_POLE_DISTANCE", "STIFF_COVERED", "gauss_legendre",
+__all__ = ["GEOMETRIC_RATIO", "MAX_POLE_PANELS", "MIN_POLE_DISTANCE", "STIFF_COVERED", "centre_depth", "gauss_legendre",
            "graded_breakpoints", "layer_breakpoints", "nodes_for_rtol", "layer_cutoff", "pole_breakpoints",
            "pole_distance", "rule", "stiff_margin", "tail_fraction"]
 
@@ -99,7 +100,7 @@ def layer_breakpoints(rate, centres, face: int = 0, rtol: float = 1e-10, margin=
     offsets = np.concatenate([np.broadcast_to(offsets, rate.shape + offsets.shape), cutoff[:, None]], axis=1)
     cols = []
     for x0 in centres:
-        x = np.clip(np.nan_to_num(x0, nan=0.0, neginf=0.0), 0.0, None)[:, None] + offsets
+        x = centre_depth(x0)[:, None] + offsets
         xi = np.where(x < MIN_LAYER_PANEL, 0.0, np.where(x > safe - MIN_LAYER_PANEL, 1.0, x / safe))
         cols.append(np.where(rate[:, None] > 0, np.clip(xi, 0.0, 1.0), 0.0))
     xi = np.concatenate(cols, axis=1)
