@@ -141,12 +141,7 @@ class FoldPattern:
         supports and materials (:func:`~lasmp.origami.structure.discretise`: its panels, its bends),
         built once per pattern: :func:`read` measures the fold angles on it, every
         :meth:`problem` equips it (for 900 faces the build is 0.2–0.5 s)."""
-        key = (scheme, tuple(tuple(int(v) for v in bar) for bar in extra_bars))
-        if key not in self._geometries:
-            bends = [tuple(self.edges[e]) for e in self.edges_of("bend")]
-            self._geometries[key] = discretise(self.nodes, self.panels, scheme=scheme, extra_bars=extra_bars,
-                                               bend_edges=bends)
-        return self._geometries[key]
+        return _discretised(self.nodes, self.panels, self.edges, self.kind, scheme, extra_bars, self._geometries)
 
     def edges_of(self, kind: str) -> np.ndarray:
         """Indices of the edges of ``kind`` ("boundary", "fold", "bend")."""
@@ -491,14 +486,19 @@ def _measure(nodes, panels, edges, flip, kind, scheme, built=None) -> np.ndarray
     measured by :func:`~lasmp.origami.fold.hinges.model_fold_angles`; the structure is kept in
     ``built`` (a dict, as :meth:`FoldPattern._geometry` keys it) if given."""
     edges = np.asarray(edges, dtype=np.int64).reshape(-1, 2)
-    key = (scheme, ())
-    if built is None or key not in built:
+    return model_fold_angles(_discretised(nodes, panels, edges, kind, scheme, built=built), edges, flip)
+
+
+def _discretised(nodes, panels, edges, kind, scheme, extra_bars=(), built=None):
+    """The structure :meth:`FoldPattern.problem` builds for ``scheme`` before its supports and materials
+    (:func:`~lasmp.origami.structure.discretise`: the panels, the edges of ``kind`` "bend" as bends), kept in
+    ``built`` (a dict keyed by scheme and extra bars, :attr:`FoldPattern._geometries`) if given."""
+    key = (scheme, tuple(tuple(int(v) for v in bar) for bar in extra_bars))
+    built = {} if built is None else built
+    if key not in built:
         bends = [tuple(edges[e]) for e in np.flatnonzero(np.array(kind) == "bend")]
-        s = discretise(nodes, panels, scheme=scheme, bend_edges=bends)
-        if built is None:
-            return model_fold_angles(s, edges, flip)
-        built[key] = s
-    return model_fold_angles(built[key], edges, flip)
+        built[key] = discretise(nodes, panels, scheme=scheme, extra_bars=extra_bars, bend_edges=bends)
+    return built[key]
 
 
 def _off_geometry(x, edges, uses, faces, rho):
