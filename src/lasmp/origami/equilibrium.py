@@ -120,15 +120,15 @@ def check_tangent(model, u=None, load_factor=0.0) -> None:
                 return
         except RuntimeError:
             pass
-    where = ""
-    if limp.any() or K.shape[0] <= 3000:
-        if limp.any():
-            dofs = model.free[limp]
-        else:
-            dense = K.toarray()
-            eig, vec = np.linalg.eigh(0.5 * (dense + dense.T))
-            mode = vec[:, np.argmin(np.abs(eig))]
-            dofs = model.free[np.abs(mode) > 0.1 * np.abs(mode).max()]
+    where, dofs = "", None
+    if limp.any():
+        dofs = model.free[limp]
+    elif K.shape[0] <= 3000:
+        dense = K.toarray()
+        eig, vec = np.linalg.eigh(0.5 * (dense + dense.T))
+        mode = vec[:, np.argmin(np.abs(eig))]
+        dofs = model.free[np.abs(mode) > 0.1 * np.abs(mode).max()]
+    if dofs is not None:
         names = [f"node {d // 3} {'xyz'[d % 3]}" for d in dofs[:8]]
         where = f"; the zero-stiffness mode moves {', '.join(names)}{' …' if dofs.size > 8 else ''}"
     raise ValueError(
