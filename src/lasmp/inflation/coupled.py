@@ -141,7 +141,7 @@ class Rays:
                     Rbar = root_k(k, Rbk + Z)
                     d = A * view.fx.source.intensity(Rbar, {"power": power}) * np.exp(Y[j])
                     dY[j] = formation_log_fluence_slope(d, free, self.sigma_u, self.a) * dZ / (k * Rbar ** (k - 1))
-                    free = free / (1.0 + free * d)
+                    free = stage_free(free, d)
                 bonded = 1.0 - free
             elif self.rec is not None:
                 bonded = sum(a[:, 0] for a in self.alphas(None, Z[:, None]))
