@@ -11,6 +11,7 @@ code        solver                      meaning
 0           all                         converged (inflation: also the exact ri = Ri where
                                         there is no second network, or R̄i = Ri)
 −1 … −5     inflation root search       as scipy.optimize.elementwise.find_root, plus −5
+            (−2, −3, −5: strip Newton)  (the error estimate above 10 rtol)
 1 … 4       origami path following      no convergence, singular tangent, max increments,
                                         non-finite
 −100        work-precision study        the method raised an exception
@@ -46,8 +47,10 @@ _TABLE = (
     Status(-1, "invalid_bracket", "inflation", "invalid bracket: ΔP does not change sign on [Ri, R̄i]"),
     Status(-2, "max_iterations", "inflation", "maximum number of iterations reached"),
     Status(-3, "non_finite_value", "inflation", "non-finite value encountered"),
+    # (the strip's Newton ends with −2, −3 and −5 too: lasmp.strip.result; one message serves both)
     Status(-5, "quadrature_error", "inflation",
-           "root converged but the quadrature error estimate exceeds 10·rtol·ri"),
+           "converged, but the error estimate exceeds 10·rtol of the value (inflation: ri; strip: its curvature or "
+           "mid-surface stretch)"),
     # origami: path following and the shape-memory cycle
     Status(1, "not_converged", "origami",
            "Newton iterations did not converge within max_iterations, even after max_cutbacks step halvings"),
