@@ -78,14 +78,30 @@ def test_a_list_of_values_spanning_decades_is_drawn_on_a_log_axis(values, log):
 
 def test_temporary_radius_curve_log_axis_and_failed_points_visible():
     status = np.zeros((2, 5), dtype=int)
-    status[0, 2] = -5
+    status[0, 2] = -2
     ax = plots.temporary_radius_curve(_curve(status), "T").axes[0]
     assert ax.get_xscale() == "log"
     assert ax.get_xlabel() == "irradiation time, $T$ (s)"
     lines = _lines(ax)
     np.testing.assert_allclose(lines["simple"].get_ydata(), 2.4)
-    np.testing.assert_allclose(lines["not converged"].get_xdata(), [100.0])
-    assert "not converged" not in _lines(plots.temporary_radius_curve(_curve(np.zeros((2, 5), int)), "T").axes[0])
+    np.testing.assert_allclose(lines[plots.FAILED_LABEL].get_xdata(), [100.0])
+    assert plots.ROUGH_LABEL not in lines
+    assert plots.FAILED_LABEL not in _lines(plots.temporary_radius_curve(_curve(np.zeros((2, 5), int)), "T").axes[0])
+
+
+def test_a_point_less_accurate_than_asked_is_marked_apart_from_the_failed_ones():
+    # status −5 keeps its value (converged, estimate above 10 rtol): it is not drawn as "not converged"
+    status = np.zeros((2, 5), dtype=int)
+    status[0, 1], status[1, 3] = -5, -3
+    lines = _lines(plots.temporary_radius_curve(_curve(status), "T").axes[0])
+    np.testing.assert_allclose(lines[plots.ROUGH_LABEL].get_xdata(), [10.0])
+    np.testing.assert_allclose(lines[plots.FAILED_LABEL].get_xdata(), [1000.0])
+
+
+def test_a_point_is_failed_where_either_of_its_statuses_failed_and_rough_where_one_is_minus_5():
+    failed, rough = plots._failed_and_rough(np.array([0, -5, 0, -2, -5]), np.array([0, 0, -5, -5, 3]))
+    np.testing.assert_array_equal(failed, [False, False, False, True, True])
+    np.testing.assert_array_equal(rough, [False, True, True, False, False])
 
 
 def test_temporary_radius_map_is_a_colour_map_over_both_parameters():

@@ -21,6 +21,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 
+from lasmp import status as codes  # noqa: E402
 from lasmp.params import vocabulary  # noqa: E402
 from lasmp.store import atomic_path  # noqa: E402
 
@@ -64,12 +65,27 @@ def _used(ds: xr.Dataset, name: str) -> xr.DataArray:
     return ds[name] if name in ds.dims or name in ds.coords else ds[f"{name}_used"]
 
 
-def _map_axes(ax, ds: xr.Dataset, grid: xr.Dataset, x: str, y: str, bad: np.ndarray, **legend) -> None:
-    """Dress a map over (x, y): red crosses where ``bad`` (shape (y, x)) with a legend, log axes where
-    the study swept log-spaced, axis labels from ``grid``'s coordinates."""
-    if bad.any():
+#: the legend entries of points that failed and of points kept less accurately than asked (status −5)
+FAILED_LABEL = "not converged"
+ROUGH_LABEL = "less accurate than rtol (status −5)"
+
+
+def _failed_and_rough(*statuses) -> tuple[np.ndarray, np.ndarray]:
+    """Where a point failed (some status other than 0 and −5), and where it is kept but less accurate
+    than asked (every status 0 or −5, one −5: the value stands, its estimate above 10 rtol)."""
+    kept = np.logical_and.reduce([codes.kept(s) for s in statuses])
+    rough = kept & np.logical_or.reduce([np.asarray(s) == codes.INACCURATE for s in statuses])
+    return ~kept, rough
+
+
+def _map_axes(ax, ds: xr.Dataset, grid: xr.Dataset, x: str, y: str, statuses, **legend) -> None:
+    """Dress a map over (x, y): red crosses where a point failed and orange circles where it is
+    kept less accurately than asked (``statuses``: status arrays of shape (y, x), :func:`_failed_and_rough`),
+    with a legend, log axes where the study swept log-spaced, axis labels from ``grid``'s coordinates."""
+    failed, rough = _failed_and_rough(*statuses)
+    if failed.any() or rough.any():
         xx, yy = np.meshgrid(grid[x], grid[y])
-        ax.plot(xx[bad], yy[bad], "rx", ms=4, label="not converged")
+        _plot_marks(ax, xx, yy, failed, rough, ms=4)
         ax.legend(**legend)
     for d, setter in ((x, ax.set_xscale), (y, ax.set_yscale)):
         if _is_log(ds, d):
@@ -78,10 +94,16 @@ def _map_axes(ax, ds: xr.Dataset, grid: xr.Dataset, x: str, y: str, bad: np.ndar
     ax.set_ylabel(axis_label(grid[y], y))
 
 
-def _mark_failures(ax, x, y, status) -> None:
-    bad = np.asarray(status) != 0
-    if bad.any():
-        ax.plot(np.asarray(x)[bad], np.asarray(y)[bad], "rx", label="not converged")
+def _plot_marks(ax, x, y, failed, rough, **style) -> None:
+    if failed.any():
+        ax.plot(x[failed], y[failed], "rx", label=FAILED_LABEL, **style)
+    if rough.any():
+        ax.plot(x[rough], y[rough], "o", mfc="none", color="tab:orange", label=ROUGH_LABEL, **style)
+
+
+def _mark_failures(ax, x, y, *statuses) -> None:
+    """Mark the points of a curve that failed or are less accurate than asked (:func:`_failed_and_rough`)."""
+    _plot_marks(ax, np.asarray(x), np.asarray(y), *_failed_and_rough(*statuses))
 
 
 def alpha_profile(ds: xr.Dataset, x: str = "depth") -> plt.Figure:
@@ -174,7 +196,7 @@ def temporary_radius_map(ds: xr.Dataset, x: str) -> plt.Figure:
     fig, ax = plt.subplots(figsize=(6, 4.5))
     mesh = ax.pcolormesh(ds[x], ds[y], field, shading="nearest", cmap="viridis", rasterized=True)
     ax.contour(ds[x], ds[y], field, colors="w", linewidths=0.6)
-    _map_axes(ax, ds, ds, x, y, (ds["status"].transpose(y, x) != 0).values)
+    _map_axes(ax, ds, ds, x, y, [ds["status"].transpose(y, x).values])
     fig.colorbar(mesh, ax=ax, label=r"temporary inner radius, $r_i/R_i$ (–)")
     dim = _scene_dim(ds)
     thinned = (" (drawn: one in " + ", one in ".join(f"{k} {d}" for d, k in steps.items() if k > 1) + ")"

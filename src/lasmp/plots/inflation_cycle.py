@@ -15,7 +15,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 
-from lasmp.plots import _is_log, _map_axes, _scene_dim, _style, _used, axis_label  # noqa: E402
+from lasmp.plots import _is_log, _map_axes, _mark_failures, _scene_dim, _style, _used, axis_label  # noqa: E402
 
 #: at most this many recovery times are drawn as separate cycles
 CYCLES = 5
@@ -75,9 +75,7 @@ def cycle_path(ds: xr.Dataset, x: str | None = "T_recovery") -> plt.Figure:
             s = one.sel({dim: name})
             rel = s["ri_rec"] / Ri.sel({dim: name}) if dim in Ri.dims else s["ri_rec"] / Ri
             ax.plot(s["T_recovery"], rel, _style(str(name), i), label=f"{name}: recovered")
-            bad = (s["status_rec"] != 0).values
-            if bad.any():
-                ax.plot(s["T_recovery"].values[bad], rel.values[bad], "rx", label="not converged")
+            _mark_failures(ax, s["T_recovery"].values, rel.values, s["status_rec"].values)
             ax.axhline(float(s["ri_temp"].isel(T_recovery=0) / (Ri if np.ndim(Ri) == 0 else Ri.sel({dim: name}))),
                        color="0.5", ls=":", lw=1)
         ax.axhline(1.0, color="k", lw=0.6)
@@ -97,12 +95,12 @@ def ratio_maps(ds: xr.Dataset, x: str) -> plt.Figure:
     y = [d for d in dims if d != x][0]
     one = _middle(ds, {x, y})
     fig, axes = plt.subplots(1, 2, figsize=(11, 4.4))
-    bad = ((one["status"] != 0) | (one["status_rec"] != 0)).transpose(y, x).values
+    statuses = [one[name].transpose(y, x).values for name in ("status", "status_rec")]
     for ax, name, label in ((axes[0], "fixity", "fixity"), (axes[1], "recovery", "recovery")):
         field = one[name].transpose(y, x)
         mesh = ax.pcolormesh(one[x], one[y], field, shading="nearest", cmap="magma", vmin=0.0, vmax=1.0)
         ax.contour(one[x], one[y], field, levels=[0.1, 0.5, 0.9], colors="w", linewidths=0.6)
-        _map_axes(ax, ds, one, x, y, bad, fontsize="small")
+        _map_axes(ax, ds, one, x, y, statuses, fontsize="small")
         fig.colorbar(mesh, ax=ax, label=f"{label} (–)")
     dim = _scene_dim(ds)
     fig.suptitle(f"{ds['geometry'].item()}, {ds[dim].item()}: shape fixity and recovery")

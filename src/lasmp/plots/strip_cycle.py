@@ -16,7 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 import xarray as xr  # noqa: E402
 
-from lasmp.plots import _is_log, _scene_dim, _style, _used, axis_label  # noqa: E402
+from lasmp.plots import _is_log, _mark_failures, _scene_dim, _style, _used, axis_label  # noqa: E402
 from lasmp.plots.strip import FACE, _picks, sector  # noqa: E402
 
 #: at most this many recovery times are drawn as separate cycles
@@ -85,9 +85,7 @@ def cycle_curves(ds: xr.Dataset, x: str | None = "T_recovery") -> plt.Figure:
                 ax.plot(s["T_recovery"], s["recovery_curvature"], style, color="tab:red",
                         label=f"{name}: recovery of the curvature")
             ax.plot(s["T_recovery"], s["fixity"], style, color="0.4", lw=1, label=f"{name}: fixity of the stretch")
-            bad = ((s["status"] != 0) | (s["status_rec"] != 0)).values
-            if bad.any():
-                ax.plot(s["T_recovery"].values[bad], s["recovery"].values[bad], "rx", label="not converged")
+            _mark_failures(ax, s["T_recovery"].values, s["recovery"].values, s["status"].values, s["status_rec"].values)
         ax.axhline(1.0, color="k", lw=0.6)
         ax.axhline(0.0, color="0.7", lw=0.6)
         if _is_log(ds, "T_recovery"):
