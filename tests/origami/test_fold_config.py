@@ -126,6 +126,21 @@ def test_a_malformed_fold_file_stops_planning(workdir, content, words):
         assert w in text
 
 
+def test_a_fold_entry_sets_the_fold_angle_tolerance_of_a_3d_file(workdir):
+    """The strip's third panel turned up by 90° about x = 2, the file stating 90.2°: 4 × the default
+    angle_tol (0.05°) off, refused at planning; ``angle_tol: 0.5`` in the entry accepts it."""
+    raw = json.loads((DATA / "two_folds_strip.fold").read_text())
+    raw.update(frame_classes=["foldedForm"], frame_attributes=["3D"],
+               vertices_coords=[[0, 0, 0], [1, 0, 0], [2, 0, 0], [2, 0, 1], [0, 1, 0], [1, 1, 0], [2, 1, 0], [2, 1, 1]])
+    raw["edges_foldAngle"][9] = 90.2
+    (workdir / "patterns" / "strip.fold").write_text(json.dumps(raw))
+    with pytest.raises(ValueError, match=r"edges_foldAngle\[9\]: 90.2° but the geometry folds the edge to 90°"):
+        plan({"kind": "origami_cycle", "pattern": entry()})
+    assert plan({"kind": "origami_cycle", "pattern": entry(angle_tol=0.5)})
+    with pytest.raises(ValueError, match=r"angle_tol"):
+        plan({"kind": "origami_cycle", "pattern": entry(angle_tol=0)})
+
+
 def test_pattern_names_must_be_distinct_and_pattern_excludes_patterns():
     with pytest.raises(ValueError, match=r"patterns\[1\]: the pattern name 'bird' is used twice"):
         plan({"kind": "origami_cycle", "patterns": ["bird", entry(name="bird")]})

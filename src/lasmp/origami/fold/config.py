@@ -9,6 +9,7 @@ The entry (YAML shown; coordinates in metres, after ``scale``)::
       frame: 0                           # 0 = key frame … n - 1 (not counted from the end)
       flat_folds: bending                # or fold
       fold_angles: fold                  # or rest, ignore
+      angle_tol: 0.05                    # deg: a 3-D file's fold angles against its geometry
       scheme: N5B8                       # or N4B5
       KB: 10.0                           # N; default KF
       materials: {mu: 2.5e8, KF: 1.0, Kstar: 1.0}      # (area, theta1, theta2 in deg)
@@ -45,7 +46,7 @@ from lasmp.origami.fold.pattern import read
 from lasmp.origami.fold.select import fold_indices
 from lasmp.params.checks import suggest
 
-READ_KEYS = ("scale", "frame", "flat_folds", "fold_angles")
+READ_KEYS = ("scale", "frame", "flat_folds", "fold_angles", "angle_tol")
 PROBLEM_KEYS = ("supports", "loads", "response", "materials", "scheme", "KB", "name")
 KEYS = ("fold", *READ_KEYS, *PROBLEM_KEYS, "light", "options")
 #: what :func:`resolve` adds: the file's content hash (checked by :func:`from_config`)
@@ -270,6 +271,9 @@ def schema() -> dict:
             "frame": {"description": "the frame to read: 0 (key frame) … n - 1", "type": "integer", "minimum": 0},
             "flat_folds": {"enum": list(FLAT_FOLDS)},
             "fold_angles": {"enum": list(FOLD_ANGLES)}, "scheme": {"enum": ["N5B8", "N4B5"]},
+            "angle_tol": {"description": "deg: how far a 3-D file's edges_foldAngle may be from the angle its "
+                                         "geometry folds the edge to (lasmp.origami.fold.read; default 0.05)",
+                          "type": "number", "exclusiveMinimum": 0},
             "KB": {"description": "bending modulus of the panels (N)", **real},
             "materials": {"type": "object", "additionalProperties": False,
                           "properties": {k: real for k in ("mu", "KF", "Kstar", "area", "theta1", "theta2")}},
