@@ -52,6 +52,19 @@ def test_original_network_at_tiny_displacement(geometry, u):
     assert closed == pytest.approx(linear, rel=10 * u + 1e-13, abs=0)
 
 
+@pytest.mark.parametrize("geometry", ["cylinder", "ball"])
+@pytest.mark.parametrize("ratio", [1e-2, 1e-6])
+def test_original_network_compressed_far_below_ri_against_the_mpmath_reference(geometry, ratio):
+    """ri ≪ Ri: ri^k was Ri^k (1 + E(u)), which cancels as E → −1 (the ball's ΔP1 −inf at ri = 1e-6 Ri, the
+    cylinder's 2e-5 off); right to the rounding of u = ri/Ri − 1 itself, a relative ε/(ri/Ri) in ri."""
+    Ri, Ro = 0.03, 0.04
+    ri = ratio * Ri
+    ref = reference.pressure_difference(geometry, ri, network="original", dps=30, Ri=Ri, Ro=Ro, Rbar_i=2 * Ri,
+                                        mu1=1e6, mu2=5e6)
+    closed = pressure_difference(geometry, ri, network="original", Ri=Ri, Ro=Ro)
+    assert closed == pytest.approx(float(ref), rel=1e-13 + 8 * np.finfo(float).eps / ratio, abs=0)
+
+
 def test_cylinder_original_network_tends_to_log_ratio():
     """For ri → ∞ the cylinder's ΔP1 → μ1 ln(Ro/Ri) (F(λ) ~ ln λ and λi/λo → Ro/Ri)."""
     Ri, Ro = 0.03, 0.04

@@ -57,8 +57,15 @@ def stretch_measure(k: int, Ri, u):
 
 
 def inner_power(k: int, Ri, u):
-    """ri^k = Ri^k (1 + E(u)) for ri = Ri (1 + u) [m^k]."""
-    return np.asarray(Ri, dtype=float) ** k * (1.0 + stretch_ratio(k, u))
+    """ri^k for ri = Ri (1 + u) [m^k]: Ri^k (1 + E(u)), and (Ri (1 + u))^k where the body is compressed to ri < Ri/2.
+
+    Below Ri/2, 1 + E(u) cancels (E → −1): the ball's ri^3 at ri = 1e-6 Ri rounded to 0 and ΔP came out −inf,
+    the cylinder's ΔP 10 % off at 1e-8 Ri; there 1 + u is exact (Sterbenz: u ∈ [−1, −1/2]), so the power keeps
+    the relative accuracy u itself has, about ε/(1 + u).
+    """
+    Ri = np.asarray(Ri, dtype=float)
+    u = np.asarray(u, dtype=float)
+    return np.where(u < -0.5, (Ri * (1.0 + u)) ** k, Ri**k * (1.0 + stretch_ratio(k, u)))
 
 
 def inner_power_slope(k: int, Ri, u):
