@@ -1,5 +1,7 @@
 """Public contract of lasmp.inflation: names, shapes, defaults, bad input."""
 
+import re
+
 import numpy as np
 import pytest
 
@@ -198,6 +200,14 @@ def test_radii_beyond_the_verified_box_are_refused(geometry, radii, name):
     # given ri = Ri with status 0; R̄i = 1e120 m and Ri = 1e-60 m gave wrong radii with status 0
     with pytest.raises(ValueError, match=rf"parameter '{name}' = [^ ]+ m (\(at index \(0,\)\) )?is out of range: must be .*<= 1e\+09 m"):
         temporary_radius_result(geometry, **radii)
+
+
+@pytest.mark.parametrize("ri, shown", [(1e300, "1e+300"), (1e-300, "1e-300"), ([0.04, 2e9], "2e+09")])
+def test_a_current_radius_beyond_the_lengths_a_body_may_have_is_refused(ri, shown):
+    # ri = 1e300 m overflowed ri^k (a RuntimeWarning), 1e-300 m rounded ri/Ri − 1 to −1 (ΔP = −inf)
+    with pytest.raises(ValueError, match=rf"parameter 'ri' = {re.escape(shown)} m (\(at index \(1,\)\) )?is out of "
+                                         r"range: must be >= 1e-09 m and <= 1e\+09 m"):
+        pressure_difference("ball", ri)
 
 
 def test_a_number_given_as_text_is_refused():

@@ -91,6 +91,9 @@ def test_origami_rejects_unknown_scene_options_and_bad_kstar():
     ({"kind": "temporary_radius", "fixed": {"Ro": 0.02}}, ["config/sweeps/x.yaml", "study 'x'", "'Ro' = 0.02 m",
                                                            "must be > Ri"]),
     ({"kind": "temporary_radius", "sweep": {"T": ["ten", 2.0]}}, ["config/sweeps/x.yaml", "sweep.T.0: 'ten' is not a number"]),
+    # the library's range of ri (a job's ΔP overflowed at 1e300 m and was −inf at 1e-300 m)
+    ({"kind": "pressure_path", "sweep": {"ri": [0.04, 1e300]}},
+     ["config/sweeps/x.yaml", "study 'x'", "'sweep.ri' = 1e+300 m", "<= 1e+09 m"]),
     ({"kind": "temporary_radius", "sweep": {"T": {"start": 1.0, "stop": np.inf, "num": 5}}},
      ["config/sweeps/x.yaml", "'sweep.T.stop' = inf", "finite"]),
     ({"kind": "temporary_radius", "scene": ["general", "foo"]},  # (the hint that a new scene is defined under scenes:)

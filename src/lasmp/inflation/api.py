@@ -13,6 +13,7 @@ import numpy as np
 from lasmp.inflation import blocks, kinematics
 from lasmp.inflation.assemble import METHODS
 from lasmp.inflation.problem import check, set_up
+from lasmp.params.inflation import check_ri
 from lasmp.inflation.result import STATUS, TemporaryRadiusResult
 from lasmp.params.checks import check_choice, check_plain_arrays, check_range, check_tolerance, solver_settings
 from lasmp.status import usable
@@ -157,7 +158,8 @@ def pressure_difference(geometry: str, ri, *, network: str = "total", model: str
     ----------
     geometry : {"cylinder", "ball"}
     ri : array_like
-        Current inner radius [m], broadcast with the parameters.
+        Current inner radius [m] (in ``LENGTH_RANGE``, 1e-9 to 1e9 m, as the radii), broadcast with the
+        parameters.
     network : {"total", "original", "second"}
         ΔP1 + ΔP2, the original network's ΔP1 (2.20, 2.44, closed form) or the
         second network's ΔP2 (2.26, 2.50).
@@ -178,7 +180,7 @@ def pressure_difference(geometry: str, ri, *, network: str = "total", model: str
     check_choice("network", network, NETWORKS)
     check_choice("quadrature", quadrature, [q for q, m in METHODS.items() if m.integrator is not None])
     check_plain_arrays({"ri": ri, **params}, program)  # (before ri becomes a plain array below)
-    ri = check_range("ri", ri, lower=0.0, lower_inclusive=False, unit="m")
+    ri = check_ri("ri", ri)
     rtol = check_tolerance("rtol", rtol)
     kw = dict(network=network, model=model, scene=scene, rtol=rtol, quadrature=quadrature)
     blocked = blocks.run(lambda q, prog, ex: {"dP": _pressure_difference(geometry, ex["ri"], q, prog, **kw)},

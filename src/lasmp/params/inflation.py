@@ -17,10 +17,10 @@ from collections.abc import Iterable, Mapping
 import numpy as np
 
 from lasmp.geometries import GEOMETRIES as _REGISTRY
-from lasmp.params.checks import broadcast_shape, check_choice, check_schedule_or_T, suggest
-from lasmp.params.vocabulary import RBAR_RATIO, as_float_array, check_value, parameters
+from lasmp.params.checks import broadcast_shape, check_choice, check_range, check_schedule_or_T, suggest
+from lasmp.params.vocabulary import LENGTH_RANGE, RBAR_RATIO, as_float_array, check_value, parameters
 
-__all__ = ["GEOMETRIES", "MECHANICS", "RBAR_RATIO", "defaults", "dimension", "inflation_parameters",
+__all__ = ["GEOMETRIES", "MECHANICS", "RBAR_RATIO", "check_ri", "defaults", "dimension", "inflation_parameters",
            "known_parameters"]
 
 #: the hollow bodies (geometries of the inflation family)
@@ -116,3 +116,16 @@ def inflation_parameters(geometry: str, needed: Iterable[str], params: Mapping) 
         out["schedule"] = params.get("schedule", known["schedule"].default)
     out["shape"] = shape
     return out
+
+
+def check_ri(name: str, ri) -> np.ndarray:
+    """The current inner radius ``ri`` [m] as a float array, within the lengths a body may have
+    (:data:`lasmp.params.vocabulary.LENGTH_RANGE`; 1e300 m overflowed ri^k, 1e-300 m made ri/Ri − 1 = −1:
+    ΔP = −inf with a RuntimeWarning).
+
+    Raises
+    ------
+    ValueError
+        Naming ``name``, the value and the range.
+    """
+    return check_range(name, ri, lower=LENGTH_RANGE[0], upper=LENGTH_RANGE[1], unit="m")

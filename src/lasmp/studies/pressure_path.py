@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from lasmp.params.checks import check_range
+from lasmp.params.inflation import check_ri
 from lasmp.studies import KINDS
 from lasmp.studies._base import figure, figure_stem, study_line, thesis
 from lasmp.studies._inflation import DEFAULTS, InflationStudy
@@ -48,7 +48,7 @@ class PressurePath(InflationStudy):
     axis = "ri"
 
     def check_axis(self, values):
-        check_range("sweep.ri", values, lower=0.0, lower_inclusive=False, unit="m")
+        check_ri("sweep.ri", values)
 
     def solve(self, geometry, scene, x, params, rtol, n):
         from lasmp import inflation
