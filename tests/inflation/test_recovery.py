@@ -7,6 +7,8 @@ the fast path.
 """
 
 import functools
+import re
+import warnings
 
 import numpy as np
 import pytest
@@ -299,12 +301,39 @@ def test_the_temporary_radius_of_a_recovery_is_temporary_radius_with_the_same_ar
     ({"T_recovery": 10.0, "B": -1e-5}, ["'B'", "-1e-05", ">= 0"]),
     ({"T_recovery": 10.0, "sigma0_recovery": -3.0}, ["'sigma0_recovery'", ">= 0"]),
     ({"T_recovery": 10.0, "power_recovery": np.array([1.0, -2.0])}, ["'power_recovery'", "-2", ">= 0"]),
+    # B defaults to A: a bad A was refused as "parameter 'B' = nan", a parameter the call did not give
+    ({"T_recovery": 10.0, "A": np.nan}, ["parameter 'A' = nan", ">= 0"]),
+    ({"T_recovery": 10.0, "A": -2e-5}, ["parameter 'A' = -2e-05", ">= 0"]),
 ])
 def test_bad_recovery_input_names_the_parameter(kwargs, words):
     with pytest.raises(ValueError) as info:
         recovered_radius_result("ball", **kwargs)
     for w in words:
         assert w in str(info.value)
+
+
+@pytest.mark.parametrize("geometry", ["cylinder", "ball"])
+@pytest.mark.parametrize("light", ["temporary", "current"])
+def test_a_recovery_light_of_vanishing_extinction_is_the_transparent_one_without_a_warning(geometry, light):
+    """σ_rec → 0 tends to σ_rec = 0, the light without a layer (another code path); its layer 1e300 m deep
+    overflowed its reach to Z = inf (RuntimeWarnings: overflow, then inf/inf in the programming's reach)."""
+    scene = {"recovery_light": light}
+    transparent = recovered_radius_result(geometry, T_recovery=100.0, sigma0_recovery=0.0, scene=scene)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        for faint in (1e-300, 1e-200):
+            res = recovered_radius_result(geometry, T_recovery=100.0, sigma0_recovery=faint, scene=scene)
+            assert res.status == 0 and res.x == pytest.approx(transparent.x, rel=1e-12, abs=0)
+        res = recovered_radius_result(geometry, T_recovery=100.0, sigma0=1e-300)  # (both lights: sigma0_rec = sigma0)
+        assert res.x == pytest.approx(recovered_radius_result(geometry, T_recovery=100.0, sigma0=0.0).x, rel=1e-12)
+
+
+@pytest.mark.parametrize("geometry", ["sphere", None, "Ball"])
+def test_an_unknown_geometry_is_named_with_the_allowed_ones(geometry):
+    # (its recovery defaults were looked up first: a KeyError)
+    with pytest.raises(ValueError, match=rf"^geometry {re.escape(repr(geometry))} is not allowed.*allowed values: "
+                                         r"'cylinder', 'ball'$"):
+        recovered_radius_result(geometry, T_recovery=10.0)
 
 
 def test_a_temporary_radius_of_status_minus_5_is_still_recovered():

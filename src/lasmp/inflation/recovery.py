@@ -49,14 +49,14 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from lasmp import light, ratios
-from lasmp.inflation import assemble, blocks, quadrature
+from lasmp.inflation import assemble, blocks, kinematics, quadrature
 from lasmp.inflation.material import radius_and_depth, to_material
 from lasmp.inflation.problem import check
 from lasmp.inflation.result import FIELDS, TemporaryRadiusResult, flag_inaccurate
 from lasmp.params.checks import compact, solver_settings
-from lasmp.params.inflation import defaults, inflation_parameters
+from lasmp.params.inflation import defaults, dimension, inflation_parameters
 from lasmp.photochem import CLEAVING_LIMIT, check_doses
-from lasmp.params.vocabulary import as_float_array, check_value, recovery_value
+from lasmp.params.vocabulary import RECOVERY_COUNTERPARTS, as_float_array, check_value, recovery_value
 from lasmp.scene import resolve
 from lasmp.status import kept
 
@@ -261,15 +261,18 @@ class RecoveryLight:
         its rate (``formation``: those rates, default the scene's; :meth:`Body.reach_past`), and L past
         x0 in the lit configuration's depth at σ_R (there the light leaves the fraction
         exp(−e^{−L}) ≥ 1 − rtol/100 of α: cleaved and uncleaved α are alike beyond it), extended by
-        :func:`lasmp.inflation.quadrature.extend_breakpoints`.  0 where there is no layer.
+        :func:`lasmp.inflation.quadrature.extend_breakpoints`: at most the wall's W, 0 where there is no layer.
         """
         x0, decay = self._layer(inner, rtol, decay)
         layered = decay > 0
         safe = np.where(layered, decay, 1.0)
-        depth = np.where(layered, (x0 + quadrature.layer_cutoff(rtol)) / safe, 0.0)
+        W = body.prob.p["W"]
+        wall = kinematics.wall_thickness(self.k, inner, kinematics.outer_radius(self.k, inner, W), W)  # (lit)
+        with np.errstate(over="ignore"):  # depths past the wall are the wall's (σ_R = 1e-300 1/m: 1e300 m, Z = inf)
+            depth, centre = (np.where(layered, np.minimum(s / safe, wall), 0.0)
+                             for s in (x0 + quadrature.layer_cutoff(rtol), x0))
         own = to_material(self.k, depth, inner)  # (depth 0: Z = 0)
-        centre = to_material(self.k, np.where(layered, x0 / safe, 0.0), inner)
-        formed = body.reach_past(np.where(layered, centre, 0.0), rtol, formation)
+        formed = body.reach_past(to_material(self.k, centre, inner), rtol, formation)
         return np.where(layered, np.maximum(own, formed), 0.0)
 
 
@@ -332,8 +335,10 @@ def all_parameters(geometry, model, scene, params, given) -> tuple[dict, np.ndar
     shape a recovery starts from is :func:`lasmp.inflation.temporary_radius_result`'s for the
     same arguments.
     """
+    dimension(geometry)  # (before its defaults are looked up: an unknown geometry was a KeyError there)
     rec_params = recovery_parameters(geometry, params, **given)
-    B = check_value("B", as_float_array("B", rec_params.pop("B")))
+    source = "B" if given.get("B") is not None else RECOVERY_COUNTERPARTS["B"]  # (B = A: a bad A is named A)
+    B = check_value(source, as_float_array(source, rec_params.pop("B")))
     d = defaults(geometry)  # the recovery light's attenuation reads its parameters even where programming does not
     rec_params.update({n: params.get(n, d[n]) for n in light.ATTENUATIONS[resolve(model, scene)["attenuation"]].parameters})
     programming = {**params, **rec_params}
