@@ -206,3 +206,18 @@ def test_an_honest_failure_is_quiet(params, program):
         res = temporary_shape_result(program=program, rtol=1e-6, **params)
     assert int(res.status) in (-2, -3)
     assert np.isnan(res.error) and np.isnan(res.stretch_error)
+
+
+@pytest.mark.parametrize("name, faint, fainter, power", [
+    ("I0", 1e-290, 1e-300, 1), ("A", 1e-290, 1e-300, 1), ("mu2", 1e-290, 1e-300, 1),
+    ("mu1", 1e290, 1e300, -1), ("sigma0", 1e290, 1e300, -1),
+])
+def test_a_vanishing_light_made_network_curls_the_strip_linearly_without_a_warning(name, faint, fainter, power):
+    """κ ∝ its dose, its modulus (1/μ1; 1/σ0 in a thin skin) as the network vanishes: 1e-10 apart here, the
+    curvature too.  Newton's step limit s0/(−δe) overflowed to inf there (an overflow RuntimeWarning)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        a, b = (temporary_shape_result(**{**BASE, name: v}) for v in (faint, fainter))
+    assert a.status == b.status == 0
+    assert float(b.curvature) == pytest.approx(float(a.curvature) * (fainter / faint) ** power, rel=1e-9, abs=0)
+

@@ -15,7 +15,7 @@ import mpmath as mp
 import numpy as np
 import pytest
 
-from lasmp.strip import temporary_shape, temporary_shape_result
+from lasmp.strip import recovered_shape_result, temporary_shape, temporary_shape_result
 
 DEFAULTS = dict(stretch=1.5, H=1e-3, I0=1000.0, sigma0=5000.0, A=2e-5, T=600.0, mu1=1e6, mu2=5e6)
 FIELDS = ("curvature", "angle_per_length", "stretch_mid", "stretch_front", "stretch_back", "thickness", "status")
@@ -131,6 +131,20 @@ def test_malformed_programmes_are_refused_saying_what_is_allowed(program, words)
         temporary_shape(**DEFAULTS, program=program)
     for w in words:
         assert w in str(info.value), (w, str(info.value))
+
+
+@pytest.mark.parametrize("call, words", [
+    (lambda prog: temporary_shape_result(**DEFAULTS, program=prog), []),
+    (lambda prog: recovered_shape_result(**DEFAULTS, program=prog, T_recovery=np.ones(5)), ["T_recovery (5,)"]),
+])
+def test_stage_arrays_that_do_not_broadcast_are_named_with_their_shapes(call, words):
+    """(numpy's 'shape mismatch: ... arg 0 with shape (3,) and arg 1 with shape (4,)' named none of them)"""
+    with pytest.raises(ValueError) as info:
+        call([{"T": np.ones(3)}, {"T": np.ones(4), "face": "back"}])
+    for w in ["do not broadcast to one shape", "program stage 1: T (3,)", "program stage 2: T (4,)", *words]:
+        assert w in str(info.value), (w, str(info.value))
+    with pytest.raises(ValueError, match=r"program stage 2: stretch \(4,\).*T_recovery \(5,\)"):
+        recovered_shape_result(**DEFAULTS, program=[{}, {"stretch": np.full(4, 1.2)}], T_recovery=np.ones(5))
 
 
 def test_a_programme_takes_kinetics_without_a_schedule_and_refuses_one_with_it():

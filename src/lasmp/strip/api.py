@@ -13,7 +13,7 @@ from typing import NamedTuple
 
 import numpy as np
 
-from lasmp.params.checks import broadcast_shape, check_plain_arrays, solver_settings
+from lasmp.params.checks import check_plain_arrays, solver_settings
 from lasmp.params.vocabulary import as_float_array, check_value
 from lasmp.scene import resolve
 from lasmp.status import usable
@@ -186,9 +186,8 @@ def recovered_shape_result(*, T_recovery, B=None, I0_recovery=None, sigma0_recov
                              ("sigma0_recovery", sigma0_recovery)) if v is not None}
     check_plain_arrays({**given, **params, **rec}, program)
     rec = {n: check_value(n, as_float_array(n, v)) for n, v in rec.items()}
-    shape = broadcast_shape("the recovery light's", rec)
     programming = {**given, **params, **({"B": B} if B is not None else {})}  # a given B is the material's: both lights
-    prob = set_up(programming, sc, mode, program, shape=shape)
+    prob = set_up(programming, sc, mode, program, extra=rec)
     rec = recovery_parameters({**given, **params}, rec, prob.shape, prob.size)
     check_recovery_doses(sc, rec, prob.shape)
     return recover(prob, solve_problem(prob, rtol, maxiter), rec, lit, rtol, maxiter)

@@ -205,7 +205,7 @@ def _step_length(rule, act, e, k, de, dk, S, energy):
     points the line search checks.
     """
     s0, sH = 1.0 + e, 1.0 + e - 2.0 * k
-    with np.errstate(divide="ignore", invalid="ignore"):
+    with np.errstate(divide="ignore", invalid="ignore", over="ignore"):  # (a step of 1e-300 limits nothing: inf)
         # largest τ with s_face + τ δs_face ≥ TO_BOUNDARY s_face at both faces
         lim0 = np.where(de < 0, (1.0 - TO_BOUNDARY) * s0 / -de, np.inf)
         limH = np.where(de - 2 * dk < 0, (1.0 - TO_BOUNDARY) * sH / -(de - 2 * dk), np.inf)

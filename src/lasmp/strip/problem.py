@@ -30,7 +30,7 @@ from lasmp.params.checks import broadcast_shape, check_choice, suggest
 from lasmp.params.vocabulary import as_float_array, check_value, parameters
 from lasmp.scene import Scene
 from lasmp.strip import flexure, quadrature
-from lasmp.strip.program import check_law, parse_program, stage_shape, stage_values
+from lasmp.strip.program import check_law, parse_program, stage_arrays, stage_values
 
 GEOMETRY = "strip"
 
@@ -334,12 +334,13 @@ def check_names(given, read) -> None:
                                 f"{', '.join(n for n in every if n not in known)})"))
 
 
-def strip_parameters(read, params: Mapping, shape: tuple = ()) -> dict:
+def strip_parameters(read, params: Mapping, extra: Mapping | None = None) -> dict:
     """Validated parameter arrays, broadcast to one shape (key ``"shape"``), defaults from the vocabulary.
 
     ``read``: the parameters the scene's effects read (the mechanics' are always read); only
     those get defaults.  Every given parameter is validated and takes part in broadcasting, with
-    ``shape`` (a programme's stage values).
+    the arrays ``extra`` (name → array: a programme's stage values, the recovery light's), which
+    are not returned; a ValueError names every array and its shape where they do not broadcast.
     """
     from lasmp.params.vocabulary import QUANTITIES
 
@@ -350,7 +351,7 @@ def strip_parameters(read, params: Mapping, shape: tuple = ()) -> dict:
             p[name] = as_float_array(name, QUANTITIES[name].default_for(GEOMETRY, p))
     for name, value in p.items():
         check_value(name, value, p)
-    shape = broadcast_shape("parameter", p, shape)
+    shape = broadcast_shape("parameter", {**dict(extra or {}), **p})
     out = {n: np.ascontiguousarray(np.broadcast_to(v, shape)).reshape(-1) for n, v in p.items()}
     if "schedule" in read:
         out["schedule"] = params.get("schedule", QUANTITIES["schedule"].default)
@@ -358,7 +359,7 @@ def strip_parameters(read, params: Mapping, shape: tuple = ()) -> dict:
     return out
 
 
-def set_up(params: Mapping, scene=None, mode: str = "plane_strain", program=None, shape: tuple = ()) -> Problem:
+def set_up(params: Mapping, scene=None, mode: str = "plane_strain", program=None, extra: Mapping | None = None) -> Problem:
     """The problem of one call: the scene's effects, validated flat parameters, the programme's stages.
 
     Parameters
@@ -372,8 +373,8 @@ def set_up(params: Mapping, scene=None, mode: str = "plane_strain", program=None
         Stages ``{"stretch", "T", "face", "I0"}`` (:mod:`lasmp.strip.program`); default: one
         stage of the call's own ``stretch``, ``T``, ``I0`` through the front face.  One stage
         is the call's parameters with the stage's values put in (today's model exactly).
-    shape : tuple
-        A shape the parameters are broadcast with (the recovery light's).
+    extra : mapping, optional
+        Arrays by name the parameters are broadcast with (the recovery light's, checked).
 
     Raises
     ------
@@ -386,12 +387,12 @@ def set_up(params: Mapping, scene=None, mode: str = "plane_strain", program=None
     if stages is not None and len(stages) == 1:  # the call's parameters with the stage's values put in
         one = stages[0]
         prob = set_up({**params, **{k: v for k, v in one.items() if k != "face" and v is not None}}, scene, mode,
-                      shape=shape)
+                      extra=extra)
         prob.stages[0].face = one["face"]
         return prob
     sc = Scene() if scene is None else Scene.coerce(scene)
     fx = effects(sc)
-    p = strip_parameters(fx.parameters, params, np.broadcast_shapes(shape, stage_shape(stages)))
+    p = strip_parameters(fx.parameters, params, {**stage_arrays(stages), **dict(extra or {})})
     shape = p.pop("shape")
     own = {n: p[n] for n in ("stretch", *fx.parameters) if n in p}
     if stages is None:

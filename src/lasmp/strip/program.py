@@ -106,11 +106,11 @@ def parse_program(program) -> list[dict] | None:
     return out
 
 
-def stage_shape(stages) -> tuple:
-    """The broadcast shape of the stages' values (() without a programme)."""
-    if not stages:
-        return ()
-    return np.broadcast_shapes(*(np.shape(v) for s in stages for k, v in s.items() if k != "face" and v is not None))
+def stage_arrays(stages) -> dict:
+    """The stages' values by name, ``"program stage j: key"`` → array (none without a programme): what the
+    call's parameters broadcast with (:func:`lasmp.strip.problem.strip_parameters`, which names each)."""
+    return {f"program stage {j}: {k}": v for j, s in enumerate(stages or (), 1) for k, v in s.items()
+            if k != "face" and v is not None}
 
 
 def check_law(chem, params: Mapping, n: int) -> None:
