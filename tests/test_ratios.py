@@ -64,6 +64,16 @@ def test_a_ratio_of_no_number_names_the_argument(bad):
         strip.fixity(1.25, bad)
 
 
+def test_arrays_that_do_not_broadcast_are_named_with_their_shapes():
+    # (numpy's "operands could not be broadcast together with shapes (3,) (4,)" named none of them)
+    with pytest.raises(ValueError, match=r"do not broadcast to one shape: ri_temp \(3,\), Ri \(4,\)"):
+        inflation.fixity(np.full(3, 0.05), np.full(4, 0.03), 0.06)
+    with pytest.raises(ValueError, match=r"do not broadcast to one shape: temporary \(2,\), recovered \(3,\)"):
+        ratios.recovery_ratio([1.5, 1.4], [1.2, 1.1, 1.0], 1.0)
+    with pytest.raises(ValueError, match=r"do not broadcast to one shape: stretch_temp \(2,\), stretch_programmed \(3,\)"):
+        strip.fixity([1.2, 1.3], [1.5, 1.5, 1.5])
+
+
 def test_dataarrays_on_different_dims_are_refused_not_paired():
     # the ratios broadcast by position: r_temp over (T, Rbar_i) against Rbar_i on its own dim would be paired by
     # position, not crossed by name

@@ -15,15 +15,18 @@ from __future__ import annotations
 
 import numpy as np
 
-from lasmp.params.checks import as_numbers, check_plain_arrays
+from lasmp.params.checks import as_numbers, broadcast_shape, check_plain_arrays
 
 
 def numbers(**named) -> tuple:
     """The arguments ``named`` (name → value) as float arrays, in order: :func:`~lasmp.params.checks.as_numbers`
     for each, after :func:`~lasmp.params.checks.check_plain_arrays` on all (DataArrays on different dims would
-    be paired by position, not crossed by name)."""
+    be paired by position, not crossed by name), and broadcasting to one shape
+    (:func:`~lasmp.params.checks.broadcast_shape`, naming each: numpy's message named none)."""
     check_plain_arrays(named)
-    return tuple(as_numbers(name, value) for name, value in named.items())
+    arrays = {name: as_numbers(name, value) for name, value in named.items()}
+    broadcast_shape("the arguments'", arrays)
+    return tuple(arrays.values())
 
 
 def _ratio(numerator, denominator):
@@ -49,8 +52,8 @@ def fixity(temporary, loaded, original):
     ------
     ValueError
         Naming the argument that is not a number or an array of numbers (None, a text, True:
-        :func:`lasmp.params.checks.as_numbers`), or DataArrays on different dims (:func:`numbers`);
-        NaN is taken (a failed shape's), and gives NaN.
+        :func:`lasmp.params.checks.as_numbers`), DataArrays on different dims or arrays that do not
+        broadcast (:func:`numbers`); NaN is taken (a failed shape's), and gives NaN.
     """
     temporary, loaded, original = numbers(temporary=temporary, loaded=loaded, original=original)
     return _ratio(temporary - original, loaded - original)
