@@ -165,3 +165,18 @@ def test_write_refuses_what_is_no_problem_and_a_directory(tmp_path):
     with pytest.raises(ValueError, match=r"path '.*' is a directory: give the file to write"):
         fold.write(tmp_path, problem)
     assert fold.write(tmp_path / "b.fold", problem).is_file()
+
+
+def test_to_dict_and_write_refuse_what_is_no_cycle_of_the_problem(tmp_path):
+    """A text or a number as the result was an AttributeError ('str' object has no attribute 'history'), a problem
+    given as a text to to_dict another; another pattern's cycle numpy's 'operands could not be broadcast'."""
+    bird, miura = patterns.bird(), patterns.miura()
+    for bad in ("bird-cycle", 3):
+        with pytest.raises(ValueError, match=rf"result = {bad!r} is not a cycle's result: give what "
+                                             r"shape_memory_cycle\(problem\) returns"):
+            fold.write(tmp_path / "a.fold", bird, bad)
+    with pytest.raises(ValueError, match=r"problem = 'bird' is not an OrigamiProblem"):
+        fold.to_dict("bird")
+    with pytest.raises(ValueError, match=r"result is the cycle of a structure of 4 nodes, problem 'miura' has 49"):
+        fold.to_dict(miura, shape_memory_cycle(bird))
+    assert not (tmp_path / "a.fold").exists()

@@ -150,6 +150,8 @@ def to_dict(problem, result=None, *, lasmp: bool = True) -> dict:
     ``lasmp=False`` leaves out lasmp's namespaced fields (a plain FOLD file, which
     :func:`~lasmp.origami.fold.read` reads as any other; a bool, ``"no"`` is not one)."""
     lasmp = check_flag("lasmp", lasmp)
+    _check_problem(problem)
+    _check_result(result, problem)
     s = problem.structure
     lay = _Layout(problem)
     n = s.n_input_nodes
@@ -266,7 +268,6 @@ def write(path, problem, result=None, *, lasmp: bool = True) -> Path:
     docstring; ``lasmp=False``: without lasmp's fields); returns the path.  Coordinates in
     metres (``frame_unit: "m"``), written exactly (shortest round-trip floats)."""
     path = Path(path)
-    _check_problem(problem)
     data = to_dict(problem, result, lasmp=lasmp)
     _write_atomic(path, json.dumps(data, allow_nan=False, separators=(",", ":")))
     return path
@@ -278,6 +279,23 @@ def _check_problem(problem) -> None:
     if not hasattr(problem, "structure") or not hasattr(problem, "name"):
         hint = f" (build it: lasmp.origami.patterns.{problem}())" if isinstance(problem, str) else ""
         raise ValueError(f"problem = {problem!r} is not an OrigamiProblem{hint}")
+
+
+def _check_result(result, problem) -> None:
+    """Refuse what is not a cycle of ``problem`` (a text, a number: an AttributeError deep in the export; another
+    pattern's cycle: numpy's broadcasting error): None, a :class:`~lasmp.origami.cycle.CycleResult` or a
+    :class:`~lasmp.origami.fold.stored.StoredCycle` whose history has the problem's nodes."""
+    if result is None:
+        return
+    history = getattr(result, "history", None)
+    if not all(hasattr(result, a) for a in ("status", "message", "irradiation_residual")) or \
+            "displacement" not in getattr(history, "data_vars", {}):
+        raise ValueError(f"result = {result!r:.200} is not a cycle's result: give what shape_memory_cycle(problem) "
+                         "returns (a CycleResult), lasmp.origami.fold.stored.stored_cycle(...) or None")
+    nodes, expected = history["displacement"].shape[1], problem.structure.n_nodes
+    if nodes != expected:
+        raise ValueError(f"result is the cycle of a structure of {nodes} nodes, problem {problem.name!r} has {expected}: "
+                         "give the result of shape_memory_cycle(problem) for this problem")
 
 
 def _write_atomic(path: Path, text: str) -> None:
