@@ -255,6 +255,11 @@ def test_open_study_finds_the_store_by_name_beside_its_job_folder(tmp_path, monk
     # mistakes the review found answered with another file's name or a phony Dataset
     with pytest.raises(ValueError, match="name_or_path is empty"):
         lasmp.open_study("")
+    for bad in (3, None):  # (3 was pathlib's TypeError, None opened the study 'None')
+        with pytest.raises(ValueError, match=rf"name_or_path = {bad} is not allowed: give a study's name"):
+            lasmp.open_study(bad, results=results)
+    with pytest.raises(ValueError, match=r"parameter 'lazy' = 'no' is not allowed: must be True or False"):
+        lasmp.open_study("grid", results=results, lazy="no")  # (read lazily: "no" is true)
     with pytest.raises(ValueError, match=r"jobs' is a folder: a study's store is the file"):
         lasmp.open_study(results / "grid" / "jobs", results=results)
     other = store.write_atomic(xr.Dataset({"x": ("i", [1.0])}), tmp_path / "other.h5")

@@ -29,6 +29,7 @@ from pathlib import Path
 import numpy as np
 
 from lasmp.files import IN_MEMORY_BYTES  # (a module global here: a test sets it to 0)
+from lasmp.params.checks import check_flag
 from lasmp.store import ENGINE, atomic_path, checksummed
 
 # IN_MEMORY_BYTES (lasmp.files, where the draw job reads it without importing xarray): a study whose
@@ -271,6 +272,10 @@ def open_study(name_or_path, results: str | os.PathLike = "results", *, lazy: bo
 
     from lasmp.store import check_study_store, reading
 
+    lazy = check_flag("lazy", lazy)  # ("no" was taken as True)
+    if not isinstance(name_or_path, (str, os.PathLike)):  # (3 was pathlib's TypeError, None the study 'None')
+        raise ValueError(f"name_or_path = {name_or_path!r:.200} is not allowed: give a study's name (e.g. 'ri_vs_T') "
+                         "or the path of its store")
     if not str(name_or_path).strip():
         raise ValueError("name_or_path is empty: give a study's name (e.g. 'ri_vs_T') or the path of its store")
     given = path = Path(name_or_path)
