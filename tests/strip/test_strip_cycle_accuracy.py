@@ -114,25 +114,27 @@ def test_a_small_cleaving_dose_in_a_thin_layer_is_resolved():
     assert abs(float(fast.stretch_mid) - float(stretch_mid)) <= float(fast.stretch_error)
 
 
-@pytest.mark.parametrize("T_recovery", [3.16227766e4, 5.62341325e4])
-def test_a_nearly_recovered_strip_is_judged_on_the_cycle_s_curvature(T_recovery):
-    """The default strip recovered for 3.2e4 and 5.6e4 s: κ_rec = −9.6e-6 and −2.7e-11 1/m beside κ_T = 105 1/m.  Its
-    estimate carries the temporary shape's 3.6e-12 1/m in full, which on the recovered curvature's own size was −5
-    (8 of the default study's 82 points); against the reference (30 digits) it is right to far below that, so the
-    tolerance is measured on the cycle's curvature max(|κ_rec|, |κ_T|) (flag_inaccurate's ``scale``), as the hollow
-    bodies' on ri."""
-    mech = {k: BASE[k] for k in ("H", "sigma0", "A", "mu1", "mu2")}
-    fast = recovered_shape_result(**BASE, T_recovery=T_recovery, face="front", rtol=1e-10)
-    stages = stages_of(BASE, None)
+@pytest.mark.parametrize("T_recovery, face", [(3.9442060594e4, "front"), (6.2802914418e4, "back")])
+def test_a_nearly_recovered_strip_is_judged_on_the_cycle_s_curvature(T_recovery, face):
+    """The default strip programmed for T = 43.3 s and recovered for 3.9e4 s (front) or 6.3e4 s (back): κ_rec =
+    −7.5e-5 and 1.0e-6 1/m beside κ_T = 284 1/m.  What it inherits from the temporary estimate through the light
+    (lasmp.strip.recovery.inherited_errors) is ~1.0e-9 and 1.5e-9 of κ_rec, −5 on its own size (as 156 of the
+    20,000 points of benchmarks/bench_strip.py's cycle sweep); against the reference (33 digits) it is right to
+    ~1e-14 of itself, so the tolerance is measured on the cycle's curvature max(|κ_rec|, |κ_T|) (flag_inaccurate's
+    ``scale``), as the hollow bodies' on ri."""
+    p = dict(BASE, T=43.287612810830595)
+    mech = {k: p[k] for k in ("H", "sigma0", "A", "mu1", "mu2")}
+    fast = recovered_shape_result(**p, T_recovery=T_recovery, face=face, rtol=1e-10)
+    stages = stages_of(p, None)
     temporary = reference.programmed_shape(stages=stages, guess=(float(fast.temporary.stretch_front),
                                                                  float(fast.temporary.angle_per_length)),
-                                           dps=30, **mech)
+                                           dps=33, **mech)
     curvature, stretch_mid, _, _ = reference.recovered_shape(
         stages=stages, temporary=temporary[2:], guess=(float(fast.stretch_front), float(fast.angle_per_length)),
-        dps=30, T_recovery=T_recovery, B=BASE["A"], I0_recovery=BASE["I0"], sigma0_recovery=BASE["sigma0"],
-        face="front", **mech)
+        dps=33, T_recovery=T_recovery, B=p["A"], I0_recovery=p["I0"], sigma0_recovery=p["sigma0"], face=face, **mech)
     err = abs(float(fast.curvature) - float(curvature))
     assert fast.status == 0
     assert float(fast.error) > 10 * 1e-10 * abs(float(fast.curvature))  # (its own size would have been −5)
     assert err <= 1e-10 * abs(float(curvature)) and err <= float(fast.error)
     assert abs(float(fast.stretch_mid) - float(stretch_mid)) <= float(fast.stretch_error)
+

@@ -162,14 +162,69 @@ def test_the_temporary_shape_refuses_the_recovery_parameters():
 
 
 def test_a_temporary_shape_less_accurate_than_asked_makes_the_recovered_one_so():
-    """The recovered shape inherits the temporary one's error (its light is lit in that shape), so a
-    temporary status −5 passes on — as for the hollow bodies; here a strip stretched 4× and irradiated
-    nearly to saturation through both faces, at rtol 1e-12."""
+    """A temporary status −5 passes on to the recovered shape — as for the hollow bodies — whatever the error it
+    inherits (here 4.8e-16 1/m at T_rec = 1000 s, beside the temporary's 3.7e-12: the light's front has nearly
+    crossed the strip); a strip stretched 4× and irradiated nearly to saturation through both faces, at rtol 1e-12."""
     res = recovered_shape_result(T_recovery=np.array([10.0, 1000.0]), rtol=1e-12, sigma0=1e3, T=10**4.5, stretch=4.0)
     assert np.all(res.temporary.status == -5)
-    assert np.all(res.status == -5) and np.all(res.error >= res.temporary.error)
+    assert np.all(res.status == -5) and np.all(np.isfinite(res.error) & (res.error > 0))
     # and it is still recovered: bonds only go, so the stretch falls, the more the longer the light
     assert res.stretch_mid[1] < res.stretch_mid[0] < res.temporary.stretch_mid[0]
+
+
+def _recovered_from(prob, temporary, rec, face, rtol, e, k):
+    """(e, k) of the recovered shape from the temporary flexure (e, k) put in place of ``temporary``'s."""
+    from dataclasses import replace
+
+    from lasmp.strip import flexure
+    from lasmp.strip.recovery import recover
+
+    shape = flexure.shape(np.atleast_1d(e), np.atleast_1d(k), prob.p["H"])
+    moved = replace(temporary, **{f: getattr(shape, f).reshape(prob.shape) for f in flexure.Shape.__dataclass_fields__})
+    res = recover(prob, moved, rec, face, rtol)
+    lam0 = float(res.stretch_front)
+    return np.array([(lam0 - 1.0) * (lam0 + 1.0), float(res.angle_per_length) * prob.p["H"][0]])
+
+
+@pytest.mark.parametrize("model", ["general", "simple"])
+@pytest.mark.parametrize("face", [0, 1])
+@pytest.mark.parametrize("T_recovery", [300.0, 3162.0, 3e4])
+def test_the_recovered_shapes_sensitivity_to_the_light_is_that_of_full_solves(model, face, T_recovery):
+    """∂(e, k)/∂θ of :func:`lasmp.strip.recovery.light_sensitivity` (−H⁻¹ ∂∇Π/∂θ, θ = κ_T H and the lit face's
+    stretch λ_f of the temporary shape the light is frozen in) against central differences of full recovery solves
+    from the temporary flexure moved by 1e-6 in κ_T H (0.14, or 0) and by 1e-6 of λ_f: a curled (general)
+    and a flat (simple: α = 1, κ_T = 0) temporary strip, lit through either face, its front in the strip, half
+    way and nearly across (κ_rec ~ 1e-8 of κ_T).  They agree to 3e-4 or better (1e-3 asked)."""
+    from dataclasses import replace
+
+    from lasmp.scene import resolve
+    from lasmp.strip.api import solve_problem
+    from lasmp.strip.problem import set_up
+    from lasmp.strip.recovery import cleavage, light_sensitivity, recovery_parameters
+
+    rtol = 1e-12
+    prob = set_up(DEFAULTS, resolve(model, None))
+    rec = recovery_parameters(DEFAULTS, {"T_recovery": np.asarray(T_recovery)}, prob.shape, prob.size)
+    temp = solve_problem(prob, rtol)
+    H = prob.p["H"][0]
+    k_t = float(temp.angle_per_length) * H
+    lam_f = float(temp.stretch_front if face == 0 else temp.stretch_back)
+    if model == "simple":
+        assert k_t == 0.0
+
+    def solve_at(k, lam):  # the temporary flexure of θ = (k, λ_f): e from λ_f at its face (F1)
+        return _recovered_from(prob, temp, rec, face, rtol, lam * lam - 1.0 + (2.0 * k if face else 0.0), k)
+
+    base = solve_at(k_t, lam_f)
+    light_on, _ = cleavage(prob, temp, rec, face)
+    de_k, dk_k, de_l, dk_l = light_sensitivity(replace(prob, cleavages=[light_on]), light_on, base[:1], base[1:],
+                                               np.arange(1), rtol)
+    h_k, h_l = 1e-6 * max(abs(k_t), 1.0), 1e-6 * lam_f
+    fd_k = (solve_at(k_t + h_k, lam_f) - solve_at(k_t - h_k, lam_f)) / (2 * h_k)
+    fd_l = (solve_at(k_t, lam_f + h_l) - solve_at(k_t, lam_f - h_l)) / (2 * h_l)
+    np.testing.assert_allclose(np.concatenate([de_k, dk_k]), fd_k, rtol=1e-3)
+    np.testing.assert_allclose(np.concatenate([de_l, dk_l]), fd_l, rtol=1e-3)
+    assert abs(fd_k[1]) > 1e-8 and abs(fd_l[1]) > 1e-8  # (a change the solves resolve: 1e-14 and more)
 
 
 @pytest.mark.parametrize("face", [0, 1])

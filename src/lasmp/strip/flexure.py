@@ -539,16 +539,19 @@ def shape(e, k, H) -> Shape:
                  stretch_back=lam_back, thickness=2.0 * H / (lam_front + lam_back))
 
 
-def shape_errors(e, k, H, de, dk):
+def shape_errors(e, k, H, de, dk, rounding=True):
     """Bounds on the errors of (curvature, stretch_mid) from errors up to (de, dk) in (e, k), and their rounding.
 
     λ_mid² = fl(fl(1 + e) − k) is off by ε/2 (|1 + e| + λ_mid²), so λ_mid (after the square root,
     ε/2 more) by at most ε (1 + |e| + |k|)/(2 λ_mid) + ε λ_mid: ~2ε λ_mid for an ordinary strip,
     but where the mid-surface is compressed hard (λ_mid ≪ 1) λ_mid² keeps 1 + e's absolute ε only.
+    ``rounding=False``: the propagated errors alone (an error added to values whose rounding is counted).
     """
     lam_mid = np.sqrt(1.0 + e - k)
     # curvature = k/(H λ_mid), λ_mid² = 1 + e − k
     dcurv = (np.abs(dk) / lam_mid + np.abs(k) * (np.abs(de) + np.abs(dk)) / (2.0 * lam_mid**3)) / H
+    if not rounding:
+        return dcurv, (np.abs(de) + np.abs(dk)) / (2.0 * lam_mid)
     squared = EPS * (1.0 + np.abs(e) + np.abs(k))  # rounding of λ_mid²
     curvature_rounding = (4 * EPS + squared / (2.0 * lam_mid**2)) * np.abs(k) / (H * lam_mid)
     return (dcurv + curvature_rounding,

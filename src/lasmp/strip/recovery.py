@@ -41,6 +41,58 @@ scanned source).  The light field is computed once, in the temporary shape, and 
 ``recovery_light: temporary`` of the hollow bodies); a light that followed the uncurling strip
 would be a time-dependent problem (not done: ``recovery_light: current`` is refused here).
 
+The error the recovered shape inherits (:func:`light_sensitivity`, :func:`inherited_errors`)
+-------------------------------------------------------------------------------------------
+The recovered shape depends on the temporary one only through the cleaving light's geometry,
+θ = (k_T, λ_f): k_T = κ_T H and the lit face's stretch λ_f (λ(0) front, λ(H) back), which fix
+D(X) above.  Its unknowns u = (e, k) (:mod:`lasmp.strip.flexure`) solve
+
+    ∇Π(u; θ) = 0                                                                      (R1)
+
+(F3 with the cleaved moduli), so by the implicit function theorem, H the Hessian of Π at u,
+
+    ∂u/∂θ = −H⁻¹ ∂∇Π/∂θ.                                                               (R2)
+
+This is one Newton step of the recovery from its converged solution u with the light computed
+on the shape θ + δθ, −H⁻¹ ∇Π(u; θ + δθ), to first order in δθ (∇Π(u; θ) = 0); taken as the
+derivative it has no cancellation: a flat temporary strip known to 5.7e-13 1/m moves D by
+~1e-16 of itself, which a perturbed light would only show as rounding.  θ enters ∇Π only
+through the fraction left at each node, ln left = −B T_rec I0_rec e^{−σ_rec D}, so
+
+    ∂ ln(left)/∂D = σ_rec B T_rec I(D)                                                 (R3)
+
+(0 without attenuation: the light then does not depend on the shape), and with d = D/H,
+λ(ξ) of the temporary flexure (F1),
+
+    front: d = 2ξ/(λ0 + λ),  λ² = λ0² − 2k_T ξ:   ∂d/∂k_T =  d²/(2λ),  ∂d/∂λ0 = −d/λ,
+    back:  d = 2η/(λ + λH),  λ² = λH² + 2k_T η:   ∂d/∂k_T = −d²/(2λ),  ∂d/∂λH = −d/λ    (R4)
+
+(η = 1 − ξ): D deepens at every X with k_T + δ and λ0 − δ (front), k_T − δ and λH − δ (back).
+(F3) is linear in the moduli and the original network is not cleaved, so ∂∇Π/∂θ is ∇Π's sums
+with every light-made b_j replaced by b_j ∂ln(left)/∂D ∂D/∂θ and the original b_1 by 0:
+
+    ∂(g1, g2)/∂θ = ∫ (1, ξ) τ_light ∂ln(left)/∂D ∂D/∂θ dξ,                             (R5)
+
+τ_light = Σ_j b_j (s − s_j)(s + s_j)/(s_j s²) the light-made networks' share of (F2).
+The temporary estimates δc (``error``, on c_T) and δλ_mid (``stretch_error``) bound θ's errors
+to first order: κ_T = c_T λ_mid and λ_f² = λ_mid² ± k_T give
+
+    δk_T ≤ H (λ_mid δc + |c_T| δλ_mid),   δλ_f ≤ (λ_mid δλ_mid + δk_T/2)/λ_f,          (R6)
+
+and u, linear in θ, moves over that box by at most |∂u/∂k_T| δk_T + |∂u/∂λ_f| δλ_f — its worst
+corner, which need not be the one that deepens D everywhere: ∂u/∂θ has either sign.  That goes
+to the curvature and stretch as (e, k)'s own errors do (:func:`lasmp.strip.flexure.shape_errors`),
+times :data:`INHERITED_FACTOR` = 2, a margin for the first-order steps (the linearisation, (R6),
+the shape's errors) and for the sensitivity being integrated on the recovery's layer panels at
+its solution rather than on the solver's refined rule; full re-solves from a temporary shape
+perturbed by 1e-6 agree with (R2) to 3e-4 or better, front and back, curled and flat
+(tests/strip/test_strip_recovery.py).  Before, the temporary estimates were added in full
+(sensitivity 1): far too much where the light's front has nearly crossed the strip — a flat
+temporary strip (the simple model, κ_T = 0 ± 5.7e-13 1/m) recovered for 2.4e4–5.6e4 s, κ_rec
+−4.7e-4 … −2.9e-12 1/m, got status −5, though its errors are 1.8e-18 … 1.8e-26 1/m (the
+mpmath reference) — and not enough where the sensitivity exceeds 1 (the default strip after
+T = 2848 s, recovered for 1707 s: 1.18 times the temporary estimate).
+
 Fixity and recovery (the ratios SMP papers report; :func:`fixity`, :func:`recovery_ratio`)
 ---------------------------------------------------------------------------------------
 On the stretch of the mid-surface, as the hollow bodies on their radius: fixity
@@ -63,6 +115,7 @@ from lasmp.inflation.quadrature import CLEAVAGE_OFFSETS, MIN_LAYER_PANEL
 from lasmp.params.vocabulary import QUANTITIES, as_float_array, check_value, recovery_value
 from lasmp.ratios import recovery_ratio  # of a stretch (original 1) or a curvature (original 0)
 from lasmp.status import kept
+from lasmp.strip import flexure, quadrature
 from lasmp.strip.problem import GEOMETRY, Problem
 from lasmp.strip.result import StripShapeResult, flag_inaccurate
 
@@ -75,6 +128,9 @@ FAR_LIMIT = 800.0
 #: the recovery light's parameters (defaults: the programming ones, lasmp.params.vocabulary.RECOVERY_COUNTERPARTS;
 #: T_recovery has none and is always given)
 RECOVERY_LIGHT = ("T_recovery", "B", "sigma0_recovery", "I0_recovery")
+
+#: safety factor on the linearised error the recovered shape inherits from the temporary one (:func:`recover`)
+INHERITED_FACTOR = 2.0
 
 
 def flexure_depth(xi, lam_front, lam_back, k, face: int, eta=None):
@@ -253,8 +309,9 @@ class RecoveredShapeResult(StripShapeResult):
     """Per-point shape after recovery by cleaving light, with the temporary shape it started from.
 
     The attributes of :class:`StripShapeResult` describe the recovered shape (``error``,
-    ``stretch_error``: its estimates, which include the temporary shape's; ``status``: the
-    recovery solve's, or the temporary solve's where that one failed or has −5), plus:
+    ``stretch_error``: its estimates, with what it inherits from the temporary shape's through the
+    light, :func:`inherited_errors`; ``status``: the recovery solve's, or the temporary solve's
+    where that one failed or has −5), plus:
 
     Attributes
     ----------
@@ -294,26 +351,106 @@ class RecoveredShapeResult(StripShapeResult):
         return kept(self.temporary.status) & kept(self.status)
 
 
+def light_sensitivity(prob: Problem, light_on: Cleavage, e, k, idx, rtol: float):
+    """∂(e, k)/∂θ of the recovered shapes at the points ``idx``: their change per unit change of the light's geometry.
+
+    θ = (k_T, λ_f): κ_T H and the lit face's stretch λ_f (λ(0) front, λ(H) back) of the temporary
+    shape the cleaving light ``light_on`` is frozen in; ``prob`` is the recovery problem (its
+    cleavage ``light_on``), (e, k) its converged solution at the points ``idx`` (arrays like it).
+    Returns (∂e/∂k_T, ∂k/∂k_T, ∂e/∂λ_f, ∂k/∂λ_f): −H⁻¹ ∂∇Π/∂θ (the module docstring, (R1)–(R5)),
+    integrated by the recovery's layer panels (and the pole's where it is within 2 thicknesses of a
+    face, as stage 3 of :mod:`lasmp.strip.newton`) with the nodes of ``rtol``.
+    """
+    idx = np.asarray(idx).reshape(-1)
+    at = idx[:, None]
+    gap, near = quadrature.pole_distance(e, k)
+    pole = quadrature.graded_breakpoints(np.where(gap < 2.0, gap, np.inf), near)
+    breaks = np.concatenate([prob.breakpoints(idx, rtol), pole], axis=1)
+    xi, w, eta = quadrature.rule(breaks, quadrature.nodes_for_rtol(rtol), complement=True)
+    nets = prob.fields(xi, at, eta)
+    S = flexure.sums(e, k, xi, w, nets)  # the Hessian at the solution
+    # τ_light: the light-made networks' share of (F2) at the nodes, Σ_j b_j (s − s_j)(s + s_j)/(s_j s²)
+    p = 2.0 * k[:, None] * xi
+    d = e[:, None] - p
+    light_share = nets.shares(d, 1.0 / ((1.0 + d) * (1.0 + d)), nets.strains(e, p, d))[0]
+    # ∂ ln(left)/∂d = σ_rec H B T_rec I at the depth d = D/H of each node (R3)
+    q = light_on.gather(at)
+    depth = flexure_depth(xi, light_on.lam_front[at], light_on.lam_back[at], light_on.k[at], light_on.face, eta)
+    intensity = light.intensity(light_on.source, light_on.attenuation, q["H"] * depth, 0.0, q, q["H"] * depth)
+    weight = w * light_share * (light_on.attenuation.decay_rate(q) * q["H"] * q["B"] * q["T_recovery"] * intensity)
+    # λ(ξ) of the temporary shape from the lit face (F1), and ∂d/∂k_T = ±d²/(2λ), ∂d/∂λ_f = −d/λ (R4)
+    lam_f = (light_on.lam_front if light_on.face == 0 else light_on.lam_back)[at]
+    lam = np.sqrt(lam_f * lam_f + 2.0 * light_on.k[at] * (eta if light_on.face else -xi))
+    sign = 1.0 if light_on.face == 0 else -1.0
+    out = []
+    for slope in (sign * depth * depth / (2.0 * lam), -depth / lam):
+        # ∂(g1, g2)/∂θ = ∫ (1, ξ) τ_light ∂ln(left)/∂θ dξ (R5)
+        dg1, dg2 = (weight * slope).sum(axis=1), (weight * slope * xi).sum(axis=1)
+        out += flexure.Sums(dg1, dg2, S.h0, S.h1, S.h2, None, None).newton_step()  # −H⁻¹ ∂∇Π/∂θ (R2)
+    return tuple(out)
+
+
+def inherited_errors(prob: Problem, light_on: Cleavage, temporary: StripShapeResult, recovered: StripShapeResult,
+                     idx, rtol: float):
+    """Bounds on the errors of the recovered (curvature [1/m], stretch_mid [-]) at ``idx`` from the temporary shape's.
+
+    The temporary estimates (``temporary.error`` on c_T, ``stretch_error`` on λ_mid) bound the
+    errors of θ = (k_T, λ_f) by (R6); the recovered (e, k) move by |∂(e, k)/∂k_T| δk_T +
+    |∂(e, k)/∂λ_f| δλ_f at most (:func:`light_sensitivity`, linear in θ: the box's worst corner),
+    carried to the curvature and stretch as their own errors (:func:`lasmp.strip.flexure.shape_errors`),
+    times :data:`INHERITED_FACTOR` (:func:`recover`).
+    """
+    idx = np.asarray(idx).reshape(-1)
+    H = prob.p["H"][idx]
+    c, lam_mid = temporary.curvature.reshape(-1)[idx], temporary.stretch_mid.reshape(-1)[idx]
+    err_c, err_s = temporary.error.reshape(-1)[idx], temporary.stretch_error.reshape(-1)[idx]
+    lam_f = (light_on.lam_front if light_on.face == 0 else light_on.lam_back)[idx]
+    dk_t = H * (lam_mid * err_c + np.abs(c) * err_s)  # κ_T = c λ_mid (R6)
+    dlam_f = (lam_mid * err_s + 0.5 * dk_t) / lam_f  # λ_f² = λ_mid² ± k_T
+    lam0, kappa = recovered.stretch_front.reshape(-1)[idx], recovered.angle_per_length.reshape(-1)[idx]
+    e, k = (lam0 - 1.0) * (lam0 + 1.0), kappa * H
+    de_k, dk_k, de_l, dk_l = light_sensitivity(prob, light_on, e, k, idx, rtol)
+    de = np.abs(de_k) * dk_t + np.abs(de_l) * dlam_f
+    dk = np.abs(dk_k) * dk_t + np.abs(dk_l) * dlam_f
+    curvature, stretch = flexure.shape_errors(e, k, H, de, dk, rounding=False)
+    return INHERITED_FACTOR * curvature, INHERITED_FACTOR * stretch
+
+
 def recover(prob: Problem, temporary: StripShapeResult, rec: dict, face: int, rtol: float, maxiter=None):
-    """The recovered shape of every point of ``prob`` from its ``temporary`` shape (:class:`RecoveredShapeResult`)."""
+    """The recovered shape of every point of ``prob`` from its ``temporary`` shape (:class:`RecoveredShapeResult`).
+
+    Its error estimates are the recovery solve's plus what it inherits from the temporary shape
+    through the light's geometry (:func:`inherited_errors`, module docstring (R1)–(R6)); a temporary
+    status −5 stays −5.
+    """
     from lasmp.strip.api import solve_problem
 
     light_on, ok = cleavage(prob, temporary, rec, face)
-    recovered = solve_problem(replace(prob, cleavages=[light_on]), rtol, maxiter)
+    cleaved = replace(prob, cleavages=[light_on])
+    recovered = solve_problem(cleaved, rtol, maxiter)
     keep = ~light_on.acts | ~ok  # nothing cleaved, or no temporary shape to cleave: the temporary values
     fields = [f for f in StripShapeResult.__dataclass_fields__ if f not in ("scene", "mode", "success")]
     out = {}
     for name in fields:
         r, t = np.asarray(getattr(recovered, name)).reshape(-1).copy(), np.asarray(getattr(temporary, name)).reshape(-1)
         r[keep] = t[keep]
-        out[name] = r.reshape(prob.shape)
-    # the light's geometry is the temporary shape's, known to its error: the recovered shape inherits it,
-    # and with it a temporary status −5 (an error estimate above the tolerance)
-    for name in ("error", "stretch_error"):
-        out[name] = np.where(keep.reshape(prob.shape), out[name], out[name] + getattr(temporary, name))
+        out[name] = r
+    # the light's geometry is the temporary shape's, known to its error: the recovered shape inherits that error
+    # through its sensitivity to the light (R1–R6) where the light depends on the geometry (attenuated), and a
+    # temporary status −5 (an estimate above the tolerance)
+    attenuated = np.broadcast_to(light_on.attenuation.decay_rate(light_on.p) > 0, keep.shape)
+    lit = np.flatnonzero(~keep & attenuated & kept(out["status"]))
+    if lit.size:
+        curvature, stretch = inherited_errors(cleaved, light_on, temporary, recovered, lit, rtol)
+        out["error"][lit] += curvature
+        out["stretch_error"][lit] += stretch
+        lost = lit[~np.isfinite(curvature + stretch)]  # (none is known: as newton.solve's last guard)
+        out["status"][lost] = -3
+        out["error"][lost], out["stretch_error"][lost] = np.nan, np.nan
+    out = {name: v.reshape(prob.shape) for name, v in out.items()}
     loose = ~keep.reshape(prob.shape) & (out["status"] == 0) & (np.asarray(temporary.status) == -5)
     out["status"] = np.where(loose, -5, out["status"])
-    # and the estimates with the temporary shape's against the tolerance, on the scale of the cycle's curvature
+    # and the estimates with the inherited error against the tolerance, on the scale of the cycle's curvature
     # (the temporary one's, as the hollow bodies' ri: see flag_inaccurate)
     flag_inaccurate(out["status"], out["curvature"], out["error"], out["stretch_mid"], out["stretch_error"], rtol,
                     scale=np.asarray(temporary.curvature))

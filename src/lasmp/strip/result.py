@@ -36,11 +36,15 @@ def flag_inaccurate(status, curvature, error, stretch, stretch_error, rtol: floa
 
     ``scale`` [1/m]: a curvature the tolerance is also measured on, 10 rtol max(|curvature|, scale).  A
     recovered shape passes the temporary one's |κ_T|, as the hollow bodies judge a recovered ri on ri,
-    not on ri − Ri: its estimate carries the temporary shape's in full (a bound with sensitivity 1),
-    far above what a nearly recovered curvature inherits — the default strip recovered for 5.6e4 s has
-    κ = −2.70251e-11 1/m with an estimate of 3.6e-12 from κ_T = 105 1/m, and its solves at rtol 1e-10
-    and 1e-13 agree to 1.3e-25 1/m; judged on its own size it was −5, as were 8 of the default study's
-    82 points.  A flat temporary strip (κ_T ≈ 0) leaves the recovered curvature its own scale.
+    not on ri − Ri.  Its estimate carries what it inherits from the temporary shape's through the
+    cleaving light (:func:`lasmp.strip.recovery.inherited_errors`): where the light's front has nearly
+    crossed the strip the recovered curvature is a small remainder, and its inherited estimate a
+    fraction of κ_T's estimate that on κ_rec's own size can exceed 10 rtol although the value is right.
+    On 2 × 10,000 points of benchmarks/bench_strip.py's cycle sweep (lit through the front and the back,
+    rtol 1e-10) judging on |κ_rec| alone made 80 and 76 points −5, their estimates 1.0–5.1e-9 of κ_rec
+    (the inherited part ≥ 99.99 % of it at the median), their errors ≤ 1e-11 of it on the 6 checked
+    against the mpmath reference: so the scale is kept.  A flat temporary strip (κ_T ≈ 0) leaves the
+    recovered curvature its own scale.
     """
     with np.errstate(invalid="ignore"):
         size = np.maximum(np.abs(curvature), np.abs(scale))
