@@ -13,6 +13,7 @@ Curvature and mid-surface stretch within 1e-10 relative, the error estimate boun
 
 import functools
 
+import numpy as np
 import pytest
 
 from lasmp.strip import recovered_shape_result, reference, temporary_shape_result
@@ -138,3 +139,85 @@ def test_a_nearly_recovered_strip_is_judged_on_the_cycle_s_curvature(T_recovery,
     assert err <= 1e-10 * abs(float(curvature)) and err <= float(fast.error)
     assert abs(float(fast.stretch_mid) - float(stretch_mid)) <= float(fast.stretch_error)
 
+
+#: the simple model's points of the default study (config/sweeps/strip_recovery.yaml: T_recovery from 1 to 1e5 s,
+#: 41 log-spaced) that were −5: the flat temporary strip nearly recovered
+FLAT_NEARLY_RECOVERED = [2.3713737057e4, 3.1622776602e4, 4.2169650343e4, 5.6234132519e4]
+
+
+@pytest.mark.parametrize("T_recovery", FLAT_NEARLY_RECOVERED)
+def test_a_flat_temporary_strip_nearly_recovered_is_right_and_converged(T_recovery):
+    """The simple model (α = 1: the temporary strip flat, κ_T = 0 ± 5.7e-13 1/m) recovered for 2.4e4–5.6e4 s through
+    its front: κ_rec = −4.7e-4 … −2.9e-12 1/m.  With the temporary estimate inherited in full these were −5 on an
+    estimate of 5.7e-13; the light's depth moves by ~1e-19 m with κ_T, and their estimates are now 1.1e-16 …
+    1.1e-24 1/m.
+    Against the reference (40 digits; its temporary strip is the flat closed form λ⁴ = (μ1 + μ2 λ̄²)/(μ1 + μ2/λ̄²),
+    κ_T = 1e-30 1/m, and α = d/(1 + d) at d ≥ 1e40, 1 to far beyond the doubles) the error is 2–3.5 % of the estimate
+    and the status 0."""
+    import mpmath as mp
+
+    mech = {k: BASE[k] for k in ("H", "sigma0", "A", "mu1", "mu2")}
+    fast = recovered_shape_result(**BASE, T_recovery=T_recovery, model="simple", rtol=1e-10)
+    ratio = mp.mpf(BASE["mu2"]) / BASE["mu1"]
+    with mp.workdps(40):
+        flat = mp.root((1 + ratio * mp.mpf(BASE["stretch"]) ** 2) / (1 + ratio / mp.mpf(BASE["stretch"]) ** 2), 4)
+    stages = [{"stretch": BASE["stretch"], "T": 1e45, "I0": BASE["I0"], "face": "front"}]
+    curvature, stretch_mid, _, _ = reference.recovered_shape(
+        stages=stages, temporary=(flat, mp.mpf("1e-30")), guess=(float(fast.stretch_front),
+                                                                   float(fast.angle_per_length)),
+        dps=40, T_recovery=T_recovery, B=BASE["A"], I0_recovery=BASE["I0"], sigma0_recovery=BASE["sigma0"],
+        face="front", **mech)
+    assert float(fast.temporary.curvature) == 0.0 and abs(float(fast.temporary.stretch_mid) / float(flat) - 1) < 1e-15
+    err = abs(float(fast.curvature) - float(curvature))
+    assert fast.status == 0
+    assert err <= float(fast.error) <= 1e-9 * abs(float(curvature))
+    assert abs(float(fast.stretch_mid) - float(stretch_mid)) <= float(fast.stretch_error)
+
+
+@pytest.mark.parametrize("face", ["front", "back"])
+def test_a_temporary_shape_off_by_its_estimate_leaves_the_recovered_one_within_its_estimate(face, monkeypatch):
+    """A strongly curled strip (λ̄ = 5, μ2/μ1 = 50: κ_T H = 0.22) at rtol 1e-6, recovered for 3000 s:
+    κ_rec = −1.9e-4 (front) and 2.1e-4 1/m (back) beside κ_T = 49.7 1/m ± 3.8e-6.  The fast temporary shape
+    is right to far below its estimate, so it is moved by its estimates, c_T ± error and λ_mid ± stretch_error
+    (the four corners), and recovered from there: against the reference recovered from the true temporary
+    shape (30 digits) the error is the inherited one — 1.2e-11 1/m, 0.38 of the estimate, where the recovery's
+    own estimate (INHERITED_FACTOR = 0) is 2.3e-17 — and within the estimate of the recovery from the unmoved
+    shape too, which inherits 1e-5 of the temporary estimate, not all of it."""
+    from dataclasses import replace
+
+    from lasmp.scene import resolve
+    from lasmp.strip import flexure, recovery
+    from lasmp.strip.api import solve_problem
+    from lasmp.strip.problem import set_up
+
+    rtol = 1e-6
+    p = dict(BASE, stretch=5.0, mu2=5e7)
+    mech = {k: p[k] for k in ("H", "sigma0", "A", "mu1", "mu2")}
+    lit = ("front", "back").index(face)
+    prob = set_up(p, resolve("general", None))
+    rec = recovery.recovery_parameters(p, {"T_recovery": np.asarray(3000.0)}, prob.shape, prob.size)
+    temp = solve_problem(prob, rtol)
+    fast = recovery.recover(prob, temp, rec, lit, rtol)
+    stages = stages_of(p, None)
+    t_ref = reference.programmed_shape(stages=stages, guess=(float(temp.stretch_front), float(temp.angle_per_length)),
+                                       dps=30, **mech)
+    curvature = float(reference.recovered_shape(
+        stages=stages, temporary=t_ref[2:], guess=(float(fast.stretch_front), float(fast.angle_per_length)), dps=30,
+        T_recovery=3000.0, B=p["A"], I0_recovery=p["I0"], sigma0_recovery=p["sigma0"], face=face, **mech)[0])
+    assert fast.status == 0 and abs(float(fast.curvature) - curvature) <= float(fast.error)
+    assert float(fast.error) < 1e-4 * float(temp.error)  # what it inherits, not the temporary estimate in full
+    H = p["H"]
+    worst = 0.0
+    for sc, ss in ((-1, -1), (-1, 1), (1, -1), (1, 1)):
+        c, lam_mid = temp.curvature + sc * temp.error, temp.stretch_mid + ss * temp.stretch_error
+        k = c * lam_mid * H  # κ_T = c λ_mid, λ_mid² = 1 + e − k
+        shape = flexure.shape((lam_mid - 1.0) * (lam_mid + 1.0) + k, k, H)
+        moved = replace(temp, **{f: getattr(shape, f) for f in flexure.Shape.__dataclass_fields__})
+        res = recovery.recover(prob, moved, rec, lit, rtol)
+        err = abs(float(res.curvature) - curvature)
+        assert res.status == 0 and err <= float(res.error), (sc, ss, err, float(res.error))
+        worst = max(worst, err / float(res.error))
+        monkeypatch.setattr(recovery, "INHERITED_FACTOR", 0.0)
+        assert err > 1e3 * float(recovery.recover(prob, moved, rec, lit, rtol).error)  # the inherited error matters
+        monkeypatch.undo()
+    assert worst > 0.1  # (the estimate is a bound, not far above it)
