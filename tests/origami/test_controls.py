@@ -50,7 +50,10 @@ def test_each_control_repeats_the_old_path_through_the_snap(control):
     r = follow_path(truss(), **kw)
     assert (r.status, len(r.load_factor), int(r.iterations.sum())) == (st, n, its)
     assert r.load_factor[-1] == pytest.approx(lam, rel=1e-12, abs=0)
-    assert r.u[-1][8] == pytest.approx(z, rel=1e-12, abs=0)
+    # the end state to the path's Newton tolerance (rtol_displacement = 1e-9): load control ends 0.4 % below the
+    # limit load, where the tangent is nearly singular and the host's last digits (numpy's SIMD loops, OpenBLAS's
+    # kernel, chosen for the CPU) move z by 1.6e-11 of itself (an AMD EPYC host against the one that wrote it)
+    assert r.u[-1][8] == pytest.approx(z, rel=1e-9, abs=0)
     if control == "mgdcm":  # through the limit point: ε falls on the way
         assert np.any(np.diff(r.load_factor) < 0)
     if control == "load":  # load control cannot pass the limit load (ε ≈ 0.12)

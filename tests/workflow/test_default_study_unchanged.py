@@ -4,7 +4,8 @@ tests/data/default_study_v0/ holds the combined stores of `make run` at commit 1
 effects, study kinds and patterns became plug-ins). Each study of the default config is computed
 here in-process — planned, its jobs run and written, combined — and compared with its file:
 same dimensions, coordinates and attributes (apart from provenance: version, commit, scene
-options), and every stored variable to 1e-13 relative (integers exactly). Variables added since
+options), and every stored variable to 1e-12 relative (integers exactly; origami paths to their Newton
+tolerance, PATH_RTOL, and their Newton iteration counts to 1 %). Variables added since
 are allowed; none may be lost.
 """
 
@@ -61,33 +62,55 @@ ESTIMATES = {"error": 1e-13 * 0.03}
 
 
 #: a sum that cancels where it crosses zero (ΔP = ΔP1 + ΔP2 of a path through the root): its rounding
-#: is that of its terms, so it is compared to 1e-13 of them (the terms themselves to 1e-13 of
+#: is that of its terms, so it is compared to RTOL of them (the terms themselves to RTOL of
 #: their own values).  Near the root ΔP is ~1e-4 of ΔP1: a last-digit change of the quadrature's
 #: nodes or of its summation order (a point's sums summed node by node, independent of its batch,
 #: since 9ec982e) moved ΔP there by 2e-16 of ΔP1, which is 4e-13 of ΔP.
 CANCELLING = {"dP_total": ("dP_original", "dP_second")}
 
 
+#: relative tolerance of a stored value (against v0's): the last digits of a sum depend on the host — numpy's
+#: SIMD loops and OpenBLAS's kernel are chosen for the CPU at run time — and a cancelling integral carries
+#: them: on an AMD EPYC host the path's ΔP2 near its zero (−610 Pa among terms of 1e6) moved by 1.01e-13 of
+#: itself from v0's, written on another host
+RTOL = 1e-12
+
+#: origami paths: each state is Newton's to rtol_force = rtol_displacement = 1e-9 (the study's defaults),
+#: so a change in the last digits of the arithmetic (the host, as above) moves it by up to that tolerance —
+#: 7e-10 of the largest displacement measured on the EPYC host; compared to 10 times it of each
+#: variable's largest magnitude over the path (the increments and statuses exactly, the iterations to 1 %)
+PATH_RTOL = 1e-8
+PATH_STUDIES = ("origami", "origami_Kstar")
+
+
 def _equal_values(name, new, old, ref=None):
     a, b = np.asarray(new.values), np.asarray(old.values)
     assert a.shape == b.shape, name
     if b.dtype.kind == "f":
-        var = name.split(": ")[-1]
+        study, var = name.split(": ")[0], name.split(": ")[-1]
+        if study in PATH_STUDIES:
+            scale = np.nanmax(np.abs(b), initial=0.0)
+            np.testing.assert_allclose(a, b, rtol=0.0, atol=PATH_RTOL * scale, equal_nan=True, err_msg=name)
+            return
         atol = ESTIMATES.get(var, 0.0)
         if var in CANCELLING and ref is not None:
             scale = sum(np.abs(np.asarray(ref[t].values)) for t in CANCELLING[var])
             worst = np.max(np.abs(a - b) / np.maximum(scale, np.abs(b)))
-            assert worst <= 1e-13, f"{name}: {worst:.2e} of its terms"
+            assert worst <= RTOL, f"{name}: {worst:.2e} of its terms"
             return
         if var in ESTIMATES:
             from lasmp.inflation.root_search import PREDICTION_MARGIN
 
             assert np.array_equal(np.isnan(a), np.isnan(b)), name
             a, b = a[~np.isnan(b)], b[~np.isnan(b)]
-            assert np.all(a >= b * (1 - 1e-13) - atol), f"{name}: smaller than v0's"
-            assert np.all(a <= PREDICTION_MARGIN * b * (1 + 1e-13) + atol), f"{name}: more than the margin above v0's"
+            assert np.all(a >= b * (1 - RTOL) - atol), f"{name}: smaller than v0's"
+            assert np.all(a <= PREDICTION_MARGIN * b * (1 + RTOL) + atol), f"{name}: more than the margin above v0's"
             return
-        np.testing.assert_allclose(a, b, rtol=1e-13, atol=atol, equal_nan=True, err_msg=name)
+        np.testing.assert_allclose(a, b, rtol=RTOL, atol=atol, equal_nan=True, err_msg=name)
+    elif name.split(": ")[0] in PATH_STUDIES and "iterations" in name.split(": ")[-1]:
+        # a residual that lands on the other side of the tolerance in its last digits takes one Newton
+        # iteration more or less (one of a cycle's 199 on the EPYC host): to 1 % of the count
+        np.testing.assert_allclose(a, b, rtol=0.01, atol=1, err_msg=name)
     else:
         np.testing.assert_array_equal(a, b, err_msg=name)
 
