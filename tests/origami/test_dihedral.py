@@ -1,5 +1,7 @@
 """Dihedral angle, gradient and Hessian (Liu & Paulino 2017) against independent checks."""
 
+import warnings
+
 import numpy as np
 import pytest
 from derivatives import central_difference, rotation
@@ -114,3 +116,26 @@ def test_invariant_under_rigid_motion():
     assert np.allclose(g[1].reshape(4, 3), g[0].reshape(4, 3) @ Q.T, atol=1e-13)
     # translating all nodes does not change θ: the gradient sums to zero
     assert np.allclose(g[0].reshape(4, 3).sum(axis=0), 0, atol=1e-13)
+
+
+def test_a_collapsed_triangle_gives_nan_derivatives_without_a_warning():
+    """A Newton trial state whose hinge triangle has collapsed (node i on the hinge line, |m| = 0): 0/0 in the
+    derivatives leaked numpy's "invalid value encountered in divide" before the equilibrium refused the
+    non-finite step (lasmp.origami.equilibrium, NON_FINITE)."""
+    x = spring(2.0)
+    x[0] = [0.5, 0.0, 0.0]  # node i on the hinge j–k
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        theta, gradient, hessian = dihedral_angle_derivatives(x[None])
+    assert np.isnan(gradient[0, :3]).all() and np.isnan(hessian).any()
+
+
+def test_a_force_at_its_bound_fails_with_a_status_not_a_warning():
+    # 1e12 N (lasmp.params.origami.MAX_FORCE) on the Beelze's 5 cm arms: a Newton trial state collapses a
+    # triangle; the step is refused and the cycle ends with a status, no RuntimeWarning on the way
+    from lasmp.origami import patterns, shape_memory_cycle
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", RuntimeWarning)
+        r = shape_memory_cycle(patterns.beelze(force=1e12), check_intersections=False)
+    assert r.status != 0 and r.message.startswith("loading")

@@ -164,6 +164,14 @@ _CHUNK = 512
 
 
 def _derivatives(x, reference):
+    # a hinge whose triangle has collapsed (|m| or |n| = 0, as a Newton trial state under a load of 1e12 N may
+    # have it) gets NaN derivatives, which the Newton step refuses as non-finite and cuts back
+    # (lasmp.origami.equilibrium, NON_FINITE): no division warning on the way
+    with np.errstate(invalid="ignore", divide="ignore"):
+        return _derivatives_of(x, reference)
+
+
+def _derivatives_of(x, reference):
     x = np.asarray(x, dtype=float)
     r_ij, r_kj, r_kl = _distance_vectors(x)
     m = _cross(r_ij, r_kj)
