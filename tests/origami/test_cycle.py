@@ -192,10 +192,11 @@ def test_scene_selects_light_reactive_folds():
     assert r.ok and abs(r.history.response.values[-1] - 90.0) <= 0.01
 
 
-@pytest.mark.parametrize("length, force", [(1e3, 1.0), (1.0, 1e-3), (1e-2, 1e4)])
+@pytest.mark.parametrize("length, force", [(1e3, 1.0), (1.0, 1e-3), (1e-1, 1e2)])
 def test_convergence_criteria_do_not_depend_on_units(length, force):
     # the same Beelze in other units (lengths × c, forces × k): every increment and
-    # iteration must repeat, because the criteria are relative
+    # iteration must repeat, because the criteria are relative (units within the declared ranges:
+    # c = 1e-2, k = 1e4 made μ = 2.5e18 Pa, above lasmp.params.origami.MAX_MODULUS)
     base = patterns.beelze()
     scaled = patterns.beelze(R1=0.04 * length, R2=0.05 * length, R3=0.045 * length, force=25.0 * force,
                              mu=25e9 * force / length**2, area=1e-6 * length**2, KF=1.0 * force,

@@ -26,7 +26,8 @@ def sheet():
                   r"\(1, 3\) \(one per node of \[3\]\)"),
     ([2, 3], [[0, 0, 1]] * 3, r"NodalLoad: parameter 'forces' has shape \(3, 3\): must be \(3,\) .* or \(2, 3\)"),
     ([2], [0, 0, np.nan], r"NodalLoad: parameter 'forces' = nan \(at index \(2,\)\) is out of range"),
-    ([2], [0, np.inf, 0], r"NodalLoad: parameter 'forces' = inf \(at index \(1,\)\) is out of range: must be finite"),
+    ([2], [0, np.inf, 0], r"NodalLoad: parameter 'forces' = inf N \(at index \(1,\)\) is out of range: must be "
+                          r">= -1e\+12 N and <= 1e\+12 N"),
     ([2], ["a", 0, 0], r"NodalLoad: parameter 'forces' = \['a', 0, 0\] is not a number"),
 ])
 def test_a_nodal_load_checks_its_nodes_and_forces(nodes, forces, match):

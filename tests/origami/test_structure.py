@@ -78,7 +78,7 @@ def test_bad_input_names_the_culprit(panels, supports, kwargs, match):
         ([(0, 1, 2)], FIX_ALL, {"extra_bars": [(0, 2.5)]}, r"extra bar 0 \(0, 2.5\) refers to node 2.5, which is not"),
         ([(0, 1, 2)], FIX_ALL, {"mu": [1e9, 1e9]}, r"parameter 'mu' = \[1000000000.0, 1000000000.0\] is not "
                                                    r"allowed: must be one number \(Pa\)"),
-        ([(0, 1, 2)], FIX_ALL, {"mu": np.inf}, r"parameter 'mu' = inf is out of range: must be finite"),
+        ([(0, 1, 2)], FIX_ALL, {"mu": np.inf}, r"parameter 'mu' = inf Pa is out of range: must be > 0 Pa and <= 1e\+15 Pa"),
         ([(0, 1, 2)], FIX_ALL, {"KF": np.array([1.0, 2.0])}, r"parameter 'KF' = .* must be one number \(N\)"),
         ([(0, 1, 2), (0, 2, 3)], FIX_ALL, {"fold_rest_angle": [1.0, 2.0]},
          r"parameter 'fold_rest_angle' has shape \(2,\): must be one angle \(rad\) or one per fold, shape \(1,\)"),

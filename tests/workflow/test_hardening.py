@@ -69,7 +69,7 @@ def test_origami_rejects_unknown_scene_options_and_bad_kstar():
         shape_memory_cycle(bird, scene={"light_reactiv": "bars"})
     with pytest.raises(ValueError, match=r"parameter 'Kstar' = 'abc' is not a number"):
         shape_memory_cycle(bird, Kstar="abc")
-    with pytest.raises(ValueError, match=r"parameter 'Kstar' = inf is out of range: must be finite"):
+    with pytest.raises(ValueError, match=r"parameter 'Kstar' = inf N is out of range: must be >= 0 N and <= 1e\+15 N"):
         shape_memory_cycle(bird, Kstar=np.inf)
 
 
@@ -84,7 +84,7 @@ def test_origami_rejects_unknown_scene_options_and_bad_kstar():
     ({"kind": "temporary_radius", "sweep": None}, ["config/sweeps/x.yaml", "study 'x'", "sweep"]),
     ({"kind": "temporary_radius", "sweep": {"T": []}}, ["config/sweeps/x.yaml", "study 'x'", "sweep.T"]),
     ({"kind": "temporary_radius", "geometry": []}, ["config/sweeps/x.yaml", "study 'x'", "geometry"]),
-    ({"kind": "origami_cycle", "sweep": {"Kstar": [np.inf]}}, ["config/sweeps/x.yaml", "'Kstar' = inf", "finite"]),
+    ({"kind": "origami_cycle", "sweep": {"Kstar": [np.inf]}}, ["config/sweeps/x.yaml", "'Kstar' = inf", "<= 1e+15 N"]),
     ({"kind": "origami_cycle", "sweep": {"Kstar": ["abc"]}}, ["config/sweeps/x.yaml", "Kstar", "'abc'"]),
     ({"kind": "temporary_radius", "sweep": {"T": {"start": 0, "stop": 1e3, "num": 3, "spacing": "log"}}},
      ["config/sweeps/x.yaml", "study 'x'", "sweep.T.start", "must be > 0"]),

@@ -24,9 +24,10 @@ import numpy as np
 from lasmp.origami.controls import PATH_OPTIONS
 from lasmp.origami.loads import check_loads
 from lasmp.origami.problem import OrigamiProblem
-from lasmp.origami.structure import Structure, build_structure, equip
+from lasmp.origami.structure import MATERIAL_RANGES, Structure, build_structure, equip
 from lasmp.params.checks import check_count, check_number, suggest  # (check_count: used by the patterns)
-from lasmp.params.origami import BAR_AREA, THETA1, THETA2, table_4_1
+from lasmp.params.origami import BAR_AREA, MAX_FORCE, MAX_PATTERN_NODES, THETA1, THETA2, table_4_1
+from lasmp.params.vocabulary import LENGTH_RANGE
 
 #: material keywords a pattern accepts (theta1, theta2 in degrees there)
 MATERIAL_KEYWORDS = ("mu", "KF", "Kstar", "area", "theta1", "theta2")
@@ -69,9 +70,9 @@ class Materials:
             check_number("theta1", theta1, lower=0.0, upper=180.0, upper_inclusive=False, unit="deg")
         if theta2 is not None:
             check_number("theta2", theta2, lower=180.0, upper=360.0, lower_inclusive=False, unit="deg")
-        for name, value in (("mu", mu), ("KF", KF), ("area", area)):  # one number each (the structure checks
-            if value is not None:                                      # the range; a pattern may use them first)
-                check_number(name, value)
+        for name, value in (("mu", mu), ("KF", KF), ("area", area)):  # one number each, in range (the structure
+            if value is not None:                                      # checks them again; a pattern may use them
+                check_number(name, value, **MATERIAL_RANGES[name])     # first: Miura's KB = bending_ratio KF)
         m = Materials(
             mu=self.mu if mu is None else mu,
             KF=self.KF if KF is None else KF,
@@ -80,7 +81,7 @@ class Materials:
             theta1=self.theta1 if theta1 is None else np.radians(theta1),
             theta2=self.theta2 if theta2 is None else np.radians(theta2),
         )
-        check_number("Kstar", m.Kstar, lower=0.0, unit="N")  # (a list reached the cycle as a TypeError)
+        check_number("Kstar", m.Kstar, **MATERIAL_RANGES["Kstar"])  # (a list reached the cycle as a TypeError)
         return m
 
     def as_dict(self) -> dict:
@@ -100,11 +101,44 @@ def solver_options(initial_step, **extra) -> dict:
     return check_path_options(initial_step=initial_step, **given)  # (as checked: "5" increments as 5)
 
 
-def check_positive(unit: str = "m", **values) -> None:
-    """Each of ``values`` (name → value) must be one number > 0 (a length, a force, …; a list was a TypeError
-    where the pattern computed with it)."""
+def check_positive(unit: str = "", **values) -> None:
+    """Each of ``values`` (name → value) must be one finite number > 0 (a ratio; a list was a TypeError where the
+    pattern computed with it).  Lengths are :func:`check_length`'s, forces :func:`check_force`'s."""
     for name, value in values.items():
         check_number(name, value, lower=0.0, lower_inclusive=False, unit=unit)
+
+
+def check_length(**values) -> None:
+    """Each of ``values`` (name → value) must be one length in :data:`lasmp.params.vocabulary.LENGTH_RANGE` [m],
+    1 nm to 10⁹ m as a hollow body's radii and the strip's thickness (beyond it a panel's area or a bar's
+    stiffness left the doubles: "panel degenerate" at 1e-300 m, overflow warnings at 1e300 m)."""
+    for name, value in values.items():
+        check_number(name, value, lower=LENGTH_RANGE[0], upper=LENGTH_RANGE[1], unit="m")
+
+
+def check_force(name: str, value, *, signed: bool = False, positive: bool = False) -> float:
+    """A force [N]: one number, ≥ 0 (> 0 if ``positive``; of either sign if ``signed``) and at most
+    :data:`lasmp.params.origami.MAX_FORCE` in magnitude."""
+    lower = -MAX_FORCE if signed else 0.0
+    return check_number(name, value, lower=lower, upper=MAX_FORCE, lower_inclusive=signed or not positive, unit="N")
+
+
+def check_nodes(pattern: str, nodes: int, **counts) -> None:
+    """Refuse a pattern whose ``counts`` (name → int, each checked ≥ its minimum) would make more than
+    :data:`lasmp.params.origami.MAX_PATTERN_NODES` nodes, before anything is allocated (``layers`` = 1e300
+    hung, ``N`` = 1e300 reached numpy's "Maximum allowed size exceeded").
+
+    Raises
+    ------
+    ValueError
+        Naming the counts, the node count they would make and the cap.
+    """
+    if nodes > MAX_PATTERN_NODES:
+        given = ", ".join(f"{name} = {value if value < 10**15 else format(value, '.6g')}"
+                          for name, value in counts.items())
+        raise ValueError(f"{pattern}: {given} would make {nodes:.6g} nodes: at most MAX_PATTERN_NODES = "
+                         f"{MAX_PATTERN_NODES} are allowed (lasmp.params.origami; about {3 * MAX_PATTERN_NODES:.0e} "
+                         "degrees of freedom)")
 
 
 def check_angle(name: str, value, upper: float) -> None:

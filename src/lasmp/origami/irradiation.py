@@ -81,6 +81,7 @@ import numpy as np
 from lasmp.origami.lighting import (  # noqa: F401  (re-exported: the input of the light)
     LIGHT_PARAMETERS, REACTIVE_FAMILIES, RECOVERY_PARAMETERS, Light, Recovery, Stage, light_value, lit_elements,
 )
+from lasmp.origami.structure import MATERIAL_RANGES
 from lasmp.params.checks import check_number, check_range
 from lasmp.photochem import check_doses
 
@@ -302,7 +303,7 @@ def programme(problem, families: Mapping[str, object], reactive: Sequence[str], 
         if np.ndim(Kstar) != 0:
             raise ValueError(f"parameter 'Kstar' = {Kstar!r}: must be one number (N) per cycle; sweep K* in a "
                              "study (origami_cycle) or call shape_memory_cycle once per value")
-        values["K2"] = float(check_range("Kstar", Kstar, lower=0.0, unit="N"))
+        values["K2"] = float(check_range("Kstar", Kstar, **MATERIAL_RANGES["Kstar"]))
         law, attenuation = LAWS["saturated"](), ATTENUATIONS["none"]()
     else:
         law, attenuation = LAWS[scene["photochemistry"]](), ATTENUATIONS[scene["attenuation"]]()

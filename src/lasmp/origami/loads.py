@@ -19,6 +19,7 @@ import numpy as np
 
 from lasmp.origami.structure import node_indices
 from lasmp.params.checks import as_numbers, check_range
+from lasmp.params.origami import MAX_FORCE
 
 #: what a load family offers (module docstring)
 LOAD_ATTRIBUTES = ("nodes", "depends_on", "force", "stiffness")
@@ -89,8 +90,9 @@ def _skew(a):
 
 
 def _vectors(what: str, name: str, value, k: int, *, unit: str = "", direction: bool = True,
-             each: tuple = ("vector", "member", "member")) -> np.ndarray:
-    """``value`` as k finite 3-vectors, shape (k, 3), from one (3,) or k (k, 3); non-zero if a ``direction``.
+             each: tuple = ("vector", "member", "member"), bound: float | None = None) -> np.ndarray:
+    """``value`` as k finite 3-vectors, shape (k, 3), from one (3,) or k (k, 3); non-zero if a ``direction``;
+    each component at most ``bound`` in magnitude if given.
 
     ``each``: (what one is, what it is for, what each of the k is) for the shape's message.
     """
@@ -100,7 +102,7 @@ def _vectors(what: str, name: str, value, k: int, *, unit: str = "", direction: 
         if given.shape not in ((3,), (k, 3)):
             raise ValueError(f"parameter {name!r} has shape {given.shape}: must be (3,) (one {noun} for every "
                              f"{every}) or ({k}, 3) (one per {per})")
-        check_range(name, given, unit=unit)
+        check_range(name, given, unit=unit, **({} if bound is None else {"lower": -bound, "upper": bound}))
     except ValueError as error:
         raise ValueError(f"{what}: {error}") from None
     vectors = np.broadcast_to(given, (k, 3))
@@ -158,7 +160,8 @@ class NodalLoad:
     nodes : array_like of int, shape (k,)
         Node indices, integers ≥ 0 (the model checks them against its nodes).
     forces : array_like, shape (k, 3) or (3,)
-        Force on each node (N), finite, broadcast to every node if one vector is given.
+        Force on each node (N), each component at most :data:`~lasmp.params.origami.MAX_FORCE` in
+        magnitude, broadcast to every node if one vector is given.
 
     Raises
     ------
@@ -175,7 +178,7 @@ class NodalLoad:
         k = self.nodes.size
         # (NaN and ±inf forces: status 4 at the first increment before)
         self.forces = _vectors("NodalLoad", "forces", forces, k, unit="N", direction=False,
-                               each=("force", "node", f"node of {self.nodes.tolist()}")).copy()
+                               each=("force", "node", f"node of {self.nodes.tolist()}"), bound=MAX_FORCE).copy()
         self.depends_on = self.nodes[:, None]
 
     def force(self, x):
@@ -198,7 +201,7 @@ class PanelFollowerLoad:
     nodes : array_like of int, shape (k,)
     panels : array_like of int, shape (k, 3)
     magnitude : array_like, shape (k,)
-        F (N).
+        F (N), 0 ≤ F ≤ :data:`~lasmp.params.origami.MAX_FORCE`.
     reference_nodes : ndarray, shape (n_nodes, 3)
         Coordinates where the initial direction is evaluated (m).
     initial_direction : array_like, shape (k, 3) or (3,)
@@ -220,7 +223,8 @@ class PanelFollowerLoad:
         self.nodes = np.atleast_1d(node_indices("PanelFollowerLoad", nodes, n))
         self.depends_on = _fit("PanelFollowerLoad", "panels", node_indices("PanelFollowerLoad panels", panels, n),
                                (self.nodes.size, 3), rows=True)
-        self.magnitude = _fit("PanelFollowerLoad", "magnitude", check_range("magnitude", magnitude, lower=0.0, unit="N"),
+        self.magnitude = _fit("PanelFollowerLoad", "magnitude",  # (0 to MAX_FORCE: 1e300 overflowed)
+                              check_range("magnitude", magnitude, lower=0.0, upper=MAX_FORCE, unit="N"),
                               self.nodes.shape)
         with np.errstate(invalid="ignore", divide="ignore"):  # (a panel of no area: refused by _senses)
             n0 = self._normal(x0)[0]
@@ -264,7 +268,7 @@ class ArmFollowerLoad:
     plane_normals : array_like, shape (k, 3) or (3,), optional
         Fixed p (need not be unit).
     magnitude : array_like, shape (k,)
-        F (N).
+        F (N), 0 ≤ F ≤ :data:`~lasmp.params.origami.MAX_FORCE`.
     reference_nodes : ndarray, shape (n_nodes, 3)
         Coordinates where the initial direction is evaluated (m).
     initial_direction : array_like, shape (k, 3) or (3,)
@@ -299,7 +303,8 @@ class ArmFollowerLoad:
             self.plane_nodes = _fit("ArmFollowerLoad", "plane_nodes",
                                     node_indices("ArmFollowerLoad plane_nodes", plane_nodes, n), (heads.size, 2), rows=True)
             self.depends_on = np.column_stack([tails, heads, self.plane_nodes])
-        self.magnitude = _fit("ArmFollowerLoad", "magnitude", check_range("magnitude", magnitude, lower=0.0, unit="N"),
+        self.magnitude = _fit("ArmFollowerLoad", "magnitude",  # (0 to MAX_FORCE: 1e300 overflowed)
+                              check_range("magnitude", magnitude, lower=0.0, upper=MAX_FORCE, unit="N"),
                               heads.shape)
         with np.errstate(invalid="ignore", divide="ignore"):  # (an undefined line: refused by _senses)
             d = self._direction(x0)[0]

@@ -35,6 +35,8 @@ import numpy as np
 
 from lasmp.origami.dihedral import dihedral_angle
 from lasmp.params.checks import as_numbers, check_choice, check_number, check_range
+from lasmp.params.origami import MAX_HINGE_MODULUS, MAX_MODULUS
+from lasmp.params.vocabulary import LENGTH_RANGE
 
 SCHEMES = ("N5B8", "N4B5")
 
@@ -348,13 +350,25 @@ def _checked_nodes(scheme, nodes) -> np.ndarray:
     return nodes
 
 
+#: the ranges of the moduli and the bar area (keywords of lasmp.params.checks.check_number), declared once:
+#: μ and A > 0 (a bar of no modulus or no section carries nothing), KF and K* ≥ 0 (a free hinge is a mechanism,
+#: whose singular tangent, status 2, is the honest outcome; K* = 0 is no light-made network), each at most
+#: lasmp.params.origami's bound; the area at least (1 nm)² and at most (10⁹ m)², as the lengths
+MATERIAL_RANGES = {
+    "mu": {"lower": 0.0, "lower_inclusive": False, "upper": MAX_MODULUS, "unit": "Pa"},
+    "area": {"lower": LENGTH_RANGE[0] ** 2, "upper": LENGTH_RANGE[1] ** 2, "unit": "m^2"},
+    "KF": {"lower": 0.0, "upper": MAX_HINGE_MODULUS, "unit": "N"},
+    "KB": {"lower": 0.0, "upper": MAX_HINGE_MODULUS, "unit": "N"},
+    "Kstar": {"lower": 0.0, "upper": MAX_HINGE_MODULUS, "unit": "N"},
+}
+
+
 def _checked_materials(mu, area, KF, KB, theta1, theta2) -> dict:
     """The materials of :func:`build_structure`, checked: keywords of :func:`equip` (``KB=None`` → ``KF``)."""
     # one number each, all the structure's elements share it (a list reached float() as a TypeError)
-    mu = check_number("mu", mu, lower=0.0, lower_inclusive=False, unit="Pa")
-    area = check_number("area", area, lower=0.0, lower_inclusive=False, unit="m^2")
-    KF = check_number("KF", KF, lower=0.0, unit="N")
-    KB = KF if KB is None else check_number("KB", KB, lower=0.0, unit="N")
+    mu, area, KF = (check_number(name, value, **MATERIAL_RANGES[name]) for name, value in
+                    (("mu", mu), ("area", area), ("KF", KF)))
+    KB = KF if KB is None else check_number("KB", KB, **MATERIAL_RANGES["KB"])
     theta1 = check_number("theta1", theta1, lower=0.0, upper=np.pi, upper_inclusive=False, unit="rad")
     theta2 = check_number("theta2", theta2, lower=np.pi, upper=2 * np.pi, lower_inclusive=False, unit="rad")
     return {"mu": mu, "area": area, "KF": KF, "KB": KB, "theta1": theta1, "theta2": theta2}

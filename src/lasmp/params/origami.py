@@ -23,6 +23,26 @@ BAR_AREA = 1e-6
 THETA1 = math.radians(15.0)
 THETA2 = math.radians(345.0)
 
+# The ranges of a pattern's real inputs besides its lengths (which lie in lasmp.params.vocabulary.LENGTH_RANGE,
+# as the hollow bodies' and the strip's) and its angles (their geometric ranges).  Each bound is far beyond any
+# physical value and far below where a product the model forms (a bar's stiffness μA/ℓ, a hinge's moment L K θ, a
+# load ε f) leaves the doubles: at 1e300 they leaked numpy's overflow warnings.
+
+#: the largest shear modulus μ of the bars [Pa]: 10³ times diamond's Young modulus (about 1.2e12 Pa), above any
+#: polymer (Table 4.1: 2.5e8 to 2.5e10 Pa) or metal
+MAX_MODULUS = 1e15
+#: the largest rotational modulus per length of a hinge, KF, KB, K* or K2 [N]: 10¹⁴ times Table 4.1's (1 to 8 N)
+MAX_HINGE_MODULUS = 1e15
+#: the largest force on a node [N], and so the largest moment per arm length a load makes: 10¹¹ times the
+#: thesis's (11 to 28.6 N, §4.2–4.5)
+MAX_FORCE = 1e12
+#: the largest load factor ε a path or a stage may ask for [-]: ε multiplies the pattern's reference load, so 10⁶
+#: times it is far past any path lasmp follows (the cycles end at ε = 1)
+MAX_LOAD_FACTOR = 1e6
+#: the most nodes a built-in pattern may have: 10× the 10⁵ degrees of freedom the project benchmarks
+#: (benchmarks/bench_origami_scale.py), about 3·10⁶ DOFs; checked from the counts before anything is allocated
+MAX_PATTERN_NODES = 10**6
+
 
 def table_4_1(pattern: str) -> dict:
     """Defaults ``{"mu", "KF", "Kstar", "area", "theta1", "theta2"}`` of a pattern."""

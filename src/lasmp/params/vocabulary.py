@@ -26,6 +26,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from lasmp.params.checks import as_numbers, check_range, suggest
+from lasmp.params.origami import MAX_HINGE_MODULUS
 
 #: CF units → how a message or an axis label writes them
 UNIT_TEXT = {"1": "", "m-1": "1/m", "m2 W-1 s-1": "m^2/(W s)", "W m-1 (cylinder), W (ball)": "W/m or W",
@@ -327,10 +328,10 @@ for _q in (
     # origami (Table 4.1)
     Parameter("Kstar", "N", "fold modulus added by irradiation", r"$K^*$", family="origami",
               default=lambda case, given: __import__("lasmp.origami.patterns", fromlist=["PATTERNS"]).PATTERNS[case]
-              .materials.Kstar, lower=0.0, cases=("origami",)),  # the pattern's default, looked up lazily
+              .materials.Kstar, lower=0.0, upper=MAX_HINGE_MODULUS, cases=("origami",)),  # the pattern's default, looked up lazily
     Parameter("KF", "N", "rotational modulus per length KF", r"$K_F$", family="origami",
               default=lambda case, given: __import__("lasmp.origami.patterns", fromlist=["PATTERNS"]).PATTERNS[case]
-              .materials.KF, lower=0.0, cases=("origami",), sweepable=False),
+              .materials.KF, lower=0.0, upper=MAX_HINGE_MODULUS, cases=("origami",), sweepable=False),
     # solver settings
     Parameter("rtol", "1", "relative tolerance of the solver", family="solver", default=1e-10, lower=1e-15,
               upper=0.1, cases=("solver",), sweepable=False),
@@ -341,7 +342,7 @@ for _q in (
               family="attenuation", default=5e-4, lower=0.0, lower_inclusive=False, cases=ORIGAMI),
     Parameter("K2", "N", "fold modulus of the fully formed second network", r"$K_2$", family="origami",
               default=lambda case, given: __import__("lasmp.origami.patterns", fromlist=["PATTERNS"]).PATTERNS[case]
-              .materials.Kstar, lower=0.0, cases=ORIGAMI),  # the pattern's K* of Table 4.1 (saturated)
+              .materials.Kstar, lower=0.0, upper=MAX_HINGE_MODULUS, cases=ORIGAMI),  # Table 4.1's K* (saturated)
     Parameter("I_recovery", "W m-2", "intensity of the cleaving light on the irradiated face", r"$I_r$",
               family="light_source", default=1000.0, lower=0.0, cases=ORIGAMI),
     # axes of study kinds

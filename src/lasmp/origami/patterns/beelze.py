@@ -4,11 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from lasmp.origami.builder import Materials, PatternBuilder, check_angle, check_positive
+from lasmp.origami.builder import Materials, PatternBuilder, check_angle, check_force, check_length
 from lasmp.origami.loads import ArmFollowerLoad
 from lasmp.origami.patterns import pattern
 from lasmp.origami.problem import ArmAngleOffset, OrigamiProblem
-from lasmp.params.checks import check_number
 
 
 @pattern(Materials.table_4_1("beelze"))
@@ -57,11 +56,11 @@ def beelze(
     Parameters
     ----------
     R1, R2, R3 : float
-        Arm lengths (m).
+        Arm lengths (m), in :data:`~lasmp.params.vocabulary.LENGTH_RANGE`.
     alpha : float
         Angle between the R3 arms and arm R1 (deg), 0 < α < 180.
     force : float
-        f (N).
+        f (N), 0 ≤ f ≤ :data:`~lasmp.params.origami.MAX_FORCE`.
     initial_step : float
         Initial load-factor increment Δε0.
     **options
@@ -70,8 +69,8 @@ def beelze(
         :func:`lasmp.origami.mgdcm.follow_path` (see :class:`~lasmp.origami.builder.PatternBuilder`).
     """
     b = PatternBuilder.registered("beelze", initial_step=initial_step, **options)
-    check_positive(R1=R1, R2=R2, R3=R3)
-    check_number("force", force, lower=0.0, unit="N")
+    check_length(R1=R1, R2=R2, R3=R3)
+    check_force("force", force)
     check_angle("alpha", alpha, 180.0)
     a = np.radians(alpha)
     nodes = np.array([

@@ -4,11 +4,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from lasmp.origami.builder import Materials, PatternBuilder, check_count, check_positive
+from lasmp.origami.builder import Materials, PatternBuilder, check_count, check_force, check_length, check_nodes
 from lasmp.origami.loads import ArmFollowerLoad
 from lasmp.origami.patterns import pattern
 from lasmp.origami.problem import ArmAngleOffset, OrigamiProblem
 from lasmp.params.checks import check_number
+from lasmp.params.origami import MAX_FORCE
 
 
 @pattern(Materials.table_4_1("beelze_n"))
@@ -40,13 +41,13 @@ def beelze_n(
     Parameters
     ----------
     N : int
-        Number of cells, ≥ 3.
+        Number of cells, ≥ 3, with 3N + 1 at most :data:`~lasmp.params.origami.MAX_PATTERN_NODES`.
     R1, R2, R3 : float
-        Radii R1, R1 + R2 and R3 of the node circles (m).
+        Radii R1, R1 + R2 and R3 of the node circles (m), in :data:`~lasmp.params.vocabulary.LENGTH_RANGE`.
     force : float, optional
-        f per outer node (N); overrides ``moment``.
+        f per outer node (N), 0 ≤ f ≤ :data:`~lasmp.params.origami.MAX_FORCE`; overrides ``moment``.
     moment : float
-        M = R2 f (N·m).
+        M = R2 f (N·m), 0 ≤ M ≤ MAX_FORCE · R2 (f within its range).
     initial_step : float
         Initial load-factor increment Δε0.
     **options
@@ -56,7 +57,8 @@ def beelze_n(
     """
     b = PatternBuilder.registered("beelze_n", initial_step=initial_step, **options)
     N = check_count("N", N, 3)
-    check_positive(R1=R1, R2=R2, R3=R3)
+    check_nodes("beelze_n", 3 * N + 1, N=N)
+    check_length(R1=R1, R2=R2, R3=R3)
     phi = 2 * np.pi * np.arange(N) / N
     psi = 2 * np.pi * (np.arange(N) + 0.5) / N
     nodes = np.zeros((3 * N + 1, 3))
@@ -71,9 +73,10 @@ def beelze_n(
     supports = [(N + i, 1, 1, 1) for i in range(N)] + [(c, 1, 1, 1)]
     s = b.structure(nodes, panels, supports)
     if force is None:
-        f = check_number("moment", moment, lower=0.0, unit="N m") / R2
+        f = check_number("moment", moment, lower=0.0, upper=MAX_FORCE * R2, unit="N m",
+                         upper_name="MAX_FORCE R2, the moment of the largest force") / R2
     else:
-        f = check_number("force", force, lower=0.0, unit="N")
+        f = check_force("force", force)
     tangential = np.column_stack([-np.sin(phi), np.cos(phi), np.zeros(N)])
     load = ArmFollowerLoad(np.arange(N, 2 * N), np.arange(N), tangential, np.full(N, f), nodes, [0.0, 0.0, 1.0])
     return b.problem(s, loads=(load,), response=ArmAngleOffset(N, c, 0),

@@ -4,11 +4,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from lasmp.origami.builder import Materials, PatternBuilder, check_positive
+from lasmp.origami.builder import Materials, PatternBuilder, check_force, check_length
 from lasmp.origami.loads import PanelFollowerLoad
 from lasmp.origami.patterns import pattern
 from lasmp.origami.problem import FoldAngleOffset, OrigamiProblem, fold_sign
 from lasmp.params.checks import check_number
+from lasmp.params.origami import MAX_FORCE
 
 
 @pattern(Materials.table_4_1("bird"))
@@ -32,14 +33,16 @@ def bird(
     Parameters
     ----------
     R : float
-        Distance of node 0 from the hinge (m).
+        Distance of node 0 from the hinge (m), in :data:`~lasmp.params.vocabulary.LENGTH_RANGE`.
     L : float
-        Hinge length L(r) (m).
+        Hinge length L(r) (m), in LENGTH_RANGE.
     offset : float
         Fold-angle offset from flat at ε = 1 that sets f = L KF offset / R (deg);
-        135° as in the thesis (f = 15π/28 N).
+        135° as in the thesis (f = 15π/28 N).  At least 0 and at most the offset of the largest
+        force, :data:`~lasmp.params.origami.MAX_FORCE` R / (L KF) (a linear hinge's offset: the
+        enhanced-linear one stops short of closing, so it may exceed 180°).
     force : float, optional
-        f (N), overrides ``offset``.
+        f (N), 0 ≤ f ≤ MAX_FORCE; overrides ``offset``.
     initial_step : float
         Initial load-factor increment Δε0 of the path follower.
     **options
@@ -48,10 +51,12 @@ def bird(
         :func:`lasmp.origami.mgdcm.follow_path` (see :class:`~lasmp.origami.builder.PatternBuilder`).
     """
     b = PatternBuilder.registered("bird", initial_step=initial_step, **options)
-    check_positive(R=R, L=L)
-    check_number("offset", offset, lower=0.0, unit="deg")
+    check_length(R=R, L=L)
+    KF = b.materials.KF
+    check_number("offset", offset, lower=0.0, upper=np.degrees(MAX_FORCE * R / (L * KF)) if KF > 0 else None,
+                 unit="deg", upper_name="the offset of the largest force, MAX_FORCE R / (L KF)")
     if force is not None:
-        check_number("force", force, lower=0.0, unit="N")
+        check_force("force", force)
     nodes = np.array([[R, 0.0, 0.0], [0.0, L / 2, 0.0], [-R, 0.0, 0.0], [0.0, -L / 2, 0.0]])
     panels = [(0, 1, 3), (1, 2, 3)]
     supports = [(1, 1, 1, 1), (2, 1, 1, 1), (3, 1, 1, 1)]

@@ -4,11 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from lasmp.origami.builder import Materials, PatternBuilder, check_count, check_positive
+from lasmp.origami.builder import Materials, PatternBuilder, check_count, check_force, check_length, check_nodes
 from lasmp.origami.loads import NodalLoad
 from lasmp.origami.patterns import pattern
 from lasmp.origami.problem import OrigamiProblem, RelativeHeight
-from lasmp.params.checks import check_number
 
 
 @pattern(Materials.table_4_1("kresling"))
@@ -37,11 +36,12 @@ def kresling(
     layers : int
         Number of rings, ≥ 2.
     nodes_per_layer : int
-        Nodes per ring, ≥ 4.
+        Nodes per ring, ≥ 4; layers × nodes_per_layer at most
+        :data:`~lasmp.params.origami.MAX_PATTERN_NODES`.
     D, h : float
-        Ring diameter and spacing (m).
+        Ring diameter and spacing (m), in :data:`~lasmp.params.vocabulary.LENGTH_RANGE`.
     force : float
-        Downward force per top node (N).
+        Downward force per top node (N), |f| ≤ :data:`~lasmp.params.origami.MAX_FORCE`.
     initial_step : float
         Initial load-factor increment Δε0.
     **options
@@ -51,8 +51,9 @@ def kresling(
     """
     b = PatternBuilder.registered("kresling", initial_step=initial_step, **options)
     L, n = check_count("layers", layers, 2), check_count("nodes_per_layer", nodes_per_layer, 4)
-    check_positive(D=D, h=h)
-    check_number("force", force, unit="N")  # (downwards; a negative one pulls the tower up)
+    check_nodes("kresling", L * n, layers=L, nodes_per_layer=n)
+    check_length(D=D, h=h)
+    check_force("force", force, signed=True)  # (downwards; a negative one pulls the tower up)
     phi = 2 * np.pi * np.arange(n) / n
     ring = np.column_stack([0.5 * D * np.cos(phi), 0.5 * D * np.sin(phi), np.zeros(n)])
     nodes = np.vstack([ring + [0.0, 0.0, r * h] for r in range(L)])

@@ -32,10 +32,14 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from lasmp.origami.builder import Materials, PatternBuilder, check_angle, check_count, check_positive
+from lasmp.origami.builder import (
+    Materials, PatternBuilder, check_angle, check_count, check_force, check_length, check_nodes,
+)
 from lasmp.origami.loads import NodalLoad
 from lasmp.origami.patterns import pattern
 from lasmp.origami.problem import OrigamiProblem
+from lasmp.params.checks import check_number
+from lasmp.params.origami import MAX_HINGE_MODULUS
 
 
 def miura_cell(a, b, sector_angle, fold_angle):
@@ -85,20 +89,22 @@ def miura(
     Parameters
     ----------
     m, n : int
-        Cells along x and y, ≥ 1 (2m × 2n panels, (2m + 1)(2n + 1) nodes).
+        Cells along x and y, ≥ 1 (2m × 2n panels, (2m + 1)(2n + 1) nodes, at most
+        :data:`~lasmp.params.origami.MAX_PATTERN_NODES`).
     a, b : float
-        Panel sides along y and along the zig-zag x (m).
+        Panel sides along y and along the zig-zag x (m), in :data:`~lasmp.params.vocabulary.LENGTH_RANGE`.
     sector_angle : float
         Acute angle α between the sides (deg), 0 < α < 90.
     fold_angle : float
         θ, the angle between each panel and the xy-plane in the given (stress-free) state
         (deg), 0 < θ < 90; it must not be 0 — a flat sheet has no stiffness against folding.
     force : float
-        In-plane compressive force f per node of the two end columns (N); the default
+        In-plane compressive force f per node of the two end columns (N), 0 < f ≤
+        :data:`~lasmp.params.origami.MAX_FORCE`; the default
         folds the 3 × 3 sheet from θ = 30° to about 40° (length ratio 0.96 → 0.91).
     bending_ratio : float
-        KB/KF: panels (bent about their shorter diagonal, N4B5) are this much stiffer
-        than the creases.
+        KB/KF > 0: panels (bent about their shorter diagonal, N4B5) are this much stiffer
+        than the creases; KB at most :data:`~lasmp.params.origami.MAX_HINGE_MODULUS`.
     initial_step : float
         Initial load-factor increment Δε0.
     **options
@@ -108,9 +114,12 @@ def miura(
     """
     b_ = PatternBuilder.registered("miura", initial_step=initial_step, **options)
     m, n = check_count("m", m, 1), check_count("n", n, 1)
-    check_positive(a=a, b=b)
-    check_positive("N", force=force)
-    check_positive("", bending_ratio=bending_ratio)
+    check_nodes("miura", (2 * m + 1) * (2 * n + 1), m=m, n=n)
+    check_length(a=a, b=b)
+    check_force("force", force, positive=True)
+    KF = b_.materials.KF  # KB = bending_ratio KF in the range of KF
+    check_number("bending_ratio", bending_ratio, lower=0.0, lower_inclusive=False,
+                 upper=MAX_HINGE_MODULUS / KF if KF > 0 else None, upper_name="MAX_HINGE_MODULUS / KF")
     check_angle("sector_angle", sector_angle, 90.0)
     check_angle("fold_angle", fold_angle, 90.0)
     alpha, theta = np.radians(sector_angle), np.radians(fold_angle)
