@@ -341,11 +341,9 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
     lasmp = {key.split(":", 1)[1]: v for key, v in data.items() if key.startswith("file_lasmp:")}
     flat_folds = flat_folds or lasmp.get("structure", {}).get("flatFolds", "bending")
     check_choice("flat_folds", flat_folds, FLAT_FOLDS)
-    x = spec.check_coords(props, k)
-    metres = spec.unit_scale(props, scale, k)
+    x, metres = spec.scaled_coords(props, scale, k)  # (m; within LENGTH_RANGE)
     n = len(x)
     flat = bool(np.all(x[:, 2] == 0))
-    x = x * metres
     edges = spec.check_index_lists(props, "edges_vertices", n, k, size=2, required=False)
     faces = spec.check_index_lists(props, "faces_vertices", n, k, minimum=3, required=False)
     if edges is None and faces is None:
@@ -468,7 +466,7 @@ def _key_nodes(data, scale, origin, n):
     vertex, of ``n``); None when the key frame has another number of vertices (or none)."""
     props = spec.resolve_frame(data, 0)
     try:
-        x = spec.check_coords(props, 0) * spec.unit_scale(props, scale, 0)
+        x = spec.scaled_coords(props, scale, 0)[0]
     except ValueError:
         return None
     return x[origin] if len(x) == n else None

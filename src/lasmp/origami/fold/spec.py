@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from lasmp.params.checks import check_count, check_number
+from lasmp.params.vocabulary import LENGTH_RANGE
 
 #: FOLD versions this reader knows (a file with a later file_spec is read, fields it knows)
 SPEC_VERSION = 1.2
@@ -153,15 +154,49 @@ def unit_scale(props: Mapping, scale, frame: int = 0) -> float:
         raise fold_error("frame_unit", frame=frame, message=f"expected a string, got {unit!r}")
     if scale is not None:
         try:  # (one number: np.float32 or a 0-d array too, not a bool, a text or a list)
-            return check_number("scale", scale, lower=0.0, lower_inclusive=False)
+            return check_number("scale", scale, lower=LENGTH_RANGE[0], upper=LENGTH_RANGE[1])
         except ValueError:
-            raise ValueError(f"scale = {scale!r} is out of range: must be a finite number > 0 "
-                             "(metres per unit)") from None
+            raise ValueError(f"scale = {scale!r} is out of range: must be a finite number > 0 (metres per unit), "
+                             f"from {LENGTH_RANGE[0]:g} to {LENGTH_RANGE[1]:g}: a unit of 1 nm to 10⁹ m, the lengths "
+                             "lasmp takes (lasmp.params.vocabulary.LENGTH_RANGE)") from None
     if unit in UNITS:
         return UNITS[unit]
     what = "is missing" if "frame_unit" not in props else f"is {unit!r}, which has no physical length"
     raise fold_error("frame_unit", frame=frame,
                      message=f"{what}; give scale= (metres per unit) or a frame_unit among {', '.join(UNITS)}")
+
+
+def scaled_coords(props: Mapping, scale, frame: int = 0) -> tuple[np.ndarray, float]:
+    """``vertices_coords`` in metres (:func:`check_coords` × :func:`unit_scale`) and the metres per unit.
+
+    The structure must lie within :data:`lasmp.params.vocabulary.LENGTH_RANGE`, as every body lasmp
+    takes: no coordinate beyond 10⁹ m in magnitude, and an extent (the largest side of its bounding
+    box) of at least 1 nm (at 1e300 m the bars' stiffness overflowed; at 1e-300 m the faces had no area).
+
+    Raises
+    ------
+    ValueError
+        ``FOLD vertices_coords: ...`` naming the coordinate or the extent, the scale it came from and
+        the range.
+    """
+    x = check_coords(props, frame)
+    metres = unit_scale(props, scale, frame)
+    given = (f"scale = {metres:g} m per unit" if scale is not None
+             else f"frame_unit {props.get('frame_unit')!r}, {metres:g} m per unit")
+    allowed = (f"the structure must lie within lasmp.params.vocabulary.LENGTH_RANGE: every coordinate at most "
+               f"{LENGTH_RANGE[1]:g} m in magnitude, an extent of at least {LENGTH_RANGE[0]:g} m; give the "
+               "scale= of the file's units (metres per unit)")
+    v, a = np.unravel_index(int(np.argmax(np.abs(x))), x.shape)
+    largest = float(abs(x[v, a]))
+    if largest > LENGTH_RANGE[1] / metres:  # (compared before multiplying: the product may overflow)
+        raise fold_error("vertices_coords", int(v), frame, f"coordinate {'xyz'[a]} = {x[v, a]:.6g} units is "
+                                                           f"{largest * metres:.3g} m ({given}): {allowed}")
+    x = x * metres
+    extent = float(np.max(np.ptp(x, axis=0)))
+    if extent < LENGTH_RANGE[0]:
+        raise fold_error("vertices_coords", frame=frame, message=f"the structure's extent is {extent:.3g} m "
+                                                                  f"({given}): {allowed}")
+    return x, metres
 
 
 def _is_number(v) -> bool:
