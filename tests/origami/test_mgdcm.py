@@ -81,7 +81,7 @@ def test_load_control_stops_at_the_target_and_checks_its_arguments():
 
 
 @pytest.mark.parametrize("kwargs, words", [
-    ({"target": np.inf}, ["'target' = inf", "finite"]),
+    ({"target": np.inf}, ["'target' = inf", "<= 1e+06"]),
     ({"target": np.nan}, ["'target' = nan"]),
     ({"load_factor0": np.nan}, ["'load_factor0' = nan"]),
     ({"u0": "nan"}, ["'u0'", "nan"]),

@@ -188,7 +188,10 @@ def check_path_options(**options) -> dict:
     ``initial_step`` is > 0 and, for a control that follows the load factor (``mgdcm``, ``load``; the
     default ``mgdcm`` when ``control`` is not given), ≤ 1: Δε0; for ``displacement`` a displacement (m).
     ``rtol_force`` and ``rtol_displacement`` are relative tolerances in [1e-15, 0.1]
-    (:func:`lasmp.params.checks.check_tolerance`).
+    (:func:`lasmp.params.checks.check_tolerance`).  ``follow_path``'s start ``load_factor0`` and ``target``
+    (not options a problem carries) are checked here too: a load factor is one number of magnitude at most
+    :data:`lasmp.params.origami.MAX_LOAD_FACTOR` (at 1e300 the load ε f overflowed); ``displacement``'s target
+    is a displacement (m), at most :data:`lasmp.params.vocabulary.LENGTH_RANGE`'s largest length in magnitude.
 
     Returns
     -------
@@ -201,12 +204,15 @@ def check_path_options(**options) -> dict:
         Naming the option, its value and what is allowed.
     """
     from lasmp.params.checks import check_choice, check_count, check_number, check_tolerance
+    from lasmp.params.origami import MAX_LOAD_FACTOR
+    from lasmp.params.vocabulary import LENGTH_RANGE
 
     control = CONTROLS.check(options.get("control", "mgdcm"), "control")
+    load_factor = {"lower": -MAX_LOAD_FACTOR, "upper": MAX_LOAD_FACTOR}
     if CONTROLS[control].ends_on_load_factor:  # Δε0, a load-factor step: (0, 1], as the patterns always had it
-        step = {"upper": 1.0}
-    else:  # the controlled displacement's step (m)
-        step = {"unit": "m"}
+        step, target = {"upper": 1.0}, load_factor
+    else:  # the controlled displacement's step and target (m)
+        step, target = {"unit": "m"}, {"lower": -LENGTH_RANGE[1], "upper": LENGTH_RANGE[1], "unit": "m"}
     checks = {
         "control": lambda v: v,  # (checked above)
         "initial_step": lambda v: check_number("initial_step", v, lower=0.0, lower_inclusive=False, **step),
@@ -217,5 +223,7 @@ def check_path_options(**options) -> dict:
         "rtol_force": lambda v: check_tolerance("rtol_force", v),
         "rtol_displacement": lambda v: check_tolerance("rtol_displacement", v),
         "linear_solver": lambda v: check_choice("linear_solver", v, SOLVERS),
+        "load_factor0": lambda v: check_number("load_factor0", v, **load_factor),
+        "target": lambda v: check_number("target", v, **target),
     }
     return {name: checks[name](value) for name, value in options.items()}

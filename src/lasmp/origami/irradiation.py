@@ -83,6 +83,7 @@ from lasmp.origami.lighting import (  # noqa: F401  (re-exported: the input of t
 )
 from lasmp.origami.structure import MATERIAL_RANGES
 from lasmp.params.checks import check_number, check_range
+from lasmp.params.origami import MAX_LOAD_FACTOR
 from lasmp.photochem import check_doses
 
 #: Gauss–Legendre nodes per interval of the thickness quadrature
@@ -321,7 +322,8 @@ def programme(problem, families: Mapping[str, object], reactive: Sequence[str], 
     sizes = {n: len(families[REACTIVE_FAMILIES[n]].connectivity) for n in reactive}
     filled, lit = [], []
     for k, stage in enumerate(map(Stage.coerce, stages)):
-        eps = check_number(f"stage {k}: load_factor", stage.load_factor)  # (one finite number)
+        eps = check_number(f"stage {k}: load_factor", stage.load_factor, lower=-MAX_LOAD_FACTOR,
+                           upper=MAX_LOAD_FACTOR)  # (one number, |ε| at most 1e6: 1e300 overflowed)
         T = values["T"] if stage.T is None else light_value("T", stage.T)
         I0 = values["I0"] if stage.I0 is None else light_value("I0", stage.I0)
         filled.append(Stage(eps, T, stage.mask, I0))

@@ -58,7 +58,6 @@ from lasmp.origami.equilibrium import (  # noqa: F401  (re-exported: the path AP
     start_state,
 )
 from lasmp.origami.linear import SingularTangent, make_solver
-from lasmp.params.checks import check_number
 
 #: one line per converged increment and per finished path (INFO; WARNING when it failed): a job's log
 #: shows a long cycle as it goes (workflow/scripts/job.py configures it), a library call prints nothing unless asked
@@ -192,10 +191,10 @@ def follow_path(
     u0 : array_like, shape (n_dofs,), optional
         Start displacements (m); default zero.  Should be an equilibrium at ε0.
     load_factor0 : float
-        Start load factor ε0.
+        Start load factor ε0, |ε0| ≤ :data:`~lasmp.params.origami.MAX_LOAD_FACTOR` (10⁶).
     target : float
-        Target load factor (``control`` "mgdcm" or "load"), or target displacement
-        of ``control_dof`` (m) for "displacement".
+        Target load factor (``control`` "mgdcm" or "load"; |ε| ≤ MAX_LOAD_FACTOR), or target
+        displacement of ``control_dof`` (m, |·| ≤ 10⁹ m) for "displacement".
     control : str
         Path control, a name in :data:`lasmp.origami.controls.CONTROLS`: "mgdcm",
         "load" or "displacement" (see module docstring).
@@ -229,15 +228,15 @@ def follow_path(
         force on a fixed DOF (:func:`~lasmp.origami.equilibrium.check_loaded`).
     """
     check_model(model)
-    target = check_number("target", target)  # (one finite number: a path cannot reach ±inf)
-    load_factor0 = check_number("load_factor0", load_factor0)
-    # the options as checked ("5" increments reached range() as text)
+    # the options as checked ("5" increments reached range() as text), with the start and the target (one finite
+    # number each, of a bounded magnitude: a path cannot reach ±inf, and at 1e300 the load ε f overflowed)
     checked = check_path_options(control=control, initial_step=initial_step, max_increments=max_increments,
                                  max_iterations=max_iterations, max_cutbacks=max_cutbacks, rtol_force=rtol_force,
-                                 rtol_displacement=rtol_displacement, linear_solver=linear_solver)
-    initial_step, max_increments, max_iterations, max_cutbacks, rtol_force, rtol_displacement = (
+                                 rtol_displacement=rtol_displacement, linear_solver=linear_solver,
+                                 load_factor0=load_factor0, target=target)
+    initial_step, max_increments, max_iterations, max_cutbacks, rtol_force, rtol_displacement, load_factor0, target = (
         checked[k] for k in ("initial_step", "max_increments", "max_iterations", "max_cutbacks", "rtol_force",
-                             "rtol_displacement"))
+                             "rtol_displacement", "load_factor0", "target"))
     if control_dof is not None and CONTROLS[control].ends_on_load_factor:
         raise ValueError(f"control_dof = {control_dof!r} is given but control = {control!r} follows the load factor: "
                          "control_dof is the DOF of control='displacement'")
