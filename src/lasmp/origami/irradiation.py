@@ -176,21 +176,9 @@ class Programme:
         self._check_dose()
 
     def _check_dose(self) -> None:
-        """The photo-dose A·T·I0 of the brightest history: :func:`lasmp.photochem.check_doses` (at most 1e100).
-
-        An overflowing dose made α = inf/inf = NaN, and the cycle reported a singular tangent with
-        K* = NaN.  Checked for a law that reads the light and its ``A`` (not for ``Kstar=``, nor
-        ``saturated``, which accepts any A without effect), over every stage lit: no element's dose
-        is larger.  T is the stages' time at the brightest stage's I0, Σ T_j I0_j / I0.
-        """
-        if self.direct or not self.law.reads_light or "A" not in self.law.parameters:
-            return
-        A, ref = self.values["A"], self.reference
-        T = brightest_exposure(self.stages) / ref if ref > 0 else 0.0
-        what = "the light" if len(self.stages) == 1 else f"the light's {len(self.stages)} stages"
-        with np.errstate(over="ignore"):
-            exposure = np.asarray(A * T)
-        check_doses(f"{what} ({self.law.name} law)", [exposure], ref, {"A": A, "T": T, "I0": ref})
+        """The photo-dose of the brightest history (:func:`check_light_dose`), unless K* is given directly."""
+        if not self.direct:
+            check_light_dose(self.law, self.values["A"], self.stages)
 
     def used(self) -> dict:
         """The light and cleaving-light parameters this cycle read: name → value, NaN where not read.
@@ -265,6 +253,26 @@ class Programme:
 
         b = self.values["B"] * self.intensity(self.values["I_recovery"])
         return kinetics_step(extent, 0.0, b, min(time, np.finfo(float).max))
+
+
+def check_light_dose(law, A: float, stages) -> None:
+    """The photo-dose A·T·I0 of the brightest history: :func:`lasmp.photochem.check_doses` (at most 1e100).
+
+    An overflowing dose made α = inf/inf = NaN, and the cycle reported a singular tangent with
+    K* = NaN.  Checked for a law that reads the light and its ``A`` (not for ``Kstar=``, nor
+    ``saturated``, which accepts any A without effect), over every stage lit: no element's dose
+    is larger.  T is the stages' time at the brightest stage's I0, Σ T_j I0_j / I0.  ``stages``:
+    :class:`Stage` with their T and I0 filled in.  The cycle runs it (:class:`Programme`) and so
+    does planning an ``origami_cycle`` study, at its grid's corners.
+    """
+    if not law.reads_light or "A" not in law.parameters:
+        return
+    ref = max(s.I0 for s in stages)
+    T = brightest_exposure(stages) / ref if ref > 0 else 0.0
+    what = "the light" if len(stages) == 1 else f"the light's {len(stages)} stages"
+    with np.errstate(over="ignore"):
+        exposure = np.asarray(A * T)
+    check_doses(f"{what} ({law.name} law)", [exposure], ref, {"A": A, "T": T, "I0": ref})
 
 
 def brightest_exposure(stages) -> float:

@@ -185,12 +185,25 @@ def recovered_shape_result(*, T_recovery, B=None, I0_recovery=None, sigma0_recov
     rec = {n: v for n, v in (("T_recovery", T_recovery), ("B", B), ("I0_recovery", I0_recovery),
                              ("sigma0_recovery", sigma0_recovery)) if v is not None}
     check_plain_arrays({**given, **params, **rec}, program)
-    rec = {n: check_value(n, as_float_array(n, v)) for n, v in rec.items()}
-    programming = {**given, **params, **({"B": B} if B is not None else {})}  # a given B is the material's: both lights
-    prob = set_up(programming, sc, mode, program, extra=rec)
-    rec = recovery_parameters({**given, **params}, rec, prob.shape, prob.size)
-    check_recovery_doses(sc, rec, prob.shape)
+    prob, rec = set_up_recovery({**given, **params}, rec, sc, mode, program)
     return recover(prob, solve_problem(prob, rtol, maxiter), rec, lit, rtol, maxiter)
+
+
+def set_up_recovery(params, rec, sc, mode: str = "plane_strain", program=None) -> tuple[Problem, dict]:
+    """The problem of a :func:`recovered_shape_result` call and its recovery light's flat arrays, checked
+    (the doses of the programming, of each stage and of the cleaving light too), without solving.
+
+    ``params``: the programming's parameters; ``rec``: the recovery light's given (``T_recovery``, ``B``,
+    ``I0_recovery``, ``sigma0_recovery``); ``sc``: the resolved scene.  Planning a ``strip_cycle`` study
+    runs it at the corners of its grid (:mod:`lasmp.studies.strip_cycle`).
+    """
+    rec = {n: check_value(n, as_float_array(n, v)) for n, v in rec.items()}
+    B = rec.get("B")
+    programming = {**params, **({"B": B} if B is not None else {})}  # a given B is the material's: both lights
+    prob = set_up(programming, sc, mode, program, extra=rec)
+    rec = recovery_parameters(params, rec, prob.shape, prob.size)
+    check_recovery_doses(sc, rec, prob.shape)
+    return prob, rec
 
 
 def recovered_shape(*, T_recovery, B=None, I0_recovery=None, sigma0_recovery=None, face: str = "front", stretch=None,

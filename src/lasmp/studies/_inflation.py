@@ -113,9 +113,49 @@ def check_grid(geometry: str, fixed: Mapping, swept: Mapping) -> None:
     first = {p: v[:1] for p, v in swept.items()}
     for p, v in swept.items():
         effective_parameters(geometry, {**fixed, **first, p: v})
+    effective_parameters(geometry, grid_corners(fixed, swept))
+
+
+def grid_corners(fixed: Mapping, swept: Mapping) -> dict:
+    """The corners of the outer-product grid of ``swept``: every combination of each swept parameter's
+    smallest and largest value (arrays over the corners), with the ``fixed`` values."""
     ends = [np.unique([v.min(), v.max()]) for v in swept.values()]
     corners = np.meshgrid(*ends, indexing="ij") if ends else []
-    effective_parameters(geometry, {**fixed, **{p: c.ravel() for p, c in zip(swept, corners)}})
+    return {**fixed, **{p: c.ravel() for p, c in zip(swept, corners)}}
+
+
+def check_corner_doses(check, fixed: Mapping, swept: Mapping) -> None:
+    """The photo-doses of a study's grid, at planning: ``check(params)`` (the solver's own dose checks,
+    :func:`lasmp.photochem.check_doses`, without solving) at the grid's corners (:func:`grid_corners`).
+
+    A dose is a product of rate constants, times and the intensity at the lit surface (A·T·I, B·T_rec·I,
+    I = I0, or p/(2π R̄i) and P/(4π R̄i²) for the hollow bodies' sources), each factor monotonic in one
+    parameter, so the largest dose of the grid is at a corner: a grid whose corners pass has no point
+    whose job would fail on its dose.  Only where a corner fails are they checked one by one, for the
+    message.
+
+    Raises
+    ------
+    ValueError
+        ``at the swept grid's corner T = 1e+300, sigma0 = 100: <the dose check's message>`` (without
+        ``at the ...`` when nothing is swept: the message names the fixed values).
+    """
+    corners = grid_corners(fixed, swept)
+    try:
+        check(corners)
+        return
+    except ValueError as error:
+        if not swept:
+            raise
+        first = error
+    for i in range(corners[next(iter(swept))].size):
+        point = {**fixed, **{p: corners[p][i] for p in swept}}
+        try:
+            check(point)
+        except ValueError as error:
+            at = ", ".join(f"{p} = {point[p]:g}" for p in swept)
+            raise ValueError(f"at the swept grid's corner {at}: {error}") from None
+    raise first
 
 
 def effective_parameters(geometry: str, params: Mapping, names=None) -> dict:
@@ -201,6 +241,7 @@ class InflationStudy(StudyKind):
                 check_grid(geometry, fixed, swept)
             except ValueError as error:
                 raise ValueError(f"study {name!r}, {geometry}: {error}") from None
+        self.check_study_doses(name, geometries, scene_dim, scene_names, scenes, fixed, swept, **self.dose_options(cfg))
         # The whole grid (categories included) in C order, cut into chunks of chunk_size points;
         # a job solves each (geometry, model/scene) of its chunk in one vectorised call.  Its spec
         # names its slice of the grid, not the points (they follow from dims): small specs.
@@ -218,6 +259,34 @@ class InflationStudy(StudyKind):
             }
             study.jobs.append(Job(name, f"{number:04d}-{job_hash(spec)}", spec))
         return study
+
+    def check_study_doses(self, name, geometries, scene_dim, scene_names, scenes, fixed, swept, **options) -> None:
+        """The photo-doses of every (geometry, model/scene) of the study at its grid's corners
+        (:func:`check_corner_doses` with :meth:`check_doses`; ``options``: :meth:`dose_options`), so that a
+        dose no job could run is refused when the study is planned, naming the study and the parameters,
+        not in each of its jobs."""
+        for geometry in geometries:
+            for s in scene_names:
+                scene = scene_keywords(scene_dim, s, scenes)
+                try:
+                    check_corner_doses(lambda params: self.check_doses(geometry, scene, params, **options),
+                                       fixed, swept)
+                except ValueError as error:
+                    raise ValueError(f"study {name!r}, {geometry}, {scene_dim} {s!r}: {error}") from None
+
+    def dose_options(self, cfg: Mapping) -> dict:
+        """Keywords of :meth:`check_doses` from the study's (checked) config: none here."""
+        return {}
+
+    def check_doses(self, geometry: str, scene: Mapping, params: Mapping) -> None:
+        """The checks the kind's solver runs on ``params`` (the grid's corners) before solving, its dose
+        checks among them: :func:`lasmp.inflation.problem.check` (the programming light's doses at R̄i).
+
+        ``scene``: ``{"model": ...}`` or ``{"scene": ...}`` (:func:`scene_keywords`).  Only numpy and the
+        library's checks run: planning imports no solver's integrators (scipy), no plotting."""
+        from lasmp.inflation.problem import check
+
+        check(geometry, params=dict(params), **scene)
 
     def describe(self, spec: Mapping) -> str:
         dims = spec["dims"]

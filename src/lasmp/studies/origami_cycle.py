@@ -37,6 +37,7 @@ from lasmp.params.checks import check_choice
 from lasmp.params.vocabulary import check_value
 from lasmp.studies import KINDS
 from lasmp.studies._base import StudyKind, figure, figure_stem, provenance_attrs, study_line, thesis
+from lasmp.studies._inflation import check_corner_doses
 from lasmp.studies._origami_patterns import (  # noqa: F401  (pattern_names: where tests and the schema look)
     _plain, fold_schema, pattern_names, patterns_schema, problem_of, study_patterns,
 )
@@ -91,6 +92,30 @@ def check_cycle_spec(study: str, spec: Mapping) -> None:
                     scene=spec.get("scene"), stages=stages)
     except ValueError as error:
         raise ValueError(f"study {study!r}: pattern {spec['pattern']!r}: {error}") from None
+
+
+def check_doses(scene, stages, point: Mapping) -> None:
+    """The photo-dose of a cycle's light at one ``point`` (name → number: the light's parameters given), as
+    the cycle checks it (:func:`lasmp.origami.irradiation.check_light_dose`): the study's ``scene`` (its
+    photochemistry) and ``stages`` (each stage's T and I0, else the point's), the vocabulary's defaults
+    for the rest.  Imports numpy and the library's checks only (no solver)."""
+    from lasmp.origami.irradiation import check_light_dose
+    from lasmp.origami.lighting import Stage, origami_defaults
+    from lasmp.photochem import LAWS
+    from lasmp.scene import Scene
+
+    values = {**origami_defaults(("T", "I0", "A")), **point}
+    law = LAWS[(Scene() if scene is None else Scene.coerce(dict(scene)))["photochemistry"]]()
+    filled = [Stage(1.0, values["T"] if stage.T is None else float(stage.T), None,
+                    values["I0"] if stage.I0 is None else float(stage.I0))
+              for stage in map(Stage.coerce, stages or [{}])]
+    check_light_dose(law, values["A"], filled)
+
+
+def _points(at: Mapping) -> list[dict]:
+    """The points of ``at`` (name → number or array over the points) one by one, as Python floats."""
+    n = max((np.size(v) for v in at.values()), default=1)
+    return [{p: float(np.ravel(v)[i if np.size(v) > 1 else 0]) for p, v in at.items()} for i in range(n)]
 
 
 @KINDS.register
@@ -153,6 +178,13 @@ class OrigamiCycle(StudyKind):
         if cfg.get("stages") is not None:  # checked before any job runs: their keys and masks need each problem
             for pattern in patterns:  # (only then: it imports the solver, which planning otherwise does not)
                 check_cycle_spec(name, next(c for c in cycles if c["pattern"] == pattern))
+        if given & set(LIGHT):  # the light makes K*: its photo-doses at the grid's corners, as every cycle checks them
+            try:
+                check_corner_doses(lambda at: [check_doses(cfg.get("scene"), cfg.get("stages"), point)
+                                               for point in _points(at)],
+                                   fixed, {p: v for p, v in values.items() if p in LIGHT})
+            except ValueError as error:
+                raise ValueError(f"study {name!r}: {error}") from None
         # several cycles of one pattern a job, by their cost (a job's start-up costs about a second;
         # one pattern a job: editing a FOLD file reruns its cycles only)
         fixed_count = cfg.get("chunk_size", chunk_size)

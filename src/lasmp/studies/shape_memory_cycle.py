@@ -110,6 +110,24 @@ class ShapeMemoryCycle(InflationStudy):
                         raise ValueError(f"study {name!r}, {geometry}: program stage {j}: parameter {key!r} = "
                                          f"{value:g} is out of range: must be {rule}")
 
+    def dose_options(self, cfg):
+        return {"program": cfg.get("program")}  # (checked by plan before)
+
+    def check_doses(self, geometry, scene, params, program=None):
+        """As :func:`lasmp.inflation.recovered_radius_result` checks a call before solving: the programming
+        light's doses and the ``program`` stages' (:func:`lasmp.inflation.problem.check`) and the recovery
+        light's (:func:`lasmp.inflation.recovery.all_parameters`)."""
+        from lasmp.inflation.problem import check
+        from lasmp.inflation.recovery import all_parameters
+        from lasmp.params.inflation import defaults
+
+        params = dict(params)
+        given = {p: params.pop(p) for p in RECOVERY_PARAMETERS if p in params}
+        given.setdefault("T_recovery", defaults(geometry)["T_recovery"])
+        n = max((np.size(v) for v in params.values()), default=1)
+        programming = all_parameters(geometry, scene.get("model", "general"), scene.get("scene"), params, given)[0]
+        check(geometry, params=programming, program=stages_at(program, params, n), **scene)
+
     def describe(self, spec: Mapping) -> str:
         stages = f", program of {len(spec['program'])} stages" if spec.get("program") else ""
         return super().describe(spec) + stages

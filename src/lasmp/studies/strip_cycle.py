@@ -46,7 +46,7 @@ import numpy as np
 
 from lasmp.studies import KINDS
 from lasmp.studies._base import check_program, figure, figure_stem, study_line, thesis
-from lasmp.studies.strip_shape import RESULTS, StripShape
+from lasmp.studies.strip_shape import MODES, RESULTS, StripShape, resolve_scene
 from lasmp.sweep import Job, job_hash, real
 
 #: the faces (lasmp.strip.FACES, without importing the solver)
@@ -101,6 +101,20 @@ class StripCycle(StripShape):
             spec = {**job.spec, "program": program, "face": face}
             study.jobs.append(Job(name, f"{job.name.split('-')[0]}-{job_hash(spec)}", spec))
         return study
+
+    def dose_options(self, cfg):
+        return {"program": cfg.get("program")}  # (checked by plan before)
+
+    def check_doses(self, geometry, scene, params, mode=MODES[0], program=None):
+        """As :func:`lasmp.strip.recovered_shape_result` checks a call before solving
+        (:func:`lasmp.strip.api.set_up_recovery`: the doses of the programming, its stages and the cleaving light)."""
+        from lasmp.params.vocabulary import QUANTITIES
+        from lasmp.strip.api import set_up_recovery
+
+        params = dict(params)
+        rec = {p: params.pop(p) for p in RECOVERY_PARAMETERS if p in params}
+        rec.setdefault("T_recovery", QUANTITIES["T_recovery"].default_for("strip"))  # (as solve)
+        set_up_recovery(params, rec, resolve_scene(scene), mode, stages_at(program))
 
     @staticmethod
     def _check_stages(name, program, cfg):

@@ -101,6 +101,13 @@ def used_values(plan: Mapping) -> dict:
     return {f"{p}_used": xr.DataArray(float(values[p][0]), attrs=attrs_for(p)) for p in names}
 
 
+def resolve_scene(scene: Mapping):
+    """The Scene of :func:`lasmp.studies._inflation.scene_keywords`' ``{"model": ...}`` or ``{"scene": ...}``."""
+    from lasmp.scene import resolve
+
+    return resolve(scene.get("model", "general"), scene.get("scene"))
+
+
 def check_values(where: str, values: Mapping) -> None:
     """Each value against the vocabulary's range (the strip's bounds are numbers, none names another)."""
     for p, v in values.items():
@@ -148,6 +155,8 @@ class StripShape(InflationStudy):
         if mode not in MODES:
             raise ValueError(f"study {name!r}: mode {mode!r} is not allowed; allowed values: "
                              f"{', '.join(map(repr, MODES))}")
+        self.check_study_doses(name, geometries, scene_dim, scene_names, scenes, fixed, values, mode=mode,
+                               **self.dose_options(cfg))
         rtol = real("rtol", cfg["rtol"])
         vocabulary.check_value("rtol", rtol)  # the range the solvers accept
         self._check_shapes(name, cfg.get("shapes"), values)
@@ -182,6 +191,13 @@ class StripShape(InflationStudy):
                     check_recovery_light(source)
             except ValueError as error:
                 raise ValueError(f"study {name!r}: scenes.{s}: {error}") from None
+
+    def check_doses(self, geometry, scene, params, mode=MODES[0]):
+        """As :func:`lasmp.strip.temporary_shape_result` checks a call before solving
+        (:func:`lasmp.strip.problem.set_up`: the doses on the lit face among them)."""
+        from lasmp.strip.problem import set_up
+
+        set_up(dict(params), resolve_scene(scene), mode)
 
     @staticmethod
     def _check_shapes(name, shapes, values) -> None:
