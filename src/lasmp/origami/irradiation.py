@@ -81,7 +81,9 @@ import numpy as np
 from lasmp.origami.lighting import (  # noqa: F401  (re-exported: the input of the light)
     LIGHT_PARAMETERS, REACTIVE_FAMILIES, RECOVERY_PARAMETERS, Light, Recovery, Stage, light_value, lit_elements,
 )
+from lasmp.origami.structure import MATERIAL_RANGES
 from lasmp.params.checks import check_number, check_range
+from lasmp.params.origami import MAX_LOAD_FACTOR
 from lasmp.photochem import check_doses
 
 #: Gauss–Legendre nodes per interval of the thickness quadrature
@@ -174,21 +176,9 @@ class Programme:
         self._check_dose()
 
     def _check_dose(self) -> None:
-        """The photo-dose A·T·I0 of the brightest history: :func:`lasmp.photochem.check_doses` (at most 1e100).
-
-        An overflowing dose made α = inf/inf = NaN, and the cycle reported a singular tangent with
-        K* = NaN.  Checked for a law that reads the light and its ``A`` (not for ``Kstar=``, nor
-        ``saturated``, which accepts any A without effect), over every stage lit: no element's dose
-        is larger.  T is the stages' time at the brightest stage's I0, Σ T_j I0_j / I0.
-        """
-        if self.direct or not self.law.reads_light or "A" not in self.law.parameters:
-            return
-        A, ref = self.values["A"], self.reference
-        T = brightest_exposure(self.stages) / ref if ref > 0 else 0.0
-        what = "the light" if len(self.stages) == 1 else f"the light's {len(self.stages)} stages"
-        with np.errstate(over="ignore"):
-            exposure = np.asarray(A * T)
-        check_doses(f"{what} ({self.law.name} law)", [exposure], ref, {"A": A, "T": T, "I0": ref})
+        """The photo-dose of the brightest history (:func:`check_light_dose`), unless K* is given directly."""
+        if not self.direct:
+            check_light_dose(self.law, self.values["A"], self.stages)
 
     def used(self) -> dict:
         """The light and cleaving-light parameters this cycle read: name → value, NaN where not read.
@@ -265,6 +255,26 @@ class Programme:
         return kinetics_step(extent, 0.0, b, min(time, np.finfo(float).max))
 
 
+def check_light_dose(law, A: float, stages) -> None:
+    """The photo-dose A·T·I0 of the brightest history: :func:`lasmp.photochem.check_doses` (at most 1e100).
+
+    An overflowing dose made α = inf/inf = NaN, and the cycle reported a singular tangent with
+    K* = NaN.  Checked for a law that reads the light and its ``A`` (not for ``Kstar=``, nor
+    ``saturated``, which accepts any A without effect), over every stage lit: no element's dose
+    is larger.  T is the stages' time at the brightest stage's I0, Σ T_j I0_j / I0.  ``stages``:
+    :class:`Stage` with their T and I0 filled in.  The cycle runs it (:class:`Programme`) and so
+    does planning an ``origami_cycle`` study, at its grid's corners.
+    """
+    if not law.reads_light or "A" not in law.parameters:
+        return
+    ref = max(s.I0 for s in stages)
+    T = brightest_exposure(stages) / ref if ref > 0 else 0.0
+    what = "the light" if len(stages) == 1 else f"the light's {len(stages)} stages"
+    with np.errstate(over="ignore"):
+        exposure = np.asarray(A * T)
+    check_doses(f"{what} ({law.name} law)", [exposure], ref, {"A": A, "T": T, "I0": ref})
+
+
 def brightest_exposure(stages) -> float:
     """Σ_j T_j I0_j [J/m²]: the light an element lit in every stage receives at its lit face, the most any does."""
     return float(sum(s.T * s.I0 for s in stages))
@@ -302,7 +312,7 @@ def programme(problem, families: Mapping[str, object], reactive: Sequence[str], 
         if np.ndim(Kstar) != 0:
             raise ValueError(f"parameter 'Kstar' = {Kstar!r}: must be one number (N) per cycle; sweep K* in a "
                              "study (origami_cycle) or call shape_memory_cycle once per value")
-        values["K2"] = float(check_range("Kstar", Kstar, lower=0.0, unit="N"))
+        values["K2"] = float(check_range("Kstar", Kstar, **MATERIAL_RANGES["Kstar"]))
         law, attenuation = LAWS["saturated"](), ATTENUATIONS["none"]()
     else:
         law, attenuation = LAWS[scene["photochemistry"]](), ATTENUATIONS[scene["attenuation"]]()
@@ -320,7 +330,8 @@ def programme(problem, families: Mapping[str, object], reactive: Sequence[str], 
     sizes = {n: len(families[REACTIVE_FAMILIES[n]].connectivity) for n in reactive}
     filled, lit = [], []
     for k, stage in enumerate(map(Stage.coerce, stages)):
-        eps = check_number(f"stage {k}: load_factor", stage.load_factor)  # (one finite number)
+        eps = check_number(f"stage {k}: load_factor", stage.load_factor, lower=-MAX_LOAD_FACTOR,
+                           upper=MAX_LOAD_FACTOR)  # (one number, |ε| at most 1e6: 1e300 overflowed)
         T = values["T"] if stage.T is None else light_value("T", stage.T)
         I0 = values["I0"] if stage.I0 is None else light_value("I0", stage.I0)
         filled.append(Stage(eps, T, stage.mask, I0))
