@@ -1,5 +1,7 @@
 """Photochemistry: closed form (2.5), the kinetics (1.22) with cleavage, molecular constants (1.23)."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 from scipy import constants
@@ -117,6 +119,9 @@ def test_rate_constants_from_molecular_constants():
     assert A == 0.0 and B == pytest.approx(eps_B / E, rel=1e-15, abs=0)
     with pytest.raises(ValueError, match="'wavelength'"):
         rate_constants(-1.0, 400e-9, zeta_UB=1, epsilon_B=1, C0=1)
+    for lam, lam_c, name in ((0.0, 400e-9, "'wavelength'"), (400e-9, 0.0, "'critical_wavelength'")):
+        with pytest.raises(ValueError, match=name + r" = 0(\.0)? m is out of range: must be > 0"):
+            rate_constants(lam, lam_c, zeta_UB=1, epsilon_B=1, C0=1)  # (λ = 0: a photon of infinite energy)
     with pytest.raises(ValueError, match=r"'zeta_UB' = -1 m5 mol-2 is out of range: must be >= 0"):
         rate_constants(400e-9, 300e-9, zeta_UB=-1, epsilon_B=1, C0=1)  # (gave A < 0)
 
@@ -134,6 +139,11 @@ def test_phase_validation_and_coercion():
     with pytest.raises(ValueError, match=r"'phase scale' = True is not a number"):
         Phase(10.0, scale=True)
     assert Phase([1.0, 2.0]).to_dict()["duration"] == [1.0, 2.0]  # (a default schedule of an array T)
+    with pytest.raises(dataclasses.FrozenInstanceError):  # checked once, where it is made: not to be changed
+        Phase(1.0).duration = -1.0
+    for value in ((), (1.0, 1.0, "formation", 2.0)):  # a tuple is (duration[, scale[, regime]])
+        with pytest.raises(ValueError, match=r"schedule phase \(.*\): expected a mapping"):
+            Phase.coerce(value)
 
 
 
@@ -199,3 +209,16 @@ def test_kinetics_exposures_sum_each_process_over_the_phases_it_is_on_in():
     schedule = [(100.0, 1.0, "formation"), (50.0, 2.0, "both"), (30.0, 0.5, "cleavage"), (70.0, 0.0, "formation")]
     formation, cleavage = Kinetics().exposures({"A": 2.0, "B": 3.0, "schedule": schedule})
     assert float(formation) == 2.0 * (100.0 + 100.0) and float(cleavage) == 3.0 * (100.0 + 15.0)
+
+
+def test_a_phase_counts_only_the_rates_its_regime_has():
+    """Formation for 100 s, then cleavage for 200 s at I = 50 W/m²: (2.5) α1 = d/(1 + d), d = A I 100 s,
+    then α1 e^{−B I 200 s}; with A = 0 nothing forms (0, not 0·B/0's NaN: the off rate is a zero), and in
+    a ``both`` phase without a B (default 0) the kinetics are (2.5) again."""
+    A, B, I = np.array([0.0, 1e-4]), 2e-5, 50.0
+    alpha = kinetics_extent(I, [Phase(100.0), Phase(200.0, regime="cleavage")], A, B)
+    d = A * I * 100.0
+    np.testing.assert_allclose(alpha, d / (1.0 + d) * np.exp(-B * I * 200.0), rtol=1e-14, atol=0)
+    assert alpha[0] == 0.0
+    both = kinetics_extent(I, [Phase(300.0, regime="both")], 1e-4)
+    assert float(both) == pytest.approx(1.5 / 2.5, rel=1e-14, abs=0)  # d = 1e-4 · 50 · 300 = 1.5
