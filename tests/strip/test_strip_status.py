@@ -58,3 +58,46 @@ def test_panels_are_halved_until_the_reported_curvature_meets_the_tolerance():
     on the reported values, until the panels were halved for it too."""
     res = temporary_shape_result(**dict(DEFAULT_STRIP, T=21363.12749758), rtol=1e-10)
     assert res.status == 0 and float(res.error) <= 1e-9 * abs(float(res.curvature))
+
+
+def test_flag_inaccurate_on_each_side_of_the_tolerance():
+    """flag_inaccurate's contract on numbers exact in binary: rtol = 2⁻¹⁰, so 10 rtol = 10/1024 and, on a
+    stretch of 2, 10 rtol λ = 5/256 = 0.01953125 (no rounding in either the test or the code).  A value *at*
+    10 rtol is within it ("exceeds"); either estimate alone makes −5; a curvature zero within its
+    estimate, |κ| = error, is flat; a negative κ is judged on |κ|; a point that did not converge keeps its status."""
+    from lasmp.strip.result import flag_inaccurate
+
+    rtol = 2.0**-10
+    #                  status, curvature, error,    stretch, stretch_error, expected
+    cases = np.array([(0, 1.0, 0.0, 2.0, 0.01953125, 0),  # stretch's estimate at 10 rtol λ
+                      (0, 1.0, 0.0, 2.0, 0.02, -5),  # ... above it, the curvature's fine
+                      (0, 1.0, 0.0, 2.0, 0.01, 0),  # ... below it (0.01 > 10 rtol/λ = 0.0049: on λ, not 1/λ)
+                      (0, -1.0, 10.0 / 1024, 2.0, 0.0, 0),  # curvature's estimate at 10 rtol |κ|
+                      (0, -1.0, 0.01, 2.0, 0.0, -5),  # ... above it, κ < 0
+                      (0, rtol, rtol, 2.0, 0.0, 0),  # |κ| = error: zero within its estimate, flat
+                      (-2, 1.0, 0.01, 2.0, 0.02, -2),  # not converged: not a −5
+                      (-3, 1.0, 0.0, 2.0, 0.0, -3)])
+    status = cases[:, 0].astype(int)
+    flag_inaccurate(status, *cases[:, 1:5].T, rtol)
+    assert status.tolist() == cases[:, 5].astype(int).tolist()
+    # a recovered curvature is judged on the temporary one's size |κ_T| (here κ_T = −105 1/m), not its own
+    small = dict(curvature=np.array([2.0**-30]), error=np.array([2.0**-31]), stretch=np.array([2.0]),
+                 stretch_error=np.array([0.0]), rtol=rtol)
+    on_own, on_temporary = np.array([0]), np.array([0])
+    flag_inaccurate(on_own, **small)  # error 2⁻³¹ > 10 rtol 2⁻³⁰ ≈ 9.1e-12
+    flag_inaccurate(on_temporary, **small, scale=np.array([-105.0]))  # 2⁻³¹ < 10 rtol · 105 ≈ 1.03
+    assert on_own.tolist() == [-5] and on_temporary.tolist() == [0]
+
+
+def test_the_strips_codes_are_the_projects():
+    """The strip's codes are the status table's (0, −2, −3, −5: lasmp.strip.result), −2 and −3 with its messages;
+    ``success`` is status 0."""
+    from lasmp import status
+    from lasmp.strip.result import STATUS
+
+    assert set(STATUS) == {0, -2, -3, -5}
+    assert STATUS[-2] == status.describe(-2) and STATUS[-3] == status.describe(-3)
+    res = temporary_shape_result(**dict(DEFAULT_STRIP, T=[600.0, 1200.0]))
+    assert res.status.tolist() == [0, 0] and res.success.tolist() == [True, True]
+    failed = temporary_shape_result(**DEFAULT_STRIP, maxiter=1)
+    assert failed.status == -2 and not failed.success
