@@ -62,3 +62,18 @@ def test_coupled_slopes_at_small_doses_match_mpmath(x):
     exact_c = -sigma_u - a * alpha0 * (-mp.expm1(-mp.mpf(x))) / mp.mpf(x)
     assert float(formation_log_fluence_slope(d, free, sigma_u, a)) == pytest.approx(float(exact_f), rel=1e-14, abs=0)
     assert float(cleavage_log_fluence_slope(x, alpha0, sigma_u, a)) == pytest.approx(float(exact_c), rel=1e-14, abs=0)
+
+
+@pytest.mark.parametrize("geometry, option", [("cylinder", "central"), ("cylinder", "line"), ("ball", "central"),
+                                              ("ball", "point")])
+def test_the_scenes_source_options_build_the_line_and_point_sources(geometry, option):
+    """``light_source`` as a scene names it: on the cylinder a line source, I = p/(2π R̄) (2.21–2.22), in
+    the ball a point source, I = P/(4π R̄²) (2.45–2.46).  (The scene's "central" is "line" or "point" itself,
+    so comparing the two, as tests/test_scene.py does, cannot see a wrong member behind both.)"""
+    from lasmp.geometries import GEOMETRIES
+    from lasmp.light import SOURCES
+
+    source = SOURCES[option].build(GEOMETRIES[geometry])
+    R = np.array([0.03, 0.09])
+    expected = 1000.0 / (2 * np.pi * R) if geometry == "cylinder" else 1000.0 / (4 * np.pi * R**2)
+    np.testing.assert_allclose(source.intensity(R, {"power": 1000.0}), expected, rtol=1e-15, atol=0)
