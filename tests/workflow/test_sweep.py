@@ -30,11 +30,23 @@ def test_sweep_values_lists_and_ranges():
         ({"start": 1.0, "stop": 1.0 + 1e-15, "num": 20, "spacing": "log"}, r"gives repeated values"),
         ([], r"non-empty list"),
         (["ten"], r"sweep.T\[0\] = 'ten' is not a number"),
+        ({"start": 1.0, "stop": 0.0, "num": 3, "spacing": "log"}, r"'sweep.T.stop' = 0 .*must be > 0"),
+        *[({"start": 0, "stop": 1, "num": n}, rf"sweep.T.num = {n!r} is not allowed: must be an integer >= 1")
+          for n in (0, -1, True, 2.0, "3")],
     ],
 )
 def test_sweep_values_bad_input_names_the_key(spec, message):
     with pytest.raises(ValueError, match=message):
         sweep.sweep_values("T", spec)
+
+
+def test_a_range_of_one_or_two_values_is_its_start_or_its_ends():
+    """num: 1 is allowed (the smallest range: its start, as numpy.linspace/geomspace give), num: 2 the two ends;
+    a log range may end below its start, if both are > 0."""
+    assert sweep.sweep_values("T", {"start": 60.0, "stop": 600.0, "num": 1}).tolist() == [60.0]
+    assert sweep.sweep_values("T", {"start": 60.0, "stop": 600.0, "num": 2}).tolist() == [60.0, 600.0]
+    np.testing.assert_allclose(sweep.sweep_values("T", {"start": 1.0, "stop": 0.5, "num": 2, "spacing": "log"}),
+                               [1.0, 0.5], rtol=1e-15, atol=0)
 
 
 STUDY = {
