@@ -251,3 +251,43 @@ def test_a_temporary_radius_study_passes_its_solver_settings(tmp_path):
     assert list(ds["status"].values.ravel()) == list(lib.status) == [-5, -5]
     assert list(ds["ri_temp"].values.ravel()) == list(lib.x)
     assert [j.name for j in studies.plan_study("fine", cfg).jobs] != [j.name for j in coarse.jobs]
+
+
+def test_the_size_guard_counts_the_grid_and_holds_its_limit():
+    """check_size: the product of the dimensions' sizes (3 × 4 = 12), refused above max_points (default
+    5,000,000: README), allowed at it; max_points must be an integer >= 1.  sweep_size counts without making
+    the values (a bool num is none); points_per_job sizes a job for JOB_SECONDS = 3 s, at least one point."""
+    assert sweep.check_size("s", {"T": 3, "sigma0": 4}, None) == 12
+    assert sweep.check_size("s", {"T": 3, "sigma0": 4}, 12) == 12 and sweep.check_size("s", {"T": 1}, 1) == 1
+    with pytest.raises(ValueError, match=r"study 's' has 12 points \(3 T x 4 sigma0\), more than max_points = 11"):
+        sweep.check_size("s", {"T": 3, "sigma0": 4}, 11)
+    assert sweep.check_size("s", {"T": 5_000_000}, None) == 5_000_000
+    with pytest.raises(ValueError, match="more than max_points = 5,000,000"):
+        sweep.check_size("s", {"T": 5_000_001}, None)
+    for limit in (0, -1, True, 2.5):
+        with pytest.raises(ValueError, match=rf"max_points = {limit!r} is not allowed: must be an integer >= 1"):
+            sweep.check_size("s", {"T": 1}, limit)
+    assert sweep.sweep_size("T", {"start": 0, "stop": 1, "num": 7}) == 7 and sweep.sweep_size("T", [1, 2, 3]) == 3
+    with pytest.raises(ValueError, match="sweep.T.num = True is not allowed"):
+        sweep.sweep_size("T", {"start": 0, "stop": 1, "num": True})
+    assert sweep.points_per_job(0.25) == 12 and sweep.points_per_job(0.25, job_seconds=1.0) == 4
+    assert sweep.points_per_job(10.0) == 1 and sweep.points_per_job(0.0) > 1e12  # (no division by zero)
+
+
+def test_categories_job_names_and_the_grid():
+    """category refuses no names and repeated ones; a job's name is 10 hex digits that do not depend on the
+    spec's key order; a study's swept dims are those of 2 values or more, the others single; grid_columns
+    gives points start:stop (clipped to the grid) in C order, and nothing for no dims."""
+    with pytest.raises(ValueError, match="geometry is empty"):
+        sweep.category("geometry", [], ("cylinder", "ball"))
+    with pytest.raises(ValueError, match="repeated names"):
+        sweep.category("geometry", ["ball", "ball"], ("cylinder", "ball"))
+    name = sweep.job_hash({"a": 1, "b": [2, 3]})
+    assert name == sweep.job_hash({"b": [2, 3], "a": 1}) and len(name) == 10 and int(name, 16) >= 0
+    st = sweep.Study("s", "temporary_radius", {}, {"geometry": ["cylinder"], "T": [60.0], "sigma0": [1.0, 2.0]},
+                     categories=("geometry",))
+    assert st.sweep_dims == ["sigma0"] and st.single_dims == {"T": 60.0} and st.category_dims == ["geometry"]
+    dims = {"a": [1, 2], "b": [10, 20, 30]}
+    assert sweep.grid_columns(dims) == {"a": [1, 1, 1, 2, 2, 2], "b": [10, 20, 30, 10, 20, 30]}
+    assert sweep.grid_columns(dims, 4, 100) == {"a": [2, 2], "b": [20, 30]}
+    assert sweep.grid_columns({}) == {}
