@@ -68,3 +68,19 @@ def test_the_fold_angle_tolerance_is_a_positive_angle(value, match):
 def test_the_fold_writer_s_lasmp_switch_is_a_bool(tmp_path):
     with pytest.raises(ValueError, match=r"parameter 'lasmp' = 'no' is not allowed: must be True or False"):
         fold.write(tmp_path / "bird.fold", patterns.bird(), lasmp="no")
+
+
+@pytest.mark.parametrize("recovery", [{"T_recovery": 1e300, "I_recovery": 1e300},
+                                      {"T_recovery": np.inf, "I_recovery": 1e110, "B": 1e-5}])
+def test_a_cleaving_light_faster_than_a_photo_dose_bound_per_second_is_refused(recovery):
+    """B·I_recovery = 2e295 1/s leaked numpy's overflow warning from √(b (4a + b)) of the kinetics (1.22)."""
+    with pytest.raises(ValueError, match=r"the cleaving light's rate B·I_recovery = .* 1/s \(B = .*, I_recovery = "
+                                         r"1e\+\d+\) is not allowed: at most 1e\+100 1/s"):
+        shape_memory_cycle(patterns.bird(), recovery=recovery)
+
+
+def test_the_cleaving_light_s_rate_bound_is_inclusive_and_ignored_without_recovery():
+    from lasmp.origami.lighting import Recovery
+
+    assert Recovery.coerce({"T_recovery": 1.0, "I_recovery": 1e100, "B": 1.0}).values()["I_recovery"] == 1e100
+    assert Recovery.coerce({"T_recovery": 0.0, "I_recovery": 1e300, "B": 1.0}).values()["T_recovery"] == 0.0

@@ -13,6 +13,7 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
+from lasmp.photochem import MAX_DOSE
 from lasmp.params.checks import as_numbers, check_count, check_number, suggest
 from lasmp.params.vocabulary import check_value, parameters, quantity
 
@@ -158,6 +159,12 @@ class Recovery:
             out["steps"] = check_count("steps", self.steps, 1)
         except ValueError:
             raise ValueError(f"recovery steps = {self.steps!r} is not allowed: must be an integer >= 1") from None
+        rate = float(out["B"]) * float(out["I_recovery"])  # (Python floats: an overflow is inf, not a warning)
+        if out["T_recovery"] > 0 and not rate <= MAX_DOSE:
+            raise ValueError(f"the cleaving light's rate B·I_recovery = {rate:.3g} 1/s (B = {float(out['B']):g}, "
+                             f"I_recovery = {float(out['I_recovery']):g}) is not allowed: at most {MAX_DOSE:.0e} 1/s, "
+                             "the bound of a photo-dose per second (a faster light cleaves every bond within "
+                             "1e-100 s; beyond it the kinetics' √(b (4a + b)) of (1.22) overflowed)")
         return out
 
 
