@@ -97,11 +97,6 @@ def depth_measure(k: int, s, Rbar_i, Rbar=None):
     return horner
 
 
-def normalised_depth(Rbar, Rbar_i, Rbar_o):
-    """d = (R̄ − R̄i)/(R̄o − R̄i) ∈ [0, 1] (2.29, 2.53)."""
-    return (np.asarray(Rbar, dtype=float) - Rbar_i) / (Rbar_o - Rbar_i)
-
-
 def singularity_distance(k: int, Ri, Rbar_i):
     """Distance from R̄i to the nearest branch point of the second network's integrand in R̄.
 
