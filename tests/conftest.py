@@ -1,7 +1,29 @@
 """Shared test set-up: every figure a test draws is closed after it (pyplot keeps them open, and
-more than 20 open figures in one process is a warning and a memory cost)."""
+more than 20 open figures in one process is a warning and a memory cost); ``heavy_imports``, which
+modules a piece of code imports in a fresh interpreter."""
+
+import ast
+import subprocess
+import sys
 
 import pytest
+
+#: what planning and a job's start must not import unless they need it
+HEAVY = ("scipy", "xarray", "matplotlib", "mpmath")
+
+
+@pytest.fixture
+def heavy_imports():
+    """``run(code, modules=HEAVY, cwd=None, args=())``: run ``code`` in a fresh interpreter and return the
+    sorted list of ``modules`` it left in ``sys.modules`` (the code must succeed)."""
+    def run(code, modules=HEAVY, cwd=None, args=()):
+        probe = f"{code}\nimport sys\nprint(sorted(m for m in {tuple(modules)!r} if m in sys.modules))"
+        out = subprocess.run([sys.executable, "-c", probe, *map(str, args)], cwd=cwd, capture_output=True, text=True,
+                             timeout=120)
+        assert out.returncode == 0, out.stderr[-2000:]
+        return ast.literal_eval(out.stdout.strip().splitlines()[-1])  # (the list the probe printed)
+
+    return run
 
 
 @pytest.fixture(autouse=True)

@@ -4,8 +4,6 @@ naming the file, the study and the key; the job's spec pins the file's content."
 import copy
 import json
 import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -157,10 +155,7 @@ def test_a_job_refuses_a_file_changed_since_planning(workdir):
         studies.run_job(job.spec)
 
 
-def test_planning_a_fold_study_imports_no_solver_or_plotting(workdir):
-    code = ("import sys, yaml; from lasmp.pipeline import load_run; "
-            f"load_run({{'studies': {{'x': {{'kind': 'origami_cycle', 'pattern': {ENTRY!r}}}}}}}); "
-            "print(sorted(m for m in ('scipy', 'xarray', 'matplotlib', 'mpmath') if m in sys.modules))")
-    out = subprocess.run([sys.executable, "-c", code], cwd=workdir, capture_output=True, text=True, timeout=120)
-    assert out.returncode == 0, out.stderr
-    assert out.stdout.strip() == "[]"
+def test_planning_a_fold_study_imports_no_solver_or_plotting(workdir, heavy_imports):
+    code = ("from lasmp.pipeline import load_run\n"
+            f"load_run({{'studies': {{'x': {{'kind': 'origami_cycle', 'pattern': {ENTRY!r}}}}}}})")
+    assert heavy_imports(code, cwd=workdir) == []

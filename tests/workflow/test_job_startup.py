@@ -40,7 +40,7 @@ def test_job_script_hides_dask_before_it_imports_xarray():
     assert hide < JOB_SCRIPT.index("from lasmp.store import")
 
 
-def test_draw_script_hides_dask_for_a_small_store_before_it_imports_xarray(tmp_path):
+def test_draw_script_hides_dask_for_a_small_store_before_it_imports_xarray(tmp_path, heavy_imports):
     """A draw job reads a store of at most lasmp.files.IN_MEMORY_BYTES (lasmp.streaming's) whole, with dask
     hidden (decided by h5py through lasmp.files, before xarray is imported); the pipeline's runs draw that way."""
     from lasmp import files, streaming
@@ -59,10 +59,8 @@ def test_draw_script_hides_dask_for_a_small_store_before_it_imports_xarray(tmp_p
     with h5py.File(small, "w") as f:
         f["x"] = np.zeros((3, 4))
     code = ("import sys\nfrom lasmp.files import IN_MEMORY_BYTES, stored_bytes\n"
-            "assert stored_bytes(sys.argv[1]) == 96 <= IN_MEMORY_BYTES\n"
-            "print(sorted(m for m in ('xarray', 'dask') if m in sys.modules))")
-    proc = subprocess.run([sys.executable, "-c", code, str(small)], capture_output=True, text=True, timeout=60)
-    assert proc.returncode == 0 and proc.stdout.strip() == "[]", proc.stderr[-2000:]
+            "assert stored_bytes(sys.argv[1]) == 96 <= IN_MEMORY_BYTES")
+    assert heavy_imports(code, ("xarray", "dask"), args=[small]) == []
 
 
 @pytest.mark.parametrize("spec", list(FIRST_JOBS.values()), ids=list(FIRST_JOBS))

@@ -7,8 +7,6 @@ naming the study file, the study, the corner and the parameters.
 """
 
 import glob
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -92,16 +90,13 @@ def test_the_default_config_and_every_sweep_file_still_plan(monkeypatch):
     assert all(study.jobs for study in run.studies.values())
 
 
-def test_planning_with_the_dose_checks_imports_no_solver_or_plotting():
+def test_planning_with_the_dose_checks_imports_no_solver_or_plotting(heavy_imports):
     studies = {
         "t": {"kind": "temporary_radius", "geometry": ["cylinder", "ball"], "sweep": {"T": [1.0, 1e4]}},
         "c": {"kind": "shape_memory_cycle", "geometry": "ball", "sweep": {"T_recovery": [1.0, 1e4]}},
         "s": {"kind": "strip_cycle", "sweep": {"T": [1.0, 1e4]}},
         "o": {"kind": "origami_cycle", "patterns": ["bird"], "sweep": {"T": [1.0, 1e4]}},
     }
-    code = ("import sys; from lasmp.pipeline import load_run; "
-            f"run = load_run({{'studies': {studies!r}}}); assert set('tcso') <= set(run.studies); "
-            "print(sorted(m for m in ('scipy', 'xarray', 'matplotlib', 'mpmath') if m in sys.modules))")
-    out = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
-    assert out.returncode == 0, out.stderr
-    assert out.stdout.strip() == "[]"
+    code = ("from lasmp.pipeline import load_run\n"
+            f"run = load_run({{'studies': {studies!r}}}); assert set('tcso') <= set(run.studies)")
+    assert heavy_imports(code, cwd=ROOT) == []
