@@ -33,3 +33,11 @@ def _close_figures():
 
     if "matplotlib.pyplot" in sys.modules:  # (a test that drew nothing imports no matplotlib)
         sys.modules["matplotlib.pyplot"].close("all")
+
+
+def pytest_collection_modifyitems(items):
+    """The end-to-end workflow modules (tests/workflow/) first. `make test` gives each pytest-xdist worker a
+    module at a time in collection order (--dist loadscope); collected last, as pytest would, the longest
+    modules (whole pipeline runs, 1-4 min each on a slow host) ran last and one worker finished a minute or
+    more after the other. The order within a module is kept (its tests may build on one another)."""
+    items.sort(key=lambda item: item.path.parent.name != "workflow")  # (a stable sort)
