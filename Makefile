@@ -3,6 +3,11 @@ PYTHON ?= python3.11
 VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
+# lasmp's bytecode, compiled ahead (pip compiles the other packages it installs; the editable lasmp
+# is not): where PYTHONDONTWRITEBYTECODE is set, as on this project's machines, every Snakemake
+# process and job would otherwise compile the lasmp modules it imports again (0.5-0.8 s of a no-op
+# rerun's 3 s, measured). Up to date it takes 0.1 s; edited modules are compiled again.
+BYTECODE = $(BIN)/python -m compileall -q src
 
 .PHONY: run test venv bench report clean
 
@@ -11,11 +16,13 @@ $(STAMP): requirements.lock pyproject.toml
 	$(BIN)/python -m pip install --quiet --upgrade pip
 	$(BIN)/python -m pip install --quiet -r requirements.lock
 	$(BIN)/python -m pip install --quiet --no-deps -e .
+	$(BYTECODE)
 	touch $(STAMP)
 
 venv: $(STAMP)
 
 run: $(STAMP)
+	$(BYTECODE)
 	$(BIN)/snakemake --profile profiles/default
 
 # The Snakemake report (results/report.html): every figure with its caption, and the run's summary.
@@ -28,6 +35,7 @@ report: run
 # which puts the longest, end-to-end workflow modules first (tests/conftest.py). On a slow 2-core
 # host: 7.3 min, against 17.7 in one process. `$(BIN)/python -m pytest tests/...` runs a part in one.
 test: $(STAMP)
+	$(BYTECODE)
 	$(BIN)/python -m pytest -q -n auto --dist loadscope --no-loadscope-reorder
 
 bench: $(STAMP)

@@ -27,6 +27,7 @@ figure stage from the store).
 
 from __future__ import annotations
 
+import functools
 import itertools
 import json
 from collections.abc import Mapping
@@ -391,5 +392,14 @@ def write_fold(ds, spec: Mapping, path) -> None:
     from lasmp.origami.fold import write
     from lasmp.origami.fold.stored import stored_cycle
 
-    problem, _ = problem_of(spec)
+    problem = _pattern_problem(json.dumps({k: spec[k] for k in ("pattern", "fold") if k in spec}, sort_keys=True))
     write(path, problem, stored_cycle(ds, problem))
+
+
+@functools.lru_cache(maxsize=16)
+def _pattern_problem(pattern: str):
+    """The problem of a pattern (``pattern``: JSON of its name and FOLD entry), built once per draw job: a swept
+    study exports a FOLD file per cycle, and the cycles of a pattern share its problem (their parameters, K*
+    and the light, are the cycle's, not the problem's). Building it again for each of the default study's 44
+    cycles of origami_T took 1 s of its draw job. Only read here (exports), never solved."""
+    return problem_of(json.loads(pattern))[0]

@@ -219,28 +219,33 @@ def _cycle_fields(problem, result, lay) -> dict:
     meanings = str(h["phase"].attrs.get("flag_meanings", "")).split()
     phases.update(zip(np.atleast_1d(h["phase"].attrs.get("flag_values", [])).tolist(), meanings))
     known = {"load_factor", "phase", "displacement", "fold_angle", "response", "iterations"}
+    # the history's arrays taken out of xarray once: indexing its variables step by step was most of
+    # an export's time (2.6 of 3.6 s for the default study's 44 cycles of origami_T)
+    phase, load_factor, response, iterations, fold_angle = (
+        h[name].values for name in ("phase", "load_factor", "response", "iterations", "fold_angle"))
+    extra = [(name, var, var.values) for name, var in h.data_vars.items()
+             if name not in known and var.dims in (("step",), ("step", "fold"))]
     frames = []
     for i in range(h.sizes["step"]):
-        angles = lay.fold_angles(h["fold_angle"].values[i])
+        angles = lay.fold_angles(fold_angle[i])
+        what = phases[int(phase[i])]
         frame = {
             "frame_parent": 0, "frame_inherit": True, "frame_classes": ["foldedForm"],
             "frame_attributes": ["3D", "manifold", "orientable"],
-            "frame_title": f"step {i}: {phases[int(h['phase'][i])]}, load factor {float(h['load_factor'][i]):.6g}",
+            "frame_title": f"step {i}: {what}, load factor {float(load_factor[i]):.6g}",
             "vertices_coords": x[i, :n].tolist(), "edges_foldAngle": angles,
             "edges_assignment": lay.assignment(angles),
-            "frame_lasmp:step": i, "frame_lasmp:loadFactor": float(h["load_factor"][i]),
-            "frame_lasmp:phase": phases[int(h["phase"][i])], "frame_lasmp:response": float(h["response"][i]),
-            "frame_lasmp:iterations": int(h["iterations"][i]),
+            "frame_lasmp:step": i, "frame_lasmp:loadFactor": float(load_factor[i]),
+            "frame_lasmp:phase": what, "frame_lasmp:response": float(response[i]),
+            "frame_lasmp:iterations": int(iterations[i]),
         }
         if s.n_nodes > n:
             frame["frame_lasmp:addedNodesCoords"] = x[i, n:].tolist()
-        for name, var in h.data_vars.items():
-            if name in known:
-                continue
+        for name, var, values in extra:
             if var.dims == ("step",):
-                frame[f"frame_lasmp:{_camel(name)}"] = var.values[i].item()
-            elif var.dims == ("step", "fold"):
-                frame[f"edges_lasmp:{_camel(name)}"] = _per_edge(lay, var, var.values[i])
+                frame[f"frame_lasmp:{_camel(name)}"] = values[i].item()
+            else:
+                frame[f"edges_lasmp:{_camel(name)}"] = _per_edge(lay, var, values[i])
         frames.append(frame)
     out = {"file_frames": frames,
            "file_lasmp:cycle": {"status": int(result.status), "message": result.message,
