@@ -156,5 +156,13 @@ def test_a_free_hinge_still_builds_and_its_mechanism_is_named():
     # KF = 0 stays allowed: the Bird's one fold is then free, and the singular tangent is the honest outcome
     p = patterns.bird(KF=0.0, force=1.0)
     assert p.KF == 0.0
-    with pytest.raises(ValueError, match="the tangent stiffness is singular"):
+    with pytest.raises(ValueError, match=r"the tangent stiffness is singular; the zero-stiffness mode moves node 0 z .*"
+                                         r"check the moduli \(the bars' μ = 2\.5e\+10 Pa, the folds' K = 0 N\)"):
         shape_memory_cycle(p)
+
+
+def test_bars_of_a_vanishing_modulus_are_named_in_the_singular_tangent():
+    # μ = 1e-300 Pa is allowed (μ > 0) and leaves the bars without stiffness beside the 1 N fold: the singular
+    # tangent moves the wing tip in the plane (only the bars hold it there) and its message names the moduli
+    with pytest.raises(ValueError, match=r"moves node 0 x, node 0 y .*the bars' μ = 1e-300 Pa, the folds' K = 1 N"):
+        shape_memory_cycle(patterns.bird(mu=1e-300))

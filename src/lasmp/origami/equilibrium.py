@@ -132,8 +132,22 @@ def check_tangent(model, u=None, load_factor=0.0) -> None:
         names = [f"node {d // 3} {'xyz'[d % 3]}" for d in dofs[:8]]
         where = f"; the zero-stiffness mode moves {', '.join(names)}{' …' if dofs.size > 8 else ''}"
     raise ValueError(
-        f"the tangent stiffness is singular{where} — add supports or elements that restrain it"
+        f"the tangent stiffness is singular{where} — add supports or elements that restrain it{_moduli(model)}"
     )
+
+
+def _moduli(model) -> str:
+    """The structure's moduli, for the singular tangent's message: a modulus given as zero or as a tiny number (μ =
+    1e-300 Pa) leaves its elements without stiffness, and only the moduli say which parameter that was."""
+    s = model.structure
+    parts = []
+    for what, values, unit in (("the bars' μ", s.bar_mu, "Pa"), ("the folds' K", s.hinge_modulus[: s.n_folds], "N"),
+                               ("the bending hinges' K", s.hinge_modulus[s.n_folds :], "N")):
+        if values.size:
+            lo, hi = float(values.min()), float(values.max())
+            parts.append(f"{what} = {lo:.3g} {unit}" if lo == hi else f"{what} {lo:.3g} to {hi:.3g} {unit}")
+    return (f", or check the moduli ({', '.join(parts)}): a modulus of zero, or one far below the others, leaves its "
+            "elements without stiffness") if parts else ""
 
 
 def check_loaded(model, u=None) -> None:
