@@ -5,7 +5,8 @@ the sample (thesis §2.2, after Sodhi and Rao 2010).  This law takes that unifor
 parameter, ``alpha0`` ∈ [0, 1] — the outcome of the irradiation, not derived from the light —
 so the scene ``photochemistry: uniform`` reads neither the light nor the chemistry's rate
 constants, and the inflation solver integrates the second network in closed form (α0 = 1 is
-the thesis's "simple" solution, α0 = 0 no second network).
+the thesis's "simple" solution, α0 = 0 no second network).  Unless given, α0 = 0.5: the thesis
+gives the thin sample no value, and 0.5 lies half-way between those two ends.
 
 This module is the whole law: it declares its parameter in the vocabulary and registers the
 law; the scene, the solvers and the pipeline's sweeps find both from there.
