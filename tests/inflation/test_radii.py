@@ -80,3 +80,24 @@ def test_the_far_corner_against_the_reference(geometry):
     assert delta * GEOMETRIC_RATIO ** MAX_KERNEL_PANELS > wall
     breaks = depth_breakpoints(k, np.array([LO]), np.array([HI]), np.array([wall]), 0.0, [])
     assert np.max(np.diff(breaks[0]) / (delta + breaks[0][:-1])) <= GEOMETRIC_RATIO - 1 + 1e-12
+
+
+@pytest.mark.parametrize("k", [2, 3])
+def test_the_singularity_distance_against_mpmath_near_and_far_from_rbar_i_equal_ri(k):
+    """δ = R̄i − (R̄i^k − Ri^k)^(1/k), the panels' grading length, to 1e-15 across LENGTH_RANGE: from q = (Ri/R̄i)^k
+    alone, R̄i = Ri(1 + 1e-15) gave δ 2e-7 of itself off (1 − q formed from a rounded q); R̄i/Ri = 1e18 needs q
+    itself (the difference Ri − R̄i has lost Ri there)."""
+    import mpmath
+
+    from lasmp.inflation.kinematics import singularity_distance
+
+    Ri = np.repeat([LO, 0.03, 1.0], 9)
+    Rbar_i = Ri * np.tile([1 + 1e-15, 1 + 1e-12, 1 + 1e-6, 1.001, 1.5, 2.0, 1e3, 1e9, 1e18], 3)
+    keep = Rbar_i <= HI
+    Ri, Rbar_i = Ri[keep], Rbar_i[keep]
+    got = singularity_distance(k, Ri, Rbar_i)
+    with mpmath.workdps(150):  # R̄i^k − Ri^k at R̄i/Ri = 1e18 needs 54 digits for Ri's part
+        exact = [float(mpmath.mpf(b) - (mpmath.mpf(b) ** k - mpmath.mpf(r) ** k) ** (mpmath.mpf(1) / k))
+                 for r, b in zip(Ri, Rbar_i)]
+    np.testing.assert_allclose(got, exact, rtol=2e-15, atol=0)
+    assert singularity_distance(k, 0.03, 0.03) == 0.03  # R̄i = Ri: the branch point at the centre, δ = R̄i

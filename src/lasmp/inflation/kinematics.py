@@ -104,7 +104,12 @@ def singularity_distance(k: int, Ri, Rbar_i):
     c = R̄i^k − ri^k ≤ R̄i^k − Ri^k, so its real branch point lies at least
     δ = R̄i − (R̄i^k − Ri^k)^(1/k) before the inner surface; panels are graded from δ.
     """
-    Rbar_i = np.asarray(Rbar_i, dtype=float)
-    q = (np.asarray(Ri, dtype=float) / Rbar_i) ** k
-    with np.errstate(divide="ignore"):
-        return -Rbar_i * np.expm1(np.log1p(-q) / k)
+    Ri, Rbar_i = np.asarray(Ri, dtype=float), np.asarray(Rbar_i, dtype=float)
+    q = (Ri / Rbar_i) ** k
+    # δ = −R̄i expm1(ln(1 − q)/k).  ln(1 − q) from q (log1p) where q ≤ 1/2; nearer R̄i = Ri, from the difference
+    # Ri − R̄i (exact there): 1 − q = −expm1(k log1p((Ri − R̄i)/R̄i)).  From q alone, R̄i = Ri(1 + 1e-12) left
+    # 1 − q = k 1e-12 with q's rounding, δ 1e-4 of itself off.
+    with np.errstate(divide="ignore", invalid="ignore"):
+        near = -np.expm1(k * np.log1p((Ri - Rbar_i) / Rbar_i))
+        log_free = np.where(q > 0.5, np.log(near), np.log1p(-q))
+    return -Rbar_i * np.expm1(log_free / k)
