@@ -151,6 +151,27 @@ def load_run(config: Mapping, sweeps: Mapping[str, tuple[str, object]] | None = 
     return Run(studies, figure_specs(studies), {n: s for n, (s, _) in entries.items()}, exports)
 
 
+def serialize_params_without_pandas(persistence: type) -> None:
+    """Make Snakemake record the jobs' params without importing pandas (0.35 s of every Snakemake start, measured).
+
+    For the ``params`` rerun trigger (profiles/default) Snakemake turns each job's params into text; where pandas
+    is installed (xarray needs it) it imports pandas to ask whether a value is a DataFrame, hashed if so, and
+    otherwise takes the value's ``repr`` (Snakemake 9.27, ``PersistenceBase._serialize_param``: a property that
+    picks ``_serialize_param_pandas`` or ``_serialize_param_builtin``). lasmp's params are plain data — the plan's
+    dicts, lists, strings and numbers, never a pandas object — so ``_serialize_param_builtin`` gives the same
+    text: the params recorded before this change still match, and no job reruns. Replaced once, and only
+    where Snakemake's property is still what it was.
+
+    Parameters
+    ----------
+    persistence : type
+        ``snakemake.persistence.PersistenceBase``.
+    """
+    if isinstance(vars(persistence).get("_serialize_param"), property) and \
+            hasattr(persistence, "_serialize_param_builtin"):
+        persistence._serialize_param = property(lambda self: self._serialize_param_builtin)
+
+
 def keep_stores_by_link(backups: type, stores) -> None:
     """Make Snakemake keep a study's previous store by a hard link, not a whole copy, while it recombines.
 

@@ -105,3 +105,28 @@ def test_origami_jobs_are_scheduled_before_the_inflation_studies(forced_dry_run)
     for rule, study, priority in jobs:
         assert priority == kind(RUN.studies[study].kind).priority, (rule, study, priority)
     assert any(priority > 0 for *_, priority in jobs) and any(priority == 0 for *_, priority in jobs)
+
+
+def test_params_are_recorded_without_pandas_as_snakemake_records_them():
+    """The Snakefile replaces Snakemake's choice of param serialiser (which imports pandas, 0.35 s a start) by its
+    plain-repr one (lasmp.pipeline.serialize_params_without_pandas): for the default study's real params (every
+    kind's job spec, every combine's plan) both give the same text, so a workflow run before keeps its recorded
+    params and reruns nothing. On a stand-in class, so that Snakemake's own stays as it is in this process."""
+    from types import SimpleNamespace
+
+    from snakemake.persistence import PersistenceBase
+
+    from lasmp.pipeline import serialize_params_without_pandas
+
+    cls = type("Persistence", (), {name: vars(PersistenceBase)[name] for name in
+                                   ("_serialize_param", "_serialize_param_pandas", "_serialize_param_builtin")})
+    params = [*FIRST_JOBS.values(), *(RUN.studies[name].plan() for name in RUN.default_studies()), True, "text", None]
+    own = cls()._serialize_param  # Snakemake's choice here: pandas is installed (xarray needs it)
+    assert own.__name__ == "_serialize_param_pandas"
+    serialize_params_without_pandas(cls)
+    plain = cls()._serialize_param
+    assert plain.__name__ == "_serialize_param_builtin"
+    assert [plain(p) for p in params] == [own(p) for p in params]
+    assert all(isinstance(plain(p), str) for p in params)  # (none unrepresentable: each counts for the trigger)
+    serialize_params_without_pandas(SimpleNamespace)  # a class without Snakemake's property is left alone
+    assert not hasattr(SimpleNamespace, "_serialize_param")

@@ -172,8 +172,15 @@ def test_report_has_every_figure_with_its_caption(workdir):
     assert "data:image/png;base64" in html or "image/png" in html  # figures embedded, not linked
 
 
-def test_rerun_is_a_no_op(workdir):
+def test_rerun_is_a_no_op(workdir, heavy_imports):
     assert "Nothing to be done" in snakemake(workdir, "-n").stdout
+    # and Snakemake, checking every job's recorded params, imports no pandas (0.35 s of its start;
+    # lasmp.pipeline.serialize_params_without_pandas): the same no-op in a process that lists its modules
+    code = ("import runpy, sys\n"
+            f"sys.argv = ['snakemake', '--snakefile', {str(REPO / 'Snakefile')!r}, '--cores', '1']\n"
+            "try:\n    runpy.run_module('snakemake', run_name='__main__')\n"
+            "except SystemExit as end:\n    assert not end.code, end.code\n")
+    assert heavy_imports(code, ("pandas", "xarray"), cwd=workdir) == []
 
 
 def test_added_study_runs_only_its_jobs_and_a_failed_job_is_completed_later(workdir):

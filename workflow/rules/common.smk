@@ -7,10 +7,10 @@ import re
 from pathlib import Path
 
 from snakemake.exceptions import WorkflowError
-from snakemake.persistence import FileBackupMixin
+from snakemake.persistence import FileBackupMixin, PersistenceBase
 from snakemake.utils import validate
 
-from lasmp.pipeline import figure_paths, keep_stores_by_link, load_run, rule_identifier
+from lasmp.pipeline import figure_paths, keep_stores_by_link, load_run, rule_identifier, serialize_params_without_pandas
 
 
 validate(config, "../schemas/config.schema.yaml")
@@ -26,6 +26,10 @@ JOBS = RUN.jobs
 # job fails; the stores are only ever replaced by a rename, so a hard link keeps the old one as well,
 # in no time and no space (lasmp.pipeline.keep_stores_by_link).
 keep_stores_by_link(FileBackupMixin, [study.path for study in RUN.studies.values()])
+
+# Snakemake imports pandas (0.35 s) to record params that are never pandas objects here: plain repr instead, the
+# same text (lasmp.pipeline.serialize_params_without_pandas).
+serialize_params_without_pandas(PersistenceBase)
 
 
 # Only planned studies match {study}.
