@@ -187,6 +187,12 @@ def test_two_studies_whose_files_would_be_one_are_refused_naming_both(names, wor
                       "the run's summary results/summary.json: rename the study"]),
     ("Summary.log", ["its folder of logs logs/Summary.log/ would be the run's summary log logs/summary.log (on a "
                      "case-insensitive"]),
+
+    # a name Windows cannot give a file or a folder (a run's results read or rerun there)
+    ("aux", ["study name 'aux' is not allowed: Windows keeps 'aux' for a device", "results/aux.h5"]),
+    ("Com1.x", ["study name 'Com1.x' is not allowed: Windows keeps 'Com1' for a device"]),
+    ("NUL", ["Windows keeps 'NUL' for a device"]), ("lpt9", ["Windows keeps 'lpt9'"]),
+    ("x.", ["study name 'x.' is not allowed: it ends in '.'", "results/x./ would be results/x/"]),
 ])
 def test_a_study_name_that_is_not_allowed_is_refused_saying_what_is(name, words):
     study = {"kind": "temporary_radius", "geometry": "ball"}

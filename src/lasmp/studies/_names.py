@@ -13,6 +13,11 @@ of these (:func:`check_names`):
 * one's folder is another's store (``x.h5`` and ``x``: ``results/x.h5/`` and ``results/x.h5``),
   or a file of the run (a study ``summary.json`` and the run's ``results/summary.json``).
 
+A name must also be a file's name on Windows, where a run's results may be read or rerun: not a device
+Windows reserves (``con``, ``aux``, ``nul``, ``com1``, ..., in any case and whatever follows a ``.``:
+``results/aux.h5`` cannot be made there) and not ending in ``.`` (Windows drops it: the folder
+``results/x./`` would be ``results/x/``) — :data:`WINDOWS_DEVICES`.
+
 The names of a run's studies come from two places a single JSON schema cannot see together (the
 config's ``studies`` and the sweep files' stems), and "distinct after a mapping" is no JSON
 schema, so the check is here, shared by :func:`lasmp.studies.plan` and
@@ -29,6 +34,9 @@ NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]*")
 
 #: what a name may be, in words (for the error messages)
 ALLOWED = "letters, digits, '_', '-' and '.', starting with a letter or digit"
+
+#: names Windows keeps for devices: no file's stem (before its first '.') may be one of them, in any case
+WINDOWS_DEVICES = frozenset({"con", "prn", "aux", "nul", *(f"{d}{i}" for d in ("com", "lpt") for i in range(1, 10))})
 
 #: files of the run as a whole (workflow/rules/summary.smk) that a study's folder must not be
 RUN_FILES = {"results/summary.json": "the run's summary", "results/summary.tsv": "the run's summary table",
@@ -60,6 +68,14 @@ def check_name(name, source: str | None = None) -> str:
                          f"date: '{name}':)")
     if not NAME.fullmatch(name):
         raise ValueError(f"{where}study name {name!r} is not allowed: use {ALLOWED}")
+    device = name.split(".")[0]
+    if device.casefold() in WINDOWS_DEVICES:
+        raise ValueError(f"{where}study name {name!r} is not allowed: Windows keeps {device!r} for a device (in any "
+                         f"case, whatever follows a '.'), so results/{name}.h5 could not be made there; choose "
+                         "another name")
+    if name.endswith("."):
+        raise ValueError(f"{where}study name {name!r} is not allowed: it ends in '.', which Windows drops from a "
+                         f"folder's name (results/{name}/ would be results/{name.rstrip('.')}/); choose another name")
     return name
 
 
