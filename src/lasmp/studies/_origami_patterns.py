@@ -9,15 +9,12 @@ resolves each FOLD entry for the jobs; :func:`problem_of` rebuilds a job's probl
 from __future__ import annotations
 
 import json
-import re
 from collections.abc import Mapping
 from pathlib import Path
 
 from lasmp.params.checks import check_choice
+from lasmp.studies._names import NAME  # a pattern name is used in file names, as a study's
 from lasmp.sweep import category
-
-#: a pattern name usable in file names (a FOLD entry's ``name`` or its file's stem)
-NAME = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.-]*")
 
 
 def pattern_names() -> tuple[str, ...]:
