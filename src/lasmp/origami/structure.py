@@ -35,7 +35,7 @@ import numpy as np
 
 from lasmp.origami.dihedral import dihedral_angle
 from lasmp.params.checks import as_numbers, check_choice, check_number, check_range
-from lasmp.params.origami import MAX_HINGE_MODULUS, MAX_MODULUS
+from lasmp.params.origami import MAX_COORDINATE, MAX_HINGE_MODULUS, MAX_MODULUS, MIN_EXTENT
 from lasmp.params.vocabulary import LENGTH_RANGE
 
 SCHEMES = ("N5B8", "N4B5")
@@ -291,7 +291,8 @@ def build_structure(
     Parameters
     ----------
     nodes : array_like, shape (n_nodes, 3)
-        Node coordinates (m) in the stress-free state.
+        Node coordinates (m) in the stress-free state: finite, at most ``MAX_COORDINATE`` = 1e15 m
+        in magnitude, spanning at least ``MIN_EXTENT`` = 1e-15 m (:mod:`lasmp.params.origami`).
     panels : sequence of sequence of int
         Each panel's node indices (0-based integers; an integral float such as 3.0 is
         taken, 3.7 is not), in order around the panel: triangles, convex quadrilaterals
@@ -347,6 +348,14 @@ def _checked_nodes(scheme, nodes) -> np.ndarray:
     if not np.all(np.isfinite(nodes)):
         bad = int(np.argwhere(~np.isfinite(nodes))[0, 0])
         raise ValueError(f"node {bad} has non-finite coordinates {nodes[bad].tolist()}")
+    allowed = (f"every coordinate at most {MAX_COORDINATE:g} m in magnitude and an extent of at least {MIN_EXTENT:g} m "
+               "(lasmp.params.origami; coordinates in metres)")
+    node, axis = np.unravel_index(int(np.argmax(np.abs(nodes))), nodes.shape)
+    if abs(nodes[node, axis]) > MAX_COORDINATE:
+        raise ValueError(f"node {node} has {'xyz'[axis]} = {nodes[node, axis]:g} m: {allowed}")
+    extent = float(np.max(np.ptp(nodes, axis=0)))
+    if nodes.shape[0] > 1 and extent < MIN_EXTENT:
+        raise ValueError(f"the nodes span {extent:g} m at most: {allowed}")
     return nodes
 
 

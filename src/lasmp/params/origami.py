@@ -39,6 +39,13 @@ MAX_FORCE = 1e12
 #: the largest load factor ε a path or a stage may ask for [-]: ε multiplies the pattern's reference load, so 10⁶
 #: times it is far past any path lasmp follows (the cycles end at ε = 1)
 MAX_LOAD_FACTOR = 1e6
+#: the largest coordinate (in magnitude) and the smallest extent (the bounding box's largest side) of the nodes
+#: given to build_structure [m]: 10⁶ beyond LENGTH_RANGE each way, so that every pattern the builders make from
+#: lengths in LENGTH_RANGE lies inside (a Kresling tower of 10⁵ rings 10⁹ m high is 10¹⁴ m tall), and far inside
+#: where the elements' products (L⁴ in a dihedral's derivatives) leave the doubles, about 1e±77 m: at 1e200 m the
+#: bars' stiffness overflowed (numpy's warning leaked), at 1e-200 m a panel's area was 0 ("degenerate")
+MAX_COORDINATE = 1e15
+MIN_EXTENT = 1e-15
 #: the most nodes a built-in pattern may have: 10× the 10⁵ degrees of freedom the project benchmarks
 #: (benchmarks/bench_origami_scale.py), about 3·10⁶ DOFs; checked from the counts before anything is allocated
 MAX_PATTERN_NODES = 10**6
