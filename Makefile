@@ -29,14 +29,17 @@ run: $(STAMP)
 report: run
 	$(BIN)/snakemake --report results/report.html
 
-# One pytest-xdist worker per core, a test module to a worker (--dist loadscope): a module's
+# pytest-xdist workers, a test module to a worker (--dist loadscope): a module's
 # fixtures and cached references (the end-to-end pipeline runs, the mpmath and time-stepping
 # references) are computed once, as in one process; in collection order (--no-loadscope-reorder),
 # which puts the longest, end-to-end workflow modules first (tests/conftest.py). On a slow 2-core
 # host: 7.3 min, against 17.7 in one process. `$(BIN)/python -m pytest tests/...` runs a part in one.
+# Two workers, the project's machines' cores, unless told (`make test TEST_WORKERS=4`): xdist's `auto`
+# counts physical cores (psutil), one on a VM whose two vCPUs share a core.
+TEST_WORKERS ?= 2
 test: $(STAMP)
 	$(BYTECODE)
-	$(BIN)/python -m pytest -q -n auto --dist loadscope --no-loadscope-reorder
+	$(BIN)/python -m pytest -q -n $(TEST_WORKERS) --dist loadscope --no-loadscope-reorder
 
 bench: $(STAMP)
 	for b in benchmarks/bench_*.py; do $(BIN)/python $$b || exit 1; done
