@@ -40,6 +40,29 @@ def _write_caption(path):
     return write_caption(path.parent, path.stem, {"study": "s", "plot": "m:f", "caption": "A caption."})
 
 
+def _captions_in_turn(folder):
+    """Write 300 captions, five stems over and over, each in a folder of its own: what a Snakemake parse does."""
+    from pathlib import Path
+
+    from lasmp.pipeline import write_caption
+
+    for i in range(300):
+        write_caption(Path(folder) / f"parse{i}", f"fig{i % 5}", {"study": "s", "plot": "m:f", "caption": f"c{i % 5}"})
+
+
+def test_two_processes_writing_the_same_captions_at_once_both_succeed(tmp_path):
+    """Two Snakemake parses in one folder at once (`make test`'s two workers both dry-run the repository's
+    workflow) write the same captions: through one shared ``<caption>.tmp``, one process's rename took the
+    other's file away (FileNotFoundError in 40 % of these writes); each process now has a temporary file of its own."""
+    import multiprocessing
+
+    with multiprocessing.get_context("fork").Pool(2) as pool:
+        pool.map(_captions_in_turn, [tmp_path, tmp_path])  # (an error in either is raised here)
+    for i in range(300):
+        assert [p.name for p in (tmp_path / f"parse{i}").iterdir()] == [f"fig{i % 5}.rst"]
+        assert (tmp_path / f"parse{i}" / f"fig{i % 5}.rst").read_text().startswith(f"c{i % 5}\n")
+
+
 @pytest.fixture
 def journal(monkeypatch):
     """The file system calls of an atomic write, in order: ``(call, inode[, size])``."""

@@ -49,7 +49,7 @@ def fsync(path: str | os.PathLike, *, directory: bool = False) -> None:
 
 
 @contextmanager
-def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
+def atomic_path(path: str | os.PathLike, *, own: bool = False) -> Iterator[Path]:
     """Yield ``<path>.tmp`` to write to; on success sync it and rename it onto ``path`` (atomic).
 
     Every file lasmp writes goes through here.  Once the block has written and closed the
@@ -61,10 +61,15 @@ def atomic_path(path: str | os.PathLike) -> Iterator[Path]:
 
     A failure (or a kill) before the rename leaves ``path`` as it was and at most the ``.tmp``
     file, which is removed on failure and never mistaken for a result.
+
+    ``own=True``: ``<path>.<pid>.tmp``, a temporary file of this process's own, for a file that two
+    processes may write at once (a figure's caption, written wherever Snakemake parses the workflow:
+    two parses in one folder at once, as the test suite's two workers make, shared one ``.tmp``, and
+    one's rename took the other's file away: FileNotFoundError in 40 % of 600 concurrent writes).
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = path.with_name(path.name + ".tmp")
+    tmp = path.with_name(f"{path.name}.{os.getpid()}.tmp" if own else path.name + ".tmp")
     try:
         yield tmp
         fsync(tmp)

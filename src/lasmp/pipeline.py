@@ -325,6 +325,6 @@ def write_caption(folder, stem: str, spec: Mapping) -> str:
     if not path.exists() or path.read_text() != text:
         from lasmp.store import atomic_path
 
-        with atomic_path(path) as tmp:
+        with atomic_path(path, own=True) as tmp:  # (two Snakemake parses in one folder may write it at once)
             tmp.write_text(text)
     return str(path.resolve())
