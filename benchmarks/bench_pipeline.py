@@ -89,6 +89,14 @@ def export(rev: str, where: Path) -> Path:
     return where
 
 
+def compile_as_make_does(repo: Path) -> None:
+    """Compile ``repo``'s lasmp bytecode if its Makefile does before a run (``compileall``): where
+    PYTHONDONTWRITEBYTECODE is set, as on this project's machines, each side then runs as its ``make run``
+    would (a revision before that Makefile rule compiled lasmp again in every process)."""
+    if "compileall" in (repo / "Makefile").read_text():
+        subprocess.run([sys.executable, "-m", "compileall", "-q", str(repo / "src")], check=True)
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--quick", action="store_true", help="only the inflation part (3)")
@@ -98,8 +106,10 @@ def main() -> None:
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         tmp = Path(tmp)
+        compile_as_make_does(REPO)
         if against:
             base = export(against, tmp / "baseline")
+            compile_as_make_does(base)
             for turn in (1, 2):
                 for label, repo in ((f"default study at {against}", base), ("default study, this checkout", REPO)):
                     work = tmp / f"against-{turn}-{repo == REPO}"
