@@ -171,22 +171,26 @@ def test_bars_of_a_vanishing_modulus_are_named_in_the_singular_tangent():
         shape_memory_cycle(patterns.bird(mu=1e-300))
 
 
+def two_panels(scale):
+    """Two triangles folded along (1, 2), three corners held, every coordinate times ``scale`` (m)."""
+    nodes = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0.2]]) * scale
+    return build_structure(nodes, [(0, 1, 2), (1, 3, 2)], [(0, 1, 1, 1), (1, 1, 1, 1), (2, 1, 1, 1)], mu=1e9)
+
+
 @pytest.mark.parametrize("scale, words", [
     (1e200, r"node 1 has x = 1e\+200 m: every coordinate at most 1e\+15 m in magnitude"),  # overflowed, warning leaked
     (-1e16, r"node 1 has x = -1e\+16 m"),
     (1e-200, r"the nodes span 1e-200 m at most: .*an extent of at least 1e-15 m"),  # no area: "degenerate"
 ])
 def test_coordinates_beyond_the_doubles_reach_are_refused_naming_them(scale, words):
-    nodes = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0.2]]) * scale
     with pytest.raises(ValueError, match=words):
-        build_structure(nodes, [(0, 1, 2), (1, 3, 2)], [(0, 1, 1, 1), (1, 1, 1, 1), (2, 1, 1, 1)], mu=1e9)
+        two_panels(scale)
 
 
 @pytest.mark.parametrize("scale", [MAX_COORDINATE, MIN_EXTENT])
 def test_a_structure_at_the_ends_of_the_coordinates_range_builds_and_is_stiff(scale):
-    nodes = np.array([[0.0, 0, 0], [1, 0, 0], [0, 1, 0], [1, 1, 0.2]]) * scale
     with warnings.catch_warnings():
         warnings.simplefilter("error")  # no overflow or underflow on the way
-        s = build_structure(nodes, [(0, 1, 2), (1, 3, 2)], [(0, 1, 1, 1), (1, 1, 1, 1), (2, 1, 1, 1)], mu=1e9)
+        s = two_panels(scale)
         check_tangent(Model(s))
     assert np.all(s.bar_length > 0) and np.all(np.isfinite(s.bar_length))
