@@ -91,15 +91,16 @@ def main() -> None:
                                  check=True).stdout
         subprocess.run(["tar", "-x", "-C", str(base)], input=archive, check=True)
         sides = {"this checkout": REPO / "src", args.against: base / "src"}
+        outs = {name: work / f"out-{k}" for k, name in enumerate(sides)}  # each side's FOLD files
         times = {name: [] for name in sides}
         for _ in range(args.repeat):
             for name, src in sides.items():
-                times[name].append(export_with(src, plan, work / name.replace(" ", "_").replace("~", "_"), work))
+                times[name].append(export_with(src, plan, outs[name], work))
         n = len(plan["exports"])
         print(f"{'revision':16s} {'s per export (each run)':40s} best")
         for name, ts in times.items():
             print(f"{name:16s} {' '.join(f'{t / n:.4f}' for t in ts):40s} {min(ts) / n:.4f}")
-        a, b = (work / name.replace(" ", "_").replace("~", "_") for name in sides)
+        a, b = outs.values()
         same = all((a / f.name).read_bytes() == f.read_bytes() for f in b.iterdir())
         print(f"speed-up (best against best): {min(times[args.against]) / min(times['this checkout']):.2f}x; "
               f"the files are {'byte for byte the same' if same else 'DIFFERENT'}")
