@@ -13,9 +13,9 @@ import numpy as np
 from lasmp.inflation import blocks, kinematics
 from lasmp.inflation.assemble import METHODS
 from lasmp.inflation.problem import check, set_up
-from lasmp.params.inflation import check_ri
 from lasmp.inflation.result import STATUS, TemporaryRadiusResult
 from lasmp.params.checks import check_choice, check_plain_arrays, check_range, check_tolerance, solver_settings
+from lasmp.params.inflation import check_ri
 from lasmp.status import usable
 
 #: values of ``quadrature=`` (the first is the default)

@@ -13,9 +13,9 @@ from dataclasses import dataclass, fields
 
 import numpy as np
 
-from lasmp.photochem import MAX_DOSE
 from lasmp.params.checks import as_numbers, check_count, check_number, suggest
 from lasmp.params.vocabulary import check_value, parameters, quantity
+from lasmp.photochem import MAX_DOSE
 
 #: scene ``light_reactive`` value → the element family it names
 REACTIVE_FAMILIES = {"folds": "folds", "bars": "bars", "bending": "bends"}
