@@ -341,7 +341,7 @@ def read(source, *, scale=None, flat_folds=None, fold_angles="fold", frame=0, an
     lasmp = {key.split(":", 1)[1]: v for key, v in data.items() if key.startswith("file_lasmp:")}
     flat_folds = flat_folds or lasmp.get("structure", {}).get("flatFolds", "bending")
     check_choice("flat_folds", flat_folds, FLAT_FOLDS)
-    x, metres = spec.scaled_coords(props, scale, k)  # (m; within LENGTH_RANGE)
+    x, metres = spec.scaled_coords(props, scale, k)  # (m; within build_structure's bounds)
     n = len(x)
     flat = bool(np.all(x[:, 2] == 0))
     edges = spec.check_index_lists(props, "edges_vertices", n, k, size=2, required=False)

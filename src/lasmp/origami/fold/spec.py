@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from lasmp.params.checks import check_count, check_number
+from lasmp.params.origami import MAX_COORDINATE, MIN_EXTENT
 from lasmp.params.vocabulary import LENGTH_RANGE
 
 #: FOLD versions this reader knows (a file with a later file_spec is read, fields it knows)
@@ -169,9 +170,12 @@ def unit_scale(props: Mapping, scale, frame: int = 0) -> float:
 def scaled_coords(props: Mapping, scale, frame: int = 0) -> tuple[np.ndarray, float]:
     """``vertices_coords`` in metres (:func:`check_coords` × :func:`unit_scale`) and the metres per unit.
 
-    The structure must lie within :data:`lasmp.params.vocabulary.LENGTH_RANGE`, as every body lasmp
-    takes: no coordinate beyond 10⁹ m in magnitude, and an extent (the largest side of its bounding
-    box) of at least 1 nm (at 1e300 m the bars' stiffness overflowed; at 1e-300 m the faces had no area).
+    The structure must lie where :func:`lasmp.origami.structure.build_structure` takes it, with the
+    same bounds (:data:`lasmp.params.origami.MAX_COORDINATE`, :data:`~lasmp.params.origami.MIN_EXTENT`):
+    no coordinate beyond 10¹⁵ m in magnitude, and an extent (the largest side of its bounding box) of
+    at least 10⁻¹⁵ m (at 1e300 m the bars' stiffness overflowed; at 1e-300 m the faces had no area).
+    So every structure lasmp builds from lengths in LENGTH_RANGE, and writes, reads back (a BeelzeN
+    of 10⁹ m arms reaches 2·10⁹ m).
 
     Raises
     ------
@@ -183,17 +187,17 @@ def scaled_coords(props: Mapping, scale, frame: int = 0) -> tuple[np.ndarray, fl
     metres = unit_scale(props, scale, frame)
     given = (f"scale = {metres:g} m per unit" if scale is not None
              else f"frame_unit {props.get('frame_unit')!r}, {metres:g} m per unit")
-    allowed = (f"the structure must lie within lasmp.params.vocabulary.LENGTH_RANGE: every coordinate at most "
-               f"{LENGTH_RANGE[1]:g} m in magnitude, an extent of at least {LENGTH_RANGE[0]:g} m; give the "
+    allowed = (f"the structure must lie where build_structure takes it (lasmp.params.origami): every coordinate "
+               f"at most {MAX_COORDINATE:g} m in magnitude, an extent of at least {MIN_EXTENT:g} m; give the "
                "scale= of the file's units (metres per unit)")
     v, a = np.unravel_index(int(np.argmax(np.abs(x))), x.shape)
     largest = float(abs(x[v, a]))
-    if largest > LENGTH_RANGE[1] / metres:  # (compared before multiplying: the product may overflow)
+    if largest > MAX_COORDINATE / metres:  # (compared before multiplying: the product may overflow)
         raise fold_error("vertices_coords", int(v), frame, f"coordinate {'xyz'[a]} = {x[v, a]:.6g} units is "
                                                            f"{largest * metres:.3g} m ({given}): {allowed}")
     x = x * metres
     extent = float(np.max(np.ptp(x, axis=0)))
-    if extent < LENGTH_RANGE[0]:
+    if extent < MIN_EXTENT:
         raise fold_error("vertices_coords", frame=frame, message=f"the structure's extent is {extent:.3g} m "
                                                                   f"({given}): {allowed}")
     return x, metres
