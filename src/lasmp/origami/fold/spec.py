@@ -61,15 +61,22 @@ def load(source) -> dict:
     return data
 
 
+#: JSON's own leaf types: returned as they are, tested first by exact type (a FOLD file's numbers
+#: are most of its values; the ABC check of Mapping on each of them cost a draw job of 22 cycles 1.7 s)
+_LEAVES = frozenset({float, int, str, bool, type(None)})
+
+
 def _plain(value):
     """``value`` with NumPy arrays and scalars turned into lists and Python numbers (a FOLD
     dictionary built in memory may hold them)."""
+    if type(value) in _LEAVES:
+        return value
     if isinstance(value, (np.ndarray, np.generic)):
         return value.tolist()
     if isinstance(value, Mapping):
         return {k: _plain(v) for k, v in value.items()}
     if isinstance(value, (list, tuple)):
-        return [_plain(v) for v in value]
+        return [v if type(v) in _LEAVES else _plain(v) for v in value]
     return value
 
 
