@@ -142,6 +142,8 @@ FRAME_PHASES = {0: "loading", 1: "unloading (irradiated)", 2: "recovery (cleavin
                 3: "loading between irradiation stages"}
 #: the shape's colour in each phase
 PHASE_COLOURS = {0: "tab:blue", 1: "tab:orange", 2: "tab:purple", 3: "tab:cyan"}
+#: colours of each GIF frame's own palette (GIF's most)
+GIF_COLOURS = 256
 
 
 def animation_steps(phase: np.ndarray, max_frames: int = 80) -> np.ndarray:
@@ -276,7 +278,10 @@ class CycleAnimation:
         durations = [int(1000.0 / self.fps)] * len(self.steps)
         durations[-1] = int(1000.0 * self.hold)
         try:
-            images = self.frames()
+            # a palette per frame by the fast octree, without dithering: 4 ms a frame against the 27 ms of
+            # Pillow's default for RGB (median cut), 1 of 255 levels off on average (benchmarks/bench_gif.py)
+            images = [im.quantize(GIF_COLOURS, method=Image.Quantize.FASTOCTREE, dither=Image.Dither.NONE)
+                      for im in self.frames()]
             with atomic_path(path) as tmp:
                 images[0].save(tmp, format="GIF", save_all=True, append_images=images[1:], duration=durations, loop=0)
         finally:
