@@ -32,8 +32,9 @@ result's ``first_intersection_step``.  The history is built in
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+import contextlib
 import logging
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -56,6 +57,32 @@ log = logging.getLogger(__name__)
 
 #: scene value of ``light_reactive`` → the element families (names) that get a second network
 LIGHT_REACTIVE = {name: (family,) for name, family in REACTIVE_FAMILIES.items()}
+
+#: inside :func:`shared_loading`: first loading paths by (problem, target, path options); None outside
+_SHARED_LOADING: dict | None = None
+
+
+@contextlib.contextmanager
+def shared_loading():
+    """Within this context, cycles of the same problem share their first loading path.
+
+    A cycle's first phase loads the original structure from its stress-free state to the first
+    stage's load factor: ``follow_path(problem.model(), None, 0, target=ε_1, **options)``, which
+    depends on the problem, ε_1 and the path options only — not on K*, the light, later stages,
+    the recovery or the scene (the scene picks the light-reactive families, which only change the
+    model at irradiation).  Cycles that differ only in those (a study's job sweeping T or K*) solve
+    it once: the later ones take the earlier one's path, the same object, computed by the same call
+    as alone (so their results are bit for bit the same; tests/origami/test_cycle.py).  Cycles
+    match by the problem *object* (a study's problems are cached and never changed; a problem
+    must not be changed inside the context) and by equal ε_1 and options.  Outside the context
+    nothing is kept; on leaving it, what it kept is dropped.
+    """
+    global _SHARED_LOADING
+    outer, _SHARED_LOADING = _SHARED_LOADING, {}
+    try:
+        yield
+    finally:
+        _SHARED_LOADING = outer
 
 
 @dataclass
@@ -312,7 +339,10 @@ class _Run:
         outside = np.zeros(self.s.n_folds, dtype=bool)
         for j, stage in enumerate(self.prog.stages):
             log.info("stage %d of %d: loading to ε = %g", j + 1, len(self.prog.stages), stage.load_factor)
-            path = follow_path(self.current, u, eps, target=stage.load_factor, reference_angles=ref, **self.options)
+            if j == 0:
+                path = self._first_loading(stage.load_factor)
+            else:
+                path = follow_path(self.current, u, eps, target=stage.load_factor, reference_angles=ref, **self.options)
             self._add(path, 0 if j == 0 else 3, j)
             if not path.ok:
                 what = "loading" if j == 0 else f"loading to stage {j}"
@@ -341,6 +371,22 @@ class _Run:
                               unloading.failed_increment)
         self.nodes_temporary = self.nodes_recovered = self.current.coordinates(unloading.u[-1])
         self.message = "cycle complete"
+
+    def _first_loading(self, target):
+        """The path from the stress-free state to ``target``; inside :func:`shared_loading` the one
+        an earlier cycle of the same problem, target and options followed, if any."""
+        key = (id(self.problem), float(target), tuple(sorted(self.options.items())))
+        try:
+            shared = _SHARED_LOADING is not None and hash(key) is not None
+        except TypeError:  # an option's value that cannot be a key (a list): not shared
+            shared = False
+        if shared and key in _SHARED_LOADING:
+            log.info("the loading path of an earlier cycle of this problem, shared (lasmp.origami.cycle.shared_loading)")
+            return _SHARED_LOADING[key][1]
+        path = follow_path(self.current, None, 0.0, target=target, reference_angles=None, **self.options)
+        if shared:
+            _SHARED_LOADING[key] = (self.problem, path)  # the problem kept alive, so that its id stays its own
+        return path
 
     def _networks(self, j, x, angles):
         """The families irradiated at stage ``j`` in the state (x, angles): one more network each."""

@@ -219,16 +219,26 @@ class OrigamiCycle(StudyKind):
         return f"{self.name}: {len(cycles)} shape-memory cycle(s): {listed}"
 
     def run(self, spec: Mapping):
-        """Run a job's cycles; return them stacked along ``cycle`` (padded, as the combined store is)."""
-        from lasmp import store
+        """Run a job's cycles; return them stacked along ``cycle`` (padded, as the combined store is).
 
-        parts = [self.run_cycle(c).assign_coords(cycle=i) for i, c in enumerate(spec["cycles"])]
+        The cycles of one pattern share their first loading path (:func:`lasmp.origami.cycle.shared_loading`).
+        """
+        from lasmp import store
+        from lasmp.origami.cycle import shared_loading
+
+        problems = {}  # the cycles of a pattern share its problem, and so their first loading path (a sweep of T, K*, ...)
+        with shared_loading():
+            parts = [self.run_cycle(c, problems).assign_coords(cycle=i) for i, c in enumerate(spec["cycles"])]
         ints = {v: -1 for p in parts for v in p.data_vars if p[v].dtype.kind in "iu" and p[v].ndim}
         return store.pad_concat(parts, "cycle", fill_value=ints).assign_attrs(
             job=json.dumps(dict(spec), sort_keys=True))
 
-    def run_cycle(self, spec: Mapping):
+    def run_cycle(self, spec: Mapping, problems: dict | None = None):
         """Run one shape-memory cycle of one pattern at one point; return it as a Dataset.
+
+        ``problems``: a dict in which the cycles of one job keep the (problem, stages) of each pattern
+        (by what makes them: the pattern, its FOLD entry, the stages and the scene), so that they share
+        one problem object; None builds it for this cycle alone.
 
         The Dataset holds the cycle's history over ``step`` (``load_factor``, ``phase``
         0 = loading the original structure, 1 = unloading the irradiated one, 2 = recovery,
@@ -241,7 +251,11 @@ class OrigamiCycle(StudyKind):
         from lasmp.origami import shape_memory_cycle
         from lasmp.store import attrs_for
 
-        problem, stages = problem_of(spec)
+        made_of = json.dumps({k: spec.get(k) for k in ("pattern", "fold", "stages", "scene")}, sort_keys=True)
+        problems = {} if problems is None else problems
+        if made_of not in problems:
+            problems[made_of] = problem_of(spec)
+        problem, stages = problems[made_of]
         result = shape_memory_cycle(problem, Kstar=spec["Kstar"], light=spec.get("light"),
                                     recovery=spec.get("recovery"), scene=spec.get("scene"), stages=stages)
         history = result.history
