@@ -264,31 +264,34 @@ class OrigamiCycle(StudyKind):
         ds = history.drop_attrs(deep=False)
         ds["response"].attrs = {k: response.attrs[k] for k in ("units", "long_name") if k in response.attrs}
         xyz = ("node", "xyz")
-        ds["nodes_original"] = (xyz, problem.nodes, {"units": "m", "long_name": "original (stress-free) shape"})
-        ds["nodes_loaded"] = (xyz, result.nodes_loaded, {"units": "m", "long_name": "irradiated shape (loaded, eps = 1)"})
-        ds["nodes_temporary"] = (xyz, result.nodes_temporary, {"units": "m", "long_name": "temporary shape"})
-        ds["nodes_recovered"] = (xyz, result.nodes_recovered, {"units": "m",
-                                                               "long_name": "shape after the cleaving light (recovery)"})
-        ds["triangles"] = (("triangle", "corner"), np.asarray(problem.triangles, dtype=np.int64),
-                           {"long_name": "node indices of the panels' triangles (-1 pads)"})
+        r_attrs = ds["response"].attrs
         ok = result.status == 0
-        ds["response_loaded"] = ((), response.values[loaded][-1] if loaded.any() else np.nan, ds["response"].attrs)
         unloaded = np.flatnonzero(history["phase"].values == 1)
-        ds["response_temporary"] = ((), response.values[unloaded[-1]] if ok else np.nan, ds["response"].attrs)
-        ds["response_recovered"] = ((), response.values[-1] if ok else np.nan, ds["response"].attrs)
-        ds["response_name"] = ((), response.attrs.get("response_name", "response"))
-        ds["response_units"] = ((), response.attrs.get("units", ""))
-        ds["response_long_name"] = ((), response.attrs.get("long_name", "response"))
-        ds["status"] = ((), result.status, attrs_for("status"))
-        ds["message"] = ((), result.message)
-        ds["n_increments"] = ((), result.n_increments, {"long_name": "converged increments of both phases"})
-        ds["n_iterations"] = ((), result.n_iterations, {"long_name": "Newton iterations of both phases"})
-        ds["irradiation_residual"] = ((), result.irradiation_residual,
-                                      {"units": "N", "long_name": "out-of-balance force removed after irradiation"})
-        ds["fixity"] = ((), result.fixity, attrs_for("fixity"))
-        ds["recovery"] = ((), result.recovery, attrs_for("recovery"))
         first = result.first_intersection_step
-        ds["first_intersection_step"] = ((), -1 if first is None else first, attrs_for("first_intersection_step"))
+        ds = ds.assign({  # (one merge: assigned one by one, the 19 variables cost 40 ms a cycle)
+            "nodes_original": (xyz, problem.nodes, {"units": "m", "long_name": "original (stress-free) shape"}),
+            "nodes_loaded": (xyz, result.nodes_loaded, {"units": "m", "long_name": "irradiated shape (loaded, eps = 1)"}),
+            "nodes_temporary": (xyz, result.nodes_temporary, {"units": "m", "long_name": "temporary shape"}),
+            "nodes_recovered": (xyz, result.nodes_recovered,
+                                {"units": "m", "long_name": "shape after the cleaving light (recovery)"}),
+            "triangles": (("triangle", "corner"), np.asarray(problem.triangles, dtype=np.int64),
+                          {"long_name": "node indices of the panels' triangles (-1 pads)"}),
+            "response_loaded": ((), response.values[loaded][-1] if loaded.any() else np.nan, r_attrs),
+            "response_temporary": ((), response.values[unloaded[-1]] if ok else np.nan, r_attrs),
+            "response_recovered": ((), response.values[-1] if ok else np.nan, r_attrs),
+            "response_name": ((), response.attrs.get("response_name", "response")),
+            "response_units": ((), response.attrs.get("units", "")),
+            "response_long_name": ((), response.attrs.get("long_name", "response")),
+            "status": ((), result.status, attrs_for("status")),
+            "message": ((), result.message),
+            "n_increments": ((), result.n_increments, {"long_name": "converged increments of both phases"}),
+            "n_iterations": ((), result.n_iterations, {"long_name": "Newton iterations of both phases"}),
+            "irradiation_residual": ((), result.irradiation_residual,
+                                     {"units": "N", "long_name": "out-of-balance force removed after irradiation"}),
+            "fixity": ((), result.fixity, attrs_for("fixity")),
+            "recovery": ((), result.recovery, attrs_for("recovery")),
+            "first_intersection_step": ((), -1 if first is None else first, attrs_for("first_intersection_step")),
+        })
         coords = {"pattern": spec["pattern"], "triangle": np.arange(ds.sizes["triangle"]), "corner": np.arange(3),
                   "Kstar_used": ((), float(history.attrs["Kstar"]), attrs_for("Kstar")),
                   "KF_used": ((), float(problem.KF), attrs_for("KF"))}
