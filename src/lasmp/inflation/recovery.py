@@ -55,8 +55,8 @@ from lasmp.inflation.problem import check
 from lasmp.inflation.result import FIELDS, TemporaryRadiusResult, flag_inaccurate
 from lasmp.params.checks import compact, solver_settings
 from lasmp.params.inflation import defaults, dimension, inflation_parameters
-from lasmp.photochem import CLEAVING_LIMIT, check_doses
 from lasmp.params.vocabulary import RECOVERY_COUNTERPARTS, as_float_array, check_value, recovery_value
+from lasmp.photochem import CLEAVING_LIMIT, check_doses
 from lasmp.scene import resolve
 from lasmp.status import kept
 
