@@ -127,18 +127,20 @@ def test_every_store_array_is_checksummed(tmp_path):
 
 def test_a_damaged_chunk_is_found_and_named_where_lasmp_reads_it(tmp_path):
     """HDF5 verifies a chunk's checksum as it reads it, so a flipped byte is never read as a wrong number.
-    Read lazily (dask), the error is HDF5's own OSError, raised when the chunk is computed and naming no file
-    (README, "Querying results"); read whole by lasmp, the error names the file and what to do."""
+    Read lazily (dask, h5netcdf), the error is HDF5's own OSError, raised when the chunk is computed and naming
+    no file (README, "Querying results"); read whole by lasmp (netCDF-C, whose error is "RuntimeError: NetCDF: HDF
+    error"), the error names the file and what to do."""
     path = grid_store(tmp_path / "grid.h5")
     damage(path, "ri_temp")
     with lasmp.open_study(path) as ds:  # opens: the damage is in the data, read only when needed
         np.testing.assert_array_equal(ds["status"].values, 0)
         with pytest.raises(OSError):
             ds["ri_temp"].values
-    with pytest.raises(store.CorruptFiles, match=r"1 file\(s\) cannot be read: [^:]*grid\.h5: OSError: .*The file "
-                                                 r"is damaged .*Fletcher-32.*: delete it and rerun the study"):
+    with pytest.raises(store.CorruptFiles, match=r"1 file\(s\) cannot be read: [^:]*grid\.h5: RuntimeError: NetCDF: "
+                                                 r"HDF error\. The file is damaged .*Fletcher-32.*: delete it and rerun "
+                                                 r"the study"):
         lasmp.open_study(path, lazy=False)
-    with pytest.raises(store.CorruptFiles, match=r"grid\.h5: OSError"):
+    with pytest.raises(store.CorruptFiles, match=r"grid\.h5: RuntimeError: NetCDF: HDF error"):
         store.open_store(path)
     with pytest.raises(store.CorruptFiles, match=r"grid\.h5"):
         store.verify([path])

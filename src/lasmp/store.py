@@ -33,7 +33,12 @@ import lasmp
 from lasmp.files import atomic_path  # noqa: F401 - every writer's atomic write, re-exported here
 from lasmp.params import vocabulary
 
+#: xarray's engine for writing job files and stores
 ENGINE = "h5netcdf"
+#: and for reading them whole or opening a study (netCDF-C through netCDF4): the same Dataset as
+#: h5netcdf's, 9x faster to open an origami job file of 49 variables (0.04 against 0.37 s; h5netcdf
+#: resolves every variable's dimension scales through about 50 h5py lookups); benchmarks/bench_read.py
+READ_ENGINE = "netcdf4"
 
 def attrs_for(name: str) -> dict:
     """CF ``units`` and ``long_name`` of a name from the vocabulary (:mod:`lasmp.params.vocabulary`)."""
@@ -188,11 +193,16 @@ def unreadable(path, error: BaseException) -> CorruptFiles:
 
 @contextmanager
 def reading(path) -> Iterator[None]:
-    """Read ``path`` inside this block: an OSError there (HDF5's, naming no file) becomes :func:`unreadable`'s
-    :class:`CorruptFiles`, naming the file."""
+    """Read ``path`` inside this block: an OSError there (HDF5's, naming no file) or netCDF-C's RuntimeError
+    ("NetCDF: HDF error", reading through :data:`READ_ENGINE`) becomes :func:`unreadable`'s :class:`CorruptFiles`,
+    naming the file."""
     try:
         yield
     except OSError as error:
+        raise unreadable(path, error) from error
+    except RuntimeError as error:  # netCDF-C's (READ_ENGINE) for a chunk HDF5 could not read: "NetCDF: HDF error"
+        if not str(error).startswith("NetCDF:"):
+            raise
         raise unreadable(path, error) from error
 
 
@@ -239,7 +249,7 @@ def open_store(path: str | os.PathLike) -> xr.Dataset:
     CorruptFiles
         Naming the file, if it cannot be read (:func:`unreadable`).
     """
-    with reading(path), xr.open_dataset(path, engine=ENGINE) as ds:
+    with reading(path), xr.open_dataset(path, engine=READ_ENGINE) as ds:
         return ds.load().drop_encoding()
 
 

@@ -30,7 +30,7 @@ import numpy as np
 
 from lasmp.files import IN_MEMORY_BYTES  # (a module global here: a test sets it to 0)
 from lasmp.params.checks import check_flag
-from lasmp.store import ENGINE, atomic_path, checksummed
+from lasmp.store import ENGINE, READ_ENGINE, atomic_path, checksummed
 
 # IN_MEMORY_BYTES (lasmp.files, where the draw job reads it without importing xarray): a study whose
 # variables take at most this many bytes is combined in memory (the same steps without the skeleton
@@ -150,7 +150,7 @@ def combine_grid(paths, dims: Mapping[str, list], out, *, categories=(), coords=
     total = int(np.prod(shape, dtype=np.int64))
     names = list(dims)
     paths = list(paths)
-    with reading(paths[0]), xr.open_dataset(paths[0], engine=ENGINE) as first:
+    with reading(paths[0]), xr.open_dataset(paths[0], engine=READ_ENGINE) as first:
         variables = {v: (first[v].dtype, dict(first[v].attrs)) for v in first.data_vars
                      if first[v].dims == ("point",) and v not in dims}
         dim_attrs = {d: dict(first[d].attrs) for d in names}
@@ -297,7 +297,8 @@ def open_study(name_or_path, results: str | os.PathLike = "results", *, lazy: bo
         raise ValueError(f"{str(path)!r} is no HDF5 file (it does not begin as one): a study's store is the HDF5 "
                          "file the combine writes, results/<study>.h5")
     try:
-        ds = xr.open_dataset(path, engine=ENGINE, chunks={} if lazy else None)
+        # (lazily through h5netcdf: a damaged chunk is then HDF5's own OSError when computed, README "Querying results")
+        ds = xr.open_dataset(path, engine=ENGINE if lazy else READ_ENGINE, chunks={} if lazy else None)
     except OSError as error:  # (HDF5's messages name neither the file nor what it should be)
         raise ValueError(f"{str(path)!r} is not a complete study store (a damaged or truncated HDF5 file: {error}); "
                          "delete it and rerun the study, which combines it again from its job files") from None

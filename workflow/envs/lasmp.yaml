@@ -12,6 +12,7 @@ dependencies:
       - scipy==1.17.1
       - h5py==3.16.0
       - h5netcdf==1.8.3
+      - netCDF4==1.7.5.1.post1
       - xarray==2026.9.0
       - pandas==3.1.2
       - dask==2026.11.0
