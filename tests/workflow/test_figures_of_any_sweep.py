@@ -77,7 +77,8 @@ def test_a_damaged_store_is_named_by_the_figure_stage(tmp_path):
     path.write_bytes(bytes(data))
     specs = [{**spec, "paths": [str(tmp_path / f"{stem}.png")]} for stem, spec in studies.figure_specs(
         {"tr": study}).items()]
-    for in_memory in (False, True):
-        with pytest.raises(store.CorruptFiles, match=rf"cannot be read: {path}: OSError: .*The file is damaged"):
+    # read lazily (h5netcdf, dask) the chunk fails with HDF5's OSError; whole, with netCDF-C's RuntimeError
+    for in_memory, error in ((False, "OSError"), (True, "RuntimeError: NetCDF: HDF error")):
+        with pytest.raises(store.CorruptFiles, match=rf"cannot be read: {path}: {error}.*The file is damaged"):
             draw_figures(path, specs, in_memory=in_memory)
     assert not list(tmp_path.glob("*.png"))
