@@ -80,3 +80,18 @@ def test_a_study_job_shares_its_patterns_loading_and_equals_its_cycles_run_alone
         # (the job pads its cycles to the longest history and the largest pattern: cut to this cycle's sizes)
         mine = together.isel(cycle=i).isel({d: slice(0, n) for d, n in alone.sizes.items()}).drop_vars("cycle")
         xr.testing.assert_identical(mine.drop_attrs(), alone.drop_vars("cycle").drop_attrs())
+
+
+def test_a_shared_loading_that_passes_closed_counts_its_intersections_as_alone():
+    # linear folds pushed past 180° (tests/origami/test_intersections.py): the panels pass through
+    # each other during the loading, whose counts the later cycles take from the first
+    problem = patterns.bird(offset=300.0, theta1=0.0)
+    alone = [shape_memory_cycle(problem, Kstar=k) for k in (0.5, 2.0)]
+    with cycle.shared_loading():
+        unchecked = shape_memory_cycle(problem, Kstar=1.0, check_intersections=False)
+        shared = [shape_memory_cycle(problem, Kstar=k) for k in (0.5, 2.0)]
+    assert np.all(unchecked.history.intersecting_pairs.values == 0)
+    for a, b in zip(alone, shared):
+        assert_same_cycle(a, b)
+        loading = a.history.phase.values == 0
+        assert a.history.intersecting_pairs.values[loading].max() == 1 and a.first_intersection_step is not None

@@ -74,8 +74,10 @@ def shared_loading():
     it once: the later ones take the earlier one's path, the same object, computed by the same call
     as alone (so their results are bit for bit the same; tests/origami/test_cycle.py).  Cycles
     match by the problem *object* (a study's problems are cached and never changed; a problem
-    must not be changed inside the context) and by equal ε_1 and options.  Outside the context
-    nothing is kept; on leaving it, what it kept is dropped.
+    must not be changed inside the context) and by equal ε_1 and options.  The panel-intersection
+    counts along a shared path (:func:`along_path`) are computed once too: a state's count
+    depends on that state alone.  Outside the context nothing is kept; on leaving it, what it
+    kept is dropped.
     """
     global _SHARED_LOADING
     outer, _SHARED_LOADING = _SHARED_LOADING, {}
@@ -385,8 +387,9 @@ class _Run:
             return _SHARED_LOADING[key][1]
         path = follow_path(self.current, None, 0.0, target=target, reference_angles=None, **self.options)
         if shared:
-            _SHARED_LOADING[key] = (self.problem, path)  # the problem kept alive, so that its id stays its own
+            _SHARED_LOADING[key] = [self.problem, path, None]  # (the problem kept alive, so that its id stays its own)
         return path
+
 
     def _networks(self, j, x, angles):
         """The families irradiated at stage ``j`` in the state (x, angles): one more network each."""
@@ -450,3 +453,14 @@ class _Run:
             self.message += "; recovered"
         else:
             self.nodes_recovered = np.full_like(self.s.nodes, np.nan)
+
+
+def along_path(path, count):
+    """``count(path)``: what :func:`lasmp.origami.history.finish` computes at each state of a path (the
+    intersection counts); for a loading path shared inside :func:`shared_loading`, computed once."""
+    entry = next((e for e in (_SHARED_LOADING or {}).values() if e[1] is path), None)
+    if entry is None:
+        return count(path)
+    if entry[2] is None:
+        entry[2] = count(path)
+    return entry[2]

@@ -52,9 +52,12 @@ def finish(run, scene, reactive, check_intersections=True):
     ends = {phase: int(lengths[k]) - 1 for k, phase in enumerate(run.phases)}  # last step of each phase
     unloaded = 1 in ends and (run.status == 0 or run.failed_phase == "recovery")
     counts = np.zeros(int(lengths[-1]) if len(lengths) else 0, dtype=np.int64)
-    if check_intersections and counts.size:
-        x = s.nodes[None] + np.concatenate([p.u for p in paths]).reshape(-1, s.n_nodes, 3)
-        counts = IntersectionCheck(s).along(x, np.concatenate([p.angles for p in paths]))
+    if check_intersections and counts.size:  # (state by state, so path by path: a shared loading path's once)
+        from lasmp.origami.cycle import along_path
+
+        check = IntersectionCheck(s)
+        counts = np.concatenate([along_path(p, lambda p: check.along(s.nodes[None] + p.u.reshape(-1, s.n_nodes, 3),
+                                                                    p.angles)) for p in paths]).astype(np.int64)
     first = first_step(counts)
     if first is not None:
         message += f"; panels pass through each other from step {first} ({int(counts.max())} pair(s) at most)"
