@@ -1,16 +1,17 @@
 """Files on disk, without xarray: the one atomic write, and the size of a store read whole.
 
 Cheap to import (the standard library; h5py only inside :func:`stored_bytes`): the FOLD writer
-uses it without xarray, and the draw job (workflow/scripts/draw.py) decides with it, before
-xarray is imported, whether to read its store whole.  :mod:`lasmp.store` re-exports
-:func:`atomic_path`, :mod:`lasmp.streaming` :data:`IN_MEMORY_BYTES`.
+uses it without xarray, the draw job (workflow/scripts/draw.py) decides with it, before
+xarray is imported, whether to read its store whole, and the run's summary (:mod:`lasmp.summary`)
+names a store it cannot read with :func:`reading`.  :mod:`lasmp.store` re-exports
+:func:`atomic_path` and the damaged-file errors, :mod:`lasmp.streaming` :data:`IN_MEMORY_BYTES`.
 """
 
 from __future__ import annotations
 
 import errno
 import os
-from collections.abc import Iterator
+from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -131,3 +132,38 @@ def stored_bytes(path: str | os.PathLike) -> int:
         f.visititems(lambda _, item: sizes.append(item.size * item.dtype.itemsize)
                      if isinstance(item, h5py.Dataset) else None)
     return sum(sizes)
+
+
+class CorruptFiles(ValueError):
+    """Files that could not be read back: ``problems``, per file what went wrong, and what to do (``advice``)."""
+
+    def __init__(self, problems: Mapping[str, str], advice: str = ""):
+        self.problems = dict(problems)
+        listing = "; ".join(f"{p}: {why}" for p, why in self.problems.items())
+        super().__init__(f"{len(self.problems)} file(s) cannot be read: {listing}" + (f". {advice}" if advice else ""))
+
+
+#: what to do about a file of lasmp's that cannot be read (a chunk fails its checksum, the file is truncated)
+DAMAGED = ("The file is damaged (HDF5 verifies each chunk's Fletcher-32 checksum as it reads it): delete it and "
+           "rerun the study; a job file is computed again, a study's store combined again from its job files")
+
+
+def unreadable(path, error: BaseException) -> CorruptFiles:
+    """The :class:`CorruptFiles` error for ``path``, which ``error`` (HDF5's OSError, naming no file) kept
+    from being read, with what to do (:data:`DAMAGED`)."""
+    return CorruptFiles({str(path): f"{type(error).__name__}: {error}"}, DAMAGED)
+
+
+@contextmanager
+def reading(path) -> Iterator[None]:
+    """Read ``path`` inside this block: an OSError there (HDF5's, naming no file) or netCDF-C's RuntimeError
+    ("NetCDF: HDF error", reading through :data:`lasmp.store.READ_ENGINE`) becomes :func:`unreadable`'s :class:`CorruptFiles`,
+    naming the file."""
+    try:
+        yield
+    except OSError as error:
+        raise unreadable(path, error) from error
+    except RuntimeError as error:  # netCDF-C's (lasmp.store.READ_ENGINE) for a chunk HDF5 could not read: "NetCDF: HDF error"
+        if not str(error).startswith("NetCDF:"):
+            raise
+        raise unreadable(path, error) from error

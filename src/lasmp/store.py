@@ -22,8 +22,7 @@ from __future__ import annotations
 import json
 import os
 import subprocess
-from collections.abc import Iterator, Mapping, Sequence
-from contextlib import contextmanager
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 import numpy as np
@@ -31,6 +30,8 @@ import xarray as xr
 
 import lasmp
 from lasmp.files import atomic_path  # noqa: F401 - every writer's atomic write, re-exported here
+# (the damaged-file errors, re-exported: they live where the summary reads without xarray)
+from lasmp.files import DAMAGED, CorruptFiles, reading, unreadable  # noqa: F401
 from lasmp.params import vocabulary
 
 #: xarray's engine for writing job files and stores
@@ -171,39 +172,6 @@ def write_atomic(ds: xr.Dataset, path: str | os.PathLike, *, encoding: Mapping |
     return Path(path)
 
 
-class CorruptFiles(ValueError):
-    """Files that could not be read back: ``problems``, per file what went wrong, and what to do (``advice``)."""
-
-    def __init__(self, problems: Mapping[str, str], advice: str = ""):
-        self.problems = dict(problems)
-        listing = "; ".join(f"{p}: {why}" for p, why in self.problems.items())
-        super().__init__(f"{len(self.problems)} file(s) cannot be read: {listing}" + (f". {advice}" if advice else ""))
-
-
-#: what to do about a file of lasmp's that cannot be read (a chunk fails its checksum, the file is truncated)
-DAMAGED = ("The file is damaged (HDF5 verifies each chunk's Fletcher-32 checksum as it reads it): delete it and "
-           "rerun the study; a job file is computed again, a study's store combined again from its job files")
-
-
-def unreadable(path, error: BaseException) -> CorruptFiles:
-    """The :class:`CorruptFiles` error for ``path``, which ``error`` (HDF5's OSError, naming no file) kept
-    from being read, with what to do (:data:`DAMAGED`)."""
-    return CorruptFiles({str(path): f"{type(error).__name__}: {error}"}, DAMAGED)
-
-
-@contextmanager
-def reading(path) -> Iterator[None]:
-    """Read ``path`` inside this block: an OSError there (HDF5's, naming no file) or netCDF-C's RuntimeError
-    ("NetCDF: HDF error", reading through :data:`READ_ENGINE`) becomes :func:`unreadable`'s :class:`CorruptFiles`,
-    naming the file."""
-    try:
-        yield
-    except OSError as error:
-        raise unreadable(path, error) from error
-    except RuntimeError as error:  # netCDF-C's (READ_ENGINE) for a chunk HDF5 could not read: "NetCDF: HDF error"
-        if not str(error).startswith("NetCDF:"):
-            raise
-        raise unreadable(path, error) from error
 
 
 def _read_dataset(name, item) -> None:

@@ -43,17 +43,20 @@ def study_summary(study, figures=(), results: str | Path = ".") -> dict:
     lasmp.store.CorruptFiles
         Naming the store, if its status cannot be read.
     """
-    import h5netcdf
+    import netCDF4
     import numpy as np
 
     path = Path(results) / study.path
     out = {"study": study.name, "kind": study.kind, "points": study.size, "store": study.path,
            "figures": [f"results/figures/{stem}.png" for stem in figures]}
-    from lasmp.store import reading
+    from lasmp.files import reading
 
-    # h5netcdf's own reader, not xarray's: only the status variables are read (integer codes, no CF
-    # decoding to do), and opening a store costs a tenth of decoding all its variables
-    with reading(path), h5netcdf.File(path, "r") as f:
+    # netCDF-C's own reader (netCDF4), not xarray's: only the status variables are read (integer codes, no CF
+    # decoding to do: no masking either). With h5netcdf's (50 ms a store to resolve every variable's dimension
+    # scales) and lasmp.store's xarray, the summary Snakemake prints at the end of a run took 0.5-1.0 s for the
+    # default study's 16 stores; now 0.12-0.22 s
+    with reading(path), netCDF4.Dataset(path, "r") as f:
+        f.set_auto_mask(False)
         names = [v for v in f.variables if v == "status" or v.startswith("status_")]
         tallies = {}
         for name in names:  # status, and e.g. status_rec of the recovery solve

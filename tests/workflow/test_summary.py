@@ -54,5 +54,24 @@ def test_a_store_whose_status_cannot_be_read_is_named(tmp_path):
     data = bytearray(path.read_bytes())
     data[info.byte_offset + info.size // 2] ^= 0xFF  # fails its Fletcher-32 checksum
     path.write_bytes(bytes(data))
-    with pytest.raises(store.CorruptFiles, match=rf"cannot be read: {path}: OSError"):
+    # (read by netCDF-C, whose error for the chunk is "NetCDF: HDF error")
+    with pytest.raises(store.CorruptFiles, match=rf"cannot be read: {path}: RuntimeError: NetCDF: HDF error\. The file "
+                                                 "is damaged"):
         summary.study_summary(study, [], tmp_path)
+
+
+def test_the_summary_reads_its_stores_without_xarray(tmp_path):
+    # Snakemake prints it at the end of every run, in its own process: importing xarray (and pandas) there cost
+    # more than reading the default study's 16 stores (0.34 s against 0.12 s)
+    import subprocess
+    import sys
+
+    (tmp_path / "results").mkdir()
+    xr.Dataset({"status": ("T", [0, -2, 0])}, coords={"T": [1.0, 2.0, 3.0]}).to_netcdf(
+        tmp_path / "results" / "c.h5", engine="h5netcdf")
+    code = ("import sys\nfrom lasmp import summary\nfrom lasmp.sweep import Study\n"
+            f"entry = summary.study_summary(Study('c', 'temporary_radius', {{}}, {{'T': [1.0, 2.0, 3.0]}}), [], "
+            f"{str(tmp_path)!r})\n"
+            "print(entry['converged'], entry['outcomes'], 'xarray' in sys.modules, 'pandas' in sys.modules)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split()
+    assert out == ["2", "3", "False", "False"]
