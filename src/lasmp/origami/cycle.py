@@ -72,7 +72,7 @@ def shared_loading():
     the recovery or the scene (the scene picks the light-reactive families, which only change the
     model at irradiation).  Cycles that differ only in those (a study's job sweeping T or K*) solve
     it once: the later ones take the earlier one's path, the same object, computed by the same call
-    as alone (so their results are bit for bit the same; tests/origami/test_cycle.py).  Cycles
+    as alone (so their results are bit for bit the same; tests/origami/test_shared_loading.py).  Cycles
     match by the problem *object* (a study's problems are cached and never changed; a problem
     must not be changed inside the context) and by equal ε_1 and options.  The panel-intersection
     counts along a shared path (:func:`along_path`) are computed once too: a state's count
@@ -389,7 +389,6 @@ class _Run:
         if shared:
             _SHARED_LOADING[key] = [self.problem, path, None]  # (the problem kept alive, so that its id stays its own)
         return path
-
 
     def _networks(self, j, x, angles):
         """The families irradiated at stage ``j`` in the state (x, angles): one more network each."""
