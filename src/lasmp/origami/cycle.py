@@ -58,8 +58,18 @@ log = logging.getLogger(__name__)
 #: scene value of ``light_reactive`` → the element families (names) that get a second network
 LIGHT_REACTIVE = {name: (family,) for name, family in REACTIVE_FAMILIES.items()}
 
-#: inside :func:`shared_loading`: first loading paths by (problem, target, path options); None outside
+#: inside :func:`shared_loading`: the shared first loading paths (:class:`_Shared`) by (problem, target, path
+#: options); None outside
 _SHARED_LOADING: dict | None = None
+
+
+@dataclass
+class _Shared:
+    """A first loading path shared inside :func:`shared_loading`, with what is computed from it once."""
+
+    problem: object  # kept alive, so that the id in the key stays this problem's
+    path: object
+    intersections: np.ndarray | None = None  # its panel-intersection counts, once computed (:func:`along_path`)
 
 
 @contextlib.contextmanager
@@ -378,16 +388,18 @@ class _Run:
         """The path from the stress-free state to ``target``; inside :func:`shared_loading` the one
         an earlier cycle of the same problem, target and options followed, if any."""
         key = (id(self.problem), float(target), tuple(sorted(self.options.items())))
-        try:
-            shared = _SHARED_LOADING is not None and hash(key) is not None
-        except TypeError:  # an option's value that cannot be a key (a list): not shared
-            shared = False
+        shared = _SHARED_LOADING is not None
+        if shared:
+            try:
+                hash(key)
+            except TypeError:  # an option's value that cannot be a key (a list): not shared
+                shared = False
         if shared and key in _SHARED_LOADING:
             log.info("the loading path of an earlier cycle of this problem, shared (lasmp.origami.cycle.shared_loading)")
-            return _SHARED_LOADING[key][1]
+            return _SHARED_LOADING[key].path
         path = follow_path(self.current, None, 0.0, target=target, reference_angles=None, **self.options)
         if shared:
-            _SHARED_LOADING[key] = [self.problem, path, None]  # (the problem kept alive, so that its id stays its own)
+            _SHARED_LOADING[key] = _Shared(self.problem, path)
         return path
 
     def _networks(self, j, x, angles):
@@ -457,9 +469,9 @@ class _Run:
 def along_path(path, count):
     """``count(path)``: what :func:`lasmp.origami.history.finish` computes at each state of a path (the
     intersection counts); for a loading path shared inside :func:`shared_loading`, computed once."""
-    entry = next((e for e in (_SHARED_LOADING or {}).values() if e[1] is path), None)
+    entry = next((e for e in (_SHARED_LOADING or {}).values() if e.path is path), None)
     if entry is None:
         return count(path)
-    if entry[2] is None:
-        entry[2] = count(path)
-    return entry[2]
+    if entry.intersections is None:
+        entry.intersections = count(path)
+    return entry.intersections

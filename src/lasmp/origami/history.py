@@ -57,7 +57,7 @@ def finish(run, scene, reactive, check_intersections=True):
 
         check = IntersectionCheck(s)
         counts = np.concatenate([along_path(p, lambda p: check.along(s.nodes[None] + p.u.reshape(-1, s.n_nodes, 3),
-                                                                    p.angles)) for p in paths]).astype(np.int64)
+                                                                    p.angles)) for p in paths])
     first = first_step(counts)
     if first is not None:
         message += f"; panels pass through each other from step {first} ({int(counts.max())} pair(s) at most)"
