@@ -149,21 +149,21 @@ DAMAGED = ("The file is damaged (HDF5 verifies each chunk's Fletcher-32 checksum
 
 
 def unreadable(path, error: BaseException) -> CorruptFiles:
-    """The :class:`CorruptFiles` error for ``path``, which ``error`` (HDF5's OSError, naming no file) kept
-    from being read, with what to do (:data:`DAMAGED`)."""
+    """The :class:`CorruptFiles` error for ``path``, which ``error`` (HDF5's OSError or netCDF-C's RuntimeError,
+    naming no file) kept from being read, with what to do (:data:`DAMAGED`)."""
     return CorruptFiles({str(path): f"{type(error).__name__}: {error}"}, DAMAGED)
 
 
 @contextmanager
 def reading(path) -> Iterator[None]:
     """Read ``path`` inside this block: an OSError there (HDF5's, naming no file) or netCDF-C's RuntimeError
-    ("NetCDF: HDF error", reading through :data:`lasmp.store.READ_ENGINE`) becomes :func:`unreadable`'s :class:`CorruptFiles`,
-    naming the file."""
+    ("NetCDF: HDF error", reading through :data:`lasmp.store.READ_ENGINE`) becomes :func:`unreadable`'s
+    :class:`CorruptFiles`, naming the file."""
     try:
         yield
     except OSError as error:
         raise unreadable(path, error) from error
-    except RuntimeError as error:  # netCDF-C's (lasmp.store.READ_ENGINE) for a chunk HDF5 could not read: "NetCDF: HDF error"
+    except RuntimeError as error:  # netCDF-C's for a chunk HDF5 could not read ("NetCDF: HDF error"); others pass
         if not str(error).startswith("NetCDF:"):
             raise
         raise unreadable(path, error) from error

@@ -36,9 +36,10 @@ from lasmp.params import vocabulary
 
 #: xarray's engine for writing job files and stores
 ENGINE = "h5netcdf"
-#: and for reading them whole or opening a study (netCDF-C through netCDF4): the same Dataset as
-#: h5netcdf's, 9x faster to open an origami job file of 49 variables (0.04 against 0.37 s; h5netcdf
-#: resolves every variable's dimension scales through about 50 h5py lookups); benchmarks/bench_read.py
+#: and for reading them whole (netCDF-C through netCDF4; a study opened lazily goes through ENGINE): the
+#: same Dataset as h5netcdf's, 8.5-10.5x faster to open (an origami job file of 44 variables 0.03 against
+#: 0.34 s; h5netcdf resolves every variable's dimension scales through about 50 h5py lookups);
+#: benchmarks/bench_read.py
 READ_ENGINE = "netcdf4"
 
 def attrs_for(name: str) -> dict:
@@ -170,8 +171,6 @@ def write_atomic(ds: xr.Dataset, path: str | os.PathLike, *, encoding: Mapping |
     with atomic_path(path) as tmp:
         ds.to_netcdf(tmp, engine=ENGINE, encoding=enc)
     return Path(path)
-
-
 
 
 def _read_dataset(name, item) -> None:

@@ -395,7 +395,8 @@ class _Run:
             except TypeError:  # an option's value that cannot be a key (a list): not shared
                 shared = False
         if shared and key in _SHARED_LOADING:
-            log.info("the loading path of an earlier cycle of this problem, shared (lasmp.origami.cycle.shared_loading)")
+            log.info("the loading path of an earlier cycle of this problem, shared "
+                     "(lasmp.origami.cycle.shared_loading)")
             return _SHARED_LOADING[key].path
         path = follow_path(self.current, None, 0.0, target=target, reference_angles=None, **self.options)
         if shared:

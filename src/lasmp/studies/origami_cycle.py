@@ -226,7 +226,7 @@ class OrigamiCycle(StudyKind):
         from lasmp import store
         from lasmp.origami.cycle import shared_loading
 
-        problems = {}  # the cycles of a pattern share its problem, and so their first loading path (a sweep of T, K*, ...)
+        problems = {}  # a pattern's cycles share its problem, and so their first loading path (a sweep of T, K*, ...)
         with shared_loading():
             parts = [self.run_cycle(c, problems).assign_coords(cycle=i) for i, c in enumerate(spec["cycles"])]
         ints = {v: -1 for p in parts for v in p.data_vars if p[v].dtype.kind in "iu" and p[v].ndim}
@@ -270,7 +270,8 @@ class OrigamiCycle(StudyKind):
         first = result.first_intersection_step
         ds = ds.assign({  # (one merge: assigned one by one, the 19 variables cost 40 ms a cycle)
             "nodes_original": (xyz, problem.nodes, {"units": "m", "long_name": "original (stress-free) shape"}),
-            "nodes_loaded": (xyz, result.nodes_loaded, {"units": "m", "long_name": "irradiated shape (loaded, eps = 1)"}),
+            "nodes_loaded": (xyz, result.nodes_loaded,
+                             {"units": "m", "long_name": "irradiated shape (loaded, eps = 1)"}),
             "nodes_temporary": (xyz, result.nodes_temporary, {"units": "m", "long_name": "temporary shape"}),
             "nodes_recovered": (xyz, result.nodes_recovered,
                                 {"units": "m", "long_name": "shape after the cleaving light (recovery)"}),
