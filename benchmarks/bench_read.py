@@ -56,8 +56,9 @@ def main() -> None:
         groups.setdefault(kind_of(f, results), []).append(f)
     print(f"{'files':18s} {'n':>4s} {'variables':>9s} {'h5netcdf ms':>12s} {'netcdf4 ms':>11s} {'speed-up':>9s}  same")
     for name, members in sorted(groups.items()):
-        same = all(read(f, "h5netcdf").identical(read(f, "netcdf4")) for f in members)
-        variables = sum(len(read(f, "netcdf4").variables) for f in members) / len(members)
+        pairs = [(read(f, "h5netcdf"), read(f, "netcdf4")) for f in members]
+        same = all(a.identical(b) for a, b in pairs)
+        variables = sum(len(b.variables) for _, b in pairs) / len(members)
         old = sum(best[f, "h5netcdf"] for f in members) / len(members)
         new = sum(best[f, "netcdf4"] for f in members) / len(members)
         print(f"{name:18s} {len(members):4d} {variables:9.0f} {1e3 * old:12.1f} {1e3 * new:11.1f} {old / new:8.1f}x  "
