@@ -15,8 +15,9 @@ from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from pathlib import Path
 
-#: a study whose variables take at most this many bytes is combined in memory (lasmp.streaming), and a
-#: store of at most this many bytes is drawn from memory, with dask hidden (workflow/scripts/draw.py)
+#: a study whose arrays take at most this many bytes is combined in memory, with dask hidden
+#: (:func:`grid_in_memory`), and a store of at most this many bytes is drawn from memory, with dask hidden
+#: (workflow/scripts/draw.py)
 IN_MEMORY_BYTES = 64 << 20
 
 def fsync(path: str | os.PathLike, *, directory: bool = False) -> None:
@@ -132,6 +133,39 @@ def stored_bytes(path: str | os.PathLike) -> int:
         f.visititems(lambda _, item: sizes.append(item.size * item.dtype.itemsize)
                      if isinstance(item, h5py.Dataset) else None)
     return sum(sizes)
+
+
+def point_arrays(path: str | os.PathLike) -> int:
+    """How many of a job file's arrays run along its points: its 1-D datasets as long as ``point`` (h5py).
+
+    Raises
+    ------
+    OSError
+        If ``path`` cannot be opened as HDF5.
+    KeyError
+        If it has no ``point`` dataset.
+    """
+    import h5py
+
+    with h5py.File(path, "r") as f:
+        n = f["point"].shape
+        return sum(1 for item in f.values() if isinstance(item, h5py.Dataset) and item.shape == n)
+
+
+def grid_in_memory(total: int, first_job: str | os.PathLike, limit: int = IN_MEMORY_BYTES) -> bool:
+    """Whether a grid study of ``total`` points is combined in memory (:func:`lasmp.streaming.combine_grid`).
+
+    8 bytes a point for each array of ``first_job`` along its points (:func:`point_arrays`:
+    the variables, and the coordinates as well, so an upper bound of what is held) within
+    ``limit`` (:data:`IN_MEMORY_BYTES`). One rule for the streaming code and the combine job, which decides
+    with it, before xarray is imported, whether to hide dask (workflow/scripts/combine.py).
+
+    Raises
+    ------
+    OSError, KeyError
+        As :func:`point_arrays`, if the job file cannot be read.
+    """
+    return int(total) * point_arrays(first_job) * 8 <= limit
 
 
 class CorruptFiles(ValueError):

@@ -2,6 +2,8 @@
 
 * A solve job hides dask from xarray (it writes NumPy arrays only): every kind of the default study
   must then still run, and must not have imported dask or matplotlib.
+* So does a combine job of a study combined in memory (lasmp.files.grid_in_memory, decided by h5py): every
+  kind of the default study combines so, into the same store as with dask visible.
 * The scheduler starts the longest work first: an origami study's solve, combine and draw jobs carry a
   higher priority than the inflation studies' (lasmp.studies.StudyKind.priority).
 """
@@ -61,6 +63,94 @@ def test_draw_script_hides_dask_for_a_small_store_before_it_imports_xarray(tmp_p
     code = ("import sys\nfrom lasmp.files import IN_MEMORY_BYTES, stored_bytes\n"
             "assert stored_bytes(sys.argv[1]) == 96 <= IN_MEMORY_BYTES")
     assert heavy_imports(code, ("xarray", "dask"), args=[small]) == []
+
+
+def test_combine_script_decides_to_hide_dask_before_it_imports_xarray():
+    script = (REPO / "workflow" / "scripts" / "combine.py").read_text()
+    decide = script.index(".combines_in_memory(")
+    assert script.index("from lasmp.studies import kind") < decide < script.index('sys.modules.setdefault("dask", None)')
+    assert script.index('sys.modules.setdefault("dask", None)') < script.index("from lasmp.studies import combine_study")
+
+
+def test_grid_in_memory_bounds_what_the_combine_holds_and_imports_no_xarray(tmp_path, heavy_imports):
+    """8 bytes a point for each of the first job file's arrays along its points (variables and coordinates
+    alike), against the limit; decided by h5py alone."""
+    import h5py
+    import numpy as np
+
+    from lasmp.files import grid_in_memory, point_arrays
+
+    job = tmp_path / "job.h5"
+    with h5py.File(job, "w") as f:
+        f["point"] = np.arange(5)
+        f["T"] = np.ones(5)  # a coordinate along the points
+        f["ri_temp"] = np.ones(5, dtype=np.float32)  # (counted at 8 bytes too)
+        f["status"] = np.zeros(5, dtype=np.int8)
+        f["grid"] = np.zeros((5, 2))  # not along the points alone
+        f["Ri_used"] = 0.03
+    assert point_arrays(job) == 4
+    assert grid_in_memory(1000, job, limit=4 * 8 * 1000) and not grid_in_memory(1001, job, limit=4 * 8 * 1000)
+    code = "import sys\nfrom lasmp.files import grid_in_memory\nassert grid_in_memory(10, sys.argv[1])"
+    assert heavy_imports(code, ("xarray", "dask"), args=[job]) == []
+    with pytest.raises(OSError):
+        grid_in_memory(10, tmp_path / "missing.h5")
+
+
+COMBINED = [name for name in RUN.default_studies() if RUN.studies[name].kind != "work_precision"]
+
+
+@pytest.mark.parametrize("study", [next(n for n in COMBINED if RUN.studies[n].kind == k)
+                                   for k in dict.fromkeys(RUN.studies[n].kind for n in COMBINED)])
+def test_every_kind_is_combined_with_dask_hidden_as_it_says(study, tmp_path):
+    """The default study's kinds all combine in memory (their job files are small), and do so in a process
+    where dask is hidden, never importing it: the same store as with dask visible."""
+    plan = RUN.studies[study].plan()
+    jobs = [job.spec for job in RUN.studies[study].jobs]
+    code = (
+        "import json, sys\n"
+        "from lasmp.studies import kind\n"
+        f"plan, jobs, folder = {plan!r}, {jobs!r}, {str(tmp_path)!r}\n"
+        "hide = sys.argv[1] == 'hidden'\n"
+        "if hide:\n"
+        "    sys.modules.setdefault('dask', None)\n"
+        "from lasmp.store import write_atomic\n"
+        "from lasmp.studies import combine_study, run_job\n"
+        "paths = [str(write_atomic(run_job(spec), f'{folder}/{sys.argv[1]}/{i}.h5')) for i, spec in enumerate(jobs)]\n"
+        "in_memory = kind(plan['kind']).combines_in_memory(plan, paths)\n"
+        "combine_study(plan, paths, f'{folder}/{sys.argv[1]}.h5')\n"
+        "print(json.dumps({'in_memory': in_memory, 'dask': sys.modules.get('dask.array') is not None}))\n"
+    )
+    reports = {}
+    for how in ("hidden", "visible"):
+        proc = subprocess.run([sys.executable, "-c", code, how], capture_output=True, text=True, cwd=REPO, timeout=300)
+        assert proc.returncode == 0, proc.stderr[-3000:]
+        reports[how] = json.loads(proc.stdout.strip().splitlines()[-1])
+    assert reports["hidden"] == {"in_memory": True, "dask": False}
+    assert reports["visible"]["in_memory"] is True
+    import xarray as xr
+
+    with xr.open_dataset(tmp_path / "hidden.h5", engine="h5netcdf") as hidden, \
+            xr.open_dataset(tmp_path / "visible.h5", engine="h5netcdf") as visible:
+        assert hidden.identical(visible)
+        assert {k: v.encoding.get("chunksizes") for k, v in hidden.variables.items()} == \
+            {k: v.encoding.get("chunksizes") for k, v in visible.variables.items()}
+
+
+def test_a_large_grid_streams_through_dask(tmp_path):
+    """A grid beyond the limit is not combined in memory: the combine job leaves dask visible for it."""
+    import h5py
+    import numpy as np
+
+    from lasmp.files import IN_MEMORY_BYTES
+
+    plan = RUN.studies["ri_map_T_sigma0"].plan()
+    study = kind(plan["kind"])
+    job = tmp_path / "job.h5"
+    with h5py.File(job, "w") as f:
+        f["point"] = np.arange(3)
+        f["ri_temp"] = np.ones(3)
+    big = {**plan, "dims": {**plan["dims"], "T": range(IN_MEMORY_BYTES // 16 + 1)}}  # (2 arrays of 8 bytes a point)
+    assert study.combines_in_memory(plan, [job]) and not study.combines_in_memory(big, [job])
 
 
 @pytest.mark.parametrize("spec", list(FIRST_JOBS.values()), ids=list(FIRST_JOBS))

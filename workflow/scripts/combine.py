@@ -10,9 +10,22 @@ figure that fails never takes the store with it.
 """
 import sys
 
-from lasmp.studies import combine_study, heal
-
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # tracebacks go to the log
+
+from lasmp.studies import kind  # noqa: E402 - (imports neither xarray nor dask)
+
+# A study combined in memory (every one but a large grid) is combined with dask hidden from xarray,
+# as job.py does: importing dask.array costs about 1 s. Decided from the job files by h5py, before
+# xarray is imported (xarray notes at its import whether dask is installed). A first job file that
+# h5py cannot read goes the streaming way, and heal() below names and recomputes it.
+try:
+    in_memory = kind(snakemake.params.plan["kind"]).combines_in_memory(snakemake.params.plan, snakemake.input)
+except (OSError, KeyError):
+    in_memory = False
+if in_memory:
+    sys.modules.setdefault("dask", None)
+
+from lasmp.studies import combine_study, heal  # noqa: E402
 
 
 def log(text):

@@ -97,6 +97,15 @@ class StudyKind:
         """Write the study's labelled store ``out`` from its job files (``plan``: :meth:`Study.plan`)."""
         raise NotImplementedError
 
+    def combines_in_memory(self, plan: Mapping, paths) -> bool:
+        """Whether :meth:`combine` holds the study in memory, without dask (default: it does).
+
+        Asked by the combine job before xarray is imported, which then hides dask from it (importing
+        dask.array costs a combine about 1 s; workflow/scripts/combine.py): so this reads the job
+        files with h5py only, if at all.
+        """
+        return True
+
     def describe(self, spec: Mapping) -> str:
         """One line: what a job of this kind computes (for its log)."""
         return f"{self.name} job"

@@ -361,6 +361,12 @@ class InflationStudy(StudyKind):
                             coords=used_coordinates(plan, self.axis), finish=lambda ds: self.finish(ds, plan),
                             attrs=provenance_attrs(plan, scenes=scene_provenance(plan)))
 
+    def combines_in_memory(self, plan: Mapping, paths) -> bool:
+        """A small grid only (:func:`lasmp.files.grid_in_memory`); a larger one streams through dask."""
+        from lasmp.files import grid_in_memory
+
+        return grid_in_memory(int(np.prod([len(v) for v in plan["dims"].values()], dtype=np.int64)), list(paths)[0])
+
     def schema(self) -> dict:
         from lasmp.config_schema import names
 
