@@ -150,14 +150,15 @@ def test_a_damaged_chunk_is_found_and_named_where_lasmp_reads_it(tmp_path):
 KILLED_WRITER = """
 import os, signal, sys
 import numpy as np, xarray as xr
-import h5netcdf
+from xarray.backends.netCDF4_ import NetCDF4DataStore
 from lasmp import store
 
+assert store.ENGINE == "netcdf4"  # (the writer whose close is replaced below)
 where = sys.argv[2]
 def kill(*args, **kwargs):
     os.kill(os.getpid(), signal.SIGKILL)
 if where == "while writing":  # the file is open and partly written: its arrays not yet flushed
-    h5netcdf.File.close = kill
+    NetCDF4DataStore.close = kill
 else:  # the file is written and closed, not yet renamed
     store.os.replace = kill
 store.write_atomic(xr.Dataset({"x": ("i", np.arange(1e5))}), sys.argv[1])

@@ -191,7 +191,7 @@ def unreadable(path, error: BaseException) -> CorruptFiles:
 @contextmanager
 def reading(path) -> Iterator[None]:
     """Read ``path`` inside this block: an OSError there (HDF5's, naming no file) or netCDF-C's RuntimeError
-    ("NetCDF: HDF error", reading through :data:`lasmp.store.READ_ENGINE`) becomes :func:`unreadable`'s
+    ("NetCDF: HDF error", reading through :data:`lasmp.store.ENGINE`) becomes :func:`unreadable`'s
     :class:`CorruptFiles`, naming the file."""
     try:
         yield

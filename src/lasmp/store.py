@@ -8,7 +8,7 @@ Conventions (docs/architecture.md, "Data conventions"):
 * solver outcome is data: per point ``status`` (0 = converged), an error estimate
   and the evaluation count;
 * provenance attrs are JSON strings (:func:`provenance`);
-* files are HDF5 written with ``engine="h5netcdf"`` to ``<name>.tmp``, synced to the disk and renamed
+* files are netCDF-4 (HDF5) written with netCDF-C (:data:`ENGINE`) to ``<name>.tmp``, synced to the disk and renamed
   (:func:`write_atomic`, :func:`lasmp.files.atomic_path`), so a failed or killed job leaves no partial
   file, and a crash of the machine neither;
 * ragged histories are padded along their dimension with NaN (:func:`pad_concat`);
@@ -34,13 +34,15 @@ from lasmp.files import atomic_path  # noqa: F401 - every writer's atomic write,
 from lasmp.files import DAMAGED, CorruptFiles, reading, unreadable  # noqa: F401
 from lasmp.params import vocabulary
 
-#: xarray's engine for writing job files and stores
-ENGINE = "h5netcdf"
-#: and for reading them whole (netCDF-C through netCDF4; a study opened lazily goes through ENGINE): the
-#: same Dataset as h5netcdf's, 8.5-10.5x faster to open (an origami job file of 44 variables 0.03 against
-#: 0.34 s; h5netcdf resolves every variable's dimension scales through about 50 h5py lookups);
-#: benchmarks/bench_read.py
-READ_ENGINE = "netcdf4"
+#: xarray's engine for writing job files and stores and for reading them whole: netCDF-C through netCDF4.
+#: Against h5netcdf, with which lasmp wrote and read before, the same files (the same Datasets read back,
+#: encodings and all) written 2-6x faster (an origami job file of 40 variables 0.08 against 0.47 s) and
+#: opened 8.5-10.5x faster (44 variables 0.03 against 0.34 s): h5netcdf resolves and attaches every
+#: variable's dimension scales through about 50 h5py calls each; benchmarks/bench_io.py
+ENGINE = "netcdf4"
+#: and for a study opened lazily (dask): h5netcdf, whose damaged chunk fails as HDF5's own OSError when it
+#: is computed (README, "Querying results"), read without netCDF-C's global lock
+LAZY_ENGINE = "h5netcdf"
 
 def attrs_for(name: str) -> dict:
     """CF ``units`` and ``long_name`` of a name from the vocabulary (:mod:`lasmp.params.vocabulary`)."""
@@ -216,7 +218,7 @@ def open_store(path: str | os.PathLike) -> xr.Dataset:
     CorruptFiles
         Naming the file, if it cannot be read (:func:`unreadable`).
     """
-    with reading(path), xr.open_dataset(path, engine=READ_ENGINE) as ds:
+    with reading(path), xr.open_dataset(path, engine=ENGINE) as ds:
         return ds.load().drop_encoding()
 
 

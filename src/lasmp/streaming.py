@@ -30,7 +30,7 @@ import numpy as np
 
 from lasmp.files import IN_MEMORY_BYTES, grid_in_memory  # (IN_MEMORY_BYTES a module global here: a test sets it to 0)
 from lasmp.params.checks import check_flag
-from lasmp.store import ENGINE, READ_ENGINE, atomic_path, checksummed
+from lasmp.store import ENGINE, LAZY_ENGINE, atomic_path, checksummed
 
 # IN_MEMORY_BYTES (lasmp.files, where the combine and draw jobs read it without importing xarray): a
 # study whose arrays take at most this many bytes (lasmp.files.grid_in_memory) is combined in memory
@@ -150,7 +150,7 @@ def combine_grid(paths, dims: Mapping[str, list], out, *, categories=(), coords=
     total = int(np.prod(shape, dtype=np.int64))
     names = list(dims)
     paths = list(paths)
-    with reading(paths[0]), xr.open_dataset(paths[0], engine=READ_ENGINE) as first:
+    with reading(paths[0]), xr.open_dataset(paths[0], engine=ENGINE) as first:
         variables = {v: (first[v].dtype, dict(first[v].attrs)) for v in first.data_vars
                      if first[v].dims == ("point",) and v not in dims}
         dim_attrs = {d: dict(first[d].attrs) for d in names}
@@ -183,10 +183,11 @@ def combine_grid(paths, dims: Mapping[str, list], out, *, categories=(), coords=
     grid_tmp = Path(str(out) + ".grid.tmp")
     grid_tmp.parent.mkdir(parents=True, exist_ok=True)
     try:
-        skeleton.to_netcdf(grid_tmp, engine=ENGINE)
+        # (contiguous, as h5netcdf lays out an array without filters; netCDF-C would chunk it by default)
+        skeleton.to_netcdf(grid_tmp, engine=ENGINE, encoding={v: {"contiguous": True} for v in skeleton.variables})
         with h5py.File(grid_tmp, "a") as f:  # h5py: the skeleton's variables are its datasets
             fill(f)
-        with xr.open_dataset(grid_tmp, engine=ENGINE, chunks=dict(zip(names, layout))) as grid:
+        with xr.open_dataset(grid_tmp, engine=LAZY_ENGINE, chunks=dict(zip(names, layout))) as grid:
             return finished(grid.drop_encoding())
     finally:
         grid_tmp.unlink(missing_ok=True)
@@ -298,7 +299,7 @@ def open_study(name_or_path, results: str | os.PathLike = "results", *, lazy: bo
                          "file the combine writes, results/<study>.h5")
     try:
         # (lazily through h5netcdf: a damaged chunk is then HDF5's own OSError when computed, README "Querying results")
-        ds = xr.open_dataset(path, engine=ENGINE if lazy else READ_ENGINE, chunks={} if lazy else None)
+        ds = xr.open_dataset(path, engine=LAZY_ENGINE if lazy else ENGINE, chunks={} if lazy else None)
     except OSError as error:  # (HDF5's messages name neither the file nor what it should be)
         raise ValueError(f"{str(path)!r} is not a complete study store (a damaged or truncated HDF5 file: {error}); "
                          "delete it and rerun the study, which combines it again from its job files") from None
