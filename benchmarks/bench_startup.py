@@ -9,21 +9,22 @@ runs, so other work on the machine inflates it less) and lists which of the heav
 loaded:
 
 * ``plan`` — what the Snakefile imports to plan a run (``lasmp.pipeline``) and the plan itself;
-* ``job start`` — what ``workflow/scripts/job.py`` imports before it solves (``lasmp.store``,
-  ``lasmp.studies``);
-* ``job: <kind>`` — job start plus one small job of that kind run to the end (its solver's imports
-  and a first solve), for the kinds of the default study;
+* ``job start`` — what ``workflow/scripts/job.py`` imports before it solves (``lasmp.studies``);
+* ``job: <kind>`` — job start plus one small job of that kind run to the end and its file written
+  (its solver's imports, a first solve, the write), for the kinds of the default study; beside each,
+  the baseline: the same job as it ran before (its Dataset made by xarray, written by h5netcdf);
 * baseline ``everything`` — the same interpreter importing every lasmp subpackage eagerly (the
   solvers, the plots with matplotlib, mpmath), i.e. what a job would pay if lasmp's ``__init__``
   imported its submodules or the job script imported the whole package.
 
-Measured (2026-12-16, load 1.2, minimum of 3): empty interpreter 0.02 s; plan 0.42 s (numpy, yaml;
-``lasmp.origami``'s package is lazy, PEP 562, so no solver); job start 0.55 s (xarray and pandas:
-the job returns a Dataset and writes it); a first job run to the end 0.52–0.79 s by kind, against
-0.84–1.21 s with dask visible to xarray (``xarray.namedarray.pycompat`` imports dask.array, and
-scipy.sparse with it, to probe arrays; job.py hides it); importing everything 1.00 s, with
-matplotlib and mpmath that no solver job needs. Before this round's start-up work a first job
-took 1.2–1.7 s (scipy.optimize and scipy.integrate at ``import lasmp.inflation``, and dask).
+Measured (2026-12-17, load 0.3, minimum of 3): empty interpreter 0.04 s; job start 0.23 s (no
+xarray: a grid kind's job is a ``lasmp.jobfile.PointTable``, written by netCDF4 directly); a first
+grid job (inflation, strip) run and written 0.44–0.81 s by kind against 1.01–1.52 s before (xarray and
+pandas imported, the file written by h5netcdf); an origami job 1.51 against 2.09 s (it still makes
+a Dataset; netCDF-C writes it); importing everything 1.50 s. Earlier (2026-12-16): hiding dask from
+xarray took a first job from 0.84–1.21 s to 0.52–0.79 s (``xarray.namedarray.pycompat`` imports
+dask.array, and scipy.sparse with it, to probe arrays); before this round's start-up work a first
+job took 1.2–1.7 s (scipy.optimize and scipy.integrate at ``import lasmp.inflation``, and dask).
 """
 
 from __future__ import annotations
@@ -36,7 +37,7 @@ import time
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
-HEAVY = ("scipy", "xarray", "h5py", "h5netcdf", "dask", "matplotlib", "mpmath", "pandas", "yaml", "lasmp.origami",
+HEAVY = ("scipy", "xarray", "h5py", "h5netcdf", "netCDF4", "dask", "matplotlib", "mpmath", "pandas", "yaml", "lasmp.origami",
          "lasmp.inflation", "lasmp.strip", "lasmp.plots")
 
 #: one small job per kind of the default study (the job's spec as the plan writes it)
@@ -45,11 +46,17 @@ import yaml
 from lasmp.pipeline import load_run
 run = load_run(yaml.safe_load(open({config!r})))
 """
-#: job.py's start: dask hidden from xarray, then its imports; VISIBLE_DASK: the same without hiding
-#: dask (as before), the baseline side by side
-JOB_IMPORTS = "from lasmp.store import write_atomic\nfrom lasmp.studies import describe_job, job_outcome, run_job\n"
-JOB_START = "import sys\nsys.modules.setdefault('dask', None)  # as workflow/scripts/job.py\n" + JOB_IMPORTS
-VISIBLE_DASK = JOB_IMPORTS
+#: job.py's start: dask hidden from xarray, then its imports
+JOB_START = ("import sys, tempfile\nsys.modules.setdefault('dask', None)  # as workflow/scripts/job.py\n"
+             "from lasmp.studies import describe_job, job_outcome, solve_job, write_job\n")
+#: a job run to the end as job.py runs it: solved and its file written
+JOB_RUN = "result = solve_job({spec!r})\njob_outcome(result)\nwrite_job(result, tempfile.mktemp(suffix='.h5'))\n"
+#: the baseline side by side: as a job ran before 2026-12-17 (dask hidden too): its Dataset made by
+#: xarray and written by h5netcdf
+BEFORE = ("import sys, tempfile\nsys.modules.setdefault('dask', None)\n"
+          "from lasmp.store import checksummed\nfrom lasmp.studies import job_outcome, run_job\n"
+          "ds = run_job({spec!r})\njob_outcome(ds)\n"
+          "ds.to_netcdf(tempfile.mktemp(suffix='.h5'), engine='h5netcdf', encoding=checksummed(ds))\n")
 EVERYTHING = ("import lasmp.inflation, lasmp.origami, lasmp.strip, lasmp.plots, lasmp.reference, lasmp.studies, "
               "lasmp.store, lasmp.streaming\nimport lasmp.origami.fold\n")
 
@@ -91,9 +98,8 @@ def main():
     rows = [("python (empty interpreter)", "pass\n"), ("plan (Snakefile's imports + plan)", PLAN.format(config=str(config))),
             ("job start (job.py's imports)", JOB_START)]
     for kind, spec in first_jobs(config).items():
-        run = f"ds = run_job({spec!r})\n"
-        rows.append((f"job: {kind} (first job, run)", JOB_START + run))
-        rows.append(("  the same, dask visible to xarray (before)", VISIBLE_DASK + run))
+        rows.append((f"job: {kind} (first job, run and written)", JOB_START + JOB_RUN.format(spec=spec)))
+        rows.append(("  before: a Dataset, written by h5netcdf", BEFORE.format(spec=spec)))
     rows.append(("baseline: everything imported", EVERYTHING))
     print(f"fresh interpreters, minimum of {args.repeats} runs each; load {open('/proc/loadavg').read().split()[0]}")
     print(f"{'what':48s} {'wall s':>7s}  heavy packages loaded")

@@ -39,7 +39,7 @@ FIRST_JOBS = first_jobs()
 
 def test_job_script_hides_dask_before_it_imports_xarray():
     hide = JOB_SCRIPT.index('sys.modules.setdefault("dask", None)')
-    assert hide < JOB_SCRIPT.index("from lasmp.store import")
+    assert hide < JOB_SCRIPT.index("from lasmp.studies import")
 
 
 def test_draw_script_hides_dask_for_a_small_store_before_it_imports_xarray(tmp_path, heavy_imports):

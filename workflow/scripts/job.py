@@ -1,4 +1,4 @@
-"""Run one job of any study kind and store it (lasmp.studies.run_job; written atomically).
+"""Run one job of any study kind and store it (lasmp.studies.solve_job, write_job; written atomically).
 
 The log says what the job solves, how long it took and how its solves ended; the same line
 goes to the run's output, so a point or cycle that did not converge is seen as it happens.
@@ -14,8 +14,9 @@ import time
 # installed). Before xarray is imported; benchmarks/bench_startup.py measures it.
 sys.modules.setdefault("dask", None)
 
-from lasmp.store import write_atomic  # noqa: E402
-from lasmp.studies import describe_job, job_outcome, run_job  # noqa: E402
+# A grid kind's job (inflation, strip) is solved and written without xarray at all (lasmp.jobfile: xarray
+# and pandas cost such a job about 0.7 s to import); the other kinds' return a Dataset, written by xarray.
+from lasmp.studies import describe_job, job_outcome, solve_job, write_job  # noqa: E402
 
 sys.stderr = open(snakemake.log[0], "w", buffering=1)  # tracebacks go to the log
 logging.basicConfig(stream=sys.stderr, level=logging.INFO, format="%(asctime)s %(name)s: %(message)s")
@@ -26,8 +27,8 @@ spec = snakemake.params.spec
 label = f"[{snakemake.wildcards.study} {snakemake.wildcards.job}]"
 print(f"{label} {describe_job(spec)}", file=sys.stderr)
 start = time.perf_counter()
-ds = run_job(spec)
-line = f"{label} {job_outcome(ds)} in {time.perf_counter() - start:.2f} s"
+result = solve_job(spec)
+line = f"{label} {job_outcome(result)} in {time.perf_counter() - start:.2f} s"
 print(line, file=sys.stderr)
 print(line, file=sys.__stderr__)
-write_atomic(ds, snakemake.output[0])
+write_job(result, snakemake.output[0])

@@ -112,7 +112,31 @@ def plan(config: Mapping, sweeps: Mapping[str, Mapping] = ()) -> dict:
 
 def run_job(spec: Mapping):
     """Run one planned job; return its Dataset."""
+    from lasmp.jobfile import PointTable
+
+    result = solve_job(spec)
+    return result.to_dataset() if isinstance(result, PointTable) else result
+
+
+def solve_job(spec: Mapping):
+    """Run one planned job; return what its kind returns: a :class:`lasmp.jobfile.PointTable` (a grid
+    kind's points, made without importing xarray) or a Dataset. :func:`write_job` writes either."""
     return kind(spec["kind"]).run(spec)
+
+
+def write_job(result, path):
+    """Write a job's result (:func:`solve_job`) as its job file ``path``, atomically; return the path.
+
+    A :class:`lasmp.jobfile.PointTable` is written without xarray, the same file as
+    ``lasmp.store.write_atomic`` writes of its Dataset.
+    """
+    from lasmp.jobfile import PointTable
+
+    if isinstance(result, PointTable):
+        return result.write(path)
+    from lasmp.store import write_atomic
+
+    return write_atomic(result, path)
 
 
 def describe_job(spec: Mapping) -> str:
@@ -129,7 +153,7 @@ def job_outcome(ds) -> str:
 
     if "status" not in ds:
         return "done (no solver status: closed form or fixed quadrature)"
-    values, counts = np.unique(np.asarray(ds["status"].values), return_counts=True)
+    values, counts = np.unique(np.asarray(ds["status"]), return_counts=True)  # (a Dataset or a PointTable)
     total = int(counts.sum())
     bad = [(int(v), int(c)) for v, c in zip(values, counts) if int(v) not in NOT_FAILURES]
     if not bad:
@@ -158,10 +182,8 @@ def compute(study, folder):
     """
     from pathlib import Path
 
-    from lasmp.store import write_atomic
-
     folder = Path(folder)
-    paths = [write_atomic(run_job(job.spec), folder / job.path) for job in study.jobs]
+    paths = [write_job(solve_job(job.spec), folder / job.path) for job in study.jobs]
     combine_study(study.plan(), paths, folder / study.path)
     return folder / study.path
 
@@ -196,7 +218,7 @@ def heal(study_plan: Mapping, paths, log=None) -> list[str]:
         if log:
             log(f"job file {path} cannot be read ({why}); removed and recomputed")
         Path(path).unlink(missing_ok=True)
-        store.write_atomic(run_job(jobs[Path(path).stem].spec), path)
+        write_job(solve_job(jobs[Path(path).stem].spec), path)
     store.verify(damaged)
     return list(damaged)
 

@@ -90,7 +90,8 @@ class StudyKind:
 
     # -- running, combining, drawing --------------------------------------------------------
     def run(self, spec: Mapping):
-        """Run one job (its spec from :meth:`plan`); return its Dataset."""
+        """Run one job (its spec from :meth:`plan`); return its Dataset, or a :class:`lasmp.jobfile.PointTable`
+        (a grid kind's points along ``point``, written without importing xarray)."""
         raise NotImplementedError
 
     def combine(self, plan: Mapping, paths, out):

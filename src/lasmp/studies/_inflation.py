@@ -304,17 +304,16 @@ class InflationStudy(StudyKind):
         raise NotImplementedError
 
     def run(self, spec: Mapping):
-        """Solve one batch of inflation points; return it as a Dataset over ``point``.
+        """Solve one batch of inflation points; return it over ``point`` (a :class:`lasmp.jobfile.PointTable`).
 
-        The Dataset holds, along ``point`` (the flat index into the study's grid), every
-        dimension's value (geometry, model/scene, swept parameters), the results and, as
-        ``<name>_used``, the value each non-swept parameter took (the thesis default where
-        the study gives none).
+        It holds, along ``point`` (the flat index into the study's grid), every dimension's
+        value (geometry, model/scene, swept parameters), the results and, as ``<name>_used``,
+        the value each non-swept parameter took (the thesis default where the study gives
+        none). (Not a Dataset: a solve job writes it without importing xarray.)
         """
-        import xarray as xr
-
         from lasmp.inflation import assemble
-        from lasmp.store import attrs_for
+        from lasmp.jobfile import PointTable
+        from lasmp.params.vocabulary import attrs_for
 
         self._settings = self.settings_of(spec)  # (the solver settings its solves take: solver_keys)
         scene_dim, points = spec["scene_dim"], grid_columns(spec["dims"], spec["start"], spec["stop"])
@@ -345,7 +344,7 @@ class InflationStudy(StudyKind):
                   scene_dim: ("point", scene), **{p: ("point", v, attrs_for(p)) for p, v in numbers.items()},
                   **{f"{p}_used": ("point", v, attrs_for(p)) for p, v in used.items()}}
         variables = {name: ("point", v, attrs_for(name)) for name, v in out.items()}
-        return xr.Dataset(variables, coords=coords, attrs={"job": json.dumps(dict(spec), sort_keys=True)})
+        return PointTable(variables, coords, attrs={"job": json.dumps(dict(spec), sort_keys=True)})
 
     # -- combining ----------------------------------------------------------------------------
     def finish(self, ds, plan: Mapping):

@@ -222,11 +222,11 @@ class StripShape(InflationStudy):
 
     # -- one job ---------------------------------------------------------------------------
     def run(self, spec: Mapping):
-        """Solve one batch of strip points; return it as a Dataset over ``point`` (as the inflation kinds)."""
-        import xarray as xr
-
+        """Solve one batch of strip points; return it over ``point`` (a :class:`lasmp.jobfile.PointTable`, as
+        the inflation kinds)."""
+        from lasmp.jobfile import PointTable
+        from lasmp.params.vocabulary import attrs_for
         from lasmp.scene import Scene
-        from lasmp.store import attrs_for
         from lasmp.strip.problem import MECHANICS, effects, strip_parameters as resolve
 
         scene_dim, points = spec["scene_dim"], grid_columns(spec["dims"], spec["start"], spec["stop"])
@@ -259,7 +259,7 @@ class StripShape(InflationStudy):
                   **{p: ("point", v, attrs_for(p)) for p, v in numbers.items()},
                   **{f"{p}_used": ("point", v, attrs_for(p)) for p, v in used.items()}}
         variables = {name: ("point", v, attrs_for(name)) for name, v in out.items()}
-        return xr.Dataset(variables, coords=coords, attrs={"job": json.dumps(dict(spec), sort_keys=True)})
+        return PointTable(variables, coords, attrs={"job": json.dumps(dict(spec), sort_keys=True)})
 
     def solve(self, spec: Mapping, scene, params: Mapping, m: int) -> dict:
         """The stored results of ``m`` points of one scene (arrays (m,)): the temporary shapes."""
