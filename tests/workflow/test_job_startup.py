@@ -96,39 +96,40 @@ def test_grid_in_memory_bounds_what_the_combine_holds_and_imports_no_xarray(tmp_
         grid_in_memory(10, tmp_path / "missing.h5")
 
 
-COMBINED = [name for name in RUN.default_studies() if RUN.studies[name].kind != "work_precision"]
+def smallest_study_of_each_kind():
+    """Of each kind of the default study but the timed one (work_precision), its study of fewest jobs."""
+    out = {}
+    for name in RUN.default_studies():
+        k = RUN.studies[name].kind
+        if k != "work_precision" and (k not in out or len(RUN.studies[name].jobs) < len(RUN.studies[out[k]].jobs)):
+            out[k] = name
+    return list(out.values())
 
 
-@pytest.mark.parametrize("study", [next(n for n in COMBINED if RUN.studies[n].kind == k)
-                                   for k in dict.fromkeys(RUN.studies[n].kind for n in COMBINED)])
+@pytest.mark.parametrize("study", smallest_study_of_each_kind())
 def test_every_kind_is_combined_with_dask_hidden_as_it_says(study, tmp_path):
     """The default study's kinds all combine in memory (their job files are small), and do so in a process
-    where dask is hidden, never importing it: the same store as with dask visible."""
-    plan = RUN.studies[study].plan()
-    jobs = [job.spec for job in RUN.studies[study].jobs]
-    code = (
-        "import json, sys\n"
-        "from lasmp.studies import kind\n"
-        f"plan, jobs, folder = {plan!r}, {jobs!r}, {str(tmp_path)!r}\n"
-        "hide = sys.argv[1] == 'hidden'\n"
-        "if hide:\n"
-        "    sys.modules.setdefault('dask', None)\n"
-        "from lasmp.store import write_atomic\n"
-        "from lasmp.studies import combine_study, run_job\n"
-        "paths = [str(write_atomic(run_job(spec), f'{folder}/{sys.argv[1]}/{i}.h5')) for i, spec in enumerate(jobs)]\n"
-        "in_memory = kind(plan['kind']).combines_in_memory(plan, paths)\n"
-        "combine_study(plan, paths, f'{folder}/{sys.argv[1]}.h5')\n"
-        "print(json.dumps({'in_memory': in_memory, 'dask': sys.modules.get('dask.array') is not None}))\n"
-    )
-    reports = {}
-    for how in ("hidden", "visible"):
-        proc = subprocess.run([sys.executable, "-c", code, how], capture_output=True, text=True, cwd=REPO, timeout=300)
-        assert proc.returncode == 0, proc.stderr[-3000:]
-        reports[how] = json.loads(proc.stdout.strip().splitlines()[-1])
-    assert reports["hidden"] == {"in_memory": True, "dask": False}
-    assert reports["visible"]["in_memory"] is True
+    where dask is hidden, never importing it: the same store as combined here, where dask can be imported."""
     import xarray as xr
 
+    from lasmp.studies import combine_study, solve_job, write_job
+
+    plan = RUN.studies[study].plan()
+    paths = [str(write_job(solve_job(job.spec), tmp_path / "jobs" / f"{i}.h5"))
+             for i, job in enumerate(RUN.studies[study].jobs)]
+    combine_study(plan, paths, tmp_path / "visible.h5")
+    code = (
+        "import json, sys\n"
+        "sys.modules.setdefault('dask', None)  # as workflow/scripts/combine.py does for such a study\n"
+        "from lasmp.studies import combine_study, kind\n"
+        f"plan, paths = {plan!r}, {paths!r}\n"
+        "in_memory = kind(plan['kind']).combines_in_memory(plan, paths)\n"
+        f"combine_study(plan, paths, {str(tmp_path / 'hidden.h5')!r})\n"
+        "print(json.dumps({'in_memory': in_memory, 'dask': sys.modules.get('dask.array') is not None}))\n"
+    )
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=REPO, timeout=300)
+    assert proc.returncode == 0, proc.stderr[-3000:]
+    assert json.loads(proc.stdout.strip().splitlines()[-1]) == {"in_memory": True, "dask": False}
     with xr.open_dataset(tmp_path / "hidden.h5", engine="h5netcdf") as hidden, \
             xr.open_dataset(tmp_path / "visible.h5", engine="h5netcdf") as visible:
         assert hidden.identical(visible)
