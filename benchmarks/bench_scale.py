@@ -41,9 +41,10 @@ def snakemake(workdir, *args):
     return time.perf_counter() - start
 
 
-def benchmarks(folder):
+def benchmarks(folder, name="*"):
+    """The rows of the Snakemake benchmark files ``<name>.benchmark.tsv`` in ``folder``."""
     rows = []
-    for path in sorted(Path(folder).glob("*.benchmark.tsv")):
+    for path in sorted(Path(folder).glob(f"{name}.benchmark.tsv")):
         with open(path) as handle:
             rows.extend(csv.DictReader(handle, delimiter="\t"))
     return rows
@@ -66,12 +67,15 @@ def main():
     print(f"plan (snakemake -n): {t_plan:.1f} s")
     t_run = snakemake(work, "--cores", "2", "--quiet")
     jobs = benchmarks(work / "logs" / "big" / "jobs")
-    (combine,) = benchmarks(work / "logs" / "big")
+    # (the study's combine and draw jobs each write one in logs/big/: <rule>.benchmark.tsv)
+    (combine,) = benchmarks(work / "logs" / "big", "combine")
     solve_s = sum(float(r["s"]) for r in jobs)
     print(f"run (snakemake --cores 2, {len(jobs)} jobs): {t_run:.1f} s wall; solving {solve_s:.1f} s of job time "
           f"({solve_s / args.points * 1e6:.2f} µs a point on one core), job peak RSS "
           f"{max(float(r['max_rss']) for r in jobs):.0f} MB")
     print(f"combine: {float(combine['s']):.1f} s, peak RSS {float(combine['max_rss']):.0f} MB")
+    for draw in benchmarks(work / "logs" / "big", "draw"):  # (the study's figure, a thinned map)
+        print(f"draw: {float(draw['s']):.1f} s, peak RSS {float(draw['max_rss']):.0f} MB")
     store = work / "results" / "big.h5"
     print(f"store: {store.stat().st_size / 1e6:.1f} MB on disk ({store.stat().st_size / args.points:.1f} bytes a point)")
     code = textwrap.dedent(f"""

@@ -183,3 +183,38 @@ def test_a_writer_killed_leaves_no_file_or_the_old_one_whole(tmp_path, where, ex
     assert (tmp_path / "job.h5.tmp").exists()  # what a kill leaves: never mistaken for a result
     store.write_atomic(old, path)  # and the rerun writes over it
     assert sorted(p.name for p in tmp_path.iterdir()) == ["job.h5"]
+
+
+
+def test_a_store_is_written_with_a_small_chunk_cache_and_the_process_setting_is_put_back(tmp_path, monkeypatch):
+    """netCDF-C's default chunk cache is 64 MiB a variable; a store is written with a few stored chunks'
+    worth (lasmp.streaming.WRITE_CHUNK_CACHE), and the process's own setting is as it was afterwards,
+    after an error too."""
+    from contextlib import contextmanager
+
+    import netCDF4
+
+    from lasmp import streaming
+
+    before = netCDF4.get_chunk_cache()
+    with streaming.chunk_cache(streaming.WRITE_CHUNK_CACHE):
+        assert netCDF4.get_chunk_cache() == (streaming.WRITE_CHUNK_CACHE, *before[1:])
+    assert netCDF4.get_chunk_cache() == before and streaming.WRITE_CHUNK_CACHE < before[0]
+    with pytest.raises(RuntimeError), streaming.chunk_cache(1 << 20):
+        raise RuntimeError("inside")
+    assert netCDF4.get_chunk_cache() == before
+    seen = []
+    real = streaming.chunk_cache
+
+    @contextmanager
+    def recording(size):
+        with real(size):
+            seen.append(netCDF4.get_chunk_cache()[0])
+            yield
+
+    monkeypatch.setattr(streaming, "chunk_cache", recording)
+    ds = xr.Dataset({"ri_temp": (("T", "sigma0"), np.ones((30, 40)))}, coords={"T": np.arange(30.0),
+                                                                                "sigma0": np.arange(40.0)})
+    streaming.write_store(ds, tmp_path / "store.h5")
+    assert seen == [streaming.WRITE_CHUNK_CACHE] and netCDF4.get_chunk_cache() == before
+    xr.testing.assert_identical(xr.open_dataset(tmp_path / "store.h5", engine="netcdf4").load(), ds)

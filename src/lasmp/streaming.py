@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import os
 from collections.abc import Callable, Mapping
+from contextlib import contextmanager
 from pathlib import Path
 
 import numpy as np
@@ -39,6 +40,10 @@ from lasmp.store import ENGINE, LAZY_ENGINE, atomic_path, checksummed
 #: bytes of one stored chunk: about what a typical selection (a line or a map through the grid)
 #: reads per chunk, and what zlib compresses well
 CHUNK_BYTES = 1 << 20
+#: netCDF-C's chunk cache (bytes a variable) while a store is written: a few stored chunks. Its
+#: default, 64 MiB a variable, took the peak memory of combining a 10⁷-point study from 383 to
+#: 565 MB in the same time (h5netcdf, which wrote the stores before, kept h5py's 1 MiB)
+WRITE_CHUNK_CACHE = 4 * CHUNK_BYTES
 
 
 def flat_blocks(start: int, stop: int, shape: tuple[int, ...]):
@@ -102,9 +107,23 @@ def compressed_encoding(ds, categories=()) -> dict:
 
 def write_store(ds, path, categories=()) -> Path:
     """Write a combined store (chunked, compressed, checksummed), atomically; dask arrays stream."""
-    with atomic_path(path) as tmp:
+    with atomic_path(path) as tmp, chunk_cache(WRITE_CHUNK_CACHE):
         ds.to_netcdf(tmp, engine=ENGINE, encoding=compressed_encoding(ds, categories))
     return Path(path)
+
+
+@contextmanager
+def chunk_cache(size: int):
+    """netCDF-C's chunk cache for the files opened within: ``size`` bytes a variable (the process's
+    setting put back on exit)."""
+    import netCDF4
+
+    before = netCDF4.get_chunk_cache()
+    netCDF4.set_chunk_cache(int(size), *before[1:])
+    try:
+        yield
+    finally:
+        netCDF4.set_chunk_cache(*before)
 
 
 def _fill(dtype):
