@@ -135,8 +135,11 @@ def stored_bytes(path: str | os.PathLike) -> int:
     return sum(sizes)
 
 
-def point_arrays(path: str | os.PathLike) -> int:
-    """How many of a job file's arrays run along its points: its 1-D datasets as long as ``point`` (h5py).
+def point_variables(path: str | os.PathLike) -> int:
+    """How many data variables of a job file run along its points, as xarray reads them (h5py only).
+
+    Its 1-D datasets as long as ``point``, but ``point`` and the coordinates: those that a
+    variable's CF ``coordinates`` attribute names (xarray's decoding of coordinates).
 
     Raises
     ------
@@ -148,24 +151,30 @@ def point_arrays(path: str | os.PathLike) -> int:
     import h5py
 
     with h5py.File(path, "r") as f:
-        n = f["point"].shape
-        return sum(1 for item in f.values() if isinstance(item, h5py.Dataset) and item.shape == n)
+        shape = f["point"].shape
+        datasets = {name: item for name, item in f.items() if isinstance(item, h5py.Dataset)}
+        coords = {"point"}
+        for item in datasets.values():
+            named = item.attrs.get("coordinates")
+            if named is not None:
+                coords.update((named.decode() if isinstance(named, bytes) else str(named)).split())
+        return sum(1 for name, item in datasets.items() if item.shape == shape and name not in coords)
 
 
 def grid_in_memory(total: int, first_job: str | os.PathLike, limit: int = IN_MEMORY_BYTES) -> bool:
     """Whether a grid study of ``total`` points is combined in memory (:func:`lasmp.streaming.combine_grid`).
 
-    8 bytes a point for each array of ``first_job`` along its points (:func:`point_arrays`:
-    the variables, and the coordinates as well, so an upper bound of what is held) within
-    ``limit`` (:data:`IN_MEMORY_BYTES`). One rule for the streaming code and the combine job, which decides
-    with it, before xarray is imported, whether to hide dask (workflow/scripts/combine.py).
+    8 bytes a point for each data variable of ``first_job`` along its points
+    (:func:`point_variables`) within ``limit`` (:data:`IN_MEMORY_BYTES`). One rule for the streaming
+    code and the combine job, which decides with it, before xarray is imported, whether to hide
+    dask (workflow/scripts/combine.py).
 
     Raises
     ------
     OSError, KeyError
-        As :func:`point_arrays`, if the job file cannot be read.
+        As :func:`point_variables`, if the job file cannot be read.
     """
-    return int(total) * point_arrays(first_job) * 8 <= limit
+    return int(total) * point_variables(first_job) * 8 <= limit
 
 
 class CorruptFiles(ValueError):

@@ -72,25 +72,26 @@ def test_combine_script_decides_to_hide_dask_before_it_imports_xarray():
     assert script.index('sys.modules.setdefault("dask", None)') < script.index("from lasmp.studies import combine_study")
 
 
-def test_grid_in_memory_bounds_what_the_combine_holds_and_imports_no_xarray(tmp_path, heavy_imports):
-    """8 bytes a point for each of the first job file's arrays along its points (variables and coordinates
-    alike), against the limit; decided by h5py alone."""
-    import h5py
+def test_grid_in_memory_counts_the_variables_the_combine_holds_and_imports_no_xarray(tmp_path, heavy_imports):
+    """8 bytes a point for each data variable along the points, counted by h5py as xarray reads them (for the
+    first job of every grid study of the config, the variables combine_grid holds), against the limit."""
     import numpy as np
+    import xarray as xr
 
-    from lasmp.files import grid_in_memory, point_arrays
+    from lasmp.files import grid_in_memory, point_variables
+    from lasmp.studies import solve_job, write_job
 
-    job = tmp_path / "job.h5"
-    with h5py.File(job, "w") as f:
-        f["point"] = np.arange(5)
-        f["T"] = np.ones(5)  # a coordinate along the points
-        f["ri_temp"] = np.ones(5, dtype=np.float32)  # (counted at 8 bytes too)
-        f["status"] = np.zeros(5, dtype=np.int8)
-        f["grid"] = np.zeros((5, 2))  # not along the points alone
-        f["Ri_used"] = 0.03
-    assert point_arrays(job) == 4
-    assert grid_in_memory(1000, job, limit=4 * 8 * 1000) and not grid_in_memory(1001, job, limit=4 * 8 * 1000)
-    code = "import sys\nfrom lasmp.files import grid_in_memory\nassert grid_in_memory(10, sys.argv[1])"
+    for name, study in RUN.studies.items():
+        spec = study.jobs[0].spec
+        if spec["kind"] in ("origami_cycle", "work_precision"):
+            continue
+        job = write_job(solve_job(spec), tmp_path / f"{name}.h5")
+        with xr.open_dataset(job, engine="netcdf4") as ds:
+            held = [v for v in ds.data_vars if ds[v].dims == ("point",) and v not in study.dims]
+        assert point_variables(job) == len(held) > 0, name
+        n = len(held)
+        assert grid_in_memory(1000, job, limit=8 * n * 1000) and not grid_in_memory(1001, job, limit=8 * n * 1000)
+    code = f"import sys\nfrom lasmp.files import grid_in_memory\nassert grid_in_memory(10, sys.argv[1])"
     assert heavy_imports(code, ("xarray", "dask"), args=[job]) == []
     with pytest.raises(OSError):
         grid_in_memory(10, tmp_path / "missing.h5")
@@ -150,7 +151,7 @@ def test_a_large_grid_streams_through_dask(tmp_path):
     with h5py.File(job, "w") as f:
         f["point"] = np.arange(3)
         f["ri_temp"] = np.ones(3)
-    big = {**plan, "dims": {**plan["dims"], "T": range(IN_MEMORY_BYTES // 16 + 1)}}  # (2 arrays of 8 bytes a point)
+    big = {**plan, "dims": {**plan["dims"], "T": range(IN_MEMORY_BYTES // 8 + 1)}}  # (one variable, 8 bytes a point)
     assert study.combines_in_memory(plan, [job]) and not study.combines_in_memory(big, [job])
 
 
