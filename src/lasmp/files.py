@@ -161,20 +161,26 @@ def point_variables(path: str | os.PathLike) -> int:
         return sum(1 for name, item in datasets.items() if item.shape == shape and name not in coords)
 
 
+def grid_fits(total: int, variables: int, limit: int = IN_MEMORY_BYTES) -> bool:
+    """Whether a grid study of ``total`` points and ``variables`` data variables is combined in memory:
+    8 bytes a point for each within ``limit`` (:data:`IN_MEMORY_BYTES`). The one rule of
+    :func:`lasmp.streaming.combine_grid` (which has read the variables) and of :func:`grid_in_memory`."""
+    return int(total) * int(variables) * 8 <= limit
+
+
 def grid_in_memory(total: int, first_job: str | os.PathLike, limit: int = IN_MEMORY_BYTES) -> bool:
     """Whether a grid study of ``total`` points is combined in memory (:func:`lasmp.streaming.combine_grid`).
 
-    8 bytes a point for each data variable of ``first_job`` along its points
-    (:func:`point_variables`) within ``limit`` (:data:`IN_MEMORY_BYTES`). One rule for the streaming
-    code and the combine job, which decides with it, before xarray is imported, whether to hide
-    dask (workflow/scripts/combine.py).
+    :func:`grid_fits` with the data variables of ``first_job`` along its points
+    (:func:`point_variables`): what the combine job decides with, before xarray is imported,
+    whether to hide dask (workflow/scripts/combine.py).
 
     Raises
     ------
     OSError, KeyError
         As :func:`point_variables`, if the job file cannot be read.
     """
-    return int(total) * point_variables(first_job) * 8 <= limit
+    return grid_fits(total, point_variables(first_job), limit)
 
 
 class CorruptFiles(ValueError):

@@ -29,12 +29,12 @@ from pathlib import Path
 
 import numpy as np
 
-from lasmp.files import IN_MEMORY_BYTES, grid_in_memory  # (IN_MEMORY_BYTES a module global here: a test sets it to 0)
+from lasmp.files import IN_MEMORY_BYTES, grid_fits  # (IN_MEMORY_BYTES a module global here: a test sets it to 0)
 from lasmp.params.checks import check_flag
 from lasmp.store import ENGINE, LAZY_ENGINE, atomic_path, checksummed
 
 # IN_MEMORY_BYTES (lasmp.files, where the combine and draw jobs read it without importing xarray): a
-# study whose arrays take at most this many bytes (lasmp.files.grid_in_memory) is combined in memory
+# study whose arrays take at most this many bytes (lasmp.files.grid_fits) is combined in memory
 # (the same steps without the skeleton file, and without dask); a larger one streams through the skeleton
 
 #: bytes of one stored chunk: about what a typical selection (a line or a map through the grid)
@@ -190,7 +190,7 @@ def combine_grid(paths, dims: Mapping[str, list], out, *, categories=(), coords=
                   for path in paths]
         _check_cover(ranges, dims, shape, total)
 
-    if grid_in_memory(total, paths[0], IN_MEMORY_BYTES):  # a small study: the same, without the skeleton file
+    if grid_fits(total, len(variables), IN_MEMORY_BYTES):  # a small study: the same, without the skeleton file
         arrays = {v: np.full(shape, _fill(dt), dtype=dt) for v, (dt, _) in variables.items()}
         fill(arrays)
         return finished(xr.Dataset({v: (names, arrays[v], at) for v, (_, at) in variables.items()}, coords=coordinates))
