@@ -160,11 +160,10 @@ def test_every_kind_of_job_runs_with_dask_hidden(spec, tmp_path):
     code = (
         "import sys, json\n"
         'sys.modules.setdefault("dask", None)\n'
-        "from lasmp.store import write_atomic\n"
-        "from lasmp.studies import job_outcome, run_job\n"
-        f"ds = run_job({spec!r})\n"
-        f"write_atomic(ds, {str(tmp_path / 'job.h5')!r})\n"
-        "print(json.dumps({'outcome': job_outcome(ds), 'loaded': [m for m in ('dask', 'dask.array', 'matplotlib') "
+        "from lasmp.studies import job_outcome, solve_job, write_job  # as workflow/scripts/job.py\n"
+        f"result = solve_job({spec!r})\n"
+        f"write_job(result, {str(tmp_path / 'job.h5')!r})\n"
+        "print(json.dumps({'outcome': job_outcome(result), 'loaded': [m for m in ('dask', 'dask.array', 'matplotlib') "
         "if sys.modules.get(m) is not None]}))\n"
     )
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=REPO, timeout=300)
