@@ -118,7 +118,7 @@ def test_pressure_path_needs_its_axis_and_origami_takes_patterns():
     from lasmp.studies.origami_cycle import OrigamiCycle
 
     assert [c["Kstar"] for c in OrigamiCycle.cycles(study)] == [1.0, 2.0, 1.0, 2.0]
-    assert [len(j.spec["cycles"]) for j in study.jobs] == [2, 2]  # a job: the cycles of one pattern
+    assert [len(j.spec["cycles"]) for j in study.jobs] == [4]  # cheap patterns share a job (cycle_batches)
     with pytest.raises(ValueError, match=r"patterns 'brid' is not allowed \(did you mean 'bird'\?\)"):
         studies.plan_study("o", {"kind": "origami_cycle", "patterns": "brid"})
     with pytest.raises(ValueError, match=r"unknown key 'geometry'"):
@@ -291,3 +291,33 @@ def test_categories_job_names_and_the_grid():
     assert sweep.grid_columns(dims) == {"a": [1, 1, 1, 2, 2, 2], "b": [10, 20, 30, 10, 20, 30]}
     assert sweep.grid_columns(dims, 4, 100) == {"a": [2, 2], "b": [20, 30]}
     assert sweep.grid_columns({}) == {}
+
+
+def test_cycles_are_cut_into_jobs_by_cost_keeping_each_pattern_whole_where_it_fits():
+    """cycle_batches: cheap registered patterns share a job up to the budget; a dear pattern is cut
+    where its jobs reach the budget; a FOLD file's cycles and a fixed chunk_size keep jobs of one pattern."""
+    from lasmp.studies.origami_cycle import CYCLE_SECONDS, cycle_batches
+
+    def cycles(**counts):
+        return [{"pattern": p, "i": i} for p, n in counts.items() for i in range(n)]
+
+    def patterns(batches):
+        return [[(c["pattern"], c["i"]) for c in b] for b in batches]
+
+    assert CYCLE_SECONDS["bird"] == 0.15 and CYCLE_SECONDS["kresling"] == 0.4  # the costs the cases below use
+    # bird 7 x 0.15 = 1.05 s and kresling 4 x 0.4 = 1.6 s: one job of 3 s; 2 more kresling would pass it
+    assert patterns(cycle_batches(cycles(bird=7, kresling=4), {}, None, 3.0)) == [
+        [("bird", i) for i in range(7)] + [("kresling", i) for i in range(4)]]
+    two = cycle_batches(cycles(bird=7, kresling=6), {}, None, 3.0)
+    assert patterns(two) == [[("bird", i) for i in range(7)], [("kresling", i) for i in range(6)]]
+    # kresling 11 x 0.4 = 4.4 s: cut when a job reaches 3 s (8 cycles), the bird job before it kept apart
+    dear = cycle_batches(cycles(bird=2, kresling=11, beelze=1), {}, None, 3.0)
+    assert [len(b) for b in dear] == [2, 8, 3, 1] and [b[0]["pattern"] for b in dear] == ["bird", "kresling",
+                                                                                           "kresling", "beelze"]
+    # a FOLD pattern (strip) never shares a job; nor does any pattern with a fixed chunk_size
+    fold = cycle_batches(cycles(bird=1, strip=1, beelze=1), {"strip": {"fold": "strip.fold"}}, None, 3.0)
+    assert patterns(fold) == [[("bird", 0)], [("strip", 0)], [("beelze", 0)]]
+    assert [len(b) for b in cycle_batches(cycles(bird=3, kresling=3), {}, 2, 3.0)] == [2, 1, 2, 1]
+    # every cycle once, in order
+    many = cycles(bird=30, beelze=5, beelze_n=12, kresling=2)
+    assert [c for b in cycle_batches(many, {}, None, 3.0) for c in b] == many

@@ -119,6 +119,41 @@ def _points(at: Mapping) -> list[dict]:
     return [{p: float(np.ravel(v)[i if np.size(v) > 1 else 0]) for p, v in at.items()} for i in range(n)]
 
 
+def cycle_batches(cycles: list, folds: Mapping, chunk_size: int | None, budget: float) -> list[list]:
+    """The study's cycles (pattern-major, as planned) cut into jobs, in order.
+
+    A pattern's cycles stay in one job where they can (they share its problem and first loading
+    path, :func:`lasmp.origami.cycle.shared_loading`): a registered pattern whose cycles cost at most
+    ``budget`` seconds (:data:`CYCLE_SECONDS`) joins the job before it while the job stays within
+    the budget, so that cheap patterns pay a job's start-up (about a second) once; a dearer pattern
+    is cut into jobs of about ``budget`` seconds, or of ``chunk_size`` cycles if the study fixes
+    that (then every pattern has jobs of its own). A FOLD file's cycles never share a job with
+    another pattern's, so editing the file reruns its cycles only.
+    """
+    batches, merged, merged_cost = [], [], 0.0
+    for pattern, group in itertools.groupby(cycles, key=lambda spec: spec["pattern"]):
+        group = list(group)
+        each = CYCLE_SECONDS.get(pattern, DEFAULT_CYCLE_SECONDS)
+        if chunk_size is None and pattern not in folds and each * len(group) <= budget:
+            if merged and merged_cost + each * len(group) > budget:
+                batches.append(merged)
+                merged, merged_cost = [], 0.0
+            merged, merged_cost = merged + group, merged_cost + each * len(group)
+            continue
+        if merged:
+            batches.append(merged)
+            merged, merged_cost = [], 0.0
+        batch, cost = [], 0.0
+        for spec in group:  # jobs of chunk_size cycles, or closed once they reach the budget
+            batch.append(spec)
+            cost += each
+            if len(batch) >= chunk_size if chunk_size else cost >= budget:
+                batches.append(batch)
+                batch, cost = [], 0.0
+        batches += [batch] if batch else []
+    return batches + ([merged] if merged else [])
+
+
 @KINDS.register
 class OrigamiCycle(StudyKind):
     name = "origami_cycle"
@@ -186,20 +221,11 @@ class OrigamiCycle(StudyKind):
                                    fixed, {p: v for p, v in values.items() if p in LIGHT})
             except ValueError as error:
                 raise ValueError(f"study {name!r}: {error}") from None
-        # several cycles of one pattern a job, by their cost (a job's start-up costs about a second;
-        # one pattern a job: editing a FOLD file reruns its cycles only)
-        fixed_count = cfg.get("chunk_size", chunk_size)
-        budget = self.settings.get("job_seconds") or JOB_SECONDS
-        batch, cost = [], 0.0
-        for number, spec in enumerate(cycles):
-            batch.append(spec)
-            cost += CYCLE_SECONDS.get(spec["pattern"], DEFAULT_CYCLE_SECONDS)
-            last = number == len(cycles) - 1 or cycles[number + 1]["pattern"] != spec["pattern"]
-            if last or (len(batch) >= fixed_count if fixed_count else cost >= budget):
-                job = {"kind": self.name, "cycles": batch}
-                label = batch[0]["label"] + (f"+{len(batch) - 1}" if len(batch) > 1 else "")
-                study.jobs.append(Job(name, f"{label}-{job_hash(job)}", job))
-                batch, cost = [], 0.0
+        for batch in cycle_batches(cycles, folds, cfg.get("chunk_size", chunk_size),
+                                   self.settings.get("job_seconds") or JOB_SECONDS):
+            job = {"kind": self.name, "cycles": batch}
+            label = batch[0]["label"] + (f"+{len(batch) - 1}" if len(batch) > 1 else "")
+            study.jobs.append(Job(name, f"{label}-{job_hash(job)}", job))
         return study
 
     @staticmethod
