@@ -115,3 +115,25 @@ def test_the_estimate_covers_the_rounding_of_a_root_near_the_irradiation_radius(
     assert 1 - float(disp) / (d["Rbar_i"] - d["Ri"]) < 1e-3  # fixity near 1
     assert abs(float(res.displacement - disp)) <= res.error
     assert abs(float(res.x - ri)) <= res.error
+
+
+def test_expit_and_logit_are_scipys_to_round_off_and_mpmaths():
+    """root_search's own expit (scipy's formula: bit for bit) and logit (within 2 ulp of scipy's and of
+    mpmath's ln(p/(1 − p)), also near p = 1/2 where the plain formula loses 1e-9), their limits and NaN."""
+    import mpmath
+    from scipy.special import expit as scipy_expit, logit as scipy_logit
+
+    rng = np.random.default_rng(1)
+    x = np.concatenate([rng.uniform(-40.0, 40.0, 10**5), rng.normal(0.0, 1e-3, 10**4),
+                        [-800.0, -710.0, 0.0, 710.0, 800.0, np.inf, -np.inf]])
+    assert np.array_equal(root_search.expit(x), scipy_expit(x))
+    p = np.concatenate([rng.uniform(0.0, 1.0, 10**5), rng.uniform(0.49, 0.51, 10**4), 10 ** rng.uniform(-300, 0, 10**4),
+                        1 - 10 ** rng.uniform(-16, 0, 10**4), [0.3, 0.65, 0.5, 1e-300]])
+    ours, theirs = root_search.logit(p), scipy_logit(p)
+    assert np.all(np.abs(ours - theirs) <= 2 * np.spacing(np.abs(theirs)))
+    with mpmath.workdps(40):
+        for q in p[rng.choice(p.size, 400, replace=False)].tolist() + [0.5 + 2**-30, 0.3, 0.65]:
+            exact = mpmath.log(mpmath.mpf(q) / (1 - mpmath.mpf(q)))
+            assert abs(float(root_search.logit(q)) - float(exact)) <= 2 * np.spacing(abs(float(exact))) + 1e-300
+    assert root_search.logit(0.0) == -np.inf and root_search.logit(1.0) == np.inf and root_search.logit(0.5) == 0.0
+    assert np.isnan(root_search.logit(np.array([-0.1, 1.1, np.nan]))).all()

@@ -110,6 +110,29 @@ def solve(prob: Problem, rtol: float, maxiter: int | None = None, start=None) ->
                                            error=error, nfev=nfev, neval=second.neval, nit=nit)
 
 
+def expit(x):
+    """The logistic function 1/(1 + e^(−x)), elementwise (0 at −∞, 1 at +∞).
+
+    scipy.special.expit's formula, bit for bit; written out because importing scipy.special costs
+    an inflation job 0.2 s (its array-API layer imports numpy.f2py and numpy.testing), 7 % of a
+    job of ``job_seconds`` = 3 s, for two one-line functions.
+    """
+    with np.errstate(over="ignore"):
+        return 1.0 / (1.0 + np.exp(-x))
+
+
+def logit(p):
+    """ln(p/(1 − p)), elementwise: −∞ at 0, +∞ at 1, NaN outside [0, 1] (as scipy.special.logit).
+
+    Near p = 1/2, where p/(1 − p) → 1 and the logarithm cancels, 2 artanh(2p − 1) instead (2p − 1
+    is exact there): within 2 ulp of scipy.special.logit, and of mpmath (tests/inflation/test_root_search.py;
+    :func:`expit` says why not scipy's).
+    """
+    p = np.asarray(p, dtype=float)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        return np.where((p > 0.3) & (p < 0.65), 2.0 * np.arctanh(2.0 * p - 1.0), np.log(p / (1.0 - p)))
+
+
 def newton(prob: Problem, second: SecondNetwork, idx, lo, hi, rtol, maxiter, start=None) -> Roots:
     """Safeguarded Newton on H(v) = ln ΔP1 − ln(−ΔP2) = 0 in v = logit(u/ū) (2.28, 2.52).
 
@@ -132,8 +155,6 @@ def newton(prob: Problem, second: SecondNetwork, idx, lo, hi, rtol, maxiter, sta
     elements, no bracket and no per-element counts, and scipy.optimize.elementwise has no
     derivative-based root finder.  Points left unconverged go to :func:`bracketed`.
     """
-    from scipy.special import expit, logit  # (here, not at import: a combine or figure job needs no scipy)
-
     m = idx.size
     ubar = prob.p["ubar"][idx]
     v = np.zeros(m)
