@@ -32,3 +32,12 @@ rule all:
         [RUN.studies[name].path for name in RUN.default_studies()],
         [figure_files(name) for name in RUN.default_studies()],
         "results/summary.json",
+
+
+# Everything the parse made (Snakemake's modules, the plan of every study, the rules) lives as long
+# as this process: frozen out of the cyclic collector's full collections, which building the DAG
+# and scheduling the jobs would otherwise repeat over all of it (lasmp/gcfreeze.py; the no-op
+# rerun measured 1.39-1.63 s against 1.64-1.90 s).
+import gc
+
+gc.freeze()

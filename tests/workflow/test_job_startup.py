@@ -157,19 +157,32 @@ def test_a_large_grid_streams_through_dask(tmp_path):
 
 @pytest.mark.parametrize("spec", list(FIRST_JOBS.values()), ids=list(FIRST_JOBS))
 def test_every_kind_of_job_runs_with_dask_hidden(spec, tmp_path):
+    """As workflow/scripts/job.py: dask hidden, the kind's ``run_imports`` imported first (frozen out of the
+    collector's way, lasmp.gcfreeze), so that solving imports no heavy package they left out; a grid
+    kind's job imports neither xarray nor scipy at all (nor matplotlib or dask: no kind's does)."""
     code = (
-        "import sys, json\n"
+        "import importlib, sys, json\n"
         'sys.modules.setdefault("dask", None)\n'
-        "from lasmp.studies import job_outcome, solve_job, write_job  # as workflow/scripts/job.py\n"
+        "from lasmp.studies import job_outcome, kind, solve_job, write_job  # as workflow/scripts/job.py\n"
+        f"for module in kind({spec['kind']!r}).run_imports:\n"
+        "    importlib.import_module(module)\n"
+        "before = {m for m in sys.modules if sys.modules[m] is not None}\n"
         f"result = solve_job({spec!r})\n"
         f"write_job(result, {str(tmp_path / 'job.h5')!r})\n"
-        "print(json.dumps({'outcome': job_outcome(result), 'loaded': [m for m in ('dask', 'dask.array', 'matplotlib') "
-        "if sys.modules.get(m) is not None]}))\n"
+        "print(json.dumps({'outcome': job_outcome(result), 'loaded': sorted(m for m in sys.modules\n"
+        "    if sys.modules[m] is not None and m.split('.')[0] in ('dask', 'matplotlib')),\n"
+        "    'late': sorted({m.split('.')[0] for m in sys.modules if sys.modules[m] is not None and m not in before}),\n"
+        "    'heavy': sorted(m for m in ('xarray', 'scipy') if m in sys.modules)}))\n"
     )
     proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, cwd=REPO, timeout=300)
     assert proc.returncode == 0, proc.stderr[-3000:]
     report = json.loads(proc.stdout.strip().splitlines()[-1])
     assert report["loaded"] == []
+    assert set(report["late"]) <= {"lasmp", "numpy"}  # what solving imported itself: no heavy package
+    from lasmp.studies._inflation import InflationStudy
+
+    if isinstance(kind(spec["kind"]), InflationStudy):  # a grid kind (inflation, strip): solved and written
+        assert report["heavy"] == []  # without xarray (lasmp.jobfile) and without scipy
     assert (tmp_path / "job.h5").stat().st_size > 0
 
 

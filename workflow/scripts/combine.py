@@ -25,7 +25,12 @@ except (OSError, KeyError):
 if in_memory:
     sys.modules.setdefault("dask", None)
 
-from lasmp.studies import combine_study, heal  # noqa: E402
+from lasmp.gcfreeze import frozen_imports  # noqa: E402
+
+with frozen_imports():  # the imports kept out of the collector's way while the study is combined
+    import netCDF4  # noqa: E402, F401  (the engine job files and stores are read and written with)
+    import lasmp.streaming  # noqa: E402, F401  (xarray, h5py: what every kind's combine uses)
+    from lasmp.studies import combine_study, heal  # noqa: E402
 
 
 def log(text):

@@ -23,6 +23,11 @@ except OSError:
 if in_memory:
     sys.modules.setdefault("dask", None)
 
-from lasmp.pipeline import draw_figures  # noqa: E402
+from lasmp.gcfreeze import frozen_imports  # noqa: E402
+
+with frozen_imports():  # the imports kept out of the collector's way while the figures are drawn
+    import netCDF4  # noqa: E402, F401  (the engine the store is read with, lasmp.store.ENGINE)
+    import lasmp.plots  # noqa: E402, F401  (xarray, matplotlib: what draw_figures uses)
+    from lasmp.pipeline import draw_figures  # noqa: E402
 
 draw_figures(snakemake.input[0], snakemake.params.figures, snakemake.params.exports, in_memory=in_memory)

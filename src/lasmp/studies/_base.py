@@ -48,6 +48,10 @@ class StudyKind:
         those of higher priority start first.  The longest work first (origami cycles, whose
         figures are animated) keeps the 2 cores busy to the end of a run: the many short jobs fill
         the gaps, instead of one long combine running alone after them.
+    run_imports : tuple of str
+        The modules :meth:`run` imports (it imports them itself, on first use): a solve job imports
+        them first, with the cyclic garbage collector paused and then frozen out of the way of its
+        work (:func:`lasmp.gcfreeze.frozen_imports`, workflow/scripts/job.py).
     """
 
     name = ""
@@ -59,6 +63,7 @@ class StudyKind:
     axis: str | None = None
     default_target = True
     priority = 0
+    run_imports: tuple = ()
     seconds_per_point = 1e-5
     settings: dict = {}
 

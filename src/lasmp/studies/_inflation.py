@@ -173,6 +173,7 @@ class InflationStudy(StudyKind):
     family = "inflation"
     keys = ("geometry", "model", "scene", "scenes", "fixed", "rtol")
     categories = ("geometry", "model", "scene")
+    run_imports = ("lasmp.inflation", "lasmp.jobfile", "netCDF4")  # (netCDF4: PointTable.write)
 
     def sweepable(self) -> list[str]:
         return inflation_parameters() + super().sweepable()

@@ -163,6 +163,7 @@ class OrigamiCycle(StudyKind):
     keys = ("patterns", "pattern", "fixed", "scene", "stages", "animate")
     categories = ("pattern",)
     priority = 1  # a cycle takes seconds and its figures are animated: start these first
+    run_imports = ("lasmp.store", "lasmp.origami.cycle", "netCDF4")  # (lasmp.store: xarray; netCDF4: its engine)
 
     def sweepable(self):
         return ["Kstar", *LIGHT, *RECOVERY]

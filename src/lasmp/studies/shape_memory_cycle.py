@@ -77,6 +77,7 @@ class ShapeMemoryCycle(InflationStudy):
                    "cleaving light, fixity and recovery ratios")
     solver_keys = ("nodes", "time_rtol")
     keys = InflationStudy.keys + ("program",) + solver_keys
+    run_imports = InflationStudy.run_imports + ("lasmp.inflation.recovery",)
     # ~12-16 µs a point in the temporary light (a temporary solve shared by the points of a body,
     # and the recovery's); the current light and the coupled extinction integrate in time:
     # 7.5 and 2.7 ms a point at rtol 1e-10 in 100-point batches, 18 ms both (benchmarks/bench_cycle.py)

@@ -125,6 +125,7 @@ class StripShape(InflationStudy):
     description = "the temporary shape of the released strip: curvature and photo-fixed stretch (exact flexure)"
     seconds_per_point = 1e-4  # ~40-100 µs a point at rtol 1e-10 (benchmarks/bench_strip.py), with margin
     keys = ("geometry", "model", "scene", "scenes", "fixed", "rtol", "mode", "shapes")
+    run_imports = ("lasmp.strip.problem", "lasmp.scene", "lasmp.jobfile", "netCDF4")
 
     #: whether the recovery light's parameters may be swept or fixed (kind ``strip_cycle``)
     recovery = False

@@ -26,6 +26,7 @@ class WorkPrecision(StudyKind):
     description = "error against time of every solver option (the work-precision study)"
     keys = ("problems",)
     categories = ("problem",)
+    run_imports = ("lasmp.accuracy", "lasmp.store")
     default_target = False  # it times things: run on its own, by name
 
     def plan(self, name, cfg, *, chunk_size=None, max_points=None):
