@@ -33,12 +33,19 @@ import sys
 sys.modules.setdefault("dask", None)
 from pathlib import Path
 import yaml
-from lasmp.pipeline import draw_figures, figure_paths, load_run
-study, store, out = sys.argv[1], sys.argv[2], Path(sys.argv[3])
-run = load_run(yaml.safe_load(open("config/config.yaml")), config_files=["config/config.yaml"])
-figures = [{**run.figures[s], "paths": [str(out / p) for p in figure_paths(s, run.figures[s])]}
-           for s in run.figures_of(study)]
-exports = [{**run.exports[p], "path": str(out / p)} for p in run.exports_of(study)]
+try:  # the script's imports frozen out of the collector's way (a revision before lasmp.gcfreeze: not)
+    from lasmp.gcfreeze import frozen_imports
+except ImportError:
+    from contextlib import nullcontext as frozen_imports
+with frozen_imports():  # (in the job, the params are unpickled before the script's imports)
+    import netCDF4
+    import lasmp.plots
+    from lasmp.pipeline import draw_figures, figure_paths, load_run
+    study, store, out = sys.argv[1], sys.argv[2], Path(sys.argv[3])
+    run = load_run(yaml.safe_load(open("config/config.yaml")), config_files=["config/config.yaml"])
+    figures = [{**run.figures[s], "paths": [str(out / p) for p in figure_paths(s, run.figures[s])]}
+               for s in run.figures_of(study)]
+    exports = [{**run.exports[p], "path": str(out / p)} for p in run.exports_of(study)]
 for path in [p for f in figures for p in f["paths"]] + [e["path"] for e in exports]:
     Path(path).parent.mkdir(parents=True, exist_ok=True)
 draw_figures(store, figures, exports, in_memory=True)

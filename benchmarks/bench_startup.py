@@ -17,7 +17,10 @@ loaded:
   solvers, the plots with matplotlib, mpmath), i.e. what a job would pay if lasmp's ``__init__``
   imported its submodules or the job script imported the whole package.
 
-Measured (2026-12-17, load 0.3, minimum of 3): empty interpreter 0.04 s; job start 0.23 s (no
+Measured (2026-12-17, evening, load 0.26, minimum of 3): a first grid job 0.32–0.52 s by kind (no scipy
+either: the root search's logistic maps are written out, where scipy.special cost 0.2 s); job start
+0.23 s; plan 0.69 s; the origami row is now a job of four cheap patterns (3.47 s; 3.08 s the same
+job made by xarray and written by h5netcdf). Earlier that day (load 0.3, minimum of 3): empty interpreter 0.04 s; job start 0.23 s (no
 xarray: a grid kind's job is a ``lasmp.jobfile.PointTable``, written by netCDF4 directly); a first
 grid job (inflation, strip) run and written 0.44–0.81 s by kind against 1.01–1.52 s before (xarray and
 pandas imported, the file written by h5netcdf); an origami job 1.51 against 2.09 s (it still makes
