@@ -37,7 +37,7 @@ rule all:
 # Everything the parse made (Snakemake's modules, the plan of every study, the rules) lives as long
 # as this process: frozen out of the cyclic collector's full collections, which building the DAG
 # and scheduling the jobs would otherwise repeat over all of it (lasmp/gcfreeze.py; the no-op
-# rerun measured 1.39-1.63 s against 1.64-1.90 s).
+# rerun measured 1.50-1.83 s against 1.70-2.06 s, alternating).
 import gc
 
 gc.freeze()

@@ -13,7 +13,7 @@ anyway should be frozen.
 Measured (this host, 2026-12-17; collection time from ``gc.callbacks``): a draw job spent
 0.17–0.52 s in the collector, 0.015–0.25 s with its imports frozen; an origami solve job 0.088 s
 against 0.004 s; the no-op rerun of the default study (Snakemake's process, the workflow
-frozen once parsed) took 1.39–1.63 s against 1.64–1.90 s, alternating.
+frozen once parsed) took 1.50–1.83 s (mean 1.62 s) against 1.70–2.06 s (mean 1.86 s), alternating.
 
 Library code need not call this: it is for the processes' entry points, the job scripts (the
 Snakefile calls :func:`gc.freeze` itself once the workflow is parsed).
