@@ -67,6 +67,15 @@ class Run:
         return [name for name, s in self.studies.items() if kind(s.kind).default_target]
 
 
+def _load_yaml(stream):
+    """YAML ``stream`` (text or a file) as plain data, as ``yaml.safe_load`` reads it: by PyYAML's C parser
+    where it is built (libyaml, 8x faster: the Snakefile reads every sweep file at each parse), its
+    pure-Python one otherwise; the same resolver and constructor either way."""
+    import yaml
+
+    return yaml.load(stream, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+
+
 def read_sweeps(pattern: str) -> dict[str, tuple[str, object]]:
     """Study name (the file's stem) → (path, contents) for each file matching ``pattern``.
 
@@ -81,7 +90,7 @@ def read_sweeps(pattern: str) -> dict[str, tuple[str, object]]:
     for path in sorted(glob.glob(pattern)):
         try:
             with open(path) as handle:
-                out[Path(path).stem] = (path, yaml.safe_load(handle))
+                out[Path(path).stem] = (path, _load_yaml(handle))
         except yaml.YAMLError as error:
             raise ValueError(f"{path}: not valid YAML: {error}") from None
     return out
@@ -95,7 +104,7 @@ def config_sources(config_files) -> dict[str, str]:
     sources = {}
     for path in config_files:
         try:
-            studies = (yaml.safe_load(Path(path).read_text()) or {}).get("studies") or {}
+            studies = (_load_yaml(Path(path).read_text()) or {}).get("studies") or {}
         except (OSError, yaml.YAMLError, AttributeError):
             continue
         sources.update({name: str(path) for name in studies} if isinstance(studies, Mapping) else {})

@@ -1,11 +1,15 @@
 """lasmp.sweep and lasmp.studies: config -> grid -> jobs, and the checks that run before any job."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 import xarray as xr
 
 from lasmp import studies, sweep
 from lasmp.studies.pressure_path import one_temporary_radius_per_path
+
+REPO = Path(__file__).resolve().parents[2]
 
 
 def test_sweep_values_lists_and_ranges():
@@ -321,3 +325,22 @@ def test_cycles_are_cut_into_jobs_by_cost_keeping_each_pattern_whole_where_it_fi
     # every cycle once, in order
     many = cycles(bird=30, beelze=5, beelze_n=12, kresling=2)
     assert [c for b in cycle_batches(many, {}, None, 3.0) for c in b] == many
+
+
+def test_sweep_files_read_as_safe_load_reads_them_and_a_malformed_one_is_named(tmp_path):
+    """read_sweeps (PyYAML's C parser where built) gives what yaml.safe_load gives for every shipped sweep file
+    and config; a file that is not YAML is named, with the line of the fault."""
+    import yaml
+
+    from lasmp.pipeline import config_sources, read_sweeps
+
+    shipped = read_sweeps(str(REPO / "config" / "sweeps" / "*.yaml"))
+    assert len(shipped) >= 5
+    for name, (path, data) in shipped.items():
+        assert data == yaml.safe_load(Path(path).read_text()), name
+    config = REPO / "config" / "config.yaml"
+    assert config_sources([config]) == {n: str(config) for n in yaml.safe_load(config.read_text())["studies"]}
+    bad = tmp_path / "broken.yaml"
+    bad.write_text("studies:\n  x:\n    kind: temporary_radius\n   sweep: {T: [1, 2]\n")
+    with pytest.raises(ValueError, match=r"(?s)broken\.yaml: not valid YAML: .*line 4"):
+        read_sweeps(str(tmp_path / "*.yaml"))
