@@ -134,15 +134,14 @@ def cycle_batches(cycles: list, folds: Mapping, chunk_size: int | None, budget: 
     for pattern, group in itertools.groupby(cycles, key=lambda spec: spec["pattern"]):
         group = list(group)
         each = CYCLE_SECONDS.get(pattern, DEFAULT_CYCLE_SECONDS)
-        if chunk_size is None and pattern not in folds and each * len(group) <= budget:
-            if merged and merged_cost + each * len(group) > budget:
-                batches.append(merged)
-                merged, merged_cost = [], 0.0
-            merged, merged_cost = merged + group, merged_cost + each * len(group)
-            continue
-        if merged:
+        whole = each * len(group)
+        shares = chunk_size is None and pattern not in folds and whole <= budget
+        if merged and (not shares or merged_cost + whole > budget):  # the shared job is full, or ends here
             batches.append(merged)
             merged, merged_cost = [], 0.0
+        if shares:
+            merged, merged_cost = merged + group, merged_cost + whole
+            continue
         batch, cost = [], 0.0
         for spec in group:  # jobs of chunk_size cycles, or closed once they reach the budget
             batch.append(spec)
