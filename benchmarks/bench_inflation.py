@@ -12,7 +12,15 @@ For each geometry:
 3. both methods' relative error against the mpmath reference on a few points of
    the sweep;
 4. the naive loop's silent failure once σ0 (Ro − Ri) ≳ 1e4: its ri − Ri against
-   the reference's and the solver's.
+   the reference's and the solver's;
+5. the floor the host's elementary functions set: in the same 10,000-point sweeps (σ0 = 5000),
+   how many elements each NumPy transcendental (exp, expm1, log, log1p, cbrt, arctanh, and the
+   reciprocal for scale) is evaluated on per point, timed again on the very arguments it got
+   (best of 5), and the µs a point they alone cost.  NumPy has SIMD float64 versions of these only
+   with AVX-512; elsewhere each element is a call of the C library's scalar routine (9–27 ns on
+   the AMD EPYC host), and this table shows what that leaves of the solve's time.  The functions
+   are counted by wrapping ``numpy.<name>`` for the call (lasmp calls them so); ``**`` powers are
+   not counted.
 
 Timings are wall-clock on a shared machine: treat them as noisy (the minimum of
 repeated runs is reported for the sweep).
@@ -59,6 +67,46 @@ def rel(a, b):
     return float(abs((a - b) / b))
 
 
+#: the NumPy functions :func:`floor` counts (those the solve calls by name, lasmp.inflation and lasmp.light)
+TRANSCENDENTALS = ("exp", "expm1", "log", "log1p", "cbrt", "arctanh", "reciprocal")
+
+
+def floor(geometry):
+    """(rows, µs a point of the solve): per function, (name, elements a point, ns an element, µs a point)."""
+    p = base(geometry)
+    T, Rbar_i = sweep(geometry)
+    kw = {k: v for k, v in p.items() if k != "T"}
+    seen = {name: [] for name in TRANSCENDENTALS}
+    originals = {name: getattr(np, name) for name in TRANSCENDENTALS}
+
+    def counted(name):
+        def call(x, *args, **kwargs):
+            seen[name].append(np.array(x, dtype=float, copy=True))  # the argument, to time the function on again
+            return originals[name](x, *args, **kwargs)
+        return call
+
+    for name in TRANSCENDENTALS:
+        setattr(np, name, counted(name))
+    try:
+        temporary_radius_result(geometry, rtol=1e-10, T=T, Rbar_i=Rbar_i, **kw)
+    finally:
+        for name in TRANSCENDENTALS:
+            setattr(np, name, originals[name])
+    _, t_solve = timed(lambda: temporary_radius_result(geometry, rtol=1e-10, T=T, Rbar_i=Rbar_i, **kw), repeats=5)
+    points = T.size * Rbar_i.size
+    rows = []
+    with np.errstate(all="ignore"):
+        for name in TRANSCENDENTALS:
+            if not seen[name]:
+                continue
+            args = [a for a in seen[name] if a.size]
+            size = sum(a.size for a in args)
+            fn = originals[name]
+            _, t = timed(lambda: [fn(a) for a in args], repeats=5)
+            rows.append((name, size / points, 1e9 * t / size, 1e6 * t / points))
+    return rows, 1e6 * t_solve / points
+
+
 def main():
     print(__doc__.split("\n\n")[0])
     print(f"machine load (1 min): {np.round(__import__('os').getloadavg()[0], 2)}\n")
@@ -96,6 +144,18 @@ def main():
               f"{r[8]:4d} {r[9]:5.1f} {r[10]:6.0f}")
     print(f"(naive timed on {N_NAIVE} points of the sweep, errors against mpmath on {N_REF} of them; "
           f"machine load (1 min) now: {np.round(__import__('os').getloadavg()[0], 2)})\n")
+
+    print("The elementary functions' share, 10,000-point sweep at σ0 = 5000, rtol = 1e-10 (each function timed again "
+          "on the arguments it got)")
+    print(f"{'case':9} {'function':>10} {'elements/pt':>12} {'ns/element':>11} {'µs/pt':>7}")
+    for geometry in ("cylinder", "ball"):
+        rows, us_solve = floor(geometry)
+        for name, per_point, ns, us in rows:
+            print(f"{geometry:9} {name:>10} {per_point:12.1f} {ns:11.1f} {us:7.2f}")
+        total = sum(r[3] for r in rows)
+        print(f"{geometry:9} {'together':>10} {'':12} {'':11} {total:7.2f}  of the solve's {us_solve:.2f} µs a point "
+              f"({100 * total / us_solve:.0f} %); the rest {us_solve - total:.2f}")
+    print(f"(machine load (1 min) now: {np.round(__import__('os').getloadavg()[0], 2)})\n")
 
     print("Silent failure of the naive loop at a thin boundary layer (cylinder, defaults otherwise)")
     print(f"{'sigma0 1/m':>10} {'σ0(Ro−Ri)':>10} {'ref ri−Ri m':>12} {'solver rel err':>15} {'status':>6} "
