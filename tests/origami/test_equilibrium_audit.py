@@ -6,7 +6,8 @@ Newton's convergence rate, and small models with closed-form answers.
   balanced to the solver's tolerance by the internal force of :mod:`independent` (which shares
   no formula with the library), and one Newton step from it moves no node by more than
   1e-11 of the structure's size.  A path that fails keeps only such states; :func:`equilibrate`
-  that fails returns its last good iterate, with its own angles and the reason.
+  halves a step that would pass a pole (and then converges to the path's state), and one that
+  fails returns its last good iterate, with its own angles and the reason.
 * With the exact tangent (follower loads' stiffness included) Newton's method converges
   quadratically: from a perturbed equilibrium the error is squared at every step.
 * A single fold with a linear hinge and extensible bars under a constant tip force has the
@@ -26,7 +27,8 @@ from test_light_dose import alpha_bar, bending
 
 from lasmp.origami import NodalLoad, build_structure, follow_path, patterns, shape_memory_cycle
 from lasmp.origami.assembly import Model
-from lasmp.origami.equilibrium import NOT_CONVERGED, equilibrate
+from lasmp.origami import equilibrium
+from lasmp.origami.equilibrium import NON_FINITE, NOT_CONVERGED, equilibrate
 
 PATTERNS = ["bird", "beelze", "beelze_n", "kresling", "miura"]
 REACTIVE = {"folds": None, "all": {"light_reactive": ["folds", "bars", "bending"]}}
@@ -131,18 +133,93 @@ def test_a_sheet_larger_than_the_element_blocks_solved_by_gmres_is_in_equilibriu
         assert np.linalg.norm((lam * f - T)[s.free_dofs]) <= 1e-9 * np.linalg.norm(f[s.free_dofs])
 
 
-def test_an_equilibrium_whose_iterate_passes_a_pole_says_so_and_keeps_its_last_good_state():
-    # the Bird folded 0.3 of the way to 170° (linear zone), then equilibrated at ε = 3: Newton's step
-    # takes the fold past its pole at 0.  That is no convergence (status 1, as in a path), not a
-    # non-finite number (it was status 4), and the state returned is the last good iterate with its
-    # own angles (they were the start's: 2.25 rad, for a u whose fold stood at 0.21 rad)
+def _bird_held_at_three():
+    """The Bird folded 0.3 of the way to 170° (linear zone), with its model: the start of an equilibrium at ε = 3."""
     p = patterns.bird(offset=170.0)  # (its force closes the fold towards θ1)
     model = p.model()
-    start = follow_path(model, target=0.3, **p.solver_options)
+    return p, model, follow_path(model, target=0.3, **p.solver_options)
+
+
+def test_an_equilibrium_whose_newton_step_passes_a_pole_is_found_with_halved_steps():
+    # held at ε = 3, Newton's whole step takes the fold past its pole at 0 (plain Newton gave up there after 16
+    # steps, status 1); halved until the fold stays in (0, 2π), it converges to the equilibrium that the path
+    # followed from the stress-free state reaches at ε = 3 (an independent route: arc-length increments in ε),
+    # balanced by the independent internal force
+    p, model, start = _bird_held_at_three()
     eq = equilibrate(model, start.u[-1], 3.0, reference_angles=start.angles[-1])
-    assert eq.status == NOT_CONVERGED and not eq.ok
+    assert eq.ok, eq.message
+    path = follow_path(model, target=3.0, **p.solver_options)
+    assert path.ok and path.load_factor[-1] == 3.0
+    np.testing.assert_allclose(eq.u, path.u[-1], rtol=0, atol=1e-12 * np.abs(path.u[-1]).max())
+    np.testing.assert_allclose(eq.angles, path.angles[-1], rtol=1e-9)
+    assert 0 < eq.angles.min() < 0.01  # nearly closed, on the pole's side of the law
+    s = p.structure
+    T, _ = internal_force(s, s.nodes + eq.u.reshape(-1, 3), None, eq.angles)
+    f = model.load_vector(eq.u)
+    assert np.linalg.norm((3.0 * f - T)[s.free_dofs]) <= 1e-9 * np.linalg.norm(f[s.free_dofs])
+
+
+def test_a_step_past_a_pole_that_halving_cannot_save_says_so_and_keeps_its_last_good_state(monkeypatch):
+    # with no halving allowed, the same equilibrium fails as plain Newton did: no convergence (status 1, as in a
+    # path), not a non-finite number (it was status 4), and the state returned is the last good iterate with its
+    # own angles (they were the start's: 2.25 rad, for a u whose fold stood at 0.21 rad)
+    monkeypatch.setattr(equilibrium, "MAX_STEP_HALVINGS", 0)
+    _, model, start = _bird_held_at_three()
+    eq = equilibrate(model, start.u[-1], 3.0, reference_angles=start.angles[-1])
+    assert eq.status == NOT_CONVERGED and not eq.ok and eq.iterations == 16
     np.testing.assert_allclose(eq.angles, model.hinge_angles(eq.u, start.angles[-1]), rtol=0, atol=1e-14)
     assert np.all((eq.angles > 0) & (eq.angles < 2 * np.pi))
+
+
+def test_halving_leaves_an_equilibrium_whose_steps_are_admissible_as_plain_newton_finds_it(monkeypatch):
+    # the Beelze re-equilibrated from a perturbed state of its path: every whole step admissible, so the iterates
+    # with halving allowed are plain Newton's, bit for bit
+    p = patterns.beelze()
+    model = p.model()
+    path = follow_path(model, target=0.5, **p.solver_options)
+    u0 = path.u[-1] + 1e-3 * np.abs(path.u[-1]).max() * np.cos(np.arange(model.n_dofs))
+    u0[~np.isin(np.arange(model.n_dofs), model.free)] = 0.0
+    halving = equilibrate(model, u0, 0.5, reference_angles=path.angles[-1])
+    monkeypatch.setattr(equilibrium, "MAX_STEP_HALVINGS", 0)
+    plain = equilibrate(model, u0, 0.5, reference_angles=path.angles[-1])
+    assert halving.ok and plain.ok and halving.iterations == plain.iterations
+    np.testing.assert_array_equal(halving.u, plain.u)
+
+
+class _NonFiniteAt:
+    """The model, whose internal force is NaN at its states number ``calls`` (counted from 0)."""
+
+    def __init__(self, model, calls):
+        self.model, self.calls, self.count = model, set(calls), 0
+
+    def __getattr__(self, name):
+        return getattr(self.model, name)
+
+    def state(self, *args, **kwargs):
+        st = self.model.state(*args, **kwargs)
+        if self.count in self.calls:
+            st.internal_force = np.full_like(st.internal_force, np.nan)
+        self.count += 1
+        return st
+
+
+def test_a_step_to_a_non_finite_force_is_halved_and_one_that_stays_there_is_status_4(monkeypatch):
+    # the Beelze re-equilibrated from a perturbed state of its path, in a model whose force is NaN at the first
+    # two trial iterates (states 1 and 2; state 0 is the start): the first step is halved twice, and the iteration
+    # converges to plain Newton's equilibrium; with no halving it stops at once, status 4, at its start
+    p = patterns.beelze()
+    model = p.model()
+    path = follow_path(model, target=0.5, **p.solver_options)
+    u0 = path.u[-1] + 1e-3 * np.abs(path.u[-1]).max() * np.cos(np.arange(model.n_dofs))
+    u0[~np.isin(np.arange(model.n_dofs), model.free)] = 0.0
+    plain = equilibrate(model, u0, 0.5, reference_angles=path.angles[-1])
+    halved = equilibrate(_NonFiniteAt(model, {1, 2}), u0, 0.5, reference_angles=path.angles[-1])
+    assert plain.ok and halved.ok and halved.iterations > plain.iterations
+    np.testing.assert_allclose(halved.u, plain.u, rtol=0, atol=1e-12 * np.abs(plain.u).max())
+    monkeypatch.setattr(equilibrium, "MAX_STEP_HALVINGS", 0)
+    stopped = equilibrate(_NonFiniteAt(model, {1}), u0, 0.5, reference_angles=path.angles[-1])
+    assert stopped.status == NON_FINITE and stopped.iterations == 0
+    np.testing.assert_array_equal(stopped.u, u0)
 
 
 def test_max_iterations_is_the_number_of_newton_steps_and_the_last_one_is_checked():

@@ -33,6 +33,10 @@ NON_FINITE = _status.code("origami", "non_finite")
 #: code → message, from :func:`lasmp.status.messages`
 STATUS_MESSAGES = _status.messages("origami")
 
+#: halvings of a Newton step of :func:`equilibrate` whose iterate is inadmissible (a hinge angle past a pole of
+#: its law, or a non-finite force or tangent) before the equilibrium is given up: down to 2^−30 ≈ 1e-9 of the step
+MAX_STEP_HALVINGS = 30
+
 
 class Failure(Exception):
     """A failed Newton iteration: its status code and what failed."""
@@ -232,7 +236,19 @@ def start_state(model, u0, reference_angles):
 
 def equilibrate(model, u0, load_factor, *, reference_angles=None, max_iterations=50,
                 rtol_force=1e-9, rtol_displacement=1e-9, linear_solver="auto") -> EquilibriumResult:
-    """Restore equilibrium at a fixed load factor by Newton's method.
+    """Restore equilibrium at a fixed load factor by Newton's method, its steps kept admissible.
+
+    A Newton step whose iterate would take a hinge angle past a pole of its law (0 or 2π), or
+    give a non-finite force or tangent, is halved until its iterate is admissible (at most
+    :data:`MAX_STEP_HALVINGS` times); a step that is admissible is taken whole, so where plain
+    Newton converges the iterates are its own.  A law with poles stiffens without bound as a fold
+    closes, so the equilibrium exists, but from a state far from it (the cycle's re-equilibration
+    after irradiation or cleavage, a large change of ε) the full step can overshoot the pole: the
+    Bird folded to ε = 0.3, then held at ε = 3, failed after 16 steps with its fold past 0, and
+    with halving converges in 27 to the state :func:`lasmp.origami.mgdcm.follow_path` reaches
+    at ε = 3 (tests/origami/test_equilibrium_audit.py).  A damped step counts neither as the
+    correction of the displacement criterion's round-off floor (:func:`converged`): only the force
+    and an undamped step end the iteration there.
 
     Parameters
     ----------
@@ -253,9 +269,9 @@ def equilibrate(model, u0, load_factor, *, reference_angles=None, max_iterations
     Returns
     -------
     EquilibriumResult
-        ``status`` 0 (converged), NOT_CONVERGED (1: ``max_iterations`` used up, or an iterate
-        that took a hinge angle past a pole of its law), SINGULAR (2) or NON_FINITE (4: a
-        non-finite force or tangent).  On failure ``u`` and ``angles`` are the last good
+        ``status`` 0 (converged), NOT_CONVERGED (1: ``max_iterations`` used up, or a step whose
+        iterate took a hinge angle past a pole of its law however often it was halved), SINGULAR (2)
+        or NON_FINITE (4: a non-finite force or tangent, likewise).  On failure ``u`` and ``angles`` are the last good
         iterate's (the start if the first iterate failed), not the rejected one's.
 
     Raises
@@ -278,9 +294,10 @@ def equilibrate(model, u0, load_factor, *, reference_angles=None, max_iterations
     coordinate_scale = float(np.abs(model.structure.nodes).max())
     Du = np.zeros_like(u)
     du = np.zeros_like(u)
+    whole = False  # whether the last step was Newton's whole (undamped) correction
     solver = make_solver(linear_solver, free.size)
     for it in range(max_iterations + 1):
-        if converged(R, force_scale(st), du, Du, it > 0, coordinate_scale + np.abs(u).max(initial=0.0),
+        if converged(R, force_scale(st), du, Du, it > 0 and whole, coordinate_scale + np.abs(u).max(initial=0.0),
                      rtol_force, rtol_displacement):
             return EquilibriumResult(model.expand(u), st.angles, r0, it, OK)
         if it == max_iterations:  # (the last iterate is checked, not stepped on unchecked)
@@ -289,14 +306,20 @@ def equilibrate(model, u0, load_factor, *, reference_angles=None, max_iterations
             du = solver.solve(st.tangent, R)
         except SingularTangent:
             return EquilibriumResult(model.expand(u), st.angles, r0, it, SINGULAR)
-        trial = model.state(model.expand(u + du), load_factor, ref)
-        R_trial = load_factor * trial.load - trial.internal_force
-        # a failed iterate is not kept: the result is the last good one, with its own angles, and the
-        # reason as residual_state gives it (an angle past a pole of the law is not a non-finite number)
-        if model.beyond_poles(trial.angles):
-            return EquilibriumResult(model.expand(u), st.angles, r0, it, NOT_CONVERGED)
-        if not (np.all(np.isfinite(R_trial)) and np.all(np.isfinite(trial.tangent.data))):
-            return EquilibriumResult(model.expand(u), st.angles, r0, it, NON_FINITE)
+        # the step halved while its iterate is inadmissible (hand-written: scipy's line searches minimise a
+        # merit function; this only keeps Newton inside the law's domain, and leaves its admissible steps alone)
+        for halvings in range(MAX_STEP_HALVINGS + 1):
+            trial = model.state(model.expand(u + du), load_factor, ref)
+            R_trial = load_factor * trial.load - trial.internal_force
+            # (an angle past a pole of the law is not a non-finite number: the failure says which it was)
+            failed = (NOT_CONVERGED if model.beyond_poles(trial.angles) else
+                      None if np.all(np.isfinite(R_trial)) and np.all(np.isfinite(trial.tangent.data)) else NON_FINITE)
+            if failed is None:
+                break
+            du = 0.5 * du
+        else:  # a failed iterate is not kept: the result is the last good one, with its own angles
+            return EquilibriumResult(model.expand(u), st.angles, r0, it, failed)
+        whole = halvings == 0
         u, st, R = u + du, trial, R_trial
         Du += du
     return EquilibriumResult(model.expand(u), st.angles, r0, max_iterations, NOT_CONVERGED)
