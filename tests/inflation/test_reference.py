@@ -128,3 +128,60 @@ def test_the_root_search_refuses_a_bracket_without_a_sign_change_and_is_bounded(
         monkeypatch.setattr(reference, "MAX_BISECTIONS", 2)
         with pytest.raises(ValueError, match=r"did not bracket ΔP = 0 to 0.5 in 2 bisections"):
             reference.solve_displacement(lambda u: mp.exp(u) - 2, mp.mpf(1), None, 25)
+
+
+def test_the_networks_of_a_program_keep_their_digits_where_the_dose_is_tiny():
+    # α_j = f_{j−1} − f_j cancelled where the dose d f ≪ 1 (deep in a thin layer, d ~ 1e-35: α kept 4 of 39 digits at
+    # dps 39, and the quadrature's estimate of the noisy integrand never converged); against the closed form
+    # α_j = f_{j−1}² d_j/(1 + f_{j−1} d_j), f_j = f_{j−1}/(1 + f_{j−1} d_j), at 80 digits
+    stages = [(mp.mpf("0.013"), mp.mpf("32.3")), (mp.mpf("0.02"), mp.mpf("5"))]
+    p = {n: mp.mpf(v) for n, v in dict(Ri=0.00215, Ro=0.00386, mu1=3.47e5, mu2=2.87e5, sigma0=1.4e6, A=2.16e-7,
+                                       power=0.0498).items()}
+    body = cycle._Body("cylinder", stages, p, "general")
+    for Z, deep in (("1e-9", False), ("1.3e-6", True), ("5e-6", True)):
+        Z = mp.mpf(Z)
+        with mp.workdps(39):
+            got = body.alphas(Z)
+        with mp.workdps(80):
+            f, exact = mp.mpf(1), []
+            for Rbar_i, T in stages:
+                d = p["A"] * T * cycle._intensity(2, p["power"], p["sigma0"], Rbar_i, Z)
+                exact.append(f * f * d / (1 + f * d))
+                f = f / (1 + f * d)
+            assert (max(exact) < mp.mpf("1e-20")) == deep  # (the deep points: tiny doses)
+            for a, e in zip(got, exact):
+                assert relative(a, e) < mp.mpf("1e-36")
+
+
+@pytest.mark.parametrize("k", [2, 3])
+@pytest.mark.parametrize("sigma", ["0", "1.5", "2.4e4"])
+def test_the_radius_of_a_cleaving_exposure_level_gives_that_level(k, sigma):
+    # _exposure_level inverts E(ρ) = E0 (a/ρ)^{k−1} e^{−σ(ρ − a)} by Lambert's W (by a power for σ = 0): E at the
+    # radius it returns, evaluated directly, is the level asked for
+    with mp.workdps(40):
+        inner, sigma, exposure = mp.mpf("0.23"), mp.mpf(sigma), mp.mpf("1.97e5")
+        for level in (exposure / 2, exposure - 1, mp.mpf("1.85e5") + 8, mp.mpf(3)):
+            rho = cycle._exposure_level(k, inner, sigma, exposure, level)
+            assert rho > inner
+            E = exposure * (inner / rho) ** (k - 1) * mp.exp(-sigma * (rho - inner))
+            assert abs(E - level) / level < mp.mpf("1e-35")
+
+
+@pytest.mark.parametrize("params, recovery", [
+    # a tiny formation dose deep in a thin layer (σ0 (Ro − Ri) = 2400): the recursion's cancellation (above)
+    (dict(Ri=0.00215, Ro=0.00386, Rbar_i=0.013, mu1=3.47e5, mu2=2.87e5, sigma0=1.4e6, A=2.16e-7, power=0.0498,
+          T=32.3), dict(T_recovery=737.0, B=2.09e-6, sigma0_recovery=2.39e4, power_recovery=327.0)),
+    # cleaved through a nearly transparent wall (σ_r (Ro − Ri) = 0.016, the exposure 1.85e5 … 1.97e5 across it): the
+    # layer of e^{−E} at the outer surface, where no offset of the front (beyond the wall) fell
+    (dict(Ri=0.23, Ro=0.241, Rbar_i=0.314, mu1=6.36e6, mu2=2.41e5, sigma0=5.66e5, A=5.67e-5, power=69.4, T=254.0),
+     dict(T_recovery=1.65e5, B=2.13e-4, sigma0_recovery=1.48, power_recovery=8.1e3)),
+])
+def test_the_recovery_reference_converges_where_its_quadrature_did_not(params, recovery):
+    # both raised "the quadrature did not converge ... after 6 halvings" (random points of a wide box); now the
+    # reference's recovered displacement lies within the fast solver's error estimate of its own
+    from lasmp.inflation import recovered_radius_result
+
+    fast = recovered_radius_result("cylinder", rtol=1e-10, **recovery, **params)
+    assert int(fast.status) == 0
+    _, _, disp = cycle.recovered_radius("cylinder", **recovery, **params)
+    assert abs(float(fast.displacement) - disp) <= float(fast.error)

@@ -406,7 +406,10 @@ def recovered_radius_result(geometry: str, *, T_recovery, B=None, sigma0_recover
         Recovery source power [W/m (cylinder), W (ball)]; default: power.
     rtol : float
         Relative tolerance of ri − Ri, for both solves (panels, nodes, root search) and for the
-        time integration of the ``current`` light.
+        time integration of the ``current`` light.  Where the recovery brings the body back to
+        within about rtol · ri of Ri, ri − Ri keeps fewer relative digits (a displacement of
+        5e-18 ri came out 1.6e-9 of itself off at rtol = 1e-10, against lasmp.reference.cycle):
+        ``error`` still bounds it, and status −5 marks an error above 10 rtol ri only.
     scene, model
         Effects (:mod:`lasmp.scene`); ``recovery_light`` (``temporary``, ``current``) selects
         how the light follows the body; ``attenuation: coupled`` couples σ to α (1.24).

@@ -5,8 +5,10 @@ r-form integrands (2.20, 2.26, 2.44, 2.50) with ``mpmath.quad``, one term per ne
 own light and chemistry:
 
 * the networks of a program from the *free fraction* recursion of the kinetics (1.22, Φ_UB = 1):
-  df/dt = −A I_j f² in stage j gives f_j = f_{j−1} / (1 + A I_j T_j f_{j−1}) and α_j = f_{j−1} − f_j
-  (the fast path uses the equivalent α_j = f0² d/(1 + f0 d));
+  df/dt = −A I_j f² in stage j gives f_j = f_{j−1} / (1 + A I_j T_j f_{j−1}) and α_j = f_{j−1} − f_j,
+  evaluated as f_{j−1} g/(1 + g), g = A I_j T_j f_{j−1}, which does not cancel where g ≪ 1 (the
+  difference kept 4 of 39 digits at g ~ 1e-35, deep in a thin layer, and the quadrature of the noisy
+  integrand did not converge); the fast path derives α_j = f0² d/(1 + f0 d) from the same recursion;
 * recovery in the temporary light (Φ_UB = 0, Φ_B = 1): dα_j/dt = −B I α_j at the intensity of
   the temporary configuration, α_j ← α_j exp(−B I T_rec), I of the material point Z at
   r_T = (ri_T^k + Z)^(1/k);
@@ -31,6 +33,23 @@ from lasmp.reference import (DEFAULT_DPS, _depth, _ek, _omega, _real, _show, _Wa
 
 #: boundary-layer offsets (units of 1/σ about the layer's centre) where the integral is split
 _LAYER = (-20, -5, -2, -1, 0, 1, 2, 4, 8, 16, 28, 45, 70)
+
+#: where the cleaving light's exposure E exceeds its least value in the wall, E_min (at the outer surface), by
+#: these amounts the integral is split too: the factor e^{−E} left of every network falls by e^{−c} from there
+_CLEAVED = (0.25, 1, 2, 4, 8, 16, 28, 45, 70)
+
+
+def _exposure_level(k, inner, sigma, exposure, level):
+    """ρ where E(ρ) = exposure (inner/ρ)^{k−1} e^{−σ (ρ − inner)} equals ``level`` (< exposure = E(inner)).
+
+    With a = σ/(k − 1), E = level is a ρ e^{a ρ} = a inner e^{a inner} (exposure/level)^{1/(k−1)}: ρ = W(that)/a
+    (Lambert's W, principal branch); transparent (σ = 0), ρ = inner (exposure/level)^{1/(k−1)}.
+    """
+    ratio = (exposure / level) ** (mp.mpf(1) / (k - 1))
+    if sigma == 0:
+        return inner * ratio
+    a = sigma / (k - 1)
+    return mp.re(mp.lambertw(a * inner * mp.exp(a * inner) * ratio)) / a
 
 
 def _k(geometry):
@@ -58,9 +77,9 @@ class _Body:
             out, f = [], mp.mpf(1)
             for Rbar_i, T in self.stages:
                 dose = p["A"] * T * _intensity(k, p["power"], p["sigma0"], Rbar_i, Z)
-                f_next = f / (1 + dose * f)
-                out.append(f - f_next)
-                f = f_next
+                bonded = dose * f  # f − f_next = f · (d f)/(1 + d f): the difference itself cancels where d f ≪ 1
+                out.append(f * bonded / (1 + bonded))
+                f = f / (1 + bonded)
         if self.recovery is not None:  # cleaved in the temporary light
             riT, q = self.recovery
             left = mp.exp(-q["B"] * q["T_recovery"] * _intensity(k, q["power_recovery"], q["sigma0_recovery"], riT, Z))
@@ -84,6 +103,28 @@ class _Body:
             for dx in _LAYER:
                 if x0 + dx > 0:  # (inner + x/σ)^k − inner^k without cancellation
                     out.add(inner**k * _ek(k, (x0 + dx) / (sigma * inner)))
+        if self.recovery is not None:
+            out |= self._cleaved_through(*layers[-1])
+        return out
+
+    def _cleaved_through(self, inner, sigma, exposure):
+        """Material points Z of the cleaving light's layer at the outer surface: where E = E_min + c (c in _CLEAVED).
+
+        Where the cleaving dose E is large through the whole wall (the front E = 1 of :meth:`splits`' offsets lies
+        beyond it, or the light is nearly transparent and only the spreading of the source, ρ^{1−k}, lowers E),
+        e^{−E} is tiny but falls by a factor e^{−(E − E_min)} from the outer surface inwards: a layer of width
+        about 1/(dE/dρ) there, which the offsets in units of 1/σ do not place (none at all for σ = 0)."""
+        k, p = self.k, self.p
+        if exposure <= 0:
+            return set()
+        rho_o = mp.root(inner**k + p["Ro"] ** k - p["Ri"] ** k, k)
+        least = exposure * (inner / rho_o) ** (k - 1) * mp.exp(-sigma * (rho_o - inner))
+        out = set()
+        for c in _CLEAVED:
+            if least + c < exposure:
+                rho = _exposure_level(k, inner, sigma, exposure, least + c)
+                if inner < rho < rho_o:
+                    out.add(rho**k - inner**k)
         return out
 
     def pressure(self, u):
