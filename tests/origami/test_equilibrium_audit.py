@@ -171,14 +171,20 @@ def test_a_step_past_a_pole_that_halving_cannot_save_says_so_and_keeps_its_last_
     assert np.all((eq.angles > 0) & (eq.angles < 2 * np.pi))
 
 
-def test_halving_leaves_an_equilibrium_whose_steps_are_admissible_as_plain_newton_finds_it(monkeypatch):
-    # the Beelze re-equilibrated from a perturbed state of its path: every whole step admissible, so the iterates
-    # with halving allowed are plain Newton's, bit for bit
+def _beelze_perturbed(scale=1e-3):
+    """The Beelze's model, a state of its path to ε = 0.5 perturbed by ``scale`` of max |u| on the free DOFs, and the path."""
     p = patterns.beelze()
     model = p.model()
     path = follow_path(model, target=0.5, **p.solver_options)
-    u0 = path.u[-1] + 1e-3 * np.abs(path.u[-1]).max() * np.cos(np.arange(model.n_dofs))
+    u0 = path.u[-1] + scale * np.abs(path.u[-1]).max() * np.cos(np.arange(model.n_dofs))
     u0[~np.isin(np.arange(model.n_dofs), model.free)] = 0.0
+    return model, u0, path
+
+
+def test_halving_leaves_an_equilibrium_whose_steps_are_admissible_as_plain_newton_finds_it(monkeypatch):
+    # the Beelze re-equilibrated from a perturbed state of its path: every whole step admissible, so the iterates
+    # with halving allowed are plain Newton's, bit for bit
+    model, u0, path = _beelze_perturbed()
     halving = equilibrate(model, u0, 0.5, reference_angles=path.angles[-1])
     monkeypatch.setattr(equilibrium, "MAX_STEP_HALVINGS", 0)
     plain = equilibrate(model, u0, 0.5, reference_angles=path.angles[-1])
@@ -207,11 +213,7 @@ def test_a_step_to_a_non_finite_force_is_halved_and_one_that_stays_there_is_stat
     # the Beelze re-equilibrated from a perturbed state of its path, in a model whose force is NaN at the first
     # two trial iterates (states 1 and 2; state 0 is the start): the first step is halved twice, and the iteration
     # converges to plain Newton's equilibrium; with no halving it stops at once, status 4, at its start
-    p = patterns.beelze()
-    model = p.model()
-    path = follow_path(model, target=0.5, **p.solver_options)
-    u0 = path.u[-1] + 1e-3 * np.abs(path.u[-1]).max() * np.cos(np.arange(model.n_dofs))
-    u0[~np.isin(np.arange(model.n_dofs), model.free)] = 0.0
+    model, u0, path = _beelze_perturbed()
     plain = equilibrate(model, u0, 0.5, reference_angles=path.angles[-1])
     halved = equilibrate(_NonFiniteAt(model, {1, 2}), u0, 0.5, reference_angles=path.angles[-1])
     assert plain.ok and halved.ok and halved.iterations > plain.iterations
@@ -225,11 +227,7 @@ def test_a_step_to_a_non_finite_force_is_halved_and_one_that_stays_there_is_stat
 def test_max_iterations_is_the_number_of_newton_steps_and_the_last_one_is_checked():
     # equilibrate made max_iterations + 1 steps and returned the last one unchecked, counted as max_iterations:
     # max_iterations=0 moved the start.  Now k steps at most, each iterate tested
-    p = patterns.beelze()
-    model = p.model()
-    path = follow_path(model, target=0.5, **p.solver_options)
-    u0 = path.u[-1] + 1e-4 * np.abs(path.u[-1]).max() * np.cos(np.arange(model.n_dofs))
-    u0[~np.isin(np.arange(model.n_dofs), model.free)] = 0.0
+    model, u0, path = _beelze_perturbed(1e-4)
     none = equilibrate(model, u0, 0.5, reference_angles=path.angles[-1], max_iterations=0)
     assert none.status == NOT_CONVERGED and none.iterations == 0
     np.testing.assert_array_equal(none.u, u0)
