@@ -246,9 +246,9 @@ def equilibrate(model, u0, load_factor, *, reference_angles=None, max_iterations
     after irradiation or cleavage, a large change of ε) the full step can overshoot the pole: the
     Bird folded to ε = 0.3, then held at ε = 3, failed after 16 steps with its fold past 0, and
     with halving converges in 27 to the state :func:`lasmp.origami.mgdcm.follow_path` reaches
-    at ε = 3 (tests/origami/test_equilibrium_audit.py).  A damped step counts neither as the
-    correction of the displacement criterion's round-off floor (:func:`converged`): only the force
-    and an undamped step end the iteration there.
+    at ε = 3 (tests/origami/test_equilibrium_audit.py).  A halved step is no correction for the
+    round-off floor of :func:`converged` (being small, it would look converged): after one, only
+    both relative criteria end the iteration.
 
     Parameters
     ----------

@@ -104,7 +104,7 @@ class _Body:
                 if x0 + dx > 0:  # (inner + x/σ)^k − inner^k without cancellation
                     out.add(inner**k * _ek(k, (x0 + dx) / (sigma * inner)))
         if self.recovery is not None:
-            out |= self._cleaved_through(*layers[-1])
+            out |= self._cleaved_through(*layers[-1])  # (the recovery's layer, appended last)
         return out
 
     def _cleaved_through(self, inner, sigma, exposure):
