@@ -309,14 +309,12 @@ def equilibrate(model, u0, load_factor, *, reference_angles=None, max_iterations
         # the step halved while its iterate is inadmissible (hand-written: scipy's line searches minimise a
         # merit function; this only keeps Newton inside the law's domain, and leaves its admissible steps alone)
         for halvings in range(MAX_STEP_HALVINGS + 1):
-            trial = model.state(model.expand(u + du), load_factor, ref)
-            R_trial = load_factor * trial.load - trial.internal_force
-            # (an angle past a pole of the law is not a non-finite number: the failure says which it was)
-            failed = (NOT_CONVERGED if model.beyond_poles(trial.angles) else
-                      None if np.all(np.isfinite(R_trial)) and np.all(np.isfinite(trial.tangent.data)) else NON_FINITE)
-            if failed is None:
+            try:  # (an angle past a pole of the law is not a non-finite number: the failure says which it was)
+                trial, R_trial = residual_state(model, u + du, load_factor, ref)
                 break
-            du = 0.5 * du
+            except Failure as failure:
+                failed = failure.status
+                du = 0.5 * du
         else:  # a failed iterate is not kept: the result is the last good one, with its own angles
             return EquilibriumResult(model.expand(u), st.angles, r0, it, failed)
         whole = halvings == 0
