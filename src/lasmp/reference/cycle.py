@@ -117,8 +117,9 @@ class _Body:
         k, p = self.k, self.p
         if exposure <= 0:
             return set()
-        rho_o = mp.root(inner**k + p["Ro"] ** k - p["Ri"] ** k, k)
-        least = exposure * (inner / rho_o) ** (k - 1) * mp.exp(-sigma * (rho_o - inner))
+        wall = p["Ri"] ** k * _ek(k, (p["Ro"] - p["Ri"]) / p["Ri"])  # W = Ro^k − Ri^k, as _Wall forms it
+        rho_o, depth_o = _depth(inner, inner**k, wall, k)  # the outer surface in the light's configuration
+        least = exposure * (inner / rho_o) ** (k - 1) * mp.exp(-sigma * depth_o)
         out = set()
         for c in _CLEAVED:
             if least + c < exposure:
